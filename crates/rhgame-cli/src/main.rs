@@ -1,0 +1,2 @@
+//! The `rhgame` command line (stub).
+fn main() {}

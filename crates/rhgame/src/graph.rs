@@ -1,0 +1,397 @@
+//! The communication network G = (V, E) and its subgraphs (paper Sec. 2).
+//!
+//! Agents are `0..n` inside the library (1-based only in files and output).
+//! Edges keep the order the scenario gives them; edge `e_i` is bit `i` of an
+//! [`EdgeSet`], so a subgraph such as G^D_k is one `u64` and at most 64 edges
+//! are supported. This module also owns the groups of a subgraph (its
+//! connected components), from which the agent-group index c of Sec. 3 and
+//! the link clusters are computed, and the standard graph families.
+
+use thiserror::Error;
+
+/// A set of edges of G: bit `i` stands for edge `e_i`.
+pub type EdgeSet = u64;
+
+/// The most edges a graph may have (one bit each in an [`EdgeSet`]).
+pub const MAX_EDGES: usize = 64;
+
+/// An undirected, connected, weighted graph with at most 64 edges.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Graph {
+    n: usize,
+    /// Endpoints of each edge, 0-based, smaller endpoint first.
+    edges: Vec<(usize, usize)>,
+    weights: Vec<f64>,
+}
+
+/// Why a list of edges and weights is not a valid network.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum GraphError {
+    /// Fewer than one agent.
+    #[error("the graph needs at least 1 agent")]
+    NoAgents,
+    /// An edge names an agent outside 1..=n (1-based in the message).
+    #[error("edge {index} ({i}-{j}) names agent {bad}, but agents are numbered 1 to {n}")]
+    EndpointOutOfRange {
+        /// 0-based position of the edge in the list.
+        index: usize,
+        /// First endpoint, 1-based.
+        i: usize,
+        /// Second endpoint, 1-based.
+        j: usize,
+        /// The endpoint out of range, 1-based.
+        bad: usize,
+        /// Number of agents.
+        n: usize,
+    },
+    /// An edge joins an agent to itself.
+    #[error("edge {index} ({i}-{i}) is a self-loop")]
+    SelfLoop {
+        /// 0-based position of the edge in the list.
+        index: usize,
+        /// The agent, 1-based.
+        i: usize,
+    },
+    /// The same pair of agents appears twice.
+    #[error("edge {index} ({i}-{j}) repeats edge {first}")]
+    DuplicateEdge {
+        /// 0-based position of the repeated edge.
+        index: usize,
+        /// 0-based position of its first occurrence.
+        first: usize,
+        /// Smaller endpoint, 1-based.
+        i: usize,
+        /// Larger endpoint, 1-based.
+        j: usize,
+    },
+    /// More than [`MAX_EDGES`] edges.
+    #[error("the graph has {0} edges; at most 64 are supported")]
+    TooManyEdges(usize),
+    /// Weights and edges differ in number.
+    #[error("{weights} weights were given for {edges} edges")]
+    WeightCount {
+        /// Number of weights.
+        weights: usize,
+        /// Number of edges.
+        edges: usize,
+    },
+    /// A weight is not a finite positive number.
+    #[error("the weight of edge {index} ({i}-{j}) is {w}; weights must be finite and > 0")]
+    BadWeight {
+        /// 0-based edge position.
+        index: usize,
+        /// Smaller endpoint, 1-based.
+        i: usize,
+        /// Larger endpoint, 1-based.
+        j: usize,
+        /// The weight given.
+        w: f64,
+    },
+    /// An agent's weights sum to 1 or more, so consensus is not guaranteed.
+    #[error("the weights of agent {agent} sum to {sum}; each agent's weights must sum to less than 1")]
+    WeightSum {
+        /// The agent, 1-based.
+        agent: usize,
+        /// The sum of its weights.
+        sum: f64,
+    },
+    /// G is not connected.
+    #[error("the graph is not connected: agents {component:?} are cut off from agent 1")]
+    Disconnected {
+        /// The 1-based agents of a component not containing agent 1.
+        component: Vec<usize>,
+    },
+}
+
+impl Graph {
+    /// Checks and builds a graph from 0-based endpoints and one weight per
+    /// edge.
+    ///
+    /// # Errors
+    /// A [`GraphError`] for out-of-range endpoints, self-loops, duplicates,
+    /// more than 64 edges, bad weights, weight sums of 1 or more, or a
+    /// disconnected graph.
+    pub fn new(n: usize, edges: &[(usize, usize)], weights: &[f64]) -> Result<Self, GraphError> {
+        if n == 0 {
+            return Err(GraphError::NoAgents);
+        }
+        if edges.len() > MAX_EDGES {
+            return Err(GraphError::TooManyEdges(edges.len()));
+        }
+        if weights.len() != edges.len() {
+            return Err(GraphError::WeightCount { weights: weights.len(), edges: edges.len() });
+        }
+        let mut normalized: Vec<(usize, usize)> = Vec::with_capacity(edges.len());
+        for (index, &(i, j)) in edges.iter().enumerate() {
+            for bad in [i, j] {
+                if bad >= n {
+                    return Err(GraphError::EndpointOutOfRange { index, i: i + 1, j: j + 1, bad: bad + 1, n });
+                }
+            }
+            if i == j {
+                return Err(GraphError::SelfLoop { index, i: i + 1 });
+            }
+            let e = (i.min(j), i.max(j));
+            if let Some(first) = normalized.iter().position(|&f| f == e) {
+                return Err(GraphError::DuplicateEdge { index, first, i: e.0 + 1, j: e.1 + 1 });
+            }
+            normalized.push(e);
+        }
+        let mut sums = vec![0.0_f64; n];
+        for (index, (&(i, j), &w)) in normalized.iter().zip(weights).enumerate() {
+            if !(w.is_finite() && w > 0.0) {
+                return Err(GraphError::BadWeight { index, i: i + 1, j: j + 1, w });
+            }
+            sums[i] += w;
+            sums[j] += w;
+        }
+        if let Some((agent, &sum)) = sums.iter().enumerate().find(|&(_, &s)| s >= 1.0) {
+            return Err(GraphError::WeightSum { agent: agent + 1, sum });
+        }
+        let graph = Graph { n, edges: normalized, weights: weights.to_vec() };
+        let groups = graph.groups(graph.all_edges());
+        if groups.count() > 1 {
+            let label0 = groups.label(0);
+            let component = (0..n).filter(|&v| groups.label(v) != label0).map(|v| v + 1).collect();
+            return Err(GraphError::Disconnected { component });
+        }
+        Ok(graph)
+    }
+
+    /// Number of agents n.
+    #[must_use]
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Number of edges m.
+    #[must_use]
+    pub fn m(&self) -> usize {
+        self.edges.len()
+    }
+
+    /// Endpoints (0-based, smaller first) of every edge, in edge order.
+    #[must_use]
+    pub fn edges(&self) -> &[(usize, usize)] {
+        &self.edges
+    }
+
+    /// The weight a_ij of every edge, in edge order.
+    #[must_use]
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The set of all edges E.
+    #[must_use]
+    pub fn all_edges(&self) -> EdgeSet {
+        full_set(self.m())
+    }
+
+    /// The groups (connected components) of the subgraph (V, `active`).
+    #[must_use]
+    pub fn groups(&self, active: EdgeSet) -> Groups {
+        Groups::of(self.n, &self.edges, active)
+    }
+
+    /// Formats an edge set as space-separated `i-j` pairs (1-based, i<j, in
+    /// edge order); the empty string for the empty set.
+    #[must_use]
+    pub fn format_edges(&self, set: EdgeSet) -> String {
+        let mut out = String::new();
+        for (idx, &(i, j)) in self.edges.iter().enumerate() {
+            if set >> idx & 1 == 1 {
+                if !out.is_empty() {
+                    out.push(' ');
+                }
+                out.push_str(&format!("{}-{}", i + 1, j + 1));
+            }
+        }
+        out
+    }
+}
+
+/// The set of the first `m` edges.
+#[must_use]
+pub fn full_set(m: usize) -> EdgeSet {
+    if m >= 64 { u64::MAX } else { (1u64 << m) - 1 }
+}
+
+/// The partition of the agents into groups (connected components) of a
+/// subgraph, with labels numbered by their smallest agent.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Groups {
+    labels: Vec<usize>,
+    count: usize,
+}
+
+impl Groups {
+    /// Components of (0..n, the `active` edges among `edges`).
+    #[must_use]
+    pub fn of(n: usize, edges: &[(usize, usize)], active: EdgeSet) -> Self {
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(parent: &mut [usize], mut v: usize) -> usize {
+            while parent[v] != v {
+                parent[v] = parent[parent[v]];
+                v = parent[v];
+            }
+            v
+        }
+        for (idx, &(i, j)) in edges.iter().enumerate() {
+            if active >> idx & 1 == 1 {
+                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+                if ri != rj {
+                    parent[ri.max(rj)] = ri.min(rj);
+                }
+            }
+        }
+        let mut labels = vec![usize::MAX; n];
+        let mut root_label = vec![usize::MAX; n];
+        let mut count = 0;
+        for v in 0..n {
+            let r = find(&mut parent, v);
+            if root_label[r] == usize::MAX {
+                root_label[r] = count;
+                count += 1;
+            }
+            labels[v] = root_label[r];
+        }
+        Groups { labels, count }
+    }
+
+    /// Number of groups.
+    #[must_use]
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
+    /// The group of agent `v` (0-based labels in order of smallest member).
+    #[must_use]
+    pub fn label(&self, v: usize) -> usize {
+        self.labels[v]
+    }
+
+    /// The size of every group, in label order.
+    #[must_use]
+    pub fn sizes(&self) -> Vec<usize> {
+        let mut sizes = vec![0; self.count];
+        for &l in &self.labels {
+            sizes[l] += 1;
+        }
+        sizes
+    }
+
+    /// The members of every group (0-based agents, ascending), in label order.
+    #[must_use]
+    pub fn members(&self) -> Vec<Vec<usize>> {
+        let mut out = vec![Vec::new(); self.count];
+        for (v, &l) in self.labels.iter().enumerate() {
+            out[l].push(v);
+        }
+        out
+    }
+
+    /// The agent-group index c = sum_p |V_p|^2 - n^2 (Sec. 3, eq. (5)); <= 0.
+    #[must_use]
+    pub fn group_index(&self) -> i64 {
+        let n = self.labels.len();
+        let sq: usize = self.sizes().iter().map(|s| s * s).sum();
+        to_i64(sq) - to_i64(n * n)
+    }
+}
+
+fn to_i64(v: usize) -> i64 {
+    i64::try_from(v).unwrap_or(i64::MAX)
+}
+
+/// Standard graph families, as 0-based edge lists in a fixed order.
+pub mod families {
+    /// The path 1-2-...-n.
+    #[must_use]
+    pub fn path(n: usize) -> Vec<(usize, usize)> {
+        (1..n).map(|i| (i - 1, i)).collect()
+    }
+
+    /// The cycle 1-2-...-n-1 (a path for n < 3).
+    #[must_use]
+    pub fn cycle(n: usize) -> Vec<(usize, usize)> {
+        let mut e = path(n);
+        if n >= 3 {
+            e.push((0, n - 1));
+        }
+        e
+    }
+
+    /// The complete graph, edges in lexicographic order (1-2, 1-3, ..., 2-3, ...).
+    #[must_use]
+    pub fn complete(n: usize) -> Vec<(usize, usize)> {
+        (0..n).flat_map(|i| (i + 1..n).map(move |j| (i, j))).collect()
+    }
+
+    /// The star with centre agent 1.
+    #[must_use]
+    pub fn star(n: usize) -> Vec<(usize, usize)> {
+        (1..n).map(|j| (0, j)).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn groups_of_sizes(sizes: &[usize]) -> Groups {
+        // Paths inside each group, nothing between groups.
+        let n: usize = sizes.iter().sum();
+        let mut edges = Vec::new();
+        let mut start = 0;
+        for &s in sizes {
+            for v in start + 1..start + s {
+                edges.push((v - 1, v));
+            }
+            start += s;
+        }
+        Groups::of(n, &edges, full_set(edges.len()))
+    }
+
+    #[test]
+    fn group_index_matches_paper_fig_clus() {
+        // Fig. `fig:clus`: 7 agents, groups {7}, {6,1}, {5,1,1}, {4,3}.
+        assert_eq!(groups_of_sizes(&[7]).group_index(), 0);
+        assert_eq!(groups_of_sizes(&[6, 1]).group_index(), -12);
+        assert_eq!(groups_of_sizes(&[5, 1, 1]).group_index(), -22);
+        assert_eq!(groups_of_sizes(&[4, 3]).group_index(), -24);
+    }
+
+    #[test]
+    fn rejects_bad_graphs() {
+        let w = |k: usize| vec![0.1; k];
+        assert!(matches!(Graph::new(3, &[(0, 3)], &w(1)), Err(GraphError::EndpointOutOfRange { bad: 4, .. })));
+        assert!(matches!(Graph::new(3, &[(1, 1)], &w(1)), Err(GraphError::SelfLoop { i: 2, .. })));
+        assert!(matches!(
+            Graph::new(3, &[(0, 1), (1, 0)], &w(2)),
+            Err(GraphError::DuplicateEdge { index: 1, first: 0, .. })
+        ));
+        assert!(matches!(Graph::new(3, &[(0, 1)], &w(1)), Err(GraphError::Disconnected { .. })));
+        assert!(matches!(
+            Graph::new(3, &[(0, 1), (1, 2)], &[0.5, 0.5]),
+            Err(GraphError::WeightSum { agent: 2, .. })
+        ));
+        assert!(matches!(Graph::new(2, &[(0, 1)], &[0.0]), Err(GraphError::BadWeight { .. })));
+        assert!(Graph::new(3, &families::path(3), &w(2)).is_ok());
+    }
+
+    #[test]
+    fn format_edges_is_one_based_in_edge_order() {
+        let g = Graph::new(4, &[(2, 1), (0, 1), (2, 3)], &[0.1; 3]).unwrap();
+        assert_eq!(g.format_edges(0b101), "2-3 3-4");
+        assert_eq!(g.format_edges(0), "");
+    }
+
+    #[test]
+    fn families_have_expected_sizes() {
+        assert_eq!(families::complete(5).len(), 10);
+        assert_eq!(families::cycle(5).len(), 5);
+        assert_eq!(families::star(5).len(), 4);
+        assert_eq!(families::path(1).len(), 0);
+    }
+}

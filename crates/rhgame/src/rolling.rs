@@ -1,0 +1,225 @@
+//! The rolling-horizon simulation (paper Secs. 2.1 and 4; applied utility of
+//! Sec. 8.2; clusters of Sec. 3).
+//!
+//! At t0 = 0, T, 2T, ... the players solve game l = t0/T + 1 over steps
+//! t0..t0+h-1 from the actual state (x[t0], e_A[t0], e_D[t0]) and play the
+//! first T steps of its equilibrium path; the run covers k = 0..K-1 and a
+//! last game may be cut short at K. The driver knows nothing of how an
+//! equilibrium is found: it calls a [`Solver`] and hands every game and
+//! every step to the attached [`Observer`]s (writers, plots, progress).
+
+use std::time::Instant;
+
+use crate::energy::Energy;
+use crate::game::{StageOutcome, State, StepActions};
+use crate::graph::{EdgeSet, Groups};
+use crate::scenario::Scenario;
+use crate::solver::{SolveError, Solver};
+
+/// What happened at one step k.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepRecord {
+    /// The time step k.
+    pub k: usize,
+    /// S_k, N_k and D_k.
+    pub actions: StepActions,
+    /// The attacker's cost at k.
+    pub attacker_cost: Energy,
+    /// The defender's cost at k.
+    pub defender_cost: Energy,
+    /// e_A[k], before acting.
+    pub attacker_energy: Energy,
+    /// e_D[k], before acting.
+    pub defender_energy: Energy,
+    /// z_k, c(G^D_k), groups and the applied utility r_k.
+    pub outcome: StageOutcome,
+}
+
+/// One solved game.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GameRecord {
+    /// The game index l (1-based).
+    pub index: usize,
+    /// Its first step t0 = (l-1) T.
+    pub start: usize,
+    /// The attacker's equilibrium utility U^A_l of the whole game.
+    pub value: f64,
+    /// Nodes the solver visited.
+    pub nodes: u64,
+    /// Wall-clock seconds the solver took.
+    pub seconds: f64,
+}
+
+/// Receives the progress of a simulation. Every method has an empty default.
+pub trait Observer {
+    /// A game has been solved (before its steps are played).
+    fn on_game(&mut self, _game: &GameRecord) {}
+    /// Step `step.k` has been played; `x_next` is x[k+1].
+    fn on_step(&mut self, _step: &StepRecord, _x_next: &[f64]) {}
+}
+
+/// The clusters a run ends with (Sec. 3), 0-based agents, each cluster
+/// ascending, clusters ordered by their smallest agent.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Clusters {
+    /// Components of the union of G^D_k over the last W steps.
+    pub by_links: Vec<Vec<usize>>,
+    /// Single-linkage groups of final states within `cluster_tol` times the
+    /// initial spread.
+    pub by_state: Vec<Vec<usize>>,
+}
+
+impl Clusters {
+    /// MODEL.md: consensus iff the link clusters number one.
+    #[must_use]
+    pub fn consensus(&self) -> bool {
+        self.by_links.len() == 1
+    }
+}
+
+/// Everything a run produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// The solver's name.
+    pub solver: &'static str,
+    /// One record per step k = 0..K-1.
+    pub steps: Vec<StepRecord>,
+    /// x[k] for k = 0..=K.
+    pub trajectory: Vec<Vec<f64>>,
+    /// One record per game solved.
+    pub games: Vec<GameRecord>,
+    /// The final clusters.
+    pub clusters: Clusters,
+}
+
+impl Run {
+    /// Sum of the applied utilities r_k over the run.
+    #[must_use]
+    pub fn total_applied_utility(&self) -> f64 {
+        self.steps.iter().map(|s| s.outcome.payoff).sum()
+    }
+
+    /// Nodes searched over all games.
+    #[must_use]
+    pub fn nodes(&self) -> u64 {
+        self.games.iter().map(|g| g.nodes).sum()
+    }
+
+    /// Solver wall-clock seconds over all games.
+    #[must_use]
+    pub fn seconds(&self) -> f64 {
+        self.games.iter().map(|g| g.seconds).sum()
+    }
+}
+
+/// Runs the rolling-horizon game of `scenario` with `solver`.
+///
+/// # Errors
+/// A [`SolveError`] when a game exceeds the scenario's node budget.
+pub fn simulate(
+    scenario: &Scenario,
+    solver: &dyn Solver,
+    observers: &mut [&mut dyn Observer],
+) -> Result<Run, SolveError> {
+    let model = &scenario.model;
+    let mut state = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
+    let mut next = state.clone();
+    let mut steps = Vec::with_capacity(scenario.steps);
+    let mut trajectory = Vec::with_capacity(scenario.steps + 1);
+    trajectory.push(state.x.clone());
+    let mut games = Vec::new();
+    let mut k = 0;
+    while k < scenario.steps {
+        let clock = Instant::now();
+        let solution = solver.solve(model, &state, scenario.max_nodes)?;
+        let game = GameRecord {
+            index: games.len() + 1,
+            start: k,
+            value: solution.value,
+            nodes: solution.nodes,
+            seconds: clock.elapsed().as_secs_f64(),
+        };
+        for o in observers.iter_mut() {
+            o.on_game(&game);
+        }
+        games.push(game);
+        for &actions in solution.path.iter().take(scenario.period) {
+            if k >= scenario.steps {
+                break;
+            }
+            let outcome = model.apply(&state, actions, &mut next);
+            let record = StepRecord {
+                k,
+                actions,
+                attacker_cost: model.attack_cost(actions.attack()),
+                defender_cost: model.defense_cost(actions.recovered),
+                attacker_energy: state.e_a,
+                defender_energy: state.e_d,
+                outcome,
+            };
+            for o in observers.iter_mut() {
+                o.on_step(&record, &next.x);
+            }
+            steps.push(record);
+            trajectory.push(next.x.clone());
+            std::mem::swap(&mut state, &mut next);
+            k += 1;
+        }
+    }
+    let clusters = clusters(scenario, &steps, &trajectory);
+    Ok(Run { solver: solver.name(), steps, trajectory, games, clusters })
+}
+
+fn clusters(scenario: &Scenario, steps: &[StepRecord], trajectory: &[Vec<f64>]) -> Clusters {
+    let window = &steps[steps.len().saturating_sub(scenario.cluster_window)..];
+    let by_links = union_groups(scenario, window).members();
+    let by_state = state_clusters(&trajectory[0], &trajectory[trajectory.len() - 1], scenario.cluster_tol);
+    Clusters { by_links, by_state }
+}
+
+/// Single-linkage clusters of `final_x`: neighbours in sorted order join
+/// when they differ by at most `tol` times the spread of `initial_x`.
+#[must_use]
+pub fn state_clusters(initial_x: &[f64], final_x: &[f64], tol: f64) -> Vec<Vec<usize>> {
+    let spread = initial_x.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        - initial_x.iter().copied().fold(f64::INFINITY, f64::min);
+    let threshold = tol * spread;
+    let mut order: Vec<usize> = (0..final_x.len()).collect();
+    order.sort_by(|&i, &j| final_x[i].total_cmp(&final_x[j]).then(i.cmp(&j)));
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for (pos, &agent) in order.iter().enumerate() {
+        let joins = pos > 0 && final_x[agent] - final_x[order[pos - 1]] <= threshold;
+        match out.last_mut() {
+            Some(last) if joins => last.push(agent),
+            _ => out.push(vec![agent]),
+        }
+    }
+    for c in &mut out {
+        c.sort_unstable();
+    }
+    out.sort();
+    out
+}
+
+/// The groups of the union of the active edges of `steps` (for callers
+/// that want link clusters over another window).
+#[must_use]
+pub fn union_groups(scenario: &Scenario, steps: &[StepRecord]) -> Groups {
+    let graph = &scenario.model.graph;
+    let union: EdgeSet = steps.iter().fold(0, |acc, s| acc | (graph.all_edges() & !s.actions.removed()));
+    graph.groups(union)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn state_clusters_single_linkage() {
+        let c = state_clusters(&[0.0, 1.0, 2.0, 10.0], &[5.0, 5.0005, 5.001, 7.0], 1e-3);
+        // spread 10, threshold 0.01: the first three chain together.
+        assert_eq!(c, vec![vec![0, 1, 2], vec![3]]);
+        let c = state_clusters(&[1.0, 1.0], &[1.0, 1.0], 1e-3);
+        assert_eq!(c, vec![vec![0, 1]]);
+    }
+}
