@@ -1,2 +1,65 @@
-//! The `rhgame` command line (stub).
-fn main() {}
+//! The `rhgame` command line: thin glue over the `rhgame` library.
+//!
+//! Raw arguments are parsed by clap, turned once into checked settings, and
+//! every failure is mapped to an exit status in [`main`]: 2 for bad input
+//! (scenario files, arguments, a search over its budget), 1 for anything
+//! else (such as a write error), 0 on success.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod output;
+mod run;
+
+/// Rolling-horizon attack/recovery games on consensus networks.
+#[derive(Debug, Parser)]
+#[command(name = "rhgame", version, about, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run the rolling-horizon game of a scenario file and write its results.
+    Run(run::RunArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run(args) => run::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            let user = is_user_error(&err);
+            if let Some(io) = err.downcast_ref::<std::io::Error>() {
+                if io.kind() == std::io::ErrorKind::BrokenPipe {
+                    return ExitCode::SUCCESS;
+                }
+            }
+            eprintln!("rhgame: error: {err:#}");
+            if user { ExitCode::from(2) } else { ExitCode::from(1) }
+        }
+    }
+}
+
+fn is_user_error(err: &anyhow::Error) -> bool {
+    err.chain().any(|cause| {
+        cause.is::<rhgame::ScenarioError>() || cause.is::<rhgame::SolveError>() || cause.is::<InputError>()
+    })
+}
+
+/// Bad input detected by the binary itself (exit status 2).
+#[derive(Debug)]
+pub struct InputError(pub String);
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for InputError {}

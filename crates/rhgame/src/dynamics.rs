@@ -37,6 +37,6 @@ mod tests {
         assert!((out[2] + 1.0).abs() < 1e-12);
         // With edge 2-3 removed only agents 1 and 2 move.
         consensus_step(&g, &[10.0, 0.0, -5.0], 0b01, &mut out);
-        assert_eq!(out, [9.0, 1.0, -5.0]);
+        assert!(out.iter().zip([9.0, 1.0, -5.0]).all(|(a, b)| (a - b).abs() < 1e-12));
     }
 }

@@ -116,10 +116,7 @@ impl Energy {
         }
         let mut raw: i128 = 0;
         for d in digits_vec {
-            raw = raw
-                .checked_mul(10)
-                .and_then(|r| r.checked_add(i128::from(d)))
-                .ok_or(EnergyError::TooLarge)?;
+            raw = raw.checked_mul(10).and_then(|r| r.checked_add(i128::from(d))).ok_or(EnergyError::TooLarge)?;
         }
         for _ in 0..power {
             raw = raw.checked_mul(10).ok_or(EnergyError::TooLarge)?;
@@ -276,10 +273,7 @@ mod tests {
     fn display_is_plain_decimal() {
         assert_eq!(Energy::from_int(0).to_string(), "0");
         assert_eq!(Energy::parse_decimal("2.6").unwrap().to_string(), "2.6");
-        assert_eq!(
-            (Energy::parse_decimal("0.5").unwrap() - Energy::from_int(2)).to_string(),
-            "-1.5"
-        );
+        assert_eq!((Energy::parse_decimal("0.5").unwrap() - Energy::from_int(2)).to_string(), "-1.5");
         assert_eq!(Energy::from_raw(1).to_string(), "0.000000000000000001");
     }
 

@@ -177,11 +177,7 @@ impl Model {
     pub fn attack_key(&self, attack: Attack, rich: bool) -> AttackKey {
         let count = i128::from(attack.strong.count_ones() + attack.normal.count_ones());
         let cost = self.attack_cost(attack).raw();
-        if rich {
-            (-count, cost, attack.strong, attack.normal)
-        } else {
-            (cost, count, attack.strong, attack.normal)
-        }
+        if rich { (-count, cost, attack.strong, attack.normal) } else { (cost, count, attack.strong, attack.normal) }
     }
 
     /// The tie-break key of a recovery: not rich, the smallest (|D|, D);

@@ -7,6 +7,8 @@
 //! connected components), from which the agent-group index c of Sec. 3 and
 //! the link clusters are computed, and the standard graph families.
 
+use std::fmt::Write as _;
+
 use thiserror::Error;
 
 /// A set of edges of G: bit `i` stands for edge `e_i`.
@@ -204,7 +206,7 @@ impl Graph {
                 if !out.is_empty() {
                     out.push(' ');
                 }
-                out.push_str(&format!("{}-{}", i + 1, j + 1));
+                let _ = write!(out, "{}-{}", i + 1, j + 1);
             }
         }
         out
@@ -229,7 +231,6 @@ impl Groups {
     /// Components of (0..n, the `active` edges among `edges`).
     #[must_use]
     pub fn of(n: usize, edges: &[(usize, usize)], active: EdgeSet) -> Self {
-        let mut parent: Vec<usize> = (0..n).collect();
         fn find(parent: &mut [usize], mut v: usize) -> usize {
             while parent[v] != v {
                 parent[v] = parent[parent[v]];
@@ -237,6 +238,7 @@ impl Groups {
             }
             v
         }
+        let mut parent: Vec<usize> = (0..n).collect();
         for (idx, &(i, j)) in edges.iter().enumerate() {
             if active >> idx & 1 == 1 {
                 let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
@@ -248,13 +250,13 @@ impl Groups {
         let mut labels = vec![usize::MAX; n];
         let mut root_label = vec![usize::MAX; n];
         let mut count = 0;
-        for v in 0..n {
+        for (v, label) in labels.iter_mut().enumerate() {
             let r = find(&mut parent, v);
             if root_label[r] == usize::MAX {
                 root_label[r] = count;
                 count += 1;
             }
-            labels[v] = root_label[r];
+            *label = root_label[r];
         }
         Groups { labels, count }
     }
@@ -372,10 +374,7 @@ mod tests {
             Err(GraphError::DuplicateEdge { index: 1, first: 0, .. })
         ));
         assert!(matches!(Graph::new(3, &[(0, 1)], &w(1)), Err(GraphError::Disconnected { .. })));
-        assert!(matches!(
-            Graph::new(3, &[(0, 1), (1, 2)], &[0.5, 0.5]),
-            Err(GraphError::WeightSum { agent: 2, .. })
-        ));
+        assert!(matches!(Graph::new(3, &[(0, 1), (1, 2)], &[0.5, 0.5]), Err(GraphError::WeightSum { agent: 2, .. })));
         assert!(matches!(Graph::new(2, &[(0, 1)], &[0.0]), Err(GraphError::BadWeight { .. })));
         assert!(Graph::new(3, &families::path(3), &w(2)).is_ok());
     }

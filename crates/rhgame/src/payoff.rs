@@ -43,11 +43,7 @@ pub fn state_difference(graph: &Graph, laplacian: ZLaplacian, x: &[f64]) -> f64 
             let mean = x.iter().sum::<f64>() / n;
             n * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()
         }
-        ZLaplacian::Graph => graph
-            .edges()
-            .iter()
-            .map(|&(i, j)| (x[i] - x[j]) * (x[i] - x[j]))
-            .sum(),
+        ZLaplacian::Graph => graph.edges().iter().map(|&(i, j)| (x[i] - x[j]) * (x[i] - x[j])).sum(),
     }
 }
 
@@ -93,7 +89,7 @@ mod tests {
 
     #[test]
     fn stage_payoff_and_tolerance() {
-        assert_eq!(stage_payoff(0.5, 2.0, 4.0, -12), 26.0);
+        assert!((stage_payoff(0.5, 2.0, 4.0, -12) - 26.0).abs() < 1e-12);
         assert!(stage_payoff(0.0, 1.0, 0.0, 0).is_sign_positive());
         assert!(utilities_equal(1.0, 1.0 + 1e-10));
         assert!(!utilities_equal(1.0, 1.0 + 1e-8));

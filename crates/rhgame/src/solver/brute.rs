@@ -35,7 +35,11 @@ impl Values for Search {
         self.nodes += 1;
         if self.nodes > self.max_nodes {
             #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-            return Err(SolveError::BudgetExceeded { solver: "brute", estimate: self.nodes as f64, max_nodes: self.max_nodes });
+            return Err(SolveError::BudgetExceeded {
+                solver: "brute",
+                estimate: self.nodes as f64,
+                max_nodes: self.max_nodes,
+            });
         }
         Ok(())
     }

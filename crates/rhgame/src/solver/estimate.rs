@@ -90,7 +90,8 @@ fn exact_size(
     }
     let mut total = 0.0;
     for (s, n, d, count) in move_classes(model, e_a, e_d) {
-        let next_a = e_a - model.attacker.beta_strong.saturating_mul(s) - model.attacker.beta.saturating_mul(n) + model.attacker.rho;
+        let next_a = e_a - model.attacker.beta_strong.saturating_mul(s) - model.attacker.beta.saturating_mul(n)
+            + model.attacker.rho;
         let next_d = e_d - model.defender.beta.saturating_mul(d) + model.defender.rho;
         total += count * (1.0 + exact_size(model, next_a, next_d, steps - 1, memo)?);
     }

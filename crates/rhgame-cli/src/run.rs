@@ -1,0 +1,58 @@
+//! `rhgame run`: one scenario, one rolling-horizon run, three result files.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use rhgame::report::{self, Summary};
+use rhgame::{Scenario, SolverKind, rolling};
+
+use crate::output::Output;
+
+/// Arguments of `rhgame run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario file (TOML).
+    scenario: PathBuf,
+    /// Directory for steps.csv, trajectory.csv and summary.json.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Print summary.json on stdout instead of the text summary.
+    #[arg(long)]
+    json: bool,
+    /// Override the scenario's solver.
+    #[arg(long, value_name = "brute|exact")]
+    solver: Option<SolverKind>,
+}
+
+/// Runs the scenario and writes its results.
+pub fn run(args: &RunArgs) -> Result<()> {
+    let file = args.scenario.display().to_string();
+    let mut scenario = Scenario::load(&args.scenario)?;
+    if let Some(kind) = args.solver {
+        scenario.solver = kind;
+    }
+    for w in &scenario.warnings {
+        eprintln!("rhgame: warning: {file}: {w}");
+    }
+    let solver = scenario.solver.build();
+    let run = rolling::simulate(&scenario, solver.as_ref(), &mut []).with_context(|| file.clone())?;
+    let summary = Summary::new(&file, &scenario, &run);
+    let mut steps = Vec::new();
+    report::write_steps_csv(&mut steps, &scenario, &run)?;
+    let mut trajectory = Vec::new();
+    report::write_trajectory_csv(&mut trajectory, &run)?;
+    let json = summary.to_json();
+    let mut out = Output::default();
+    out.add("steps.csv", steps);
+    out.add("trajectory.csv", trajectory);
+    out.add("summary.json", json.clone().into_bytes());
+    out.commit(&args.out)?;
+    if args.json {
+        print!("{json}");
+    } else {
+        print!("{}", summary.human(&scenario));
+        println!("  wrote {}/{{steps.csv, trajectory.csv, summary.json}}", args.out.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,191 @@
+//! The `rhgame` binary end to end: outputs, their format, determinism, and
+//! bad input (exit status 2, a message naming file and key, nothing written).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use rhgame::report::Summary;
+
+fn rhgame(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
+}
+
+fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name).display().to_string()
+}
+
+fn out_dir(tmp: &tempfile::TempDir, name: &str) -> PathBuf {
+    tmp.path().join(name)
+}
+
+#[test]
+fn run_writes_three_files_with_the_documented_format() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "path4");
+    let o = rhgame(&["run", &example("path4.toml"), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    assert!(stdout.contains("4 agents, 3 edges"), "{stdout}");
+    assert!(stdout.contains("consensus:"), "{stdout}");
+
+    let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap();
+    let mut lines = steps.lines();
+    assert_eq!(
+        lines.next(),
+        Some(
+            "k,strong,normal,recovered,attacker_cost,defender_cost,attacker_energy,defender_energy,z,c,groups,applied_utility"
+        )
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 20);
+    for (k, row) in rows.iter().enumerate() {
+        let cols: Vec<&str> = row.split(',').collect();
+        assert_eq!(cols.len(), 12, "{row}");
+        assert_eq!(cols[0], k.to_string());
+        for set in &cols[1..4] {
+            assert!(set.split(' ').filter(|s| !s.is_empty()).all(|e| {
+                let (i, j) = e.split_once('-').unwrap();
+                i.parse::<usize>().unwrap() < j.parse::<usize>().unwrap()
+            }));
+        }
+        assert!(!row.contains('e') && !row.contains('E'), "plain decimals only: {row}");
+    }
+    assert_eq!(rows[0].split(',').nth(6), Some("2.6"), "e_A[0] = kappa_A");
+
+    let traj = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    assert_eq!(traj.lines().next(), Some("k,x1,x2,x3,x4"));
+    assert_eq!(traj.lines().nth(1), Some("0,1,0.75,0.75,-1"));
+    assert_eq!(traj.lines().count(), 22);
+
+    let summary: Summary = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary.steps, 20);
+    assert_eq!(summary.solver.name, "exact");
+    assert_eq!(summary.solver.games, 20);
+    assert!(summary.solver.nodes > 0);
+    assert_eq!(summary.consensus, summary.clusters_by_links.len() == 1);
+    let total: f64 = rows.iter().map(|r| r.rsplit(',').next().unwrap().parse::<f64>().unwrap()).sum();
+    assert!((total - summary.total_applied_utility).abs() <= 1e-9 * total.abs().max(1.0));
+}
+
+#[test]
+fn json_flag_prints_the_summary_and_solver_flag_overrides() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "gap");
+    let o = rhgame(&["run", &example("gap.toml"), "--out", out.to_str().unwrap(), "--json", "--solver", "brute"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let printed: Summary = serde_json::from_slice(&o.stdout).unwrap();
+    let written: Summary = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(printed, written);
+    assert_eq!(printed.solver.name, "brute");
+}
+
+#[test]
+fn same_scenario_gives_byte_identical_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (out_dir(&tmp, "a"), out_dir(&tmp, "b"));
+    for dir in [&a, &b] {
+        assert!(rhgame(&["run", &example("path4-a01.toml"), "--out", dir.to_str().unwrap()]).status.success());
+    }
+    for f in ["steps.csv", "trajectory.csv"] {
+        assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f}");
+    }
+    let strip = |p: &Path| {
+        let mut s: Summary = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+        s.solver.seconds = 0.0;
+        s
+    };
+    assert_eq!(strip(&a.join("summary.json")), strip(&b.join("summary.json")));
+}
+
+/// Runs a bad scenario: exit 2, stderr names the file and contains every
+/// `needle`, and the output directory is not created.
+fn refused(text: &str, needles: &[&str]) {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("bad.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = out_dir(&tmp, "out");
+    let o = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "stderr: {stderr}");
+    assert!(stderr.contains("bad.toml"), "names the file: {stderr}");
+    for n in needles {
+        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
+    }
+    assert!(!out.exists(), "no partial output");
+    assert!(o.stdout.is_empty());
+}
+
+fn valid() -> String {
+    std::fs::read_to_string(example("path4.toml")).unwrap()
+}
+
+#[test]
+fn missing_file_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "out");
+    let o = rhgame(&["run", "no/such/file.toml", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no/such/file.toml"));
+    assert!(!out.exists());
+}
+
+#[test]
+fn syntax_error_gives_line_and_column() {
+    refused(&valid().replace("rho = 2.6", "rho = = 2.6"), &["line 16"]);
+}
+
+#[test]
+fn unknown_key_suggests_the_nearest() {
+    refused(&valid().replace("kappa = 2.6", "kapa = 2.6"), &["kapa", "kappa"]);
+}
+
+#[test]
+fn wrong_type_names_the_key() {
+    refused(&valid().replace("horizon = 2", "horizon = \"two\""), &["horizon"]);
+}
+
+#[test]
+fn bad_graphs_are_refused() {
+    refused(&valid().replace("kind = \"path\"", "edges = [[1,2],[2,5]]"), &["graph.edges", "5"]);
+    refused(&valid().replace("kind = \"path\"", "edges = [[1,2],[2,2]]"), &["self-loop"]);
+    refused(&valid().replace("kind = \"path\"", "edges = [[1,2],[2,1]]"), &["repeats"]);
+    refused(&valid().replace("kind = \"path\"", "edges = [[1,2],[3,4]]"), &["not connected"]);
+    refused(&valid().replace("weight = 0.2", "weight = 0.6"), &["agent 2"]);
+    refused(&valid().replace("weight = 0.2", "weight = 0"), &["weight"]);
+}
+
+#[test]
+fn bad_game_parameters_are_refused() {
+    refused(&valid().replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1.0, 0.75]"), &["initial.x"]);
+    refused(&valid().replace("horizon = 2", "horizon = 0"), &["horizon"]);
+    refused(&valid().replace("period = 1", "period = 3"), &["period"]);
+    refused(&valid().replace("steps = 20", "steps = 0"), &["steps"]);
+    refused(&valid().replace("rho = 0.3", "rho = -0.3"), &["defender.rho"]);
+    refused(&valid().replace("a = 0.9", "a = nan"), &["game.a"]);
+}
+
+#[test]
+fn more_than_64_edges_is_refused() {
+    let text = valid()
+        .replace("n = 4\nkind = \"path\"\nweight = 0.2", "n = 12\nkind = \"complete\"\nweight = 0.01")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]");
+    refused(&text, &["66 edges", "64"]);
+}
+
+#[test]
+fn a_search_over_budget_stops_with_the_estimate() {
+    let text = valid().replace("solver = \"exact\"", "solver = \"brute\"\nmax_nodes = 1000");
+    refused(&text, &["max_nodes", "nodes"]);
+}
+
+#[test]
+fn paper_assumption_violations_warn_but_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("warn.toml");
+    std::fs::write(&file, valid().replace("beta_strong = 2.0", "beta_strong = 1.0")).unwrap();
+    let out = out_dir(&tmp, "out");
+    let o = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("warning"));
+    assert!(out.join("steps.csv").exists());
+}

@@ -1,0 +1,46 @@
+//! Every solver against brute force, action for action, on seeded random
+//! games (minimax-rs style). A failure prints the seed to replay it:
+//! `RHGAME_SEED=<seed> cargo test --test cross_check`.
+
+mod common;
+
+use rhgame::{Scenario, SolverKind, rolling};
+
+fn compare(seed: u64, scenario: &Scenario) -> Result<(), String> {
+    let brute = rolling::simulate(scenario, SolverKind::Brute.build().as_ref(), &mut []).map_err(|e| e.to_string())?;
+    let exact = rolling::simulate(scenario, SolverKind::Exact.build().as_ref(), &mut []).map_err(|e| e.to_string())?;
+    for (b, e) in brute.steps.iter().zip(&exact.steps) {
+        if b != e {
+            return Err(format!(
+                "seed {seed}: step {} differs\n brute: {b:?}\n exact: {e:?}\n scenario: {scenario:?}",
+                b.k
+            ));
+        }
+    }
+    for (b, e) in brute.games.iter().zip(&exact.games) {
+        if b.value.to_bits() != e.value.to_bits() {
+            return Err(format!("seed {seed}: game {} value brute {} exact {}", b.index, b.value, e.value));
+        }
+    }
+    if brute.trajectory != exact.trajectory || brute.clusters != exact.clusters {
+        return Err(format!("seed {seed}: trajectories or clusters differ"));
+    }
+    Ok(())
+}
+
+#[test]
+fn exact_equals_brute_on_random_games() {
+    let count: u64 = std::env::var("RHGAME_CROSS_CHECK_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000);
+    let seeds: Vec<u64> = match std::env::var("RHGAME_SEED").ok().and_then(|v| v.parse().ok()) {
+        Some(seed) => vec![seed],
+        None => (0..count).map(|i| 0x5eed_0000 + i).collect(),
+    };
+    let mut failures = Vec::new();
+    for &seed in &seeds {
+        let scenario = common::random_scenario(seed, common::SMALL);
+        if let Err(e) = compare(seed, &scenario) {
+            failures.push(e);
+        }
+    }
+    assert!(failures.is_empty(), "{} of {} seeds disagree:\n{}", failures.len(), seeds.len(), failures.join("\n"));
+}
