@@ -130,6 +130,11 @@ fn popcount(set: EdgeSet) -> u64 {
     u64::from(set.count_ones())
 }
 
+/// A count of edges (at most 64) as `u32`.
+fn count_u32(count: u64) -> u32 {
+    u32::try_from(count).unwrap_or(u32::MAX)
+}
+
 impl Model {
     /// Number of edges m.
     #[must_use]
@@ -191,31 +196,27 @@ impl Model {
     /// Every affordable attack with energy `e_a`, in no particular order.
     #[must_use]
     pub fn attacks(&self, e_a: Energy) -> Vec<Attack> {
-        let m = self.m();
+        let all = self.graph.all_edges();
+        let m = u64::from(all.count_ones());
         let mut out = Vec::new();
-        let max_strong = e_a.units_of(self.attacker.beta_strong).min(m as u64);
+        let max_strong = e_a.units_of(self.attacker.beta_strong).min(m);
         for s_count in 0..=max_strong {
             let left = e_a - self.attacker.beta_strong.saturating_mul(s_count);
-            let max_normal = left.units_of(self.attacker.beta).min(m as u64 - s_count);
-            for_each_subset(crate::graph::full_set(m), s_count, |strong| {
-                let rest = crate::graph::full_set(m) & !strong;
+            let max_normal = left.units_of(self.attacker.beta).min(m - s_count);
+            for strong in Subsets::new(all, count_u32(s_count)) {
                 for n_count in 0..=max_normal {
-                    for_each_subset(rest, n_count, |normal| out.push(Attack { strong, normal }));
+                    out.extend(Subsets::new(all & !strong, count_u32(n_count)).map(|normal| Attack { strong, normal }));
                 }
-            });
+            }
         }
         out
     }
 
-    /// Every affordable recovery of (a subset of) `normal` with energy `e_d`.
-    #[must_use]
-    pub fn defenses(&self, normal: EdgeSet, e_d: Energy) -> Vec<EdgeSet> {
-        let max = e_d.units_of(self.defender.beta).min(popcount(normal));
-        let mut out = Vec::new();
-        for count in 0..=max {
-            for_each_subset(normal, count, |d| out.push(d));
-        }
-        out
+    /// Every affordable recovery of (a subset of) `normal` with energy `e_d`,
+    /// by increasing size.
+    pub fn defenses(&self, normal: EdgeSet, e_d: Energy) -> impl Iterator<Item = EdgeSet> + use<> {
+        let max = count_u32(e_d.units_of(self.defender.beta).min(popcount(normal)));
+        (0..=max).flat_map(move |count| Subsets::new(normal, count))
     }
 
     /// Plays one step from `state`: returns the outcome and writes the next
@@ -234,38 +235,73 @@ impl Model {
     #[must_use]
     pub fn outcome(&self, x_next: &[f64], active: EdgeSet) -> StageOutcome {
         let z = state_difference(&self.graph, self.z_laplacian, x_next);
-        let groups = self.graph.groups(active);
-        let group_index = groups.group_index();
-        StageOutcome { z, group_index, groups: groups.count(), payoff: stage_payoff(self.a, self.b, z, group_index) }
+        let (group_index, groups) = self.graph.group_stats(active);
+        StageOutcome { z, group_index, groups, payoff: stage_payoff(self.a, self.b, z, group_index) }
     }
 }
 
-/// Calls `f` with every subset of `mask` that has exactly `count` elements,
-/// in increasing numeric order.
-pub fn for_each_subset(mask: EdgeSet, count: u64, mut f: impl FnMut(EdgeSet)) {
-    let bits: Vec<u32> = (0..64).filter(|&b| mask >> b & 1 == 1).collect();
-    let k = usize::try_from(count).unwrap_or(usize::MAX);
-    if k > bits.len() {
-        return;
+/// The subsets of `mask` with exactly `count` elements, in increasing
+/// numeric order, without allocating (Gosper's hack over the positions of
+/// `mask`'s bits, deposited back into those positions).
+#[derive(Clone, Debug)]
+pub struct Subsets {
+    mask: EdgeSet,
+    /// Current combination over the compressed positions 0..width.
+    current: u128,
+    limit: u128,
+    done: bool,
+}
+
+impl Subsets {
+    /// All `count`-element subsets of `mask`.
+    #[must_use]
+    pub fn new(mask: EdgeSet, count: u32) -> Self {
+        let width = mask.count_ones();
+        let done = count > width;
+        let current = if count == 0 { 0 } else { (1u128 << count) - 1 };
+        Subsets { mask, current, limit: 1u128 << width, done }
     }
-    // Combinations of positions in lexicographic order of the highest bits
-    // first would not be numeric order; enumerate index combinations with the
-    // last index varying slowest, which yields increasing numeric values.
-    let mut idx: Vec<usize> = (0..k).collect();
-    loop {
-        f(idx.iter().fold(0u64, |acc, &i| acc | 1u64 << bits[i]));
-        // Advance: find the lowest position that can move up.
-        let mut p = 0;
-        while p < k && (if p + 1 < k { idx[p] + 1 == idx[p + 1] } else { idx[p] + 1 == bits.len() }) {
-            p += 1;
+}
+
+/// Places the low bits of `compressed` at the positions of the set bits of
+/// `mask` (a software PDEP).
+fn deposit(mask: EdgeSet, compressed: u128) -> EdgeSet {
+    let mut out = 0;
+    let mut m = mask;
+    let mut c = compressed;
+    while m != 0 && c != 0 {
+        let low = m & m.wrapping_neg();
+        if c & 1 == 1 {
+            out |= low;
         }
-        if p == k {
-            return;
+        m &= m - 1;
+        c >>= 1;
+    }
+    out
+}
+
+impl Iterator for Subsets {
+    type Item = EdgeSet;
+    fn next(&mut self) -> Option<EdgeSet> {
+        if self.done {
+            return None;
         }
-        idx[p] += 1;
-        for (q, slot) in idx.iter_mut().enumerate().take(p) {
-            *slot = q;
+        let item = deposit(self.mask, self.current);
+        if self.current == 0 {
+            self.done = true;
+        } else {
+            // Gosper's hack: the next integer with the same number of bits.
+            let c = self.current;
+            let low = c & c.wrapping_neg();
+            let ripple = c + low;
+            let next = (((ripple ^ c) >> 2) / low) | ripple;
+            if next >= self.limit {
+                self.done = true;
+            } else {
+                self.current = next;
+            }
         }
+        Some(item)
     }
 }
 
@@ -301,16 +337,21 @@ mod tests {
 
     #[test]
     fn subsets_are_complete_and_ordered() {
-        let mut seen = Vec::new();
-        for_each_subset(0b10110, 2, |s| seen.push(s));
+        let seen: Vec<EdgeSet> = Subsets::new(0b10110, 2).collect();
         assert_eq!(seen, vec![0b00110, 0b10010, 0b10100]);
-        let mut count = 0;
-        for_each_subset(u64::MAX >> 54, 3, |_| count += 1);
-        assert_eq!(count, 120);
-        let mut empty = Vec::new();
-        for_each_subset(0b11, 0, |s| empty.push(s));
-        assert_eq!(empty, vec![0]);
-        for_each_subset(0b11, 3, |_| panic!("no 3-subsets of a 2-set"));
+        assert_eq!(Subsets::new(u64::MAX >> 54, 3).count(), 120);
+        assert_eq!(Subsets::new(0b11, 0).collect::<Vec<_>>(), vec![0]);
+        assert_eq!(Subsets::new(0b11, 3).count(), 0);
+        assert_eq!(Subsets::new(0b11, 2).collect::<Vec<_>>(), vec![0b11]);
+        // All 64 edges: the widest mask.
+        assert_eq!(Subsets::new(u64::MAX, 1).count(), 64);
+        assert_eq!(Subsets::new(u64::MAX, 64).collect::<Vec<_>>(), vec![u64::MAX]);
+        assert_eq!(Subsets::new(u64::MAX, 2).count(), 64 * 63 / 2);
+        let mut previous = 0;
+        for s in Subsets::new(0b1011_0110_1101, 4) {
+            assert!(s > previous && s.count_ones() == 4 && s & !0b1011_0110_1101 == 0);
+            previous = s;
+        }
     }
 
     #[test]

@@ -196,6 +196,50 @@ impl Graph {
         Groups::of(self.n, &self.edges, active)
     }
 
+    /// The agent-group index c and the number of groups of (V, `active`),
+    /// without allocating (the game-tree search calls this at every node).
+    #[must_use]
+    pub fn group_stats(&self, active: EdgeSet) -> (i64, usize) {
+        // n <= MAX_EDGES + 1 for a connected graph, so u8 labels suffice.
+        let n = self.n;
+        let mut parent = [0u8; MAX_EDGES + 1];
+        for (v, p) in parent.iter_mut().enumerate().take(n) {
+            *p = u8::try_from(v).unwrap_or(u8::MAX);
+        }
+        let find = |parent: &mut [u8; MAX_EDGES + 1], mut v: usize| {
+            while usize::from(parent[v]) != v {
+                let up = usize::from(parent[v]);
+                parent[v] = parent[up];
+                v = up;
+            }
+            v
+        };
+        let mut set = active & full_set(self.m());
+        while set != 0 {
+            let idx = set.trailing_zeros() as usize;
+            set &= set - 1;
+            let (i, j) = self.edges[idx];
+            let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+            if ri != rj {
+                parent[ri.max(rj)] = u8::try_from(ri.min(rj)).unwrap_or(u8::MAX);
+            }
+        }
+        let mut size = [0u8; MAX_EDGES + 1];
+        for v in 0..n {
+            let r = find(&mut parent, v);
+            size[r] += 1;
+        }
+        let (mut squares, mut groups) = (0i64, 0usize);
+        for &s in &size[..n] {
+            if s > 0 {
+                squares += i64::from(s) * i64::from(s);
+                groups += 1;
+            }
+        }
+        let n = i64::try_from(n).unwrap_or(i64::MAX);
+        (squares - n * n, groups)
+    }
+
     /// Formats an edge set as space-separated `i-j` pairs (1-based, i<j, in
     /// edge order); the empty string for the empty set.
     #[must_use]

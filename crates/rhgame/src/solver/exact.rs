@@ -1,84 +1,374 @@
 //! The exact solver users run: the same equilibrium as brute force, found
-//! with less work (paper Sec. 4; MODEL.md's tie-break).
+//! with far less work (paper Sec. 4; MODEL.md's tie-break).
 //!
-//! Sound reductions over brute force:
-//! - outcome merging: the subtree after a step depends only on the removed
-//!   edge set R = S + (N \ D) and on both costs, so within one attacker node
-//!   each distinct (R, cost_A, cost_D) is searched once;
-//! - shallow cut-off: once the defender has a reply worth no more to the
-//!   attacker than the attacker's best move so far, the rest of that move's
-//!   replies cannot change the attacker's value.
+//! Each game is a zero-sum perfect-information game, so the game-tree search
+//! toolbox applies, and every technique below is sound:
+//! - **alpha-beta** (fail-soft) on the attacker's utility, the attacker
+//!   maximising and the defender minimising, with move ordering by a cheap
+//!   static score;
+//! - a **transposition table** keyed by the exact position (the bits of x,
+//!   both energies, steps left): every move pair that leads to the same
+//!   outcome (same removed edge set and costs) is searched once;
+//! - at the **last step** the value of a position is max over attacks of
+//!   min over recoveries of r(R), R = S + (N \ D): stage payoffs are cached
+//!   per removed set R, so each distinct R is evaluated once per position;
+//! - the **tie set only where the tie-break needs it**: the value M of each
+//!   position on the equilibrium path is found with a full window, then the
+//!   moves are tried in tie-break order with a narrow window that only
+//!   decides "tied with M or not" (exact when tied, a cheap bound when not).
 //!
-//! Values are the same floats as brute force's (same additions in the same
-//! order, and max/min are exact), and the path is read off with the same
-//! tie-break code, so both agree action for action.
+//! Floats: values are the same sums brute force forms (stage payoff plus the
+//! value of the rest), and max/min are exact, so an exact value found here
+//! has the same bits as brute force's. Windows passed to children are
+//! widened by a tiny margin so that rounding in `alpha - r` can never turn a
+//! bound into a value that looks exact.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use crate::energy::Energy;
-use crate::game::{Model, State, StepActions};
+use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::EdgeSet;
-use crate::solver::{Solution, SolveError, Solver, Values, equilibrium_path, estimate, step_value};
+use crate::payoff::utilities_equal;
+use crate::solver::{Solution, SolveError, Solver, estimate};
 
 /// The fast exact solver.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 
-struct Search {
+/// A position: the exact state at the start of a step and the steps left.
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct Key {
+    x: Box<[u64]>,
+    e_a: Energy,
+    e_d: Energy,
+    steps_left: usize,
+}
+
+impl Key {
+    fn of(state: &State, steps_left: usize) -> Self {
+        Key { x: state.x.iter().map(|v| v.to_bits()).collect(), e_a: state.e_a, e_d: state.e_d, steps_left }
+    }
+}
+
+/// What is known of a position's value v: lower <= v <= upper.
+#[derive(Clone, Copy)]
+struct Bounds {
+    lower: f64,
+    upper: f64,
+    best: Option<Attack>,
+}
+
+struct Search<'m> {
+    model: &'m Model,
     nodes: u64,
     max_nodes: u64,
+    table: FxHashMap<Key, Bounds>,
+    /// Stage payoffs of the current last-step position, by removed set.
+    leaf: FxHashMap<EdgeSet, f64>,
+    leaf_x: State,
 }
 
-impl Search {
-    fn over_budget(&self, estimate: f64) -> SolveError {
-        SolveError::BudgetExceeded { solver: "exact", estimate, max_nodes: self.max_nodes }
+/// A margin that covers the rounding of `bound - r` and `r + w`.
+fn margin(bound: f64, r: f64) -> f64 {
+    let scale = 1f64.max(r.abs()).max(if bound.is_finite() { bound.abs() } else { 0.0 });
+    1e-12 * scale
+}
+
+/// Squared weighted differences q_e = a_e (x_i - x_j)^2: how much edge e
+/// pulls the states together, a cheap guide for move ordering.
+fn pull(model: &Model, x: &[f64]) -> Vec<f64> {
+    model
+        .graph
+        .edges()
+        .iter()
+        .zip(model.graph.weights())
+        .map(|(&(i, j), &w)| w * (x[i] - x[j]) * (x[i] - x[j]))
+        .collect()
+}
+
+fn sum_over(q: &[f64], mut set: EdgeSet) -> f64 {
+    let mut s = 0.0;
+    while set != 0 {
+        s += q[set.trailing_zeros() as usize];
+        set &= set - 1;
     }
+    s
 }
 
-impl Values for Search {
-    fn attacker_value(&mut self, model: &Model, state: &State, steps_left: usize) -> Result<f64, SolveError> {
-        let branching = estimate::attack_count(model, state.e_a);
-        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-        if branching > self.max_nodes as f64 {
-            return Err(self.over_budget(branching));
-        }
-        let mut merged: HashMap<(EdgeSet, Energy, Energy), f64> = HashMap::new();
-        let mut next = state.clone();
-        let mut best = f64::NEG_INFINITY;
-        for attack in model.attacks(state.e_a) {
-            let attack_cost = model.attack_cost(attack);
-            let mut reply = f64::INFINITY;
-            for recovered in model.defenses(attack.normal, state.e_d) {
-                let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-                let key = (actions.removed(), attack_cost, model.defense_cost(recovered));
-                let v = if let Some(&v) = merged.get(&key) {
-                    v
-                } else {
-                    let v = step_value(self, model, state, actions, steps_left, &mut next)?;
-                    merged.insert(key, v);
-                    v
-                };
-                reply = reply.min(v);
-                if reply <= best {
-                    break;
-                }
+/// The `d` edges of `normal` with the largest pull: the recovery a
+/// defender would try first.
+fn greedy_recovery(q: &[f64], normal: EdgeSet, d: u64) -> EdgeSet {
+    let mut chosen = 0;
+    for _ in 0..d {
+        let mut best: Option<usize> = None;
+        let mut rest = normal & !chosen;
+        while rest != 0 {
+            let e = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            if best.is_none_or(|b| q[e] > q[b]) {
+                best = Some(e);
             }
-            best = best.max(reply);
         }
-        Ok(best)
+        match best {
+            Some(e) => chosen |= 1 << e,
+            None => break,
+        }
     }
+    chosen
+}
 
-    fn nodes(&self) -> u64 {
-        self.nodes
+impl<'m> Search<'m> {
+    fn new(model: &'m Model, root: &State, max_nodes: u64) -> Self {
+        Search {
+            model,
+            nodes: 0,
+            max_nodes,
+            table: FxHashMap::default(),
+            leaf: FxHashMap::default(),
+            leaf_x: root.clone(),
+        }
     }
 
     fn count_node(&mut self) -> Result<(), SolveError> {
         self.nodes += 1;
         if self.nodes > self.max_nodes {
             #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-            return Err(self.over_budget(self.nodes as f64));
+            return Err(SolveError::BudgetExceeded {
+                solver: "exact",
+                estimate: self.nodes as f64,
+                max_nodes: self.max_nodes,
+            });
         }
         Ok(())
+    }
+
+    fn attacks(&self, state: &State) -> Result<Vec<Attack>, SolveError> {
+        let branching = estimate::attack_count(self.model, state.e_a);
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        if branching > self.max_nodes as f64 {
+            return Err(SolveError::BudgetExceeded { solver: "exact", estimate: branching, max_nodes: self.max_nodes });
+        }
+        Ok(self.model.attacks(state.e_a))
+    }
+
+    fn recoveries(&self, state: &State) -> u64 {
+        state.e_d.units_of(self.model.defender.beta)
+    }
+
+    /// Orders attacks by a static score (strongest first): pull of the
+    /// strongly jammed edges plus that of the normal ones a greedy defender
+    /// would leave jammed. `first` (a table hint) goes to the front.
+    fn order_attacks(&self, moves: &mut [Attack], q: &[f64], d: u64, first: Option<Attack>) {
+        let score = |a: &Attack| {
+            let kept = a.normal & !greedy_recovery(q, a.normal, d);
+            sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count_ones())
+        };
+        let mut scored: Vec<(f64, Attack)> = moves.iter().map(|a| (score(a), *a)).collect();
+        scored.sort_by(|x, y| y.0.total_cmp(&x.0));
+        for (slot, (_, a)) in moves.iter_mut().zip(scored) {
+            *slot = a;
+        }
+        if let Some(hint) = first {
+            if let Some(pos) = moves.iter().position(|a| *a == hint) {
+                moves[..=pos].rotate_right(1);
+            }
+        }
+    }
+
+    /// The attacker's value of `state` with `steps_left` steps to go,
+    /// fail-soft within (alpha, beta).
+    fn attacker(&mut self, state: &State, steps_left: usize, alpha: f64, beta: f64) -> Result<f64, SolveError> {
+        let key = Key::of(state, steps_left);
+        let mut hint = None;
+        if let Some(b) = self.table.get(&key) {
+            if b.lower == b.upper || b.lower >= beta {
+                return Ok(b.lower);
+            }
+            if b.upper <= alpha {
+                return Ok(b.upper);
+            }
+            hint = b.best;
+        }
+        let (value, best) = if steps_left == 1 {
+            (self.last_step(state, alpha, beta)?, None)
+        } else {
+            self.interior(state, steps_left, alpha, beta, hint)?
+        };
+        let entry =
+            self.table.entry(key).or_insert(Bounds { lower: f64::NEG_INFINITY, upper: f64::INFINITY, best: None });
+        if value <= alpha {
+            entry.upper = entry.upper.min(value);
+        } else if value >= beta {
+            entry.lower = entry.lower.max(value);
+        } else {
+            entry.lower = value;
+            entry.upper = value;
+        }
+        if best.is_some() {
+            entry.best = best;
+        }
+        Ok(value)
+    }
+
+    fn interior(
+        &mut self,
+        state: &State,
+        steps_left: usize,
+        alpha: f64,
+        beta: f64,
+        hint: Option<Attack>,
+    ) -> Result<(f64, Option<Attack>), SolveError> {
+        let q = pull(self.model, &state.x);
+        let d = self.recoveries(state);
+        let mut moves = self.attacks(state)?;
+        self.order_attacks(&mut moves, &q, d, hint);
+        let mut best = f64::NEG_INFINITY;
+        let mut best_move = None;
+        for attack in moves {
+            let v = self.defender(state, attack, steps_left, alpha.max(best), beta, &q)?;
+            if v > best {
+                best = v;
+                best_move = Some(attack);
+            }
+            if best >= beta {
+                break;
+            }
+        }
+        Ok((best, best_move))
+    }
+
+    /// The defender's value after `attack` (the attacker's utility it
+    /// concedes), fail-soft within (alpha, beta).
+    fn defender(
+        &mut self,
+        state: &State,
+        attack: Attack,
+        steps_left: usize,
+        alpha: f64,
+        beta: f64,
+        q: &[f64],
+    ) -> Result<f64, SolveError> {
+        let greedy = greedy_recovery(q, attack.normal, self.recoveries(state));
+        let replies =
+            std::iter::once(greedy).chain(self.model.defenses(attack.normal, state.e_d).filter(|&d| d != greedy));
+        let mut next = state.clone();
+        let mut best = f64::INFINITY;
+        for recovered in replies {
+            let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+            self.count_node()?;
+            let r = self.model.apply(state, actions, &mut next).payoff;
+            let v = if steps_left > 1 {
+                let hi = beta.min(best);
+                let w = self.attacker(&next, steps_left - 1, alpha - r - margin(alpha, r), hi - r + margin(hi, r))?;
+                r + w
+            } else {
+                r
+            };
+            best = best.min(v);
+            if best <= alpha {
+                break;
+            }
+        }
+        Ok(best)
+    }
+
+    /// The stage payoff of removing `removed` at a last-step position (cached).
+    fn leaf_payoff(&mut self, state: &State, removed: EdgeSet) -> Result<f64, SolveError> {
+        if let Some(&v) = self.leaf.get(&removed) {
+            return Ok(v);
+        }
+        self.count_node()?;
+        let active = self.model.graph.all_edges() & !removed;
+        crate::dynamics::consensus_step(&self.model.graph, &state.x, active, &mut self.leaf_x.x);
+        let v = self.model.outcome(&self.leaf_x.x, active).payoff;
+        self.leaf.insert(removed, v);
+        Ok(v)
+    }
+
+    /// max over attacks of min over recoveries of r(S + N \ D), fail-soft.
+    fn last_step(&mut self, state: &State, alpha: f64, beta: f64) -> Result<f64, SolveError> {
+        self.leaf.clear();
+        let q = pull(self.model, &state.x);
+        let d = self.recoveries(state);
+        let mut moves = self.attacks(state)?;
+        // A few strong candidates first to raise alpha early; the rest must
+        // all be refuted anyway, so their order matters little.
+        let promising = moves.len().min(16);
+        if promising > 0 {
+            let score =
+                |a: &Attack| sum_over(&q, a.strong) + sum_over(&q, a.normal & !greedy_recovery(&q, a.normal, d));
+            moves.select_nth_unstable_by(promising - 1, |x, y| score(y).total_cmp(&score(x)));
+        }
+        let mut best = f64::NEG_INFINITY;
+        for attack in moves {
+            let floor = alpha.max(best);
+            let greedy = greedy_recovery(&q, attack.normal, d);
+            let mut reply = self.leaf_payoff(state, attack.strong | (attack.normal & !greedy))?;
+            if reply > floor {
+                for recovered in self.model.defenses(attack.normal, state.e_d) {
+                    if recovered == greedy {
+                        continue;
+                    }
+                    reply = reply.min(self.leaf_payoff(state, attack.strong | (attack.normal & !recovered))?);
+                    if reply <= floor {
+                        break;
+                    }
+                }
+            }
+            best = best.max(reply);
+            if best >= beta {
+                break;
+            }
+        }
+        Ok(best)
+    }
+
+    /// The attacker's value of a position, exactly.
+    fn value(&mut self, state: &State, steps_left: usize) -> Result<f64, SolveError> {
+        self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY)
+    }
+
+    /// The tie-broken equilibrium move pair at `state`, and the attacker's
+    /// value M of the position.
+    fn equilibrium_step(&mut self, state: &State, steps_left: usize) -> Result<(StepActions, f64), SolveError> {
+        let model = self.model;
+        let value = self.value(state, steps_left)?;
+        let q = pull(model, &state.x);
+        // Attacker: the first move in tie-break order whose value equals M.
+        let rich_a = model.attacker_rich(state.e_a, steps_left);
+        let mut moves = self.attacks(state)?;
+        moves.sort_by_cached_key(|a| model.attack_key(*a, rich_a));
+        let below = value - 2e-9 * 1f64.max(value.abs());
+        let mut chosen = None;
+        for attack in moves {
+            let v = self.defender(state, attack, steps_left, below, f64::INFINITY, &q)?;
+            if v > below && utilities_equal(v, value) {
+                chosen = Some((attack, v));
+                break;
+            }
+        }
+        let (attack, attack_value) = chosen.expect("the move attaining M is tied with M");
+        // Defender: the first recovery in tie-break order whose value equals
+        // the attack's value (the minimum over recoveries).
+        let rich_d = model.defender_rich(state.e_d, steps_left);
+        let mut replies: Vec<EdgeSet> = model.defenses(attack.normal, state.e_d).collect();
+        replies.sort_by_key(|&d| Model::defense_key(d, rich_d));
+        let above = attack_value + 2e-9 * 1f64.max(attack_value.abs());
+        let mut next = state.clone();
+        for recovered in replies {
+            let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+            self.count_node()?;
+            let r = model.apply(state, actions, &mut next).payoff;
+            let v = if steps_left > 1 {
+                r + self.attacker(&next, steps_left - 1, f64::NEG_INFINITY, above - r + margin(above, r))?
+            } else {
+                r
+            };
+            if v < above && utilities_equal(v, attack_value) {
+                return Ok((actions, value));
+            }
+        }
+        unreachable!("the recovery attaining the minimum is tied with it")
     }
 }
 
@@ -88,8 +378,20 @@ impl Solver for Exact {
     }
 
     fn solve(&self, model: &Model, root: &State, max_nodes: u64) -> Result<Solution, SolveError> {
-        let mut search = Search { nodes: 0, max_nodes };
-        let (path, value) = equilibrium_path(&mut search, model, root)?;
-        Ok(Solution { path, value, nodes: search.nodes() })
+        let mut search = Search::new(model, root, max_nodes);
+        let mut state = root.clone();
+        let mut next = root.clone();
+        let mut path = Vec::with_capacity(model.horizon);
+        let mut root_value = 0.0;
+        for played in 0..model.horizon {
+            let (actions, value) = search.equilibrium_step(&state, model.horizon - played)?;
+            if played == 0 {
+                root_value = value;
+            }
+            model.apply(&state, actions, &mut next);
+            std::mem::swap(&mut state, &mut next);
+            path.push(actions);
+        }
+        Ok(Solution { path, value: root_value, nodes: search.nodes })
     }
 }

@@ -174,7 +174,7 @@ pub(crate) fn equilibrium_path<V: Values>(
         root_value.get_or_insert(value);
         let attack = attacks[ia];
         let rich_d = model.defender_rich(state.e_d, steps_left);
-        let defenses = model.defenses(attack.normal, state.e_d);
+        let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
         let mut scored = Vec::with_capacity(defenses.len());
         for &recovered in &defenses {
             let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
