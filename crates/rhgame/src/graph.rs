@@ -350,6 +350,71 @@ fn to_i64(v: usize) -> i64 {
     i64::try_from(v).unwrap_or(i64::MAX)
 }
 
+/// The subsets of `mask` with exactly `count` elements, in increasing
+/// numeric order, without allocating (Gosper's hack over the positions of
+/// `mask`'s bits, deposited back into those positions).
+#[derive(Clone, Debug)]
+pub struct Subsets {
+    mask: EdgeSet,
+    /// Current combination over the compressed positions 0..width.
+    current: u128,
+    limit: u128,
+    done: bool,
+}
+
+impl Subsets {
+    /// All `count`-element subsets of `mask`.
+    #[must_use]
+    pub fn new(mask: EdgeSet, count: u32) -> Self {
+        let width = mask.count_ones();
+        let done = count > width;
+        let current = if count == 0 { 0 } else { (1u128 << count) - 1 };
+        Subsets { mask, current, limit: 1u128 << width, done }
+    }
+}
+
+/// Places the low bits of `compressed` at the positions of the set bits of
+/// `mask` (a software PDEP).
+fn deposit(mask: EdgeSet, compressed: u128) -> EdgeSet {
+    let mut out = 0;
+    let mut m = mask;
+    let mut c = compressed;
+    while m != 0 && c != 0 {
+        let low = m & m.wrapping_neg();
+        if c & 1 == 1 {
+            out |= low;
+        }
+        m &= m - 1;
+        c >>= 1;
+    }
+    out
+}
+
+impl Iterator for Subsets {
+    type Item = EdgeSet;
+    fn next(&mut self) -> Option<EdgeSet> {
+        if self.done {
+            return None;
+        }
+        let item = deposit(self.mask, self.current);
+        if self.current == 0 {
+            self.done = true;
+        } else {
+            // Gosper's hack: the next integer with the same number of bits.
+            let c = self.current;
+            let low = c & c.wrapping_neg();
+            let ripple = c + low;
+            let next = (((ripple ^ c) >> 2) / low) | ripple;
+            if next >= self.limit {
+                self.done = true;
+            } else {
+                self.current = next;
+            }
+        }
+        Some(item)
+    }
+}
+
 /// Standard graph families, as 0-based edge lists in a fixed order.
 pub mod families {
     /// The path 1-2-...-n.
@@ -397,6 +462,25 @@ mod tests {
             start += s;
         }
         Groups::of(n, &edges, full_set(edges.len()))
+    }
+
+    #[test]
+    fn subsets_are_complete_and_ordered() {
+        let seen: Vec<EdgeSet> = Subsets::new(0b10110, 2).collect();
+        assert_eq!(seen, vec![0b00110, 0b10010, 0b10100]);
+        assert_eq!(Subsets::new(u64::MAX >> 54, 3).count(), 120);
+        assert_eq!(Subsets::new(0b11, 0).collect::<Vec<_>>(), vec![0]);
+        assert_eq!(Subsets::new(0b11, 3).count(), 0);
+        assert_eq!(Subsets::new(0b11, 2).collect::<Vec<_>>(), vec![0b11]);
+        // All 64 edges: the widest mask.
+        assert_eq!(Subsets::new(u64::MAX, 1).count(), 64);
+        assert_eq!(Subsets::new(u64::MAX, 64).collect::<Vec<_>>(), vec![u64::MAX]);
+        assert_eq!(Subsets::new(u64::MAX, 2).count(), 64 * 63 / 2);
+        let mut previous = 0;
+        for s in Subsets::new(0b1011_0110_1101, 4) {
+            assert!(s > previous && s.count_ones() == 4 && s & !0b1011_0110_1101 == 0);
+            previous = s;
+        }
     }
 
     #[test]

@@ -27,8 +27,9 @@ use rustc_hash::FxHashMap;
 
 use crate::energy::Energy;
 use crate::game::{Attack, Model, State, StepActions};
-use crate::graph::EdgeSet;
+use crate::graph::{EdgeSet, Subsets};
 use crate::payoff::utilities_equal;
+use crate::solver::bounds::{Quadratic, max_negative_group_index};
 use crate::solver::{Solution, SolveError, Solver, estimate};
 
 /// The fast exact solver.
@@ -58,6 +59,23 @@ struct Bounds {
     best: Option<Attack>,
 }
 
+/// The state of one last-step branch and bound.
+struct LastStepWalk<'q> {
+    quad: &'q Quadratic,
+    order: &'q [usize],
+    /// `suffix[i]`: the edges `order[i..]`.
+    suffix: &'q [EdgeSet],
+    max_jammed: usize,
+    recoveries: u64,
+    alpha: f64,
+    beta: f64,
+    best: f64,
+    /// Pull of each edge, for the defender's first guess.
+    pull: Vec<f64>,
+    /// `vectors[k]`: x'(U) - mean for the set at depth k of the walk.
+    vectors: Vec<Vec<f64>>,
+}
+
 struct Search<'m> {
     model: &'m Model,
     nodes: u64,
@@ -66,6 +84,8 @@ struct Search<'m> {
     /// Stage payoffs of the current last-step position, by removed set.
     leaf: FxHashMap<EdgeSet, f64>,
     leaf_x: State,
+    /// The largest -c over removed sets of each size.
+    negative_c: Vec<i64>,
 }
 
 /// A margin that covers the rounding of `bound - r` and `r + w`.
@@ -126,6 +146,7 @@ impl<'m> Search<'m> {
             table: FxHashMap::default(),
             leaf: FxHashMap::default(),
             leaf_x: root.clone(),
+            negative_c: max_negative_group_index(model),
         }
     }
 
@@ -158,7 +179,7 @@ impl<'m> Search<'m> {
     /// Orders attacks by a static score (strongest first): pull of the
     /// strongly jammed edges plus that of the normal ones a greedy defender
     /// would leave jammed. `first` (a table hint) goes to the front.
-    fn order_attacks(&self, moves: &mut [Attack], q: &[f64], d: u64, first: Option<Attack>) {
+    fn order_attacks(moves: &mut [Attack], q: &[f64], d: u64, first: Option<Attack>) {
         let score = |a: &Attack| {
             let kept = a.normal & !greedy_recovery(q, a.normal, d);
             sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count_ones())
@@ -181,7 +202,9 @@ impl<'m> Search<'m> {
         let key = Key::of(state, steps_left);
         let mut hint = None;
         if let Some(b) = self.table.get(&key) {
-            if b.lower == b.upper || b.lower >= beta {
+            #[expect(clippy::float_cmp, reason = "the bounds meet exactly when the value is known")]
+            let known = b.lower == b.upper;
+            if known || b.lower >= beta {
                 return Ok(b.lower);
             }
             if b.upper <= alpha {
@@ -221,7 +244,7 @@ impl<'m> Search<'m> {
         let q = pull(self.model, &state.x);
         let d = self.recoveries(state);
         let mut moves = self.attacks(state)?;
-        self.order_attacks(&mut moves, &q, d, hint);
+        Self::order_attacks(&mut moves, &q, d, hint);
         let mut best = f64::NEG_INFINITY;
         let mut best_move = None;
         for attack in moves {
@@ -286,37 +309,120 @@ impl<'m> Search<'m> {
     }
 
     /// max over attacks of min over recoveries of r(S + N \ D), fail-soft.
+    ///
+    /// Branch and bound over the jammed set U = S + N: for a fixed U the
+    /// attacker does best with as many strong jams as it can afford (a
+    /// larger S only takes options from the defender), and the value of U is
+    /// at most r(U) (the defender may recover nothing), which
+    /// [`Quadratic`] bounds over all supersets at once.
     fn last_step(&mut self, state: &State, alpha: f64, beta: f64) -> Result<f64, SolveError> {
         self.leaf.clear();
-        let q = pull(self.model, &state.x);
-        let d = self.recoveries(state);
-        let mut moves = self.attacks(state)?;
-        // A few strong candidates first to raise alpha early; the rest must
-        // all be refuted anyway, so their order matters little.
-        let promising = moves.len().min(16);
-        if promising > 0 {
-            let score =
-                |a: &Attack| sum_over(&q, a.strong) + sum_over(&q, a.normal & !greedy_recovery(&q, a.normal, d));
-            moves.select_nth_unstable_by(promising - 1, |x, y| score(y).total_cmp(&score(x)));
+        let model = self.model;
+        let quad = Quadratic::new(model, &state.x);
+        let cheapest = model.attacker.beta.min(model.attacker.beta_strong);
+        let max_jammed = usize::try_from(state.e_a.units_of(cheapest)).unwrap_or(usize::MAX).min(model.m());
+        let all = model.graph.all_edges();
+        let mut order: Vec<usize> = (0..model.m()).collect();
+        let gains: Vec<f64> = order.iter().map(|&e| quad.gain(&quad.base, e, all)).collect();
+        order.sort_by(|&x, &y| gains[y].total_cmp(&gains[x]).then(x.cmp(&y)));
+        let mut suffix = vec![0u64; order.len() + 1];
+        for i in (0..order.len()).rev() {
+            suffix[i] = suffix[i + 1] | 1 << order[i];
+        }
+        let mut walk = LastStepWalk {
+            quad: &quad,
+            order: &order,
+            suffix: &suffix,
+            max_jammed,
+            recoveries: self.recoveries(state),
+            alpha,
+            beta,
+            best: f64::NEG_INFINITY,
+            pull: pull(model, &state.x),
+            vectors: vec![quad.base.clone(); max_jammed + 1],
+        };
+        self.jammed_sets(state, &mut walk, 0, 0)?;
+        Ok(walk.best)
+    }
+
+    /// Visits the jammed set `jammed` and its supersets that add edges from
+    /// `order[start..]`; returns true on a beta cut-off.
+    fn jammed_sets(
+        &mut self,
+        state: &State,
+        walk: &mut LastStepWalk<'_>,
+        start: usize,
+        jammed: EdgeSet,
+    ) -> Result<bool, SolveError> {
+        let value = self.jammed_value(state, walk, jammed)?;
+        walk.best = walk.best.max(value);
+        if walk.best >= walk.beta {
+            return Ok(true);
+        }
+        let size = jammed.count_ones() as usize;
+        if size >= walk.max_jammed {
+            return Ok(false);
+        }
+        let model = self.model;
+        let slots = walk.max_jammed - size - 1;
+        for idx in start..walk.order.len() {
+            let e = walk.order[idx];
+            let rest = walk.suffix[idx + 1];
+            let (parent, child) = walk.vectors.split_at_mut(size + 1);
+            child[0].copy_from_slice(&parent[size]);
+            walk.quad.add(&mut child[0], e);
+            let grown = size + 1 + slots.min(rest.count_ones() as usize);
+            let upper = model.a * walk.quad.z_upper(&child[0], rest, slots)
+                + model.b * f64::from(u32::try_from(self.negative_c[grown]).unwrap_or(u32::MAX));
+            let upper = upper + 1e-9 * 1f64.max(upper.abs());
+            let floor = walk.alpha.max(walk.best);
+            let cut = if upper <= floor {
+                walk.best = walk.best.max(upper);
+                false
+            } else {
+                self.jammed_sets(state, walk, idx + 1, jammed | 1 << e)?
+            };
+            if cut {
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    /// The value of jamming exactly `jammed` (best affordable split into
+    /// strong and normal), or an upper bound when it cannot beat the floor.
+    fn jammed_value(&mut self, state: &State, walk: &LastStepWalk<'_>, jammed: EdgeSet) -> Result<f64, SolveError> {
+        let model = self.model;
+        let size = u64::from(jammed.count_ones());
+        let Some(strong_count) = (0..=size).rev().find(|&s| {
+            model.attacker.beta_strong.saturating_mul(s) + model.attacker.beta.saturating_mul(size - s) <= state.e_a
+        }) else {
+            return Ok(f64::NEG_INFINITY);
+        };
+        let floor = walk.alpha.max(walk.best);
+        let no_recovery = self.leaf_payoff(state, jammed)?;
+        if no_recovery <= floor || strong_count == size {
+            return Ok(no_recovery);
         }
         let mut best = f64::NEG_INFINITY;
-        for attack in moves {
-            let floor = alpha.max(best);
-            let greedy = greedy_recovery(&q, attack.normal, d);
-            let mut reply = self.leaf_payoff(state, attack.strong | (attack.normal & !greedy))?;
+        for strong in Subsets::new(jammed, u32::try_from(strong_count).unwrap_or(u32::MAX)) {
+            let normal = jammed & !strong;
+            let floor = floor.max(best);
+            let greedy = greedy_recovery(&walk.pull, normal, walk.recoveries);
+            let mut reply = self.leaf_payoff(state, jammed & !greedy)?;
             if reply > floor {
-                for recovered in self.model.defenses(attack.normal, state.e_d) {
+                for recovered in model.defenses(normal, state.e_d) {
                     if recovered == greedy {
                         continue;
                     }
-                    reply = reply.min(self.leaf_payoff(state, attack.strong | (attack.normal & !recovered))?);
+                    reply = reply.min(self.leaf_payoff(state, jammed & !recovered)?);
                     if reply <= floor {
                         break;
                     }
                 }
             }
             best = best.max(reply);
-            if best >= beta {
+            if best >= walk.beta {
                 break;
             }
         }

@@ -15,6 +15,7 @@ use thiserror::Error;
 
 use crate::game::{Model, State, StepActions};
 
+mod bounds;
 pub mod brute;
 pub mod estimate;
 pub mod exact;
