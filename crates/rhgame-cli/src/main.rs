@@ -9,6 +9,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod bench;
 mod output;
 mod run;
 
@@ -24,12 +25,15 @@ struct Cli {
 enum Command {
     /// Run the rolling-horizon game of a scenario file and write its results.
     Run(run::RunArgs),
+    /// Benchmark the solvers and write BENCHMARKS.md (run from the repository root).
+    Bench(bench::BenchArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(&args),
+        Command::Bench(args) => bench::bench(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

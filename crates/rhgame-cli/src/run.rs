@@ -23,6 +23,9 @@ pub struct RunArgs {
     /// Override the scenario's solver.
     #[arg(long, value_name = "brute|exact")]
     solver: Option<SolverKind>,
+    /// Threads for the search (default: all cores). Results do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 /// Runs the scenario and writes its results.
@@ -36,7 +39,12 @@ pub fn run(args: &RunArgs) -> Result<()> {
         eprintln!("rhgame: warning: {file}: {w}");
     }
     let solver = scenario.solver.build();
-    let run = rolling::simulate(&scenario, solver.as_ref(), &mut []).with_context(|| file.clone())?;
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = args.threads {
+        pool = pool.num_threads(usize::from(n));
+    }
+    let pool = pool.build().context("cannot start the search threads")?;
+    let run = pool.install(|| rolling::simulate(&scenario, solver.as_ref(), &mut [])).with_context(|| file.clone())?;
     let summary = Summary::new(&file, &scenario, &run);
     let mut steps = Vec::new();
     report::write_steps_csv(&mut steps, &scenario, &run)?;

@@ -60,4 +60,4 @@ pub use energy::Energy;
 pub use game::{Model, State, StepActions};
 pub use graph::{EdgeSet, Graph};
 pub use scenario::{Scenario, ScenarioError};
-pub use solver::{Solution, SolveError, Solver, SolverKind};
+pub use solver::{Solution, SolveError, SolveOptions, Solver, SolverKind};

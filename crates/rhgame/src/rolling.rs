@@ -14,7 +14,7 @@ use crate::energy::Energy;
 use crate::game::{StageOutcome, State, StepActions};
 use crate::graph::{EdgeSet, Groups};
 use crate::scenario::Scenario;
-use crate::solver::{SolveError, Solver};
+use crate::solver::{SolveError, SolveOptions, Solver};
 
 /// What happened at one step k.
 #[derive(Clone, Debug, PartialEq)]
@@ -131,7 +131,8 @@ pub fn simulate(
     let mut k = 0;
     while k < scenario.steps {
         let clock = Instant::now();
-        let solution = solver.solve(model, &state, scenario.max_nodes)?;
+        let options = SolveOptions { max_nodes: scenario.max_nodes, path_steps: scenario.period.min(scenario.steps - k) };
+        let solution = solver.solve(model, &state, options)?;
         let game = GameRecord {
             index: games.len() + 1,
             start: k,

@@ -6,7 +6,7 @@
 //! backward induction (max for the attacker, min for the defender).
 
 use crate::game::{Model, State};
-use crate::solver::{Solution, SolveError, Solver, Values, defender_value, equilibrium_path, estimate};
+use crate::solver::{Solution, SolveError, SolveOptions, Solver, Values, defender_value, equilibrium_path, estimate};
 
 /// The exhaustive reference solver.
 #[derive(Clone, Copy, Debug, Default)]
@@ -50,7 +50,8 @@ impl Solver for Brute {
         "brute"
     }
 
-    fn solve(&self, model: &Model, root: &State, max_nodes: u64) -> Result<Solution, SolveError> {
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError> {
+        let max_nodes = options.max_nodes;
         let tree = estimate::brute_tree_size(model, root);
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
         if tree > max_nodes as f64 {
@@ -59,7 +60,7 @@ impl Solver for Brute {
         // The path is read off by re-searching the subtrees it passes
         // through, which costs a fraction more than one tree.
         let mut search = Search { nodes: 0, max_nodes: max_nodes.saturating_mul(2) };
-        let (path, value) = equilibrium_path(&mut search, model, root)?;
+        let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
         Ok(Solution { path, value, nodes: search.nodes() })
     }
 }

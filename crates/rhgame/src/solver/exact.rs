@@ -23,6 +23,7 @@
 //! widened by a tiny margin so that rounding in `alpha - r` can never turn a
 //! bound into a value that looks exact.
 
+use rayon::prelude::*;
 use rustc_hash::FxHashMap;
 
 use crate::energy::Energy;
@@ -30,7 +31,13 @@ use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::{EdgeSet, Subsets};
 use crate::payoff::utilities_equal;
 use crate::solver::bounds::{Quadratic, max_negative_group_index};
-use crate::solver::{Solution, SolveError, Solver, estimate};
+use crate::solver::{Solution, SolveError, SolveOptions, Solver, estimate};
+
+/// Parallel tasks at the root of a search (fixed, whatever the thread count).
+const TASKS: usize = 4;
+/// The root's best-ordered 1/PREFIX of moves is searched alone first, to
+/// give the parallel tasks a good alpha and a filled table.
+const PREFIX: usize = 8;
 
 /// The fast exact solver.
 #[derive(Clone, Copy, Debug, Default)]
@@ -76,11 +83,13 @@ struct LastStepWalk<'q> {
     vectors: Vec<Vec<f64>>,
 }
 
-struct Search<'m> {
+struct Search<'m, 's> {
     model: &'m Model,
     nodes: u64,
     max_nodes: u64,
     table: FxHashMap<Key, Bounds>,
+    /// A read-only table of the search this one was forked from.
+    shared: Option<&'s FxHashMap<Key, Bounds>>,
     /// Stage payoffs of the current last-step position, by removed set.
     leaf: FxHashMap<EdgeSet, f64>,
     leaf_x: State,
@@ -137,16 +146,71 @@ fn greedy_recovery(q: &[f64], normal: EdgeSet, d: u64) -> EdgeSet {
     chosen
 }
 
-impl<'m> Search<'m> {
+impl<'m, 's> Search<'m, 's> {
     fn new(model: &'m Model, root: &State, max_nodes: u64) -> Self {
         Search {
             model,
             nodes: 0,
             max_nodes,
             table: FxHashMap::default(),
+            shared: None,
             leaf: FxHashMap::default(),
             leaf_x: root.clone(),
             negative_c: max_negative_group_index(model),
+        }
+    }
+
+    /// A search for one parallel task: it reads `shared`, writes its own
+    /// table, and may use what is left of the budget.
+    fn fork<'t>(&self, shared: &'t FxHashMap<Key, Bounds>) -> Search<'m, 't> {
+        Search {
+            model: self.model,
+            nodes: 0,
+            max_nodes: self.max_nodes.saturating_sub(self.nodes),
+            table: FxHashMap::default(),
+            shared: Some(shared),
+            leaf: FxHashMap::default(),
+            leaf_x: self.leaf_x.clone(),
+            negative_c: self.negative_c.clone(),
+        }
+    }
+
+    fn bounds(&self, key: &Key) -> Option<Bounds> {
+        self.table.get(key).or_else(|| self.shared.and_then(|t| t.get(key))).copied()
+    }
+
+    /// Records that `value`, found with window (alpha, beta), bounds the
+    /// position `key`.
+    fn record(&mut self, key: Key, value: f64, alpha: f64, beta: f64, best: Option<Attack>) {
+        let known = self.shared.and_then(|t| t.get(&key)).copied();
+        let entry = self.table.entry(key).or_insert(known.unwrap_or(Bounds {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            best: None,
+        }));
+        if value <= alpha {
+            entry.upper = entry.upper.min(value);
+        } else if value >= beta {
+            entry.lower = entry.lower.max(value);
+        } else {
+            entry.lower = value;
+            entry.upper = value;
+        }
+        if best.is_some() {
+            entry.best = best;
+        }
+    }
+
+    /// Takes in what a forked search learnt.
+    fn absorb(&mut self, nodes: u64, learnt: FxHashMap<Key, Bounds>) {
+        self.nodes += nodes;
+        for (key, b) in learnt {
+            let entry = self.table.entry(key).or_insert(b);
+            entry.lower = entry.lower.max(b.lower);
+            entry.upper = entry.upper.min(b.upper);
+            if b.best.is_some() {
+                entry.best = b.best;
+            }
         }
     }
 
@@ -201,7 +265,7 @@ impl<'m> Search<'m> {
     fn attacker(&mut self, state: &State, steps_left: usize, alpha: f64, beta: f64) -> Result<f64, SolveError> {
         let key = Key::of(state, steps_left);
         let mut hint = None;
-        if let Some(b) = self.table.get(&key) {
+        if let Some(b) = self.bounds(&key) {
             #[expect(clippy::float_cmp, reason = "the bounds meet exactly when the value is known")]
             let known = b.lower == b.upper;
             if known || b.lower >= beta {
@@ -217,19 +281,7 @@ impl<'m> Search<'m> {
         } else {
             self.interior(state, steps_left, alpha, beta, hint)?
         };
-        let entry =
-            self.table.entry(key).or_insert(Bounds { lower: f64::NEG_INFINITY, upper: f64::INFINITY, best: None });
-        if value <= alpha {
-            entry.upper = entry.upper.min(value);
-        } else if value >= beta {
-            entry.lower = entry.lower.max(value);
-        } else {
-            entry.lower = value;
-            entry.upper = value;
-        }
-        if best.is_some() {
-            entry.best = best;
-        }
+        self.record(key, value, alpha, beta, best);
         Ok(value)
     }
 
@@ -429,9 +481,84 @@ impl<'m> Search<'m> {
         Ok(best)
     }
 
+    /// At a last-step position whose payoffs are in the leaf cache: the
+    /// defender's best reply value to `attack`, or a bound <= `floor` once
+    /// a reply that low is found.
+    fn last_step_reply(&mut self, state: &State, attack: Attack, floor: f64) -> Result<f64, SolveError> {
+        let mut reply = f64::INFINITY;
+        for recovered in self.model.defenses(attack.normal, state.e_d) {
+            reply = reply.min(self.leaf_payoff(state, attack.strong | (attack.normal & !recovered))?);
+            if reply <= floor {
+                break;
+            }
+        }
+        Ok(reply)
+    }
+
     /// The attacker's value of a position, exactly.
     fn value(&mut self, state: &State, steps_left: usize) -> Result<f64, SolveError> {
-        self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY)
+        let key = Key::of(state, steps_left);
+        if steps_left == 1 || self.bounds(&key).is_some() {
+            return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let q = pull(self.model, &state.x);
+        let d = self.recoveries(state);
+        let mut moves = self.attacks(state)?;
+        Self::order_attacks(&mut moves, &q, d, None);
+        if moves.len() < 2 * TASKS {
+            return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
+        }
+        // Young brothers wait: the first (best-ordered) moves alone, then the
+        // others in a fixed number of chunks, each searched by its own task
+        // with the first move's value as alpha. The split depends only on
+        // the position, never on the thread count, so node counts and
+        // results are the same with any number of threads.
+        let prefix = (moves.len() / PREFIX).max(1);
+        let mut best = f64::NEG_INFINITY;
+        let mut best_move = moves[0];
+        for &attack in &moves[..prefix] {
+            let v = self.defender(state, attack, steps_left, best, f64::INFINITY, &q)?;
+            if v > best {
+                best = v;
+                best_move = attack;
+            }
+        }
+        let first = best;
+        let table = std::mem::take(&mut self.table);
+        let chunk = (moves.len() - prefix).div_ceil(TASKS);
+        let this = &*self;
+        type Outcome = Result<(f64, Option<Attack>, u64, FxHashMap<Key, Bounds>), SolveError>;
+        let outcomes: Vec<Outcome> = moves[prefix..]
+            .par_chunks(chunk)
+            .map(|part| {
+                let mut task = this.fork(&table);
+                let mut local = f64::NEG_INFINITY;
+                let mut local_move = None;
+                for &attack in part {
+                    let v = task.defender(state, attack, steps_left, first.max(local), f64::INFINITY, &q)?;
+                    if v > local {
+                        local = v;
+                        local_move = Some(attack);
+                    }
+                }
+                Ok((local, local_move, task.nodes, task.table))
+            })
+            .collect();
+        self.table = table;
+        for outcome in outcomes {
+            let (local, local_move, nodes, learnt) = outcome?;
+            self.absorb(nodes, learnt);
+            if local > best {
+                best = local;
+                best_move = local_move.unwrap_or(best_move);
+            }
+        }
+        if self.nodes > self.max_nodes {
+            #[expect(clippy::cast_precision_loss, reason = "reporting only")]
+            return Err(SolveError::BudgetExceeded { solver: "exact", estimate: self.nodes as f64, max_nodes: self.max_nodes });
+        }
+        self.record(key, best, f64::NEG_INFINITY, f64::INFINITY, Some(best_move));
+        Ok(best)
     }
 
     /// The tie-broken equilibrium move pair at `state`, and the attacker's
@@ -446,8 +573,16 @@ impl<'m> Search<'m> {
         moves.sort_by_cached_key(|a| model.attack_key(*a, rich_a));
         let below = value - 2e-9 * 1f64.max(value.abs());
         let mut chosen = None;
+        if steps_left == 1 {
+            // The stage payoffs of this position, shared by every move.
+            self.leaf.clear();
+        }
         for attack in moves {
-            let v = self.defender(state, attack, steps_left, below, f64::INFINITY, &q)?;
+            let v = if steps_left == 1 {
+                self.last_step_reply(state, attack, below)?
+            } else {
+                self.defender(state, attack, steps_left, below, f64::INFINITY, &q)?
+            };
             if v > below && utilities_equal(v, value) {
                 chosen = Some((attack, v));
                 break;
@@ -463,12 +598,12 @@ impl<'m> Search<'m> {
         let mut next = state.clone();
         for recovered in replies {
             let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-            self.count_node()?;
-            let r = model.apply(state, actions, &mut next).payoff;
             let v = if steps_left > 1 {
+                self.count_node()?;
+                let r = model.apply(state, actions, &mut next).payoff;
                 r + self.attacker(&next, steps_left - 1, f64::NEG_INFINITY, above - r + margin(above, r))?
             } else {
-                r
+                self.leaf_payoff(state, actions.removed())?
             };
             if v < above && utilities_equal(v, attack_value) {
                 return Ok((actions, value));
@@ -483,13 +618,13 @@ impl Solver for Exact {
         "exact"
     }
 
-    fn solve(&self, model: &Model, root: &State, max_nodes: u64) -> Result<Solution, SolveError> {
-        let mut search = Search::new(model, root, max_nodes);
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError> {
+        let mut search = Search::new(model, root, options.max_nodes);
         let mut state = root.clone();
         let mut next = root.clone();
         let mut path = Vec::with_capacity(model.horizon);
         let mut root_value = 0.0;
-        for played in 0..model.horizon {
+        for played in 0..options.path_steps.clamp(1, model.horizon) {
             let (actions, value) = search.equilibrium_step(&state, model.horizon - played)?;
             if played == 0 {
                 root_value = value;

@@ -71,7 +71,8 @@ impl FromStr for SolverKind {
 /// The equilibrium of one game, as the rolling simulation needs it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Solution {
-    /// The equilibrium path: the actions played at steps 1..=h of the game.
+    /// The equilibrium path: the actions played at steps 1, 2, ... of the
+    /// game (as many as asked for).
     pub path: Vec<StepActions>,
     /// The attacker's equilibrium utility U^A of the game.
     pub value: f64,
@@ -98,6 +99,16 @@ pub enum SolveError {
     },
 }
 
+/// What a caller asks of a solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SolveOptions {
+    /// Search budget in nodes; the solve fails rather than exceed it.
+    pub max_nodes: u64,
+    /// How many steps of the equilibrium path to return (1..=h): the
+    /// rolling simulation plays only T of them.
+    pub path_steps: usize,
+}
+
 /// An equilibrium solver for one rolling-horizon game.
 ///
 /// Implementations must agree with [`brute::Brute`] action for action: the
@@ -106,12 +117,13 @@ pub trait Solver: Send + Sync {
     /// Short name (`"brute"`, `"exact"`).
     fn name(&self) -> &'static str;
 
-    /// Solves the game of `model.horizon` steps that starts at `root`.
+    /// Solves the game of `model.horizon` steps that starts at `root` and
+    /// returns the first `options.path_steps` steps of its equilibrium path.
     ///
     /// # Errors
     /// [`SolveError::BudgetExceeded`] when the search would visit more than
-    /// `max_nodes` nodes.
-    fn solve(&self, model: &Model, root: &State, max_nodes: u64) -> Result<Solution, SolveError>;
+    /// `options.max_nodes` nodes.
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError>;
 }
 
 /// A backward-induction value function: what a brute-force-shaped search
@@ -155,6 +167,7 @@ pub(crate) fn equilibrium_path<V: Values>(
     values: &mut V,
     model: &Model,
     root: &State,
+    path_steps: usize,
 ) -> Result<(Vec<StepActions>, f64), SolveError> {
     use crate::game::{choose_max, choose_min};
     let h = model.horizon;
@@ -162,7 +175,7 @@ pub(crate) fn equilibrium_path<V: Values>(
     let mut next = root.clone();
     let mut path = Vec::with_capacity(h);
     let mut root_value = None;
-    for played in 0..h {
+    for played in 0..path_steps.clamp(1, h) {
         let steps_left = h - played;
         let rich_a = model.attacker_rich(state.e_a, steps_left);
         let attacks = model.attacks(state.e_a);

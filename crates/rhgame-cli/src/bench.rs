@@ -1,0 +1,269 @@
+//! `rhgame bench`: the solver benchmarks of `BENCHMARKS.md`.
+//!
+//! For each instance (by default the scenarios in `bench/`), in one process
+//! so that ratios compare like with like: the exact solver's whole run with
+//! all threads and with one thread (median of `--reps` runs each), its node
+//! count, and brute force on the same run when its node count (computed
+//! from the budgets before running) fits `--brute-max-nodes`; otherwise the
+//! brute-force estimate and its expected time at the rate brute force
+//! reached on the instances it did run. Both solvers' steps are compared
+//! action for action. The result replaces the "Solver benchmarks" section
+//! of the output file and leaves any other section as it is.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use rhgame::rolling::{self, Run};
+use rhgame::solver::estimate;
+use rhgame::{Scenario, SolverKind, State};
+
+use crate::InputError;
+
+/// Arguments of `rhgame bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Scenario files to benchmark (default: every `bench/*.toml`).
+    instances: Vec<PathBuf>,
+    /// The Markdown file to write (its "Solver benchmarks" section).
+    #[arg(long, default_value = "BENCHMARKS.md")]
+    out: PathBuf,
+    /// Timed runs per configuration; the median is reported.
+    #[arg(long, default_value_t = 3)]
+    reps: usize,
+    /// Run brute force only where its whole run needs at most this many nodes.
+    #[arg(long, default_value_t = 3e8)]
+    brute_max_nodes: f64,
+}
+
+struct Timed {
+    run: Run,
+    median: f64,
+}
+
+fn timed(scenario: &Scenario, kind: SolverKind, threads: usize, reps: usize) -> Result<Timed> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start threads")?;
+    let mut times = Vec::with_capacity(reps);
+    let mut last = None;
+    for _ in 0..reps.max(1) {
+        let clock = Instant::now();
+        let run = pool.install(|| rolling::simulate(scenario, kind.build().as_ref(), &mut []))?;
+        times.push(clock.elapsed().as_secs_f64());
+        last = Some(run);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(Timed { run: last.expect("at least one run"), median: times[times.len() / 2] })
+}
+
+/// Brute-force nodes of the whole run: the tree of every game, at the
+/// states the equilibrium path reaches (the same for every exact solver).
+fn brute_estimate(scenario: &Scenario, run: &Run) -> f64 {
+    run.games
+        .iter()
+        .map(|g| {
+            let step = &run.steps[g.start];
+            let root = State { x: run.trajectory[g.start].clone(), e_a: step.attacker_energy, e_d: step.defender_energy };
+            estimate::brute_tree_size(&scenario.model, &root)
+        })
+        .sum()
+}
+
+struct Row {
+    name: String,
+    shape: String,
+    exact_nodes: u64,
+    exact_all: f64,
+    exact_one: f64,
+    brute: Option<(u64, f64)>,
+    brute_estimate: f64,
+}
+
+fn instances(args: &BenchArgs) -> Result<Vec<PathBuf>> {
+    if !args.instances.is_empty() {
+        return Ok(args.instances.clone());
+    }
+    let mut found: Vec<PathBuf> = std::fs::read_dir("bench")
+        .map_err(|e| InputError(format!("bench: cannot list the benchmark instances ({e}); run from the repository root or name the files")))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    found.sort_by_key(|p| natural_key(p));
+    Ok(found)
+}
+
+/// Sorts `scale-m8` before `scale-m12`.
+fn natural_key(path: &Path) -> (String, u64) {
+    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let digits: String = stem.chars().rev().take_while(char::is_ascii_digit).collect::<Vec<_>>().into_iter().rev().collect();
+    let number = digits.parse().unwrap_or(0);
+    (stem[..stem.len() - digits.len()].to_string(), number)
+}
+
+/// Runs the benchmarks and writes the report.
+pub fn bench(args: &BenchArgs) -> Result<()> {
+    let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    let mut rows = Vec::new();
+    for path in instances(args)? {
+        let scenario = Scenario::load(&path)?;
+        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        eprintln!("bench: {name}: exact, {threads} threads");
+        let all = timed(&scenario, SolverKind::Exact, threads, args.reps)?;
+        eprintln!("bench: {name}: exact, 1 thread");
+        let one = timed(&scenario, SolverKind::Exact, 1, args.reps)?;
+        if one.run.steps != all.run.steps || one.run.nodes() != all.run.nodes() {
+            bail!("{name}: the exact solver's results or node counts depend on the thread count");
+        }
+        let estimate = brute_estimate(&scenario, &all.run);
+        let brute = if estimate <= args.brute_max_nodes {
+            eprintln!("bench: {name}: brute force ({estimate:.2e} nodes)");
+            let reps = if estimate < 1e7 { args.reps } else { 1 };
+            let b = timed(&scenario, SolverKind::Brute, threads, reps)?;
+            if b.run.steps != all.run.steps {
+                bail!("{name}: brute force and exact disagree");
+            }
+            Some((b.run.nodes(), b.median))
+        } else {
+            None
+        };
+        let model = &scenario.model;
+        rows.push(Row {
+            name,
+            shape: format!(
+                "n={} m={} h={} T={} K={}",
+                model.graph.n(),
+                model.graph.m(),
+                model.horizon,
+                scenario.period,
+                scenario.steps
+            ),
+            exact_nodes: all.run.nodes(),
+            exact_all: all.median,
+            exact_one: one.median,
+            brute,
+            brute_estimate: estimate,
+        });
+    }
+    let section = render(&rows, threads, args.reps);
+    let previous = std::fs::read_to_string(&args.out).unwrap_or_default();
+    let text = replace_section(&previous, &section);
+    std::fs::write(&args.out, text).with_context(|| format!("cannot write {}", args.out.display()))?;
+    print!("{section}");
+    Ok(())
+}
+
+const HEADING: &str = "## Solver benchmarks";
+
+fn replace_section(previous: &str, section: &str) -> String {
+    let mut out = String::new();
+    if previous.trim().is_empty() {
+        out.push_str("# Benchmarks\n\n");
+        out.push_str(section);
+        return out;
+    }
+    match previous.find(HEADING) {
+        Some(start) => {
+            let rest = &previous[start + HEADING.len()..];
+            let end = rest.find("\n## ").map_or(previous.len(), |i| start + HEADING.len() + i + 1);
+            out.push_str(&previous[..start]);
+            out.push_str(section);
+            out.push_str(&previous[end..]);
+        }
+        None => {
+            out.push_str(previous.trim_end());
+            out.push_str("\n\n");
+            out.push_str(section);
+        }
+    }
+    out
+}
+
+#[expect(clippy::cast_precision_loss, reason = "reporting")]
+fn render(rows: &[Row], threads: usize, reps: usize) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{HEADING}\n");
+    let _ = writeln!(
+        s,
+        "Generated by `cargo run --release -- bench` ({threads} threads available; median of {reps} runs per \
+         configuration, brute force once when its run needs 1e7 nodes or more). Times are whole runs \
+         (every game of the scenario), all measured in the same process. Nodes: steps evaluated \
+         (a pair of moves applied to a state).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| instance | shape | exact nodes | brute nodes | node ratio | exact s ({threads} thr) | exact s (1 thr) | thread speed-up | brute s | time ratio |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    let rate = rows.iter().filter_map(|r| r.brute).map(|(n, t)| n as f64 / t).fold(0.0, f64::max);
+    for r in rows {
+        let (brute_nodes, brute_time, time_ratio) = match r.brute {
+            Some((n, t)) => (format!("{n}"), format!("{t:.3}"), format!("{:.0}x", t / r.exact_all)),
+            None if rate > 0.0 => {
+                let t = r.brute_estimate / rate;
+                (
+                    format!("~{:.2e} (estimate, not run)", r.brute_estimate),
+                    format!("~{} (estimate)", human_time(t)),
+                    format!("~{:.0}x", t / r.exact_all),
+                )
+            }
+            None => (format!("~{:.2e} (estimate, not run)", r.brute_estimate), "-".into(), "-".into()),
+        };
+        let node_ratio = r.brute.map_or(r.brute_estimate, |(n, _)| n as f64) / r.exact_nodes.max(1) as f64;
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {:.0}x | {:.3} | {:.3} | {:.2}x | {} | {} |",
+            r.name,
+            r.shape,
+            r.exact_nodes,
+            brute_nodes,
+            node_ratio,
+            r.exact_all,
+            r.exact_one,
+            r.exact_one / r.exact_all,
+            brute_time,
+            time_ratio
+        );
+    }
+    if rate > 0.0 {
+        let _ = writeln!(s, "\nBrute force ran at up to {rate:.3e} nodes/s; estimates of runs not made use that rate.");
+    }
+    if let Some(best) = rows.iter().filter(|r| r.name.starts_with("scale-") && r.exact_all <= 10.0).last() {
+        let _ = writeln!(s, "\nHeadline: the largest `scale` instance solved within 10 s is **{}** ({:.2} s).", best.name, best.exact_all);
+    }
+    s
+}
+
+fn human_time(seconds: f64) -> String {
+    if seconds < 120.0 {
+        format!("{seconds:.0} s")
+    } else if seconds < 7200.0 {
+        format!("{:.0} min", seconds / 60.0)
+    } else if seconds < 172_800.0 {
+        format!("{:.0} h", seconds / 3600.0)
+    } else {
+        format!("{:.0} days", seconds / 86400.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn replaces_only_its_own_section() {
+        let before = "# Benchmarks\n\n## Solver benchmarks\nold\n\n## Sweep throughput\nkeep\n";
+        let after = replace_section(before, "## Solver benchmarks\nnew\n\n");
+        assert_eq!(after, "# Benchmarks\n\n## Solver benchmarks\nnew\n\n## Sweep throughput\nkeep\n");
+        let appended = replace_section("# Benchmarks\n\n## Sweep throughput\nkeep\n", "## Solver benchmarks\nnew\n");
+        assert!(appended.contains("keep") && appended.ends_with("new\n"));
+        assert!(replace_section("", "## Solver benchmarks\nx\n").starts_with("# Benchmarks"));
+    }
+
+    #[test]
+    fn natural_order_of_instances() {
+        let mut v = vec![PathBuf::from("bench/scale-m12.toml"), PathBuf::from("bench/scale-m8.toml"), PathBuf::from("bench/k5.toml")];
+        v.sort_by_key(|p| natural_key(p));
+        assert_eq!(v[1], PathBuf::from("bench/scale-m8.toml"));
+    }
+}

@@ -1,0 +1,100 @@
+//! Solver-level checks: full equilibrium paths agree between solvers, the
+//! exact solver gives the same answer with any number of threads, and the
+//! brute-force tree count (perft) matches an independent enumeration.
+
+mod common;
+
+use std::path::Path;
+
+use rhgame::solver::{brute::Brute, estimate, exact::Exact};
+use rhgame::{Model, Scenario, SolveOptions, Solver, SolverKind, State, StepActions, rolling};
+
+fn root(s: &Scenario) -> State {
+    State { x: s.x0.clone(), e_a: s.model.attacker.kappa, e_d: s.model.defender.kappa }
+}
+
+#[test]
+fn full_paths_and_values_agree_on_random_games() {
+    for seed in 0..400u64 {
+        let s = common::random_scenario(0xface_0000 + seed, common::SMALL);
+        let options = SolveOptions { max_nodes: u64::MAX, path_steps: s.model.horizon };
+        let b = Brute.solve(&s.model, &root(&s), options).unwrap();
+        let e = Exact.solve(&s.model, &root(&s), options).unwrap();
+        assert_eq!(b.path, e.path, "seed {seed}");
+        assert_eq!(b.value.to_bits(), e.value.to_bits(), "seed {seed}: {} vs {}", b.value, e.value);
+        assert_eq!(b.path.len(), s.model.horizon);
+    }
+}
+
+fn bench_scenario(name: &str, steps: usize) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench").join(name);
+    let mut s = Scenario::load(&path).unwrap();
+    s.steps = steps;
+    s
+}
+
+#[test]
+fn exact_is_the_same_with_one_thread_and_all_threads() {
+    // Instances large enough for the parallel root search to split.
+    for (name, steps) in [("k5.toml", 3), ("ten-h2.toml", 6), ("scale-m12.toml", 1)] {
+        let s = bench_scenario(name, steps);
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| rolling::simulate(&s, SolverKind::Exact.build().as_ref(), &mut []).unwrap())
+        };
+        let (one, many) = (run(1), run(4));
+        assert_eq!(one.steps, many.steps, "{name}");
+        assert_eq!(one.nodes(), many.nodes(), "{name}: node counts depend on threads");
+        let values: Vec<u64> = one.games.iter().map(|g| g.value.to_bits()).collect();
+        assert_eq!(values, many.games.iter().map(|g| g.value.to_bits()).collect::<Vec<_>>());
+    }
+}
+
+#[test]
+fn exact_equals_brute_on_the_k5_benchmark_first_game() {
+    let s = bench_scenario("k5.toml", 1);
+    let options = SolveOptions { max_nodes: u64::MAX, path_steps: 2 };
+    let b = Brute.solve(&s.model, &root(&s), options).unwrap();
+    let e = Exact.solve(&s.model, &root(&s), options).unwrap();
+    assert_eq!(b.path, e.path);
+    assert_eq!(b.value.to_bits(), e.value.to_bits());
+    assert!(e.nodes * 100 <= b.nodes, "exact {} nodes, brute {}", e.nodes, b.nodes);
+}
+
+/// Counts the brute-force tree by walking it.
+fn walk(model: &Model, state: &State, steps_left: usize) -> u64 {
+    if steps_left == 0 {
+        return 0;
+    }
+    let mut next = state.clone();
+    let mut count = 0;
+    for attack in model.attacks(state.e_a) {
+        for recovered in model.defenses(attack.normal, state.e_d) {
+            let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+            model.apply(state, actions, &mut next);
+            count += 1 + walk(model, &next, steps_left - 1);
+        }
+    }
+    count
+}
+
+#[test]
+fn perft_counts_the_brute_force_tree() {
+    // By hand for the 4-agent path of examples/path4.toml at depth 1:
+    // e_A = 2.6 with beta = 1, beta_strong = 2 gives 7 normal-only attacks
+    // (0, 1 or 2 of 3 edges) and 3 single strong ones; e_D = 0.8 < beta_D
+    // allows no recovery: 10 move pairs.
+    let path4 = Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml")).unwrap();
+    let mut depth1 = path4.model.clone();
+    depth1.horizon = 1;
+    assert_eq!(walk(&depth1, &root(&path4), 1), 10);
+    assert!((estimate::brute_tree_size(&depth1, &root(&path4)) - 10.0).abs() < 0.5);
+    // The closed-form count equals the walk on random games, depth 1..=3.
+    for seed in 0..60u64 {
+        let s = common::random_scenario(0xbeef_0000 + seed, common::SMALL);
+        let walked = walk(&s.model, &root(&s), s.model.horizon);
+        #[expect(clippy::cast_precision_loss, reason = "small counts")]
+        let walked = walked as f64;
+        assert!((estimate::brute_tree_size(&s.model, &root(&s)) - walked).abs() < 0.5, "seed {seed}");
+    }
+}
