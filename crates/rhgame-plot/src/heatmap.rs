@@ -1,0 +1,330 @@
+//! Heatmaps: a value for every cell of a grid over two numeric axes (a
+//! parameter sweep, say), the value written in its cell, a colour scale
+//! beside the plot and optional overlay lines in data coordinates (a
+//! theoretical boundary such as rho_A / beta_strong = |E|), listed in a
+//! legend below the plot.
+
+use std::ops::Range;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::PlotError;
+use crate::style::{
+    AXIS_DESC_SIZE, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,
+    nice_ticks, ticked, row_legend, row_legend_height, thin,
+};
+
+/// A heatmap: what [`crate::heatmap`] draws.
+///
+/// Cell (i, j) is centred on (`x[i]`, `y[j]`) and reaches halfway to its
+/// neighbours, so uneven grids draw correctly; its value is `values[j][i]`
+/// (one row of `values` per y, bottom row first). A NaN value leaves its
+/// cell grey and blank.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Heatmap {
+    /// The title above the plot.
+    pub title: String,
+    /// The label of the x axis.
+    pub x_label: String,
+    /// The label of the y axis.
+    pub y_label: String,
+    /// Column centres, strictly increasing.
+    pub x: Vec<f64>,
+    /// Row centres, strictly increasing.
+    pub y: Vec<f64>,
+    /// `values[j][i]` is the value at (`x[i]`, `y[j]`).
+    pub values: Vec<Vec<f64>>,
+    /// The caption of the colour scale.
+    pub value_label: String,
+    /// Lines drawn over the cells.
+    pub overlays: Vec<Overlay>,
+}
+
+/// A labelled polyline over a [`Heatmap`], in its data coordinates
+/// (clipped to the grid).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Overlay {
+    /// The legend entry.
+    pub label: String,
+    /// The points, joined in order; a non-finite coordinate breaks the line.
+    pub points: Vec<(f64, f64)>,
+}
+
+impl Overlay {
+    /// An overlay line labelled `label` through `points`.
+    #[must_use]
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Overlay { label: label.into(), points }
+    }
+}
+
+/// Colours of overlay lines, in order: visible on viridis and on white.
+const OVERLAY_COLORS: [RGBColor; 4] =
+    [RGBColor(230, 0, 0), RGBColor(255, 0, 255), RGBColor(0, 0, 0), RGBColor(255, 140, 0)];
+
+/// The viridis colour scale at t in [0, 1] (matplotlib's, at 9 anchors,
+/// linearly interpolated).
+fn viridis(t: f64) -> RGBColor {
+    const ANCHORS: [(u8, u8, u8); 9] = [
+        (68, 1, 84),
+        (71, 44, 122),
+        (59, 81, 139),
+        (44, 113, 142),
+        (33, 144, 141),
+        (39, 173, 129),
+        (92, 200, 99),
+        (170, 220, 50),
+        (253, 231, 37),
+    ];
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * 8.0;
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "t is in [0, 8]")]
+    let i = (t.floor() as usize).min(7);
+    let f = t - t.floor().min(7.0);
+    let (a, b) = (ANCHORS[i], ANCHORS[i + 1]);
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "between two u8 values")]
+    let mix = |p: u8, q: u8| (f64::from(p) + (f64::from(q) - f64::from(p)) * f).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Black or white, whichever reads better on `c`.
+fn text_color(c: RGBColor) -> RGBColor {
+    let luminance = 0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2);
+    if luminance > 140.0 { BLACK } else { WHITE }
+}
+
+const MISSING: RGBColor = RGBColor(200, 200, 200);
+
+/// The boundaries of cells centred on strictly increasing `centres`.
+fn cell_edges(centres: &[f64]) -> Vec<f64> {
+    match centres {
+        [] => Vec::new(),
+        [c] => {
+            let half = (c.abs() * 0.1).max(0.5);
+            vec![c - half, c + half]
+        }
+        _ => {
+            let n = centres.len();
+            let mut edges = Vec::with_capacity(n + 1);
+            edges.push(centres[0] - (centres[1] / 2.0 - centres[0] / 2.0));
+            edges.extend(centres.windows(2).map(|w| w[0] / 2.0 + w[1] / 2.0));
+            edges.push(centres[n - 1] + (centres[n - 1] / 2.0 - centres[n - 2] / 2.0));
+            edges
+        }
+    }
+}
+
+fn check_axis(name: &str, values: &[f64]) -> Result<(), PlotError> {
+    if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
+        return Err(PlotError::Data(format!("heatmap {name} value {bad} is not finite")));
+    }
+    if let Some(w) = values.windows(2).find(|w| w[0] >= w[1]) {
+        return Err(PlotError::Data(format!(
+            "heatmap {name} values must be strictly increasing, but {} is followed by {}",
+            w[0], w[1]
+        )));
+    }
+    Ok(())
+}
+
+fn check(spec: &Heatmap) -> Result<(), PlotError> {
+    check_axis("x", &spec.x)?;
+    check_axis("y", &spec.y)?;
+    if spec.values.len() != spec.y.len() {
+        return Err(PlotError::Data(format!(
+            "heatmap has {} rows of values for {} y values",
+            spec.values.len(),
+            spec.y.len()
+        )));
+    }
+    if let Some((j, row)) = spec.values.iter().enumerate().find(|(_, r)| r.len() != spec.x.len()) {
+        return Err(PlotError::Data(format!(
+            "heatmap row {j} has {} values for {} x values",
+            row.len(),
+            spec.x.len()
+        )));
+    }
+    Ok(())
+}
+
+/// The range an axis covers: its cells, or a unit range when it has none.
+fn grid_range(edges: &[f64]) -> Range<f64> {
+    match (edges.first(), edges.last()) {
+        (Some(&a), Some(&b)) if a < b => a..b,
+        _ => 0.0..1.0,
+    }
+}
+
+/// Clips segment `a`-`b` to the rectangle `x` by `y` (Liang-Barsky).
+fn clip(a: (f64, f64), b: (f64, f64), x: &Range<f64>, y: &Range<f64>) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    if !(dx.is_finite() && dy.is_finite()) {
+        return None;
+    }
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for (p, q) in [(-dx, a.0 - x.start), (dx, x.end - a.0), (-dy, a.1 - y.start), (dy, y.end - a.1)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then(|| ((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+}
+
+/// Width of the colour-scale column, in pixels.
+const SCALE_WIDTH: u32 = 150;
+
+pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Heatmap) -> Result<(), PlotError> {
+    check(spec)?;
+    let (xe, ye) = (cell_edges(&spec.x), cell_edges(&spec.y));
+    let (x_range, y_range) = (grid_range(&xe), grid_range(&ye));
+    let v_range = axis_range(spec.values.iter().flatten().copied(), 0.0);
+    let color_of = |v: f64| {
+        if v.is_finite() { viridis((v - v_range.start) / (v_range.end - v_range.start)) } else { MISSING }
+    };
+
+    const LEFT: i32 = 16 + 96;
+    let labels: Vec<&str> = spec.overlays.iter().map(|o| o.label.as_str()).collect();
+    let legend_h = if labels.is_empty() { 0 } else { row_legend_height(root, LEFT, &labels)? + 16 };
+    let (width, height) = root.dim_in_pixel();
+    let (upper, legend_area) = root.split_vertically(height.saturating_sub(legend_h));
+    let (plot_area, scale_area) = upper.split_horizontally(width.saturating_sub(SCALE_WIDTH));
+
+    let max_x = usize::try_from(plot_area.dim_in_pixel().0 / 70).unwrap_or(1);
+    let max_y = usize::try_from(plot_area.dim_in_pixel().1 / 30).unwrap_or(1);
+    let x_ticks = if spec.x.is_empty() { nice_ticks(&x_range, 10, false) } else { thin(&spec.x, max_x) };
+    let y_ticks = if spec.y.is_empty() { nice_ticks(&y_range, 10, false) } else { thin(&spec.y, max_y) };
+    let mut chart = ChartBuilder::on(&plot_area)
+        .caption(&spec.title, font(TITLE_SIZE))
+        .margin(16)
+        .x_label_area_size(64)
+        .y_label_area_size(96)
+        .build_cartesian_2d(ticked(&x_range, x_ticks), ticked(&y_range, y_ticks))
+        .map_err(draw_err)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(&spec.x_label)
+        .y_desc(&spec.y_label)
+        .axis_desc_style(font(AXIS_DESC_SIZE))
+        .label_style(font(TICK_SIZE))
+        .x_label_formatter(&|v| format_number(*v))
+        .y_label_formatter(&|v| format_number(*v))
+        .draw()
+        .map_err(draw_err)?;
+
+    for (j, row) in spec.values.iter().enumerate() {
+        for (i, &v) in row.iter().enumerate() {
+            let (x0, x1, y0, y1) = (xe[i], xe[i + 1], ye[j], ye[j + 1]);
+            let fill = color_of(v);
+            chart.draw_series(std::iter::once(Rectangle::new([(x0, y0), (x1, y1)], fill.filled()))).map_err(draw_err)?;
+            let text = format_number(v);
+            if text.is_empty() {
+                continue;
+            }
+            let (p0, p1) = (chart.backend_coord(&(x0, y0)), chart.backend_coord(&(x1, y1)));
+            let (w, h) = (f64::from((p1.0 - p0.0).abs()), f64::from((p1.1 - p0.1).abs()));
+            #[expect(clippy::cast_precision_loss, reason = "a short label's length")]
+            let chars = text.chars().count() as f64;
+            let size = (h * 0.45).min(w * 0.9 / (chars * 0.62)).min(LEGEND_SIZE);
+            if size < 8.0 {
+                continue;
+            }
+            let ink = text_color(fill);
+            let style = font(size).color(&ink).pos(Pos::new(HPos::Center, VPos::Center));
+            let centre = (x0 / 2.0 + x1 / 2.0, y0 / 2.0 + y1 / 2.0);
+            chart.draw_series(std::iter::once(Text::new(text, centre, style))).map_err(draw_err)?;
+        }
+    }
+
+    let mut entries = Vec::new();
+    for (n, o) in spec.overlays.iter().enumerate() {
+        let color = OVERLAY_COLORS[n % OVERLAY_COLORS.len()];
+        let style = color.stroke_width(3);
+        for w in o.points.windows(2) {
+            if let Some((a, b)) = clip(w[0], w[1], &x_range, &y_range) {
+                chart.draw_series(LineSeries::new([a, b], style)).map_err(draw_err)?;
+            }
+        }
+        entries.push((Sample::Solid(color, 3), o.label.clone()));
+    }
+
+    draw_scale(&scale_area, spec, &v_range)?;
+    row_legend(&legend_area, LEFT, &entries)
+}
+
+/// The colour scale: a bar from the smallest to the largest value.
+fn draw_scale<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    spec: &Heatmap,
+    v_range: &Range<f64>,
+) -> Result<(), PlotError> {
+    let mut bar = ChartBuilder::on(area)
+        .caption(&spec.value_label, font(LEGEND_SIZE))
+        .margin_top(40)
+        .margin_bottom(64 + 16)
+        .margin_left(10)
+        .margin_right(8)
+        .right_y_label_area_size(56)
+        .build_cartesian_2d(0.0..1.0, ticked(&v_range, nice_ticks(v_range, 8, false)))
+        .map_err(draw_err)?;
+    bar.configure_mesh()
+        .disable_mesh()
+        // Inward ticks: an outward tick before "3" would read as "-3".
+        .set_tick_mark_size(LabelAreaPosition::Right, -6)
+        .disable_x_axis()
+        .label_style(font(TICK_SIZE))
+        .y_label_formatter(&|v| format_number(*v))
+        .draw()
+        .map_err(draw_err)?;
+    const STEPS: u32 = 128;
+    let span = v_range.end - v_range.start;
+    bar.draw_series((0..STEPS).map(|s| {
+        let (t0, t1) = (f64::from(s) / f64::from(STEPS), f64::from(s + 1) / f64::from(STEPS));
+        let (v0, v1) = (v_range.start + t0 * span, v_range.start + t1 * span);
+        Rectangle::new([(0.0, v0), (1.0, v1)], viridis(t0 / 2.0 + t1 / 2.0).filled())
+    }))
+    .map_err(draw_err)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_reach_halfway_to_neighbours() {
+        assert_eq!(cell_edges(&[1.0, 2.0, 4.0]), vec![0.5, 1.5, 3.0, 5.0]);
+        assert_eq!(cell_edges(&[3.0]), vec![2.5, 3.5]);
+        assert!(cell_edges(&[]).is_empty());
+        let huge = cell_edges(&[-f64::MAX, f64::MAX]);
+        assert!(huge.iter().all(|e| !e.is_nan()));
+    }
+
+    #[test]
+    fn clipping() {
+        let (x, y) = (0.0..1.0, 0.0..1.0);
+        assert_eq!(clip((-1.0, 0.5), (2.0, 0.5), &x, &y), Some(((0.0, 0.5), (1.0, 0.5))));
+        assert_eq!(clip((2.0, 2.0), (3.0, 3.0), &x, &y), None);
+        assert_eq!(clip((0.2, 0.2), (0.4, 0.4), &x, &y), Some(((0.2, 0.2), (0.4, 0.4))));
+        assert_eq!(clip((f64::NAN, 0.0), (0.5, 0.5), &x, &y), None);
+    }
+
+    #[test]
+    fn scale_ends() {
+        assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
+        assert_eq!(viridis(1.0), RGBColor(253, 231, 37));
+        assert_eq!(viridis(f64::NAN), RGBColor(68, 1, 84));
+        assert_eq!(text_color(viridis(0.0)), WHITE);
+        assert_eq!(text_color(viridis(1.0)), BLACK);
+    }
+}
