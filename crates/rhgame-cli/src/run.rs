@@ -1,4 +1,5 @@
-//! `rhgame run`: one scenario, one rolling-horizon run, three result files.
+//! `rhgame run`: one scenario, one rolling-horizon run, its result files and
+//! plots.
 
 use std::path::PathBuf;
 
@@ -14,7 +15,8 @@ use crate::output::Output;
 pub struct RunArgs {
     /// The scenario file (TOML).
     scenario: PathBuf,
-    /// Directory for steps.csv, trajectory.csv and summary.json.
+    /// Directory for steps.csv, trajectory.csv, summary.json, states.svg and
+    /// edges.svg.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
     /// Print summary.json on stdout instead of the text summary.
@@ -23,6 +25,9 @@ pub struct RunArgs {
     /// Override the scenario's solver.
     #[arg(long, value_name = "brute|exact")]
     solver: Option<SolverKind>,
+    /// Also write the plots as states.png and edges.png.
+    #[arg(long)]
+    png: bool,
 }
 
 /// Runs the scenario and writes its results.
@@ -47,12 +52,22 @@ pub fn run(args: &RunArgs) -> Result<()> {
     out.add("steps.csv", steps);
     out.add("trajectory.csv", trajectory);
     out.add("summary.json", json.clone().into_bytes());
-    out.commit(&args.out)?;
+    let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
+    let states = rhgame_plot::states_chart(&run, &format!("{name}: agent states"));
+    let edges = rhgame_plot::edges_chart(&scenario, &run, &format!("{name}: edges of G^D_k"));
+    out.add("states.svg", states.svg()?.into_bytes());
+    out.add("edges.svg", edges.svg()?.into_bytes());
+    if args.png {
+        out.add("states.png", states.png()?);
+        out.add("edges.png", edges.png()?);
+    }
+    let written = out.commit(&args.out)?;
     if args.json {
         print!("{json}");
     } else {
         print!("{}", summary.human(&scenario));
-        println!("  wrote {}/{{steps.csv, trajectory.csv, summary.json}}", args.out.display());
+        let names: Vec<_> = written.iter().filter_map(|p| p.file_name()).map(|n| n.to_string_lossy()).collect();
+        println!("  wrote {}/{{{}}}", args.out.display(), names.join(", "));
     }
     Ok(())
 }

@@ -13,7 +13,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use crate::PlotError;
 use crate::style::{
     AXIS_DESC_SIZE, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,
-    nice_ticks, ticked, row_legend, row_legend_height, thin,
+    nice_ticks, row_legend, row_legend_height, ticked,
 };
 
 /// A heatmap: what [`crate::heatmap`] draws.
@@ -201,8 +201,11 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
 
     let max_x = usize::try_from(plot_area.dim_in_pixel().0 / 70).unwrap_or(1);
     let max_y = usize::try_from(plot_area.dim_in_pixel().1 / 30).unwrap_or(1);
-    let x_ticks = if spec.x.is_empty() { nice_ticks(&x_range, 10, false) } else { thin(&spec.x, max_x) };
-    let y_ticks = if spec.y.is_empty() { nice_ticks(&y_range, 10, false) } else { thin(&spec.y, max_y) };
+    // Label every cell centre when they fit, else round values.
+    let ticks = |centres: &[f64], range: &Range<f64>, max: usize| {
+        if !centres.is_empty() && centres.len() <= max { centres.to_vec() } else { nice_ticks(range, max, false) }
+    };
+    let (x_ticks, y_ticks) = (ticks(&spec.x, &x_range, max_x), ticks(&spec.y, &y_range, max_y));
     let mut chart = ChartBuilder::on(&plot_area)
         .caption(&spec.title, font(TITLE_SIZE))
         .margin(16)
@@ -258,40 +261,48 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
         entries.push((Sample::Solid(color, 3), o.label.clone()));
     }
 
-    draw_scale(&scale_area, spec, &v_range)?;
+    let (_, rows) = chart.plotting_area().get_pixel_range();
+    draw_scale(&scale_area, spec, &v_range, rows)?;
     row_legend(&legend_area, LEFT, &entries)
 }
 
-/// The colour scale: a bar from the smallest to the largest value.
+/// The colour scale: a bar from the smallest to the largest value as high
+/// as the plot (`rows`, its pixel rows), its caption above and tick values
+/// beside it. Drawn by hand rather than as a plotters axis, whose tick
+/// marks before "3" read as "-3".
 fn draw_scale<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &Heatmap,
     v_range: &Range<f64>,
+    rows: Range<i32>,
 ) -> Result<(), PlotError> {
-    let mut bar = ChartBuilder::on(area)
-        .caption(&spec.value_label, font(LEGEND_SIZE))
-        .margin_top(40)
-        .margin_bottom(64 + 16)
-        .margin_left(10)
-        .margin_right(8)
-        .right_y_label_area_size(56)
-        .build_cartesian_2d(0.0..1.0, ticked(&v_range, nice_ticks(v_range, 8, false)))
-        .map_err(draw_err)?;
-    bar.configure_mesh()
-        .disable_mesh()
-        // Inward ticks: an outward tick before "3" would read as "-3".
-        .set_tick_mark_size(LabelAreaPosition::Right, -6)
-        .disable_x_axis()
-        .label_style(font(TICK_SIZE))
-        .y_label_formatter(&|v| format_number(*v))
-        .draw()
-        .map_err(draw_err)?;
+    // The bar fills x in [0, BAR] of the column; labels follow it.
+    const BAR: f64 = 0.3;
     const STEPS: u32 = 128;
+    let height = i32::try_from(area.dim_in_pixel().1).unwrap_or(i32::MAX);
+    let caption = font(LEGEND_SIZE).pos(Pos::new(HPos::Left, VPos::Bottom));
+    area.draw(&Text::new(spec.value_label.clone(), (10, rows.start - 8), caption)).map_err(draw_err)?;
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(rows.start.max(0))
+        .margin_bottom((height - rows.end).max(0))
+        .margin_left(10)
+        .margin_right(4)
+        .build_cartesian_2d(0.0..1.0, v_range.clone())
+        .map_err(draw_err)?;
     let span = v_range.end - v_range.start;
     bar.draw_series((0..STEPS).map(|s| {
         let (t0, t1) = (f64::from(s) / f64::from(STEPS), f64::from(s + 1) / f64::from(STEPS));
         let (v0, v1) = (v_range.start + t0 * span, v_range.start + t1 * span);
-        Rectangle::new([(0.0, v0), (1.0, v1)], viridis(t0 / 2.0 + t1 / 2.0).filled())
+        Rectangle::new([(0.0, v0), (BAR, v1)], viridis(t0 / 2.0 + t1 / 2.0).filled())
+    }))
+    .map_err(draw_err)?;
+    bar.draw_series(std::iter::once(Rectangle::new([(0.0, v_range.start), (BAR, v_range.end)], BLACK.stroke_width(1))))
+        .map_err(draw_err)?;
+    let style = font(TICK_SIZE).pos(Pos::new(HPos::Left, VPos::Center));
+    bar.draw_series(nice_ticks(v_range, 8, false).into_iter().map(|v| {
+        EmptyElement::at((BAR, v))
+            + PathElement::new([(-6, 0), (0, 0)], BLACK.stroke_width(1))
+            + Text::new(format_number(v), (8, 0), style.clone())
     }))
     .map_err(draw_err)?;
     Ok(())

@@ -1,0 +1,411 @@
+//! The charts end to end: real text in the SVG, one line per agent, the
+//! paper's edge legend drawn exactly where the run says, PNGs that decode
+//! and show something, and no panic on degenerate input.
+
+use std::collections::BTreeSet;
+
+use rhgame::rolling::{self, Run};
+use rhgame::{EdgeSet, Scenario};
+use rhgame_plot::{Chart, Heatmap, LineChart, Marker, Overlay, PlotError, Series, edges_chart, heatmap, line_chart};
+
+/// A scenario on the path of `n` agents with initial states `x` and the
+/// given `[attacker]` / `[defender]` energies (kappa, rho, beta[, beta_strong]).
+fn scenario(n: usize, x: &str, attacker: [f64; 4], defender: [f64; 3], steps: usize) -> Scenario {
+    let [ka, ra, ba, bs] = attacker;
+    let [kd, rd, bd] = defender;
+    let text = format!(
+        "[graph]\nn = {n}\nkind = \"path\"\nweight = 0.2\n[initial]\nx = {x}\n\
+         [attacker]\nkappa = {ka}\nrho = {ra}\nbeta = {ba}\nbeta_strong = {bs}\n\
+         [defender]\nkappa = {kd}\nrho = {rd}\nbeta = {bd}\n\
+         [game]\na = 1.0\nb = 0.0\nhorizon = 2\nsteps = {steps}\n"
+    );
+    Scenario::from_toml_str(&text, "test.toml").unwrap()
+}
+
+fn simulate(s: &Scenario) -> Run {
+    rolling::simulate(s, s.solver.build().as_ref(), &mut []).unwrap()
+}
+
+fn example(name: &str) -> Scenario {
+    Scenario::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name)).unwrap()
+}
+
+/// An attacker that can afford one normal attack per step against a
+/// defender with no energy: edges normally attacked and never recovered.
+fn unrecovered() -> Scenario {
+    scenario(3, "[1.0, 0.0, -1.0]", [1.0, 1.0, 1.0, 10.0], [0.0, 0.0, 1.0], 6)
+}
+
+/// An attacker with no energy: nothing is ever attacked.
+fn peaceful() -> Scenario {
+    scenario(3, "[1.0, 0.0, -1.0]", [0.0, 0.0, 1.0, 2.0], [1.0, 1.0, 1.0], 6)
+}
+
+/// The texts of the SVG's `<text>` elements with their `y` and anchor.
+fn texts(svg: &str) -> Vec<(i32, String, String)> {
+    svg.split("<text ")
+        .skip(1)
+        .map(|t| {
+            let (attrs, rest) = t.split_once('>').unwrap();
+            let body = rest.split_once("</text>").unwrap().0.trim().to_string();
+            (attr(attrs, "y").parse().unwrap(), attr(attrs, "text-anchor"), body)
+        })
+        .collect()
+}
+
+fn attr(attrs: &str, name: &str) -> String {
+    let start = attrs.find(&format!(" {name}=\"")).map(|i| i + name.len() + 3).or_else(|| {
+        attrs.starts_with(&format!("{name}=\"")).then_some(name.len() + 2)
+    });
+    let start = start.unwrap_or_else(|| panic!("no {name} in {attrs}"));
+    attrs[start..].split('"').next().unwrap().to_string()
+}
+
+/// Every `<polyline>`: (stroke colour, stroke width, points).
+fn polylines(svg: &str) -> Vec<(String, String, Vec<(i32, i32)>)> {
+    svg.split("<polyline ")
+        .skip(1)
+        .map(|p| {
+            let attrs = p.split_once("/>").unwrap().0;
+            let points = attr(attrs, "points")
+                .split_whitespace()
+                .map(|xy| {
+                    let (x, y) = xy.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect();
+            (attr(attrs, "stroke"), attr(attrs, "stroke-width"), points)
+        })
+        .collect()
+}
+
+#[test]
+fn states_svg_has_real_text_and_one_line_per_agent() {
+    let s = example("path4.toml");
+    let run = simulate(&s);
+    let svg = rhgame_plot::states_chart(&run, "Path of four").svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in ["Path of four", "k", "x_i[k]", "agent 1", "agent 2", "agent 3", "agent 4"] {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    assert!(!bodies.iter().any(|b| b == "agent 5"));
+    let k_points = run.trajectory.len();
+    let lines: Vec<_> = polylines(&svg).into_iter().filter(|p| p.2.len() == k_points).collect();
+    assert_eq!(lines.len(), 4, "one polyline of K+1 points per agent");
+    let colours: BTreeSet<&String> = lines.iter().map(|l| &l.0).collect();
+    assert_eq!(colours.len(), 4, "agents have distinct colours");
+}
+
+#[test]
+fn svg_escapes_text() {
+    let s = unrecovered();
+    let svg = rhgame_plot::states_chart(&simulate(&s), "a < b & c").svg().unwrap();
+    assert!(svg.contains("a &lt; b &amp; c"), "{}", &svg[..400]);
+}
+
+/// For each edge row of an edge chart: (has red dashes, has black dashes,
+/// has solid black), read off the SVG by the rows' label positions.
+fn row_styles(scenario: &Scenario, svg: &str) -> Vec<(bool, bool, bool)> {
+    let rows: Vec<i32> = scenario
+        .model
+        .graph
+        .edges()
+        .iter()
+        .map(|&(i, j)| {
+            let label = format!("{}-{}", i + 1, j + 1);
+            texts(svg).into_iter().find(|t| t.1 == "end" && t.2 == label).unwrap_or_else(|| panic!("row {label}")).0
+        })
+        .collect();
+    let lines = polylines(svg);
+    rows.iter()
+        .map(|&y| {
+            let on_row: Vec<_> =
+                lines.iter().filter(|l| l.1 == "3" && l.2.len() >= 2 && l.2.iter().all(|p| p.1 == y)).collect();
+            let length = |l: &&(String, String, Vec<(i32, i32)>)| l.2.last().unwrap().0 - l.2[0].0;
+            let red = on_row.iter().any(|l| l.0 == "#FF0000");
+            let dashed_black = on_row.iter().any(|l| l.0 == "#000000" && length(l) <= 11);
+            let solid_black = on_row.iter().any(|l| l.0 == "#000000" && length(l) > 11);
+            (red, dashed_black, solid_black)
+        })
+        .collect()
+}
+
+/// What the run says each edge was at some step: (normal and not
+/// recovered, recovered, not attacked).
+fn expected_styles(scenario: &Scenario, run: &Run) -> Vec<(bool, bool, bool)> {
+    (0..scenario.model.graph.m())
+        .map(|e| {
+            let has = |f: &dyn Fn(EdgeSet, EdgeSet, EdgeSet) -> EdgeSet| {
+                run.steps.iter().any(|s| f(s.actions.strong, s.actions.normal, s.actions.recovered) >> e & 1 == 1)
+            };
+            (has(&|_, n, d| n & !d), has(&|_, n, d| n & d), has(&|s, n, _| !(s | n)))
+        })
+        .collect()
+}
+
+#[test]
+fn edge_rows_follow_the_paper_legend() {
+    let mut seen = Vec::new();
+    for s in [unrecovered(), peaceful(), example("path4.toml"), example("path4-a01.toml"), example("gap.toml")] {
+        let run = simulate(&s);
+        let svg = edges_chart(&s, &run, "edges").svg().unwrap();
+        let expected = expected_styles(&s, &run);
+        assert_eq!(row_styles(&s, &svg), expected);
+        seen.extend(expected);
+    }
+    // Not vacuous: every style is both present and absent on some row.
+    for style in 0..3 {
+        let flag = |r: &(bool, bool, bool)| [r.0, r.1, r.2][style];
+        assert!(seen.iter().any(flag) && !seen.iter().all(flag), "style {style}");
+    }
+}
+
+#[test]
+fn red_dashes_exactly_when_an_edge_stays_normally_attacked() {
+    let red = |s: &Scenario| {
+        let run = simulate(s);
+        let svg = edges_chart(s, &run, "edges").svg().unwrap();
+        row_styles(s, &svg).iter().any(|r| r.0)
+    };
+    assert!(red(&unrecovered()));
+    assert!(!red(&peaceful()));
+    // The legend explains all four, the red sample included, either way.
+    let s = peaceful();
+    let svg = edges_chart(&s, &simulate(&s), "no attacks").svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in
+        ["no attacks", "k", "1-2", "2-3", "strongly attacked (no line)", "normally attacked, not recovered", "recovered", "not attacked"]
+    {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    assert!(polylines(&svg).iter().any(|l| l.0 == "#FF0000"), "legend sample");
+}
+
+/// Decodes a PNG: its size and how many colours it uses.
+fn decode(png: &[u8]) -> ((u32, u32), usize, image::RgbImage) {
+    assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "PNG signature");
+    let img = image::load_from_memory_with_format(png, image::ImageFormat::Png).unwrap().to_rgb8();
+    let colours: BTreeSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+    (img.dimensions(), colours.len(), img)
+}
+
+#[test]
+fn pngs_decode_and_show_text_and_lines() {
+    let s = example("path4.toml");
+    let run = simulate(&s);
+    for chart in [rhgame_plot::states_chart(&run, "states"), edges_chart(&s, &run, "edges")] {
+        let ((w, h), colours, img) = decode(&chart.png().unwrap());
+        assert_eq!((w, h), chart.size());
+        assert!(colours > 20, "antialiased text and lines use many colours, found {colours}");
+        // The title is drawn: dark pixels in the top band.
+        let dark_in_title =
+            (0..w).flat_map(|x| (0..45).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0[0] < 100).count();
+        assert!(dark_in_title > 50, "title text rendered ({dark_in_title} dark pixels)");
+    }
+    // Colour of the first agent's line appears.
+    let ((_, _), _, img) = decode(&rhgame_plot::states_chart(&run, "states").png().unwrap());
+    assert!(img.pixels().any(|p| p.0 == [31, 119, 180]));
+}
+
+#[test]
+fn sizes_are_checked() {
+    let s = unrecovered();
+    let chart = rhgame_plot::states_chart(&simulate(&s), "t");
+    assert_eq!(chart.size(), (1000, 600));
+    for (w, h) in [(0, 0), (10, 600), (1000, 100_000)] {
+        assert!(matches!(chart.clone().with_size(w, h).png(), Err(PlotError::Size { .. })));
+        assert!(matches!(chart.clone().with_size(w, h).svg(), Err(PlotError::Size { .. })));
+    }
+    let ((w, h), _, _) = decode(&chart.with_size(640, 480).png().unwrap());
+    assert_eq!((w, h), (640, 480));
+}
+
+/// Renders both ways and checks the output is whole. With
+/// `RHGAME_PLOT_DUMP=DIR` set, also writes the PNG there to look at.
+fn renders(chart: &Chart) {
+    let svg = chart.svg().unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    let png = chart.png().unwrap();
+    decode(&png);
+    if let Some(dir) = std::env::var_os("RHGAME_PLOT_DUMP") {
+        static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::path::PathBuf::from(dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(format!("{}-{n:02}.png", std::thread::current().name().unwrap_or("chart"))), png)
+            .unwrap();
+    }
+}
+
+#[test]
+fn degenerate_runs_do_not_panic() {
+    // One step; constant states.
+    let s = scenario(2, "[0.5, 0.5]", [1.0, 1.0, 1.0, 2.0], [0.0, 0.0, 1.0], 1);
+    let run = simulate(&s);
+    assert_eq!(run.steps.len(), 1);
+    renders(&rhgame_plot::states_chart(&run, "one step"));
+    renders(&edges_chart(&s, &run, "one step"));
+
+    let base = simulate(&unrecovered());
+    let with = |f: &dyn Fn(&mut Run)| {
+        let mut r = base.clone();
+        f(&mut r);
+        r
+    };
+    let odd_runs = [
+        with(&|r| r.trajectory.iter_mut().flatten().for_each(|x| *x = f64::NAN)),
+        with(&|r| r.trajectory[2][1] = f64::NAN),
+        with(&|r| r.trajectory.iter_mut().enumerate().for_each(|(k, x)| x[0] = if k % 2 == 0 { 1e300 } else { -1e300 })),
+        with(&|r| r.trajectory.iter_mut().for_each(|x| x.fill(f64::MAX))),
+        with(&|r| r.trajectory[0] = vec![f64::INFINITY, f64::NEG_INFINITY, 0.0]),
+        with(&|r| r.trajectory[3].truncate(1)),
+        with(&|r| r.trajectory.truncate(1)),
+        with(&|r| {
+            r.trajectory.clear();
+            r.steps.clear();
+        }),
+        with(&|r| r.trajectory.iter_mut().for_each(Vec::clear)),
+        with(&|r| r.steps[0].k = 1_000_000),
+        with(&|r| r.steps[1].actions.strong = u64::MAX),
+    ];
+    let s = unrecovered();
+    for run in &odd_runs {
+        renders(&rhgame_plot::states_chart(run, ""));
+        renders(&edges_chart(&s, run, ""));
+    }
+    // A run of another scenario (more edges than the graph has).
+    renders(&edges_chart(&scenario(2, "[1.0, 0.0]", [1.0, 1.0, 1.0, 2.0], [0.0, 0.0, 1.0], 3), &base, "mismatch"));
+}
+
+#[test]
+fn a_graph_without_edges_still_plots() {
+    // Scenario files need two agents; the library's types allow one.
+    let mut s = unrecovered();
+    let run = simulate(&s);
+    s.model.graph = rhgame::Graph::new(1, &[], &[]).unwrap();
+    assert_eq!(s.model.graph.m(), 0);
+    renders(&edges_chart(&s, &run, "alone"));
+}
+
+#[test]
+fn many_edges_make_a_taller_edge_chart() {
+    let text = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml"))
+        .unwrap()
+        .replace("n = 4\nkind = \"path\"\nweight = 0.2", "n = 9\nkind = \"complete\"\nweight = 0.01")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1, 2, 3, 4, 5, 6, 7, 8, 9]")
+        .replace("steps = 20", "steps = 2")
+        .replace("horizon = 2", "horizon = 1");
+    let s = Scenario::from_toml_str(&text, "big.toml").unwrap();
+    let run = simulate(&s);
+    let chart = edges_chart(&s, &run, "36 edges");
+    assert!(chart.size().1 > 600);
+    let svg = chart.svg().unwrap();
+    assert!(svg.contains("8-9"));
+    renders(&chart);
+}
+
+fn sample_line_chart() -> LineChart {
+    LineChart {
+        title: "utility against a".into(),
+        x_label: "a".into(),
+        y_label: "sum r_k".into(),
+        series: vec![
+            Series::new("h = 1", vec![(0.0, 0.0), (0.5, 1.0), (1.0, 1.5)]),
+            Series::new("h = 2", vec![(0.0, 0.0), (0.5, 2.0), (1.0, 2.5)]).dashed(),
+        ],
+        markers: vec![Marker::new(0.3, "critical a")],
+        integer_x: false,
+    }
+}
+
+#[test]
+fn line_chart_shows_series_markers_and_labels() {
+    let svg = line_chart(&sample_line_chart()).svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in ["utility against a", "a", "sum r_k", "h = 1", "h = 2", "critical a", "0.5"] {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    assert_eq!(polylines(&svg).iter().filter(|p| p.2.len() == 3).count(), 1, "the solid series");
+    renders(&line_chart(&sample_line_chart()));
+}
+
+#[test]
+fn line_chart_degenerate_inputs() {
+    let nan = f64::NAN;
+    let cases = [
+        LineChart::default(),
+        LineChart { series: vec![Series::new("", vec![])], ..LineChart::default() },
+        LineChart { series: vec![Series::new("dot", vec![(1.0, 1.0)])], ..LineChart::default() },
+        LineChart { series: vec![Series::new("flat", vec![(0.0, 3.0), (1.0, 3.0)])], ..LineChart::default() },
+        LineChart { series: vec![Series::new("nan", vec![(nan, nan), (1.0, nan), (2.0, 1.0), (nan, 2.0)])], ..LineChart::default() },
+        LineChart {
+            series: vec![Series::new("huge", vec![(-f64::MAX, f64::MAX), (f64::MAX, -f64::MAX)]).dashed()],
+            markers: vec![Marker::new(nan, "nowhere"), Marker::new(1e300, "far")],
+            ..LineChart::default()
+        },
+        LineChart {
+            series: (0..40).map(|i| Series::new(format!("s{i}"), vec![(0.0, f64::from(i)), (1.0, 0.0)])).collect(),
+            integer_x: true,
+            ..LineChart::default()
+        },
+    ];
+    for c in &cases {
+        renders(&line_chart(c));
+    }
+}
+
+fn sample_heatmap() -> Heatmap {
+    Heatmap {
+        title: "clusters".into(),
+        x_label: "rho_A".into(),
+        y_label: "beta_strong".into(),
+        x: vec![1.0, 2.0, 3.0],
+        y: vec![0.5, 1.0],
+        values: vec![vec![2.0, 3.0, 4.0], vec![1.0, f64::NAN, 2.5]],
+        value_label: "groups".into(),
+        overlays: vec![Overlay::new("rho_A/beta_strong = |E|", vec![(0.0, 0.0), (10.0, 5.0)])],
+    }
+}
+
+#[test]
+fn heatmap_writes_values_axes_and_overlay_legend() {
+    let svg = heatmap(&sample_heatmap()).svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in ["clusters", "rho_A", "beta_strong", "groups", "rho_A/beta_strong = |E|", "2", "3", "4", "1", "2.5"] {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    // Five finite cells are written; the NaN cell stays blank.
+    assert!(!bodies.iter().any(|b| b.eq_ignore_ascii_case("nan")));
+    renders(&heatmap(&sample_heatmap()));
+}
+
+#[test]
+fn heatmap_rejects_inconsistent_data_and_survives_odd_data() {
+    let bad = [
+        Heatmap { values: vec![vec![1.0]], ..sample_heatmap() },
+        Heatmap { x: vec![1.0, 1.0, 2.0], ..sample_heatmap() },
+        Heatmap { y: vec![f64::NAN, 1.0], ..sample_heatmap() },
+        Heatmap { values: vec![vec![1.0, 2.0, 3.0], vec![1.0]], ..sample_heatmap() },
+    ];
+    for h in &bad {
+        assert!(matches!(heatmap(h).svg(), Err(PlotError::Data(_))), "{h:?}");
+        assert!(matches!(heatmap(h).png(), Err(PlotError::Data(_))));
+    }
+    let odd = [
+        Heatmap::default(),
+        Heatmap { x: vec![5.0], y: vec![1e300], values: vec![vec![7.0]], ..Heatmap::default() },
+        Heatmap { values: vec![vec![1.0; 3]; 2], ..sample_heatmap() },
+        Heatmap { values: vec![vec![f64::NAN; 3]; 2], ..sample_heatmap() },
+        Heatmap { values: vec![vec![f64::MAX, -f64::MAX, 0.0], vec![1e-300, 1e300, f64::INFINITY]], ..sample_heatmap() },
+        Heatmap { overlays: vec![Overlay::new("far", vec![(1e300, 1e300), (f64::NAN, 0.0), (-1e300, 5.0)])], ..sample_heatmap() },
+        Heatmap {
+            x: (0..200).map(f64::from).collect(),
+            y: (0..100).map(f64::from).collect(),
+            values: vec![(0..200).map(f64::from).collect(); 100],
+            ..Heatmap::default()
+        },
+    ];
+    for h in &odd {
+        renders(&heatmap(h));
+    }
+}
