@@ -189,3 +189,31 @@ fn paper_assumption_violations_warn_but_run() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("warning"));
     assert!(out.join("steps.csv").exists());
 }
+
+#[test]
+fn run_writes_svg_plots_and_pngs_on_request() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (svg_only, with_png) = (out_dir(&tmp, "svg"), out_dir(&tmp, "png"));
+    let o = rhgame(&["run", &example("path4.toml"), "--out", svg_only.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["states.svg", "edges.svg"] {
+        let svg = std::fs::read_to_string(svg_only.join(f)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("path4"), "{f}");
+    }
+    assert!(!svg_only.join("states.png").exists() && !svg_only.join("edges.png").exists());
+
+    let o = rhgame(&["run", &example("path4.toml"), "--out", with_png.to_str().unwrap(), "--png"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for (f, png) in [("states.svg", false), ("edges.svg", false), ("states.png", true), ("edges.png", true)] {
+        let bytes = std::fs::read(with_png.join(f)).unwrap();
+        assert!(bytes.len() > 1000, "{f}");
+        assert_eq!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), png, "{f}");
+    }
+    assert_eq!(
+        std::fs::read(svg_only.join("edges.svg")).unwrap(),
+        std::fs::read(with_png.join("edges.svg")).unwrap(),
+        "plots are deterministic"
+    );
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    assert!(stdout.contains("states.png, edges.png"), "{stdout}");
+}

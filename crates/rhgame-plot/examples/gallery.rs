@@ -25,11 +25,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         series: (1..=3)
             .map(|h| {
                 let h = f64::from(h);
-                Series::new(format!("path, h = {h}"), (0..=20).map(|i| f64::from(i) / 20.0).map(|a| (a, utility(a, h))).collect())
+                Series::new(
+                    format!("path, h = {h}"),
+                    (0..=20).map(|i| f64::from(i) / 20.0).map(|a| (a, utility(a, h))).collect(),
+                )
             })
             .chain(std::iter::once(
-                Series::new("complete, h = 2", (0..=20).map(|i| f64::from(i) / 20.0).map(|a| (a, 0.6 * utility(a, 2.0))).collect())
-                    .dashed(),
+                Series::new(
+                    "complete, h = 2",
+                    (0..=20).map(|i| f64::from(i) / 20.0).map(|a| (a, 0.6 * utility(a, 2.0))).collect(),
+                )
+                .dashed(),
             ))
             .collect(),
         markers: vec![Marker::new(0.35, "critical a")],

@@ -12,8 +12,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::PlotError;
 use crate::style::{
-    AXIS_DESC_SIZE, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,
-    nice_ticks, row_legend, row_legend_height, ticked,
+    AXIS_DESC_SIZE, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number, nice_ticks,
+    row_legend, row_legend_height, ticked,
 };
 
 /// A heatmap: what [`crate::heatmap`] draws.
@@ -66,7 +66,7 @@ const OVERLAY_COLORS: [RGBColor; 4] =
 
 /// The viridis colour scale at t in [0, 1] (matplotlib's, at 9 anchors,
 /// linearly interpolated).
-fn viridis(t: f64) -> RGBColor {
+fn viridis(level: f64) -> RGBColor {
     const ANCHORS: [(u8, u8, u8); 9] = [
         (68, 1, 84),
         (71, 44, 122),
@@ -78,14 +78,14 @@ fn viridis(t: f64) -> RGBColor {
         (170, 220, 50),
         (253, 231, 37),
     ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * 8.0;
-    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "t is in [0, 8]")]
-    let i = (t.floor() as usize).min(7);
-    let f = t - t.floor().min(7.0);
-    let (a, b) = (ANCHORS[i], ANCHORS[i + 1]);
+    let pos = if level.is_finite() { level.clamp(0.0, 1.0) } else { 0.0 } * 8.0;
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "pos is in [0, 8]")]
+    let index = (pos.floor() as usize).min(7);
+    let frac = pos - pos.floor().min(7.0);
+    let (lo, hi) = (ANCHORS[index], ANCHORS[index + 1]);
     #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "between two u8 values")]
-    let mix = |p: u8, q: u8| (f64::from(p) + (f64::from(q) - f64::from(p)) * f).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    let mix = |p: u8, q: u8| (f64::from(p) + (f64::from(q) - f64::from(p)) * frac).round() as u8;
+    RGBColor(mix(lo.0, hi.0), mix(lo.1, hi.1), mix(lo.2, hi.2))
 }
 
 /// Black or white, whichever reads better on `c`.
@@ -119,10 +119,9 @@ fn check_axis(name: &str, values: &[f64]) -> Result<(), PlotError> {
     if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
         return Err(PlotError::Data(format!("heatmap {name} value {bad} is not finite")));
     }
-    if let Some(w) = values.windows(2).find(|w| w[0] >= w[1]) {
+    if let Some([before, after]) = values.windows(2).find(|w| w[0] >= w[1]) {
         return Err(PlotError::Data(format!(
-            "heatmap {name} values must be strictly increasing, but {} is followed by {}",
-            w[0], w[1]
+            "heatmap {name} values must be strictly increasing, but {before} is followed by {after}"
         )));
     }
     Ok(())
@@ -139,11 +138,7 @@ fn check(spec: &Heatmap) -> Result<(), PlotError> {
         )));
     }
     if let Some((j, row)) = spec.values.iter().enumerate().find(|(_, r)| r.len() != spec.x.len()) {
-        return Err(PlotError::Data(format!(
-            "heatmap row {j} has {} values for {} x values",
-            row.len(),
-            spec.x.len()
-        )));
+        return Err(PlotError::Data(format!("heatmap row {j} has {} values for {} x values", row.len(), spec.x.len())));
     }
     Ok(())
 }
@@ -157,6 +152,7 @@ fn grid_range(edges: &[f64]) -> Range<f64> {
 }
 
 /// Clips segment `a`-`b` to the rectangle `x` by `y` (Liang-Barsky).
+#[expect(clippy::many_single_char_names, reason = "the algorithm's own notation")]
 fn clip(a: (f64, f64), b: (f64, f64), x: &Range<f64>, y: &Range<f64>) -> Option<((f64, f64), (f64, f64))> {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     if !(dx.is_finite() && dy.is_finite()) {
@@ -177,11 +173,14 @@ fn clip(a: (f64, f64), b: (f64, f64), x: &Range<f64>, y: &Range<f64>) -> Option<
             }
         }
     }
-    (t0 <= t1).then(|| ((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+    (t0 <= t1).then_some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
 }
 
 /// Width of the colour-scale column, in pixels.
 const SCALE_WIDTH: u32 = 150;
+
+/// Pixels left of the plot: the margin and the y label area.
+const LEFT: i32 = 16 + 96;
 
 pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Heatmap) -> Result<(), PlotError> {
     check(spec)?;
@@ -192,7 +191,6 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
         if v.is_finite() { viridis((v - v_range.start) / (v_range.end - v_range.start)) } else { MISSING }
     };
 
-    const LEFT: i32 = 16 + 96;
     let labels: Vec<&str> = spec.overlays.iter().map(|o| o.label.as_str()).collect();
     let legend_h = if labels.is_empty() { 0 } else { row_legend_height(root, LEFT, &labels)? + 16 };
     let (width, height) = root.dim_in_pixel();
@@ -229,7 +227,9 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
         for (i, &v) in row.iter().enumerate() {
             let (x0, x1, y0, y1) = (xe[i], xe[i + 1], ye[j], ye[j + 1]);
             let fill = color_of(v);
-            chart.draw_series(std::iter::once(Rectangle::new([(x0, y0), (x1, y1)], fill.filled()))).map_err(draw_err)?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new([(x0, y0), (x1, y1)], fill.filled())))
+                .map_err(draw_err)?;
             let text = format_number(v);
             if text.is_empty() {
                 continue;
@@ -237,8 +237,8 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
             let (p0, p1) = (chart.backend_coord(&(x0, y0)), chart.backend_coord(&(x1, y1)));
             let (w, h) = (f64::from((p1.0 - p0.0).abs()), f64::from((p1.1 - p0.1).abs()));
             #[expect(clippy::cast_precision_loss, reason = "a short label's length")]
-            let chars = text.chars().count() as f64;
-            let size = (h * 0.45).min(w * 0.9 / (chars * 0.62)).min(LEGEND_SIZE);
+            let letters = text.chars().count() as f64;
+            let size = (h * 0.45).min(w * 0.9 / (letters * 0.62)).min(LEGEND_SIZE);
             if size < 8.0 {
                 continue;
             }

@@ -175,8 +175,7 @@ impl Chart {
         let (w, h) = (self.width as usize, self.height as usize);
         let mut pixels = vec![0_u8; w * h * 3];
         {
-            let root =
-                BitMapBackend::with_buffer(&mut pixels, (self.width, self.height)).into_drawing_area();
+            let root = BitMapBackend::with_buffer(&mut pixels, (self.width, self.height)).into_drawing_area();
             self.draw(&root)?;
             root.present().map_err(style::draw_err)?;
         }

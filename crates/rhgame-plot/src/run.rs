@@ -10,8 +10,8 @@ use rhgame::rolling::Run;
 
 use crate::line::{LineChart, Series};
 use crate::style::{
-    AXIS_DESC_SIZE, DASH, GAP, Sample, TICK_SIZE, TITLE_SIZE, draw_err, font, nice_ticks, ticked,
-    row_legend, row_legend_height, thin,
+    AXIS_DESC_SIZE, DASH, GAP, Sample, TICK_SIZE, TITLE_SIZE, draw_err, font, nice_ticks, row_legend,
+    row_legend_height, thin, ticked,
 };
 use crate::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, PlotError, line_chart};
 
@@ -166,10 +166,7 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
         .margin_bottom(0)
         .x_label_area_size(64)
         .y_label_area_size(LEFT - 16)
-        .build_cartesian_2d(
-            ticked(&x_range, nice_ticks(&x_range, 22, true)),
-            ticked(&y_range, thin(&rows, max_rows)),
-        )
+        .build_cartesian_2d(ticked(&x_range, nice_ticks(&x_range, 22, true)), ticked(&y_range, thin(&rows, max_rows)))
         .map_err(draw_err)?;
 
     // Alternate shaded bands keep the rows apart.

@@ -65,7 +65,8 @@ pub(crate) fn format_number(v: f64) -> String {
         };
     }
     // Enough decimals for 4 significant digits of this magnitude.
-    let decimals = if a == 0.0 { 0 } else { usize::try_from((3.0 - a.log10().floor()).max(0.0) as i64).unwrap_or(0) };
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "in 0..=7 for a in [1e-4, 1e6)")]
+    let decimals = if a == 0.0 { 0 } else { (3.0 - a.log10().floor()).clamp(0.0, 8.0) as usize };
     let s = trim_zeros(&format!("{v:.decimals$}")).to_string();
     if s == "-0" { "0".to_string() } else { s }
 }
@@ -208,9 +209,9 @@ pub(crate) fn legend_entry<DB: DrawingBackend>(
     let ends = vec![(x, y), (x + SAMPLE_WIDTH, y)];
     match sample {
         Sample::Solid(c, w) => area.draw(&PathElement::new(ends, c.stroke_width(w))).map_err(draw_err)?,
-        Sample::Dashed(c, w) => area
-            .draw(&DashedPathElement::new(ends.into_iter(), DASH, GAP, c.stroke_width(w)))
-            .map_err(draw_err)?,
+        Sample::Dashed(c, w) => {
+            area.draw(&DashedPathElement::new(ends, DASH, GAP, c.stroke_width(w))).map_err(draw_err)?;
+        }
         Sample::Empty => {}
     }
     let style = font(size).pos(Pos::new(HPos::Left, VPos::Center));
@@ -229,8 +230,7 @@ pub(crate) fn column_legend<DB: DrawingBackend>(
     let height = i32::try_from(area.dim_in_pixel().1).unwrap_or(i32::MAX);
     let count = i32::try_from(entries.len()).unwrap_or(i32::MAX);
     let pitch = ((height - top - 10) / count).clamp(1, 28);
-    #[expect(clippy::cast_precision_loss, reason = "a font size in pixels")]
-    let size = (pitch as f64 * 0.75).min(LEGEND_SIZE);
+    let size = (f64::from(pitch) * 0.75).min(LEGEND_SIZE);
     for (i, (sample, label)) in entries.iter().enumerate() {
         let i = i32::try_from(i).unwrap_or(i32::MAX);
         legend_entry(area, (10, top + pitch / 2 + i * pitch), *sample, label, size)?;
@@ -304,8 +304,7 @@ mod tests {
 
     #[test]
     fn ranges_are_never_empty_or_infinite() {
-        for vals in [vec![], vec![f64::NAN], vec![3.0], vec![1e300, -1e300], vec![f64::MAX, f64::MIN], vec![0.0, 1.0]]
-        {
+        for vals in [vec![], vec![f64::NAN], vec![3.0], vec![1e300, -1e300], vec![f64::MAX, f64::MIN], vec![0.0, 1.0]] {
             let r = axis_range(vals, 0.05);
             assert!(r.start.is_finite() && r.end.is_finite() && r.start < r.end, "{r:?}");
             assert!((r.end - r.start).is_finite());

@@ -54,15 +54,23 @@ fn texts(svg: &str) -> Vec<(i32, String, String)> {
 }
 
 fn attr(attrs: &str, name: &str) -> String {
-    let start = attrs.find(&format!(" {name}=\"")).map(|i| i + name.len() + 3).or_else(|| {
-        attrs.starts_with(&format!("{name}=\"")).then_some(name.len() + 2)
-    });
+    let start = attrs
+        .find(&format!(" {name}=\""))
+        .map(|i| i + name.len() + 3)
+        .or_else(|| attrs.starts_with(&format!("{name}=\"")).then_some(name.len() + 2));
     let start = start.unwrap_or_else(|| panic!("no {name} in {attrs}"));
     attrs[start..].split('"').next().unwrap().to_string()
 }
 
-/// Every `<polyline>`: (stroke colour, stroke width, points).
-fn polylines(svg: &str) -> Vec<(String, String, Vec<(i32, i32)>)> {
+/// A `<polyline>` of an SVG.
+struct Polyline {
+    stroke: String,
+    width: String,
+    points: Vec<(i32, i32)>,
+}
+
+/// Every `<polyline>` of `svg`.
+fn polylines(svg: &str) -> Vec<Polyline> {
     svg.split("<polyline ")
         .skip(1)
         .map(|p| {
@@ -74,7 +82,7 @@ fn polylines(svg: &str) -> Vec<(String, String, Vec<(i32, i32)>)> {
                     (x.parse().unwrap(), y.parse().unwrap())
                 })
                 .collect();
-            (attr(attrs, "stroke"), attr(attrs, "stroke-width"), points)
+            Polyline { stroke: attr(attrs, "stroke"), width: attr(attrs, "stroke-width"), points }
         })
         .collect()
 }
@@ -90,9 +98,9 @@ fn states_svg_has_real_text_and_one_line_per_agent() {
     }
     assert!(!bodies.iter().any(|b| b == "agent 5"));
     let k_points = run.trajectory.len();
-    let lines: Vec<_> = polylines(&svg).into_iter().filter(|p| p.2.len() == k_points).collect();
+    let lines: Vec<_> = polylines(&svg).into_iter().filter(|p| p.points.len() == k_points).collect();
     assert_eq!(lines.len(), 4, "one polyline of K+1 points per agent");
-    let colours: BTreeSet<&String> = lines.iter().map(|l| &l.0).collect();
+    let colours: BTreeSet<&String> = lines.iter().map(|l| &l.stroke).collect();
     assert_eq!(colours.len(), 4, "agents have distinct colours");
 }
 
@@ -119,12 +127,14 @@ fn row_styles(scenario: &Scenario, svg: &str) -> Vec<(bool, bool, bool)> {
     let lines = polylines(svg);
     rows.iter()
         .map(|&y| {
-            let on_row: Vec<_> =
-                lines.iter().filter(|l| l.1 == "3" && l.2.len() >= 2 && l.2.iter().all(|p| p.1 == y)).collect();
-            let length = |l: &&(String, String, Vec<(i32, i32)>)| l.2.last().unwrap().0 - l.2[0].0;
-            let red = on_row.iter().any(|l| l.0 == "#FF0000");
-            let dashed_black = on_row.iter().any(|l| l.0 == "#000000" && length(l) <= 11);
-            let solid_black = on_row.iter().any(|l| l.0 == "#000000" && length(l) > 11);
+            let on_row: Vec<&Polyline> = lines
+                .iter()
+                .filter(|l| l.width == "3" && l.points.len() >= 2 && l.points.iter().all(|p| p.1 == y))
+                .collect();
+            let length = |l: &Polyline| l.points[l.points.len() - 1].0 - l.points[0].0;
+            let red = on_row.iter().any(|l| l.stroke == "#FF0000");
+            let dashed_black = on_row.iter().any(|l| l.stroke == "#000000" && length(l) <= 11);
+            let solid_black = on_row.iter().any(|l| l.stroke == "#000000" && length(l) > 11);
             (red, dashed_black, solid_black)
         })
         .collect()
@@ -173,12 +183,19 @@ fn red_dashes_exactly_when_an_edge_stays_normally_attacked() {
     let s = peaceful();
     let svg = edges_chart(&s, &simulate(&s), "no attacks").svg().unwrap();
     let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
-    for needle in
-        ["no attacks", "k", "1-2", "2-3", "strongly attacked (no line)", "normally attacked, not recovered", "recovered", "not attacked"]
-    {
+    for needle in [
+        "no attacks",
+        "k",
+        "1-2",
+        "2-3",
+        "strongly attacked (no line)",
+        "normally attacked, not recovered",
+        "recovered",
+        "not attacked",
+    ] {
         assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
     }
-    assert!(polylines(&svg).iter().any(|l| l.0 == "#FF0000"), "legend sample");
+    assert!(polylines(&svg).iter().any(|l| l.stroke == "#FF0000"), "legend sample");
 }
 
 /// Decodes a PNG: its size and how many colours it uses.
@@ -255,7 +272,9 @@ fn degenerate_runs_do_not_panic() {
     let odd_runs = [
         with(&|r| r.trajectory.iter_mut().flatten().for_each(|x| *x = f64::NAN)),
         with(&|r| r.trajectory[2][1] = f64::NAN),
-        with(&|r| r.trajectory.iter_mut().enumerate().for_each(|(k, x)| x[0] = if k % 2 == 0 { 1e300 } else { -1e300 })),
+        with(&|r| {
+            r.trajectory.iter_mut().enumerate().for_each(|(k, x)| x[0] = if k % 2 == 0 { 1e300 } else { -1e300 });
+        }),
         with(&|r| r.trajectory.iter_mut().for_each(|x| x.fill(f64::MAX))),
         with(&|r| r.trajectory[0] = vec![f64::INFINITY, f64::NEG_INFINITY, 0.0]),
         with(&|r| r.trajectory[3].truncate(1)),
@@ -289,12 +308,13 @@ fn a_graph_without_edges_still_plots() {
 
 #[test]
 fn many_edges_make_a_taller_edge_chart() {
-    let text = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml"))
-        .unwrap()
-        .replace("n = 4\nkind = \"path\"\nweight = 0.2", "n = 9\nkind = \"complete\"\nweight = 0.01")
-        .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1, 2, 3, 4, 5, 6, 7, 8, 9]")
-        .replace("steps = 20", "steps = 2")
-        .replace("horizon = 2", "horizon = 1");
+    let text =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml"))
+            .unwrap()
+            .replace("n = 4\nkind = \"path\"\nweight = 0.2", "n = 9\nkind = \"complete\"\nweight = 0.01")
+            .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1, 2, 3, 4, 5, 6, 7, 8, 9]")
+            .replace("steps = 20", "steps = 2")
+            .replace("horizon = 2", "horizon = 1");
     let s = Scenario::from_toml_str(&text, "big.toml").unwrap();
     let run = simulate(&s);
     let chart = edges_chart(&s, &run, "36 edges");
@@ -325,7 +345,7 @@ fn line_chart_shows_series_markers_and_labels() {
     for needle in ["utility against a", "a", "sum r_k", "h = 1", "h = 2", "critical a", "0.5"] {
         assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
     }
-    assert_eq!(polylines(&svg).iter().filter(|p| p.2.len() == 3).count(), 1, "the solid series");
+    assert_eq!(polylines(&svg).iter().filter(|p| p.points.len() == 3).count(), 1, "the solid series");
     renders(&line_chart(&sample_line_chart()));
 }
 
@@ -337,7 +357,10 @@ fn line_chart_degenerate_inputs() {
         LineChart { series: vec![Series::new("", vec![])], ..LineChart::default() },
         LineChart { series: vec![Series::new("dot", vec![(1.0, 1.0)])], ..LineChart::default() },
         LineChart { series: vec![Series::new("flat", vec![(0.0, 3.0), (1.0, 3.0)])], ..LineChart::default() },
-        LineChart { series: vec![Series::new("nan", vec![(nan, nan), (1.0, nan), (2.0, 1.0), (nan, 2.0)])], ..LineChart::default() },
+        LineChart {
+            series: vec![Series::new("nan", vec![(nan, nan), (1.0, nan), (2.0, 1.0), (nan, 2.0)])],
+            ..LineChart::default()
+        },
         LineChart {
             series: vec![Series::new("huge", vec![(-f64::MAX, f64::MAX), (f64::MAX, -f64::MAX)]).dashed()],
             markers: vec![Marker::new(nan, "nowhere"), Marker::new(1e300, "far")],
@@ -396,8 +419,14 @@ fn heatmap_rejects_inconsistent_data_and_survives_odd_data() {
         Heatmap { x: vec![5.0], y: vec![1e300], values: vec![vec![7.0]], ..Heatmap::default() },
         Heatmap { values: vec![vec![1.0; 3]; 2], ..sample_heatmap() },
         Heatmap { values: vec![vec![f64::NAN; 3]; 2], ..sample_heatmap() },
-        Heatmap { values: vec![vec![f64::MAX, -f64::MAX, 0.0], vec![1e-300, 1e300, f64::INFINITY]], ..sample_heatmap() },
-        Heatmap { overlays: vec![Overlay::new("far", vec![(1e300, 1e300), (f64::NAN, 0.0), (-1e300, 5.0)])], ..sample_heatmap() },
+        Heatmap {
+            values: vec![vec![f64::MAX, -f64::MAX, 0.0], vec![1e-300, 1e300, f64::INFINITY]],
+            ..sample_heatmap()
+        },
+        Heatmap {
+            overlays: vec![Overlay::new("far", vec![(1e300, 1e300), (f64::NAN, 0.0), (-1e300, 5.0)])],
+            ..sample_heatmap()
+        },
         Heatmap {
             x: (0..200).map(f64::from).collect(),
             y: (0..100).map(f64::from).collect(),
