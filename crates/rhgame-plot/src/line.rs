@@ -132,8 +132,12 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
     for m in spec.markers.iter().filter(|m| m.x.is_finite()) {
         let ends = [(m.x, y_range.start), (m.x, y_range.end)];
         chart.draw_series(DashedLineSeries::new(ends, DASH, GAP, grey.stroke_width(2))).map_err(draw_err)?;
-        let style = font(LEGEND_SIZE).color(&grey).pos(Pos::new(HPos::Left, VPos::Top));
-        let label = EmptyElement::at((m.x, y_range.end)) + Text::new(m.label.clone(), (6, 6), style);
+        // Labels of markers near the right end go left of their line, so
+        // that they stay inside the plot.
+        let right_end = m.x > x_range.start + 0.75 * (x_range.end - x_range.start);
+        let (anchor, dx) = if right_end { (HPos::Right, -6) } else { (HPos::Left, 6) };
+        let style = font(LEGEND_SIZE).color(&grey).pos(Pos::new(anchor, VPos::Top));
+        let label = EmptyElement::at((m.x, y_range.end)) + Text::new(m.label.clone(), (dx, 6), style);
         chart.draw_series(std::iter::once(label)).map_err(draw_err)?;
     }
 
