@@ -64,13 +64,18 @@ fn brute_estimate(scenario: &Scenario, run: &Run) -> f64 {
         .iter()
         .map(|g| {
             let step = &run.steps[g.start];
-            let root = State { x: run.trajectory[g.start].clone(), e_a: step.attacker_energy, e_d: step.defender_energy };
+            let root =
+                State { x: run.trajectory[g.start].clone(), e_a: step.attacker_energy, e_d: step.defender_energy };
             estimate::brute_tree_size(&scenario.model, &root)
         })
         .sum()
 }
 
+/// One game solved by both solvers: (exact nodes, exact s, brute nodes, brute s).
+type FirstGame = (u64, f64, Option<(u64, f64)>, f64);
+
 struct Row {
+    first_game: FirstGame,
     name: String,
     shape: String,
     exact_nodes: u64,
@@ -85,7 +90,11 @@ fn instances(args: &BenchArgs) -> Result<Vec<PathBuf>> {
         return Ok(args.instances.clone());
     }
     let mut found: Vec<PathBuf> = std::fs::read_dir("bench")
-        .map_err(|e| InputError(format!("bench: cannot list the benchmark instances ({e}); run from the repository root or name the files")))?
+        .map_err(|e| {
+            InputError(format!(
+                "bench: cannot list the benchmark instances ({e}); run from the repository root or name the files"
+            ))
+        })?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
         .collect();
@@ -96,9 +105,42 @@ fn instances(args: &BenchArgs) -> Result<Vec<PathBuf>> {
 /// Sorts `scale-m8` before `scale-m12`.
 fn natural_key(path: &Path) -> (String, u64) {
     let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let digits: String = stem.chars().rev().take_while(char::is_ascii_digit).collect::<Vec<_>>().into_iter().rev().collect();
+    let digits: String =
+        stem.chars().rev().take_while(char::is_ascii_digit).collect::<Vec<_>>().into_iter().rev().collect();
     let number = digits.parse().unwrap_or(0);
     (stem[..stem.len() - digits.len()].to_string(), number)
+}
+
+/// The first game alone, exact against brute force (when its tree fits the
+/// brute-force node limit): the per-game comparison.
+fn first_game(scenario: &Scenario, args: &BenchArgs) -> Result<FirstGame> {
+    use rhgame::{SolveOptions, Solver};
+    let model = &scenario.model;
+    let root = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
+    let options = SolveOptions { max_nodes: u64::MAX, path_steps: scenario.period };
+    let solve = |solver: &dyn Solver, reps: usize| -> Result<(rhgame::Solution, f64)> {
+        let mut times = Vec::new();
+        let mut last = None;
+        for _ in 0..reps.max(1) {
+            let clock = Instant::now();
+            last = Some(solver.solve(model, &root, options)?);
+            times.push(clock.elapsed().as_secs_f64());
+        }
+        times.sort_by(f64::total_cmp);
+        Ok((last.expect("one solve"), times[times.len() / 2]))
+    };
+    let (exact, exact_s) = solve(SolverKind::Exact.build().as_ref(), args.reps)?;
+    let tree = estimate::brute_tree_size(model, &root);
+    let brute = if tree <= args.brute_max_nodes {
+        let (brute, brute_s) = solve(SolverKind::Brute.build().as_ref(), if tree < 1e7 { args.reps } else { 1 })?;
+        if brute.path != exact.path {
+            bail!("brute force and exact disagree on the first game");
+        }
+        Some((brute.nodes, brute_s))
+    } else {
+        None
+    };
+    Ok((exact.nodes, exact_s, brute, tree))
 }
 
 /// Runs the benchmarks and writes the report.
@@ -127,8 +169,10 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         } else {
             None
         };
+        let first_game = first_game(&scenario, args)?;
         let model = &scenario.model;
         rows.push(Row {
+            first_game,
             name,
             shape: format!(
                 "n={} m={} h={} T={} K={}",
@@ -228,8 +272,28 @@ fn render(rows: &[Row], threads: usize, reps: usize) -> String {
     if rate > 0.0 {
         let _ = writeln!(s, "\nBrute force ran at up to {rate:.3e} nodes/s; estimates of runs not made use that rate.");
     }
+    let _ = writeln!(
+        s,
+        "\n### First game only\n\nThe first game of each run, solved alone by both solvers where brute force's \
+         tree fits the node limit (identical paths checked).\n"
+    );
+    let _ = writeln!(s, "| instance | exact nodes | brute nodes | node ratio | exact s | brute s | time ratio |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    for r in rows {
+        let (exact_nodes, exact_s, brute, tree) = r.first_game;
+        let (bn, bs, ratio) = match brute {
+            Some((n, t)) => (n.to_string(), format!("{t:.3}"), format!("{:.0}x", t / exact_s.max(1e-9))),
+            None => (format!("~{tree:.2e} (estimate, not run)"), "-".into(), "-".into()),
+        };
+        let node_ratio = brute.map_or(tree, |(n, _)| n as f64) / exact_nodes.max(1) as f64;
+        let _ = writeln!(s, "| {} | {exact_nodes} | {bn} | {node_ratio:.0}x | {exact_s:.4} | {bs} | {ratio} |", r.name);
+    }
     if let Some(best) = rows.iter().filter(|r| r.name.starts_with("scale-") && r.exact_all <= 10.0).last() {
-        let _ = writeln!(s, "\nHeadline: the largest `scale` instance solved within 10 s is **{}** ({:.2} s).", best.name, best.exact_all);
+        let _ = writeln!(
+            s,
+            "\nHeadline: the largest `scale` instance solved within 10 s is **{}** ({:.2} s).",
+            best.name, best.exact_all
+        );
     }
     s
 }
@@ -262,7 +326,11 @@ mod tests {
 
     #[test]
     fn natural_order_of_instances() {
-        let mut v = vec![PathBuf::from("bench/scale-m12.toml"), PathBuf::from("bench/scale-m8.toml"), PathBuf::from("bench/k5.toml")];
+        let mut v = vec![
+            PathBuf::from("bench/scale-m12.toml"),
+            PathBuf::from("bench/scale-m8.toml"),
+            PathBuf::from("bench/k5.toml"),
+        ];
         v.sort_by_key(|p| natural_key(p));
         assert_eq!(v[1], PathBuf::from("bench/scale-m8.toml"));
     }

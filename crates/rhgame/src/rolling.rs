@@ -131,7 +131,8 @@ pub fn simulate(
     let mut k = 0;
     while k < scenario.steps {
         let clock = Instant::now();
-        let options = SolveOptions { max_nodes: scenario.max_nodes, path_steps: scenario.period.min(scenario.steps - k) };
+        let options =
+            SolveOptions { max_nodes: scenario.max_nodes, path_steps: scenario.period.min(scenario.steps - k) };
         let solution = solver.solve(model, &state, options)?;
         let game = GameRecord {
             index: games.len() + 1,

@@ -555,7 +555,11 @@ impl<'m, 's> Search<'m, 's> {
         }
         if self.nodes > self.max_nodes {
             #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-            return Err(SolveError::BudgetExceeded { solver: "exact", estimate: self.nodes as f64, max_nodes: self.max_nodes });
+            return Err(SolveError::BudgetExceeded {
+                solver: "exact",
+                estimate: self.nodes as f64,
+                max_nodes: self.max_nodes,
+            });
         }
         self.record(key, best, f64::NEG_INFINITY, f64::INFINITY, Some(best_move));
         Ok(best)
