@@ -33,6 +33,10 @@ use crate::payoff::utilities_equal;
 use crate::solver::bounds::{Quadratic, max_negative_group_index};
 use crate::solver::{Solution, SolveError, SolveOptions, Solver, estimate};
 
+/// What one parallel task of the root search returns: its best value and
+/// move, its node count and what it learnt.
+type Outcome = Result<(f64, Option<Attack>, u64, FxHashMap<Key, Bounds>), SolveError>;
+
 /// Parallel tasks at the root of a search (fixed, whatever the thread count).
 const TASKS: usize = 4;
 /// The root's best-ordered 1/PREFIX of moves is searched alone first, to
@@ -146,7 +150,7 @@ fn greedy_recovery(q: &[f64], normal: EdgeSet, d: u64) -> EdgeSet {
     chosen
 }
 
-impl<'m, 's> Search<'m, 's> {
+impl<'m> Search<'m, '_> {
     fn new(model: &'m Model, root: &State, max_nodes: u64) -> Self {
         Search {
             model,
@@ -527,7 +531,6 @@ impl<'m, 's> Search<'m, 's> {
         let table = std::mem::take(&mut self.table);
         let chunk = (moves.len() - prefix).div_ceil(TASKS);
         let this = &*self;
-        type Outcome = Result<(f64, Option<Attack>, u64, FxHashMap<Key, Bounds>), SolveError>;
         let outcomes: Vec<Outcome> = moves[prefix..]
             .par_chunks(chunk)
             .map(|part| {
