@@ -206,19 +206,16 @@ fn replace_section(previous: &str, section: &str) -> String {
         out.push_str(section);
         return out;
     }
-    match previous.find(HEADING) {
-        Some(start) => {
-            let rest = &previous[start + HEADING.len()..];
-            let end = rest.find("\n## ").map_or(previous.len(), |i| start + HEADING.len() + i + 1);
-            out.push_str(&previous[..start]);
-            out.push_str(section);
-            out.push_str(&previous[end..]);
-        }
-        None => {
-            out.push_str(previous.trim_end());
-            out.push_str("\n\n");
-            out.push_str(section);
-        }
+    if let Some(start) = previous.find(HEADING) {
+        let rest = &previous[start + HEADING.len()..];
+        let end = rest.find("\n## ").map_or(previous.len(), |i| start + HEADING.len() + i + 1);
+        out.push_str(&previous[..start]);
+        out.push_str(section);
+        out.push_str(&previous[end..]);
+    } else {
+        out.push_str(previous.trim_end());
+        out.push_str("\n\n");
+        out.push_str(section);
     }
     out
 }
@@ -288,7 +285,7 @@ fn render(rows: &[Row], threads: usize, reps: usize) -> String {
         let node_ratio = brute.map_or(tree, |(n, _)| n as f64) / exact_nodes.max(1) as f64;
         let _ = writeln!(s, "| {} | {exact_nodes} | {bn} | {node_ratio:.0}x | {exact_s:.4} | {bs} | {ratio} |", r.name);
     }
-    if let Some(best) = rows.iter().filter(|r| r.name.starts_with("scale-") && r.exact_all <= 10.0).last() {
+    if let Some(best) = rows.iter().rfind(|r| r.name.starts_with("scale-") && r.exact_all <= 10.0) {
         let _ = writeln!(
             s,
             "\nHeadline: the largest `scale` instance solved within 10 s is **{}** ({:.2} s).",

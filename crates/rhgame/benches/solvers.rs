@@ -26,12 +26,14 @@ fn first_game(c: &mut Criterion) {
     for name in ["k5.toml", "ten-h2.toml", "ten-h3.toml", "scale-m12.toml", "scale-m16.toml", "scale-m20.toml"] {
         let (s, root) = load(name);
         group.bench_function(format!("exact {name}"), |b| {
-            b.iter(|| Exact.solve(black_box(&s.model), &root, options).unwrap())
+            b.iter(|| Exact.solve(black_box(&s.model), &root, options).unwrap());
         });
     }
     // Brute force where one game takes seconds: ten-h2 (13 edges, h = 2).
     let (s, root) = load("ten-h2.toml");
-    group.bench_function("brute ten-h2.toml", |b| b.iter(|| Brute.solve(black_box(&s.model), &root, options).unwrap()));
+    group.bench_function("brute ten-h2.toml", |b| {
+        b.iter(|| Brute.solve(black_box(&s.model), &root, options).unwrap());
+    });
     group.finish();
 }
 
