@@ -323,7 +323,7 @@ mod tests {
 
     #[test]
     fn natural_order_of_instances() {
-        let mut v = vec![
+        let mut v = [
             PathBuf::from("bench/scale-m12.toml"),
             PathBuf::from("bench/scale-m8.toml"),
             PathBuf::from("bench/k5.toml"),
