@@ -34,12 +34,7 @@ impl Values for Search {
     fn count_node(&mut self) -> Result<(), SolveError> {
         self.nodes += 1;
         if self.nodes > self.max_nodes {
-            #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-            return Err(SolveError::BudgetExceeded {
-                solver: "brute",
-                estimate: self.nodes as f64,
-                max_nodes: self.max_nodes,
-            });
+            return Err(SolveError::ran_out("brute", self.nodes, self.max_nodes));
         }
         Ok(())
     }

@@ -221,12 +221,7 @@ impl<'m> Search<'m, '_> {
     fn count_node(&mut self) -> Result<(), SolveError> {
         self.nodes += 1;
         if self.nodes > self.max_nodes {
-            #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-            return Err(SolveError::BudgetExceeded {
-                solver: "exact",
-                estimate: self.nodes as f64,
-                max_nodes: self.max_nodes,
-            });
+            return Err(SolveError::ran_out("exact", self.nodes, self.max_nodes));
         }
         Ok(())
     }
@@ -557,12 +552,7 @@ impl<'m> Search<'m, '_> {
             }
         }
         if self.nodes > self.max_nodes {
-            #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-            return Err(SolveError::BudgetExceeded {
-                solver: "exact",
-                estimate: self.nodes as f64,
-                max_nodes: self.max_nodes,
-            });
+            return Err(SolveError::ran_out("exact", self.nodes, self.max_nodes));
         }
         self.record(key, best, f64::NEG_INFINITY, f64::INFINITY, Some(best_move));
         Ok(best)

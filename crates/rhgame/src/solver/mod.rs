@@ -109,6 +109,14 @@ pub struct SolveOptions {
     pub path_steps: usize,
 }
 
+impl SolveError {
+    /// The search of `solver` has visited `nodes` nodes, more than `max_nodes`.
+    pub(crate) fn ran_out(solver: &'static str, nodes: u64, max_nodes: u64) -> Self {
+        #[expect(clippy::cast_precision_loss, reason = "reporting only")]
+        SolveError::BudgetExceeded { solver, estimate: nodes as f64, max_nodes }
+    }
+}
+
 /// An equilibrium solver for one rolling-horizon game.
 ///
 /// Implementations must agree with [`brute::Brute`] action for action: the
