@@ -16,6 +16,7 @@
 //! | [`rolling`] | Secs. 2.1, 4, 8.2: the rolling-horizon simulation |
 //! | [`scenario`] | scenario files and their validation |
 //! | [`report`] | what a run reports: steps, trajectory, summary |
+//! | [`sweep`] | parameter sweeps: grids of scenarios and initial states |
 //!
 //! ```
 //! use rhgame::{rolling, scenario::Scenario};
@@ -55,9 +56,11 @@ pub mod report;
 pub mod rolling;
 pub mod scenario;
 pub mod solver;
+pub mod sweep;
 
 pub use energy::Energy;
 pub use game::{Model, State, StepActions};
 pub use graph::{EdgeSet, Graph};
 pub use scenario::{Scenario, ScenarioError};
 pub use solver::{Solution, SolveError, Solver, SolverKind};
+pub use sweep::{Shard, Sweep, SweepError};

@@ -92,8 +92,24 @@ impl Scenario {
     }
 }
 
+/// Checks that `dotted` (`section.key`, such as `game.a`) names a key of
+/// scenario files, for tools that set keys programmatically (sweeps).
+///
+/// # Errors
+/// The message a scenario file with that key would get, with the nearest
+/// valid spelling when there is one.
+pub fn check_key(dotted: &str) -> Result<(), String> {
+    let Some((section_name, name)) = dotted.split_once('.') else {
+        return Err(unknown_top_level(dotted, &DeValue::Boolean(false)));
+    };
+    let Some(section) = SECTIONS.iter().find(|s| s.name == section_name) else {
+        return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
+    };
+    if section.keys.iter().any(|k| k.name == name) { Ok(()) } else { Err(unknown_key(section, name)) }
+}
+
 /// The text of an I/O error without the trailing "(os error N)".
-fn io_reason(e: &std::io::Error) -> String {
+pub(crate) fn io_reason(e: &std::io::Error) -> String {
     let text = e.to_string();
     match text.find(" (os error") {
         Some(pos) => text[..pos].to_string(),
@@ -268,7 +284,7 @@ fn levenshtein(a: &str, b: &str) -> usize {
 
 /// The candidate closest to `word`, if it is close enough to be a typo:
 /// at most 3 edits, and at most half the length of the longer word.
-fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub(crate) fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let mut best: Option<(usize, &str)> = None;
     for c in candidates {
         let d = levenshtein(word, c);

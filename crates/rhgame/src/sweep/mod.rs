@@ -1,0 +1,916 @@
+//! Parameter sweeps: a base scenario, axes over any of its keys, derived
+//! (tied) keys and a family of random initial states, expanded into
+//! numbered cases that can run in any order, on any number of threads or
+//! machines, and always give the same results.
+//!
+//! A sweep file (TOML) reads
+//!
+//! ```toml
+//! base = "path4.toml"                 # relative to the sweep file's directory
+//! [axes]                              # row-major: the first axis varies slowest
+//! "game.a" = { from = 0.0, to = 1.0, step = 0.05 }
+//! "game.horizon" = [1, 2, 3]
+//! [initial_states]                    # optional: default, the base's initial.x
+//! count = 1000
+//! low = -1.0
+//! high = 1.0
+//! seed = 7
+//! [derive]                            # optional tied keys, in order
+//! "game.b" = "1 - game.a"
+//! ```
+//!
+//! Every grid point is the base scenario's TOML table with the axis keys
+//! set, then the derived keys, validated by [`Scenario::from_toml_str`] so
+//! that every check and message of a scenario file applies; all points are
+//! validated before anything runs. Range values `from + i step` and derived
+//! values are computed exactly ([`exact`]), so 0.05 steps give 0.35.
+//!
+//! Case `c = p * count + j` is initial state j (drawn by [`rng`] from
+//! `(seed, j)` alone) at grid point p. [`results`] turns finished cases
+//! into `cases.csv` and `aggregate.csv`, and holds the journal and
+//! manifest formats that make a sweep resumable and shardable.
+
+use std::fmt;
+use std::ops::Range;
+use std::path::Path;
+use std::str::FromStr;
+use std::time::Instant;
+
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
+
+use crate::report::{self, Summary};
+use crate::rolling;
+use crate::scenario::{self, Scenario};
+use crate::solver::SolveError;
+
+pub mod exact;
+pub mod results;
+pub mod rng;
+
+use exact::{Expr, Ratio};
+use results::CaseResult;
+
+/// The most grid points a sweep may have.
+pub const MAX_POINTS: usize = 1_000_000;
+/// The most values one range axis may have.
+pub const MAX_AXIS_VALUES: usize = 1_000_000;
+
+/// Why a sweep cannot be run, or its results cannot be used.
+#[derive(Debug, thiserror::Error, Clone, PartialEq, Eq)]
+pub enum SweepError {
+    /// The sweep file, its base scenario or one of its grid points is
+    /// invalid.
+    #[error("{file}: {message}")]
+    Definition {
+        /// The sweep file as given.
+        file: String,
+        /// The dotted key at fault (`axes.game.a`, `game.period`), if any.
+        key: Option<String>,
+        /// What is wrong and how to fix it.
+        message: String,
+    },
+    /// A shard specification that is not `I/N` with `0 <= I < N`.
+    #[error("invalid shard `{spec}`: {message}")]
+    Shard {
+        /// The specification as given.
+        spec: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// Results on disk that do not belong to this sweep, or are damaged,
+    /// or do not add up (merging).
+    #[error("{path}: {message}")]
+    Results {
+        /// The directory or file at fault.
+        path: String,
+        /// What is wrong and what to do.
+        message: String,
+    },
+}
+
+/// The values of one axis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// The dotted scenario key it sets.
+    pub key: String,
+    /// Its values, in order.
+    pub values: Vec<toml::Value>,
+}
+
+/// A key computed from others at every grid point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Derived {
+    /// The dotted scenario key it sets.
+    pub key: String,
+    /// The expression as written.
+    pub text: String,
+    /// The parsed expression.
+    pub expr: Expr,
+}
+
+/// Where the initial states of the cases come from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum InitialStates {
+    /// One state per grid point: its scenario's `initial.x`.
+    Base,
+    /// `count` states per grid point, state j uniform in [low, high) per
+    /// agent, drawn from `(seed, j)` ([`rng::initial_state`]).
+    Random {
+        /// States per grid point.
+        count: u64,
+        /// Lower bound of every agent's state.
+        low: f64,
+        /// Upper bound.
+        high: f64,
+        /// The seed.
+        seed: u64,
+    },
+}
+
+impl InitialStates {
+    /// States per grid point.
+    #[must_use]
+    pub fn count(&self) -> u64 {
+        match self {
+            InitialStates::Base => 1,
+            InitialStates::Random { count, .. } => *count,
+        }
+    }
+}
+
+/// One grid point: its validated scenario and the values of its columns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// The values of the axis columns then the derived columns, as written
+    /// to the result files.
+    pub columns: Vec<String>,
+    /// The scenario (with the base's `initial.x`, or state 0).
+    pub scenario: Scenario,
+}
+
+/// A checked sweep: every grid point is a valid scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// The sweep file as given.
+    pub file: String,
+    /// The base scenario file (resolved against the sweep file's directory).
+    pub base: String,
+    /// The axes, in file order.
+    pub axes: Vec<Axis>,
+    /// The derived keys, in file order.
+    pub derived: Vec<Derived>,
+    /// The initial states.
+    pub states: InitialStates,
+    /// The grid points, row-major in the order of the axes.
+    pub points: Vec<Point>,
+    /// The distinct warnings of the points' scenarios.
+    pub warnings: Vec<String>,
+    /// A hash of everything that determines the results (16 hex digits):
+    /// the points' full scenarios, the initial states, the columns and the
+    /// rhgame version.
+    pub fingerprint: String,
+}
+
+/// Cases `index mod count == index` of a sweep (`0/1` is the whole sweep).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// I, with 0 <= I < N.
+    pub index: u64,
+    /// N >= 1.
+    pub count: u64,
+}
+
+impl Shard {
+    /// The whole sweep, `0/1`.
+    pub const WHOLE: Shard = Shard { index: 0, count: 1 };
+
+    /// True when `case` belongs to this shard.
+    #[must_use]
+    pub fn contains(self, case: u64) -> bool {
+        case % self.count == self.index
+    }
+
+    /// The cases of this shard among `0..total`, ascending.
+    pub fn cases(self, total: u64) -> impl Iterator<Item = u64> {
+        (self.index..total).step_by(usize::try_from(self.count).unwrap_or(usize::MAX))
+    }
+}
+
+impl fmt::Display for Shard {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = SweepError;
+
+    /// Parses `I/N`.
+    fn from_str(spec: &str) -> Result<Self, SweepError> {
+        let fail = |message: String| SweepError::Shard { spec: spec.to_string(), message };
+        let Some((i, n)) = spec.split_once('/') else {
+            return Err(fail("expected I/N, such as 0/4 (shard I of N, 0 <= I < N)".to_string()));
+        };
+        let parse = |s: &str, what: &str| {
+            s.trim()
+                .parse::<u64>()
+                .map_err(|_| fail(format!("{what} `{s}` is not a whole number >= 0; expected I/N, such as 0/4")))
+        };
+        let (index, count) = (parse(i, "I")?, parse(n, "N")?);
+        if count == 0 {
+            return Err(fail("N must be at least 1".to_string()));
+        }
+        if index >= count {
+            return Err(fail(format!(
+                "I must satisfy 0 <= I < N; the shards of {count} are 0/{count} to {}/{count}",
+                count - 1
+            )));
+        }
+        Ok(Shard { index, count })
+    }
+}
+
+impl Sweep {
+    /// Reads and checks a sweep file and its base scenario.
+    ///
+    /// # Errors
+    /// [`SweepError::Definition`] naming the file, the key and the problem,
+    /// for the first problem found (grid points in order).
+    pub fn load(path: &Path) -> Result<Self, SweepError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SweepError::Definition {
+            file: file.clone(),
+            key: None,
+            message: format!("cannot read sweep file: {}", scenario::io_reason(&e)),
+        })?;
+        let dir = path.parent().unwrap_or(Path::new(""));
+        Self::from_toml_str(&text, &file, dir)
+    }
+
+    /// Checks sweep text; `file` names it in messages and `dir` is the
+    /// directory its `base` is relative to.
+    ///
+    /// # Errors
+    /// As [`Sweep::load`].
+    pub fn from_toml_str(text: &str, file: &str, dir: &Path) -> Result<Self, SweepError> {
+        Reader { text, file }.read(dir)
+    }
+
+    /// Total number of cases: grid points times states per point.
+    #[must_use]
+    pub fn cases(&self) -> u64 {
+        self.points.len() as u64 * self.states.count()
+    }
+
+    /// The names of the point columns: the axis keys then the derived keys.
+    #[must_use]
+    pub fn columns(&self) -> Vec<String> {
+        self.axes.iter().map(|a| a.key.clone()).chain(self.derived.iter().map(|d| d.key.clone())).collect()
+    }
+
+    /// The grid point and initial state of a case.
+    #[must_use]
+    pub fn locate(&self, case: u64) -> (usize, u64) {
+        let count = self.states.count();
+        (usize::try_from(case / count).unwrap_or(usize::MAX), case % count)
+    }
+
+    /// The scenario of a case: its point's, with its initial state.
+    ///
+    /// # Panics
+    /// When `case >= self.cases()`.
+    #[must_use]
+    pub fn scenario(&self, case: u64) -> Scenario {
+        let (point, state) = self.locate(case);
+        let mut scenario = self.points[point].scenario.clone();
+        if let InitialStates::Random { low, high, seed, .. } = self.states {
+            scenario.x0 = rng::initial_state(seed, state, scenario.model.graph.n(), low, high);
+        }
+        scenario
+    }
+
+    /// Runs one case.
+    ///
+    /// # Errors
+    /// A [`SolveError`] when one of its games exceeds the node budget.
+    ///
+    /// # Panics
+    /// When `case >= self.cases()`.
+    pub fn run_case(&self, case: u64) -> Result<CaseResult, SolveError> {
+        let clock = Instant::now();
+        let scenario = self.scenario(case);
+        let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;
+        let summary = Summary::new(&self.base, &scenario, &run);
+        Ok(CaseResult {
+            case,
+            total_applied_utility: summary.total_applied_utility,
+            final_z: summary.final_z + 0.0,
+            clusters_by_links: summary.clusters_by_links.len() as u64,
+            clusters_by_state: summary.clusters_by_state.len() as u64,
+            consensus: summary.consensus,
+            normal_attacks: summary.actions.normal,
+            strong_attacks: summary.actions.strong,
+            recoveries: summary.actions.recovered,
+            nodes: summary.solver.nodes,
+            seconds: clock.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// "game.a = 0.35, game.horizon = 2": the columns of a point.
+    #[must_use]
+    pub fn describe_point(&self, point: usize) -> String {
+        describe(&self.columns(), &self.points[point].columns)
+    }
+}
+
+fn describe(names: &[String], values: &[String]) -> String {
+    names.iter().zip(values).map(|(k, v)| format!("{k} = {v}")).collect::<Vec<_>>().join(", ")
+}
+
+/// How a value is written in a result column: plain decimals for numbers,
+/// strings as they are, anything else as TOML.
+#[must_use]
+pub fn column_value(v: &toml::Value) -> String {
+    match v {
+        toml::Value::Float(f) => report::float(*f),
+        toml::Value::Integer(i) => i.to_string(),
+        toml::Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Reading a sweep file.
+
+type Value<'i> = Spanned<DeValue<'i>>;
+
+/// Top-level keys of a sweep file, for messages.
+const TOP_KEYS: [&str; 4] = ["base", "axes", "initial_states", "derive"];
+const RANGE_KEYS: [&str; 3] = ["from", "to", "step"];
+const STATE_KEYS: [&str; 4] = ["count", "low", "high", "seed"];
+
+fn a_type(v: &DeValue<'_>) -> &'static str {
+    match v {
+        DeValue::String(_) => "a string",
+        DeValue::Integer(_) => "an integer",
+        DeValue::Float(_) => "a float",
+        DeValue::Boolean(_) => "a boolean",
+        DeValue::Datetime(_) => "a date-time",
+        DeValue::Array(_) => "an array",
+        DeValue::Table(_) => "a table",
+    }
+}
+
+fn in_file_order<'t, 'i>(table: &'t DeTable<'i>) -> Vec<(&'t str, Range<usize>, &'t Value<'i>)> {
+    let mut out: Vec<_> = table.iter().map(|(k, v)| (k.get_ref().as_ref(), k.span(), v)).collect();
+    out.sort_by_key(|e| e.1.start);
+    out
+}
+
+/// Entries of `[axes]` or `[derive]`, flattening nested tables
+/// (`[axes.game] a = [...]`) into dotted keys; a table with range keys is
+/// a value.
+fn flatten<'t, 'i>(prefix: &str, table: &'t DeTable<'i>, out: &mut Vec<(String, Range<usize>, &'t Value<'i>)>) {
+    for (name, span, value) in in_file_order(table) {
+        let key = if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") };
+        match value.get_ref() {
+            DeValue::Table(inner) if !inner.keys().any(|k| RANGE_KEYS.contains(&k.get_ref().as_ref())) => {
+                flatten(&key, inner, out);
+            }
+            _ => out.push((key, span, value)),
+        }
+    }
+}
+
+/// A number's exact value and whether it was written as an integer.
+fn exact_number(v: &DeValue<'_>) -> Option<(Ratio, bool)> {
+    match v {
+        DeValue::Integer(i) => {
+            let parsed = i128::from_str_radix(&i.as_str().replace('_', ""), i.radix()).ok()?;
+            Some((Ratio::int(parsed), true))
+        }
+        DeValue::Float(f) => Ratio::parse(f.as_str()).map(|r| (r, false)),
+        _ => None,
+    }
+}
+
+/// A TOML value as `toml::Value` (datetimes and tables are refused by the
+/// caller).
+fn to_value(v: &DeValue<'_>) -> Option<toml::Value> {
+    Some(match v {
+        DeValue::String(s) => toml::Value::String(s.to_string()),
+        DeValue::Integer(i) => toml::Value::Integer(i64::from_str_radix(&i.as_str().replace('_', ""), i.radix()).ok()?),
+        DeValue::Float(f) => toml::Value::Float(f.as_str().replace('_', "").parse().ok()?),
+        DeValue::Boolean(b) => toml::Value::Boolean(*b),
+        DeValue::Array(items) => {
+            toml::Value::Array(items.iter().map(|item| to_value(item.get_ref())).collect::<Option<Vec<_>>>()?)
+        }
+        DeValue::Datetime(_) | DeValue::Table(_) => return None,
+    })
+}
+
+fn get_key<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
+    let mut parts = dotted.split('.');
+    let mut value = table.get(parts.next()?)?;
+    for part in parts {
+        value = value.as_table()?.get(part)?;
+    }
+    Some(value)
+}
+
+fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
+    match dotted.split_once('.') {
+        None => {
+            table.insert(dotted.to_string(), value);
+        }
+        Some((head, rest)) => {
+            let entry = table.entry(head.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if !entry.is_table() {
+                *entry = toml::Value::Table(toml::Table::new());
+            }
+            if let toml::Value::Table(inner) = entry {
+                set_key(inner, rest, value);
+            }
+        }
+    }
+}
+
+/// FNV-1a, 64 bits: a hash that is the same on every platform and release.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// A scenario error's message without the line number, which would point
+/// into the generated text of a grid point rather than the base file.
+fn without_line(message: &str) -> &str {
+    match message.rfind(" (line ") {
+        Some(pos) if message.ends_with(')') => &message[..pos],
+        _ => message,
+    }
+}
+
+struct Reader<'t> {
+    text: &'t str,
+    file: &'t str,
+}
+
+type Res<T> = Result<T, SweepError>;
+
+impl Reader<'_> {
+    fn line(&self, offset: usize) -> usize {
+        let mut offset = offset.min(self.text.len());
+        while !self.text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        self.text[..offset].matches('\n').count() + 1
+    }
+
+    fn error(&self, key: Option<&str>, message: String) -> SweepError {
+        SweepError::Definition { file: self.file.to_string(), key: key.map(str::to_string), message }
+    }
+
+    fn fail(&self, key: &str, span: &Range<usize>, message: &str) -> SweepError {
+        self.error(Some(key), format!("{message} (line {})", self.line(span.start)))
+    }
+
+    fn table<'d, 'i>(&self, name: &str, span: &Range<usize>, value: &'d Value<'i>) -> Res<&'d DeTable<'i>> {
+        match value.get_ref() {
+            DeValue::Table(t) => Ok(t),
+            other => Err(self.fail(
+                name,
+                span,
+                &format!("`{name}` must be a table (a [{name}] section), found {}", a_type(other)),
+            )),
+        }
+    }
+
+    fn unknown(&self, key: &str, span: &Range<usize>, name: &str, known: &[&str], what: &str) -> SweepError {
+        let hint = scenario::nearest(name, known.iter().copied()).map_or_else(
+            || format!("; the keys of {what} are {}", known.join(", ")),
+            |k| format!("; did you mean `{k}`?"),
+        );
+        self.fail(key, span, &format!("unknown key `{key}`{hint}"))
+    }
+
+    fn read(&self, dir: &Path) -> Res<Sweep> {
+        let doc = DeTable::parse(self.text).map_err(|e| {
+            let message = match e.span() {
+                Some(span) => format!("TOML syntax error at line {}: {}", self.line(span.start), e.message()),
+                None => format!("TOML syntax error: {}", e.message()),
+            };
+            self.error(None, message)
+        })?;
+        let doc = doc.get_ref();
+        let (mut base, mut axes, mut states, mut derived) = (None, Vec::new(), InitialStates::Base, Vec::new());
+        for (name, span, value) in in_file_order(doc) {
+            match name {
+                "base" => match value.get_ref() {
+                    DeValue::String(s) => base = Some(s.to_string()),
+                    other => {
+                        return Err(self.fail(
+                            "base",
+                            &span,
+                            &format!("`base` must be a string, the base scenario file, found {}", a_type(other)),
+                        ));
+                    }
+                },
+                "axes" => axes = self.axes(self.table(name, &span, value)?)?,
+                "initial_states" => states = self.states(self.table(name, &span, value)?, &span)?,
+                "derive" => derived = self.derive(self.table(name, &span, value)?)?,
+                other => return Err(self.unknown(other, &span, other, &TOP_KEYS, "a sweep file")),
+            }
+        }
+        let Some(base) = base else {
+            return Err(self.error(
+                Some("base"),
+                "missing key `base` (the base scenario file, relative to the sweep file's directory)".to_string(),
+            ));
+        };
+        self.check_consistency(&axes, &derived, states)?;
+        let base_path = dir.join(&base);
+        let base_file = base_path.display().to_string();
+        let base_text = std::fs::read_to_string(&base_path).map_err(|e| {
+            self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", scenario::io_reason(&e)))
+        })?;
+        let base_table: toml::Table = match toml::from_str(&base_text) {
+            Ok(t) => t,
+            Err(_) => {
+                // Let the scenario checker word the syntax error, with its line.
+                let message = match Scenario::from_toml_str(&base_text, &base_file) {
+                    Err(e) => format!("base scenario {e}"),
+                    Ok(_) => format!("base scenario {base_file} is not a TOML table"),
+                };
+                return Err(self.error(Some("base"), message));
+            }
+        };
+        self.expand(&base_table, &base_file, axes, derived, states)
+    }
+
+    fn axes(&self, table: &DeTable<'_>) -> Res<Vec<Axis>> {
+        let mut entries = Vec::new();
+        flatten("", table, &mut entries);
+        let mut axes: Vec<Axis> = Vec::new();
+        for (key, span, value) in entries {
+            let label = format!("axes.{key}");
+            if let Err(message) = scenario::check_key(&key) {
+                return Err(self.fail(&label, &span, &format!("axis `{key}` is not a scenario key: {message}")));
+            }
+            if axes.iter().any(|a| a.key == key) {
+                return Err(self.fail(&label, &span, &format!("axis `{key}` is given twice")));
+            }
+            let values = match value.get_ref() {
+                DeValue::Array(items) if items.is_empty() => {
+                    return Err(self.fail(&label, &span, &format!("axis `{key}` is empty; give at least one value")));
+                }
+                DeValue::Array(items) => {
+                    let mut values = Vec::with_capacity(items.len());
+                    for (i, item) in items.iter().enumerate() {
+                        let v = to_value(item.get_ref()).ok_or_else(|| {
+                            self.fail(
+                                &label,
+                                &item.span(),
+                                &format!(
+                                    "value {i} of axis `{key}` must be a number, string, boolean or array, found {}",
+                                    a_type(item.get_ref())
+                                ),
+                            )
+                        })?;
+                        values.push(v);
+                    }
+                    values
+                }
+                DeValue::Table(range) => self.range(&key, &label, &span, range)?,
+                other => {
+                    return Err(self.fail(
+                        &label,
+                        &span,
+                        &format!(
+                            "axis `{key}` must be a list of values such as [1, 2, 3] or a range such as \
+                             {{ from = 0.0, to = 1.0, step = 0.05 }}, found {}",
+                            a_type(other)
+                        ),
+                    ));
+                }
+            };
+            axes.push(Axis { key, values });
+        }
+        Ok(axes)
+    }
+
+    /// `{ from, to, step }`: from, from + step, ... while within `to`.
+    fn range(&self, key: &str, label: &str, span: &Range<usize>, table: &DeTable<'_>) -> Res<Vec<toml::Value>> {
+        let mut parts: [Option<(Ratio, bool, String)>; 3] = [None, None, None];
+        for (name, name_span, value) in in_file_order(table) {
+            let Some(slot) = RANGE_KEYS.iter().position(|k| *k == name) else {
+                return Err(self.unknown(&format!("{label}.{name}"), &name_span, name, &RANGE_KEYS, "a range"));
+            };
+            let (ratio, integer) = exact_number(value.get_ref()).ok_or_else(|| {
+                self.fail(
+                    label,
+                    &value.span(),
+                    &format!("`{name}` of axis `{key}` must be a finite number, found {}", a_type(value.get_ref())),
+                )
+            })?;
+            let text = self.text.get(value.span()).unwrap_or("").trim().to_string();
+            parts[slot] = Some((ratio, integer, text));
+        }
+        let [Some(from), Some(to), Some(step)] = parts else {
+            let missing: Vec<&str> =
+                RANGE_KEYS.iter().zip(&parts).filter(|(_, p)| p.is_none()).map(|(k, _)| *k).collect();
+            return Err(self.fail(
+                label,
+                span,
+                &format!("range axis `{key}` is missing {}; give from, to and step", missing.join(", ")),
+            ));
+        };
+        if step.0.is_zero() {
+            return Err(self.fail(
+                label,
+                span,
+                &format!("range axis `{key}` has step = {}; the step must not be 0", step.2),
+            ));
+        }
+        let distance =
+            to.0.sub(from.0).ok_or_else(|| self.fail(label, span, &format!("range axis `{key}` is out of range")))?;
+        if !distance.is_zero() && distance.is_negative() != step.0.is_negative() {
+            return Err(self.fail(
+                label,
+                span,
+                &format!(
+                    "range axis `{key}` has step = {} but goes from {} to {}; the step must have the sign of to - from",
+                    step.2, from.2, to.2
+                ),
+            ));
+        }
+        let too_many = || {
+            self.fail(
+                label,
+                span,
+                &format!("range axis `{key}` has more than {MAX_AXIS_VALUES} values; use a larger step"),
+            )
+        };
+        let last = distance.div(step.0).map(Ratio::floor).ok_or_else(too_many)?;
+        let count = usize::try_from(last).ok().filter(|&l| l < MAX_AXIS_VALUES).ok_or_else(too_many)? + 1;
+        let integer = from.1 && step.1;
+        let mut values = Vec::with_capacity(count);
+        for i in 0..count {
+            let v = Ratio::int(i as i128).mul(step.0).and_then(|d| from.0.add(d)).ok_or_else(too_many)?;
+            values.push(v.to_toml(integer));
+        }
+        Ok(values)
+    }
+
+    fn states(&self, table: &DeTable<'_>, span: &Range<usize>) -> Res<InitialStates> {
+        let mut got: [Option<(Ratio, bool, Range<usize>)>; 4] = [None, None, None, None];
+        for (name, name_span, value) in in_file_order(table) {
+            let label = format!("initial_states.{name}");
+            let Some(slot) = STATE_KEYS.iter().position(|k| *k == name) else {
+                return Err(self.unknown(&label, &name_span, name, &STATE_KEYS, "[initial_states]"));
+            };
+            let (ratio, integer) = exact_number(value.get_ref()).ok_or_else(|| {
+                self.fail(
+                    &label,
+                    &value.span(),
+                    &format!("`{label}` must be a finite number, found {}", a_type(value.get_ref())),
+                )
+            })?;
+            got[slot] = Some((ratio, integer, value.span()));
+        }
+        let [Some(count), Some(low), Some(high), Some(seed)] = got else {
+            let missing: Vec<&str> =
+                STATE_KEYS.iter().zip(&got).filter(|(_, g)| g.is_none()).map(|(k, _)| *k).collect();
+            return Err(self.fail(
+                "initial_states",
+                span,
+                &format!("[initial_states] is missing {}; give count, low, high and seed", missing.join(", ")),
+            ));
+        };
+        let whole = |(r, integer, span): &(Ratio, bool, Range<usize>), name: &str, min: u64| -> Res<u64> {
+            let label = format!("initial_states.{name}");
+            if !*integer {
+                return Err(self.fail(&label, span, &format!("`{label}` must be an integer, found {r}")));
+            }
+            u64::try_from(r.floor())
+                .ok()
+                .filter(|&v| v >= min)
+                .ok_or_else(|| self.fail(&label, span, &format!("`{label}` must be an integer >= {min}, found {r}")))
+        };
+        let count = whole(&count, "count", 1)?;
+        let seed = whole(&seed, "seed", 0)?;
+        let (low_f, high_f) = (low.0.to_f64(), high.0.to_f64());
+        if low_f > high_f {
+            return Err(self.fail(
+                "initial_states.low",
+                &low.2,
+                &format!("`initial_states.low` = {} is above `initial_states.high` = {}", low.0, high.0),
+            ));
+        }
+        Ok(InitialStates::Random { count, low: low_f, high: high_f, seed })
+    }
+
+    fn derive(&self, table: &DeTable<'_>) -> Res<Vec<Derived>> {
+        let mut entries = Vec::new();
+        flatten("", table, &mut entries);
+        let mut out: Vec<Derived> = Vec::new();
+        for (key, span, value) in entries {
+            let label = format!("derive.{key}");
+            if let Err(message) = scenario::check_key(&key) {
+                return Err(self.fail(&label, &span, &format!("derived key `{key}` is not a scenario key: {message}")));
+            }
+            let DeValue::String(text) = value.get_ref() else {
+                return Err(self.fail(
+                    &label,
+                    &span,
+                    &format!(
+                        "derived key `{key}` must be an expression in a string, such as \"1 - game.a\", found {}",
+                        a_type(value.get_ref())
+                    ),
+                ));
+            };
+            let expr = Expr::parse(text)
+                .map_err(|m| self.fail(&label, &span, &format!("derived key `{key}` = \"{text}\": {m}")))?;
+            for used in expr.keys() {
+                if let Err(message) = scenario::check_key(used) {
+                    return Err(self.fail(
+                        &label,
+                        &span,
+                        &format!("derived key `{key}` = \"{text}\" uses `{used}`: {message}"),
+                    ));
+                }
+            }
+            if out.iter().any(|d| d.key == key) {
+                return Err(self.fail(&label, &span, &format!("derived key `{key}` is given twice")));
+            }
+            out.push(Derived { key, text: text.to_string(), expr });
+        }
+        // A derived key may use the ones above it, not itself or those below.
+        for (i, d) in out.iter().enumerate() {
+            for used in d.expr.keys() {
+                if let Some(j) = out.iter().position(|o| o.key == used).filter(|&j| j >= i) {
+                    let why =
+                        if j == i { "itself".to_string() } else { format!("`{used}`, which is derived below it") };
+                    return Err(self.error(
+                        Some(&format!("derive.{}", d.key)),
+                        format!("derived key `{}` = \"{}\" uses {why}; a derived key may use only the axes, the base scenario and derived keys above it", d.key, d.text),
+                    ));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    fn check_consistency(&self, axes: &[Axis], derived: &[Derived], states: InitialStates) -> Res<()> {
+        if let Some(d) = derived.iter().find(|d| axes.iter().any(|a| a.key == d.key)) {
+            return Err(self.error(
+                Some(&format!("derive.{}", d.key)),
+                format!("`{}` is both an axis and a derived key; give it one way", d.key),
+            ));
+        }
+        if states != InitialStates::Base {
+            let sets_x = axes.iter().map(|a| &a.key).chain(derived.iter().map(|d| &d.key)).any(|k| k == "initial.x");
+            if sets_x {
+                return Err(self.error(
+                    Some("initial_states"),
+                    "`initial.x` is set by an axis or derived key and also drawn by [initial_states]; keep one"
+                        .to_string(),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn expand(
+        &self,
+        base: &toml::Table,
+        base_file: &str,
+        axes: Vec<Axis>,
+        derived: Vec<Derived>,
+        states: InitialStates,
+    ) -> Res<Sweep> {
+        let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
+        let total =
+            sizes.iter().try_fold(1usize, |acc, &s| acc.checked_mul(s)).filter(|&t| t <= MAX_POINTS).ok_or_else(
+                || {
+                    self.error(
+                        Some("axes"),
+                        format!("the axes make more than {MAX_POINTS} grid points; sweep fewer values"),
+                    )
+                },
+            )?;
+        if (total as u64).checked_mul(states.count()).is_none() {
+            return Err(self.error(Some("initial_states.count"), "the sweep has too many cases".to_string()));
+        }
+        let names: Vec<String> =
+            axes.iter().map(|a| a.key.clone()).chain(derived.iter().map(|d| d.key.clone())).collect();
+        let mut hashed = format!("rhgame-sweep 1\nrhgame {}\ncolumns {names:?}\n", env!("CARGO_PKG_VERSION"));
+        match states {
+            InitialStates::Base => hashed.push_str("states base\n"),
+            InitialStates::Random { count, low, high, seed } => {
+                hashed.push_str(&format!("states {count} {low:e} {high:e} {seed}\n"));
+            }
+        }
+        for d in &derived {
+            hashed.push_str(&format!("derive {} = {}\n", d.key, d.text));
+        }
+        let mut points = Vec::with_capacity(total);
+        let mut warnings: Vec<String> = Vec::new();
+        let mut index = vec![0usize; axes.len()];
+        for p in 0..total {
+            let mut rest = p;
+            for (slot, size) in index.iter_mut().zip(&sizes).rev() {
+                *slot = rest % size;
+                rest /= size;
+            }
+            let mut table = base.clone();
+            let mut columns = Vec::with_capacity(names.len());
+            for (axis, &i) in axes.iter().zip(&index) {
+                set_key(&mut table, &axis.key, axis.values[i].clone());
+                columns.push(column_value(&axis.values[i]));
+            }
+            for d in &derived {
+                let lookup = |key: &str| -> Result<Ratio, String> {
+                    match get_key(&table, key) {
+                        Some(toml::Value::Integer(i)) => Ok(Ratio::int(i128::from(*i))),
+                        Some(toml::Value::Float(f)) => {
+                            Ratio::from_f64(*f).ok_or_else(|| format!("`{key}` = {f} is not a finite number"))
+                        }
+                        Some(other) => Err(format!("`{key}` is {}, not a number", other.type_str())),
+                        None => Err(format!("`{key}` is not set by the base scenario, an axis or a derived key above")),
+                    }
+                };
+                let value = d.expr.eval(&lookup).map_err(|m| {
+                    self.error(
+                        Some(&format!("derive.{}", d.key)),
+                        format!(
+                            "grid point {p} ({}): derived key `{}` = \"{}\": {m}",
+                            describe(&names, &columns),
+                            d.key,
+                            d.text
+                        ),
+                    )
+                })?;
+                let integer =
+                    matches!(get_key(base, &d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
+                let value = value.to_toml(integer);
+                columns.push(column_value(&value));
+                set_key(&mut table, &d.key, value);
+            }
+            if let InitialStates::Random { low, high, seed, .. } = states {
+                // Validate with a state of the right length; each case draws its own.
+                if let Some(n) = get_key(&table, "graph.n").and_then(toml::Value::as_integer) {
+                    let n = usize::try_from(n).unwrap_or(0).min(scenario_max_agents());
+                    let x = rng::initial_state(seed, 0, n, low, high);
+                    set_key(
+                        &mut table,
+                        "initial.x",
+                        toml::Value::Array(x.into_iter().map(toml::Value::Float).collect()),
+                    );
+                }
+            }
+            let text = toml::to_string(&table).map_err(|e| {
+                self.error(
+                    None,
+                    format!("grid point {p} ({}): cannot write its scenario: {e}", describe(&names, &columns)),
+                )
+            })?;
+            let scenario = Scenario::from_toml_str(&text, base_file).map_err(|e| {
+                self.error(
+                    e.key.as_deref(),
+                    format!(
+                        "grid point {p} ({}) is not a valid scenario: {}: {}",
+                        describe(&names, &columns),
+                        e.file,
+                        without_line(&e.message)
+                    ),
+                )
+            })?;
+            for w in &scenario.warnings {
+                if !warnings.contains(w) {
+                    warnings.push(w.clone());
+                }
+            }
+            hashed.push_str(&format!("point {p} {columns:?}\n{text}\n"));
+            points.push(Point { columns, scenario });
+        }
+        Ok(Sweep {
+            file: self.file.to_string(),
+            base: base_file.to_string(),
+            axes,
+            derived,
+            states,
+            points,
+            warnings,
+            fingerprint: format!("{:016x}", fnv1a(hashed.as_bytes())),
+        })
+    }
+}
+
+/// Placeholder so that an absurd `graph.n` does not allocate before the
+/// scenario checker refuses it.
+fn scenario_max_agents() -> usize {
+    crate::graph::MAX_EDGES + 2
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,536 @@
+//! What a sweep writes: one [`CaseResult`] per case, kept in a journal as
+//! cases finish, then rendered into `cases.csv`, `aggregate.csv` and
+//! `timings.csv`; and the [`Manifest`] that says which sweep a directory
+//! holds. Nothing here touches the file system.
+//!
+//! The final files are always rendered from results read back from
+//! journal text, whether the cases ran in one go, resumed after an
+//! interruption, or came from several shards: floats are written in their
+//! shortest round-trip form and read back to the same bits, so the files
+//! are byte-identical in every case. Wall-clock time, the one thing that
+//! differs between runs, goes to `timings.csv` only.
+
+use std::io::Write;
+
+use serde::{Deserialize, Serialize};
+
+use super::{Shard, Sweep, SweepError};
+use crate::report::float;
+
+/// Format version of the manifest and the journal.
+pub const FORMAT: u32 = 1;
+
+/// The result columns of `cases.csv`, after `case,point,state` and the
+/// point columns. All are numbers; `aggregate.csv` summarises each.
+pub const RESULT_COLUMNS: [&str; 9] = [
+    "total_applied_utility",
+    "final_z",
+    "clusters_by_links",
+    "clusters_by_state",
+    "consensus",
+    "normal_attacks",
+    "strong_attacks",
+    "recoveries",
+    "nodes",
+];
+
+/// The summary statistics of `aggregate.csv`, suffixed to each result
+/// column (`final_z_mean`).
+pub const STATISTICS: [&str; 4] = ["mean", "std", "min", "max"];
+
+/// What one case produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseResult {
+    /// The case index.
+    pub case: u64,
+    /// Sum of the applied utilities r_k.
+    pub total_applied_utility: f64,
+    /// z_{K-1}.
+    pub final_z: f64,
+    /// Number of link clusters.
+    pub clusters_by_links: u64,
+    /// Number of state clusters.
+    pub clusters_by_state: u64,
+    /// True iff the link clusters number one.
+    pub consensus: bool,
+    /// Edge-steps normally attacked.
+    pub normal_attacks: u64,
+    /// Edge-steps strongly attacked.
+    pub strong_attacks: u64,
+    /// Edge-steps recovered.
+    pub recoveries: u64,
+    /// Solver nodes over all games.
+    pub nodes: u64,
+    /// Wall-clock seconds of the case (journal and `timings.csv` only).
+    pub seconds: f64,
+}
+
+impl CaseResult {
+    /// The result columns as numbers, in [`RESULT_COLUMNS`] order.
+    #[must_use]
+    #[expect(clippy::cast_precision_loss, reason = "counts far below 2^53")]
+    pub fn values(&self) -> [f64; 9] {
+        [
+            self.total_applied_utility,
+            self.final_z,
+            self.clusters_by_links as f64,
+            self.clusters_by_state as f64,
+            f64::from(u8::from(self.consensus)),
+            self.normal_attacks as f64,
+            self.strong_attacks as f64,
+            self.recoveries as f64,
+            self.nodes as f64,
+        ]
+    }
+
+    fn result_fields(&self) -> [String; 9] {
+        [
+            float(self.total_applied_utility),
+            float(self.final_z),
+            self.clusters_by_links.to_string(),
+            self.clusters_by_state.to_string(),
+            u8::from(self.consensus).to_string(),
+            self.normal_attacks.to_string(),
+            self.strong_attacks.to_string(),
+            self.recoveries.to_string(),
+            self.nodes.to_string(),
+        ]
+    }
+
+    /// The journal line: `case,<result columns>,seconds` and a newline.
+    #[must_use]
+    pub fn journal_line(&self) -> String {
+        let mut line = self.case.to_string();
+        for field in self.result_fields() {
+            line.push(',');
+            line.push_str(&field);
+        }
+        line.push(',');
+        line.push_str(&float(self.seconds));
+        line.push('\n');
+        line
+    }
+
+    /// Reads a journal line (without its newline); `None` when damaged.
+    #[must_use]
+    pub fn parse_journal_line(line: &str) -> Option<Self> {
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != 11 {
+            return None;
+        }
+        let real = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
+        Some(CaseResult {
+            case: f[0].parse().ok()?,
+            total_applied_utility: real(f[1])?,
+            final_z: real(f[2])?,
+            clusters_by_links: f[3].parse().ok()?,
+            clusters_by_state: f[4].parse().ok()?,
+            consensus: match f[5] {
+                "1" => true,
+                "0" => false,
+                _ => return None,
+            },
+            normal_attacks: f[6].parse().ok()?,
+            strong_attacks: f[7].parse().ok()?,
+            recoveries: f[8].parse().ok()?,
+            nodes: f[9].parse().ok()?,
+            seconds: real(f[10])?,
+        })
+    }
+}
+
+/// `sweep.json`: which sweep, and which shard of it, a directory holds,
+/// with everything needed to render its files without the sweep file.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Manifest {
+    /// [`FORMAT`].
+    pub format: u32,
+    /// The rhgame version that wrote it.
+    pub rhgame: String,
+    /// [`Sweep::fingerprint`].
+    pub fingerprint: String,
+    /// The sweep file as given (for people; not compared).
+    pub sweep: String,
+    /// The point columns: axis keys, then derived keys.
+    pub columns: Vec<String>,
+    /// Initial states per grid point.
+    pub states: u64,
+    /// Total cases of the sweep (all shards).
+    pub cases: u64,
+    /// The shard this directory runs, `I/N` (`0/1`: the whole sweep).
+    pub shard: String,
+    /// The point column values of every grid point.
+    pub points: Vec<Vec<String>>,
+}
+
+impl Manifest {
+    /// The manifest of shard `shard` of `sweep`.
+    #[must_use]
+    pub fn new(sweep: &Sweep, shard: Shard) -> Self {
+        Manifest {
+            format: FORMAT,
+            rhgame: env!("CARGO_PKG_VERSION").to_string(),
+            fingerprint: sweep.fingerprint.clone(),
+            sweep: sweep.file.clone(),
+            columns: sweep.columns(),
+            states: sweep.states.count(),
+            cases: sweep.cases(),
+            shard: shard.to_string(),
+            points: sweep.points.iter().map(|p| p.columns.clone()).collect(),
+        }
+    }
+
+    /// As pretty JSON, newline-terminated.
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
+        s.push('\n');
+        s
+    }
+
+    /// Reads `sweep.json` text; `path` names it in messages.
+    ///
+    /// # Errors
+    /// [`SweepError::Results`] when it is not a manifest of this format.
+    pub fn from_json(text: &str, path: &str) -> Result<Self, SweepError> {
+        let m: Manifest = serde_json::from_str(text).map_err(|e| SweepError::Results {
+            path: path.to_string(),
+            message: format!("not a sweep manifest ({e}); was this directory written by `rhgame sweep`?"),
+        })?;
+        let consistent = m.format == FORMAT
+            && m.states >= 1
+            && m.points.len() as u64 * m.states == m.cases
+            && m.points.iter().all(|p| p.len() == m.columns.len());
+        if !consistent {
+            return Err(SweepError::Results {
+                path: path.to_string(),
+                message: format!(
+                    "manifest of format {} is not one this rhgame reads (format {FORMAT}), or is damaged",
+                    m.format
+                ),
+            });
+        }
+        Ok(m)
+    }
+
+    /// The shard this manifest's directory runs.
+    ///
+    /// # Errors
+    /// [`SweepError::Shard`] when the stored shard is damaged.
+    pub fn shard(&self) -> Result<Shard, SweepError> {
+        self.shard.parse()
+    }
+}
+
+/// A journal read back: its complete lines, and the length in bytes of
+/// the text they span (anything after is a torn last line, to be dropped).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Journal {
+    /// The results, in the order they finished, first of any repeats kept.
+    pub records: Vec<CaseResult>,
+    /// Bytes of complete lines.
+    pub complete_len: usize,
+    /// True when the text ended in a torn line.
+    pub torn: bool,
+}
+
+/// Reads journal text of a directory holding `manifest`'s shard; `path`
+/// names the file in messages. A last line without its newline (the
+/// process was killed while writing it) is dropped; any other damaged
+/// line, or a case outside the shard, is an error.
+///
+/// # Errors
+/// [`SweepError::Results`] naming the line.
+pub fn parse_journal(text: &str, path: &str, manifest: &Manifest) -> Result<Journal, SweepError> {
+    let shard = manifest.shard()?;
+    let complete_len = text.rfind('\n').map_or(0, |p| p + 1);
+    let mut seen = std::collections::HashSet::new();
+    let mut records = Vec::new();
+    for (i, line) in text[..complete_len].lines().enumerate() {
+        let record = CaseResult::parse_journal_line(line)
+            .filter(|r| r.case < manifest.cases && shard.contains(r.case))
+            .ok_or_else(|| SweepError::Results {
+                path: path.to_string(),
+                message: format!(
+                    "line {} is damaged or not a case of shard {shard} ({line:?}); remove the directory to start over",
+                    i + 1
+                ),
+            })?;
+        if seen.insert(record.case) {
+            records.push(record);
+        }
+    }
+    Ok(Journal { records, complete_len, torn: complete_len < text.len() })
+}
+
+/// Joins the results of several directories of one sweep (`(name,
+/// manifest, results)`, names for messages) into the results of the whole
+/// sweep, sorted by case.
+///
+/// # Errors
+/// [`SweepError::Results`] when the parts are of different sweeps, a case
+/// is in two parts, or cases are missing.
+pub fn merge(parts: Vec<(String, Manifest, Vec<CaseResult>)>) -> Result<(Manifest, Vec<CaseResult>), SweepError> {
+    let Some((first_name, first, _)) = parts.first() else {
+        return Err(SweepError::Results { path: String::new(), message: "no shard directories to merge".to_string() });
+    };
+    let (first_name, mut manifest) = (first_name.clone(), first.clone());
+    let mut owner: Vec<Option<usize>> = vec![None; usize::try_from(manifest.cases).unwrap_or(0)];
+    let mut all = Vec::with_capacity(owner.len());
+    for (i, (name, m, records)) in parts.iter().enumerate() {
+        if m.fingerprint != manifest.fingerprint || m.points != manifest.points || m.columns != manifest.columns {
+            return Err(SweepError::Results {
+                path: name.clone(),
+                message: format!(
+                    "holds another sweep than {first_name} (fingerprint {} from {}, not {} from {}); merge only shards of one sweep",
+                    m.fingerprint, m.sweep, manifest.fingerprint, manifest.sweep
+                ),
+            });
+        }
+        for r in records {
+            let slot =
+                usize::try_from(r.case).ok().and_then(|c| owner.get_mut(c)).ok_or_else(|| SweepError::Results {
+                    path: name.clone(),
+                    message: format!("case {} is beyond the sweep's {} cases", r.case, manifest.cases),
+                })?;
+            if let Some(j) = *slot {
+                return Err(SweepError::Results {
+                    path: name.clone(),
+                    message: format!("case {} is also in {}; give each shard once", r.case, parts[j].0),
+                });
+            }
+            *slot = Some(i);
+            all.push(r.clone());
+        }
+    }
+    let missing: Vec<usize> = owner.iter().enumerate().filter(|(_, o)| o.is_none()).map(|(c, _)| c).collect();
+    if let Some(&first_missing) = missing.first() {
+        let shown: Vec<String> = missing.iter().take(5).map(ToString::to_string).collect();
+        let more = if missing.len() > 5 { ", ..." } else { "" };
+        let shards: Vec<&str> = parts.iter().map(|(_, m, _)| m.shard.as_str()).collect();
+        return Err(SweepError::Results {
+            path: parts[0].0.clone(),
+            message: format!(
+                "{} of the sweep's {} cases are missing (cases {}{more}; shards given: {}); \
+                 rerun the shard that holds case {first_missing} to finish it, or add its directory",
+                missing.len(),
+                manifest.cases,
+                shown.join(", "),
+                shards.join(", ")
+            ),
+        });
+    }
+    all.sort_by_key(|r| r.case);
+    manifest.shard = Shard::WHOLE.to_string();
+    Ok((manifest, all))
+}
+
+/// Writes `cases.csv`: one row per record (sorted by case):
+/// `case,point,state,<point columns>,<result columns>`.
+///
+/// # Errors
+/// Any I/O error of `out`.
+pub fn write_cases_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseResult]) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    let header = ["case", "point", "state"].into_iter().map(str::to_string).chain(manifest.columns.iter().cloned());
+    w.write_record(header.chain(RESULT_COLUMNS.iter().map(ToString::to_string)))?;
+    for r in records {
+        let (point, state) = (r.case / manifest.states, r.case % manifest.states);
+        let columns = usize::try_from(point).ok().and_then(|p| manifest.points.get(p)).map_or(&[][..], Vec::as_slice);
+        let row = [r.case.to_string(), point.to_string(), state.to_string()].into_iter().chain(columns.iter().cloned());
+        w.write_record(row.chain(r.result_fields()))?;
+    }
+    w.flush()
+}
+
+/// Writes `timings.csv`: `case,seconds`, one row per record.
+///
+/// # Errors
+/// Any I/O error of `out`.
+pub fn write_timings_csv<W: Write>(out: W, records: &[CaseResult]) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record(["case", "seconds"])?;
+    for r in records {
+        w.write_record([r.case.to_string(), float(r.seconds)])?;
+    }
+    w.flush()
+}
+
+/// Mean, population standard deviation, min and max of `values` (two
+/// passes, in order, so the same values always give the same bits).
+#[must_use]
+pub fn statistics(values: &[f64]) -> [f64; 4] {
+    if values.is_empty() {
+        return [f64::NAN; 4];
+    }
+    #[expect(clippy::cast_precision_loss, reason = "a count of cases")]
+    let n = values.len() as f64;
+    let mean = values.iter().sum::<f64>() / n;
+    let variance = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n;
+    let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    [mean, variance.sqrt(), min, max]
+}
+
+/// Writes `aggregate.csv`: one row per grid point with results,
+/// `point,<point columns>,cases`, then for each result column its mean,
+/// population standard deviation, min and max over the point's cases.
+/// `records` must be sorted by case.
+///
+/// # Errors
+/// Any I/O error of `out`.
+pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseResult]) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    let mut header: Vec<String> = vec!["point".to_string()];
+    header.extend(manifest.columns.iter().cloned());
+    header.push("cases".to_string());
+    for column in RESULT_COLUMNS {
+        header.extend(STATISTICS.iter().map(|s| format!("{column}_{s}")));
+    }
+    w.write_record(&header)?;
+    for group in records.chunk_by(|a, b| a.case / manifest.states == b.case / manifest.states) {
+        let point = group[0].case / manifest.states;
+        let columns = usize::try_from(point).ok().and_then(|p| manifest.points.get(p)).map_or(&[][..], Vec::as_slice);
+        let mut row: Vec<String> = vec![point.to_string()];
+        row.extend(columns.iter().cloned());
+        row.push(group.len().to_string());
+        let values: Vec<[f64; 9]> = group.iter().map(CaseResult::values).collect();
+        for c in 0..RESULT_COLUMNS.len() {
+            let column: Vec<f64> = values.iter().map(|v| v[c]).collect();
+            row.extend(statistics(&column).iter().map(|&s| float(s)));
+        }
+        w.write_record(&row)?;
+    }
+    w.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(case: u64, utility: f64) -> CaseResult {
+        CaseResult {
+            case,
+            total_applied_utility: utility,
+            final_z: 0.1 + 0.2,
+            clusters_by_links: 2,
+            clusters_by_state: 3,
+            consensus: case % 2 == 0,
+            normal_attacks: 4,
+            strong_attacks: 5,
+            recoveries: 6,
+            nodes: 700,
+            seconds: 0.001_25,
+        }
+    }
+
+    fn manifest(points: usize, states: u64, shard: &str) -> Manifest {
+        Manifest {
+            format: FORMAT,
+            rhgame: "x".to_string(),
+            fingerprint: "f".to_string(),
+            sweep: "s.toml".to_string(),
+            columns: vec!["game.a".to_string()],
+            states,
+            cases: points as u64 * states,
+            shard: shard.to_string(),
+            points: (0..points).map(|p| vec![format!("0.{p}")]).collect(),
+        }
+    }
+
+    #[test]
+    fn journal_lines_round_trip_exactly() {
+        let r = record(12, -1.0 / 3.0);
+        let line = r.journal_line();
+        assert_eq!(line, "12,-0.3333333333333333,0.30000000000000004,2,3,1,4,5,6,700,0.00125\n");
+        assert_eq!(CaseResult::parse_journal_line(line.trim_end()), Some(r));
+        assert_eq!(CaseResult::parse_journal_line("12,1,2"), None);
+        assert_eq!(CaseResult::parse_journal_line("12,nan,0,2,3,1,4,5,6,700,0"), None);
+        assert_eq!(CaseResult::parse_journal_line("12,0,0,2,3,yes,4,5,6,700,0"), None);
+    }
+
+    #[test]
+    fn torn_last_lines_are_dropped_and_repeats_ignored() {
+        let m = manifest(2, 2, "0/1");
+        let text = format!(
+            "{}{}{}3,0.5,0",
+            record(1, 1.0).journal_line(),
+            record(0, 2.0).journal_line(),
+            record(1, 9.0).journal_line()
+        );
+        let j = parse_journal(&text, "j", &m).unwrap();
+        assert!(j.torn);
+        assert_eq!(j.records, [record(1, 1.0), record(0, 2.0)]);
+        assert_eq!(&text[j.complete_len..], "3,0.5,0");
+        let j = parse_journal("", "j", &m).unwrap();
+        assert!(!j.torn && j.records.is_empty());
+    }
+
+    #[test]
+    fn damaged_lines_and_foreign_cases_are_refused() {
+        let m = manifest(2, 2, "1/2");
+        let e = parse_journal("1,garbage\n", "dir/journal.csv", &m).unwrap_err();
+        assert!(e.to_string().starts_with("dir/journal.csv: line 1 is damaged"), "{e}");
+        let e = parse_journal(&record(2, 1.0).journal_line(), "j", &m).unwrap_err();
+        assert!(e.to_string().contains("shard 1/2"), "{e}");
+        let e = parse_journal(&record(9, 1.0).journal_line(), "j", &manifest(2, 2, "0/1")).unwrap_err();
+        assert!(e.to_string().contains("line 1"), "{e}");
+    }
+
+    #[test]
+    fn merge_checks_sweep_duplicates_and_gaps() {
+        let part = |shard: &str, cases: &[u64]| {
+            (format!("dir-{shard}"), manifest(2, 2, shard), cases.iter().map(|&c| record(c, 1.0)).collect::<Vec<_>>())
+        };
+        let (m, all) = merge(vec![part("1/2", &[3, 1]), part("0/2", &[0, 2])]).unwrap();
+        assert_eq!(m.shard, "0/1");
+        assert_eq!(all.iter().map(|r| r.case).collect::<Vec<_>>(), [0, 1, 2, 3]);
+        let e = merge(vec![part("1/2", &[1, 3]), part("1/2", &[1, 3])]).unwrap_err();
+        assert!(e.to_string().contains("case 1 is also in dir-1/2"), "{e}");
+        let e = merge(vec![part("0/2", &[0, 2])]).unwrap_err();
+        assert!(e.to_string().contains("2 of the sweep's 4 cases are missing (cases 1, 3"), "{e}");
+        let mut other = part("1/2", &[1, 3]);
+        other.1.fingerprint = "g".to_string();
+        let e = merge(vec![part("0/2", &[0, 2]), other]).unwrap_err();
+        assert!(e.to_string().contains("another sweep"), "{e}");
+        assert!(merge(Vec::new()).is_err());
+    }
+
+    #[test]
+    fn statistics_are_population_and_ordered() {
+        let [mean, std, min, max] = statistics(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!((mean, min, max), (2.5, 1.0, 4.0));
+        assert!((std - 1.25f64.sqrt()).abs() < 1e-15);
+        assert_eq!(statistics(&[7.0])[1], 0.0);
+    }
+
+    #[test]
+    fn csv_files_have_stable_columns() {
+        let m = manifest(2, 2, "0/1");
+        let records: Vec<CaseResult> = (0..4).map(|c| record(c, f64::from(u8::try_from(c).unwrap()))).collect();
+        let mut cases = Vec::new();
+        write_cases_csv(&mut cases, &m, &records).unwrap();
+        let cases = String::from_utf8(cases).unwrap();
+        let mut lines = cases.lines();
+        assert_eq!(
+            lines.next(),
+            Some(
+                "case,point,state,game.a,total_applied_utility,final_z,clusters_by_links,clusters_by_state,consensus,normal_attacks,strong_attacks,recoveries,nodes"
+            )
+        );
+        assert_eq!(lines.next(), Some("0,0,0,0.0,0,0.30000000000000004,2,3,1,4,5,6,700"));
+        assert_eq!(lines.nth(2), Some("3,1,1,0.1,3,0.30000000000000004,2,3,0,4,5,6,700"));
+        let mut agg = Vec::new();
+        write_aggregate_csv(&mut agg, &m, &records).unwrap();
+        let agg = String::from_utf8(agg).unwrap();
+        let header: Vec<&str> = agg.lines().next().unwrap().split(',').collect();
+        assert_eq!(header[..4], ["point", "game.a", "cases", "total_applied_utility_mean"]);
+        assert_eq!(header.len(), 3 + 4 * RESULT_COLUMNS.len());
+        let row: Vec<&str> = agg.lines().nth(2).unwrap().split(',').collect();
+        assert_eq!(row[..7], ["1", "0.1", "2", "2.5", "0.5", "2", "3"]);
+        let mut timings = Vec::new();
+        write_timings_csv(&mut timings, &records[..1]).unwrap();
+        assert_eq!(String::from_utf8(timings).unwrap(), "case,seconds\n0,0.00125\n");
+    }
+}

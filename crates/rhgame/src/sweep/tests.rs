@@ -1,0 +1,258 @@
+use std::path::{Path, PathBuf};
+
+use super::*;
+
+fn examples() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+fn sweep(text: &str) -> Result<Sweep, SweepError> {
+    Sweep::from_toml_str(text, "s.sweep.toml", &examples())
+}
+
+/// The error's key and message; the message must contain every needle.
+fn refused(text: &str, key: &str, needles: &[&str]) -> String {
+    let e = sweep(text).unwrap_err();
+    let SweepError::Definition { file, key: got, message } = &e else { panic!("{e:?}") };
+    assert_eq!(file, "s.sweep.toml");
+    assert_eq!(got.as_deref(), Some(key), "{message}");
+    for n in needles {
+        assert!(message.contains(n), "expected {n:?} in {message:?}");
+    }
+    message.clone()
+}
+
+const BASE: &str = "base = \"path4.toml\"\n";
+
+#[test]
+fn ranges_give_exact_decimals() {
+    let s = sweep(&format!("{BASE}[axes]\n\"game.a\" = {{ from = 0.0, to = 1.0, step = 0.05 }}\n")).unwrap();
+    assert_eq!(s.axes[0].values.len(), 21);
+    assert_eq!(s.axes[0].values[7], toml::Value::Float(0.35));
+    assert_eq!(s.points[7].columns, ["0.35"]);
+    assert_eq!(s.points[7].scenario.model.a, 0.35);
+    assert_eq!(s.points[20].columns, ["1"]);
+    // Downwards, with an end off the grid, and in integers.
+    let s = sweep(&format!("{BASE}[axes]\n\"game.a\" = {{ from = 1, to = 0.05, step = -0.3 }}\n")).unwrap();
+    let got: Vec<String> = s.points.iter().map(|p| p.columns[0].clone()).collect();
+    assert_eq!(got, ["1", "0.7", "0.4", "0.1"]);
+    let s = sweep(&format!("{BASE}[axes]\n\"game.steps\" = {{ from = 5, to = 9, step = 2 }}\n")).unwrap();
+    assert_eq!(s.axes[0].values, [5, 7, 9].map(toml::Value::Integer));
+    let s = sweep(&format!("{BASE}[axes]\n\"game.a\" = {{ from = 0.5, to = 0.5, step = 1 }}\n")).unwrap();
+    assert_eq!(s.points.len(), 1);
+}
+
+#[test]
+fn grid_points_are_row_major_in_file_order() {
+    let s = sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2, 3]\n\"attacker.rho\" = [1.1, 2.6]\n")).unwrap();
+    assert_eq!(s.columns(), ["game.horizon", "attacker.rho"]);
+    let got: Vec<Vec<String>> = s.points.iter().map(|p| p.columns.clone()).collect();
+    assert_eq!(got[..3], [vec!["1", "1.1"], vec!["1", "2.6"], vec!["2", "1.1"]]);
+    assert_eq!(s.points[5].scenario.model.horizon, 3);
+    assert_eq!(s.points[5].scenario.model.attacker.rho.to_string(), "2.6");
+    assert_eq!(s.points[1].scenario.model.attacker.rho.to_string(), "2.6");
+    assert_eq!(s.cases(), 6);
+    assert_eq!(s.describe_point(1), "game.horizon = 1, attacker.rho = 2.6");
+}
+
+#[test]
+fn nested_axis_tables_and_any_key_work() {
+    let s =
+        sweep(&format!("{BASE}[axes.game]\nhorizon = [1, 2]\n[axes.graph]\nkind = [\"path\", \"star\"]\n")).unwrap();
+    assert_eq!(s.columns(), ["game.horizon", "graph.kind"]);
+    assert_eq!(s.points[1].columns, ["1", "star"]);
+    assert_eq!(s.points[1].scenario.model.graph.n(), 4);
+}
+
+#[test]
+fn derived_keys_are_exact() {
+    let s = sweep(&format!(
+        "{BASE}[axes]\n\"game.a\" = {{ from = 0.0, to = 1.0, step = 0.05 }}\n[derive]\n\"game.b\" = \"1 - game.a\"\n\"game.steps\" = \"2 * game.horizon + 1\"\n"
+    ))
+    .unwrap();
+    assert_eq!(s.columns(), ["game.a", "game.b", "game.steps"]);
+    assert_eq!(s.points[7].columns, ["0.35", "0.65", "5"]);
+    assert_eq!(s.points[7].scenario.model.b, 0.65);
+    assert_eq!(s.points[7].scenario.steps, 5);
+    assert_eq!(s.points[0].columns[1], "1");
+}
+
+#[test]
+fn random_initial_states_depend_on_seed_and_index_only() {
+    let s = sweep(&format!(
+        "{BASE}[axes]\n\"game.horizon\" = [1, 2]\n[initial_states]\ncount = 3\nlow = -1.0\nhigh = 1.0\nseed = 7\n"
+    ))
+    .unwrap();
+    assert_eq!(s.cases(), 6);
+    assert_eq!(s.locate(4), (1, 1));
+    assert_eq!(s.scenario(1).x0, s.scenario(4).x0);
+    assert_ne!(s.scenario(1).x0, s.scenario(2).x0);
+    assert_eq!(s.scenario(1).x0, rng::initial_state(7, 1, 4, -1.0, 1.0));
+    assert_eq!(s.scenario(4).model.horizon, 2);
+    // Without [initial_states]: the base's x, one state per point.
+    let s = sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n")).unwrap();
+    assert_eq!(s.cases(), 2);
+    assert_eq!(s.scenario(1).x0, [1.0, 0.75, 0.75, -1.0]);
+}
+
+#[test]
+fn run_case_matches_a_plain_run() {
+    let s = sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n")).unwrap();
+    let r = s.run_case(1).unwrap();
+    let scenario = Scenario::load(&examples().join("path4.toml")).unwrap();
+    let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []).unwrap();
+    let summary = Summary::new("x", &scenario, &run);
+    assert_eq!(r.case, 1);
+    assert_eq!(r.total_applied_utility, summary.total_applied_utility);
+    assert_eq!(r.nodes, summary.solver.nodes);
+    assert_eq!(r.clusters_by_links, summary.clusters_by_links.len() as u64);
+    assert_eq!(r.strong_attacks, summary.actions.strong);
+}
+
+#[test]
+fn fingerprint_follows_what_determines_results() {
+    let text = format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n");
+    let a = sweep(&text).unwrap().fingerprint;
+    assert_eq!(a.len(), 16);
+    assert_eq!(sweep(&format!("# a comment\n{text}")).unwrap().fingerprint, a);
+    assert_ne!(sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 3]\n")).unwrap().fingerprint, a);
+    assert_ne!(sweep(&text.replace("path4.toml", "path4-a01.toml")).unwrap().fingerprint, a);
+    let with_states = format!("{text}[initial_states]\ncount = 2\nlow = 0\nhigh = 1\nseed = 1\n");
+    let b = sweep(&with_states).unwrap().fingerprint;
+    assert_ne!(b, a);
+    assert_ne!(sweep(&with_states.replace("seed = 1", "seed = 2")).unwrap().fingerprint, b);
+}
+
+#[test]
+fn unknown_keys_suggest_the_nearest() {
+    refused("bse = \"path4.toml\"\n", "bse", &["unknown key `bse`; did you mean `base`?", "line 1"]);
+    refused(&format!("{BASE}[axis]\n\"game.a\" = [0.1]\n"), "axis", &["did you mean `axes`?", "line 2"]);
+    refused(
+        &format!("{BASE}[axes]\n\"game.aa\" = [0.1]\n"),
+        "axes.game.aa",
+        &["axis `game.aa` is not a scenario key", "did you mean `game.a`?", "line 3"],
+    );
+    refused(
+        &format!("{BASE}[axes]\n\"gme.a\" = [0.1]\n"),
+        "axes.gme.a",
+        &["unknown section [gme]; did you mean [game]?"],
+    );
+    refused(&format!("{BASE}[axes]\nhorizon = [1]\n"), "axes.horizon", &["did you mean `game.horizon`?"]);
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = {{ from = 0, to = 1, stp = 0.1 }}\n"),
+        "axes.game.a.stp",
+        &["did you mean `step`?"],
+    );
+    refused(&format!("{BASE}[initial_states]\ncont = 3\n"), "initial_states.cont", &["did you mean `count`?"]);
+    refused(&format!("{BASE}[derive]\n\"game.bb\" = \"1 - game.a\"\n"), "derive.game.bb", &["did you mean `game.b`?"]);
+    refused(
+        &format!("{BASE}[derive]\n\"game.b\" = \"1 - game.aa\"\n"),
+        "derive.game.b",
+        &["uses `game.aa`", "`game.a`?"],
+    );
+}
+
+#[test]
+fn bad_axes_are_refused() {
+    refused(&format!("{BASE}[axes]\n\"game.horizon\" = []\n"), "axes.game.horizon", &["axis `game.horizon` is empty"]);
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = {{ from = 0, to = 1, step = 0 }}\n"),
+        "axes.game.a",
+        &["step = 0; the step must not be 0"],
+    );
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = {{ from = 0, to = 1, step = -0.1 }}\n"),
+        "axes.game.a",
+        &["step = -0.1 but goes from 0 to 1", "sign"],
+    );
+    refused(&format!("{BASE}[axes]\n\"game.a\" = {{ from = 0, to = 1 }}\n"), "axes.game.a", &["missing step"]);
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = {{ from = 0, to = \"1\", step = 1 }}\n"),
+        "axes.game.a",
+        &["`to`", "a string"],
+    );
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = 0.5\n"),
+        "axes.game.a",
+        &["must be a list of values", "found a float"],
+    );
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = {{ from = 0, to = 1, step = 1e-9 }}\n"),
+        "axes.game.a",
+        &["more than 1000000 values"],
+    );
+    refused(&format!("{BASE}[axes]\n\"game.a\" = [1]\n[axes.game]\na = [2]\n"), "axes.game.a", &["given twice"]);
+    refused("[axes]\n\"game.a\" = [1]\n", "base", &["missing key `base`"]);
+    refused(&format!("{BASE}axes = 3\n"), "axes", &["must be a table"]);
+    refused("base = \"nope.toml\"\n", "base", &["cannot read base scenario", "nope.toml", "No such file"]);
+}
+
+#[test]
+fn invalid_grid_points_name_the_values_and_the_scenario_error() {
+    let m = refused(
+        &format!("{BASE}[axes]\n\"game.horizon\" = [3, 1]\n\"game.period\" = [1, 2]\n"),
+        "game.period",
+        &["grid point 3 (game.horizon = 1, game.period = 2) is not a valid scenario", "path4.toml", "T = 2, h = 1"],
+    );
+    assert!(!m.contains("(line"), "{m}");
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = [0.5, -1]\n"),
+        "game.a",
+        &["grid point 1 (game.a = -1)", "must be >= 0"],
+    );
+    refused(&format!("{BASE}[axes]\n\"graph.kind\" = [\"ring\"]\n"), "graph.kind", &["\"ring\""]);
+}
+
+#[test]
+fn bad_initial_states_and_derives_are_refused() {
+    let states = |body: &str| format!("{BASE}[initial_states]\n{body}\n");
+    refused(&states("count = 0\nlow = 0\nhigh = 1\nseed = 1"), "initial_states.count", &["integer >= 1"]);
+    refused(&states("count = 2.5\nlow = 0\nhigh = 1\nseed = 1"), "initial_states.count", &["must be an integer"]);
+    refused(&states("count = 2\nlow = 1\nhigh = 0\nseed = 1"), "initial_states.low", &["above"]);
+    refused(&states("count = 2\nlow = 0\nhigh = 1\nseed = -1"), "initial_states.seed", &[">= 0"]);
+    refused(&states("count = 2\nlow = 0\nhigh = 1"), "initial_states", &["missing seed"]);
+    refused(&states("count = 2\nlow = 0\nhigh = nan\nseed = 1"), "initial_states.high", &["finite number"]);
+    let m = format!("{BASE}[axes]\n\"initial.x\" = [[1, 0, 0, 0]]\n");
+    assert!(sweep(&m).is_ok());
+    refused(&format!("{m}[initial_states]\ncount = 2\nlow = 0\nhigh = 1\nseed = 1\n"), "initial_states", &["keep one"]);
+    let derive = |body: &str| format!("{BASE}[axes]\n\"game.a\" = [0.5]\n[derive]\n{body}\n");
+    refused(&derive("\"game.b\" = \"1 -\""), "derive.game.b", &["ends too early"]);
+    refused(&derive("\"game.b\" = 1"), "derive.game.b", &["expression in a string"]);
+    refused(&derive("\"game.a\" = \"1\""), "derive.game.a", &["both an axis and a derived key"]);
+    refused(&derive("\"game.b\" = \"game.b + 1\""), "derive.game.b", &["uses itself"]);
+    refused(&derive("\"game.b\" = \"game.steps\"\n\"game.steps\" = \"3\""), "derive.game.b", &["derived below it"]);
+    refused(
+        &derive("\"game.b\" = \"1 / (game.a - 0.5)\""),
+        "derive.game.b",
+        &["grid point 0 (game.a = 0.5)", "division by zero"],
+    );
+    refused(&derive("\"game.b\" = \"graph.kind\""), "derive.game.b", &["`graph.kind` is string, not a number"]);
+    refused(&derive("\"game.b\" = \"game.cluster_tol\""), "derive.game.b", &["not set by the base scenario"]);
+}
+
+#[test]
+fn syntax_errors_give_the_line() {
+    let e = sweep("base = \"path4.toml\"\n[axes]\n\"game.a\" = = 1\n").unwrap_err();
+    assert!(e.to_string().starts_with("s.sweep.toml: TOML syntax error at line 3"), "{e}");
+}
+
+#[test]
+fn shards_parse_and_partition() {
+    assert_eq!("1/3".parse::<Shard>().unwrap(), Shard { index: 1, count: 3 });
+    assert_eq!(Shard { index: 1, count: 3 }.to_string(), "1/3");
+    for (spec, needle) in [
+        ("3/3", "0 <= I < N; the shards of 3 are 0/3 to 2/3"),
+        ("0/0", "N must be at least 1"),
+        ("a/2", "I `a` is not a whole number"),
+        ("-1/2", "not a whole number"),
+        ("2", "expected I/N"),
+    ] {
+        let e = spec.parse::<Shard>().unwrap_err();
+        assert!(e.to_string().contains(needle), "{spec}: {e}");
+        assert!(e.to_string().starts_with(&format!("invalid shard `{spec}`")), "{e}");
+    }
+    let shard = Shard { index: 1, count: 3 };
+    assert_eq!(shard.cases(8).collect::<Vec<_>>(), [1, 4, 7]);
+    assert!(shard.contains(4) && !shard.contains(5));
+    assert_eq!(Shard::WHOLE.cases(3).collect::<Vec<_>>(), [0, 1, 2]);
+}
