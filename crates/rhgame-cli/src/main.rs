@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand};
 
 mod output;
 mod run;
+mod sweep;
 
 /// Rolling-horizon attack/recovery games on consensus networks.
 #[derive(Debug, Parser)]
@@ -24,12 +25,18 @@ struct Cli {
 enum Command {
     /// Run the rolling-horizon game of a scenario file and write its results.
     Run(run::RunArgs),
+    /// Run the cases of a parameter sweep (resumable; --shard for clusters).
+    Sweep(sweep::SweepArgs),
+    /// Join the directories of a sharded sweep into the files of one run.
+    Merge(sweep::MergeArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(&args),
+        Command::Sweep(args) => sweep::sweep(&args),
+        Command::Merge(args) => sweep::merge(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -48,7 +55,10 @@ fn main() -> ExitCode {
 
 fn is_user_error(err: &anyhow::Error) -> bool {
     err.chain().any(|cause| {
-        cause.is::<rhgame::ScenarioError>() || cause.is::<rhgame::SolveError>() || cause.is::<InputError>()
+        cause.is::<rhgame::ScenarioError>()
+            || cause.is::<rhgame::SolveError>()
+            || cause.is::<rhgame::SweepError>()
+            || cause.is::<InputError>()
     })
 }
 

@@ -92,7 +92,7 @@ impl Ratio {
 
     /// `self + other`, `None` on overflow.
     #[must_use]
-    pub fn add(self, other: Self) -> Option<Self> {
+    pub fn checked_add(self, other: Self) -> Option<Self> {
         let den = self.den.checked_mul(other.den)?;
         let num = self.num.checked_mul(other.den)?.checked_add(other.num.checked_mul(self.den)?)?;
         Ratio::new(num, den)
@@ -100,19 +100,19 @@ impl Ratio {
 
     /// `self - other`, `None` on overflow.
     #[must_use]
-    pub fn sub(self, other: Self) -> Option<Self> {
-        self.add(other.neg()?)
+    pub fn checked_sub(self, other: Self) -> Option<Self> {
+        self.checked_add(other.checked_neg()?)
     }
 
     /// `-self`, `None` on overflow.
     #[must_use]
-    pub fn neg(self) -> Option<Self> {
+    pub fn checked_neg(self) -> Option<Self> {
         Some(Ratio { num: self.num.checked_neg()?, den: self.den })
     }
 
     /// `self * other`, `None` on overflow.
     #[must_use]
-    pub fn mul(self, other: Self) -> Option<Self> {
+    pub fn checked_mul(self, other: Self) -> Option<Self> {
         // Cross-reduce first to keep the products small.
         let g1 = gcd(self.num, other.den).max(1);
         let g2 = gcd(other.num, self.den).max(1);
@@ -123,11 +123,11 @@ impl Ratio {
 
     /// `self / other`, `None` when `other` is zero or on overflow.
     #[must_use]
-    pub fn div(self, other: Self) -> Option<Self> {
+    pub fn checked_div(self, other: Self) -> Option<Self> {
         if other.num == 0 {
             return None;
         }
-        self.mul(Ratio::new(other.den, other.num)?)
+        self.checked_mul(Ratio::new(other.den, other.num)?)
     }
 
     /// The largest integer `<= self`.
@@ -394,15 +394,15 @@ impl Expr {
         match self {
             Expr::Number(v) => Ok(*v),
             Expr::Key(k) => lookup(k),
-            Expr::Neg(e) => e.eval(lookup)?.neg().ok_or_else(overflow),
+            Expr::Neg(e) => e.eval(lookup)?.checked_neg().ok_or_else(overflow),
             Expr::Binary(l, op, r) => {
                 let (l, r) = (l.eval(lookup)?, r.eval(lookup)?);
                 match op {
-                    Op::Add => l.add(r).ok_or_else(overflow),
-                    Op::Sub => l.sub(r).ok_or_else(overflow),
-                    Op::Mul => l.mul(r).ok_or_else(overflow),
+                    Op::Add => l.checked_add(r).ok_or_else(overflow),
+                    Op::Sub => l.checked_sub(r).ok_or_else(overflow),
+                    Op::Mul => l.checked_mul(r).ok_or_else(overflow),
                     Op::Div if r.is_zero() => Err("division by zero".to_string()),
-                    Op::Div => l.div(r).ok_or_else(overflow),
+                    Op::Div => l.checked_div(r).ok_or_else(overflow),
                 }
             }
         }
@@ -410,6 +410,7 @@ impl Expr {
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "the values must be exact, bit for bit")]
 mod tests {
     use super::*;
 
@@ -419,9 +420,9 @@ mod tests {
 
     #[test]
     fn decimals_are_exact() {
-        assert_eq!(r("0.05").mul(Ratio::int(7)).unwrap().add(Ratio::int(0)).unwrap(), r("0.35"));
+        assert_eq!(r("0.05").checked_mul(Ratio::int(7)).unwrap().checked_add(Ratio::int(0)).unwrap(), r("0.35"));
         assert_eq!(r("0.35").to_f64().to_string(), "0.35");
-        assert_eq!(Ratio::int(1).sub(r("0.35")).unwrap().to_string(), "0.65");
+        assert_eq!(Ratio::int(1).checked_sub(r("0.35")).unwrap().to_string(), "0.65");
         assert_eq!(r("1e-3"), Ratio::new(1, 1000).unwrap());
         assert_eq!(r("+2.5E2"), Ratio::int(250));
         assert_eq!(r("-0.050").to_string(), "-0.05");

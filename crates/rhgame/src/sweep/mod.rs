@@ -30,7 +30,7 @@
 //! into `cases.csv` and `aggregate.csv`, and holds the journal and
 //! manifest formats that make a sweep resumable and shardable.
 
-use std::fmt;
+use std::fmt::{self, Write as _};
 use std::ops::Range;
 use std::path::Path;
 use std::str::FromStr;
@@ -71,7 +71,7 @@ pub enum SweepError {
         message: String,
     },
     /// A shard specification that is not `I/N` with `0 <= I < N`.
-    #[error("invalid shard `{spec}`: {message}")]
+    #[error("invalid --shard `{spec}`: {message}")]
     Shard {
         /// The specification as given.
         spec: String,
@@ -533,16 +533,13 @@ impl Reader<'_> {
         let base_text = std::fs::read_to_string(&base_path).map_err(|e| {
             self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", scenario::io_reason(&e)))
         })?;
-        let base_table: toml::Table = match toml::from_str(&base_text) {
-            Ok(t) => t,
-            Err(_) => {
-                // Let the scenario checker word the syntax error, with its line.
-                let message = match Scenario::from_toml_str(&base_text, &base_file) {
-                    Err(e) => format!("base scenario {e}"),
-                    Ok(_) => format!("base scenario {base_file} is not a TOML table"),
-                };
-                return Err(self.error(Some("base"), message));
-            }
+        let Ok(base_table) = toml::from_str::<toml::Table>(&base_text) else {
+            // Let the scenario checker word the syntax error, with its line.
+            let message = match Scenario::from_toml_str(&base_text, &base_file) {
+                Err(e) => format!("base scenario {e}"),
+                Ok(_) => format!("base scenario {base_file} is not a TOML table"),
+            };
+            return Err(self.error(Some("base"), message));
         };
         self.expand(&base_table, &base_file, axes, derived, states)
     }
@@ -632,7 +629,8 @@ impl Reader<'_> {
             ));
         }
         let distance =
-            to.0.sub(from.0).ok_or_else(|| self.fail(label, span, &format!("range axis `{key}` is out of range")))?;
+            to.0.checked_sub(from.0)
+                .ok_or_else(|| self.fail(label, span, &format!("range axis `{key}` is out of range")))?;
         if !distance.is_zero() && distance.is_negative() != step.0.is_negative() {
             return Err(self.fail(
                 label,
@@ -650,12 +648,13 @@ impl Reader<'_> {
                 &format!("range axis `{key}` has more than {MAX_AXIS_VALUES} values; use a larger step"),
             )
         };
-        let last = distance.div(step.0).map(Ratio::floor).ok_or_else(too_many)?;
+        let last = distance.checked_div(step.0).map(Ratio::floor).ok_or_else(too_many)?;
         let count = usize::try_from(last).ok().filter(|&l| l < MAX_AXIS_VALUES).ok_or_else(too_many)? + 1;
         let integer = from.1 && step.1;
         let mut values = Vec::with_capacity(count);
         for i in 0..count {
-            let v = Ratio::int(i as i128).mul(step.0).and_then(|d| from.0.add(d)).ok_or_else(too_many)?;
+            let v =
+                Ratio::int(i as i128).checked_mul(step.0).and_then(|d| from.0.checked_add(d)).ok_or_else(too_many)?;
             values.push(v.to_toml(integer));
         }
         Ok(values)
@@ -780,6 +779,38 @@ impl Reader<'_> {
         Ok(())
     }
 
+    /// The value of derived key `d` at grid point `p`, whose table so far
+    /// is `table` and columns so far `columns`.
+    fn derive_value(
+        &self,
+        p: usize,
+        d: &Derived,
+        base: &toml::Table,
+        table: &toml::Table,
+        names: &[String],
+        columns: &[String],
+    ) -> Res<toml::Value> {
+        let lookup = |key: &str| -> Result<Ratio, String> {
+            match get_key(table, key) {
+                Some(toml::Value::Integer(i)) => Ok(Ratio::int(i128::from(*i))),
+                Some(toml::Value::Float(f)) => {
+                    Ratio::from_f64(*f).ok_or_else(|| format!("`{key}` = {f} is not a finite number"))
+                }
+                Some(other) => Err(format!("`{key}` is {}, not a number", other.type_str())),
+                None => Err(format!("`{key}` is not set by the base scenario, an axis or a derived key above")),
+            }
+        };
+        let value = d.expr.eval(&lookup).map_err(|m| {
+            self.error(
+                Some(&format!("derive.{}", d.key)),
+                format!("grid point {p} ({}): derived key `{}` = \"{}\": {m}", describe(names, columns), d.key, d.text),
+            )
+        })?;
+        // An integer where the base has one (or nothing), so that counts stay counts.
+        let integer = matches!(get_key(base, &d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
+        Ok(value.to_toml(integer))
+    }
+
     fn expand(
         &self,
         base: &toml::Table,
@@ -807,11 +838,11 @@ impl Reader<'_> {
         match states {
             InitialStates::Base => hashed.push_str("states base\n"),
             InitialStates::Random { count, low, high, seed } => {
-                hashed.push_str(&format!("states {count} {low:e} {high:e} {seed}\n"));
+                let _ = writeln!(hashed, "states {count} {low:e} {high:e} {seed}");
             }
         }
         for d in &derived {
-            hashed.push_str(&format!("derive {} = {}\n", d.key, d.text));
+            let _ = writeln!(hashed, "derive {} = {}", d.key, d.text);
         }
         let mut points = Vec::with_capacity(total);
         let mut warnings: Vec<String> = Vec::new();
@@ -829,30 +860,7 @@ impl Reader<'_> {
                 columns.push(column_value(&axis.values[i]));
             }
             for d in &derived {
-                let lookup = |key: &str| -> Result<Ratio, String> {
-                    match get_key(&table, key) {
-                        Some(toml::Value::Integer(i)) => Ok(Ratio::int(i128::from(*i))),
-                        Some(toml::Value::Float(f)) => {
-                            Ratio::from_f64(*f).ok_or_else(|| format!("`{key}` = {f} is not a finite number"))
-                        }
-                        Some(other) => Err(format!("`{key}` is {}, not a number", other.type_str())),
-                        None => Err(format!("`{key}` is not set by the base scenario, an axis or a derived key above")),
-                    }
-                };
-                let value = d.expr.eval(&lookup).map_err(|m| {
-                    self.error(
-                        Some(&format!("derive.{}", d.key)),
-                        format!(
-                            "grid point {p} ({}): derived key `{}` = \"{}\": {m}",
-                            describe(&names, &columns),
-                            d.key,
-                            d.text
-                        ),
-                    )
-                })?;
-                let integer =
-                    matches!(get_key(base, &d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
-                let value = value.to_toml(integer);
+                let value = self.derive_value(p, d, base, &table, &names, &columns)?;
                 columns.push(column_value(&value));
                 set_key(&mut table, &d.key, value);
             }
@@ -890,7 +898,7 @@ impl Reader<'_> {
                     warnings.push(w.clone());
                 }
             }
-            hashed.push_str(&format!("point {p} {columns:?}\n{text}\n"));
+            let _ = writeln!(hashed, "point {p} {columns:?}\n{text}");
             points.push(Point { columns, scenario });
         }
         Ok(Sweep {

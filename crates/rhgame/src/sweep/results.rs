@@ -271,7 +271,7 @@ pub fn parse_journal(text: &str, path: &str, manifest: &Manifest) -> Result<Jour
 /// # Errors
 /// [`SweepError::Results`] when the parts are of different sweeps, a case
 /// is in two parts, or cases are missing.
-pub fn merge(parts: Vec<(String, Manifest, Vec<CaseResult>)>) -> Result<(Manifest, Vec<CaseResult>), SweepError> {
+pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest, Vec<CaseResult>), SweepError> {
     let Some((first_name, first, _)) = parts.first() else {
         return Err(SweepError::Results { path: String::new(), message: "no shard directories to merge".to_string() });
     };
@@ -406,6 +406,7 @@ pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[Cas
 }
 
 #[cfg(test)]
+#[expect(clippy::float_cmp, reason = "the values must be exact, bit for bit")]
 mod tests {
     use super::*;
 
@@ -483,18 +484,18 @@ mod tests {
         let part = |shard: &str, cases: &[u64]| {
             (format!("dir-{shard}"), manifest(2, 2, shard), cases.iter().map(|&c| record(c, 1.0)).collect::<Vec<_>>())
         };
-        let (m, all) = merge(vec![part("1/2", &[3, 1]), part("0/2", &[0, 2])]).unwrap();
+        let (m, all) = merge(&[part("1/2", &[3, 1]), part("0/2", &[0, 2])]).unwrap();
         assert_eq!(m.shard, "0/1");
         assert_eq!(all.iter().map(|r| r.case).collect::<Vec<_>>(), [0, 1, 2, 3]);
-        let e = merge(vec![part("1/2", &[1, 3]), part("1/2", &[1, 3])]).unwrap_err();
+        let e = merge(&[part("1/2", &[1, 3]), part("1/2", &[1, 3])]).unwrap_err();
         assert!(e.to_string().contains("case 1 is also in dir-1/2"), "{e}");
-        let e = merge(vec![part("0/2", &[0, 2])]).unwrap_err();
+        let e = merge(&[part("0/2", &[0, 2])]).unwrap_err();
         assert!(e.to_string().contains("2 of the sweep's 4 cases are missing (cases 1, 3"), "{e}");
         let mut other = part("1/2", &[1, 3]);
         other.1.fingerprint = "g".to_string();
-        let e = merge(vec![part("0/2", &[0, 2]), other]).unwrap_err();
+        let e = merge(&[part("0/2", &[0, 2]), other]).unwrap_err();
         assert!(e.to_string().contains("another sweep"), "{e}");
-        assert!(merge(Vec::new()).is_err());
+        assert!(merge(&[]).is_err());
     }
 
     #[test]

@@ -1,3 +1,5 @@
+#![expect(clippy::float_cmp, reason = "the values must be exact, bit for bit")]
+
 use std::path::{Path, PathBuf};
 
 use super::*;
@@ -249,7 +251,7 @@ fn shards_parse_and_partition() {
     ] {
         let e = spec.parse::<Shard>().unwrap_err();
         assert!(e.to_string().contains(needle), "{spec}: {e}");
-        assert!(e.to_string().starts_with(&format!("invalid shard `{spec}`")), "{e}");
+        assert!(e.to_string().starts_with(&format!("invalid --shard `{spec}`")), "{e}");
     }
     let shard = Shard { index: 1, count: 3 };
     assert_eq!(shard.cases(8).collect::<Vec<_>>(), [1, 4, 7]);
