@@ -200,7 +200,7 @@ impl Manifest {
         })?;
         let consistent = m.format == FORMAT
             && m.states >= 1
-            && m.points.len() as u64 * m.states == m.cases
+            && (m.points.len() as u64).checked_mul(m.states) == Some(m.cases)
             && m.points.iter().all(|p| p.len() == m.columns.len());
         if !consistent {
             return Err(SweepError::Results {
@@ -276,8 +276,8 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
         return Err(SweepError::Results { path: String::new(), message: "no shard directories to merge".to_string() });
     };
     let (first_name, mut manifest) = (first_name.clone(), first.clone());
-    let mut owner: Vec<Option<usize>> = vec![None; usize::try_from(manifest.cases).unwrap_or(0)];
-    let mut all = Vec::with_capacity(owner.len());
+    // (case, part) for every record, sorted: repeats are neighbours, gaps are missing cases.
+    let mut owned: Vec<(u64, usize)> = Vec::new();
     for (i, (name, m, records)) in parts.iter().enumerate() {
         if m.fingerprint != manifest.fingerprint || m.points != manifest.points || m.columns != manifest.columns {
             return Err(SweepError::Results {
@@ -288,39 +288,49 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
                 ),
             });
         }
-        for r in records {
-            let slot =
-                usize::try_from(r.case).ok().and_then(|c| owner.get_mut(c)).ok_or_else(|| SweepError::Results {
-                    path: name.clone(),
-                    message: format!("case {} is beyond the sweep's {} cases", r.case, manifest.cases),
-                })?;
-            if let Some(j) = *slot {
-                return Err(SweepError::Results {
-                    path: name.clone(),
-                    message: format!("case {} is also in {}; give each shard once", r.case, parts[j].0),
-                });
-            }
-            *slot = Some(i);
-            all.push(r.clone());
-        }
+        owned.extend(records.iter().map(|r| (r.case, i)));
     }
-    let missing: Vec<usize> = owner.iter().enumerate().filter(|(_, o)| o.is_none()).map(|(c, _)| c).collect();
-    if let Some(&first_missing) = missing.first() {
-        let shown: Vec<String> = missing.iter().take(5).map(ToString::to_string).collect();
-        let more = if missing.len() > 5 { ", ..." } else { "" };
+    owned.sort_unstable();
+    if let Some(w) = owned.windows(2).find(|w| w[0].0 == w[1].0) {
+        return Err(SweepError::Results {
+            path: parts[w[1].1].0.clone(),
+            message: format!("case {} is also in {}; give each shard once", w[0].0, parts[w[0].1].0),
+        });
+    }
+    if let Some(&(case, i)) = owned.last().filter(|(case, _)| *case >= manifest.cases) {
+        return Err(SweepError::Results {
+            path: parts[i].0.clone(),
+            message: format!("case {case} is beyond the sweep's {} cases", manifest.cases),
+        });
+    }
+    let present = owned.len() as u64;
+    if present < manifest.cases {
+        let mut missing = Vec::new();
+        let mut next = 0;
+        for &(case, _) in owned.iter().chain(std::iter::once(&(manifest.cases, 0))) {
+            missing.extend((next..case).take(5 - missing.len()));
+            next = case + 1;
+            if missing.len() == 5 {
+                break;
+            }
+        }
+        let more = if manifest.cases - present > missing.len() as u64 { ", ..." } else { "" };
+        let shown: Vec<String> = missing.iter().map(ToString::to_string).collect();
         let shards: Vec<&str> = parts.iter().map(|(_, m, _)| m.shard.as_str()).collect();
         return Err(SweepError::Results {
             path: parts[0].0.clone(),
             message: format!(
                 "{} of the sweep's {} cases are missing (cases {}{more}; shards given: {}); \
-                 rerun the shard that holds case {first_missing} to finish it, or add its directory",
-                missing.len(),
+                 rerun the shard that holds case {} to finish it, or add its directory",
+                manifest.cases - present,
                 manifest.cases,
                 shown.join(", "),
-                shards.join(", ")
+                shards.join(", "),
+                missing[0]
             ),
         });
     }
+    let mut all: Vec<CaseResult> = parts.iter().flat_map(|(_, _, records)| records.iter().cloned()).collect();
     all.sort_by_key(|r| r.case);
     manifest.shard = Shard::WHOLE.to_string();
     Ok((manifest, all))
