@@ -108,6 +108,18 @@ pub fn check_key(dotted: &str) -> Result<(), String> {
     if section.keys.iter().any(|k| k.name == name) { Ok(()) } else { Err(unknown_key(section, name)) }
 }
 
+/// The 1-based line and column (in characters) of byte `offset` of `text`.
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |p| p + 1);
+    (line, before[line_start..].chars().count() + 1)
+}
+
 /// The text of an I/O error without the trailing "(os error N)".
 pub(crate) fn io_reason(e: &std::io::Error) -> String {
     let text = e.to_string();
@@ -253,7 +265,7 @@ type Value<'i> = Spanned<DeValue<'i>>;
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);
 
 /// "a string", "an integer", ... for type errors.
-fn a_type(v: &DeValue<'_>) -> &'static str {
+pub(crate) fn a_type(v: &DeValue<'_>) -> &'static str {
     match v {
         DeValue::String(_) => "a string",
         DeValue::Integer(_) => "an integer",
@@ -297,7 +309,7 @@ pub(crate) fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a s
 }
 
 /// Entries of a table in the order they appear in the file.
-fn in_file_order<'t, 'i>(table: &'t DeTable<'i>) -> Vec<(&'t str, Range<usize>, &'t Value<'i>)> {
+pub(crate) fn in_file_order<'t, 'i>(table: &'t DeTable<'i>) -> Vec<(&'t str, Range<usize>, &'t Value<'i>)> {
     let mut out: Vec<_> = table.iter().map(|(k, v)| (k.get_ref().as_ref(), k.span(), v)).collect();
     out.sort_by_key(|e| e.1.start);
     out
@@ -415,14 +427,7 @@ impl Checker<'_> {
 
     /// The 1-based line and column (in characters) of a byte offset.
     fn line_col(&self, offset: usize) -> (usize, usize) {
-        let mut offset = offset.min(self.text.len());
-        while !self.text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        let before = &self.text[..offset];
-        let line = before.matches('\n').count() + 1;
-        let line_start = before.rfind('\n').map_or(0, |p| p + 1);
-        (line, before[line_start..].chars().count() + 1)
+        line_col(self.text, offset)
     }
 
     fn error(&self, key: Option<&str>, message: String) -> ScenarioError {

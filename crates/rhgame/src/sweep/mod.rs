@@ -41,7 +41,7 @@ use toml::de::{DeTable, DeValue};
 
 use crate::report::{self, Summary};
 use crate::rolling;
-use crate::scenario::{self, Scenario};
+use crate::scenario::{self, Scenario, a_type, in_file_order};
 use crate::solver::SolveError;
 
 pub mod exact;
@@ -55,6 +55,10 @@ use results::CaseResult;
 pub const MAX_POINTS: usize = 1_000_000;
 /// The most values one range axis may have.
 pub const MAX_AXIS_VALUES: usize = 1_000_000;
+/// More agents than a valid scenario has: caps the state drawn to validate
+/// a grid point, so that an absurd `graph.n` allocates nothing before the
+/// scenario checker refuses it.
+const MAX_DRAWN_AGENTS: usize = crate::graph::MAX_EDGES + 2;
 
 /// Why a sweep cannot be run, or its results cannot be used.
 #[derive(Debug, thiserror::Error, Clone, PartialEq, Eq)]
@@ -350,24 +354,6 @@ const TOP_KEYS: [&str; 4] = ["base", "axes", "initial_states", "derive"];
 const RANGE_KEYS: [&str; 3] = ["from", "to", "step"];
 const STATE_KEYS: [&str; 4] = ["count", "low", "high", "seed"];
 
-fn a_type(v: &DeValue<'_>) -> &'static str {
-    match v {
-        DeValue::String(_) => "a string",
-        DeValue::Integer(_) => "an integer",
-        DeValue::Float(_) => "a float",
-        DeValue::Boolean(_) => "a boolean",
-        DeValue::Datetime(_) => "a date-time",
-        DeValue::Array(_) => "an array",
-        DeValue::Table(_) => "a table",
-    }
-}
-
-fn in_file_order<'t, 'i>(table: &'t DeTable<'i>) -> Vec<(&'t str, Range<usize>, &'t Value<'i>)> {
-    let mut out: Vec<_> = table.iter().map(|(k, v)| (k.get_ref().as_ref(), k.span(), v)).collect();
-    out.sort_by_key(|e| e.1.start);
-    out
-}
-
 /// Entries of `[axes]` or `[derive]`, flattening nested tables
 /// (`[axes.game] a = [...]`) into dotted keys; a table with range keys is
 /// a value.
@@ -459,11 +445,7 @@ type Res<T> = Result<T, SweepError>;
 
 impl Reader<'_> {
     fn line(&self, offset: usize) -> usize {
-        let mut offset = offset.min(self.text.len());
-        while !self.text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        self.text[..offset].matches('\n').count() + 1
+        scenario::line_col(self.text, offset).0
     }
 
     fn error(&self, key: Option<&str>, message: String) -> SweepError {
@@ -867,7 +849,7 @@ impl Reader<'_> {
             if let InitialStates::Random { low, high, seed, .. } = states {
                 // Validate with a state of the right length; each case draws its own.
                 if let Some(n) = get_key(&table, "graph.n").and_then(toml::Value::as_integer) {
-                    let n = usize::try_from(n).unwrap_or(0).min(scenario_max_agents());
+                    let n = usize::try_from(n).unwrap_or(0).min(MAX_DRAWN_AGENTS);
                     let x = rng::initial_state(seed, 0, n, low, high);
                     set_key(
                         &mut table,
@@ -912,12 +894,6 @@ impl Reader<'_> {
             fingerprint: format!("{:016x}", fnv1a(hashed.as_bytes())),
         })
     }
-}
-
-/// Placeholder so that an absurd `graph.n` does not allocate before the
-/// scenario checker refuses it.
-fn scenario_max_agents() -> usize {
-    crate::graph::MAX_EDGES + 2
 }
 
 #[cfg(test)]
