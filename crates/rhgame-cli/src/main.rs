@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 mod bench;
 mod output;
 mod run;
+mod sweep;
 
 /// Rolling-horizon attack/recovery games on consensus networks.
 #[derive(Debug, Parser)]
@@ -27,6 +28,10 @@ enum Command {
     Run(run::RunArgs),
     /// Benchmark the solvers and write BENCHMARKS.md (run from the repository root).
     Bench(bench::BenchArgs),
+    /// Run the cases of a parameter sweep (resumable; --shard for clusters).
+    Sweep(sweep::SweepArgs),
+    /// Join the directories of a sharded sweep into the files of one run.
+    Merge(sweep::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +39,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => run::run(&args),
         Command::Bench(args) => bench::bench(&args),
+        Command::Sweep(args) => sweep::sweep(&args),
+        Command::Merge(args) => sweep::merge(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -52,7 +59,10 @@ fn main() -> ExitCode {
 
 fn is_user_error(err: &anyhow::Error) -> bool {
     err.chain().any(|cause| {
-        cause.is::<rhgame::ScenarioError>() || cause.is::<rhgame::SolveError>() || cause.is::<InputError>()
+        cause.is::<rhgame::ScenarioError>()
+            || cause.is::<rhgame::SolveError>()
+            || cause.is::<rhgame::SweepError>()
+            || cause.is::<InputError>()
     })
 }
 

@@ -92,8 +92,36 @@ impl Scenario {
     }
 }
 
+/// Checks that `dotted` (`section.key`, such as `game.a`) names a key of
+/// scenario files, for tools that set keys programmatically (sweeps).
+///
+/// # Errors
+/// The message a scenario file with that key would get, with the nearest
+/// valid spelling when there is one.
+pub fn check_key(dotted: &str) -> Result<(), String> {
+    let Some((section_name, name)) = dotted.split_once('.') else {
+        return Err(unknown_top_level(dotted, &DeValue::Boolean(false)));
+    };
+    let Some(section) = SECTIONS.iter().find(|s| s.name == section_name) else {
+        return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
+    };
+    if section.keys.iter().any(|k| k.name == name) { Ok(()) } else { Err(unknown_key(section, name)) }
+}
+
+/// The 1-based line and column (in characters) of byte `offset` of `text`.
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |p| p + 1);
+    (line, before[line_start..].chars().count() + 1)
+}
+
 /// The text of an I/O error without the trailing "(os error N)".
-fn io_reason(e: &std::io::Error) -> String {
+pub(crate) fn io_reason(e: &std::io::Error) -> String {
     let text = e.to_string();
     match text.find(" (os error") {
         Some(pos) => text[..pos].to_string(),
@@ -237,7 +265,7 @@ type Value<'i> = Spanned<DeValue<'i>>;
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);
 
 /// "a string", "an integer", ... for type errors.
-fn a_type(v: &DeValue<'_>) -> &'static str {
+pub(crate) fn a_type(v: &DeValue<'_>) -> &'static str {
     match v {
         DeValue::String(_) => "a string",
         DeValue::Integer(_) => "an integer",
@@ -268,7 +296,7 @@ fn levenshtein(a: &str, b: &str) -> usize {
 
 /// The candidate closest to `word`, if it is close enough to be a typo:
 /// at most 3 edits, and at most half the length of the longer word.
-fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub(crate) fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let mut best: Option<(usize, &str)> = None;
     for c in candidates {
         let d = levenshtein(word, c);
@@ -281,7 +309,7 @@ fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Opt
 }
 
 /// Entries of a table in the order they appear in the file.
-fn in_file_order<'t, 'i>(table: &'t DeTable<'i>) -> Vec<(&'t str, Range<usize>, &'t Value<'i>)> {
+pub(crate) fn in_file_order<'t, 'i>(table: &'t DeTable<'i>) -> Vec<(&'t str, Range<usize>, &'t Value<'i>)> {
     let mut out: Vec<_> = table.iter().map(|(k, v)| (k.get_ref().as_ref(), k.span(), v)).collect();
     out.sort_by_key(|e| e.1.start);
     out
@@ -399,14 +427,7 @@ impl Checker<'_> {
 
     /// The 1-based line and column (in characters) of a byte offset.
     fn line_col(&self, offset: usize) -> (usize, usize) {
-        let mut offset = offset.min(self.text.len());
-        while !self.text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        let before = &self.text[..offset];
-        let line = before.matches('\n').count() + 1;
-        let line_start = before.rfind('\n').map_or(0, |p| p + 1);
-        (line, before[line_start..].chars().count() + 1)
+        line_col(self.text, offset)
     }
 
     fn error(&self, key: Option<&str>, message: String) -> ScenarioError {
