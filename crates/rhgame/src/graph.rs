@@ -5,7 +5,9 @@
 //! [`EdgeSet`], so a subgraph such as G^D_k is one `u64` and at most 64 edges
 //! are supported. This module also owns the groups of a subgraph (its
 //! connected components), from which the agent-group index c of Sec. 3 and
-//! the link clusters are computed, and the standard graph families.
+//! the link clusters are computed, and the standard graph families (path,
+//! cycle, star, complete; the most connected graph of Fig. `fig13`, grids
+//! and seeded G(n, p) random graphs).
 
 use std::fmt::Write as _;
 
@@ -335,6 +337,135 @@ pub mod families {
     pub fn star(n: usize) -> Vec<(usize, usize)> {
         (1..n).map(|j| (0, j)).collect()
     }
+
+    /// The most connected graph on `n >= 2` agents with `m` edges (the
+    /// topologies of the paper's Fig. `fig13`): the Harary graph H_{k,n}
+    /// with k = floor(2m/n), which is k-connected with ceil(kn/2) edges,
+    /// plus the remaining edges by increasing circular distance. Its edge
+    /// connectivity is floor(2m/n), the most any graph with n agents and m
+    /// edges can have (lambda <= minimum degree <= 2m/n).
+    ///
+    /// Agents sit on a circle 1..n. For k = 1 the graph is the path.
+    /// `None` unless n - 1 <= m <= n(n-1)/2.
+    #[must_use]
+    pub fn max_connectivity(n: usize, m: usize) -> Option<Vec<(usize, usize)>> {
+        fn push(edges: &mut Vec<(usize, usize)>, i: usize, j: usize) {
+            let e = (i.min(j), i.max(j));
+            if i != j && !edges.contains(&e) {
+                edges.push(e);
+            }
+        }
+        if n < 2 || m < n - 1 || m > n * (n - 1) / 2 {
+            return None;
+        }
+        let k = 2 * m / n;
+        let mut edges: Vec<(usize, usize)> = Vec::with_capacity(m);
+        if k <= 1 {
+            edges = path(n);
+        } else {
+            let r = k / 2;
+            for d in 1..=r {
+                for i in 0..n {
+                    push(&mut edges, i, (i + d) % n);
+                }
+            }
+            if k % 2 == 1 {
+                if n % 2 == 0 {
+                    for i in 0..n / 2 {
+                        push(&mut edges, i, i + n / 2);
+                    }
+                } else {
+                    for i in 0..=(n - 1) / 2 {
+                        push(&mut edges, i, (i + n.div_ceil(2)) % n);
+                    }
+                }
+            }
+        }
+        let mut d = 1;
+        while edges.len() < m && d < n {
+            for i in 0..n {
+                if edges.len() == m {
+                    break;
+                }
+                push(&mut edges, i, (i + d) % n);
+            }
+            d += 1;
+        }
+        (edges.len() == m).then_some(edges)
+    }
+
+    /// The `rows` x `cols` grid: agent `r * cols + c` (0-based) is joined to
+    /// its right and lower neighbours; horizontal edges of a row come first,
+    /// then the vertical edges below it.
+    #[must_use]
+    pub fn grid(rows: usize, cols: usize) -> Vec<(usize, usize)> {
+        let mut edges = Vec::new();
+        for r in 0..rows {
+            for c in 0..cols {
+                let v = r * cols + c;
+                if c + 1 < cols {
+                    edges.push((v, v + 1));
+                }
+            }
+            if r + 1 < rows {
+                for c in 0..cols {
+                    let v = r * cols + c;
+                    edges.push((v, v + cols));
+                }
+            }
+        }
+        edges
+    }
+
+    /// The number of edges of the `rows` x `cols` grid, without building it.
+    #[must_use]
+    pub fn grid_edge_count(rows: usize, cols: usize) -> usize {
+        rows.saturating_mul(cols.saturating_sub(1)).saturating_add(cols.saturating_mul(rows.saturating_sub(1)))
+    }
+
+    /// Why [`erdos_renyi`] found no usable graph.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct RandomGraphFailure {
+        /// Graphs drawn.
+        pub tries: usize,
+        /// Of those, how many were disconnected.
+        pub disconnected: usize,
+        /// Of those, how many had more than [`super::MAX_EDGES`] edges.
+        pub too_many_edges: usize,
+    }
+
+    /// A seeded G(n, p) random graph: each pair i < j is an edge with
+    /// probability `p`, drawn in lexicographic order from a
+    /// [`crate::rng::SplitMix64`] stream seeded with `seed`. Graphs that are
+    /// disconnected or have more than 64 edges are rejected and redrawn
+    /// (from the same stream), at most `tries` times. Edges come in
+    /// lexicographic order. The same arguments always give the same graph.
+    ///
+    /// # Errors
+    /// [`RandomGraphFailure`] when every one of the `tries` draws was rejected.
+    pub fn erdos_renyi(n: usize, p: f64, seed: u64, tries: usize) -> Result<Vec<(usize, usize)>, RandomGraphFailure> {
+        let mut rng = crate::rng::SplitMix64::new(seed);
+        let mut failure = RandomGraphFailure { tries: 0, disconnected: 0, too_many_edges: 0 };
+        while failure.tries < tries {
+            failure.tries += 1;
+            let mut edges = Vec::new();
+            for i in 0..n {
+                for j in i + 1..n {
+                    if rng.chance(p) {
+                        edges.push((i, j));
+                    }
+                }
+            }
+            if edges.len() > super::MAX_EDGES {
+                failure.too_many_edges += 1;
+            } else if super::Groups::of(n, &edges, super::full_set(edges.len())).count() != 1 {
+                failure.disconnected += 1;
+            } else {
+                return Ok(edges);
+            }
+        }
+        Err(failure)
+    }
 }
 
 #[cfg(test)]
@@ -384,6 +515,24 @@ mod tests {
         let g = Graph::new(4, &[(2, 1), (0, 1), (2, 3)], &[0.1; 3]).unwrap();
         assert_eq!(g.format_edges(0b101), "2-3 3-4");
         assert_eq!(g.format_edges(0), "");
+    }
+
+    #[test]
+    fn generated_families_have_expected_shapes() {
+        assert_eq!(families::grid(2, 3), vec![(0, 1), (1, 2), (0, 3), (1, 4), (2, 5), (3, 4), (4, 5)]);
+        assert_eq!(families::grid_edge_count(2, 3), 7);
+        assert_eq!(families::grid(1, 1), vec![]);
+        assert_eq!(families::max_connectivity(4, 3), Some(families::path(4)));
+        assert_eq!(families::max_connectivity(4, 6).map(|e| e.len()), Some(6));
+        assert_eq!(families::max_connectivity(4, 7), None);
+        assert_eq!(families::max_connectivity(4, 2), None);
+        let a = families::erdos_renyi(8, 0.4, 7, 100).unwrap();
+        assert_eq!(a, families::erdos_renyi(8, 0.4, 7, 100).unwrap());
+        assert!(Graph::new(8, &a, &vec![0.01; a.len()]).is_ok());
+        let fail = families::erdos_renyi(30, 0.01, 1, 5).unwrap_err();
+        assert_eq!((fail.tries, fail.disconnected, fail.too_many_edges), (5, 5, 0));
+        let fail = families::erdos_renyi(30, 1.0, 1, 3).unwrap_err();
+        assert_eq!(fail.too_many_edges, 3);
     }
 
     #[test]

@@ -14,8 +14,10 @@
 //! | [`game`] | Secs. 2-4: the rules of one game and the tie-break |
 //! | [`solver`] | Sec. 4: subgame-perfect equilibrium by backward induction |
 //! | [`rolling`] | Secs. 2.1, 4, 8.2: the rolling-horizon simulation |
+//! | [`theory`] | Secs. 5-7: connectivity, Theta and the paper's conditions |
 //! | [`scenario`] | scenario files and their validation |
 //! | [`report`] | what a run reports: steps, trajectory, summary |
+//! | [`rng`] | a seeded generator for random graphs and hunts |
 //!
 //! ```
 //! use rhgame::{rolling, scenario::Scenario};
@@ -52,9 +54,11 @@ pub mod game;
 pub mod graph;
 pub mod payoff;
 pub mod report;
+pub mod rng;
 pub mod rolling;
 pub mod scenario;
 pub mod solver;
+pub mod theory;
 
 pub use energy::Energy;
 pub use game::{Model, State, StepActions};

@@ -111,6 +111,8 @@ enum Need {
     Optional,
     /// Exactly one of this key and the named other key of the same section.
     OneOf(&'static str),
+    /// Required unless the section's `kind` is this string (a grid knows n).
+    RequiredUnlessKind(&'static str),
 }
 
 struct KeySpec {
@@ -135,11 +137,21 @@ const SECTIONS: &[Section] = &[
         name: "graph",
         what: "the network",
         keys: &[
-            key("n", Need::Required, "the number of agents, an integer >= 2"),
+            key("n", Need::RequiredUnlessKind("grid"), "the number of agents, an integer >= 2"),
             key("edges", Need::OneOf("kind"), "the edge list, pairs of 1-based agents such as [[1, 2], [2, 3]]"),
-            key("kind", Need::OneOf("edges"), "a graph family: \"path\", \"cycle\", \"complete\" or \"star\""),
+            key(
+                "kind",
+                Need::OneOf("edges"),
+                "a graph family: \"path\", \"cycle\", \"complete\", \"star\", \"max_connectivity\", \"grid\" \
+                 or \"erdos_renyi\"",
+            ),
             key("weight", Need::OneOf("weights"), "the uniform edge weight a_ij, a number > 0"),
             key("weights", Need::OneOf("weight"), "one weight a_ij > 0 per edge, in edge order"),
+            key("m", Need::Optional, "the number of edges of kind = \"max_connectivity\", an integer >= 1"),
+            key("rows", Need::Optional, "the number of rows of kind = \"grid\", an integer >= 1"),
+            key("cols", Need::Optional, "the number of columns of kind = \"grid\", an integer >= 1"),
+            key("p", Need::Optional, "the edge probability of kind = \"erdos_renyi\", a number with 0 < p <= 1"),
+            key("seed", Need::Optional, "the random seed of kind = \"erdos_renyi\", an integer >= 0"),
         ],
     },
     Section {
@@ -191,10 +203,32 @@ enum Family {
     Cycle,
     Complete,
     Star,
+    MaxConnectivity,
+    Grid,
+    ErdosRenyi,
 }
 
-const FAMILIES: &[(&str, Family)] =
-    &[("path", Family::Path), ("cycle", Family::Cycle), ("complete", Family::Complete), ("star", Family::Star)];
+const FAMILIES: &[(&str, Family)] = &[
+    ("path", Family::Path),
+    ("cycle", Family::Cycle),
+    ("complete", Family::Complete),
+    ("star", Family::Star),
+    ("max_connectivity", Family::MaxConnectivity),
+    ("grid", Family::Grid),
+    ("erdos_renyi", Family::ErdosRenyi),
+];
+
+/// The keys only some families use, and the family each belongs to.
+const FAMILY_KEYS: &[(&str, Family)] = &[
+    ("graph.m", Family::MaxConnectivity),
+    ("graph.rows", Family::Grid),
+    ("graph.cols", Family::Grid),
+    ("graph.p", Family::ErdosRenyi),
+    ("graph.seed", Family::ErdosRenyi),
+];
+
+/// Draws of `kind = "erdos_renyi"` before giving up.
+const RANDOM_GRAPH_TRIES: usize = 1000;
 
 impl Family {
     fn name(self) -> &'static str {
@@ -203,15 +237,20 @@ impl Family {
             Family::Cycle => "cycle",
             Family::Complete => "complete",
             Family::Star => "star",
+            Family::MaxConnectivity => "max_connectivity",
+            Family::Grid => "grid",
+            Family::ErdosRenyi => "erdos_renyi",
         }
     }
 
-    /// The number of edges on `n >= 1` agents, computed without building them.
-    fn edge_count(self, n: usize) -> usize {
+    /// The number of edges of a fixed family on `n >= 1` agents, computed
+    /// without building them (`None` for the families with parameters).
+    fn edge_count(self, n: usize) -> Option<usize> {
         match self {
-            Family::Cycle if n >= 3 => n,
-            Family::Path | Family::Star | Family::Cycle => n.saturating_sub(1),
-            Family::Complete => n.saturating_mul(n.saturating_sub(1)) / 2,
+            Family::Cycle if n >= 3 => Some(n),
+            Family::Path | Family::Star | Family::Cycle => Some(n.saturating_sub(1)),
+            Family::Complete => Some(n.saturating_mul(n.saturating_sub(1)) / 2),
+            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi => None,
         }
     }
 
@@ -221,6 +260,7 @@ impl Family {
             Family::Cycle => families::cycle(n),
             Family::Complete => families::complete(n),
             Family::Star => families::star(n),
+            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi => Vec::new(),
         }
     }
 }
@@ -335,6 +375,12 @@ struct Raw {
     /// 0-based endpoints, and the span of each pair.
     edges: Option<Listed<(usize, usize)>>,
     kind: Option<Family>,
+    /// `graph.m`, `graph.rows`, `graph.cols`, `graph.p`, `graph.seed`.
+    family_m: Option<usize>,
+    rows: Option<usize>,
+    cols: Option<usize>,
+    p: Option<f64>,
+    seed: Option<u64>,
     weight: Option<f64>,
     weights: Option<Listed<f64>>,
     x: Option<Vec<f64>>,
@@ -378,6 +424,7 @@ impl Checker<'_> {
                 self.read_value(&mut raw, &dotted, value)?;
             }
         }
+        self.check_family_keys(&mut raw)?;
         let mut graph = None;
         for (section, _) in &sections {
             match section.name {
@@ -491,15 +538,24 @@ impl Checker<'_> {
                 return Err(self.error(Some(section.name), message));
             };
             let has = |name: &str| table.iter().any(|(k, _)| k.get_ref() == name);
+            let kind_is = |kind: &str| {
+                table
+                    .iter()
+                    .any(|(k, v)| k.get_ref() == "kind" && matches!(v.get_ref(), DeValue::String(s) if s == kind))
+            };
             for spec in section.keys {
                 let dotted = format!("{}.{}", section.name, spec.name);
+                let required = match spec.need {
+                    Need::RequiredUnlessKind(kind) => !kind_is(kind),
+                    _ => spec.need == Need::Required,
+                };
                 match spec.need {
-                    Need::Required if !has(spec.name) => {
+                    Need::Required | Need::RequiredUnlessKind(_) if required && !has(spec.name) => {
                         let message =
                             format!("missing key `{dotted}` ({}); add it to the [{}] section", spec.what, section.name);
                         return Err(self.error(Some(&dotted), message));
                     }
-                    Need::Optional | Need::Required => {}
+                    Need::Optional | Need::Required | Need::RequiredUnlessKind(_) => {}
                     Need::OneOf(other) => {
                         let other_dotted = format!("{}.{other}", section.name);
                         if !has(spec.name) && !has(other) {
@@ -543,6 +599,17 @@ impl Checker<'_> {
             }
             "graph.edges" => raw.edges = Some(self.edges(&at, v)?),
             "graph.kind" => raw.kind = Some(self.choice(&at, v, FAMILIES)?),
+            "graph.m" => raw.family_m = Some(self.count(&at, v, 1, "")?),
+            "graph.rows" => raw.rows = Some(self.count(&at, v, 1, "")?),
+            "graph.cols" => raw.cols = Some(self.count(&at, v, 1, "")?),
+            "graph.seed" => raw.seed = Some(self.whole(&at, v, 0, "")?),
+            "graph.p" => {
+                let p = self.real(&at, v, Sign::Positive)?;
+                if p > 1.0 {
+                    return Err(self.fail_at(&at, &format!("`graph.p` is a probability and must be <= 1, found {p}")));
+                }
+                raw.p = Some(p);
+            }
             "graph.weight" => raw.weight = Some(self.real(&at, v, Sign::Positive)?),
             "graph.weights" => raw.weights = Some(self.reals(&at, v, Sign::Positive)?),
             "initial.x" => raw.x = Some(self.reals(&at, v, Sign::Any)?.0),
@@ -777,8 +844,11 @@ impl Checker<'_> {
         let span_of = |k: &str| raw.spans.get(k).cloned();
         let (edges, edge_key, edge_spans) = match (&raw.edges, raw.kind) {
             (Some((edges, spans)), _) => (edges.clone(), "graph.edges", spans.clone()),
+            (None, Some(family)) if family.edge_count(n).is_none() => {
+                (self.family_edges(raw, family, n)?, "graph.kind", Vec::new())
+            }
             (None, Some(family)) => {
-                let m = family.edge_count(n);
+                let m = family.edge_count(n).unwrap_or(0);
                 if m > MAX_EDGES {
                     let err = GraphError::TooManyEdges(m);
                     let message = format!(
@@ -834,6 +904,126 @@ impl Checker<'_> {
             };
             self.fail(key, span.as_ref(), &format!("`{key}`: {err}; {hint}"))
         })
+    }
+
+    /// The keys of one family only: each is given with its family and
+    /// nowhere else; a grid's n is rows x cols.
+    fn check_family_keys(&self, raw: &mut Raw) -> Res<()> {
+        let present = |raw: &Raw, key: &str| match key {
+            "graph.m" => raw.family_m.is_some(),
+            "graph.rows" => raw.rows.is_some(),
+            "graph.cols" => raw.cols.is_some(),
+            "graph.p" => raw.p.is_some(),
+            _ => raw.seed.is_some(),
+        };
+        let kind = if raw.edges.is_some() { None } else { raw.kind };
+        for &(key, owner) in FAMILY_KEYS {
+            let given = present(raw, key);
+            if given && kind != Some(owner) {
+                let here = match kind {
+                    Some(f) => format!("here `graph.kind` = \"{}\"", f.name()),
+                    None => "here the edges are listed in `graph.edges`".to_string(),
+                };
+                let message =
+                    format!("`{key}` is only used with `graph.kind` = \"{}\" ({here}); remove it", owner.name());
+                return Err(self.fail(key, raw.spans.get(key), &message));
+            }
+            if !given && kind == Some(owner) {
+                let needs: Vec<String> =
+                    FAMILY_KEYS.iter().filter(|(_, o)| *o == owner).map(|(k, _)| format!("`{k}`")).collect();
+                let what = SECTIONS[0].keys.iter().find(|k| format!("graph.{}", k.name) == key).map_or("", |k| k.what);
+                let message = format!(
+                    "missing key `{key}` ({what}); `graph.kind` = \"{}\" needs {}",
+                    owner.name(),
+                    needs.join(" and ")
+                );
+                return Err(self.error(Some(key), message));
+            }
+        }
+        if let (Some(Family::Grid), Some(rows), Some(cols)) = (kind, raw.rows, raw.cols) {
+            let agents = rows.saturating_mul(cols);
+            match raw.n {
+                Some(n) if n != agents => {
+                    let message = format!(
+                        "`graph.n` = {n} but a {rows} x {cols} grid has {agents} agents; set `graph.n` = {agents} or \
+                         leave it out"
+                    );
+                    return Err(self.fail("graph.n", raw.spans.get("graph.n"), &message));
+                }
+                Some(_) => {}
+                None if agents < 2 => {
+                    let message = format!(
+                        "a {rows} x {cols} grid has {agents} agent and no edge; a game needs at least 2 agents, so \
+                         raise `graph.rows` or `graph.cols`"
+                    );
+                    return Err(self.fail("graph.rows", raw.spans.get("graph.rows"), &message));
+                }
+                None => raw.n = Some(agents),
+            }
+        }
+        Ok(())
+    }
+
+    /// The edges of a family with parameters (`max_connectivity`, `grid`,
+    /// `erdos_renyi`), after [`Checker::check_family_keys`].
+    fn family_edges(&self, raw: &Raw, family: Family, n: usize) -> Res<Vec<(usize, usize)>> {
+        let span_of = |k: &str| raw.spans.get(k).cloned();
+        match family {
+            Family::MaxConnectivity => {
+                let m = raw.family_m.ok_or_else(|| self.missing("graph.m"))?;
+                let most = n.saturating_mul(n - 1) / 2;
+                if m > MAX_EDGES {
+                    let message = format!("`graph.m` = {m}: at most {MAX_EDGES} edges are supported; lower it");
+                    return Err(self.fail("graph.m", span_of("graph.m").as_ref(), &message));
+                }
+                families::max_connectivity(n, m).ok_or_else(|| {
+                    let message = format!(
+                        "`graph.m` = {m} is out of range for `graph.n` = {n}: a connected graph on {n} agents has \
+                         between {} and {most} edges",
+                        n - 1
+                    );
+                    self.fail("graph.m", span_of("graph.m").as_ref(), &message)
+                })
+            }
+            Family::Grid => {
+                let rows = raw.rows.ok_or_else(|| self.missing("graph.rows"))?;
+                let cols = raw.cols.ok_or_else(|| self.missing("graph.cols"))?;
+                let m = families::grid_edge_count(rows, cols);
+                if m > MAX_EDGES {
+                    let err = GraphError::TooManyEdges(m);
+                    let message = format!("a {rows} x {cols} grid: {err}; use fewer `graph.rows` or `graph.cols`");
+                    return Err(self.fail("graph.rows", span_of("graph.rows").as_ref(), &message));
+                }
+                Ok(families::grid(rows, cols))
+            }
+            _ => {
+                let p = raw.p.ok_or_else(|| self.missing("graph.p"))?;
+                let seed = raw.seed.ok_or_else(|| self.missing("graph.seed"))?;
+                families::erdos_renyi(n, p, seed, RANDOM_GRAPH_TRIES).map_err(|f| {
+                    #[expect(clippy::cast_precision_loss, reason = "n <= 65")]
+                    let nf = n as f64;
+                    let hint = if f.too_many_edges > f.disconnected {
+                        format!(
+                            "lower `graph.p` (about n(n-1)/2 p = {:.1} edges are expected; at most {MAX_EDGES} fit)",
+                            nf * (nf - 1.0) / 2.0 * p
+                        )
+                    } else {
+                        format!(
+                            "raise `graph.p` (G(n, p) is usually connected once p > ln(n)/n = {:.3}) or try another \
+                             `graph.seed`",
+                            nf.ln() / nf
+                        )
+                    };
+                    let message = format!(
+                        "`graph.kind` = \"erdos_renyi\" with n = {n}, p = {p}, seed = {seed} gave no connected graph \
+                         with at most {MAX_EDGES} edges in {} tries ({} disconnected, {} with more than {MAX_EDGES} \
+                         edges); {hint}",
+                        f.tries, f.disconnected, f.too_many_edges
+                    );
+                    self.fail("graph.p", span_of("graph.p").as_ref(), &message)
+                })
+            }
+        }
     }
 
     fn check_states(&self, raw: &Raw) -> Res<()> {
@@ -1165,6 +1355,100 @@ steps = 20
             let s = Scenario::from_toml_str(&with("edges", &format!("kind = \"{kind}\"")), "s").unwrap();
             assert_eq!(s.model.graph.m(), m, "{kind}");
         }
+    }
+
+    /// `VALID` with its graph replaced by `graph` (the lines after `[graph]`
+    /// up to `weight`), and `n` initial states.
+    fn with_graph(graph: &str, n: usize) -> String {
+        let x: Vec<String> = (0..n).map(|i| format!("{i}.0")).collect();
+        VALID
+            .replace("n = 4\nedges = [[1,2],[2,3],[3,4]]\nweight = 0.2", graph)
+            .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")))
+    }
+
+    #[test]
+    fn generated_families() {
+        let s = Scenario::from_toml_str(&with_graph("n = 6\nkind = \"max_connectivity\"\nm = 9\nweight = 0.1", 6), "s")
+            .unwrap();
+        assert_eq!(s.model.graph.m(), 9);
+        assert_eq!(s.model.graph.edges(), families::max_connectivity(6, 9).unwrap().as_slice());
+        let s =
+            Scenario::from_toml_str(&with_graph("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.2", 6), "s").unwrap();
+        assert_eq!((s.model.graph.n(), s.model.graph.m()), (6, 7));
+        let s =
+            Scenario::from_toml_str(&with_graph("n = 6\nkind = \"grid\"\nrows = 3\ncols = 2\nweight = 0.2", 6), "s")
+                .unwrap();
+        assert_eq!(s.model.graph.edges(), families::grid(3, 2).as_slice());
+        let text = with_graph("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nseed = 3\nweight = 0.1", 7);
+        let a = Scenario::from_toml_str(&text, "s").unwrap();
+        let b = Scenario::from_toml_str(&text, "s").unwrap();
+        assert_eq!(a.model.graph, b.model.graph, "deterministic given the seed");
+        assert_eq!(a.model.graph.edges(), families::erdos_renyi(7, 0.5, 3, 1000).unwrap().as_slice());
+    }
+
+    #[test]
+    fn family_keys_are_checked() {
+        let g = |graph: &str, n| with_graph(graph, n);
+        assert_err(
+            &g("n = 6\nkind = \"max_connectivity\"\nweight = 0.1", 6),
+            "graph.m",
+            &["missing key `graph.m`", "\"max_connectivity\" needs `graph.m`"],
+        );
+        assert_err(
+            &g("n = 6\nkind = \"max_connectivity\"\nm = 4\nweight = 0.1", 6),
+            "graph.m",
+            &["`graph.m` = 4 is out of range for `graph.n` = 6", "between 5 and 15 edges"],
+        );
+        assert_err(&g("n = 12\nkind = \"max_connectivity\"\nm = 65\nweight = 0.01", 12), "graph.m", &["at most 64"]);
+        assert_err(
+            &g("n = 4\nkind = \"path\"\nm = 3\nweight = 0.2", 4),
+            "graph.m",
+            &["`graph.m` is only used with `graph.kind` = \"max_connectivity\" (here `graph.kind` = \"path\")"],
+        );
+        assert_err(
+            &g("n = 4\nedges = [[1,2],[2,3],[3,4]]\nrows = 2\nweight = 0.2", 4),
+            "graph.rows",
+            &["only used with `graph.kind` = \"grid\"", "listed in `graph.edges`"],
+        );
+        assert_err(
+            &g("kind = \"grid\"\nrows = 2\nweight = 0.2", 4),
+            "graph.cols",
+            &["needs `graph.rows` and `graph.cols`"],
+        );
+        assert_err(&g("kind = \"path\"\nweight = 0.2", 4), "graph.n", &["missing key `graph.n`"]);
+        assert_err(
+            &g("n = 5\nkind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.2", 5),
+            "graph.n",
+            &["2 x 3 grid has 6 agents"],
+        );
+        assert_err(&g("kind = \"grid\"\nrows = 1\ncols = 1\nweight = 0.2", 1), "graph.rows", &["at least 2 agents"]);
+        assert_err(
+            &g("kind = \"grid\"\nrows = 6\ncols = 7\nweight = 0.2", 42),
+            "graph.rows",
+            &["71 edges", "at most 64"],
+        );
+        assert_err(&g("kind = \"grid\"\nrows = 0\ncols = 3\nweight = 0.2", 3), "graph.rows", &[">= 1"]);
+        assert_err(&g("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.4", 6), "graph.weight", &["agent 2"]);
+        assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nweight = 0.1", 7), "graph.seed", &["missing key"]);
+        assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 1.5\nseed = 1\nweight = 0.1", 7), "graph.p", &["<= 1"]);
+        assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0\nseed = 1\nweight = 0.1", 7), "graph.p", &["> 0"]);
+        assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nseed = -1\nweight = 0.1", 7), "graph.seed", &[">= 0"]);
+        assert_err(
+            &g("n = 30\nkind = \"erdos_renyi\"\np = 0.01\nseed = 1\nweight = 0.01", 30),
+            "graph.p",
+            &["no connected graph", "1000 tries", "raise `graph.p`"],
+        );
+        assert_err(
+            &g("n = 30\nkind = \"erdos_renyi\"\np = 0.9\nseed = 1\nweight = 0.01", 30),
+            "graph.p",
+            &["more than 64 edges", "lower `graph.p`"],
+        );
+        assert_err(&g("n = 4\nkind = \"grd\"\nweight = 0.2", 4), "graph.kind", &["did you mean \"grid\"?"]);
+        assert_err(
+            &g("n = 4\nkind = \"path\"\nsed = 3\nweight = 0.2", 4),
+            "graph.sed",
+            &["did you mean `graph.seed`?"],
+        );
     }
 
     #[test]
