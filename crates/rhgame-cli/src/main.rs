@@ -9,6 +9,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod analyze;
+mod hunt;
 mod output;
 mod run;
 
@@ -24,12 +26,18 @@ struct Cli {
 enum Command {
     /// Run the rolling-horizon game of a scenario file and write its results.
     Run(run::RunArgs),
+    /// Print the paper's theory for a scenario: lambda, Theta, conditions and bounds.
+    Analyze(analyze::AnalyzeArgs),
+    /// Search random scenarios for runs that contradict the paper's claims.
+    Hunt(hunt::HuntArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(&args),
+        Command::Analyze(args) => analyze::analyze(&args),
+        Command::Hunt(args) => hunt::hunt(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -48,7 +56,10 @@ fn main() -> ExitCode {
 
 fn is_user_error(err: &anyhow::Error) -> bool {
     err.chain().any(|cause| {
-        cause.is::<rhgame::ScenarioError>() || cause.is::<rhgame::SolveError>() || cause.is::<InputError>()
+        cause.is::<rhgame::ScenarioError>()
+            || cause.is::<rhgame::SolveError>()
+            || cause.is::<InputError>()
+            || cause.downcast_ref::<rhgame::theory::TheoryError>().is_some_and(rhgame::theory::TheoryError::is_user_error)
     })
 }
 

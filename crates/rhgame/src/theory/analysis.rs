@@ -1,1 +1,645 @@
-//! placeholder
+//! The paper's results for one scenario, with its numbers filled in
+//! (Secs. 5-6; MODEL.md "Theory"): the necessary conditions lem3.4 and lem3,
+//! the sufficient conditions lem3.5 and lem3.2, the energy thresholds lem1
+//! and lem1b of the first game, the recovery interval lem2, and the cluster
+//! bounds lem5.5 and lem6.
+//!
+//! Every ratio, floor and ceiling is computed exactly on the fixed-point
+//! energies ([`Energy::raw`]): a >= k b is decided as floor(a / b) >= k in
+//! integers, never in floating point, so kappa = rho = beta_strong sits
+//! exactly on its threshold.
+
+use std::fmt::Write as _;
+
+use serde::{Deserialize, Serialize};
+
+use super::{Theta, TheoryError, edge_connectivity, theta};
+use crate::energy::Energy;
+use crate::payoff::ZLaplacian;
+use crate::scenario::Scenario;
+
+/// What kind of statement a condition is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// Necessary for consensus not to happen.
+    Necessary,
+    /// Sufficient for consensus not to happen.
+    Sufficient,
+    /// An energy level above which a player acts on all edges.
+    Threshold,
+}
+
+/// One result of the paper with the scenario's numbers filled in.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Condition {
+    /// The result's `\label` in the paper (`lem3.4`).
+    pub label: String,
+    /// Necessary, sufficient or an energy threshold.
+    pub kind: Kind,
+    /// Whether the result's assumptions (b = 0, h = 1, complete graph) hold.
+    pub applies: bool,
+    /// The inequality with the numbers filled in.
+    pub inequality: String,
+    /// Whether the inequality holds (`None` when the result does not apply).
+    pub holds: Option<bool>,
+    /// What the result says, and what follows here.
+    pub implies: String,
+}
+
+/// The bound on the clusters at infinite time (lem5.5, lem6).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClusterBound {
+    /// `lem5.5`.
+    pub label: String,
+    /// Whether b = 0, the result's assumption.
+    pub applies: bool,
+    /// floor(rho_A / beta_strong): the edges the attacker can strongly
+    /// attack at every step.
+    pub index: usize,
+    /// Theta at that index (1 when it is 0, n when it exceeds m).
+    pub bound: usize,
+    /// floor(rho_A / beta_strong) + 1, the bound without knowing G.
+    pub graph_free_bound: usize,
+    /// lem6's closed form, on a complete graph (equal to `bound`).
+    pub complete_graph_bound: Option<usize>,
+    /// The bound in words.
+    pub text: String,
+    /// How it is computed, with the numbers filled in.
+    pub formula: String,
+}
+
+/// lem2's interval: a recovery, or no normal attack, at least once every
+/// `steps` steps.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RecoveryInterval {
+    /// `lem2`.
+    pub label: String,
+    /// ceil((h m beta_D - rho_D) / (rho_D T) + 1); `None` when rho_D = 0.
+    pub steps: Option<u64>,
+    /// The formula with the numbers filled in.
+    pub formula: String,
+    /// The claim in words.
+    pub text: String,
+}
+
+/// Everything `rhgame analyze` reports about a scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Analysis {
+    /// The scenario file as given.
+    pub scenario: String,
+    /// Agents n.
+    pub n: usize,
+    /// Edges m.
+    pub m: usize,
+    /// Horizon h.
+    pub horizon: usize,
+    /// Game period T.
+    pub period: usize,
+    /// Utility weight a.
+    pub a: f64,
+    /// Utility weight b.
+    pub b: f64,
+    /// Whether G is complete.
+    pub complete_graph: bool,
+    /// lambda, the edge connectivity of G.
+    pub lambda: usize,
+    /// Theta_j for j = 1..m (entry j - 1).
+    pub theta: Vec<usize>,
+    /// c(G), the agent-group index of G itself (0: G is connected).
+    pub group_index: i64,
+    /// lem3.4, lem3, lem3.5, lem3.2, lem1, lem1b.
+    pub conditions: Vec<Condition>,
+    /// lem5.5 (and lem6 on complete graphs).
+    pub cluster_bound: ClusterBound,
+    /// lem2.
+    pub recovery_interval: RecoveryInterval,
+    /// Search nodes spent on Theta.
+    pub theta_nodes: u64,
+    /// The scenario's warnings (paper assumptions not met).
+    pub warnings: Vec<String>,
+    /// What the simulated run showed, in words (`analyze --check`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub observed: Option<String>,
+    /// Predictions beside what the simulated run did (`analyze --check`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub check: Vec<super::check::Item>,
+}
+
+// ---------------------------------------------------------------------------
+// Exact arithmetic on fixed-point energies.
+
+/// floor(a / b) for b > 0.
+fn floor_div(a: Energy, b: Energy) -> i128 {
+    a.raw().div_euclid(b.raw().max(1))
+}
+
+/// floor(a / b) as a count (0 when negative, saturating).
+fn floor_count(a: Energy, b: Energy) -> usize {
+    usize::try_from(floor_div(a, b).max(0)).unwrap_or(usize::MAX)
+}
+
+/// a >= k b, exactly (b > 0, k an integer): floor(a / b) >= k.
+fn at_least(a: Energy, k: u64, b: Energy) -> bool {
+    floor_div(a, b) >= i128::from(k)
+}
+
+/// ceil(p / q) for q > 0.
+fn ceil_div(p: i128, q: i128) -> i128 {
+    -((-p).div_euclid(q))
+}
+
+/// a / b as an exact decimal when it has at most 6 decimals, else its first
+/// 6 decimals followed by "...".
+#[must_use]
+pub fn ratio_text(a: Energy, b: Energy) -> String {
+    let (num, den) = (a.raw(), b.raw().max(1));
+    let int = num.div_euclid(den);
+    let mut rem = num.rem_euclid(den);
+    let mut digits = String::new();
+    for _ in 0..6 {
+        if rem == 0 {
+            break;
+        }
+        rem *= 10;
+        digits.push(char::from(b'0' + u8::try_from(rem / den).unwrap_or(0)));
+        rem %= den;
+    }
+    match (digits.is_empty(), rem == 0) {
+        (true, _) => int.to_string(),
+        (false, true) => format!("{int}.{digits}"),
+        (false, false) => format!("{int}.{digits}..."),
+    }
+}
+
+fn u64_of(v: usize) -> u64 {
+    u64::try_from(v).unwrap_or(u64::MAX)
+}
+
+/// k e exactly, or an overflow error naming `what`.
+fn times(e: Energy, k: usize, what: &str) -> Result<Energy, TheoryError> {
+    e.checked_mul(u64_of(k)).ok_or_else(|| TheoryError::Overflow(what.to_string()))
+}
+
+fn yes_no(holds: bool) -> &'static str {
+    if holds { "holds" } else { "fails" }
+}
+
+// ---------------------------------------------------------------------------
+
+impl Analysis {
+    /// Analyses `scenario` (read from `file`), computing Theta within
+    /// `theta_budget` search nodes.
+    ///
+    /// # Errors
+    /// [`TheoryError::BudgetExceeded`] when Theta needs more nodes,
+    /// [`TheoryError::Overflow`] when a threshold does not fit the exact
+    /// arithmetic, [`TheoryError::Internal`] if lem6 and Theta disagree.
+    pub fn new(file: &str, scenario: &Scenario, theta_budget: u64) -> Result<Self, TheoryError> {
+        let model = &scenario.model;
+        let graph = &model.graph;
+        let (n, m) = (graph.n(), graph.m());
+        let lambda = edge_connectivity(graph);
+        let th = theta(graph, theta_budget)?;
+        if th.values.first().is_some_and(|&t| t < 2) == (lambda == 1) && m > 0 {
+            // Theta_1 >= 2 exactly when a single edge disconnects G.
+            return Err(TheoryError::Internal(format!(
+                "lambda = {lambda} but Theta_1 = {}",
+                th.values.first().copied().unwrap_or(0)
+            )));
+        }
+        let complete = m == n * (n - 1) / 2;
+        let p = Params::of(scenario, lambda, complete);
+        let mut conditions = vec![p.lem3_4(), p.lem3(), p.lem3_5(), p.lem3_2()];
+        conditions.push(p.lem1()?);
+        conditions.push(p.lem1b()?);
+        let cluster_bound = p.cluster_bound(&th)?;
+        let recovery_interval = p.lem2()?;
+        Ok(Analysis {
+            scenario: file.to_string(),
+            n,
+            m,
+            horizon: model.horizon,
+            period: scenario.period,
+            a: model.a,
+            b: model.b,
+            complete_graph: complete,
+            lambda,
+            theta: th.values,
+            group_index: graph.groups(graph.all_edges()).group_index(),
+            conditions,
+            cluster_bound,
+            recovery_interval,
+            theta_nodes: th.nodes,
+            warnings: scenario.warnings.clone(),
+            observed: None,
+            check: Vec::new(),
+        })
+    }
+
+    /// The condition labelled `label`, if any.
+    #[must_use]
+    pub fn condition(&self, label: &str) -> Option<&Condition> {
+        self.conditions.iter().find(|c| c.label == label)
+    }
+
+    /// The analysis as pretty JSON, newline-terminated.
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).unwrap_or_default();
+        s.push('\n');
+        s
+    }
+
+    /// A one-screen text report.
+    #[must_use]
+    pub fn human(&self) -> String {
+        const INDENT: &str = "           ";
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "{}: n = {} agents, m = {} edges{}, h = {}, T = {}, a = {}, b = {}",
+            self.scenario,
+            self.n,
+            self.m,
+            if self.complete_graph { " (complete)" } else { "" },
+            self.horizon,
+            self.period,
+            crate::report::float(self.a),
+            crate::report::float(self.b)
+        );
+        for w in &self.warnings {
+            let _ = writeln!(out, "  warning: {w}");
+        }
+        let theta: Vec<String> = self.theta.iter().map(ToString::to_string).collect();
+        let _ = writeln!(
+            out,
+            "  lambda = {} (edge connectivity), c(G) = {}{}",
+            self.lambda,
+            self.group_index,
+            if self.group_index == 0 { " (G is connected)" } else { "" }
+        );
+        let _ = writeln!(
+            out,
+            "  Theta = [{}]   (Theta_j: most groups of G minus j edges, j = 1..{})",
+            theta.join(", "),
+            self.m
+        );
+        for c in &self.conditions {
+            match c.holds {
+                Some(h) => {
+                    let _ = writeln!(out, "  {:<8} {}: {}", c.label, c.inequality, yes_no(h));
+                    let _ = writeln!(out, "{INDENT}{}", c.implies);
+                }
+                None => {
+                    let _ = writeln!(out, "  {:<8} {}", c.label, c.implies);
+                }
+            }
+        }
+        let cb = &self.cluster_bound;
+        let _ = writeln!(out, "  {:<8} {}", cb.label, cb.text);
+        let _ = writeln!(out, "{INDENT}{}", cb.formula);
+        let ri = &self.recovery_interval;
+        let _ = writeln!(out, "  {:<8} {}", ri.label, ri.text);
+        let _ = writeln!(out, "{INDENT}{}", ri.formula);
+        if let Some(run) = &self.observed {
+            let _ = writeln!(out, "  check: one run of {run}");
+            for item in &self.check {
+                let _ = writeln!(out, "    {item}");
+            }
+        }
+        out
+    }
+}
+
+/// The scenario's numbers as the conditions use them.
+struct Params {
+    n: usize,
+    m: usize,
+    h: usize,
+    t: usize,
+    b: f64,
+    lambda: usize,
+    complete: bool,
+    laplacian: ZLaplacian,
+    kappa_a: Energy,
+    rho_a: Energy,
+    beta: Energy,
+    beta_s: Energy,
+    kappa_d: Energy,
+    rho_d: Energy,
+    beta_d: Energy,
+}
+
+impl Params {
+    fn of(scenario: &Scenario, lambda: usize, complete: bool) -> Self {
+        let model = &scenario.model;
+        Params {
+            n: model.graph.n(),
+            m: model.graph.m(),
+            h: model.horizon,
+            t: scenario.period,
+            b: model.b,
+            lambda,
+            complete,
+            laplacian: model.z_laplacian,
+            kappa_a: model.attacker.kappa,
+            rho_a: model.attacker.rho,
+            beta: model.attacker.beta,
+            beta_s: model.attacker.beta_strong,
+            kappa_d: model.defender.kappa,
+            rho_d: model.defender.rho,
+            beta_d: model.defender.beta,
+        }
+    }
+
+    fn b_text(&self) -> String {
+        crate::report::float(self.b)
+    }
+
+    /// rho_A / beta_strong as text.
+    fn ratio_s(&self) -> String {
+        format!("{}/{} = {}", self.rho_a, self.beta_s, ratio_text(self.rho_a, self.beta_s))
+    }
+
+    fn lem3_4(&self) -> Condition {
+        let q = floor_count(self.rho_a, self.beta);
+        let holds = q >= self.lambda;
+        Condition {
+            label: "lem3.4".into(),
+            kind: Kind::Necessary,
+            applies: true,
+            inequality: format!(
+                "floor(rho_A/beta) = floor({}/{}) = {q} >= lambda = {}",
+                self.rho_a, self.beta, self.lambda
+            ),
+            holds: Some(holds),
+            implies: necessary_text(holds, ""),
+        }
+    }
+
+    fn lem3(&self) -> Condition {
+        let applies = self.b == 0.0;
+        let holds = at_least(self.rho_a, u64_of(self.lambda), self.beta_s);
+        Condition {
+            label: "lem3".into(),
+            kind: Kind::Necessary,
+            applies,
+            inequality: format!("rho_A/beta_strong = {} >= lambda = {}", self.ratio_s(), self.lambda),
+            holds: applies.then_some(holds),
+            implies: if applies {
+                necessary_text(holds, ", b = 0")
+            } else {
+                format!("does not apply: needs b = 0 (here b = {})", self.b_text())
+            },
+        }
+    }
+
+    fn lem3_5(&self) -> Condition {
+        let holds = at_least(self.rho_a, u64_of(self.m), self.beta_s);
+        let mut implies = if holds {
+            format!(
+                "sufficient for no consensus: the attacker strongly attacks every edge at every step and all n = {} \
+                 agents stay apart",
+                self.n
+            )
+        } else {
+            "sufficient for no consensus: no conclusion".to_string()
+        };
+        if holds && !at_least(self.kappa_a, u64_of(self.m), self.beta_s) {
+            let _ = write!(
+                implies,
+                " (from step 1: at step 0 kappa_A = {} < m beta_strong = {})",
+                self.kappa_a,
+                self.beta_s.saturating_mul(u64_of(self.m))
+            );
+        }
+        if holds && self.laplacian == ZLaplacian::Graph {
+            implies.push_str(" (but the paper's remark after lem3.5: not guaranteed with z_laplacian = \"graph\")");
+        }
+        Condition {
+            label: "lem3.5".into(),
+            kind: Kind::Sufficient,
+            applies: true,
+            inequality: format!("rho_A/beta_strong = {} >= m = {}", self.ratio_s(), self.m),
+            holds: Some(holds),
+            implies,
+        }
+    }
+
+    fn lem3_2(&self) -> Condition {
+        let applies = self.b == 0.0 && self.h == 1 && self.complete;
+        let holds = at_least(self.rho_a, u64_of(self.n - 1), self.beta_s);
+        let implies = if !applies {
+            format!(
+                "does not apply: needs b = 0, h = 1 and a complete graph (here b = {}, h = {}, {})",
+                self.b_text(),
+                self.h,
+                if self.complete { "complete" } else { "not complete" }
+            )
+        } else if holds {
+            "sufficient for no consensus (complete graph, b = 0, h = 1): consensus is prevented".to_string()
+        } else {
+            "sufficient for no consensus (complete graph, b = 0, h = 1): no conclusion".to_string()
+        };
+        Condition {
+            label: "lem3.2".into(),
+            kind: Kind::Sufficient,
+            applies,
+            inequality: format!("rho_A/beta_strong = {} >= n - 1 = {}", self.ratio_s(), self.n - 1),
+            holds: applies.then_some(holds),
+            implies,
+        }
+    }
+
+    fn lem1(&self) -> Result<Condition, TheoryError> {
+        let need = times(self.beta_d, self.h.saturating_mul(self.m), "lem1's h m beta_D")?;
+        let holds = self.kappa_d >= need;
+        Ok(Condition {
+            label: "lem1".into(),
+            kind: Kind::Threshold,
+            applies: true,
+            inequality: format!("kappa_D = {} >= h m beta_D = {}*{}*{} = {need}", self.kappa_d, self.h, self.m, self.beta_d),
+            holds: Some(holds),
+            implies: if holds {
+                "the defender recovers every normally attacked edge from step 1 of game 1".to_string()
+            } else {
+                "below this threshold the defender may save energy in game 1: no conclusion".to_string()
+            },
+        })
+    }
+
+    fn lem1b(&self) -> Result<Condition, TheoryError> {
+        let per_step = times(self.beta_s, self.m, "lem1b's m beta_strong")?;
+        let per_game = times(per_step, self.h, "lem1b's h m beta_strong")?;
+        let by_rho = self.rho_a >= per_step;
+        let by_kappa = self.kappa_a >= per_game;
+        let implies = if by_rho {
+            "the attacker strongly attacks all edges at every step of every game (once it can afford it)".to_string()
+        } else if by_kappa {
+            "the attacker strongly attacks all edges at every step of game 1".to_string()
+        } else {
+            "below both thresholds the attacker may save energy: no conclusion".to_string()
+        };
+        Ok(Condition {
+            label: "lem1b".into(),
+            kind: Kind::Threshold,
+            applies: true,
+            inequality: format!(
+                "rho_A = {} >= m beta_strong = {per_step} ({}) or kappa_A = {} >= h m beta_strong = {per_game} ({})",
+                self.rho_a,
+                yes_no(by_rho),
+                self.kappa_a,
+                yes_no(by_kappa)
+            ),
+            holds: Some(by_rho || by_kappa),
+            implies,
+        })
+    }
+
+    fn lem2(&self) -> Result<RecoveryInterval, TheoryError> {
+        let label = "lem2".to_string();
+        let filled = format!(
+            "ceil((h m beta_D - rho_D)/(rho_D T) + 1) = ceil(({}*{}*{} - {rho})/({rho}*{}) + 1)",
+            self.h,
+            self.m,
+            self.beta_d,
+            self.t,
+            rho = self.rho_d
+        );
+        if !self.rho_d.is_positive() {
+            return Ok(RecoveryInterval {
+                label,
+                steps: None,
+                formula: format!("{filled}: undefined for rho_D = 0"),
+                text: "no interval: with rho_D = 0 the defender never recharges".to_string(),
+            });
+        }
+        let overflow = || TheoryError::Overflow("lem2's interval".to_string());
+        let hmb = times(self.beta_d, self.h.saturating_mul(self.m), "lem2's h m beta_D")?;
+        let num = hmb.raw().checked_sub(self.rho_d.raw()).ok_or_else(overflow)?;
+        let den = self.rho_d.raw().checked_mul(i128::try_from(self.t).map_err(|_| overflow())?).ok_or_else(overflow)?;
+        let steps = ceil_div(num, den).checked_add(1).ok_or_else(overflow)?;
+        let steps = u64::try_from(steps.max(1)).map_err(|_| overflow())?;
+        Ok(RecoveryInterval {
+            label,
+            steps: Some(steps),
+            formula: format!("{filled} = {steps}"),
+            text: format!("a recovery, or no normal attack, at least once every {steps} steps"),
+        })
+    }
+
+    fn cluster_bound(&self, th: &Theta) -> Result<ClusterBound, TheoryError> {
+        let applies = self.b == 0.0;
+        let index = floor_count(self.rho_a, self.beta_s);
+        let bound = th.at(index);
+        let complete_graph_bound = if self.complete { Some(self.lem6()?) } else { None };
+        if let Some(c) = complete_graph_bound {
+            if c != bound {
+                return Err(TheoryError::Internal(format!(
+                    "lem6 gives {c} clusters but Theta_{index} = {bound} on the complete graph K_{}",
+                    self.n
+                )));
+            }
+        }
+        let graph_free_bound = index.saturating_add(1);
+        let at = match index {
+            0 => "Theta_0 = 1".to_string(),
+            i if i > self.m => format!("Theta_{i} = n = {} (index > m)", self.n),
+            i => format!("Theta_{i} = {bound}"),
+        };
+        let mut formula = format!(
+            "floor(rho_A/beta_strong) = floor({}) = {index}, {at}; without G: floor(rho_A/beta_strong)+1 = \
+             {graph_free_bound}",
+            ratio_text(self.rho_a, self.beta_s)
+        );
+        if let Some(c) = complete_graph_bound {
+            let _ = write!(formula, "; lem6 (complete graph): {c}");
+        }
+        let text = if applies {
+            format!("at most {bound} clusters at infinite time (b = 0)")
+        } else {
+            format!("at most {bound} clusters if b were 0 (lem5.5 assumes b = 0; here b = {})", self.b_text())
+        };
+        Ok(ClusterBound {
+            label: "lem5.5".into(),
+            applies,
+            index,
+            bound,
+            graph_free_bound,
+            complete_graph_bound,
+            text,
+            formula,
+        })
+    }
+
+    /// lem6: 1 + sum_{j=1}^{n-1} min{1, floor(2 rho_A / (j beta_strong (2n-j-1)))}.
+    fn lem6(&self) -> Result<usize, TheoryError> {
+        lem6_bound(self.n, self.rho_a, self.beta_s)
+    }
+}
+
+/// lem6's closed form for the complete graph on `n` agents:
+/// 1 + sum_{j=1}^{n-1} min{1, floor(2 rho_A / (j beta_strong (2n-j-1)))},
+/// exactly.
+///
+/// # Errors
+/// [`TheoryError::Overflow`] when the numbers do not fit the exact
+/// arithmetic.
+pub fn lem6_bound(n: usize, rho_a: Energy, beta_strong: Energy) -> Result<usize, TheoryError> {
+    let overflow = || TheoryError::Overflow("lem6's sum".to_string());
+    let two_rho = rho_a.raw().checked_mul(2).ok_or_else(overflow)?;
+    let mut total = 1;
+    for j in 1..n {
+        let factor = i128::try_from(j * (2 * n - j - 1)).map_err(|_| overflow())?;
+        let den = beta_strong.raw().checked_mul(factor).ok_or_else(overflow)?;
+        if two_rho.div_euclid(den.max(1)) >= 1 {
+            total += 1;
+        }
+    }
+    Ok(total)
+}
+
+fn necessary_text(holds: bool, assumption: &str) -> String {
+    if holds {
+        format!("consensus can be prevented only if this holds (necessary{assumption}): no conclusion")
+    } else {
+        format!("consensus can be prevented only if this holds (necessary{assumption}): consensus is reached")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn e(s: &str) -> Energy {
+        Energy::parse_decimal(s).unwrap()
+    }
+
+    #[test]
+    fn exact_ratios_and_divisions() {
+        assert_eq!(ratio_text(e("2.6"), e("2")), "1.3");
+        assert_eq!(ratio_text(e("1"), e("3")), "0.333333...");
+        assert_eq!(ratio_text(e("4"), e("2")), "2");
+        assert_eq!(floor_count(e("2.6"), e("1.3")), 2);
+        assert_eq!(floor_count(e("2.5999"), e("1.3")), 1);
+        // 1.1 = 11/10 exactly: 3.3 / 1.1 is 3, not 2.9999.
+        assert!(at_least(e("3.3"), 3, e("1.1")));
+        assert!(!at_least(e("3.2999"), 3, e("1.1")));
+        assert_eq!(ceil_div(7, 2), 4);
+        assert_eq!(ceil_div(-1, 2), 0);
+        assert_eq!(ceil_div(6, 3), 2);
+    }
+
+    #[test]
+    fn lem6_counts_the_isolation_costs() {
+        // K_4: isolating one agent costs 3 edges, a second 2 more, the last 1.
+        let b = e("1");
+        let got: Vec<usize> = (0..=7).map(|r| lem6_bound(4, Energy::from_int(r), b).unwrap()).collect();
+        assert_eq!(got, vec![1, 1, 1, 2, 2, 3, 4, 4]);
+    }
+}

@@ -1,1 +1,231 @@
-//! placeholder
+//! The paper's predictions beside what one simulated run did
+//! (`rhgame analyze --check`).
+//!
+//! Each [`Item`] pairs what a result of Secs. 5-6 predicts for the scenario
+//! with what [`crate::rolling::simulate`] observed. Results about infinite
+//! time (the necessary and sufficient conditions for consensus, the cluster
+//! bounds) are judged on the end of a finite run: the link clusters of the
+//! last W steps (MODEL.md), also reported by state; results about every
+//! step (lem1, lem1b, lem2) are judged on every step played.
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::analysis::Analysis;
+use crate::graph::EdgeSet;
+use crate::rolling::{Run, StepRecord};
+use crate::scenario::Scenario;
+
+/// One prediction and what happened.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Item {
+    /// The result's label (`lem3.5`).
+    pub label: String,
+    /// What the result predicts here, in words.
+    pub prediction: String,
+    /// What the run did, in words.
+    pub observed: String,
+    /// `Some(true)` when the run agrees, `Some(false)` when it contradicts
+    /// the prediction, `None` when nothing is predicted.
+    pub agrees: Option<bool>,
+    /// Whether the result is about infinite time (judged on the run's end).
+    pub at_infinity: bool,
+    /// A caveat about judging this run, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+impl fmt::Display for Item {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let verdict = match self.agrees {
+            Some(true) => "agrees",
+            Some(false) => "CONTRADICTS",
+            None => "nothing to check",
+        };
+        write!(f, "{:<7} predicts {}; observed {}: {verdict}", self.label, self.prediction, self.observed)?;
+        if let Some(note) = &self.note {
+            write!(f, " ({note})")?;
+        }
+        Ok(())
+    }
+}
+
+/// What a run shows, as the checks read it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Observed {
+    /// Link clusters (last W steps).
+    pub by_links: usize,
+    /// State clusters.
+    pub by_state: usize,
+    /// MODEL.md's consensus: one link cluster.
+    pub consensus: bool,
+    /// The longest run of consecutive steps with a normal attack and no
+    /// recovery, and the step it starts at.
+    pub longest_without_recovery: (usize, usize),
+}
+
+impl Observed {
+    /// Reads a run.
+    #[must_use]
+    pub fn of(run: &Run) -> Self {
+        let mut best = (0, 0);
+        let mut current = 0;
+        for s in &run.steps {
+            if s.actions.normal != 0 && s.actions.recovered == 0 {
+                current += 1;
+                if current > best.0 {
+                    best = (current, s.k + 1 - current);
+                }
+            } else {
+                current = 0;
+            }
+        }
+        Observed {
+            by_links: run.clusters.by_links.len(),
+            by_state: run.clusters.by_state.len(),
+            consensus: run.clusters.consensus(),
+            longest_without_recovery: best,
+        }
+    }
+
+    fn clusters_text(&self) -> String {
+        format!("{} by links, {} by state", self.by_links, self.by_state)
+    }
+
+    /// The run in words: its length, window and clusters.
+    #[must_use]
+    pub fn summary(&self, steps: usize, window: usize) -> String {
+        format!(
+            "K = {steps} steps; clusters: {} by links (last {} steps), {} by state; consensus: {}",
+            self.by_links,
+            window.min(steps),
+            self.by_state,
+            if self.consensus { "yes" } else { "no" }
+        )
+    }
+}
+
+/// Fills `analysis.observed` and `analysis.check` from `run`, a run of
+/// `scenario`.
+pub fn attach(analysis: &mut Analysis, scenario: &Scenario, run: &Run) {
+    analysis.observed = Some(Observed::of(run).summary(run.steps.len(), scenario.cluster_window));
+    analysis.check = check(analysis, scenario, run);
+}
+
+/// The predictions of `analysis` beside `run`, a run of `scenario`: one item
+/// per result that predicts something here.
+#[must_use]
+pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
+    let obs = Observed::of(run);
+    let window = scenario.cluster_window;
+    let clusters = obs.clusters_text();
+    let settle_note = match analysis.recovery_interval.steps {
+        Some(l) if u64::try_from(window).unwrap_or(u64::MAX) < l => Some(format!(
+            "the window W = {window} is shorter than lem2's interval {l}: the link clusters may not show the limit"
+        )),
+        _ => None,
+    };
+    let limit = |label: &str, prediction: String, agrees: Option<bool>| Item {
+        label: label.to_string(),
+        prediction,
+        observed: clusters.clone(),
+        agrees,
+        at_infinity: true,
+        note: settle_note.clone(),
+    };
+    let mut out = Vec::new();
+    for c in analysis.conditions.iter().filter(|c| c.applies) {
+        let holds = c.holds == Some(true);
+        match c.label.as_str() {
+            "lem3.4" | "lem3" if !holds => {
+                out.push(limit(&c.label, "consensus (the necessary condition fails)".into(), Some(obs.consensus)));
+            }
+            "lem3.5" if holds => {
+                let n = analysis.n;
+                out.push(limit(&c.label, format!("n = {n} clusters"), Some(obs.by_links == n)));
+            }
+            "lem3.2" if holds => {
+                out.push(limit(&c.label, "no consensus".into(), Some(!obs.consensus)));
+            }
+            "lem1" if holds => out.push(lem1_item(scenario, run)),
+            "lem1b" if holds => out.push(lem1b_item(scenario, run)),
+            _ => {}
+        }
+    }
+    let cb = &analysis.cluster_bound;
+    if cb.applies {
+        out.push(limit(&cb.label, format!("at most {} clusters", cb.bound), Some(obs.by_links <= cb.bound)));
+        if let Some(c) = cb.complete_graph_bound {
+            out.push(limit("lem6", format!("at most {c} clusters"), Some(obs.by_links <= c)));
+        }
+    }
+    let (stretch, start) = obs.longest_without_recovery;
+    let observed = if stretch == 0 {
+        "no step with a normal attack left unrecovered".to_string()
+    } else {
+        format!("a longest stretch of {stretch} steps without one (k = {start}..{})", start + stretch - 1)
+    };
+    let (prediction, agrees) = match analysis.recovery_interval.steps {
+        Some(l) => (
+            format!("a recovery or no normal attack at least every {l} steps"),
+            Some(u64::try_from(stretch).unwrap_or(u64::MAX) < l),
+        ),
+        None => ("nothing (no interval when rho_D = 0)".to_string(), None),
+    };
+    out.push(Item { label: "lem2".into(), prediction, observed, agrees, at_infinity: false, note: None });
+    out
+}
+
+/// The steps of game 1 that were played: k = 0..min(T, K).
+fn first_game(scenario: &Scenario, run: &Run) -> usize {
+    scenario.period.min(run.steps.len())
+}
+
+fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
+    let played = &run.steps[..first_game(scenario, run)];
+    let attacked: u32 = played.iter().map(|s| s.actions.normal.count_ones()).sum();
+    let recovered: u32 = played.iter().map(|s| s.actions.recovered.count_ones()).sum();
+    let last = played.len().saturating_sub(1);
+    Item {
+        label: "lem1".into(),
+        prediction: format!("the defender recovers every normally attacked edge at k = 0..{last} (game 1)"),
+        observed: format!("{recovered} of {attacked} normally attacked edge-steps recovered"),
+        agrees: Some(played.iter().all(|s| s.actions.recovered == s.actions.normal)),
+        at_infinity: false,
+        note: None,
+    }
+}
+
+fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
+    let model = &scenario.model;
+    let all: EdgeSet = model.graph.all_edges();
+    let per_step = model.attacker.beta_strong.saturating_mul(u64::try_from(model.m()).unwrap_or(u64::MAX));
+    let by_rho = model.attacker.rho >= per_step;
+    let (steps, prediction): (Vec<&StepRecord>, String) = if by_rho {
+        (
+            run.steps.iter().filter(|s| s.attacker_energy >= per_step).collect(),
+            format!("the attacker strongly attacks all {} edges at every step it can afford", model.m()),
+        )
+    } else {
+        let played = first_game(scenario, run);
+        (
+            run.steps[..played].iter().collect(),
+            format!(
+                "the attacker strongly attacks all {} edges at k = 0..{} (game 1)",
+                model.m(),
+                played.saturating_sub(1)
+            ),
+        )
+    };
+    let full = steps.iter().filter(|s| s.actions.strong == all).count();
+    Item {
+        label: "lem1b".into(),
+        prediction,
+        observed: format!("{full} of {} such steps", steps.len()),
+        agrees: Some(full == steps.len()),
+        at_infinity: false,
+        note: None,
+    }
+}
