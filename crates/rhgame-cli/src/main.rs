@@ -10,6 +10,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod bench;
+mod analyze;
+mod hunt;
 mod output;
 mod run;
 mod sweep;
@@ -32,6 +34,10 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join the directories of a sharded sweep into the files of one run.
     Merge(sweep::MergeArgs),
+    /// Print the paper's theory for a scenario: lambda, Theta, conditions and bounds.
+    Analyze(analyze::AnalyzeArgs),
+    /// Search random scenarios for runs that contradict the paper's claims.
+    Hunt(hunt::HuntArgs),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +47,8 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::bench(&args),
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Merge(args) => sweep::merge(&args),
+        Command::Analyze(args) => analyze::analyze(&args),
+        Command::Hunt(args) => hunt::hunt(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -63,6 +71,7 @@ fn is_user_error(err: &anyhow::Error) -> bool {
             || cause.is::<rhgame::SolveError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
+            || cause.downcast_ref::<rhgame::theory::TheoryError>().is_some_and(rhgame::theory::TheoryError::is_user_error)
     })
 }
 
