@@ -9,10 +9,11 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-mod bench;
 mod analyze;
+mod bench;
 mod hunt;
 mod output;
+mod plot;
 mod run;
 mod sweep;
 
@@ -34,6 +35,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Join the directories of a sharded sweep into the files of one run.
     Merge(sweep::MergeArgs),
+    /// Plot a result column of a sweep against one or two of its axes.
+    Plot(plot::PlotArgs),
     /// Print the paper's theory for a scenario: lambda, Theta, conditions and bounds.
     Analyze(analyze::AnalyzeArgs),
     /// Search random scenarios for runs that contradict the paper's claims.
@@ -47,6 +50,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::bench(&args),
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Merge(args) => sweep::merge(&args),
+        Command::Plot(args) => plot::plot(&args),
         Command::Analyze(args) => analyze::analyze(&args),
         Command::Hunt(args) => hunt::hunt(&args),
     };
@@ -71,7 +75,9 @@ fn is_user_error(err: &anyhow::Error) -> bool {
             || cause.is::<rhgame::SolveError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
-            || cause.downcast_ref::<rhgame::theory::TheoryError>().is_some_and(rhgame::theory::TheoryError::is_user_error)
+            || cause
+                .downcast_ref::<rhgame::theory::TheoryError>()
+                .is_some_and(rhgame::theory::TheoryError::is_user_error)
     })
 }
 

@@ -1,0 +1,204 @@
+//! `rhgame plot DIR --x AXIS [--x2 AXIS] --y COLUMN`: a picture of a sweep.
+//!
+//! Reads `DIR/aggregate.csv` (one row per grid point: the axis values, then
+//! `cases` and the mean, std, min and max of every result column). With one
+//! axis it draws the mean of COLUMN against it, one line per combination of
+//! the other axes; with two it draws a heatmap of the mean over both (the
+//! other axes must then hold one value each). Writes
+//! `DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg` and `.png` (or `--out PATH.svg`).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use clap::Args;
+use rhgame_plot::{Heatmap, LineChart, Series, heatmap, line_chart};
+
+use crate::InputError;
+use crate::output::Output;
+
+/// Arguments of `rhgame plot`.
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// A sweep's output directory (with aggregate.csv).
+    dir: PathBuf,
+    /// The axis on the horizontal axis (a sweep axis such as `game.a`).
+    #[arg(long)]
+    x: String,
+    /// A second axis: draw a heatmap over (x, x2) instead of lines.
+    #[arg(long)]
+    x2: Option<String>,
+    /// The result column to plot (its mean over initial states), e.g. `consensus`.
+    #[arg(long)]
+    y: String,
+    /// Where to write the SVG (the PNG goes beside it); default inside DIR.
+    #[arg(long, value_name = "FILE.svg")]
+    out: Option<PathBuf>,
+}
+
+struct Table {
+    axes: Vec<String>,
+    columns: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+fn read(dir: &Path) -> Result<Table> {
+    let path = dir.join("aggregate.csv");
+    let mut reader = csv::Reader::from_path(&path).map_err(|e| {
+        InputError(format!(
+            "{}: cannot read the sweep's aggregate ({e}); is this a sweep output directory?",
+            path.display()
+        ))
+    })?;
+    let columns: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
+    let start = columns.iter().position(|c| c == "point").map_or(0, |p| p + 1);
+    let end = columns
+        .iter()
+        .position(|c| c == "cases")
+        .ok_or_else(|| InputError(format!("{}: no `cases` column", path.display())))?;
+    let axes = columns[start..end].to_vec();
+    let rows = reader.records().map(|r| r.map(|r| r.iter().map(str::to_string).collect())).collect::<Result<_, _>>()?;
+    Ok(Table { axes, columns, rows })
+}
+
+impl Table {
+    fn column(&self, name: &str, what: &str) -> Result<usize> {
+        self.columns.iter().position(|c| c == name).ok_or_else(|| {
+            let valid: Vec<&str> = self.columns.iter().filter_map(|c| c.strip_suffix("_mean")).collect();
+            InputError(format!(
+                "unknown {what} `{}`; the sweep has: {}",
+                name.trim_end_matches("_mean"),
+                valid.join(", ")
+            ))
+            .into()
+        })
+    }
+
+    fn axis(&self, name: &str, flag: &str) -> Result<usize> {
+        if !self.axes.iter().any(|a| a == name) {
+            return Err(InputError(format!(
+                "{flag}: `{name}` is not an axis of this sweep; its axes are: {}",
+                self.axes.join(", ")
+            ))
+            .into());
+        }
+        self.column(name, "axis")
+    }
+
+    /// True when column `col` has one value for each combination of `by`.
+    fn determined_by(&self, by: &[usize], col: usize) -> bool {
+        let mut map: BTreeMap<Vec<&str>, &str> = BTreeMap::new();
+        self.rows.iter().all(|row| {
+            let key: Vec<&str> = by.iter().map(|&b| row[b].as_str()).collect();
+            *map.entry(key).or_insert(row[col].as_str()) == row[col]
+        })
+    }
+
+    fn number(&self, row: usize, col: usize) -> Result<f64> {
+        let text = &self.rows[row][col];
+        text.parse().map_err(|_| {
+            InputError(format!("aggregate.csv: `{text}` in column {} is not a number", self.columns[col])).into()
+        })
+    }
+}
+
+/// Draws the plot.
+pub fn plot(args: &PlotArgs) -> Result<()> {
+    let table = read(&args.dir)?;
+    let x = table.axis(&args.x, "--x")?;
+    let y = table.column(&format!("{}_mean", args.y), "result column")?;
+    let others: Vec<usize> = table
+        .axes
+        .iter()
+        .filter(|a| **a != args.x && Some(*a) != args.x2.as_ref())
+        .map(|a| table.axis(a, "axis"))
+        .collect::<Result<_>>()?;
+    let title = format!("{} (mean over initial states)", args.y);
+    let (chart, stem) = if let Some(x2_name) = &args.x2 {
+        let x2 = table.axis(x2_name, "--x2")?;
+        // Every (x, x2) cell must be one grid point: another independent axis
+        // would need a heatmap per value.
+        let mut seen = std::collections::BTreeSet::new();
+        for row in &table.rows {
+            if !seen.insert((row[x].clone(), row[x2].clone())) {
+                let varying: Vec<&str> = others
+                    .iter()
+                    .filter(|&&o| !table.determined_by(&[x, x2], o))
+                    .map(|&o| table.columns[o].as_str())
+                    .collect();
+                return Err(InputError(format!(
+                    "a heatmap over {} and {x2_name} needs one grid point per cell, but {} also vary; sweep them in separate runs or plot lines",
+                    args.x,
+                    varying.join(", ")
+                ))
+                .into());
+            }
+        }
+        let mut xs: Vec<f64> = Vec::new();
+        let mut ys: Vec<f64> = Vec::new();
+        let mut cells = BTreeMap::new();
+        for row in 0..table.rows.len() {
+            let (a, b, v) = (table.number(row, x)?, table.number(row, x2)?, table.number(row, y)?);
+            xs.push(a);
+            ys.push(b);
+            cells.insert((a.to_bits(), b.to_bits()), v);
+        }
+        for v in [&mut xs, &mut ys] {
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+        }
+        let values = ys
+            .iter()
+            .map(|b| xs.iter().map(|a| cells.get(&(a.to_bits(), b.to_bits())).copied().unwrap_or(f64::NAN)).collect())
+            .collect();
+        let spec = Heatmap {
+            title,
+            x_label: args.x.clone(),
+            y_label: x2_name.clone(),
+            x: xs,
+            y: ys,
+            values,
+            value_label: args.y.clone(),
+            overlays: Vec::new(),
+        };
+        (heatmap(&spec), format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
+    } else {
+        // Derived columns that follow from x (such as b = 1 - a) do not split lines.
+        let others: Vec<usize> = others.into_iter().filter(|&o| !table.determined_by(&[x], o)).collect();
+        let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
+        for row in 0..table.rows.len() {
+            let key = others.iter().map(|&o| format!("{} = {}", table.columns[o], table.rows[row][o])).collect();
+            groups.entry(key).or_default().push((table.number(row, x)?, table.number(row, y)?));
+        }
+        let series = groups
+            .into_iter()
+            .map(|(key, mut points)| {
+                points.sort_by(|p, q| p.0.total_cmp(&q.0));
+                let name = if key.is_empty() { args.y.clone() } else { key.join(", ") };
+                Series::new(name, points)
+            })
+            .collect();
+        let spec = LineChart {
+            title,
+            x_label: args.x.clone(),
+            y_label: args.y.clone(),
+            series,
+            markers: Vec::new(),
+            integer_x: false,
+        };
+        (line_chart(&spec), format!("plot-{}-vs-{}", args.y, args.x))
+    };
+    let svg_path = args.out.clone().unwrap_or_else(|| args.dir.join(format!("{stem}.svg")));
+    let dir = svg_path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let name = svg_path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| format!("{stem}.svg"));
+    let png_name = format!("{}.png", name.trim_end_matches(".svg"));
+    let mut out = Output::default();
+    out.add(&name, chart.svg()?.into_bytes());
+    out.add(&png_name, chart.png()?);
+    let written =
+        out.commit(if dir.as_os_str().is_empty() { Path::new(".") } else { &dir }).context("writing the plot")?;
+    for p in written {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
