@@ -21,6 +21,9 @@ pub struct HuntArgs {
     /// Write the smallest counterexample of each claim to DIR/<claim>.toml.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// With --out, also write every finding as DIR/case<N>-<claim>.toml.
+    #[arg(long, requires = "out")]
+    all: bool,
 }
 
 /// Runs the hunt and reports what it found.
@@ -51,6 +54,11 @@ pub fn hunt(args: &HuntArgs) -> Result<()> {
         let mut out = Output::default();
         for f in &smallest {
             out.add(&format!("{}.toml", f.label), f.annotated_toml(args.seed).into_bytes());
+        }
+        if args.all {
+            for f in &summary.findings {
+                out.add(&format!("case{}-{}.toml", f.case, f.label), f.annotated_toml(args.seed).into_bytes());
+            }
         }
         for path in out.commit(dir)? {
             println!("  wrote {}", path.display());

@@ -59,7 +59,9 @@ fn is_user_error(err: &anyhow::Error) -> bool {
         cause.is::<rhgame::ScenarioError>()
             || cause.is::<rhgame::SolveError>()
             || cause.is::<InputError>()
-            || cause.downcast_ref::<rhgame::theory::TheoryError>().is_some_and(rhgame::theory::TheoryError::is_user_error)
+            || cause
+                .downcast_ref::<rhgame::theory::TheoryError>()
+                .is_some_and(rhgame::theory::TheoryError::is_user_error)
     })
 }
 

@@ -8,7 +8,7 @@
 //! last W steps (MODEL.md), also reported by state; results about every
 //! step (lem1, lem1b, lem2) are judged on every step played.
 
-use std::fmt;
+use std::fmt::{self, Write as _};
 
 use serde::{Deserialize, Serialize};
 
@@ -206,25 +206,37 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
     let (steps, prediction): (Vec<&StepRecord>, String) = if by_rho {
         (
             run.steps.iter().filter(|s| s.attacker_energy >= per_step).collect(),
-            format!("the attacker strongly attacks all {} edges at every step it can afford", model.m()),
+            format!("the attacker removes all {} edges at every step it can afford to strongly attack them", model.m()),
         )
     } else {
         let played = first_game(scenario, run);
         (
             run.steps[..played].iter().collect(),
             format!(
-                "the attacker strongly attacks all {} edges at k = 0..{} (game 1)",
+                "the attacker removes (strongly attacks) all {} edges at k = 0..{} (game 1)",
                 model.m(),
                 played.saturating_sub(1)
             ),
         )
     };
-    let full = steps.iter().filter(|s| s.actions.strong == all).count();
+    // A normal attack that the defender cannot or does not recover removes
+    // the edge as a strong one does: the same outcome, an equally good move,
+    // which MODEL.md's tie-break (fewest costs first among equals) may pick.
+    let removed = steps.iter().filter(|s| s.actions.removed() == all).count();
+    let strong = steps.iter().filter(|s| s.actions.strong == all).count();
+    let mut observed = format!("every edge removed at {removed} of {} such steps", steps.len());
+    if strong < removed {
+        let _ = write!(
+            observed,
+            " ({} of them by normal attacks left unrecovered, a tie with strong attacks)",
+            removed - strong
+        );
+    }
     Item {
         label: "lem1b".into(),
         prediction,
-        observed: format!("{full} of {} such steps", steps.len()),
-        agrees: Some(full == steps.len()),
+        observed,
+        agrees: Some(removed == steps.len()),
         at_infinity: false,
         note: None,
     }

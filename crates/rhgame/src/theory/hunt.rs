@@ -14,7 +14,8 @@
 //! every window ending in the last W steps and in the state clusters, the
 //! window W covers lem2's recovery interval, and the attacker ends the run
 //! with at least the energy it had W steps before (it is not spending a
-//! reserve that will run out).
+//! reserve that will run out); and all of this again on a run
+//! [`CONFIRM_FACTOR`] times longer.
 
 use std::fmt::Write as _;
 
@@ -56,7 +57,11 @@ impl Finding {
     #[must_use]
     pub fn annotated_toml(&self, hunt_seed: u64) -> String {
         let mut out = String::new();
-        let _ = writeln!(out, "# Counterexample to {} found by `rhgame hunt --seed {hunt_seed}` (case {}).", self.label, self.case);
+        let _ = writeln!(
+            out,
+            "# Counterexample to {} found by `rhgame hunt --seed {hunt_seed}` (case {}).",
+            self.label, self.case
+        );
         let _ = writeln!(out, "# contradicts: {}", self.label);
         let _ = writeln!(out, "# {} {}; observed {}.", self.item.label, self.item.prediction, self.item.observed);
         let _ = writeln!(out, "# Rerun: rhgame analyze THIS_FILE --check (see docs/THEORY.md).");
@@ -158,11 +163,25 @@ pub fn run_case(text: &str, file: &str) -> Result<(Scenario, Vec<Item>), String>
     let analysis = Analysis::new(file, &scenario, super::DEFAULT_THETA_BUDGET).map_err(|e| e.to_string())?;
     let solver = scenario.solver.build();
     let run = rolling::simulate(&scenario, solver.as_ref(), &mut []).map_err(|e| e.to_string())?;
-    let items = check(&analysis, &scenario, &run);
-    let contradictions =
-        items.into_iter().filter(|i| i.agrees == Some(false) && persistent(i, &analysis, &scenario, &run)).collect();
+    let contradicted = |items: Vec<Item>, scenario: &Scenario, run: &Run| -> Vec<Item> {
+        items.into_iter().filter(|i| i.agrees == Some(false) && persistent(i, &analysis, scenario, run)).collect()
+    };
+    let mut contradictions = contradicted(check(&analysis, &scenario, &run), &scenario, &run);
+    if contradictions.iter().any(|i| i.at_infinity) {
+        // Confirm claims about infinite time on a run CONFIRM_FACTOR times
+        // longer: a transient pattern (the attacker baiting a defender whose
+        // choice changes as the states converge) would fade there.
+        let mut long = scenario.clone();
+        long.steps = scenario.steps.saturating_mul(CONFIRM_FACTOR);
+        let long_run = rolling::simulate(&long, solver.as_ref(), &mut []).map_err(|e| e.to_string())?;
+        let confirmed = contradicted(check(&analysis, &long, &long_run), &long, &long_run);
+        contradictions.retain(|i| !i.at_infinity || confirmed.iter().any(|c| c.label == i.label));
+    }
     Ok((scenario, contradictions))
 }
+
+/// How much longer the confirming run of a claim about infinite time is.
+pub const CONFIRM_FACTOR: usize = 5;
 
 /// Whether a contradicted claim about infinite time shows robustly at the
 /// end of the run (see the module docs); claims about every step always do.
@@ -179,8 +198,9 @@ fn persistent(item: &Item, analysis: &Analysis, scenario: &Scenario, run: &Run) 
         return false;
     }
     // Link clusters of every window ending in the last W steps.
-    let counts: Vec<usize> =
-        (steps.len() - w..=steps.len()).map(|end| rolling::union_groups(scenario, &steps[end - w..end]).count()).collect();
+    let counts: Vec<usize> = (steps.len() - w..=steps.len())
+        .map(|end| rolling::union_groups(scenario, &steps[end - w..end]).count())
+        .collect();
     let by_state = run.clusters.by_state.len();
     let sustained = {
         let last = &steps[steps.len() - 1];
@@ -231,7 +251,8 @@ fn random_graph(rng: &mut SplitMix64, n: usize, max_m: usize) -> Vec<(usize, usi
 }
 
 /// The scenario of one hunt case, as TOML: 2-5 agents, at most 6 edges,
-/// h <= 2, parameters in tenths, b = 0 in most cases.
+/// h <= 2 (h = 1 above 4 edges), parameters in tenths or hundredths,
+/// b = 0 in most cases.
 #[must_use]
 pub fn case_toml(seed: u64) -> String {
     let mut rng = SplitMix64::new(seed);
@@ -259,7 +280,8 @@ pub fn case_toml(seed: u64) -> String {
             x.push(v);
         }
     }
-    let h = 1 + rng.index(2);
+    // Two-step games on more than 4 edges take seconds each; keep cases fast.
+    let h = if m <= 4 { 1 + rng.index(2) } else { 1 };
     let period = 1 + rng.index(h);
     let beta = 3 + rng.range(0, 7);
     let beta_s = beta + 1 + rng.range(0, 15);
@@ -297,7 +319,8 @@ pub fn case_toml(seed: u64) -> String {
         tenths(beta),
         tenths(beta_s)
     );
-    let _ = writeln!(out, "\n[defender]\nkappa = {}\nrho = {}\nbeta = {}", tenths(kappa_d), tenths(rho_d), tenths(beta_d));
+    let _ =
+        writeln!(out, "\n[defender]\nkappa = {}\nrho = {}\nbeta = {}", tenths(kappa_d), tenths(rho_d), tenths(beta_d));
     let _ = writeln!(
         out,
         "\n[game]\na = {}\nb = {}\nhorizon = {h}\nperiod = {period}\nsteps = {steps}\ncluster_window = {window}\nmax_nodes = 2000000",
