@@ -273,16 +273,17 @@ pub fn case_toml(seed: u64) -> String {
     let max_degree = degree.iter().copied().max().unwrap_or(1);
     // Uniform weight in hundredths, below 1 / max degree.
     let weight = 5 + rng.range(0, 95 / max_degree - 5);
-    let mut x: Vec<i64> = Vec::new();
-    while x.len() < n {
+    // Distinct states in halves, -10..10.
+    let mut halves: Vec<i64> = Vec::new();
+    while halves.len() < n {
         let v = i64::try_from(rng.range(0, 40)).unwrap_or(0) - 20;
-        if !x.contains(&v) {
-            x.push(v);
+        if !halves.contains(&v) {
+            halves.push(v);
         }
     }
     // Two-step games on more than 4 edges take seconds each; keep cases fast.
-    let h = if m <= 4 { 1 + rng.index(2) } else { 1 };
-    let period = 1 + rng.index(h);
+    let horizon = if m <= 4 { 1 + rng.index(2) } else { 1 };
+    let period = 1 + rng.index(horizon);
     let beta = 3 + rng.range(0, 7);
     let beta_s = beta + 1 + rng.range(0, 15);
     // rho_A / beta_strong uniform in tenths over [0.1, m + 1].
@@ -294,7 +295,7 @@ pub fn case_toml(seed: u64) -> String {
     for _ in 0..20 {
         rho_d = 1 + rng.range(0, 29);
         // lem2's interval, 1 + ceil((h m beta_D - rho_D) / (rho_D T)), in tenths.
-        let num = (h * m) as u64 * beta_d;
+        let num = (horizon * m) as u64 * beta_d;
         interval = 1 + (num.saturating_sub(rho_d)).div_ceil(rho_d * period as u64);
         if interval <= 20 {
             break;
@@ -303,10 +304,13 @@ pub fn case_toml(seed: u64) -> String {
     let kappa_d = rho_d + rng.range(0, 20);
     let window = interval.clamp(10, 20);
     let steps = window + 30;
-    let a = 1 + rng.range(0, 9);
-    let b = if rng.chance(0.7) { 0 } else { rng.range(1, 10) };
+    let weight_a = 1 + rng.range(0, 9);
+    let weight_b = if rng.chance(0.7) { 0 } else { rng.range(1, 10) };
     let edge_list: Vec<String> = edges.iter().map(|&(i, j)| format!("[{}, {}]", i + 1, j + 1)).collect();
-    let xs: Vec<String> = x.iter().map(|v| format!("{:.1}", *v as f64 / 2.0)).collect();
+    let xs: Vec<String> = halves
+        .iter()
+        .map(|v| format!("{}{}.{}", if *v < 0 { "-" } else { "" }, v.abs() / 2, if v % 2 == 0 { 0 } else { 5 }))
+        .collect();
     let mut out = String::new();
     let _ = writeln!(out, "# rhgame hunt case (case seed {seed}).");
     let _ = writeln!(out, "[graph]\nn = {n}\nedges = [{}]\nweight = {}", edge_list.join(", "), hundredths(weight));
@@ -323,9 +327,9 @@ pub fn case_toml(seed: u64) -> String {
         writeln!(out, "\n[defender]\nkappa = {}\nrho = {}\nbeta = {}", tenths(kappa_d), tenths(rho_d), tenths(beta_d));
     let _ = writeln!(
         out,
-        "\n[game]\na = {}\nb = {}\nhorizon = {h}\nperiod = {period}\nsteps = {steps}\ncluster_window = {window}\nmax_nodes = 2000000",
-        tenths(a),
-        tenths(b)
+        "\n[game]\na = {}\nb = {}\nhorizon = {horizon}\nperiod = {period}\nsteps = {steps}\ncluster_window = {window}\nmax_nodes = 2000000",
+        tenths(weight_a),
+        tenths(weight_b)
     );
     out
 }

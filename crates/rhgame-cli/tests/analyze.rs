@@ -1,0 +1,206 @@
+//! `rhgame analyze` and `rhgame hunt` end to end: the text and JSON reports
+//! on every shipped example, `--check`, the generated graph families, and
+//! bad input (exit status 2 with a message).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use rhgame::theory::analysis::Analysis;
+use serde_json::Value;
+
+fn rhgame(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
+}
+
+fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+fn example(name: &str) -> String {
+    examples_dir().join(name).display().to_string()
+}
+
+/// Every `.toml` under examples/, sorted.
+fn every_example() -> Vec<String> {
+    fn walk(dir: &Path, out: &mut Vec<String>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "toml") {
+                out.push(path.display().to_string());
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(&examples_dir(), &mut out);
+    out.sort();
+    assert!(out.len() >= 4, "{out:?}");
+    out
+}
+
+fn stdout_of(o: &Output) -> String {
+    assert!(o.status.success(), "exit {:?}: {}", o.status.code(), String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn json_of(args: &[&str]) -> Value {
+    serde_json::from_str(&stdout_of(&rhgame(args))).unwrap()
+}
+
+#[test]
+fn text_report_on_every_example() {
+    for file in every_example() {
+        let text = stdout_of(&rhgame(&["analyze", &file]));
+        for needle in ["lambda = ", "Theta = [", "lem3.4", "lem3.5", "lem1b", "lem5.5", "lem2"] {
+            assert!(text.contains(needle), "{file}: no {needle:?} in\n{text}");
+        }
+        assert!(text.lines().count() <= 30, "{file}: more than one screen:\n{text}");
+    }
+}
+
+#[test]
+fn json_report_on_every_example_has_the_documented_keys() {
+    for file in every_example() {
+        let v = json_of(&["analyze", &file, "--json"]);
+        for key in ["n", "m", "lambda", "theta", "group_index", "conditions", "cluster_bound", "recovery_interval"] {
+            assert!(v.get(key).is_some(), "{file}: no key {key}");
+        }
+        let m = v["m"].as_u64().unwrap();
+        assert_eq!(v["theta"].as_array().unwrap().len() as u64, m, "{file}: one Theta_j per edge");
+        assert_eq!(v["group_index"], 0, "{file}: G is connected");
+        for c in v["conditions"].as_array().unwrap() {
+            for key in ["label", "inequality", "holds", "implies"] {
+                assert!(c.get(key).is_some(), "{file}: a condition lacks {key}: {c}");
+            }
+        }
+        assert!(v.get("check").is_none(), "{file}: no check without --check");
+        // The format is pinned: it parses back into the library's type.
+        let _: Analysis = serde_json::from_value(v).unwrap();
+    }
+}
+
+#[test]
+fn gap_example_values() {
+    let v = json_of(&["analyze", &example("gap.toml"), "--json"]);
+    assert_eq!(v["theta"], serde_json::json!([2, 2, 3, 4]));
+    assert_eq!(v["lambda"], 1);
+    assert_eq!((v["n"].as_u64(), v["m"].as_u64()), (Some(4), Some(4)));
+    assert_eq!(v["cluster_bound"]["bound"], 2);
+    assert_eq!(v["cluster_bound"]["graph_free_bound"], 2);
+    assert_eq!(v["recovery_interval"]["steps"], 2);
+    let cond = |label: &str| v["conditions"].as_array().unwrap().iter().find(|c| c["label"] == label).unwrap().clone();
+    assert_eq!(cond("lem3.4")["holds"], true);
+    assert_eq!(cond("lem3.4")["inequality"], "floor(rho_A/beta) = floor(1.4/0.5) = 2 >= lambda = 1");
+    assert_eq!(cond("lem3")["holds"], true);
+    assert_eq!(cond("lem3.5")["holds"], false);
+    assert_eq!(cond("lem3.2")["holds"], Value::Null);
+    assert_eq!(cond("lem3.2")["applies"], false);
+}
+
+#[test]
+fn check_on_every_example() {
+    for file in every_example() {
+        let text = stdout_of(&rhgame(&["analyze", &file, "--check"]));
+        assert!(text.contains("check: one run of K = "), "{file}:\n{text}");
+        assert!(text.contains("lem2    predicts "), "{file}:\n{text}");
+        let v = json_of(&["analyze", &file, "--check", "--json"]);
+        let items = v["check"].as_array().unwrap();
+        assert!(!items.is_empty(), "{file}");
+        for item in items {
+            for key in ["label", "prediction", "observed", "agrees"] {
+                assert!(item.get(key).is_some(), "{file}: a check item lacks {key}: {item}");
+            }
+        }
+    }
+}
+
+#[test]
+fn check_shows_predictions_beside_the_run() {
+    let text = stdout_of(&rhgame(&["analyze", &example("gap.toml"), "--check"]));
+    assert!(text.contains("lem5.5  predicts at most 2 clusters; observed 1 by links"), "{text}");
+    assert!(text.contains("lem2    predicts a recovery or no normal attack at least every 2 steps"), "{text}");
+    assert!(!text.contains("CONTRADICTS"), "{text}");
+    let file = example("counterexamples/lem3.2-complete4.toml");
+    let text = stdout_of(&rhgame(&["analyze", &file, "--check"]));
+    assert!(text.contains("lem3.2  predicts no consensus; observed 1 by links, 1 by state: CONTRADICTS"), "{text}");
+    let v = json_of(&["analyze", &file, "--check", "--json"]);
+    let item = v["check"].as_array().unwrap().iter().find(|i| i["label"] == "lem3.2").unwrap().clone();
+    assert_eq!(item["agrees"], false);
+}
+
+fn write(tmp: &tempfile::TempDir, name: &str, text: &str) -> String {
+    let path = tmp.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+const REST: &str = "[attacker]\nkappa = 2\nrho = 2\nbeta = 0.5\nbeta_strong = 1\n\
+    [defender]\nkappa = 1\nrho = 1\nbeta = 1\n[game]\na = 1\nb = 0\nhorizon = 1\nsteps = 3\n";
+
+#[test]
+fn generated_graphs_are_analysed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let x9 = "[initial]\nx = [1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+    let grid =
+        write(&tmp, "grid.toml", &format!("[graph]\nkind = \"grid\"\nrows = 3\ncols = 3\nweight = 0.2\n{x9}{REST}"));
+    let v = json_of(&["analyze", &grid, "--json"]);
+    assert_eq!((v["n"].as_u64(), v["m"].as_u64(), v["lambda"].as_u64()), (Some(9), Some(12), Some(2)));
+    // Checked by listing all 4096 edge subsets.
+    assert_eq!(v["theta"], serde_json::json!([1, 2, 2, 3, 4, 4, 5, 6, 6, 7, 8, 9]));
+    let most = write(
+        &tmp,
+        "most.toml",
+        &format!("[graph]\nn = 9\nkind = \"max_connectivity\"\nm = 20\nweight = 0.1\n{x9}{REST}"),
+    );
+    let v = json_of(&["analyze", &most, "--json"]);
+    assert_eq!(v["lambda"], 4, "floor(2 m / n) = floor(40 / 9)");
+    let random = write(
+        &tmp,
+        "er.toml",
+        &format!("[graph]\nn = 9\nkind = \"erdos_renyi\"\np = 0.4\nseed = 5\nweight = 0.1\n{x9}{REST}"),
+    );
+    assert_eq!(json_of(&["analyze", &random, "--json"]), json_of(&["analyze", &random, "--json"]));
+}
+
+/// A refused command: exit 2, nothing on stdout, stderr contains every needle.
+fn refused(args: &[&str], needles: &[&str]) {
+    let o = rhgame(args);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "stderr: {stderr}");
+    assert!(o.stdout.is_empty(), "{}", String::from_utf8_lossy(&o.stdout));
+    for n in needles {
+        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
+    }
+}
+
+#[test]
+fn bad_input_exits_2() {
+    refused(&["analyze", "no/such/file.toml"], &["no/such/file.toml", "cannot read"]);
+    let tmp = tempfile::tempdir().unwrap();
+    let bad = write(
+        &tmp,
+        "bad.toml",
+        &format!("[graph]\nkind = \"grid\"\nrows = 2\nweight = 0.2\n[initial]\nx = [1]\n{REST}"),
+    );
+    refused(&["analyze", &bad], &["bad.toml", "graph.cols"]);
+    let x = "[initial]\nx = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
+    let k10 = write(&tmp, "k10.toml", &format!("[graph]\nn = 10\nkind = \"complete\"\nweight = 0.1\n{x}{REST}"));
+    refused(&["analyze", &k10, "--theta-budget", "100"], &["k10.toml", "budget of 100", "--theta-budget"]);
+    assert!(rhgame(&["analyze", &k10, "--theta-budget", "1e7"]).status.success());
+    refused(&["analyze", &k10, "--theta-budget", "lots"], &["--theta-budget", "whole number"]);
+    refused(&["hunt", "--cases", "many"], &["--cases", "whole number"]);
+}
+
+#[test]
+fn hunt_runs_and_writes_the_smallest_findings() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("found");
+    let text = stdout_of(&rhgame(&["hunt", "--cases", "4", "--seed", "5", "--out", out.to_str().unwrap()]));
+    assert!(text.contains("hunt --seed 5: "), "{text}");
+    assert!(text.contains("cases run"), "{text}");
+    assert!(out.is_dir());
+    let again = stdout_of(&rhgame(&["hunt", "--cases", "4", "--seed", "5"]));
+    let strip = |s: &str| s.lines().filter(|l| !l.contains("wrote")).collect::<Vec<_>>().join("\n");
+    assert_eq!(strip(&text), strip(&again), "same seed, same hunt");
+}
