@@ -950,6 +950,14 @@ impl Checker<'_> {
                     );
                     return Err(self.fail("graph.n", raw.spans.get("graph.n"), &message));
                 }
+                _ if agents > MAX_AGENTS => {
+                    let m = families::grid_edge_count(rows, cols);
+                    let err = GraphError::TooManyEdges(m);
+                    let message = format!(
+                        "a {rows} x {cols} grid has {agents} agents: {err}; use fewer `graph.rows` or `graph.cols`"
+                    );
+                    return Err(self.fail("graph.rows", raw.spans.get("graph.rows"), &message));
+                }
                 Some(_) => {}
                 None if agents < 2 => {
                     let message = format!(
@@ -1428,6 +1436,11 @@ steps = 20
             &["71 edges", "at most 64"],
         );
         assert_err(&g("kind = \"grid\"\nrows = 0\ncols = 3\nweight = 0.2", 3), "graph.rows", &[">= 1"]);
+        assert_err(
+            &g("kind = \"grid\"\nrows = 1000000000000\ncols = 1000000000\nweight = 0.2", 3),
+            "graph.rows",
+            &["1000000000000 x 1000000000 grid", "at most 64"],
+        );
         assert_err(&g("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.4", 6), "graph.weight", &["agent 2"]);
         assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nweight = 0.1", 7), "graph.seed", &["missing key"]);
         assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 1.5\nseed = 1\nweight = 0.1", 7), "graph.p", &["<= 1"]);

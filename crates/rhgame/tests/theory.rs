@@ -289,6 +289,7 @@ fn a_small_hunt_is_reproducible() {
     let summary = hunt::hunt(config, &mut |_, _| {});
     assert_eq!(summary.cases + summary.skipped, 25);
     for f in &summary.findings {
+        assert_eq!(hunt::case_seed(config.seed, f.case), f.case_seed, "case {}", f.case);
         assert_eq!(hunt::case_toml(f.case_seed), f.toml, "case {}", f.case);
         let annotated = f.annotated_toml(config.seed);
         let (_, again) = hunt::run_case(&annotated, "again.toml").unwrap();

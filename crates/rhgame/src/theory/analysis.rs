@@ -205,12 +205,10 @@ impl Analysis {
         let (n, m) = (graph.n(), graph.m());
         let lambda = edge_connectivity(graph);
         let th = theta(graph, theta_budget)?;
-        if th.values.first().is_some_and(|&t| t < 2) == (lambda == 1) && m > 0 {
-            // Theta_1 >= 2 exactly when a single edge disconnects G.
-            return Err(TheoryError::Internal(format!(
-                "lambda = {lambda} but Theta_1 = {}",
-                th.values.first().copied().unwrap_or(0)
-            )));
+        // Two independent computations: a single edge disconnects the
+        // connected G (lambda = 1) exactly when Theta_1 >= 2.
+        if m > 0 && (th.at(1) >= 2) != (lambda == 1) {
+            return Err(TheoryError::Internal(format!("lambda = {lambda} but Theta_1 = {}", th.at(1))));
         }
         let complete = m == n * (n - 1) / 2;
         let p = Params::of(scenario, lambda, complete);
@@ -519,7 +517,7 @@ impl Params {
                 label,
                 steps: None,
                 formula: format!("{filled}: undefined for rho_D = 0"),
-                text: "no interval: with rho_D = 0 the defender never recharges".to_string(),
+                text: "no bound: with rho_D = 0 the defender never recharges".to_string(),
             });
         }
         let overflow = || TheoryError::Overflow("lem2's interval".to_string());

@@ -172,10 +172,15 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
             format!("a recovery or no normal attack at least every {l} steps"),
             Some(u64::try_from(stretch).unwrap_or(u64::MAX) < l),
         ),
-        None => ("nothing (no interval when rho_D = 0)".to_string(), None),
+        None => ("nothing (no bound when rho_D = 0)".to_string(), None),
     };
     out.push(Item { label: "lem2".into(), prediction, observed, agrees, at_infinity: false, note: None });
     out
+}
+
+/// "k = 0" or "k = 0..n-1" for the first `n >= 1` steps.
+fn steps_text(n: usize) -> String {
+    if n <= 1 { "k = 0".to_string() } else { format!("k = 0..{}", n - 1) }
 }
 
 /// The steps of game 1 that were played: k = 0..min(T, K).
@@ -187,10 +192,12 @@ fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
     let played = &run.steps[..first_game(scenario, run)];
     let attacked: u32 = played.iter().map(|s| s.actions.normal.count_ones()).sum();
     let recovered: u32 = played.iter().map(|s| s.actions.recovered.count_ones()).sum();
-    let last = played.len().saturating_sub(1);
     Item {
         label: "lem1".into(),
-        prediction: format!("the defender recovers every normally attacked edge at k = 0..{last} (game 1)"),
+        prediction: format!(
+            "the defender recovers every normally attacked edge at {} (game 1)",
+            steps_text(played.len())
+        ),
         observed: format!("{recovered} of {attacked} normally attacked edge-steps recovered"),
         agrees: Some(played.iter().all(|s| s.actions.recovered == s.actions.normal)),
         at_infinity: false,
@@ -213,9 +220,9 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
         (
             run.steps[..played].iter().collect(),
             format!(
-                "the attacker removes (strongly attacks) all {} edges at k = 0..{} (game 1)",
+                "the attacker removes (strongly attacks) all {} edges at {} (game 1)",
                 model.m(),
-                played.saturating_sub(1)
+                steps_text(played)
             ),
         )
     };

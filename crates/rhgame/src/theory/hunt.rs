@@ -272,7 +272,7 @@ pub fn case_toml(seed: u64) -> String {
     }
     let max_degree = degree.iter().copied().max().unwrap_or(1);
     // Uniform weight in hundredths, below 1 / max degree.
-    let weight = 5 + rng.range(0, 95 / max_degree - 5);
+    let weight = 5 + rng.range(0, (95 / max_degree).saturating_sub(5));
     // Distinct states in halves, -10..10.
     let mut halves: Vec<i64> = Vec::new();
     while halves.len() < n {
