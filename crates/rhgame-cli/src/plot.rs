@@ -105,8 +105,8 @@ impl Table {
 /// Draws the plot.
 pub fn plot(args: &PlotArgs) -> Result<()> {
     let table = read(&args.dir)?;
-    let x = table.axis(&args.x, "--x")?;
-    let y = table.column(&format!("{}_mean", args.y), "result column")?;
+    let first_col = table.axis(&args.x, "--x")?;
+    let value_col = table.column(&format!("{}_mean", args.y), "result column")?;
     let others: Vec<usize> = table
         .axes
         .iter()
@@ -115,15 +115,15 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         .collect::<Result<_>>()?;
     let title = format!("{} (mean over initial states)", args.y);
     let (chart, stem) = if let Some(x2_name) = &args.x2 {
-        let x2 = table.axis(x2_name, "--x2")?;
+        let second_col = table.axis(x2_name, "--x2")?;
         // Every (x, x2) cell must be one grid point: another independent axis
         // would need a heatmap per value.
         let mut seen = std::collections::BTreeSet::new();
         for row in &table.rows {
-            if !seen.insert((row[x].clone(), row[x2].clone())) {
+            if !seen.insert((row[first_col].clone(), row[second_col].clone())) {
                 let varying: Vec<&str> = others
                     .iter()
-                    .filter(|&&o| !table.determined_by(&[x, x2], o))
+                    .filter(|&&o| !table.determined_by(&[first_col, second_col], o))
                     .map(|&o| table.columns[o].as_str())
                     .collect();
                 return Err(InputError(format!(
@@ -138,7 +138,8 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         let mut ys: Vec<f64> = Vec::new();
         let mut cells = BTreeMap::new();
         for row in 0..table.rows.len() {
-            let (a, b, v) = (table.number(row, x)?, table.number(row, x2)?, table.number(row, y)?);
+            let (a, b, v) =
+                (table.number(row, first_col)?, table.number(row, second_col)?, table.number(row, value_col)?);
             xs.push(a);
             ys.push(b);
             cells.insert((a.to_bits(), b.to_bits()), v);
@@ -164,11 +165,11 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         (heatmap(&spec), format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
     } else {
         // Derived columns that follow from x (such as b = 1 - a) do not split lines.
-        let others: Vec<usize> = others.into_iter().filter(|&o| !table.determined_by(&[x], o)).collect();
+        let others: Vec<usize> = others.into_iter().filter(|&o| !table.determined_by(&[first_col], o)).collect();
         let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
         for row in 0..table.rows.len() {
             let key = others.iter().map(|&o| format!("{} = {}", table.columns[o], table.rows[row][o])).collect();
-            groups.entry(key).or_default().push((table.number(row, x)?, table.number(row, y)?));
+            groups.entry(key).or_default().push((table.number(row, first_col)?, table.number(row, value_col)?));
         }
         let series = groups
             .into_iter()
@@ -190,7 +191,7 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
     };
     let svg_path = args.out.clone().unwrap_or_else(|| args.dir.join(format!("{stem}.svg")));
     let dir = svg_path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let name = svg_path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| format!("{stem}.svg"));
+    let name = svg_path.file_name().map_or_else(|| format!("{stem}.svg"), |n| n.to_string_lossy().into_owned());
     let png_name = format!("{}.png", name.trim_end_matches(".svg"));
     let mut out = Output::default();
     out.add(&name, chart.svg()?.into_bytes());

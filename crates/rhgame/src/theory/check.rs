@@ -8,7 +8,7 @@
 //! last W steps (MODEL.md), also reported by state; results about every
 //! step (lem1, lem1b, lem2) are judged on every step played.
 
-use std::fmt;
+use std::fmt::{self, Write as _};
 
 use serde::{Deserialize, Serialize};
 
@@ -172,10 +172,15 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
             format!("a recovery or no normal attack at least every {l} steps"),
             Some(u64::try_from(stretch).unwrap_or(u64::MAX) < l),
         ),
-        None => ("nothing (no interval when rho_D = 0)".to_string(), None),
+        None => ("nothing (no bound when rho_D = 0)".to_string(), None),
     };
     out.push(Item { label: "lem2".into(), prediction, observed, agrees, at_infinity: false, note: None });
     out
+}
+
+/// "k = 0" or "k = 0..n-1" for the first `n >= 1` steps.
+fn steps_text(n: usize) -> String {
+    if n <= 1 { "k = 0".to_string() } else { format!("k = 0..{}", n - 1) }
 }
 
 /// The steps of game 1 that were played: k = 0..min(T, K).
@@ -187,10 +192,12 @@ fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
     let played = &run.steps[..first_game(scenario, run)];
     let attacked: u32 = played.iter().map(|s| s.actions.normal.count_ones()).sum();
     let recovered: u32 = played.iter().map(|s| s.actions.recovered.count_ones()).sum();
-    let last = played.len().saturating_sub(1);
     Item {
         label: "lem1".into(),
-        prediction: format!("the defender recovers every normally attacked edge at k = 0..{last} (game 1)"),
+        prediction: format!(
+            "the defender recovers every normally attacked edge at {} (game 1)",
+            steps_text(played.len())
+        ),
         observed: format!("{recovered} of {attacked} normally attacked edge-steps recovered"),
         agrees: Some(played.iter().all(|s| s.actions.recovered == s.actions.normal)),
         at_infinity: false,
@@ -206,25 +213,37 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
     let (steps, prediction): (Vec<&StepRecord>, String) = if by_rho {
         (
             run.steps.iter().filter(|s| s.attacker_energy >= per_step).collect(),
-            format!("the attacker strongly attacks all {} edges at every step it can afford", model.m()),
+            format!("the attacker removes all {} edges at every step it can afford to strongly attack them", model.m()),
         )
     } else {
         let played = first_game(scenario, run);
         (
             run.steps[..played].iter().collect(),
             format!(
-                "the attacker strongly attacks all {} edges at k = 0..{} (game 1)",
+                "the attacker removes (strongly attacks) all {} edges at {} (game 1)",
                 model.m(),
-                played.saturating_sub(1)
+                steps_text(played)
             ),
         )
     };
-    let full = steps.iter().filter(|s| s.actions.strong == all).count();
+    // A normal attack that the defender cannot or does not recover removes
+    // the edge as a strong one does: the same outcome, an equally good move,
+    // which MODEL.md's tie-break (fewest costs first among equals) may pick.
+    let removed = steps.iter().filter(|s| s.actions.removed() == all).count();
+    let strong = steps.iter().filter(|s| s.actions.strong == all).count();
+    let mut observed = format!("every edge removed at {removed} of {} such steps", steps.len());
+    if strong < removed {
+        let _ = write!(
+            observed,
+            " ({} of them by normal attacks left unrecovered, a tie with strong attacks)",
+            removed - strong
+        );
+    }
     Item {
         label: "lem1b".into(),
         prediction,
-        observed: format!("{full} of {} such steps", steps.len()),
-        agrees: Some(full == steps.len()),
+        observed,
+        agrees: Some(removed == steps.len()),
         at_infinity: false,
         note: None,
     }

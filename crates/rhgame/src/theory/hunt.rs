@@ -14,7 +14,8 @@
 //! every window ending in the last W steps and in the state clusters, the
 //! window W covers lem2's recovery interval, and the attacker ends the run
 //! with at least the energy it had W steps before (it is not spending a
-//! reserve that will run out).
+//! reserve that will run out); and all of this again on a run
+//! [`CONFIRM_FACTOR`] times longer.
 
 use std::fmt::Write as _;
 
@@ -162,11 +163,25 @@ pub fn run_case(text: &str, file: &str) -> Result<(Scenario, Vec<Item>), String>
     let analysis = Analysis::new(file, &scenario, super::DEFAULT_THETA_BUDGET).map_err(|e| e.to_string())?;
     let solver = scenario.solver.build();
     let run = rolling::simulate(&scenario, solver.as_ref(), &mut []).map_err(|e| e.to_string())?;
-    let items = check(&analysis, &scenario, &run);
-    let contradictions =
-        items.into_iter().filter(|i| i.agrees == Some(false) && persistent(i, &analysis, &scenario, &run)).collect();
+    let contradicted = |items: Vec<Item>, scenario: &Scenario, run: &Run| -> Vec<Item> {
+        items.into_iter().filter(|i| i.agrees == Some(false) && persistent(i, &analysis, scenario, run)).collect()
+    };
+    let mut contradictions = contradicted(check(&analysis, &scenario, &run), &scenario, &run);
+    if contradictions.iter().any(|i| i.at_infinity) {
+        // Confirm claims about infinite time on a run CONFIRM_FACTOR times
+        // longer: a transient pattern (the attacker baiting a defender whose
+        // choice changes as the states converge) would fade there.
+        let mut long = scenario.clone();
+        long.steps = scenario.steps.saturating_mul(CONFIRM_FACTOR);
+        let long_run = rolling::simulate(&long, solver.as_ref(), &mut []).map_err(|e| e.to_string())?;
+        let confirmed = contradicted(check(&analysis, &long, &long_run), &long, &long_run);
+        contradictions.retain(|i| !i.at_infinity || confirmed.iter().any(|c| c.label == i.label));
+    }
     Ok((scenario, contradictions))
 }
+
+/// How much longer the confirming run of a claim about infinite time is.
+pub const CONFIRM_FACTOR: usize = 5;
 
 /// Whether a contradicted claim about infinite time shows robustly at the
 /// end of the run (see the module docs); claims about every step always do.
@@ -236,7 +251,8 @@ fn random_graph(rng: &mut SplitMix64, n: usize, max_m: usize) -> Vec<(usize, usi
 }
 
 /// The scenario of one hunt case, as TOML: 2-5 agents, at most 6 edges,
-/// h <= 2, parameters in tenths, b = 0 in most cases.
+/// h <= 2 (h = 1 above 4 edges), parameters in tenths or hundredths,
+/// b = 0 in most cases.
 #[must_use]
 pub fn case_toml(seed: u64) -> String {
     let mut rng = SplitMix64::new(seed);
@@ -256,16 +272,18 @@ pub fn case_toml(seed: u64) -> String {
     }
     let max_degree = degree.iter().copied().max().unwrap_or(1);
     // Uniform weight in hundredths, below 1 / max degree.
-    let weight = 5 + rng.range(0, 95 / max_degree - 5);
-    let mut x: Vec<i64> = Vec::new();
-    while x.len() < n {
+    let weight = 5 + rng.range(0, (95 / max_degree).saturating_sub(5));
+    // Distinct states in halves, -10..10.
+    let mut halves: Vec<i64> = Vec::new();
+    while halves.len() < n {
         let v = i64::try_from(rng.range(0, 40)).unwrap_or(0) - 20;
-        if !x.contains(&v) {
-            x.push(v);
+        if !halves.contains(&v) {
+            halves.push(v);
         }
     }
-    let h = 1 + rng.index(2);
-    let period = 1 + rng.index(h);
+    // Two-step games on more than 4 edges take seconds each; keep cases fast.
+    let horizon = if m <= 4 { 1 + rng.index(2) } else { 1 };
+    let period = 1 + rng.index(horizon);
     let beta = 3 + rng.range(0, 7);
     let beta_s = beta + 1 + rng.range(0, 15);
     // rho_A / beta_strong uniform in tenths over [0.1, m + 1].
@@ -277,7 +295,7 @@ pub fn case_toml(seed: u64) -> String {
     for _ in 0..20 {
         rho_d = 1 + rng.range(0, 29);
         // lem2's interval, 1 + ceil((h m beta_D - rho_D) / (rho_D T)), in tenths.
-        let num = (h * m) as u64 * beta_d;
+        let num = (horizon * m) as u64 * beta_d;
         interval = 1 + (num.saturating_sub(rho_d)).div_ceil(rho_d * period as u64);
         if interval <= 20 {
             break;
@@ -286,10 +304,13 @@ pub fn case_toml(seed: u64) -> String {
     let kappa_d = rho_d + rng.range(0, 20);
     let window = interval.clamp(10, 20);
     let steps = window + 30;
-    let a = 1 + rng.range(0, 9);
-    let b = if rng.chance(0.7) { 0 } else { rng.range(1, 10) };
+    let weight_a = 1 + rng.range(0, 9);
+    let weight_b = if rng.chance(0.7) { 0 } else { rng.range(1, 10) };
     let edge_list: Vec<String> = edges.iter().map(|&(i, j)| format!("[{}, {}]", i + 1, j + 1)).collect();
-    let xs: Vec<String> = x.iter().map(|v| format!("{:.1}", *v as f64 / 2.0)).collect();
+    let xs: Vec<String> = halves
+        .iter()
+        .map(|v| format!("{}{}.{}", if *v < 0 { "-" } else { "" }, v.abs() / 2, if v % 2 == 0 { 0 } else { 5 }))
+        .collect();
     let mut out = String::new();
     let _ = writeln!(out, "# rhgame hunt case (case seed {seed}).");
     let _ = writeln!(out, "[graph]\nn = {n}\nedges = [{}]\nweight = {}", edge_list.join(", "), hundredths(weight));
@@ -306,9 +327,9 @@ pub fn case_toml(seed: u64) -> String {
         writeln!(out, "\n[defender]\nkappa = {}\nrho = {}\nbeta = {}", tenths(kappa_d), tenths(rho_d), tenths(beta_d));
     let _ = writeln!(
         out,
-        "\n[game]\na = {}\nb = {}\nhorizon = {h}\nperiod = {period}\nsteps = {steps}\ncluster_window = {window}\nmax_nodes = 2000000",
-        tenths(a),
-        tenths(b)
+        "\n[game]\na = {}\nb = {}\nhorizon = {horizon}\nperiod = {period}\nsteps = {steps}\ncluster_window = {window}\nmax_nodes = 2000000",
+        tenths(weight_a),
+        tenths(weight_b)
     );
     out
 }
