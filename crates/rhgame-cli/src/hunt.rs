@@ -18,10 +18,10 @@ pub struct HuntArgs {
     /// Seed of the hunt (the same seed tries the same scenarios).
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
-    /// Write the smallest counterexample of each claim to DIR/<claim>.toml.
+    /// Write the smallest counterexample of each claim to `DIR/<claim>.toml`.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// With --out, also write every finding as DIR/case<N>-<claim>.toml.
+    /// With --out, also write every finding as `DIR/case<N>-<claim>.toml`.
     #[arg(long, requires = "out")]
     all: bool,
 }

@@ -1,7 +1,7 @@
 //! rhgame-plot: charts of rolling-horizon runs, kept out of the core library.
 //!
 //! Two charts follow the paper's Sec. 8.1 figures: [`states_chart`], the
-//! agent states x_i[k] over k = 0..K (Figs. 1 and 3), and [`edges_chart`],
+//! agent states x_i\[k\] over k = 0..K (Figs. 1 and 3), and [`edges_chart`],
 //! the status of every edge of G^D_k over k (Figs. 2 and 4: no line =
 //! strongly attacked, dashed red = normally attacked and not recovered,
 //! dashed black = recovered, solid black = not attacked). Two generic

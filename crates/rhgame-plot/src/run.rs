@@ -1,5 +1,5 @@
 //! Charts of one rolling-horizon run, as the paper's Sec. 8.1 figures: the
-//! agent states x_i[k] (Figs. 1 and 3) and the status of every edge of
+//! agent states x_i\[k\] (Figs. 1 and 3) and the status of every edge of
 //! G^D_k over k (Figs. 2 and 4).
 
 use plotters::coord::Shift;
@@ -15,8 +15,8 @@ use crate::style::{
 };
 use crate::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, PlotError, line_chart};
 
-/// The agent states x_i[k] of `run` over k = 0..K, one line per agent
-/// (legend "agent i", 1-based), axes "k" and "x_i[k]".
+/// The agent states x_i\[k\] of `run` over k = 0..K, one line per agent
+/// (legend "agent i", 1-based), axes "k" and "x_i\[k\]".
 ///
 /// Rows of the trajectory shorter than the first count as missing values
 /// (the line breaks there), as do NaN states.

@@ -1,12 +1,12 @@
 //! Consensus dynamics under attack (paper Sec. 2, eqs. (1)-(2)).
 //!
-//! x_i[k+1] = x_i[k] + sum over neighbours j of i in G^D_k of a_ij (x_j[k] - x_i[k]).
+//! x_i\[k+1\] = x_i\[k\] + sum over neighbours j of i in G^D_k of a_ij (x_j\[k\] - x_i\[k\]).
 //! The update is symmetric, so the average of x is preserved, and with
 //! sum_j a_ij < 1 it never spreads the states apart.
 
 use crate::graph::{EdgeSet, Graph};
 
-/// One consensus step over the subgraph (V, `active`): writes x[k+1] into `out`.
+/// One consensus step over the subgraph (V, `active`): writes x\[k+1\] into `out`.
 ///
 /// `x` and `out` must both have length n.
 pub fn consensus_step(graph: &Graph, x: &[f64], active: EdgeSet, out: &mut [f64]) {

@@ -64,11 +64,11 @@ pub struct Model {
 /// The position at the start of a step, before the attacker moves.
 #[derive(Clone, Debug, PartialEq)]
 pub struct State {
-    /// Agent states x[k].
+    /// Agent states x\[k\].
     pub x: Vec<f64>,
-    /// Attacker's available energy e_A[k].
+    /// Attacker's available energy e_A\[k\].
     pub e_a: Energy,
-    /// Defender's available energy e_D[k].
+    /// Defender's available energy e_D\[k\].
     pub e_d: Energy,
 }
 
@@ -109,7 +109,7 @@ impl StepActions {
 /// What one step produces besides the next state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StageOutcome {
-    /// z_k, the state difference of x[k+1].
+    /// z_k, the state difference of x\[k+1\].
     pub z: f64,
     /// c(G^D_k), the agent-group index.
     pub group_index: i64,

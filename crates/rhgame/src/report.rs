@@ -124,7 +124,7 @@ pub struct Summary {
     pub steps: usize,
     /// Sum of the applied utilities r_k, k = 0..K-1.
     pub total_applied_utility: f64,
-    /// z_{K-1} (the state difference of x[K]).
+    /// z_{K-1} (the state difference of x\[K\]).
     pub final_z: f64,
     /// Number of groups of G^D_{K-1}.
     pub final_groups: usize,
@@ -137,9 +137,9 @@ pub struct Summary {
     pub consensus: bool,
     /// Totals of attacks and recoveries.
     pub actions: ActionTotals,
-    /// e_A[K], exact decimal.
+    /// e_A\[K\], exact decimal.
     pub final_attacker_energy: String,
-    /// e_D[K], exact decimal.
+    /// e_D\[K\], exact decimal.
     pub final_defender_energy: String,
     /// Solver statistics.
     pub solver: SolverSummary,

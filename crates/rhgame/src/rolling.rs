@@ -2,7 +2,7 @@
 //! Sec. 8.2; clusters of Sec. 3).
 //!
 //! At t0 = 0, T, 2T, ... the players solve game l = t0/T + 1 over steps
-//! t0..t0+h-1 from the actual state (x[t0], e_A[t0], e_D[t0]) and play the
+//! t0..t0+h-1 from the actual state (x\[t0\], e_A\[t0\], e_D\[t0\]) and play the
 //! first T steps of its equilibrium path; the run covers k = 0..K-1 and a
 //! last game may be cut short at K. The driver knows nothing of how an
 //! equilibrium is found: it calls a [`Solver`] and hands every game and
@@ -27,9 +27,9 @@ pub struct StepRecord {
     pub attacker_cost: Energy,
     /// The defender's cost at k.
     pub defender_cost: Energy,
-    /// e_A[k], before acting.
+    /// e_A\[k\], before acting.
     pub attacker_energy: Energy,
-    /// e_D[k], before acting.
+    /// e_D\[k\], before acting.
     pub defender_energy: Energy,
     /// z_k, c(G^D_k), groups and the applied utility r_k.
     pub outcome: StageOutcome,
@@ -54,7 +54,7 @@ pub struct GameRecord {
 pub trait Observer {
     /// A game has been solved (before its steps are played).
     fn on_game(&mut self, _game: &GameRecord) {}
-    /// Step `step.k` has been played; `x_next` is x[k+1].
+    /// Step `step.k` has been played; `x_next` is x\[k+1\].
     fn on_step(&mut self, _step: &StepRecord, _x_next: &[f64]) {}
 }
 
@@ -84,7 +84,7 @@ pub struct Run {
     pub solver: &'static str,
     /// One record per step k = 0..K-1.
     pub steps: Vec<StepRecord>,
-    /// x[k] for k = 0..=K.
+    /// x\[k\] for k = 0..=K.
     pub trajectory: Vec<Vec<f64>>,
     /// One record per game solved.
     pub games: Vec<GameRecord>,

@@ -36,7 +36,7 @@ pub const DEFAULT_MAX_NODES: u64 = 1_000_000_000;
 pub struct Scenario {
     /// The game's rules (graph, weights, horizon, budgets).
     pub model: Model,
-    /// Initial states x[0], length n.
+    /// Initial states x\[0\], length n.
     pub x0: Vec<f64>,
     /// Game period T (1 <= T <= h).
     pub period: usize,
