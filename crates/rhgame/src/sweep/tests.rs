@@ -258,3 +258,18 @@ fn shards_parse_and_partition() {
     assert!(shard.contains(4) && !shard.contains(5));
     assert_eq!(Shard::WHOLE.cases(3).collect::<Vec<_>>(), [0, 1, 2]);
 }
+
+#[test]
+fn shipped_sweeps_load() {
+    let paper = Sweep::load(&examples().join("paper/horizon-path.sweep.toml")).unwrap();
+    assert_eq!((paper.points.len(), paper.cases()), (3, 3000));
+    assert_eq!(paper.columns(), ["game.horizon"]);
+    let s = paper.scenario(2999);
+    assert_eq!((s.model.graph.n(), s.model.graph.m(), s.model.horizon, s.period, s.steps), (3, 2, 3, 1, 20));
+    assert_eq!(s.model.attacker.kappa.to_string(), "7");
+    assert_eq!(s.model.attacker.beta_strong.to_string(), "1");
+    assert!(s.x0.iter().all(|x| (-1.0..1.0).contains(x)));
+    let weights = Sweep::load(&examples().join("sweeps/path4-weights.sweep.toml")).unwrap();
+    assert_eq!((weights.points.len(), weights.cases()), (189, 3780));
+    assert_eq!(weights.points[7 * 9].columns, ["0.35", "1", "1", "0.65"]);
+}
