@@ -87,8 +87,9 @@ fn prepare(dir: &Path, manifest: &Manifest) -> Result<()> {
         Some(old) if old.fingerprint != manifest.fingerprint => Err(results_error(
             dir,
             format!(
-                "holds results of another sweep (from {}, fingerprint {}, not {}): the sweep file or its base \
-                 scenario has changed; use another --out directory, or remove this one to start over",
+                "holds results of another sweep (from {}, fingerprint {}, not {}): the sweep file, its base \
+                 scenario or the rhgame version has changed; use another --out directory, or remove this one \
+                 to start over",
                 old.sweep, old.fingerprint, manifest.fingerprint
             ),
         )
