@@ -53,6 +53,8 @@ use results::CaseResult;
 
 /// The most grid points a sweep may have.
 pub const MAX_POINTS: usize = 1_000_000;
+/// The most cases a sweep may have (grid points times initial states).
+pub const MAX_CASES: u64 = 100_000_000;
 /// The most values one range axis may have.
 pub const MAX_AXIS_VALUES: usize = 1_000_000;
 /// More agents than a valid scenario has: caps the state drawn to validate
@@ -811,8 +813,14 @@ impl Reader<'_> {
                     )
                 },
             )?;
-        if (total as u64).checked_mul(states.count()).is_none() {
-            return Err(self.error(Some("initial_states.count"), "the sweep has too many cases".to_string()));
+        if (total as u64).checked_mul(states.count()).is_none_or(|cases| cases > MAX_CASES) {
+            return Err(self.error(
+                Some("initial_states.count"),
+                format!(
+                    "{total} grid points x {} initial states is more than {MAX_CASES} cases; split the sweep",
+                    states.count()
+                ),
+            ));
         }
         let names: Vec<String> =
             axes.iter().map(|a| a.key.clone()).chain(derived.iter().map(|d| d.key.clone())).collect();

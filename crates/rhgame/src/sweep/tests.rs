@@ -214,6 +214,11 @@ fn bad_initial_states_and_derives_are_refused() {
     refused(&states("count = 2\nlow = 0\nhigh = 1\nseed = -1"), "initial_states.seed", &[">= 0"]);
     refused(&states("count = 2\nlow = 0\nhigh = 1"), "initial_states", &["missing seed"]);
     refused(&states("count = 2\nlow = 0\nhigh = nan\nseed = 1"), "initial_states.high", &["finite number"]);
+    refused(
+        &states("count = 100000001\nlow = 0\nhigh = 1\nseed = 1"),
+        "initial_states.count",
+        &["more than 100000000 cases"],
+    );
     let m = format!("{BASE}[axes]\n\"initial.x\" = [[1, 0, 0, 0]]\n");
     assert!(sweep(&m).is_ok());
     refused(&format!("{m}[initial_states]\ncount = 2\nlow = 0\nhigh = 1\nseed = 1\n"), "initial_states", &["keep one"]);
