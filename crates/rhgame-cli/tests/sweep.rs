@@ -309,14 +309,10 @@ fn bad_shard_specs_are_refused() {
 
 #[test]
 fn missing_sweep_file_is_refused() {
-    refused_path("no/such/sweep.toml");
-}
-
-fn refused_path(file: &str) {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
-    let o = sweep(file, &out, &[]);
+    let o = sweep("no/such/sweep.toml", &out, &[]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains(file));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no/such/sweep.toml: cannot read sweep file"));
     assert!(!out.exists());
 }
