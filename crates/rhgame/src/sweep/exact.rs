@@ -17,13 +17,13 @@ pub struct Ratio {
     den: i128,
 }
 
-fn gcd(mut a: i128, mut b: i128) -> i128 {
-    a = a.abs();
-    b = b.abs();
+/// The greatest common divisor of |a| and |b| (1 when it does not fit).
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
     while b != 0 {
         (a, b) = (b, a % b);
     }
-    a
+    i128::try_from(a).unwrap_or(1)
 }
 
 /// The largest power of ten used when reading a decimal (`1e-30` .. `1e30`).
@@ -449,6 +449,20 @@ mod tests {
         assert_eq!(Ratio::int(3).to_toml(true), toml::Value::Integer(3));
         assert_eq!(Ratio::int(3).to_toml(false), toml::Value::Float(3.0));
         assert_eq!(r("0.5").to_toml(true), toml::Value::Float(0.5));
+    }
+
+    #[test]
+    fn extremes_do_not_panic() {
+        let min = Ratio::int(-i128::MAX).checked_sub(Ratio::int(1)).unwrap();
+        assert_eq!(min, Ratio::new(i128::MIN, 1).unwrap());
+        assert_eq!(min.checked_neg(), None);
+        assert_eq!(min.floor(), i128::MIN);
+        assert!(min.to_string().starts_with("-1701411834604692317316873037158841057"));
+        assert_eq!(min.checked_div(min), None, "1 / i128::MIN overflows");
+        assert_eq!(Ratio::new(i128::MIN, i128::MIN), None, "the sign cannot be moved: overflow");
+        assert_eq!(Ratio::int(i128::MAX).checked_add(Ratio::int(1)), None);
+        assert_eq!(Ratio::int(i128::MAX).checked_mul(Ratio::int(2)), None);
+        assert_eq!(Ratio::new(1, i128::MAX).unwrap().to_f64(), 1.0 / 1.7014118346046923e38);
     }
 
     #[test]
