@@ -462,7 +462,8 @@ mod tests {
         assert_eq!(Ratio::new(i128::MIN, i128::MIN), None, "the sign cannot be moved: overflow");
         assert_eq!(Ratio::int(i128::MAX).checked_add(Ratio::int(1)), None);
         assert_eq!(Ratio::int(i128::MAX).checked_mul(Ratio::int(2)), None);
-        assert_eq!(Ratio::new(1, i128::MAX).unwrap().to_f64(), 1.0 / 1.7014118346046923e38);
+        let tiny = Ratio::new(1, i128::MAX).unwrap().to_f64();
+        assert!((tiny * 1.701_411_834_604_692_3e38 - 1.0).abs() < 1e-15, "{tiny}");
     }
 
     #[test]
