@@ -155,9 +155,15 @@ impl Ratio {
     }
 
     /// The nearest float: parsed from the exact decimal (or 40 significant
-    /// digits of it), so that it is correctly rounded.
+    /// digits of it), so that it is correctly rounded (for denominators
+    /// above 10^37, the quotient of the two floats).
     #[must_use]
     pub fn to_f64(self) -> f64 {
+        if self.den.unsigned_abs() > u128::MAX / 10 {
+            // Too large a denominator for the digits: the float quotient.
+            #[expect(clippy::cast_precision_loss, reason = "no exact float exists anyway")]
+            return self.num as f64 / self.den as f64 + 0.0;
+        }
         self.to_string().parse::<f64>().unwrap_or(f64::NAN) + 0.0
     }
 
