@@ -214,6 +214,11 @@ fn bad_initial_states_and_derives_are_refused() {
     refused(&states("count = 2\nlow = 0\nhigh = 1\nseed = -1"), "initial_states.seed", &[">= 0"]);
     refused(&states("count = 2\nlow = 0\nhigh = 1"), "initial_states", &["missing seed"]);
     refused(&states("count = 2\nlow = 0\nhigh = nan\nseed = 1"), "initial_states.high", &["finite number"]);
+    refused(
+        &states("count = 100000001\nlow = 0\nhigh = 1\nseed = 1"),
+        "initial_states.count",
+        &["more than 100000000 cases"],
+    );
     let m = format!("{BASE}[axes]\n\"initial.x\" = [[1, 0, 0, 0]]\n");
     assert!(sweep(&m).is_ok());
     refused(&format!("{m}[initial_states]\ncount = 2\nlow = 0\nhigh = 1\nseed = 1\n"), "initial_states", &["keep one"]);
@@ -257,4 +262,19 @@ fn shards_parse_and_partition() {
     assert_eq!(shard.cases(8).collect::<Vec<_>>(), [1, 4, 7]);
     assert!(shard.contains(4) && !shard.contains(5));
     assert_eq!(Shard::WHOLE.cases(3).collect::<Vec<_>>(), [0, 1, 2]);
+}
+
+#[test]
+fn shipped_sweeps_load() {
+    let paper = Sweep::load(&examples().join("paper/horizon-path.sweep.toml")).unwrap();
+    assert_eq!((paper.points.len(), paper.cases()), (3, 3000));
+    assert_eq!(paper.columns(), ["game.horizon"]);
+    let s = paper.scenario(2999);
+    assert_eq!((s.model.graph.n(), s.model.graph.m(), s.model.horizon, s.period, s.steps), (3, 2, 3, 1, 20));
+    assert_eq!(s.model.attacker.kappa.to_string(), "7");
+    assert_eq!(s.model.attacker.beta_strong.to_string(), "1");
+    assert!(s.x0.iter().all(|x| (-1.0..1.0).contains(x)));
+    let weights = Sweep::load(&examples().join("sweeps/path4-weights.sweep.toml")).unwrap();
+    assert_eq!((weights.points.len(), weights.cases()), (189, 3780));
+    assert_eq!(weights.points[7 * 9].columns, ["0.35", "1", "1", "0.65"]);
 }
