@@ -47,9 +47,11 @@ use crate::solver::SolveError;
 pub mod exact;
 pub mod results;
 pub mod rng;
+pub mod runs;
 
 use exact::{Expr, Ratio};
 use results::CaseResult;
+pub use runs::CaseError;
 
 /// The most grid points a sweep may have.
 pub const MAX_POINTS: usize = 1_000_000;

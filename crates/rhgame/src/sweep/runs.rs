@@ -1,0 +1,130 @@
+//! Running a sweep's cases for callers that need more than the per-case
+//! totals of `cases.csv`: the cumulative utility at every step, the attacks
+//! of one step, the trajectory. [`Sweep::map_runs`] runs the cases in
+//! parallel on the current rayon pool, hands each case's whole
+//! [`rolling::Run`] to a caller-supplied reducer and returns the reduced
+//! values in the order the cases were given, so the result does not depend
+//! on the number of threads or on which case finished first.
+//!
+//! ```
+//! use std::path::Path;
+//! use rhgame::Sweep;
+//! let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+//! let text = "base = \"path4.toml\"\n[axes]\n\"game.horizon\" = [1, 2]\n\
+//!             [initial_states]\ncount = 3\nlow = -1.0\nhigh = 1.0\nseed = 5\n";
+//! let sweep = Sweep::from_toml_str(text, "s.sweep.toml", &examples).unwrap();
+//! let cases: Vec<u64> = (0..sweep.cases()).collect();
+//! // The applied utility of the first step of every case.
+//! let first = sweep.map_runs(&cases, |_case, _scenario, run| run.steps[0].outcome.payoff).unwrap();
+//! assert_eq!(first.len(), 6);
+//! ```
+
+use rayon::prelude::*;
+
+use super::Sweep;
+use crate::rolling::{self, Run};
+use crate::scenario::Scenario;
+use crate::solver::SolveError;
+
+/// A case of a sweep whose run failed.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+#[error("case {case} (grid point {point}: {point_description}; initial state {state})")]
+pub struct CaseError {
+    /// The case index.
+    pub case: u64,
+    /// Its grid point.
+    pub point: usize,
+    /// The grid point's columns, "game.a = 0.35, game.horizon = 2".
+    pub point_description: String,
+    /// Its initial state j.
+    pub state: u64,
+    /// Why the run failed.
+    #[source]
+    pub source: SolveError,
+}
+
+impl Sweep {
+    /// Runs `cases` (indices below [`Sweep::cases`]) in parallel on the
+    /// current rayon pool and returns `reduce(case, scenario, run)` for each,
+    /// in the order of `cases`. `reduce` may be called from several threads
+    /// at once and in any order (a progress counter can live in it); what it
+    /// returns for a case depends on that case alone.
+    ///
+    /// # Errors
+    /// The [`CaseError`] of the first case in `cases` whose run failed (a
+    /// game over the scenario's node budget).
+    ///
+    /// # Panics
+    /// When a case is not below [`Sweep::cases`].
+    pub fn map_runs<T, F>(&self, cases: &[u64], reduce: F) -> Result<Vec<T>, CaseError>
+    where
+        T: Send,
+        F: Fn(u64, &Scenario, &Run) -> T + Sync,
+    {
+        let results: Vec<Result<T, CaseError>> = cases
+            .par_iter()
+            .map(|&case| {
+                let scenario = self.scenario(case);
+                match rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []) {
+                    Ok(run) => Ok(reduce(case, &scenario, &run)),
+                    Err(source) => {
+                        let (point, state) = self.locate(case);
+                        Err(CaseError {
+                            case,
+                            point,
+                            point_description: self.describe_point(point),
+                            state,
+                            source,
+                        })
+                    }
+                }
+            })
+            .collect();
+        results.into_iter().collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+
+    fn sweep(text: &str) -> Sweep {
+        let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        Sweep::from_toml_str(text, "s.sweep.toml", &examples).unwrap()
+    }
+
+    #[test]
+    fn results_come_in_case_order_and_match_single_runs() {
+        let s = sweep(
+            "base = \"path4.toml\"\n[axes]\n\"game.horizon\" = [1, 2]\n\
+             [initial_states]\ncount = 4\nlow = -1.0\nhigh = 1.0\nseed = 9\n",
+        );
+        let cases: Vec<u64> = (0..s.cases()).rev().collect();
+        let got = s.map_runs(&cases, |case, scenario, run| (case, scenario.x0.clone(), run.clone())).unwrap();
+        assert_eq!(got.iter().map(|g| g.0).collect::<Vec<_>>(), cases);
+        for (case, x0, run) in &got {
+            let scenario = s.scenario(*case);
+            assert_eq!(&scenario.x0, x0);
+            let alone = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []).unwrap();
+            assert_eq!(alone.steps, run.steps);
+            // The same totals as the sweep's own case runner.
+            let record = s.run_case(*case).unwrap();
+            assert_eq!(record.total_applied_utility.to_bits(), (run.total_applied_utility() + 0.0).to_bits());
+        }
+        // One thread gives the same values.
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let one = pool.install(|| s.map_runs(&cases, |_, _, run| run.total_applied_utility())).unwrap();
+        assert_eq!(one, got.iter().map(|g| g.2.total_applied_utility()).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn a_failing_case_is_named() {
+        let s = sweep("base = \"path4.toml\"\n[axes]\n\"game.max_nodes\" = [1000000000, 10]\n");
+        let err = s.map_runs(&[0, 1], |_, _, run| run.steps.len()).unwrap_err();
+        assert_eq!((err.case, err.point, err.state), (1, 1, 0));
+        assert!(err.to_string().contains("game.max_nodes = 10"), "{err}");
+        assert!(matches!(err.source, SolveError::BudgetExceeded { .. }));
+    }
+}
