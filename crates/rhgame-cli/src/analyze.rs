@@ -34,7 +34,11 @@ pub fn parse_count(text: &str) -> Result<u64, String> {
         return Ok(v);
     }
     match text.parse::<f64>() {
-        #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "checked to be a whole number in range")]
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "checked to be a whole number in range"
+        )]
         Ok(v) if v.fract() == 0.0 && (0.0..1.8e19).contains(&v) => Ok(v as u64),
         _ => Err(format!("expected a whole number such as 50000000 or 5e7, found {text:?}")),
     }

@@ -9,10 +9,11 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-mod bench;
 mod analyze;
+mod bench;
 mod hunt;
 mod output;
+mod reproduce;
 mod run;
 mod sweep;
 
@@ -38,6 +39,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Search random scenarios for runs that contradict the paper's claims.
     Hunt(hunt::HuntArgs),
+    /// Reproduce the paper's experiments: data, figures and REPRODUCTION.md.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 fn main() -> ExitCode {
@@ -49,6 +52,7 @@ fn main() -> ExitCode {
         Command::Merge(args) => sweep::merge(&args),
         Command::Analyze(args) => analyze::analyze(&args),
         Command::Hunt(args) => hunt::hunt(&args),
+        Command::Reproduce(args) => reproduce::reproduce(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -71,7 +75,9 @@ fn is_user_error(err: &anyhow::Error) -> bool {
             || cause.is::<rhgame::SolveError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
-            || cause.downcast_ref::<rhgame::theory::TheoryError>().is_some_and(rhgame::theory::TheoryError::is_user_error)
+            || cause
+                .downcast_ref::<rhgame::theory::TheoryError>()
+                .is_some_and(rhgame::theory::TheoryError::is_user_error)
     })
 }
 

@@ -41,13 +41,16 @@ pub struct Series {
     /// Dashed instead of solid (to tell two families of lines apart, as
     /// the paper's path vs complete graph curves).
     pub dashed: bool,
+    /// The palette slot of its colour; `None`: its position in the chart.
+    /// Two series with one slot share a colour (h = 2 solid and dashed).
+    pub color: Option<usize>,
 }
 
 impl Series {
     /// A solid series.
     #[must_use]
     pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { name: name.into(), points, dashed: false }
+        Series { name: name.into(), points, dashed: false, color: None }
     }
 
     /// The same series, dashed.
@@ -55,6 +58,17 @@ impl Series {
     pub fn dashed(mut self) -> Self {
         self.dashed = true;
         self
+    }
+
+    /// The same series in the colour of palette slot `slot`.
+    #[must_use]
+    pub fn with_color(mut self, slot: usize) -> Self {
+        self.color = Some(slot);
+        self
+    }
+
+    fn color_of(&self, position: usize) -> RGBColor {
+        series_color(self.color.unwrap_or(position))
     }
 }
 
@@ -94,7 +108,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
         .enumerate()
         .filter(|(_, s)| !s.name.is_empty())
         .map(|(i, s)| {
-            let c = series_color(i);
+            let c = s.color_of(i);
             (if s.dashed { Sample::Dashed(c, LINE_WIDTH) } else { Sample::Solid(c, LINE_WIDTH) }, s.name.clone())
         })
         .collect();
@@ -105,7 +119,12 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
 
     let xs = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(spec.markers.iter().map(|m| m.x));
     let x_range = axis_range(xs, 0.0);
-    let y_range = axis_range(spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)), 0.05);
+    let y_values = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
+    let mut y_range = axis_range(y_values, 0.05);
+    if spec.markers.iter().any(|m| m.x.is_finite() && !m.label.is_empty()) {
+        // Headroom for the marker labels, which sit at the top of the plot.
+        y_range.end += 0.08 * (y_range.end - y_range.start);
+    }
 
     let mut chart = ChartBuilder::on(&plot_area)
         .caption(&spec.title, font(TITLE_SIZE))
@@ -142,7 +161,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
     }
 
     for (i, s) in spec.series.iter().enumerate() {
-        let style = series_color(i).stroke_width(LINE_WIDTH);
+        let style = s.color_of(i).stroke_width(LINE_WIDTH);
         for run in finite_runs(&s.points) {
             if run.len() == 1 {
                 chart.draw_series(std::iter::once(Circle::new(run[0], 3, style.filled()))).map_err(draw_err)?;

@@ -69,13 +69,7 @@ impl Sweep {
                     Ok(run) => Ok(reduce(case, &scenario, &run)),
                     Err(source) => {
                         let (point, state) = self.locate(case);
-                        Err(CaseError {
-                            case,
-                            point,
-                            point_description: self.describe_point(point),
-                            state,
-                            source,
-                        })
+                        Err(CaseError { case, point, point_description: self.describe_point(point), state, source })
                     }
                 }
             })

@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize};
 
-use super::{Theta, TheoryError, edge_connectivity, theta};
+use super::{TheoryError, Theta, edge_connectivity, theta};
 use crate::energy::Energy;
 use crate::payoff::ZLaplacian;
 use crate::scenario::Scenario;
@@ -463,7 +463,10 @@ impl Params {
             label: "lem1".into(),
             kind: Kind::Threshold,
             applies: true,
-            inequality: format!("kappa_D = {} >= h m beta_D = {}*{}*{} = {need}", self.kappa_d, self.h, self.m, self.beta_d),
+            inequality: format!(
+                "kappa_D = {} >= h m beta_D = {}*{}*{} = {need}",
+                self.kappa_d, self.h, self.m, self.beta_d
+            ),
             holds: Some(holds),
             implies: if holds {
                 "the defender recovers every normally attacked edge from step 1 of game 1".to_string()

@@ -56,7 +56,11 @@ impl Finding {
     #[must_use]
     pub fn annotated_toml(&self, hunt_seed: u64) -> String {
         let mut out = String::new();
-        let _ = writeln!(out, "# Counterexample to {} found by `rhgame hunt --seed {hunt_seed}` (case {}).", self.label, self.case);
+        let _ = writeln!(
+            out,
+            "# Counterexample to {} found by `rhgame hunt --seed {hunt_seed}` (case {}).",
+            self.label, self.case
+        );
         let _ = writeln!(out, "# contradicts: {}", self.label);
         let _ = writeln!(out, "# {} {}; observed {}.", self.item.label, self.item.prediction, self.item.observed);
         let _ = writeln!(out, "# Rerun: rhgame analyze THIS_FILE --check (see docs/THEORY.md).");
@@ -179,8 +183,9 @@ fn persistent(item: &Item, analysis: &Analysis, scenario: &Scenario, run: &Run) 
         return false;
     }
     // Link clusters of every window ending in the last W steps.
-    let counts: Vec<usize> =
-        (steps.len() - w..=steps.len()).map(|end| rolling::union_groups(scenario, &steps[end - w..end]).count()).collect();
+    let counts: Vec<usize> = (steps.len() - w..=steps.len())
+        .map(|end| rolling::union_groups(scenario, &steps[end - w..end]).count())
+        .collect();
     let by_state = run.clusters.by_state.len();
     let sustained = {
         let last = &steps[steps.len() - 1];
@@ -297,7 +302,8 @@ pub fn case_toml(seed: u64) -> String {
         tenths(beta),
         tenths(beta_s)
     );
-    let _ = writeln!(out, "\n[defender]\nkappa = {}\nrho = {}\nbeta = {}", tenths(kappa_d), tenths(rho_d), tenths(beta_d));
+    let _ =
+        writeln!(out, "\n[defender]\nkappa = {}\nrho = {}\nbeta = {}", tenths(kappa_d), tenths(rho_d), tenths(beta_d));
     let _ = writeln!(
         out,
         "\n[game]\na = {}\nb = {}\nhorizon = {h}\nperiod = {period}\nsteps = {steps}\ncluster_window = {window}\nmax_nodes = 2000000",

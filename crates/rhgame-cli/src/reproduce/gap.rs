@@ -1,0 +1,218 @@
+//! `gap`: the example after lem3.5 (paper Sec. 5). The bridge 1-2 plus the
+//! triangle 2-3-4 under an attacker with 1 <= rho_A / beta_strong <= 2 (lem3's
+//! necessary condition holds, lem3.5's sufficient one does not) and a
+//! defender that recovers every normal attack: does consensus happen by
+//! k = 20? A table of z_20 and the verdict per ratio, and the states and
+//! edges of every run.
+
+use std::fmt::Write as _;
+
+use anyhow::Result;
+use rhgame::Scenario;
+use rhgame::graph::EdgeSet;
+use rhgame::rolling::Run;
+use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
+
+use super::table::{Table, Verdict, count_f64, fixed, groups, num};
+use super::{Ctx, Files, Links};
+
+const NAME: &str = "gap";
+
+/// One ratio's run and the theory's numbers for it.
+pub(crate) struct Row {
+    pub(crate) ratio: f64,
+    scenario: Scenario,
+    run: Run,
+    /// lambda, m and Theta_{floor(ratio)} (lem3, lem3.5, lem5.5).
+    lambda: usize,
+    m: usize,
+    theta_bound: usize,
+    /// Edges removed from G^D_k at every one of the last `cluster_window` steps.
+    always_cut: EdgeSet,
+}
+
+impl Row {
+    pub(crate) fn z_final(&self) -> f64 {
+        self.run.steps.last().map_or(0.0, |s| s.outcome.z)
+    }
+
+    pub(crate) fn consensus(&self) -> bool {
+        self.run.clusters.consensus()
+    }
+
+    fn label(&self) -> String {
+        num(self.ratio)
+    }
+
+    fn paper_ratio(&self) -> bool {
+        (1.0..=2.0).contains(&self.ratio)
+    }
+}
+
+/// The experiment's results.
+pub(crate) struct Gap {
+    rows: Vec<Row>,
+    z0: f64,
+}
+
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
+    let sweep = ctx.sweep("gap.sweep.toml")?;
+    let runs = ctx.runs(&sweep, |_, scenario, run| (scenario.clone(), run.clone()))?;
+    let mut rows = Vec::with_capacity(runs.len());
+    for (scenario, run) in runs {
+        let graph = &scenario.model.graph;
+        let attacker = &scenario.model.attacker;
+        let ratio = attacker.rho.ratio(attacker.beta_strong);
+        let theta = theory::theta(graph, DEFAULT_THETA_BUDGET)?;
+        let window = &run.steps[run.steps.len().saturating_sub(scenario.cluster_window)..];
+        let always_cut = window.iter().fold(graph.all_edges(), |acc, s| acc & s.actions.removed());
+        rows.push(Row {
+            ratio,
+            lambda: theory::edge_connectivity(graph),
+            m: graph.m(),
+            theta_bound: theta.at(usize::try_from(attacker.rho.units_of(attacker.beta_strong)).unwrap_or(usize::MAX)),
+            always_cut,
+            scenario,
+            run,
+        });
+    }
+    let z0 =
+        rows.first().map_or(0.0, |r| r.scenario.model.outcome(&r.scenario.x0, r.scenario.model.graph.all_edges()).z);
+
+    let mut table = Table::new(&[
+        "ratio",
+        "rho_A",
+        "kappa_A",
+        "z_20",
+        "clusters_by_links",
+        "clusters_by_state",
+        "consensus",
+        "cut_every_step_of_last_10",
+        "strong_attacks",
+        "normal_attacks",
+        "recoveries",
+        "lambda",
+        "m",
+        "lem3_necessary_holds",
+        "lem3_5_sufficient_holds",
+        "lem5_5_theta_bound",
+    ]);
+    let mut traj = Table::new(&["ratio", "k", "x1", "x2", "x3", "x4"]);
+    for r in &rows {
+        let a = &r.scenario.model.attacker;
+        let sum =
+            |f: fn(&rhgame::StepActions) -> u64| r.run.steps.iter().map(|s| f(&s.actions)).sum::<u64>().to_string();
+        table.push(vec![
+            r.label(),
+            a.rho.to_string(),
+            a.kappa.to_string(),
+            num(r.z_final()),
+            r.run.clusters.by_links.len().to_string(),
+            r.run.clusters.by_state.len().to_string(),
+            u8::from(r.consensus()).to_string(),
+            r.scenario.model.graph.format_edges(r.always_cut),
+            sum(|a| u64::from(a.strong.count_ones())),
+            sum(|a| u64::from(a.normal.count_ones())),
+            sum(|a| u64::from(a.recovered.count_ones())),
+            r.lambda.to_string(),
+            r.m.to_string(),
+            u8::from(r.ratio >= count_f64(r.lambda)).to_string(),
+            u8::from(r.ratio >= count_f64(r.m)).to_string(),
+            r.theta_bound.to_string(),
+        ]);
+        for (k, x) in r.run.trajectory.iter().enumerate() {
+            let mut row = vec![r.label(), k.to_string()];
+            row.extend(x.iter().map(|&v| num(v)));
+            row.resize(6, String::new());
+            traj.push(row);
+        }
+        let title = format!("gap, rho_A/beta_strong = {}", r.label());
+        files.chart(
+            &format!("states-r{}", r.label()),
+            &rhgame_plot::states_chart(&r.run, &format!("{title}: agent states")),
+        )?;
+        files.chart(
+            &format!("edges-r{}", r.label()),
+            &rhgame_plot::edges_chart(&r.scenario, &r.run, &format!("{title}: edges of G^D_k")),
+        )?;
+    }
+    files.table("table.csv", &table)?;
+    files.table("trajectories.csv", &traj)?;
+    Ok(Gap { rows, z0 })
+}
+
+impl Gap {
+    pub(crate) fn verdict(&self) -> Verdict {
+        let paper: Vec<&Row> = self.rows.iter().filter(|r| r.paper_ratio()).collect();
+        let prevented: Vec<String> = paper.iter().filter(|r| !r.consensus()).map(|r| r.label()).collect();
+        let reached: Vec<String> = paper.iter().filter(|r| r.consensus()).map(|r| r.label()).collect();
+        let list = |v: &[String]| if v.is_empty() { "none".to_string() } else { v.join(", ") };
+        let text = format!(
+            "with 1 <= rho_A/beta_strong <= 2 (below lem3.5's |E| = 4) consensus is prevented at ratios {} and reached at {}",
+            list(&prevented),
+            list(&reached)
+        );
+        Verdict::of(&[!prevented.is_empty()], text)
+    }
+
+    pub(crate) fn section(&self, links: Links) -> String {
+        let mut s = String::new();
+        s.push_str(
+            "Configuration: `examples/paper/gap.toml` and `gap.sweep.toml`. Given by the paper: the graph (bridge \
+             1-2, triangle 2-3-4), x0 = [-5, 0, -20, 10], h = 2, kappa_A = rho_A, a = 1, b = 0, a defender that \
+             recovers any normal attack. Chosen: beta_strong = 1, beta = 0.5, a_ij = 0.2, the defender \
+             kappa_D = rho_D = 4 = m beta_D (rich at every step), K = 20 steps; z_20 is the state difference of \
+             x[20]. The ratio 4 = |E| is a control row added here (lem3.5 holds there).\n\n",
+        );
+        s.push_str(
+            "**Paper.** With 1 <= rho_A/beta_strong <= 2 the attacker can afford one strong attack per step \
+             forever, enough for the min-cut edge 1-2 (lem3's necessary condition holds) but far from lem3.5's \
+             |E| = 4; the paper's Table exnew shows that consensus can still be prevented in this gap.\n\n",
+        );
+        let mut t = Table::new(&[
+            "rho_A/beta_strong",
+            "z_20",
+            "clusters (links)",
+            "consensus",
+            "cut at each of the last 10 steps",
+            "link clusters",
+            "lem5.5 bound",
+        ]);
+        for r in &self.rows {
+            let cut = r.scenario.model.graph.format_edges(r.always_cut);
+            t.push(vec![
+                if r.paper_ratio() { r.label() } else { format!("{} (control)", r.label()) },
+                fixed(r.z_final(), 3),
+                r.run.clusters.by_links.len().to_string(),
+                if r.consensus() { "yes".to_string() } else { "no".to_string() },
+                if cut.is_empty() { "none".to_string() } else { cut },
+                groups(&r.run.clusters.by_links),
+                r.theta_bound.to_string(),
+            ]);
+        }
+        let _ = write!(
+            s,
+            "**rhgame.** z at k = 0 is {}. Consensus is MODEL.md's: one link cluster (the union of G^D_k over \
+             k = 10..19 is connected). `table.csv` has every column, `trajectories.csv` the states.\n\n{}\n",
+            fixed(self.z0, 1),
+            t.markdown()
+        );
+        let figures: Vec<(String, String)> = self
+            .rows
+            .iter()
+            .map(|r| (format!("states-r{}.png", r.label()), format!("rho_A/beta_strong = {}", r.label())))
+            .collect();
+        s.push_str(&super::image_grid(links, NAME, &figures, 2));
+        s.push_str("\nEdge timelines: ");
+        let edges: Vec<String> = self
+            .rows
+            .iter()
+            .map(|r| format!("[{}]({})", r.label(), links.path(NAME, &format!("edges-r{}.png", r.label()))))
+            .collect();
+        s.push_str(&edges.join(", "));
+        s.push_str(".\n\n");
+        let v = self.verdict();
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        s
+    }
+}

@@ -1,0 +1,622 @@
+//! `horizon` and `period`: the players' performance under varying horizon
+//! length h (T = 1) and game period T (h = 3) on the 3-agent path and
+//! complete graphs over 1000 random initial states (paper Sec. 8.2,
+//! Figs. 11a and 13a, Tables tab2 and tab3), for both readings of the
+//! paper's "beta_strong = 2 beta = 1".
+//!
+//! Every case is reduced to its per-step data (cumulative applied utility at
+//! each k, S_0, cumulative attacks at k = 9 and 19); the means are summed in
+//! case order, so they are the same bytes on any number of threads. The
+//! paper's statements are checked one by one for each reading, and the
+//! reading that satisfies more of them is named.
+
+use std::fmt::Write as _;
+
+use anyhow::{Result, bail};
+use rhgame::graph::EdgeSet;
+use rhgame::report::float;
+use rhgame_plot::{LineChart, Series};
+
+use super::table::{Table, Verdict, count_f64, fixed};
+use super::{Ctx, Files, Links};
+
+/// Which of the two experiments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    /// h = 1, 2, 3 with T = 1.
+    Horizon,
+    /// T = 1, 2, 3 with h = 3.
+    Period,
+}
+
+impl Kind {
+    fn name(self) -> &'static str {
+        match self {
+            Kind::Horizon => "horizon",
+            Kind::Period => "period",
+        }
+    }
+
+    fn file(self) -> &'static str {
+        match self {
+            Kind::Horizon => "horizon.sweep.toml",
+            Kind::Period => "period.sweep.toml",
+        }
+    }
+
+    fn letter(self) -> &'static str {
+        match self {
+            Kind::Horizon => "h",
+            Kind::Period => "T",
+        }
+    }
+}
+
+/// The steps at which the paper's Table tab3 counts attacks.
+const AT: [usize; 2] = [9, 19];
+
+/// One case reduced to what the figures and tables need.
+#[derive(Clone, Debug)]
+pub(crate) struct CaseData {
+    state: u64,
+    x0: Vec<f64>,
+    /// sum_{t <= k} r_t for every k.
+    cum: Vec<f64>,
+    /// S_0.
+    s0: EdgeSet,
+    /// Edge-steps normally and strongly attacked over k = 0..=AT[i].
+    normal: [u64; 2],
+    strong: [u64; 2],
+}
+
+/// The cases of one grid point and their means.
+#[derive(Clone, Debug)]
+pub(crate) struct Group {
+    /// beta_strong and beta, exact decimals.
+    beta_strong: String,
+    beta: String,
+    /// "path" or "complete".
+    graph: String,
+    h: usize,
+    t: usize,
+    /// The mean of sum_{t <= k} r_t for every k.
+    pub(crate) mean_cum: Vec<f64>,
+    pub(crate) mean_normal: [f64; 2],
+    pub(crate) mean_strong: [f64; 2],
+    cases: Vec<CaseData>,
+    /// Edge names of the graph, for S_0.
+    edge_names: Vec<String>,
+}
+
+impl Group {
+    fn reading(&self) -> String {
+        format!("beta_strong = {}, beta = {}", self.beta_strong, self.beta)
+    }
+
+    pub(crate) fn final_mean(&self) -> f64 {
+        self.mean_cum.last().copied().unwrap_or(0.0)
+    }
+
+    fn set(&self, s: EdgeSet) -> String {
+        let names: Vec<&str> =
+            self.edge_names.iter().enumerate().filter(|(e, _)| s >> e & 1 == 1).map(|(_, n)| n.as_str()).collect();
+        names.join(" ")
+    }
+}
+
+/// One of the paper's statements, checked.
+#[derive(Clone, Debug)]
+pub(crate) struct Check {
+    paper: String,
+    rhgame: String,
+    pub(crate) holds: bool,
+}
+
+/// The experiment's results.
+pub(crate) struct Study {
+    kind: Kind,
+    pub(crate) groups: Vec<Group>,
+    states: u64,
+}
+
+fn mean(values: impl Iterator<Item = f64>, count: usize) -> f64 {
+    values.sum::<f64>() / count_f64(count.max(1))
+}
+
+pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
+    let sweep = ctx.sweep(kind.file())?;
+    let Some(kind_column) = sweep.columns().iter().position(|c| c == "graph.kind") else {
+        bail!("{}: expected a `graph.kind` axis (path, complete)", sweep.file);
+    };
+    let count = usize::try_from(sweep.states.count()).unwrap_or(usize::MAX);
+    let data = ctx.runs(&sweep, |case, scenario, run| {
+        let mut cum = Vec::with_capacity(run.steps.len());
+        let mut acc = 0.0;
+        for s in &run.steps {
+            acc += s.outcome.payoff;
+            cum.push(acc);
+        }
+        let through = |k: usize, f: fn(&rhgame::StepActions) -> u32| {
+            run.steps.iter().take(k + 1).map(|s| u64::from(f(&s.actions))).sum::<u64>()
+        };
+        CaseData {
+            state: sweep.locate(case).1,
+            x0: scenario.x0.clone(),
+            cum,
+            s0: run.steps.first().map_or(0, |s| s.actions.strong),
+            normal: AT.map(|k| through(k, |a| a.normal.count_ones())),
+            strong: AT.map(|k| through(k, |a| a.strong.count_ones())),
+        }
+    })?;
+    let mut groups = Vec::with_capacity(sweep.points.len());
+    for (point, cases) in sweep.points.iter().zip(data.chunks(count.max(1))) {
+        let s = &point.scenario;
+        let steps = s.steps;
+        let mean_cum =
+            (0..steps).map(|k| mean(cases.iter().map(|c| c.cum.get(k).copied().unwrap_or(0.0)), cases.len())).collect();
+        #[expect(clippy::cast_precision_loss, reason = "counts of a few dozen edge-steps")]
+        let avg = |f: &dyn Fn(&CaseData) -> u64| mean(cases.iter().map(|c| f(c) as f64), cases.len());
+        groups.push(Group {
+            beta_strong: s.model.attacker.beta_strong.to_string(),
+            beta: s.model.attacker.beta.to_string(),
+            graph: point.columns[kind_column].clone(),
+            h: s.model.horizon,
+            t: s.period,
+            mean_cum,
+            mean_normal: [avg(&|c| c.normal[0]), avg(&|c| c.normal[1])],
+            mean_strong: [avg(&|c| c.strong[0]), avg(&|c| c.strong[1])],
+            cases: cases.to_vec(),
+            edge_names: s.model.graph.edges().iter().map(|&(i, j)| format!("{}-{}", i + 1, j + 1)).collect(),
+        });
+    }
+    let study = Study { kind, groups, states: sweep.states.count() };
+    study.write(files)?;
+    Ok(study)
+}
+
+impl Study {
+    /// The readings of "beta_strong = 2 beta = 1", in file order.
+    fn readings(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for g in &self.groups {
+            if !out.contains(&g.reading()) {
+                out.push(g.reading());
+            }
+        }
+        out
+    }
+
+    fn find(&self, reading: &str, graph: &str, h: usize, t: usize) -> Option<&Group> {
+        self.groups.iter().find(|g| g.reading() == reading && g.graph == graph && g.h == h && g.t == t)
+    }
+
+    /// The group of the varied parameter `p` (h or T).
+    fn at(&self, reading: &str, graph: &str, p: usize) -> Option<&Group> {
+        match self.kind {
+            Kind::Horizon => self.find(reading, graph, p, 1),
+            Kind::Period => self.find(reading, graph, 3, p),
+        }
+    }
+
+    fn write(&self, files: &mut Files) -> Result<()> {
+        let mut cum = Table::new(&["beta_strong", "beta", "graph", "h", "T", "k", "mean_cumulative_applied_utility"]);
+        let mut attacks = Table::new(&[
+            "beta_strong",
+            "beta",
+            "graph",
+            "h",
+            "T",
+            "cases",
+            "mean_normal_k9",
+            "mean_strong_k9",
+            "mean_normal_k19",
+            "mean_strong_k19",
+        ]);
+        for g in &self.groups {
+            let key = [g.beta_strong.clone(), g.beta.clone(), g.graph.clone(), g.h.to_string(), g.t.to_string()];
+            for (k, v) in g.mean_cum.iter().enumerate() {
+                let mut row = key.to_vec();
+                row.extend([k.to_string(), float(*v)]);
+                cum.push(row);
+            }
+            let mut row = key.to_vec();
+            row.push(g.cases.len().to_string());
+            row.extend([g.mean_normal[0], g.mean_strong[0], g.mean_normal[1], g.mean_strong[1]].map(float));
+            attacks.push(row);
+        }
+        files.table("mean-cumulative-utility.csv", &cum)?;
+        files.table("attacks.csv", &attacks)?;
+        if self.kind == Kind::Horizon {
+            let mut t = Table::new(&[
+                "beta_strong",
+                "beta",
+                "graph",
+                "state",
+                "x0",
+                "strong_k0_h2",
+                "strong_k0_h3",
+                "strong_set_k0_h2",
+                "strong_set_k0_h3",
+                "total_applied_utility_h2",
+                "total_applied_utility_h3",
+            ]);
+            for reading in self.readings() {
+                for graph in ["path", "complete"] {
+                    for (g2, c2, g3, c3) in self.tab2(&reading, graph) {
+                        t.push(vec![
+                            g2.beta_strong.clone(),
+                            g2.beta.clone(),
+                            graph.to_string(),
+                            c2.state.to_string(),
+                            c2.x0.iter().map(|&v| float(v)).collect::<Vec<_>>().join(" "),
+                            c2.s0.count_ones().to_string(),
+                            c3.s0.count_ones().to_string(),
+                            g2.set(c2.s0),
+                            g3.set(c3.s0),
+                            float(c2.cum.last().copied().unwrap_or(0.0)),
+                            float(c3.cum.last().copied().unwrap_or(0.0)),
+                        ]);
+                    }
+                }
+            }
+            files.table("tab2.csv", &t)?;
+        }
+        for (i, reading) in self.readings().iter().enumerate() {
+            let chart = self.chart(reading);
+            let label =
+                self.groups.iter().find(|g| &g.reading() == reading).map_or(i.to_string(), |g| g.beta_strong.clone());
+            files.chart(&format!("utility-bs{label}"), &chart)?;
+        }
+        Ok(())
+    }
+
+    /// The initial states of `graph` whose S_0 differs between h = 2 and
+    /// h = 3 (Table tab2), in state order.
+    fn tab2(&self, reading: &str, graph: &str) -> Vec<(&Group, &CaseData, &Group, &CaseData)> {
+        let (Some(g2), Some(g3)) = (self.find(reading, graph, 2, 1), self.find(reading, graph, 3, 1)) else {
+            return Vec::new();
+        };
+        g2.cases.iter().zip(&g3.cases).filter(|(a, b)| a.s0 != b.s0).map(|(a, b)| (g2, a, g3, b)).collect()
+    }
+
+    fn chart(&self, reading: &str) -> rhgame_plot::Chart {
+        let letter = self.kind.letter();
+        let mut series = Vec::new();
+        for graph in ["path", "complete"] {
+            for p in 1..=3 {
+                if let Some(g) = self.at(reading, graph, p) {
+                    let points = g.mean_cum.iter().enumerate().map(|(k, &v)| (count_f64(k), v)).collect();
+                    let s = Series::new(format!("{graph}, {letter} = {p}"), points).with_color(p - 1);
+                    series.push(if graph == "complete" { s.dashed() } else { s });
+                }
+            }
+        }
+        let fixed_param = match self.kind {
+            Kind::Horizon => "T = 1",
+            Kind::Period => "h = 3",
+        };
+        rhgame_plot::line_chart(&LineChart {
+            title: format!("Mean cumulative applied utility ({fixed_param}; {reading})"),
+            x_label: "k".to_string(),
+            y_label: "mean of sum r_t, t <= k".to_string(),
+            series,
+            markers: Vec::new(),
+            integer_x: true,
+        })
+        .with_size(1100, 650)
+    }
+
+    fn final_of(&self, reading: &str, graph: &str, p: usize) -> f64 {
+        self.at(reading, graph, p).map_or(f64::NAN, Group::final_mean)
+    }
+
+    /// The paper's statements about Fig. 11a / Table tab2 or Fig. 13a /
+    /// Table tab3, for one reading. `horizon` supplies tab3's rows
+    /// (1, 1) and (2, 1) to the period study.
+    pub(crate) fn checks(&self, reading: &str, horizon: Option<&Study>) -> Vec<Check> {
+        let f = |graph: &str, p: usize| self.final_of(reading, graph, p);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
+        let mut out = Vec::new();
+        let two = |a: f64, b: f64| format!("{} vs {}", fixed(a, 2), fixed(b, 2));
+        match self.kind {
+            Kind::Horizon => {
+                let (p1, p2, p3) = (f("path", 1), f("path", 2), f("path", 3));
+                let (c1, c2, c3) = (f("complete", 1), f("complete", 2), f("complete", 3));
+                out.push(Check {
+                    paper: "path: h = 1 is far below h = 2 and 3 (at k = 19, more than 5% below h = 2)".to_string(),
+                    rhgame: format!("h = 1, 2, 3: {}, {}, {}", fixed(p1, 2), fixed(p2, 2), fixed(p3, 2)),
+                    holds: p1 < 0.95 * p2 && p1 < 0.95 * p3,
+                });
+                out.push(Check {
+                    paper: "path: h = 2 and h = 3 almost identical (within 5% at k = 19)".to_string(),
+                    rhgame: format!("{} ({}% apart)", two(p2, p3), fixed(100.0 * rel(p3, p2), 1)),
+                    holds: rel(p3, p2) <= 0.05,
+                });
+                out.push(Check {
+                    paper: "complete: h = 3 above h = 2 at k = 19".to_string(),
+                    rhgame: two(c3, c2),
+                    holds: c3 > c2,
+                });
+                out.push(Check {
+                    paper: "the gain from h = 1 to h = 2 is larger in the path than in the complete graph".to_string(),
+                    rhgame: format!("path {}, complete {}", fixed(p2 - p1, 2), fixed(c2 - c1, 2)),
+                    holds: p2 - p1 > c2 - c1,
+                });
+                let rows = self.tab2(reading, "path");
+                let more = rows.iter().filter(|r| r.1.s0.count_ones() > r.3.s0.count_ones()).count();
+                let better = rows.iter().filter(|r| r.3.cum.last() > r.1.cum.last()).count();
+                out.push(Check {
+                    paper: "tab2: where the first strong attacks differ (path), h = 2 attacks more edges at k = 0 \
+                            than h = 3 (in most such states)"
+                        .to_string(),
+                    rhgame: format!("{} of {} states differ; h = 2 attacks more in {more}", rows.len(), self.states),
+                    holds: !rows.is_empty() && 2 * more > rows.len(),
+                });
+                out.push(Check {
+                    paper: "tab2: there h = 3 ends with the higher applied utility (in most such states)".to_string(),
+                    rhgame: format!("h = 3 higher in {better} of {}", rows.len()),
+                    holds: !rows.is_empty() && 2 * better > rows.len(),
+                });
+            }
+            Kind::Period => {
+                for graph in ["path", "complete"] {
+                    let (a, c) = (f(graph, 1), f(graph, 3));
+                    out.push(Check {
+                        paper: format!("{graph}: shorter T, higher applied utility (T = 1 above T = 3 at k = 19)"),
+                        rhgame: format!("T = 1, 2, 3: {}, {}, {}", fixed(a, 2), fixed(f(graph, 2), 2), fixed(c, 2)),
+                        holds: a > c,
+                    });
+                }
+                let (p1, p2) = (f("path", 1), f("path", 2));
+                out.push(Check {
+                    paper: "path: T = 1 and T = 2 almost identical (within 5% at k = 19)".to_string(),
+                    rhgame: format!("{} ({}% apart)", two(p1, p2), fixed(100.0 * rel(p2, p1), 1)),
+                    holds: rel(p2, p1) <= 0.05,
+                });
+                let rows = tab3_rows(self, horizon, reading);
+                let strict: Vec<&Group> = rows.iter().copied().filter(|g| g.h > g.t).collect();
+                let equal: Vec<&Group> = rows.iter().copied().filter(|g| g.h == g.t).collect();
+                let max_normal = strict.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
+                let equal_normal = equal.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
+                let rows_of =
+                    |gs: &[&Group]| gs.iter().map(|g| format!("({}, {})", g.h, g.t)).collect::<Vec<_>>().join(" ");
+                out.push(Check {
+                    paper: "tab3 (path): for h > T the attacker never attacks normally, for h = T it does".to_string(),
+                    rhgame: format!(
+                        "most mean normal attacks by k = 19 with h > T {} (rows {}), with h = T {} (rows {})",
+                        fixed(max_normal, 3),
+                        rows_of(&strict),
+                        fixed(equal_normal, 3),
+                        rows_of(&equal)
+                    ),
+                    holds: !strict.is_empty() && max_normal <= 0.0 && equal_normal > 0.0,
+                });
+                let min_strict = strict.iter().map(|g| g.mean_strong[1]).fold(f64::INFINITY, f64::min);
+                let max_equal = equal.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
+                out.push(Check {
+                    paper: "tab3 (path): more strong attacks by k = 19 with h > T than with h = T".to_string(),
+                    rhgame: format!(
+                        "fewest with h > T {}, most with h = T {}",
+                        fixed(min_strict, 2),
+                        fixed(max_equal, 2)
+                    ),
+                    holds: !strict.is_empty() && !equal.is_empty() && min_strict > max_equal,
+                });
+                let best = rows.iter().max_by(|a, b| a.mean_strong[1].total_cmp(&b.mean_strong[1]));
+                out.push(Check {
+                    paper: "tab3 (path): h = 3, T = 1 has the most strong attacks by k = 19".to_string(),
+                    rhgame: best.map_or_else(String::new, |g| {
+                        format!("most: ({}, {}) with {}", g.h, g.t, fixed(g.mean_strong[1], 2))
+                    }),
+                    holds: best.is_some_and(|g| g.h == 3 && g.t == 1),
+                });
+            }
+        }
+        out
+    }
+
+    /// The reading that satisfies more of the paper's statements, and the
+    /// checks of every reading.
+    fn judged(&self, horizon: Option<&Study>) -> (Option<String>, Vec<(String, Vec<Check>)>) {
+        let all: Vec<(String, Vec<Check>)> =
+            self.readings().into_iter().map(|r| (r.clone(), self.checks(&r, horizon))).collect();
+        let score = |c: &[Check]| c.iter().filter(|c| c.holds).count();
+        let best = all.iter().map(|(_, c)| score(c)).max().unwrap_or(0);
+        let leaders: Vec<&String> = all.iter().filter(|(_, c)| score(c) == best).map(|(r, _)| r).collect();
+        let winner = if leaders.len() == 1 { Some(leaders[0].clone()) } else { None };
+        (winner, all)
+    }
+
+    pub(crate) fn verdict(&self) -> Verdict {
+        self.verdict_with(None)
+    }
+
+    fn verdict_with(&self, horizon: Option<&Study>) -> Verdict {
+        let (winner, all) = self.judged(horizon);
+        let parts: Vec<String> = all
+            .iter()
+            .map(|(r, c)| format!("{r}: {} of {} statements hold", c.iter().filter(|c| c.holds).count(), c.len()))
+            .collect();
+        let text = format!(
+            "{}; {}",
+            parts.join("; "),
+            winner.as_ref().map_or_else(
+                || "both readings match equally well".to_string(),
+                |w| format!("{w} matches the paper better")
+            )
+        );
+        let best = winner.as_ref().and_then(|w| all.iter().find(|(r, _)| r == w)).or(all.first());
+        let checks: Vec<bool> = best.map(|(_, c)| c.iter().map(|c| c.holds).collect()).unwrap_or_default();
+        Verdict::of(&checks, text)
+    }
+
+    pub(crate) fn section(&self, links: Links, horizon: Option<&Study>) -> String {
+        let name = self.kind.name();
+        let mut s = String::new();
+        let _ = write!(
+            s,
+            "Configuration: `examples/paper/horizon.toml` and `{}`. Given by the paper: n = 3, path and complete \
+             graphs, rho_A = 1.1, kappa_A = 7, \"beta_strong = 2 beta = 1\", a_ij = a_hat < 1/3, up to 1000 initial \
+             states uniform in [-1, 1], {}. Chosen: a_hat = 0.3, the defender kappa_D = 1, rho_D = 0.5, beta_D = 1, \
+             a = 0.9, b = 0.1, K = 20 (k = 0..19), seed 1. \"beta_strong = 2 beta = 1\" is run both as \
+             beta_strong = 1, beta = 0.5 and as beta_strong = 2, beta = 1. This run: {} initial states per point.\n\n",
+            self.kind.file(),
+            match self.kind {
+                Kind::Horizon => "h = 1, 2, 3 with T = 1",
+                Kind::Period => "T = 1, 2, 3 with h = 3",
+            },
+            self.states
+        );
+        s.push_str(match self.kind {
+            Kind::Horizon => {
+                "**Paper.** In the path graph (solid) h = 2 and h = 3 give almost the same mean cumulative applied \
+                 utility and h = 1 falls far below; in the complete graph (dashed) the differences are smaller, but \
+                 h = 3 still beats h = 2. Where h = 2 and h = 3 differ at k = 0 (Table tab2), h = 2 attacks both \
+                 edges while h = 3 saves energy, and ends with less utility.\n\n"
+            }
+            Kind::Period => {
+                "**Paper.** A shorter period T gives the attacker more applied utility, especially later, in both \
+                 graphs; in the path graph T = 1 and T = 2 are almost the same. Table tab3 (path graph): for h > T \
+                 the attacker never attacks normally and attacks strongly more often than for h = T; h = 3, T = 1 \
+                 has the most strong attacks at k = 19.\n\n"
+            }
+        });
+        let readings = self.readings();
+        let figures: Vec<(String, String)> = readings
+            .iter()
+            .filter_map(|r| self.groups.iter().find(|g| &g.reading() == r))
+            .map(|g| {
+                (format!("utility-bs{}.png", g.beta_strong), format!("{}: path solid, complete dashed", g.reading()))
+            })
+            .collect();
+        s.push_str(&super::image_grid(links, name, &figures, 1));
+        s.push('\n');
+        let (winner, all) = self.judged(horizon);
+        for (reading, checks) in &all {
+            let _ = writeln!(
+                s,
+                "**{reading}**{}\n",
+                if winner.as_ref() == Some(reading) { " (matches better)" } else { "" }
+            );
+            let mut t = Table::new(&["the paper says", "rhgame", "holds"]);
+            for c in checks {
+                t.push(vec![
+                    c.paper.clone(),
+                    c.rhgame.clone(),
+                    if c.holds { "yes".to_string() } else { "no".to_string() },
+                ]);
+            }
+            s.push_str(&t.markdown());
+            s.push('\n');
+            match self.kind {
+                Kind::Horizon => s.push_str(&self.tab2_markdown(reading)),
+                Kind::Period => s.push_str(&tab3_markdown(self, horizon, reading)),
+            }
+        }
+        let v = self.verdict_with(horizon);
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        if let (Kind::Period, Some(h)) = (self.kind, horizon) {
+            let _ = writeln!(s, "\n{}", overall(h, self));
+        }
+        s
+    }
+
+    fn tab2_markdown(&self, reading: &str) -> String {
+        let rows = self.tab2(reading, "path");
+        let mut s = format!(
+            "Table tab2, path graph: {} of {} initial states have different strong attacks at k = 0 with h = 2 and \
+             h = 3 (all in `tab2.csv`){}\n\n",
+            rows.len(),
+            self.states,
+            if rows.is_empty() { "." } else { "; the first 10:" }
+        );
+        if rows.is_empty() {
+            return s;
+        }
+        let mut t = Table::new(&["state", "x0", "S_0 (h = 2)", "S_0 (h = 3)", "sum r (h = 2)", "sum r (h = 3)"]);
+        for (g2, c2, g3, c3) in rows.iter().take(10) {
+            let set = |g: &Group, c: &CaseData| {
+                format!("{} ({})", c.s0.count_ones(), if c.s0 == 0 { "none".to_string() } else { g.set(c.s0) })
+            };
+            t.push(vec![
+                c2.state.to_string(),
+                format!("[{}]", c2.x0.iter().map(|&v| fixed(v, 3)).collect::<Vec<_>>().join(", ")),
+                set(g2, c2),
+                set(g3, c3),
+                fixed(c2.cum.last().copied().unwrap_or(0.0), 3),
+                fixed(c3.cum.last().copied().unwrap_or(0.0), 3),
+            ]);
+        }
+        s.push_str(&t.markdown());
+        s.push('\n');
+        s
+    }
+}
+
+/// Which reading of "beta_strong = 2 beta = 1" satisfies more of the
+/// paper's statements over both experiments.
+fn overall(horizon: &Study, period: &Study) -> String {
+    let scores: Vec<(String, usize, usize)> = period
+        .readings()
+        .into_iter()
+        .map(|r| {
+            let checks: Vec<Check> =
+                horizon.checks(&r, None).into_iter().chain(period.checks(&r, Some(horizon))).collect();
+            let holds = checks.iter().filter(|c| c.holds).count();
+            (r, holds, checks.len())
+        })
+        .collect();
+    let best = scores.iter().map(|s| s.1).max().unwrap_or(0);
+    let leaders: Vec<&str> = scores.iter().filter(|s| s.1 == best).map(|s| s.0.as_str()).collect();
+    format!(
+        "**Both experiments (Secs. 8.2.1 and 8.2.2) together:** {}; {}.",
+        scores.iter().map(|(r, h, n)| format!("{r}: {h} of {n} statements hold")).collect::<Vec<_>>().join("; "),
+        if leaders.len() == 1 {
+            format!("the paper's \"beta_strong = 2 beta = 1\" is better read as {}", leaders[0])
+        } else {
+            "neither reading matches better".to_string()
+        }
+    )
+}
+
+/// Table tab3's rows for the path graph: (1, 1) and (2, 1) from the horizon
+/// study when there is one, then (3, 1), (3, 2), (3, 3).
+fn tab3_rows<'a>(period: &'a Study, horizon: Option<&'a Study>, reading: &str) -> Vec<&'a Group> {
+    let mut rows: Vec<&Group> = Vec::new();
+    if let Some(h) = horizon {
+        rows.extend([1, 2].iter().filter_map(|&p| h.find(reading, "path", p, 1)));
+    }
+    rows.extend([1, 2, 3].iter().filter_map(|&t| period.find(reading, "path", 3, t)));
+    rows
+}
+
+fn tab3_markdown(period: &Study, horizon: Option<&Study>, reading: &str) -> String {
+    let rows = tab3_rows(period, horizon, reading);
+    let mut t = Table::new(&["(h, T)", "normal, k = 9", "strong, k = 9", "normal, k = 19", "strong, k = 19"]);
+    for g in &rows {
+        t.push(vec![
+            format!("({}, {})", g.h, g.t),
+            fixed(g.mean_normal[0], 3),
+            fixed(g.mean_strong[0], 3),
+            fixed(g.mean_normal[1], 3),
+            fixed(g.mean_strong[1], 3),
+        ]);
+    }
+    let note = if horizon.is_some() { "" } else { " (run `horizon` too for the rows (1, 1) and (2, 1))" };
+    format!(
+        "Table tab3, path graph: mean cumulative edge-steps attacked by k = 9 and k = 19 (`attacks.csv`){note}\n\n{}\n",
+        t.markdown()
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    #[expect(clippy::float_cmp, reason = "the plain sum divided by the count, bit for bit")]
+    fn means_are_plain() {
+        assert_eq!(mean([1.0, 2.0, 4.0].into_iter(), 3), 7.0 / 3.0);
+        assert_eq!(mean(std::iter::empty(), 0), 0.0);
+    }
+}

@@ -1,0 +1,513 @@
+//! `rhgame reproduce`: every experiment of the paper's Secs. 5 and 8, its
+//! data as CSV and its figures as SVG and PNG, and a report comparing what
+//! rhgame shows with what the paper says (`REPRODUCTION.md`).
+//!
+//! Each experiment is a module: it loads its sweep files from
+//! `examples/paper/` (every parameter, given by the paper or chosen, is in
+//! those files with a comment saying which), runs their cases on the sweep
+//! engine ([`rhgame::Sweep::map_runs`]: the engine's case generation,
+//! seeding and parallel execution) and reduces each run to what its tables
+//! and figures need. Every value is computed in case order, so the CSV and
+//! SVG files are the same bytes on any number of threads. The verdicts in
+//! the report are computed from the data, never written by hand.
+//!
+//! `--quick` runs 50 random initial states instead of the sweep files'
+//! 1000 (`horizon`, `period`) and the odd whole ratios 1, 3, ..., 11
+//! instead of every 0.5 (`clusters`); the other experiments are small and
+//! run in full.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rhgame::Sweep;
+use rhgame::rolling::Run;
+use rhgame::sweep::InitialStates;
+
+use crate::InputError;
+use crate::output::Output;
+
+mod clusters;
+mod gap;
+mod horizon;
+mod initial;
+mod table;
+mod weights;
+
+use table::{Table, Verdict};
+
+/// Arguments of `rhgame reproduce`.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Experiments to run: gap, weights, initial, clusters, horizon, period,
+    /// or all (the default).
+    #[arg(value_name = "NAME")]
+    names: Vec<String>,
+    /// Directory for the results: DIR/NAME/ per experiment and
+    /// DIR/REPRODUCTION.md.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Fewer random initial states (50) and a coarser clusters grid: a
+    /// check that everything runs, in well under two minutes.
+    #[arg(long)]
+    quick: bool,
+    /// Also write DOCS/REPRODUCTION.md and DOCS/figures/*.png (needs all
+    /// experiments in full). With --quick, only records the run time in
+    /// DOCS/reproduce-times.csv, for the next full run's report.
+    #[arg(long, value_name = "DOCS")]
+    docs: Option<PathBuf>,
+    /// Worker threads (default: every core). Results do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
+    /// Where the experiments' scenario and sweep files are.
+    #[arg(long, value_name = "DIR", default_value = "examples/paper")]
+    examples: PathBuf,
+}
+
+/// One experiment of the paper.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Experiment {
+    Gap,
+    Weights,
+    Initial,
+    Clusters,
+    Horizon,
+    Period,
+}
+
+const ALL: [Experiment; 6] = [
+    Experiment::Gap,
+    Experiment::Weights,
+    Experiment::Initial,
+    Experiment::Clusters,
+    Experiment::Horizon,
+    Experiment::Period,
+];
+
+impl Experiment {
+    fn name(self) -> &'static str {
+        match self {
+            Experiment::Gap => "gap",
+            Experiment::Weights => "weights",
+            Experiment::Initial => "initial",
+            Experiment::Clusters => "clusters",
+            Experiment::Horizon => "horizon",
+            Experiment::Period => "period",
+        }
+    }
+
+    fn paper(self) -> &'static str {
+        match self {
+            Experiment::Gap => "Sec. 5, the example after lem3.5 (Table exnew)",
+            Experiment::Weights => "Sec. 8.1.1, varying the weights a and b (Figs. 1-5)",
+            Experiment::Initial => "Sec. 8.1.2, varying the initial states (Figs. 7-9)",
+            Experiment::Clusters => "Sec. 8.1.3, clusters against rho_A / beta_strong and |E| (Fig. 13)",
+            Experiment::Horizon => "Sec. 8.2.1, varying the horizon h (Fig. 11a, Table tab2)",
+            Experiment::Period => "Sec. 8.2.2, varying the game period T (Fig. 13a, Table tab3)",
+        }
+    }
+}
+
+/// The experiments named on the command line, in the order of [`ALL`],
+/// each once.
+fn select(names: &[String]) -> Result<Vec<Experiment>, InputError> {
+    let valid = || format!("{} (or all)", ALL.map(Experiment::name).join(", "));
+    let mut chosen = Vec::new();
+    for name in names {
+        if name == "all" {
+            chosen.extend(ALL);
+            continue;
+        }
+        match ALL.iter().find(|e| e.name() == name) {
+            Some(&e) => chosen.push(e),
+            None => {
+                return Err(InputError(format!("unknown experiment `{name}`; the experiments are {}", valid())));
+            }
+        }
+    }
+    if chosen.is_empty() {
+        chosen.extend(ALL);
+    }
+    Ok(ALL.into_iter().filter(|e| chosen.contains(e)).collect())
+}
+
+/// What every experiment gets: where its files are, the mode, a progress
+/// bar.
+pub(crate) struct Ctx {
+    examples: PathBuf,
+    quick: bool,
+    bar: ProgressBar,
+}
+
+impl Ctx {
+    /// Loads sweep file `name` of the examples directory, with 50 initial
+    /// states in quick mode.
+    fn sweep(&self, name: &str) -> Result<Sweep> {
+        let mut sweep = Sweep::load(&self.examples.join(name))?;
+        if self.quick {
+            if let InitialStates::Random { count, .. } = &mut sweep.states {
+                *count = (*count).min(QUICK_STATES);
+            }
+        }
+        Ok(sweep)
+    }
+
+    /// Runs every case of `sweep` and reduces each run, in case order.
+    fn runs<T, F>(&self, sweep: &Sweep, reduce: F) -> Result<Vec<T>>
+    where
+        T: Send,
+        F: Fn(u64, &rhgame::Scenario, &Run) -> T + Sync,
+    {
+        let cases: Vec<u64> = (0..sweep.cases()).collect();
+        self.bar.inc_length(cases.len() as u64);
+        let out = sweep
+            .map_runs(&cases, |case, scenario, run| {
+                let value = reduce(case, scenario, run);
+                self.bar.inc(1);
+                value
+            })
+            .with_context(|| sweep.file.clone())?;
+        Ok(out)
+    }
+}
+
+/// Initial states per grid point in quick mode.
+const QUICK_STATES: u64 = 50;
+
+/// The files an experiment writes into DIR/NAME/, and which PNGs the
+/// report shows.
+#[derive(Default)]
+pub(crate) struct Files {
+    files: Vec<(String, Vec<u8>)>,
+    figures: Vec<String>,
+}
+
+impl Files {
+    fn add(&mut self, name: &str, bytes: Vec<u8>) {
+        self.files.push((name.to_string(), bytes));
+    }
+
+    fn table(&mut self, name: &str, table: &Table) -> Result<()> {
+        self.add(name, table.csv()?);
+        Ok(())
+    }
+
+    /// `NAME.svg` and `NAME.png`; the PNG goes into the report.
+    fn chart(&mut self, name: &str, chart: &rhgame_plot::Chart) -> Result<()> {
+        self.add(&format!("{name}.svg"), chart.svg()?.into_bytes());
+        self.add(&format!("{name}.png"), chart.png()?);
+        self.figures.push(format!("{name}.png"));
+        Ok(())
+    }
+}
+
+/// How the report links to figures.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Links {
+    /// DIR/REPRODUCTION.md: `NAME/file.png`.
+    OutDir,
+    /// DOCS/REPRODUCTION.md: `figures/NAME-file.png`.
+    Docs,
+}
+
+impl Links {
+    pub(crate) fn path(self, experiment: &str, file: &str) -> String {
+        match self {
+            Links::OutDir => format!("{experiment}/{file}"),
+            Links::Docs => format!("figures/{experiment}-{file}"),
+        }
+    }
+
+    /// A Markdown image of figure `file` (a PNG name) of `experiment`.
+    pub(crate) fn image(self, experiment: &str, file: &str, alt: &str) -> String {
+        format!("![{alt}]({})", self.path(experiment, file))
+    }
+}
+
+/// Figures side by side, `cols` to a row, each captioned: a Markdown
+/// table of images (GitHub scales them to the column width).
+pub(crate) fn image_grid(links: Links, experiment: &str, figures: &[(String, String)], cols: usize) -> String {
+    let cols = cols.max(1);
+    let mut s = format!("|{}\n|{}\n", " |".repeat(cols), "---|".repeat(cols));
+    for row in figures.chunks(cols) {
+        s.push('|');
+        for (file, caption) in row {
+            let _ = write!(s, " {caption}<br>{} |", links.image(experiment, file, caption));
+        }
+        s.push_str(&" |".repeat(cols - row.len()));
+        s.push('\n');
+    }
+    s
+}
+
+/// An experiment's results, kept for the report.
+enum Body {
+    Gap(gap::Gap),
+    Weights(weights::Weights),
+    Initial(initial::Initial),
+    Clusters(clusters::Clusters),
+    Horizon(horizon::Study),
+    Period(horizon::Study),
+}
+
+struct Finished {
+    experiment: Experiment,
+    files: Files,
+    body: Body,
+    seconds: f64,
+    runs: u64,
+}
+
+fn bar(name: &str) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(0), ProgressDrawTarget::stderr());
+    let style =
+        ProgressStyle::with_template(&format!("{{elapsed_precise}} {name:>8} [{{wide_bar}}] {{pos}}/{{len}} runs"))
+            .unwrap_or_else(|_| ProgressStyle::default_bar());
+    bar.set_style(style.progress_chars("=> "));
+    bar.enable_steady_tick(Duration::from_millis(250));
+    bar
+}
+
+fn run_one(e: Experiment, examples: &Path, quick: bool) -> Result<Finished> {
+    let ctx = Ctx { examples: examples.to_path_buf(), quick, bar: bar(e.name()) };
+    let clock = Instant::now();
+    let mut files = Files::default();
+    let body = match e {
+        Experiment::Gap => Body::Gap(gap::run(&ctx, &mut files)?),
+        Experiment::Weights => Body::Weights(weights::run(&ctx, &mut files)?),
+        Experiment::Initial => Body::Initial(initial::run(&ctx, &mut files)?),
+        Experiment::Clusters => Body::Clusters(clusters::run(&ctx, &mut files)?),
+        Experiment::Horizon => Body::Horizon(horizon::run(&ctx, &mut files, horizon::Kind::Horizon)?),
+        Experiment::Period => Body::Period(horizon::run(&ctx, &mut files, horizon::Kind::Period)?),
+    };
+    let runs = ctx.bar.position();
+    ctx.bar.finish_and_clear();
+    Ok(Finished { experiment: e, files, body, seconds: clock.elapsed().as_secs_f64(), runs })
+}
+
+/// `rhgame reproduce`.
+pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
+    let experiments = select(&args.names)?;
+    if args.docs.is_some() && !args.quick && experiments != ALL {
+        return Err(InputError(
+            "--docs writes the whole report and needs every experiment: use `rhgame reproduce all --docs DIR`"
+                .to_string(),
+        )
+        .into());
+    }
+    if !args.examples.is_dir() {
+        return Err(InputError(format!(
+            "the experiments' files are not in {}: run from the repository root or pass --examples DIR \
+             (the directory of gap.sweep.toml and the other experiment files)",
+            args.examples.display()
+        ))
+        .into());
+    }
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = args.threads {
+        pool = pool.num_threads(usize::from(n));
+    }
+    let pool = pool.build().context("cannot start worker threads")?;
+    let threads = pool.current_num_threads();
+    let mode = if args.quick { "quick" } else { "full" };
+    eprintln!(
+        "rhgame: reproduce {} ({mode}, {threads} threads) into {}",
+        experiments.iter().map(|e| e.name()).collect::<Vec<_>>().join(" "),
+        args.out.display()
+    );
+    let clock = Instant::now();
+    let mut done = Vec::with_capacity(experiments.len());
+    for &e in &experiments {
+        eprintln!("rhgame: {}: {} ...", e.name(), e.paper());
+        let finished = pool.install(|| run_one(e, &args.examples, args.quick))?;
+        eprintln!("rhgame: {}: {} runs in {:.1} s", e.name(), finished.runs, finished.seconds);
+        done.push(finished);
+    }
+    let total = clock.elapsed().as_secs_f64();
+
+    let timing = Timing { mode, threads, total, per: done.iter().map(|f| (f.experiment, f.seconds)).collect() };
+    for f in &done {
+        let mut out = Output::default();
+        for (name, bytes) in &f.files.files {
+            out.add(name, bytes.clone());
+        }
+        out.commit(&args.out.join(f.experiment.name()))?;
+    }
+    let mut out = Output::default();
+    out.add("REPRODUCTION.md", report(&done, Links::OutDir, &timing, &[]).into_bytes());
+    out.commit(&args.out)?;
+    println!("wrote {}/REPRODUCTION.md and {} experiment directories in {total:.1} s", args.out.display(), done.len());
+    for f in &done {
+        let v = verdict(&f.body);
+        println!("  {}: {}: {}", f.experiment.name(), v.word, v.text);
+    }
+
+    if let Some(docs) = &args.docs {
+        let times_path = docs.join(TIMES);
+        let mut times = read_times(&times_path)?;
+        times.retain(|t| t.mode != mode);
+        times.push(TimeRow { mode: mode.to_string(), threads, seconds: total });
+        times.sort_by(|a, b| b.mode.cmp(&a.mode));
+        let mut out = Output::default();
+        out.add(TIMES, write_times(&times).into_bytes());
+        if !args.quick {
+            out.add("REPRODUCTION.md", report(&done, Links::Docs, &timing, &times).into_bytes());
+        }
+        out.commit(docs)?;
+        if args.quick {
+            println!("recorded the quick run's time in {}", times_path.display());
+        } else {
+            let mut figures = Output::default();
+            for f in &done {
+                for name in &f.files.figures {
+                    if let Some((_, bytes)) = f.files.files.iter().find(|(n, _)| n == name) {
+                        figures.add(&format!("{}-{name}", f.experiment.name()), bytes.clone());
+                    }
+                }
+            }
+            figures.commit(&docs.join("figures"))?;
+            println!("wrote {}/REPRODUCTION.md and {}/figures/", docs.display(), docs.display());
+        }
+    }
+    Ok(())
+}
+
+/// The experiment's verdict.
+fn verdict(body: &Body) -> Verdict {
+    match body {
+        Body::Gap(g) => g.verdict(),
+        Body::Weights(w) => w.verdict(),
+        Body::Initial(i) => i.verdict(),
+        Body::Clusters(c) => c.verdict(),
+        Body::Horizon(s) | Body::Period(s) => s.verdict(),
+    }
+}
+
+struct Timing {
+    mode: &'static str,
+    threads: usize,
+    total: f64,
+    per: Vec<(Experiment, f64)>,
+}
+
+/// The run times kept beside the docs' report.
+const TIMES: &str = "reproduce-times.csv";
+
+struct TimeRow {
+    mode: String,
+    threads: usize,
+    seconds: f64,
+}
+
+fn read_times(path: &Path) -> Result<Vec<TimeRow>> {
+    let text = match fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    // A damaged file only loses the old times.
+    Ok(text
+        .lines()
+        .skip(1)
+        .filter_map(|line| {
+            let mut cols = line.split(',');
+            let mode = cols.next()?.to_string();
+            let threads = cols.next()?.parse().ok()?;
+            let seconds = cols.next()?.parse().ok()?;
+            Some(TimeRow { mode, threads, seconds })
+        })
+        .collect())
+}
+
+fn write_times(rows: &[TimeRow]) -> String {
+    let mut s = "mode,threads,seconds\n".to_string();
+    for r in rows {
+        let _ = writeln!(s, "{},{},{:.1}", r.mode, r.threads, r.seconds);
+    }
+    s
+}
+
+fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -> String {
+    let mut s = String::new();
+    s.push_str("# Reproducing the paper's experiments\n\n");
+    s.push_str(
+        "Generated by `rhgame reproduce`; do not edit by hand. Regenerate it (and `docs/figures/`) with\n\n\
+         ```sh\n\
+         cargo run --release -- reproduce all --quick --out /tmp/repro-quick --docs docs   # records the quick time\n\
+         cargo run --release -- reproduce all --out repro --docs docs\n\
+         ```\n\n\
+         Every parameter, given by the paper or chosen here, is in the experiment's files under \
+         `examples/paper/` (comments say which); the numbers below are computed from the data in \
+         `repro/NAME/*.csv`, and so are the verdicts. The paper's own tables are withheld from the copy \
+         this project works from, so the comparison is with the paper's statements about them.\n\n",
+    );
+    s.push_str("| experiment | paper | verdict |\n|---|---|---|\n");
+    for f in done {
+        let _ = writeln!(
+            s,
+            "| [`{0}`](#{0}) | {1} | {2} |",
+            f.experiment.name(),
+            f.experiment.paper(),
+            verdict(&f.body).word
+        );
+    }
+    s.push('\n');
+    s.push_str("## Run times\n\n");
+    if times.is_empty() {
+        let _ = writeln!(s, "This {} run took {:.1} s on {} threads.\n", timing.mode, timing.total, timing.threads);
+    } else {
+        s.push_str("Wall-clock time of `rhgame reproduce all` (release build), as last measured:\n\n| mode | threads | seconds |\n|---|---|---|\n");
+        for t in times {
+            let _ = writeln!(s, "| {} | {} | {:.1} |", t.mode, t.threads, t.seconds);
+        }
+        s.push_str(
+            "\n(On a machine shared with other work the times vary; `--quick` must stay under 2 minutes and \
+             the full run under 10 minutes on 2 cores.)\n\n",
+        );
+    }
+    s.push_str("Per experiment, this run:\n\n| experiment | runs | seconds |\n|---|---|---|\n");
+    for f in done {
+        let seconds = timing.per.iter().find(|(e, _)| *e == f.experiment).map_or(0.0, |p| p.1);
+        let _ = writeln!(s, "| {} | {} | {seconds:.1} |", f.experiment.name(), f.runs);
+    }
+    s.push('\n');
+    let horizon = done.iter().find_map(|f| match &f.body {
+        Body::Horizon(h) => Some(h),
+        _ => None,
+    });
+    for f in done {
+        let name = f.experiment.name();
+        let _ = writeln!(s, "## {name}\n\n{}.\n", f.experiment.paper());
+        let section = match &f.body {
+            Body::Gap(g) => g.section(links),
+            Body::Weights(w) => w.section(links),
+            Body::Initial(i) => i.section(links),
+            Body::Clusters(c) => c.section(links),
+            Body::Horizon(h) => h.section(links, None),
+            Body::Period(p) => p.section(links, horizon),
+        };
+        s.push_str(&section);
+        s.push('\n');
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_select_experiments_in_paper_order() {
+        let names = |v: &[&str]| select(&v.iter().map(ToString::to_string).collect::<Vec<_>>());
+        assert_eq!(names(&[]).unwrap(), ALL);
+        assert_eq!(names(&["all"]).unwrap(), ALL);
+        assert_eq!(names(&["period", "gap", "gap"]).unwrap(), [Experiment::Gap, Experiment::Period]);
+        let err = names(&["gap", "gaps"]).unwrap_err().0;
+        assert!(err.contains("unknown experiment `gaps`"), "{err}");
+        assert!(err.contains("gap, weights, initial, clusters, horizon, period (or all)"), "{err}");
+    }
+}

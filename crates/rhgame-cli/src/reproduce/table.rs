@@ -1,0 +1,115 @@
+//! A table of strings, written as CSV (data files) or Markdown (the
+//! report), and the verdict every experiment ends with.
+
+use anyhow::Result;
+use rhgame::report::float;
+
+/// Rows under a header; every cell already formatted.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    pub(crate) fn new(header: &[&str]) -> Self {
+        Table { header: header.iter().map(ToString::to_string).collect(), rows: Vec::new() }
+    }
+
+    pub(crate) fn push(&mut self, row: Vec<String>) {
+        debug_assert_eq!(row.len(), self.header.len());
+        self.rows.push(row);
+    }
+
+    pub(crate) fn csv(&self) -> Result<Vec<u8>> {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.write_record(&self.header)?;
+        for row in &self.rows {
+            w.write_record(row)?;
+        }
+        w.into_inner().map_err(|e| anyhow::anyhow!("cannot write a CSV table: {e}"))
+    }
+
+    /// The table in Markdown, `|` in cells escaped.
+    pub(crate) fn markdown(&self) -> String {
+        let line = |cells: &[String]| {
+            format!("| {} |\n", cells.iter().map(|c| c.replace('|', "\\|")).collect::<Vec<_>>().join(" | "))
+        };
+        let mut s = line(&self.header);
+        s.push('|');
+        s.push_str(&"---|".repeat(self.header.len()));
+        s.push('\n');
+        for row in &self.rows {
+            s.push_str(&line(row));
+        }
+        s
+    }
+}
+
+/// A float for a data file: shortest round-trip digits.
+pub(crate) fn num(v: f64) -> String {
+    float(v)
+}
+
+/// A float for the report: `digits` decimals, no negative zero.
+pub(crate) fn fixed(v: f64, digits: usize) -> String {
+    let s = format!("{:.digits$}", v + 0.0);
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_string() } else { s }
+}
+
+/// A count as a float (for means and chart coordinates).
+#[expect(clippy::cast_precision_loss, reason = "counts far below 2^52")]
+pub(crate) fn count_f64(n: usize) -> f64 {
+    n as f64
+}
+
+/// An experiment's conclusion: one word for the overview and a sentence
+/// computed from the data.
+#[derive(Clone, Debug)]
+pub(crate) struct Verdict {
+    /// "agrees", "differs", "partly agrees".
+    pub(crate) word: &'static str,
+    /// Why, with the numbers.
+    pub(crate) text: String,
+}
+
+impl Verdict {
+    /// "agrees" when every check holds, "differs" when none does, else
+    /// "partly agrees".
+    pub(crate) fn of(checks: &[bool], text: String) -> Self {
+        let word = if checks.iter().all(|&c| c) {
+            "agrees"
+        } else if checks.iter().any(|&c| c) {
+            "partly agrees"
+        } else {
+            "differs"
+        };
+        Verdict { word, text }
+    }
+}
+
+/// 1-based agents of a group, `{1,2,3}`.
+pub(crate) fn group(g: &[usize]) -> String {
+    format!("{{{}}}", g.iter().map(|v| (v + 1).to_string()).collect::<Vec<_>>().join(","))
+}
+
+/// Groups separated by spaces, `{1,2,3} {4}`.
+pub(crate) fn groups(gs: &[Vec<usize>]) -> String {
+    gs.iter().map(|g| group(g)).collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats() {
+        assert_eq!(fixed(-0.0001, 2), "0.00");
+        assert_eq!(fixed(-1.5, 1), "-1.5");
+        assert_eq!(groups(&[vec![0, 1], vec![2]]), "{1,2} {3}");
+        let mut t = Table::new(&["a", "b"]);
+        t.push(vec!["1".into(), "x|y".into()]);
+        assert_eq!(t.markdown(), "| a | b |\n|---|---|\n| 1 | x\\|y |\n");
+        assert_eq!(String::from_utf8(t.csv().unwrap()).unwrap(), "a,b\n1,x|y\n");
+    }
+}
