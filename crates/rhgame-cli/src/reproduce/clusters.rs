@@ -195,8 +195,10 @@ impl Clusters {
         let means = self.row_means();
         let decreasing = means.windows(2).all(|w| w[1].1 <= w[0].1 + 1e-12);
         let over = self.cells.iter().filter(|c| c.clusters > c.theta_bound).count();
+        let early = self.cells.iter().filter(|c| c.ratio < count_f64(c.m) && c.clusters == self.n).count();
         let text = format!(
-            "{suff_ok} of the {} cells with rho_A/beta_strong >= |E| have {} clusters (lem3.5); {below_ok} of the {} \
+            "{suff_ok} of the {} cells with rho_A/beta_strong >= |E| have {} clusters (lem3.5), {early} cells below \
+             |E| do; {below_ok} of the {} \
              cells with rho_A/beta_strong < lambda have 1 (lem3); the mean number of clusters per |E| = {} is {} ({}); \
              {over} cells exceed lem5.5's bound Theta_floor(rho_A/beta_strong)",
             suff.len(),
@@ -247,7 +249,7 @@ impl Clusters {
         }
         let _ = write!(s, "\n**rhgame** (`cells.csv`):\n\n{}\n", t.markdown());
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
         s
     }
 }

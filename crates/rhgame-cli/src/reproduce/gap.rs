@@ -212,7 +212,7 @@ impl Gap {
         s.push_str(&edges.join(", "));
         s.push_str(".\n\n");
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
         s
     }
 }

@@ -283,12 +283,19 @@ impl Study {
         let letter = self.kind.letter();
         let mut series = Vec::new();
         for graph in ["path", "complete"] {
-            for p in 1..=3 {
-                if let Some(g) = self.at(reading, graph, p) {
-                    let points = g.mean_cum.iter().enumerate().map(|(k, &v)| (count_f64(k), v)).collect();
-                    let s = Series::new(format!("{graph}, {letter} = {p}"), points).with_color(p - 1);
-                    series.push(if graph == "complete" { s.dashed() } else { s });
-                }
+            let curves: Vec<(usize, &Group)> =
+                (1..=3).filter_map(|p| self.at(reading, graph, p).map(|g| (p, g))).collect();
+            for &(p, g) in &curves {
+                let points = g.mean_cum.iter().enumerate().map(|(k, &v)| (count_f64(k), v)).collect();
+                // Lines drawn over each other would hide one another: say so.
+                let same: Vec<String> = curves
+                    .iter()
+                    .filter(|(q, other)| *q != p && same_curve(&g.mean_cum, &other.mean_cum))
+                    .map(|(q, _)| q.to_string())
+                    .collect();
+                let note = if same.is_empty() { String::new() } else { format!(" (= {letter} = {})", same.join(", ")) };
+                let s = Series::new(format!("{graph}, {letter} = {p}{note}"), points).with_color(p - 1);
+                series.push(if graph == "complete" { s.dashed() } else { s });
             }
         }
         let fixed_param = match self.kind {
@@ -296,14 +303,14 @@ impl Study {
             Kind::Period => "h = 3",
         };
         rhgame_plot::line_chart(&LineChart {
-            title: format!("Mean cumulative applied utility ({fixed_param}; {reading})"),
+            title: format!("Mean cumulative utility, {fixed_param} ({reading})"),
             x_label: "k".to_string(),
             y_label: "mean of sum r_t, t <= k".to_string(),
             series,
             markers: Vec::new(),
             integer_x: true,
         })
-        .with_size(1100, 650)
+        .with_size(1200, 650)
     }
 
     fn final_of(&self, reading: &str, graph: &str, p: usize) -> f64 {
@@ -514,7 +521,7 @@ impl Study {
             }
         }
         let v = self.verdict_with(horizon);
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
         if let (Kind::Period, Some(h)) = (self.kind, horizon) {
             let _ = writeln!(s, "\n{}", overall(h, self));
         }
@@ -551,6 +558,12 @@ impl Study {
         s.push('\n');
         s
     }
+}
+
+/// Two curves that look the same on a chart: within 0.1% of the larger
+/// magnitude at every k.
+fn same_curve(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-3 * x.abs().max(y.abs()).max(1e-12))
 }
 
 /// Which reading of "beta_strong = 2 beta = 1" satisfies more of the

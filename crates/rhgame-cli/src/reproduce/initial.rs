@@ -228,7 +228,7 @@ impl Initial {
         }
         let _ = write!(s, "\n**rhgame** (`cases.csv`, `trajectories.csv`):\n\n{}\n", t.markdown());
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
         for (i, c) in
             self.cases.iter().enumerate().filter(|(_, c)| matches!(c.finding, Finding::Consensus) && !c.agrees())
         {

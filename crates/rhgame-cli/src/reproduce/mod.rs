@@ -292,7 +292,7 @@ fn run_one(e: Experiment, examples: &Path, quick: bool) -> Result<Finished> {
 /// `rhgame reproduce`.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let experiments = select(&args.names)?;
-    if args.docs.is_some() && !args.quick && experiments != ALL {
+    if args.docs.is_some() && experiments != ALL {
         return Err(InputError(
             "--docs writes the whole report and needs every experiment: use `rhgame reproduce all --docs DIR`"
                 .to_string(),

@@ -88,6 +88,12 @@ impl Verdict {
     }
 }
 
+/// `text` with its first letter in upper case.
+pub(crate) fn sentence(text: &str) -> String {
+    let mut chars = text.chars();
+    chars.next().map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
+}
+
 /// 1-based agents of a group, `{1,2,3}`.
 pub(crate) fn group(g: &[usize]) -> String {
     format!("{{{}}}", g.iter().map(|v| (v + 1).to_string()).collect::<Vec<_>>().join(","))
@@ -107,6 +113,8 @@ mod tests {
         assert_eq!(fixed(-0.0001, 2), "0.00");
         assert_eq!(fixed(-1.5, 1), "-1.5");
         assert_eq!(groups(&[vec![0, 1], vec![2]]), "{1,2} {3}");
+        assert_eq!(sentence("with a"), "With a");
+        assert_eq!(sentence(""), "");
         let mut t = Table::new(&["a", "b"]);
         t.push(vec!["1".into(), "x|y".into()]);
         assert_eq!(t.markdown(), "| a | b |\n|---|---|\n| 1 | x\\|y |\n");

@@ -248,7 +248,7 @@ impl Weights {
             c.markdown()
         );
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, v.text);
+        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
         s
     }
 }
