@@ -101,11 +101,11 @@ fn gap_writes_its_table_and_figures_and_obeys_the_theory() {
         assert_eq!(r["lem3_necessary_holds"], "1");
         let clusters = f(r, "clusters_by_links");
         assert!((1.0..=4.0).contains(&clusters));
-        assert_eq!(r["consensus"] == "1", clusters == 1.0);
+        assert_eq!(r["consensus"] == "1", r["clusters_by_links"] == "1");
         if ratio >= 4.0 {
             // lem3.5: every edge is cut at every step, the states never move.
             assert_eq!(r["lem3_5_sufficient_holds"], "1");
-            assert_eq!(clusters, 4.0);
+            assert_eq!(r["clusters_by_links"], "4");
             assert_eq!(r["z_20"], "1875", "z of x0 = [-5, 0, -20, 10]");
             assert_eq!(r["cut_every_step_of_last_10"], "1-2 2-3 2-4 3-4");
             assert_eq!(r["strong_attacks"], "80");
@@ -224,7 +224,7 @@ fn clusters_quick_has_every_agent_apart_where_lem3_5_holds() {
         let (m, ratio, clusters) = (f(c, "edges"), f(c, "ratio"), f(c, "clusters_by_links"));
         assert!((1.0..=5.0).contains(&clusters), "{c:?}");
         if ratio >= m {
-            assert_eq!(clusters, 5.0, "lem3.5 at |E| = {m}, ratio {ratio}");
+            assert_eq!(c["clusters_by_links"], "5", "lem3.5 at |E| = {m}, ratio {ratio}");
         }
     }
     // lambda of the most connected graphs: floor(2 |E| / n).

@@ -345,7 +345,10 @@ fn line_chart_shows_series_markers_and_labels() {
     for needle in ["utility against a", "a", "sum r_k", "h = 1", "h = 2", "critical a", "0.5"] {
         assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
     }
-    assert_eq!(polylines(&svg).iter().filter(|p| p.points.len() == 3).count(), 1, "the solid series");
+    // One 3-point line in the first series' colour (a dash of the dashed
+    // series can also turn at a vertex, so the colour is part of the test).
+    let solid = polylines(&svg).into_iter().filter(|p| p.points.len() == 3 && p.stroke == "#1F77B4").count();
+    assert_eq!(solid, 1, "the solid series");
     renders(&line_chart(&sample_line_chart()));
 }
 
@@ -437,4 +440,22 @@ fn heatmap_rejects_inconsistent_data_and_survives_odd_data() {
     for h in &odd {
         renders(&heatmap(h));
     }
+}
+
+#[test]
+fn series_share_a_colour_by_palette_slot() {
+    let spec = LineChart {
+        series: vec![
+            Series::new("path, h = 2", vec![(0.0, 0.0), (1.0, 1.0), (2.0, 3.0)]).with_color(1),
+            Series::new("complete, h = 2", vec![(0.0, 0.0), (1.0, 0.5), (2.0, 1.0)]).dashed().with_color(1),
+        ],
+        ..LineChart::default()
+    };
+    let svg = line_chart(&spec).svg().unwrap();
+    let strokes: Vec<String> = polylines(&svg).into_iter().filter(|p| p.width == "2").map(|p| p.stroke).collect();
+    // Palette slot 1 (orange) for both lines and both legend samples, and no
+    // slot 0 (blue), which the first series would take by its position.
+    assert!(strokes.iter().any(|s| s == "#FF7F0E"), "{strokes:?}");
+    assert!(!strokes.iter().any(|s| s == "#1F77B4"), "{strokes:?}");
+    renders(&line_chart(&spec));
 }

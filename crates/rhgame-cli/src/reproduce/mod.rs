@@ -445,16 +445,16 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
          `repro/NAME/*.csv`, and so are the verdicts. The paper's own tables are withheld from the copy \
          this project works from, so the comparison is with the paper's statements about them.\n\n",
     );
-    s.push_str("| experiment | paper | verdict |\n|---|---|---|\n");
+    let mut overview = Table::new(&["experiment", "paper", "verdict"]);
     for f in done {
-        let _ = writeln!(
-            s,
-            "| [`{0}`](#{0}) | {1} | {2} |",
-            f.experiment.name(),
-            f.experiment.paper(),
-            verdict(&f.body).word
-        );
+        let name = f.experiment.name();
+        overview.push(vec![
+            format!("[`{name}`](#{name})"),
+            f.experiment.paper().to_string(),
+            verdict(&f.body).word.to_string(),
+        ]);
     }
+    s.push_str(&overview.markdown());
     s.push('\n');
     s.push_str("## Run times\n\n");
     if times.is_empty() {
