@@ -146,9 +146,13 @@ impl Gap {
         let paper: Vec<&Row> = self.rows.iter().filter(|r| r.paper_ratio()).collect();
         let prevented: Vec<String> = paper.iter().filter(|r| !r.consensus()).map(|r| r.label()).collect();
         let reached: Vec<String> = paper.iter().filter(|r| r.consensus()).map(|r| r.label()).collect();
-        let list = |v: &[String]| if v.is_empty() { "none".to_string() } else { v.join(", ") };
+        let list = |v: &[String]| match v.len() {
+            0 => "no ratio".to_string(),
+            1 => format!("ratio {}", v[0]),
+            _ => format!("ratios {}", v.join(", ")),
+        };
         let text = format!(
-            "with 1 <= rho_A/beta_strong <= 2 (below lem3.5's |E| = 4) consensus is prevented at ratios {} and reached at {}",
+            "with 1 <= rho_A/beta_strong <= 2 (below lem3.5's |E| = 4) consensus is prevented at {} and reached at {}",
             list(&prevented),
             list(&reached)
         );

@@ -12,13 +12,14 @@
 
 use std::fmt::Write as _;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use rhgame::graph::EdgeSet;
 use rhgame::report::float;
 use rhgame_plot::{LineChart, Series};
 
 use super::table::{Table, Verdict, count_f64, fixed};
 use super::{Ctx, Files, Links};
+use crate::InputError;
 
 /// Which of the two experiments.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -126,7 +127,7 @@ fn mean(values: impl Iterator<Item = f64>, count: usize) -> f64 {
 pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
     let sweep = ctx.sweep(kind.file())?;
     let Some(kind_column) = sweep.columns().iter().position(|c| c == "graph.kind") else {
-        bail!("{}: expected a `graph.kind` axis (path, complete)", sweep.file);
+        return Err(InputError(format!("{}: expected a `graph.kind` axis (path, complete)", sweep.file)).into());
     };
     let count = usize::try_from(sweep.states.count()).unwrap_or(usize::MAX);
     let data = ctx.runs(&sweep, |case, scenario, run| {
@@ -442,10 +443,10 @@ impl Study {
         let (winner, all) = self.judged(horizon);
         let parts: Vec<String> = all
             .iter()
-            .map(|(r, c)| format!("{r}: {} of {} statements hold", c.iter().filter(|c| c.holds).count(), c.len()))
+            .map(|(r, c)| format!("{} of {} hold with {r}", c.iter().filter(|c| c.holds).count(), c.len()))
             .collect();
         let text = format!(
-            "{}; {}",
+            "of the paper's statements, {}; {}",
             parts.join("; "),
             winner.as_ref().map_or_else(
                 || "both readings match equally well".to_string(),

@@ -4,13 +4,14 @@
 
 use std::fmt::Write as _;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::graph::EdgeSet;
 use rhgame::rolling::Run;
 
 use super::table::{Table, Verdict, count_f64, fixed, group, groups, num};
 use super::{Ctx, Files, Links};
+use crate::InputError;
 
 const NAME: &str = "initial";
 
@@ -83,7 +84,13 @@ pub(crate) struct Initial {
 pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Initial> {
     let sweep = ctx.sweep("initial.sweep.toml")?;
     if sweep.cases() != FINDINGS.len() as u64 {
-        bail!("{}: expected the paper's {} initial states, found {} cases", sweep.file, FINDINGS.len(), sweep.cases());
+        return Err(InputError(format!(
+            "{}: expected the paper's {} initial states, found {} cases",
+            sweep.file,
+            FINDINGS.len(),
+            sweep.cases()
+        ))
+        .into());
     }
     let runs = ctx.runs(&sweep, |_, scenario, run| (scenario.clone(), run.clone()))?;
     let mut cases = Vec::with_capacity(runs.len());

@@ -272,20 +272,25 @@ fn bar(name: &str) -> ProgressBar {
     bar
 }
 
+fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
+    Ok(match e {
+        Experiment::Gap => Body::Gap(gap::run(ctx, files)?),
+        Experiment::Weights => Body::Weights(weights::run(ctx, files)?),
+        Experiment::Initial => Body::Initial(initial::run(ctx, files)?),
+        Experiment::Clusters => Body::Clusters(clusters::run(ctx, files)?),
+        Experiment::Horizon => Body::Horizon(horizon::run(ctx, files, horizon::Kind::Horizon)?),
+        Experiment::Period => Body::Period(horizon::run(ctx, files, horizon::Kind::Period)?),
+    })
+}
+
 fn run_one(e: Experiment, examples: &Path, quick: bool) -> Result<Finished> {
     let ctx = Ctx { examples: examples.to_path_buf(), quick, bar: bar(e.name()) };
     let clock = Instant::now();
     let mut files = Files::default();
-    let body = match e {
-        Experiment::Gap => Body::Gap(gap::run(&ctx, &mut files)?),
-        Experiment::Weights => Body::Weights(weights::run(&ctx, &mut files)?),
-        Experiment::Initial => Body::Initial(initial::run(&ctx, &mut files)?),
-        Experiment::Clusters => Body::Clusters(clusters::run(&ctx, &mut files)?),
-        Experiment::Horizon => Body::Horizon(horizon::run(&ctx, &mut files, horizon::Kind::Horizon)?),
-        Experiment::Period => Body::Period(horizon::run(&ctx, &mut files, horizon::Kind::Period)?),
-    };
+    let body = body_of(e, &ctx, &mut files);
     let runs = ctx.bar.position();
     ctx.bar.finish_and_clear();
+    let body = body?;
     Ok(Finished { experiment: e, files, body, seconds: clock.elapsed().as_secs_f64(), runs })
 }
 

@@ -6,13 +6,14 @@
 
 use std::fmt::Write as _;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::rolling::Run;
 use rhgame_plot::{LineChart, Marker, Series};
 
 use super::table::{Table, Verdict, fixed, num};
 use super::{Ctx, Files, Links};
+use crate::InputError;
 
 const NAME: &str = "weights";
 
@@ -78,7 +79,11 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Weights> {
     let mut panels = Vec::new();
     for target in [0.1, 0.9] {
         let Some((scenario, run)) = runs.iter().find(|(s, _)| (s.model.a - target).abs() < 1e-12) else {
-            bail!("{}: no grid point with game.a = {target} (the panels of Figs. 1-4)", sweep.file);
+            return Err(InputError(format!(
+                "{}: no grid point with game.a = {target} (the panels of Figs. 1-4)",
+                sweep.file
+            ))
+            .into());
         };
         let label = num(target);
         let title = format!("path, a = {label}, b = {}", num(scenario.model.b));
