@@ -163,7 +163,11 @@ fn edge_name((i, j): (usize, usize)) -> String {
 impl Initial {
     fn case_text(n: usize, case: &Case) -> String {
         let cut = case.scenario.model.graph.format_edges(case.always_cut);
-        let cut = if cut.is_empty() { "no edge".to_string() } else { format!("edges {cut}") };
+        let cut = match case.always_cut.count_ones() {
+            0 => "no edge".to_string(),
+            1 => format!("edge {cut}"),
+            _ => format!("edges {cut}"),
+        };
         let steps = case.run.steps.len();
         match case.finding {
             Finding::Apart(agents, edge) => format!(
@@ -241,8 +245,8 @@ impl Initial {
         {
             let _ = writeln!(
                 s,
-                "\nWhy Case {} differs: keeping the link clusters {} apart makes c(G^D_k) = {}, which pays the \
-                 attacker -b c = {} at every step, while a z_k is at most {} over the run, and rho_A / beta_strong \
+                "\nWhy Case {} differs: keeping the link clusters {} apart makes c(G^D_k) at most {} over the \
+                 last 10 steps, which pays the attacker -b c >= {} per step, while a z_k is at most {} over the run, and rho_A / beta_strong \
                  = {} pays for one strong attack at every step. With the paper's a and b, separating these agents \
                  is worth more to the attacker than the state difference it gives up; the paper's consensus would \
                  need a smaller b (or a differently scaled c).",
