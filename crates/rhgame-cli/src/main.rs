@@ -14,6 +14,7 @@ mod bench;
 mod hunt;
 mod output;
 mod plot;
+mod reproduce;
 mod run;
 mod sweep;
 
@@ -41,6 +42,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Search random scenarios for runs that contradict the paper's claims.
     Hunt(hunt::HuntArgs),
+    /// Reproduce the paper's experiments: data, figures and REPRODUCTION.md.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Plot(args) => plot::plot(&args),
         Command::Analyze(args) => analyze::analyze(&args),
         Command::Hunt(args) => hunt::hunt(&args),
+        Command::Reproduce(args) => reproduce::reproduce(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
