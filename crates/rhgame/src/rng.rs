@@ -1,5 +1,6 @@
 //! A small deterministic pseudo-random generator for seeded graph families
-//! (`kind = "erdos_renyi"`) and the theory hunt ([`crate::theory::hunt`]).
+//! (`kind = "erdos_renyi"`), the theory hunt ([`crate::theory::hunt`]) and
+//! the initial states of sweeps ([`crate::sweep`]).
 //!
 //! SplitMix64 (Steele, Lea and Flood, 2014): a 64-bit state advanced by a
 //! constant and mixed by two multiply-xorshift rounds. It is tiny, has no
@@ -17,6 +18,14 @@ impl SplitMix64 {
     #[must_use]
     pub fn new(seed: u64) -> Self {
         SplitMix64 { state: seed }
+    }
+
+    /// The generator of stream `stream` of `seed`: seeded with `seed` XOR
+    /// the first output of a generator seeded with `stream` (initial state j
+    /// of a sweep is stream j).
+    #[must_use]
+    pub fn stream(seed: u64, stream: u64) -> Self {
+        SplitMix64::new(seed ^ SplitMix64::new(stream).next_u64())
     }
 
     /// The next 64 random bits.

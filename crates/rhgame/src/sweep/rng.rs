@@ -8,42 +8,7 @@
 //! 2^-53). The state depends on (s, j) alone, so the same j gives the same
 //! x at every grid point, whatever the thread count, order or sharding.
 
-/// The splitmix64 generator.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-impl SplitMix64 {
-    /// A generator seeded with `seed`.
-    #[must_use]
-    pub const fn new(seed: u64) -> Self {
-        SplitMix64 { state: seed }
-    }
-
-    /// The generator of stream `stream` of `seed` (initial state j of a
-    /// sweep is stream j).
-    #[must_use]
-    pub fn stream(seed: u64, stream: u64) -> Self {
-        SplitMix64::new(seed ^ SplitMix64::new(stream).next_u64())
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// A uniform draw in [0, 1) with 53 random bits.
-    pub fn next_f64(&mut self) -> f64 {
-        #[expect(clippy::cast_precision_loss, reason = "a 53-bit integer is exact in an f64")]
-        let top = (self.next_u64() >> 11) as f64;
-        top * (1.0 / 9_007_199_254_740_992.0)
-    }
-}
+pub use crate::rng::SplitMix64;
 
 /// Initial state `j` of a sweep seeded with `seed`: `n` agents, each
 /// uniform in [low, high).
