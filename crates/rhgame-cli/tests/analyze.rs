@@ -2,23 +2,15 @@
 //! on every shipped example, `--check`, the generated graph families, and
 //! bad input (exit status 2 with a message).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use common::{example, examples_dir, rhgame};
+
+use std::path::Path;
+use std::process::Output;
 
 use rhgame::theory::analysis::Analysis;
 use serde_json::Value;
-
-fn rhgame(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
-}
-
-fn examples_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
-}
-
-fn example(name: &str) -> String {
-    examples_dir().join(name).display().to_string()
-}
 
 /// Every scenario file under examples/ (not the sweep files), sorted.
 fn every_example() -> Vec<String> {

@@ -1,18 +1,13 @@
 //! The `rhgame` binary end to end: outputs, their format, determinism, and
 //! bad input (exit status 2, a message naming file and key, nothing written).
 
+mod common;
+
+use common::{example, rhgame};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use rhgame::report::Summary;
-
-fn rhgame(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
-}
-
-fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name).display().to_string()
-}
 
 fn out_dir(tmp: &tempfile::TempDir, name: &str) -> PathBuf {
     tmp.path().join(name)

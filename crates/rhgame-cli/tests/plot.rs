@@ -1,12 +1,11 @@
 //! `rhgame plot` on a small sweep: line charts and heatmaps of aggregate
 //! columns, and clear refusals of unknown axes and columns.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn rhgame(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
-}
+use common::rhgame;
+
+use std::path::{Path, PathBuf};
 
 /// A 3 x 2 x 2 sweep of the 4-agent path, 3 initial states per point.
 fn sweep(tmp: &Path) -> PathBuf {

@@ -5,13 +5,13 @@
 //! budget), the files are the same bytes on every run and thread count,
 //! and bad arguments exit with status 2.
 
+mod common;
+
+use common::rhgame;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn rhgame(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
-}
+use std::process::Output;
 
 fn examples() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper").display().to_string()

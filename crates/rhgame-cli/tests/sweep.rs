@@ -4,13 +4,13 @@
 //! refused with exit status 2, a message naming the file and the key, and
 //! nothing written.
 
+mod common;
+
+use common::rhgame;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
-
-fn rhgame(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
-}
 
 fn path4() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml").display().to_string()

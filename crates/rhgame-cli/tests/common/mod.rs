@@ -1,0 +1,22 @@
+//! Helpers shared by the CLI tests: running the built binary and naming the
+//! shipped examples.
+
+#![allow(dead_code, reason = "each test file uses a different subset")]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs the `rhgame` binary built for these tests.
+pub fn rhgame(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
+}
+
+/// The repository's `examples/` directory.
+pub fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+/// The path of a shipped example, as a string argument.
+pub fn example(name: &str) -> String {
+    examples_dir().join(name).display().to_string()
+}
