@@ -117,7 +117,7 @@ fn first_game(scenario: &Scenario, args: &BenchArgs) -> Result<FirstGame> {
     use rhgame::{SolveOptions, Solver};
     let model = &scenario.model;
     let root = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
-    let options = SolveOptions { max_nodes: u64::MAX, path_steps: scenario.period };
+    let options = SolveOptions::new(scenario.period);
     let solve = |solver: &dyn Solver, reps: usize| -> Result<(rhgame::Solution, f64)> {
         let mut times = Vec::new();
         let mut last = None;

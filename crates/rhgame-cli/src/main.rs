@@ -77,6 +77,7 @@ fn is_user_error(err: &anyhow::Error) -> bool {
     err.chain().any(|cause| {
         cause.is::<rhgame::ScenarioError>()
             || cause.is::<rhgame::SolveError>()
+            || cause.is::<rhgame::rolling::RunError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
             || cause

@@ -20,7 +20,7 @@ fn load(name: &str) -> (Scenario, State) {
 }
 
 fn first_game(c: &mut Criterion) {
-    let options = SolveOptions { max_nodes: u64::MAX, path_steps: 1 };
+    let options = SolveOptions::new(1);
     let mut group = c.benchmark_group("first game");
     group.sample_size(10);
     for name in ["k5.toml", "ten-h2.toml", "ten-h3.toml", "scale-m12.toml", "scale-m16.toml", "scale-m20.toml"] {

@@ -14,7 +14,7 @@ use crate::energy::Energy;
 use crate::game::{StageOutcome, State, StepActions};
 use crate::graph::{EdgeSet, Groups};
 use crate::scenario::Scenario;
-use crate::solver::{SolveError, SolveOptions, Solver};
+use crate::solver::{Monitor, SolveError, SolveOptions, Solver};
 
 /// What happened at one step k.
 #[derive(Clone, Debug, PartialEq)]
@@ -112,15 +112,39 @@ impl Run {
     }
 }
 
+/// A game of a run that could not be solved.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+#[error("game {game}, solved at step k = {k}: {error}")]
+pub struct RunError {
+    /// The game l (1-based).
+    pub game: usize,
+    /// Its first step t0.
+    pub k: usize,
+    /// Why it could not be solved.
+    pub error: SolveError,
+}
+
 /// Runs the rolling-horizon game of `scenario` with `solver`.
 ///
 /// # Errors
-/// A [`SolveError`] when a game exceeds the scenario's node budget.
-pub fn simulate(
+/// A [`RunError`] naming the game that exceeded the scenario's node or
+/// memory budget (before any work when the first game's search obviously
+/// cannot fit).
+pub fn simulate(scenario: &Scenario, solver: &dyn Solver, observers: &mut [&mut dyn Observer]) -> Result<Run, RunError> {
+    simulate_monitored(scenario, solver, observers, None)
+}
+
+/// As [`simulate`], with a [`Monitor`] that sees the nodes searched and can
+/// interrupt the run ([`SolveError::Interrupted`]).
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_monitored(
     scenario: &Scenario,
     solver: &dyn Solver,
     observers: &mut [&mut dyn Observer],
-) -> Result<Run, SolveError> {
+    monitor: Option<&Monitor>,
+) -> Result<Run, RunError> {
     let model = &scenario.model;
     let mut state = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
     let mut next = state.clone();
@@ -131,9 +155,17 @@ pub fn simulate(
     let mut k = 0;
     while k < scenario.steps {
         let clock = Instant::now();
-        let options =
-            SolveOptions { max_nodes: scenario.max_nodes, path_steps: scenario.period.min(scenario.steps - k) };
-        let solution = solver.solve(model, &state, options)?;
+        let options = SolveOptions {
+            max_nodes: scenario.max_nodes,
+            max_memory: scenario.max_memory,
+            path_steps: scenario.period.min(scenario.steps - k),
+            monitor,
+        };
+        let at = |error| RunError { game: games.len() + 1, k, error };
+        if k == 0 {
+            solver.preflight(model, &state, options).map_err(at)?;
+        }
+        let solution = solver.solve(model, &state, options).map_err(at)?;
         let game = GameRecord {
             index: games.len() + 1,
             start: k,

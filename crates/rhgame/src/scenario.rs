@@ -52,6 +52,8 @@ pub struct Scenario {
     pub cluster_tol: f64,
     /// Search budget per game, in nodes.
     pub max_nodes: u64,
+    /// Memory budget of a run's searches, in bytes.
+    pub max_memory: u64,
     /// Non-fatal remarks (the paper's assumptions that do not hold).
     pub warnings: Vec<String>,
 }
@@ -1135,6 +1137,7 @@ impl Checker<'_> {
             cluster_window: raw.cluster_window.unwrap_or(10),
             cluster_tol: raw.cluster_tol.unwrap_or(1e-3),
             max_nodes: raw.max_nodes.unwrap_or(DEFAULT_MAX_NODES),
+            max_memory: crate::solver::DEFAULT_MAX_MEMORY,
             warnings,
         })
     }

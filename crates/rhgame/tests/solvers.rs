@@ -17,7 +17,7 @@ fn root(s: &Scenario) -> State {
 fn full_paths_and_values_agree_on_random_games() {
     for seed in 0..400u64 {
         let s = common::random_scenario(0xface_0000 + seed, common::SMALL);
-        let options = SolveOptions { max_nodes: u64::MAX, path_steps: s.model.horizon };
+        let options = SolveOptions::new(s.model.horizon);
         let b = Brute.solve(&s.model, &root(&s), options).unwrap();
         let e = Exact.solve(&s.model, &root(&s), options).unwrap();
         assert_eq!(b.path, e.path, "seed {seed}");
@@ -53,7 +53,7 @@ fn exact_is_the_same_with_one_thread_and_all_threads() {
 #[test]
 fn exact_equals_brute_on_the_k5_benchmark_first_game() {
     let s = bench_scenario("k5.toml", 1);
-    let options = SolveOptions { max_nodes: u64::MAX, path_steps: 2 };
+    let options = SolveOptions::new(2);
     let b = Brute.solve(&s.model, &root(&s), options).unwrap();
     let e = Exact.solve(&s.model, &root(&s), options).unwrap();
     assert_eq!(b.path, e.path);

@@ -6,18 +6,20 @@
 //! backward induction (max for the attacker, min for the defender).
 
 use crate::game::{Model, State};
-use crate::solver::{Solution, SolveError, SolveOptions, Solver, Values, defender_value, equilibrium_path, estimate};
+use crate::solver::{
+    Meter, Solution, SolveError, SolveOptions, Solver, Values, check_move_lists, count_text, defender_value,
+    equilibrium_path, estimate,
+};
 
 /// The exhaustive reference solver.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Brute;
 
-struct Search {
-    nodes: u64,
-    max_nodes: u64,
+struct Search<'m> {
+    meter: Meter<'m>,
 }
 
-impl Values for Search {
+impl Values for Search<'_> {
     fn attacker_value(&mut self, model: &Model, state: &State, steps_left: usize) -> Result<f64, SolveError> {
         let mut next = state.clone();
         let mut best = f64::NEG_INFINITY;
@@ -28,16 +30,21 @@ impl Values for Search {
     }
 
     fn nodes(&self) -> u64 {
-        self.nodes
+        self.meter.nodes()
     }
 
     fn count_node(&mut self) -> Result<(), SolveError> {
-        self.nodes += 1;
-        if self.nodes > self.max_nodes {
-            return Err(SolveError::ran_out("brute", self.nodes, self.max_nodes));
-        }
-        Ok(())
+        self.meter.count()
     }
+}
+
+/// Bytes one listed attack takes: every depth lists the attacks of the
+/// position searched there; the positions of the equilibrium path also
+/// score them with their tie-break keys.
+fn bytes_per_move(depth: usize, path_steps: usize) -> usize {
+    let listed = std::mem::size_of::<crate::game::Attack>();
+    let scored = 2 * listed + std::mem::size_of::<(crate::game::AttackKey, f64)>();
+    if depth < path_steps { listed + scored } else { listed }
 }
 
 impl Solver for Brute {
@@ -45,17 +52,35 @@ impl Solver for Brute {
         "brute"
     }
 
-    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError> {
-        let max_nodes = options.max_nodes;
-        let tree = estimate::brute_tree_size(model, root);
-        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-        if tree > max_nodes as f64 {
-            return Err(SolveError::BudgetExceeded { solver: "brute", estimate: tree, max_nodes });
-        }
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
+        self.preflight(model, root, options)?;
         // The path is read off by re-searching the subtrees it passes
         // through, which costs a fraction more than one tree.
-        let mut search = Search { nodes: 0, max_nodes: max_nodes.saturating_mul(2) };
+        let mut search = Search { meter: Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2)) };
         let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
+        search.meter.publish()?;
         Ok(Solution { path, value, nodes: search.nodes() })
+    }
+
+    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+        let (tree, exact) = estimate::brute_tree(model, root);
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        if tree > options.max_nodes as f64 {
+            let basis = if exact {
+                "the size of this game's tree".to_string()
+            } else {
+                format!("a bound on the size of this game's tree, {} steps deep", count_text(model.horizon as f64))
+            };
+            return Err(SolveError::TooManyNodes {
+                solver: "brute",
+                estimate: tree,
+                max_nodes: options.max_nodes,
+                basis,
+                advice: "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or \
+                         fewer edges, or raise game.max_nodes if you can wait"
+                    .to_string(),
+            });
+        }
+        check_move_lists("brute", model, root, options, |depth| bytes_per_move(depth, options.path_steps)).map(|_| ())
     }
 }

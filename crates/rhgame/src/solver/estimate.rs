@@ -68,8 +68,26 @@ const MEMO_LIMIT: usize = 50_000;
 /// starts at `root`: exact while cheap to count, otherwise an upper bound.
 #[must_use]
 pub fn brute_tree_size(model: &Model, root: &State) -> f64 {
+    brute_tree(model, root).0
+}
+
+/// As [`brute_tree_size`], with `true` when the count is exact (`false`:
+/// an upper bound).
+#[must_use]
+pub fn brute_tree(model: &Model, root: &State) -> (f64, bool) {
     let mut memo = HashMap::new();
-    exact_size(model, root.e_a, root.e_d, model.horizon, &mut memo).unwrap_or_else(|| upper_bound(model, root))
+    match exact_size(model, root.e_a, root.e_d, model.horizon, &mut memo) {
+        Some(size) => (size, true),
+        None => (upper_bound(model, root), false),
+    }
+}
+
+/// The most attacker moves a search can list at each depth of the game at
+/// `root`: entry l is the number of moves affordable with the energy the
+/// attacker has at step l of the game if it never spends.
+#[must_use]
+pub fn attack_counts_by_depth(model: &Model, root: &State) -> Vec<f64> {
+    (0..model.horizon as u64).map(|level| attack_count(model, root.e_a + model.attacker.rho.saturating_mul(level))).collect()
 }
 
 fn exact_size(

@@ -26,16 +26,18 @@
 use rayon::prelude::*;
 use rustc_hash::FxHashMap;
 
-use crate::energy::Energy;
 use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::{EdgeSet, Subsets};
 use crate::payoff::utilities_equal;
 use crate::solver::bounds::{Quadratic, max_negative_group_index};
-use crate::solver::{Solution, SolveError, SolveOptions, Solver, estimate};
+use crate::solver::table::{Bounds, Table, hash};
+use crate::solver::{
+    BASELINE_BYTES, Meter, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text, estimate,
+};
 
 /// What one parallel task of the root search returns: its best value and
 /// move, its node count and what it learnt.
-type Outcome = Result<(f64, Option<Attack>, u64, FxHashMap<Key, Bounds>), SolveError>;
+type Outcome<'a> = Result<(f64, Option<Attack>, Meter<'a>, Table), SolveError>;
 
 /// Parallel tasks at the root of a search (fixed, whatever the thread count).
 const TASKS: usize = 4;
@@ -47,27 +49,61 @@ const PREFIX: usize = 8;
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 
-/// A position: the exact state at the start of a step and the steps left.
-#[derive(Clone, PartialEq, Eq, Hash)]
-struct Key {
-    x: Box<[u64]>,
-    e_a: Energy,
-    e_d: Energy,
-    steps_left: usize,
+/// Bytes the attack lists of a search hold per listed move at `depth` of a
+/// game of `horizon` steps: interior positions list and order their moves
+/// (one list per parallel task running, at most [`TASKS`] besides the
+/// main search); the last step lists none (its branch and bound walks
+/// jammed sets); positions of the equilibrium path list and sort theirs by
+/// tie-break key.
+fn bytes_per_move(depth: usize, horizon: usize, path_steps: usize) -> usize {
+    let listed = std::mem::size_of::<Attack>();
+    let ordered = listed + std::mem::size_of::<(f64, Attack)>();
+    let sorted = listed + std::mem::size_of::<(crate::game::AttackKey, usize)>();
+    let interior = if depth + 1 < horizon { ordered * if depth == 0 { 1 } else { 1 + TASKS } } else { 0 };
+    let path = if depth < path_steps { sorted } else { 0 };
+    interior + path
+}
+/// Bytes one cached last-step payoff takes in its map.
+const BYTES_PER_LEAF: usize = 48;
+
+/// Words of a position key: the bits of x, both energies (two words
+/// each), the steps left (last, as the table expects).
+fn key_words(n: usize) -> usize {
+    n + 5
 }
 
-impl Key {
-    fn of(state: &State, steps_left: usize) -> Self {
-        Key { x: state.x.iter().map(|v| v.to_bits()).collect(), e_a: state.e_a, e_d: state.e_d, steps_left }
+/// Writes the key of (`state`, `steps_left`) into `out`.
+fn write_key(state: &State, steps_left: usize, out: &mut [u64]) {
+    let n = state.x.len();
+    for (slot, v) in out.iter_mut().zip(&state.x) {
+        *slot = v.to_bits();
     }
+    #[expect(clippy::cast_sign_loss, clippy::cast_possible_truncation, reason = "the bits of the energies")]
+    {
+        let (a, d) = (state.e_a.raw() as u128, state.e_d.raw() as u128);
+        out[n] = a as u64;
+        out[n + 1] = (a >> 64) as u64;
+        out[n + 2] = d as u64;
+        out[n + 3] = (d >> 64) as u64;
+    }
+    out[n + 4] = steps_left as u64;
 }
 
-/// What is known of a position's value v: lower <= v <= upper.
+/// The memory one search may use for its table and its leaf cache.
 #[derive(Clone, Copy)]
-struct Bounds {
-    lower: f64,
-    upper: f64,
-    best: Option<Attack>,
+struct Share {
+    table_bytes: u64,
+    leaf_entries: usize,
+}
+
+impl Share {
+    /// `bytes` split between a table (which may briefly hold one and a half
+    /// times its size while it doubles) and a leaf cache.
+    fn of(bytes: u64) -> Self {
+        let leaf = bytes / 16;
+        let entries = usize::try_from(leaf * 2 / 3).unwrap_or(usize::MAX) / BYTES_PER_LEAF;
+        Share { table_bytes: (bytes - leaf) * 2 / 3, leaf_entries: entries.max(64) }
+    }
 }
 
 /// The state of one last-step branch and bound.
@@ -87,18 +123,27 @@ struct LastStepWalk<'q> {
     vectors: Vec<Vec<f64>>,
 }
 
-struct Search<'m, 's> {
-    model: &'m Model,
-    nodes: u64,
-    max_nodes: u64,
-    table: FxHashMap<Key, Bounds>,
+struct Search<'a, 's> {
+    model: &'a Model,
+    meter: Meter<'a>,
+    table: Table,
     /// A read-only table of the search this one was forked from.
-    shared: Option<&'s FxHashMap<Key, Bounds>>,
+    shared: Option<&'s Table>,
+    /// Memory for each parallel task forked from this search.
+    fork_share: Share,
     /// Stage payoffs of the current last-step position, by removed set.
     leaf: FxHashMap<EdgeSet, f64>,
+    /// The leaf cache is emptied when it reaches this size.
+    leaf_entries: usize,
     leaf_x: State,
     /// The largest -c over removed sets of each size.
     negative_c: Vec<i64>,
+    /// Words of a position key.
+    words: usize,
+    /// The key of the position being searched with s steps left, at
+    /// `keys[s * words..]`: one per depth, since a search never holds two
+    /// positions of the same depth at once.
+    keys: Vec<u64>,
 }
 
 /// A margin that covers the rounding of `bound - r` and `r + w`.
@@ -150,48 +195,68 @@ fn greedy_recovery(q: &[f64], normal: EdgeSet, d: u64) -> EdgeSet {
     chosen
 }
 
-impl<'m> Search<'m, '_> {
-    fn new(model: &'m Model, root: &State, max_nodes: u64) -> Self {
+impl<'a> Search<'a, '_> {
+    fn new(model: &'a Model, root: &State, meter: Meter<'a>, share: Share, fork_share: Share) -> Self {
+        let words = key_words(root.x.len());
         Search {
             model,
-            nodes: 0,
-            max_nodes,
-            table: FxHashMap::default(),
+            meter,
+            table: Table::new(words, share.table_bytes),
             shared: None,
+            fork_share,
             leaf: FxHashMap::default(),
+            leaf_entries: share.leaf_entries,
             leaf_x: root.clone(),
             negative_c: max_negative_group_index(model),
+            words,
+            keys: vec![0; (model.horizon + 1) * words],
         }
     }
 
     /// A search for one parallel task: it reads `shared`, writes its own
     /// table, and may use what is left of the budget.
-    fn fork<'t>(&self, shared: &'t FxHashMap<Key, Bounds>) -> Search<'m, 't> {
+    fn fork<'t>(&self, shared: &'t Table) -> Search<'a, 't> {
         Search {
             model: self.model,
-            nodes: 0,
-            max_nodes: self.max_nodes.saturating_sub(self.nodes),
-            table: FxHashMap::default(),
+            meter: self.meter.fork(),
+            table: Table::new(self.words, self.fork_share.table_bytes),
             shared: Some(shared),
+            fork_share: self.fork_share,
             leaf: FxHashMap::default(),
+            leaf_entries: self.fork_share.leaf_entries,
             leaf_x: self.leaf_x.clone(),
             negative_c: self.negative_c.clone(),
+            words: self.words,
+            keys: vec![0; self.keys.len()],
         }
     }
 
-    fn bounds(&self, key: &Key) -> Option<Bounds> {
-        self.table.get(key).or_else(|| self.shared.and_then(|t| t.get(key))).copied()
+    /// Loads the key of (`state`, `steps_left`) into its depth's slot and
+    /// returns its hash.
+    fn load_key(&mut self, state: &State, steps_left: usize) -> u64 {
+        let slot = &mut self.keys[steps_left * self.words..(steps_left + 1) * self.words];
+        write_key(state, steps_left, slot);
+        hash(slot)
+    }
+
+    fn key(&self, steps_left: usize) -> &[u64] {
+        &self.keys[steps_left * self.words..(steps_left + 1) * self.words]
+    }
+
+    /// What is known of the position loaded for `steps_left`.
+    fn bounds(&self, steps_left: usize, tag: u64) -> Option<Bounds> {
+        let key = self.key(steps_left);
+        self.table.get(key, tag).or_else(|| self.shared.and_then(|t| t.get(key, tag))).copied()
     }
 
     /// Records that `value`, found with window (alpha, beta), bounds the
-    /// position `key`.
-    fn record(&mut self, key: Key, value: f64, alpha: f64, beta: f64, best: Option<Attack>) {
-        let known = self.shared.and_then(|t| t.get(&key)).copied();
-        let entry = self.table.entry(key).or_insert(known.unwrap_or(Bounds {
-            lower: f64::NEG_INFINITY,
-            upper: f64::INFINITY,
-            best: None,
-        }));
+    /// position loaded for `steps_left`.
+    fn record(&mut self, steps_left: usize, tag: u64, value: f64, alpha: f64, beta: f64, best: Option<Attack>) {
+        let key = &self.keys[steps_left * self.words..(steps_left + 1) * self.words];
+        let known = self.shared.and_then(|t| t.get(key, tag)).copied();
+        let Some(entry) = self.table.entry(key, tag, || known.unwrap_or(Bounds::UNKNOWN)) else {
+            return;
+        };
         if value <= alpha {
             entry.upper = entry.upper.min(value);
         } else if value >= beta {
@@ -205,32 +270,35 @@ impl<'m> Search<'m, '_> {
         }
     }
 
-    /// Takes in what a forked search learnt.
-    fn absorb(&mut self, nodes: u64, learnt: FxHashMap<Key, Bounds>) {
-        self.nodes += nodes;
-        for (key, b) in learnt {
-            let entry = self.table.entry(key).or_insert(b);
-            entry.lower = entry.lower.max(b.lower);
-            entry.upper = entry.upper.min(b.upper);
-            if b.best.is_some() {
-                entry.best = b.best;
+    /// Takes in what a finished parallel task learnt.
+    fn absorb(&mut self, meter: &Meter<'_>, table: &Table) -> Result<(), SolveError> {
+        self.meter.absorb(meter)?;
+        for (key, tag, learnt) in table.iter() {
+            if let Some(entry) = self.table.entry(key, tag, || *learnt) {
+                entry.merge(learnt);
             }
-        }
-    }
-
-    fn count_node(&mut self) -> Result<(), SolveError> {
-        self.nodes += 1;
-        if self.nodes > self.max_nodes {
-            return Err(SolveError::ran_out("exact", self.nodes, self.max_nodes));
         }
         Ok(())
     }
 
+    fn count_node(&mut self) -> Result<(), SolveError> {
+        self.meter.count()
+    }
+
     fn attacks(&self, state: &State) -> Result<Vec<Attack>, SolveError> {
         let branching = estimate::attack_count(self.model, state.e_a);
+        let max_nodes = self.meter.max_nodes();
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-        if branching > self.max_nodes as f64 {
-            return Err(SolveError::BudgetExceeded { solver: "exact", estimate: branching, max_nodes: self.max_nodes });
+        if branching > max_nodes as f64 {
+            return Err(SolveError::TooManyNodes {
+                solver: "exact",
+                estimate: branching,
+                max_nodes,
+                basis: "the attacker's affordable moves at one position".to_string(),
+                advice: "lower the attacker's energy (attacker.kappa, attacker.rho) or the number of edges, or raise \
+                         game.max_nodes"
+                    .to_string(),
+            });
         }
         Ok(self.model.attacks(state.e_a))
     }
@@ -262,9 +330,9 @@ impl<'m> Search<'m, '_> {
     /// The attacker's value of `state` with `steps_left` steps to go,
     /// fail-soft within (alpha, beta).
     fn attacker(&mut self, state: &State, steps_left: usize, alpha: f64, beta: f64) -> Result<f64, SolveError> {
-        let key = Key::of(state, steps_left);
+        let tag = self.load_key(state, steps_left);
         let mut hint = None;
-        if let Some(b) = self.bounds(&key) {
+        if let Some(b) = self.bounds(steps_left, tag) {
             #[expect(clippy::float_cmp, reason = "the bounds meet exactly when the value is known")]
             let known = b.lower == b.upper;
             if known || b.lower >= beta {
@@ -280,7 +348,7 @@ impl<'m> Search<'m, '_> {
         } else {
             self.interior(state, steps_left, alpha, beta, hint)?
         };
-        self.record(key, value, alpha, beta, best);
+        self.record(steps_left, tag, value, alpha, beta, best);
         Ok(value)
     }
 
@@ -355,6 +423,9 @@ impl<'m> Search<'m, '_> {
         let active = self.model.graph.all_edges() & !removed;
         crate::dynamics::consensus_step(&self.model.graph, &state.x, active, &mut self.leaf_x.x);
         let v = self.model.outcome(&self.leaf_x.x, active).payoff;
+        if self.leaf.len() >= self.leaf_entries {
+            self.leaf.clear();
+        }
         self.leaf.insert(removed, v);
         Ok(v)
     }
@@ -496,8 +567,8 @@ impl<'m> Search<'m, '_> {
 
     /// The attacker's value of a position, exactly.
     fn value(&mut self, state: &State, steps_left: usize) -> Result<f64, SolveError> {
-        let key = Key::of(state, steps_left);
-        if steps_left == 1 || self.bounds(&key).is_some() {
+        let tag = self.load_key(state, steps_left);
+        if steps_left == 1 || self.bounds(steps_left, tag).is_some() {
             return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
         }
         let q = pull(self.model, &state.x);
@@ -523,10 +594,10 @@ impl<'m> Search<'m, '_> {
             }
         }
         let first = best;
-        let table = std::mem::take(&mut self.table);
+        let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
         let chunk = (moves.len() - prefix).div_ceil(TASKS);
         let this = &*self;
-        let outcomes: Vec<Outcome> = moves[prefix..]
+        let outcomes: Vec<Outcome<'a>> = moves[prefix..]
             .par_chunks(chunk)
             .map(|part| {
                 let mut task = this.fork(&table);
@@ -539,22 +610,20 @@ impl<'m> Search<'m, '_> {
                         local_move = Some(attack);
                     }
                 }
-                Ok((local, local_move, task.nodes, task.table))
+                task.meter.publish()?;
+                Ok((local, local_move, task.meter, task.table))
             })
             .collect();
         self.table = table;
         for outcome in outcomes {
-            let (local, local_move, nodes, learnt) = outcome?;
-            self.absorb(nodes, learnt);
+            let (local, local_move, meter, learnt) = outcome?;
+            self.absorb(&meter, &learnt)?;
             if local > best {
                 best = local;
                 best_move = local_move.unwrap_or(best_move);
             }
         }
-        if self.nodes > self.max_nodes {
-            return Err(SolveError::ran_out("exact", self.nodes, self.max_nodes));
-        }
-        self.record(key, best, f64::NEG_INFINITY, f64::INFINITY, Some(best_move));
+        self.record(steps_left, tag, best, f64::NEG_INFINITY, f64::INFINITY, Some(best_move));
         Ok(best)
     }
 
@@ -610,13 +679,100 @@ impl<'m> Search<'m, '_> {
     }
 }
 
+impl Exact {
+    fn check_lists(self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<u64, SolveError> {
+        let (horizon, path_steps) = (model.horizon, options.path_steps);
+        check_move_lists("exact", model, root, options, |depth| bytes_per_move(depth, horizon, path_steps))
+    }
+
+    /// The preflight estimate: the same game solved with horizons 1, 2, ...
+    /// while that stays cheap, extrapolated to the full horizon.
+    fn extrapolate(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+        let max_nodes = options.max_nodes;
+        let probe_budget = (max_nodes / PROBE_SHARE).max(PROBE_MIN).min(max_nodes);
+        let mut counts: Vec<(usize, u64)> = Vec::new();
+        for h in 1..model.horizon {
+            let shorter = Model { horizon: h, ..model.clone() };
+            let probe = SolveOptions { max_nodes: probe_budget, path_steps: 1, ..options };
+            match self.solve(&shorter, root, probe) {
+                Ok(solution) => counts.push((h, solution.nodes)),
+                Err(SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. }) => break,
+                Err(e) => return Err(e),
+            }
+            if let [.., (_, before), (_, last)] = counts[..] {
+                #[expect(clippy::cast_precision_loss, reason = "an estimate")]
+                if last as f64 * (last as f64 / before.max(1) as f64) > probe_budget as f64 {
+                    break;
+                }
+            }
+        }
+        let ratios: Vec<f64> = counts
+            .windows(2)
+            .map(|w| {
+                #[expect(clippy::cast_precision_loss, reason = "an estimate")]
+                let r = w[1].1 as f64 / w[0].1.max(1) as f64;
+                r
+            })
+            .collect();
+        let (Some(&(last_h, last_nodes)), Some(&last_ratio)) = (counts.last(), ratios.last()) else {
+            return Ok(());
+        };
+        // The smaller of the last two growth rates: the estimate errs low.
+        let ratio = ratios.iter().rev().take(2).copied().fold(last_ratio, f64::min).max(1.0);
+        #[expect(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_possible_truncation, reason = "an estimate")]
+        let estimate = last_nodes as f64 * ratio.powi((model.horizon - last_h) as i32);
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        if estimate <= PROBE_MARGIN * max_nodes as f64 {
+            return Ok(());
+        }
+        #[expect(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_possible_truncation, reason = "an estimate")]
+        let nodes_at = |h: usize| match counts.get(h - 1) {
+            Some(&(_, nodes)) => nodes as f64,
+            None => last_nodes as f64 * ratio.powi((h - last_h) as i32),
+        };
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        let fits = (1..=model.horizon).take_while(|&h| nodes_at(h) <= max_nodes as f64).last();
+        let advice = match fits {
+            Some(h) => format!(
+                "lower game.horizon to at most {h} (about {} nodes), or raise game.max_nodes if you can wait",
+                count_text(nodes_at(h))
+            ),
+            None => "raise game.max_nodes: even a one-step game needs more".to_string(),
+        };
+        Err(SolveError::TooManyNodes {
+            solver: "exact",
+            estimate,
+            max_nodes,
+            basis: format!(
+                "extrapolated from this game with horizons 1 to {last_h}: {} nodes at h = {last_h}, about {ratio:.1} \
+                 times more per step",
+                count_text(last_nodes as f64)
+            ),
+            advice,
+        })
+    }
+}
+
+/// The preflight probes spend at most 1/PROBE_SHARE of the node budget...
+const PROBE_SHARE: u64 = 1000;
+/// ... and at least this many nodes.
+const PROBE_MIN: u64 = 100_000;
+/// A game is refused only when its estimate exceeds the budget this many
+/// times over.
+const PROBE_MARGIN: f64 = 4.0;
+
 impl Solver for Exact {
     fn name(&self) -> &'static str {
         "exact"
     }
 
-    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError> {
-        let mut search = Search::new(model, root, options.max_nodes);
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
+        let lists = self.check_lists(model, root, options)?;
+        let room = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        let share = Share::of(room / 2);
+        let fork_share = Share::of(room / 2 / TASKS as u64);
+        let meter = Meter::new("exact", options.max_nodes, options.monitor);
+        let mut search = Search::new(model, root, meter, share, fork_share);
         let mut state = root.clone();
         let mut next = root.clone();
         let mut path = Vec::with_capacity(model.horizon);
@@ -630,6 +786,19 @@ impl Solver for Exact {
             std::mem::swap(&mut state, &mut next);
             path.push(actions);
         }
-        Ok(Solution { path, value: root_value, nodes: search.nodes })
+        search.meter.publish()?;
+        Ok(Solution { path, value: root_value, nodes: search.meter.nodes() })
+    }
+
+    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+        self.check_lists(model, root, options)?;
+        if model.horizon < 3 {
+            return Ok(());
+        }
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        if estimate::brute_tree_size(model, root) <= options.max_nodes as f64 {
+            return Ok(());
+        }
+        self.extrapolate(model, root, options)
     }
 }

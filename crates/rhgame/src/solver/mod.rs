@@ -13,10 +13,15 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+pub use budget::{Monitor, bytes_text, count_text};
+pub(crate) use budget::Meter;
+
 use crate::game::{Model, State, StepActions};
 
 mod bounds;
 pub mod brute;
+mod budget;
+mod table;
 pub mod estimate;
 pub mod exact;
 
@@ -84,36 +89,92 @@ pub struct Solution {
 /// Why a game could not be solved.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SolveError {
-    /// The search would need more nodes than the budget allows.
+    /// Refused before searching: the search would need more nodes than the
+    /// budget allows.
     #[error(
-        "the {solver} search of this game would visit about {estimate:.3e} nodes, more than the budget game.max_nodes = {max_nodes:.3e}; \
-         use solver = \"exact\", a shorter game.horizon or fewer edges, or raise game.max_nodes if you can wait"
+        "the {solver} search would visit about {} nodes ({basis}), more than game.max_nodes = {}; {advice}",
+        count_text(*estimate),
+        count_text(*max_nodes as f64)
     )]
-    BudgetExceeded {
+    TooManyNodes {
         /// The solver's name.
         solver: &'static str,
-        /// Estimated (or, when the search ran out, at least this many) nodes.
+        /// Estimated nodes.
         estimate: f64,
         /// The budget.
         max_nodes: u64,
+        /// How the estimate was made.
+        basis: String,
+        /// What to change.
+        advice: String,
     },
+    /// The search used up its node budget without finishing.
+    #[error(
+        "the {solver} search visited game.max_nodes = {} nodes without finishing; {}",
+        count_text(*max_nodes as f64),
+        node_advice(solver)
+    )]
+    NodeBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// The budget.
+        max_nodes: u64,
+    },
+    /// Something the search needs does not fit in the memory budget.
+    #[error(
+        "the {solver} search needs about {} for {what}, more than game.max_memory = {}; {advice}",
+        bytes_text(*needed),
+        bytes_text(*max_memory as f64)
+    )]
+    MemoryBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// What needs the memory.
+        what: String,
+        /// Bytes needed.
+        needed: f64,
+        /// The budget in bytes.
+        max_memory: u64,
+        /// What to change.
+        advice: String,
+    },
+    /// The caller stopped the search through its [`Monitor`].
+    #[error("the search was interrupted")]
+    Interrupted,
 }
 
+fn node_advice(solver: &str) -> &'static str {
+    if solver == "brute" {
+        "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or fewer edges, \
+         or raise game.max_nodes if you can wait"
+    } else {
+        "lower game.horizon or the players' energies, or raise game.max_nodes if you can wait"
+    }
+}
+
+/// Default `game.max_memory`: 4 GiB per run.
+pub const DEFAULT_MAX_MEMORY: u64 = 4 << 30;
+
 /// What a caller asks of a solve.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SolveOptions {
+#[derive(Clone, Copy, Debug)]
+pub struct SolveOptions<'m> {
     /// Search budget in nodes; the solve fails rather than exceed it.
     pub max_nodes: u64,
+    /// Memory budget in bytes for the search's tables and move lists;
+    /// tables stay within it (results do not depend on it, only speed).
+    pub max_memory: u64,
     /// How many steps of the equilibrium path to return (1..=h): the
     /// rolling simulation plays only T of them.
     pub path_steps: usize,
+    /// Watches the search and can interrupt it.
+    pub monitor: Option<&'m Monitor>,
 }
 
-impl SolveError {
-    /// The search of `solver` has visited `nodes` nodes, more than `max_nodes`.
-    pub(crate) fn ran_out(solver: &'static str, nodes: u64, max_nodes: u64) -> Self {
-        #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-        SolveError::BudgetExceeded { solver, estimate: nodes as f64, max_nodes }
+impl SolveOptions<'_> {
+    /// Unlimited nodes, the default memory budget, no monitor.
+    #[must_use]
+    pub fn new(path_steps: usize) -> Self {
+        SolveOptions { max_nodes: u64::MAX, max_memory: DEFAULT_MAX_MEMORY, path_steps, monitor: None }
     }
 }
 
@@ -129,9 +190,58 @@ pub trait Solver: Send + Sync {
     /// returns the first `options.path_steps` steps of its equilibrium path.
     ///
     /// # Errors
-    /// [`SolveError::BudgetExceeded`] when the search would visit more than
-    /// `options.max_nodes` nodes.
-    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError>;
+    /// A [`SolveError`] when the search would exceed, or has used up, the
+    /// node or memory budget of `options`, or was interrupted.
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError>;
+
+    /// Checks, before any game of a run is solved, that the search of the
+    /// game at `root` can fit the budgets of `options`: a run that cannot
+    /// is refused at once rather than after its budget is spent. The
+    /// default accepts everything.
+    ///
+    /// # Errors
+    /// [`SolveError::TooManyNodes`] or [`SolveError::MemoryBudget`] with
+    /// the estimate and what to change.
+    fn preflight(&self, _model: &Model, _root: &State, _options: SolveOptions<'_>) -> Result<(), SolveError> {
+        Ok(())
+    }
+}
+
+/// Memory a run needs besides its search: the program, the run's records,
+/// allocator slack.
+pub(crate) const BASELINE_BYTES: u64 = 32 << 20;
+
+/// Refuses a game whose attacker move lists cannot fit the memory budget;
+/// returns their size. `bytes_at(depth)` is what one listed move costs at
+/// that depth of the game (all lists a search holds there at once).
+pub(crate) fn check_move_lists(
+    solver: &'static str,
+    model: &Model,
+    root: &State,
+    options: SolveOptions<'_>,
+    bytes_at: impl Fn(usize) -> usize,
+) -> Result<u64, SolveError> {
+    let counts = estimate::attack_counts_by_depth(model, root);
+    #[expect(clippy::cast_precision_loss, reason = "an estimate")]
+    let bytes: f64 = counts.iter().enumerate().map(|(depth, &count)| count * bytes_at(depth) as f64).sum();
+    #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+    let allowed = options.max_memory.saturating_sub(BASELINE_BYTES) as f64;
+    if bytes > allowed {
+        let most = counts.iter().copied().fold(0.0, f64::max);
+        #[expect(clippy::cast_precision_loss, reason = "reporting")]
+        let needed = bytes + BASELINE_BYTES as f64;
+        return Err(SolveError::MemoryBudget {
+            solver,
+            what: format!("the attacker's move lists (up to {} affordable moves at a position)", count_text(most)),
+            needed,
+            max_memory: options.max_memory,
+            advice: "lower the attacker's energy (attacker.kappa, attacker.rho), game.horizon or the number of \
+                     edges, or raise game.max_memory"
+                .to_string(),
+        });
+    }
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "0 <= bytes <= max_memory")]
+    Ok(bytes as u64)
 }
 
 /// A backward-induction value function: what a brute-force-shaped search

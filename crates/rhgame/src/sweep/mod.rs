@@ -42,7 +42,6 @@ use toml::de::{DeTable, DeValue};
 use crate::report::{self, Summary};
 use crate::rolling;
 use crate::scenario::{self, Scenario, a_type, in_file_order};
-use crate::solver::SolveError;
 
 pub mod exact;
 pub mod results;
@@ -301,11 +300,12 @@ impl Sweep {
     /// Runs one case.
     ///
     /// # Errors
-    /// A [`SolveError`] when one of its games exceeds the node budget.
+    /// A [`rolling::RunError`] when one of its games exceeds the node or
+    /// memory budget.
     ///
     /// # Panics
     /// When `case >= self.cases()`.
-    pub fn run_case(&self, case: u64) -> Result<CaseResult, SolveError> {
+    pub fn run_case(&self, case: u64) -> Result<CaseResult, rolling::RunError> {
         let clock = Instant::now();
         let scenario = self.scenario(case);
         let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;

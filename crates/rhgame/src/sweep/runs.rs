@@ -22,9 +22,8 @@
 use rayon::prelude::*;
 
 use super::Sweep;
-use crate::rolling::{self, Run};
+use crate::rolling::{self, Run, RunError};
 use crate::scenario::Scenario;
-use crate::solver::SolveError;
 
 /// A case of a sweep whose run failed.
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
@@ -40,7 +39,7 @@ pub struct CaseError {
     pub state: u64,
     /// Why the run failed.
     #[source]
-    pub source: SolveError,
+    pub source: RunError,
 }
 
 impl Sweep {
@@ -118,7 +117,8 @@ mod tests {
         let s = sweep("base = \"path4.toml\"\n[axes]\n\"game.max_nodes\" = [1000000000, 10]\n");
         let err = s.map_runs(&[0, 1], |_, _, run| run.steps.len()).unwrap_err();
         assert_eq!((err.case, err.point, err.state), (1, 1, 0));
-        assert!(err.to_string().contains("game.max_nodes = 10"), "{err}");
-        assert!(matches!(err.source, SolveError::BudgetExceeded { .. }));
+        assert!(err.source.to_string().contains("game.max_nodes = 10 nodes"), "{}", err.source);
+        assert_eq!((err.source.game, err.source.k), (1, 0));
+        assert!(matches!(err.source.error, crate::SolveError::NodeBudget { max_nodes: 10, .. }));
     }
 }

@@ -1,0 +1,236 @@
+//! What bounds a search (paper Sec. 4's backward induction made safe to run
+//! on a shared machine): a node budget, a memory budget, and a [`Monitor`]
+//! through which a caller watches the node count and can interrupt.
+//!
+//! Every search counts its nodes with a [`Meter`]. The meter fails the
+//! search as soon as the game's node budget is spent, and every
+//! [`FLUSH`] nodes it publishes its count to the monitor and checks whether
+//! the caller asked to stop, so that watching and interrupting cost nothing
+//! measurable in the search itself.
+
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+use crate::solver::SolveError;
+
+/// Nodes a meter counts between two visits to its monitor.
+pub(crate) const FLUSH: u64 = 1 << 12;
+
+/// Shared between a running search (any number of threads) and its caller:
+/// the nodes visited so far, and a request to stop.
+///
+/// ```
+/// use rhgame::solver::Monitor;
+/// let monitor = Monitor::new();
+/// assert_eq!(monitor.nodes(), 0);
+/// monitor.cancel();
+/// assert!(monitor.is_cancelled());
+/// ```
+#[derive(Debug, Default)]
+pub struct Monitor {
+    nodes: AtomicU64,
+    cancelled: AtomicBool,
+}
+
+impl Monitor {
+    /// A monitor with no nodes counted and no stop requested.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Asks every search watched by this monitor to stop: each returns
+    /// [`SolveError::Interrupted`] within a few thousand nodes.
+    pub fn cancel(&self) {
+        self.cancelled.store(true, Ordering::Relaxed);
+    }
+
+    /// True once [`Monitor::cancel`] has been called.
+    #[must_use]
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+
+    /// Nodes visited so far by the searches watched (published every few
+    /// thousand nodes, so slightly behind while a search runs).
+    #[must_use]
+    pub fn nodes(&self) -> u64 {
+        self.nodes.load(Ordering::Relaxed)
+    }
+
+    fn add(&self, nodes: u64) {
+        self.nodes.fetch_add(nodes, Ordering::Relaxed);
+    }
+}
+
+/// Counts the nodes of one search (or one parallel task of a search)
+/// against the game's node budget.
+pub(crate) struct Meter<'m> {
+    solver: &'static str,
+    /// Nodes counted by this meter.
+    nodes: u64,
+    /// Nodes already published to the monitor.
+    published: u64,
+    /// This meter fails past this many nodes (what is left of the game's
+    /// budget when the meter was made).
+    limit: u64,
+    /// The game's whole budget, for messages.
+    max_nodes: u64,
+    monitor: Option<&'m Monitor>,
+}
+
+impl<'m> Meter<'m> {
+    /// A meter for a search of `solver` with the game's budget `max_nodes`.
+    pub(crate) fn new(solver: &'static str, max_nodes: u64, monitor: Option<&'m Monitor>) -> Self {
+        Meter { solver, nodes: 0, published: 0, limit: max_nodes, max_nodes, monitor }
+    }
+
+    /// The same meter, failing only past `limit` nodes (a search that
+    /// re-visits part of its tree by design) while messages keep citing the
+    /// game's budget.
+    pub(crate) fn allowing(self, limit: u64) -> Self {
+        Meter { limit, ..self }
+    }
+
+    /// A meter for a parallel task that may use what is left of this one's
+    /// budget.
+    pub(crate) fn fork(&self) -> Self {
+        Meter { limit: self.limit.saturating_sub(self.nodes), nodes: 0, published: 0, ..*self }
+    }
+
+    /// The game's node budget.
+    pub(crate) fn max_nodes(&self) -> u64 {
+        self.max_nodes
+    }
+
+    /// Nodes counted so far.
+    pub(crate) fn nodes(&self) -> u64 {
+        self.nodes
+    }
+
+    /// Takes over the nodes of a finished fork.
+    pub(crate) fn absorb(&mut self, fork: &Meter<'_>) -> Result<(), SolveError> {
+        self.nodes += fork.nodes;
+        self.published += fork.nodes;
+        if self.nodes > self.limit { Err(self.out_of_nodes()) } else { Ok(()) }
+    }
+
+    /// Counts one node.
+    ///
+    /// # Errors
+    /// [`SolveError::NodeBudget`] past the budget, [`SolveError::Interrupted`]
+    /// when the monitor was cancelled.
+    #[inline]
+    pub(crate) fn count(&mut self) -> Result<(), SolveError> {
+        self.nodes += 1;
+        if self.nodes > self.limit {
+            return Err(self.out_of_nodes());
+        }
+        if self.nodes - self.published >= FLUSH {
+            self.publish()?;
+        }
+        Ok(())
+    }
+
+    /// Publishes the count to the monitor and checks for a stop request.
+    pub(crate) fn publish(&mut self) -> Result<(), SolveError> {
+        if let Some(monitor) = self.monitor {
+            monitor.add(self.nodes - self.published);
+            if monitor.is_cancelled() {
+                self.published = self.nodes;
+                return Err(SolveError::Interrupted);
+            }
+        }
+        self.published = self.nodes;
+        Ok(())
+    }
+
+    fn out_of_nodes(&self) -> SolveError {
+        SolveError::NodeBudget { solver: self.solver, max_nodes: self.max_nodes }
+    }
+}
+
+/// A count for messages: plain digits with thousands separators below a
+/// million (`414`, `215,851`), two significant digits above (`1.2e57`).
+#[must_use]
+pub fn count_text(value: f64) -> String {
+    if !value.is_finite() {
+        return "more than 1e308".to_string();
+    }
+    if value < 1e6 {
+        #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "0 <= value < 1e6")]
+        let whole = value.max(0.0).round() as u64;
+        let digits = whole.to_string();
+        let mut out = String::new();
+        for (i, c) in digits.chars().enumerate() {
+            if i > 0 && (digits.len() - i) % 3 == 0 {
+                out.push(',');
+            }
+            out.push(c);
+        }
+        return out;
+    }
+    let text = format!("{value:.1e}");
+    text.replace(".0e", "e")
+}
+
+/// A size in bytes for messages: `512 MiB`, `4 GiB`, `1.5 TiB`.
+#[must_use]
+pub fn bytes_text(bytes: f64) -> String {
+    const UNITS: [&str; 6] = ["B", "KiB", "MiB", "GiB", "TiB", "PiB"];
+    let mut value = bytes;
+    let mut unit = 0;
+    while value >= 1024.0 && unit + 1 < UNITS.len() {
+        value /= 1024.0;
+        unit += 1;
+    }
+    if !value.is_finite() || value >= 1024.0 {
+        return format!("{} B", count_text(bytes));
+    }
+    let text = if (value - value.round()).abs() < 0.05 { format!("{value:.0}") } else { format!("{value:.1}") };
+    format!("{text} {}", UNITS[unit])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_read_as_numbers() {
+        assert_eq!(count_text(0.0), "0");
+        assert_eq!(count_text(414.0), "414");
+        assert_eq!(count_text(215_851.0), "215,851");
+        assert_eq!(count_text(1_000_000.0), "1e6");
+        assert_eq!(count_text(1.23e57), "1.2e57");
+        assert_eq!(bytes_text(512.0), "512 B");
+        assert_eq!(bytes_text(4.0 * 1024.0 * 1024.0 * 1024.0), "4 GiB");
+        assert_eq!(bytes_text(1.5 * 1024.0 * 1024.0), "1.5 MiB");
+    }
+
+    #[test]
+    fn meter_fails_past_the_budget_and_forks_share_it() {
+        let mut meter = Meter::new("exact", 10, None);
+        for _ in 0..6 {
+            meter.count().unwrap();
+        }
+        let mut fork = meter.fork();
+        for _ in 0..4 {
+            fork.count().unwrap();
+        }
+        let err = fork.count().unwrap_err();
+        assert_eq!(err, SolveError::NodeBudget { solver: "exact", max_nodes: 10 });
+        assert!(meter.absorb(&fork).is_err());
+    }
+
+    #[test]
+    fn monitor_sees_nodes_and_stops_searches() {
+        let monitor = Monitor::new();
+        let mut meter = Meter::new("brute", u64::MAX, Some(&monitor));
+        for _ in 0..FLUSH {
+            meter.count().unwrap();
+        }
+        assert_eq!(monitor.nodes(), FLUSH);
+        monitor.cancel();
+        let stopped = (0..FLUSH).try_for_each(|_| meter.count());
+        assert_eq!(stopped, Err(SolveError::Interrupted));
+    }
+}

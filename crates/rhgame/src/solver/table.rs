@@ -1,0 +1,277 @@
+//! The transposition table of the exact search (paper Sec. 4's backward
+//! induction over a game whose positions repeat), kept within a memory
+//! budget.
+//!
+//! A position is its exact state: the bits of x, both energies, the steps
+//! left. Its key is those words, stored whole, so a lookup never confuses
+//! two positions (a hash only picks the slots to look in). Slots are
+//! probed linearly, at most [`PROBES`] from a key's home slot. The table
+//! doubles while it is at most half full and the budget allows; at its
+//! largest, a new position takes a free slot of its window or replaces the
+//! entry with the fewest steps left there (the cheapest to find again), and
+//! is dropped if every entry there has more steps left than it. Forgetting
+//! a position only costs a re-search: values, and so results, never depend
+//! on the budget. Everything is deterministic: the same sequence of
+//! insertions gives the same table.
+
+use crate::game::Attack;
+
+/// What is known of a position's value v: lower <= v <= upper, and the
+/// best attack found there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Bounds {
+    pub(crate) lower: f64,
+    pub(crate) upper: f64,
+    pub(crate) best: Option<Attack>,
+}
+
+impl Bounds {
+    /// Nothing known.
+    pub(crate) const UNKNOWN: Bounds = Bounds { lower: f64::NEG_INFINITY, upper: f64::INFINITY, best: None };
+
+    /// Takes in what another search learnt of the same position.
+    pub(crate) fn merge(&mut self, other: &Bounds) {
+        self.lower = self.lower.max(other.lower);
+        self.upper = self.upper.min(other.upper);
+        if other.best.is_some() {
+            self.best = other.best;
+        }
+    }
+}
+
+/// Slots looked at from a key's home slot.
+const PROBES: usize = 16;
+/// The smallest table.
+const MIN_SLOTS: usize = 64;
+
+/// A bounded table from position keys (fixed-length words whose last word
+/// is the steps left) to [`Bounds`].
+pub(crate) struct Table {
+    words: usize,
+    /// Per slot: the key's tag (its hash with the low bit set), 0 if empty.
+    tags: Vec<u64>,
+    /// Per slot: its key, `words` words.
+    keys: Vec<u64>,
+    bounds: Vec<Bounds>,
+    len: usize,
+    /// log2 of the slot count.
+    bits: u32,
+    max_slots: usize,
+}
+
+/// A key's hash (not zero).
+#[must_use]
+pub(crate) fn hash(key: &[u64]) -> u64 {
+    let mut h: u64 = 0x243f_6a88_85a3_08d3;
+    for &w in key {
+        h = (h ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        h ^= h >> 29;
+    }
+    // splitmix64's finaliser: every input bit reaches the high bits, which
+    // pick the home slot.
+    h ^= h >> 30;
+    h = h.wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    h ^= h >> 27;
+    h = h.wrapping_mul(0x94d0_49bb_1331_11eb);
+    h ^= h >> 31;
+    h | 1
+}
+
+impl Table {
+    /// Bytes one slot takes for keys of `words` words.
+    pub(crate) fn slot_bytes(words: usize) -> usize {
+        8 + 8 * words + std::mem::size_of::<Bounds>()
+    }
+
+    /// An empty table for keys of `words` words that never takes more than
+    /// `max_bytes` (but at least its smallest size).
+    pub(crate) fn new(words: usize, max_bytes: u64) -> Self {
+        let fit = usize::try_from(max_bytes).unwrap_or(usize::MAX) / Self::slot_bytes(words);
+        let max_slots = if fit < MIN_SLOTS { MIN_SLOTS } else { 1 << fit.ilog2() };
+        let mut table = Table { words, tags: Vec::new(), keys: Vec::new(), bounds: Vec::new(), len: 0, bits: 0, max_slots };
+        table.allocate(MIN_SLOTS.min(max_slots));
+        table
+    }
+
+    fn allocate(&mut self, slots: usize) {
+        self.tags = vec![0; slots];
+        self.keys = vec![0; slots * self.words];
+        self.bounds = vec![Bounds::UNKNOWN; slots];
+        self.bits = slots.ilog2();
+        self.len = 0;
+    }
+
+    fn slots(&self) -> usize {
+        self.tags.len()
+    }
+
+    fn home(&self, tag: u64) -> usize {
+        usize::try_from(tag >> (64 - self.bits)).unwrap_or(0)
+    }
+
+    fn key_at(&self, slot: usize) -> &[u64] {
+        &self.keys[slot * self.words..(slot + 1) * self.words]
+    }
+
+    /// Positions stored.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Bytes the table holds now.
+    #[cfg(test)]
+    pub(crate) fn bytes(&self) -> usize {
+        self.slots() * Self::slot_bytes(self.words)
+    }
+
+    /// The slot holding `key`, or where the search for it stopped: `Err`
+    /// with the first empty slot of its window, if any.
+    fn find(&self, key: &[u64], tag: u64) -> Result<usize, Option<usize>> {
+        let mask = self.slots() - 1;
+        let home = self.home(tag);
+        for probe in 0..PROBES.min(self.slots()) {
+            let slot = (home + probe) & mask;
+            let t = self.tags[slot];
+            if t == 0 {
+                return Err(Some(slot));
+            }
+            if t == tag && self.key_at(slot) == key {
+                return Ok(slot);
+            }
+        }
+        Err(None)
+    }
+
+    /// What is stored for `key` (hash `tag`).
+    pub(crate) fn get(&self, key: &[u64], tag: u64) -> Option<&Bounds> {
+        self.find(key, tag).ok().map(|slot| &self.bounds[slot])
+    }
+
+    /// The entry of `key`, made from `init` if absent; `None` when the
+    /// table is at its largest and keeps deeper positions in the key's
+    /// window.
+    pub(crate) fn entry(&mut self, key: &[u64], tag: u64, init: impl FnOnce() -> Bounds) -> Option<&mut Bounds> {
+        debug_assert_eq!(key.len(), self.words);
+        loop {
+            match self.find(key, tag) {
+                Ok(slot) => return Some(&mut self.bounds[slot]),
+                Err(free) => {
+                    let can_grow = self.slots() < self.max_slots;
+                    if can_grow && (free.is_none() || 2 * (self.len + 1) > self.slots()) {
+                        self.grow();
+                        continue;
+                    }
+                    let slot = match free {
+                        Some(slot) => {
+                            self.len += 1;
+                            slot
+                        }
+                        None => self.victim(key, tag)?,
+                    };
+                    self.tags[slot] = tag;
+                    self.keys[slot * self.words..(slot + 1) * self.words].copy_from_slice(key);
+                    self.bounds[slot] = init();
+                    return Some(&mut self.bounds[slot]);
+                }
+            }
+        }
+    }
+
+    /// In a full window: the slot with the fewest steps left, if it has no
+    /// more than `key`.
+    fn victim(&self, key: &[u64], tag: u64) -> Option<usize> {
+        let depth = key[self.words - 1];
+        let mask = self.slots() - 1;
+        let home = self.home(tag);
+        (0..PROBES.min(self.slots()))
+            .map(|probe| (home + probe) & mask)
+            .min_by_key(|&slot| self.key_at(slot)[self.words - 1])
+            .filter(|&slot| self.key_at(slot)[self.words - 1] <= depth)
+    }
+
+    fn grow(&mut self) {
+        let old_tags = std::mem::take(&mut self.tags);
+        let old_keys = std::mem::take(&mut self.keys);
+        let old_bounds = std::mem::take(&mut self.bounds);
+        self.allocate(old_tags.len() * 2);
+        for (slot, &tag) in old_tags.iter().enumerate() {
+            if tag != 0 {
+                let key = &old_keys[slot * self.words..(slot + 1) * self.words];
+                let b = old_bounds[slot];
+                if let Some(entry) = self.entry(key, tag, || b) {
+                    *entry = b;
+                }
+            }
+        }
+    }
+
+    /// Every stored position, in slot order.
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (&[u64], u64, &Bounds)> {
+        self.tags
+            .iter()
+            .enumerate()
+            .filter(|(_, tag)| **tag != 0)
+            .map(|(slot, &tag)| (self.key_at(slot), tag, &self.bounds[slot]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bound(v: f64) -> Bounds {
+        Bounds { lower: v, upper: v, best: None }
+    }
+
+    #[test]
+    fn stores_and_finds_whole_keys() {
+        let mut t = Table::new(3, 1 << 20);
+        for i in 0..1000u64 {
+            let key = [i, i * 7, i % 5];
+            let b = bound(f64::from(u32::try_from(i).unwrap()));
+            *t.entry(&key, hash(&key), || Bounds::UNKNOWN).unwrap() = b;
+        }
+        assert_eq!(t.len(), 1000);
+        for i in 0..1000u64 {
+            let key = [i, i * 7, i % 5];
+            assert_eq!(t.get(&key, hash(&key)).unwrap().lower, f64::from(u32::try_from(i).unwrap()));
+        }
+        let absent = [5, 0, 0];
+        assert!(t.get(&absent, hash(&absent)).is_none());
+        // A key that collides in tag but differs is not confused.
+        assert!(t.get(&absent, hash(&[5, 35, 0])).is_none());
+    }
+
+    #[test]
+    fn stays_within_its_budget_and_keeps_deep_positions() {
+        let budget = 64 * 1024;
+        let mut t = Table::new(2, budget);
+        for i in 0..100_000u64 {
+            let key = [i, i % 4];
+            if let Some(e) = t.entry(&key, hash(&key), || Bounds::UNKNOWN) {
+                *e = bound(1.0);
+            }
+            assert!(t.bytes() <= usize::try_from(budget).unwrap());
+        }
+        let deep = (0..100_000u64).filter(|i| i % 4 == 3).filter(|&i| t.get(&[i, 3], hash(&[i, 3])).is_some()).count();
+        let shallow = (0..100_000u64).filter(|i| i % 4 == 0).filter(|&i| t.get(&[i, 0], hash(&[i, 0])).is_some()).count();
+        assert!(deep > 2 * shallow, "deep {deep} shallow {shallow}");
+        assert!(t.len() <= t.slots());
+    }
+
+    #[test]
+    fn the_same_insertions_give_the_same_table() {
+        let fill = || {
+            let mut t = Table::new(2, 16 * 1024);
+            for i in 0..5000u64 {
+                let key = [i * 31 % 977, i % 3];
+                if let Some(e) = t.entry(&key, hash(&key), || Bounds::UNKNOWN) {
+                    e.lower = f64::from(u32::try_from(i).unwrap());
+                }
+            }
+            t.iter().map(|(k, tag, b)| (k.to_vec(), tag, b.lower.to_bits())).collect::<Vec<_>>()
+        };
+        assert_eq!(fill(), fill());
+    }
+}
