@@ -11,9 +11,11 @@
 //! [`ProgressBar::set_message`] and [`rate`].
 
 use std::io::IsTerminal as _;
-use std::time::Duration;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 use indicatif::{ProgressDrawTarget, ProgressState, ProgressStyle};
+use rhgame::solver::Monitor;
 
 pub use indicatif::ProgressBar;
 
@@ -34,6 +36,52 @@ pub fn bar(total: u64, unit: &str, quiet: bool) -> ProgressBar {
         bar.enable_steady_tick(Duration::from_millis(250));
     }
     bar
+}
+
+/// Work shorter than this shows no bar at all.
+const DELAY: Duration = Duration::from_secs(2);
+
+/// Runs `work` (a search watched by `monitor`) while a bar counting `total`
+/// things named `unit` appears on stderr once it has run for a couple of
+/// seconds, its message the search's rate in nodes per second. No bar when
+/// `quiet` or when stderr is not a terminal; `work` gets the bar to advance.
+pub fn with_node_rate<T: Send>(
+    total: u64,
+    unit: &str,
+    quiet: bool,
+    monitor: &Monitor,
+    work: impl FnOnce(&ProgressBar) -> T + Send,
+) -> T {
+    let shown = !quiet && std::io::stderr().is_terminal();
+    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
+    bar.set_style(style(unit));
+    let done = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        if shown {
+            let (bar, done) = (&bar, &done);
+            scope.spawn(move || {
+                let start = Instant::now();
+                while !done.load(Ordering::Relaxed) {
+                    std::thread::sleep(Duration::from_millis(100));
+                    if start.elapsed() < DELAY {
+                        continue;
+                    }
+                    if bar.is_hidden() {
+                        bar.set_draw_target(ProgressDrawTarget::stderr());
+                    }
+                    let nodes = monitor.nodes();
+                    #[expect(clippy::cast_precision_loss, reason = "a count to show")]
+                    let count = rhgame::solver::count_text(nodes as f64);
+                    bar.set_message(format!("{count} nodes, {}", rate(nodes, start.elapsed(), "nodes")));
+                    bar.tick();
+                }
+            });
+        }
+        let out = work(&bar);
+        done.store(true, Ordering::Relaxed);
+        bar.finish_and_clear();
+        out
+    })
 }
 
 /// The style of [`bar`]: a prefix (set with [`ProgressBar::set_prefix`],

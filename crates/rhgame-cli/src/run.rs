@@ -6,9 +6,12 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 use rhgame::report::{self, Summary};
+use rhgame::rolling::{GameRecord, Observer};
+use rhgame::solver::Monitor;
 use rhgame::{Scenario, SolverKind, rolling};
 
 use crate::output::Output;
+use crate::progress::{self, ProgressBar};
 
 /// Arguments of `rhgame run`.
 #[derive(Debug, Args)]
@@ -31,6 +34,24 @@ pub struct RunArgs {
     /// Also write the plots as states.png and edges.png.
     #[arg(long)]
     png: bool,
+    /// Override the scenario's node budget per game (game.max_nodes).
+    #[arg(long, value_name = "N", value_parser = crate::parse_budget)]
+    max_nodes: Option<u64>,
+    /// Override the scenario's memory budget (game.max_memory), e.g. 4GiB.
+    #[arg(long, value_name = "SIZE", value_parser = crate::parse_size)]
+    max_memory: Option<u64>,
+    /// No progress bar on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Advances a progress bar by one per game solved.
+struct GameCounter<'b>(&'b ProgressBar);
+
+impl Observer for GameCounter<'_> {
+    fn on_game(&mut self, _game: &GameRecord) {
+        self.0.inc(1);
+    }
 }
 
 /// Runs the scenario and writes its results.
@@ -39,6 +60,12 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let mut scenario = Scenario::load(&args.scenario)?;
     if let Some(kind) = args.solver {
         scenario.solver = kind;
+    }
+    if let Some(n) = args.max_nodes {
+        scenario.max_nodes = n;
+    }
+    if let Some(bytes) = args.max_memory {
+        scenario.max_memory = bytes;
     }
     for w in &scenario.warnings {
         eprintln!("rhgame: warning: {file}: {w}");
@@ -49,7 +76,14 @@ pub fn run(args: &RunArgs) -> Result<()> {
         pool = pool.num_threads(usize::from(n));
     }
     let pool = pool.build().context("cannot start the search threads")?;
-    let run = pool.install(|| rolling::simulate(&scenario, solver.as_ref(), &mut [])).with_context(|| file.clone())?;
+    let monitor = Monitor::new();
+    let games = scenario.steps.div_ceil(scenario.period) as u64;
+    let run = progress::with_node_rate(games, "games", args.quiet, &monitor, |bar| {
+        pool.install(|| {
+            rolling::simulate_monitored(&scenario, solver.as_ref(), &mut [&mut GameCounter(bar)], Some(&monitor))
+        })
+    })
+    .with_context(|| file.clone())?;
     let summary = Summary::new(&file, &scenario, &run);
     let mut steps = Vec::new();
     report::write_steps_csv(&mut steps, &scenario, &run)?;

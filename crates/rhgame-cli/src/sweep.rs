@@ -13,16 +13,17 @@ use std::fs::{self, File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, PoisonError};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressState, ProgressStyle};
 use rayon::prelude::*;
+use rhgame::solver::Monitor;
 use rhgame::sweep::results::{self, CaseResult, Manifest};
 use rhgame::{Shard, Sweep, SweepError};
 
 use crate::output::Output;
+use crate::progress::{self, ProgressBar};
 
 const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";
@@ -42,6 +43,9 @@ pub struct SweepArgs {
     /// Run only the cases whose index mod N is I, 0 <= I < N.
     #[arg(long, value_name = "I/N")]
     shard: Option<String>,
+    /// No progress bar on stderr.
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Arguments of `rhgame merge`.
@@ -131,47 +135,33 @@ fn open_journal(dir: &Path, journal: &results::Journal) -> Result<File> {
     Ok(file)
 }
 
-fn progress(len: usize) -> ProgressBar {
-    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::stderr());
-    let style = ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {pos}/{len} cases  {rate}  {eta} left")
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .with_key("rate", |state: &ProgressState, w: &mut dyn std::fmt::Write| {
-            let _ = write!(w, "{:.1} cases/s", state.per_sec());
-        });
-    bar.set_style(style.progress_chars("=> "));
-    bar.enable_steady_tick(Duration::from_millis(250));
-    bar
-}
-
 /// Runs `cases` on `threads` workers (0: every core), appending each
 /// result to `journal` as it finishes.
-fn run_cases(sweep: &Sweep, cases: &[u64], threads: usize, journal: File) -> Result<()> {
+fn run_cases(sweep: &Sweep, cases: &[u64], threads: usize, journal: File, quiet: bool) -> Result<()> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start worker threads")?;
     let journal = Mutex::new(journal);
-    let bar = progress(cases.len());
-    let outcome = pool.install(|| {
-        cases.par_iter().try_for_each(|&case| -> Result<()> {
-            let result = sweep.run_case(case).with_context(|| {
-                let (point, state) = sweep.locate(case);
-                format!(
-                    "{}: case {case} (grid point {point}: {}; state {state})",
-                    sweep.file,
-                    sweep.describe_point(point)
-                )
-            })?;
-            let line = result.journal_line();
-            // One write per line: a kill can tear only the last line.
-            journal
-                .lock()
-                .unwrap_or_else(PoisonError::into_inner)
-                .write_all(line.as_bytes())
-                .context("cannot write the journal")?;
-            bar.inc(1);
-            Ok(())
-        })
-    });
-    bar.finish_and_clear();
-    outcome
+    let monitor = Monitor::new();
+    progress::with_node_rate(cases.len() as u64, "cases", quiet, &monitor, |bar| {
+        pool.install(|| run_all(sweep, cases, &journal, &monitor, bar))
+    })
+}
+
+fn run_all(sweep: &Sweep, cases: &[u64], journal: &Mutex<File>, monitor: &Monitor, bar: &ProgressBar) -> Result<()> {
+    cases.par_iter().try_for_each(|&case| -> Result<()> {
+        let result = sweep.run_case_monitored(case, Some(monitor)).with_context(|| {
+            let (point, state) = sweep.locate(case);
+            format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point))
+        })?;
+        let line = result.journal_line();
+        // One write per line: a kill can tear only the last line.
+        journal
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .write_all(line.as_bytes())
+            .context("cannot write the journal")?;
+        bar.inc(1);
+        Ok(())
+    })
 }
 
 /// Writes the result files of `records` (sorted by case) into `dir`; the
@@ -224,7 +214,7 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
     let file = open_journal(&args.out, &journal)?;
     let threads = args.threads.map_or(0, usize::from);
     let clock = Instant::now();
-    run_cases(&sweep, &todo, threads, file)?;
+    run_cases(&sweep, &todo, threads, file, args.quiet)?;
     let seconds = clock.elapsed().as_secs_f64();
 
     // Render from the journal as written, so a resumed run, a single run

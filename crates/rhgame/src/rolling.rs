@@ -130,7 +130,11 @@ pub struct RunError {
 /// A [`RunError`] naming the game that exceeded the scenario's node or
 /// memory budget (before any work when the first game's search obviously
 /// cannot fit).
-pub fn simulate(scenario: &Scenario, solver: &dyn Solver, observers: &mut [&mut dyn Observer]) -> Result<Run, RunError> {
+pub fn simulate(
+    scenario: &Scenario,
+    solver: &dyn Solver,
+    observers: &mut [&mut dyn Observer],
+) -> Result<Run, RunError> {
     simulate_monitored(scenario, solver, observers, None)
 }
 

@@ -98,3 +98,24 @@ fn perft_counts_the_brute_force_tree() {
         assert!((estimate::brute_tree_size(&s.model, &root(&s)) - walked).abs() < 0.5, "seed {seed}");
     }
 }
+
+#[test]
+fn a_small_memory_budget_changes_no_equilibrium() {
+    // Large enough games that tables of a megabyte or two must forget
+    // positions; the equilibrium path and value stay those of a roomy run.
+    let path4 = Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml")).unwrap();
+    let mut deep = path4.clone();
+    deep.model.horizon = 6;
+    let games = [(deep, 3), (bench_scenario("k5.toml", 1), 2), (bench_scenario("ten-h3.toml", 1), 3)];
+    let mut forgot = 0;
+    for (s, path_steps) in games {
+        let roomy = SolveOptions::new(path_steps);
+        let tight = SolveOptions { max_memory: 16 << 20, ..roomy };
+        let a = Exact.solve(&s.model, &root(&s), roomy).unwrap();
+        let b = Exact.solve(&s.model, &root(&s), tight).unwrap();
+        assert_eq!(a.path, b.path);
+        assert_eq!(a.value.to_bits(), b.value.to_bits());
+        forgot += usize::from(b.nodes != a.nodes);
+    }
+    assert!(forgot >= 1, "the budget was small enough to matter");
+}

@@ -56,7 +56,10 @@ impl Solver for Brute {
         self.preflight(model, root, options)?;
         // The path is read off by re-searching the subtrees it passes
         // through, which costs a fraction more than one tree.
-        let mut search = Search { meter: Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2)) };
+        let mut search = Search {
+            meter: Meter::new("brute", options.max_nodes, options.monitor)
+                .allowing(options.max_nodes.saturating_mul(2)),
+        };
         let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
         search.meter.publish()?;
         Ok(Solution { path, value, nodes: search.nodes() })

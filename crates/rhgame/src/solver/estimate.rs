@@ -87,7 +87,9 @@ pub fn brute_tree(model: &Model, root: &State) -> (f64, bool) {
 /// attacker has at step l of the game if it never spends.
 #[must_use]
 pub fn attack_counts_by_depth(model: &Model, root: &State) -> Vec<f64> {
-    (0..model.horizon as u64).map(|level| attack_count(model, root.e_a + model.attacker.rho.saturating_mul(level))).collect()
+    (0..model.horizon as u64)
+        .map(|level| attack_count(model, root.e_a + model.attacker.rho.saturating_mul(level)))
+        .collect()
 }
 
 fn exact_size(

@@ -719,13 +719,23 @@ impl Exact {
         };
         // The smaller of the last two growth rates: the estimate errs low.
         let ratio = ratios.iter().rev().take(2).copied().fold(last_ratio, f64::min).max(1.0);
-        #[expect(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_possible_truncation, reason = "an estimate")]
+        #[expect(
+            clippy::cast_precision_loss,
+            clippy::cast_possible_wrap,
+            clippy::cast_possible_truncation,
+            reason = "an estimate"
+        )]
         let estimate = last_nodes as f64 * ratio.powi((model.horizon - last_h) as i32);
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
         if estimate <= PROBE_MARGIN * max_nodes as f64 {
             return Ok(());
         }
-        #[expect(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_possible_truncation, reason = "an estimate")]
+        #[expect(
+            clippy::cast_precision_loss,
+            clippy::cast_possible_wrap,
+            clippy::cast_possible_truncation,
+            reason = "an estimate"
+        )]
         let nodes_at = |h: usize| match counts.get(h - 1) {
             Some(&(_, nodes)) => nodes as f64,
             None => last_nodes as f64 * ratio.powi((h - last_h) as i32),
@@ -800,5 +810,28 @@ impl Solver for Exact {
             return Ok(());
         }
         self.extrapolate(model, root, options)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn tables_stay_within_their_share() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml");
+        let mut scenario = Scenario::load(&path).unwrap();
+        scenario.model.horizon = 6;
+        let root = State { x: scenario.x0.clone(), e_a: scenario.model.attacker.kappa, e_d: scenario.model.defender.kappa };
+        let share = Share::of(256 * 1024);
+        let mut search = Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), share, Share::of(64 * 1024));
+        let value = search.value(&root, 6).unwrap();
+        assert!(search.table.bytes() as u64 <= share.table_bytes, "{} > {}", search.table.bytes(), share.table_bytes);
+        assert!(search.leaf.len() <= share.leaf_entries);
+        // Against a search with room for every position.
+        let mut roomy = Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), Share::of(1 << 30), Share::of(1 << 28));
+        assert_eq!(roomy.value(&root, 6).unwrap().to_bits(), value.to_bits());
+        assert!(roomy.meter.nodes() < search.meter.nodes());
     }
 }

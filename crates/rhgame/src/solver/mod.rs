@@ -13,17 +13,17 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-pub use budget::{Monitor, bytes_text, count_text};
 pub(crate) use budget::Meter;
+pub use budget::{Monitor, bytes_text, count_text};
 
 use crate::game::{Model, State, StepActions};
 
 mod bounds;
 pub mod brute;
 mod budget;
-mod table;
 pub mod estimate;
 pub mod exact;
+mod table;
 
 /// Which solver a scenario asks for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -209,7 +209,7 @@ pub trait Solver: Send + Sync {
 
 /// Memory a run needs besides its search: the program, the run's records,
 /// allocator slack.
-pub(crate) const BASELINE_BYTES: u64 = 32 << 20;
+pub(crate) const BASELINE_BYTES: u64 = 8 << 20;
 
 /// Refuses a game whose attacker move lists cannot fit the memory budget;
 /// returns their size. `bytes_at(depth)` is what one listed move costs at
@@ -225,14 +225,17 @@ pub(crate) fn check_move_lists(
     #[expect(clippy::cast_precision_loss, reason = "an estimate")]
     let bytes: f64 = counts.iter().enumerate().map(|(depth, &count)| count * bytes_at(depth) as f64).sum();
     #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-    let allowed = options.max_memory.saturating_sub(BASELINE_BYTES) as f64;
+    let (allowed, baseline) = (options.max_memory.saturating_sub(BASELINE_BYTES) as f64, BASELINE_BYTES as f64);
     if bytes > allowed {
         let most = counts.iter().copied().fold(0.0, f64::max);
-        #[expect(clippy::cast_precision_loss, reason = "reporting")]
-        let needed = bytes + BASELINE_BYTES as f64;
+        let needed = bytes + baseline;
         return Err(SolveError::MemoryBudget {
             solver,
-            what: format!("the attacker's move lists (up to {} affordable moves at a position)", count_text(most)),
+            what: format!(
+                "the attacker's move lists (up to {} affordable moves at a position) and the program itself ({})",
+                count_text(most),
+                bytes_text(baseline)
+            ),
             needed,
             max_memory: options.max_memory,
             advice: "lower the attacker's energy (attacker.kappa, attacker.rho), game.horizon or the number of \

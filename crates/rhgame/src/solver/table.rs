@@ -88,7 +88,8 @@ impl Table {
     pub(crate) fn new(words: usize, max_bytes: u64) -> Self {
         let fit = usize::try_from(max_bytes).unwrap_or(usize::MAX) / Self::slot_bytes(words);
         let max_slots = if fit < MIN_SLOTS { MIN_SLOTS } else { 1 << fit.ilog2() };
-        let mut table = Table { words, tags: Vec::new(), keys: Vec::new(), bounds: Vec::new(), len: 0, bits: 0, max_slots };
+        let mut table =
+            Table { words, tags: Vec::new(), keys: Vec::new(), bounds: Vec::new(), len: 0, bits: 0, max_slots };
         table.allocate(MIN_SLOTS.min(max_slots));
         table
     }
@@ -255,7 +256,8 @@ mod tests {
             assert!(t.bytes() <= usize::try_from(budget).unwrap());
         }
         let deep = (0..100_000u64).filter(|i| i % 4 == 3).filter(|&i| t.get(&[i, 3], hash(&[i, 3])).is_some()).count();
-        let shallow = (0..100_000u64).filter(|i| i % 4 == 0).filter(|&i| t.get(&[i, 0], hash(&[i, 0])).is_some()).count();
+        let shallow =
+            (0..100_000u64).filter(|i| i % 4 == 0).filter(|&i| t.get(&[i, 0], hash(&[i, 0])).is_some()).count();
         assert!(deep > 2 * shallow, "deep {deep} shallow {shallow}");
         assert!(t.len() <= t.slots());
     }

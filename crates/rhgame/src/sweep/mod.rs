@@ -306,9 +306,25 @@ impl Sweep {
     /// # Panics
     /// When `case >= self.cases()`.
     pub fn run_case(&self, case: u64) -> Result<CaseResult, rolling::RunError> {
+        self.run_case_monitored(case, None)
+    }
+
+    /// As [`Sweep::run_case`], its searches watched by `monitor`.
+    ///
+    /// # Errors
+    /// As [`Sweep::run_case`], and [`crate::SolveError::Interrupted`] (in
+    /// the [`rolling::RunError`]) when the monitor was cancelled.
+    ///
+    /// # Panics
+    /// When `case >= self.cases()`.
+    pub fn run_case_monitored(
+        &self,
+        case: u64,
+        monitor: Option<&crate::solver::Monitor>,
+    ) -> Result<CaseResult, rolling::RunError> {
         let clock = Instant::now();
         let scenario = self.scenario(case);
-        let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;
+        let run = rolling::simulate_monitored(&scenario, scenario.solver.build().as_ref(), &mut [], monitor)?;
         let summary = Summary::new(&self.base, &scenario, &run);
         Ok(CaseResult {
             case,
