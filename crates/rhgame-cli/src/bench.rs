@@ -142,7 +142,7 @@ fn natural_key(path: &Path) -> (String, u64) {
 fn first_game(scenario: &Scenario, args: &BenchArgs, bar: &ProgressBar) -> Result<FirstGame> {
     use rhgame::{SolveOptions, Solver};
     let model = &scenario.model;
-    let root = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
+    let root = model.initial_state(&scenario.x0);
     let options = SolveOptions::new(scenario.period);
     let solve = |solver: &dyn Solver, reps: usize| -> Result<(rhgame::Solution, f64)> {
         let mut times = Vec::new();

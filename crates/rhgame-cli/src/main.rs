@@ -113,7 +113,7 @@ fn parse_size(text: &str) -> Result<u64, String> {
     };
     let value: f64 = number.parse().map_err(|_| format!("`{text}` is not a size such as 4GiB or 512MiB"))?;
     let bytes = value * factor;
-    if !(bytes >= 1024.0 * 1024.0 && bytes < 1.8e19) {
+    if !(1024.0 * 1024.0..1.8e19).contains(&bytes) {
         return Err(format!("`{text}` must be at least 1MiB"));
     }
     #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "checked range")]

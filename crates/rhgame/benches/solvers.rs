@@ -15,7 +15,7 @@ use rhgame::{Scenario, SolveOptions, Solver, State};
 fn load(name: &str) -> (Scenario, State) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench").join(name);
     let s = Scenario::load(&path).expect("benchmark instance");
-    let root = State { x: s.x0.clone(), e_a: s.model.attacker.kappa, e_d: s.model.defender.kappa };
+    let root = s.model.initial_state(&s.x0);
     (s, root)
 }
 

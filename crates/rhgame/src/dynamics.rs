@@ -1,8 +1,9 @@
 //! Consensus dynamics under attack (paper Sec. 2, eqs. (1)-(2)).
 //!
 //! x_i\[k+1\] = x_i\[k\] + sum over neighbours j of i in G^D_k of a_ij (x_j\[k\] - x_i\[k\]).
-//! The update is symmetric, so the average of x is preserved, and with
-//! sum_j a_ij < 1 it never spreads the states apart.
+//! With symmetric weights the average of x is preserved; with
+//! sum_j a_ij < 1 for every agent (symmetric or not) each new state is a
+//! convex combination of old ones, so the states never spread apart.
 
 use crate::graph::{EdgeSet, Graph};
 
@@ -11,11 +12,23 @@ use crate::graph::{EdgeSet, Graph};
 /// `x` and `out` must both have length n.
 pub fn consensus_step(graph: &Graph, x: &[f64], active: EdgeSet, out: &mut [f64]) {
     out.copy_from_slice(x);
-    for (idx, (&(i, j), &w)) in graph.edges().iter().zip(graph.weights()).enumerate() {
-        if active >> idx & 1 == 1 {
-            let flow = w * (x[j] - x[i]);
-            out[i] += flow;
-            out[j] -= flow;
+    match graph.reverse_weights() {
+        None => {
+            for (idx, (&(i, j), &w)) in graph.edges().iter().zip(graph.weights()).enumerate() {
+                if active >> idx & 1 == 1 {
+                    let flow = w * (x[j] - x[i]);
+                    out[i] += flow;
+                    out[j] -= flow;
+                }
+            }
+        }
+        Some(reverse) => {
+            for (idx, ((&(i, j), &w), &w_back)) in graph.edges().iter().zip(graph.weights()).zip(reverse).enumerate() {
+                if active >> idx & 1 == 1 {
+                    out[i] += w * (x[j] - x[i]);
+                    out[j] += w_back * (x[i] - x[j]);
+                }
+            }
         }
     }
 }

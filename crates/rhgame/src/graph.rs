@@ -25,7 +25,11 @@ pub struct Graph {
     n: usize,
     /// Endpoints of each edge, 0-based, smaller endpoint first.
     edges: Vec<(usize, usize)>,
+    /// a_ij of each edge (i the smaller endpoint) in the update of i.
     weights: Vec<f64>,
+    /// a_ji of each edge in the update of the larger endpoint j, when the
+    /// weights are not symmetric.
+    reverse: Option<Vec<f64>>,
 }
 
 /// Why a list of edges and weights is not a valid network.
@@ -116,6 +120,21 @@ impl Graph {
     /// more than 64 edges, bad weights, weight sums of 1 or more, or a
     /// disconnected graph.
     pub fn new(n: usize, edges: &[(usize, usize)], weights: &[f64]) -> Result<Self, GraphError> {
+        if weights.len() != edges.len() {
+            return Err(GraphError::WeightCount { weights: weights.len(), edges: edges.len() });
+        }
+        let pairs: Vec<(f64, f64)> = weights.iter().map(|&w| (w, w)).collect();
+        Self::with_agent_weights(n, edges, &pairs)
+    }
+
+    /// As [`Graph::new`], with two weights per edge `(i, j)`: a_ij in the
+    /// update of agent i (the first endpoint as listed) and a_ji in the
+    /// update of agent j. Equal pairs give a symmetric graph.
+    ///
+    /// # Errors
+    /// As [`Graph::new`]; the sum condition applies to each agent's own
+    /// weights.
+    pub fn with_agent_weights(n: usize, edges: &[(usize, usize)], weights: &[(f64, f64)]) -> Result<Self, GraphError> {
         if n == 0 {
             return Err(GraphError::NoAgents);
         }
@@ -141,18 +160,31 @@ impl Graph {
             }
             normalized.push(e);
         }
+        // Each pair ordered as the normalized edge: (weight for the smaller
+        // endpoint, weight for the larger).
+        let ordered: Vec<(f64, f64)> =
+            edges.iter().zip(weights).map(|(&(i, j), &(wi, wj))| if i < j { (wi, wj) } else { (wj, wi) }).collect();
         let mut sums = vec![0.0_f64; n];
-        for (index, (&(i, j), &w)) in normalized.iter().zip(weights).enumerate() {
-            if !(w.is_finite() && w > 0.0) {
-                return Err(GraphError::BadWeight { index, i: i + 1, j: j + 1, w });
+        for (index, (&(i, j), &(wi, wj))) in normalized.iter().zip(&ordered).enumerate() {
+            for w in [wi, wj] {
+                if !(w.is_finite() && w > 0.0) {
+                    return Err(GraphError::BadWeight { index, i: i + 1, j: j + 1, w });
+                }
             }
-            sums[i] += w;
-            sums[j] += w;
+            sums[i] += wi;
+            sums[j] += wj;
         }
         if let Some((agent, &sum)) = sums.iter().enumerate().find(|&(_, &s)| s >= 1.0) {
             return Err(GraphError::WeightSum { agent: agent + 1, sum });
         }
-        let graph = Graph { n, edges: normalized, weights: weights.to_vec() };
+        #[expect(clippy::float_cmp, reason = "symmetric means the very same weight both ways")]
+        let symmetric = ordered.iter().all(|&(wi, wj)| wi == wj);
+        let graph = Graph {
+            n,
+            edges: normalized,
+            weights: ordered.iter().map(|p| p.0).collect(),
+            reverse: (!symmetric).then(|| ordered.iter().map(|p| p.1).collect()),
+        };
         let groups = graph.groups(graph.all_edges());
         if groups.count() > 1 {
             let label0 = groups.label(0);
@@ -160,6 +192,28 @@ impl Graph {
             return Err(GraphError::Disconnected { component });
         }
         Ok(graph)
+    }
+
+    /// The same network with the weights `weights(i, j)` for each edge
+    /// (i the smaller endpoint): a_ij in the update of i and a_ji in that
+    /// of j.
+    ///
+    /// # Errors
+    /// As [`Graph::with_agent_weights`].
+    pub fn reweighted(&self, weights: impl Fn(usize, usize) -> (f64, f64)) -> Result<Self, GraphError> {
+        let pairs: Vec<(f64, f64)> = self.edges.iter().map(|&(i, j)| weights(i, j)).collect();
+        Self::with_agent_weights(self.n, &self.edges, &pairs)
+    }
+
+    /// The degree of every agent in G.
+    #[must_use]
+    pub fn degrees(&self) -> Vec<usize> {
+        let mut degree = vec![0; self.n];
+        for &(i, j) in &self.edges {
+            degree[i] += 1;
+            degree[j] += 1;
+        }
+        degree
     }
 
     /// Number of agents n.
@@ -180,10 +234,38 @@ impl Graph {
         &self.edges
     }
 
-    /// The weight a_ij of every edge, in edge order.
+    /// The weight a_ij of every edge (i its smaller endpoint) in the update
+    /// of i, in edge order; for a symmetric graph, the edge's weight.
     #[must_use]
     pub fn weights(&self) -> &[f64] {
         &self.weights
+    }
+
+    /// The weights a_ji of every edge in the update of its larger endpoint
+    /// j, when they differ from [`Graph::weights`] (`None`: symmetric).
+    #[must_use]
+    pub fn reverse_weights(&self) -> Option<&[f64]> {
+        self.reverse.as_deref()
+    }
+
+    /// Both weights of edge `e`: (a_ij, a_ji), i the smaller endpoint.
+    #[must_use]
+    pub fn weight_pair(&self, e: usize) -> (f64, f64) {
+        (self.weights[e], self.reverse.as_ref().map_or(self.weights[e], |r| r[e]))
+    }
+
+    /// The edge connectivity of the subgraph (V, `active`): the fewest of
+    /// its edges whose removal disconnects it; 0 when it is disconnected.
+    /// Unit-capacity max-flow from agent 0 to every other agent (any
+    /// minimum cut separates agent 0 from some agent).
+    #[must_use]
+    pub fn edge_connectivity(&self, active: EdgeSet) -> usize {
+        if self.n < 2 {
+            return 0;
+        }
+        let edges: Vec<(usize, usize)> =
+            self.edges.iter().enumerate().filter(|(e, _)| active >> e & 1 == 1).map(|(_, &p)| p).collect();
+        edge_connectivity_of(self.n, &edges)
     }
 
     /// The set of all edges E.
@@ -256,6 +338,59 @@ impl Graph {
             }
         }
         out
+    }
+}
+
+/// The edge connectivity of the simple graph (0..n, `edges`): the fewest
+/// edges whose removal disconnects it; 0 when it is disconnected or n < 2.
+/// Unit-capacity max-flow from agent 0 to every other agent (any minimum
+/// cut separates agent 0 from some agent).
+#[must_use]
+pub fn edge_connectivity_of(n: usize, edges: &[(usize, usize)]) -> usize {
+    if n < 2 {
+        return 0;
+    }
+    let mut adj: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
+    for (e, &(a, b)) in edges.iter().enumerate() {
+        adj[a].push((b, e));
+        adj[b].push((a, e));
+    }
+    (1..n).map(|t| max_flow(n, edges, &adj, 0, t)).min().unwrap_or(0)
+}
+
+/// Unit-capacity undirected max-flow by BFS augmenting paths.
+fn max_flow(n: usize, edges: &[(usize, usize)], adj: &[Vec<(usize, usize)>], s: usize, t: usize) -> usize {
+    // flow[e] = +1 when one unit goes from edges[e].0 to edges[e].1.
+    let mut flow = vec![0i8; edges.len()];
+    let mut value = 0;
+    loop {
+        let mut via: Vec<Option<(usize, usize)>> = vec![None; n];
+        let mut seen = vec![false; n];
+        seen[s] = true;
+        let mut queue = std::collections::VecDeque::from([s]);
+        while let Some(u) = queue.pop_front() {
+            if u == t {
+                break;
+            }
+            for &(v, e) in &adj[u] {
+                let forward = edges[e].0 == u;
+                let residual = if forward { 1 - flow[e] } else { 1 + flow[e] };
+                if !seen[v] && residual > 0 {
+                    seen[v] = true;
+                    via[v] = Some((u, e));
+                    queue.push_back(v);
+                }
+            }
+        }
+        if !seen[t] {
+            return value;
+        }
+        let mut v = t;
+        while let Some((u, e)) = via[v] {
+            flow[e] += if edges[e].0 == u { 1 } else { -1 };
+            v = u;
+        }
+        value += 1;
     }
 }
 

@@ -4,14 +4,15 @@
 //! At t0 = 0, T, 2T, ... the players solve game l = t0/T + 1 over steps
 //! t0..t0+h-1 from the actual state (x\[t0\], e_A\[t0\], e_D\[t0\]) and play the
 //! first T steps of its equilibrium path; the run covers k = 0..K-1 and a
-//! last game may be cut short at K. The driver knows nothing of how an
+//! last game may be cut short at K (played only up to K; solved over its
+//! whole h, or over the steps left under `model.last_game = "cut"`). The driver knows nothing of how an
 //! equilibrium is found: it calls a [`Solver`] and hands every game and
 //! every step to the attached [`Observer`]s (writers, plots, progress).
 
 use std::time::Instant;
 
 use crate::energy::Energy;
-use crate::game::{StageOutcome, State, StepActions};
+use crate::game::{LastGame, Model, StageOutcome, StepActions};
 use crate::graph::{EdgeSet, Groups};
 use crate::scenario::Scenario;
 use crate::solver::{Monitor, SolveError, SolveOptions, Solver};
@@ -150,7 +151,7 @@ pub fn simulate_monitored(
     monitor: Option<&Monitor>,
 ) -> Result<Run, RunError> {
     let model = &scenario.model;
-    let mut state = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
+    let mut state = model.initial_state(&scenario.x0);
     let mut next = state.clone();
     let mut steps = Vec::with_capacity(scenario.steps);
     let mut trajectory = Vec::with_capacity(scenario.steps + 1);
@@ -166,10 +167,19 @@ pub fn simulate_monitored(
             monitor,
         };
         let at = |error| RunError { game: games.len() + 1, k, error };
+        // `model.last_game = "cut"`: a game that would run past K is solved
+        // over the steps left.
+        let cut;
+        let game_model = if model.reading.last_game == LastGame::Cut && k + model.horizon > scenario.steps {
+            cut = Model { horizon: scenario.steps - k, ..model.clone() };
+            &cut
+        } else {
+            model
+        };
         if k == 0 {
-            solver.preflight(model, &state, options).map_err(at)?;
+            solver.preflight(game_model, &state, options).map_err(at)?;
         }
-        let solution = solver.solve(model, &state, options).map_err(at)?;
+        let solution = solver.solve(game_model, &state, options).map_err(at)?;
         let game = GameRecord {
             index: games.len() + 1,
             start: k,

@@ -1126,6 +1126,7 @@ impl Checker<'_> {
             z_laplacian: raw.z_laplacian.unwrap_or_default(),
             attacker,
             defender,
+            reading: crate::game::Reading::default(),
         };
         let warnings = warnings(&attacker, &defender);
         Ok(Scenario {

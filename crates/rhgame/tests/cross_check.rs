@@ -1,6 +1,7 @@
 //! Every solver against brute force, action for action, on seeded random
-//! games (minimax-rs style). A failure prints the seed to replay it:
-//! `RHGAME_SEED=<seed> cargo test --test cross_check`.
+//! games (minimax-rs style), under the default reading and under random
+//! readings of the model. A failure prints the seed to replay it:
+//! `RHGAME_SEED=<seed> cargo test --test cross_check NAME`.
 
 mod common;
 
@@ -28,19 +29,31 @@ fn compare(seed: u64, scenario: &Scenario) -> Result<(), String> {
     Ok(())
 }
 
-#[test]
-fn exact_equals_brute_on_random_games() {
+/// Compares the solvers on `RHGAME_CROSS_CHECK_CASES` (default 2000) seeds
+/// from `first`, or on `RHGAME_SEED` alone.
+fn cross_check(first: u64, draw: impl Fn(u64) -> Scenario) {
     let count: u64 = std::env::var("RHGAME_CROSS_CHECK_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000);
     let seeds: Vec<u64> = match std::env::var("RHGAME_SEED").ok().and_then(|v| v.parse().ok()) {
         Some(seed) => vec![seed],
-        None => (0..count).map(|i| 0x5eed_0000 + i).collect(),
+        None => (0..count).map(|i| first + i).collect(),
     };
     let mut failures = Vec::new();
     for &seed in &seeds {
-        let scenario = common::random_scenario(seed, common::SMALL);
-        if let Err(e) = compare(seed, &scenario) {
+        if let Err(e) = compare(seed, &draw(seed)) {
             failures.push(e);
         }
     }
     assert!(failures.is_empty(), "{} of {} seeds disagree:\n{}", failures.len(), seeds.len(), failures.join("\n"));
+}
+
+#[test]
+fn exact_equals_brute_on_random_games() {
+    cross_check(0x5eed_0000, |seed| common::random_scenario(seed, common::SMALL));
+}
+
+/// Every reading of the model (`[model]` keys, weights schemes), drawn at
+/// random: brute force is the specification of each.
+#[test]
+fn exact_equals_brute_on_random_model_variants() {
+    cross_check(0x7a71_0000, common::random_variant);
 }

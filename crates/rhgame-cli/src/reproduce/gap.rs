@@ -76,8 +76,7 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
             run,
         });
     }
-    let z0 =
-        rows.first().map_or(0.0, |r| r.scenario.model.outcome(&r.scenario.x0, r.scenario.model.graph.all_edges()).z);
+    let z0 = rows.first().map_or(0.0, |r| r.scenario.model.state_difference(&r.scenario.x0));
 
     let mut table = Table::new(&[
         "ratio",

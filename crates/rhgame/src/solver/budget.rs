@@ -173,6 +173,13 @@ pub fn count_text(value: f64) -> String {
     text.replace(".0e", "e")
 }
 
+/// As [`count_text`], for a whole count.
+#[must_use]
+pub fn nodes_text(nodes: u64) -> String {
+    #[expect(clippy::cast_precision_loss, reason = "a count to read; exact below 2^53")]
+    count_text(nodes as f64)
+}
+
 /// A size in bytes for messages: `512 MiB`, `4 GiB`, `1.5 TiB`.
 #[must_use]
 pub fn bytes_text(bytes: f64) -> String {

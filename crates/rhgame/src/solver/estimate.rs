@@ -36,12 +36,9 @@ fn binomial(n: u64, k: u64) -> f64 {
 fn move_classes(model: &Model, e_a: Energy, e_d: Energy) -> Vec<(u64, u64, u64, f64)> {
     let m = model.m() as u64;
     let mut out = Vec::new();
-    let max_s = e_a.units_of(model.attacker.beta_strong).min(m);
-    for s in 0..=max_s {
-        let left = e_a - model.attacker.beta_strong.saturating_mul(s);
-        let max_n = left.units_of(model.attacker.beta).min(m - s);
-        for n in 0..=max_n {
-            let max_d = e_d.units_of(model.defender.beta).min(n);
+    for s in 0..=model.max_strong(e_a) {
+        for n in 0..=model.max_normal(e_a, s) {
+            let max_d = model.max_recoveries(e_d).min(n);
             for d in 0..=max_d {
                 out.push((s, n, d, binomial(m, s) * binomial(m - s, n) * binomial(n, d)));
             }
@@ -87,9 +84,7 @@ pub fn brute_tree(model: &Model, root: &State) -> (f64, bool) {
 /// attacker has at step l of the game if it never spends.
 #[must_use]
 pub fn attack_counts_by_depth(model: &Model, root: &State) -> Vec<f64> {
-    (0..model.horizon as u64)
-        .map(|level| attack_count(model, root.e_a + model.attacker.rho.saturating_mul(level)))
-        .collect()
+    (0..model.horizon as u64).map(|level| attack_count(model, model.attacker_energy_saving(root.e_a, level))).collect()
 }
 
 fn exact_size(
@@ -110,9 +105,7 @@ fn exact_size(
     }
     let mut total = 0.0;
     for (s, n, d, count) in move_classes(model, e_a, e_d) {
-        let next_a = e_a - model.attacker.beta_strong.saturating_mul(s) - model.attacker.beta.saturating_mul(n)
-            + model.attacker.rho;
-        let next_d = e_d - model.defender.beta.saturating_mul(d) + model.defender.rho;
+        let (next_a, next_d) = model.next_energies(e_a, e_d, model.attack_cost_of(s, n), model.defense_cost_of(d));
         total += count * (1.0 + exact_size(model, next_a, next_d, steps - 1, memo)?);
     }
     memo.insert((e_a, e_d, steps), total);
@@ -125,8 +118,8 @@ fn upper_bound(model: &Model, root: &State) -> f64 {
     let mut total = 0.0;
     let mut paths = 1.0;
     for level in 0..model.horizon as u64 {
-        let e_a = root.e_a + model.attacker.rho.saturating_mul(level);
-        let e_d = root.e_d + model.defender.rho.saturating_mul(level);
+        let e_a = model.attacker_energy_saving(root.e_a, level);
+        let e_d = model.defender_energy_saving(root.e_d, level);
         let width: f64 = move_classes(model, e_a, e_d).iter().map(|c| c.3).sum();
         paths *= width;
         total += paths;

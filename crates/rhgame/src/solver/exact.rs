@@ -26,13 +26,13 @@
 use rayon::prelude::*;
 use rustc_hash::FxHashMap;
 
+use crate::game::bound::LastStepBound;
 use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::{EdgeSet, Subsets};
-use crate::payoff::utilities_equal;
-use crate::solver::bounds::{Quadratic, max_negative_group_index};
 use crate::solver::table::{Bounds, Table, hash};
 use crate::solver::{
     BASELINE_BYTES, Meter, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text, estimate,
+    nodes_text,
 };
 
 /// What one parallel task of the root search returns: its best value and
@@ -108,7 +108,7 @@ impl Share {
 
 /// The state of one last-step branch and bound.
 struct LastStepWalk<'q> {
-    quad: &'q Quadratic,
+    bound: &'q LastStepBound<'q>,
     order: &'q [usize],
     /// `suffix[i]`: the edges `order[i..]`.
     suffix: &'q [EdgeSet],
@@ -119,7 +119,7 @@ struct LastStepWalk<'q> {
     best: f64,
     /// Pull of each edge, for the defender's first guess.
     pull: Vec<f64>,
-    /// `vectors[k]`: x'(U) - mean for the set at depth k of the walk.
+    /// `vectors[k]`: the bound's vector for the set at depth k of the walk.
     vectors: Vec<Vec<f64>>,
 }
 
@@ -207,7 +207,7 @@ impl<'a> Search<'a, '_> {
             leaf: FxHashMap::default(),
             leaf_entries: share.leaf_entries,
             leaf_x: root.clone(),
-            negative_c: max_negative_group_index(model),
+            negative_c: model.negative_index_table(),
             words,
             keys: vec![0; (model.horizon + 1) * words],
         }
@@ -304,7 +304,7 @@ impl<'a> Search<'a, '_> {
     }
 
     fn recoveries(&self, state: &State) -> u64 {
-        state.e_d.units_of(self.model.defender.beta)
+        self.model.max_recoveries(state.e_d)
     }
 
     /// Orders attacks by a static score (strongest first): pull of the
@@ -420,9 +420,7 @@ impl<'a> Search<'a, '_> {
             return Ok(v);
         }
         self.count_node()?;
-        let active = self.model.graph.all_edges() & !removed;
-        crate::dynamics::consensus_step(&self.model.graph, &state.x, active, &mut self.leaf_x.x);
-        let v = self.model.outcome(&self.leaf_x.x, active).payoff;
+        let v = self.model.removal_payoff(&state.x, removed, &mut self.leaf_x.x);
         if self.leaf.len() >= self.leaf_entries {
             self.leaf.clear();
         }
@@ -432,27 +430,56 @@ impl<'a> Search<'a, '_> {
 
     /// max over attacks of min over recoveries of r(S + N \ D), fail-soft.
     ///
-    /// Branch and bound over the jammed set U = S + N: for a fixed U the
-    /// attacker does best with as many strong jams as it can afford (a
-    /// larger S only takes options from the defender), and the value of U is
-    /// at most r(U) (the defender may recover nothing), which
-    /// [`Quadratic`] bounds over all supersets at once.
+    /// Branch and bound over the jammed set U = S + N, where the rules give
+    /// a last-step bound: for a fixed U the attacker does best with as many
+    /// strong jams as it can afford (the payoff depends on the removed set
+    /// alone, so a larger S only takes options from the defender), and the
+    /// value of U is at most r(U) (the defender may recover nothing), which
+    /// the bound covers over all supersets at once. Without a bound, every
+    /// attack is evaluated.
     fn last_step(&mut self, state: &State, alpha: f64, beta: f64) -> Result<f64, SolveError> {
         self.leaf.clear();
         let model = self.model;
-        let quad = Quadratic::new(model, &state.x);
-        let cheapest = model.attacker.beta.min(model.attacker.beta_strong);
-        let max_jammed = usize::try_from(state.e_a.units_of(cheapest)).unwrap_or(usize::MAX).min(model.m());
+        let negative_c = std::mem::take(&mut self.negative_c);
+        let result = match model.last_step_bound(&state.x, &negative_c) {
+            Some(bound) => self.last_step_bounded(state, &bound, alpha, beta),
+            None => self.last_step_plain(state, alpha, beta),
+        };
+        self.negative_c = negative_c;
+        result
+    }
+
+    fn last_step_plain(&mut self, state: &State, alpha: f64, beta: f64) -> Result<f64, SolveError> {
+        let mut best = f64::NEG_INFINITY;
+        for attack in self.attacks(state)? {
+            best = best.max(self.last_step_reply(state, attack, alpha.max(best))?);
+            if best >= beta {
+                break;
+            }
+        }
+        Ok(best)
+    }
+
+    fn last_step_bounded(
+        &mut self,
+        state: &State,
+        bound: &LastStepBound<'_>,
+        alpha: f64,
+        beta: f64,
+    ) -> Result<f64, SolveError> {
+        let model = self.model;
+        let max_jammed = model.max_jammed(state.e_a);
         let all = model.graph.all_edges();
+        let start = bound.start();
         let mut order: Vec<usize> = (0..model.m()).collect();
-        let gains: Vec<f64> = order.iter().map(|&e| quad.gain(&quad.base, e, all)).collect();
+        let gains: Vec<f64> = order.iter().map(|&e| bound.gain(&start, e, all)).collect();
         order.sort_by(|&x, &y| gains[y].total_cmp(&gains[x]).then(x.cmp(&y)));
         let mut suffix = vec![0u64; order.len() + 1];
         for i in (0..order.len()).rev() {
             suffix[i] = suffix[i + 1] | 1 << order[i];
         }
         let mut walk = LastStepWalk {
-            quad: &quad,
+            bound,
             order: &order,
             suffix: &suffix,
             max_jammed,
@@ -461,7 +488,7 @@ impl<'a> Search<'a, '_> {
             beta,
             best: f64::NEG_INFINITY,
             pull: pull(model, &state.x),
-            vectors: vec![quad.base.clone(); max_jammed + 1],
+            vectors: vec![start; max_jammed + 1],
         };
         self.jammed_sets(state, &mut walk, 0, 0)?;
         Ok(walk.best)
@@ -485,17 +512,15 @@ impl<'a> Search<'a, '_> {
         if size >= walk.max_jammed {
             return Ok(false);
         }
-        let model = self.model;
         let slots = walk.max_jammed - size - 1;
         for idx in start..walk.order.len() {
             let e = walk.order[idx];
             let rest = walk.suffix[idx + 1];
             let (parent, child) = walk.vectors.split_at_mut(size + 1);
             child[0].copy_from_slice(&parent[size]);
-            walk.quad.add(&mut child[0], e);
+            walk.bound.add(&mut child[0], e);
             let grown = size + 1 + slots.min(rest.count_ones() as usize);
-            let upper = model.a * walk.quad.z_upper(&child[0], rest, slots)
-                + model.b * f64::from(u32::try_from(self.negative_c[grown]).unwrap_or(u32::MAX));
+            let upper = walk.bound.upper(&child[0], rest, slots, grown);
             let upper = upper + 1e-9 * 1f64.max(upper.abs());
             let floor = walk.alpha.max(walk.best);
             let cut = if upper <= floor {
@@ -516,9 +541,7 @@ impl<'a> Search<'a, '_> {
     fn jammed_value(&mut self, state: &State, walk: &LastStepWalk<'_>, jammed: EdgeSet) -> Result<f64, SolveError> {
         let model = self.model;
         let size = u64::from(jammed.count_ones());
-        let Some(strong_count) = (0..=size).rev().find(|&s| {
-            model.attacker.beta_strong.saturating_mul(s) + model.attacker.beta.saturating_mul(size - s) <= state.e_a
-        }) else {
+        let Some(strong_count) = model.most_strong(size, state.e_a) else {
             return Ok(f64::NEG_INFINITY);
         };
         let floor = walk.alpha.max(walk.best);
@@ -637,7 +660,7 @@ impl<'a> Search<'a, '_> {
         let rich_a = model.attacker_rich(state.e_a, steps_left);
         let mut moves = self.attacks(state)?;
         moves.sort_by_cached_key(|a| model.attack_key(*a, rich_a));
-        let below = value - 2e-9 * 1f64.max(value.abs());
+        let below = value - model.tie_margin(value);
         let mut chosen = None;
         if steps_left == 1 {
             // The stage payoffs of this position, shared by every move.
@@ -649,7 +672,7 @@ impl<'a> Search<'a, '_> {
             } else {
                 self.defender(state, attack, steps_left, below, f64::INFINITY, &q)?
             };
-            if v > below && utilities_equal(v, value) {
+            if v > below && model.utilities_equal(v, value) {
                 chosen = Some((attack, v));
                 break;
             }
@@ -660,7 +683,7 @@ impl<'a> Search<'a, '_> {
         let rich_d = model.defender_rich(state.e_d, steps_left);
         let mut replies: Vec<EdgeSet> = model.defenses(attack.normal, state.e_d).collect();
         replies.sort_by_key(|&d| Model::defense_key(d, rich_d));
-        let above = attack_value + 2e-9 * 1f64.max(attack_value.abs());
+        let above = attack_value + model.tie_margin(attack_value);
         let mut next = state.clone();
         for recovered in replies {
             let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
@@ -671,7 +694,7 @@ impl<'a> Search<'a, '_> {
             } else {
                 self.leaf_payoff(state, actions.removed())?
             };
-            if v < above && utilities_equal(v, attack_value) {
+            if v < above && model.utilities_equal(v, attack_value) {
                 return Ok((actions, value));
             }
         }
@@ -680,14 +703,14 @@ impl<'a> Search<'a, '_> {
 }
 
 impl Exact {
-    fn check_lists(self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<u64, SolveError> {
+    fn check_lists(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<u64, SolveError> {
         let (horizon, path_steps) = (model.horizon, options.path_steps);
         check_move_lists("exact", model, root, options, |depth| bytes_per_move(depth, horizon, path_steps))
     }
 
     /// The preflight estimate: the same game solved with horizons 1, 2, ...
     /// while that stays cheap, extrapolated to the full horizon.
-    fn extrapolate(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+    fn extrapolate(self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
         let max_nodes = options.max_nodes;
         let probe_budget = (max_nodes / PROBE_SHARE).max(PROBE_MIN).min(max_nodes);
         let mut counts: Vec<(usize, u64)> = Vec::new();
@@ -756,7 +779,7 @@ impl Exact {
             basis: format!(
                 "extrapolated from this game with horizons 1 to {last_h}: {} nodes at h = {last_h}, about {ratio:.1} \
                  times more per step",
-                count_text(last_nodes as f64)
+                nodes_text(last_nodes)
             ),
             advice,
         })
@@ -777,10 +800,10 @@ impl Solver for Exact {
     }
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
-        let lists = self.check_lists(model, root, options)?;
-        let room = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
-        let share = Share::of(room / 2);
-        let fork_share = Share::of(room / 2 / TASKS as u64);
+        let lists = Self::check_lists(model, root, options)?;
+        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        let share = Share::of(free / 2);
+        let fork_share = Share::of(free / 2 / TASKS as u64);
         let meter = Meter::new("exact", options.max_nodes, options.monitor);
         let mut search = Search::new(model, root, meter, share, fork_share);
         let mut state = root.clone();
@@ -801,7 +824,7 @@ impl Solver for Exact {
     }
 
     fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
-        self.check_lists(model, root, options)?;
+        Self::check_lists(model, root, options)?;
         if model.horizon < 3 {
             return Ok(());
         }
@@ -823,14 +846,21 @@ mod tests {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml");
         let mut scenario = Scenario::load(&path).unwrap();
         scenario.model.horizon = 6;
-        let root = State { x: scenario.x0.clone(), e_a: scenario.model.attacker.kappa, e_d: scenario.model.defender.kappa };
+        let root = scenario.model.initial_state(&scenario.x0);
         let share = Share::of(256 * 1024);
-        let mut search = Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), share, Share::of(64 * 1024));
+        let mut search =
+            Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), share, Share::of(64 * 1024));
         let value = search.value(&root, 6).unwrap();
         assert!(search.table.bytes() as u64 <= share.table_bytes, "{} > {}", search.table.bytes(), share.table_bytes);
         assert!(search.leaf.len() <= share.leaf_entries);
         // Against a search with room for every position.
-        let mut roomy = Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), Share::of(1 << 30), Share::of(1 << 28));
+        let mut roomy = Search::new(
+            &scenario.model,
+            &root,
+            Meter::new("exact", u64::MAX, None),
+            Share::of(1 << 30),
+            Share::of(1 << 28),
+        );
         assert_eq!(roomy.value(&root, 6).unwrap().to_bits(), value.to_bits());
         assert!(roomy.meter.nodes() < search.meter.nodes());
     }

@@ -14,11 +14,10 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 pub(crate) use budget::Meter;
-pub use budget::{Monitor, bytes_text, count_text};
+pub use budget::{Monitor, bytes_text, count_text, nodes_text};
 
 use crate::game::{Model, State, StepActions};
 
-mod bounds;
 pub mod brute;
 mod budget;
 pub mod estimate;
@@ -94,7 +93,7 @@ pub enum SolveError {
     #[error(
         "the {solver} search would visit about {} nodes ({basis}), more than game.max_nodes = {}; {advice}",
         count_text(*estimate),
-        count_text(*max_nodes as f64)
+        nodes_text(*max_nodes)
     )]
     TooManyNodes {
         /// The solver's name.
@@ -111,7 +110,7 @@ pub enum SolveError {
     /// The search used up its node budget without finishing.
     #[error(
         "the {solver} search visited game.max_nodes = {} nodes without finishing; {}",
-        count_text(*max_nodes as f64),
+        nodes_text(*max_nodes),
         node_advice(solver)
     )]
     NodeBudget {
@@ -124,7 +123,7 @@ pub enum SolveError {
     #[error(
         "the {solver} search needs about {} for {what}, more than game.max_memory = {}; {advice}",
         bytes_text(*needed),
-        bytes_text(*max_memory as f64)
+        bytes_text(u64_f64(*max_memory))
     )]
     MemoryBudget {
         /// The solver's name.
@@ -141,6 +140,11 @@ pub enum SolveError {
     /// The caller stopped the search through its [`Monitor`].
     #[error("the search was interrupted")]
     Interrupted,
+}
+
+#[expect(clippy::cast_precision_loss, reason = "a size to read")]
+fn u64_f64(v: u64) -> f64 {
+    v as f64
 }
 
 fn node_advice(solver: &str) -> &'static str {
@@ -290,7 +294,6 @@ pub(crate) fn equilibrium_path<V: Values>(
     root: &State,
     path_steps: usize,
 ) -> Result<(Vec<StepActions>, f64), SolveError> {
-    use crate::game::{choose_max, choose_min};
     let h = model.horizon;
     let mut state = root.clone();
     let mut next = root.clone();
@@ -305,7 +308,7 @@ pub(crate) fn equilibrium_path<V: Values>(
             let v = defender_value(values, model, &state, attack, steps_left, &mut next)?;
             scored.push((model.attack_key(attack, rich_a), v));
         }
-        let (ia, value) = choose_max(&scored).expect("the empty attack is always affordable");
+        let (ia, value) = model.choose_max(&scored).expect("the empty attack is always affordable");
         root_value.get_or_insert(value);
         let attack = attacks[ia];
         let rich_d = model.defender_rich(state.e_d, steps_left);
@@ -316,7 +319,7 @@ pub(crate) fn equilibrium_path<V: Values>(
             let v = step_value(values, model, &state, actions, steps_left, &mut next)?;
             scored.push((Model::defense_key(recovered, rich_d), v));
         }
-        let (id, _) = choose_min(&scored).expect("the empty recovery is always affordable");
+        let (id, _) = model.choose_min(&scored).expect("the empty recovery is always affordable");
         let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered: defenses[id] };
         path.push(actions);
         model.apply(&state, actions, &mut next);

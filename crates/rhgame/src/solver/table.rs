@@ -236,7 +236,10 @@ mod tests {
         assert_eq!(t.len(), 1000);
         for i in 0..1000u64 {
             let key = [i, i * 7, i % 5];
-            assert_eq!(t.get(&key, hash(&key)).unwrap().lower, f64::from(u32::try_from(i).unwrap()));
+            assert_eq!(
+                t.get(&key, hash(&key)).unwrap().lower.to_bits(),
+                f64::from(u32::try_from(i).unwrap()).to_bits()
+            );
         }
         let absent = [5, 0, 0];
         assert!(t.get(&absent, hash(&absent)).is_none());

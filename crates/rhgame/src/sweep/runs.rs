@@ -39,7 +39,7 @@ pub struct CaseError {
     pub state: u64,
     /// Why the run failed.
     #[source]
-    pub source: RunError,
+    pub source: Box<RunError>,
 }
 
 impl Sweep {
@@ -68,7 +68,13 @@ impl Sweep {
                     Ok(run) => Ok(reduce(case, &scenario, &run)),
                     Err(source) => {
                         let (point, state) = self.locate(case);
-                        Err(CaseError { case, point, point_description: self.describe_point(point), state, source })
+                        Err(CaseError {
+                            case,
+                            point,
+                            point_description: self.describe_point(point),
+                            state,
+                            source: Box::new(source),
+                        })
                     }
                 }
             })

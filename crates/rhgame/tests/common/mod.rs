@@ -85,6 +85,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
                 rho: decimal(&mut rng, 1, 20),
                 beta: decimal(&mut rng, 5, 15),
             },
+            reading: rhgame::game::Reading::default(),
         };
         let x0: Vec<f64> = (0..n).map(|_| (rng.random_range(-1000..=1000) as f64) / 1000.0).collect();
         let root = State { x: x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
@@ -112,4 +113,41 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             warnings: Vec::new(),
         };
     }
+}
+
+/// A random scenario from `seed` under a random reading of the model
+/// (every `[model]` option and weights scheme), small enough for brute
+/// force.
+pub fn random_variant(seed: u64) -> Scenario {
+    use rhgame::game::{GroupIndex, LastGame, Reading, Supply, Ties, ZState};
+    fn pick<T: Copy>(rng: &mut StdRng, options: &[(&str, T)]) -> T {
+        options[rng.random_range(0..options.len())].1
+    }
+    let mut scenario = random_scenario(seed, SMALL);
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x7a71_a7e5);
+    scenario.model.reading = Reading {
+        supply: pick(&mut rng, Supply::OPTIONS),
+        attacker_ties: pick(&mut rng, Ties::OPTIONS),
+        defender_ties: pick(&mut rng, Ties::OPTIONS),
+        z_state: pick(&mut rng, ZState::OPTIONS),
+        index: pick(&mut rng, GroupIndex::OPTIONS),
+        last_game: pick(&mut rng, LastGame::OPTIONS),
+        tie_tolerance: [1e-9, 0.0, 1e-6][rng.random_range(0..3)],
+    };
+    let scale = [1.0, 0.8, 0.5][rng.random_range(0..3)];
+    let degree = scenario.model.graph.degrees();
+    let graph = &scenario.model.graph;
+    scenario.model.graph = match rng.random_range(0..3) {
+        0 => graph.clone(),
+        1 => graph
+            .reweighted(|i, j| {
+                let w = scale / (1 + degree[i].max(degree[j])) as f64;
+                (w, w)
+            })
+            .expect("metropolis weights are valid"),
+        _ => graph
+            .reweighted(|i, j| (scale / (1 + degree[i]) as f64, scale / (1 + degree[j]) as f64))
+            .expect("out-degree weights are valid"),
+    };
+    scenario
 }
