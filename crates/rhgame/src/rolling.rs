@@ -12,7 +12,7 @@
 use std::time::Instant;
 
 use crate::energy::Energy;
-use crate::game::{LastGame, Model, StageOutcome, StepActions};
+use crate::game::{LastGame, Model, StageOutcome, State, StepActions};
 use crate::graph::{EdgeSet, Groups};
 use crate::scenario::Scenario;
 use crate::solver::{Monitor, SolveError, SolveOptions, Solver};
@@ -45,10 +45,15 @@ pub struct GameRecord {
     pub start: usize,
     /// The attacker's equilibrium utility U^A_l of the whole game.
     pub value: f64,
+    /// The defender's equilibrium utility U^D_l (-U^A_l when zero-sum).
+    pub defender_value: f64,
     /// Nodes the solver visited.
     pub nodes: u64,
     /// Wall-clock seconds the solver took.
     pub seconds: f64,
+    /// Whose game it is in the non-uniform game form (`None`: the game
+    /// both players share).
+    pub player: Option<Player>,
 }
 
 /// Receives the progress of a simulation. Every method has an empty default.
@@ -150,15 +155,157 @@ pub fn simulate_monitored(
     observers: &mut [&mut dyn Observer],
     monitor: Option<&Monitor>,
 ) -> Result<Run, RunError> {
+    let mut recorder = Recorder::new(scenario, observers);
+    if scenario.timing.is_uniform() {
+        uniform(scenario, solver, monitor, &mut recorder)?;
+    } else {
+        nonuniform(scenario, solver, monitor, &mut recorder)?;
+    }
+    let Recorder { steps, trajectory, games, .. } = recorder;
+    let clusters = clusters(scenario, &steps, &trajectory);
+    Ok(Run { solver: solver.name(), steps, trajectory, games, clusters })
+}
+
+/// Each player's horizon and period (docs/MODEL.md, "Game forms").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Clock {
+    /// The player's horizon h_i.
+    pub horizon: usize,
+    /// The player's period T_i, 1 <= T_i <= h_i.
+    pub period: usize,
+}
+
+impl Clock {
+    /// At step k of a run of `steps` steps: the steps left in the player's
+    /// current game, this one included (its game began at T_i floor(k /
+    /// T_i); `cut` ends it at the run's end).
+    #[must_use]
+    pub fn steps_left(&self, k: usize, steps: usize, cut: bool) -> usize {
+        let start = self.period * (k / self.period);
+        let end = if cut { (start + self.horizon).min(steps) } else { start + self.horizon };
+        end - k
+    }
+
+    /// True when the player solves a new game at step k.
+    #[must_use]
+    pub fn recomputes(&self, k: usize) -> bool {
+        k % self.period == 0
+    }
+}
+
+/// Both players' clocks: the same for the uniform rolling horizon of the
+/// paper, different in the non-uniform game form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Timing {
+    /// The attacker's h_A and T_A.
+    pub attacker: Clock,
+    /// The defender's h_D and T_D.
+    pub defender: Clock,
+}
+
+impl Timing {
+    /// Both players on the clock (h, T).
+    #[must_use]
+    pub fn uniform(horizon: usize, period: usize) -> Self {
+        let clock = Clock { horizon, period };
+        Timing { attacker: clock, defender: clock }
+    }
+
+    /// True when both players share one clock.
+    #[must_use]
+    pub fn is_uniform(&self) -> bool {
+        self.attacker == self.defender
+    }
+}
+
+/// Which player a game belongs to, in the non-uniform game form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Player {
+    /// The attacker's own game of h_A steps.
+    Attacker,
+    /// The defender's own game of h_D steps.
+    Defender,
+}
+
+/// What a run has recorded so far, and the observers that see it.
+struct Recorder<'o, 'r> {
+    observers: &'o mut [&'r mut dyn Observer],
+    model: &'o Model,
+    steps: Vec<StepRecord>,
+    trajectory: Vec<Vec<f64>>,
+    games: Vec<GameRecord>,
+    state: State,
+    next: State,
+}
+
+impl<'o, 'r> Recorder<'o, 'r> {
+    fn new(scenario: &'o Scenario, observers: &'o mut [&'r mut dyn Observer]) -> Self {
+        let state = scenario.model.initial_state(&scenario.x0);
+        let mut trajectory = Vec::with_capacity(scenario.steps + 1);
+        trajectory.push(state.x.clone());
+        Recorder {
+            observers,
+            model: &scenario.model,
+            steps: Vec::with_capacity(scenario.steps),
+            trajectory,
+            games: Vec::new(),
+            next: state.clone(),
+            state,
+        }
+    }
+
+    fn k(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// The error of the game about to be recorded.
+    fn failed(&self, error: SolveError) -> RunError {
+        RunError { game: self.games.len() + 1, k: self.k(), error }
+    }
+
+    fn game(&mut self, game: GameRecord) {
+        for o in self.observers.iter_mut() {
+            o.on_game(&game);
+        }
+        self.games.push(game);
+    }
+
+    /// Plays `actions` at the current step.
+    fn play(&mut self, actions: StepActions) {
+        let model = self.model;
+        let outcome = model.apply(&self.state, actions, &mut self.next);
+        let record = StepRecord {
+            k: self.k(),
+            actions,
+            attacker_cost: model.attack_cost(actions.attack()),
+            defender_cost: model.defense_cost(actions.recovered),
+            attacker_energy: self.state.e_a,
+            defender_energy: self.state.e_d,
+            outcome,
+        };
+        for o in self.observers.iter_mut() {
+            o.on_step(&record, &self.next.x);
+        }
+        self.steps.push(record);
+        self.trajectory.push(self.next.x.clone());
+        std::mem::swap(&mut self.state, &mut self.next);
+    }
+}
+
+/// The paper's rolling horizon: a game every T steps, its first T steps
+/// played.
+fn uniform(
+    scenario: &Scenario,
+    solver: &dyn Solver,
+    monitor: Option<&Monitor>,
+    recorder: &mut Recorder<'_, '_>,
+) -> Result<(), RunError> {
     let model = &scenario.model;
-    let mut state = model.initial_state(&scenario.x0);
-    let mut next = state.clone();
-    let mut steps = Vec::with_capacity(scenario.steps);
-    let mut trajectory = Vec::with_capacity(scenario.steps + 1);
-    trajectory.push(state.x.clone());
-    let mut games = Vec::new();
-    let mut k = 0;
-    while k < scenario.steps {
+    while recorder.k() < scenario.steps {
+        let k = recorder.k();
         let clock = Instant::now();
         let options = SolveOptions {
             max_nodes: scenario.max_nodes,
@@ -166,7 +313,6 @@ pub fn simulate_monitored(
             path_steps: scenario.period.min(scenario.steps - k),
             monitor,
         };
-        let at = |error| RunError { game: games.len() + 1, k, error };
         // `model.last_game = "cut"`: a game that would run past K is solved
         // over the steps left.
         let cut;
@@ -177,45 +323,81 @@ pub fn simulate_monitored(
             model
         };
         if k == 0 {
-            solver.preflight(game_model, &state, options).map_err(at)?;
+            solver.preflight(game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
         }
-        let solution = solver.solve(game_model, &state, options).map_err(at)?;
-        let game = GameRecord {
-            index: games.len() + 1,
+        let solution = solver.solve(game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
+        recorder.game(GameRecord {
+            index: recorder.games.len() + 1,
             start: k,
             value: solution.value,
+            defender_value: solution.defender_value,
             nodes: solution.nodes,
             seconds: clock.elapsed().as_secs_f64(),
-        };
-        for o in observers.iter_mut() {
-            o.on_game(&game);
-        }
-        games.push(game);
-        for &actions in solution.path.iter().take(scenario.period) {
-            if k >= scenario.steps {
-                break;
-            }
-            let outcome = model.apply(&state, actions, &mut next);
-            let record = StepRecord {
-                k,
-                actions,
-                attacker_cost: model.attack_cost(actions.attack()),
-                defender_cost: model.defense_cost(actions.recovered),
-                attacker_energy: state.e_a,
-                defender_energy: state.e_d,
-                outcome,
-            };
-            for o in observers.iter_mut() {
-                o.on_step(&record, &next.x);
-            }
-            steps.push(record);
-            trajectory.push(next.x.clone());
-            std::mem::swap(&mut state, &mut next);
-            k += 1;
+            player: None,
+        });
+        for &actions in solution.path.iter().take(scenario.period.min(scenario.steps - k)) {
+            recorder.play(actions);
         }
     }
-    let clusters = clusters(scenario, &steps, &trajectory);
-    Ok(Run { solver: solver.name(), steps, trajectory, games, clusters })
+    Ok(())
+}
+
+/// The non-uniform game form: each player recomputes at multiples of its
+/// own period and plays the subgame-perfect strategy of its own game, which
+/// at step k is the choice at the root of the uniform game of its steps
+/// left from the actual state.
+fn nonuniform(
+    scenario: &Scenario,
+    solver: &dyn Solver,
+    monitor: Option<&Monitor>,
+    recorder: &mut Recorder<'_, '_>,
+) -> Result<(), RunError> {
+    let Timing { attacker, defender } = scenario.timing;
+    let cut = scenario.model.reading.last_game == LastGame::Cut;
+    let longest = Model { horizon: attacker.horizon.max(defender.horizon), ..scenario.model.clone() };
+    let options =
+        SolveOptions { max_nodes: scenario.max_nodes, max_memory: scenario.max_memory, path_steps: 1, monitor };
+    let mut session = solver.session(&longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
+    let mut counted = 0;
+    while recorder.k() < scenario.steps {
+        let k = recorder.k();
+        let (s_a, s_d) = (attacker.steps_left(k, scenario.steps, cut), defender.steps_left(k, scenario.steps, cut));
+        let clock = Instant::now();
+        let state = recorder.state.clone();
+        let (attack, value) = session.attack(&state, s_a).map_err(|e| recorder.failed(e))?;
+        if attacker.recomputes(k) {
+            let nodes = session.nodes() - std::mem::replace(&mut counted, session.nodes());
+            recorder.game(GameRecord {
+                index: recorder.games.len() + 1,
+                start: k,
+                value: value.attacker,
+                defender_value: value.defender,
+                nodes,
+                seconds: clock.elapsed().as_secs_f64(),
+                player: Some(Player::Attacker),
+            });
+        }
+        if defender.recomputes(k) {
+            let clock = Instant::now();
+            let (_, value) = session.attack(&state, s_d).map_err(|e| recorder.failed(e))?;
+            let nodes = session.nodes() - std::mem::replace(&mut counted, session.nodes());
+            recorder.game(GameRecord {
+                index: recorder.games.len() + 1,
+                start: k,
+                value: value.attacker,
+                defender_value: value.defender,
+                nodes,
+                seconds: clock.elapsed().as_secs_f64(),
+                player: Some(Player::Defender),
+            });
+        }
+        let recovered = session.reply(&state, attack, s_d).map_err(|e| recorder.failed(e))?;
+        recorder.play(StepActions { strong: attack.strong, normal: attack.normal, recovered });
+    }
+    if let Some(last) = recorder.games.last_mut() {
+        last.nodes += session.nodes() - counted;
+    }
+    Ok(())
 }
 
 fn clusters(scenario: &Scenario, steps: &[StepRecord], trajectory: &[Vec<f64>]) -> Clusters {
@@ -261,6 +443,33 @@ pub fn union_groups(scenario: &Scenario, steps: &[StepRecord]) -> Groups {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::SolverKind;
+
+    /// docs/MODEL.md: with equal horizons and periods the game form's
+    /// per-step play is exactly the paper's rolling horizon.
+    #[test]
+    fn per_step_play_with_one_clock_is_the_rolling_horizon() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/vectors");
+        let mut files: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .collect();
+        files.sort();
+        assert!(files.len() >= 30);
+        for file in files {
+            let mut scenario = Scenario::load(&file).unwrap();
+            scenario.steps = scenario.steps.min(8);
+            for kind in [SolverKind::Exact, SolverKind::Brute] {
+                let solver = kind.build();
+                let mut a = Recorder::new(&scenario, &mut []);
+                uniform(&scenario, solver.as_ref(), None, &mut a).unwrap();
+                let mut b = Recorder::new(&scenario, &mut []);
+                nonuniform(&scenario, solver.as_ref(), None, &mut b).unwrap();
+                assert_eq!(a.steps, b.steps, "{} with {kind}", file.display());
+            }
+        }
+    }
 
     #[test]
     fn state_clusters_single_linkage() {

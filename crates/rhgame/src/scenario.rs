@@ -40,6 +40,9 @@ pub struct Scenario {
     pub x0: Vec<f64>,
     /// Game period T (1 <= T <= h).
     pub period: usize,
+    /// Each player's horizon and period (both (h, T) unless the game form
+    /// is non-uniform).
+    pub timing: crate::rolling::Timing,
     /// Number of simulated steps K (>= 1).
     pub steps: usize,
     /// Which solver to use.
@@ -1118,21 +1121,24 @@ impl Checker<'_> {
             beta_strong: raw.attacker.beta_strong.ok_or_else(|| self.missing("attacker.beta_strong"))?,
         };
         let defender = DefenderParams { kappa: d_kappa, rho: d_rho, beta: d_beta };
+        let horizon = raw.horizon.ok_or_else(|| self.missing("game.horizon"))?;
         let model = Model {
             graph,
             a: raw.a.ok_or_else(|| self.missing("game.a"))?,
             b: raw.b.ok_or_else(|| self.missing("game.b"))?,
-            horizon: raw.horizon.ok_or_else(|| self.missing("game.horizon"))?,
+            horizon,
             z_laplacian: raw.z_laplacian.unwrap_or_default(),
             attacker,
             defender,
             reading: crate::game::Reading::default(),
+            general: None,
         };
         let warnings = warnings(&attacker, &defender);
         Ok(Scenario {
             model,
             x0: raw.x.ok_or_else(|| self.missing("initial.x"))?,
             period: raw.period.unwrap_or(1),
+            timing: crate::rolling::Timing::uniform(horizon, raw.period.unwrap_or(1)),
             steps: raw.steps.ok_or_else(|| self.missing("game.steps"))?,
             solver: raw.solver.unwrap_or_default(),
             cluster_window: raw.cluster_window.unwrap_or(10),

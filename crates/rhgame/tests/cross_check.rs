@@ -57,3 +57,17 @@ fn exact_equals_brute_on_random_games() {
 fn exact_equals_brute_on_random_model_variants() {
     cross_check(0x7a71_0000, common::random_variant);
 }
+
+/// General-sum games: each player maximises its own utility; the fast
+/// search must make the choices of plain backward induction.
+#[test]
+fn exact_equals_brute_on_random_general_sum_games() {
+    cross_check(0x6e5e_0000, common::random_general);
+}
+
+/// Non-uniform horizons and periods (docs/MODEL.md, "Game forms"), zero-sum
+/// and general-sum.
+#[test]
+fn exact_equals_brute_on_random_nonuniform_games() {
+    cross_check(0x40f0_0000, common::random_nonuniform);
+}

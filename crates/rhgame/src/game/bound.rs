@@ -179,7 +179,7 @@ impl Model {
     /// [`Model::negative_index_table`]; `None` when the payoff admits none
     /// (a search then evaluates every move).
     pub(crate) fn last_step_bound<'t>(&self, x: &[f64], negative_c: &'t [i64]) -> Option<LastStepBound<'t>> {
-        if self.a < 0.0 || self.b < 0.0 || negative_c.len() != self.m() + 1 {
+        if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 || negative_c.len() != self.m() + 1 {
             return None;
         }
         let z = match self.reading.z_state {
@@ -248,6 +248,7 @@ mod tests {
             attacker: AttackerParams { kappa: e, rho: e, beta: e, beta_strong: e },
             defender: DefenderParams { kappa: e, rho: e, beta: e },
             reading,
+            general: None,
         }
     }
 

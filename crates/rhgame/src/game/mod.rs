@@ -69,6 +69,33 @@ pub struct Model {
     pub defender: DefenderParams,
     /// The reading of the paper's open choices.
     pub reading: Reading,
+    /// The players' own utilities when the game is not zero-sum (`None`:
+    /// the defender's utility is -r, docs/MODEL.md "Payoffs").
+    pub general: Option<GeneralSum>,
+}
+
+/// A player's stage utility weights in a general-sum game (docs/MODEL.md,
+/// "General-sum utilities").
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Utility {
+    /// Weight of the state difference z.
+    pub a: f64,
+    /// Weight of the agent-group index c.
+    pub b: f64,
+    /// Weight of the player's own energy cost at the step.
+    pub cost_weight: f64,
+}
+
+/// The utilities of a general-sum game: the attacker's
+/// r^A = a z - b c - w_A cost_A (a and b of [`Model`]) and the defender's
+/// r^D = -a_D z + b_D c - w_D cost_D.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GeneralSum {
+    /// w_A, the weight of the attacker's cost in its utility.
+    pub attacker_cost_weight: f64,
+    /// a_D, b_D and w_D.
+    pub defender: Utility,
 }
 
 /// The position at the start of a step, before the attacker moves.
@@ -126,8 +153,11 @@ pub struct StageOutcome {
     pub group_index: i64,
     /// Number of groups of G^D_k.
     pub groups: usize,
-    /// r_k = a z_k - b c(G^D_k), the attacker's stage payoff.
+    /// r_k = a z_k - b c(G^D_k), the attacker's stage payoff (minus its
+    /// weighted cost in a general-sum game).
     pub payoff: f64,
+    /// The defender's stage payoff: -r_k, or r^D_k in a general-sum game.
+    pub defender_payoff: f64,
 }
 
 /// A total order on the attacker's moves encoding MODEL.md's tie-break:
@@ -374,25 +404,58 @@ impl Model {
         let active = self.graph.all_edges() & !removed;
         next.x.resize(state.x.len(), 0.0);
         consensus_step(&self.graph, &state.x, active, &mut next.x);
-        (next.e_a, next.e_d) = self.next_energies(
-            state.e_a,
-            state.e_d,
-            self.attack_cost(actions.attack()),
-            self.defense_cost(actions.recovered),
-        );
-        self.outcome(&state.x, &next.x, active)
+        let (attack_cost, defense_cost) = (self.attack_cost(actions.attack()), self.defense_cost(actions.recovered));
+        (next.e_a, next.e_d) = self.next_energies(state.e_a, state.e_d, attack_cost, defense_cost);
+        let (z, group_index, groups) = self.stage(&state.x, &next.x, active);
+        let (payoff, defender_payoff) = self.utilities(z, group_index, attack_cost, defense_cost);
+        StageOutcome { z, group_index, groups, payoff, defender_payoff }
     }
 
-    /// The stage outcome of the step from states `x` to `x_next` over the
-    /// subgraph `active`.
+    /// z, c and the number of groups of the step from states `x` to
+    /// `x_next` over the subgraph `active`.
     #[must_use]
-    pub fn outcome(&self, x: &[f64], x_next: &[f64], active: EdgeSet) -> StageOutcome {
+    pub fn stage(&self, x: &[f64], x_next: &[f64], active: EdgeSet) -> (f64, i64, usize) {
         let z = self.state_difference(match self.reading.z_state {
             ZState::Next => x_next,
             ZState::Current => x,
         });
         let (group_index, groups) = self.group_index(active);
-        StageOutcome { z, group_index, groups, payoff: stage_payoff(self.a, self.b, z, group_index) }
+        (z, group_index, groups)
+    }
+
+    /// Both players' stage utilities of a step with state difference `z`,
+    /// index `c` and the players' costs: (r, -r) in the zero-sum game,
+    /// (r^A, r^D) in a general-sum one.
+    #[must_use]
+    pub fn utilities(&self, z: f64, index: i64, attack_cost: Energy, defense_cost: Energy) -> (f64, f64) {
+        let payoff = stage_payoff(self.a, self.b, z, index);
+        match &self.general {
+            None => (payoff, -payoff + 0.0),
+            Some(general) => {
+                let own = general.defender;
+                (
+                    payoff - general.attacker_cost_weight * attack_cost.to_f64() + 0.0,
+                    -stage_payoff(own.a, own.b, z, index) - own.cost_weight * defense_cost.to_f64() + 0.0,
+                )
+            }
+        }
+    }
+
+    /// The zero-sum stage outcome of the step from states `x` to `x_next`
+    /// over the subgraph `active` (costs do not enter it).
+    #[must_use]
+    pub fn outcome(&self, x: &[f64], x_next: &[f64], active: EdgeSet) -> StageOutcome {
+        let (z, group_index, groups) = self.stage(x, x_next, active);
+        let payoff = stage_payoff(self.a, self.b, z, group_index);
+        StageOutcome { z, group_index, groups, payoff, defender_payoff: -payoff + 0.0 }
+    }
+
+    /// True when the defender's utility is the attacker's negated: the
+    /// zero-sum game of the paper, where alpha-beta and the last-step bound
+    /// apply.
+    #[must_use]
+    pub fn is_zero_sum(&self) -> bool {
+        self.general.is_none()
     }
 
     /// The attacker's stage payoff of removing `removed` at states `x`
@@ -462,6 +525,7 @@ mod tests {
             attacker: AttackerParams { kappa: e(1), rho: e(1), beta: e(1), beta_strong: e(2) },
             defender: DefenderParams { kappa: e(1), rho: e(1), beta: e(1) },
             reading,
+            general: None,
         }
     }
 

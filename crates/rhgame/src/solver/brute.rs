@@ -5,10 +5,13 @@
 //! defender is tried at every step of the horizon; values are combined by
 //! backward induction (max for the attacker, min for the defender).
 
+use crate::game::Attack;
 use crate::game::{Model, State};
+use crate::graph::EdgeSet;
+use crate::solver::general::plain::Plain;
 use crate::solver::{
-    Meter, Solution, SolveError, SolveOptions, Solver, Values, check_move_lists, count_text, defender_value,
-    equilibrium_path, estimate,
+    Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, Values, attacker_choice, check_move_lists,
+    count_text, defender_choice, defender_value, equilibrium_path, estimate,
 };
 
 /// The exhaustive reference solver.
@@ -38,6 +41,34 @@ impl Values for Search<'_> {
     }
 }
 
+/// A brute-force session: every question searched afresh.
+struct BruteSession<'a> {
+    model: &'a Model,
+    search: Search<'a>,
+}
+
+impl Session for BruteSession<'_> {
+    fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
+        self.search.meter.renew();
+        let mut next = state.clone();
+        let (attack, value) = attacker_choice(&mut self.search, self.model, state, steps, &mut next)?;
+        self.search.meter.publish()?;
+        Ok((attack, Pair { attacker: value, defender: -value + 0.0 }))
+    }
+
+    fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
+        self.search.meter.renew();
+        let mut next = state.clone();
+        let recovered = defender_choice(&mut self.search, self.model, state, attack, steps, &mut next)?;
+        self.search.meter.publish()?;
+        Ok(recovered)
+    }
+
+    fn nodes(&self) -> u64 {
+        self.search.meter.nodes()
+    }
+}
+
 /// Bytes one listed attack takes: every depth lists the attacks of the
 /// position searched there; the positions of the equilibrium path also
 /// score them with their tie-break keys.
@@ -56,13 +87,33 @@ impl Solver for Brute {
         self.preflight(model, root, options)?;
         // The path is read off by re-searching the subtrees it passes
         // through, which costs a fraction more than one tree.
-        let mut search = Search {
-            meter: Meter::new("brute", options.max_nodes, options.monitor)
-                .allowing(options.max_nodes.saturating_mul(2)),
-        };
+        let meter =
+            Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
+        if !model.is_zero_sum() {
+            let mut search = Plain { model, meter };
+            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            search.meter.publish()?;
+            return Ok(solution);
+        }
+        let mut search = Search { meter };
         let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
         search.meter.publish()?;
-        Ok(Solution { path, value, nodes: search.nodes() })
+        Ok(Solution { path, value, defender_value: -value + 0.0, nodes: search.nodes() })
+    }
+
+    fn session<'a>(
+        &self,
+        model: &'a Model,
+        root: &State,
+        options: SolveOptions<'a>,
+    ) -> Result<Box<dyn Session + 'a>, SolveError> {
+        self.preflight(model, root, options)?;
+        let meter = Meter::new("brute", options.max_nodes, options.monitor);
+        if model.is_zero_sum() {
+            Ok(Box::new(BruteSession { model, search: Search { meter } }))
+        } else {
+            Ok(Box::new(Plain { model, meter }))
+        }
     }
 
     fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {

@@ -91,6 +91,12 @@ impl<'m> Meter<'m> {
         Meter { limit, ..self }
     }
 
+    /// A new budget of `max_nodes` nodes from now on (the next question of
+    /// a session).
+    pub(crate) fn renew(&mut self) {
+        self.limit = self.nodes.saturating_add(self.max_nodes);
+    }
+
     /// A meter for a parallel task that may use what is left of this one's
     /// budget.
     pub(crate) fn fork(&self) -> Self {

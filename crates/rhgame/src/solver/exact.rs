@@ -29,10 +29,11 @@ use rustc_hash::FxHashMap;
 use crate::game::bound::LastStepBound;
 use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::{EdgeSet, Subsets};
+use crate::solver::general::fast::{Fast, Memory};
 use crate::solver::table::{Bounds, Table, hash};
 use crate::solver::{
-    BASELINE_BYTES, Meter, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text, estimate,
-    nodes_text,
+    BASELINE_BYTES, Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text,
+    estimate, nodes_text,
 };
 
 /// What one parallel task of the root search returns: its best value and
@@ -234,6 +235,9 @@ impl<'a> Search<'a, '_> {
     /// Loads the key of (`state`, `steps_left`) into its depth's slot and
     /// returns its hash.
     fn load_key(&mut self, state: &State, steps_left: usize) -> u64 {
+        if (steps_left + 1) * self.words > self.keys.len() {
+            self.keys.resize((steps_left + 1) * self.words, 0);
+        }
         let slot = &mut self.keys[steps_left * self.words..(steps_left + 1) * self.words];
         write_key(state, steps_left, slot);
         hash(slot)
@@ -653,15 +657,22 @@ impl<'a> Search<'a, '_> {
     /// The tie-broken equilibrium move pair at `state`, and the attacker's
     /// value M of the position.
     fn equilibrium_step(&mut self, state: &State, steps_left: usize) -> Result<(StepActions, f64), SolveError> {
+        let (attack, attack_value, value) = self.attack_step(state, steps_left)?;
+        let recovered = self.reply_to(state, attack, attack_value, steps_left)?;
+        Ok((StepActions { strong: attack.strong, normal: attack.normal, recovered }, value))
+    }
+
+    /// The attacker's tie-broken equilibrium move at `state`, its value and
+    /// the value M of the position (the two are tied).
+    fn attack_step(&mut self, state: &State, steps_left: usize) -> Result<(Attack, f64, f64), SolveError> {
         let model = self.model;
         let value = self.value(state, steps_left)?;
         let q = pull(model, &state.x);
-        // Attacker: the first move in tie-break order whose value equals M.
+        // The first move in tie-break order whose value equals M.
         let rich_a = model.attacker_rich(state.e_a, steps_left);
         let mut moves = self.attacks(state)?;
         moves.sort_by_cached_key(|a| model.attack_key(*a, rich_a));
         let below = value - model.tie_margin(value);
-        let mut chosen = None;
         if steps_left == 1 {
             // The stage payoffs of this position, shared by every move.
             self.leaf.clear();
@@ -673,13 +684,35 @@ impl<'a> Search<'a, '_> {
                 self.defender(state, attack, steps_left, below, f64::INFINITY, &q)?
             };
             if v > below && model.utilities_equal(v, value) {
-                chosen = Some((attack, v));
-                break;
+                return Ok((attack, v, value));
             }
         }
-        let (attack, attack_value) = chosen.expect("the move attaining M is tied with M");
-        // Defender: the first recovery in tie-break order whose value equals
-        // the attack's value (the minimum over recoveries).
+        unreachable!("the move attaining M is tied with M")
+    }
+
+    /// The defender's tie-broken equilibrium reply to `attack`, whatever the
+    /// attacker's own choice would be.
+    fn reply_step(&mut self, state: &State, attack: Attack, steps_left: usize) -> Result<EdgeSet, SolveError> {
+        let attack_value = if steps_left == 1 {
+            self.leaf.clear();
+            self.last_step_reply(state, attack, f64::NEG_INFINITY)?
+        } else {
+            let q = pull(self.model, &state.x);
+            self.defender(state, attack, steps_left, f64::NEG_INFINITY, f64::INFINITY, &q)?
+        };
+        self.reply_to(state, attack, attack_value, steps_left)
+    }
+
+    /// The first recovery in tie-break order whose value equals
+    /// `attack_value`, the minimum over the replies to `attack`.
+    fn reply_to(
+        &mut self,
+        state: &State,
+        attack: Attack,
+        attack_value: f64,
+        steps_left: usize,
+    ) -> Result<EdgeSet, SolveError> {
+        let model = self.model;
         let rich_d = model.defender_rich(state.e_d, steps_left);
         let mut replies: Vec<EdgeSet> = model.defenses(attack.normal, state.e_d).collect();
         replies.sort_by_key(|&d| Model::defense_key(d, rich_d));
@@ -695,10 +728,35 @@ impl<'a> Search<'a, '_> {
                 self.leaf_payoff(state, actions.removed())?
             };
             if v < above && model.utilities_equal(v, attack_value) {
-                return Ok((actions, value));
+                return Ok(recovered);
             }
         }
         unreachable!("the recovery attaining the minimum is tied with it")
+    }
+}
+
+/// A session of the zero-sum exact search: one table for every question.
+struct ExactSession<'a> {
+    search: Search<'a, 'static>,
+}
+
+impl Session for ExactSession<'_> {
+    fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
+        self.search.meter.renew();
+        let (attack, _, value) = self.search.attack_step(state, steps)?;
+        self.search.meter.publish()?;
+        Ok((attack, Pair { attacker: value, defender: -value + 0.0 }))
+    }
+
+    fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
+        self.search.meter.renew();
+        let recovered = self.search.reply_step(state, attack, steps)?;
+        self.search.meter.publish()?;
+        Ok(recovered)
+    }
+
+    fn nodes(&self) -> u64 {
+        self.search.meter.nodes()
     }
 }
 
@@ -786,6 +844,17 @@ impl Exact {
     }
 }
 
+/// The memory of a general-sum search within `free` bytes: most for its
+/// positions, some for its stage caches (tables may briefly hold one and a
+/// half times their size while they double).
+fn general_memory(free: u64) -> Memory {
+    Memory {
+        positions: free / 2,
+        stages: free / 8,
+        leaf_entries: usize::try_from(free / 16).unwrap_or(usize::MAX) / BYTES_PER_LEAF,
+    }
+}
+
 /// The preflight probes spend at most 1/PROBE_SHARE of the node budget...
 const PROBE_SHARE: u64 = 1000;
 /// ... and at least this many nodes.
@@ -802,6 +871,13 @@ impl Solver for Exact {
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
         let lists = Self::check_lists(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        if !model.is_zero_sum() {
+            let meter = Meter::new("exact", options.max_nodes, options.monitor);
+            let mut search = Fast::new(model, meter, model.horizon, general_memory(free));
+            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            search.meter().publish()?;
+            return Ok(solution);
+        }
         let share = Share::of(free / 2);
         let fork_share = Share::of(free / 2 / TASKS as u64);
         let meter = Meter::new("exact", options.max_nodes, options.monitor);
@@ -820,7 +896,24 @@ impl Solver for Exact {
             path.push(actions);
         }
         search.meter.publish()?;
-        Ok(Solution { path, value: root_value, nodes: search.meter.nodes() })
+        Ok(Solution { path, value: root_value, defender_value: -root_value + 0.0, nodes: search.meter.nodes() })
+    }
+
+    fn session<'a>(
+        &self,
+        model: &'a Model,
+        root: &State,
+        options: SolveOptions<'a>,
+    ) -> Result<Box<dyn Session + 'a>, SolveError> {
+        self.preflight(model, root, options)?;
+        let lists = Self::check_lists(model, root, options)?;
+        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        let meter = Meter::new("exact", options.max_nodes, options.monitor);
+        if !model.is_zero_sum() {
+            return Ok(Box::new(Fast::new(model, meter, model.horizon, general_memory(free))));
+        }
+        let search = Search::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64));
+        Ok(Box::new(ExactSession { search }))
     }
 
     fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {

@@ -15,13 +15,16 @@ use thiserror::Error;
 
 pub(crate) use budget::Meter;
 pub use budget::{Monitor, bytes_text, count_text, nodes_text};
+pub use general::Pair;
 
 use crate::game::{Model, State, StepActions};
+use crate::graph::EdgeSet;
 
 pub mod brute;
 mod budget;
 pub mod estimate;
 pub mod exact;
+mod general;
 mod table;
 
 /// Which solver a scenario asks for.
@@ -80,6 +83,9 @@ pub struct Solution {
     pub path: Vec<StepActions>,
     /// The attacker's equilibrium utility U^A of the game.
     pub value: f64,
+    /// The defender's equilibrium utility U^D of the game (-U^A when the
+    /// game is zero-sum).
+    pub defender_value: f64,
     /// Game-tree nodes visited (one node = one step evaluated: a pair of
     /// moves applied to a state).
     pub nodes: u64,
@@ -198,6 +204,18 @@ pub trait Solver: Send + Sync {
     /// node or memory budget of `options`, or was interrupted.
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError>;
 
+    /// A [`Session`] for games of up to `model.horizon` steps under
+    /// `options` (its node budget applies to each question).
+    ///
+    /// # Errors
+    /// As [`Solver::preflight`] for the game at `root`.
+    fn session<'a>(
+        &self,
+        model: &'a Model,
+        root: &State,
+        options: SolveOptions<'a>,
+    ) -> Result<Box<dyn Session + 'a>, SolveError>;
+
     /// Checks, before any game of a run is solved, that the search of the
     /// game at `root` can fit the budgets of `options`: a run that cannot
     /// is refused at once rather than after its budget is spent. The
@@ -209,6 +227,60 @@ pub trait Solver: Send + Sync {
     fn preflight(&self, _model: &Model, _root: &State, _options: SolveOptions<'_>) -> Result<(), SolveError> {
         Ok(())
     }
+}
+
+/// A search that answers the two questions of a step, the attacker's move
+/// and the defender's reply, in the uniform game of any number of steps
+/// from any state (docs/MODEL.md, "Game forms"), and keeps what it learns
+/// between questions. Every answer is the tie-broken subgame-perfect
+/// choice that [`Solver::solve`]'s path would make there.
+pub trait Session {
+    /// The attacker's equilibrium move at `state` in the uniform game of
+    /// `steps` steps, and both players' values of that game.
+    ///
+    /// # Errors
+    /// As [`Solver::solve`]; the node budget applies to each question.
+    fn attack(&mut self, state: &State, steps: usize) -> Result<(crate::game::Attack, Pair), SolveError>;
+
+    /// The defender's equilibrium reply to `attack` at `state` in the
+    /// uniform game of `steps` steps.
+    ///
+    /// # Errors
+    /// As [`Session::attack`].
+    fn reply(&mut self, state: &State, attack: crate::game::Attack, steps: usize) -> Result<EdgeSet, SolveError>;
+
+    /// Nodes visited so far, over every question.
+    fn nodes(&self) -> u64;
+}
+
+/// The equilibrium path of the uniform game of `model.horizon` steps from
+/// `root` (its first `path_steps` steps), asked of `session`.
+///
+/// # Errors
+/// As [`Session::attack`].
+pub fn solve_path<S: Session + ?Sized>(
+    session: &mut S,
+    model: &Model,
+    root: &State,
+    path_steps: usize,
+) -> Result<Solution, SolveError> {
+    let h = model.horizon;
+    let mut state = root.clone();
+    let mut next = root.clone();
+    let mut path = Vec::with_capacity(h);
+    let mut root_value = Pair::default();
+    for played in 0..path_steps.clamp(1, h) {
+        let (attack, value) = session.attack(&state, h - played)?;
+        if played == 0 {
+            root_value = value;
+        }
+        let recovered = session.reply(&state, attack, h - played)?;
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        model.apply(&state, actions, &mut next);
+        std::mem::swap(&mut state, &mut next);
+        path.push(actions);
+    }
+    Ok(Solution { path, value: root_value.attacker, defender_value: root_value.defender, nodes: session.nodes() })
 }
 
 /// Memory a run needs besides its search: the program, the run's records,
@@ -301,31 +373,56 @@ pub(crate) fn equilibrium_path<V: Values>(
     let mut root_value = None;
     for played in 0..path_steps.clamp(1, h) {
         let steps_left = h - played;
-        let rich_a = model.attacker_rich(state.e_a, steps_left);
-        let attacks = model.attacks(state.e_a);
-        let mut scored = Vec::with_capacity(attacks.len());
-        for &attack in &attacks {
-            let v = defender_value(values, model, &state, attack, steps_left, &mut next)?;
-            scored.push((model.attack_key(attack, rich_a), v));
-        }
-        let (ia, value) = model.choose_max(&scored).expect("the empty attack is always affordable");
+        let (attack, value) = attacker_choice(values, model, &state, steps_left, &mut next)?;
         root_value.get_or_insert(value);
-        let attack = attacks[ia];
-        let rich_d = model.defender_rich(state.e_d, steps_left);
-        let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
-        let mut scored = Vec::with_capacity(defenses.len());
-        for &recovered in &defenses {
-            let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-            let v = step_value(values, model, &state, actions, steps_left, &mut next)?;
-            scored.push((Model::defense_key(recovered, rich_d), v));
-        }
-        let (id, _) = model.choose_min(&scored).expect("the empty recovery is always affordable");
-        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered: defenses[id] };
+        let recovered = defender_choice(values, model, &state, attack, steps_left, &mut next)?;
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
         path.push(actions);
         model.apply(&state, actions, &mut next);
         std::mem::swap(&mut state, &mut next);
     }
     Ok((path, root_value.unwrap_or(0.0)))
+}
+
+/// The attacker's tie-broken best move at `state` with `steps_left` steps
+/// to go, and its value.
+pub(crate) fn attacker_choice<V: Values>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<(crate::game::Attack, f64), SolveError> {
+    let rich_a = model.attacker_rich(state.e_a, steps_left);
+    let attacks = model.attacks(state.e_a);
+    let mut scored = Vec::with_capacity(attacks.len());
+    for &attack in &attacks {
+        let v = defender_value(values, model, state, attack, steps_left, next)?;
+        scored.push((model.attack_key(attack, rich_a), v));
+    }
+    let (ia, value) = model.choose_max(&scored).expect("the empty attack is always affordable");
+    Ok((attacks[ia], value))
+}
+
+/// The defender's tie-broken best reply to `attack` at `state`.
+pub(crate) fn defender_choice<V: Values>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    attack: crate::game::Attack,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<EdgeSet, SolveError> {
+    let rich_d = model.defender_rich(state.e_d, steps_left);
+    let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
+    let mut scored = Vec::with_capacity(defenses.len());
+    for &recovered in &defenses {
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        let v = step_value(values, model, state, actions, steps_left, next)?;
+        scored.push((Model::defense_key(recovered, rich_d), v));
+    }
+    let (id, _) = model.choose_min(&scored).expect("the empty recovery is always affordable");
+    Ok(defenses[id])
 }
 
 /// The defender's equilibrium value (the attacker's utility it concedes)

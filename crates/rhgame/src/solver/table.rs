@@ -44,15 +44,18 @@ const PROBES: usize = 16;
 /// The smallest table.
 const MIN_SLOTS: usize = 64;
 
-/// A bounded table from position keys (fixed-length words whose last word
-/// is the steps left) to [`Bounds`].
-pub(crate) struct Table {
+/// A bounded table from keys of fixed length (whose last word ranks them
+/// for replacement: the steps left of a position) to values `V`
+/// ([`Bounds`] for the zero-sum search).
+pub(crate) struct Table<V = Bounds> {
     words: usize,
     /// Per slot: the key's tag (its hash with the low bit set), 0 if empty.
     tags: Vec<u64>,
     /// Per slot: its key, `words` words.
     keys: Vec<u64>,
-    bounds: Vec<Bounds>,
+    bounds: Vec<V>,
+    /// What an empty slot holds.
+    empty: V,
     len: usize,
     /// log2 of the slot count.
     bits: u32,
@@ -77,19 +80,28 @@ pub(crate) fn hash(key: &[u64]) -> u64 {
     h | 1
 }
 
-impl Table {
+impl Table<Bounds> {
+    /// An empty table of [`Bounds`] for keys of `words` words that never
+    /// takes more than `max_bytes` (but at least its smallest size).
+    pub(crate) fn new(words: usize, max_bytes: u64) -> Self {
+        Self::with_empty(words, max_bytes, Bounds::UNKNOWN)
+    }
+}
+
+impl<V: Copy> Table<V> {
     /// Bytes one slot takes for keys of `words` words.
     pub(crate) fn slot_bytes(words: usize) -> usize {
-        8 + 8 * words + std::mem::size_of::<Bounds>()
+        8 + 8 * words + std::mem::size_of::<V>()
     }
 
-    /// An empty table for keys of `words` words that never takes more than
-    /// `max_bytes` (but at least its smallest size).
-    pub(crate) fn new(words: usize, max_bytes: u64) -> Self {
+    /// An empty table for keys of `words` words whose empty slots hold
+    /// `empty`, never taking more than `max_bytes` (but at least its
+    /// smallest size).
+    pub(crate) fn with_empty(words: usize, max_bytes: u64, empty: V) -> Self {
         let fit = usize::try_from(max_bytes).unwrap_or(usize::MAX) / Self::slot_bytes(words);
         let max_slots = if fit < MIN_SLOTS { MIN_SLOTS } else { 1 << fit.ilog2() };
         let mut table =
-            Table { words, tags: Vec::new(), keys: Vec::new(), bounds: Vec::new(), len: 0, bits: 0, max_slots };
+            Table { words, tags: Vec::new(), keys: Vec::new(), bounds: Vec::new(), empty, len: 0, bits: 0, max_slots };
         table.allocate(MIN_SLOTS.min(max_slots));
         table
     }
@@ -97,7 +109,7 @@ impl Table {
     fn allocate(&mut self, slots: usize) {
         self.tags = vec![0; slots];
         self.keys = vec![0; slots * self.words];
-        self.bounds = vec![Bounds::UNKNOWN; slots];
+        self.bounds = vec![self.empty; slots];
         self.bits = slots.ilog2();
         self.len = 0;
     }
@@ -145,14 +157,14 @@ impl Table {
     }
 
     /// What is stored for `key` (hash `tag`).
-    pub(crate) fn get(&self, key: &[u64], tag: u64) -> Option<&Bounds> {
+    pub(crate) fn get(&self, key: &[u64], tag: u64) -> Option<&V> {
         self.find(key, tag).ok().map(|slot| &self.bounds[slot])
     }
 
     /// The entry of `key`, made from `init` if absent; `None` when the
     /// table is at its largest and keeps deeper positions in the key's
     /// window.
-    pub(crate) fn entry(&mut self, key: &[u64], tag: u64, init: impl FnOnce() -> Bounds) -> Option<&mut Bounds> {
+    pub(crate) fn entry(&mut self, key: &[u64], tag: u64, init: impl FnOnce() -> V) -> Option<&mut V> {
         debug_assert_eq!(key.len(), self.words);
         loop {
             match self.find(key, tag) {
@@ -208,7 +220,7 @@ impl Table {
     }
 
     /// Every stored position, in slot order.
-    pub(crate) fn iter(&self) -> impl Iterator<Item = (&[u64], u64, &Bounds)> {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (&[u64], u64, &V)> {
         self.tags
             .iter()
             .enumerate()

@@ -1,7 +1,13 @@
 //! Seeded random scenarios for the cross-check and property tests.
 
 #![allow(dead_code)]
-#![allow(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_lossless, clippy::struct_field_names)]
+#![allow(
+    clippy::cast_precision_loss,
+    clippy::cast_possible_wrap,
+    clippy::cast_lossless,
+    clippy::struct_field_names,
+    clippy::float_cmp
+)]
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
@@ -86,6 +92,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
                 beta: decimal(&mut rng, 5, 15),
             },
             reading: rhgame::game::Reading::default(),
+            general: None,
         };
         let x0: Vec<f64> = (0..n).map(|_| (rng.random_range(-1000..=1000) as f64) / 1000.0).collect();
         let root = State { x: x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
@@ -104,6 +111,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             model,
             x0,
             period,
+            timing: rhgame::rolling::Timing::uniform(horizon, period),
             steps: rng.random_range(1..=limits.max_steps),
             solver: SolverKind::Brute,
             cluster_window: rng.random_range(1..=10),
@@ -150,4 +158,56 @@ pub fn random_variant(seed: u64) -> Scenario {
             .expect("out-degree weights are valid"),
     };
     scenario
+}
+
+/// A random general-sum scenario from `seed`: a random reading as in
+/// [`random_variant`], and the players' own utility weights.
+pub fn random_general(seed: u64) -> Scenario {
+    use rhgame::game::{GeneralSum, Utility};
+    let mut scenario = random_variant(seed);
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x9e4e_7a15);
+    let model = &mut scenario.model;
+    let weights = [0.0, 0.1, 0.5, 1.0];
+    let defender = Utility {
+        a: [model.a, 0.0, 0.3, 1.0][rng.random_range(0..4)],
+        b: [model.b, 0.0, 0.2, 1.0][rng.random_range(0..4)],
+        cost_weight: weights[rng.random_range(0..4)],
+    };
+    let attacker_cost_weight = weights[rng.random_range(0..4)];
+    let zero_sum =
+        defender.a == model.a && defender.b == model.b && defender.cost_weight == 0.0 && attacker_cost_weight == 0.0;
+    model.general =
+        Some(GeneralSum { attacker_cost_weight: if zero_sum { 0.25 } else { attacker_cost_weight }, defender });
+    scenario
+}
+
+/// A random non-uniform game from `seed`: each player its own horizon and
+/// period (not both equal), a random reading, and half the time
+/// general-sum utilities.
+pub fn random_nonuniform(seed: u64) -> Scenario {
+    use rhgame::rolling::{Clock, Timing};
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x40f0_12a5);
+    // A draw with h >= 2, so that the players' horizons (at most h, which
+    // keeps the trees small enough for brute force) can differ.
+    let mut draw = seed;
+    let mut scenario = loop {
+        let s = if draw % 2 == 0 { random_variant(draw) } else { random_general(draw) };
+        if s.model.horizon >= 2 {
+            break s;
+        }
+        draw = draw.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(1);
+    };
+    let h = scenario.model.horizon;
+    loop {
+        let mut clock = || {
+            let horizon = rng.random_range(1..=h);
+            Clock { horizon, period: rng.random_range(1..=horizon) }
+        };
+        let timing = Timing { attacker: clock(), defender: clock() };
+        if !timing.is_uniform() {
+            scenario.timing = timing;
+            scenario.model.horizon = timing.attacker.horizon.max(timing.defender.horizon);
+            return scenario;
+        }
+    }
 }
