@@ -16,11 +16,12 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use rhgame::rolling::{self, Run};
+use rhgame::rolling::{self, GameRecord, Observer, Run};
 use rhgame::solver::estimate;
 use rhgame::{Scenario, SolverKind, State};
 
 use crate::InputError;
+use crate::progress::{self, ProgressBar};
 
 /// Arguments of `rhgame bench`.
 #[derive(Debug, Args)]
@@ -36,6 +37,25 @@ pub struct BenchArgs {
     /// Run brute force only where its whole run needs at most this many nodes.
     #[arg(long, default_value_t = 3e8)]
     brute_max_nodes: f64,
+    /// No progress bar and no progress lines on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Counts solved games on the progress bar, with the solver's node rate.
+struct Games<'a> {
+    bar: &'a ProgressBar,
+    nodes: u64,
+    seconds: f64,
+}
+
+impl Observer for Games<'_> {
+    fn on_game(&mut self, game: &GameRecord) {
+        self.nodes += game.nodes;
+        self.seconds += game.seconds;
+        self.bar.set_message(progress::rate(self.nodes, std::time::Duration::from_secs_f64(self.seconds), "nodes"));
+        self.bar.inc(1);
+    }
 }
 
 struct Timed {
@@ -43,13 +63,19 @@ struct Timed {
     median: f64,
 }
 
-fn timed(scenario: &Scenario, kind: SolverKind, threads: usize, reps: usize) -> Result<Timed> {
+/// Games of one run of `scenario`.
+fn games(scenario: &Scenario) -> u64 {
+    scenario.steps.div_ceil(scenario.period) as u64
+}
+
+fn timed(scenario: &Scenario, kind: SolverKind, threads: usize, reps: usize, bar: &ProgressBar) -> Result<Timed> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start threads")?;
     let mut times = Vec::with_capacity(reps);
     let mut last = None;
     for _ in 0..reps.max(1) {
+        let mut observer = Games { bar, nodes: 0, seconds: 0.0 };
         let clock = Instant::now();
-        let run = pool.install(|| rolling::simulate(scenario, kind.build().as_ref(), &mut []))?;
+        let run = pool.install(|| rolling::simulate(scenario, kind.build().as_ref(), &mut [&mut observer]))?;
         times.push(clock.elapsed().as_secs_f64());
         last = Some(run);
     }
@@ -113,7 +139,7 @@ fn natural_key(path: &Path) -> (String, u64) {
 
 /// The first game alone, exact against brute force (when its tree fits the
 /// brute-force node limit): the per-game comparison.
-fn first_game(scenario: &Scenario, args: &BenchArgs) -> Result<FirstGame> {
+fn first_game(scenario: &Scenario, args: &BenchArgs, bar: &ProgressBar) -> Result<FirstGame> {
     use rhgame::{SolveOptions, Solver};
     let model = &scenario.model;
     let root = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
@@ -125,6 +151,7 @@ fn first_game(scenario: &Scenario, args: &BenchArgs) -> Result<FirstGame> {
             let clock = Instant::now();
             last = Some(solver.solve(model, &root, options)?);
             times.push(clock.elapsed().as_secs_f64());
+            bar.inc(1);
         }
         times.sort_by(f64::total_cmp);
         Ok((last.expect("one solve"), times[times.len() / 2]))
@@ -132,7 +159,9 @@ fn first_game(scenario: &Scenario, args: &BenchArgs) -> Result<FirstGame> {
     let (exact, exact_s) = solve(SolverKind::Exact.build().as_ref(), args.reps)?;
     let tree = estimate::brute_tree_size(model, &root);
     let brute = if tree <= args.brute_max_nodes {
-        let (brute, brute_s) = solve(SolverKind::Brute.build().as_ref(), if tree < 1e7 { args.reps } else { 1 })?;
+        let reps = if tree < 1e7 { args.reps } else { 1 };
+        bar.inc_length(reps.max(1) as u64);
+        let (brute, brute_s) = solve(SolverKind::Brute.build().as_ref(), reps)?;
         if brute.path != exact.path {
             bail!("brute force and exact disagree on the first game");
         }
@@ -146,22 +175,38 @@ fn first_game(scenario: &Scenario, args: &BenchArgs) -> Result<FirstGame> {
 /// Runs the benchmarks and writes the report.
 pub fn bench(args: &BenchArgs) -> Result<()> {
     let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
-    let mut rows = Vec::new();
+    let mut scenarios = Vec::new();
     for path in instances(args)? {
         let scenario = Scenario::load(&path)?;
         let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        eprintln!("bench: {name}: exact, {threads} threads");
-        let all = timed(&scenario, SolverKind::Exact, threads, args.reps)?;
-        eprintln!("bench: {name}: exact, 1 thread");
-        let one = timed(&scenario, SolverKind::Exact, 1, args.reps)?;
+        scenarios.push((name, scenario));
+    }
+    let reps = args.reps.max(1) as u64;
+    // Exact runs on all threads and on one, and the first game alone; brute
+    // force joins the total where it runs.
+    let total = scenarios.iter().map(|(_, s)| 2 * reps * games(s) + reps).sum();
+    let bar = progress::bar(total, "games", args.quiet);
+    let phase = |name: &str, what: &str| {
+        bar.set_prefix(format!("{name}: {what} "));
+        if !args.quiet && bar.is_hidden() {
+            eprintln!("bench: {name}: {what}");
+        }
+    };
+    let mut rows = Vec::new();
+    for (name, scenario) in scenarios {
+        phase(&name, &format!("exact, {threads} threads"));
+        let all = timed(&scenario, SolverKind::Exact, threads, args.reps, &bar)?;
+        phase(&name, "exact, 1 thread");
+        let one = timed(&scenario, SolverKind::Exact, 1, args.reps, &bar)?;
         if one.run.steps != all.run.steps || one.run.nodes() != all.run.nodes() {
             bail!("{name}: the exact solver's results or node counts depend on the thread count");
         }
         let estimate = brute_estimate(&scenario, &all.run);
         let brute = if estimate <= args.brute_max_nodes {
-            eprintln!("bench: {name}: brute force ({estimate:.2e} nodes)");
+            phase(&name, &format!("brute force ({estimate:.2e} nodes)"));
             let reps = if estimate < 1e7 { args.reps } else { 1 };
-            let b = timed(&scenario, SolverKind::Brute, threads, reps)?;
+            bar.inc_length(reps.max(1) as u64 * games(&scenario));
+            let b = timed(&scenario, SolverKind::Brute, threads, reps, &bar)?;
             if b.run.steps != all.run.steps {
                 bail!("{name}: brute force and exact disagree");
             }
@@ -169,7 +214,8 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         } else {
             None
         };
-        let first_game = first_game(&scenario, args)?;
+        phase(&name, "first game");
+        let first_game = first_game(&scenario, args, &bar)?;
         let model = &scenario.model;
         rows.push(Row {
             first_game,
@@ -189,6 +235,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
             brute_estimate: estimate,
         });
     }
+    bar.finish_and_clear();
     let section = render(&rows, threads, args.reps);
     let previous = std::fs::read_to_string(&args.out).unwrap_or_default();
     let text = replace_section(&previous, &section);

@@ -14,6 +14,7 @@ mod bench;
 mod hunt;
 mod output;
 mod plot;
+pub mod progress;
 mod reproduce;
 mod run;
 mod sweep;

@@ -19,17 +19,17 @@
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rhgame::Sweep;
 use rhgame::rolling::Run;
 use rhgame::sweep::InitialStates;
 
 use crate::InputError;
 use crate::output::Output;
+use crate::progress::{self, ProgressBar};
 
 mod clusters;
 mod gap;
@@ -66,6 +66,10 @@ pub struct ReproduceArgs {
     /// Where the experiments' scenario and sweep files are.
     #[arg(long, value_name = "DIR", default_value = "examples/paper")]
     examples: PathBuf,
+    /// No progress bar and no progress lines on stderr (errors are still
+    /// printed).
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// One experiment of the paper.
@@ -262,16 +266,6 @@ struct Finished {
     runs: u64,
 }
 
-fn bar(name: &str) -> ProgressBar {
-    let bar = ProgressBar::with_draw_target(Some(0), ProgressDrawTarget::stderr());
-    let style =
-        ProgressStyle::with_template(&format!("{{elapsed_precise}} {name:>8} [{{wide_bar}}] {{pos}}/{{len}} runs"))
-            .unwrap_or_else(|_| ProgressStyle::default_bar());
-    bar.set_style(style.progress_chars("=> "));
-    bar.enable_steady_tick(Duration::from_millis(250));
-    bar
-}
-
 fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
     Ok(match e {
         Experiment::Gap => Body::Gap(gap::run(ctx, files)?),
@@ -283,8 +277,11 @@ fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
     })
 }
 
-fn run_one(e: Experiment, examples: &Path, quick: bool) -> Result<Finished> {
-    let ctx = Ctx { examples: examples.to_path_buf(), quick, bar: bar(e.name()) };
+fn run_one(e: Experiment, examples: &Path, quick: bool, quiet: bool) -> Result<Finished> {
+    // The total grows as the experiment loads its sweeps.
+    let bar = progress::bar(0, "runs", quiet);
+    bar.set_prefix(format!("{:>8} ", e.name()));
+    let ctx = Ctx { examples: examples.to_path_buf(), quick, bar };
     let clock = Instant::now();
     let mut files = Files::default();
     let body = body_of(e, &ctx, &mut files);
@@ -319,17 +316,22 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let pool = pool.build().context("cannot start worker threads")?;
     let threads = pool.current_num_threads();
     let mode = if args.quick { "quick" } else { "full" };
-    eprintln!(
+    let note = |line: String| {
+        if !args.quiet {
+            eprintln!("{line}");
+        }
+    };
+    note(format!(
         "rhgame: reproduce {} ({mode}, {threads} threads) into {}",
         experiments.iter().map(|e| e.name()).collect::<Vec<_>>().join(" "),
         args.out.display()
-    );
+    ));
     let clock = Instant::now();
     let mut done = Vec::with_capacity(experiments.len());
     for &e in &experiments {
-        eprintln!("rhgame: {}: {} ...", e.name(), e.paper());
-        let finished = pool.install(|| run_one(e, &args.examples, args.quick))?;
-        eprintln!("rhgame: {}: {} runs in {:.1} s", e.name(), finished.runs, finished.seconds);
+        note(format!("rhgame: {}: {} ...", e.name(), e.paper()));
+        let finished = pool.install(|| run_one(e, &args.examples, args.quick, args.quiet))?;
+        note(format!("rhgame: {}: {} runs in {:.1} s", e.name(), finished.runs, finished.seconds));
         done.push(finished);
     }
     let total = clock.elapsed().as_secs_f64();
