@@ -1,17 +1,18 @@
 //! `rhgame bench`: the solver benchmarks of `BENCHMARKS.md`.
 //!
-//! For each instance (by default the scenarios in `bench/`), in one process
-//! so that ratios compare like with like: the exact solver's whole run with
-//! all threads and with one thread (median of `--reps` runs each), its node
-//! count, and brute force on the same run when its node count (computed
-//! from the budgets before running) fits `--brute-max-nodes`; otherwise the
-//! brute-force estimate and its expected time at the rate brute force
-//! reached on the instances it did run. Both solvers' steps are compared
-//! action for action. The result replaces the "Solver benchmarks" section
-//! of the output file and leaves any other section as it is.
+//! For each instance (by default the scenarios of the repository's `bench/`,
+//! built into the binary), in one process so that ratios compare like with
+//! like: the exact solver's whole run with all threads and with one thread
+//! (median of `--reps` runs each), its node count, and brute force on the
+//! same run when its node count (computed from the budgets before running)
+//! fits `--brute-max-nodes`; otherwise the brute-force estimate and its
+//! expected time at the rate brute force reached on the instances it did
+//! run. Both solvers' steps are compared action for action. The result, a
+//! "Solver benchmarks" Markdown section, goes to stdout, or with `--write
+//! FILE` replaces that section of FILE and leaves any other section as it is.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
@@ -20,17 +21,18 @@ use rhgame::rolling::{self, GameRecord, Observer, Run};
 use rhgame::solver::estimate;
 use rhgame::{Scenario, SolverKind, State};
 
-use crate::InputError;
 use crate::progress::{self, ProgressBar};
 
 /// Arguments of `rhgame bench`.
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    /// Scenario files to benchmark (default: every `bench/*.toml`).
+    /// Scenario files to benchmark (default: the instances of the
+    /// repository's `bench/`, built into rhgame).
     instances: Vec<PathBuf>,
-    /// The Markdown file to write (its "Solver benchmarks" section).
-    #[arg(long, default_value = "BENCHMARKS.md")]
-    out: PathBuf,
+    /// Write the report into FILE (its "Solver benchmarks" section, other
+    /// sections kept) instead of printing it.
+    #[arg(long, value_name = "FILE")]
+    write: Option<PathBuf>,
     /// Timed runs per configuration; the median is reported.
     #[arg(long, default_value_t = 3)]
     reps: usize,
@@ -111,30 +113,38 @@ struct Row {
     brute_estimate: f64,
 }
 
-fn instances(args: &BenchArgs) -> Result<Vec<PathBuf>> {
-    if !args.instances.is_empty() {
-        return Ok(args.instances.clone());
-    }
-    let mut found: Vec<PathBuf> = std::fs::read_dir("bench")
-        .map_err(|e| {
-            InputError(format!(
-                "bench: cannot list the benchmark instances ({e}); run from the repository root or name the files"
-            ))
-        })?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    found.sort_by_key(|p| natural_key(p));
-    Ok(found)
-}
+/// The benchmark instances of the repository's `bench/`, built in, in
+/// natural order (`scale-m8` before `scale-m12`).
+const BUILT_IN: [(&str, &str); 9] = [
+    ("k5", include_str!("../../../bench/k5.toml")),
+    ("k5-4steps", include_str!("../../../bench/k5-4steps.toml")),
+    ("scale-m12", include_str!("../../../bench/scale-m12.toml")),
+    ("scale-m14", include_str!("../../../bench/scale-m14.toml")),
+    ("scale-m16", include_str!("../../../bench/scale-m16.toml")),
+    ("scale-m18", include_str!("../../../bench/scale-m18.toml")),
+    ("scale-m20", include_str!("../../../bench/scale-m20.toml")),
+    ("ten-h2", include_str!("../../../bench/ten-h2.toml")),
+    ("ten-h3", include_str!("../../../bench/ten-h3.toml")),
+];
 
-/// Sorts `scale-m8` before `scale-m12`.
-fn natural_key(path: &Path) -> (String, u64) {
-    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let digits: String =
-        stem.chars().rev().take_while(char::is_ascii_digit).collect::<Vec<_>>().into_iter().rev().collect();
-    let number = digits.parse().unwrap_or(0);
-    (stem[..stem.len() - digits.len()].to_string(), number)
+/// The instances to run, (name, scenario), every one checked before any
+/// runs: the files named, or the built-in ones.
+fn instances(args: &BenchArgs) -> Result<Vec<(String, Scenario)>> {
+    if args.instances.is_empty() {
+        return BUILT_IN
+            .iter()
+            .map(|(name, text)| {
+                Ok(((*name).to_string(), Scenario::from_toml_str(text, &format!("bench/{name}.toml"))?))
+            })
+            .collect();
+    }
+    args.instances
+        .iter()
+        .map(|path| {
+            let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            Ok((name, Scenario::load(path)?))
+        })
+        .collect()
 }
 
 /// The first game alone, exact against brute force (when its tree fits the
@@ -175,12 +185,7 @@ fn first_game(scenario: &Scenario, args: &BenchArgs, bar: &ProgressBar) -> Resul
 /// Runs the benchmarks and writes the report.
 pub fn bench(args: &BenchArgs) -> Result<()> {
     let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
-    let mut scenarios = Vec::new();
-    for path in instances(args)? {
-        let scenario = Scenario::load(&path)?;
-        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        scenarios.push((name, scenario));
-    }
+    let scenarios = instances(args)?;
     let reps = args.reps.max(1) as u64;
     // Exact runs on all threads and on one, and the first game alone; brute
     // force joins the total where it runs.
@@ -237,10 +242,18 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
     }
     bar.finish_and_clear();
     let section = render(&rows, threads, args.reps);
-    let previous = std::fs::read_to_string(&args.out).unwrap_or_default();
+    let Some(file) = &args.write else {
+        print!("{section}");
+        return Ok(());
+    };
+    let previous = match std::fs::read_to_string(file) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", file.display())),
+    };
     let text = replace_section(&previous, &section);
-    std::fs::write(&args.out, text).with_context(|| format!("cannot write {}", args.out.display()))?;
-    print!("{section}");
+    std::fs::write(file, text).with_context(|| format!("cannot write {}", file.display()))?;
+    println!("wrote the \"Solver benchmarks\" section of {}", file.display());
     Ok(())
 }
 
@@ -273,7 +286,7 @@ fn render(rows: &[Row], threads: usize, reps: usize) -> String {
     let _ = writeln!(s, "{HEADING}\n");
     let _ = writeln!(
         s,
-        "Generated by `cargo run --release -- bench` ({threads} threads available; median of {reps} runs per \
+        "Generated by `cargo run --release -- bench --write BENCHMARKS.md` ({threads} threads available; median of {reps} runs per \
          configuration, brute force once when its run needs 1e7 nodes or more). Times are whole runs \
          (every game of the scenario), all measured in the same process. Nodes: steps evaluated \
          (a pair of moves applied to a state).\n"
@@ -356,6 +369,8 @@ fn human_time(seconds: f64) -> String {
 
 #[cfg(test)]
 mod tests {
+    use std::path::Path;
+
     use super::*;
 
     #[test]
@@ -369,13 +384,18 @@ mod tests {
     }
 
     #[test]
-    fn natural_order_of_instances() {
-        let mut v = [
-            PathBuf::from("bench/scale-m12.toml"),
-            PathBuf::from("bench/scale-m8.toml"),
-            PathBuf::from("bench/k5.toml"),
-        ];
-        v.sort_by_key(|p| natural_key(p));
-        assert_eq!(v[1], PathBuf::from("bench/scale-m8.toml"));
+    fn every_instance_of_bench_is_built_in() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench");
+        let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.unwrap().file_name().to_string_lossy().strip_suffix(".toml").map(str::to_string))
+            .collect();
+        on_disk.sort();
+        let mut built: Vec<String> = BUILT_IN.iter().map(|(n, _)| (*n).to_string()).collect();
+        built.sort();
+        assert_eq!(built, on_disk);
+        for (name, text) in BUILT_IN {
+            assert_eq!(std::fs::read_to_string(dir.join(format!("{name}.toml"))).unwrap(), text);
+        }
     }
 }

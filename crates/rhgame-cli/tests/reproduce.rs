@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::rhgame;
+use common::{rhgame, rhgame_in};
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -144,6 +144,26 @@ fn gap_and_weights_give_the_same_bytes_on_every_run() {
     }
     assert!(fa.keys().any(|k| k.ends_with("weights/sweep.csv")));
     assert!(fa.keys().any(|k| k.ends_with("weights/z20.svg")));
+}
+
+#[test]
+fn the_built_in_experiment_files_run_from_any_directory() {
+    let tmp = tempfile::tempdir().unwrap();
+    let elsewhere = tmp.path().join("elsewhere");
+    std::fs::create_dir(&elsewhere).unwrap();
+    let (built_in, given) = (tmp.path().join("built-in"), tmp.path().join("given"));
+    // No examples/ below the working directory: the built-in copies are used.
+    let o = rhgame_in(&elsewhere, &["reproduce", "gap", "--quick", "--quiet", "--out", built_in.to_str().unwrap()]);
+    ok(&o);
+    assert!(o.stderr.is_empty(), "--quiet: {}", String::from_utf8_lossy(&o.stderr));
+    ok(&reproduce(&["gap"], &given, &[]));
+    let (a, b) = (files(&built_in), files(&given));
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (name, bytes) in &a {
+        if !name.ends_with("REPRODUCTION.md") {
+            assert!(bytes == &b[name], "{} differs between the built-in and the repository's files", name.display());
+        }
+    }
 }
 
 #[test]

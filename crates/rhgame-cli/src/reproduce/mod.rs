@@ -63,9 +63,11 @@ pub struct ReproduceArgs {
     /// Worker threads (default: every core). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
     threads: Option<u16>,
-    /// Where the experiments' scenario and sweep files are.
-    #[arg(long, value_name = "DIR", default_value = "examples/paper")]
-    examples: PathBuf,
+    /// Read the experiments' scenario and sweep files from DIR instead of
+    /// the copies built into rhgame (those of the repository's
+    /// `examples/paper/`).
+    #[arg(long, value_name = "DIR")]
+    examples: Option<PathBuf>,
     /// No progress bar and no progress lines on stderr (errors are still
     /// printed).
     #[arg(long)]
@@ -139,19 +141,54 @@ fn select(names: &[String]) -> Result<Vec<Experiment>, InputError> {
     Ok(ALL.into_iter().filter(|e| chosen.contains(e)).collect())
 }
 
-/// What every experiment gets: where its files are, the mode, a progress
-/// bar.
+/// The experiments' files as they are in the repository's `examples/paper/`,
+/// built into the binary so that `rhgame reproduce` runs from any directory.
+const BUILT_IN: [(&str, &str); 14] = [
+    ("gap.toml", include_str!("../../../../examples/paper/gap.toml")),
+    ("gap.sweep.toml", include_str!("../../../../examples/paper/gap.sweep.toml")),
+    ("weights.toml", include_str!("../../../../examples/paper/weights.toml")),
+    ("weights.sweep.toml", include_str!("../../../../examples/paper/weights.sweep.toml")),
+    ("weights-aij.sweep.toml", include_str!("../../../../examples/paper/weights-aij.sweep.toml")),
+    ("initial.toml", include_str!("../../../../examples/paper/initial.toml")),
+    ("initial.sweep.toml", include_str!("../../../../examples/paper/initial.sweep.toml")),
+    ("clusters.toml", include_str!("../../../../examples/paper/clusters.toml")),
+    ("clusters.sweep.toml", include_str!("../../../../examples/paper/clusters.sweep.toml")),
+    ("horizon.toml", include_str!("../../../../examples/paper/horizon.toml")),
+    ("horizon.sweep.toml", include_str!("../../../../examples/paper/horizon.sweep.toml")),
+    ("period.sweep.toml", include_str!("../../../../examples/paper/period.sweep.toml")),
+    ("horizon-path.toml", include_str!("../../../../examples/paper/horizon-path.toml")),
+    ("horizon-path.sweep.toml", include_str!("../../../../examples/paper/horizon-path.sweep.toml")),
+];
+
+/// The built-in copy of experiment file `name`, with the name it goes by in
+/// messages.
+fn built_in(name: &str) -> (String, std::io::Result<String>) {
+    let label = format!("examples/paper/{name} (built in)");
+    let text = BUILT_IN.iter().find(|(n, _)| *n == name).map(|(_, t)| (*t).to_string()).ok_or_else(|| {
+        std::io::Error::new(std::io::ErrorKind::NotFound, "not one of the experiment files built into rhgame")
+    });
+    (label, text)
+}
+
+/// What every experiment gets: where its files are (`None`: built in),
+/// the mode, a progress bar.
 pub(crate) struct Ctx {
-    examples: PathBuf,
+    examples: Option<PathBuf>,
     quick: bool,
     bar: ProgressBar,
 }
 
 impl Ctx {
-    /// Loads sweep file `name` of the examples directory, with 50 initial
-    /// states in quick mode.
+    /// Loads sweep file `name` (from the examples directory, or built in),
+    /// with 50 initial states in quick mode.
     fn sweep(&self, name: &str) -> Result<Sweep> {
-        let mut sweep = Sweep::load(&self.examples.join(name))?;
+        let mut sweep = if let Some(dir) = &self.examples {
+            Sweep::load(&dir.join(name))?
+        } else {
+            let (file, text) = built_in(name);
+            let text = text.map_err(|e| InputError(format!("{file}: {e}")))?;
+            Sweep::from_toml_str_with_base(&text, &file, built_in)?
+        };
         if self.quick {
             if let InitialStates::Random { count, .. } = &mut sweep.states {
                 *count = (*count).min(QUICK_STATES);
@@ -277,11 +314,11 @@ fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
     })
 }
 
-fn run_one(e: Experiment, examples: &Path, quick: bool, quiet: bool) -> Result<Finished> {
+fn run_one(e: Experiment, examples: Option<&Path>, quick: bool, quiet: bool) -> Result<Finished> {
     // The total grows as the experiment loads its sweeps.
     let bar = progress::bar(0, "runs", quiet);
     bar.set_prefix(format!("{:>8} ", e.name()));
-    let ctx = Ctx { examples: examples.to_path_buf(), quick, bar };
+    let ctx = Ctx { examples: examples.map(Path::to_path_buf), quick, bar };
     let clock = Instant::now();
     let mut files = Files::default();
     let body = body_of(e, &ctx, &mut files);
@@ -301,11 +338,11 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         )
         .into());
     }
-    if !args.examples.is_dir() {
+    if let Some(dir) = args.examples.as_ref().filter(|d| !d.is_dir()) {
         return Err(InputError(format!(
-            "the experiments' files are not in {}: run from the repository root or pass --examples DIR \
-             (the directory of gap.sweep.toml and the other experiment files)",
-            args.examples.display()
+            "--examples {}: not a directory; pass the directory of gap.sweep.toml and the other experiment \
+             files, or leave --examples out to use the built-in copies",
+            dir.display()
         ))
         .into());
     }
@@ -330,7 +367,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let mut done = Vec::with_capacity(experiments.len());
     for &e in &experiments {
         note(format!("rhgame: {}: {} ...", e.name(), e.paper()));
-        let finished = pool.install(|| run_one(e, &args.examples, args.quick, args.quiet))?;
+        let finished = pool.install(|| run_one(e, args.examples.as_deref(), args.quick, args.quiet))?;
         note(format!("rhgame: {}: {} runs in {:.1} s", e.name(), finished.runs, finished.seconds));
         done.push(finished);
     }
@@ -516,5 +553,21 @@ mod tests {
         let err = names(&["gap", "gaps"]).unwrap_err().0;
         assert!(err.contains("unknown experiment `gaps`"), "{err}");
         assert!(err.contains("gap, weights, initial, clusters, horizon, period (or all)"), "{err}");
+    }
+
+    #[test]
+    fn every_experiment_file_is_built_in() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper");
+        let mut on_disk: Vec<String> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        on_disk.sort();
+        let mut built: Vec<String> = BUILT_IN.iter().map(|(n, _)| (*n).to_string()).collect();
+        built.sort();
+        assert_eq!(built, on_disk);
+        assert!(built_in("nope.toml").1.is_err());
     }
 }

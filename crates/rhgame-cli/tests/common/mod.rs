@@ -1,4 +1,4 @@
-//! Helpers shared by the CLI tests: running the built binary and naming the
+//! What the CLI tests share: running the built binary and naming the
 //! shipped examples.
 
 #![allow(dead_code, reason = "each test file uses a different subset")]
@@ -9,6 +9,11 @@ use std::process::{Command, Output};
 /// Runs the `rhgame` binary built for these tests.
 pub fn rhgame(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_rhgame")).args(args).output().expect("rhgame runs")
+}
+
+/// Runs the `rhgame` binary in working directory `dir`.
+pub fn rhgame_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rhgame")).current_dir(dir).args(args).output().expect("rhgame runs")
 }
 
 /// The repository's `examples/` directory.

@@ -262,7 +262,24 @@ impl Sweep {
     /// # Errors
     /// As [`Sweep::load`].
     pub fn from_toml_str(text: &str, file: &str, dir: &Path) -> Result<Self, SweepError> {
-        Reader { text, file }.read(dir)
+        Self::from_toml_str_with_base(text, file, |base| {
+            let path = dir.join(base);
+            (path.display().to_string(), std::fs::read_to_string(&path))
+        })
+    }
+
+    /// Checks sweep text whose base scenario comes from `read_base` instead
+    /// of a directory (a copy held in memory, say): given the sweep's `base`
+    /// value, it returns the name the base goes by in messages and results,
+    /// and the base's text or why it cannot be read.
+    ///
+    /// # Errors
+    /// As [`Sweep::load`].
+    pub fn from_toml_str_with_base<F>(text: &str, file: &str, read_base: F) -> Result<Self, SweepError>
+    where
+        F: FnOnce(&str) -> (String, std::io::Result<String>),
+    {
+        Reader { text, file }.read(read_base)
     }
 
     /// Total number of cases: grid points times states per point.
@@ -479,7 +496,7 @@ impl Reader<'_> {
         self.fail(key, span, &format!("unknown key `{key}`{hint}"))
     }
 
-    fn read(&self, dir: &Path) -> Res<Sweep> {
+    fn read(&self, read_base: impl FnOnce(&str) -> (String, std::io::Result<String>)) -> Res<Sweep> {
         let doc = DeTable::parse(self.text).map_err(|e| {
             let message = match e.span() {
                 Some(span) => format!("TOML syntax error at line {}: {}", self.line(span.start), e.message()),
@@ -514,9 +531,8 @@ impl Reader<'_> {
             ));
         };
         self.check_consistency(&axes, &derived, states)?;
-        let base_path = dir.join(&base);
-        let base_file = base_path.display().to_string();
-        let base_text = std::fs::read_to_string(&base_path).map_err(|e| {
+        let (base_file, base_text) = read_base(&base);
+        let base_text = base_text.map_err(|e| {
             self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", scenario::io_reason(&e)))
         })?;
         let Ok(base_table) = toml::from_str::<toml::Table>(&base_text) else {

@@ -278,3 +278,26 @@ fn shipped_sweeps_load() {
     assert_eq!((weights.points.len(), weights.cases()), (189, 3780));
     assert_eq!(weights.points[7 * 9].columns, ["0.35", "1", "1", "0.65"]);
 }
+
+#[test]
+fn a_base_from_memory_gives_the_same_sweep() {
+    let text = format!("{BASE}[axes]\n\"game.a\" = [0.1, 0.9]\n");
+    let from_dir = sweep(&text).unwrap();
+    let base_text = std::fs::read_to_string(examples().join("path4.toml")).unwrap();
+    let mut asked = None;
+    let from_memory = Sweep::from_toml_str_with_base(&text, "s.sweep.toml", |base| {
+        asked = Some(base.to_string());
+        (from_dir.base.clone(), Ok(base_text.clone()))
+    })
+    .unwrap();
+    assert_eq!(asked.as_deref(), Some("path4.toml"));
+    assert_eq!(from_memory, from_dir);
+    // A base the reader cannot supply is refused with the reader's name and reason.
+    let e = Sweep::from_toml_str_with_base(&text, "s.sweep.toml", |_| {
+        ("built-in path4.toml".to_string(), Err(std::io::Error::from(std::io::ErrorKind::NotFound)))
+    })
+    .unwrap_err();
+    let SweepError::Definition { key, message, .. } = &e else { panic!("{e:?}") };
+    assert_eq!(key.as_deref(), Some("base"));
+    assert!(message.contains("cannot read base scenario built-in path4.toml"), "{message}");
+}
