@@ -4,15 +4,18 @@
 //! `cases` and the mean, std, min and max of every result column). With one
 //! axis it draws the mean of COLUMN against it, one line per combination of
 //! the other axes; with two it draws a heatmap of the mean over both (the
-//! other axes must then hold one value each). Writes
-//! `DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg` and `.png` (or `--out PATH.svg`).
+//! other axes must then hold one value each). Axes are labelled in words
+//! ([`rhgame_plot::label`]) unless `--x-label` / `--y-label` say otherwise.
+//! Writes `DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg` and `.png`, or with `--out
+//! FILE` the one file FILE in the format its extension names (`.svg` or
+//! `.png`).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use rhgame_plot::{Heatmap, LineChart, Series, heatmap, line_chart};
+use rhgame_plot::{Chart, Heatmap, LineChart, Series, heatmap, label, line_chart};
 
 use crate::InputError;
 use crate::output::Output;
@@ -31,9 +34,51 @@ pub struct PlotArgs {
     /// The result column to plot (its mean over initial states), e.g. `consensus`.
     #[arg(long)]
     y: String,
-    /// Where to write the SVG (the PNG goes beside it); default inside DIR.
-    #[arg(long, value_name = "FILE.svg")]
+    /// Write only this file, as SVG or PNG by its extension (`.svg`,
+    /// `.png`); default: DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg and .png.
+    #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
+    /// The title (default: the plotted column in words).
+    #[arg(long, value_name = "TEXT")]
+    title: Option<String>,
+    /// The label of the horizontal axis (default: the axis in words, e.g.
+    /// "utility weight a" for game.a).
+    #[arg(long, value_name = "TEXT")]
+    x_label: Option<String>,
+    /// The label of the vertical axis: the plotted column for lines, the
+    /// second axis for a heatmap (default: in words).
+    #[arg(long, value_name = "TEXT")]
+    y_label: Option<String>,
+}
+
+/// A picture format, chosen by a file name's extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Svg,
+    Png,
+}
+
+impl Format {
+    /// The format of `path`, or a message naming the formats there are.
+    fn of(path: &Path, flag: &str) -> Result<Format, InputError> {
+        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("svg") => Ok(Format::Svg),
+            Some("png") => Ok(Format::Png),
+            other => Err(InputError(format!(
+                "{flag} {}: {}; the file name must end in .svg or .png, which decides the format",
+                path.display(),
+                other.map_or_else(|| "no extension".to_string(), |e| format!("unknown picture format `.{e}`"))
+            ))),
+        }
+    }
+
+    fn render(self, chart: &Chart) -> Result<Vec<u8>> {
+        Ok(match self {
+            Format::Svg => chart.svg()?.into_bytes(),
+            Format::Png => chart.png()?,
+        })
+    }
 }
 
 struct Table {
@@ -104,6 +149,7 @@ impl Table {
 
 /// Draws the plot.
 pub fn plot(args: &PlotArgs) -> Result<()> {
+    let format = args.out.as_deref().map(|p| Format::of(p, "--out")).transpose()?;
     let table = read(&args.dir)?;
     let first_col = table.axis(&args.x, "--x")?;
     let value_col = table.column(&format!("{}_mean", args.y), "result column")?;
@@ -113,7 +159,9 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         .filter(|a| **a != args.x && Some(*a) != args.x2.as_ref())
         .map(|a| table.axis(a, "axis"))
         .collect::<Result<_>>()?;
-    let title = format!("{} (mean over initial states)", args.y);
+    let (x_words, y_words) = (label(&args.x), label(&args.y));
+    let title = args.title.clone().unwrap_or_else(|| format!("{} (mean over initial states)", y_words.text));
+    let x_label = args.x_label.clone().unwrap_or_else(|| x_words.text.clone());
     let (chart, stem) = if let Some(x2_name) = &args.x2 {
         let second_col = table.axis(x2_name, "--x2")?;
         // Every (x, x2) cell must be one grid point: another independent axis
@@ -154,12 +202,13 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
             .collect();
         let spec = Heatmap {
             title,
-            x_label: args.x.clone(),
-            y_label: x2_name.clone(),
+            x_label,
+            y_label: args.y_label.clone().unwrap_or_else(|| label(x2_name).text),
             x: xs,
             y: ys,
             values,
-            value_label: args.y.clone(),
+            value_label: y_words.text,
+            value_scale: y_words.scale,
             overlays: Vec::new(),
         };
         (heatmap(&spec), format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
@@ -168,37 +217,48 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         let others: Vec<usize> = others.into_iter().filter(|&o| !table.determined_by(&[first_col], o)).collect();
         let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
         for row in 0..table.rows.len() {
-            let key = others.iter().map(|&o| format!("{} = {}", table.columns[o], table.rows[row][o])).collect();
+            let key = others
+                .iter()
+                .map(|&o| format!("{} = {}", label(&table.columns[o]).symbol, table.rows[row][o]))
+                .collect();
             groups.entry(key).or_default().push((table.number(row, first_col)?, table.number(row, value_col)?));
         }
         let series = groups
             .into_iter()
             .map(|(key, mut points)| {
                 points.sort_by(|p, q| p.0.total_cmp(&q.0));
-                let name = if key.is_empty() { args.y.clone() } else { key.join(", ") };
+                let name = if key.is_empty() { y_words.symbol.clone() } else { key.join(", ") };
                 Series::new(name, points)
             })
             .collect();
         let spec = LineChart {
             title,
-            x_label: args.x.clone(),
-            y_label: args.y.clone(),
+            x_label,
+            y_label: args.y_label.clone().unwrap_or(y_words.text),
             series,
             markers: Vec::new(),
-            integer_x: false,
+            integer_x: x_words.scale == rhgame_plot::Scale::Count,
+            y_scale: y_words.scale,
         };
         (line_chart(&spec), format!("plot-{}-vs-{}", args.y, args.x))
     };
-    let svg_path = args.out.clone().unwrap_or_else(|| args.dir.join(format!("{stem}.svg")));
-    let dir = svg_path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let name = svg_path.file_name().map_or_else(|| format!("{stem}.svg"), |n| n.to_string_lossy().into_owned());
-    let png_name = format!("{}.png", name.trim_end_matches(".svg"));
+    write(args, format, &chart, &stem)
+}
+
+/// Writes `chart`: to `--out` in its format, or as `DIR/STEM.svg` and
+/// `DIR/STEM.png`.
+fn write(args: &PlotArgs, format: Option<Format>, chart: &Chart, stem: &str) -> Result<()> {
     let mut out = Output::default();
-    out.add(&name, chart.svg()?.into_bytes());
-    out.add(&png_name, chart.png()?);
-    let written =
-        out.commit(if dir.as_os_str().is_empty() { Path::new(".") } else { &dir }).context("writing the plot")?;
-    for p in written {
+    let dir = if let (Some(path), Some(format)) = (&args.out, format) {
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        out.add(&name, format.render(chart)?);
+        path.parent().filter(|d| !d.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+    } else {
+        out.add(&format!("{stem}.svg"), Format::Svg.render(chart)?);
+        out.add(&format!("{stem}.png"), Format::Png.render(chart)?);
+        args.dir.clone()
+    };
+    for p in out.commit(&dir).context("writing the plot")? {
         println!("wrote {}", p.display());
     }
     Ok(())

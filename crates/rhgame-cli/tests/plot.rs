@@ -7,6 +7,27 @@ use common::rhgame;
 
 use std::path::{Path, PathBuf};
 
+/// The bodies of the SVG's `<text>` elements, trimmed, unescaped `&amp;`.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.trim().replace("&amp;", "&")))
+        .collect()
+}
+
+/// The texts of the SVG's y tick labels (right-aligned text).
+fn y_ticks(svg: &str) -> Vec<String> {
+    svg.split("<text ")
+        .skip(1)
+        .filter(|t| t.split_once('>').is_some_and(|(attrs, _)| attrs.contains("text-anchor=\"end\"")))
+        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.trim().to_string()))
+        .collect()
+}
+
+fn has(svg: &str, text: &str) -> bool {
+    texts(svg).iter().any(|t| t == text)
+}
+
 /// A 3 x 2 x 2 sweep of the 4-agent path, 3 initial states per point.
 fn sweep(tmp: &Path) -> PathBuf {
     let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml");
@@ -35,10 +56,11 @@ fn line_and_heatmap_plots_of_a_sweep() {
     let o = rhgame(&["plot", d, "--x", "game.a", "--y", "total_applied_utility"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let svg = std::fs::read_to_string(dir.join("plot-total_applied_utility-vs-game.a.svg")).unwrap();
-    assert!(svg.contains("game.a") && svg.contains("total_applied_utility"));
-    // One line per (attacker.rho, game.horizon); b = 1 - a follows from a and splits nothing.
-    assert_eq!(svg.matches("game.horizon = ").count(), 4, "one legend entry per series");
-    assert!(!svg.contains("game.b ="));
+    assert!(has(&svg, "utility weight a") && has(&svg, "total applied utility sum_k r_k"), "{:?}", texts(&svg));
+    // One line per (attacker.rho, game.horizon), named by their symbols;
+    // b = 1 - a follows from a and splits nothing.
+    assert_eq!(svg.matches("rho_A = 1, h = ").count() + svg.matches("rho_A = 3, h = ").count(), 4);
+    assert!(!svg.contains("b ="));
     let png = std::fs::read(dir.join("plot-total_applied_utility-vs-game.a.png")).unwrap();
     assert!(png.starts_with(b"\x89PNG"));
 
@@ -85,6 +107,74 @@ fn heatmap_over_two_axes() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let svg = std::fs::read_to_string(&target).unwrap();
-    assert!(svg.contains("attacker.rho") && svg.contains("game.a") && svg.contains("final_z"));
-    assert!(tmp.path().join("fig/heat.png").exists());
+    assert!(has(&svg, "attacker recharge rho_A (energy/step)"), "x axis in words: {:?}", texts(&svg));
+    assert!(has(&svg, "utility weight a") && has(&svg, "final state difference z_{K-1} (mean over initial states)"));
+    assert!(!tmp.path().join("fig/heat.png").exists() && !tmp.path().join("fig/heat.svg.png").exists());
+}
+
+/// The files of `dir`, sorted.
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn the_out_name_decides_the_format() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = sweep(tmp.path());
+    let d = dir.to_str().unwrap();
+    let figs = tmp.path().join("figs");
+    for name in ["p.png", "q.svg", "R.PNG"] {
+        let target = figs.join(name);
+        let o = rhgame(&["plot", d, "--x", "game.a", "--y", "consensus", "--out", target.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    assert_eq!(listing(&figs), ["R.PNG", "p.png", "q.svg"], "one file each, no p.png.png");
+    assert!(std::fs::read(figs.join("p.png")).unwrap().starts_with(b"\x89PNG"));
+    assert!(std::fs::read(figs.join("R.PNG")).unwrap().starts_with(b"\x89PNG"));
+    assert!(std::fs::read_to_string(figs.join("q.svg")).unwrap().starts_with("<svg"));
+    // Any other name is refused before anything is written.
+    for bad in ["p.pdf", "p", "p.svg.txt"] {
+        let target = tmp.path().join("none").join(bad);
+        let o = rhgame(&["plot", d, "--x", "game.a", "--y", "consensus", "--out", target.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("--out") && err.contains(".svg or .png"), "{err}");
+        assert!(!tmp.path().join("none").exists());
+    }
+}
+
+#[test]
+fn titles_and_axis_labels_can_be_given() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = sweep(tmp.path());
+    let target = tmp.path().join("c.svg");
+    let o = rhgame(&[
+        "plot",
+        dir.to_str().unwrap(),
+        "--x",
+        "game.a",
+        "--y",
+        "consensus",
+        "--title",
+        "Consensus & a",
+        "--x-label",
+        "weight of z",
+        "--y-label",
+        "P(consensus)",
+        "--out",
+        target.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(&target).unwrap();
+    for text in ["Consensus & a", "weight of z", "P(consensus)"] {
+        assert!(has(&svg, text), "{text}: {:?}", texts(&svg));
+    }
+    assert!(!has(&svg, "utility weight a"));
+    // A fraction is drawn on 0..1: ticks 0 and 1, nothing beyond.
+    let ticks = y_ticks(&svg);
+    assert!(ticks.iter().any(|t| t == "0") && ticks.iter().any(|t| t == "1"), "{ticks:?}");
+    assert!(!ticks.iter().any(|t| t.parse::<f64>().is_ok_and(|v| !(0.0..=1.0).contains(&v))), "{ticks:?}");
 }

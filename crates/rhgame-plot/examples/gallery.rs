@@ -20,8 +20,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let utility = |a: f64, h: f64| (1.0 - (-h * a).exp()) * 10.0 / (1.0 + a);
     let line = LineChart {
         title: "Total applied utility against a".to_string(),
-        x_label: "a".to_string(),
-        y_label: "sum_k r_k".to_string(),
+        x_label: rhgame_plot::label("game.a").text,
+        y_label: rhgame_plot::label("total_applied_utility").text,
         series: (1..=3)
             .map(|h| {
                 let h = f64::from(h);
@@ -40,18 +40,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .collect(),
         markers: vec![Marker::new(0.35, "critical a")],
         integer_x: false,
+        y_scale: rhgame_plot::Scale::Auto,
     };
 
     let rho: Vec<f64> = (1..=8).map(|i| f64::from(i) * 0.5).collect();
     let beta: Vec<f64> = (1..=6).map(|i| f64::from(i) * 0.5).collect();
     let map = Heatmap {
         title: "Clusters at k = K".to_string(),
-        x_label: "rho_A".to_string(),
-        y_label: "beta_strong".to_string(),
+        x_label: rhgame_plot::label("attacker.rho").text,
+        y_label: rhgame_plot::label("attacker.beta_strong").text,
         values: beta.iter().map(|&b| rho.iter().map(|&r| (r / b).floor().min(3.0) + 1.0).collect()).collect(),
         x: rho,
         y: beta,
-        value_label: "clusters".to_string(),
+        value_label: rhgame_plot::label("clusters").text,
+        value_scale: rhgame_plot::label("clusters").scale,
         overlays: vec![Overlay::new("rho_A / beta_strong = |E| (lem3.5)", vec![(0.0, 0.0), (4.5, 1.5)])],
     };
 

@@ -11,9 +11,10 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::PlotError;
+use crate::labels::Scale;
 use crate::style::{
-    AXIS_DESC_SIZE, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number, nice_ticks,
-    row_legend, row_legend_height, ticked,
+    AXIS_DESC_SIZE, Dash, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,
+    nice_ticks, row_legend, row_legend_height, ticked,
 };
 
 /// A heatmap: what [`crate::heatmap`] draws.
@@ -38,6 +39,9 @@ pub struct Heatmap {
     pub values: Vec<Vec<f64>>,
     /// The caption of the colour scale.
     pub value_label: String,
+    /// The kind of the values: a [`Scale::Count`] scale has whole-number
+    /// ticks only.
+    pub value_scale: Scale,
     /// Lines drawn over the cells.
     pub overlays: Vec<Overlay>,
 }
@@ -95,6 +99,9 @@ fn text_color(c: RGBColor) -> RGBColor {
 }
 
 const MISSING: RGBColor = RGBColor(200, 200, 200);
+
+/// Line width of overlays, in pixels.
+const OVERLAY_WIDTH: u32 = 3;
 
 /// The boundaries of cells centred on strictly increasing `centres`.
 fn cell_edges(centres: &[f64]) -> Vec<f64> {
@@ -251,14 +258,20 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
 
     let mut entries = Vec::new();
     for (n, o) in spec.overlays.iter().enumerate() {
+        // Colour and dash pattern both differ between overlays.
         let color = OVERLAY_COLORS[n % OVERLAY_COLORS.len()];
-        let style = color.stroke_width(3);
+        let dash = Dash::ALL[n % Dash::ALL.len()];
+        let style = color.stroke_width(OVERLAY_WIDTH);
         for w in o.points.windows(2) {
             if let Some((a, b)) = clip(w[0], w[1], &x_range, &y_range) {
-                chart.draw_series(LineSeries::new([a, b], style)).map_err(draw_err)?;
+                match dash.pattern() {
+                    Some((d, g)) => chart.draw_series(DashedLineSeries::new([a, b], d, g, style)),
+                    None => chart.draw_series(LineSeries::new([a, b], style)),
+                }
+                .map_err(draw_err)?;
             }
         }
-        entries.push((Sample::Solid(color, 3), o.label.clone()));
+        entries.push((Sample::Line { color, width: OVERLAY_WIDTH, dash, marker: None }, o.label.clone()));
     }
 
     let (_, rows) = chart.plotting_area().get_pixel_range();
@@ -281,7 +294,24 @@ fn draw_scale<DB: DrawingBackend>(
     const STEPS: u32 = 128;
     let height = i32::try_from(area.dim_in_pixel().1).unwrap_or(i32::MAX);
     let caption = font(LEGEND_SIZE).pos(Pos::new(HPos::Left, VPos::Bottom));
-    area.draw(&Text::new(spec.value_label.clone(), (10, rows.start - 8), caption)).map_err(draw_err)?;
+    // The caption, wrapped to the column's width, its last line just above
+    // the bar.
+    let room = area.dim_in_pixel().0.saturating_sub(14);
+    let mut lines: Vec<String> = Vec::new();
+    for word in spec.value_label.split_whitespace() {
+        let joined = lines.last().map(|l| format!("{l} {word}"));
+        match joined {
+            Some(j) if area.estimate_text_size(&j, &caption).map_err(draw_err)?.0 <= room => {
+                *lines.last_mut().unwrap_or(&mut String::new()) = j;
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    let pitch = i32::try_from(area.estimate_text_size("Ag", &caption).map_err(draw_err)?.1).unwrap_or(18) + 4;
+    for (i, line) in lines.iter().rev().enumerate() {
+        let y = rows.start - 8 - i32::try_from(i).unwrap_or(0) * pitch;
+        area.draw(&Text::new(line.clone(), (10, y), caption.clone())).map_err(draw_err)?;
+    }
     let mut bar = ChartBuilder::on(area)
         .margin_top(rows.start.max(0))
         .margin_bottom((height - rows.end).max(0))
@@ -299,7 +329,7 @@ fn draw_scale<DB: DrawingBackend>(
     bar.draw_series(std::iter::once(Rectangle::new([(0.0, v_range.start), (BAR, v_range.end)], BLACK.stroke_width(1))))
         .map_err(draw_err)?;
     let style = font(TICK_SIZE).pos(Pos::new(HPos::Left, VPos::Center));
-    bar.draw_series(nice_ticks(v_range, 8, false).into_iter().map(|v| {
+    bar.draw_series(nice_ticks(v_range, 8, spec.value_scale == Scale::Count).into_iter().map(|v| {
         EmptyElement::at((BAR, v))
             + PathElement::new([(-6, 0), (0, 0)], BLACK.stroke_width(1))
             + Text::new(format_number(v), (8, 0), style.clone())

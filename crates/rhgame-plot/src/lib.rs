@@ -2,12 +2,15 @@
 //!
 //! Two charts follow the paper's Sec. 8.1 figures: [`states_chart`], the
 //! agent states x_i\[k\] over k = 0..K (Figs. 1 and 3), and [`edges_chart`],
-//! the status of every edge of G^D_k over k (Figs. 2 and 4: no line =
-//! strongly attacked, dashed red = normally attacked and not recovered,
-//! dashed black = recovered, solid black = not attacked). Two generic
-//! charts serve parameter sweeps and paper reproductions: [`line_chart`]
-//! (named series, vertical markers) and [`heatmap`] (a value per cell, a
-//! colour scale, overlay lines).
+//! the status of every edge of G^D_k over k (Figs. 2 and 4, with a colour
+//! and a shape per status: thick black = not attacked, blue double line =
+//! recovered, red dashes = normally attacked and not recovered, a purple
+//! cross and no line = strongly attacked). Two generic charts serve
+//! parameter sweeps and paper reproductions: [`line_chart`] (named series
+//! with distinct colours, markers and dashes; vertical markers) and
+//! [`heatmap`] (a value per cell, a colour scale, overlay lines). [`label`]
+//! turns scenario keys and result columns into axis words and says what
+//! kind of range their axis needs.
 //!
 //! Every chart is a [`Chart`] value that renders in memory, to SVG text or
 //! PNG bytes, with plotters; nothing here touches the file system. Text is
@@ -56,11 +59,13 @@ use plotters::style::FontStyle;
 use thiserror::Error;
 
 mod heatmap;
+mod labels;
 mod line;
 mod run;
 mod style;
 
 pub use heatmap::{Heatmap, Overlay};
+pub use labels::{Label, Scale, label};
 pub use line::{LineChart, Marker, Series};
 pub use run::{edges_chart, states_chart};
 

@@ -1,15 +1,23 @@
 //! Line charts: named series of (x, y) points over two labelled axes, with
 //! optional vertical marker lines (a critical parameter value, say). The
 //! legend sits in a column right of the plot, never over the data.
+//!
+//! Series take colours, point markers and dash patterns in turn (series i:
+//! colour i mod 10, marker i mod 6, dash pattern floor(i / 6) mod 3), so
+//! that any two of the first 18 differ in at least two of the three and
+//! overlapping lines stay apart, also in gray-scale. The y axis follows the kind of
+//! number plotted ([`Scale`]).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::PlotError;
+use crate::labels::Scale;
 use crate::style::{
-    AXIS_DESC_SIZE, DASH, GAP, LEGEND_SIZE, PALETTE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, column_legend,
-    draw_err, font, format_number, legend_width, nice_ticks, ticked,
+    AXIS_DESC_SIZE, DASH, Dash, GAP, LEGEND_SIZE, MARKER_RADIUS, PALETTE, Sample, Shape, TICK_SIZE, TITLE_SIZE,
+    axis_range, column_legend, draw_err, draw_marker, font, format_number, legend_width, nice_ticks, ticked,
+    value_axis,
 };
 
 /// A line chart: what [`crate::line_chart`] draws.
@@ -28,6 +36,10 @@ pub struct LineChart {
     /// The x values are integers (time steps, horizons): ticks only at
     /// integers.
     pub integer_x: bool,
+    /// The kind of the y values, which decides the y range: a fraction is
+    /// drawn on 0..1, a count from 0 (or a round number), anything else on
+    /// the data's range.
+    pub y_scale: Scale,
 }
 
 /// One named line of a [`LineChart`].
@@ -38,8 +50,9 @@ pub struct Series {
     /// The points, joined in order. A non-finite coordinate breaks the line
     /// there; a point with no finite neighbour shows as a dot.
     pub points: Vec<(f64, f64)>,
-    /// Dashed instead of solid (to tell two families of lines apart, as
-    /// the paper's path vs complete graph curves).
+    /// Dashed (to tell two families of lines apart, as the paper's path vs
+    /// complete graph curves); otherwise the dash pattern follows the
+    /// series' position (solid for the first six).
     pub dashed: bool,
     /// The palette slot of its colour; `None`: its position in the chart.
     /// Two series with one slot share a colour (h = 2 solid and dashed).
@@ -70,7 +83,30 @@ impl Series {
     fn color_of(&self, position: usize) -> RGBColor {
         series_color(self.color.unwrap_or(position))
     }
+
+    /// The dash pattern of the series at `position`.
+    fn dash_of(&self, position: usize) -> Dash {
+        if self.dashed { Dash::Dashed } else { Dash::ALL[(position / Shape::ALL.len()) % Dash::ALL.len()] }
+    }
+
+    /// The legend sample of the series at `position`.
+    fn sample(&self, position: usize) -> Sample {
+        Sample::Line {
+            color: self.color_of(position),
+            width: LINE_WIDTH,
+            dash: self.dash_of(position),
+            marker: Some(shape_of(position)),
+        }
+    }
 }
+
+/// The marker shape of the series at `position`.
+fn shape_of(position: usize) -> Shape {
+    Shape::ALL[position % Shape::ALL.len()]
+}
+
+/// Markers on a series at most, spread evenly over its points.
+const MARKERS_PER_SERIES: usize = 12;
 
 /// A vertical line at `x` across the plot, with a label at its top.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -107,10 +143,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
         .iter()
         .enumerate()
         .filter(|(_, s)| !s.name.is_empty())
-        .map(|(i, s)| {
-            let c = s.color_of(i);
-            (if s.dashed { Sample::Dashed(c, LINE_WIDTH) } else { Sample::Solid(c, LINE_WIDTH) }, s.name.clone())
-        })
+        .map(|(i, s)| (s.sample(i), s.name.clone()))
         .collect();
     let (width, _) = root.dim_in_pixel();
     let labels: Vec<&str> = entries.iter().map(|e| e.1.as_str()).collect();
@@ -119,8 +152,8 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
 
     let xs = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(spec.markers.iter().map(|m| m.x));
     let x_range = axis_range(xs, 0.0);
-    let y_values = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
-    let mut y_range = axis_range(y_values, 0.05);
+    let y_values: Vec<f64> = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).collect();
+    let (mut y_range, y_ticks) = value_axis(&y_values, spec.y_scale, 10);
     if spec.markers.iter().any(|m| m.x.is_finite() && !m.label.is_empty()) {
         // Headroom for the marker labels, which sit at the top of the plot.
         y_range.end += 0.08 * (y_range.end - y_range.start);
@@ -131,10 +164,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
         .margin(16)
         .x_label_area_size(64)
         .y_label_area_size(96)
-        .build_cartesian_2d(
-            ticked(&x_range, nice_ticks(&x_range, 12, spec.integer_x)),
-            ticked(&y_range, nice_ticks(&y_range, 10, false)),
-        )
+        .build_cartesian_2d(ticked(&x_range, nice_ticks(&x_range, 12, spec.integer_x)), ticked(&y_range, y_ticks))
         .map_err(draw_err)?;
     chart
         .configure_mesh()
@@ -160,18 +190,67 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
         chart.draw_series(std::iter::once(label)).map_err(draw_err)?;
     }
 
+    let (columns, rows) = chart.plotting_area().get_pixel_range();
     for (i, s) in spec.series.iter().enumerate() {
-        let style = s.color_of(i).stroke_width(LINE_WIDTH);
-        for run in finite_runs(&s.points) {
-            if run.len() == 1 {
-                chart.draw_series(std::iter::once(Circle::new(run[0], 3, style.filled()))).map_err(draw_err)?;
-            } else if s.dashed {
-                chart.draw_series(DashedLineSeries::new(run.iter().copied(), DASH, GAP, style)).map_err(draw_err)?;
-            } else {
-                chart.draw_series(LineSeries::new(run.iter().copied(), style)).map_err(draw_err)?;
+        let color = s.color_of(i);
+        let style = color.stroke_width(LINE_WIDTH);
+        for run in finite_runs(&s.points).filter(|run| run.len() > 1) {
+            match s.dash_of(i).pattern() {
+                Some((d, g)) => chart.draw_series(DashedLineSeries::new(run.iter().copied(), d, g, style)),
+                None => chart.draw_series(LineSeries::new(run.iter().copied(), style)),
+            }
+            .map_err(draw_err)?;
+        }
+        // Markers on every few points (a point with no finite neighbour
+        // always has one), staggered between series so they overlap less.
+        let finite: Vec<(f64, f64)> =
+            s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+        let every = finite.len().div_ceil(MARKERS_PER_SERIES).max(1);
+        let isolated = finite_runs(&s.points).filter(|run| run.len() == 1).map(|run| run[0]);
+        let spread = finite.iter().copied().skip(i % every).step_by(every);
+        for point in spread.chain(isolated) {
+            let at = chart.backend_coord(&point);
+            if columns.contains(&at.0) && rows.contains(&at.1) {
+                draw_marker(root, shape_of(i), at, MARKER_RADIUS, color)?;
             }
         }
     }
 
     column_legend(&legend_area, 70, &entries)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// (colour, marker, dash) of every series of `series`, by position.
+    fn looks(series: &[Series]) -> Vec<(RGBColor, Shape, Dash)> {
+        series.iter().enumerate().map(|(i, s)| (s.color_of(i), shape_of(i), s.dash_of(i))).collect()
+    }
+
+    fn differ_in_two(looks: &[(RGBColor, Shape, Dash)]) {
+        for (i, a) in looks.iter().enumerate() {
+            for (j, b) in looks.iter().enumerate().skip(i + 1) {
+                let same = usize::from(a.0 == b.0) + usize::from(a.1 == b.1) + usize::from(a.2 == b.2);
+                assert!(same <= 1, "series {i} and {j} share {same} of colour, marker, dash: {a:?} {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn any_two_series_differ_in_two_of_colour_marker_and_dash() {
+        let plain: Vec<Series> = (0..18).map(|i| Series::new(format!("s{i}"), Vec::new())).collect();
+        differ_in_two(&looks(&plain));
+        // Families sharing colours, one dashed (the paper's path and complete
+        // graph curves per horizon).
+        let families: Vec<Series> = (0..2)
+            .flat_map(|f| {
+                (0..3).map(move |h| {
+                    let s = Series::new(format!("{f} {h}"), Vec::new()).with_color(h);
+                    if f == 1 { s.dashed() } else { s }
+                })
+            })
+            .collect();
+        differ_in_two(&looks(&families));
+    }
 }

@@ -8,15 +8,17 @@ use plotters::prelude::*;
 use rhgame::Scenario;
 use rhgame::rolling::Run;
 
+use crate::labels::Scale;
 use crate::line::{LineChart, Series};
 use crate::style::{
-    AXIS_DESC_SIZE, DASH, GAP, Sample, TICK_SIZE, TITLE_SIZE, draw_err, font, nice_ticks, row_legend,
-    row_legend_height, thin, ticked,
+    AXIS_DESC_SIZE, DOUBLE_SPACING, Dash, MARKER_RADIUS, Sample, Shape, TICK_SIZE, TITLE_SIZE, draw_err, draw_marker,
+    draw_path, font, nice_ticks, row_legend, row_legend_height, thin, ticked,
 };
 use crate::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, PlotError, line_chart};
 
 /// The agent states x_i\[k\] of `run` over k = 0..K, one line per agent
-/// (legend "agent i", 1-based), axes "k" and "x_i\[k\]".
+/// (legend "agent i", 1-based), axes "time step k" and "agent state
+/// x_i\[k\]".
 ///
 /// Rows of the trajectory shorter than the first count as missing values
 /// (the line breaks there), as do NaN states.
@@ -36,11 +38,12 @@ pub fn states_chart(run: &Run, title: &str) -> Chart {
         .collect();
     line_chart(&LineChart {
         title: title.to_string(),
-        x_label: "k".to_string(),
-        y_label: "x_i[k]".to_string(),
+        x_label: "time step k".to_string(),
+        y_label: "agent state x_i[k]".to_string(),
         series,
         markers: Vec::new(),
         integer_x: true,
+        y_scale: Scale::Auto,
     })
 }
 
@@ -49,40 +52,50 @@ fn step_x(k: usize) -> f64 {
     k as f64
 }
 
-/// What an edge is at one step, in the paper's legend.
+/// What an edge is at one step. Each status has its own colour and its own
+/// shape, so that none can pass for another in gray-scale or at one step
+/// long.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Status {
-    /// In S_k: no line.
+    /// In S_k: no line, a purple cross.
     Strong,
-    /// In N_k and not in D_k: dashed red.
+    /// In N_k and not in D_k: a red dash (at least one gap per step).
     Normal,
-    /// In N_k and in D_k: dashed black.
+    /// In N_k and in D_k: a thin blue double line.
     Recovered,
-    /// Not attacked: solid black.
+    /// Not attacked: a thick black line.
     Intact,
 }
 
 impl Status {
     fn sample(self) -> Sample {
         match self {
-            Status::Strong => Sample::Empty,
-            Status::Normal => Sample::Dashed(RED, EDGE_WIDTH),
-            Status::Recovered => Sample::Dashed(BLACK, EDGE_WIDTH),
-            Status::Intact => Sample::Solid(BLACK, EDGE_WIDTH),
+            Status::Strong => Sample::Cross(STRONG_COLOR),
+            Status::Normal => {
+                Sample::Line { color: NORMAL_COLOR, width: NORMAL_WIDTH, dash: Dash::Dashed, marker: None }
+            }
+            Status::Recovered => Sample::Double(RECOVERED_COLOR, RECOVERED_WIDTH),
+            Status::Intact => Sample::Line { color: BLACK, width: INTACT_WIDTH, dash: Dash::Solid, marker: None },
         }
     }
 
     fn label(self) -> &'static str {
         match self {
-            Status::Strong => "strongly attacked (no line)",
-            Status::Normal => "normally attacked, not recovered",
-            Status::Recovered => "recovered",
-            Status::Intact => "not attacked",
+            Status::Strong => "strongly attacked (cross, no line)",
+            Status::Normal => "normally attacked, not recovered (red dashes)",
+            Status::Recovered => "normally attacked and recovered (blue double line)",
+            Status::Intact => "not attacked (black line)",
         }
     }
 }
 
-const EDGE_WIDTH: u32 = 3;
+/// Colours and widths (pixels) of the four statuses.
+const STRONG_COLOR: RGBColor = RGBColor(150, 0, 150);
+const NORMAL_COLOR: RGBColor = RGBColor(255, 0, 0);
+const RECOVERED_COLOR: RGBColor = RGBColor(0, 90, 200);
+const INTACT_WIDTH: u32 = 4;
+const NORMAL_WIDTH: u32 = 3;
+const RECOVERED_WIDTH: u32 = 2;
 
 /// Vertical pixels per edge row beyond which the chart grows taller.
 const ROW_PITCH: u32 = 30;
@@ -99,13 +112,17 @@ pub(crate) struct EdgeTimeline {
 
 /// The status of every edge of `scenario`'s graph at every step of `run`:
 /// one row per edge (labelled "i-j", first edge on top), step k drawn over
-/// [k, k+1] with no line when strongly attacked, dashed red when normally
-/// attacked and not recovered, dashed black when recovered and solid black
-/// when not attacked; a legend below the plot explains the four.
+/// [k, k+1] as a thick black line when not attacked, a thin blue double
+/// line when normally attacked and recovered, red dashes (a gap in every
+/// step) when normally attacked and not recovered, and no line but a
+/// purple cross when strongly attacked; a legend below the plot explains
+/// the four (the paper's Figs. 2 and 4 tell them apart by line style
+/// alone).
 ///
-/// Consecutive steps of one status are drawn as one line, so dashes run on
-/// evenly. The chart grows taller than 600 pixels for graphs of more than
-/// about 15 edges.
+/// Every step is drawn on its own, so a status that lasts one step shows,
+/// and each status differs from the others in colour and in shape. The
+/// chart grows taller than 600 pixels for graphs of more than about 15
+/// edges.
 #[must_use]
 pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
     let graph = &scenario.model.graph;
@@ -135,8 +152,7 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
     Chart::new(Body::Edges(EdgeTimeline { title: title.to_string(), labels, steps }), (DEFAULT_SIZE.0, height))
 }
 
-/// The legend entries of the edge chart, in the paper's order of
-/// appearance on a typical plot.
+/// The legend entries of the edge chart.
 const LEGEND: [Status; 4] = [Status::Intact, Status::Recovered, Status::Normal, Status::Strong];
 
 pub(crate) fn draw_edges<DB: DrawingBackend>(
@@ -186,8 +202,8 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .disable_y_mesh()
-        .x_desc("k")
-        .y_desc("edge")
+        .x_desc("time step k")
+        .y_desc("edge i-j")
         .axis_desc_style(font(AXIS_DESC_SIZE))
         .label_style(font(TICK_SIZE))
         .x_label_formatter(&|v| crate::style::format_number(*v))
@@ -195,16 +211,17 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
         .draw()
         .map_err(draw_err)?;
 
-    for e in 0..m {
-        let y = row_y(e);
-        for (status, from, to) in status_runs(&spec.steps, e) {
-            let ends = [(step_x(from), y), (step_x(to), y)];
-            match status.sample() {
-                Sample::Solid(c, w) => chart.draw_series(LineSeries::new(ends, c.stroke_width(w))),
-                Sample::Dashed(c, w) => chart.draw_series(DashedLineSeries::new(ends, DASH, GAP, c.stroke_width(w))),
-                Sample::Empty => continue,
-            }
-            .map_err(draw_err)?;
+    let (columns, _) = chart.plotting_area().get_pixel_range();
+    for (k, status) in &spec.steps {
+        let (x0, _) = chart.backend_coord(&(step_x(*k), 0.0));
+        let (x1, _) = chart.backend_coord(&(step_x(k.saturating_add(1)), 0.0));
+        if x1 <= columns.start || x0 >= columns.end {
+            continue;
+        }
+        let (x0, x1) = (x0.max(columns.start), x1.min(columns.end));
+        for (e, &s) in status.iter().enumerate().take(m) {
+            let (_, y) = chart.backend_coord(&(0.0, row_y(e)));
+            draw_step(root, s, x0, x1, y)?;
         }
     }
 
@@ -212,30 +229,36 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
     row_legend(&legend_area, left, &entries)
 }
 
-/// The runs of one status of edge `e`: (status, first k, last k + 1), with
-/// consecutive steps merged.
-fn status_runs(steps: &[(usize, Vec<Status>)], e: usize) -> Vec<(Status, usize, usize)> {
-    let mut out: Vec<(Status, usize, usize)> = Vec::new();
-    for (k, status) in steps {
-        let Some(&s) = status.get(e) else { continue };
-        match out.last_mut() {
-            Some(last) if last.0 == s && last.2 == *k => last.2 = k.saturating_add(1),
-            _ => out.push((s, *k, k.saturating_add(1))),
+/// Draws one step of one edge, over pixels `x0..x1` of row `y`.
+fn draw_step<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    status: Status,
+    x0: i32,
+    x1: i32,
+    y: i32,
+) -> Result<(), PlotError> {
+    let w = x1 - x0;
+    match status {
+        Status::Intact => draw_path(root, vec![(x0, y), (x1, y)], BLACK, INTACT_WIDTH, Dash::Solid),
+        Status::Recovered => {
+            let half = DOUBLE_SPACING / 2;
+            draw_path(root, vec![(x0, y - half), (x1, y - half)], RECOVERED_COLOR, RECOVERED_WIDTH, Dash::Solid)?;
+            draw_path(root, vec![(x0, y + half), (x1, y + half)], RECOVERED_COLOR, RECOVERED_WIDTH, Dash::Solid)
         }
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn runs_merge_consecutive_steps() {
-        use Status::{Intact, Normal, Strong};
-        let steps: Vec<(usize, Vec<Status>)> =
-            [Intact, Intact, Normal, Strong, Strong].iter().enumerate().map(|(k, &s)| (k, vec![s])).collect();
-        assert_eq!(status_runs(&steps, 0), vec![(Intact, 0, 2), (Normal, 2, 3), (Strong, 3, 5)]);
-        assert!(status_runs(&steps, 1).is_empty());
+        Status::Normal => {
+            // Dashes that start afresh in every step, with a gap at both
+            // ends, so even a one-step attack reads as dashed.
+            let inset = if w >= 16 { 3 } else { (w / 4).max(1) };
+            let (a, b) = (x0 + inset, x1 - inset);
+            if b <= a {
+                return Ok(());
+            }
+            let dash = if w >= 16 { Dash::Dashed } else { Dash::Solid };
+            draw_path(root, vec![(a, y), (b, y)], NORMAL_COLOR, NORMAL_WIDTH, dash)
+        }
+        Status::Strong => {
+            let r = (w / 2 - 1).clamp(2, MARKER_RADIUS + 1);
+            draw_marker(root, Shape::Cross, ((x0 + x1) / 2, y), r, STRONG_COLOR)
+        }
     }
 }

@@ -11,6 +11,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::PlotError;
+use crate::labels::Scale;
 
 /// The one font family registered (the embedded DejaVu Sans).
 pub(crate) const FAMILY: &str = "sans-serif";
@@ -38,6 +39,9 @@ pub(crate) const PALETTE: [RGBColor; 10] = [
 /// Dash length and gap in pixels.
 pub(crate) const DASH: u32 = 10;
 pub(crate) const GAP: u32 = 6;
+
+/// Radius of a point marker, in pixels.
+pub(crate) const MARKER_RADIUS: i32 = 5;
 
 pub(crate) fn font(size: f64) -> TextStyle<'static> {
     TextStyle::from((FAMILY, size).into_font()).color(&BLACK)
@@ -94,11 +98,68 @@ pub(crate) fn axis_range(values: impl IntoIterator<Item = f64>, pad: f64) -> Ran
     hi = hi.clamp(-AXIS_LIMIT, AXIS_LIMIT);
     let span = hi - lo;
     if span <= f64::EPSILON * lo.abs().max(hi.abs()) {
-        // A constant: a unit-wide window, or +-10 % for large magnitudes.
-        let half = (lo.abs() * 0.1).max(0.5);
+        // A constant: +-10 % of its value, or -1..1 around 0.
+        let half = if lo == 0.0 { 1.0 } else { (lo.abs() * 0.1).max(f64::MIN_POSITIVE) };
         return (lo - half).max(-AXIS_LIMIT * 2.0)..(hi + half).min(AXIS_LIMIT * 2.0);
     }
     (lo - pad * span)..(hi + pad * span)
+}
+
+/// Margin of a fraction axis beyond 0 and 1, so that points on 0 or 1 are
+/// not cut by the frame.
+const FRACTION_MARGIN: f64 = 0.03;
+
+/// The range of a value axis of kind `scale` over `values` (see [`Scale`]),
+/// with its ticks, fewer than `max_ticks`.
+pub(crate) fn value_axis(values: &[f64], scale: Scale, max_ticks: usize) -> (Range<f64>, Vec<f64>) {
+    let finite = || values.iter().copied().filter(|v| v.is_finite());
+    let (lo, hi) = finite().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    match scale {
+        Scale::Fraction if lo >= 0.0 && hi <= 1.0 || lo > hi => {
+            let ticks = nice_ticks(&(0.0..1.0), max_ticks, false);
+            (-FRACTION_MARGIN..1.0 + FRACTION_MARGIN, ticks)
+        }
+        Scale::Count if lo <= hi && lo.abs().max(hi.abs()) < 1e15 => {
+            // From 0 when the data then fill at least a quarter of the axis.
+            let start = if lo >= 0.0 && (lo <= 0.75 * hi || lo >= hi) {
+                0.0
+            } else {
+                // A round number at or below the data.
+                let step = nice_step(hi - lo, max_ticks, true);
+                (lo / step).floor() * step
+            };
+            let end = if hi > start { hi + 0.05 * (hi - start) } else { start + 1.0 };
+            let range = start..end;
+            let ticks = nice_ticks(&range, max_ticks, true);
+            (range, ticks)
+        }
+        _ => {
+            let range = axis_range(finite(), 0.05);
+            let ticks = nice_ticks(&range, max_ticks, false);
+            (range, ticks)
+        }
+    }
+}
+
+/// The tick step [`nice_ticks`] takes over a span: 1, 2 or 5 times a power
+/// of ten, so that fewer than `max` ticks fit; at least 1 when `integer`.
+fn nice_step(span: f64, max: usize, integer: bool) -> f64 {
+    #[expect(clippy::cast_precision_loss, reason = "a small count")]
+    let max = max.max(2) as f64;
+    if !(span.is_finite() && span > 0.0) {
+        return 1.0;
+    }
+    let mut step = 10_f64.powf((span / max).log10().floor());
+    if integer {
+        step = step.max(1.0);
+    }
+    for m in [1.0, 2.0, 5.0, 10.0, 20.0] {
+        if span / (step * m) < max {
+            step *= m;
+            break;
+        }
+    }
+    step
 }
 
 /// "Nice" tick positions over `range`: multiples of 1, 2 or 5 times a
@@ -108,19 +169,7 @@ pub(crate) fn nice_ticks(range: &Range<f64>, max: usize, integer: bool) -> Vec<f
     if !(span.is_finite() && span > 0.0) {
         return Vec::new();
     }
-    #[expect(clippy::cast_precision_loss, reason = "a small count")]
-    let max = max.max(2) as f64;
-    let mut step = 10_f64.powf((span / max).log10().floor());
-    if integer {
-        step = step.max(1.0);
-    }
-    // The smallest of 1, 2, 5, 10 times that power giving fewer than `max`.
-    for m in [1.0, 2.0, 5.0, 10.0, 20.0] {
-        if span / (step * m) < max {
-            step *= m;
-            break;
-        }
-    }
+    let step = nice_step(span, max, integer);
     let first = (range.start / step).ceil() * step;
     let last = range.end + step * 1e-9;
     (0..1000).map(|i| first + f64::from(i) * step).take_while(|&t| t <= last).collect()
@@ -170,16 +219,105 @@ impl Ranged for TickAxis {
     }
 }
 
+/// How a line is stroked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Dash {
+    Solid,
+    Dashed,
+    Dotted,
+}
+
+impl Dash {
+    /// The dash patterns series take in turn.
+    pub(crate) const ALL: [Dash; 3] = [Dash::Solid, Dash::Dashed, Dash::Dotted];
+
+    /// (dash, gap) in pixels; `None` for a solid line.
+    pub(crate) fn pattern(self) -> Option<(u32, u32)> {
+        match self {
+            Dash::Solid => None,
+            Dash::Dashed => Some((DASH, GAP)),
+            Dash::Dotted => Some((DOT, DOT_GAP)),
+        }
+    }
+}
+
+/// Dot length and gap of a dotted line, in pixels.
+pub(crate) const DOT: u32 = 2;
+pub(crate) const DOT_GAP: u32 = 5;
+
+/// The shape of a point marker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shape {
+    Circle,
+    Square,
+    TriangleUp,
+    Diamond,
+    TriangleDown,
+    Cross,
+}
+
+impl Shape {
+    /// The shapes series take in turn.
+    pub(crate) const ALL: [Shape; 6] =
+        [Shape::Circle, Shape::Square, Shape::TriangleUp, Shape::Diamond, Shape::TriangleDown, Shape::Cross];
+}
+
+/// Draws a marker of `shape` centred on pixel `(x, y)` of `area`, `r`
+/// pixels from centre to edge: filled shapes, or a cross of two strokes.
+pub(crate) fn draw_marker<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    shape: Shape,
+    (x, y): (i32, i32),
+    r: i32,
+    color: RGBColor,
+) -> Result<(), PlotError> {
+    let fill = color.filled();
+    match shape {
+        Shape::Circle => area.draw(&Circle::new((x, y), r, fill)),
+        Shape::Square => area.draw(&Rectangle::new([(x - r + 1, y - r + 1), (x + r - 1, y + r - 1)], fill)),
+        Shape::TriangleUp => area.draw(&Polygon::new(vec![(x, y - r), (x + r, y + r - 1), (x - r, y + r - 1)], fill)),
+        Shape::TriangleDown => area.draw(&Polygon::new(vec![(x, y + r), (x + r, y - r + 1), (x - r, y - r + 1)], fill)),
+        Shape::Diamond => area.draw(&Polygon::new(vec![(x, y - r), (x + r, y), (x, y + r), (x - r, y)], fill)),
+        Shape::Cross => {
+            let stroke = color.stroke_width(2);
+            area.draw(&PathElement::new(vec![(x - r, y - r), (x + r, y + r)], stroke))
+                .and_then(|()| area.draw(&PathElement::new(vec![(x - r, y + r), (x + r, y - r)], stroke)))
+        }
+    }
+    .map_err(draw_err)
+}
+
+/// Draws the polyline `points` (pixels of `area`) in `color`, `width`
+/// pixels wide, with dash pattern `dash`.
+pub(crate) fn draw_path<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    points: Vec<(i32, i32)>,
+    color: RGBColor,
+    width: u32,
+    dash: Dash,
+) -> Result<(), PlotError> {
+    let style = color.stroke_width(width);
+    match dash.pattern() {
+        None => area.draw(&PathElement::new(points, style)),
+        Some((d, g)) => area.draw(&DashedPathElement::new(points, d, g, style)),
+    }
+    .map_err(draw_err)
+}
+
 /// How a legend entry's sample is drawn.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Sample {
-    /// A solid line.
-    Solid(RGBColor, u32),
-    /// A dashed line.
-    Dashed(RGBColor, u32),
-    /// Nothing (the label says what the absence of a line means).
-    Empty,
+    /// A line with a dash pattern and, optionally, a marker in its middle.
+    Line { color: RGBColor, width: u32, dash: Dash, marker: Option<Shape> },
+    /// Two thin parallel lines.
+    Double(RGBColor, u32),
+    /// No line, a cross in the middle of the gap.
+    Cross(RGBColor),
 }
+
+/// Pixels between the two strokes of a [`Sample::Double`] line, centre to
+/// centre.
+pub(crate) const DOUBLE_SPACING: i32 = 6;
 
 /// Width of a legend entry's line sample, in pixels.
 const SAMPLE_WIDTH: i32 = 44;
@@ -207,12 +345,20 @@ pub(crate) fn legend_entry<DB: DrawingBackend>(
     size: f64,
 ) -> Result<(), PlotError> {
     let ends = vec![(x, y), (x + SAMPLE_WIDTH, y)];
+    let middle = (x + SAMPLE_WIDTH / 2, y);
     match sample {
-        Sample::Solid(c, w) => area.draw(&PathElement::new(ends, c.stroke_width(w))).map_err(draw_err)?,
-        Sample::Dashed(c, w) => {
-            area.draw(&DashedPathElement::new(ends, DASH, GAP, c.stroke_width(w))).map_err(draw_err)?;
+        Sample::Line { color, width, dash, marker } => {
+            draw_path(area, ends, color, width, dash)?;
+            if let Some(shape) = marker {
+                draw_marker(area, shape, middle, MARKER_RADIUS, color)?;
+            }
         }
-        Sample::Empty => {}
+        Sample::Double(color, width) => {
+            let half = DOUBLE_SPACING / 2;
+            draw_path(area, vec![(x, y - half), (x + SAMPLE_WIDTH, y - half)], color, width, Dash::Solid)?;
+            draw_path(area, vec![(x, y + half), (x + SAMPLE_WIDTH, y + half)], color, width, Dash::Solid)?;
+        }
+        Sample::Cross(color) => draw_marker(area, Shape::Cross, middle, MARKER_RADIUS + 1, color)?,
     }
     let style = font(size).pos(Pos::new(HPos::Left, VPos::Center));
     area.draw(&Text::new(label.to_string(), (x + SAMPLE_WIDTH + 10, y), style)).map_err(draw_err)
@@ -308,6 +454,36 @@ mod tests {
             let r = axis_range(vals, 0.05);
             assert!(r.start.is_finite() && r.end.is_finite() && r.start < r.end, "{r:?}");
             assert!((r.end - r.start).is_finite());
+        }
+    }
+
+    #[test]
+    #[expect(clippy::float_cmp, reason = "axis ends chosen to be round")]
+    fn value_axes_fit_their_kind() {
+        // A fraction, constant or not, is drawn on 0..1 with ticks inside.
+        for data in [vec![1.0, 1.0], vec![0.2, 0.4], vec![0.0]] {
+            let (r, ticks) = value_axis(&data, Scale::Fraction, 10);
+            assert!(r.start < 0.0 && r.start > -0.1 && r.end > 1.0 && r.end < 1.1, "{r:?}");
+            assert_eq!((ticks[0], ticks[ticks.len() - 1]), (0.0, 1.0));
+        }
+        // Out of [0, 1] it is no fraction: the data decide.
+        assert!(value_axis(&[0.5, 3.0], Scale::Fraction, 10).0.end > 3.0);
+        // A constant gets a small range around its value, not +-0.5.
+        let (r, _) = value_axis(&[1.0, 1.0], Scale::Auto, 10);
+        assert!(r.start >= 0.85 && r.end <= 1.15 && r.start < 1.0 && r.end > 1.0, "{r:?}");
+        // Counts start at 0, or at a round number below data far from 0.
+        let (r, ticks) = value_axis(&[3.0, 4.0, 5.0], Scale::Count, 10);
+        assert_eq!(r.start, 0.0);
+        assert!(r.end >= 5.0 && ticks.iter().all(|t| t.fract() == 0.0), "{r:?} {ticks:?}");
+        let (r, _) = value_axis(&[1040.0, 1080.0], Scale::Count, 10);
+        assert!(r.start <= 1040.0 && r.start >= 1000.0 && r.start % 10.0 == 0.0, "{r:?}");
+        assert_eq!(value_axis(&[4.0, 4.0], Scale::Count, 10).0.start, 0.0);
+        assert_eq!(value_axis(&[0.0, 0.0], Scale::Count, 10).0, 0.0..1.0);
+        for scale in [Scale::Auto, Scale::Fraction, Scale::Count] {
+            for data in [vec![], vec![f64::NAN], vec![-f64::MAX, f64::MAX], vec![-5.0, -2.0]] {
+                let (r, _) = value_axis(&data, scale, 10);
+                assert!(r.start.is_finite() && r.end.is_finite() && r.start < r.end, "{scale:?} {data:?} {r:?}");
+            }
         }
     }
 

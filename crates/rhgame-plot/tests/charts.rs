@@ -93,7 +93,7 @@ fn states_svg_has_real_text_and_one_line_per_agent() {
     let run = simulate(&s);
     let svg = rhgame_plot::states_chart(&run, "Path of four").svg().unwrap();
     let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
-    for needle in ["Path of four", "k", "x_i[k]", "agent 1", "agent 2", "agent 3", "agent 4"] {
+    for needle in ["Path of four", "time step k", "agent state x_i[k]", "agent 1", "agent 2", "agent 3", "agent 4"] {
         assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
     }
     assert!(!bodies.iter().any(|b| b == "agent 5"));
@@ -111,91 +111,172 @@ fn svg_escapes_text() {
     assert!(svg.contains("a &lt; b &amp; c"), "{}", &svg[..400]);
 }
 
-/// For each edge row of an edge chart: (has red dashes, has black dashes,
-/// has solid black), read off the SVG by the rows' label positions.
-fn row_styles(scenario: &Scenario, svg: &str) -> Vec<(bool, bool, bool)> {
-    let rows: Vec<i32> = scenario
+/// An edge's status at one step, as the run says or as the SVG draws it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Drawn {
+    Intact,
+    Recovered,
+    Normal,
+    Strong,
+}
+
+/// What the run says edge `e` was at step index `k`.
+fn status(run: &Run, k: usize, e: usize) -> Drawn {
+    let a = run.steps[k].actions;
+    let bit = |set: EdgeSet| set >> e & 1 == 1;
+    match (bit(a.strong), bit(a.normal), bit(a.recovered)) {
+        (true, _, _) => Drawn::Strong,
+        (false, true, true) => Drawn::Recovered,
+        (false, true, false) => Drawn::Normal,
+        _ => Drawn::Intact,
+    }
+}
+
+/// The x pixel of every step boundary k = 0..=K, read off the x tick labels
+/// (every integer is labelled on a short run).
+fn step_pixels(svg: &str, steps: usize) -> Vec<i32> {
+    let labels: Vec<(i32, i32, String)> = svg
+        .split("<text ")
+        .skip(1)
+        .filter_map(|t| {
+            let (attrs, rest) = t.split_once('>').unwrap();
+            let body = rest.split_once("</text>").unwrap().0.trim().to_string();
+            (attr(attrs, "text-anchor") == "middle")
+                .then(|| (attr(attrs, "x").parse().unwrap(), attr(attrs, "y").parse().unwrap(), body))
+        })
+        .collect();
+    let bottom = labels.iter().filter(|l| l.2 == "0").map(|l| l.1).max().unwrap();
+    (0..=steps)
+        .map(|k| labels.iter().find(|l| l.1 == bottom && l.2 == k.to_string()).unwrap_or_else(|| panic!("tick {k}")).0)
+        .collect()
+}
+
+/// For every edge and step of an edge chart, the statuses whose drawing
+/// appears in its cell, read off the SVG: a thick black line across the
+/// cell, two thin blue lines 3 pixels above and below the row, red dashes
+/// inside the cell, or a purple cross (diagonal strokes).
+fn drawn(scenario: &Scenario, svg: &str, steps: usize) -> Vec<Vec<BTreeSet<Drawn>>> {
+    let xs = step_pixels(svg, steps);
+    let lines = polylines(svg);
+    scenario
         .model
         .graph
         .edges()
         .iter()
         .map(|&(i, j)| {
             let label = format!("{}-{}", i + 1, j + 1);
-            texts(svg).into_iter().find(|t| t.1 == "end" && t.2 == label).unwrap_or_else(|| panic!("row {label}")).0
-        })
-        .collect();
-    let lines = polylines(svg);
-    rows.iter()
-        .map(|&y| {
-            let on_row: Vec<&Polyline> = lines
-                .iter()
-                .filter(|l| l.width == "3" && l.points.len() >= 2 && l.points.iter().all(|p| p.1 == y))
-                .collect();
-            let length = |l: &Polyline| l.points[l.points.len() - 1].0 - l.points[0].0;
-            let red = on_row.iter().any(|l| l.stroke == "#FF0000");
-            let dashed_black = on_row.iter().any(|l| l.stroke == "#000000" && length(l) <= 11);
-            let solid_black = on_row.iter().any(|l| l.stroke == "#000000" && length(l) > 11);
-            (red, dashed_black, solid_black)
+            let y = texts(svg)
+                .into_iter()
+                .find(|t| t.1 == "end" && t.2 == label)
+                .unwrap_or_else(|| panic!("row {label}"))
+                .0;
+            (0..steps)
+                .map(|k| {
+                    let (x0, x1) = (xs[k], xs[k + 1]);
+                    let mut found = BTreeSet::new();
+                    for l in &lines {
+                        let inside = l.points.iter().all(|p| p.0 >= x0 && p.0 <= x1 && (p.1 - y).abs() <= 8);
+                        if !inside || l.points.len() < 2 {
+                            continue;
+                        }
+                        let flat = l.points.iter().all(|p| p.1 == l.points[0].1);
+                        let (first, last) = (l.points[0].0, l.points[l.points.len() - 1].0);
+                        match (l.stroke.as_str(), l.width.as_str()) {
+                            ("#000000", "4") if flat && l.points[0].1 == y && first == x0 && last == x1 => {
+                                found.insert(Drawn::Intact);
+                            }
+                            ("#005AC8", "2") if flat && (l.points[0].1 - y).abs() == 3 && first == x0 && last == x1 => {
+                                found.insert(Drawn::Recovered);
+                            }
+                            ("#FF0000", "3") if flat && l.points[0].1 == y && first > x0 && last < x1 => {
+                                found.insert(Drawn::Normal);
+                            }
+                            ("#960096", _) if !flat => {
+                                found.insert(Drawn::Strong);
+                            }
+                            _ => {}
+                        }
+                    }
+                    found
+                })
+                .collect()
         })
         .collect()
 }
 
-/// What the run says each edge was at some step: (normal and not
-/// recovered, recovered, not attacked).
-fn expected_styles(scenario: &Scenario, run: &Run) -> Vec<(bool, bool, bool)> {
-    (0..scenario.model.graph.m())
-        .map(|e| {
-            let has = |f: &dyn Fn(EdgeSet, EdgeSet, EdgeSet) -> EdgeSet| {
-                run.steps.iter().any(|s| f(s.actions.strong, s.actions.normal, s.actions.recovered) >> e & 1 == 1)
-            };
-            (has(&|_, n, d| n & !d), has(&|_, n, d| n & d), has(&|s, n, _| !(s | n)))
-        })
-        .collect()
+/// Checks that every cell of the edge chart of `run` draws its status and
+/// nothing else; returns the statuses seen.
+fn cells_match(s: &Scenario, run: &Run) -> BTreeSet<Drawn> {
+    let svg = edges_chart(s, run, "edges").svg().unwrap();
+    let cells = drawn(s, &svg, run.steps.len());
+    let mut seen = BTreeSet::new();
+    for (e, row) in cells.iter().enumerate() {
+        for (k, found) in row.iter().enumerate() {
+            let want = status(run, k, e);
+            assert_eq!(found, &BTreeSet::from([want]), "edge {e}, step {k}");
+            seen.insert(want);
+        }
+    }
+    seen
 }
 
 #[test]
-fn edge_rows_follow_the_paper_legend() {
-    let mut seen = Vec::new();
-    for s in [unrecovered(), peaceful(), example("path4.toml"), example("path4-a01.toml"), example("gap.toml")] {
-        let run = simulate(&s);
-        let svg = edges_chart(&s, &run, "edges").svg().unwrap();
-        let expected = expected_styles(&s, &run);
-        assert_eq!(row_styles(&s, &svg), expected);
-        seen.extend(expected);
+fn every_status_is_drawn_apart_even_for_one_step() {
+    // Edge 1-2 alternates strong attack and no attack (which must not read
+    // as a dashed line), and both edges pass through every status for
+    // single steps.
+    let s = unrecovered();
+    let mut run = simulate(&s);
+    let pattern = [
+        [Drawn::Strong, Drawn::Recovered],
+        [Drawn::Intact, Drawn::Normal],
+        [Drawn::Strong, Drawn::Recovered],
+        [Drawn::Intact, Drawn::Strong],
+        [Drawn::Normal, Drawn::Intact],
+        [Drawn::Recovered, Drawn::Normal],
+    ];
+    for (step, statuses) in run.steps.iter_mut().zip(pattern) {
+        let (mut strong, mut normal, mut recovered) = (0, 0, 0);
+        for (e, st) in statuses.iter().enumerate() {
+            let bit = 1 << e;
+            match st {
+                Drawn::Strong => strong |= bit,
+                Drawn::Normal => normal |= bit,
+                Drawn::Recovered => {
+                    normal |= bit;
+                    recovered |= bit;
+                }
+                Drawn::Intact => {}
+            }
+        }
+        (step.actions.strong, step.actions.normal, step.actions.recovered) = (strong, normal, recovered);
     }
-    // Not vacuous: every style is both present and absent on some row.
-    for style in 0..3 {
-        let flag = |r: &(bool, bool, bool)| [r.0, r.1, r.2][style];
-        assert!(seen.iter().any(flag) && !seen.iter().all(flag), "style {style}");
-    }
-}
-
-#[test]
-fn red_dashes_exactly_when_an_edge_stays_normally_attacked() {
-    let red = |s: &Scenario| {
-        let run = simulate(s);
-        let svg = edges_chart(s, &run, "edges").svg().unwrap();
-        row_styles(s, &svg).iter().any(|r| r.0)
-    };
-    assert!(red(&unrecovered()));
-    assert!(!red(&peaceful()));
-    // The legend explains all four, the red sample included, either way.
-    let s = peaceful();
-    let svg = edges_chart(&s, &simulate(&s), "no attacks").svg().unwrap();
+    let seen = cells_match(&s, &run);
+    assert_eq!(seen.len(), 4, "the crafted run has every status");
+    // The legend names all four, each beside its own sample.
+    let svg = edges_chart(&s, &run, "edges").svg().unwrap();
     let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
     for needle in [
-        "no attacks",
-        "k",
-        "1-2",
-        "2-3",
-        "strongly attacked (no line)",
-        "normally attacked, not recovered",
-        "recovered",
-        "not attacked",
+        "not attacked (black line)",
+        "normally attacked and recovered (blue double line)",
+        "normally attacked, not recovered (red dashes)",
+        "strongly attacked (cross, no line)",
+        "time step k",
     ] {
         assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
     }
-    assert!(polylines(&svg).iter().any(|l| l.stroke == "#FF0000"), "legend sample");
+    for colour in ["#005AC8", "#FF0000", "#960096"] {
+        assert!(polylines(&svg).iter().any(|l| l.stroke == colour && l.points[0].1 > 500), "legend sample {colour}");
+    }
+}
+
+#[test]
+fn edge_charts_of_real_runs_draw_each_step_as_the_run_says() {
+    let mut seen = BTreeSet::new();
+    for s in [unrecovered(), peaceful(), example("path4.toml"), example("path4-a01.toml"), example("gap.toml")] {
+        seen.extend(cells_match(&s, &simulate(&s)));
+    }
+    assert!(seen.len() >= 3, "{seen:?}");
 }
 
 /// Decodes a PNG: its size and how many colours it uses.
@@ -335,6 +416,7 @@ fn sample_line_chart() -> LineChart {
         ],
         markers: vec![Marker::new(0.3, "critical a")],
         integer_x: false,
+        y_scale: rhgame_plot::Scale::Auto,
     }
 }
 
@@ -389,6 +471,7 @@ fn sample_heatmap() -> Heatmap {
         y: vec![0.5, 1.0],
         values: vec![vec![2.0, 3.0, 4.0], vec![1.0, f64::NAN, 2.5]],
         value_label: "groups".into(),
+        value_scale: rhgame_plot::Scale::Auto,
         overlays: vec![Overlay::new("rho_A/beta_strong = |E|", vec![(0.0, 0.0), (10.0, 5.0)])],
     }
 }

@@ -156,12 +156,13 @@ impl Clusters {
         );
         Heatmap {
             title: format!("Clusters at k = 50 (link clusters), n = {}, b = 0, most connected graphs", self.n),
-            x_label: "rho_A / beta_strong".to_string(),
-            y_label: "|E|".to_string(),
+            x_label: "ratio rho_A / beta_strong (strong attacks affordable per step)".to_string(),
+            y_label: "number of edges |E|".to_string(),
             x,
             y: y.iter().map(|&m| count_f64(m)).collect(),
             values,
-            value_label: "clusters".to_string(),
+            value_label: "number of clusters".to_string(),
+            value_scale: rhgame_plot::Scale::Count,
             overlays: vec![sufficient, necessary],
         }
     }

@@ -305,11 +305,12 @@ impl Study {
         };
         rhgame_plot::line_chart(&LineChart {
             title: format!("Mean cumulative utility, {fixed_param} ({reading})"),
-            x_label: "k".to_string(),
-            y_label: "mean of sum r_t, t <= k".to_string(),
+            x_label: "time step k".to_string(),
+            y_label: "mean cumulative utility sum_{t <= k} r_t".to_string(),
             series,
             markers: Vec::new(),
             integer_x: true,
+            y_scale: rhgame_plot::Scale::Auto,
         })
         .with_size(1200, 650)
     }

@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::rolling::Run;
-use rhgame_plot::{LineChart, Marker, Series};
+use rhgame_plot::{LineChart, Marker, Scale, Series};
 
 use super::table::{Table, Verdict, fixed, num};
 use super::{Ctx, Files, Links};
@@ -124,20 +124,30 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Weights> {
         let (lo, hi) = (points[i].a, points[i + 1].a);
         Marker::new(lo / 2.0 + hi / 2.0, format!("critical a in ({}, {})", fixed(lo, 2), fixed(hi, 2)))
     });
-    let line = |title: &str, y_label: &str, values: Vec<(f64, f64)>| {
+    let line = |title: &str, y_label: &str, y_scale: Scale, values: Vec<(f64, f64)>| {
         rhgame_plot::line_chart(&LineChart {
             title: title.to_string(),
-            x_label: "a (b = 1 - a)".to_string(),
+            x_label: format!("{} (b = 1 - a)", rhgame_plot::label("game.a").text),
             y_label: y_label.to_string(),
             series: vec![Series::new("", values)],
             markers: marker.clone().into_iter().collect(),
             integer_x: false,
+            y_scale,
         })
     };
-    files.chart("z20", &line("path: z at k = 20 against a", "z_20", points.iter().map(|p| (p.a, p.z)).collect()))?;
+    let z = points.iter().map(|p| (p.a, p.z)).collect();
+    files.chart("z20", &line("path: z at k = 20 against a", "state difference z_20", Scale::Auto, z))?;
     #[expect(clippy::cast_precision_loss, reason = "a sum of at most 20 small integers")]
     let c_points = points.iter().map(|p| (p.a, p.neg_sum_c as f64)).collect();
-    files.chart("sum-c", &line("path: -sum of c(G^D_k), k = 0..19, against a", "-sum c", c_points))?;
+    files.chart(
+        "sum-c",
+        &line(
+            "path: -sum of c(G^D_k), k = 0..19, against a",
+            "agent-group index, -sum_k c(G^D_k)",
+            Scale::Count,
+            c_points,
+        ),
+    )?;
 
     let aij = ctx.sweep("weights-aij.sweep.toml")?;
     let all: Vec<Point> = ctx.runs(&aij, |_, scenario, run| point(scenario, run))?;
