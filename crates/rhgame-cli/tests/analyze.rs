@@ -111,12 +111,15 @@ fn check_on_every_example() {
 #[test]
 fn check_shows_predictions_beside_the_run() {
     let text = stdout_of(&rhgame(&["analyze", &example("gap.toml"), "--check"]));
-    assert!(text.contains("lem5.5  predicts at most 2 clusters; observed 1 by links"), "{text}");
-    assert!(text.contains("lem2    predicts a recovery or no normal attack at least every 2 steps"), "{text}");
+    assert!(text.contains("lem5.5  predicts at most 2 clusters; observed 1 cluster by links"), "{text}");
+    assert!(text.contains("lem2    predicts a recovery or no normal attack at least once every 2 steps"), "{text}");
     assert!(!text.contains("CONTRADICTS"), "{text}");
     let file = example("counterexamples/lem3.2-complete4.toml");
     let text = stdout_of(&rhgame(&["analyze", &file, "--check"]));
-    assert!(text.contains("lem3.2  predicts no consensus; observed 1 by links, 1 by state: CONTRADICTS"), "{text}");
+    assert!(
+        text.contains("lem3.2  predicts no consensus; observed 1 cluster by links, 1 by state: CONTRADICTS"),
+        "{text}"
+    );
     let v = json_of(&["analyze", &file, "--check", "--json"]);
     let item = v["check"].as_array().unwrap().iter().find(|i| i["label"] == "lem3.2").unwrap().clone();
     assert_eq!(item["agrees"], false);
@@ -196,4 +199,79 @@ fn hunt_runs_and_writes_the_smallest_findings() {
     let again = stdout_of(&rhgame(&["hunt", "--cases", "4", "--seed", "5"]));
     let strip = |s: &str| s.lines().filter(|l| !l.contains("wrote")).collect::<Vec<_>>().join("\n");
     assert_eq!(strip(&text), strip(&again), "same seed, same hunt");
+}
+
+#[test]
+fn the_default_hunt_finds_the_lem3_2_counterexample_and_out_stops_there() {
+    let text = stdout_of(&rhgame(&["hunt"]));
+    let summary = text.lines().find(|l| l.starts_with("hunt --seed 1: ")).unwrap_or_else(|| panic!("{text}"));
+    assert!(summary.contains("2000 cases run"), "{summary}");
+    assert!(text.contains("smallest against lem3.2: case "), "{text}");
+    let first = text.lines().find(|l| l.starts_with("case ")).unwrap_or_else(|| panic!("{text}"));
+    let first_case: usize = first["case ".len()..].split(':').next().unwrap().parse().unwrap();
+
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("found");
+    let text = stdout_of(&rhgame(&["hunt", "--out", out.to_str().unwrap()]));
+    assert!(text.contains(&format!("{} cases run", first_case + 1)), "stops at case {first_case}: {text}");
+    assert!(text.contains("stopped at the first contradiction"), "{text}");
+    assert_eq!(text.lines().filter(|l| l.starts_with("case ")).count(), 1, "{text}");
+    // The file written contradicts lem3.2 when rerun on its own.
+    let file = out.join("lem3.2.toml");
+    let check = stdout_of(&rhgame(&["analyze", file.to_str().unwrap(), "--check"]));
+    assert!(check.lines().any(|l| l.trim_start().starts_with("lem3.2") && l.ends_with("CONTRADICTS")), "{check}");
+    // --all runs every case.
+    let all = stdout_of(&rhgame(&["hunt", "--cases", "700", "--out", out.to_str().unwrap(), "--all"]));
+    assert!(all.contains("700 cases run") && !all.contains("stopped"), "{all}");
+}
+
+/// Lines of `text` where a count of 1 takes a plural noun ("1 clusters").
+fn plural_slips(text: &str) -> Vec<String> {
+    const NOUNS: [&str; 11] = [
+        "clusters",
+        "contradictions",
+        "steps",
+        "agents",
+        "edges",
+        "games",
+        "nodes",
+        "runs",
+        "cases",
+        "cells",
+        "threads",
+    ];
+    text.lines()
+        .filter(|line| {
+            let words: Vec<&str> = line.split(|c: char| !c.is_alphanumeric() && c != '.').collect();
+            words.windows(2).any(|w| w[0] == "1" && NOUNS.contains(&w[1]))
+        })
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn a_count_of_one_takes_the_singular() {
+    let tmp = tempfile::tempdir().unwrap();
+    // One edge, K = 1 step, W = 1, rho_A / beta_strong = 1/2: at most 1 cluster.
+    let one = write(
+        &tmp,
+        "one.toml",
+        "[graph]\nn = 2\nedges = [[1, 2]]\nweight = 0.2\n[initial]\nx = [1, 0]\n\
+         [attacker]\nkappa = 1\nrho = 1\nbeta = 0.5\nbeta_strong = 2\n[defender]\nkappa = 1\nrho = 1\nbeta = 1\n\
+         [game]\na = 1\nb = 0\nhorizon = 1\nsteps = 1\ncluster_window = 1\n",
+    );
+    let text = stdout_of(&rhgame(&["analyze", &one, "--check"]));
+    assert!(text.contains("at most 1 cluster at infinite time"), "{text}");
+    assert!(text.contains("n = 2 agents, m = 1 edge (complete),"), "{text}");
+    let out = tmp.path().join("run");
+    let run = stdout_of(&rhgame(&["run", &one, "--out", out.to_str().unwrap()]));
+    assert!(run.contains("K = 1 step,") && run.contains("1 game,"), "{run}");
+    let hunt = stdout_of(&rhgame(&["hunt", "--cases", "1"]));
+    assert!(hunt.contains("1 case run"), "{hunt}");
+    let mut all = vec![text, run, hunt];
+    for file in every_example() {
+        all.push(stdout_of(&rhgame(&["analyze", &file, "--check"])));
+    }
+    let slips: Vec<String> = all.iter().flat_map(|t| plural_slips(t)).collect();
+    assert!(slips.is_empty(), "{slips:#?}");
 }

@@ -37,6 +37,30 @@ pub fn float(v: f64) -> String {
     format!("{}", v + 0.0)
 }
 
+/// `noun` in the plural (an `s` added) unless `n` is 1: every count that
+/// rhgame prints goes through here or [`count`].
+#[must_use]
+pub fn plural(n: impl std::fmt::Display, noun: &str) -> String {
+    if n.to_string() == "1" { noun.to_string() } else { format!("{noun}s") }
+}
+
+/// `n` and `noun`, in the plural unless `n` is 1: `count(1, "cluster")` is
+/// "1 cluster", `count(3, "cluster")` "3 clusters".
+#[must_use]
+pub fn count(n: impl std::fmt::Display, noun: &str) -> String {
+    let n = n.to_string();
+    let word = plural(&n, noun);
+    format!("{n} {word}")
+}
+
+/// max - min of `x` (0 for no agents).
+fn spread(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    x.iter().copied().fold(f64::NEG_INFINITY, f64::max) - x.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
 /// Writes `steps.csv`: one row per step k.
 ///
 /// # Errors
@@ -131,8 +155,11 @@ pub struct Summary {
     /// Link clusters (1-based agents): components of the union of G^D_k
     /// over the last `cluster_window` steps.
     pub clusters_by_links: Vec<Vec<usize>>,
-    /// State clusters (1-based agents).
+    /// State clusters (1-based agents): single-linkage groups of the final
+    /// states within `cluster_tol` times the initial spread.
     pub clusters_by_state: Vec<Vec<usize>>,
+    /// The spread of the final states, max_i x_i\[K\] - min_i x_i\[K\].
+    pub final_spread: f64,
     /// True iff the link clusters number one.
     pub consensus: bool,
     /// Totals of attacks and recoveries.
@@ -176,6 +203,7 @@ impl Summary {
             final_groups: last.map_or(1, |s| s.outcome.groups),
             clusters_by_links: one_based(&run.clusters.by_links),
             clusters_by_state: one_based(&run.clusters.by_state),
+            final_spread: spread(run.trajectory.last().map_or(&[][..], Vec::as_slice)) + 0.0,
             consensus: run.clusters.consensus(),
             actions: ActionTotals {
                 strong: count(|a| u64::from(a.strong.count_ones())),
@@ -202,7 +230,10 @@ impl Summary {
         s
     }
 
-    /// A one-screen human-readable summary.
+    /// A one-screen human-readable summary, each verdict beside what it
+    /// means: consensus is one cluster by links (the union of G^D_k over
+    /// the last W steps connected); clusters by state group the final
+    /// states within `cluster_tol` times the initial spread.
     #[must_use]
     pub fn human(&self, scenario: &Scenario) -> String {
         let sets = |c: &[Vec<usize>]| {
@@ -211,11 +242,18 @@ impl Summary {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
+        let window = count(scenario.cluster_window, "step");
         let mut out = String::new();
         let _ = writeln!(
             out,
-            "{}: {} agents, {} edges, h = {}, T = {}, K = {} steps, solver {}",
-            self.scenario, self.n, self.m, self.horizon, self.period, self.steps, self.solver.name
+            "{}: {}, {}, h = {}, T = {}, K = {}, solver {}",
+            self.scenario,
+            count(self.n, "agent"),
+            count(self.m, "edge"),
+            self.horizon,
+            self.period,
+            count(self.steps, "step"),
+            self.solver.name
         );
         for w in &self.warnings {
             let _ = writeln!(out, "  warning: {w}");
@@ -234,23 +272,72 @@ impl Summary {
         );
         let _ = writeln!(
             out,
-            "  clusters by links (last {} steps): {}",
-            scenario.cluster_window,
+            "  clusters by links (components of the union of G^D_k over the last {window}): {}",
             sets(&self.clusters_by_links)
         );
-        let _ = writeln!(out, "  clusters by state (tol {}): {}", scenario.cluster_tol, sets(&self.clusters_by_state));
         let _ = writeln!(
             out,
-            "  consensus: {}   energy left: attacker {}, defender {}",
-            if self.consensus { "yes" } else { "no" },
-            self.final_attacker_energy,
-            self.final_defender_energy
+            "  consensus (links jointly connected over the last {window}): {}",
+            if self.consensus { "yes" } else { "no" }
         );
         let _ = writeln!(
             out,
-            "  solver: {} games, {} nodes, {:.3} s",
-            self.solver.games, self.solver.nodes, self.solver.seconds
+            "  clusters by state (final states within {} x initial spread {}): {}; final spread {}",
+            float(scenario.cluster_tol),
+            float(spread(&scenario.x0)),
+            sets(&self.clusters_by_state),
+            float(self.final_spread)
+        );
+        let _ = writeln!(
+            out,
+            "  energy left: attacker {}, defender {}",
+            self.final_attacker_energy, self.final_defender_energy
+        );
+        let _ = writeln!(
+            out,
+            "  solver: {}, {}, {:.3} s",
+            count(self.solver.games, "game"),
+            count(self.solver.nodes, "node"),
+            self.solver.seconds
         );
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_agree_with_their_number() {
+        assert_eq!(count(1, "cluster"), "1 cluster");
+        assert_eq!(count(0_u64, "cluster"), "0 clusters");
+        assert_eq!(count(2_usize, "contradiction"), "2 contradictions");
+        assert_eq!(plural(1, "step"), "step");
+        assert_eq!(plural(11, "step"), "steps");
+    }
+
+    #[test]
+    fn the_summary_says_what_its_verdicts_mean() {
+        let text = "[graph]\nn = 2\nedges = [[1, 2]]\nweight = 0.25\n[initial]\nx = [2.0, 0.0]\n\
+                    [attacker]\nkappa = 1\nrho = 1\nbeta = 0.5\nbeta_strong = 1\n\
+                    [defender]\nkappa = 1\nrho = 1\nbeta = 1\n\
+                    [game]\na = 1\nb = 0\nhorizon = 1\nsteps = 1\ncluster_window = 1\n";
+        let scenario = Scenario::from_toml_str(text, "two.toml").unwrap();
+        let run = crate::rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []).unwrap();
+        let summary = Summary::new("two.toml", &scenario, &run);
+        // The attacker cuts the one edge at the one step: the states stay apart.
+        assert_eq!(summary.clusters_by_state, [vec![1], vec![2]]);
+        assert!((summary.final_spread - 2.0).abs() < 1e-12);
+        let human = summary.human(&scenario);
+        assert!(human.starts_with("two.toml: 2 agents, 1 edge, h = 1, T = 1, K = 1 step, solver exact\n"), "{human}");
+        assert!(human.contains("\n  consensus (links jointly connected over the last 1 step): no\n"), "{human}");
+        assert!(
+            human.contains(
+                "\n  clusters by state (final states within 0.001 x initial spread 2): {1} {2}; final spread 2\n"
+            ),
+            "{human}"
+        );
+        assert!(human.contains("solver: 1 game, "), "{human}");
     }
 }

@@ -8,6 +8,7 @@
 
 mod common;
 
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
 use rand::rngs::StdRng;
@@ -286,7 +287,7 @@ fn a_small_hunt_is_reproducible() {
     // A fixed budget from a fixed seed: whatever it finds must be found
     // again from the scenario text alone (the file a user would get).
     let config = hunt::HuntConfig { cases: 25, seed: 20_240_601 };
-    let summary = hunt::hunt(config, &mut |_, _| {});
+    let summary = hunt::hunt(config, &mut |_, _| ControlFlow::Continue(()));
     assert_eq!(summary.cases + summary.skipped, 25);
     for f in &summary.findings {
         assert_eq!(hunt::case_seed(config.seed, f.case), f.case_seed, "case {}", f.case);
@@ -295,7 +296,19 @@ fn a_small_hunt_is_reproducible() {
         let (_, again) = hunt::run_case(&annotated, "again.toml").unwrap();
         assert!(again.iter().any(|i| i.label == f.label && *i == f.item), "case {}: {again:?}", f.case);
     }
-    assert_eq!(hunt::hunt(config, &mut |_, _| {}), summary, "same seed, same hunt");
+    assert_eq!(hunt::hunt(config, &mut |_, _| ControlFlow::Continue(())), summary, "same seed, same hunt");
+}
+
+#[test]
+fn a_hunt_stops_where_its_observer_says() {
+    let config = hunt::HuntConfig { cases: 25, seed: 20_240_601 };
+    let mut seen = Vec::new();
+    let summary = hunt::hunt(config, &mut |case, _| {
+        seen.push(case);
+        if case == 2 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+    });
+    assert_eq!(seen, [0, 1, 2]);
+    assert_eq!(summary.cases + summary.skipped, 3);
 }
 
 #[test]

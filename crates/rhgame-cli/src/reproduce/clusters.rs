@@ -7,10 +7,11 @@
 use std::fmt::Write as _;
 
 use anyhow::Result;
+use rhgame::report::count;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 use rhgame_plot::{Heatmap, Overlay};
 
-use super::table::{Table, Verdict, count_f64, fixed, num};
+use super::table::{Table, Verdict, count_f64, fixed, num, verb};
 use super::{Ctx, Files, Links};
 
 const NAME: &str = "clusters";
@@ -198,16 +199,21 @@ impl Clusters {
         let over = self.cells.iter().filter(|c| c.clusters > c.theta_bound).count();
         let early = self.cells.iter().filter(|c| c.ratio < count_f64(c.m) && c.clusters == self.n).count();
         let text = format!(
-            "{suff_ok} of the {} cells with rho_A/beta_strong >= |E| have {} clusters (lem3.5), {early} cells below \
-             |E| do; {below_ok} of the {} \
-             cells with rho_A/beta_strong < lambda have 1 (lem3); the mean number of clusters per |E| = {} is {} ({}); \
-             {over} cells exceed lem5.5's bound Theta_floor(rho_A/beta_strong)",
-            suff.len(),
-            self.n,
-            below.len(),
+            "{suff_ok} of the {} with rho_A/beta_strong >= |E| {} {} (lem3.5), {} below |E| {}; {below_ok} of the \
+             {} with rho_A/beta_strong < lambda {} 1 (lem3); the mean number of clusters per |E| = {} is {} ({}); \
+             {} {} lem5.5's bound Theta_floor(rho_A/beta_strong)",
+            count(suff.len(), "cell"),
+            verb(suff_ok, "has", "have"),
+            count(self.n, "cluster"),
+            count(early, "cell"),
+            verb(early, "does", "do"),
+            count(below.len(), "cell"),
+            verb(below_ok, "has", "have"),
             means.iter().map(|m| m.0.to_string()).collect::<Vec<_>>().join(", "),
             means.iter().map(|m| fixed(m.1, 2)).collect::<Vec<_>>().join(", "),
-            if decreasing { "fewer clusters in more connected graphs" } else { "not decreasing in |E|" }
+            if decreasing { "fewer clusters in more connected graphs" } else { "not decreasing in |E|" },
+            count(over, "cell"),
+            verb(over, "exceeds", "exceed"),
         );
         Verdict::of(&[suff_ok == suff.len(), below_ok == below.len(), decreasing], text)
     }

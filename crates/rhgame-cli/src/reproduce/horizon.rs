@@ -17,7 +17,7 @@ use rhgame::graph::EdgeSet;
 use rhgame::report::float;
 use rhgame_plot::{LineChart, Series};
 
-use super::table::{Table, Verdict, count_f64, fixed};
+use super::table::{Table, Verdict, count_f64, fixed, verb};
 use super::{Ctx, Files, Links};
 use crate::InputError;
 
@@ -353,12 +353,13 @@ impl Study {
                 });
                 let rows = self.tab2(reading, "path");
                 let more = rows.iter().filter(|r| r.1.s0.count_ones() > r.3.s0.count_ones()).count();
+                let differ = verb(rows.len(), "states differs", "states differ");
                 let better = rows.iter().filter(|r| r.3.cum.last() > r.1.cum.last()).count();
                 out.push(Check {
                     paper: "tab2: where the first strong attacks differ (path), h = 2 attacks more edges at k = 0 \
                             than h = 3 (in most such states)"
                         .to_string(),
-                    rhgame: format!("{} of {} states differ; h = 2 attacks more in {more}", rows.len(), self.states),
+                    rhgame: format!("{} of {} {}; h = 2 attacks more in {more}", rows.len(), self.states, differ),
                     holds: !rows.is_empty() && 2 * more > rows.len(),
                 });
                 out.push(Check {
@@ -585,7 +586,14 @@ fn overall(horizon: &Study, period: &Study) -> String {
     let leaders: Vec<&str> = scores.iter().filter(|s| s.1 == best).map(|s| s.0.as_str()).collect();
     format!(
         "**Both experiments (Secs. 8.2.1 and 8.2.2) together:** {}; {}.",
-        scores.iter().map(|(r, h, n)| format!("{r}: {h} of {n} statements hold")).collect::<Vec<_>>().join("; "),
+        scores
+            .iter()
+            .map(|(r, h, n)| format!(
+                "{r}: {h} of {n} {}",
+                if *h == 1 { "statements holds" } else { "statements hold" }
+            ))
+            .collect::<Vec<_>>()
+            .join("; "),
         if leaders.len() == 1 {
             format!("the paper's \"beta_strong = 2 beta = 1\" is better read as {}", leaders[0])
         } else {

@@ -24,6 +24,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use rhgame::Sweep;
+use rhgame::report::count;
 use rhgame::rolling::Run;
 use rhgame::sweep::InitialStates;
 
@@ -359,8 +360,9 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         }
     };
     note(format!(
-        "rhgame: reproduce {} ({mode}, {threads} threads) into {}",
+        "rhgame: reproduce {} ({mode}, {}) into {}",
         experiments.iter().map(|e| e.name()).collect::<Vec<_>>().join(" "),
+        count(threads, "thread"),
         args.out.display()
     ));
     let clock = Instant::now();
@@ -368,7 +370,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     for &e in &experiments {
         note(format!("rhgame: {}: {} ...", e.name(), e.paper()));
         let finished = pool.install(|| run_one(e, args.examples.as_deref(), args.quick, args.quiet))?;
-        note(format!("rhgame: {}: {} runs in {:.1} s", e.name(), finished.runs, finished.seconds));
+        note(format!("rhgame: {}: {} in {:.1} s", e.name(), count(finished.runs, "run"), finished.seconds));
         done.push(finished);
     }
     let total = clock.elapsed().as_secs_f64();
@@ -384,7 +386,15 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let mut out = Output::default();
     out.add("REPRODUCTION.md", report(&done, Links::OutDir, &timing, &[]).into_bytes());
     out.commit(&args.out)?;
-    println!("wrote {}/REPRODUCTION.md and {} experiment directories in {total:.1} s", args.out.display(), done.len());
+    println!(
+        "wrote {}/REPRODUCTION.md and {} in {total:.1} s",
+        args.out.display(),
+        if done.len() == 1 {
+            "1 experiment directory".to_string()
+        } else {
+            format!("{} experiment directories", done.len())
+        }
+    );
     for f in &done {
         let v = verdict(&f.body);
         println!("  {}: {}: {}", f.experiment.name(), v.word, v.text);
@@ -502,7 +512,13 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
     s.push('\n');
     s.push_str("## Run times\n\n");
     if times.is_empty() {
-        let _ = writeln!(s, "This {} run took {:.1} s on {} threads.\n", timing.mode, timing.total, timing.threads);
+        let _ = writeln!(
+            s,
+            "This {} run took {:.1} s on {}.\n",
+            timing.mode,
+            timing.total,
+            count(timing.threads, "thread")
+        );
     } else {
         s.push_str("Wall-clock time of `rhgame reproduce all` (release build), as last measured:\n\n| mode | threads | seconds |\n|---|---|---|\n");
         for t in times {

@@ -57,6 +57,12 @@ pub(crate) fn fixed(v: f64, digits: usize) -> String {
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_string() } else { s }
 }
 
+/// `one` when `n` is 1, else `many`: the verb (or words) that agree with a
+/// count ([`rhgame::report::count`] does the nouns).
+pub(crate) fn verb(n: usize, one: &'static str, many: &'static str) -> &'static str {
+    if n == 1 { one } else { many }
+}
+
 /// A count as a float (for means and chart coordinates).
 #[expect(clippy::cast_precision_loss, reason = "counts far below 2^52")]
 pub(crate) fn count_f64(n: usize) -> f64 {

@@ -15,7 +15,7 @@ use std::io::Write;
 use serde::{Deserialize, Serialize};
 
 use super::{Shard, Sweep, SweepError};
-use crate::report::float;
+use crate::report::{count, float, plural};
 
 /// Format version of the manifest and the journal.
 pub const FORMAT: u32 = 1;
@@ -300,7 +300,7 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
     if let Some(&(case, i)) = owned.last().filter(|(case, _)| *case >= manifest.cases) {
         return Err(SweepError::Results {
             path: parts[i].0.clone(),
-            message: format!("case {case} is beyond the sweep's {} cases", manifest.cases),
+            message: format!("case {case} is beyond the sweep's {}", count(manifest.cases, "case")),
         });
     }
     let present = owned.len() as u64;
@@ -320,10 +320,12 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
         return Err(SweepError::Results {
             path: parts[0].0.clone(),
             message: format!(
-                "{} of the sweep's {} cases are missing (cases {}{more}; shards given: {}); \
+                "{} of the sweep's {} {} missing ({} {}{more}; shards given: {}); \
                  rerun the shard that holds case {} to finish it, or add its directory",
                 manifest.cases - present,
-                manifest.cases,
+                count(manifest.cases, "case"),
+                if manifest.cases - present == 1 { "is" } else { "are" },
+                plural(missing.len(), "case"),
                 shown.join(", "),
                 shards.join(", "),
                 missing[0]

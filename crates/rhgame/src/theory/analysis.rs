@@ -1,5 +1,5 @@
 //! The paper's results for one scenario, with its numbers filled in
-//! (Secs. 5-6; MODEL.md "Theory"): the necessary conditions lem3.4 and lem3,
+//! (Secs. 5-6; docs/MODEL.md, "Theory"): the necessary conditions lem3.4 and lem3,
 //! the sufficient conditions lem3.5 and lem3.2, the energy thresholds lem1
 //! and lem1b of the first game, the recovery interval lem2, and the cluster
 //! bounds lem5.5 and lem6.
@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use super::{TheoryError, Theta, edge_connectivity, theta};
 use crate::energy::Energy;
 use crate::payoff::ZLaplacian;
+use crate::report::count;
 use crate::scenario::Scenario;
 
 /// What kind of statement a condition is.
@@ -260,10 +261,10 @@ impl Analysis {
         let mut out = String::new();
         let _ = writeln!(
             out,
-            "{}: n = {} agents, m = {} edges{}, h = {}, T = {}, a = {}, b = {}",
+            "{}: n = {}, m = {}{}, h = {}, T = {}, a = {}, b = {}",
             self.scenario,
-            self.n,
-            self.m,
+            count(self.n, "agent"),
+            count(self.m, "edge"),
             if self.complete_graph { " (complete)" } else { "" },
             self.horizon,
             self.period,
@@ -530,7 +531,7 @@ impl Params {
             label,
             steps: Some(steps),
             formula: format!("{filled} = {steps}"),
-            text: format!("a recovery, or no normal attack, at least once every {steps} steps"),
+            text: format!("a recovery, or no normal attack, at least once every {}", count(steps, "step")),
         })
     }
 
@@ -542,7 +543,8 @@ impl Params {
         if let Some(c) = complete_graph_bound {
             if c != bound {
                 return Err(TheoryError::Internal(format!(
-                    "lem6 gives {c} clusters but Theta_{index} = {bound} on the complete graph K_{}",
+                    "lem6 gives {} but Theta_{index} = {bound} on the complete graph K_{}",
+                    count(c, "cluster"),
                     self.n
                 )));
             }
@@ -562,9 +564,13 @@ impl Params {
             let _ = write!(formula, "; lem6 (complete graph): {c}");
         }
         let text = if applies {
-            format!("at most {bound} clusters at infinite time (b = 0)")
+            format!("at most {} at infinite time (b = 0)", count(bound, "cluster"))
         } else {
-            format!("at most {bound} clusters if b were 0 (lem5.5 assumes b = 0; here b = {})", self.b_text())
+            format!(
+                "at most {} if b were 0 (lem5.5 assumes b = 0; here b = {})",
+                count(bound, "cluster"),
+                self.b_text()
+            )
         };
         Ok(ClusterBound {
             label: "lem5.5".into(),

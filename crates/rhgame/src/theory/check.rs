@@ -5,7 +5,7 @@
 //! with what [`crate::rolling::simulate`] observed. Results about infinite
 //! time (the necessary and sufficient conditions for consensus, the cluster
 //! bounds) are judged on the end of a finite run: the link clusters of the
-//! last W steps (MODEL.md), also reported by state; results about every
+//! last W steps (docs/MODEL.md), also reported by state; results about every
 //! step (lem1, lem1b, lem2) are judged on every step played.
 
 use std::fmt::{self, Write as _};
@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use super::analysis::Analysis;
 use crate::graph::EdgeSet;
+use crate::report::{count, plural};
 use crate::rolling::{Run, StepRecord};
 use crate::scenario::Scenario;
 
@@ -59,7 +60,7 @@ pub struct Observed {
     pub by_links: usize,
     /// State clusters.
     pub by_state: usize,
-    /// MODEL.md's consensus: one link cluster.
+    /// Consensus as docs/MODEL.md defines it: one link cluster.
     pub consensus: bool,
     /// The longest run of consecutive steps with a normal attack and no
     /// recovery, and the step it starts at.
@@ -91,16 +92,17 @@ impl Observed {
     }
 
     fn clusters_text(&self) -> String {
-        format!("{} by links, {} by state", self.by_links, self.by_state)
+        format!("{} by links, {} by state", count(self.by_links, "cluster"), self.by_state)
     }
 
     /// The run in words: its length, window and clusters.
     #[must_use]
     pub fn summary(&self, steps: usize, window: usize) -> String {
         format!(
-            "K = {steps} steps; clusters: {} by links (last {} steps), {} by state; consensus: {}",
+            "K = {}; clusters: {} by links (last {}), {} by state; consensus: {}",
+            count(steps, "step"),
             self.by_links,
-            window.min(steps),
+            count(window.min(steps), "step"),
             self.by_state,
             if self.consensus { "yes" } else { "no" }
         )
@@ -144,7 +146,7 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
             }
             "lem3.5" if holds => {
                 let n = analysis.n;
-                out.push(limit(&c.label, format!("n = {n} clusters"), Some(obs.by_links == n)));
+                out.push(limit(&c.label, format!("n = {}", count(n, "cluster")), Some(obs.by_links == n)));
             }
             "lem3.2" if holds => {
                 out.push(limit(&c.label, "no consensus".into(), Some(!obs.consensus)));
@@ -156,26 +158,31 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
     }
     let cb = &analysis.cluster_bound;
     if cb.applies {
-        out.push(limit(&cb.label, format!("at most {} clusters", cb.bound), Some(obs.by_links <= cb.bound)));
+        out.push(limit(&cb.label, format!("at most {}", count(cb.bound, "cluster")), Some(obs.by_links <= cb.bound)));
         if let Some(c) = cb.complete_graph_bound {
-            out.push(limit("lem6", format!("at most {c} clusters"), Some(obs.by_links <= c)));
+            out.push(limit("lem6", format!("at most {}", count(c, "cluster")), Some(obs.by_links <= c)));
         }
     }
     let (stretch, start) = obs.longest_without_recovery;
     let observed = if stretch == 0 {
         "no step with a normal attack left unrecovered".to_string()
     } else {
-        format!("a longest stretch of {stretch} steps without one (k = {start}..{})", start + stretch - 1)
+        format!("a longest stretch of {} without one (k = {start}..{})", count(stretch, "step"), start + stretch - 1)
     };
     let (prediction, agrees) = match analysis.recovery_interval.steps {
         Some(l) => (
-            format!("a recovery or no normal attack at least every {l} steps"),
+            format!("a recovery or no normal attack at least once every {}", count(l, "step")),
             Some(u64::try_from(stretch).unwrap_or(u64::MAX) < l),
         ),
         None => ("nothing (no bound when rho_D = 0)".to_string(), None),
     };
     out.push(Item { label: "lem2".into(), prediction, observed, agrees, at_infinity: false, note: None });
     out
+}
+
+/// "all m edges", or "the edge" when there is one.
+fn all_edges(m: usize) -> String {
+    if m == 1 { "the edge".to_string() } else { format!("all {m} edges") }
 }
 
 /// "k = 0" or "k = 0..n-1" for the first `n >= 1` steps.
@@ -198,7 +205,7 @@ fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
             "the defender recovers every normally attacked edge at {} (game 1)",
             steps_text(played.len())
         ),
-        observed: format!("{recovered} of {attacked} normally attacked edge-steps recovered"),
+        observed: format!("{recovered} of {attacked} normally attacked {} recovered", plural(attacked, "edge-step")),
         agrees: Some(played.iter().all(|s| s.actions.recovered == s.actions.normal)),
         at_infinity: false,
         note: None,
@@ -213,25 +220,30 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
     let (steps, prediction): (Vec<&StepRecord>, String) = if by_rho {
         (
             run.steps.iter().filter(|s| s.attacker_energy >= per_step).collect(),
-            format!("the attacker removes all {} edges at every step it can afford to strongly attack them", model.m()),
+            format!(
+                "the attacker removes {} at every step it can afford to strongly attack them",
+                all_edges(model.m())
+            ),
         )
     } else {
         let played = first_game(scenario, run);
         (
             run.steps[..played].iter().collect(),
             format!(
-                "the attacker removes (strongly attacks) all {} edges at {} (game 1)",
-                model.m(),
+                "the attacker removes (strongly attacks) {} at {} (game 1)",
+                all_edges(model.m()),
                 steps_text(played)
             ),
         )
     };
     // A normal attack that the defender cannot or does not recover removes
     // the edge as a strong one does: the same outcome, an equally good move,
-    // which MODEL.md's tie-break (fewest costs first among equals) may pick.
+    // which the tie-break of docs/MODEL.md (fewest costs first among equals)
+    // may pick.
     let removed = steps.iter().filter(|s| s.actions.removed() == all).count();
     let strong = steps.iter().filter(|s| s.actions.strong == all).count();
-    let mut observed = format!("every edge removed at {removed} of {} such steps", steps.len());
+    let mut observed =
+        format!("every edge removed at {removed} of {} such {}", steps.len(), plural(steps.len(), "step"));
     if strong < removed {
         let _ = write!(
             observed,

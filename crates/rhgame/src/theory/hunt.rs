@@ -18,6 +18,7 @@
 //! [`CONFIRM_FACTOR`] times longer.
 
 use std::fmt::Write as _;
+use std::ops::ControlFlow;
 
 use super::analysis::Analysis;
 use super::check::{Item, check};
@@ -119,8 +120,9 @@ pub fn case_seed(seed: u64, case: usize) -> u64 {
     out
 }
 
-/// Runs a hunt; `progress` sees every case as it ends.
-pub fn hunt(config: HuntConfig, progress: &mut dyn FnMut(usize, &CaseOutcome)) -> HuntSummary {
+/// Runs a hunt; `progress` sees every case as it ends and may stop the hunt
+/// there ([`ControlFlow::Break`], e.g. at the first contradiction).
+pub fn hunt(config: HuntConfig, progress: &mut dyn FnMut(usize, &CaseOutcome) -> ControlFlow<()>) -> HuntSummary {
     let mut summary = HuntSummary::default();
     let mut rng = SplitMix64::new(config.seed ^ 0xA076_1D64_78BD_642F);
     for case in 0..config.cases {
@@ -147,7 +149,9 @@ pub fn hunt(config: HuntConfig, progress: &mut dyn FnMut(usize, &CaseOutcome)) -
                 CaseOutcome::Skipped(reason)
             }
         };
-        progress(case, &outcome);
+        if progress(case, &outcome).is_break() {
+            break;
+        }
     }
     summary
 }
