@@ -3,7 +3,7 @@
 //! A library for the rolling-horizon attack/recovery game of Nugraha,
 //! Cetinkaya, Hayakawa, Ishii and Zhu ("A Rolling Horizon Game Considering
 //! Network Effect in Cluster Forming for Dynamic Resilient Multiagent
-//! Systems"), as pinned down by MODEL.md. Modules follow the paper:
+//! Systems"), as docs/MODEL.md specifies it. Modules follow the paper:
 //!
 //! | module | paper |
 //! |---|---|

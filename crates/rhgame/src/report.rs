@@ -1,4 +1,4 @@
-//! What a run reports (MODEL.md, "What a run reports"): the per-step table
+//! What a run reports (docs/MODEL.md, "What a run reports"): the per-step table
 //! `steps.csv`, the states `trajectory.csv` and the `summary.json` object,
 //! plus a one-screen text summary. Observers of [`crate::rolling`] and the
 //! CLI use these writers; nothing here touches the file system.

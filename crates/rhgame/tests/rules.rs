@@ -1,4 +1,4 @@
-//! Hand-computed cases: MODEL.md's tie-break rules one by one, the energy
+//! Hand-computed cases: the tie-break rules of docs/MODEL.md one by one, the energy
 //! edge case kappa = rho = beta_strong, and the shipped examples (exact ==
 //! brute on each).
 

@@ -1,5 +1,5 @@
 //! The reference vectors: 30 scenarios whose `steps.csv` an independent
-//! implementation of MODEL.md wrote. Both solvers must reproduce every one:
+//! implementation of docs/MODEL.md wrote. Both solvers must reproduce every one:
 //! edge sets, c and groups exactly, energies exactly, other numbers within
 //! a relative 1e-9 (1e-6 for z and utilities).
 

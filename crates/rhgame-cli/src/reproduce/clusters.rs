@@ -26,7 +26,7 @@ pub(crate) struct Cell {
     lambda: usize,
     /// lem5.5: Theta_{floor(ratio)}.
     theta_bound: usize,
-    /// Link clusters (MODEL.md), the heatmap's value.
+    /// Link clusters (docs/MODEL.md), the heatmap's value.
     pub(crate) clusters: usize,
     by_state: usize,
 }

@@ -196,7 +196,7 @@ impl Gap {
         }
         let _ = write!(
             s,
-            "**rhgame.** z at k = 0 is {}. Consensus is MODEL.md's: one link cluster (the union of G^D_k over \
+            "**rhgame.** z at k = 0 is {}. Consensus is one link cluster, as docs/MODEL.md defines it (the union of G^D_k over \
              k = 10..19 is connected). `table.csv` has every column, `trajectories.csv` the states.\n\n{}\n",
             fixed(self.z0, 1),
             t.markdown()

@@ -496,8 +496,8 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
          ```\n\n\
          Every parameter, given by the paper or chosen here, is in the experiment's files under \
          `examples/paper/` (comments say which); the numbers below are computed from the data in \
-         `repro/NAME/*.csv`, and so are the verdicts. The paper's own tables are withheld from the copy \
-         this project works from, so the comparison is with the paper's statements about them.\n\n",
+         `repro/NAME/*.csv`, and so are the verdicts. Each experiment sets what the paper's text states \
+         about its tables and figures beside what rhgame computes.\n\n",
     );
     let mut overview = Table::new(&["experiment", "paper", "verdict"]);
     for f in done {
