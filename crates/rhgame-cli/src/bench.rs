@@ -35,10 +35,10 @@ pub struct BenchArgs {
     #[arg(long, value_name = "FILE")]
     write: Option<PathBuf>,
     /// Timed runs per configuration; the median is reported.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, value_name = "N", default_value_t = 3)]
     reps: usize,
     /// Run brute force only where its whole run needs at most this many nodes.
-    #[arg(long, default_value_t = 3e8)]
+    #[arg(long, value_name = "N", default_value_t = 3e8)]
     brute_max_nodes: f64,
     /// No progress bar and no progress lines on stderr.
     #[arg(long)]

@@ -31,7 +31,7 @@ struct Cli {
 enum Command {
     /// Run the rolling-horizon game of a scenario file and write its results.
     Run(run::RunArgs),
-    /// Benchmark the solvers and write BENCHMARKS.md (run from the repository root).
+    /// Benchmark the solvers: a Markdown report on stdout, or into a file with --write.
     Bench(bench::BenchArgs),
     /// Run the cases of a parameter sweep (resumable; --shard for clusters).
     Sweep(sweep::SweepArgs),
@@ -97,3 +97,56 @@ impl std::fmt::Display for InputError {
 }
 
 impl std::error::Error for InputError {}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::BTreeSet;
+
+    use clap::CommandFactory;
+
+    /// The `--flags` written in backticks in `text`.
+    fn flags_in(text: &str) -> BTreeSet<String> {
+        text.split("`--")
+            .skip(1)
+            .map(|rest| {
+                let name: String = rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '-').collect();
+                format!("--{name}")
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_readme_documents_every_flag_of_every_subcommand() {
+        let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")).unwrap();
+        let reference = readme.split_once("\n## Command reference\n").expect("a Command reference section").1;
+        let reference = reference.split("\n## ").next().unwrap_or_default();
+        let sections: Vec<&str> = reference.split("\n### ").skip(1).collect();
+        let cli = super::Cli::command();
+        let mut names = Vec::new();
+        for sub in cli.get_subcommands() {
+            let name = sub.get_name();
+            names.push(name.to_string());
+            let heading = format!("`rhgame {name}");
+            let section = sections
+                .iter()
+                .find(|s| s.starts_with(&format!("{heading} ")) || s.starts_with(&format!("{heading}`")))
+                .unwrap_or_else(|| panic!("README: no section `### {heading} ...`"));
+            let title = section.lines().next().unwrap_or_default();
+            let flags: BTreeSet<String> = sub
+                .get_arguments()
+                .filter_map(clap::Arg::get_long)
+                .filter(|l| !matches!(*l, "help" | "version"))
+                .map(|l| format!("--{l}"))
+                .collect();
+            assert_eq!(flags_in(section), flags, "README section {title}: documented flags vs the program's");
+            for arg in sub.get_positionals() {
+                let value = arg
+                    .get_value_names()
+                    .and_then(|v| v.first())
+                    .map_or_else(|| arg.get_id().as_str().to_ascii_uppercase(), ToString::to_string);
+                assert!(title.contains(&value), "README section {title}: no positional {value}");
+            }
+        }
+        assert_eq!(sections.len(), names.len(), "README: a section for each of {names:?}, and no other");
+    }
+}
