@@ -3,7 +3,7 @@
 //! force where brute force takes seconds, not hours.
 //!
 //! `cargo bench -p rhgame`; the whole-run comparison with ratios and thread
-//! scaling is `cargo run --release -- bench` (writes BENCHMARKS.md).
+//! scaling is `cargo run --release -- bench --write BENCHMARKS.md`.
 
 use std::hint::black_box;
 use std::path::Path;
