@@ -445,7 +445,10 @@ impl Study {
         let (winner, all) = self.judged(horizon);
         let parts: Vec<String> = all
             .iter()
-            .map(|(r, c)| format!("{} of {} hold with {r}", c.iter().filter(|c| c.holds).count(), c.len()))
+            .map(|(r, c)| {
+                let holds = c.iter().filter(|c| c.holds).count();
+                format!("{holds} of {} {} with {r}", c.len(), verb(holds, "holds", "hold"))
+            })
             .collect();
         let text = format!(
             "of the paper's statements, {}; {}",
