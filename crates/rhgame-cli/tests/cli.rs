@@ -21,7 +21,7 @@ fn run_writes_three_files_with_the_documented_format() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stdout = String::from_utf8(o.stdout).unwrap();
     assert!(stdout.contains("4 agents, 3 edges"), "{stdout}");
-    assert!(stdout.contains("consensus:"), "{stdout}");
+    assert!(stdout.contains("consensus (links jointly connected over the last 10 steps): "), "{stdout}");
 
     let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap();
     let mut lines = steps.lines();
