@@ -43,7 +43,7 @@ const DELAY: Duration = Duration::from_secs(2);
 
 /// Runs `work` (a search watched by `monitor`) while a bar counting `total`
 /// things named `unit` appears on stderr once it has run for a couple of
-/// seconds, its message the search's rate in nodes per second. No bar when
+/// seconds, its message the search's node count and rate. No bar when
 /// `quiet` or when stderr is not a terminal; `work` gets the bar to advance.
 pub fn with_node_rate<T: Send>(
     total: u64,
