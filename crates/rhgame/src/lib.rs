@@ -19,6 +19,7 @@
 //! | [`report`] | what a run reports: steps, trajectory, summary |
 //! | [`sweep`] | parameter sweeps: grids of scenarios and initial states |
 //! | [`rng`] | a seeded generator for random graphs and hunts |
+//! | [`input`] | reading input files: positions, typo suggestions, byte sizes |
 //!
 //! ```
 //! use rhgame::{rolling, scenario::Scenario};
@@ -53,6 +54,7 @@ pub mod dynamics;
 pub mod energy;
 pub mod game;
 pub mod graph;
+pub mod input;
 pub mod payoff;
 pub mod report;
 pub mod rng;

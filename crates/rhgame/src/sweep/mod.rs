@@ -39,9 +39,10 @@ use std::time::Instant;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
+use crate::input::{self, a_type, in_file_order};
 use crate::report::{self, Summary};
 use crate::rolling;
-use crate::scenario::{self, Scenario, a_type, in_file_order};
+use crate::scenario::{self, Scenario};
 use crate::solver::SolveError;
 
 pub mod exact;
@@ -250,7 +251,7 @@ impl Sweep {
         let text = std::fs::read_to_string(path).map_err(|e| SweepError::Definition {
             file: file.clone(),
             key: None,
-            message: format!("cannot read sweep file: {}", scenario::io_reason(&e)),
+            message: format!("cannot read sweep file: {}", input::io_reason(&e)),
         })?;
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_toml_str(&text, &file, dir)
@@ -449,7 +450,7 @@ type Res<T> = Result<T, SweepError>;
 
 impl Reader<'_> {
     fn line(&self, offset: usize) -> usize {
-        scenario::line_col(self.text, offset).0
+        input::line_col(self.text, offset).0
     }
 
     fn error(&self, key: Option<&str>, message: String) -> SweepError {
@@ -472,7 +473,7 @@ impl Reader<'_> {
     }
 
     fn unknown(&self, key: &str, span: &Range<usize>, name: &str, known: &[&str], what: &str) -> SweepError {
-        let hint = scenario::nearest(name, known.iter().copied()).map_or_else(
+        let hint = input::nearest(name, known.iter().copied()).map_or_else(
             || format!("; the keys of {what} are {}", known.join(", ")),
             |k| format!("; did you mean `{k}`?"),
         );
@@ -517,7 +518,7 @@ impl Reader<'_> {
         let base_path = dir.join(&base);
         let base_file = base_path.display().to_string();
         let base_text = std::fs::read_to_string(&base_path).map_err(|e| {
-            self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", scenario::io_reason(&e)))
+            self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", input::io_reason(&e)))
         })?;
         let Ok(base_table) = toml::from_str::<toml::Table>(&base_text) else {
             // Let the scenario checker word the syntax error, with its line.

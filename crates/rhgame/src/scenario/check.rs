@@ -1,0 +1,333 @@
+//! The checks of a scenario that involve several keys: the network (paper
+//! Sec. 2: connected, weights summing below one, the graph families), the
+//! initial states, the energy ever available (Sec. 2.2) and 1 <= T <= h
+//! (Sec. 2.1); and the paper's assumptions that only earn a warning.
+
+use super::read::Values;
+use super::schema::{Need, SECTIONS};
+use super::{Checker, MAX_AGENTS, Res};
+use crate::game::{AttackerParams, DefenderParams};
+use crate::graph::{Graph, GraphError, MAX_EDGES, families};
+
+/// Graph families accepted by `graph.kind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Family {
+    Path,
+    Cycle,
+    Complete,
+    Star,
+    MaxConnectivity,
+    Grid,
+    ErdosRenyi,
+}
+
+pub(crate) const FAMILIES: [(&str, Family); 7] = [
+    ("path", Family::Path),
+    ("cycle", Family::Cycle),
+    ("complete", Family::Complete),
+    ("star", Family::Star),
+    ("max_connectivity", Family::MaxConnectivity),
+    ("grid", Family::Grid),
+    ("erdos_renyi", Family::ErdosRenyi),
+];
+
+pub(crate) const FAMILY_NAMES: [&str; 7] = super::schema::names(&FAMILIES);
+
+/// Draws of `kind = "erdos_renyi"` before giving up.
+const RANDOM_GRAPH_TRIES: usize = 1000;
+
+impl Family {
+    fn name(self) -> &'static str {
+        FAMILIES.iter().find(|(_, f)| *f == self).map_or("", |(n, _)| n)
+    }
+
+    /// The number of edges of a fixed family on `n >= 1` agents, computed
+    /// without building them (`None` for the families with parameters).
+    fn edge_count(self, n: usize) -> Option<usize> {
+        match self {
+            Family::Cycle if n >= 3 => Some(n),
+            Family::Path | Family::Star | Family::Cycle => Some(n.saturating_sub(1)),
+            Family::Complete => Some(n.saturating_mul(n.saturating_sub(1)) / 2),
+            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi => None,
+        }
+    }
+
+    fn edges(self, n: usize) -> Vec<(usize, usize)> {
+        match self {
+            Family::Path => families::path(n),
+            Family::Cycle => families::cycle(n),
+            Family::Complete => families::complete(n),
+            Family::Star => families::star(n),
+            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi => Vec::new(),
+        }
+    }
+}
+
+impl Checker<'_> {
+    pub(crate) fn build_graph(&self, v: &Values) -> Res<Graph> {
+        let n = v.count("graph.n").ok_or_else(|| self.missing("graph.n"))?;
+        let span_of = |k: &str| v.span(k).cloned();
+        let (edges, edge_key, edge_spans) = match (v.edges("graph.edges"), v.choice("graph.kind", &FAMILIES)) {
+            (Some(edges), _) => (edges.to_vec(), "graph.edges", v.items("graph.edges").to_vec()),
+            (None, Some(family)) if family.edge_count(n).is_none() => {
+                (self.family_edges(v, family, n)?, "graph.kind", Vec::new())
+            }
+            (None, Some(family)) => {
+                let m = family.edge_count(n).unwrap_or(0);
+                if m > MAX_EDGES {
+                    let err = GraphError::TooManyEdges(m);
+                    let message = format!(
+                        "`graph.kind` = \"{}\" with `graph.n` = {n}: {err}; use a smaller n, or list the edges in `graph.edges`",
+                        family.name()
+                    );
+                    return Err(self.fail("graph.kind", span_of("graph.kind").as_ref(), &message));
+                }
+                (family.edges(n), "graph.kind", Vec::new())
+            }
+            (None, None) => return Err(self.missing("graph.edges")),
+        };
+        let (weights, weight_key, weight_spans) = match (v.real("graph.weight"), v.reals("graph.weights")) {
+            (Some(w), _) => (vec![w; edges.len()], "graph.weight", Vec::new()),
+            (None, Some(ws)) => {
+                if ws.len() != edges.len() {
+                    let err = GraphError::WeightCount { weights: ws.len(), edges: edges.len() };
+                    let message = format!("`graph.weights`: {err}; give exactly one weight per edge, in edge order");
+                    return Err(self.fail("graph.weights", span_of("graph.weights").as_ref(), &message));
+                }
+                (ws.to_vec(), "graph.weights", v.items("graph.weights").to_vec())
+            }
+            (None, None) => return Err(self.missing("graph.weight")),
+        };
+        Graph::new(n, &edges, &weights).map_err(|err| {
+            let (key, span, hint) = match &err {
+                GraphError::NoAgents => ("graph.n", span_of("graph.n"), "give at least 2 agents"),
+                GraphError::EndpointOutOfRange { index, .. } => {
+                    (edge_key, edge_spans.get(*index).cloned(), "fix the edge or raise `graph.n`")
+                }
+                GraphError::SelfLoop { index, .. } => {
+                    (edge_key, edge_spans.get(*index).cloned(), "an edge must join two different agents")
+                }
+                GraphError::DuplicateEdge { index, .. } => {
+                    (edge_key, edge_spans.get(*index).cloned(), "list each pair of agents once")
+                }
+                GraphError::TooManyEdges(_) => (edge_key, span_of(edge_key), "use a smaller network"),
+                GraphError::Disconnected { .. } => {
+                    (edge_key, span_of(edge_key), "add edges joining them to the rest of the network")
+                }
+                GraphError::WeightCount { .. } => (weight_key, span_of(weight_key), "give exactly one weight per edge"),
+                GraphError::BadWeight { index, .. } => {
+                    (weight_key, weight_spans.get(*index).cloned(), "use a positive weight")
+                }
+                GraphError::WeightSum { .. } if weight_key == "graph.weight" => (
+                    weight_key,
+                    span_of(weight_key),
+                    "lower `graph.weight` (an agent with d neighbours needs weight < 1/d)",
+                ),
+                GraphError::WeightSum { .. } => {
+                    (weight_key, span_of(weight_key), "lower the weights of that agent's edges")
+                }
+            };
+            self.fail(key, span.as_ref(), &format!("`{key}`: {err}; {hint}"))
+        })
+    }
+
+    /// The keys of one family only: each is given with its family and
+    /// nowhere else; a grid's n is rows x cols (stored in `v`).
+    pub(crate) fn check_family_keys(&self, v: &mut Values) -> Res<()> {
+        let kind = if v.given("graph.edges") { None } else { v.choice("graph.kind", &FAMILIES) };
+        let graph = &SECTIONS[0];
+        let family_keys = || {
+            graph.keys.iter().filter_map(|k| match k.need {
+                Need::WithKind(owner) => Some((k, owner)),
+                _ => None,
+            })
+        };
+        for (spec, owner) in family_keys() {
+            let key = format!("graph.{}", spec.name);
+            let given = v.given(&key);
+            let owned = kind.is_some_and(|f| f.name() == owner);
+            if given && !owned {
+                let here = match kind {
+                    Some(f) => format!("here `graph.kind` = \"{}\"", f.name()),
+                    None => "here the edges are listed in `graph.edges`".to_string(),
+                };
+                let message = format!("`{key}` is only used with `graph.kind` = \"{owner}\" ({here}); remove it");
+                return Err(self.fail(&key, v.span(&key), &message));
+            }
+            if !given && owned {
+                let needs: Vec<String> =
+                    family_keys().filter(|(_, o)| *o == owner).map(|(k, _)| format!("`graph.{}`", k.name)).collect();
+                let message = format!(
+                    "missing key `{key}` ({}); `graph.kind` = \"{owner}\" needs {}",
+                    spec.what,
+                    needs.join(" and ")
+                );
+                return Err(self.error(Some(&key), message));
+            }
+        }
+        if let (Some(Family::Grid), Some(rows), Some(cols)) = (kind, v.count("graph.rows"), v.count("graph.cols")) {
+            let agents = rows.saturating_mul(cols);
+            match v.count("graph.n") {
+                Some(n) if n != agents => {
+                    let message = format!(
+                        "`graph.n` = {n} but a {rows} x {cols} grid has {agents} agents; set `graph.n` = {agents} or \
+                         leave it out"
+                    );
+                    return Err(self.fail("graph.n", v.span("graph.n"), &message));
+                }
+                _ if agents > MAX_AGENTS => {
+                    let m = families::grid_edge_count(rows, cols);
+                    let err = GraphError::TooManyEdges(m);
+                    let message = format!(
+                        "a {rows} x {cols} grid has {agents} agents: {err}; use fewer `graph.rows` or `graph.cols`"
+                    );
+                    return Err(self.fail("graph.rows", v.span("graph.rows"), &message));
+                }
+                Some(_) => {}
+                None if agents < 2 => {
+                    let message = format!(
+                        "a {rows} x {cols} grid has {agents} agent and no edge; a game needs at least 2 agents, so \
+                         raise `graph.rows` or `graph.cols`"
+                    );
+                    return Err(self.fail("graph.rows", v.span("graph.rows"), &message));
+                }
+                None => v.set_count("graph.n", agents),
+            }
+        }
+        Ok(())
+    }
+
+    /// The edges of a family with parameters (`max_connectivity`, `grid`,
+    /// `erdos_renyi`), after [`Checker::check_family_keys`].
+    fn family_edges(&self, v: &Values, family: Family, n: usize) -> Res<Vec<(usize, usize)>> {
+        let span_of = |k: &str| v.span(k).cloned();
+        match family {
+            Family::MaxConnectivity => {
+                let m = v.count("graph.m").ok_or_else(|| self.missing("graph.m"))?;
+                let most = n.saturating_mul(n - 1) / 2;
+                if m > MAX_EDGES {
+                    let message = format!("`graph.m` = {m}: at most {MAX_EDGES} edges are supported; lower it");
+                    return Err(self.fail("graph.m", span_of("graph.m").as_ref(), &message));
+                }
+                families::max_connectivity(n, m).ok_or_else(|| {
+                    let message = format!(
+                        "`graph.m` = {m} is out of range for `graph.n` = {n}: a connected graph on {n} agents has \
+                         between {} and {most} edges",
+                        n - 1
+                    );
+                    self.fail("graph.m", span_of("graph.m").as_ref(), &message)
+                })
+            }
+            Family::Grid => {
+                let rows = v.count("graph.rows").ok_or_else(|| self.missing("graph.rows"))?;
+                let cols = v.count("graph.cols").ok_or_else(|| self.missing("graph.cols"))?;
+                let m = families::grid_edge_count(rows, cols);
+                if m > MAX_EDGES {
+                    let err = GraphError::TooManyEdges(m);
+                    let message = format!("a {rows} x {cols} grid: {err}; use fewer `graph.rows` or `graph.cols`");
+                    return Err(self.fail("graph.rows", span_of("graph.rows").as_ref(), &message));
+                }
+                Ok(families::grid(rows, cols))
+            }
+            _ => {
+                let p = v.real("graph.p").ok_or_else(|| self.missing("graph.p"))?;
+                let seed = v.whole("graph.seed").ok_or_else(|| self.missing("graph.seed"))?;
+                families::erdos_renyi(n, p, seed, RANDOM_GRAPH_TRIES).map_err(|f| {
+                    #[expect(clippy::cast_precision_loss, reason = "n <= 65")]
+                    let nf = n as f64;
+                    let hint = if f.too_many_edges > f.disconnected {
+                        format!(
+                            "lower `graph.p` (about n(n-1)/2 p = {:.1} edges are expected; at most {MAX_EDGES} fit)",
+                            nf * (nf - 1.0) / 2.0 * p
+                        )
+                    } else {
+                        format!(
+                            "raise `graph.p` (G(n, p) is usually connected once p > ln(n)/n = {:.3}) or try another \
+                             `graph.seed`",
+                            nf.ln() / nf
+                        )
+                    };
+                    let message = format!(
+                        "`graph.kind` = \"erdos_renyi\" with n = {n}, p = {p}, seed = {seed} gave no connected graph \
+                         with at most {MAX_EDGES} edges in {} tries ({} disconnected, {} with more than {MAX_EDGES} \
+                         edges); {hint}",
+                        f.tries, f.disconnected, f.too_many_edges
+                    );
+                    self.fail("graph.p", span_of("graph.p").as_ref(), &message)
+                })
+            }
+        }
+    }
+
+    pub(crate) fn check_states(&self, v: &Values) -> Res<()> {
+        let n = v.count("graph.n").ok_or_else(|| self.missing("graph.n"))?;
+        let x = v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?;
+        if x.len() != n {
+            let message =
+                format!("`initial.x` has {} states but `graph.n` = {n}; give one initial state per agent", x.len());
+            return Err(self.fail("initial.x", v.span("initial.x"), &message));
+        }
+        Ok(())
+    }
+
+    /// The energy ever available, kappa + rho K, must fit in an [`Energy`].
+    pub(crate) fn check_budget(&self, v: &Values, player: &str) -> Res<()> {
+        let steps = v.count("game.steps").ok_or_else(|| self.missing("game.steps"))?;
+        let energy = |name: &str| {
+            let key = format!("{player}.{name}");
+            v.energy(&key).ok_or_else(|| self.missing(&key))
+        };
+        let (kappa, rho) = (energy("kappa")?, energy("rho")?);
+        let fits = u64::try_from(steps)
+            .ok()
+            .and_then(|k| rho.checked_mul(k))
+            .and_then(|total| total.checked_add(kappa))
+            .is_some();
+        if !fits {
+            let dotted = format!("{player}.rho");
+            let message = format!(
+                "`{dotted}` = {rho} is too large for `game.steps` = {steps}: the energy ever available, \
+                 kappa + rho * steps, exceeds the supported range; use smaller energies or fewer steps"
+            );
+            return Err(self.fail(&dotted, v.span(&dotted), &message));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn check_period(&self, v: &Values) -> Res<()> {
+        let h = v.count("game.horizon").ok_or_else(|| self.missing("game.horizon"))?;
+        let t = v.count("game.period").ok_or_else(|| self.missing("game.period"))?;
+        if t > h {
+            let message = format!(
+                "`game.period` T must satisfy 1 <= T <= h (here T = {t}, h = {h}); lower `game.period` or raise `game.horizon`"
+            );
+            return Err(self.fail("game.period", v.span("game.period"), &message));
+        }
+        Ok(())
+    }
+}
+
+/// The paper's assumptions that the parameters break (not errors).
+pub(crate) fn warnings(attacker: &AttackerParams, defender: &DefenderParams) -> Vec<String> {
+    let mut out = Vec::new();
+    if attacker.beta_strong <= attacker.beta {
+        out.push(format!(
+            "attacker.beta_strong = {} is not greater than attacker.beta = {}; the paper assumes \
+             beta_strong > beta (a strong attack costs more than a normal one)",
+            attacker.beta_strong, attacker.beta
+        ));
+    }
+    if attacker.kappa < attacker.rho {
+        out.push(format!(
+            "attacker.kappa = {} is less than attacker.rho = {}; the paper assumes kappa >= rho",
+            attacker.kappa, attacker.rho
+        ));
+    }
+    if defender.kappa < defender.rho {
+        out.push(format!(
+            "defender.kappa = {} is less than defender.rho = {}; the paper assumes kappa >= rho",
+            defender.kappa, defender.rho
+        ));
+    }
+    out
+}

@@ -1,0 +1,315 @@
+//! The scenario schema: every section and key of a scenario file, whether it
+//! is needed, what it means, how its value is read and its default (paper
+//! Secs. 2-4 parameters; docs/MODEL.md).
+//!
+//! [`SECTIONS`] is the one place a key is declared. It drives the unknown-
+//! and missing-key checks and their suggestions, [`super::check_key`] for
+//! sweeps, the reading of every value (its [`Kind`] picks the reader, and
+//! the value lands in [`super::Values`] under its dotted name) and the key
+//! list of [`keys`] for the documentation. Adding a plain key is one entry
+//! here plus the line of `assemble` that puts its value in the [`Scenario`].
+//!
+//! [`Scenario`]: super::Scenario
+
+use toml::de::{DeTable, DeValue};
+
+use super::DEFAULT_MAX_NODES;
+use super::check::FAMILY_NAMES;
+use crate::input::nearest;
+use crate::payoff::ZLaplacian;
+use crate::solver::SolverKind;
+
+/// Whether a key must be present.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Need {
+    Required,
+    Optional,
+    /// Exactly one key of this group of the section (the key is one of them).
+    OneOf(&'static [&'static str]),
+    /// Required unless the section's `kind` is this string (a grid knows n).
+    RequiredUnlessKind(&'static str),
+    /// Used only with the section's `kind` equal to this family, and
+    /// required with it (checked after the values are read).
+    WithKind(&'static str),
+}
+
+/// The sign a real number must have.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Sign {
+    Any,
+    NonNegative,
+    Positive,
+}
+
+/// How a key's value is read, and what it becomes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Kind {
+    /// The number of agents `graph.n`: a count >= 2 that a connected graph
+    /// with at most 64 edges can have.
+    Agents,
+    /// A count of things (`usize`), at least `min`.
+    Count { min: u64 },
+    /// A whole number (`u64`), at least `min`.
+    Whole { min: u64 },
+    /// A finite real number with a sign condition.
+    Real(Sign),
+    /// A probability, 0 < p <= 1.
+    Probability,
+    /// An array of finite reals with a sign condition.
+    Reals(Sign),
+    /// An exact energy >= 0, or > 0 when it is a cost.
+    Energy { cost: bool },
+    /// One of a fixed set of strings.
+    Choice(&'static [&'static str]),
+    /// The edge list: pairs of 1-based agents.
+    Edges,
+}
+
+/// The value a key takes when it is not given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum DefaultValue {
+    None,
+    Count(usize),
+    Whole(u64),
+    Real(f64),
+    Choice(&'static str),
+}
+
+/// One key of a section.
+#[derive(Debug)]
+pub(crate) struct KeySpec {
+    pub name: &'static str,
+    pub need: Need,
+    /// What the key is, for "missing key" messages and the key list.
+    pub what: &'static str,
+    pub kind: Kind,
+    pub default: DefaultValue,
+}
+
+/// One section of a scenario file.
+#[derive(Debug)]
+pub(crate) struct Section {
+    pub name: &'static str,
+    pub what: &'static str,
+    pub keys: &'static [KeySpec],
+}
+
+impl Section {
+    pub fn key(&self, name: &str) -> Option<&'static KeySpec> {
+        self.keys.iter().find(|k| k.name == name)
+    }
+}
+
+const fn key(name: &'static str, need: Need, what: &'static str, kind: Kind) -> KeySpec {
+    KeySpec { name, need, what, kind, default: DefaultValue::None }
+}
+
+const fn optional(name: &'static str, what: &'static str, kind: Kind, default: DefaultValue) -> KeySpec {
+    KeySpec { name, need: Need::Optional, what, kind, default }
+}
+
+/// The names of a list of choices, for [`Kind::Choice`].
+pub(crate) const fn names<T: Copy, const N: usize>(options: &[(&'static str, T); N]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = options[i].0;
+        i += 1;
+    }
+    out
+}
+
+pub(crate) const Z_LAPLACIANS: [(&str, ZLaplacian); 2] =
+    [("complete", ZLaplacian::Complete), ("graph", ZLaplacian::Graph)];
+const Z_LAPLACIAN_NAMES: [&str; 2] = names(&Z_LAPLACIANS);
+pub(crate) const SOLVERS: [(&str, SolverKind); 2] = [("exact", SolverKind::Exact), ("brute", SolverKind::Brute)];
+const SOLVER_NAMES: [&str; 2] = names(&SOLVERS);
+
+const ENERGY: Kind = Kind::Energy { cost: false };
+const COST: Kind = Kind::Energy { cost: true };
+const POSITIVE_COUNT: Kind = Kind::Count { min: 1 };
+
+/// Every section and key of a scenario file, in the order of messages.
+pub(crate) const SECTIONS: &[Section] = &[
+    Section {
+        name: "graph",
+        what: "the network",
+        keys: &[
+            key("n", Need::RequiredUnlessKind("grid"), "the number of agents, an integer >= 2", Kind::Agents),
+            key(
+                "edges",
+                Need::OneOf(&["edges", "kind"]),
+                "the edge list, pairs of 1-based agents such as [[1, 2], [2, 3]]",
+                Kind::Edges,
+            ),
+            key(
+                "kind",
+                Need::OneOf(&["edges", "kind"]),
+                "a graph family: \"path\", \"cycle\", \"complete\", \"star\", \"max_connectivity\", \"grid\" \
+                 or \"erdos_renyi\"",
+                Kind::Choice(&FAMILY_NAMES),
+            ),
+            key(
+                "weight",
+                Need::OneOf(&["weight", "weights"]),
+                "the uniform edge weight a_ij, a number > 0",
+                Kind::Real(Sign::Positive),
+            ),
+            key(
+                "weights",
+                Need::OneOf(&["weight", "weights"]),
+                "one weight a_ij > 0 per edge, in edge order",
+                Kind::Reals(Sign::Positive),
+            ),
+            key(
+                "m",
+                Need::WithKind("max_connectivity"),
+                "the number of edges of kind = \"max_connectivity\", an integer >= 1",
+                POSITIVE_COUNT,
+            ),
+            key(
+                "rows",
+                Need::WithKind("grid"),
+                "the number of rows of kind = \"grid\", an integer >= 1",
+                POSITIVE_COUNT,
+            ),
+            key(
+                "cols",
+                Need::WithKind("grid"),
+                "the number of columns of kind = \"grid\", an integer >= 1",
+                POSITIVE_COUNT,
+            ),
+            key(
+                "p",
+                Need::WithKind("erdos_renyi"),
+                "the edge probability of kind = \"erdos_renyi\", a number with 0 < p <= 1",
+                Kind::Probability,
+            ),
+            key(
+                "seed",
+                Need::WithKind("erdos_renyi"),
+                "the random seed of kind = \"erdos_renyi\", an integer >= 0",
+                Kind::Whole { min: 0 },
+            ),
+        ],
+    },
+    Section {
+        name: "initial",
+        what: "the initial states",
+        keys: &[key("x", Need::Required, "the initial states x[0], one number per agent", Kind::Reals(Sign::Any))],
+    },
+    Section {
+        name: "attacker",
+        what: "the attacker's energy parameters",
+        keys: &[
+            key("kappa", Need::Required, "the attacker's initial energy kappa_A, a number >= 0", ENERGY),
+            key("rho", Need::Required, "the attacker's recharge per step rho_A, a number >= 0", ENERGY),
+            key("beta", Need::Required, "the cost of a normal attack on one edge for one step, a number > 0", COST),
+            key(
+                "beta_strong",
+                Need::Required,
+                "the cost of a strong attack on one edge for one step, a number > 0",
+                COST,
+            ),
+        ],
+    },
+    Section {
+        name: "defender",
+        what: "the defender's energy parameters",
+        keys: &[
+            key("kappa", Need::Required, "the defender's initial energy kappa_D, a number >= 0", ENERGY),
+            key("rho", Need::Required, "the defender's recharge per step rho_D, a number >= 0", ENERGY),
+            key("beta", Need::Required, "the cost of recovering one edge for one step, a number > 0", COST),
+        ],
+    },
+    Section {
+        name: "game",
+        what: "the game's settings",
+        keys: &[
+            key(
+                "a",
+                Need::Required,
+                "the weight of the state difference z in the utility, a number >= 0",
+                Kind::Real(Sign::NonNegative),
+            ),
+            key(
+                "b",
+                Need::Required,
+                "the weight of the agent-group index c in the utility, a number >= 0",
+                Kind::Real(Sign::NonNegative),
+            ),
+            key("horizon", Need::Required, "the horizon h, an integer >= 1", POSITIVE_COUNT),
+            optional(
+                "period",
+                "the game period T, an integer with 1 <= T <= h",
+                POSITIVE_COUNT,
+                DefaultValue::Count(1),
+            ),
+            key("steps", Need::Required, "the number of simulated steps K, an integer >= 1", POSITIVE_COUNT),
+            optional(
+                "z_laplacian",
+                "\"complete\" or \"graph\"",
+                Kind::Choice(&Z_LAPLACIAN_NAMES),
+                DefaultValue::Choice("complete"),
+            ),
+            optional("solver", "\"exact\" or \"brute\"", Kind::Choice(&SOLVER_NAMES), DefaultValue::Choice("exact")),
+            optional("cluster_window", "an integer >= 1", POSITIVE_COUNT, DefaultValue::Count(10)),
+            optional("cluster_tol", "a number > 0", Kind::Real(Sign::Positive), DefaultValue::Real(1e-3)),
+            optional(
+                "max_nodes",
+                "a whole number >= 1",
+                Kind::Whole { min: 1 },
+                DefaultValue::Whole(DEFAULT_MAX_NODES),
+            ),
+        ],
+    },
+];
+
+/// The message for an unknown top-level key or section.
+pub(crate) fn unknown_top_level(name: &str, value: &DeValue<'_>) -> String {
+    let is_table = matches!(value, DeValue::Table(_));
+    if let Some(s) = nearest(name, SECTIONS.iter().map(|s| s.name)) {
+        return if is_table {
+            format!("unknown section [{name}]; did you mean [{s}]?")
+        } else {
+            format!("unknown key `{name}`; did you mean the section [{s}]?")
+        };
+    }
+    let home = SECTIONS.iter().find(|s| s.key(name).is_some());
+    if let Some(home) = home.filter(|_| !is_table) {
+        return format!(
+            "unknown key `{name}`; did you mean `{}.{name}`? (put it under the [{}] section)",
+            home.name, home.name
+        );
+    }
+    let all: Vec<String> = SECTIONS.iter().map(|s| format!("[{}]", s.name)).collect();
+    let what = if is_table { format!("section [{name}]") } else { format!("key `{name}`") };
+    format!("unknown {what}; the sections are {}", all.join(", "))
+}
+
+/// The message for an unknown key of a known section.
+pub(crate) fn unknown_key(section: &Section, name: &str) -> String {
+    let s = section.name;
+    if let Some(k) = nearest(name, section.keys.iter().map(|k| k.name)) {
+        return format!("unknown key `{s}.{name}`; did you mean `{s}.{k}`?");
+    }
+    if let Some(home) = SECTIONS.iter().find(|o| o.key(name).is_some()) {
+        return format!(
+            "unknown key `{s}.{name}`; did you mean `{}.{name}`? (it belongs in the [{}] section)",
+            home.name, home.name
+        );
+    }
+    let keys: Vec<&str> = section.keys.iter().map(|k| k.name).collect();
+    format!("unknown key `{s}.{name}`; the keys of [{s}] are {}", keys.join(", "))
+}
+
+/// Checks that `dotted` names a key; the message a file with it would get.
+pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
+    let Some((section_name, name)) = dotted.split_once('.') else {
+        return Err(unknown_top_level(dotted, &DeValue::Boolean(false)));
+    };
+    let Some(section) = SECTIONS.iter().find(|s| s.name == section_name) else {
+        return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
+    };
+    if section.key(name).is_some() { Ok(()) } else { Err(unknown_key(section, name)) }
+}

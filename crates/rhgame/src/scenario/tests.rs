@@ -1,0 +1,577 @@
+#![expect(clippy::float_cmp, reason = "the values are parsed, not computed")]
+use super::*;
+use crate::energy::Energy;
+use crate::game::DefenderParams;
+use crate::graph::families;
+use crate::payoff::ZLaplacian;
+use crate::solver::SolverKind;
+
+const VALID: &str = r"# a comment
+[graph]
+n = 4
+edges = [[1,2],[2,3],[3,4]]
+weight = 0.2
+[initial]
+x = [1.0, 0.75, 0.75, -1.0]
+[attacker]
+kappa = 2.6
+rho = 1.1
+beta = 1.0
+beta_strong = 2.0
+[defender]
+kappa = 0.8
+rho = 0.3
+beta = 1.0
+[game]
+a = 0.9
+b = 0.1
+horizon = 2
+period = 1
+steps = 20
+";
+
+fn dec(s: &str) -> Energy {
+    Energy::parse_decimal(s).unwrap()
+}
+
+/// `VALID` with the line starting with `prefix` replaced by `line`
+/// (removed when `line` is empty).
+fn with(prefix: &str, line: &str) -> String {
+    let mut found = false;
+    let out: Vec<&str> = VALID
+        .lines()
+        .filter_map(|l| {
+            if !found && l.starts_with(prefix) {
+                found = true;
+                (!line.is_empty()).then_some(line)
+            } else {
+                Some(l)
+            }
+        })
+        .collect();
+    assert!(found, "no line starts with {prefix}");
+    out.join("\n") + "\n"
+}
+
+/// `VALID` with `extra` appended after the line starting with `after`.
+fn insert(after: &str, extra: &str) -> String {
+    let mut out = String::new();
+    for l in VALID.lines() {
+        out.push_str(l);
+        out.push('\n');
+        if l.starts_with(after) {
+            out.push_str(extra);
+            out.push('\n');
+        }
+    }
+    out
+}
+
+fn err(text: &str) -> ScenarioError {
+    match Scenario::from_toml_str(text, "s.toml") {
+        Ok(s) => panic!("expected an error, got {s:?}"),
+        Err(e) => e,
+    }
+}
+
+#[track_caller]
+fn assert_err(text: &str, key: &str, parts: &[&str]) -> ScenarioError {
+    let e = err(text);
+    assert_eq!(e.file, "s.toml");
+    assert_eq!(e.key.as_deref(), Some(key), "message: {}", e.message);
+    for p in parts {
+        assert!(e.message.contains(p), "message {:?} lacks {p:?}", e.message);
+    }
+    e
+}
+
+#[test]
+fn valid_scenario_parses_to_expected_values() {
+    let s = Scenario::from_toml_str(VALID, "s.toml").unwrap();
+    let m = &s.model;
+    assert_eq!(m.graph.n(), 4);
+    assert_eq!(m.graph.edges(), &[(0, 1), (1, 2), (2, 3)]);
+    assert_eq!(m.graph.weights(), &[0.2, 0.2, 0.2]);
+    assert_eq!(s.x0, vec![1.0, 0.75, 0.75, -1.0]);
+    assert_eq!(m.attacker.kappa, dec("2.6"));
+    assert_eq!(m.attacker.rho, dec("1.1"));
+    assert_eq!(m.attacker.rho.raw(), 11 * crate::energy::SCALE / 10);
+    assert_eq!(m.attacker.beta, Energy::from_int(1));
+    assert_eq!(m.attacker.beta_strong, Energy::from_int(2));
+    assert_eq!(m.defender, DefenderParams { kappa: dec("0.8"), rho: dec("0.3"), beta: Energy::from_int(1) });
+    assert_eq!((m.a, m.b, m.horizon), (0.9, 0.1, 2));
+    assert_eq!((s.period, s.steps), (1, 20));
+    assert_eq!(m.z_laplacian, ZLaplacian::Complete);
+    assert_eq!(s.solver, SolverKind::Exact);
+    assert_eq!(s.cluster_window, 10);
+    assert_eq!(s.cluster_tol, 1e-3);
+    assert_eq!(s.max_nodes, DEFAULT_MAX_NODES);
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+}
+
+#[test]
+fn optional_keys_are_read() {
+    let text = insert(
+        "steps",
+        "z_laplacian = \"graph\"\nsolver = \"brute\"\ncluster_window = 3\ncluster_tol = 1e-6\nmax_nodes = 1e9",
+    );
+    let s = Scenario::from_toml_str(&text, "s.toml").unwrap();
+    assert_eq!(s.model.z_laplacian, ZLaplacian::Graph);
+    assert_eq!(s.solver, SolverKind::Brute);
+    assert_eq!(s.cluster_window, 3);
+    assert_eq!(s.cluster_tol, 1e-6);
+    assert_eq!(s.max_nodes, 1_000_000_000);
+    let s = Scenario::from_toml_str(&with("horizon", "horizon = 3").replace("period = 1", "period = 3"), "s").unwrap();
+    assert_eq!((s.model.horizon, s.period), (3, 3));
+    let s = Scenario::from_toml_str(&with("period", ""), "s").unwrap();
+    assert_eq!(s.period, 1);
+}
+
+#[test]
+fn integer_and_float_spellings_are_both_accepted() {
+    let text = VALID
+        .replace("kappa = 2.6", "kappa = 3")
+        .replace("beta = 1.0", "beta = 1")
+        .replace("a = 0.9", "a = 1")
+        .replace("steps = 20", "steps = 20.0")
+        .replace("n = 4", "n = 4.0")
+        .replace("[[1,2],[2,3],[3,4]]", "[[1.0,2],[2,3.0],[3,4]]")
+        .replace("horizon = 2", "horizon = 2e0")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1, 0.75, 0.75, -1]");
+    let s = Scenario::from_toml_str(&text, "s.toml").unwrap();
+    assert_eq!(s.model.attacker.kappa, Energy::from_int(3));
+    assert_eq!(s.model.attacker.beta, Energy::from_int(1));
+    assert_eq!(s.model.defender.beta, Energy::from_int(1));
+    assert_eq!(s.model.a, 1.0);
+    assert_eq!((s.steps, s.model.horizon, s.model.graph.n()), (20, 2, 4));
+    assert_eq!(s.model.graph.m(), 3);
+    assert_eq!(s.x0, vec![1.0, 0.75, 0.75, -1.0]);
+    let s = Scenario::from_toml_str(&insert("steps", "max_nodes = 5000"), "s").unwrap();
+    assert_eq!(s.max_nodes, 5000);
+}
+
+#[test]
+fn energies_use_the_decimal_written() {
+    // 0.1 + 0.2 is exactly 0.3, and 17 significant digits are kept exactly.
+    let text = VALID.replace("rho = 1.1", "rho = 0.30000000000000001");
+    let s = Scenario::from_toml_str(&text, "s").unwrap();
+    assert_eq!(s.model.attacker.rho, dec("0.30000000000000001"));
+    let text = VALID.replace("rho = 1.1", "rho = 1_000.5");
+    assert_eq!(Scenario::from_toml_str(&text, "s").unwrap().model.attacker.rho, dec("1000.5"));
+}
+
+#[test]
+fn families_build_their_edges() {
+    let text = with("edges", "kind = \"complete\"")
+        .replace("n = 4", "n = 5")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1.0, 0.75, 0.75, -1.0, 0.0]");
+    let text = text.replace("weight = 0.2", "weight = 0.1");
+    let s = Scenario::from_toml_str(&text, "s").unwrap();
+    assert_eq!(s.model.graph.m(), 10);
+    assert_eq!(s.model.graph.edges(), families::complete(5).as_slice());
+    for (kind, m) in [("path", 3), ("cycle", 4), ("star", 3)] {
+        let s = Scenario::from_toml_str(&with("edges", &format!("kind = \"{kind}\"")), "s").unwrap();
+        assert_eq!(s.model.graph.m(), m, "{kind}");
+    }
+}
+
+/// `VALID` with its graph replaced by `graph` (the lines after `[graph]`
+/// up to `weight`), and `n` initial states.
+fn with_graph(graph: &str, n: usize) -> String {
+    let x: Vec<String> = (0..n).map(|i| format!("{i}.0")).collect();
+    VALID
+        .replace("n = 4\nedges = [[1,2],[2,3],[3,4]]\nweight = 0.2", graph)
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")))
+}
+
+#[test]
+fn generated_families() {
+    let s = Scenario::from_toml_str(&with_graph("n = 6\nkind = \"max_connectivity\"\nm = 9\nweight = 0.1", 6), "s")
+        .unwrap();
+    assert_eq!(s.model.graph.m(), 9);
+    assert_eq!(s.model.graph.edges(), families::max_connectivity(6, 9).unwrap().as_slice());
+    let s = Scenario::from_toml_str(&with_graph("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.2", 6), "s").unwrap();
+    assert_eq!((s.model.graph.n(), s.model.graph.m()), (6, 7));
+    let s = Scenario::from_toml_str(&with_graph("n = 6\nkind = \"grid\"\nrows = 3\ncols = 2\nweight = 0.2", 6), "s")
+        .unwrap();
+    assert_eq!(s.model.graph.edges(), families::grid(3, 2).as_slice());
+    let text = with_graph("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nseed = 3\nweight = 0.1", 7);
+    let a = Scenario::from_toml_str(&text, "s").unwrap();
+    let b = Scenario::from_toml_str(&text, "s").unwrap();
+    assert_eq!(a.model.graph, b.model.graph, "deterministic given the seed");
+    assert_eq!(a.model.graph.edges(), families::erdos_renyi(7, 0.5, 3, 1000).unwrap().as_slice());
+}
+
+#[test]
+fn family_keys_are_checked() {
+    let g = |graph: &str, n| with_graph(graph, n);
+    assert_err(
+        &g("n = 6\nkind = \"max_connectivity\"\nweight = 0.1", 6),
+        "graph.m",
+        &["missing key `graph.m`", "\"max_connectivity\" needs `graph.m`"],
+    );
+    assert_err(
+        &g("n = 6\nkind = \"max_connectivity\"\nm = 4\nweight = 0.1", 6),
+        "graph.m",
+        &["`graph.m` = 4 is out of range for `graph.n` = 6", "between 5 and 15 edges"],
+    );
+    assert_err(&g("n = 12\nkind = \"max_connectivity\"\nm = 65\nweight = 0.01", 12), "graph.m", &["at most 64"]);
+    assert_err(
+        &g("n = 4\nkind = \"path\"\nm = 3\nweight = 0.2", 4),
+        "graph.m",
+        &["`graph.m` is only used with `graph.kind` = \"max_connectivity\" (here `graph.kind` = \"path\")"],
+    );
+    assert_err(
+        &g("n = 4\nedges = [[1,2],[2,3],[3,4]]\nrows = 2\nweight = 0.2", 4),
+        "graph.rows",
+        &["only used with `graph.kind` = \"grid\"", "listed in `graph.edges`"],
+    );
+    assert_err(
+        &g("kind = \"grid\"\nrows = 2\nweight = 0.2", 4),
+        "graph.cols",
+        &["needs `graph.rows` and `graph.cols`"],
+    );
+    assert_err(&g("kind = \"path\"\nweight = 0.2", 4), "graph.n", &["missing key `graph.n`"]);
+    assert_err(
+        &g("n = 5\nkind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.2", 5),
+        "graph.n",
+        &["2 x 3 grid has 6 agents"],
+    );
+    assert_err(&g("kind = \"grid\"\nrows = 1\ncols = 1\nweight = 0.2", 1), "graph.rows", &["at least 2 agents"]);
+    assert_err(&g("kind = \"grid\"\nrows = 6\ncols = 7\nweight = 0.2", 42), "graph.rows", &["71 edges", "at most 64"]);
+    assert_err(&g("kind = \"grid\"\nrows = 0\ncols = 3\nweight = 0.2", 3), "graph.rows", &[">= 1"]);
+    assert_err(
+        &g("kind = \"grid\"\nrows = 1000000000000\ncols = 1000000000\nweight = 0.2", 3),
+        "graph.rows",
+        &["1000000000000 x 1000000000 grid", "at most 64"],
+    );
+    assert_err(&g("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.4", 6), "graph.weight", &["agent 2"]);
+    assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nweight = 0.1", 7), "graph.seed", &["missing key"]);
+    assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 1.5\nseed = 1\nweight = 0.1", 7), "graph.p", &["<= 1"]);
+    assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0\nseed = 1\nweight = 0.1", 7), "graph.p", &["> 0"]);
+    assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nseed = -1\nweight = 0.1", 7), "graph.seed", &[">= 0"]);
+    assert_err(
+        &g("n = 30\nkind = \"erdos_renyi\"\np = 0.01\nseed = 1\nweight = 0.01", 30),
+        "graph.p",
+        &["no connected graph", "1000 tries", "raise `graph.p`"],
+    );
+    assert_err(
+        &g("n = 30\nkind = \"erdos_renyi\"\np = 0.9\nseed = 1\nweight = 0.01", 30),
+        "graph.p",
+        &["more than 64 edges", "lower `graph.p`"],
+    );
+    assert_err(&g("n = 4\nkind = \"grd\"\nweight = 0.2", 4), "graph.kind", &["did you mean \"grid\"?"]);
+    assert_err(&g("n = 4\nkind = \"path\"\nsed = 3\nweight = 0.2", 4), "graph.sed", &["did you mean `graph.seed`?"]);
+}
+
+#[test]
+fn unknown_family_lists_the_valid_ones() {
+    assert_err(
+        &with("edges", "kind = \"ring\""),
+        "graph.kind",
+        &["\"ring\"", "\"path\"", "\"cycle\"", "\"complete\"", "\"star\"", "line 4"],
+    );
+    assert_err(&with("edges", "kind = \"compete\""), "graph.kind", &["did you mean \"complete\"?"]);
+    assert_err(&with("edges", "kind = 3"), "graph.kind", &["must be a string", "found an integer"]);
+}
+
+#[test]
+fn complete_graph_too_big_is_rejected_before_building() {
+    let x: Vec<String> = (0..12).map(|_| "0.0".to_string()).collect();
+    let text = with("edges", "kind = \"complete\"")
+        .replace("n = 4", "n = 12")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")))
+        .replace("weight = 0.2", "weight = 0.01");
+    assert_err(&text, "graph.kind", &["66 edges", "at most 64"]);
+    // A cycle on 65 agents has 65 edges.
+    let x: Vec<String> = (0..65).map(|_| "0.0".to_string()).collect();
+    let text = with("edges", "kind = \"cycle\"")
+        .replace("n = 4", "n = 65")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")));
+    assert_err(&text, "graph.kind", &["65 edges", "at most 64"]);
+}
+
+#[test]
+fn too_many_listed_edges() {
+    let edges: Vec<String> = (1..=65).map(|i| format!("[{i},{}]", i + 1)).collect();
+    let text = with("edges", &format!("edges = [{}]", edges.join(",")));
+    assert_err(&text, "graph.edges", &["65 edges", "at most 64"]);
+}
+
+#[test]
+fn syntax_error_gives_line_and_column() {
+    let text = "[graph]\nn = 4\nedges = = [[1,2]]\n";
+    let e = err(text);
+    assert_eq!(e.key, None);
+    assert!(e.message.starts_with("TOML syntax error at line 3, column 9"), "{}", e.message);
+    let e = err("[graph\nn = 4\n");
+    assert!(e.message.contains("line 1"), "{}", e.message);
+    let e = err(&format!("{VALID}steps = 5\n"));
+    assert!(e.message.contains("line 23") && e.message.contains("duplicate key"), "{}", e.message);
+    assert_eq!(e.to_string(), format!("s.toml: {}", e.message));
+}
+
+#[test]
+fn unknown_keys_suggest_the_nearest() {
+    let e = assert_err(
+        &VALID.replace("kappa = 2.6", "kapa = 2.6"),
+        "attacker.kapa",
+        &["unknown key `attacker.kapa`; did you mean `attacker.kappa`?", "line 9"],
+    );
+    assert!(!e.message.contains("missing"));
+    assert_err(&insert("beta_strong", "horizon = 3"), "attacker.horizon", &["did you mean `game.horizon`?"]);
+    assert_err(
+        &insert("steps", "zzzzzz = 3"),
+        "game.zzzzzz",
+        &["unknown key `game.zzzzzz`", "a, b, horizon, period, steps"],
+    );
+    assert_err(&insert("steps", "step = 3"), "game.step", &["did you mean `game.steps`?"]);
+}
+
+#[test]
+fn unknown_sections_suggest_the_nearest() {
+    assert_err(
+        &VALID.replace("[attacker]", "[atacker]"),
+        "atacker",
+        &["unknown section [atacker]; did you mean [attacker]?", "line 8"],
+    );
+    assert_err(&format!("{VALID}[plot]\nx = 1\n"), "plot", &["unknown section [plot]", "[graph], [initial]"]);
+    assert_err(&format!("steps = 3\n{VALID}"), "steps", &["did you mean `game.steps`?"]);
+    assert_err(&format!("{VALID}[game.extra]\nq = 1\n"), "game.extra", &["unknown key `game.extra`"]);
+}
+
+#[test]
+fn unknown_keys_come_before_missing_and_value_errors() {
+    let text = with("horizon", "").replace("kappa = 2.6", "kappa = \"x\"") + "[game2]\n";
+    assert_err(&text, "game2", &["unknown section"]);
+    let text = with("horizon", "").replace("kappa = 2.6", "kappa = \"x\"");
+    assert_err(&text, "game.horizon", &["missing key"]);
+}
+
+#[test]
+fn section_must_be_a_table() {
+    let text = format!("initial = 3\n{}", VALID.replace("[initial]\nx = [1.0, 0.75, 0.75, -1.0]\n", ""));
+    assert_err(&text, "initial", &["`initial` must be a table", "found an integer", "line 1"]);
+    let text = format!("{VALID}[[game]]\nq = 1\n");
+    assert!(err(&text).message.contains("duplicate key"), "{}", err(&text).message);
+}
+
+#[test]
+fn missing_keys_say_what_they_are() {
+    assert_err(&with("horizon", ""), "game.horizon", &["missing key `game.horizon` (the horizon h, an integer >= 1)"]);
+    assert_err(&with("beta_strong", ""), "attacker.beta_strong", &["missing key `attacker.beta_strong`"]);
+    assert_err(&with("n =", ""), "graph.n", &["missing key `graph.n`"]);
+    assert_err(&with("edges", ""), "graph.edges", &["`graph.edges`", "`graph.kind`"]);
+    assert_err(&with("weight", ""), "graph.weight", &["`graph.weight`", "`graph.weights`"]);
+    let text = VALID.replace("[defender]\nkappa = 0.8\nrho = 0.3\nbeta = 1.0\n", "");
+    assert_err(&text, "defender", &["missing section [defender]", "kappa, rho, beta"]);
+    assert_err("", "graph", &["missing section [graph]"]);
+}
+
+#[test]
+fn exactly_one_of_a_pair() {
+    assert_err(&insert("weight", "kind = \"path\""), "graph.kind", &["both", "exactly one"]);
+    assert_err(&insert("weight", "weights = [0.1, 0.1, 0.1]"), "graph.weights", &["both", "exactly one"]);
+}
+
+#[test]
+fn wrong_types() {
+    assert_err(
+        &VALID.replace("kappa = 2.6", "kappa = \"2.6\""),
+        "attacker.kappa",
+        &["`attacker.kappa` must be a number, found a string", "line 9"],
+    );
+    assert_err(&with("horizon", "horizon = true"), "game.horizon", &["must be a number, found a boolean"]);
+    assert_err(&with("x =", "x = 1.0"), "initial.x", &["must be an array of numbers, found a float"]);
+    assert_err(&with("x =", "x = [1.0, \"a\", 0, 0]"), "initial.x", &["`initial.x[1]` must be a number"]);
+    assert_err(&insert("steps", "solver = 1"), "game.solver", &["must be a string", "found an integer"]);
+    assert_err(&insert("steps", "solver = \"fast\""), "game.solver", &["\"exact\", \"brute\"", "\"fast\""]);
+    assert_err(&insert("steps", "z_laplacian = \"grap\""), "game.z_laplacian", &["did you mean \"graph\"?"]);
+}
+
+#[test]
+fn integer_keys_need_whole_numbers() {
+    assert_err(&with("steps", "steps = 20.5"), "game.steps", &["`game.steps` must be a whole number, found 20.5"]);
+    assert_err(&with("steps", "steps = 0"), "game.steps", &["`game.steps` must be an integer >= 1, found 0"]);
+    assert_err(&with("steps", "steps = -3"), "game.steps", &["found -3"]);
+    assert_err(&with("horizon", "horizon = 0"), "game.horizon", &["`game.horizon` must be an integer >= 1"]);
+    assert_err(&with("period", "period = 0"), "game.period", &["`game.period` must be an integer >= 1"]);
+    assert_err(&insert("steps", "cluster_window = 0"), "game.cluster_window", &[">= 1"]);
+    let s = Scenario::from_toml_str(&insert("steps", "max_nodes = 1.5e3"), "s").unwrap();
+    assert_eq!(s.max_nodes, 1500);
+    assert_err(&insert("steps", "max_nodes = 1.5"), "game.max_nodes", &["whole number"]);
+    assert_err(&insert("steps", "max_nodes = 0"), "game.max_nodes", &[">= 1"]);
+    assert_err(&insert("steps", "max_nodes = 1e30"), "game.max_nodes", &["too large"]);
+    assert_err(&with("steps", "steps = 99999999999999999999"), "game.steps", &["too large"]);
+}
+
+#[test]
+fn n_must_be_between_2_and_65() {
+    assert_err(&with("n =", "n = 1"), "graph.n", &["`graph.n` must be an integer >= 2", "at least one edge"]);
+    assert_err(&with("n =", "n = 66"), "graph.n", &["n <= 65"]);
+    assert_err(&with("n =", "n = 1e12"), "graph.n", &["n <= 65"]);
+}
+
+#[test]
+fn period_must_not_exceed_horizon() {
+    assert_err(
+        &with("period", "period = 3"),
+        "game.period",
+        &["game.period` T must satisfy 1 <= T <= h (here T = 3, h = 2)", "line 21"],
+    );
+}
+
+#[test]
+fn initial_states_match_n() {
+    assert_err(&with("x =", "x = [1.0, 2.0]"), "initial.x", &["2 states", "`graph.n` = 4"]);
+}
+
+#[test]
+fn nan_and_inf_are_rejected_everywhere() {
+    assert_err(&with("x =", "x = [1.0, nan, 0, 0]"), "initial.x", &["`initial.x[1]` must be a finite number"]);
+    assert_err(&with("a =", "a = inf"), "game.a", &["finite"]);
+    assert_err(&VALID.replace("kappa = 2.6", "kappa = -inf"), "attacker.kappa", &["finite"]);
+    assert_err(&with("weight", "weight = nan"), "graph.weight", &["finite"]);
+    assert_err(&insert("steps", "cluster_tol = +inf"), "game.cluster_tol", &["finite"]);
+    assert_err(&with("steps", "steps = inf"), "game.steps", &["finite"]);
+}
+
+#[test]
+fn negative_numbers_are_rejected() {
+    assert_err(&with("a =", "a = -0.5"), "game.a", &["`game.a` must be >= 0, found -0.5"]);
+    assert_err(&with("b =", "b = -1"), "game.b", &["`game.b` must be >= 0, found -1"]);
+    assert_err(&VALID.replace("kappa = 2.6", "kappa = -1"), "attacker.kappa", &["must be >= 0"]);
+    assert_err(&VALID.replace("rho = 0.3", "rho = -0.3"), "defender.rho", &["must be >= 0"]);
+    assert_err(&insert("steps", "cluster_tol = 0"), "game.cluster_tol", &["must be > 0"]);
+    assert_err(&with("weight", "weight = 0"), "graph.weight", &["must be > 0"]);
+    assert_err(&with("weight", "weights = [0.1, -0.1, 0.1]"), "graph.weights", &["`graph.weights[1]` must be > 0"]);
+    // kappa and rho may be zero.
+    let text = VALID.replace("kappa = 2.6", "kappa = 0").replace("rho = 0.3", "rho = 0.0");
+    assert!(Scenario::from_toml_str(&text, "s").is_ok());
+}
+
+#[test]
+fn costs_must_be_positive() {
+    let text = VALID.replacen("beta = 1.0", "beta = 0", 1);
+    assert_err(&text, "attacker.beta", &["`attacker.beta` must be > 0", "cost"]);
+    assert_err(&with("beta_strong", "beta_strong = 0.0"), "attacker.beta_strong", &["must be > 0"]);
+    let text = VALID.replace("rho = 0.3\nbeta = 1.0", "rho = 0.3\nbeta = -2");
+    assert_err(&text, "defender.beta", &["must be > 0"]);
+}
+
+#[test]
+fn energies_must_be_representable() {
+    let text = VALID.replace("kappa = 2.6", "kappa = 0.1234567890123456789");
+    assert_err(&text, "attacker.kappa", &["more than 18 decimal places"]);
+    let text = VALID.replace("kappa = 2.6", "kappa = 1e16");
+    assert_err(&text, "attacker.kappa", &["`attacker.kappa` = 1e16 is too large"]);
+    let text = VALID.replace("kappa = 2.6", "kappa = 10000000000000000");
+    assert_err(&text, "attacker.kappa", &["too large"]);
+}
+
+#[test]
+fn energy_ever_available_must_fit() {
+    let text = VALID.replace("rho = 1.1", "rho = 1e15").replace("steps = 20", "steps = 1000000");
+    assert_err(&text, "attacker.rho", &["too large", "kappa + rho * steps"]);
+    let text = VALID.replace("rho = 0.3", "rho = 1e15").replace("steps = 20", "steps = 1000000");
+    assert_err(&text, "defender.rho", &["too large"]);
+}
+
+#[test]
+fn bad_edges() {
+    assert_err(
+        &with("edges", "edges = [[1,2],[2,3],[3,5]]"),
+        "graph.edges",
+        &["edge 2 (3-5) names agent 5, but agents are numbered 1 to 4", "line 4"],
+    );
+    assert_err(&with("edges", "edges = [[1,2],[2,3],[3,3],[3,4]]"), "graph.edges", &["self-loop"]);
+    assert_err(&with("edges", "edges = [[1,2],[2,3],[3,4],[2,1]]"), "graph.edges", &["repeats edge 0"]);
+    assert_err(&with("edges", "edges = [[1,2],[3,4]]"), "graph.edges", &["not connected", "[3, 4]"]);
+    assert_err(
+        &with("edges", "edges = [[1,2],[2,3],[0,4]]"),
+        "graph.edges",
+        &["`graph.edges[2]` must be an integer >= 1 (agents are numbered from 1), found 0"],
+    );
+    assert_err(
+        &with("edges", "edges = [[1,2],[2,3],[3,4,1]]"),
+        "graph.edges",
+        &["`graph.edges[2]` must be a pair", "array of 3 items"],
+    );
+    assert_err(&with("edges", "edges = [[1,2],[2,3],\"3-4\"]"), "graph.edges", &["found a string"]);
+    assert_err(&with("edges", "edges = [[1,2],[2,3],[3,\"4\"]]"), "graph.edges", &["must be a number"]);
+    assert_err(&with("edges", "edges = [[1,2],[2,3],[3,4.5]]"), "graph.edges", &["whole number"]);
+    assert_err(&with("edges", "edges = []"), "graph.edges", &["empty"]);
+    assert_err(&with("edges", "edges = 3"), "graph.edges", &["must be an array of pairs"]);
+}
+
+#[test]
+fn bad_weights() {
+    assert_err(&with("weight", "weights = [0.1, 0.1]"), "graph.weights", &["2 weights were given for 3 edges"]);
+    assert_err(
+        &with("weight", "weight = 0.5"),
+        "graph.weight",
+        &["the weights of agent 2 sum to 1", "lower `graph.weight`"],
+    );
+    assert_err(&with("weight", "weights = [0.1, 0.6, 0.6]"), "graph.weights", &["agent 3"]);
+}
+
+#[test]
+fn warnings_are_produced() {
+    let text = VALID
+        .replace("beta_strong = 2.0", "beta_strong = 1.0")
+        .replace("kappa = 2.6", "kappa = 1.0")
+        .replace("kappa = 0.8", "kappa = 0.2");
+    let s = Scenario::from_toml_str(&text, "s").unwrap();
+    assert_eq!(s.warnings.len(), 3, "{:?}", s.warnings);
+    assert!(s.warnings[0].contains("the paper assumes beta_strong > beta"));
+    assert!(s.warnings[1].contains("attacker.kappa = 1 is less than attacker.rho = 1.1"));
+    assert!(s.warnings[2].contains("defender.kappa") && s.warnings[2].contains("kappa >= rho"));
+}
+
+#[test]
+fn values_are_checked_in_file_order() {
+    // [game] before [attacker]: the game error is reported first.
+    let text = VALID.replace("kappa = 2.6", "kappa = -1").replace("steps = 20", "steps = 0");
+    assert_err(&text, "attacker.kappa", &[]);
+    let (head, game) = text.split_at(text.find("[game]").unwrap());
+    let reordered = format!("{game}{head}");
+    assert_err(&reordered, "game.steps", &[]);
+}
+
+#[test]
+fn load_reads_files_and_reports_missing_ones() {
+    let e = Scenario::load(Path::new("/nonexistent/dir/s.toml")).unwrap_err();
+    assert_eq!(e.file, "/nonexistent/dir/s.toml");
+    assert_eq!(e.key, None);
+    assert_eq!(e.message, "cannot read scenario file: No such file or directory");
+    let dir = std::env::temp_dir().join(format!("rhgame-scenario-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("ok.toml");
+    std::fs::write(&path, VALID).unwrap();
+    let s = Scenario::load(&path).unwrap();
+    assert_eq!(s.steps, 20);
+    std::fs::write(&path, "[graph]\nn = \n").unwrap();
+    let e = Scenario::load(&path).unwrap_err();
+    assert_eq!(e.file, path.display().to_string());
+    assert!(e.message.contains("line 2"), "{}", e.message);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn shipped_examples_and_vectors_parse() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dirs = [root.join("examples"), root.join("crates/rhgame/tests/vectors")];
+    let mut parsed = 0;
+    for dir in dirs {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            let result = path.extension().filter(|e| *e == "toml").map(|_| Scenario::load(&path));
+            match result {
+                Some(Err(e)) => panic!("{e}"),
+                Some(Ok(_)) => parsed += 1,
+                None => {}
+            }
+        }
+    }
+    assert!(parsed >= 33, "the examples and the 30 vectors: {parsed}");
+}
