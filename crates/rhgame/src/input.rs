@@ -88,6 +88,77 @@ pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) ->
     best.map(|(_, c)| c)
 }
 
+/// Byte-size units: the decimal ones (powers of 1000) and the binary ones
+/// (powers of 1024), matched case-insensitively.
+const BYTE_UNITS: [(&str, u64); 9] = [
+    ("b", 1),
+    ("kb", 1000),
+    ("mb", 1000 * 1000),
+    ("gb", 1000 * 1000 * 1000),
+    ("tb", 1000 * 1000 * 1000 * 1000),
+    ("kib", 1 << 10),
+    ("mib", 1 << 20),
+    ("gib", 1 << 30),
+    ("tib", 1 << 40),
+];
+
+/// Reads a byte size such as `"4GiB"`, `"512MiB"`, `"1.5 GiB"`, `"2GB"` or
+/// `"1048576"`: a decimal number, an optional space and an optional unit,
+/// B, KB, MB, GB, TB (powers of 1000) or KiB, MiB, GiB, TiB (powers of
+/// 1024), in any case; no unit means bytes. A fraction of a byte is
+/// dropped (`"1.0001KiB"` is 1024 bytes).
+///
+/// # Errors
+/// What is wrong, worded to follow the name of the setting:
+/// `must be a size such as "4GiB" or "512MiB", found "4 gigs"`, or
+/// `is too large: ...`.
+pub fn parse_byte_size(text: &str) -> Result<u64, String> {
+    let bad = || format!("must be a size such as \"4GiB\" or \"512MiB\", found \"{text}\"");
+    let trimmed = text.trim();
+    let number_end = trimmed.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(trimmed.len());
+    let (number, unit) = trimmed.split_at(number_end);
+    let unit = unit.trim_start();
+    let scale = if unit.is_empty() {
+        1
+    } else {
+        BYTE_UNITS.iter().find(|(name, _)| name.eq_ignore_ascii_case(unit)).map(|(_, s)| *s).ok_or_else(bad)?
+    };
+    let (whole, fraction) = number.split_once('.').unwrap_or((number, ""));
+    if whole.is_empty() || (number.contains('.') && fraction.is_empty()) || fraction.contains('.') {
+        return Err(bad());
+    }
+    // Digits past the 20th of the fraction are worth less than 1e-7 bytes.
+    let fraction = &fraction[..fraction.len().min(20)];
+    let too_large = || format!("is too large: \"{text}\" is more than {} bytes", u64::MAX);
+    // Exact: (whole . fraction) x scale, dropping what is below one byte.
+    let digits: String = format!("{whole}{fraction}");
+    let mut value: u128 = 0;
+    for d in digits.bytes() {
+        value = value.checked_mul(10).and_then(|v| v.checked_add(u128::from(d - b'0'))).ok_or_else(too_large)?;
+    }
+    let bytes = value.checked_mul(u128::from(scale)).ok_or_else(too_large)?;
+    let divisor = u32::try_from(fraction.len()).ok().and_then(|f| 10u128.checked_pow(f)).ok_or_else(bad)?;
+    u64::try_from(bytes / divisor).map_err(|_| too_large())
+}
+
+/// A byte size in the largest binary unit that divides it (`4GiB`,
+/// `1536MiB`, `100B`): the spelling [`parse_byte_size`] reads back.
+#[must_use]
+pub fn format_byte_size(bytes: u64) -> String {
+    for (name, scale) in [("TiB", 1u64 << 40), ("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)] {
+        if bytes >= scale && bytes % scale == 0 {
+            return format!("{}{name}", bytes / scale);
+        }
+    }
+    format!("{bytes}B")
+}
+
+/// `count` and the noun in the right number: "1 state", "2 states".
+#[must_use]
+pub fn counted(count: usize, one: &str, many: &str) -> String {
+    format!("{count} {}", if count == 1 { one } else { many })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -109,5 +180,58 @@ mod tests {
         assert_eq!(levenshtein("flaw", "lawn"), 2);
         assert_eq!(nearest("kapa", ["kappa", "rho"]), Some("kappa"));
         assert_eq!(nearest("foo", ["kappa", "rho"]), None);
+    }
+
+    #[test]
+    fn byte_sizes_in_every_unit() {
+        let gib = 1u64 << 30;
+        for (text, bytes) in [
+            ("4GiB", 4 * gib),
+            ("512MiB", 512 << 20),
+            ("2GB", 2_000_000_000),
+            ("1.5GiB", 3 * gib / 2),
+            ("100MB", 100_000_000),
+            ("64KiB", 64 << 10),
+            ("1 TiB", 1 << 40),
+            ("3tb", 3_000_000_000_000),
+            ("4gib", 4 * gib),
+            ("  7 kB ", 7000),
+            ("123", 123),
+            ("123B", 123),
+            ("0.5KB", 500),
+            ("1.0001KiB", 1024),
+            ("1.000000000000000000000000000001KiB", 1024),
+            ("18446744073709551615", u64::MAX),
+        ] {
+            assert_eq!(parse_byte_size(text), Ok(bytes), "{text}");
+        }
+    }
+
+    #[test]
+    fn bad_byte_sizes_say_what_is_expected() {
+        for text in ["4 gigs", "", "GiB", "1.5.2GiB", "-1GiB", "1e9", "4G", ".5GiB", "4.GiB", "1,5GiB"] {
+            let e = parse_byte_size(text).unwrap_err();
+            assert_eq!(e, format!("must be a size such as \"4GiB\" or \"512MiB\", found \"{text}\""));
+        }
+        for text in ["18446744073709551616", "20000000TiB", "99999999999999999999999999999999999999999TiB"] {
+            assert!(parse_byte_size(text).unwrap_err().starts_with("is too large"), "{text}");
+        }
+    }
+
+    #[test]
+    fn byte_sizes_format_and_read_back() {
+        for bytes in [1, 100, 1024, 1536 << 20, 4 << 30, 5 << 40, (1 << 20) + 1, u64::MAX] {
+            assert_eq!(parse_byte_size(&format_byte_size(bytes)), Ok(bytes), "{bytes}");
+        }
+        assert_eq!(format_byte_size(4 << 30), "4GiB");
+        assert_eq!(format_byte_size(1536 << 20), "1536MiB");
+        assert_eq!(format_byte_size(1000), "1000B");
+    }
+
+    #[test]
+    fn counted_nouns_agree_with_their_number() {
+        assert_eq!(counted(1, "state", "states"), "1 state");
+        assert_eq!(counted(0, "state", "states"), "0 states");
+        assert_eq!(counted(2, "weight was", "weights were"), "2 weights were");
     }
 }

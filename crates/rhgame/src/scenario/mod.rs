@@ -29,10 +29,17 @@ mod read;
 mod schema;
 
 use read::{At, Values};
+pub use schema::{KeyDoc, keys};
 use schema::{Need, SECTIONS, Section};
 
 /// Default `game.max_nodes`: search budget per game.
 pub const DEFAULT_MAX_NODES: u64 = 1_000_000_000;
+
+/// Default `game.max_memory`: memory budget of the solvers per run, 4GiB.
+pub const DEFAULT_MAX_MEMORY: u64 = 4 * 1024 * 1024 * 1024;
+
+/// The smallest `game.max_memory` accepted, 1MiB.
+pub const MIN_MAX_MEMORY: u64 = 1024 * 1024;
 
 /// The most agents a connected graph with at most [`MAX_EDGES`] edges has.
 const MAX_AGENTS: usize = MAX_EDGES + 1;
@@ -58,6 +65,9 @@ pub struct Scenario {
     pub cluster_tol: f64,
     /// Search budget per game, in nodes.
     pub max_nodes: u64,
+    /// Memory budget of the solvers per run, in bytes (>= 1MiB, default
+    /// [`DEFAULT_MAX_MEMORY`]).
+    pub max_memory: u64,
     /// Non-fatal remarks (the paper's assumptions that do not hold).
     pub warnings: Vec<String>,
 }
@@ -325,6 +335,7 @@ impl Checker<'_> {
             cluster_window: count("game.cluster_window")?,
             cluster_tol: real("game.cluster_tol")?,
             max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,
+            max_memory: v.bytes("game.max_memory").ok_or_else(|| self.missing("game.max_memory"))?,
             warnings,
         })
     }

@@ -14,7 +14,7 @@ use super::schema::{DefaultValue, KeySpec, Kind, Sign};
 use super::{Checker, MAX_AGENTS, Res};
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
 use crate::graph::{GraphError, MAX_EDGES};
-use crate::input::{a_type, nearest};
+use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
 
 /// Values read from an array, with the span of each item.
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);
@@ -30,6 +30,7 @@ pub(crate) enum Val {
     Choice(&'static str),
     /// 0-based endpoints.
     Edges(Vec<(usize, usize)>),
+    Bytes(u64),
 }
 
 /// A value and where it was written.
@@ -62,6 +63,7 @@ impl Values {
                 DefaultValue::Whole(w) => Val::Whole(w),
                 DefaultValue::Real(r) => Val::Real(r),
                 DefaultValue::Choice(c) => Val::Choice(c),
+                DefaultValue::Bytes(b) => Val::Bytes(b),
             };
             self.entries.entry(format!("{section}.{}", spec.name)).or_insert(Entry { val, span: None, items: vec![] });
         }
@@ -129,6 +131,13 @@ impl Values {
     pub fn edges(&self, key: &str) -> Option<&[(usize, usize)]> {
         match self.get(key) {
             Some(Val::Edges(e)) => Some(e),
+            _ => None,
+        }
+    }
+
+    pub fn bytes(&self, key: &str) -> Option<u64> {
+        match self.get(key) {
+            Some(Val::Bytes(b)) => Some(*b),
             _ => None,
         }
     }
@@ -217,6 +226,7 @@ impl Checker<'_> {
                 items = spans;
                 Val::Edges(edges)
             }
+            Kind::Bytes { min } => Val::Bytes(self.bytes(at, v, min)?),
         };
         values.insert(at.key.to_string(), val, Some(at.span.clone()), items);
         Ok(())
@@ -332,6 +342,34 @@ impl Checker<'_> {
             return Err(self.fail_at(at, &format!("`{}` must be >= 0, found {}", at.label, num.text())));
         }
         Ok(e)
+    }
+
+    /// A byte size: a string such as "4GiB", or a whole number of bytes.
+    fn bytes(&self, at: &At<'_>, v: &DeValue<'_>, min: u64) -> Res<u64> {
+        let (bytes, written) = match v {
+            DeValue::String(s) => {
+                let bytes =
+                    parse_byte_size(s).map_err(|reason| self.fail_at(at, &format!("`{}` {reason}", at.label)))?;
+                (bytes, format!("\"{s}\""))
+            }
+            DeValue::Integer(_) | DeValue::Float(_) => {
+                let bytes = self.whole(at, v, 0, "")?;
+                (bytes, bytes.to_string())
+            }
+            other => {
+                return Err(self.fail_at(
+                    at,
+                    &format!("`{}` must be a size such as \"4GiB\" or \"512MiB\", found {}", at.label, a_type(other)),
+                ));
+            }
+        };
+        if bytes < min {
+            return Err(self.fail_at(
+                at,
+                &format!("`{}` must be at least {} ({min} bytes), found {written}", at.label, format_byte_size(min)),
+            ));
+        }
+        Ok(bytes)
     }
 
     /// One of a fixed set of strings.

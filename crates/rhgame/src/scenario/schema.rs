@@ -13,9 +13,9 @@
 
 use toml::de::{DeTable, DeValue};
 
-use super::DEFAULT_MAX_NODES;
 use super::check::FAMILY_NAMES;
-use crate::input::nearest;
+use super::{DEFAULT_MAX_MEMORY, DEFAULT_MAX_NODES, MIN_MAX_MEMORY};
+use crate::input::{format_byte_size, nearest};
 use crate::payoff::ZLaplacian;
 use crate::solver::SolverKind;
 
@@ -63,6 +63,9 @@ pub(crate) enum Kind {
     Choice(&'static [&'static str]),
     /// The edge list: pairs of 1-based agents.
     Edges,
+    /// A byte size such as `"4GiB"` or a whole number of bytes, at least
+    /// `min`.
+    Bytes { min: u64 },
 }
 
 /// The value a key takes when it is not given.
@@ -73,6 +76,21 @@ pub(crate) enum DefaultValue {
     Whole(u64),
     Real(f64),
     Choice(&'static str),
+    Bytes(u64),
+}
+
+impl DefaultValue {
+    /// The default as it would be written in a scenario file.
+    fn text(self) -> Option<String> {
+        match self {
+            DefaultValue::None => None,
+            DefaultValue::Count(c) => Some(c.to_string()),
+            DefaultValue::Whole(w) => Some(w.to_string()),
+            DefaultValue::Real(r) => Some(r.to_string()),
+            DefaultValue::Choice(c) => Some(format!("\"{c}\"")),
+            DefaultValue::Bytes(b) => Some(format!("\"{}\"", format_byte_size(b))),
+        }
+    }
 }
 
 /// One key of a section.
@@ -248,18 +266,40 @@ pub(crate) const SECTIONS: &[Section] = &[
             key("steps", Need::Required, "the number of simulated steps K, an integer >= 1", POSITIVE_COUNT),
             optional(
                 "z_laplacian",
-                "\"complete\" or \"graph\"",
+                "the Laplacian of z: \"complete\" (the complete graph) or \"graph\" (G itself)",
                 Kind::Choice(&Z_LAPLACIAN_NAMES),
                 DefaultValue::Choice("complete"),
             ),
-            optional("solver", "\"exact\" or \"brute\"", Kind::Choice(&SOLVER_NAMES), DefaultValue::Choice("exact")),
-            optional("cluster_window", "an integer >= 1", POSITIVE_COUNT, DefaultValue::Count(10)),
-            optional("cluster_tol", "a number > 0", Kind::Real(Sign::Positive), DefaultValue::Real(1e-3)),
+            optional(
+                "solver",
+                "the equilibrium solver, \"exact\" or \"brute\"",
+                Kind::Choice(&SOLVER_NAMES),
+                DefaultValue::Choice("exact"),
+            ),
+            optional(
+                "cluster_window",
+                "the link clusters are the components of the union of G^D_k over the last W steps; W, an integer >= 1",
+                POSITIVE_COUNT,
+                DefaultValue::Count(10),
+            ),
+            optional(
+                "cluster_tol",
+                "the state clusters join agents whose final states differ by at most this times the initial spread, \
+                 a number > 0",
+                Kind::Real(Sign::Positive),
+                DefaultValue::Real(1e-3),
+            ),
             optional(
                 "max_nodes",
-                "a whole number >= 1",
+                "the search budget per game in nodes, a whole number >= 1",
                 Kind::Whole { min: 1 },
                 DefaultValue::Whole(DEFAULT_MAX_NODES),
+            ),
+            optional(
+                "max_memory",
+                "the memory budget of the solvers per run, a size such as \"4GiB\" or \"512MiB\" (at least 1MiB)",
+                Kind::Bytes { min: MIN_MAX_MEMORY },
+                DefaultValue::Bytes(DEFAULT_MAX_MEMORY),
             ),
         ],
     },
@@ -312,4 +352,46 @@ pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
         return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
     };
     if section.key(name).is_some() { Ok(()) } else { Err(unknown_key(section, name)) }
+}
+
+/// One key of scenario files, for documentation.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KeyDoc {
+    /// The dotted key, `section.key`.
+    pub key: String,
+    /// Whether it must be given: "required", "optional", "one of ...", ...
+    pub need: String,
+    /// What it is, as in the messages.
+    pub description: &'static str,
+    /// Its default as written in a file, for an optional key that has one.
+    pub default: Option<String>,
+}
+
+/// Every key of scenario files, section by section, with what it needs,
+/// what it is and its default.
+#[must_use]
+pub fn keys() -> Vec<KeyDoc> {
+    let mut out = Vec::new();
+    for section in SECTIONS {
+        let dotted = |k: &str| format!("`{}.{k}`", section.name);
+        for spec in section.keys {
+            let need = match spec.need {
+                Need::Required => "required".to_string(),
+                Need::Optional => "optional".to_string(),
+                Need::OneOf(group) => {
+                    let names: Vec<String> = group.iter().map(|k| dotted(k)).collect();
+                    format!("exactly one of {}", names.join(", "))
+                }
+                Need::RequiredUnlessKind(kind) => format!("required unless {} = \"{kind}\"", dotted("kind")),
+                Need::WithKind(kind) => format!("required with {} = \"{kind}\", and only then", dotted("kind")),
+            };
+            out.push(KeyDoc {
+                key: format!("{}.{}", section.name, spec.name),
+                need,
+                description: spec.what,
+                default: spec.default.text(),
+            });
+        }
+    }
+    out
 }

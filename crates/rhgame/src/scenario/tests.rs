@@ -575,3 +575,84 @@ fn shipped_examples_and_vectors_parse() {
     }
     assert!(parsed >= 33, "the examples and the 30 vectors: {parsed}");
 }
+
+/// The lines of the README's scenario-file block under `[section]`.
+fn readme_section(block: &str, section: &str) -> String {
+    let header = format!("[{section}]");
+    let mut lines = block.lines().skip_while(|l| l.trim() != header).skip(1);
+    let mut out = String::new();
+    for line in lines.by_ref().take_while(|l| !l.starts_with('[')) {
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
+}
+
+/// True when `text` sets `name = ...`, in a line or a comment.
+fn sets(text: &str, name: &str) -> bool {
+    text.match_indices(name).any(|(at, _)| {
+        let before = text[..at].chars().next_back();
+        let after = text[at + name.len()..].trim_start();
+        !before.is_some_and(|c| c.is_alphanumeric() || c == '_') && after.starts_with('=')
+    })
+}
+
+#[test]
+fn readme_scenario_block_mentions_every_key() {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
+    let section = &readme[readme.find("## Scenario files").expect("a scenario-file section")..];
+    let start = section.find("```toml\n").expect("a toml block") + "```toml\n".len();
+    let block = &section[start..start + section[start..].find("```").expect("the end of the block")];
+    let all = keys();
+    assert!(all.len() >= 28, "{}", all.len());
+    for key in &all {
+        let (section, name) = key.key.split_once('.').unwrap();
+        assert!(sets(&readme_section(block, section), name), "the README's scenario block lacks `{}`", key.key);
+    }
+    assert!(!sets("weights = [1]", "weight") && sets("# with m = 6", "m") && !sets("seed = 1", "d"));
+}
+
+#[test]
+fn key_list_gives_needs_and_defaults() {
+    let all = keys();
+    let find = |k: &str| all.iter().find(|d| d.key == k).unwrap_or_else(|| panic!("{k}"));
+    assert_eq!(find("game.max_memory").default.as_deref(), Some("\"4GiB\""));
+    assert_eq!(find("game.cluster_window").default.as_deref(), Some("10"));
+    assert_eq!(find("game.solver").default.as_deref(), Some("\"exact\""));
+    assert_eq!(find("game.steps").need, "required");
+    assert_eq!(find("game.steps").default, None);
+    assert!(find("graph.kind").need.starts_with("exactly one of `graph.edges`, `graph.kind`"));
+    assert!(find("graph.rows").need.contains("\"grid\""));
+    // Every default is read back as the value it stands for.
+    let s = Scenario::from_toml_str(VALID, "s").unwrap();
+    let text = all.iter().filter(|k| k.key.starts_with("game.")).fold(VALID.to_string(), |text, k| match &k.default {
+        Some(d) if !text.contains(&format!("\n{} =", &k.key[5..])) => format!("{text}{} = {d}\n", &k.key[5..]),
+        _ => text,
+    });
+    assert_eq!(Scenario::from_toml_str(&text, "s").unwrap(), s, "{text}");
+}
+
+#[test]
+fn max_memory_takes_a_size() {
+    assert_eq!(Scenario::from_toml_str(VALID, "s").unwrap().max_memory, DEFAULT_MAX_MEMORY);
+    for (written, bytes) in
+        [("\"512MiB\"", 512 << 20), ("\"1.5 GiB\"", 3 << 29), ("\"2gb\"", 2_000_000_000), ("1048576", 1 << 20)]
+    {
+        let s = Scenario::from_toml_str(&insert("steps", &format!("max_memory = {written}")), "s").unwrap();
+        assert_eq!(s.max_memory, bytes, "{written}");
+    }
+    assert_err(
+        &insert("steps", "max_memory = \"4 gigs\""),
+        "game.max_memory",
+        &["`game.max_memory` must be a size such as \"4GiB\" or \"512MiB\", found \"4 gigs\"", "line 23"],
+    );
+    assert_err(
+        &insert("steps", "max_memory = \"64KiB\""),
+        "game.max_memory",
+        &["`game.max_memory` must be at least 1MiB (1048576 bytes), found \"64KiB\""],
+    );
+    assert_err(&insert("steps", "max_memory = 1000"), "game.max_memory", &["at least 1MiB", "found 1000"]);
+    assert_err(&insert("steps", "max_memory = true"), "game.max_memory", &["must be a size", "found a boolean"]);
+    assert_err(&insert("steps", "max_memory = -5"), "game.max_memory", &["integer >= 0"]);
+    assert_err(&insert("steps", "max_memory = \"99999999TiB\""), "game.max_memory", &["too large"]);
+}

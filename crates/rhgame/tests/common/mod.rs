@@ -108,6 +108,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             cluster_window: rng.random_range(1..=10),
             cluster_tol: 1e-3,
             max_nodes: 1_000_000_000,
+            max_memory: rhgame::scenario::DEFAULT_MAX_MEMORY,
             warnings: Vec::new(),
         };
     }
