@@ -210,6 +210,9 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
         None => Shard::WHOLE,
     };
     let sweep = Sweep::load(&args.sweep)?;
+    for w in &sweep.file_warnings {
+        eprintln!("rhgame: warning: {}: {w}", sweep.file);
+    }
     for w in sweep.warnings.iter().take(5) {
         eprintln!("rhgame: warning: {}: {w}", sweep.base);
     }

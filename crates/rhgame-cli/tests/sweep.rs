@@ -58,6 +58,21 @@ fn assert_same_results(a: &Path, b: &Path) {
 }
 
 #[test]
+fn repeated_axis_values_are_warned_about_on_stderr() {
+    let tmp = tempfile::tempdir().unwrap();
+    let text = format!("base = {:?}\n[axes]\n\"game.horizon\" = [1, 1]\n", path4());
+    let file = write(tmp.path(), "s.sweep.toml", &text);
+    let o = sweep(&file, &tmp.path().join("out"), &[]);
+    ok(&o);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains(&format!("rhgame: warning: {file}: axis `game.horizon` has the value 1 2 times (values 1, 2)")),
+        "{stderr}"
+    );
+    assert!(!String::from_utf8_lossy(&o.stdout).contains("warning"));
+}
+
+#[test]
 fn whole_run_writes_the_documented_files() {
     let tmp = tempfile::tempdir().unwrap();
     let file = write(tmp.path(), "s.sweep.toml", &sweep_text(3));

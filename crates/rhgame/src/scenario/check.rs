@@ -8,6 +8,7 @@ use super::schema::{Need, SECTIONS};
 use super::{Checker, MAX_AGENTS, Res};
 use crate::game::{AttackerParams, DefenderParams};
 use crate::graph::{Graph, GraphError, MAX_EDGES, families};
+use crate::input::counted;
 
 /// Graph families accepted by `graph.kind`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -90,44 +91,77 @@ impl Checker<'_> {
             (Some(w), _) => (vec![w; edges.len()], "graph.weight", Vec::new()),
             (None, Some(ws)) => {
                 if ws.len() != edges.len() {
-                    let err = GraphError::WeightCount { weights: ws.len(), edges: edges.len() };
-                    let message = format!("`graph.weights`: {err}; give exactly one weight per edge, in edge order");
+                    let message = format!(
+                        "`graph.weights`: {}; give exactly one weight per edge, in edge order",
+                        weight_count(ws.len(), edges.len())
+                    );
                     return Err(self.fail("graph.weights", span_of("graph.weights").as_ref(), &message));
                 }
                 (ws.to_vec(), "graph.weights", v.items("graph.weights").to_vec())
             }
             (None, None) => return Err(self.missing("graph.weight")),
         };
+        let source = if edge_key == "graph.edges" { EdgeSource::Listed } else { EdgeSource::Generated };
         Graph::new(n, &edges, &weights).map_err(|err| {
-            let (key, span, hint) = match &err {
-                GraphError::NoAgents => ("graph.n", span_of("graph.n"), "give at least 2 agents"),
-                GraphError::EndpointOutOfRange { index, .. } => {
-                    (edge_key, edge_spans.get(*index).cloned(), "fix the edge or raise `graph.n`")
+            let place = |index: usize, i: usize, j: usize| source.place(index, i, j);
+            let (key, span, message) = match &err {
+                GraphError::NoAgents => {
+                    ("graph.n", span_of("graph.n"), format!("`graph.n`: {err}; give at least 2 agents"))
                 }
-                GraphError::SelfLoop { index, .. } => {
-                    (edge_key, edge_spans.get(*index).cloned(), "an edge must join two different agents")
+                GraphError::EndpointOutOfRange { index, i, j, bad, n } => (
+                    edge_key,
+                    edge_spans.get(*index).cloned(),
+                    format!(
+                        "{} names agent {bad}, but agents are numbered 1 to {n}; fix the edge or raise `graph.n`",
+                        place(*index, *i, *j)
+                    ),
+                ),
+                GraphError::SelfLoop { index, i } => (
+                    edge_key,
+                    edge_spans.get(*index).cloned(),
+                    format!("{} is a self-loop; an edge must join two different agents", place(*index, *i, *i)),
+                ),
+                GraphError::DuplicateEdge { index, first, i, j } => (
+                    edge_key,
+                    edge_spans.get(*index).cloned(),
+                    format!("{} repeats edge {}; list each pair of agents once", place(*index, *i, *j), first + 1),
+                ),
+                GraphError::TooManyEdges(_) => {
+                    (edge_key, span_of(edge_key), format!("`{edge_key}`: {err}; use a smaller network"))
                 }
-                GraphError::DuplicateEdge { index, .. } => {
-                    (edge_key, edge_spans.get(*index).cloned(), "list each pair of agents once")
-                }
-                GraphError::TooManyEdges(_) => (edge_key, span_of(edge_key), "use a smaller network"),
-                GraphError::Disconnected { .. } => {
-                    (edge_key, span_of(edge_key), "add edges joining them to the rest of the network")
-                }
-                GraphError::WeightCount { .. } => (weight_key, span_of(weight_key), "give exactly one weight per edge"),
-                GraphError::BadWeight { index, .. } => {
-                    (weight_key, weight_spans.get(*index).cloned(), "use a positive weight")
-                }
+                GraphError::Disconnected { .. } => (
+                    edge_key,
+                    span_of(edge_key),
+                    format!("`{edge_key}`: {err}; add edges joining them to the rest of the network"),
+                ),
+                GraphError::WeightCount { weights, edges } => (
+                    weight_key,
+                    span_of(weight_key),
+                    format!("`{weight_key}`: {}; give exactly one weight per edge", weight_count(*weights, *edges)),
+                ),
+                GraphError::BadWeight { index, i, j, w } => (
+                    weight_key,
+                    weight_spans.get(*index).cloned().or_else(|| span_of(weight_key)),
+                    format!(
+                        "`{weight_key}`: the weight of edge {} ({i}-{j}) is {w}; weights must be finite and > 0; use a \
+                         positive weight",
+                        index + 1
+                    ),
+                ),
                 GraphError::WeightSum { .. } if weight_key == "graph.weight" => (
                     weight_key,
                     span_of(weight_key),
-                    "lower `graph.weight` (an agent with d neighbours needs weight < 1/d)",
+                    format!(
+                        "`{weight_key}`: {err}; lower `graph.weight` (an agent with d neighbours needs weight < 1/d)"
+                    ),
                 ),
-                GraphError::WeightSum { .. } => {
-                    (weight_key, span_of(weight_key), "lower the weights of that agent's edges")
-                }
+                GraphError::WeightSum { .. } => (
+                    weight_key,
+                    span_of(weight_key),
+                    format!("`{weight_key}`: {err}; lower the weights of that agent's edges"),
+                ),
             };
-            self.fail(key, span.as_ref(), &format!("`{key}`: {err}; {hint}"))
+            self.fail(key, span.as_ref(), &message)
         })
     }
 
@@ -170,8 +204,8 @@ impl Checker<'_> {
             match v.count("graph.n") {
                 Some(n) if n != agents => {
                     let message = format!(
-                        "`graph.n` = {n} but a {rows} x {cols} grid has {agents} agents; set `graph.n` = {agents} or \
-                         leave it out"
+                        "`graph.n` = {n} but a {rows} x {cols} grid has {}; set `graph.n` = {agents} or leave it out",
+                        counted(agents, "agent", "agents")
                     );
                     return Err(self.fail("graph.n", v.span("graph.n"), &message));
                 }
@@ -210,10 +244,14 @@ impl Checker<'_> {
                     return Err(self.fail("graph.m", span_of("graph.m").as_ref(), &message));
                 }
                 families::max_connectivity(n, m).ok_or_else(|| {
+                    let range = if most == n - 1 {
+                        format!("exactly {}", counted(most, "edge", "edges"))
+                    } else {
+                        format!("between {} and {most} edges", n - 1)
+                    };
                     let message = format!(
                         "`graph.m` = {m} is out of range for `graph.n` = {n}: a connected graph on {n} agents has \
-                         between {} and {most} edges",
-                        n - 1
+                         {range}"
                     );
                     self.fail("graph.m", span_of("graph.m").as_ref(), &message)
                 })
@@ -263,8 +301,10 @@ impl Checker<'_> {
         let n = v.count("graph.n").ok_or_else(|| self.missing("graph.n"))?;
         let x = v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?;
         if x.len() != n {
-            let message =
-                format!("`initial.x` has {} states but `graph.n` = {n}; give one initial state per agent", x.len());
+            let message = format!(
+                "`initial.x` has {} but `graph.n` = {n}; give one initial state per agent",
+                counted(x.len(), "state", "states")
+            );
             return Err(self.fail("initial.x", v.span("initial.x"), &message));
         }
         Ok(())
@@ -307,8 +347,33 @@ impl Checker<'_> {
     }
 }
 
-/// The paper's assumptions that the parameters break (not errors).
-pub(crate) fn warnings(attacker: &AttackerParams, defender: &DefenderParams) -> Vec<String> {
+/// Where the edges of the graph come from, for messages.
+enum EdgeSource {
+    /// `graph.edges`.
+    Listed,
+    /// A family of `graph.kind`.
+    Generated,
+}
+
+impl EdgeSource {
+    /// "edge 3 of `graph.edges` (3-5)": edge `index` (0-based) with 1-based
+    /// endpoints, numbered from 1 like the agents.
+    fn place(&self, index: usize, i: usize, j: usize) -> String {
+        match self {
+            EdgeSource::Listed => format!("edge {} of `graph.edges` ({i}-{j})", index + 1),
+            EdgeSource::Generated => format!("edge {} ({i}-{j}) of `graph.kind`", index + 1),
+        }
+    }
+}
+
+/// "1 weight was given for 3 edges".
+fn weight_count(weights: usize, edges: usize) -> String {
+    format!("{} given for {}", counted(weights, "weight was", "weights were"), counted(edges, "edge", "edges"))
+}
+
+/// The paper's assumptions that the parameters break, and settings that
+/// make part of the run meaningless (not errors).
+pub(crate) fn warnings(attacker: &AttackerParams, defender: &DefenderParams, v: &Values) -> Vec<String> {
     let mut out = Vec::new();
     if attacker.beta_strong <= attacker.beta {
         out.push(format!(
@@ -328,6 +393,18 @@ pub(crate) fn warnings(attacker: &AttackerParams, defender: &DefenderParams) -> 
             "defender.kappa = {} is less than defender.rho = {}; the paper assumes kappa >= rho",
             defender.kappa, defender.rho
         ));
+    }
+    if let (Some(window), Some(steps)) = (v.count("game.cluster_window"), v.count("game.steps")) {
+        if v.given("game.cluster_window") && window > steps {
+            out.push(format!(
+                "game.cluster_window = {window} is more than game.steps = {steps}; the window covers the whole run"
+            ));
+        }
+    }
+    if v.real("game.a") == Some(0.0) && v.real("game.b") == Some(0.0) {
+        out.push(
+            "game.a = 0 and game.b = 0; every utility is zero, so only the tie-break decides the moves".to_string(),
+        );
     }
     out
 }

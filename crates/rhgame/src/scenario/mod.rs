@@ -10,13 +10,22 @@
 //!    the checks that involve several keys (the network, the length of
 //!    `initial.x`, `1 <= T <= h`, the energy ever available).
 //!
-//! The keys, what they need and how they are read are declared once, in
-//! [`schema`]; [`read`] holds the typed value readers and [`check`] the
-//! checks across keys. Every error names the file, the dotted key and the
-//! fix; nothing deeper in the library re-checks the input.
+//! The keys, what they need, how they are read and their defaults are
+//! declared once, in the schema table of `scenario/schema.rs` ([`keys`]
+//! lists them); `scenario/read.rs` holds the typed value readers and
+//! `scenario/check.rs` the checks across keys. Every error names the file,
+//! the dotted key and the fix; nothing deeper in the library re-checks the
+//! input.
+//!
+//! A scenario can also be built in code from a TOML table
+//! ([`Scenario::from_table`]), with the same checks and messages (without
+//! line numbers), and a checked scenario keeps its table so that keys can be
+//! changed and checked again ([`Scenario::with_values`]), as sweeps do for
+//! each grid point.
 
 use std::ops::Range;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use toml::de::{DeTable, DeValue};
 
@@ -70,6 +79,96 @@ pub struct Scenario {
     pub max_memory: u64,
     /// Non-fatal remarks (the paper's assumptions that do not hold).
     pub warnings: Vec<String>,
+    /// Where the scenario was read from: its TOML table, its name and
+    /// directory ([`Scenario::table`], [`Scenario::with_values`]).
+    /// `Origin::default()` for a scenario built in code.
+    pub origin: Origin,
+}
+
+/// Where a checked scenario came from: the TOML table it was checked from,
+/// the name its messages give it and the directory its relative paths
+/// (`graph.file`) resolve against.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Origin {
+    /// The table as given; shared by the scenarios derived from it.
+    base: Arc<toml::Table>,
+    /// Keys set on top of `base`, in order (later ones win).
+    values: Vec<(String, toml::Value)>,
+    name: String,
+    dir: Option<PathBuf>,
+}
+
+impl Origin {
+    /// The file or name that messages give the scenario.
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The directory relative paths resolve against (`None`: the current
+    /// directory).
+    #[must_use]
+    pub fn dir(&self) -> Option<&Path> {
+        self.dir.as_deref()
+    }
+
+    /// The table with every value set.
+    fn table(&self) -> toml::Table {
+        let mut table = (*self.base).clone();
+        for (key, value) in &self.values {
+            set_key(&mut table, key, value.clone());
+        }
+        table
+    }
+
+    /// The value of `section.key`, as set last.
+    pub(crate) fn get(&self, dotted: &str) -> Option<&toml::Value> {
+        match self.values.iter().rev().find(|(k, _)| k == dotted) {
+            Some((_, v)) => Some(v),
+            None => get_key(&self.base, dotted),
+        }
+    }
+
+    /// The value of `section.key` in the table as given, before any value
+    /// was set.
+    pub(crate) fn base_get(&self, dotted: &str) -> Option<&toml::Value> {
+        get_key(&self.base, dotted)
+    }
+
+    /// Sets `section.key` (a key that [`check_key`] accepts) without
+    /// checking the scenario again: for values the caller has checked.
+    pub(crate) fn set(&mut self, dotted: &str, value: toml::Value) {
+        self.values.push((dotted.to_string(), value));
+    }
+}
+
+/// The value at a dotted path of a table.
+pub(crate) fn get_key<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
+    let mut parts = dotted.split('.');
+    let mut value = table.get(parts.next()?)?;
+    for part in parts {
+        value = value.as_table()?.get(part)?;
+    }
+    Some(value)
+}
+
+/// Sets the value at a dotted path of a table, making the tables on the way
+/// (and replacing what is not a table).
+fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
+    match dotted.split_once('.') {
+        None => {
+            table.insert(dotted.to_string(), value);
+        }
+        Some((head, rest)) => {
+            let entry = table.entry(head.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if !entry.is_table() {
+                *entry = toml::Value::Table(toml::Table::new());
+            }
+            if let toml::Value::Table(inner) = entry {
+                set_key(inner, rest, value);
+            }
+        }
+    }
 }
 
 /// A scenario file that cannot be used, with the file, key and problem.
@@ -85,26 +184,129 @@ pub struct ScenarioError {
 }
 
 impl Scenario {
-    /// Reads and validates a scenario file.
+    /// Reads and validates a scenario file; `graph.file` is relative to its
+    /// directory.
     ///
     /// # Errors
     /// [`ScenarioError`] naming the file, the key and the problem.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
         let file = path.display().to_string();
         match std::fs::read_to_string(path) {
-            Ok(text) => Self::from_toml_str(&text, &file),
+            Ok(text) => Self::from_toml_str_in(&text, &file, path.parent().unwrap_or(Path::new(""))),
             Err(e) => {
                 Err(ScenarioError { file, key: None, message: format!("cannot read scenario file: {}", io_reason(&e)) })
             }
         }
     }
 
-    /// Validates scenario text; `file` names it in messages.
+    /// Validates scenario text; `file` names it in messages, and
+    /// `graph.file` is relative to the current directory.
     ///
     /// # Errors
     /// [`ScenarioError`] naming the file, the key and the problem.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, ScenarioError> {
-        Checker { text, file }.check()
+        Self::check_text(text, file, None)
+    }
+
+    /// Validates scenario text whose `graph.file` is relative to `dir`.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] naming the file, the key and the problem.
+    pub fn from_toml_str_in(text: &str, file: &str, dir: &Path) -> Result<Self, ScenarioError> {
+        Self::check_text(text, file, Some(dir))
+    }
+
+    fn check_text(text: &str, file: &str, dir: Option<&Path>) -> Result<Self, ScenarioError> {
+        let mut scenario = Checker { text, file, lines: true, dir }.check()?;
+        let table: toml::Table = toml::from_str(text).map_err(|e| ScenarioError {
+            file: file.to_string(),
+            key: None,
+            message: format!("TOML syntax error: {}", e.message()),
+        })?;
+        scenario.origin = Origin {
+            base: Arc::new(table),
+            values: Vec::new(),
+            name: file.to_string(),
+            dir: dir.map(Path::to_path_buf),
+        };
+        Ok(scenario)
+    }
+
+    /// Validates a scenario given as a TOML table (built in code rather than
+    /// read from a file), with the same checks and messages as a file;
+    /// `name` names it in messages, which cite no line numbers, and
+    /// `graph.file` is relative to `dir` (`None`: the current directory).
+    ///
+    /// # Errors
+    /// [`ScenarioError`] naming `name`, the key and the problem.
+    pub fn from_table(table: &toml::Table, name: &str, dir: Option<&Path>) -> Result<Self, ScenarioError> {
+        let origin = Origin {
+            base: Arc::new(table.clone()),
+            values: Vec::new(),
+            name: name.to_string(),
+            dir: dir.map(Path::to_path_buf),
+        };
+        Ok(Self::from_origin(origin)?.0)
+    }
+
+    /// Checks the scenario of `origin`; also returns its TOML text.
+    pub(crate) fn from_origin(origin: Origin) -> Result<(Self, String), ScenarioError> {
+        let fail = |message: String| ScenarioError { file: origin.name.clone(), key: None, message };
+        let text = toml::to_string(&origin.table()).map_err(|e| fail(format!("cannot be written as TOML: {e}")))?;
+        let checker = Checker { text: &text, file: &origin.name, lines: false, dir: origin.dir.as_deref() };
+        let mut scenario = checker.check()?;
+        scenario.origin = origin;
+        Ok((scenario, text))
+    }
+
+    /// The scenario's TOML table, with every value set: what
+    /// [`Scenario::from_table`] would check again (comments and the order
+    /// of the file are not kept).
+    #[must_use]
+    pub fn table(&self) -> toml::Table {
+        self.origin.table()
+    }
+
+    /// The scenario's table as TOML text.
+    #[must_use]
+    pub fn to_toml_string(&self) -> String {
+        // The table was written as TOML when it was checked, so it can be again.
+        toml::to_string(&self.origin.table()).unwrap_or_default()
+    }
+
+    /// The scenario with the given keys (`("game.horizon", 3.into())`) set
+    /// to new values, checked again as a whole; the other keys, the name
+    /// and the directory stay.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] for an unknown key (with the nearest valid
+    /// spelling) or a scenario that the new values make invalid; messages
+    /// cite no line numbers.
+    pub fn with_values<K: AsRef<str>>(&self, values: &[(K, toml::Value)]) -> Result<Self, ScenarioError> {
+        let mut origin = self.origin.clone();
+        origin.extend(values)?;
+        Ok(Self::from_origin(origin)?.0)
+    }
+}
+
+impl Origin {
+    /// The origin of `table` (shared), named `name`, relative to `dir`.
+    pub(crate) fn new(table: Arc<toml::Table>, name: &str, dir: Option<&Path>) -> Self {
+        Origin { base: table, values: Vec::new(), name: name.to_string(), dir: dir.map(Path::to_path_buf) }
+    }
+
+    /// Sets the given keys, refusing the unknown ones.
+    pub(crate) fn extend<K: AsRef<str>>(&mut self, values: &[(K, toml::Value)]) -> Result<(), ScenarioError> {
+        for (key, value) in values {
+            let key = key.as_ref();
+            check_key(key).map_err(|message| ScenarioError {
+                file: self.name.clone(),
+                key: Some(key.to_string()),
+                message,
+            })?;
+            self.values.push((key.to_string(), value.clone()));
+        }
+        Ok(())
     }
 }
 
@@ -122,6 +324,11 @@ pub fn check_key(dotted: &str) -> Result<(), String> {
 struct Checker<'t> {
     text: &'t str,
     file: &'t str,
+    /// Whether messages cite lines of `text` (not for generated text).
+    lines: bool,
+    /// The directory relative paths resolve against.
+    #[expect(dead_code, reason = "read by graph files")]
+    dir: Option<&'t Path>,
 }
 
 type Res<T> = Result<T, ScenarioError>;
@@ -137,7 +344,8 @@ impl Checker<'_> {
             for (name, _, value) in in_file_order(table) {
                 let Some(spec) = section.key(name) else { continue };
                 let dotted = format!("{}.{name}", section.name);
-                let at = At { key: &dotted, label: &dotted, span: value.span() };
+                let label = format!("`{dotted}`");
+                let at = At { key: &dotted, label: &label, span: value.span() };
                 self.read_value(&mut values, &at, spec.kind, value.get_ref())?;
             }
         }
@@ -175,8 +383,8 @@ impl Checker<'_> {
     /// An error at a place in the text: the message ends with its line.
     fn fail(&self, key: &str, span: Option<&Range<usize>>, message: &str) -> ScenarioError {
         let message = match span {
-            Some(span) => format!("{message} (line {})", self.line_col(span.start).0),
-            None => message.to_string(),
+            Some(span) if self.lines => format!("{message} (line {})", self.line_col(span.start).0),
+            _ => message.to_string(),
         };
         self.error(Some(key), message)
     }
@@ -187,11 +395,11 @@ impl Checker<'_> {
 
     fn syntax_error(&self, e: &toml::de::Error) -> ScenarioError {
         let message = match e.span() {
-            Some(span) => {
+            Some(span) if self.lines => {
                 let (line, col) = self.line_col(span.start);
                 format!("TOML syntax error at line {line}, column {col}: {}", e.message())
             }
-            None => format!("TOML syntax error: {}", e.message()),
+            _ => format!("TOML syntax error: {}", e.message()),
         };
         self.error(None, message)
     }
@@ -239,13 +447,11 @@ impl Checker<'_> {
     fn check_missing_keys(&self, sections: &[(&'static Section, &DeTable<'_>)]) -> Res<()> {
         for section in SECTIONS {
             let Some((_, table)) = sections.iter().find(|(s, _)| s.name == section.name) else {
-                let keys: Vec<&str> =
-                    section.keys.iter().filter(|k| k.need == Need::Required).map(|k| k.name).collect();
                 let message = format!(
                     "missing section [{}] ({}); add it with the keys {}",
                     section.name,
                     section.what,
-                    keys.join(", ")
+                    schema::needs(section)
                 );
                 return Err(self.error(Some(section.name), message));
             };
@@ -325,7 +531,7 @@ impl Checker<'_> {
             attacker,
             defender,
         };
-        let warnings = check::warnings(&attacker, &defender);
+        let warnings = check::warnings(&attacker, &defender, v);
         Ok(Scenario {
             model,
             x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
@@ -337,6 +543,7 @@ impl Checker<'_> {
             max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,
             max_memory: v.bytes("game.max_memory").ok_or_else(|| self.missing("game.max_memory"))?,
             warnings,
+            origin: Origin::default(),
         })
     }
 }

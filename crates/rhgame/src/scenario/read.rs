@@ -10,11 +10,11 @@ use std::ops::Range;
 
 use toml::de::DeValue;
 
-use super::schema::{DefaultValue, KeySpec, Kind, Sign};
+use super::schema::{DefaultValue, Items, KeySpec, Kind, Sign};
 use super::{Checker, MAX_AGENTS, Res};
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
 use crate::graph::{GraphError, MAX_EDGES};
-use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
+use crate::input::{a_type, counted, format_byte_size, nearest, parse_byte_size};
 
 /// Values read from an array, with the span of each item.
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);
@@ -152,7 +152,8 @@ impl Values {
 }
 
 /// Where an error points: the key reported in [`super::ScenarioError::key`],
-/// the name used in the message (`graph.edges[2]`), and the span in the text.
+/// what the message calls the value (`` `game.a` ``, "edge 3 of
+/// `` `graph.edges` ``", 1-based like the agents), and its span in the text.
 pub(crate) struct At<'a> {
     pub key: &'a str,
     pub label: &'a str,
@@ -183,6 +184,19 @@ impl Num<'_> {
     }
 }
 
+/// What a message calls item `i` (0-based) of an array of reals: 1-based,
+/// with the agent or the edge it belongs to.
+fn item_label(at: &At<'_>, of: Items, i: usize, values: &Values) -> String {
+    let item = i + 1;
+    match of {
+        Items::Agents => format!("{} item {item} (agent {item})", at.label),
+        Items::Edges => match values.edges("graph.edges").and_then(|e| e.get(i)) {
+            Some((a, b)) => format!("{} item {item} (edge {}-{})", at.label, a + 1, b + 1),
+            None => format!("{} item {item} (the weight of edge {item})", at.label),
+        },
+    }
+}
+
 impl Checker<'_> {
     /// Reads the value of key `at.key` as its `kind` says, into `values`.
     pub(crate) fn read_value(&self, values: &mut Values, at: &At<'_>, kind: Kind, v: &DeValue<'_>) -> Res<()> {
@@ -194,7 +208,7 @@ impl Checker<'_> {
                     return Err(self.fail_at(
                         at,
                         &format!(
-                            "`{}` = {n} is too large: a connected graph on n agents needs at least n - 1 edges and \
+                            "{} = {n} is too large: a connected graph on n agents needs at least n - 1 edges and \
                              at most {MAX_EDGES} edges are supported, so n <= {MAX_AGENTS}",
                             at.label
                         ),
@@ -208,14 +222,12 @@ impl Checker<'_> {
             Kind::Probability => {
                 let p = self.real(at, v, Sign::Positive)?;
                 if p > 1.0 {
-                    return Err(
-                        self.fail_at(at, &format!("`{}` is a probability and must be <= 1, found {p}", at.label))
-                    );
+                    return Err(self.fail_at(at, &format!("{} is a probability and must be <= 1, found {p}", at.label)));
                 }
                 Val::Real(p)
             }
-            Kind::Reals(sign) => {
-                let (reals, spans) = self.reals(at, v, sign)?;
+            Kind::Reals(sign, of) => {
+                let (reals, spans) = self.reals(at, v, sign, |i| item_label(at, of, i, values))?;
                 items = spans;
                 Val::Reals(reals)
             }
@@ -237,18 +249,18 @@ impl Checker<'_> {
         match v {
             DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix())
                 .map(Num::Int)
-                .map_err(|_| self.fail_at(at, &format!("`{}` = {i} is too large", at.label))),
+                .map_err(|_| self.fail_at(at, &format!("{} = {i} is too large", at.label))),
             DeValue::Float(f) => {
                 let text = f.as_str();
                 match text.parse::<f64>() {
                     Ok(x) if x.is_finite() => Ok(Num::Float(x, text)),
                     _ => Err(self.fail_at(
                         at,
-                        &format!("`{}` must be a finite number, found {text}; nan and inf are not allowed", at.label),
+                        &format!("{} must be a finite number, found {text}; nan and inf are not allowed", at.label),
                     )),
                 }
             }
-            other => Err(self.fail_at(at, &format!("`{}` must be a number, found {}", at.label, a_type(other)))),
+            other => Err(self.fail_at(at, &format!("{} must be a number, found {}", at.label, a_type(other)))),
         }
     }
 
@@ -262,20 +274,20 @@ impl Checker<'_> {
             Sign::Positive => (x <= 0.0).then_some("> 0"),
         };
         match bad {
-            Some(cond) => Err(self.fail_at(at, &format!("`{}` must be {cond}, found {}", at.label, num.text()))),
+            Some(cond) => Err(self.fail_at(at, &format!("{} must be {cond}, found {}", at.label, num.text()))),
             None => Ok(x + 0.0),
         }
     }
 
     /// An array of finite reals, with the span of each.
-    fn reals(&self, at: &At<'_>, v: &DeValue<'_>, sign: Sign) -> Res<Listed<f64>> {
+    fn reals(&self, at: &At<'_>, v: &DeValue<'_>, sign: Sign, label: impl Fn(usize) -> String) -> Res<Listed<f64>> {
         let DeValue::Array(items) = v else {
-            return Err(self.fail_at(at, &format!("`{}` must be an array of numbers, found {}", at.label, a_type(v))));
+            return Err(self.fail_at(at, &format!("{} must be an array of numbers, found {}", at.label, a_type(v))));
         };
         let mut values = Vec::with_capacity(items.len());
         let mut spans = Vec::with_capacity(items.len());
         for (i, item) in items.iter().enumerate() {
-            let label = format!("{}[{i}]", at.label);
+            let label = label(i);
             let item_at = At { key: at.key, label: &label, span: item.span() };
             values.push(self.real(&item_at, item.get_ref(), sign)?);
             spans.push(item.span());
@@ -287,12 +299,12 @@ impl Checker<'_> {
     fn whole(&self, at: &At<'_>, v: &DeValue<'_>, min: u64, hint: &str) -> Res<u64> {
         let num = self.number(at, v)?;
         let too_small =
-            || self.fail_at(at, &format!("`{}` must be an integer >= {min}{hint}, found {}", at.label, num.text()));
+            || self.fail_at(at, &format!("{} must be an integer >= {min}{hint}, found {}", at.label, num.text()));
         match num {
             Num::Int(i) => u64::try_from(i).ok().filter(|&u| u >= min).ok_or_else(too_small),
             Num::Float(x, text) => {
                 if x.fract() != 0.0 {
-                    return Err(self.fail_at(at, &format!("`{}` must be a whole number, found {text}", at.label)));
+                    return Err(self.fail_at(at, &format!("{} must be a whole number, found {text}", at.label)));
                 }
                 #[expect(clippy::cast_precision_loss, reason = "min is a small bound")]
                 let min_f = min as f64;
@@ -300,7 +312,7 @@ impl Checker<'_> {
                     return Err(too_small());
                 }
                 if x >= 18_446_744_073_709_551_616.0 {
-                    return Err(self.fail_at(at, &format!("`{}` = {text} is too large", at.label)));
+                    return Err(self.fail_at(at, &format!("{} = {text} is too large", at.label)));
                 }
                 #[expect(
                     clippy::cast_possible_truncation,
@@ -315,7 +327,7 @@ impl Checker<'_> {
     /// A whole number >= `min` that is a count of things.
     fn count(&self, at: &At<'_>, v: &DeValue<'_>, min: u64, hint: &str) -> Res<usize> {
         let u = self.whole(at, v, min, hint)?;
-        usize::try_from(u).map_err(|_| self.fail_at(at, &format!("`{}` = {u} is too large", at.label)))
+        usize::try_from(u).map_err(|_| self.fail_at(at, &format!("{} = {u} is too large", at.label)))
     }
 
     /// An exact energy: >= 0, or > 0 when it is a cost.
@@ -327,19 +339,19 @@ impl Checker<'_> {
             // The literal text, not the nearest double: `1.1` is 11/10.
             Num::Float(_, text) => Energy::parse_decimal(text),
         };
-        let e = parsed.map_err(|err| self.fail_at(at, &format!("`{}` = {} {err}", at.label, num.text())))?;
+        let e = parsed.map_err(|err| self.fail_at(at, &format!("{} = {} {err}", at.label, num.text())))?;
         if cost && !e.is_positive() {
             return Err(self.fail_at(
                 at,
                 &format!(
-                    "`{}` must be > 0 (it is the cost of acting on one edge for one step), found {}",
+                    "{} must be > 0 (it is the cost of acting on one edge for one step), found {}",
                     at.label,
                     num.text()
                 ),
             ));
         }
         if e.is_negative() {
-            return Err(self.fail_at(at, &format!("`{}` must be >= 0, found {}", at.label, num.text())));
+            return Err(self.fail_at(at, &format!("{} must be >= 0, found {}", at.label, num.text())));
         }
         Ok(e)
     }
@@ -348,8 +360,7 @@ impl Checker<'_> {
     fn bytes(&self, at: &At<'_>, v: &DeValue<'_>, min: u64) -> Res<u64> {
         let (bytes, written) = match v {
             DeValue::String(s) => {
-                let bytes =
-                    parse_byte_size(s).map_err(|reason| self.fail_at(at, &format!("`{}` {reason}", at.label)))?;
+                let bytes = parse_byte_size(s).map_err(|reason| self.fail_at(at, &format!("{} {reason}", at.label)))?;
                 (bytes, format!("\"{s}\""))
             }
             DeValue::Integer(_) | DeValue::Float(_) => {
@@ -359,14 +370,14 @@ impl Checker<'_> {
             other => {
                 return Err(self.fail_at(
                     at,
-                    &format!("`{}` must be a size such as \"4GiB\" or \"512MiB\", found {}", at.label, a_type(other)),
+                    &format!("{} must be a size such as \"4GiB\" or \"512MiB\", found {}", at.label, a_type(other)),
                 ));
             }
         };
         if bytes < min {
             return Err(self.fail_at(
                 at,
-                &format!("`{}` must be at least {} ({min} bytes), found {written}", at.label, format_byte_size(min)),
+                &format!("{} must be at least {} ({min} bytes), found {written}", at.label, format_byte_size(min)),
             ));
         }
         Ok(bytes)
@@ -378,14 +389,14 @@ impl Checker<'_> {
         let DeValue::String(s) = v else {
             return Err(self.fail_at(
                 at,
-                &format!("`{}` must be a string, one of {}, found {}", at.label, names.join(", "), a_type(v)),
+                &format!("{} must be a string, one of {}, found {}", at.label, names.join(", "), a_type(v)),
             ));
         };
         if let Some(n) = options.iter().find(|n| **n == s.as_ref()) {
             return Ok(n);
         }
         let hint = nearest(s, options.iter().copied()).map(|n| format!("; did you mean \"{n}\"?")).unwrap_or_default();
-        Err(self.fail_at(at, &format!("`{}` must be one of {}, found \"{s}\"{hint}", at.label, names.join(", "))))
+        Err(self.fail_at(at, &format!("{} must be one of {}, found \"{s}\"{hint}", at.label, names.join(", "))))
     }
 
     /// The edge list: pairs of 1-based agents, returned 0-based.
@@ -394,7 +405,7 @@ impl Checker<'_> {
             return Err(self.fail_at(
                 at,
                 &format!(
-                    "`{}` must be an array of pairs of agents such as [[1, 2], [2, 3]], found {}",
+                    "{} must be an array of pairs of agents such as [[1, 2], [2, 3]], found {}",
                     at.label,
                     a_type(v)
                 ),
@@ -402,15 +413,15 @@ impl Checker<'_> {
         };
         if items.len() > MAX_EDGES {
             let err = GraphError::TooManyEdges(items.len());
-            return Err(self.fail_at(at, &format!("`{}`: {err}; use a smaller network", at.label)));
+            return Err(self.fail_at(at, &format!("{}: {err}; use a smaller network", at.label)));
         }
         if items.is_empty() {
-            return Err(self.fail_at(at, &format!("`{}` is empty; a game needs at least one edge", at.label)));
+            return Err(self.fail_at(at, &format!("{} is empty; a game needs at least one edge", at.label)));
         }
         let mut edges = Vec::with_capacity(items.len());
         let mut spans = Vec::with_capacity(items.len());
         for (index, item) in items.iter().enumerate() {
-            let label = format!("{}[{index}]", at.label);
+            let label = format!("edge {} of {}", index + 1, at.label);
             let pair_at = At { key: at.key, label: &label, span: item.span() };
             let pair = match item.get_ref() {
                 DeValue::Array(pair) if pair.len() == 2 => pair,
@@ -418,15 +429,15 @@ impl Checker<'_> {
                     return Err(self.fail_at(
                         &pair_at,
                         &format!(
-                            "`{label}` must be a pair of agents such as [1, 2], found an array of {} items",
-                            other.len()
+                            "{label} must be a pair of agents such as [1, 2], found an array of {}",
+                            counted(other.len(), "item", "items")
                         ),
                     ));
                 }
                 other => {
                     return Err(self.fail_at(
                         &pair_at,
-                        &format!("`{label}` must be a pair of agents such as [1, 2], found {}", a_type(other)),
+                        &format!("{label} must be a pair of agents such as [1, 2], found {}", a_type(other)),
                     ));
                 }
             };

@@ -41,6 +41,13 @@ pub(crate) enum Sign {
     Positive,
 }
 
+/// What the items of an array belong to, for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Items {
+    Agents,
+    Edges,
+}
+
 /// How a key's value is read, and what it becomes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Kind {
@@ -55,8 +62,9 @@ pub(crate) enum Kind {
     Real(Sign),
     /// A probability, 0 < p <= 1.
     Probability,
-    /// An array of finite reals with a sign condition.
-    Reals(Sign),
+    /// An array of finite reals with a sign condition, one per agent or
+    /// per edge.
+    Reals(Sign, Items),
     /// An exact energy >= 0, or > 0 when it is a cost.
     Energy { cost: bool },
     /// One of a fixed set of strings.
@@ -177,7 +185,7 @@ pub(crate) const SECTIONS: &[Section] = &[
                 "weights",
                 Need::OneOf(&["weight", "weights"]),
                 "one weight a_ij > 0 per edge, in edge order",
-                Kind::Reals(Sign::Positive),
+                Kind::Reals(Sign::Positive, Items::Edges),
             ),
             key(
                 "m",
@@ -214,7 +222,12 @@ pub(crate) const SECTIONS: &[Section] = &[
     Section {
         name: "initial",
         what: "the initial states",
-        keys: &[key("x", Need::Required, "the initial states x[0], one number per agent", Kind::Reals(Sign::Any))],
+        keys: &[key(
+            "x",
+            Need::Required,
+            "the initial states x[0], one number per agent",
+            Kind::Reals(Sign::Any, Items::Agents),
+        )],
     },
     Section {
         name: "attacker",
@@ -304,6 +317,24 @@ pub(crate) const SECTIONS: &[Section] = &[
         ],
     },
 ];
+
+/// What a section needs, for the message of a missing section: "kappa,
+/// rho, beta", "n (unless kind = "grid"), one of edges or kind, ...".
+pub(crate) fn needs(section: &Section) -> String {
+    let mut parts = Vec::new();
+    for spec in section.keys {
+        match spec.need {
+            Need::Required => parts.push(spec.name.to_string()),
+            Need::RequiredUnlessKind(kind) => parts.push(format!("{} (unless kind = \"{kind}\")", spec.name)),
+            Need::OneOf(group) if group.first() == Some(&spec.name) => {
+                let (last, init) = group.split_last().unwrap_or((&"", &[]));
+                parts.push(format!("one of {} or {last}", init.join(", ")));
+            }
+            Need::OneOf(_) | Need::Optional | Need::WithKind(_) => {}
+        }
+    }
+    parts.join(", ")
+}
 
 /// The message for an unknown top-level key or section.
 pub(crate) fn unknown_top_level(name: &str, value: &DeValue<'_>) -> String {

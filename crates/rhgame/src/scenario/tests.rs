@@ -365,7 +365,17 @@ fn missing_keys_say_what_they_are() {
     assert_err(&with("weight", ""), "graph.weight", &["`graph.weight`", "`graph.weights`"]);
     let text = VALID.replace("[defender]\nkappa = 0.8\nrho = 0.3\nbeta = 1.0\n", "");
     assert_err(&text, "defender", &["missing section [defender]", "kappa, rho, beta"]);
-    assert_err("", "graph", &["missing section [graph]"]);
+    // Every missing section says what it needs, one-of pairs included.
+    let e = assert_err("", "graph", &[]);
+    assert_eq!(
+        e.message,
+        "missing section [graph] (the network); add it with the keys n (unless kind = \"grid\"), one of edges or \
+         kind, one of weight or weights"
+    );
+    let text = VALID.replace("[initial]\nx = [1.0, 0.75, 0.75, -1.0]\n", "");
+    assert_err(&text, "initial", &["missing section [initial] (the initial states); add it with the keys x"]);
+    let text = VALID[..VALID.find("[game]").unwrap()].to_string();
+    assert_err(&text, "game", &["add it with the keys a, b, horizon, steps"]);
 }
 
 #[test]
@@ -383,7 +393,7 @@ fn wrong_types() {
     );
     assert_err(&with("horizon", "horizon = true"), "game.horizon", &["must be a number, found a boolean"]);
     assert_err(&with("x =", "x = 1.0"), "initial.x", &["must be an array of numbers, found a float"]);
-    assert_err(&with("x =", "x = [1.0, \"a\", 0, 0]"), "initial.x", &["`initial.x[1]` must be a number"]);
+    assert_err(&with("x =", "x = [1.0, \"a\", 0, 0]"), "initial.x", &["`initial.x` item 2 (agent 2) must be a number"]);
     assert_err(&insert("steps", "solver = 1"), "game.solver", &["must be a string", "found an integer"]);
     assert_err(&insert("steps", "solver = \"fast\""), "game.solver", &["\"exact\", \"brute\"", "\"fast\""]);
     assert_err(&insert("steps", "z_laplacian = \"grap\""), "game.z_laplacian", &["did you mean \"graph\"?"]);
@@ -424,11 +434,16 @@ fn period_must_not_exceed_horizon() {
 #[test]
 fn initial_states_match_n() {
     assert_err(&with("x =", "x = [1.0, 2.0]"), "initial.x", &["2 states", "`graph.n` = 4"]);
+    assert_err(&with("x =", "x = [1.0]"), "initial.x", &["`initial.x` has 1 state but `graph.n` = 4"]);
 }
 
 #[test]
 fn nan_and_inf_are_rejected_everywhere() {
-    assert_err(&with("x =", "x = [1.0, nan, 0, 0]"), "initial.x", &["`initial.x[1]` must be a finite number"]);
+    assert_err(
+        &with("x =", "x = [1.0, nan, 0, 0]"),
+        "initial.x",
+        &["`initial.x` item 2 (agent 2) must be a finite number"],
+    );
     assert_err(&with("a =", "a = inf"), "game.a", &["finite"]);
     assert_err(&VALID.replace("kappa = 2.6", "kappa = -inf"), "attacker.kappa", &["finite"]);
     assert_err(&with("weight", "weight = nan"), "graph.weight", &["finite"]);
@@ -444,7 +459,11 @@ fn negative_numbers_are_rejected() {
     assert_err(&VALID.replace("rho = 0.3", "rho = -0.3"), "defender.rho", &["must be >= 0"]);
     assert_err(&insert("steps", "cluster_tol = 0"), "game.cluster_tol", &["must be > 0"]);
     assert_err(&with("weight", "weight = 0"), "graph.weight", &["must be > 0"]);
-    assert_err(&with("weight", "weights = [0.1, -0.1, 0.1]"), "graph.weights", &["`graph.weights[1]` must be > 0"]);
+    assert_err(
+        &with("weight", "weights = [0.1, -0.1, 0.1]"),
+        "graph.weights",
+        &["`graph.weights` item 2 (edge 2-3) must be > 0"],
+    );
     // kappa and rho may be zero.
     let text = VALID.replace("kappa = 2.6", "kappa = 0").replace("rho = 0.3", "rho = 0.0");
     assert!(Scenario::from_toml_str(&text, "s").is_ok());
@@ -482,20 +501,33 @@ fn bad_edges() {
     assert_err(
         &with("edges", "edges = [[1,2],[2,3],[3,5]]"),
         "graph.edges",
-        &["edge 2 (3-5) names agent 5, but agents are numbered 1 to 4", "line 4"],
+        &["edge 3 of `graph.edges` (3-5) names agent 5, but agents are numbered 1 to 4; fix the edge", "line 4"],
     );
-    assert_err(&with("edges", "edges = [[1,2],[2,3],[3,3],[3,4]]"), "graph.edges", &["self-loop"]);
-    assert_err(&with("edges", "edges = [[1,2],[2,3],[3,4],[2,1]]"), "graph.edges", &["repeats edge 0"]);
+    assert_err(
+        &with("edges", "edges = [[1,2],[2,3],[3,3],[3,4]]"),
+        "graph.edges",
+        &["edge 3 of `graph.edges` (3-3) is a self-loop"],
+    );
+    assert_err(
+        &with("edges", "edges = [[1,2],[2,3],[3,4],[2,1]]"),
+        "graph.edges",
+        &["edge 4 of `graph.edges` (1-2) repeats edge 1;"],
+    );
     assert_err(&with("edges", "edges = [[1,2],[3,4]]"), "graph.edges", &["not connected", "[3, 4]"]);
     assert_err(
         &with("edges", "edges = [[1,2],[2,3],[0,4]]"),
         "graph.edges",
-        &["`graph.edges[2]` must be an integer >= 1 (agents are numbered from 1), found 0"],
+        &["edge 3 of `graph.edges` must be an integer >= 1 (agents are numbered from 1), found 0"],
     );
     assert_err(
         &with("edges", "edges = [[1,2],[2,3],[3,4,1]]"),
         "graph.edges",
-        &["`graph.edges[2]` must be a pair", "array of 3 items"],
+        &["edge 3 of `graph.edges` must be a pair", "array of 3 items"],
+    );
+    assert_err(
+        &with("edges", "edges = [[1,2],[2,3],[3]]"),
+        "graph.edges",
+        &["edge 3 of `graph.edges` must be a pair", "found an array of 1 item (line 4)"],
     );
     assert_err(&with("edges", "edges = [[1,2],[2,3],\"3-4\"]"), "graph.edges", &["found a string"]);
     assert_err(&with("edges", "edges = [[1,2],[2,3],[3,\"4\"]]"), "graph.edges", &["must be a number"]);
@@ -507,6 +539,15 @@ fn bad_edges() {
 #[test]
 fn bad_weights() {
     assert_err(&with("weight", "weights = [0.1, 0.1]"), "graph.weights", &["2 weights were given for 3 edges"]);
+    assert_err(
+        &with("weight", "weights = [0.1]"),
+        "graph.weights",
+        &["`graph.weights`: 1 weight was given for 3 edges"],
+    );
+    let text = with("edges", "kind = \"path\"").replace("weight = 0.2", "weights = [0.1, -0.1, 0.1]");
+    assert_err(&text, "graph.weights", &["`graph.weights` item 2 (the weight of edge 2) must be > 0"]);
+    let text = with("weight", "weights = [0.1, 0.2, 0.3]").replace("[[1,2],[2,3],[3,4]]", "[[1,2],[2,3],[3,4],[1,3]]");
+    assert_err(&text, "graph.weights", &["`graph.weights`: 3 weights were given for 4 edges"]);
     assert_err(
         &with("weight", "weight = 0.5"),
         "graph.weight",
@@ -526,6 +567,37 @@ fn warnings_are_produced() {
     assert!(s.warnings[0].contains("the paper assumes beta_strong > beta"));
     assert!(s.warnings[1].contains("attacker.kappa = 1 is less than attacker.rho = 1.1"));
     assert!(s.warnings[2].contains("defender.kappa") && s.warnings[2].contains("kappa >= rho"));
+}
+
+#[test]
+fn warnings_for_a_window_longer_than_the_run_and_zero_utilities() {
+    let s = Scenario::from_toml_str(&insert("steps", "cluster_window = 21"), "s").unwrap();
+    assert_eq!(
+        s.warnings,
+        ["game.cluster_window = 21 is more than game.steps = 20; the window covers the whole run".to_string()]
+    );
+    assert!(Scenario::from_toml_str(&insert("steps", "cluster_window = 20"), "s").unwrap().warnings.is_empty());
+    // The default window is not the user's choice: no warning for short runs.
+    assert!(Scenario::from_toml_str(&with("steps", "steps = 3"), "s").unwrap().warnings.is_empty());
+    let s = Scenario::from_toml_str(&with("a =", "a = 0").replace("b = 0.1", "b = 0.0"), "s").unwrap();
+    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
+    assert!(s.warnings[0].contains("every utility is zero, so only the tie-break decides the moves"));
+    assert!(Scenario::from_toml_str(&with("a =", "a = 0"), "s").unwrap().warnings.is_empty());
+}
+
+#[test]
+fn counts_in_messages_agree_with_their_number() {
+    let g = |graph: &str| with_graph(graph, 2);
+    assert_err(
+        &g("n = 2\nkind = \"max_connectivity\"\nm = 2\nweight = 0.1"),
+        "graph.m",
+        &["a connected graph on 2 agents has exactly 1 edge"],
+    );
+    assert_err(
+        &with_graph("n = 2\nkind = \"grid\"\nrows = 1\ncols = 1\nweight = 0.1", 2),
+        "graph.n",
+        &["grid has 1 agent;"],
+    );
 }
 
 #[test]
@@ -629,7 +701,7 @@ fn key_list_gives_needs_and_defaults() {
         Some(d) if !text.contains(&format!("\n{} =", &k.key[5..])) => format!("{text}{} = {d}\n", &k.key[5..]),
         _ => text,
     });
-    assert_eq!(Scenario::from_toml_str(&text, "s").unwrap(), s, "{text}");
+    assert_eq!(game(&Scenario::from_toml_str(&text, "s").unwrap()), game(&s), "{text}");
 }
 
 #[test]
@@ -655,4 +727,75 @@ fn max_memory_takes_a_size() {
     assert_err(&insert("steps", "max_memory = true"), "game.max_memory", &["must be a size", "found a boolean"]);
     assert_err(&insert("steps", "max_memory = -5"), "game.max_memory", &["integer >= 0"]);
     assert_err(&insert("steps", "max_memory = \"99999999TiB\""), "game.max_memory", &["too large"]);
+}
+
+/// The scenario without its origin: what the game is, however it was written.
+fn game(s: &Scenario) -> Scenario {
+    Scenario { origin: Origin::default(), ..s.clone() }
+}
+
+fn table(text: &str) -> toml::Table {
+    toml::from_str(text).unwrap()
+}
+
+#[test]
+fn tables_give_the_scenario_of_their_text() {
+    let from_text = Scenario::from_toml_str(VALID, "s.toml").unwrap();
+    let from_table = Scenario::from_table(&table(VALID), "mine", None).unwrap();
+    assert_eq!(game(&from_table), game(&from_text));
+    assert_eq!(from_table.origin.name(), "mine");
+    assert_eq!(from_text.table(), table(VALID));
+    assert_eq!(from_table.table(), table(VALID));
+    // The text of the table reads back as the same scenario, energies exact.
+    let again = Scenario::from_toml_str(&from_text.to_toml_string(), "again").unwrap();
+    assert_eq!(game(&again), game(&from_text));
+    assert_eq!(again.model.attacker.rho, dec("1.1"));
+}
+
+#[test]
+fn table_messages_are_those_of_files_without_lines() {
+    for (text, key) in [
+        (VALID.replace("kappa = 2.6", "kappa = -1"), "attacker.kappa"),
+        (with("edges", "edges = [[1,2],[2,3],[3,5]]"), "graph.edges"),
+        (with("period", "period = 3"), "game.period"),
+        (VALID.replace("kappa = 2.6", "kapa = 2.6"), "attacker.kapa"),
+        (with("x =", "x = [1.0, \"a\", 0, 0]"), "initial.x"),
+    ] {
+        let from_file = err(&text);
+        let e = Scenario::from_table(&table(&text), "s.toml", None).unwrap_err();
+        assert_eq!(e.key.as_deref(), Some(key));
+        assert_eq!(e.file, "s.toml");
+        let line = from_file.message.rfind(" (line ").expect("the file's message cites a line");
+        assert_eq!(e.message, from_file.message[..line], "{text}");
+    }
+    let mut t = table(VALID);
+    t.insert("game".to_string(), toml::Value::Integer(3));
+    let e = Scenario::from_table(&t, "t", None).unwrap_err();
+    assert_eq!(e.message, "`game` must be a table (a [game] section), found an integer");
+}
+
+#[test]
+fn with_values_checks_the_scenario_again() {
+    let s = Scenario::from_toml_str(VALID, "s.toml").unwrap();
+    let longer =
+        s.with_values(&[("game.horizon", toml::Value::Integer(3)), ("game.period", toml::Value::Integer(2))]).unwrap();
+    assert_eq!((longer.model.horizon, longer.period, longer.steps), (3, 2, 20));
+    assert_eq!(s.model.horizon, 2, "the original is unchanged");
+    assert_eq!(longer.table()["game"]["horizon"], toml::Value::Integer(3));
+    // Later values win, and values chain.
+    let twice = longer.with_values(&[("game.horizon".to_string(), toml::Value::Integer(4))]).unwrap();
+    assert_eq!((twice.model.horizon, twice.period), (4, 2));
+    let e = s.with_values(&[("game.horizon", toml::Value::Integer(0))]).unwrap_err();
+    assert_eq!((e.file.as_str(), e.key.as_deref()), ("s.toml", Some("game.horizon")));
+    assert_eq!(e.message, "`game.horizon` must be an integer >= 1, found 0");
+    let e = s.with_values(&[("game.horizn", toml::Value::Integer(3))]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("game.horizn"));
+    assert_eq!(e.message, "unknown key `game.horizn`; did you mean `game.horizon`?");
+    let e = s.with_values(&[("horizon", toml::Value::Integer(3))]).unwrap_err();
+    assert!(e.message.contains("did you mean `game.horizon`?"), "{}", e.message);
+    let e = s.with_values(&[("gme.a", toml::Value::Float(0.5))]).unwrap_err();
+    assert!(e.message.contains("unknown section [gme]; did you mean [game]?"), "{}", e.message);
+    // A value that makes another key wrong is reported at that key.
+    let e = s.with_values(&[("graph.n", toml::Value::Integer(5))]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("graph.edges"), "{}", e.message);
 }

@@ -20,8 +20,10 @@
 //! ```
 //!
 //! Every grid point is the base scenario's TOML table with the axis keys
-//! set, then the derived keys, validated by [`Scenario::from_toml_str`] so
-//! that every check and message of a scenario file applies; all points are
+//! set, then the derived keys, validated as [`Scenario::with_values`]
+//! validates a scenario with changed keys, so that every check and message
+//! of a scenario file applies (relative paths such as `graph.file` still
+//! resolve against the base scenario's directory); all points are
 //! validated before anything runs. Range values `from + i step` and derived
 //! values are computed exactly ([`exact`]), so 0.05 steps give 0.35.
 //!
@@ -34,6 +36,7 @@ use std::fmt::{self, Write as _};
 use std::ops::Range;
 use std::path::Path;
 use std::str::FromStr;
+use std::sync::Arc;
 use std::time::Instant;
 
 use toml::Spanned;
@@ -42,7 +45,7 @@ use toml::de::{DeTable, DeValue};
 use crate::input::{self, a_type, in_file_order};
 use crate::report::{self, Summary};
 use crate::rolling;
-use crate::scenario::{self, Scenario};
+use crate::scenario::{self, Origin, Scenario};
 use crate::solver::SolveError;
 
 pub mod exact;
@@ -173,8 +176,12 @@ pub struct Sweep {
     pub states: InitialStates,
     /// The grid points, row-major in the order of the axes.
     pub points: Vec<Point>,
-    /// The distinct warnings of the points' scenarios.
+    /// The distinct warnings of the points' scenarios (about the base
+    /// scenario, or the values the axes give it).
     pub warnings: Vec<String>,
+    /// Warnings about the sweep file itself, such as an axis that repeats a
+    /// value.
+    pub file_warnings: Vec<String>,
     /// A hash of everything that determines the results (16 hex digits):
     /// the points' full scenarios, the initial states, the columns and the
     /// rhgame version.
@@ -295,6 +302,8 @@ impl Sweep {
         let mut scenario = self.points[point].scenario.clone();
         if let InitialStates::Random { low, high, seed, .. } = self.states {
             scenario.x0 = rng::initial_state(seed, state, scenario.model.graph.n(), low, high);
+            let x = scenario.x0.iter().map(|&x| toml::Value::Float(x)).collect();
+            scenario.origin.set("initial.x", toml::Value::Array(x));
         }
         scenario
     }
@@ -401,30 +410,29 @@ fn to_value(v: &DeValue<'_>) -> Option<toml::Value> {
     })
 }
 
-fn get_key<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
-    let mut parts = dotted.split('.');
-    let mut value = table.get(parts.next()?)?;
-    for part in parts {
-        value = value.as_table()?.get(part)?;
-    }
-    Some(value)
-}
-
-fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
-    match dotted.split_once('.') {
-        None => {
-            table.insert(dotted.to_string(), value);
-        }
-        Some((head, rest)) => {
-            let entry = table.entry(head.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-            if !entry.is_table() {
-                *entry = toml::Value::Table(toml::Table::new());
-            }
-            if let toml::Value::Table(inner) = entry {
-                set_key(inner, rest, value);
+/// A warning for every axis value given more than once: its grid points
+/// repeat the same cases.
+fn repeated_values(axes: &[Axis]) -> Vec<String> {
+    let mut out = Vec::new();
+    for axis in axes {
+        let written: Vec<String> = axis.values.iter().map(column_value).collect();
+        for (i, value) in written.iter().enumerate() {
+            let first = written.iter().position(|w| w == value).unwrap_or(i);
+            if first == i {
+                let at: Vec<String> =
+                    written.iter().enumerate().filter(|(_, w)| *w == value).map(|(j, _)| (j + 1).to_string()).collect();
+                if at.len() > 1 {
+                    out.push(format!(
+                        "axis `{}` has the value {value} {} times (values {}); its grid points repeat the same cases",
+                        axis.key,
+                        at.len(),
+                        at.join(", ")
+                    ));
+                }
             }
         }
     }
+    out
 }
 
 /// FNV-1a, 64 bits: a hash that is the same on every platform and release.
@@ -432,13 +440,14 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
 }
 
-/// A scenario error's message without the line number, which would point
-/// into the generated text of a grid point rather than the base file.
-fn without_line(message: &str) -> &str {
-    match message.rfind(" (line ") {
-        Some(pos) if message.ends_with(')') => &message[..pos],
-        _ => message,
-    }
+/// What every grid point is built from.
+struct Parts<'a> {
+    base: &'a Origin,
+    axes: &'a [Axis],
+    derived: &'a [Derived],
+    states: &'a InitialStates,
+    /// The point columns: the axis keys then the derived keys.
+    names: &'a [String],
 }
 
 struct Reader<'t> {
@@ -528,7 +537,11 @@ impl Reader<'_> {
             };
             return Err(self.error(Some("base"), message));
         };
-        self.expand(&base_table, &base_file, axes, derived, states)
+        let file_warnings = repeated_values(&axes);
+        let base = Origin::new(Arc::new(base_table), &base_file, base_path.parent());
+        let mut sweep = self.expand(&base, axes, derived, states)?;
+        sweep.file_warnings = file_warnings;
+        Ok(sweep)
     }
 
     fn axes(&self, table: &DeTable<'_>) -> Res<Vec<Axis>> {
@@ -555,7 +568,8 @@ impl Reader<'_> {
                                 &label,
                                 &item.span(),
                                 &format!(
-                                    "value {i} of axis `{key}` must be a number, string, boolean or array, found {}",
+                                    "value {} of axis `{key}` must be a number, string, boolean or array, found {}",
+                                    i + 1,
                                     a_type(item.get_ref())
                                 ),
                             )
@@ -766,19 +780,18 @@ impl Reader<'_> {
         Ok(())
     }
 
-    /// The value of derived key `d` at grid point `p`, whose table so far
-    /// is `table` and columns so far `columns`.
+    /// The value of derived key `d` at grid point `p`, whose scenario so
+    /// far is `point` and columns so far `columns`.
     fn derive_value(
         &self,
         p: usize,
         d: &Derived,
-        base: &toml::Table,
-        table: &toml::Table,
+        point: &Origin,
         names: &[String],
         columns: &[String],
     ) -> Res<toml::Value> {
         let lookup = |key: &str| -> Result<Ratio, String> {
-            match get_key(table, key) {
+            match point.get(key) {
                 Some(toml::Value::Integer(i)) => Ok(Ratio::int(i128::from(*i))),
                 Some(toml::Value::Float(f)) => {
                     Ratio::from_f64(*f).ok_or_else(|| format!("`{key}` = {f} is not a finite number"))
@@ -794,18 +807,50 @@ impl Reader<'_> {
             )
         })?;
         // An integer where the base has one (or nothing), so that counts stay counts.
-        let integer = matches!(get_key(base, &d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
+        let integer = matches!(point.base_get(&d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
         Ok(value.to_toml(integer))
     }
 
-    fn expand(
-        &self,
-        base: &toml::Table,
-        base_file: &str,
-        axes: Vec<Axis>,
-        derived: Vec<Derived>,
-        states: InitialStates,
-    ) -> Res<Sweep> {
+    /// The scenario at grid point `p` (indices `index` into the axes), its
+    /// columns and its TOML text.
+    fn point(&self, p: usize, index: &[usize], parts: &Parts<'_>) -> Res<(Point, String)> {
+        let Parts { base, axes, derived, states, names } = parts;
+        let mut point = Origin::clone(base);
+        let mut columns = Vec::with_capacity(names.len());
+        for (axis, &i) in axes.iter().zip(index) {
+            point.set(&axis.key, axis.values[i].clone());
+            columns.push(column_value(&axis.values[i]));
+        }
+        for d in *derived {
+            let value = self.derive_value(p, d, &point, names, &columns)?;
+            columns.push(column_value(&value));
+            point.set(&d.key, value);
+        }
+        if let InitialStates::Random { low, high, seed, .. } = states {
+            // Validate with a state of the right length; each case draws its own.
+            if let Some(n) = point.get("graph.n").and_then(toml::Value::as_integer) {
+                let n = usize::try_from(n).unwrap_or(0).min(MAX_DRAWN_AGENTS);
+                let x = rng::initial_state(*seed, 0, n, *low, *high);
+                point.set("initial.x", toml::Value::Array(x.into_iter().map(toml::Value::Float).collect()));
+            }
+        }
+        let (scenario, text) = Scenario::from_origin(point).map_err(|e| {
+            self.error(
+                e.key.as_deref(),
+                format!(
+                    "grid point {p} ({}) is not a valid scenario: {}: {}",
+                    describe(names, &columns),
+                    e.file,
+                    e.message
+                ),
+            )
+        })?;
+        Ok((Point { columns, scenario }, text))
+    }
+
+    /// Every grid point of `base` (the base scenario, unchecked) with the
+    /// axes, derived keys and initial states set.
+    fn expand(&self, base: &Origin, axes: Vec<Axis>, derived: Vec<Derived>, states: InitialStates) -> Res<Sweep> {
         let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
         let total =
             sizes.iter().try_fold(1usize, |acc, &s| acc.checked_mul(s)).filter(|&t| t <= MAX_POINTS).ok_or_else(
@@ -820,8 +865,13 @@ impl Reader<'_> {
             return Err(self.error(
                 Some("initial_states.count"),
                 format!(
-                    "{total} grid points x {} initial states is more than {MAX_CASES} cases; split the sweep",
-                    states.count()
+                    "{} x {} is more than {MAX_CASES} cases; split the sweep",
+                    input::counted(total, "grid point", "grid points"),
+                    input::counted(
+                        usize::try_from(states.count()).unwrap_or(usize::MAX),
+                        "initial state",
+                        "initial states"
+                    )
                 ),
             ));
         }
@@ -840,68 +890,31 @@ impl Reader<'_> {
         let mut points = Vec::with_capacity(total);
         let mut warnings: Vec<String> = Vec::new();
         let mut index = vec![0usize; axes.len()];
+        let parts = Parts { base, axes: &axes, derived: &derived, states: &states, names: &names };
         for p in 0..total {
             let mut rest = p;
             for (slot, size) in index.iter_mut().zip(&sizes).rev() {
                 *slot = rest % size;
                 rest /= size;
             }
-            let mut table = base.clone();
-            let mut columns = Vec::with_capacity(names.len());
-            for (axis, &i) in axes.iter().zip(&index) {
-                set_key(&mut table, &axis.key, axis.values[i].clone());
-                columns.push(column_value(&axis.values[i]));
-            }
-            for d in &derived {
-                let value = self.derive_value(p, d, base, &table, &names, &columns)?;
-                columns.push(column_value(&value));
-                set_key(&mut table, &d.key, value);
-            }
-            if let InitialStates::Random { low, high, seed, .. } = states {
-                // Validate with a state of the right length; each case draws its own.
-                if let Some(n) = get_key(&table, "graph.n").and_then(toml::Value::as_integer) {
-                    let n = usize::try_from(n).unwrap_or(0).min(MAX_DRAWN_AGENTS);
-                    let x = rng::initial_state(seed, 0, n, low, high);
-                    set_key(
-                        &mut table,
-                        "initial.x",
-                        toml::Value::Array(x.into_iter().map(toml::Value::Float).collect()),
-                    );
-                }
-            }
-            let text = toml::to_string(&table).map_err(|e| {
-                self.error(
-                    None,
-                    format!("grid point {p} ({}): cannot write its scenario: {e}", describe(&names, &columns)),
-                )
-            })?;
-            let scenario = Scenario::from_toml_str(&text, base_file).map_err(|e| {
-                self.error(
-                    e.key.as_deref(),
-                    format!(
-                        "grid point {p} ({}) is not a valid scenario: {}: {}",
-                        describe(&names, &columns),
-                        e.file,
-                        without_line(&e.message)
-                    ),
-                )
-            })?;
-            for w in &scenario.warnings {
+            let (point, text) = self.point(p, &index, &parts)?;
+            for w in &point.scenario.warnings {
                 if !warnings.contains(w) {
                     warnings.push(w.clone());
                 }
             }
-            let _ = writeln!(hashed, "point {p} {columns:?}\n{text}");
-            points.push(Point { columns, scenario });
+            let _ = writeln!(hashed, "point {p} {:?}\n{text}", point.columns);
+            points.push(point);
         }
         Ok(Sweep {
             file: self.file.to_string(),
-            base: base_file.to_string(),
+            base: base.name().to_string(),
             axes,
             derived,
             states,
             points,
             warnings,
+            file_warnings: Vec::new(),
             fingerprint: format!("{:016x}", fnv1a(hashed.as_bytes())),
         })
     }

@@ -300,7 +300,7 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
     if let Some(&(case, i)) = owned.last().filter(|(case, _)| *case >= manifest.cases) {
         return Err(SweepError::Results {
             path: parts[i].0.clone(),
-            message: format!("case {case} is beyond the sweep's {} cases", manifest.cases),
+            message: format!("case {case} is beyond the sweep's {}", cases(manifest.cases)),
         });
     }
     let present = owned.len() as u64;
@@ -320,10 +320,12 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
         return Err(SweepError::Results {
             path: parts[0].0.clone(),
             message: format!(
-                "{} of the sweep's {} cases are missing (cases {}{more}; shards given: {}); \
+                "{} of the sweep's {} {} missing ({} {}{more}; shards given: {}); \
                  rerun the shard that holds case {} to finish it, or add its directory",
                 manifest.cases - present,
-                manifest.cases,
+                cases(manifest.cases),
+                if manifest.cases - present == 1 { "is" } else { "are" },
+                if shown.len() == 1 { "case" } else { "cases" },
                 shown.join(", "),
                 shards.join(", "),
                 missing[0]
@@ -415,6 +417,11 @@ pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[Cas
     w.flush()
 }
 
+/// "1 case", "4 cases".
+fn cases(count: u64) -> String {
+    format!("{count} {}", if count == 1 { "case" } else { "cases" })
+}
+
 #[cfg(test)]
 #[expect(clippy::float_cmp, reason = "the values must be exact, bit for bit")]
 mod tests {
@@ -501,6 +508,10 @@ mod tests {
         assert!(e.to_string().contains("case 1 is also in dir-1/2"), "{e}");
         let e = merge(&[part("0/2", &[0, 2])]).unwrap_err();
         assert!(e.to_string().contains("2 of the sweep's 4 cases are missing (cases 1, 3"), "{e}");
+        let e = merge(&[part("0/2", &[0, 2]), part("1/2", &[1])]).unwrap_err();
+        assert!(e.to_string().contains("1 of the sweep's 4 cases is missing (case 3;"), "{e}");
+        let e = merge(&[part("0/2", &[0, 2, 4])]).unwrap_err();
+        assert!(e.to_string().contains("case 4 is beyond the sweep's 4 cases"), "{e}");
         let mut other = part("1/2", &[1, 3]);
         other.1.fingerprint = "g".to_string();
         let e = merge(&[part("0/2", &[0, 2]), other]).unwrap_err();

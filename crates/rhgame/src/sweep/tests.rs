@@ -91,6 +91,10 @@ fn random_initial_states_depend_on_seed_and_index_only() {
     assert_ne!(s.scenario(1).x0, s.scenario(2).x0);
     assert_eq!(s.scenario(1).x0, rng::initial_state(7, 1, 4, -1.0, 1.0));
     assert_eq!(s.scenario(4).model.horizon, 2);
+    // The case's table holds its own state, so that it reads back as the case.
+    let case = s.scenario(4);
+    let again = Scenario::from_table(&case.table(), "again", None).unwrap();
+    assert_eq!((again.x0, again.model.horizon), (case.x0, 2));
     // Without [initial_states]: the base's x, one state per point.
     let s = sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n")).unwrap();
     assert_eq!(s.cases(), 2);
@@ -190,6 +194,29 @@ fn bad_axes_are_refused() {
 }
 
 #[test]
+fn repeated_axis_values_are_warned_about() {
+    let s = sweep(&format!("{BASE}[axes]\n\"game.a\" = [0.5, 0.25, 0.5, 0.50]\n\"game.horizon\" = [1, 2]\n")).unwrap();
+    assert_eq!(
+        s.file_warnings,
+        ["axis `game.a` has the value 0.5 3 times (values 1, 3, 4); its grid points repeat the same cases".to_string()]
+    );
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    let s =
+        sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n\"game.a\" = {{ from = 0, to = 1, step = 0.5 }}\n"))
+            .unwrap();
+    assert!(s.file_warnings.is_empty(), "{:?}", s.file_warnings);
+}
+
+#[test]
+fn axis_values_are_counted_from_1() {
+    refused(
+        &format!("{BASE}[axes]\n\"game.a\" = [0.5, {{ x = 1 }}]\n"),
+        "axes.game.a",
+        &["value 2 of axis `game.a` must be a number, string, boolean or array, found a table"],
+    );
+}
+
+#[test]
 fn invalid_grid_points_name_the_values_and_the_scenario_error() {
     let m = refused(
         &format!("{BASE}[axes]\n\"game.horizon\" = [3, 1]\n\"game.period\" = [1, 2]\n"),
@@ -218,6 +245,11 @@ fn bad_initial_states_and_derives_are_refused() {
         &states("count = 100000001\nlow = 0\nhigh = 1\nseed = 1"),
         "initial_states.count",
         &["more than 100000000 cases"],
+    );
+    refused(
+        &states("count = 100000001\nlow = 0\nhigh = 1\nseed = 1"),
+        "initial_states.count",
+        &["1 grid point x 100000001 initial states is more than"],
     );
     let m = format!("{BASE}[axes]\n\"initial.x\" = [[1, 0, 0, 0]]\n");
     assert!(sweep(&m).is_ok());

@@ -110,6 +110,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             max_nodes: 1_000_000_000,
             max_memory: rhgame::scenario::DEFAULT_MAX_MEMORY,
             warnings: Vec::new(),
+            origin: rhgame::scenario::Origin::default(),
         };
     }
 }
