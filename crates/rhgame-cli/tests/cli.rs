@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{example, rhgame};
+use common::{example, examples_dir, rhgame};
 
 use std::path::{Path, PathBuf};
 
@@ -157,6 +157,52 @@ fn bad_game_parameters_are_refused() {
     refused(&valid().replace("steps = 20", "steps = 0"), &["steps"]);
     refused(&valid().replace("rho = 0.3", "rho = -0.3"), &["defender.rho"]);
     refused(&valid().replace("a = 0.9", "a = nan"), &["game.a"]);
+}
+
+#[test]
+fn a_graphml_graph_gives_the_steps_of_its_edge_list() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (graphml, listed) = (out_dir(&tmp, "graphml"), out_dir(&tmp, "listed"));
+    let bench = examples_dir().join("../bench/ten-h3.toml").display().to_string();
+    for (scenario, out) in [(example("ten-graphml.toml"), &graphml), (bench, &listed)] {
+        let o = rhgame(&["run", &scenario, "--out", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    for f in ["steps.csv", "trajectory.csv"] {
+        let (a, b) = (std::fs::read(graphml.join(f)).unwrap(), std::fs::read(listed.join(f)).unwrap());
+        assert!(a == b, "{f} differs");
+        assert!(a.len() > 100);
+    }
+}
+
+#[test]
+fn bad_graph_files_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = valid().replace("n = 4\nkind = \"path\"\nweight = 0.2", "file = \"net.csv\"");
+    let cases = [
+        (None, &["`graph.file`", "net.csv: cannot read the file"][..]),
+        (Some("a,b\n1,2\n"), &["net.csv line 1: the header row must name the columns i and j"][..]),
+        (Some("i,j,weight\n1,2,0.2\n2,3,0.2\n3,3,0.2\n"), &["edge 3 of", "net.csv (line 4: 3-3) is a self-loop"][..]),
+    ];
+    for (graph, needles) in cases {
+        let file = tmp.path().join("bad.toml");
+        std::fs::write(&file, &scenario).unwrap();
+        match graph {
+            Some(text) => std::fs::write(tmp.path().join("net.csv"), text).unwrap(),
+            None => {
+                let _ = std::fs::remove_file(tmp.path().join("net.csv"));
+            }
+        }
+        let out = out_dir(&tmp, "out");
+        let o = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "stderr: {stderr}");
+        assert!(stderr.contains("bad.toml: "), "{stderr}");
+        for n in needles {
+            assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
+        }
+        assert!(!out.exists() && o.stdout.is_empty());
+    }
 }
 
 #[test]

@@ -1,14 +1,21 @@
 //! The checks of a scenario that involve several keys: the network (paper
-//! Sec. 2: connected, weights summing below one, the graph families), the
+//! Sec. 2: connected, weights summing below one, the graph families and
+//! graph files), the
 //! initial states, the energy ever available (Sec. 2.2) and 1 <= T <= h
 //! (Sec. 2.1); and the paper's assumptions that only earn a warning.
 
+use std::path::PathBuf;
+
+use super::graph_file::{self, Format, GraphFile};
 use super::read::Values;
 use super::schema::{Need, SECTIONS};
 use super::{Checker, MAX_AGENTS, Res};
 use crate::game::{AttackerParams, DefenderParams};
 use crate::graph::{Graph, GraphError, MAX_EDGES, families};
 use crate::input::counted;
+
+/// Weights, the key they come from and the span of each.
+type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);
 
 /// Graph families accepted by `graph.kind`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,11 +72,55 @@ impl Family {
 }
 
 impl Checker<'_> {
-    pub(crate) fn build_graph(&self, v: &Values) -> Res<Graph> {
+    /// Reads the graph file of `graph.file`, if there is one; its number of
+    /// agents becomes `graph.n` when that is not given.
+    pub(crate) fn read_graph_file(&self, v: &mut Values) -> Res<Option<(GraphFile, String)>> {
+        let Some(name) = v.text("graph.file") else { return Ok(None) };
+        let span = v.span("graph.file").cloned();
+        let path = match self.dir {
+            Some(dir) => dir.join(name),
+            None => PathBuf::from(name),
+        };
+        let shown = path.display().to_string();
+        let Some(format) = Format::of(&path) else {
+            let message = format!(
+                "`graph.file` = \"{name}\": a graph file is read by its extension, .csv (an edge list with columns i, \
+                 j and optionally weight) or .graphml"
+            );
+            return Err(self.fail("graph.file", span.as_ref(), &message));
+        };
+        let file = graph_file::read(&path, format).map_err(|e| {
+            let message = match e.line {
+                Some(line) => format!("`graph.file`: {shown} line {line}: {}", e.message),
+                None => format!("`graph.file`: {shown}: {}", e.message),
+            };
+            self.fail("graph.file", span.as_ref(), &message)
+        })?;
+        match v.count("graph.n") {
+            Some(n) if file.declares_nodes && n != file.n => {
+                let message = format!(
+                    "`graph.n` = {n} but {shown} has {}; set `graph.n` = {} or leave it out",
+                    counted(file.n, "node", "nodes"),
+                    file.n
+                );
+                return Err(self.fail("graph.n", v.span("graph.n"), &message));
+            }
+            Some(_) => {}
+            None => v.set_count("graph.n", file.n),
+        }
+        Ok(Some((file, shown)))
+    }
+
+    /// The network, from `graph.edges`, `graph.kind` or the graph file read
+    /// by [`Checker::read_graph_file`].
+    pub(crate) fn build_graph(&self, v: &Values, file: Option<&(GraphFile, String)>) -> Res<Graph> {
         let n = v.count("graph.n").ok_or_else(|| self.missing("graph.n"))?;
         let span_of = |k: &str| v.span(k).cloned();
         let (edges, edge_key, edge_spans) = match (v.edges("graph.edges"), v.choice("graph.kind", &FAMILIES)) {
             (Some(edges), _) => (edges.to_vec(), "graph.edges", v.items("graph.edges").to_vec()),
+            (None, None) if file.is_some() => {
+                (file.map(|(f, _)| f.edges.clone()).unwrap_or_default(), "graph.file", Vec::new())
+            }
             (None, Some(family)) if family.edge_count(n).is_none() => {
                 (self.family_edges(v, family, n)?, "graph.kind", Vec::new())
             }
@@ -87,21 +138,13 @@ impl Checker<'_> {
             }
             (None, None) => return Err(self.missing("graph.edges")),
         };
-        let (weights, weight_key, weight_spans) = match (v.real("graph.weight"), v.reals("graph.weights")) {
-            (Some(w), _) => (vec![w; edges.len()], "graph.weight", Vec::new()),
-            (None, Some(ws)) => {
-                if ws.len() != edges.len() {
-                    let message = format!(
-                        "`graph.weights`: {}; give exactly one weight per edge, in edge order",
-                        weight_count(ws.len(), edges.len())
-                    );
-                    return Err(self.fail("graph.weights", span_of("graph.weights").as_ref(), &message));
-                }
-                (ws.to_vec(), "graph.weights", v.items("graph.weights").to_vec())
-            }
-            (None, None) => return Err(self.missing("graph.weight")),
+        let (weights, weight_key, weight_spans) = self.weights(v, edges.len(), file)?;
+        let source = match (edge_key, file) {
+            ("graph.edges", _) => EdgeSource::Listed,
+            ("graph.file", Some((f, shown))) => EdgeSource::File { shown, lines: &f.lines },
+            _ => EdgeSource::Generated,
         };
-        let source = if edge_key == "graph.edges" { EdgeSource::Listed } else { EdgeSource::Generated };
+        let edge_spans = |index: usize| edge_spans.get(index).cloned().or_else(|| span_of(edge_key));
         Graph::new(n, &edges, &weights).map_err(|err| {
             let place = |index: usize, i: usize, j: usize| source.place(index, i, j);
             let (key, span, message) = match &err {
@@ -110,7 +153,7 @@ impl Checker<'_> {
                 }
                 GraphError::EndpointOutOfRange { index, i, j, bad, n } => (
                     edge_key,
-                    edge_spans.get(*index).cloned(),
+                    edge_spans(*index),
                     format!(
                         "{} names agent {bad}, but agents are numbered 1 to {n}; fix the edge or raise `graph.n`",
                         place(*index, *i, *j)
@@ -118,13 +161,13 @@ impl Checker<'_> {
                 ),
                 GraphError::SelfLoop { index, i } => (
                     edge_key,
-                    edge_spans.get(*index).cloned(),
+                    edge_spans(*index),
                     format!("{} is a self-loop; an edge must join two different agents", place(*index, *i, *i)),
                 ),
                 GraphError::DuplicateEdge { index, first, i, j } => (
                     edge_key,
-                    edge_spans.get(*index).cloned(),
-                    format!("{} repeats edge {}; list each pair of agents once", place(*index, *i, *j), first + 1),
+                    edge_spans(*index),
+                    format!("{} repeats {}; list each pair of agents once", place(*index, *i, *j), source.edge(*first)),
                 ),
                 GraphError::TooManyEdges(_) => {
                     (edge_key, span_of(edge_key), format!("`{edge_key}`: {err}; use a smaller network"))
@@ -155,6 +198,14 @@ impl Checker<'_> {
                         "`{weight_key}`: {err}; lower `graph.weight` (an agent with d neighbours needs weight < 1/d)"
                     ),
                 ),
+                GraphError::WeightSum { .. } if weight_key == "graph.file" => (
+                    weight_key,
+                    span_of(weight_key),
+                    format!(
+                        "`graph.file`: {err}; lower the weights of that agent's edges in {}, or set `graph.weight`",
+                        file.map_or("", |(_, shown)| shown.as_str())
+                    ),
+                ),
                 GraphError::WeightSum { .. } => (
                     weight_key,
                     span_of(weight_key),
@@ -163,6 +214,39 @@ impl Checker<'_> {
             };
             self.fail(key, span.as_ref(), &message)
         })
+    }
+
+    /// The weights of the `m` edges, the key they come from and the span
+    /// of each, from `graph.weight`, `graph.weights` or the graph file.
+    fn weights(&self, v: &Values, m: usize, file: Option<&(GraphFile, String)>) -> Res<Listed<'static>> {
+        let span_of = |k: &str| v.span(k).cloned();
+        let file_weights = file.and_then(|(f, _)| f.weights.as_ref());
+        match (v.real("graph.weight"), v.reals("graph.weights")) {
+            (Some(w), _) => Ok((vec![w; m], "graph.weight", Vec::new())),
+            (None, None) if file_weights.is_some() => {
+                Ok((file_weights.cloned().unwrap_or_default(), "graph.file", Vec::new()))
+            }
+            (None, None) if file.is_some() => {
+                let shown = file.map_or("", |(_, shown)| shown.as_str());
+                let message = format!(
+                    "missing key `graph.weight` (the uniform edge weight a_ij, a number > 0) or `graph.weights` (one \
+                     weight a_ij > 0 per edge, in edge order); give one of them, or give the weights in {shown} (a \
+                     weight column, or a GraphML key named weight)"
+                );
+                Err(self.error(Some("graph.weight"), message))
+            }
+            (None, Some(ws)) => {
+                if ws.len() != m {
+                    let message = format!(
+                        "`graph.weights`: {}; give exactly one weight per edge, in edge order",
+                        weight_count(ws.len(), m)
+                    );
+                    return Err(self.fail("graph.weights", span_of("graph.weights").as_ref(), &message));
+                }
+                Ok((ws.to_vec(), "graph.weights", v.items("graph.weights").to_vec()))
+            }
+            (None, None) => Err(self.missing("graph.weight")),
+        }
     }
 
     /// The keys of one family only: each is given with its family and
@@ -183,6 +267,7 @@ impl Checker<'_> {
             if given && !owned {
                 let here = match kind {
                     Some(f) => format!("here `graph.kind` = \"{}\"", f.name()),
+                    None if v.given("graph.file") => "here the edges come from `graph.file`".to_string(),
                     None => "here the edges are listed in `graph.edges`".to_string(),
                 };
                 let message = format!("`{key}` is only used with `graph.kind` = \"{owner}\" ({here}); remove it");
@@ -348,20 +433,36 @@ impl Checker<'_> {
 }
 
 /// Where the edges of the graph come from, for messages.
-enum EdgeSource {
+enum EdgeSource<'a> {
     /// `graph.edges`.
     Listed,
     /// A family of `graph.kind`.
     Generated,
+    /// A graph file, as shown in messages, and the line of each edge.
+    File { shown: &'a str, lines: &'a [usize] },
 }
 
-impl EdgeSource {
+impl EdgeSource<'_> {
     /// "edge 3 of `graph.edges` (3-5)": edge `index` (0-based) with 1-based
     /// endpoints, numbered from 1 like the agents.
     fn place(&self, index: usize, i: usize, j: usize) -> String {
         match self {
             EdgeSource::Listed => format!("edge {} of `graph.edges` ({i}-{j})", index + 1),
             EdgeSource::Generated => format!("edge {} ({i}-{j}) of `graph.kind`", index + 1),
+            EdgeSource::File { shown, lines } => match lines.get(index) {
+                Some(line) => format!("`graph.file`: edge {} of {shown} (line {line}: {i}-{j})", index + 1),
+                None => format!("`graph.file`: edge {} of {shown} ({i}-{j})", index + 1),
+            },
+        }
+    }
+
+    /// "edge 1", or "edge 1 (line 2)" in a file.
+    fn edge(&self, index: usize) -> String {
+        match self {
+            EdgeSource::File { lines, .. } if index < lines.len() => {
+                format!("edge {} (line {})", index + 1, lines[index])
+            }
+            _ => format!("edge {}", index + 1),
         }
     }
 }

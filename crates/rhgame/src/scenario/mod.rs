@@ -34,6 +34,7 @@ use crate::graph::{Graph, MAX_EDGES};
 use crate::input::{a_type, in_file_order, io_reason};
 
 mod check;
+mod graph_file;
 mod read;
 mod schema;
 
@@ -327,7 +328,6 @@ struct Checker<'t> {
     /// Whether messages cite lines of `text` (not for generated text).
     lines: bool,
     /// The directory relative paths resolve against.
-    #[expect(dead_code, reason = "read by graph files")]
     dir: Option<&'t Path>,
 }
 
@@ -353,10 +353,11 @@ impl Checker<'_> {
             values.fill_defaults(section.name, section.keys);
         }
         self.check_family_keys(&mut values)?;
+        let file = self.read_graph_file(&mut values)?;
         let mut graph = None;
         for (section, _) in &sections {
             match section.name {
-                "graph" => graph = Some(self.build_graph(&values)?),
+                "graph" => graph = Some(self.build_graph(&values, file.as_ref())?),
                 "initial" => self.check_states(&values)?,
                 "attacker" | "defender" => self.check_budget(&values, section.name)?,
                 _ => self.check_period(&values)?,
@@ -364,7 +365,7 @@ impl Checker<'_> {
         }
         let graph = match graph {
             Some(g) => g,
-            None => self.build_graph(&values)?,
+            None => self.build_graph(&values, file.as_ref())?,
         };
         self.assemble(&values, graph)
     }
@@ -465,21 +466,26 @@ impl Checker<'_> {
                 let dotted = format!("{}.{}", section.name, spec.name);
                 let required = match spec.need {
                     Need::Required => true,
-                    Need::RequiredUnlessKind(kind) => !kind_is(kind),
-                    Need::Optional | Need::WithKind(_) | Need::OneOf(_) => false,
+                    Need::RequiredUnless { kind, unless } => !kind_is(kind) && !has(unless),
+                    Need::Optional | Need::WithKind(_) | Need::OneOf(_) | Need::OneOfUnless { .. } => false,
                 };
                 if required && !has(spec.name) {
                     let message =
                         format!("missing key `{dotted}` ({}); add it to the [{}] section", spec.what, section.name);
                     return Err(self.error(Some(&dotted), message));
                 }
-                let Need::OneOf(group) = spec.need else { continue };
+                let (group, unless) = match spec.need {
+                    Need::OneOf(group) => (group, None),
+                    Need::OneOfUnless { group, unless } => (group, Some(unless)),
+                    _ => continue,
+                };
                 if group.first() != Some(&spec.name) {
                     continue;
                 }
                 let given: Vec<&str> = group.iter().copied().filter(|k| has(k)).collect();
                 let quoted = |k: &str| format!("`{}.{k}`", section.name);
                 match given.as_slice() {
+                    [] if unless.is_some_and(has) => {}
                     [] => {
                         let alternatives: Vec<String> = group
                             .iter()
@@ -489,13 +495,22 @@ impl Checker<'_> {
                         return Err(self.error(Some(&dotted), message));
                     }
                     [_] => {}
-                    [first, second, ..] => {
+                    [first, second] => {
                         let message = format!(
                             "both {} and {} are given; give exactly one of them",
                             quoted(first),
                             quoted(second)
                         );
                         return Err(self.error(Some(&format!("{}.{second}", section.name)), message));
+                    }
+                    [.., last] => {
+                        let all: Vec<String> = given.iter().map(|k| quoted(k)).collect();
+                        let message = format!(
+                            "{} and {} are all given; give exactly one of them",
+                            all[..all.len() - 1].join(", "),
+                            quoted(last)
+                        );
+                        return Err(self.error(Some(&format!("{}.{last}", section.name)), message));
                     }
                 }
             }

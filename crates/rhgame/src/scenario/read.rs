@@ -31,6 +31,7 @@ pub(crate) enum Val {
     /// 0-based endpoints.
     Edges(Vec<(usize, usize)>),
     Bytes(u64),
+    Text(String),
 }
 
 /// A value and where it was written.
@@ -142,6 +143,13 @@ impl Values {
         }
     }
 
+    pub fn text(&self, key: &str) -> Option<&str> {
+        match self.get(key) {
+            Some(Val::Text(t)) => Some(t),
+            _ => None,
+        }
+    }
+
     /// The option chosen for a [`Kind::Choice`] key, as its value.
     pub fn choice<T: Copy>(&self, key: &str, options: &[(&str, T)]) -> Option<T> {
         match self.get(key) {
@@ -239,6 +247,14 @@ impl Checker<'_> {
                 Val::Edges(edges)
             }
             Kind::Bytes { min } => Val::Bytes(self.bytes(at, v, min)?),
+            Kind::Path => match v {
+                DeValue::String(s) if !s.trim().is_empty() => Val::Text(s.to_string()),
+                DeValue::String(_) => return Err(self.fail_at(at, &format!("{} is empty; name a file", at.label))),
+                other => {
+                    return Err(self
+                        .fail_at(at, &format!("{} must be a string, a file name, found {}", at.label, a_type(other))));
+                }
+            },
         };
         values.insert(at.key.to_string(), val, Some(at.span.clone()), items);
         Ok(())

@@ -26,8 +26,19 @@ pub(crate) enum Need {
     Optional,
     /// Exactly one key of this group of the section (the key is one of them).
     OneOf(&'static [&'static str]),
-    /// Required unless the section's `kind` is this string (a grid knows n).
-    RequiredUnlessKind(&'static str),
+    /// At most one key of this group; and one of them unless the key
+    /// `unless` is given (whose value may stand in for them, checked when
+    /// it is read: a graph file's weights).
+    OneOfUnless {
+        group: &'static [&'static str],
+        unless: &'static str,
+    },
+    /// Required unless the section's `kind` is `kind` (a grid knows n) or
+    /// the key `unless` is given (a graph file knows n).
+    RequiredUnless {
+        kind: &'static str,
+        unless: &'static str,
+    },
     /// Used only with the section's `kind` equal to this family, and
     /// required with it (checked after the values are read).
     WithKind(&'static str),
@@ -74,6 +85,9 @@ pub(crate) enum Kind {
     /// A byte size such as `"4GiB"` or a whole number of bytes, at least
     /// `min`.
     Bytes { min: u64 },
+    /// A file path (a string that is not empty), relative to the scenario's
+    /// directory.
+    Path,
 }
 
 /// The value a key takes when it is not given.
@@ -151,6 +165,11 @@ const Z_LAPLACIAN_NAMES: [&str; 2] = names(&Z_LAPLACIANS);
 pub(crate) const SOLVERS: [(&str, SolverKind); 2] = [("exact", SolverKind::Exact), ("brute", SolverKind::Brute)];
 const SOLVER_NAMES: [&str; 2] = names(&SOLVERS);
 
+/// Where the edges come from: exactly one of these keys.
+const EDGE_SOURCES: &[&str] = &["edges", "kind", "file"];
+/// The weights: at most one of these keys, and one unless a graph file
+/// gives weights.
+const WEIGHTS: Need = Need::OneOfUnless { group: &["weight", "weights"], unless: "file" };
 const ENERGY: Kind = Kind::Energy { cost: false };
 const COST: Kind = Kind::Energy { cost: true };
 const POSITIVE_COUNT: Kind = Kind::Count { min: 1 };
@@ -161,29 +180,35 @@ pub(crate) const SECTIONS: &[Section] = &[
         name: "graph",
         what: "the network",
         keys: &[
-            key("n", Need::RequiredUnlessKind("grid"), "the number of agents, an integer >= 2", Kind::Agents),
+            key(
+                "n",
+                Need::RequiredUnless { kind: "grid", unless: "file" },
+                "the number of agents, an integer >= 2",
+                Kind::Agents,
+            ),
             key(
                 "edges",
-                Need::OneOf(&["edges", "kind"]),
+                Need::OneOf(EDGE_SOURCES),
                 "the edge list, pairs of 1-based agents such as [[1, 2], [2, 3]]",
                 Kind::Edges,
             ),
             key(
                 "kind",
-                Need::OneOf(&["edges", "kind"]),
+                Need::OneOf(EDGE_SOURCES),
                 "a graph family: \"path\", \"cycle\", \"complete\", \"star\", \"max_connectivity\", \"grid\" \
                  or \"erdos_renyi\"",
                 Kind::Choice(&FAMILY_NAMES),
             ),
             key(
-                "weight",
-                Need::OneOf(&["weight", "weights"]),
-                "the uniform edge weight a_ij, a number > 0",
-                Kind::Real(Sign::Positive),
+                "file",
+                Need::OneOf(EDGE_SOURCES),
+                "a graph file, a .csv edge list or a .graphml file, relative to the scenario file's directory",
+                Kind::Path,
             ),
+            key("weight", WEIGHTS, "the uniform edge weight a_ij, a number > 0", Kind::Real(Sign::Positive)),
             key(
                 "weights",
-                Need::OneOf(&["weight", "weights"]),
+                WEIGHTS,
                 "one weight a_ij > 0 per edge, in edge order",
                 Kind::Reals(Sign::Positive, Items::Edges),
             ),
@@ -325,15 +350,23 @@ pub(crate) fn needs(section: &Section) -> String {
     for spec in section.keys {
         match spec.need {
             Need::Required => parts.push(spec.name.to_string()),
-            Need::RequiredUnlessKind(kind) => parts.push(format!("{} (unless kind = \"{kind}\")", spec.name)),
-            Need::OneOf(group) if group.first() == Some(&spec.name) => {
-                let (last, init) = group.split_last().unwrap_or((&"", &[]));
-                parts.push(format!("one of {} or {last}", init.join(", ")));
+            Need::RequiredUnless { kind, unless } => {
+                parts.push(format!("{} (unless kind = \"{kind}\" or a {unless} is given)", spec.name));
             }
-            Need::OneOf(_) | Need::Optional | Need::WithKind(_) => {}
+            Need::OneOf(group) if group.first() == Some(&spec.name) => parts.push(one_of(group)),
+            Need::OneOfUnless { group, unless } if group.first() == Some(&spec.name) => {
+                parts.push(format!("{} (unless the {unless} gives them)", one_of(group)));
+            }
+            Need::OneOf(_) | Need::OneOfUnless { .. } | Need::Optional | Need::WithKind(_) => {}
         }
     }
     parts.join(", ")
+}
+
+/// "one of edges, kind or file".
+fn one_of(group: &[&str]) -> String {
+    let (last, init) = group.split_last().unwrap_or((&"", &[]));
+    format!("one of {} or {last}", init.join(", "))
 }
 
 /// The message for an unknown top-level key or section.
@@ -413,7 +446,13 @@ pub fn keys() -> Vec<KeyDoc> {
                     let names: Vec<String> = group.iter().map(|k| dotted(k)).collect();
                     format!("exactly one of {}", names.join(", "))
                 }
-                Need::RequiredUnlessKind(kind) => format!("required unless {} = \"{kind}\"", dotted("kind")),
+                Need::OneOfUnless { group, unless } => {
+                    let names: Vec<String> = group.iter().map(|k| dotted(k)).collect();
+                    format!("exactly one of {}, unless {} gives them", names.join(", "), dotted(unless))
+                }
+                Need::RequiredUnless { kind, unless } => {
+                    format!("required unless {} = \"{kind}\" or {} is given", dotted("kind"), dotted(unless))
+                }
                 Need::WithKind(kind) => format!("required with {} = \"{kind}\", and only then", dotted("kind")),
             };
             out.push(KeyDoc {

@@ -369,8 +369,8 @@ fn missing_keys_say_what_they_are() {
     let e = assert_err("", "graph", &[]);
     assert_eq!(
         e.message,
-        "missing section [graph] (the network); add it with the keys n (unless kind = \"grid\"), one of edges or \
-         kind, one of weight or weights"
+        "missing section [graph] (the network); add it with the keys n (unless kind = \"grid\" or a file is \
+         given), one of edges, kind or file, one of weight or weights (unless the file gives them)"
     );
     let text = VALID.replace("[initial]\nx = [1.0, 0.75, 0.75, -1.0]\n", "");
     assert_err(&text, "initial", &["missing section [initial] (the initial states); add it with the keys x"]);
@@ -798,4 +798,191 @@ fn with_values_checks_the_scenario_again() {
     // A value that makes another key wrong is reported at that key.
     let e = s.with_values(&[("graph.n", toml::Value::Integer(5))]).unwrap_err();
     assert_eq!(e.key.as_deref(), Some("graph.edges"), "{}", e.message);
+}
+
+/// A fresh directory for the files of one test.
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("rhgame-scenario-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `VALID` with its graph read from `graph` (the [graph] lines).
+fn with_file_graph(graph: &str) -> String {
+    VALID.replace("n = 4\nedges = [[1,2],[2,3],[3,4]]\nweight = 0.2", graph)
+}
+
+/// Loads `scenario` as `s.toml` in `dir`, with `files` (name, text) beside it.
+fn load_in(dir: &Path, scenario: &str, files: &[(&str, &str)]) -> Result<Scenario, ScenarioError> {
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    std::fs::write(dir.join("s.toml"), scenario).unwrap();
+    Scenario::load(&dir.join("s.toml"))
+}
+
+const PATH4_GRAPHML: &str = r#"<?xml version="1.0"?>
+<graphml xmlns="http://graphml.graphdrawing.org/xmlns">
+  <key id="w" for="edge" attr.name="weight" attr.type="double"/>
+  <graph edgedefault="undirected">
+    <node id="n1"/><node id="n2"/><node id="n3"/><node id="n4"/>
+    <edge source="n1" target="n2"><data key="w">0.2</data></edge>
+    <edge source="n2" target="n3"><data key="w">0.2</data></edge>
+    <edge source="n3" target="n4"><data key="w">0.2</data></edge>
+  </graph>
+</graphml>
+"#;
+
+#[test]
+fn graph_files_give_the_graph_of_the_edge_list() {
+    let dir = temp_dir("same-graph");
+    let listed = game(&Scenario::from_toml_str(VALID, "s").unwrap());
+    std::fs::create_dir_all(dir.join("nets")).unwrap();
+    let files = [("nets/p.csv", "i,j,weight\n1,2,0.2\n2,3,0.2\n3,4,0.2\n"), ("p.graphml", PATH4_GRAPHML)];
+    for graph in ["file = \"nets/p.csv\"", "file = \"p.graphml\"", "n = 4\nfile = \"p.graphml\""] {
+        let s = load_in(&dir, &with_file_graph(graph), &files).unwrap_or_else(|e| panic!("{graph}: {e}"));
+        assert_eq!(game(&s), listed, "{graph}");
+    }
+    // Weights in the scenario override the file's; a file without weights needs them.
+    let s = load_in(
+        &dir,
+        &with_file_graph("file = \"p.csv\"\nweight = 0.1"),
+        &[("p.csv", "source,target\n1,2\n2,3\n3,4\n")],
+    )
+    .unwrap();
+    assert_eq!(s.model.graph.weights(), [0.1; 3]);
+    let s = load_in(&dir, &with_file_graph("file = \"nets/p.csv\"\nweights = [0.1, 0.2, 0.3]"), &[]).unwrap();
+    assert_eq!(s.model.graph.weights(), [0.1, 0.2, 0.3]);
+    let e = load_in(&dir, &with_file_graph("file = \"p.csv\""), &[]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("graph.weight"));
+    assert!(e.message.contains("give the weights in") && e.message.contains("p.csv"), "{}", e.message);
+    let e = load_in(&dir, &with_file_graph("file = \"nets/p.csv\"\nweights = [0.1]"), &[]).unwrap_err();
+    assert!(e.message.contains("1 weight was given for 3 edges"), "{}", e.message);
+    // An absolute path, and a table whose directory is given.
+    let absolute = dir.join("p.graphml").display().to_string();
+    let text = with_file_graph(&format!("file = {absolute:?}"));
+    assert_eq!(game(&Scenario::from_toml_str(&text, "s").unwrap()), listed);
+    let t = table(&with_file_graph("file = \"p.graphml\""));
+    assert_eq!(game(&Scenario::from_table(&t, "t", Some(&dir)).unwrap()), listed);
+    let moved = Scenario::from_table(&t, "t", Some(&dir)).unwrap().with_values(&[("game.steps", 5.into())]).unwrap();
+    assert_eq!((moved.steps, moved.model.graph.m()), (5, 3));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn graph_file_errors_name_both_files_and_the_line() {
+    let dir = temp_dir("errors");
+    let shown = |name: &str| dir.join(name).display().to_string();
+    let scenario = |name: &str| with_file_graph(&format!("file = \"{name}\""));
+    let fails = |name: &str, text: &str, key: &str, parts: &[&str]| {
+        let e = load_in(&dir, &scenario(name), &[(name, text)]).unwrap_err();
+        assert_eq!(e.file, shown("s.toml"));
+        assert_eq!(e.key.as_deref(), Some(key), "{}", e.message);
+        for p in parts {
+            assert!(e.message.contains(p), "message {:?} lacks {p:?}", e.message);
+        }
+    };
+    let e = load_in(&dir, &scenario("none.csv"), &[]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("graph.file"));
+    assert_eq!(
+        e.message,
+        format!("`graph.file`: {}: cannot read the file: No such file or directory (line 3)", shown("none.csv"))
+    );
+    fails("g.txt", "", "graph.file", &["`graph.file` = \"g.txt\": a graph file is read by its extension", ".graphml"]);
+    let csv = shown("g.csv");
+    fails(
+        "g.csv",
+        "a,b\n1,2\n",
+        "graph.file",
+        &[&format!("{csv} line 1: the header row must name the columns i and j")],
+    );
+    fails(
+        "g.csv",
+        "i,j,weight\n1,2,0.2\n2,x,0.2\n",
+        "graph.file",
+        &[&format!("{csv} line 3: agent j \"x\" must be an integer >= 1")],
+    );
+    fails(
+        "g.csv",
+        "i,j,weight\n1,2,0.2\n2,3,0\n3,4,0.2\n",
+        "graph.file",
+        &[&format!("{csv} line 3: weight \"0\" must be")],
+    );
+    fails(
+        "g.csv",
+        "i,j,weight\n1,2,0.2\n2,2,0.2\n3,4,0.2\n",
+        "graph.file",
+        &[&format!("`graph.file`: edge 2 of {csv} (line 3: 2-2) is a self-loop")],
+    );
+    fails(
+        "g.csv",
+        "i,j,weight\n1,2,0.2\n2,3,0.2\n3,4,0.2\n2,1,0.2\n",
+        "graph.file",
+        &[&format!("edge 4 of {csv} (line 5: 1-2) repeats edge 1 (line 2)")],
+    );
+    fails("g.csv", "i,j,weight\n1,2,0.2\n3,4,0.2\n", "graph.file", &["`graph.file`: the graph is not connected"]);
+    fails("g.csv", "i,j,weight\n1,2,0.6\n2,3,0.6\n3,4,0.2\n", "graph.file", &["agent 2 sum to 1.2", "in", "g.csv"]);
+    let rows = (1..=65).map(|k| format!("{k},{},0.01\n", k + 1)).collect::<Vec<_>>().concat();
+    fails("g.csv", &format!("i,j,weight\n{rows}"), "graph.file", &["line 66: more than 64 edges"]);
+    // n from a CSV file is its largest agent; a given n is checked against the edges.
+    let e = load_in(
+        &dir,
+        &with_file_graph("n = 3\nfile = \"g.csv\""),
+        &[("g.csv", "i,j,weight\n1,2,0.2\n2,3,0.2\n3,4,0.2\n")],
+    );
+    assert!(e.unwrap_err().message.contains("edge 3 of"), "names agent 4");
+    let graphml = shown("g.graphml");
+    fails(
+        "g.graphml",
+        &PATH4_GRAPHML.replace("target=\"n4\"", "target=\"n9\""),
+        "graph.file",
+        &[&format!("{graphml} line 8: the target \"n9\" of this <edge> is not a <node>")],
+    );
+    fails("g.graphml", "<graphml>", "graph.file", &[&format!("{graphml}: not valid XML")]);
+    let e =
+        load_in(&dir, &with_file_graph("n = 5\nfile = \"g.graphml\""), &[("g.graphml", PATH4_GRAPHML)]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("graph.n"));
+    assert!(
+        e.message.starts_with(&format!("`graph.n` = 5 but {graphml} has 4 nodes; set `graph.n` = 4")),
+        "{}",
+        e.message
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_graph_file_is_one_of_three_edge_sources() {
+    let t = |graph: &str| with_file_graph(graph);
+    assert_err(
+        &t("n = 4\nedges = [[1,2],[2,3],[3,4]]\nfile = \"p.csv\"\nweight = 0.2"),
+        "graph.file",
+        &["both `graph.edges` and `graph.file` are given; give exactly one of them"],
+    );
+    assert_err(
+        &t("n = 4\nedges = [[1,2],[2,3],[3,4]]\nkind = \"path\"\nfile = \"p.csv\"\nweight = 0.2"),
+        "graph.file",
+        &["`graph.edges`, `graph.kind` and `graph.file` are all given; give exactly one of them"],
+    );
+    assert_err(
+        &t("n = 4\nweight = 0.2"),
+        "graph.edges",
+        &["missing key `graph.edges`", "`graph.kind`", "or `graph.file` (a graph file"],
+    );
+    assert_err(&t("file = \"\"\nweight = 0.2"), "graph.file", &["`graph.file` is empty; name a file"]);
+    assert_err(
+        &t("file = 3\nweight = 0.2"),
+        "graph.file",
+        &["`graph.file` must be a string, a file name, found an integer"],
+    );
+    assert_err(
+        &t("file = \"p.csv\"\nrows = 2\nweight = 0.2"),
+        "graph.rows",
+        &["here the edges come from `graph.file`"],
+    );
+    assert_err(
+        &t("file = \"p.csv\"\nweight = 0.2\nweights = [0.2]"),
+        "graph.weights",
+        &["both `graph.weight` and `graph.weights`"],
+    );
 }

@@ -297,6 +297,28 @@ fn shards_parse_and_partition() {
 }
 
 #[test]
+fn a_base_with_a_graph_file_resolves_it_against_its_own_directory() {
+    // The tests run in crates/rhgame: the file resolves only against examples/.
+    let s =
+        sweep("base = \"ten-graphml.toml\"\n[axes]\n\"game.horizon\" = [1, 2]\n\"graph.weight\" = [0.05]\n").unwrap();
+    assert_eq!(s.points.len(), 2);
+    let g = &s.points[1].scenario.model.graph;
+    assert_eq!((g.n(), g.m(), g.weights()[0]), (10, 13, 0.05));
+    let listed = Scenario::load(&examples().join("../bench/ten-h3.toml")).unwrap();
+    assert_eq!(g.edges(), listed.model.graph.edges());
+    assert_eq!(s.points[1].scenario.origin.dir(), Some(examples().as_path()));
+    let m = refused(
+        "base = \"ten-graphml.toml\"\n[axes]\n\"graph.file\" = [\"graphs/nine.graphml\"]\n",
+        "graph.file",
+        &[
+            "grid point 0 (graph.file = graphs/nine.graphml) is not a valid scenario",
+            "nine.graphml: cannot read the file",
+        ],
+    );
+    assert!(!m.contains("(line"), "{m}");
+}
+
+#[test]
 fn shipped_sweeps_load() {
     let paper = Sweep::load(&examples().join("paper/horizon-path.sweep.toml")).unwrap();
     assert_eq!((paper.points.len(), paper.cases()), (3, 3000));
