@@ -386,8 +386,14 @@ impl Checker<'_> {
         let n = v.count("graph.n").ok_or_else(|| self.missing("graph.n"))?;
         let x = v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?;
         if x.len() != n {
+            // n is given, or follows from a grid or a graph file.
+            let n_is = if v.given("graph.n") {
+                format!("`graph.n` = {n}")
+            } else {
+                format!("the network has {}", counted(n, "agent", "agents"))
+            };
             let message = format!(
-                "`initial.x` has {} but `graph.n` = {n}; give one initial state per agent",
+                "`initial.x` has {} but {n_is}; give one initial state per agent",
                 counted(x.len(), "state", "states")
             );
             return Err(self.fail("initial.x", v.span("initial.x"), &message));

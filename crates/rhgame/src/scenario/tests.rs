@@ -435,6 +435,11 @@ fn period_must_not_exceed_horizon() {
 fn initial_states_match_n() {
     assert_err(&with("x =", "x = [1.0, 2.0]"), "initial.x", &["2 states", "`graph.n` = 4"]);
     assert_err(&with("x =", "x = [1.0]"), "initial.x", &["`initial.x` has 1 state but `graph.n` = 4"]);
+    assert_err(
+        &with_graph("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.2", 5),
+        "initial.x",
+        &["`initial.x` has 5 states but the network has 6 agents"],
+    );
 }
 
 #[test]
