@@ -1,4 +1,4 @@
-//! Helpers for reading the user's input files (scenario and sweep TOML,
+//! Reading the user's input files (scenario and sweep TOML,
 //! command-line settings): positions in the text, type names and typo
 //! suggestions for messages, I/O error texts, byte sizes and plurals.
 //!
