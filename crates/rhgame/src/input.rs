@@ -1,6 +1,6 @@
 //! Reading the user's input files (scenario and sweep TOML,
 //! command-line settings): positions in the text, type names and typo
-//! suggestions for messages, I/O error texts, byte sizes and plurals.
+//! suggestions for messages, I/O error texts and byte sizes.
 //!
 //! No section of the paper: this is the plumbing that lets [`crate::scenario`]
 //! and [`crate::sweep`] word their messages the same way.
@@ -153,12 +153,6 @@ pub fn format_byte_size(bytes: u64) -> String {
     format!("{bytes}B")
 }
 
-/// `count` and the noun in the right number: "1 state", "2 states".
-#[must_use]
-pub fn counted(count: usize, one: &str, many: &str) -> String {
-    format!("{count} {}", if count == 1 { one } else { many })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -226,12 +220,5 @@ mod tests {
         assert_eq!(format_byte_size(4 << 30), "4GiB");
         assert_eq!(format_byte_size(1536 << 20), "1536MiB");
         assert_eq!(format_byte_size(1000), "1000B");
-    }
-
-    #[test]
-    fn counted_nouns_agree_with_their_number() {
-        assert_eq!(counted(1, "state", "states"), "1 state");
-        assert_eq!(counted(0, "state", "states"), "0 states");
-        assert_eq!(counted(2, "weight was", "weights were"), "2 weights were");
     }
 }

@@ -12,7 +12,7 @@ use super::schema::{Need, SECTIONS};
 use super::{Checker, MAX_AGENTS, Res};
 use crate::game::{AttackerParams, DefenderParams};
 use crate::graph::{Graph, GraphError, MAX_EDGES, families};
-use crate::input::counted;
+use crate::report::count;
 
 /// Weights, the key they come from and the span of each.
 type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);
@@ -100,7 +100,7 @@ impl Checker<'_> {
             Some(n) if file.declares_nodes && n != file.n => {
                 let message = format!(
                     "`graph.n` = {n} but {shown} has {}; set `graph.n` = {} or leave it out",
-                    counted(file.n, "node", "nodes"),
+                    count(file.n, "node"),
                     file.n
                 );
                 return Err(self.fail("graph.n", v.span("graph.n"), &message));
@@ -290,7 +290,7 @@ impl Checker<'_> {
                 Some(n) if n != agents => {
                     let message = format!(
                         "`graph.n` = {n} but a {rows} x {cols} grid has {}; set `graph.n` = {agents} or leave it out",
-                        counted(agents, "agent", "agents")
+                        count(agents, "agent")
                     );
                     return Err(self.fail("graph.n", v.span("graph.n"), &message));
                 }
@@ -330,7 +330,7 @@ impl Checker<'_> {
                 }
                 families::max_connectivity(n, m).ok_or_else(|| {
                     let range = if most == n - 1 {
-                        format!("exactly {}", counted(most, "edge", "edges"))
+                        format!("exactly {}", count(most, "edge"))
                     } else {
                         format!("between {} and {most} edges", n - 1)
                     };
@@ -390,12 +390,10 @@ impl Checker<'_> {
             let n_is = if v.given("graph.n") {
                 format!("`graph.n` = {n}")
             } else {
-                format!("the network has {}", counted(n, "agent", "agents"))
+                format!("the network has {}", count(n, "agent"))
             };
-            let message = format!(
-                "`initial.x` has {} but {n_is}; give one initial state per agent",
-                counted(x.len(), "state", "states")
-            );
+            let message =
+                format!("`initial.x` has {} but {n_is}; give one initial state per agent", count(x.len(), "state"));
             return Err(self.fail("initial.x", v.span("initial.x"), &message));
         }
         Ok(())
@@ -475,7 +473,12 @@ impl EdgeSource<'_> {
 
 /// "1 weight was given for 3 edges".
 fn weight_count(weights: usize, edges: usize) -> String {
-    format!("{} given for {}", counted(weights, "weight was", "weights were"), counted(edges, "edge", "edges"))
+    format!(
+        "{} {} given for {}",
+        count(weights, "weight"),
+        if weights == 1 { "was" } else { "were" },
+        count(edges, "edge")
+    )
 }
 
 /// The paper's assumptions that the parameters break, and settings that

@@ -14,7 +14,8 @@ use super::schema::{DefaultValue, Items, KeySpec, Kind, Sign};
 use super::{Checker, MAX_AGENTS, Res};
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
 use crate::graph::{GraphError, MAX_EDGES};
-use crate::input::{a_type, counted, format_byte_size, nearest, parse_byte_size};
+use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
+use crate::report::count;
 
 /// Values read from an array, with the span of each item.
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);
@@ -446,7 +447,7 @@ impl Checker<'_> {
                         &pair_at,
                         &format!(
                             "{label} must be a pair of agents such as [1, 2], found an array of {}",
-                            counted(other.len(), "item", "items")
+                            count(other.len(), "item")
                         ),
                     ));
                 }

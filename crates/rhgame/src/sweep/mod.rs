@@ -270,7 +270,24 @@ impl Sweep {
     /// # Errors
     /// As [`Sweep::load`].
     pub fn from_toml_str(text: &str, file: &str, dir: &Path) -> Result<Self, SweepError> {
-        Reader { text, file }.read(dir)
+        Self::from_toml_str_with_base(text, file, |base| {
+            let path = dir.join(base);
+            (path.display().to_string(), std::fs::read_to_string(&path))
+        })
+    }
+
+    /// Checks sweep text whose base scenario comes from `read_base` instead
+    /// of a directory (a copy held in memory, say): given the sweep's `base`
+    /// value, it returns the name the base goes by in messages and results,
+    /// and the base's text or why it cannot be read.
+    ///
+    /// # Errors
+    /// As [`Sweep::load`].
+    pub fn from_toml_str_with_base<F>(text: &str, file: &str, read_base: F) -> Result<Self, SweepError>
+    where
+        F: FnOnce(&str) -> (String, std::io::Result<String>),
+    {
+        Reader { text, file }.read(read_base)
     }
 
     /// Total number of cases: grid points times states per point.
@@ -489,7 +506,7 @@ impl Reader<'_> {
         self.fail(key, span, &format!("unknown key `{key}`{hint}"))
     }
 
-    fn read(&self, dir: &Path) -> Res<Sweep> {
+    fn read(&self, read_base: impl FnOnce(&str) -> (String, std::io::Result<String>)) -> Res<Sweep> {
         let doc = DeTable::parse(self.text).map_err(|e| {
             let message = match e.span() {
                 Some(span) => format!("TOML syntax error at line {}: {}", self.line(span.start), e.message()),
@@ -524,9 +541,8 @@ impl Reader<'_> {
             ));
         };
         self.check_consistency(&axes, &derived, states)?;
-        let base_path = dir.join(&base);
-        let base_file = base_path.display().to_string();
-        let base_text = std::fs::read_to_string(&base_path).map_err(|e| {
+        let (base_file, base_text) = read_base(&base);
+        let base_text = base_text.map_err(|e| {
             self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", input::io_reason(&e)))
         })?;
         let Ok(base_table) = toml::from_str::<toml::Table>(&base_text) else {
@@ -538,7 +554,9 @@ impl Reader<'_> {
             return Err(self.error(Some("base"), message));
         };
         let file_warnings = repeated_values(&axes);
-        let base = Origin::new(Arc::new(base_table), &base_file, base_path.parent());
+        // Relative paths of the base (`graph.file`) resolve against the
+        // directory of the name it goes by.
+        let base = Origin::new(Arc::new(base_table), &base_file, Path::new(&base_file).parent());
         let mut sweep = self.expand(&base, axes, derived, states)?;
         sweep.file_warnings = file_warnings;
         Ok(sweep)
@@ -866,12 +884,8 @@ impl Reader<'_> {
                 Some("initial_states.count"),
                 format!(
                     "{} x {} is more than {MAX_CASES} cases; split the sweep",
-                    input::counted(total, "grid point", "grid points"),
-                    input::counted(
-                        usize::try_from(states.count()).unwrap_or(usize::MAX),
-                        "initial state",
-                        "initial states"
-                    )
+                    report::count(total, "grid point"),
+                    report::count(states.count(), "initial state"),
                 ),
             ));
         }

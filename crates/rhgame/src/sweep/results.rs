@@ -15,7 +15,7 @@ use std::io::Write;
 use serde::{Deserialize, Serialize};
 
 use super::{Shard, Sweep, SweepError};
-use crate::report::float;
+use crate::report::{count, float, plural};
 
 /// Format version of the manifest and the journal.
 pub const FORMAT: u32 = 1;
@@ -300,7 +300,7 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
     if let Some(&(case, i)) = owned.last().filter(|(case, _)| *case >= manifest.cases) {
         return Err(SweepError::Results {
             path: parts[i].0.clone(),
-            message: format!("case {case} is beyond the sweep's {}", cases(manifest.cases)),
+            message: format!("case {case} is beyond the sweep's {}", count(manifest.cases, "case")),
         });
     }
     let present = owned.len() as u64;
@@ -323,9 +323,9 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
                 "{} of the sweep's {} {} missing ({} {}{more}; shards given: {}); \
                  rerun the shard that holds case {} to finish it, or add its directory",
                 manifest.cases - present,
-                cases(manifest.cases),
+                count(manifest.cases, "case"),
                 if manifest.cases - present == 1 { "is" } else { "are" },
-                if shown.len() == 1 { "case" } else { "cases" },
+                plural(missing.len(), "case"),
                 shown.join(", "),
                 shards.join(", "),
                 missing[0]
@@ -415,11 +415,6 @@ pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[Cas
         w.write_record(&row)?;
     }
     w.flush()
-}
-
-/// "1 case", "4 cases".
-fn cases(count: u64) -> String {
-    format!("{count} {}", if count == 1 { "case" } else { "cases" })
 }
 
 #[cfg(test)]
