@@ -163,7 +163,7 @@ fn node_advice(solver: &str) -> &'static str {
 }
 
 /// Default `game.max_memory`: 4 GiB per run.
-pub const DEFAULT_MAX_MEMORY: u64 = 4 << 30;
+pub const DEFAULT_MAX_MEMORY: u64 = 4 * 1024 * 1024 * 1024;
 
 /// What a caller asks of a solve.
 #[derive(Clone, Copy, Debug)]

@@ -1,0 +1,583 @@
+//! Scenario files (TOML): raw parsing, then validation into a [`Scenario`]
+//! the rest of the library trusts (paper Secs. 2-4 parameters; docs/MODEL.md).
+//!
+//! The text is parsed once into a span-carrying TOML tree, then checked in
+//! four passes, and the first problem found is reported:
+//! 1. TOML syntax (with line and column);
+//! 2. unknown sections and keys (with the nearest valid spelling);
+//! 3. missing required keys;
+//! 4. types and values, section by section in the order of the file, then
+//!    the checks that involve several keys (the network, the length of
+//!    `initial.x`, `1 <= T <= h`, the energy ever available).
+//!
+//! The keys, what they need, how they are read and their defaults are
+//! declared once, in the schema table of `scenario/schema.rs` ([`keys`]
+//! lists them); `scenario/read.rs` holds the typed value readers and
+//! `scenario/check.rs` the checks across keys. Every error names the file,
+//! the dotted key and the fix; nothing deeper in the library re-checks the
+//! input.
+//!
+//! A scenario can also be built in code from a TOML table
+//! ([`Scenario::from_table`]), with the same checks and messages (without
+//! line numbers), and a checked scenario keeps its table so that keys can be
+//! changed and checked again ([`Scenario::with_values`]), as sweeps do for
+//! each grid point.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use toml::de::{DeTable, DeValue};
+
+use crate::game::{AttackerParams, DefenderParams, Model};
+use crate::graph::{Graph, MAX_EDGES};
+use crate::input::{a_type, in_file_order, io_reason};
+
+mod check;
+mod graph_file;
+mod read;
+mod schema;
+
+use read::{At, Values};
+pub use schema::{KeyDoc, keys};
+use schema::{Need, SECTIONS, Section};
+
+/// Default `game.max_nodes`: search budget per game.
+pub const DEFAULT_MAX_NODES: u64 = 1_000_000_000;
+
+/// Default `game.max_memory`: memory budget of the solvers per run, 4GiB.
+pub use crate::solver::DEFAULT_MAX_MEMORY;
+
+/// The smallest `game.max_memory` accepted, 1MiB.
+pub const MIN_MAX_MEMORY: u64 = 1024 * 1024;
+
+/// The most agents a connected graph with at most [`MAX_EDGES`] edges has.
+const MAX_AGENTS: usize = MAX_EDGES + 1;
+
+/// A checked scenario: every invariant of docs/MODEL.md holds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// The game's rules (graph, weights, horizon, budgets).
+    pub model: Model,
+    /// Initial states x\[0\], length n.
+    pub x0: Vec<f64>,
+    /// Game period T (1 <= T <= h).
+    pub period: usize,
+    /// Each player's horizon and period (both (h, T) unless the game form
+    /// is non-uniform).
+    pub timing: crate::rolling::Timing,
+    /// Number of simulated steps K (>= 1).
+    pub steps: usize,
+    /// Which solver to use.
+    pub solver: crate::solver::SolverKind,
+    /// W: the link clusters are the components of the union of `G^D_k` over
+    /// the last W steps (>= 1, default 10).
+    pub cluster_window: usize,
+    /// State clusters: agents whose final states differ by at most this
+    /// times the initial spread (single linkage; default 1e-3).
+    pub cluster_tol: f64,
+    /// Search budget per game, in nodes.
+    pub max_nodes: u64,
+    /// Memory budget of the solvers per run, in bytes (>= 1MiB, default
+    /// [`DEFAULT_MAX_MEMORY`]).
+    pub max_memory: u64,
+    /// Non-fatal remarks (the paper's assumptions that do not hold).
+    pub warnings: Vec<String>,
+    /// Where the scenario was read from: its TOML table, its name and
+    /// directory ([`Scenario::table`], [`Scenario::with_values`]).
+    /// `Origin::default()` for a scenario built in code.
+    pub origin: Origin,
+}
+
+/// Where a checked scenario came from: the TOML table it was checked from,
+/// the name its messages give it and the directory its relative paths
+/// (`graph.file`) resolve against.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Origin {
+    /// The table as given; shared by the scenarios derived from it.
+    base: Arc<toml::Table>,
+    /// Keys set on top of `base`, in order (later ones win).
+    values: Vec<(String, toml::Value)>,
+    name: String,
+    dir: Option<PathBuf>,
+}
+
+impl Origin {
+    /// The file or name that messages give the scenario.
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The directory relative paths resolve against (`None`: the current
+    /// directory).
+    #[must_use]
+    pub fn dir(&self) -> Option<&Path> {
+        self.dir.as_deref()
+    }
+
+    /// The table with every value set.
+    fn table(&self) -> toml::Table {
+        let mut table = (*self.base).clone();
+        for (key, value) in &self.values {
+            set_key(&mut table, key, value.clone());
+        }
+        table
+    }
+
+    /// The value of `section.key`, as set last.
+    pub(crate) fn get(&self, dotted: &str) -> Option<&toml::Value> {
+        match self.values.iter().rev().find(|(k, _)| k == dotted) {
+            Some((_, v)) => Some(v),
+            None => get_key(&self.base, dotted),
+        }
+    }
+
+    /// The value of `section.key` in the table as given, before any value
+    /// was set.
+    pub(crate) fn base_get(&self, dotted: &str) -> Option<&toml::Value> {
+        get_key(&self.base, dotted)
+    }
+
+    /// Sets `section.key` (a key that [`check_key`] accepts) without
+    /// checking the scenario again: for values the caller has checked.
+    pub(crate) fn set(&mut self, dotted: &str, value: toml::Value) {
+        self.values.push((dotted.to_string(), value));
+    }
+}
+
+/// The value at a dotted path of a table.
+pub(crate) fn get_key<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
+    let mut parts = dotted.split('.');
+    let mut value = table.get(parts.next()?)?;
+    for part in parts {
+        value = value.as_table()?.get(part)?;
+    }
+    Some(value)
+}
+
+/// Sets the value at a dotted path of a table, making the tables on the way
+/// (and replacing what is not a table).
+fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
+    match dotted.split_once('.') {
+        None => {
+            table.insert(dotted.to_string(), value);
+        }
+        Some((head, rest)) => {
+            let entry = table.entry(head.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if !entry.is_table() {
+                *entry = toml::Value::Table(toml::Table::new());
+            }
+            if let toml::Value::Table(inner) = entry {
+                set_key(inner, rest, value);
+            }
+        }
+    }
+}
+
+/// A scenario file that cannot be used, with the file, key and problem.
+#[derive(Debug, thiserror::Error, Clone, PartialEq, Eq)]
+#[error("{file}: {message}")]
+pub struct ScenarioError {
+    /// The file (as given by the user), or `<input>` for text.
+    pub file: String,
+    /// The dotted key at fault (`attacker.kappa`), when there is one.
+    pub key: Option<String>,
+    /// What is wrong and how to fix it, without the file name.
+    pub message: String,
+}
+
+impl Scenario {
+    /// Reads and validates a scenario file; `graph.file` is relative to its
+    /// directory.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] naming the file, the key and the problem.
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        let file = path.display().to_string();
+        match std::fs::read_to_string(path) {
+            Ok(text) => Self::from_toml_str_in(&text, &file, path.parent().unwrap_or(Path::new(""))),
+            Err(e) => {
+                Err(ScenarioError { file, key: None, message: format!("cannot read scenario file: {}", io_reason(&e)) })
+            }
+        }
+    }
+
+    /// Validates scenario text; `file` names it in messages, and
+    /// `graph.file` is relative to the current directory.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] naming the file, the key and the problem.
+    pub fn from_toml_str(text: &str, file: &str) -> Result<Self, ScenarioError> {
+        Self::check_text(text, file, None)
+    }
+
+    /// Validates scenario text whose `graph.file` is relative to `dir`.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] naming the file, the key and the problem.
+    pub fn from_toml_str_in(text: &str, file: &str, dir: &Path) -> Result<Self, ScenarioError> {
+        Self::check_text(text, file, Some(dir))
+    }
+
+    fn check_text(text: &str, file: &str, dir: Option<&Path>) -> Result<Self, ScenarioError> {
+        let mut scenario = Checker { text, file, lines: true, dir }.check()?;
+        let table: toml::Table = toml::from_str(text).map_err(|e| ScenarioError {
+            file: file.to_string(),
+            key: None,
+            message: format!("TOML syntax error: {}", e.message()),
+        })?;
+        scenario.origin = Origin {
+            base: Arc::new(table),
+            values: Vec::new(),
+            name: file.to_string(),
+            dir: dir.map(Path::to_path_buf),
+        };
+        Ok(scenario)
+    }
+
+    /// Validates a scenario given as a TOML table (built in code rather than
+    /// read from a file), with the same checks and messages as a file;
+    /// `name` names it in messages, which cite no line numbers, and
+    /// `graph.file` is relative to `dir` (`None`: the current directory).
+    ///
+    /// # Errors
+    /// [`ScenarioError`] naming `name`, the key and the problem.
+    pub fn from_table(table: &toml::Table, name: &str, dir: Option<&Path>) -> Result<Self, ScenarioError> {
+        let origin = Origin {
+            base: Arc::new(table.clone()),
+            values: Vec::new(),
+            name: name.to_string(),
+            dir: dir.map(Path::to_path_buf),
+        };
+        Ok(Self::from_origin(origin)?.0)
+    }
+
+    /// Checks the scenario of `origin`; also returns its TOML text.
+    pub(crate) fn from_origin(origin: Origin) -> Result<(Self, String), ScenarioError> {
+        let fail = |message: String| ScenarioError { file: origin.name.clone(), key: None, message };
+        let text = toml::to_string(&origin.table()).map_err(|e| fail(format!("cannot be written as TOML: {e}")))?;
+        let checker = Checker { text: &text, file: &origin.name, lines: false, dir: origin.dir.as_deref() };
+        let mut scenario = checker.check()?;
+        scenario.origin = origin;
+        Ok((scenario, text))
+    }
+
+    /// The scenario's TOML table, with every value set: what
+    /// [`Scenario::from_table`] would check again (comments and the order
+    /// of the file are not kept).
+    #[must_use]
+    pub fn table(&self) -> toml::Table {
+        self.origin.table()
+    }
+
+    /// The scenario's table as TOML text.
+    #[must_use]
+    pub fn to_toml_string(&self) -> String {
+        // The table was written as TOML when it was checked, so it can be again.
+        toml::to_string(&self.origin.table()).unwrap_or_default()
+    }
+
+    /// The scenario with the given keys (`("game.horizon", 3.into())`) set
+    /// to new values, checked again as a whole; the other keys, the name
+    /// and the directory stay.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] for an unknown key (with the nearest valid
+    /// spelling) or a scenario that the new values make invalid; messages
+    /// cite no line numbers.
+    pub fn with_values<K: AsRef<str>>(&self, values: &[(K, toml::Value)]) -> Result<Self, ScenarioError> {
+        let mut origin = self.origin.clone();
+        origin.extend(values)?;
+        Ok(Self::from_origin(origin)?.0)
+    }
+}
+
+impl Origin {
+    /// The origin of `table` (shared), named `name`, relative to `dir`.
+    pub(crate) fn new(table: Arc<toml::Table>, name: &str, dir: Option<&Path>) -> Self {
+        Origin { base: table, values: Vec::new(), name: name.to_string(), dir: dir.map(Path::to_path_buf) }
+    }
+
+    /// Sets the given keys, refusing the unknown ones.
+    pub(crate) fn extend<K: AsRef<str>>(&mut self, values: &[(K, toml::Value)]) -> Result<(), ScenarioError> {
+        for (key, value) in values {
+            let key = key.as_ref();
+            check_key(key).map_err(|message| ScenarioError {
+                file: self.name.clone(),
+                key: Some(key.to_string()),
+                message,
+            })?;
+            self.values.push((key.to_string(), value.clone()));
+        }
+        Ok(())
+    }
+}
+
+/// Checks that `dotted` (`section.key`, such as `game.a`) names a key of
+/// scenario files, for tools that set keys programmatically (sweeps).
+///
+/// # Errors
+/// The message a scenario file with that key would get, with the nearest
+/// valid spelling when there is one.
+pub fn check_key(dotted: &str) -> Result<(), String> {
+    schema::check_key(dotted)
+}
+
+/// The checker of one scenario text.
+struct Checker<'t> {
+    text: &'t str,
+    file: &'t str,
+    /// Whether messages cite lines of `text` (not for generated text).
+    lines: bool,
+    /// The directory relative paths resolve against.
+    dir: Option<&'t Path>,
+}
+
+type Res<T> = Result<T, ScenarioError>;
+
+impl Checker<'_> {
+    fn check(&self) -> Res<Scenario> {
+        let doc = DeTable::parse(self.text).map_err(|e| self.syntax_error(&e))?;
+        let sections = self.sections(doc.get_ref())?;
+        self.check_unknown_keys(&sections)?;
+        self.check_missing_keys(&sections)?;
+        let mut values = Values::default();
+        for (section, table) in &sections {
+            for (name, _, value) in in_file_order(table) {
+                let Some(spec) = section.key(name) else { continue };
+                let dotted = format!("{}.{name}", section.name);
+                let label = format!("`{dotted}`");
+                let at = At { key: &dotted, label: &label, span: value.span() };
+                self.read_value(&mut values, &at, spec.kind, value.get_ref())?;
+            }
+        }
+        for section in SECTIONS {
+            values.fill_defaults(section.name, section.keys);
+        }
+        self.check_family_keys(&mut values)?;
+        let file = self.read_graph_file(&mut values)?;
+        let mut graph = None;
+        for (section, _) in &sections {
+            match section.name {
+                "graph" => graph = Some(self.build_graph(&values, file.as_ref())?),
+                "initial" => self.check_states(&values)?,
+                "attacker" | "defender" => self.check_budget(&values, section.name)?,
+                _ => self.check_period(&values)?,
+            }
+        }
+        let graph = match graph {
+            Some(g) => g,
+            None => self.build_graph(&values, file.as_ref())?,
+        };
+        self.assemble(&values, graph)
+    }
+
+    // -- errors -------------------------------------------------------------
+
+    /// The 1-based line and column (in characters) of a byte offset.
+    fn line_col(&self, offset: usize) -> (usize, usize) {
+        crate::input::line_col(self.text, offset)
+    }
+
+    fn error(&self, key: Option<&str>, message: String) -> ScenarioError {
+        ScenarioError { file: self.file.to_string(), key: key.map(str::to_string), message }
+    }
+
+    /// An error at a place in the text: the message ends with its line.
+    fn fail(&self, key: &str, span: Option<&Range<usize>>, message: &str) -> ScenarioError {
+        let message = match span {
+            Some(span) if self.lines => format!("{message} (line {})", self.line_col(span.start).0),
+            _ => message.to_string(),
+        };
+        self.error(Some(key), message)
+    }
+
+    fn fail_at(&self, at: &At<'_>, message: &str) -> ScenarioError {
+        self.fail(at.key, Some(&at.span), message)
+    }
+
+    fn syntax_error(&self, e: &toml::de::Error) -> ScenarioError {
+        let message = match e.span() {
+            Some(span) if self.lines => {
+                let (line, col) = self.line_col(span.start);
+                format!("TOML syntax error at line {line}, column {col}: {}", e.message())
+            }
+            _ => format!("TOML syntax error: {}", e.message()),
+        };
+        self.error(None, message)
+    }
+
+    /// An internal fallback: the passes above make this unreachable.
+    fn missing(&self, dotted: &str) -> ScenarioError {
+        self.error(Some(dotted), format!("missing key `{dotted}`"))
+    }
+
+    // -- pass 2: unknown sections and keys ------------------------------------
+
+    /// The known sections present, in file order; rejects unknown top-level
+    /// keys and sections that are not tables.
+    fn sections<'d, 'i>(&self, doc: &'d DeTable<'i>) -> Res<Vec<(&'static Section, &'d DeTable<'i>)>> {
+        let mut out = Vec::new();
+        for (name, span, value) in in_file_order(doc) {
+            let Some(section) = SECTIONS.iter().find(|s| s.name == name) else {
+                return Err(self.fail(name, Some(&span), &schema::unknown_top_level(name, value.get_ref())));
+            };
+            let DeValue::Table(table) = value.get_ref() else {
+                let message =
+                    format!("`{name}` must be a table (a [{name}] section), found {}", a_type(value.get_ref()));
+                return Err(self.fail(name, Some(&span), &message));
+            };
+            out.push((section, table));
+        }
+        Ok(out)
+    }
+
+    fn check_unknown_keys(&self, sections: &[(&'static Section, &DeTable<'_>)]) -> Res<()> {
+        for (section, table) in sections {
+            for (name, span, _) in in_file_order(table) {
+                if section.key(name).is_none() {
+                    let dotted = format!("{}.{name}", section.name);
+                    let message = schema::unknown_key(section, name);
+                    return Err(self.fail(&dotted, Some(&span), &message));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    // -- pass 3: missing keys -----------------------------------------------
+
+    fn check_missing_keys(&self, sections: &[(&'static Section, &DeTable<'_>)]) -> Res<()> {
+        for section in SECTIONS {
+            let Some((_, table)) = sections.iter().find(|(s, _)| s.name == section.name) else {
+                let message = format!(
+                    "missing section [{}] ({}); add it with the keys {}",
+                    section.name,
+                    section.what,
+                    schema::needs(section)
+                );
+                return Err(self.error(Some(section.name), message));
+            };
+            let has = |name: &str| table.iter().any(|(k, _)| k.get_ref() == name);
+            let kind_is = |kind: &str| {
+                table
+                    .iter()
+                    .any(|(k, v)| k.get_ref() == "kind" && matches!(v.get_ref(), DeValue::String(s) if s == kind))
+            };
+            for spec in section.keys {
+                let dotted = format!("{}.{}", section.name, spec.name);
+                let required = match spec.need {
+                    Need::Required => true,
+                    Need::RequiredUnless { kind, unless } => !kind_is(kind) && !has(unless),
+                    Need::Optional | Need::WithKind(_) | Need::OneOf(_) | Need::OneOfUnless { .. } => false,
+                };
+                if required && !has(spec.name) {
+                    let message =
+                        format!("missing key `{dotted}` ({}); add it to the [{}] section", spec.what, section.name);
+                    return Err(self.error(Some(&dotted), message));
+                }
+                let (group, unless) = match spec.need {
+                    Need::OneOf(group) => (group, None),
+                    Need::OneOfUnless { group, unless } => (group, Some(unless)),
+                    _ => continue,
+                };
+                if group.first() != Some(&spec.name) {
+                    continue;
+                }
+                let given: Vec<&str> = group.iter().copied().filter(|k| has(k)).collect();
+                let quoted = |k: &str| format!("`{}.{k}`", section.name);
+                match given.as_slice() {
+                    [] if unless.is_some_and(has) => {}
+                    [] => {
+                        let alternatives: Vec<String> = group
+                            .iter()
+                            .map(|k| format!("{} ({})", quoted(k), section.key(k).map_or("", |s| s.what)))
+                            .collect();
+                        let message = format!("missing key {}; give one of them", or_list(&alternatives));
+                        return Err(self.error(Some(&dotted), message));
+                    }
+                    [_] => {}
+                    [first, second] => {
+                        let message = format!(
+                            "both {} and {} are given; give exactly one of them",
+                            quoted(first),
+                            quoted(second)
+                        );
+                        return Err(self.error(Some(&format!("{}.{second}", section.name)), message));
+                    }
+                    [.., last] => {
+                        let all: Vec<String> = given.iter().map(|k| quoted(k)).collect();
+                        let message = format!(
+                            "{} and {} are all given; give exactly one of them",
+                            all[..all.len() - 1].join(", "),
+                            quoted(last)
+                        );
+                        return Err(self.error(Some(&format!("{}.{last}", section.name)), message));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    // -- the checked scenario -------------------------------------------------
+
+    fn assemble(&self, v: &Values, graph: Graph) -> Res<Scenario> {
+        let energy = |key: &str| v.energy(key).ok_or_else(|| self.missing(key));
+        let count = |key: &str| v.count(key).ok_or_else(|| self.missing(key));
+        let real = |key: &str| v.real(key).ok_or_else(|| self.missing(key));
+        let attacker = AttackerParams {
+            kappa: energy("attacker.kappa")?,
+            rho: energy("attacker.rho")?,
+            beta: energy("attacker.beta")?,
+            beta_strong: energy("attacker.beta_strong")?,
+        };
+        let defender = DefenderParams {
+            kappa: energy("defender.kappa")?,
+            rho: energy("defender.rho")?,
+            beta: energy("defender.beta")?,
+        };
+        let model = Model {
+            graph,
+            a: real("game.a")?,
+            b: real("game.b")?,
+            horizon: count("game.horizon")?,
+            z_laplacian: v
+                .choice("game.z_laplacian", &schema::Z_LAPLACIANS)
+                .ok_or_else(|| self.missing("game.z_laplacian"))?,
+            attacker,
+            defender,
+            reading: crate::game::Reading::default(),
+            general: None,
+        };
+        let warnings = check::warnings(&attacker, &defender, v);
+        let timing = crate::rolling::Timing::uniform(model.horizon, count("game.period")?);
+        Ok(Scenario {
+            model,
+            x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
+            period: count("game.period")?,
+            timing,
+            steps: count("game.steps")?,
+            solver: v.choice("game.solver", &schema::SOLVERS).ok_or_else(|| self.missing("game.solver"))?,
+            cluster_window: count("game.cluster_window")?,
+            cluster_tol: real("game.cluster_tol")?,
+            max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,
+            max_memory: v.bytes("game.max_memory").ok_or_else(|| self.missing("game.max_memory"))?,
+            warnings,
+            origin: Origin::default(),
+        })
+    }
+}
+
+/// "`a`, `b` or `c`".
+fn or_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+#[cfg(test)]
+mod tests;

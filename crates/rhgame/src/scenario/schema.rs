@@ -1,0 +1,467 @@
+//! The scenario schema: every section and key of a scenario file, whether it
+//! is needed, what it means, how its value is read and its default (paper
+//! Secs. 2-4 parameters; docs/MODEL.md).
+//!
+//! [`SECTIONS`] is the one place a key is declared. It drives the unknown-
+//! and missing-key checks and their suggestions, [`super::check_key`] for
+//! sweeps, the reading of every value (its [`Kind`] picks the reader, and
+//! the value lands in [`super::Values`] under its dotted name) and the key
+//! list of [`keys`] for the documentation. Adding a plain key is one entry
+//! here plus the line of `assemble` that puts its value in the [`Scenario`].
+//!
+//! [`Scenario`]: super::Scenario
+
+use toml::de::{DeTable, DeValue};
+
+use super::check::FAMILY_NAMES;
+use super::{DEFAULT_MAX_MEMORY, DEFAULT_MAX_NODES, MIN_MAX_MEMORY};
+use crate::input::{format_byte_size, nearest};
+use crate::payoff::ZLaplacian;
+use crate::solver::SolverKind;
+
+/// Whether a key must be present.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Need {
+    Required,
+    Optional,
+    /// Exactly one key of this group of the section (the key is one of them).
+    OneOf(&'static [&'static str]),
+    /// At most one key of this group; and one of them unless the key
+    /// `unless` is given (whose value may stand in for them, checked when
+    /// it is read: a graph file's weights).
+    OneOfUnless {
+        group: &'static [&'static str],
+        unless: &'static str,
+    },
+    /// Required unless the section's `kind` is `kind` (a grid knows n) or
+    /// the key `unless` is given (a graph file knows n).
+    RequiredUnless {
+        kind: &'static str,
+        unless: &'static str,
+    },
+    /// Used only with the section's `kind` equal to this family, and
+    /// required with it (checked after the values are read).
+    WithKind(&'static str),
+}
+
+/// The sign a real number must have.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Sign {
+    Any,
+    NonNegative,
+    Positive,
+}
+
+/// What the items of an array belong to, for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Items {
+    Agents,
+    Edges,
+}
+
+/// How a key's value is read, and what it becomes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Kind {
+    /// The number of agents `graph.n`: a count >= 2 that a connected graph
+    /// with at most 64 edges can have.
+    Agents,
+    /// A count of things (`usize`), at least `min`.
+    Count { min: u64 },
+    /// A whole number (`u64`), at least `min`.
+    Whole { min: u64 },
+    /// A finite real number with a sign condition.
+    Real(Sign),
+    /// A probability, 0 < p <= 1.
+    Probability,
+    /// An array of finite reals with a sign condition, one per agent or
+    /// per edge.
+    Reals(Sign, Items),
+    /// An exact energy >= 0, or > 0 when it is a cost.
+    Energy { cost: bool },
+    /// One of a fixed set of strings.
+    Choice(&'static [&'static str]),
+    /// The edge list: pairs of 1-based agents.
+    Edges,
+    /// A byte size such as `"4GiB"` or a whole number of bytes, at least
+    /// `min`.
+    Bytes { min: u64 },
+    /// A file path (a string that is not empty), relative to the scenario's
+    /// directory.
+    Path,
+}
+
+/// The value a key takes when it is not given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum DefaultValue {
+    None,
+    Count(usize),
+    Whole(u64),
+    Real(f64),
+    Choice(&'static str),
+    Bytes(u64),
+}
+
+impl DefaultValue {
+    /// The default as it would be written in a scenario file.
+    fn text(self) -> Option<String> {
+        match self {
+            DefaultValue::None => None,
+            DefaultValue::Count(c) => Some(c.to_string()),
+            DefaultValue::Whole(w) => Some(w.to_string()),
+            DefaultValue::Real(r) => Some(r.to_string()),
+            DefaultValue::Choice(c) => Some(format!("\"{c}\"")),
+            DefaultValue::Bytes(b) => Some(format!("\"{}\"", format_byte_size(b))),
+        }
+    }
+}
+
+/// One key of a section.
+#[derive(Debug)]
+pub(crate) struct KeySpec {
+    pub name: &'static str,
+    pub need: Need,
+    /// What the key is, for "missing key" messages and the key list.
+    pub what: &'static str,
+    pub kind: Kind,
+    pub default: DefaultValue,
+}
+
+/// One section of a scenario file.
+#[derive(Debug)]
+pub(crate) struct Section {
+    pub name: &'static str,
+    pub what: &'static str,
+    pub keys: &'static [KeySpec],
+}
+
+impl Section {
+    pub fn key(&self, name: &str) -> Option<&'static KeySpec> {
+        self.keys.iter().find(|k| k.name == name)
+    }
+}
+
+const fn key(name: &'static str, need: Need, what: &'static str, kind: Kind) -> KeySpec {
+    KeySpec { name, need, what, kind, default: DefaultValue::None }
+}
+
+const fn optional(name: &'static str, what: &'static str, kind: Kind, default: DefaultValue) -> KeySpec {
+    KeySpec { name, need: Need::Optional, what, kind, default }
+}
+
+/// The names of a list of choices, for [`Kind::Choice`].
+pub(crate) const fn names<T: Copy, const N: usize>(options: &[(&'static str, T); N]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = options[i].0;
+        i += 1;
+    }
+    out
+}
+
+pub(crate) const Z_LAPLACIANS: [(&str, ZLaplacian); 2] =
+    [("complete", ZLaplacian::Complete), ("graph", ZLaplacian::Graph)];
+const Z_LAPLACIAN_NAMES: [&str; 2] = names(&Z_LAPLACIANS);
+pub(crate) const SOLVERS: [(&str, SolverKind); 2] = [("exact", SolverKind::Exact), ("brute", SolverKind::Brute)];
+const SOLVER_NAMES: [&str; 2] = names(&SOLVERS);
+
+/// Where the edges come from: exactly one of these keys.
+const EDGE_SOURCES: &[&str] = &["edges", "kind", "file"];
+/// The weights: at most one of these keys, and one unless a graph file
+/// gives weights.
+const WEIGHTS: Need = Need::OneOfUnless { group: &["weight", "weights"], unless: "file" };
+const ENERGY: Kind = Kind::Energy { cost: false };
+const COST: Kind = Kind::Energy { cost: true };
+const POSITIVE_COUNT: Kind = Kind::Count { min: 1 };
+
+/// Every section and key of a scenario file, in the order of messages.
+pub(crate) const SECTIONS: &[Section] = &[
+    Section {
+        name: "graph",
+        what: "the network",
+        keys: &[
+            key(
+                "n",
+                Need::RequiredUnless { kind: "grid", unless: "file" },
+                "the number of agents, an integer >= 2",
+                Kind::Agents,
+            ),
+            key(
+                "edges",
+                Need::OneOf(EDGE_SOURCES),
+                "the edge list, pairs of 1-based agents such as [[1, 2], [2, 3]]",
+                Kind::Edges,
+            ),
+            key(
+                "kind",
+                Need::OneOf(EDGE_SOURCES),
+                "a graph family: \"path\", \"cycle\", \"complete\", \"star\", \"max_connectivity\", \"grid\" \
+                 or \"erdos_renyi\"",
+                Kind::Choice(&FAMILY_NAMES),
+            ),
+            key(
+                "file",
+                Need::OneOf(EDGE_SOURCES),
+                "a graph file, a .csv edge list or a .graphml file, relative to the scenario file's directory",
+                Kind::Path,
+            ),
+            key("weight", WEIGHTS, "the uniform edge weight a_ij, a number > 0", Kind::Real(Sign::Positive)),
+            key(
+                "weights",
+                WEIGHTS,
+                "one weight a_ij > 0 per edge, in edge order",
+                Kind::Reals(Sign::Positive, Items::Edges),
+            ),
+            key(
+                "m",
+                Need::WithKind("max_connectivity"),
+                "the number of edges of kind = \"max_connectivity\", an integer >= 1",
+                POSITIVE_COUNT,
+            ),
+            key(
+                "rows",
+                Need::WithKind("grid"),
+                "the number of rows of kind = \"grid\", an integer >= 1",
+                POSITIVE_COUNT,
+            ),
+            key(
+                "cols",
+                Need::WithKind("grid"),
+                "the number of columns of kind = \"grid\", an integer >= 1",
+                POSITIVE_COUNT,
+            ),
+            key(
+                "p",
+                Need::WithKind("erdos_renyi"),
+                "the edge probability of kind = \"erdos_renyi\", a number with 0 < p <= 1",
+                Kind::Probability,
+            ),
+            key(
+                "seed",
+                Need::WithKind("erdos_renyi"),
+                "the random seed of kind = \"erdos_renyi\", an integer >= 0",
+                Kind::Whole { min: 0 },
+            ),
+        ],
+    },
+    Section {
+        name: "initial",
+        what: "the initial states",
+        keys: &[key(
+            "x",
+            Need::Required,
+            "the initial states x[0], one number per agent",
+            Kind::Reals(Sign::Any, Items::Agents),
+        )],
+    },
+    Section {
+        name: "attacker",
+        what: "the attacker's energy parameters",
+        keys: &[
+            key("kappa", Need::Required, "the attacker's initial energy kappa_A, a number >= 0", ENERGY),
+            key("rho", Need::Required, "the attacker's recharge per step rho_A, a number >= 0", ENERGY),
+            key("beta", Need::Required, "the cost of a normal attack on one edge for one step, a number > 0", COST),
+            key(
+                "beta_strong",
+                Need::Required,
+                "the cost of a strong attack on one edge for one step, a number > 0",
+                COST,
+            ),
+        ],
+    },
+    Section {
+        name: "defender",
+        what: "the defender's energy parameters",
+        keys: &[
+            key("kappa", Need::Required, "the defender's initial energy kappa_D, a number >= 0", ENERGY),
+            key("rho", Need::Required, "the defender's recharge per step rho_D, a number >= 0", ENERGY),
+            key("beta", Need::Required, "the cost of recovering one edge for one step, a number > 0", COST),
+        ],
+    },
+    Section {
+        name: "game",
+        what: "the game's settings",
+        keys: &[
+            key(
+                "a",
+                Need::Required,
+                "the weight of the state difference z in the utility, a number >= 0",
+                Kind::Real(Sign::NonNegative),
+            ),
+            key(
+                "b",
+                Need::Required,
+                "the weight of the agent-group index c in the utility, a number >= 0",
+                Kind::Real(Sign::NonNegative),
+            ),
+            key("horizon", Need::Required, "the horizon h, an integer >= 1", POSITIVE_COUNT),
+            optional(
+                "period",
+                "the game period T, an integer with 1 <= T <= h",
+                POSITIVE_COUNT,
+                DefaultValue::Count(1),
+            ),
+            key("steps", Need::Required, "the number of simulated steps K, an integer >= 1", POSITIVE_COUNT),
+            optional(
+                "z_laplacian",
+                "the Laplacian of z: \"complete\" (the complete graph) or \"graph\" (G itself)",
+                Kind::Choice(&Z_LAPLACIAN_NAMES),
+                DefaultValue::Choice("complete"),
+            ),
+            optional(
+                "solver",
+                "the equilibrium solver, \"exact\" or \"brute\"",
+                Kind::Choice(&SOLVER_NAMES),
+                DefaultValue::Choice("exact"),
+            ),
+            optional(
+                "cluster_window",
+                "the link clusters are the components of the union of G^D_k over the last W steps; W, an integer >= 1",
+                POSITIVE_COUNT,
+                DefaultValue::Count(10),
+            ),
+            optional(
+                "cluster_tol",
+                "the state clusters join agents whose final states differ by at most this times the initial spread, \
+                 a number > 0",
+                Kind::Real(Sign::Positive),
+                DefaultValue::Real(1e-3),
+            ),
+            optional(
+                "max_nodes",
+                "the search budget per game in nodes, a whole number >= 1",
+                Kind::Whole { min: 1 },
+                DefaultValue::Whole(DEFAULT_MAX_NODES),
+            ),
+            optional(
+                "max_memory",
+                "the memory budget of the solvers per run, a size such as \"4GiB\" or \"512MiB\" (at least 1MiB)",
+                Kind::Bytes { min: MIN_MAX_MEMORY },
+                DefaultValue::Bytes(DEFAULT_MAX_MEMORY),
+            ),
+        ],
+    },
+];
+
+/// What a section needs, for the message of a missing section: "kappa,
+/// rho, beta", "n (unless kind = "grid"), one of edges or kind, ...".
+pub(crate) fn needs(section: &Section) -> String {
+    let mut parts = Vec::new();
+    for spec in section.keys {
+        match spec.need {
+            Need::Required => parts.push(spec.name.to_string()),
+            Need::RequiredUnless { kind, unless } => {
+                parts.push(format!("{} (unless kind = \"{kind}\" or a {unless} is given)", spec.name));
+            }
+            Need::OneOf(group) if group.first() == Some(&spec.name) => parts.push(one_of(group)),
+            Need::OneOfUnless { group, unless } if group.first() == Some(&spec.name) => {
+                parts.push(format!("{} (unless the {unless} gives them)", one_of(group)));
+            }
+            Need::OneOf(_) | Need::OneOfUnless { .. } | Need::Optional | Need::WithKind(_) => {}
+        }
+    }
+    parts.join(", ")
+}
+
+/// "one of edges, kind or file".
+fn one_of(group: &[&str]) -> String {
+    let (last, init) = group.split_last().unwrap_or((&"", &[]));
+    format!("one of {} or {last}", init.join(", "))
+}
+
+/// The message for an unknown top-level key or section.
+pub(crate) fn unknown_top_level(name: &str, value: &DeValue<'_>) -> String {
+    let is_table = matches!(value, DeValue::Table(_));
+    if let Some(s) = nearest(name, SECTIONS.iter().map(|s| s.name)) {
+        return if is_table {
+            format!("unknown section [{name}]; did you mean [{s}]?")
+        } else {
+            format!("unknown key `{name}`; did you mean the section [{s}]?")
+        };
+    }
+    let home = SECTIONS.iter().find(|s| s.key(name).is_some());
+    if let Some(home) = home.filter(|_| !is_table) {
+        return format!(
+            "unknown key `{name}`; did you mean `{}.{name}`? (put it under the [{}] section)",
+            home.name, home.name
+        );
+    }
+    let all: Vec<String> = SECTIONS.iter().map(|s| format!("[{}]", s.name)).collect();
+    let what = if is_table { format!("section [{name}]") } else { format!("key `{name}`") };
+    format!("unknown {what}; the sections are {}", all.join(", "))
+}
+
+/// The message for an unknown key of a known section.
+pub(crate) fn unknown_key(section: &Section, name: &str) -> String {
+    let s = section.name;
+    if let Some(k) = nearest(name, section.keys.iter().map(|k| k.name)) {
+        return format!("unknown key `{s}.{name}`; did you mean `{s}.{k}`?");
+    }
+    if let Some(home) = SECTIONS.iter().find(|o| o.key(name).is_some()) {
+        return format!(
+            "unknown key `{s}.{name}`; did you mean `{}.{name}`? (it belongs in the [{}] section)",
+            home.name, home.name
+        );
+    }
+    let keys: Vec<&str> = section.keys.iter().map(|k| k.name).collect();
+    format!("unknown key `{s}.{name}`; the keys of [{s}] are {}", keys.join(", "))
+}
+
+/// Checks that `dotted` names a key; the message a file with it would get.
+pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
+    let Some((section_name, name)) = dotted.split_once('.') else {
+        return Err(unknown_top_level(dotted, &DeValue::Boolean(false)));
+    };
+    let Some(section) = SECTIONS.iter().find(|s| s.name == section_name) else {
+        return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
+    };
+    if section.key(name).is_some() { Ok(()) } else { Err(unknown_key(section, name)) }
+}
+
+/// One key of scenario files, for documentation.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KeyDoc {
+    /// The dotted key, `section.key`.
+    pub key: String,
+    /// Whether it must be given: "required", "optional", "one of ...", ...
+    pub need: String,
+    /// What it is, as in the messages.
+    pub description: &'static str,
+    /// Its default as written in a file, for an optional key that has one.
+    pub default: Option<String>,
+}
+
+/// Every key of scenario files, section by section, with what it needs,
+/// what it is and its default.
+#[must_use]
+pub fn keys() -> Vec<KeyDoc> {
+    let mut out = Vec::new();
+    for section in SECTIONS {
+        let dotted = |k: &str| format!("`{}.{k}`", section.name);
+        for spec in section.keys {
+            let need = match spec.need {
+                Need::Required => "required".to_string(),
+                Need::Optional => "optional".to_string(),
+                Need::OneOf(group) => {
+                    let names: Vec<String> = group.iter().map(|k| dotted(k)).collect();
+                    format!("exactly one of {}", names.join(", "))
+                }
+                Need::OneOfUnless { group, unless } => {
+                    let names: Vec<String> = group.iter().map(|k| dotted(k)).collect();
+                    format!("exactly one of {}, unless {} gives them", names.join(", "), dotted(unless))
+                }
+                Need::RequiredUnless { kind, unless } => {
+                    format!("required unless {} = \"{kind}\" or {} is given", dotted("kind"), dotted(unless))
+                }
+                Need::WithKind(kind) => format!("required with {} = \"{kind}\", and only then", dotted("kind")),
+            };
+            out.push(KeyDoc {
+                key: format!("{}.{}", section.name, spec.name),
+                need,
+                description: spec.what,
+                default: spec.default.text(),
+            });
+        }
+    }
+    out
+}
