@@ -10,7 +10,7 @@
 //! [`Model`] answers every question the rules decide: the feasible moves and
 //! their costs, the energy update, the stage payoff, docs/MODEL.md's
 //! tie-break (keys, the "rich" test, the tolerance) and the bounds a search
-//! may use ([`bound`]), under the reading of the paper's open choices in
+//! may use (its `bound` module), under the reading of the paper's open choices in
 //! [`Reading`]. The solvers in [`crate::solver`] only search.
 
 use std::cmp::Ordering;
