@@ -4,18 +4,21 @@
 //! initial states, the energy ever available (Sec. 2.2) and 1 <= T <= h
 //! (Sec. 2.1); and the paper's assumptions that only earn a warning.
 
+use std::ops::Range;
 use std::path::PathBuf;
 
 use super::graph_file::{self, Format, GraphFile};
 use super::read::Values;
-use super::schema::{Need, SECTIONS};
+use super::schema::{MAX_TIE_TOLERANCE, Need, SECTIONS, WEIGHTS_SCHEMES};
 use super::{Checker, MAX_AGENTS, Res};
-use crate::game::{AttackerParams, DefenderParams};
+use crate::game::{AttackerParams, DefenderParams, WeightsScheme};
 use crate::graph::{Graph, GraphError, MAX_EDGES, families};
 use crate::report::count;
 
 /// Weights, the key they come from and the span of each.
 type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);
+/// Each edge's pair of weights, the key they come from, the span of each.
+type Weighted = (Vec<(f64, f64)>, &'static str, Vec<Range<usize>>);
 
 /// Graph families accepted by `graph.kind`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -138,14 +141,14 @@ impl Checker<'_> {
             }
             (None, None) => return Err(self.missing("graph.edges")),
         };
-        let (weights, weight_key, weight_spans) = self.weights(v, edges.len(), file)?;
+        let (weights, weight_key, weight_spans) = self.weights(v, n, &edges, file)?;
         let source = match (edge_key, file) {
             ("graph.edges", _) => EdgeSource::Listed,
             ("graph.file", Some((f, shown))) => EdgeSource::File { shown, lines: &f.lines },
             _ => EdgeSource::Generated,
         };
         let edge_spans = |index: usize| edge_spans.get(index).cloned().or_else(|| span_of(edge_key));
-        Graph::new(n, &edges, &weights).map_err(|err| {
+        Graph::with_agent_weights(n, &edges, &weights).map_err(|err| {
             let place = |index: usize, i: usize, j: usize| source.place(index, i, j);
             let (key, span, message) = match &err {
                 GraphError::NoAgents => {
@@ -191,34 +194,66 @@ impl Checker<'_> {
                         index + 1
                     ),
                 ),
-                GraphError::WeightSum { .. } if weight_key == "graph.weight" => (
-                    weight_key,
-                    span_of(weight_key),
-                    format!(
-                        "`{weight_key}`: {err}; lower `graph.weight` (an agent with d neighbours needs weight < 1/d)"
-                    ),
-                ),
-                GraphError::WeightSum { .. } if weight_key == "graph.file" => (
-                    weight_key,
-                    span_of(weight_key),
-                    format!(
-                        "`graph.file`: {err}; lower the weights of that agent's edges in {}, or set `graph.weight`",
-                        file.map_or("", |(_, shown)| shown.as_str())
-                    ),
-                ),
-                GraphError::WeightSum { .. } => (
-                    weight_key,
-                    span_of(weight_key),
-                    format!("`{weight_key}`: {err}; lower the weights of that agent's edges"),
-                ),
+                GraphError::WeightSum { .. } => weight_sum(&err, v, weight_key, file),
             };
             self.fail(key, span.as_ref(), &message)
         })
     }
 
-    /// The weights of the `m` edges, the key they come from and the span
-    /// of each, from `graph.weight`, `graph.weights` or the graph file.
-    fn weights(&self, v: &Values, m: usize, file: Option<&(GraphFile, String)>) -> Res<Listed<'static>> {
+    /// The weights of the `edges` (a_ij in the update of the first endpoint
+    /// as listed, a_ji in that of the second), the key they come from and
+    /// the span of each, from `graph.weight`, `graph.weights` or the graph
+    /// file, or from `graph.weights_scheme`; times `graph.weight_scale`.
+    fn weights(
+        &self,
+        v: &Values,
+        n: usize,
+        edges: &[(usize, usize)],
+        file: Option<&(GraphFile, String)>,
+    ) -> Res<Weighted> {
+        let scheme = v.choice("graph.weights_scheme", &WEIGHTS_SCHEMES).unwrap_or_default();
+        let scale = v.real("graph.weight_scale").unwrap_or(1.0);
+        if scheme == WeightsScheme::Uniform {
+            let (weights, key, spans) = self.given_weights(v, edges.len(), file)?;
+            #[expect(clippy::float_cmp, reason = "a scale of exactly 1 leaves the weights as written")]
+            let scaled = if scale == 1.0 { weights } else { weights.iter().map(|w| w * scale).collect() };
+            return Ok((scaled.iter().map(|&w| (w, w)).collect(), key, spans));
+        }
+        for given in ["graph.weight", "graph.weights"] {
+            if v.given(given) {
+                let message = format!(
+                    "`{given}` is not used with `graph.weights_scheme` = \"{}\", which gives every weight; remove it \
+                     (`graph.weight_scale` scales the scheme's weights)",
+                    scheme.as_str()
+                );
+                return Err(self.fail(given, v.span(given), &message));
+            }
+        }
+        let mut degree = vec![0usize; n];
+        for &(i, j) in edges {
+            if i < n && j < n {
+                degree[i] += 1;
+                degree[j] += 1;
+            }
+        }
+        #[expect(clippy::cast_precision_loss, reason = "degrees are small")]
+        let inverse = |d: usize| scale / (1 + d) as f64;
+        let weights = edges
+            .iter()
+            .map(|&(i, j)| {
+                let (di, dj) = (degree.get(i).copied().unwrap_or(0), degree.get(j).copied().unwrap_or(0));
+                match scheme {
+                    WeightsScheme::Metropolis => (inverse(di.max(dj)), inverse(di.max(dj))),
+                    WeightsScheme::OutDegree | WeightsScheme::Uniform => (inverse(di), inverse(dj)),
+                }
+            })
+            .collect();
+        Ok((weights, "graph.weights_scheme", Vec::new()))
+    }
+
+    /// The weights given by `graph.weight`, `graph.weights` or the graph
+    /// file, one per edge.
+    fn given_weights(&self, v: &Values, m: usize, file: Option<&(GraphFile, String)>) -> Res<Listed<'static>> {
         let span_of = |k: &str| v.span(k).cloned();
         let file_weights = file.and_then(|(f, _)| f.weights.as_ref());
         match (v.real("graph.weight"), v.reals("graph.weights")) {
@@ -245,7 +280,13 @@ impl Checker<'_> {
                 }
                 Ok((ws.to_vec(), "graph.weights", v.items("graph.weights").to_vec()))
             }
-            (None, None) => Err(self.missing("graph.weight")),
+            (None, None) => {
+                let message = "missing key `graph.weight` (the uniform edge weight a_ij, a number > 0) or \
+                     `graph.weights` (one weight a_ij > 0 per edge, in edge order); give one of them, or derive them \
+                     with `graph.weights_scheme` = \"metropolis\" or \"out_degree\""
+                    .to_string();
+                Err(self.error(Some("graph.weight"), message))
+            }
         }
     }
 
@@ -423,6 +464,36 @@ impl Checker<'_> {
         Ok(())
     }
 
+    /// A player's own clock: 1 <= T_i <= h_i (each defaults to the game's).
+    pub(crate) fn check_clock(&self, v: &Values, player: &str) -> Res<()> {
+        let (h_key, t_key) = (format!("{player}.horizon"), format!("{player}.period"));
+        let h = v.count(&h_key).ok_or_else(|| self.missing(&h_key))?;
+        let t = v.count(&t_key).ok_or_else(|| self.missing(&t_key))?;
+        if t > h && (v.given(&h_key) || v.given(&t_key)) {
+            let (key, other) = if v.given(&t_key) { (&t_key, &h_key) } else { (&h_key, &t_key) };
+            let message = format!(
+                "`{t_key}` must satisfy 1 <= T <= h with `{h_key}` (here T = {t}, h = {h}); lower `{t_key}` or raise \
+                 `{h_key}`{}",
+                if v.given(other) { String::new() } else { format!(" (`{other}` is the game's)") }
+            );
+            return Err(self.fail(key, v.span(key), &message));
+        }
+        Ok(())
+    }
+
+    /// The `[model]` keys' own ranges.
+    pub(crate) fn check_model(&self, v: &Values) -> Res<()> {
+        let tol = v.real("model.tie_tolerance").ok_or_else(|| self.missing("model.tie_tolerance"))?;
+        if tol > MAX_TIE_TOLERANCE {
+            let message = format!(
+                "`model.tie_tolerance` must be at most {MAX_TIE_TOLERANCE} (a relative tolerance; 0 means exact \
+                 equality), found {tol}"
+            );
+            return Err(self.fail("model.tie_tolerance", v.span("model.tie_tolerance"), &message));
+        }
+        Ok(())
+    }
+
     pub(crate) fn check_period(&self, v: &Values) -> Res<()> {
         let h = v.count("game.horizon").ok_or_else(|| self.missing("game.horizon"))?;
         let t = v.count("game.period").ok_or_else(|| self.missing("game.period"))?;
@@ -434,6 +505,33 @@ impl Checker<'_> {
         }
         Ok(())
     }
+}
+
+/// The key, span and message of weights that sum to 1 or more at an agent.
+fn weight_sum(
+    err: &GraphError,
+    v: &Values,
+    weight_key: &'static str,
+    file: Option<&(GraphFile, String)>,
+) -> (&'static str, Option<Range<usize>>, String) {
+    let (key, advice) = if v.given("graph.weight_scale") {
+        ("graph.weight_scale", "lower `graph.weight_scale`".to_string())
+    } else {
+        match weight_key {
+            "graph.weight" => {
+                (weight_key, "lower `graph.weight` (an agent with d neighbours needs weight < 1/d)".to_string())
+            }
+            "graph.file" => (
+                weight_key,
+                format!(
+                    "lower the weights of that agent's edges in {}, or set `graph.weight`",
+                    file.map_or("", |(_, shown)| shown.as_str())
+                ),
+            ),
+            _ => (weight_key, "lower the weights of that agent's edges".to_string()),
+        }
+    };
+    (key, v.span(key).cloned(), format!("`{key}`: {err}; {advice}"))
 }
 
 /// Where the edges of the graph come from, for messages.

@@ -29,9 +29,10 @@ use std::sync::Arc;
 
 use toml::de::{DeTable, DeValue};
 
-use crate::game::{AttackerParams, DefenderParams, Model};
+use crate::game::{AttackerParams, DefenderParams, GeneralSum, Model, Reading, Utility};
 use crate::graph::{Graph, MAX_EDGES};
 use crate::input::{a_type, in_file_order, io_reason};
+use crate::rolling::{Clock, Timing};
 
 mod check;
 mod graph_file;
@@ -355,6 +356,9 @@ impl Checker<'_> {
         for section in SECTIONS {
             values.fill_defaults(section.name, section.keys);
         }
+        for section in SECTIONS {
+            values.fill_same_as(section.name, section.keys);
+        }
         self.check_family_keys(&mut values)?;
         let file = self.read_graph_file(&mut values)?;
         let mut graph = None;
@@ -362,7 +366,11 @@ impl Checker<'_> {
             match section.name {
                 "graph" => graph = Some(self.build_graph(&values, file.as_ref())?),
                 "initial" => self.check_states(&values)?,
-                "attacker" | "defender" => self.check_budget(&values, section.name)?,
+                "attacker" | "defender" => {
+                    self.check_budget(&values, section.name)?;
+                    self.check_clock(&values, section.name)?;
+                }
+                "model" => self.check_model(&values)?,
                 _ => self.check_period(&values)?,
             }
         }
@@ -451,6 +459,9 @@ impl Checker<'_> {
     fn check_missing_keys(&self, sections: &[(&'static Section, &DeTable<'_>)]) -> Res<()> {
         for section in SECTIONS {
             let Some((_, table)) = sections.iter().find(|(s, _)| s.name == section.name) else {
+                if section.optional {
+                    continue;
+                }
                 let message = format!(
                     "missing section [{}] ({}); add it with the keys {}",
                     section.name,
@@ -488,7 +499,7 @@ impl Checker<'_> {
                 let given: Vec<&str> = group.iter().copied().filter(|k| has(k)).collect();
                 let quoted = |k: &str| format!("`{}.{k}`", section.name);
                 match given.as_slice() {
-                    [] if unless.is_some_and(has) => {}
+                    [] if unless.is_some_and(|keys| keys.iter().any(|k| has(k))) => {}
                     [] => {
                         let alternatives: Vec<String> = group
                             .iter()
@@ -523,6 +534,11 @@ impl Checker<'_> {
 
     // -- the checked scenario -------------------------------------------------
 
+    /// The option chosen for `key` (given or its default).
+    fn chosen<T: Copy>(&self, v: &Values, key: &str, options: &[(&str, T)]) -> Res<T> {
+        v.choice(key, options).ok_or_else(|| self.missing(key))
+    }
+
     fn assemble(&self, v: &Values, graph: Graph) -> Res<Scenario> {
         let energy = |key: &str| v.energy(key).ok_or_else(|| self.missing(key));
         let count = |key: &str| v.count(key).ok_or_else(|| self.missing(key));
@@ -538,25 +554,43 @@ impl Checker<'_> {
             rho: energy("defender.rho")?,
             beta: energy("defender.beta")?,
         };
+        let reading = Reading {
+            supply: self.chosen(v, "model.supply", &schema::SUPPLIES)?,
+            attacker_ties: self.chosen(v, "model.attacker_ties", &schema::TIES)?,
+            defender_ties: self.chosen(v, "model.defender_ties", &schema::TIES)?,
+            z_state: self.chosen(v, "model.z_state", &schema::Z_STATES)?,
+            index: self.chosen(v, "model.index", &schema::INDICES)?,
+            last_game: self.chosen(v, "model.last_game", &schema::LAST_GAMES)?,
+            tie_tolerance: real("model.tie_tolerance")?,
+        };
+        let (a, b) = (real("attacker.a")?, real("attacker.b")?);
+        let own =
+            Utility { a: real("defender.a")?, b: real("defender.b")?, cost_weight: real("defender.cost_weight")? };
+        let attacker_cost_weight = real("attacker.cost_weight")?;
+        #[expect(clippy::float_cmp, reason = "zero-sum means the very same weights")]
+        let zero_sum = own.a == a && own.b == b && own.cost_weight == 0.0 && attacker_cost_weight == 0.0;
+        let clock = |player: &str| -> Res<Clock> {
+            Ok(Clock { horizon: count(&format!("{player}.horizon"))?, period: count(&format!("{player}.period"))? })
+        };
+        let timing = Timing { attacker: clock("attacker")?, defender: clock("defender")? };
         let model = Model {
             graph,
-            a: real("game.a")?,
-            b: real("game.b")?,
-            horizon: count("game.horizon")?,
+            a,
+            b,
+            horizon: timing.attacker.horizon.max(timing.defender.horizon),
             z_laplacian: v
                 .choice("game.z_laplacian", &schema::Z_LAPLACIANS)
                 .ok_or_else(|| self.missing("game.z_laplacian"))?,
             attacker,
             defender,
-            reading: crate::game::Reading::default(),
-            general: None,
+            reading,
+            general: (!zero_sum).then_some(GeneralSum { attacker_cost_weight, defender: own }),
         };
         let warnings = check::warnings(&attacker, &defender, v);
-        let timing = crate::rolling::Timing::uniform(model.horizon, count("game.period")?);
         Ok(Scenario {
             model,
             x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
-            period: count("game.period")?,
+            period: if timing.is_uniform() { timing.attacker.period } else { count("game.period")? },
             timing,
             steps: count("game.steps")?,
             solver: v.choice("game.solver", &schema::SOLVERS).ok_or_else(|| self.missing("game.solver"))?,

@@ -60,7 +60,7 @@ impl Values {
     pub fn fill_defaults(&mut self, section: &str, keys: &[KeySpec]) {
         for spec in keys {
             let val = match spec.default {
-                DefaultValue::None => continue,
+                DefaultValue::None | DefaultValue::SameAs(_) => continue,
                 DefaultValue::Count(c) => Val::Count(c),
                 DefaultValue::Whole(w) => Val::Whole(w),
                 DefaultValue::Real(r) => Val::Real(r),
@@ -68,6 +68,22 @@ impl Values {
                 DefaultValue::Bytes(b) => Val::Bytes(b),
             };
             self.entries.entry(format!("{section}.{}", spec.name)).or_insert(Entry { val, span: None, items: vec![] });
+        }
+    }
+
+    /// Puts in the defaults that are the values of other keys, once every
+    /// plain default is in (sections in schema order, so a default may
+    /// name a key whose own default names another).
+    pub fn fill_same_as(&mut self, section: &str, keys: &[KeySpec]) {
+        for spec in keys {
+            let DefaultValue::SameAs(source) = spec.default else { continue };
+            let dotted = format!("{section}.{}", spec.name);
+            if self.entries.contains_key(&dotted) {
+                continue;
+            }
+            if let Some(val) = self.entries.get(source).map(|e| e.val.clone()) {
+                self.entries.insert(dotted, Entry { val, span: None, items: vec![] });
+            }
         }
     }
 

@@ -15,6 +15,7 @@ use toml::de::{DeTable, DeValue};
 
 use super::check::FAMILY_NAMES;
 use super::{DEFAULT_MAX_MEMORY, DEFAULT_MAX_NODES, MIN_MAX_MEMORY};
+use crate::game::{GroupIndex, LastGame, Supply, Ties, WeightsScheme, ZState};
 use crate::input::{format_byte_size, nearest};
 use crate::payoff::ZLaplacian;
 use crate::solver::SolverKind;
@@ -26,12 +27,12 @@ pub(crate) enum Need {
     Optional,
     /// Exactly one key of this group of the section (the key is one of them).
     OneOf(&'static [&'static str]),
-    /// At most one key of this group; and one of them unless the key
-    /// `unless` is given (whose value may stand in for them, checked when
-    /// it is read: a graph file's weights).
+    /// At most one key of this group; and one of them unless one of the
+    /// keys `unless` is given (whose value may stand in for them, checked
+    /// when it is read: a graph file's weights, a weights scheme).
     OneOfUnless {
         group: &'static [&'static str],
-        unless: &'static str,
+        unless: &'static [&'static str],
     },
     /// Required unless the section's `kind` is `kind` (a grid knows n) or
     /// the key `unless` is given (a graph file knows n).
@@ -99,6 +100,9 @@ pub(crate) enum DefaultValue {
     Real(f64),
     Choice(&'static str),
     Bytes(u64),
+    /// The value of another key (given or defaulted), such as the game's
+    /// horizon for a player's own.
+    SameAs(&'static str),
 }
 
 impl DefaultValue {
@@ -111,6 +115,7 @@ impl DefaultValue {
             DefaultValue::Real(r) => Some(r.to_string()),
             DefaultValue::Choice(c) => Some(format!("\"{c}\"")),
             DefaultValue::Bytes(b) => Some(format!("\"{}\"", format_byte_size(b))),
+            DefaultValue::SameAs(key) => Some(format!("`{key}`")),
         }
     }
 }
@@ -132,6 +137,8 @@ pub(crate) struct Section {
     pub name: &'static str,
     pub what: &'static str,
     pub keys: &'static [KeySpec],
+    /// A section whose keys are all optional may be left out.
+    pub optional: bool,
 }
 
 impl Section {
@@ -165,11 +172,40 @@ const Z_LAPLACIAN_NAMES: [&str; 2] = names(&Z_LAPLACIANS);
 pub(crate) const SOLVERS: [(&str, SolverKind); 2] = [("exact", SolverKind::Exact), ("brute", SolverKind::Brute)];
 const SOLVER_NAMES: [&str; 2] = names(&SOLVERS);
 
+pub(crate) const SUPPLIES: [(&str, Supply); 2] = choices(Supply::OPTIONS);
+pub(crate) const TIES: [(&str, Ties); 4] = choices(Ties::OPTIONS);
+pub(crate) const Z_STATES: [(&str, ZState); 2] = choices(ZState::OPTIONS);
+pub(crate) const INDICES: [(&str, GroupIndex); 3] = choices(GroupIndex::OPTIONS);
+pub(crate) const LAST_GAMES: [(&str, LastGame); 2] = choices(LastGame::OPTIONS);
+pub(crate) const WEIGHTS_SCHEMES: [(&str, WeightsScheme); 3] = choices(WeightsScheme::OPTIONS);
+const SUPPLY_NAMES: [&str; 2] = names(&SUPPLIES);
+const TIE_NAMES: [&str; 4] = names(&TIES);
+const Z_STATE_NAMES: [&str; 2] = names(&Z_STATES);
+const INDEX_NAMES: [&str; 3] = names(&INDICES);
+const LAST_GAME_NAMES: [&str; 2] = names(&LAST_GAMES);
+const WEIGHTS_SCHEME_NAMES: [&str; 3] = names(&WEIGHTS_SCHEMES);
+
+/// A reading's options as a fixed-size list (the option lists of
+/// [`crate::game::reading`] are slices).
+const fn choices<T: Copy, const N: usize>(options: &'static [(&'static str, T)]) -> [(&'static str, T); N] {
+    assert!(options.len() == N);
+    let mut out = [options[0]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = options[i];
+        i += 1;
+    }
+    out
+}
+
+/// The largest `model.tie_tolerance` accepted.
+pub(crate) const MAX_TIE_TOLERANCE: f64 = 1e-3;
+
 /// Where the edges come from: exactly one of these keys.
 const EDGE_SOURCES: &[&str] = &["edges", "kind", "file"];
 /// The weights: at most one of these keys, and one unless a graph file
-/// gives weights.
-const WEIGHTS: Need = Need::OneOfUnless { group: &["weight", "weights"], unless: "file" };
+/// or a weights scheme gives weights.
+const WEIGHTS: Need = Need::OneOfUnless { group: &["weight", "weights"], unless: &["file", "weights_scheme"] };
 const ENERGY: Kind = Kind::Energy { cost: false };
 const COST: Kind = Kind::Energy { cost: true };
 const POSITIVE_COUNT: Kind = Kind::Count { min: 1 };
@@ -179,6 +215,7 @@ pub(crate) const SECTIONS: &[Section] = &[
     Section {
         name: "graph",
         what: "the network",
+        optional: false,
         keys: &[
             key(
                 "n",
@@ -211,6 +248,20 @@ pub(crate) const SECTIONS: &[Section] = &[
                 WEIGHTS,
                 "one weight a_ij > 0 per edge, in edge order",
                 Kind::Reals(Sign::Positive, Items::Edges),
+            ),
+            optional(
+                "weights_scheme",
+                "how the weights are derived: \"uniform\" (from `graph.weight`, `graph.weights` or the graph \
+                 file), \"metropolis\" (a_ij = 1/(1 + max(d_i, d_j))) or \"out_degree\" (a_ij = 1/(1 + d_i) in the \
+                 update of agent i, not symmetric)",
+                Kind::Choice(&WEIGHTS_SCHEME_NAMES),
+                DefaultValue::Choice("uniform"),
+            ),
+            optional(
+                "weight_scale",
+                "a factor > 0 that multiplies every weight of the scheme",
+                Kind::Real(Sign::Positive),
+                DefaultValue::Real(1.0),
             ),
             key(
                 "m",
@@ -247,6 +298,7 @@ pub(crate) const SECTIONS: &[Section] = &[
     Section {
         name: "initial",
         what: "the initial states",
+        optional: false,
         keys: &[key(
             "x",
             Need::Required,
@@ -257,6 +309,7 @@ pub(crate) const SECTIONS: &[Section] = &[
     Section {
         name: "attacker",
         what: "the attacker's energy parameters",
+        optional: false,
         keys: &[
             key("kappa", Need::Required, "the attacker's initial energy kappa_A, a number >= 0", ENERGY),
             key("rho", Need::Required, "the attacker's recharge per step rho_A, a number >= 0", ENERGY),
@@ -267,20 +320,82 @@ pub(crate) const SECTIONS: &[Section] = &[
                 "the cost of a strong attack on one edge for one step, a number > 0",
                 COST,
             ),
+            optional(
+                "horizon",
+                "the attacker's own horizon h_A (non-uniform game form), an integer >= 1",
+                POSITIVE_COUNT,
+                DefaultValue::SameAs("game.horizon"),
+            ),
+            optional(
+                "period",
+                "the attacker's own period T_A, an integer with 1 <= T_A <= h_A",
+                POSITIVE_COUNT,
+                DefaultValue::SameAs("game.period"),
+            ),
+            optional(
+                "a",
+                "the weight a_A of z in the attacker's utility, a number >= 0",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::SameAs("game.a"),
+            ),
+            optional(
+                "b",
+                "the weight b_A of c in the attacker's utility, a number >= 0",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::SameAs("game.b"),
+            ),
+            optional(
+                "cost_weight",
+                "the weight w_A of the attacker's energy cost in its utility (general-sum), a number >= 0",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::Real(0.0),
+            ),
         ],
     },
     Section {
         name: "defender",
         what: "the defender's energy parameters",
+        optional: false,
         keys: &[
             key("kappa", Need::Required, "the defender's initial energy kappa_D, a number >= 0", ENERGY),
             key("rho", Need::Required, "the defender's recharge per step rho_D, a number >= 0", ENERGY),
             key("beta", Need::Required, "the cost of recovering one edge for one step, a number > 0", COST),
+            optional(
+                "horizon",
+                "the defender's own horizon h_D (non-uniform game form), an integer >= 1",
+                POSITIVE_COUNT,
+                DefaultValue::SameAs("game.horizon"),
+            ),
+            optional(
+                "period",
+                "the defender's own period T_D, an integer with 1 <= T_D <= h_D",
+                POSITIVE_COUNT,
+                DefaultValue::SameAs("game.period"),
+            ),
+            optional(
+                "a",
+                "the weight a_D of z in the defender's utility (general-sum), a number >= 0",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::SameAs("attacker.a"),
+            ),
+            optional(
+                "b",
+                "the weight b_D of c in the defender's utility (general-sum), a number >= 0",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::SameAs("attacker.b"),
+            ),
+            optional(
+                "cost_weight",
+                "the weight w_D of the defender's energy cost in its utility (general-sum), a number >= 0",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::Real(0.0),
+            ),
         ],
     },
     Section {
         name: "game",
         what: "the game's settings",
+        optional: false,
         keys: &[
             key(
                 "a",
@@ -341,6 +456,59 @@ pub(crate) const SECTIONS: &[Section] = &[
             ),
         ],
     },
+    Section {
+        name: "model",
+        what: "the reading of the model's open choices (every key optional)",
+        optional: true,
+        keys: &[
+            optional(
+                "supply",
+                "when a step's energy supply arrives: \"after_step\" (e[k] = kappa + rho k - spent) or \
+                 \"before_step\" (e[k] = kappa + rho (k + 1) - spent)",
+                Kind::Choice(&SUPPLY_NAMES),
+                DefaultValue::Choice("after_step"),
+            ),
+            optional(
+                "attacker_ties",
+                "the attacker's tie-break: \"paper\", \"save\" (never rich), \"spend\" (always rich) or \
+                 \"spend_at_end\" (paper, and rich at a game's last step)",
+                Kind::Choice(&TIE_NAMES),
+                DefaultValue::Choice("paper"),
+            ),
+            optional(
+                "defender_ties",
+                "the defender's tie-break: \"paper\", \"save\", \"spend\" or \"spend_at_end\"",
+                Kind::Choice(&TIE_NAMES),
+                DefaultValue::Choice("paper"),
+            ),
+            optional(
+                "z_state",
+                "the state z_k measures: \"next\" (x[k+1]) or \"current\" (x[k])",
+                Kind::Choice(&Z_STATE_NAMES),
+                DefaultValue::Choice("next"),
+            ),
+            optional(
+                "index",
+                "the agent-group index c: \"groups_squared\" (sum |V_p|^2 - n^2), \"components\" \
+                 (-(components - 1)) or \"connectivity\" (edge connectivity when connected, else -(components - 1))",
+                Kind::Choice(&INDEX_NAMES),
+                DefaultValue::Choice("groups_squared"),
+            ),
+            optional(
+                "last_game",
+                "a game that would run past the last step: solved over its \"full\" horizon or \"cut\" at the end",
+                Kind::Choice(&LAST_GAME_NAMES),
+                DefaultValue::Choice("full"),
+            ),
+            optional(
+                "tie_tolerance",
+                "utilities within this relative tolerance are equal, a number with 0 <= tol <= 0.001 (0: exact \
+                 equality)",
+                Kind::Real(Sign::NonNegative),
+                DefaultValue::Real(crate::game::reading::DEFAULT_TIE_TOLERANCE),
+            ),
+        ],
+    },
 ];
 
 /// What a section needs, for the message of a missing section: "kappa,
@@ -355,7 +523,7 @@ pub(crate) fn needs(section: &Section) -> String {
             }
             Need::OneOf(group) if group.first() == Some(&spec.name) => parts.push(one_of(group)),
             Need::OneOfUnless { group, unless } if group.first() == Some(&spec.name) => {
-                parts.push(format!("{} (unless the {unless} gives them)", one_of(group)));
+                parts.push(format!("{} (unless {} gives them)", one_of(group), unless.join(" or ")));
             }
             Need::OneOf(_) | Need::OneOfUnless { .. } | Need::Optional | Need::WithKind(_) => {}
         }
@@ -369,6 +537,13 @@ fn one_of(group: &[&str]) -> String {
     format!("one of {} or {last}", init.join(", "))
 }
 
+/// The section a misplaced key most likely belongs to: [game], which holds
+/// the settings both players share, before the sections that override them.
+fn home_of(name: &str) -> Option<&'static Section> {
+    let game = SECTIONS.iter().find(|s| s.name == "game").filter(|s| s.key(name).is_some());
+    game.or_else(|| SECTIONS.iter().find(|s| s.key(name).is_some()))
+}
+
 /// The message for an unknown top-level key or section.
 pub(crate) fn unknown_top_level(name: &str, value: &DeValue<'_>) -> String {
     let is_table = matches!(value, DeValue::Table(_));
@@ -379,7 +554,7 @@ pub(crate) fn unknown_top_level(name: &str, value: &DeValue<'_>) -> String {
             format!("unknown key `{name}`; did you mean the section [{s}]?")
         };
     }
-    let home = SECTIONS.iter().find(|s| s.key(name).is_some());
+    let home = home_of(name);
     if let Some(home) = home.filter(|_| !is_table) {
         return format!(
             "unknown key `{name}`; did you mean `{}.{name}`? (put it under the [{}] section)",
@@ -397,7 +572,7 @@ pub(crate) fn unknown_key(section: &Section, name: &str) -> String {
     if let Some(k) = nearest(name, section.keys.iter().map(|k| k.name)) {
         return format!("unknown key `{s}.{name}`; did you mean `{s}.{k}`?");
     }
-    if let Some(home) = SECTIONS.iter().find(|o| o.key(name).is_some()) {
+    if let Some(home) = home_of(name) {
         return format!(
             "unknown key `{s}.{name}`; did you mean `{}.{name}`? (it belongs in the [{}] section)",
             home.name, home.name
@@ -448,7 +623,8 @@ pub fn keys() -> Vec<KeyDoc> {
                 }
                 Need::OneOfUnless { group, unless } => {
                     let names: Vec<String> = group.iter().map(|k| dotted(k)).collect();
-                    format!("exactly one of {}, unless {} gives them", names.join(", "), dotted(unless))
+                    let excuses: Vec<String> = unless.iter().map(|k| dotted(k)).collect();
+                    format!("exactly one of {}, unless {} gives them", names.join(", "), excuses.join(" or "))
                 }
                 Need::RequiredUnless { kind, unless } => {
                     format!("required unless {} = \"{kind}\" or {} is given", dotted("kind"), dotted(unless))

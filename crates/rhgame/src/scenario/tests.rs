@@ -319,7 +319,7 @@ fn unknown_keys_suggest_the_nearest() {
         &["unknown key `attacker.kapa`; did you mean `attacker.kappa`?", "line 9"],
     );
     assert!(!e.message.contains("missing"));
-    assert_err(&insert("beta_strong", "horizon = 3"), "attacker.horizon", &["did you mean `game.horizon`?"]);
+    assert_err(&insert("beta_strong", "steps = 3"), "attacker.steps", &["did you mean `game.steps`?"]);
     assert_err(
         &insert("steps", "zzzzzz = 3"),
         "game.zzzzzz",
@@ -370,7 +370,7 @@ fn missing_keys_say_what_they_are() {
     assert_eq!(
         e.message,
         "missing section [graph] (the network); add it with the keys n (unless kind = \"grid\" or a file is \
-         given), one of edges, kind or file, one of weight or weights (unless the file gives them)"
+         given), one of edges, kind or file, one of weight or weights (unless file or weights_scheme gives them)"
     );
     let text = VALID.replace("[initial]\nx = [1.0, 0.75, 0.75, -1.0]\n", "");
     assert_err(&text, "initial", &["missing section [initial] (the initial states); add it with the keys x"]);
@@ -990,4 +990,67 @@ fn a_graph_file_is_one_of_three_edge_sources() {
         "graph.weights",
         &["both `graph.weight` and `graph.weights`"],
     );
+}
+
+#[test]
+fn model_keys_choose_the_reading() {
+    use crate::game::{GroupIndex, LastGame, Supply, Ties, ZState};
+    let s = Scenario::from_toml_str(VALID, "s").unwrap();
+    assert_eq!(s.model.reading, crate::game::Reading::default());
+    assert!(s.model.is_zero_sum() && s.timing.is_uniform());
+    let text = format!(
+        "{VALID}[model]\nsupply = \"before_step\"\nattacker_ties = \"spend_at_end\"\ndefender_ties = \"save\"\n\
+         z_state = \"current\"\nindex = \"connectivity\"\nlast_game = \"cut\"\ntie_tolerance = 0\n"
+    );
+    let r = Scenario::from_toml_str(&text, "s").unwrap().model.reading;
+    assert_eq!(
+        (r.supply, r.attacker_ties, r.defender_ties, r.z_state, r.index, r.last_game),
+        (Supply::BeforeStep, Ties::SpendAtEnd, Ties::Save, ZState::Current, GroupIndex::Connectivity, LastGame::Cut)
+    );
+    assert_eq!(r.tie_tolerance, 0.0);
+    assert_err(&format!("{VALID}[model]\nindex = \"groups\"\n"), "model.index", &["\"groups_squared\""]);
+    assert_err(&format!("{VALID}[model]\ntie_tolerance = 0.01\n"), "model.tie_tolerance", &["at most 0.001"]);
+    assert_err(&format!("{VALID}[model]\nsuply = \"after_step\"\n"), "model.suply", &["did you mean `model.supply`?"]);
+}
+
+#[test]
+fn players_may_have_their_own_clocks_and_utilities() {
+    let text = insert("beta_strong", "horizon = 3\nperiod = 2\ncost_weight = 0.5")
+        .replace("beta = 1.0\n[game]", "beta = 1.0\na = 0.4\n[game]");
+    let s = Scenario::from_toml_str(&text, "s").unwrap();
+    assert_eq!(s.timing.attacker, crate::rolling::Clock { horizon: 3, period: 2 });
+    assert_eq!(s.timing.defender, crate::rolling::Clock { horizon: 2, period: 1 });
+    assert_eq!(s.model.horizon, 3);
+    let general = s.model.general.expect("general-sum");
+    assert_eq!((general.attacker_cost_weight, general.defender.a, general.defender.b), (0.5, 0.4, 0.1));
+    // The defender's weights default to the attacker's own.
+    let s = Scenario::from_toml_str(&insert("beta_strong", "a = 0.7"), "s").unwrap();
+    assert_eq!((s.model.a, s.model.general), (0.7, None));
+    // A player's period may not exceed its horizon (its own or the game's).
+    assert_err(
+        &insert("beta_strong", "period = 3"),
+        "attacker.period",
+        &["T = 3, h = 2", "`attacker.horizon` is the game's"],
+    );
+    assert_err(&insert("beta_strong", "cost_weight = -1"), "attacker.cost_weight", &[">= 0"]);
+}
+
+#[test]
+fn weights_schemes_derive_the_weights() {
+    let path =
+        |scheme: &str, scale: &str| with("weight", &format!("weights_scheme = \"{scheme}\"\nweight_scale = {scale}"));
+    // Path 1-2-3-4: degrees 1, 2, 2, 1.
+    let m = Scenario::from_toml_str(&path("metropolis", "0.9"), "s").unwrap().model.graph;
+    assert_eq!(m.weights(), &[0.9 / 3.0, 0.9 / 3.0, 0.9 / 3.0]);
+    assert!(m.reverse_weights().is_none());
+    let o = Scenario::from_toml_str(&path("out_degree", "1.0"), "s").unwrap().model.graph;
+    assert_eq!((o.weight_pair(0), o.weight_pair(1)), ((0.5, 1.0 / 3.0), (1.0 / 3.0, 1.0 / 3.0)));
+    assert_err(&insert("weight = 0.2", "weights_scheme = \"metropolis\""), "graph.weight", &["not used with"]);
+    assert_err(&path("metropolis", "3.5"), "graph.weight_scale", &["lower `graph.weight_scale`"]);
+    assert_err(&with("weight", "weights_scheme = \"uniform\""), "graph.weight", &["missing key `graph.weight`"]);
+    // A scale multiplies given weights too; a scale of 1 changes no bit.
+    let scaled = Scenario::from_toml_str(&insert("weight = 0.2", "weight_scale = 0.5"), "s").unwrap();
+    assert_eq!(scaled.model.graph.weights(), &[0.1, 0.1, 0.1]);
+    let same = Scenario::from_toml_str(&insert("weight = 0.2", "weight_scale = 1"), "s").unwrap();
+    assert_eq!(same.model, Scenario::from_toml_str(VALID, "s").unwrap().model);
 }
