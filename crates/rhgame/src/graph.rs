@@ -30,6 +30,9 @@ pub struct Graph {
     /// a_ji of each edge in the update of the larger endpoint j, when the
     /// weights are not symmetric.
     reverse: Option<Vec<f64>>,
+    /// Per agent, its neighbours in G as a bit set (agent v is bit v), for
+    /// graphs of at most 64 agents (empty otherwise).
+    neighbours: Vec<u64>,
 }
 
 /// Why a list of edges and weights is not a valid network.
@@ -184,7 +187,16 @@ impl Graph {
             edges: normalized,
             weights: ordered.iter().map(|p| p.0).collect(),
             reverse: (!symmetric).then(|| ordered.iter().map(|p| p.1).collect()),
+            neighbours: Vec::new(),
         };
+        let mut graph = graph;
+        if n <= 64 {
+            graph.neighbours = vec![0; n];
+            for &(i, j) in &graph.edges {
+                graph.neighbours[i] |= 1 << j;
+                graph.neighbours[j] |= 1 << i;
+            }
+        }
         let groups = graph.groups(graph.all_edges());
         if groups.count() > 1 {
             let label0 = groups.label(0);
@@ -284,6 +296,50 @@ impl Graph {
     /// without allocating (the game-tree search calls this at every node).
     #[must_use]
     pub fn group_stats(&self, active: EdgeSet) -> (i64, usize) {
+        // The neighbours of each agent in (V, active): G's, less the
+        // endpoints of the removed edges; then each group is grown from its
+        // smallest agent by whole bit sets at a time.
+        let n = self.n;
+        if n > 64 {
+            return self.group_stats_by_union(active);
+        }
+        let mut neighbours = [0u64; MAX_EDGES + 1];
+        neighbours[..n].copy_from_slice(&self.neighbours);
+        let mut removed = !active & full_set(self.m());
+        while removed != 0 {
+            let e = removed.trailing_zeros() as usize;
+            removed &= removed - 1;
+            let (i, j) = self.edges[e];
+            neighbours[i] &= !(1 << j);
+            neighbours[j] &= !(1 << i);
+        }
+        let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
+        let (mut squares, mut groups) = (0i64, 0usize);
+        while left != 0 {
+            let seed = left & left.wrapping_neg();
+            let (mut group, mut frontier) = (seed, seed);
+            while frontier != 0 {
+                let mut reached = 0;
+                let mut f = frontier;
+                while f != 0 {
+                    reached |= neighbours[f.trailing_zeros() as usize];
+                    f &= f - 1;
+                }
+                frontier = reached & !group;
+                group |= frontier;
+            }
+            left &= !group;
+            let size = i64::from(group.count_ones());
+            squares += size * size;
+            groups += 1;
+        }
+        let n = i64::try_from(n).unwrap_or(i64::MAX);
+        (squares - n * n, groups)
+    }
+
+    /// As [`Graph::group_stats`], by union-find over the active edges (for
+    /// graphs of more than 64 agents).
+    fn group_stats_by_union(&self, active: EdgeSet) -> (i64, usize) {
         // n <= MAX_EDGES + 1 for a connected graph, so u8 labels suffice.
         let n = self.n;
         let mut parent = [0u8; MAX_EDGES + 1];
@@ -715,6 +771,19 @@ pub mod families {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn group_stats_by_bit_sets_agree_with_union_find() {
+        let g = Graph::new(9, &families::max_connectivity(9, 20).unwrap(), &[0.01; 20]).unwrap();
+        let mut active: u64 = 0x5eed;
+        for _ in 0..5000 {
+            active ^= active << 13;
+            active ^= active >> 7;
+            active ^= active << 17;
+            let set = active & g.all_edges();
+            assert_eq!(g.group_stats(set), g.group_stats_by_union(set), "{set:b}");
+        }
+    }
 
     fn groups_of_sizes(sizes: &[usize]) -> Groups {
         // Paths inside each group, nothing between groups.

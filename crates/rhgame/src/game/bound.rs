@@ -17,9 +17,8 @@
 //!   measures x\[k\] (`model.z_state = "current"`) it does not depend on U.
 //! - -c(U) never decreases as U grows, for every index of
 //!   [`GroupIndex`]; its maximum over |U| = k is tabulated by enumeration
-//!   where that is cheap, and bounded elsewhere: by n^2 - ceil(n^2 / p),
-//!   p = min(n, k + 1) components, for the squared group sizes, by
-//!   min(n - 1, k) for the others.
+//!   where that is cheap, and bounded elsewhere by the cuts the parts of
+//!   G minus U need ([`Model::negative_index_bound`]).
 
 use crate::game::{GroupIndex, Model, ZState};
 use crate::graph::{EdgeSet, Subsets};
@@ -190,22 +189,16 @@ impl Model {
     }
 
     /// The largest -c(U) over removed sets with at most k edges, k = 0..=m,
-    /// under `model.index` (non-decreasing in k).
+    /// under `model.index` (non-decreasing in k): by enumeration where that
+    /// is cheap, else by [`Model::negative_index_bound`].
     pub(crate) fn negative_index_table(&self) -> Vec<i64> {
         const ENUMERATION_CAP: f64 = 2.0e5;
         let graph = &self.graph;
-        let (n, m) = (graph.n(), graph.m());
-        let n2 = i64::try_from(n * n).unwrap_or(i64::MAX);
+        let m = graph.m();
         let mut out = Vec::with_capacity(m + 1);
         let mut previous = i64::MIN;
+        let mut bound = None;
         for k in 0..=m {
-            let crude = match self.reading.index {
-                GroupIndex::GroupsSquared => {
-                    let p = i64::try_from(n.min(k + 1)).unwrap_or(1);
-                    n2 - (n2 + p - 1) / p
-                }
-                GroupIndex::Components | GroupIndex::Connectivity => i64::try_from(k.min(n - 1)).unwrap_or(i64::MAX),
-            };
             let mut ways = 1.0_f64;
             for i in 0..k {
                 #[expect(clippy::cast_precision_loss, reason = "an estimate")]
@@ -220,12 +213,81 @@ impl Model {
                     .max()
                     .unwrap_or(0)
             } else {
-                crude
+                bound.get_or_insert_with(|| self.negative_index_bound())[k]
             };
             previous = previous.max(value);
             out.push(previous);
         }
         out
+    }
+
+    /// An upper bound on -c(U) over removed sets of k edges, k = 0..=m,
+    /// from the cuts they must contain. Removing U splits G into parts; a
+    /// part of s agents is joined to the rest by at least
+    /// b(s) = max(lambda, s (delta - s + 1), (n - s)(delta - n + s + 1))
+    /// edges of G (lambda the edge connectivity, delta the least degree:
+    /// each of its agents keeps at most s - 1 neighbours inside), all in
+    /// U, each counted by the two parts it joins. So parts of sizes s_p
+    /// need sum b(s_p) <= 2k, and a program over part sizes gives the
+    /// largest n^2 - sum s_p^2 (or number of parts) within that budget.
+    pub(crate) fn negative_index_bound(&self) -> Vec<i64> {
+        const NONE: i64 = i64::MAX;
+        let graph = &self.graph;
+        let (n, m) = (graph.n(), graph.m());
+        let lambda = graph.edge_connectivity(graph.all_edges());
+        let delta = graph.degrees().into_iter().min().unwrap_or(0);
+        let cut = |s: usize| {
+            let inside = |s: usize| s * (delta + 1).saturating_sub(s);
+            lambda.max(inside(s)).max(inside(n - s))
+        };
+        let budget = 2 * m;
+        // fewest[t][b]: the least sum of squares of parts (each of fewer than
+        // n agents) covering t agents with boundaries summing to b at most;
+        // most[t][b]: the most parts.
+        let mut fewest = vec![vec![NONE; budget + 1]; n + 1];
+        let mut most = vec![vec![i64::MIN; budget + 1]; n + 1];
+        fewest[0].fill(0);
+        most[0].fill(0);
+        for t in 1..=n {
+            for b in 0..=budget {
+                for s in 1..=t.min(n - 1) {
+                    let c = cut(s);
+                    if c > b || fewest[t - s][b - c] == NONE {
+                        continue;
+                    }
+                    let square = i64::try_from(s * s).unwrap_or(i64::MAX);
+                    fewest[t][b] = fewest[t][b].min(fewest[t - s][b - c] + square);
+                    most[t][b] = most[t][b].max(most[t - s][b - c] + 1);
+                }
+            }
+        }
+        let n2 = i64::try_from(n * n).unwrap_or(i64::MAX);
+        let lambda = i64::try_from(lambda).unwrap_or(i64::MAX);
+        (0..=m)
+            .map(|k| {
+                let b = (2 * k).min(budget);
+                let split = fewest[n][b] != NONE;
+                match self.reading.index {
+                    GroupIndex::GroupsSquared => {
+                        if split {
+                            n2 - fewest[n][b]
+                        } else {
+                            0
+                        }
+                    }
+                    GroupIndex::Components | GroupIndex::Connectivity => {
+                        // Still connected: -(edge connectivity) >= k - lambda
+                        // under the connectivity index, 0 under components.
+                        let whole = if self.reading.index == GroupIndex::Connectivity {
+                            i64::try_from(k).unwrap_or(i64::MAX) - lambda
+                        } else {
+                            0
+                        };
+                        if split { whole.max(most[n][b] - 1) } else { whole }
+                    }
+                }
+            })
+            .collect()
     }
 }
 
@@ -249,6 +311,34 @@ mod tests {
             defender: DefenderParams { kappa: e, rho: e, beta: e },
             reading,
             general: None,
+        }
+    }
+
+    /// The cut bound on -c is at least the true maximum (by enumeration)
+    /// for every number of removed edges, under every index.
+    #[test]
+    fn the_cut_bound_holds_for_every_size() {
+        let graphs = [
+            Graph::new(5, &families::complete(5), &[0.1; 10]).unwrap(),
+            Graph::new(8, &families::max_connectivity(8, 14).unwrap(), &[0.05; 14]).unwrap(),
+            Graph::new(6, &families::path(6), &[0.2; 5]).unwrap(),
+            Graph::new(9, &families::grid(3, 3), &[0.1; 12]).unwrap(),
+        ];
+        for graph in graphs {
+            for &(_, index) in GroupIndex::OPTIONS {
+                let m = model(graph.clone(), Reading { index, ..Reading::default() });
+                let bound = m.negative_index_bound();
+                for (k, &b) in bound.iter().enumerate() {
+                    let k32 = u32::try_from(k).unwrap();
+                    let all = m.graph.all_edges();
+                    let truth = Subsets::new(all, k32).map(|u| -m.group_index(all & !u).0).max().unwrap();
+                    assert!(b >= truth, "{index:?}, k = {k}: bound {b} < {truth}");
+                }
+                // Not vacuous: on the complete graph no cut of fewer than n - 1 edges splits it.
+                if m.graph.m() == 10 && index == GroupIndex::GroupsSquared {
+                    assert_eq!(&bound[..4], &[0, 0, 0, 0]);
+                }
+            }
         }
     }
 

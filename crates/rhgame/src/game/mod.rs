@@ -461,9 +461,24 @@ impl Model {
     /// The attacker's stage payoff of removing `removed` at states `x`
     /// (`scratch` receives x\[k+1\]).
     pub fn removal_payoff(&self, x: &[f64], removed: EdgeSet, scratch: &mut [f64]) -> f64 {
-        let active = self.graph.all_edges() & !removed;
-        consensus_step(&self.graph, x, active, scratch);
-        self.outcome(x, scratch, active).payoff
+        let z = self.removal_z(x, removed, scratch);
+        self.payoff(z, self.group_index(self.graph.all_edges() & !removed).0)
+    }
+
+    /// z of the step that removes `removed` at states `x` (`scratch`
+    /// receives x\[k+1\]).
+    pub fn removal_z(&self, x: &[f64], removed: EdgeSet, scratch: &mut [f64]) -> f64 {
+        consensus_step(&self.graph, x, self.graph.all_edges() & !removed, scratch);
+        self.state_difference(match self.reading.z_state {
+            ZState::Next => scratch,
+            ZState::Current => x,
+        })
+    }
+
+    /// The attacker's zero-sum stage payoff r = a z - b c.
+    #[must_use]
+    pub fn payoff(&self, z: f64, index: i64) -> f64 {
+        stage_payoff(self.a, self.b, z, index)
     }
 
     /// z = x^T L x for the scenario's Laplacian.

@@ -24,13 +24,12 @@
 //! bound into a value that looks exact.
 
 use rayon::prelude::*;
-use rustc_hash::FxHashMap;
 
 use crate::game::bound::LastStepBound;
 use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::{EdgeSet, Subsets};
 use crate::solver::general::fast::{Fast, Memory};
-use crate::solver::table::{Bounds, Table, hash};
+use crate::solver::table::{Bounds, EdgeMap, Table, hash};
 use crate::solver::{
     BASELINE_BYTES, Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text,
     estimate, nodes_text,
@@ -122,6 +121,24 @@ struct LastStepWalk<'q> {
     pull: Vec<f64>,
     /// `vectors[k]`: the bound's vector for the set at depth k of the walk.
     vectors: Vec<Vec<f64>>,
+    /// The bound's vector of the empty set.
+    start: &'q [f64],
+    /// `kept[k]`: the most edges that stay removed when k are jammed, the
+    /// most strongly, and the defender recovers all it can of the rest.
+    kept: Vec<usize>,
+}
+
+impl LastStepWalk<'_> {
+    /// An upper bound on the value of every jammed set of `lo..=hi` edges
+    /// drawn from `candidates`, from the defender's power to recover: the
+    /// removed set it leaves when it recovers all it can is one of at most
+    /// `kept[k]` edges of the candidates, and the defender's best reply is
+    /// no worse for it than that one.
+    fn recovered_upper(&self, candidates: EdgeSet, lo: usize, hi: usize) -> f64 {
+        let kept = self.kept[lo..=hi].iter().copied().max().unwrap_or(0);
+        let upper = self.bound.upper(self.start, candidates, kept, kept);
+        upper + 1e-9 * 1f64.max(upper.abs())
+    }
 }
 
 struct Search<'a, 's> {
@@ -133,9 +150,7 @@ struct Search<'a, 's> {
     /// Memory for each parallel task forked from this search.
     fork_share: Share,
     /// Stage payoffs of the current last-step position, by removed set.
-    leaf: FxHashMap<EdgeSet, f64>,
-    /// The leaf cache is emptied when it reaches this size.
-    leaf_entries: usize,
+    leaf: EdgeMap<f64>,
     leaf_x: State,
     /// The largest -c over removed sets of each size.
     negative_c: Vec<i64>,
@@ -205,8 +220,7 @@ impl<'a> Search<'a, '_> {
             table: Table::new(words, share.table_bytes),
             shared: None,
             fork_share,
-            leaf: FxHashMap::default(),
-            leaf_entries: share.leaf_entries,
+            leaf: EdgeMap::new(share.leaf_entries, 0.0),
             leaf_x: root.clone(),
             negative_c: model.negative_index_table(),
             words,
@@ -223,8 +237,7 @@ impl<'a> Search<'a, '_> {
             table: Table::new(self.words, self.fork_share.table_bytes),
             shared: Some(shared),
             fork_share: self.fork_share,
-            leaf: FxHashMap::default(),
-            leaf_entries: self.fork_share.leaf_entries,
+            leaf: EdgeMap::new(self.fork_share.leaf_entries, 0.0),
             leaf_x: self.leaf_x.clone(),
             negative_c: self.negative_c.clone(),
             words: self.words,
@@ -420,14 +433,12 @@ impl<'a> Search<'a, '_> {
 
     /// The stage payoff of removing `removed` at a last-step position (cached).
     fn leaf_payoff(&mut self, state: &State, removed: EdgeSet) -> Result<f64, SolveError> {
-        if let Some(&v) = self.leaf.get(&removed) {
+        if let Some(v) = self.leaf.get(removed) {
             return Ok(v);
         }
         self.count_node()?;
-        let v = self.model.removal_payoff(&state.x, removed, &mut self.leaf_x.x);
-        if self.leaf.len() >= self.leaf_entries {
-            self.leaf.clear();
-        }
+        let model = self.model;
+        let v = model.removal_payoff(&state.x, removed, &mut self.leaf_x.x);
         self.leaf.insert(removed, v);
         Ok(v)
     }
@@ -482,18 +493,34 @@ impl<'a> Search<'a, '_> {
         for i in (0..order.len()).rev() {
             suffix[i] = suffix[i + 1] | 1 << order[i];
         }
+        let recoveries = self.recoveries(state);
+        let kept = (0..=max_jammed)
+            .map(|k| {
+                let strong = model.most_strong(k as u64, state.e_a).unwrap_or(0);
+                let unrecovered = (k as u64 - strong).saturating_sub(recoveries);
+                usize::try_from(strong + unrecovered).unwrap_or(usize::MAX)
+            })
+            .collect();
         let mut walk = LastStepWalk {
             bound,
             order: &order,
             suffix: &suffix,
             max_jammed,
-            recoveries: self.recoveries(state),
+            recoveries,
             alpha,
             beta,
             best: f64::NEG_INFINITY,
             pull: pull(model, &state.x),
-            vectors: vec![start; max_jammed + 1],
+            vectors: vec![start.clone(); max_jammed + 1],
+            start: &start,
+            kept,
         };
+        // Nothing at this position can beat alpha: a fail-low with no node.
+        let top = bound.upper(&start, all, max_jammed, max_jammed);
+        let top = (top + 1e-9 * 1f64.max(top.abs())).min(walk.recovered_upper(all, 0, max_jammed));
+        if top <= alpha {
+            return Ok(top);
+        }
         self.jammed_sets(state, &mut walk, 0, 0)?;
         Ok(walk.best)
     }
@@ -525,8 +552,11 @@ impl<'a> Search<'a, '_> {
             walk.bound.add(&mut child[0], e);
             let grown = size + 1 + slots.min(rest.count_ones() as usize);
             let upper = walk.bound.upper(&child[0], rest, slots, grown);
-            let upper = upper + 1e-9 * 1f64.max(upper.abs());
+            let mut upper = upper + 1e-9 * 1f64.max(upper.abs());
             let floor = walk.alpha.max(walk.best);
+            if upper > floor && walk.recoveries > 0 {
+                upper = upper.min(walk.recovered_upper(jammed | 1 << e | rest, size + 1, grown));
+            }
             let cut = if upper <= floor {
                 walk.best = walk.best.max(upper);
                 false
@@ -945,7 +975,7 @@ mod tests {
             Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), share, Share::of(64 * 1024));
         let value = search.value(&root, 6).unwrap();
         assert!(search.table.bytes() as u64 <= share.table_bytes, "{} > {}", search.table.bytes(), share.table_bytes);
-        assert!(search.leaf.len() <= share.leaf_entries);
+        assert!(search.leaf.len() <= 2 * share.leaf_entries);
         // Against a search with room for every position.
         let mut roomy = Search::new(
             &scenario.model,

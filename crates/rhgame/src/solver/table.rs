@@ -229,6 +229,118 @@ impl<V: Copy> Table<V> {
     }
 }
 
+/// A bounded map from edge sets to values, emptied in O(1): each entry is
+/// stamped with the generation it was written in, and [`EdgeMap::clear`]
+/// starts a new generation. The search's caches of stage payoffs (per
+/// position, cleared at every last-step position) and of agent-group
+/// indices (per search) use it. When it is at its largest and half full it
+/// is emptied, which only costs recomputation.
+pub(crate) struct EdgeMap<V> {
+    keys: Vec<EdgeSetKey>,
+    values: Vec<V>,
+    generation: u32,
+    len: usize,
+    max_slots: usize,
+    empty: V,
+}
+
+/// A slot's key and the generation that wrote it (0: never written).
+#[derive(Clone, Copy, Default)]
+struct EdgeSetKey {
+    set: u64,
+    generation: u32,
+}
+
+impl<V: Copy> EdgeMap<V> {
+    /// An empty map that never holds more than `max_entries` entries (but
+    /// at least its smallest size); `empty` fills unused slots.
+    pub(crate) fn new(max_entries: usize, empty: V) -> Self {
+        let max_slots = (2 * max_entries.max(MIN_SLOTS / 2)).next_power_of_two().max(MIN_SLOTS);
+        EdgeMap {
+            keys: vec![EdgeSetKey::default(); MIN_SLOTS],
+            values: vec![empty; MIN_SLOTS],
+            generation: 1,
+            len: 0,
+            max_slots,
+            empty,
+        }
+    }
+
+    fn home(&self, set: u64) -> usize {
+        // Fibonacci hashing: the high bits of the product pick the slot.
+        let bits = self.keys.len().trailing_zeros();
+        usize::try_from(set.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> (64 - bits)).unwrap_or(0)
+    }
+
+    /// Forgets every entry.
+    pub(crate) fn clear(&mut self) {
+        self.len = 0;
+        if self.generation == u32::MAX {
+            self.keys.fill(EdgeSetKey::default());
+            self.generation = 1;
+        } else {
+            self.generation += 1;
+        }
+    }
+
+    /// The value stored for `set`.
+    #[inline]
+    pub(crate) fn get(&self, set: u64) -> Option<V> {
+        let mask = self.keys.len() - 1;
+        let mut slot = self.home(set);
+        loop {
+            let k = self.keys[slot];
+            if k.generation != self.generation {
+                return None;
+            }
+            if k.set == set {
+                return Some(self.values[slot]);
+            }
+            slot = (slot + 1) & mask;
+        }
+    }
+
+    /// Stores `value` for `set` (not already stored).
+    pub(crate) fn insert(&mut self, set: u64, value: V) {
+        if 2 * (self.len + 1) > self.keys.len() {
+            if self.keys.len() < self.max_slots {
+                self.grow();
+            } else {
+                self.clear();
+            }
+        }
+        let mask = self.keys.len() - 1;
+        let mut slot = self.home(set);
+        while self.keys[slot].generation == self.generation {
+            slot = (slot + 1) & mask;
+        }
+        self.keys[slot] = EdgeSetKey { set, generation: self.generation };
+        self.values[slot] = value;
+        self.len += 1;
+    }
+
+    fn grow(&mut self) {
+        let keys = std::mem::take(&mut self.keys);
+        let values = std::mem::take(&mut self.values);
+        let generation = self.generation;
+        self.keys = vec![EdgeSetKey::default(); keys.len() * 2];
+        self.values = vec![self.empty; keys.len() * 2];
+        self.generation = 1;
+        self.len = 0;
+        for (k, v) in keys.iter().zip(values) {
+            if k.generation == generation {
+                self.insert(k.set, v);
+            }
+        }
+    }
+
+    /// Entries stored.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.len
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -275,6 +387,22 @@ mod tests {
             (0..100_000u64).filter(|i| i % 4 == 0).filter(|&i| t.get(&[i, 0], hash(&[i, 0])).is_some()).count();
         assert!(deep > 2 * shallow, "deep {deep} shallow {shallow}");
         assert!(t.len() <= t.slots());
+    }
+
+    #[test]
+    fn edge_maps_forget_on_clear_and_stay_bounded() {
+        let mut m: EdgeMap<f64> = EdgeMap::new(100, 0.0);
+        for set in 0..80u64 {
+            m.insert(set * 7, f64::from(u32::try_from(set).unwrap()));
+        }
+        assert_eq!(m.get(7 * 5).map(f64::to_bits), Some(5f64.to_bits()));
+        assert_eq!(m.get(3), None);
+        m.clear();
+        assert_eq!((m.get(7 * 5), m.len()), (None, 0));
+        for set in 0..10_000u64 {
+            m.insert(set, 1.0);
+            assert!(m.len() <= 128 && m.keys.len() <= 256);
+        }
     }
 
     #[test]
