@@ -116,7 +116,9 @@ struct Row {
 
 /// The benchmark instances of the repository's `bench/`, built in, in
 /// natural order (`scale-m8` before `scale-m12`).
-const BUILT_IN: [(&str, &str); 9] = [
+const BUILT_IN: [(&str, &str); 11] = [
+    ("harary12-m24", include_str!("../../../bench/harary12-m24.toml")),
+    ("harary12-m30", include_str!("../../../bench/harary12-m30.toml")),
     ("k5", include_str!("../../../bench/k5.toml")),
     ("k5-4steps", include_str!("../../../bench/k5-4steps.toml")),
     ("scale-m12", include_str!("../../../bench/scale-m12.toml")),

@@ -105,12 +105,14 @@ fn a_small_memory_budget_changes_no_equilibrium() {
     // positions; the equilibrium path and value stay those of a roomy run.
     let path4 = Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml")).unwrap();
     let mut deep = path4.clone();
-    deep.model.horizon = 6;
-    let games = [(deep, 3), (bench_scenario("k5.toml", 1), 2), (bench_scenario("ten-h3.toml", 1), 3)];
+    deep.model.horizon = 7;
+    let mut shallower = path4.clone();
+    shallower.model.horizon = 6;
+    let games = [(deep, 2), (shallower, 3), (bench_scenario("ten-h3.toml", 1), 3)];
     let mut forgot = 0;
     for (s, path_steps) in games {
         let roomy = SolveOptions::new(path_steps);
-        let tight = SolveOptions { max_memory: 16 << 20, ..roomy };
+        let tight = SolveOptions { max_memory: 12 << 20, ..roomy };
         let a = Exact.solve(&s.model, &root(&s), roomy).unwrap();
         let b = Exact.solve(&s.model, &root(&s), tight).unwrap();
         assert_eq!(a.path, b.path);

@@ -20,10 +20,14 @@
 //!   where that is cheap, and bounded elsewhere by the cuts the parts of
 //!   G minus U need ([`Model::negative_index_bound`]).
 
+use std::sync::{Arc, Mutex, PoisonError};
+
 use crate::game::{GroupIndex, Model, ZState};
 use crate::graph::{EdgeSet, Subsets};
 
-/// The quadratic model of z_c around the current states.
+/// The quadratic model of z_c around the current states, in buffers that
+/// a search reuses from one last-step position to the next.
+#[derive(Default)]
 struct Quadratic {
     n: f64,
     /// States after a step with no edge removed, minus the mean of x.
@@ -32,31 +36,45 @@ struct Quadratic {
     coef: Vec<(f64, f64)>,
     symmetric: bool,
     ends: Vec<(usize, usize)>,
-    /// For each edge, the adjacent edges e' with <g_e, g_e'> > 0.
-    pairs: Vec<Vec<(usize, f64)>>,
+    /// Per agent, its edges.
+    incident: Vec<Vec<usize>>,
+    /// The adjacent edges e' with <g_e, g_e'> > 0 of each edge e, in edge
+    /// order: `pairs[starts[e]..starts[e + 1]]`.
+    pairs: Vec<(usize, f64)>,
+    starts: Vec<usize>,
+    /// Scratch: the edges adjacent to one edge.
+    adjacent: Vec<usize>,
 }
 
 impl Quadratic {
-    fn new(model: &Model, x: &[f64]) -> Self {
+    /// The model at states `x`, in the buffers of the last one.
+    fn reset(&mut self, model: &Model, x: &[f64]) {
         let graph = &model.graph;
         let n = x.len();
+        if self.ends.as_slice() != graph.edges() {
+            self.ends = graph.edges().to_vec();
+            self.incident = vec![Vec::new(); n];
+            for (e, &(i, j)) in self.ends.iter().enumerate() {
+                self.incident[i].push(e);
+                self.incident[j].push(e);
+            }
+        }
         #[expect(clippy::cast_precision_loss, reason = "n is small")]
         let nf = n as f64;
+        self.n = nf;
+        self.symmetric = graph.reverse_weights().is_none();
         let mean = x.iter().sum::<f64>() / nf;
-        let mut base = vec![0.0; n];
-        crate::dynamics::consensus_step(graph, x, graph.all_edges(), &mut base);
-        for v in &mut base {
+        self.base.resize(n, 0.0);
+        crate::dynamics::consensus_step(graph, x, graph.all_edges(), &mut self.base);
+        for v in &mut self.base {
             *v -= mean;
         }
-        let ends = graph.edges().to_vec();
-        let coef: Vec<(f64, f64)> = ends
-            .iter()
-            .enumerate()
-            .map(|(e, &(i, j))| {
-                let (w, w_back) = graph.weight_pair(e);
-                (w * (x[i] - x[j]), -(w_back * (x[i] - x[j])))
-            })
-            .collect();
+        self.coef.clear();
+        self.coef.extend(self.ends.iter().enumerate().map(|(e, &(i, j))| {
+            let (w, w_back) = graph.weight_pair(e);
+            (w * (x[i] - x[j]), -(w_back * (x[i] - x[j])))
+        }));
+        let (ends, coef) = (&self.ends, &self.coef);
         let entry = |e: usize, v: usize| {
             let (i, j) = ends[e];
             if v == i {
@@ -67,20 +85,21 @@ impl Quadratic {
                 0.0
             }
         };
-        let mut pairs = vec![Vec::new(); ends.len()];
-        for e in 0..ends.len() {
-            for f in 0..ends.len() {
-                if e == f {
-                    continue;
-                }
-                let (i, j) = ends[e];
+        self.pairs.clear();
+        self.starts.clear();
+        for (e, &(i, j)) in ends.iter().enumerate() {
+            self.starts.push(self.pairs.len());
+            self.adjacent.clear();
+            self.adjacent.extend(self.incident[i].iter().chain(&self.incident[j]).copied().filter(|&f| f != e));
+            self.adjacent.sort_unstable();
+            for &f in &self.adjacent {
                 let inner = entry(e, i) * entry(f, i) + entry(e, j) * entry(f, j);
                 if inner > 0.0 {
-                    pairs[e].push((f, inner));
+                    self.pairs.push((f, inner));
                 }
             }
         }
-        Quadratic { n: nf, base, coef, symmetric: graph.reverse_weights().is_none(), ends, pairs }
+        self.starts.push(self.pairs.len());
     }
 
     fn add(&self, v: &mut [f64], e: usize) {
@@ -92,7 +111,11 @@ impl Quadratic {
     fn gain(&self, vector: &[f64], edge: usize, rest: EdgeSet) -> f64 {
         let (from, to) = self.ends[edge];
         let (ci, cj) = self.coef[edge];
-        let pair: f64 = self.pairs[edge].iter().filter(|&&(other, _)| rest >> other & 1 == 1).map(|&(_, p)| p).sum();
+        let pair: f64 = self.pairs[self.starts[edge]..self.starts[edge + 1]]
+            .iter()
+            .filter(|&&(other, _)| rest >> other & 1 == 1)
+            .map(|&(_, p)| p)
+            .sum();
         if self.symmetric {
             2.0 * ci * (vector[from] - vector[to]) + 2.0 * ci * ci + pair
         } else {
@@ -101,62 +124,89 @@ impl Quadratic {
     }
 
     fn z_upper(&self, v: &[f64], rest: EdgeSet, slots: usize) -> f64 {
-        let mut gains: Vec<f64> = Vec::new();
+        // The `slots` largest positive gains, by partial selection in a
+        // small stack buffer (at most 64 edges).
+        let mut gains = [0.0f64; 64];
+        let mut count = 0;
         let mut set = rest;
         while set != 0 {
             let e = set.trailing_zeros() as usize;
             set &= set - 1;
             let g = self.gain(v, e, rest);
             if g > 0.0 {
-                gains.push(g);
+                gains[count] = g;
+                count += 1;
             }
         }
-        gains.sort_by(|a, b| b.total_cmp(a));
+        let gains = &mut gains[..count];
+        gains.sort_unstable_by(|a, b| b.total_cmp(a));
         let norm: f64 = v.iter().map(|t| t * t).sum();
         self.n * (norm + gains.iter().take(slots).sum::<f64>())
     }
 }
 
+/// What a table of [`Model::negative_index_table`] depends on.
+#[derive(PartialEq, Eq)]
+struct TableKey {
+    n: usize,
+    edges: Vec<(usize, usize)>,
+    index: GroupIndex,
+}
+
 /// How z is bounded at a last-step position.
 enum ZBound {
     /// z depends on the removed set: the quadratic model.
-    Quadratic(Quadratic),
+    Quadratic,
     /// z measures the current states: a constant.
     Constant(f64),
 }
 
 /// An upper bound on the attacker's stage payoff at a last-step position
 /// over every removed set that grows a partial one, with the vector the
-/// bound tracks for the partial set.
-pub(crate) struct LastStepBound<'t> {
+/// bound tracks for the partial set. A search keeps one and resets it at
+/// each position ([`Model::last_step_bound`]).
+pub(crate) struct LastStepBound {
     z: ZBound,
+    quadratic: Quadratic,
     a: f64,
     b: f64,
     /// The largest -c over removed sets of each size.
-    negative_c: &'t [i64],
+    negative_c: Arc<[i64]>,
 }
 
-impl LastStepBound<'_> {
-    /// The vector of the empty removed set.
-    pub(crate) fn start(&self) -> Vec<f64> {
-        match &self.z {
-            ZBound::Quadratic(q) => q.base.clone(),
-            ZBound::Constant(_) => Vec::new(),
+impl Default for LastStepBound {
+    fn default() -> Self {
+        LastStepBound {
+            z: ZBound::Constant(0.0),
+            quadratic: Quadratic::default(),
+            a: 0.0,
+            b: 0.0,
+            negative_c: Arc::from([]),
+        }
+    }
+}
+
+impl LastStepBound {
+    /// Writes the vector of the empty removed set into `v`.
+    pub(crate) fn start(&self, v: &mut Vec<f64>) {
+        v.clear();
+        if let ZBound::Quadratic = self.z {
+            v.extend_from_slice(&self.quadratic.base);
         }
     }
 
     /// Updates `v` for edge `e` joining the removed set.
     pub(crate) fn add(&self, v: &mut [f64], e: usize) {
-        if let ZBound::Quadratic(q) = &self.z {
-            q.add(v, e);
+        if let ZBound::Quadratic = self.z {
+            self.quadratic.add(v, e);
         }
     }
 
     /// A guide for ordering the edges: how much removing `e` alone may add
     /// to z.
     pub(crate) fn gain(&self, v: &[f64], e: usize, rest: EdgeSet) -> f64 {
-        match &self.z {
-            ZBound::Quadratic(q) => q.gain(v, e, rest),
+        match self.z {
+            ZBound::Quadratic => self.quadratic.gain(v, e, rest),
             ZBound::Constant(_) => 0.0,
         }
     }
@@ -165,27 +215,59 @@ impl LastStepBound<'_> {
     /// edges of `rest` to the set whose vector is `v`, and have at most
     /// `grown` edges in all.
     pub(crate) fn upper(&self, v: &[f64], rest: EdgeSet, slots: usize, grown: usize) -> f64 {
-        let z = match &self.z {
-            ZBound::Quadratic(q) => q.z_upper(v, rest, slots),
-            ZBound::Constant(z) => *z,
+        let z = match self.z {
+            ZBound::Quadratic => self.quadratic.z_upper(v, rest, slots),
+            ZBound::Constant(z) => z,
         };
         self.a * z + self.b * f64::from(i32::try_from(self.negative_c[grown]).unwrap_or(i32::MAX))
     }
 }
 
 impl Model {
-    /// The last-step bound at states `x`, given the table
-    /// [`Model::negative_index_table`]; `None` when the payoff admits none
+    /// Resets `bound` to the last-step bound at states `x`, given the table
+    /// [`Model::negative_index_table`]; false when the payoff admits none
     /// (a search then evaluates every move).
-    pub(crate) fn last_step_bound<'t>(&self, x: &[f64], negative_c: &'t [i64]) -> Option<LastStepBound<'t>> {
+    pub(crate) fn last_step_bound(&self, x: &[f64], negative_c: &Arc<[i64]>, bound: &mut LastStepBound) -> bool {
         if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 || negative_c.len() != self.m() + 1 {
-            return None;
+            return false;
         }
-        let z = match self.reading.z_state {
-            ZState::Next => ZBound::Quadratic(Quadratic::new(self, x)),
+        bound.z = match self.reading.z_state {
+            ZState::Next => {
+                bound.quadratic.reset(self, x);
+                ZBound::Quadratic
+            }
             ZState::Current => ZBound::Constant(self.state_difference(x)),
         };
-        Some(LastStepBound { z, a: self.a, b: self.b, negative_c })
+        (bound.a, bound.b) = (self.a, self.b);
+        if !Arc::ptr_eq(&bound.negative_c, negative_c) {
+            bound.negative_c = Arc::clone(negative_c);
+        }
+        true
+    }
+
+    /// [`Model::negative_index_table`], computed once per network and index
+    /// in a process (a run's games and a sweep's cases share it): a small
+    /// cache of the most recent tables.
+    pub(crate) fn shared_negative_index_table(&self) -> Arc<[i64]> {
+        const KEPT: usize = 16;
+        static TABLES: Mutex<Vec<(TableKey, Arc<[i64]>)>> = Mutex::new(Vec::new());
+        let key = TableKey { n: self.graph.n(), edges: self.graph.edges().to_vec(), index: self.reading.index };
+        {
+            let mut tables = TABLES.lock().unwrap_or_else(PoisonError::into_inner);
+            if let Some(pos) = tables.iter().position(|(k, _)| *k == key) {
+                let found = tables.remove(pos);
+                let table = Arc::clone(&found.1);
+                tables.push(found);
+                return table;
+            }
+        }
+        let table: Arc<[i64]> = self.negative_index_table().into();
+        let mut tables = TABLES.lock().unwrap_or_else(PoisonError::into_inner);
+        if tables.len() >= KEPT {
+            tables.remove(0);
+        }
+        tables.push((key, Arc::clone(&table)));
+        table
     }
 
     /// The largest -c(U) over removed sets with at most k edges, k = 0..=m,
@@ -354,12 +436,14 @@ mod tests {
             for &(_, index) in GroupIndex::OPTIONS {
                 for &(_, z_state) in ZState::OPTIONS {
                     let m = model(graph.clone(), Reading { z_state, index, ..Reading::default() });
-                    let table = m.negative_index_table();
-                    let bound = m.last_step_bound(&x, &table).unwrap();
+                    let table: Arc<[i64]> = m.negative_index_table().into();
+                    let mut bound = LastStepBound::default();
+                    assert!(m.last_step_bound(&x, &table, &mut bound));
                     let all = m.graph.all_edges();
                     let mut scratch = [0.0; 4];
+                    let mut v = Vec::new();
                     for partial in 0..=all {
-                        let mut v = bound.start();
+                        bound.start(&mut v);
                         for e in 0..m.m() {
                             if partial >> e & 1 == 1 {
                                 bound.add(&mut v, e);

@@ -375,8 +375,15 @@ impl Model {
     /// Every affordable attack with energy `e_a`, in no particular order.
     #[must_use]
     pub fn attacks(&self, e_a: Energy) -> Vec<Attack> {
-        let all = self.graph.all_edges();
         let mut out = Vec::new();
+        self.attacks_into(e_a, &mut out);
+        out
+    }
+
+    /// As [`Model::attacks`], into `out` (cleared first).
+    pub fn attacks_into(&self, e_a: Energy, out: &mut Vec<Attack>) {
+        out.clear();
+        let all = self.graph.all_edges();
         for s_count in 0..=self.max_strong(e_a) {
             let max_normal = self.max_normal(e_a, s_count);
             for strong in Subsets::new(all, count_u32(s_count)) {
@@ -385,7 +392,6 @@ impl Model {
                 }
             }
         }
-        out
     }
 
     /// Every affordable recovery of (a subset of) `normal` with energy `e_d`,

@@ -23,6 +23,8 @@
 //! widened by a tiny margin so that rounding in `alpha - r` can never turn a
 //! bound into a value that looks exact.
 
+use std::sync::Arc;
+
 use rayon::prelude::*;
 
 use crate::game::bound::LastStepBound;
@@ -39,11 +41,9 @@ use crate::solver::{
 /// move, its node count and what it learnt.
 type Outcome<'a> = Result<(f64, Option<Attack>, Meter<'a>, Table), SolveError>;
 
-/// Parallel tasks at the root of a search (fixed, whatever the thread count).
-const TASKS: usize = 4;
-/// The root's best-ordered 1/PREFIX of moves is searched alone first, to
-/// give the parallel tasks a good alpha and a filled table.
-const PREFIX: usize = 8;
+/// Parallel tasks at the root of a search (fixed, whatever the thread
+/// count).
+const TASKS: usize = 16;
 
 /// The fast exact solver.
 #[derive(Clone, Copy, Debug, Default)]
@@ -108,24 +108,19 @@ impl Share {
 
 /// The state of one last-step branch and bound.
 struct LastStepWalk<'q> {
-    bound: &'q LastStepBound<'q>,
-    order: &'q [usize],
-    /// `suffix[i]`: the edges `order[i..]`.
-    suffix: &'q [EdgeSet],
+    bound: &'q LastStepBound,
     max_jammed: usize,
     recoveries: u64,
     alpha: f64,
     beta: f64,
     best: f64,
-    /// Pull of each edge, for the defender's first guess.
-    pull: Vec<f64>,
-    /// `vectors[k]`: the bound's vector for the set at depth k of the walk.
-    vectors: Vec<Vec<f64>>,
-    /// The bound's vector of the empty set.
-    start: &'q [f64],
-    /// `kept[k]`: the most edges that stay removed when k are jammed, the
-    /// most strongly, and the defender recovers all it can of the rest.
-    kept: Vec<usize>,
+    /// Its buffers: `order` (the edges, best gain first), `suffix[i]` (the
+    /// edges `order[i..]`), `pull` (each edge's pull, for the defender's
+    /// first guess), `vectors[k]` (the bound's vector for the set at depth k
+    /// of the walk), `start` (the vector of the empty set), `kept[k]` (the
+    /// most edges that stay removed when k are jammed, the most strongly,
+    /// and the defender recovers all it can of the rest).
+    buffers: WalkBuffers,
 }
 
 impl LastStepWalk<'_> {
@@ -135,9 +130,58 @@ impl LastStepWalk<'_> {
     /// `kept[k]` edges of the candidates, and the defender's best reply is
     /// no worse for it than that one.
     fn recovered_upper(&self, candidates: EdgeSet, lo: usize, hi: usize) -> f64 {
-        let kept = self.kept[lo..=hi].iter().copied().max().unwrap_or(0);
-        let upper = self.bound.upper(self.start, candidates, kept, kept);
+        let kept = self.buffers.kept[lo..=hi].iter().copied().max().unwrap_or(0);
+        let upper = self.bound.upper(&self.buffers.start, candidates, kept, kept);
         upper + 1e-9 * 1f64.max(upper.abs())
+    }
+}
+
+/// Buffers the search reuses rather than allocating at every node: free
+/// lists that a node takes from and gives back to.
+#[derive(Default)]
+struct Pools {
+    moves: Vec<Vec<Attack>>,
+    floats: Vec<Vec<f64>>,
+    scored: Vec<Vec<(f64, Attack)>>,
+    states: Vec<State>,
+    /// The buffers of a last-step walk (one at a time).
+    walk: WalkBuffers,
+}
+
+/// The buffers of a [`LastStepWalk`].
+#[derive(Default)]
+struct WalkBuffers {
+    order: Vec<usize>,
+    gains: Vec<f64>,
+    suffix: Vec<EdgeSet>,
+    kept: Vec<usize>,
+    pull: Vec<f64>,
+    start: Vec<f64>,
+    vectors: Vec<Vec<f64>>,
+}
+
+impl Pools {
+    fn moves(&mut self) -> Vec<Attack> {
+        self.moves.pop().unwrap_or_default()
+    }
+
+    fn floats(&mut self) -> Vec<f64> {
+        self.floats.pop().unwrap_or_default()
+    }
+
+    fn scored(&mut self) -> Vec<(f64, Attack)> {
+        self.scored.pop().unwrap_or_default()
+    }
+
+    /// A state equal to `like`.
+    fn state(&mut self, like: &State) -> State {
+        match self.states.pop() {
+            Some(mut s) => {
+                s.clone_from(like);
+                s
+            }
+            None => like.clone(),
+        }
     }
 }
 
@@ -153,7 +197,10 @@ struct Search<'a, 's> {
     leaf: EdgeMap<f64>,
     leaf_x: State,
     /// The largest -c over removed sets of each size.
-    negative_c: Vec<i64>,
+    negative_c: Arc<[i64]>,
+    /// The last-step bound, reset at each last-step position.
+    bound: LastStepBound,
+    pools: Pools,
     /// Words of a position key.
     words: usize,
     /// The key of the position being searched with s steps left, at
@@ -171,13 +218,17 @@ fn margin(bound: f64, r: f64) -> f64 {
 /// Squared weighted differences q_e = a_e (x_i - x_j)^2: how much edge e
 /// pulls the states together, a cheap guide for move ordering.
 fn pull(model: &Model, x: &[f64]) -> Vec<f64> {
-    model
-        .graph
-        .edges()
-        .iter()
-        .zip(model.graph.weights())
-        .map(|(&(i, j), &w)| w * (x[i] - x[j]) * (x[i] - x[j]))
-        .collect()
+    let mut out = Vec::new();
+    pull_into(model, x, &mut out);
+    out
+}
+
+/// As [`pull`], into `out`.
+fn pull_into(model: &Model, x: &[f64], out: &mut Vec<f64>) {
+    out.clear();
+    out.extend(
+        model.graph.edges().iter().zip(model.graph.weights()).map(|(&(i, j), &w)| w * (x[i] - x[j]) * (x[i] - x[j])),
+    );
 }
 
 fn sum_over(q: &[f64], mut set: EdgeSet) -> f64 {
@@ -222,7 +273,9 @@ impl<'a> Search<'a, '_> {
             fork_share,
             leaf: EdgeMap::new(share.leaf_entries, 0.0),
             leaf_x: root.clone(),
-            negative_c: model.negative_index_table(),
+            negative_c: model.shared_negative_index_table(),
+            bound: LastStepBound::default(),
+            pools: Pools::default(),
             words,
             keys: vec![0; (model.horizon + 1) * words],
         }
@@ -239,7 +292,9 @@ impl<'a> Search<'a, '_> {
             fork_share: self.fork_share,
             leaf: EdgeMap::new(self.fork_share.leaf_entries, 0.0),
             leaf_x: self.leaf_x.clone(),
-            negative_c: self.negative_c.clone(),
+            negative_c: Arc::clone(&self.negative_c),
+            bound: LastStepBound::default(),
+            pools: Pools::default(),
             words: self.words,
             keys: vec![0; self.keys.len()],
         }
@@ -303,6 +358,13 @@ impl<'a> Search<'a, '_> {
     }
 
     fn attacks(&self, state: &State) -> Result<Vec<Attack>, SolveError> {
+        let mut out = Vec::new();
+        self.attacks_into(state, &mut out)?;
+        Ok(out)
+    }
+
+    /// As [`Search::attacks`], into `out`.
+    fn attacks_into(&self, state: &State, out: &mut Vec<Attack>) -> Result<(), SolveError> {
         let branching = estimate::attack_count(self.model, state.e_a);
         let max_nodes = self.meter.max_nodes();
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
@@ -317,7 +379,8 @@ impl<'a> Search<'a, '_> {
                     .to_string(),
             });
         }
-        Ok(self.model.attacks(state.e_a))
+        self.model.attacks_into(state.e_a, out);
+        Ok(())
     }
 
     fn recoveries(&self, state: &State) -> u64 {
@@ -328,13 +391,25 @@ impl<'a> Search<'a, '_> {
     /// strongly jammed edges plus that of the normal ones a greedy defender
     /// would leave jammed. `first` (a table hint) goes to the front.
     fn order_attacks(moves: &mut [Attack], q: &[f64], d: u64, first: Option<Attack>) {
+        Self::order_attacks_with(moves, q, d, first, &mut Vec::new());
+    }
+
+    /// As [`Search::order_attacks`], scoring into `scored`.
+    fn order_attacks_with(
+        moves: &mut [Attack],
+        q: &[f64],
+        d: u64,
+        first: Option<Attack>,
+        scored: &mut Vec<(f64, Attack)>,
+    ) {
         let score = |a: &Attack| {
             let kept = a.normal & !greedy_recovery(q, a.normal, d);
             sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count_ones())
         };
-        let mut scored: Vec<(f64, Attack)> = moves.iter().map(|a| (score(a), *a)).collect();
+        scored.clear();
+        scored.extend(moves.iter().map(|a| (score(a), *a)));
         scored.sort_by(|x, y| y.0.total_cmp(&x.0));
-        for (slot, (_, a)) in moves.iter_mut().zip(scored) {
+        for (slot, &(_, a)) in moves.iter_mut().zip(scored.iter()) {
             *slot = a;
         }
         if let Some(hint) = first {
@@ -342,6 +417,40 @@ impl<'a> Search<'a, '_> {
                 moves[..=pos].rotate_right(1);
             }
         }
+    }
+
+    /// Deals `moves` to at most TASKS parallel tasks. Attacks with the same
+    /// strong set and the same number of normal jams reach the same
+    /// positions when the defender recovers the same number of edges to the
+    /// same removed set, so each such family goes to one task, whose table
+    /// then finds the transpositions; families go, largest first, to the
+    /// task with the fewest moves, and each task keeps the moves' order.
+    fn deal(moves: &[Attack]) -> Vec<Vec<Attack>> {
+        let mut families: Vec<((EdgeSet, u32), Vec<usize>)> = Vec::new();
+        let mut index: rustc_hash::FxHashMap<(EdgeSet, u32), usize> = rustc_hash::FxHashMap::default();
+        for (i, a) in moves.iter().enumerate() {
+            let key = (a.strong, a.normal.count_ones());
+            let slot = *index.entry(key).or_insert_with(|| {
+                families.push((key, Vec::new()));
+                families.len() - 1
+            });
+            families[slot].1.push(i);
+        }
+        families.sort_by(|x, y| y.1.len().cmp(&x.1.len()).then(x.1[0].cmp(&y.1[0])));
+        let tasks = TASKS.min(families.len()).max(1);
+        let mut shares: Vec<Vec<usize>> = vec![Vec::new(); tasks];
+        for (_, members) in families {
+            let lightest = (0..tasks).min_by_key(|&t| (shares[t].len(), t)).unwrap_or(0);
+            shares[lightest].extend(members);
+        }
+        shares
+            .into_iter()
+            .filter(|s| !s.is_empty())
+            .map(|mut s| {
+                s.sort_unstable();
+                s.into_iter().map(|i| moves[i]).collect()
+            })
+            .collect()
     }
 
     /// The attacker's value of `state` with `steps_left` steps to go,
@@ -377,13 +486,17 @@ impl<'a> Search<'a, '_> {
         beta: f64,
         hint: Option<Attack>,
     ) -> Result<(f64, Option<Attack>), SolveError> {
-        let q = pull(self.model, &state.x);
+        let mut q = self.pools.floats();
+        pull_into(self.model, &state.x, &mut q);
         let d = self.recoveries(state);
-        let mut moves = self.attacks(state)?;
-        Self::order_attacks(&mut moves, &q, d, hint);
+        let mut moves = self.pools.moves();
+        self.attacks_into(state, &mut moves)?;
+        let mut scored = self.pools.scored();
+        Self::order_attacks_with(&mut moves, &q, d, hint, &mut scored);
+        self.pools.scored.push(scored);
         let mut best = f64::NEG_INFINITY;
         let mut best_move = None;
-        for attack in moves {
+        for &attack in &moves {
             let v = self.defender(state, attack, steps_left, alpha.max(best), beta, &q)?;
             if v > best {
                 best = v;
@@ -393,6 +506,8 @@ impl<'a> Search<'a, '_> {
                 break;
             }
         }
+        self.pools.moves.push(moves);
+        self.pools.floats.push(q);
         Ok((best, best_move))
     }
 
@@ -410,7 +525,7 @@ impl<'a> Search<'a, '_> {
         let greedy = greedy_recovery(q, attack.normal, self.recoveries(state));
         let replies =
             std::iter::once(greedy).chain(self.model.defenses(attack.normal, state.e_d).filter(|&d| d != greedy));
-        let mut next = state.clone();
+        let mut next = self.pools.state(state);
         let mut best = f64::INFINITY;
         for recovered in replies {
             let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
@@ -428,6 +543,7 @@ impl<'a> Search<'a, '_> {
                 break;
             }
         }
+        self.pools.states.push(next);
         Ok(best)
     }
 
@@ -455,12 +571,13 @@ impl<'a> Search<'a, '_> {
     fn last_step(&mut self, state: &State, alpha: f64, beta: f64) -> Result<f64, SolveError> {
         self.leaf.clear();
         let model = self.model;
-        let negative_c = std::mem::take(&mut self.negative_c);
-        let result = match model.last_step_bound(&state.x, &negative_c) {
-            Some(bound) => self.last_step_bounded(state, &bound, alpha, beta),
-            None => self.last_step_plain(state, alpha, beta),
+        let mut bound = std::mem::take(&mut self.bound);
+        let result = if model.last_step_bound(&state.x, &self.negative_c, &mut bound) {
+            self.last_step_bounded(state, &bound, alpha, beta)
+        } else {
+            self.last_step_plain(state, alpha, beta)
         };
-        self.negative_c = negative_c;
+        self.bound = bound;
         result
     }
 
@@ -478,51 +595,48 @@ impl<'a> Search<'a, '_> {
     fn last_step_bounded(
         &mut self,
         state: &State,
-        bound: &LastStepBound<'_>,
+        bound: &LastStepBound,
         alpha: f64,
         beta: f64,
     ) -> Result<f64, SolveError> {
         let model = self.model;
         let max_jammed = model.max_jammed(state.e_a);
         let all = model.graph.all_edges();
-        let start = bound.start();
-        let mut order: Vec<usize> = (0..model.m()).collect();
-        let gains: Vec<f64> = order.iter().map(|&e| bound.gain(&start, e, all)).collect();
-        order.sort_by(|&x, &y| gains[y].total_cmp(&gains[x]).then(x.cmp(&y)));
-        let mut suffix = vec![0u64; order.len() + 1];
-        for i in (0..order.len()).rev() {
-            suffix[i] = suffix[i + 1] | 1 << order[i];
+        let mut b = std::mem::take(&mut self.pools.walk);
+        bound.start(&mut b.start);
+        b.order.clear();
+        b.order.extend(0..model.m());
+        b.gains.clear();
+        b.gains.extend(b.order.iter().map(|&e| bound.gain(&b.start, e, all)));
+        let gains = &b.gains;
+        b.order.sort_by(|&x, &y| gains[y].total_cmp(&gains[x]).then(x.cmp(&y)));
+        b.suffix.clear();
+        b.suffix.resize(b.order.len() + 1, 0);
+        for i in (0..b.order.len()).rev() {
+            b.suffix[i] = b.suffix[i + 1] | 1 << b.order[i];
         }
         let recoveries = self.recoveries(state);
-        let kept = (0..=max_jammed)
-            .map(|k| {
-                let strong = model.most_strong(k as u64, state.e_a).unwrap_or(0);
-                let unrecovered = (k as u64 - strong).saturating_sub(recoveries);
-                usize::try_from(strong + unrecovered).unwrap_or(usize::MAX)
-            })
-            .collect();
-        let mut walk = LastStepWalk {
-            bound,
-            order: &order,
-            suffix: &suffix,
-            max_jammed,
-            recoveries,
-            alpha,
-            beta,
-            best: f64::NEG_INFINITY,
-            pull: pull(model, &state.x),
-            vectors: vec![start.clone(); max_jammed + 1],
-            start: &start,
-            kept,
-        };
+        b.kept.clear();
+        b.kept.extend((0..=max_jammed).map(|k| {
+            let strong = model.most_strong(k as u64, state.e_a).unwrap_or(0);
+            let unrecovered = (k as u64 - strong).saturating_sub(recoveries);
+            usize::try_from(strong + unrecovered).unwrap_or(usize::MAX)
+        }));
+        pull_into(model, &state.x, &mut b.pull);
+        b.vectors.resize_with(max_jammed + 1, Vec::new);
+        let mut walk = LastStepWalk { bound, max_jammed, recoveries, alpha, beta, best: f64::NEG_INFINITY, buffers: b };
         // Nothing at this position can beat alpha: a fail-low with no node.
-        let top = bound.upper(&start, all, max_jammed, max_jammed);
+        let top = bound.upper(&walk.buffers.start, all, max_jammed, max_jammed);
         let top = (top + 1e-9 * 1f64.max(top.abs())).min(walk.recovered_upper(all, 0, max_jammed));
-        if top <= alpha {
-            return Ok(top);
-        }
-        self.jammed_sets(state, &mut walk, 0, 0)?;
-        Ok(walk.best)
+        let result = if top <= alpha {
+            Ok(top)
+        } else {
+            let WalkBuffers { vectors, start, .. } = &mut walk.buffers;
+            vectors[0].clone_from(start);
+            self.jammed_sets(state, &mut walk, 0, 0).map(|_| walk.best)
+        };
+        self.pools.walk = walk.buffers;
+        result
     }
 
     /// Visits the jammed set `jammed` and its supersets that add edges from
@@ -544,11 +658,11 @@ impl<'a> Search<'a, '_> {
             return Ok(false);
         }
         let slots = walk.max_jammed - size - 1;
-        for idx in start..walk.order.len() {
-            let e = walk.order[idx];
-            let rest = walk.suffix[idx + 1];
-            let (parent, child) = walk.vectors.split_at_mut(size + 1);
-            child[0].copy_from_slice(&parent[size]);
+        for idx in start..walk.buffers.order.len() {
+            let e = walk.buffers.order[idx];
+            let rest = walk.buffers.suffix[idx + 1];
+            let (parent, child) = walk.buffers.vectors.split_at_mut(size + 1);
+            child[0].clone_from(&parent[size]);
             walk.bound.add(&mut child[0], e);
             let grown = size + 1 + slots.min(rest.count_ones() as usize);
             let upper = walk.bound.upper(&child[0], rest, slots, grown);
@@ -587,7 +701,7 @@ impl<'a> Search<'a, '_> {
         for strong in Subsets::new(jammed, u32::try_from(strong_count).unwrap_or(u32::MAX)) {
             let normal = jammed & !strong;
             let floor = floor.max(best);
-            let greedy = greedy_recovery(&walk.pull, normal, walk.recoveries);
+            let greedy = greedy_recovery(&walk.buffers.pull, normal, walk.recoveries);
             let mut reply = self.leaf_payoff(state, jammed & !greedy)?;
             if reply > floor {
                 for recovered in model.defenses(normal, state.e_d) {
@@ -635,32 +749,42 @@ impl<'a> Search<'a, '_> {
         if moves.len() < 2 * TASKS {
             return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
         }
-        // Young brothers wait: the first (best-ordered) moves alone, then the
-        // others in a fixed number of chunks, each searched by its own task
-        // with the first move's value as alpha. The split depends only on
-        // the position, never on the thread count, so node counts and
-        // results are the same with any number of threads.
-        let prefix = (moves.len() / PREFIX).max(1);
-        let mut best = f64::NEG_INFINITY;
-        let mut best_move = moves[0];
-        for &attack in &moves[..prefix] {
-            let v = self.defender(state, attack, steps_left, best, f64::INFINITY, &q)?;
-            if v > best {
-                best = v;
-                best_move = attack;
+        if steps_left >= 3 {
+            // Iterative deepening: the moves in the order of their values in
+            // the game one step shorter, a far better guess than the static
+            // score for a long game.
+            let mut shallow = Vec::with_capacity(moves.len());
+            let mut best = f64::NEG_INFINITY;
+            for &attack in &moves {
+                let v = self.defender(state, attack, steps_left - 1, best, f64::INFINITY, &q)?;
+                best = best.max(v);
+                shallow.push(v);
+            }
+            let mut ranked: Vec<(f64, Attack)> = shallow.into_iter().zip(moves.iter().copied()).collect();
+            ranked.sort_by(|x, y| y.0.total_cmp(&x.0));
+            for (slot, (_, a)) in moves.iter_mut().zip(ranked) {
+                *slot = a;
             }
         }
+        // Young brothers wait: the first (best-ordered) move alone, then the
+        // others dealt to TASKS parallel tasks (see `deal`), each searching
+        // its moves with the best value it knows (the first move's, then its
+        // own) as alpha. The split depends only on the position, never on
+        // the thread count, so node counts and results are the same with any
+        // number of threads.
+        let mut best = self.defender(state, moves[0], steps_left, f64::NEG_INFINITY, f64::INFINITY, &q)?;
+        let mut best_move = moves[0];
         let first = best;
+        let shares = Self::deal(&moves[1..]);
         let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
-        let chunk = (moves.len() - prefix).div_ceil(TASKS);
         let this = &*self;
-        let outcomes: Vec<Outcome<'a>> = moves[prefix..]
-            .par_chunks(chunk)
-            .map(|part| {
+        let outcomes: Vec<Outcome<'a>> = shares
+            .par_iter()
+            .map(|share| {
                 let mut task = this.fork(&table);
                 let mut local = f64::NEG_INFINITY;
                 let mut local_move = None;
-                for &attack in part {
+                for &attack in share {
                     let v = task.defender(state, attack, steps_left, first.max(local), f64::INFINITY, &q)?;
                     if v > local {
                         local = v;
