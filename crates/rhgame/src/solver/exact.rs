@@ -749,22 +749,6 @@ impl<'a> Search<'a, '_> {
         if moves.len() < 2 * TASKS {
             return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
         }
-        if steps_left >= 3 {
-            // Iterative deepening: the moves in the order of their values in
-            // the game one step shorter, a far better guess than the static
-            // score for a long game.
-            let mut shallow = Vec::with_capacity(moves.len());
-            let mut best = f64::NEG_INFINITY;
-            for &attack in &moves {
-                let v = self.defender(state, attack, steps_left - 1, best, f64::INFINITY, &q)?;
-                best = best.max(v);
-                shallow.push(v);
-            }
-            let mut ranked: Vec<(f64, Attack)> = shallow.into_iter().zip(moves.iter().copied()).collect();
-            ranked.sort_by(|x, y| y.0.total_cmp(&x.0));
-            for (slot, (_, a)) in moves.iter_mut().zip(ranked) {
-                *slot = a;
-            }
         }
         // Young brothers wait: the first (best-ordered) move alone, then the
         // others dealt to TASKS parallel tasks (see `deal`), each searching
