@@ -749,7 +749,6 @@ impl<'a> Search<'a, '_> {
         if moves.len() < 2 * TASKS {
             return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
         }
-        }
         // Young brothers wait: the first (best-ordered) move alone, then the
         // others dealt to TASKS parallel tasks (see `deal`), each searching
         // its moves with the best value it knows (the first move's, then its
