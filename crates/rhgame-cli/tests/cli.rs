@@ -63,6 +63,84 @@ fn run_writes_three_files_with_the_documented_format() {
 }
 
 #[test]
+fn summary_json_has_the_documented_fields() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "path4");
+    assert!(rhgame(&["run", &example("path4.toml"), "--out", out.to_str().unwrap()]).status.success());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut documented = vec![
+        "scenario",
+        "n",
+        "m",
+        "horizon",
+        "period",
+        "timing",
+        "model",
+        "steps",
+        "total_applied_utility",
+        "final_z",
+        "final_groups",
+        "clusters_by_links",
+        "clusters_by_state",
+        "final_spread",
+        "consensus",
+        "actions",
+        "final_attacker_energy",
+        "final_defender_energy",
+        "solver",
+        "warnings",
+        "games",
+    ];
+    documented.sort_unstable();
+    assert_eq!(keys, documented, "serde_json's maps are sorted");
+    assert_eq!(json["timing"]["attacker"], serde_json::json!({"horizon": 2, "period": 1}));
+    assert_eq!(json["timing"]["defender"], json["timing"]["attacker"]);
+    assert_eq!(json["model"]["attacker_ties"], "paper");
+    assert_eq!(json["model"]["weights_scheme"], "uniform");
+    // T = 1, K = 20: a game at every step, each with its value only.
+    let games = json["games"].as_array().unwrap();
+    assert_eq!(games.len(), 20);
+    for (k, g) in games.iter().enumerate() {
+        let fields: Vec<&str> = g.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(fields, ["k", "value"], "sorted");
+        assert_eq!(g["k"], k);
+    }
+}
+
+#[test]
+fn general_sum_non_uniform_runs_report_both_players() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("forms.toml");
+    let text = valid()
+        .replace("beta_strong = 2.0", "beta_strong = 2.0\nhorizon = 1\ncost_weight = 0.5")
+        .replace("rho = 0.3", "rho = 0.3\ncost_weight = 1.0");
+    let text = format!("{text}\n[model]\nattacker_ties = \"spend_at_end\"\n");
+    std::fs::write(&file, text).unwrap();
+    let out = out_dir(&tmp, "out");
+    let o = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    for line in [
+        "\n  model: attacker_ties = spend_at_end\n",
+        "\n  game form: attacker h = 1, T = 1; defender h = 2, T = 1\n",
+        "\n  general-sum: r^A = 0.9 z - 0.1 c - 0.5 cost_A; r^D = -0.9 z + 0.1 c - 1 cost_D\n",
+        "\n  total utility: attacker ",
+    ] {
+        assert!(stdout.contains(line), "{line:?} in {stdout}");
+    }
+    let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap();
+    assert!(steps.lines().next().unwrap().ends_with(",applied_utility,defender_utility"));
+    let defender: f64 = steps.lines().skip(1).map(|r| r.rsplit(',').next().unwrap().parse::<f64>().unwrap()).sum();
+    let summary: Summary = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let total = summary.total_defender_utility.unwrap();
+    assert!((total - defender).abs() <= 1e-9 * total.abs().max(1.0), "{total} vs {defender}");
+    assert_eq!(summary.games.len(), 40, "each player's game at each of the 20 steps");
+    assert!(summary.games.iter().all(|g| g.player.is_some() && g.defender_value.is_some()));
+}
+
+#[test]
 fn json_flag_prints_the_summary_and_solver_flag_overrides() {
     let tmp = tempfile::tempdir().unwrap();
     let out = out_dir(&tmp, "gap");

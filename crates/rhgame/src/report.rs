@@ -3,15 +3,24 @@
 //! plus a one-screen text summary. Observers of [`crate::rolling`] and the
 //! CLI use these writers; nothing here touches the file system.
 //!
-//! Numbers are plain decimals: energies exact (fixed point), floats in their
-//! shortest round-trip form, never in exponent notation.
+//! The summary records what was computed, defaults included: the reading
+//! of the model's open choices (docs/MODEL.md, "Model variants"), each
+//! player's horizon and period ("Game forms") and the value of every game
+//! solved. A general-sum game (docs/MODEL.md, "General-sum utilities") adds
+//! the defender's utility r^D_k to the per-step table and its total to the
+//! summary; a zero-sum game's files keep their columns.
+//!
+//! Numbers in the CSV files are plain decimals: energies exact (fixed
+//! point), floats in their shortest round-trip form, never in exponent
+//! notation.
 
 use std::fmt::Write as _;
 use std::io::Write;
 
 use serde::{Deserialize, Serialize};
 
-use crate::rolling::Run;
+use crate::game::{GroupIndex, LastGame, Reading, Supply, Ties, WeightsScheme, ZState};
+use crate::rolling::{Player, Run, Timing};
 use crate::scenario::Scenario;
 
 /// The header of `steps.csv`.
@@ -29,6 +38,21 @@ pub const STEPS_HEADER: [&str; 12] = [
     "groups",
     "applied_utility",
 ];
+
+/// The last column of `steps.csv` in a general-sum game: r^D_k, the
+/// defender's stage utility.
+pub const DEFENDER_UTILITY_COLUMN: &str = "defender_utility";
+
+/// The header of `steps.csv` for a run of `scenario`: [`STEPS_HEADER`],
+/// then [`DEFENDER_UTILITY_COLUMN`] when the game is general-sum.
+#[must_use]
+pub fn steps_header(scenario: &Scenario) -> Vec<&'static str> {
+    let mut header = STEPS_HEADER.to_vec();
+    if scenario.model.general.is_some() {
+        header.push(DEFENDER_UTILITY_COLUMN);
+    }
+    header
+}
 
 /// A float in plain decimal notation (shortest round-trip digits, no
 /// exponent, no negative zero).
@@ -61,16 +85,19 @@ fn spread(x: &[f64]) -> f64 {
     x.iter().copied().fold(f64::NEG_INFINITY, f64::max) - x.iter().copied().fold(f64::INFINITY, f64::min)
 }
 
-/// Writes `steps.csv`: one row per step k.
+/// Writes `steps.csv`: one row per step k, the columns of
+/// [`steps_header`].
 ///
 /// # Errors
 /// Any I/O error of `out`.
 pub fn write_steps_csv<W: Write>(out: W, scenario: &Scenario, run: &Run) -> std::io::Result<()> {
     let graph = &scenario.model.graph;
+    let general = scenario.model.general.is_some();
     let mut w = csv::Writer::from_writer(out);
-    w.write_record(STEPS_HEADER)?;
+    w.write_record(steps_header(scenario))?;
     for s in &run.steps {
-        w.write_record([
+        let defender = general.then(|| float(s.outcome.defender_payoff));
+        let row = [
             s.k.to_string(),
             graph.format_edges(s.actions.strong),
             graph.format_edges(s.actions.normal),
@@ -83,7 +110,8 @@ pub fn write_steps_csv<W: Write>(out: W, scenario: &Scenario, run: &Run) -> std:
             s.outcome.group_index.to_string(),
             s.outcome.groups.to_string(),
             float(s.outcome.payoff),
-        ])?;
+        ];
+        w.write_record(row.into_iter().chain(defender))?;
     }
     w.flush()
 }
@@ -130,6 +158,116 @@ pub struct SolverSummary {
     pub seconds: f64,
 }
 
+/// The reading of the model a run used (docs/MODEL.md, "Model variants"):
+/// every `[model]` key and the weights scheme, defaults included.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSummary {
+    /// `model.supply`.
+    pub supply: Supply,
+    /// `model.attacker_ties`.
+    pub attacker_ties: Ties,
+    /// `model.defender_ties`.
+    pub defender_ties: Ties,
+    /// `model.z_state`.
+    pub z_state: ZState,
+    /// `model.index`.
+    pub index: GroupIndex,
+    /// `model.last_game`.
+    pub last_game: LastGame,
+    /// `model.tie_tolerance`.
+    pub tie_tolerance: f64,
+    /// `graph.weights_scheme`.
+    pub weights_scheme: WeightsScheme,
+    /// `graph.weight_scale`.
+    pub weight_scale: f64,
+}
+
+impl ModelSummary {
+    /// The reading `reading` with weights from `scheme` times `scale`.
+    #[must_use]
+    pub fn new(reading: &Reading, scheme: WeightsScheme, scale: f64) -> Self {
+        ModelSummary {
+            supply: reading.supply,
+            attacker_ties: reading.attacker_ties,
+            defender_ties: reading.defender_ties,
+            z_state: reading.z_state,
+            index: reading.index,
+            last_game: reading.last_game,
+            tie_tolerance: reading.tie_tolerance,
+            weights_scheme: scheme,
+            weight_scale: scale,
+        }
+    }
+
+    /// The `[model]` part, as a [`Reading`].
+    #[must_use]
+    pub fn reading(&self) -> Reading {
+        Reading {
+            supply: self.supply,
+            attacker_ties: self.attacker_ties,
+            defender_ties: self.defender_ties,
+            z_state: self.z_state,
+            index: self.index,
+            last_game: self.last_game,
+            tie_tolerance: self.tie_tolerance,
+        }
+    }
+
+    /// The keys whose value is not the default, as `key = value` in key
+    /// order ("supply = before_step"); empty for the paper's reading.
+    #[must_use]
+    pub fn changed(&self) -> Vec<String> {
+        let default = ModelSummary::new(&Reading::default(), WeightsScheme::default(), 1.0);
+        let mut out = Vec::new();
+        let mut note = |key: &str, value: String, default: String| {
+            if value != default {
+                out.push(format!("{key} = {value}"));
+            }
+        };
+        note("supply", self.supply.to_string(), default.supply.to_string());
+        note("attacker_ties", self.attacker_ties.to_string(), default.attacker_ties.to_string());
+        note("defender_ties", self.defender_ties.to_string(), default.defender_ties.to_string());
+        note("z_state", self.z_state.to_string(), default.z_state.to_string());
+        note("index", self.index.to_string(), default.index.to_string());
+        note("last_game", self.last_game.to_string(), default.last_game.to_string());
+        note("tie_tolerance", float(self.tie_tolerance), float(default.tie_tolerance));
+        note("weights_scheme", self.weights_scheme.to_string(), default.weights_scheme.to_string());
+        note("weight_scale", float(self.weight_scale), float(default.weight_scale));
+        out
+    }
+}
+
+/// One game solved in a run: where it starts and its equilibrium values.
+/// A solver that brackets a game's value rather than finding it reports
+/// `lower`, `upper` and `gap` instead of `value`; absent fields are left
+/// out of the JSON.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GameSummary {
+    /// The step k the game starts at.
+    pub k: usize,
+    /// Whose game it is in the non-uniform game form (absent: the game both
+    /// players share).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub player: Option<Player>,
+    /// The attacker's equilibrium utility of the whole game, U^A_l.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value: Option<f64>,
+    /// The defender's equilibrium utility U^D_l, in a general-sum game only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defender_value: Option<f64>,
+    /// A lower bound on the attacker's value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<f64>,
+    /// An upper bound on the attacker's value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<f64>,
+    /// `upper - lower`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap: Option<f64>,
+}
+
 /// `summary.json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -144,10 +282,18 @@ pub struct Summary {
     pub horizon: usize,
     /// Game period T.
     pub period: usize,
+    /// Each player's horizon and period (the same for both but in the
+    /// non-uniform game form).
+    pub timing: Timing,
+    /// The reading of the model, defaults included.
+    pub model: ModelSummary,
     /// Steps simulated K.
     pub steps: usize,
     /// Sum of the applied utilities r_k, k = 0..K-1.
     pub total_applied_utility: f64,
+    /// Sum of the defender's utilities r^D_k, in a general-sum game only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub total_defender_utility: Option<f64>,
     /// z_{K-1} (the state difference of x\[K\]).
     pub final_z: f64,
     /// Number of groups of G^D_{K-1}.
@@ -172,6 +318,8 @@ pub struct Summary {
     pub solver: SolverSummary,
     /// Warnings about the scenario (assumptions of the paper not met).
     pub warnings: Vec<String>,
+    /// Every game solved, in order.
+    pub games: Vec<GameSummary>,
 }
 
 fn one_based(clusters: &[Vec<usize>]) -> Vec<Vec<usize>> {
@@ -183,6 +331,8 @@ impl Summary {
     #[must_use]
     pub fn new(file: &str, scenario: &Scenario, run: &Run) -> Self {
         let model = &scenario.model;
+        let general = model.general.is_some();
+        let (scheme, scale) = scenario.weights_scheme();
         let last = run.steps.last();
         let count = |f: fn(&crate::game::StepActions) -> u64| run.steps.iter().map(|s| f(&s.actions)).sum::<u64>();
         let (final_a, final_d) = last.map_or((model.attacker.kappa, model.defender.kappa), |s| {
@@ -197,8 +347,12 @@ impl Summary {
             m: model.graph.m(),
             horizon: model.horizon,
             period: scenario.period,
+            timing: scenario.timing,
+            model: ModelSummary::new(&model.reading, scheme, scale),
             steps: run.steps.len(),
             total_applied_utility: run.total_applied_utility() + 0.0,
+            total_defender_utility: general
+                .then(|| run.steps.iter().map(|s| s.outcome.defender_payoff).sum::<f64>() + 0.0),
             final_z: last.map_or(0.0, |s| s.outcome.z),
             final_groups: last.map_or(1, |s| s.outcome.groups),
             clusters_by_links: one_based(&run.clusters.by_links),
@@ -219,6 +373,19 @@ impl Summary {
                 seconds: run.seconds(),
             },
             warnings: scenario.warnings.clone(),
+            games: run
+                .games
+                .iter()
+                .map(|g| GameSummary {
+                    k: g.start,
+                    player: g.player,
+                    value: Some(g.value + 0.0),
+                    defender_value: general.then_some(g.defender_value + 0.0),
+                    lower: None,
+                    upper: None,
+                    gap: None,
+                })
+                .collect(),
         }
     }
 
@@ -255,6 +422,31 @@ impl Summary {
             count(self.steps, "step"),
             self.solver.name
         );
+        let changed = self.model.changed();
+        if !changed.is_empty() {
+            let _ = writeln!(out, "  model: {}", changed.join(", "));
+        }
+        if !self.timing.is_uniform() {
+            let Timing { attacker: a, defender: d } = self.timing;
+            let _ = writeln!(
+                out,
+                "  game form: attacker h = {}, T = {}; defender h = {}, T = {}",
+                a.horizon, a.period, d.horizon, d.period
+            );
+        }
+        if let Some(general) = &scenario.model.general {
+            let own = general.defender;
+            let _ = writeln!(
+                out,
+                "  general-sum: r^A = {} z - {} c - {} cost_A; r^D = -{} z + {} c - {} cost_D",
+                float(scenario.model.a),
+                float(scenario.model.b),
+                float(general.attacker_cost_weight),
+                float(own.a),
+                float(own.b),
+                float(own.cost_weight)
+            );
+        }
         for w in &self.warnings {
             let _ = writeln!(out, "  warning: {w}");
         }
@@ -263,13 +455,15 @@ impl Summary {
             "  attacks: {} strong, {} normal (edge-steps); recoveries: {}",
             self.actions.strong, self.actions.normal, self.actions.recovered
         );
-        let _ = writeln!(
-            out,
-            "  total applied utility {}   final z {}   final groups {}",
-            float(self.total_applied_utility),
-            float(self.final_z),
-            self.final_groups
-        );
+        let totals = match self.total_defender_utility {
+            Some(d) => format!(
+                "total utility: attacker {} (applied), defender {}",
+                float(self.total_applied_utility),
+                float(d)
+            ),
+            None => format!("total applied utility {}", float(self.total_applied_utility)),
+        };
+        let _ = writeln!(out, "  {totals}   final z {}   final groups {}", float(self.final_z), self.final_groups);
         let _ = writeln!(
             out,
             "  clusters by links (components of the union of G^D_k over the last {window}): {}",
@@ -339,5 +533,165 @@ mod tests {
             "{human}"
         );
         assert!(human.contains("solver: 1 game, "), "{human}");
+        // The paper's reading and game form are not announced.
+        assert!(!human.contains("model:") && !human.contains("game form:") && !human.contains("general-sum"));
+    }
+
+    /// A 3-agent path over `steps` steps, with `extra` lines appended to
+    /// the file (sections of their own, after [game]).
+    fn path3(steps: usize, period: usize, extra: &str) -> Scenario {
+        let text = format!(
+            "[graph]\nn = 3\nkind = \"path\"\nweight = 0.2\n[initial]\nx = [1.0, 0.0, -1.0]\n\
+             [attacker]\nkappa = 1\nrho = 1\nbeta = 0.5\nbeta_strong = 1\n\
+             [defender]\nkappa = 1\nrho = 0.5\nbeta = 0.5\n\
+             [game]\na = 1\nb = 0.5\nhorizon = 2\nperiod = {period}\nsteps = {steps}\n{extra}"
+        );
+        Scenario::from_toml_str(&text, "p3.toml").unwrap()
+    }
+
+    fn run_of(scenario: &Scenario) -> Run {
+        crate::rolling::simulate(scenario, scenario.solver.build().as_ref(), &mut []).unwrap()
+    }
+
+    fn steps_rows(scenario: &Scenario, run: &Run) -> (Vec<String>, Vec<Vec<String>>) {
+        let mut out = Vec::new();
+        write_steps_csv(&mut out, scenario, run).unwrap();
+        let mut reader = csv::Reader::from_reader(out.as_slice());
+        let header = reader.headers().unwrap().iter().map(str::to_string).collect();
+        let rows = reader.records().map(|r| r.unwrap().iter().map(str::to_string).collect()).collect();
+        (header, rows)
+    }
+
+    #[test]
+    fn the_summary_records_the_default_reading_timing_and_games() {
+        let scenario = path3(5, 2, "");
+        let run = run_of(&scenario);
+        let summary = Summary::new("p3.toml", &scenario, &run);
+        assert_eq!(summary.model.reading(), Reading::default());
+        assert_eq!((summary.model.weights_scheme, summary.model.weight_scale), (WeightsScheme::Uniform, 1.0));
+        assert!(summary.model.changed().is_empty());
+        assert_eq!(summary.timing, Timing::uniform(2, 2));
+        // Games start at t0 = 0, T, 2T, ... below K = 5.
+        let starts: Vec<usize> = summary.games.iter().map(|g| g.k).collect();
+        assert_eq!(starts, [0, 2, 4]);
+        for (g, record) in summary.games.iter().zip(&run.games) {
+            assert_eq!(g.value, Some(record.value));
+            assert_eq!((g.player, g.defender_value, g.lower, g.upper, g.gap), (None, None, None, None, None));
+        }
+        // Zero-sum: no defender column or total, the JSON parses back.
+        let (header, _) = steps_rows(&scenario, &run);
+        assert_eq!(header, STEPS_HEADER);
+        assert_eq!(summary.total_defender_utility, None);
+        let json = summary.to_json();
+        assert!(!json.contains("defender_utility") && !json.contains("defender_value"), "{json}");
+        assert!(!json.contains("\"player\"") && !json.contains("\"lower\""), "{json}");
+        assert_eq!(serde_json::from_str::<Summary>(&json).unwrap(), summary);
+        let object: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let mut model: Vec<String> = object["model"].as_object().unwrap().keys().cloned().collect();
+        let mut keys: Vec<String> = crate::scenario::keys()
+            .iter()
+            .filter_map(|k| k.key.strip_prefix("model.").map(str::to_string))
+            .chain(["weights_scheme".to_string(), "weight_scale".to_string()])
+            .collect();
+        model.sort_unstable();
+        keys.sort_unstable();
+        assert_eq!(model, keys, "every [model] key and the weights scheme");
+    }
+
+    #[test]
+    fn a_changed_reading_is_recorded_and_named() {
+        let scenario =
+            path3(3, 1, "[model]\nsupply = \"before_step\"\nattacker_ties = \"spend_at_end\"\ntie_tolerance = 0\n");
+        let summary = Summary::new("p3.toml", &scenario, &run_of(&scenario));
+        assert_eq!(summary.model.supply, Supply::BeforeStep);
+        assert_eq!(summary.model.attacker_ties, Ties::SpendAtEnd);
+        assert_eq!(summary.model.defender_ties, Ties::Paper);
+        let json = summary.to_json();
+        assert!(json.contains("\"supply\": \"before_step\""), "{json}");
+        assert!(json.contains("\"tie_tolerance\": 0.0"), "{json}");
+        let human = summary.human(&scenario);
+        assert!(
+            human.contains("\n  model: supply = before_step, attacker_ties = spend_at_end, tie_tolerance = 0\n"),
+            "{human}"
+        );
+        // Weights from a scheme, scaled.
+        let text = "[graph]\nn = 3\nkind = \"path\"\nweights_scheme = \"metropolis\"\nweight_scale = 0.5\n\
+                    [initial]\nx = [1.0, 0.0, -1.0]\n[attacker]\nkappa = 1\nrho = 1\nbeta = 0.5\nbeta_strong = 1\n\
+                    [defender]\nkappa = 1\nrho = 0.5\nbeta = 0.5\n[game]\na = 1\nb = 0\nhorizon = 1\nsteps = 2\n";
+        let scenario = Scenario::from_toml_str(text, "m.toml").unwrap();
+        let summary = Summary::new("m.toml", &scenario, &run_of(&scenario));
+        assert_eq!((summary.model.weights_scheme, summary.model.weight_scale), (WeightsScheme::Metropolis, 0.5));
+        assert!(summary.human(&scenario).contains("\n  model: weights_scheme = metropolis, weight_scale = 0.5\n"));
+        // A key set on the table again (as a sweep does) is the one recorded.
+        let swept = scenario.with_values(&[("graph.weights_scheme", toml::Value::from("out_degree"))]).unwrap();
+        assert_eq!(swept.weights_scheme(), (WeightsScheme::OutDegree, 0.5));
+    }
+
+    #[test]
+    fn general_sum_runs_report_the_defender_utility() {
+        let scenario = path3(4, 1, "");
+        let general = scenario
+            .with_values(&[
+                ("defender.a", toml::Value::Float(0.5)),
+                ("defender.cost_weight", toml::Value::Float(2.0)),
+                ("attacker.cost_weight", toml::Value::Float(0.25)),
+            ])
+            .unwrap();
+        let run = run_of(&general);
+        let (header, rows) = steps_rows(&general, &run);
+        assert_eq!(header.len(), STEPS_HEADER.len() + 1);
+        assert_eq!(header.last().map(String::as_str), Some(DEFENDER_UTILITY_COLUMN));
+        let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let mut total = 0.0;
+        for row in &rows {
+            let num = |name: &str| row[col(name)].parse::<f64>().unwrap();
+            // docs/MODEL.md: r^D = -a_D z + b_D c - w_D cost_D, here a_D = 0.5,
+            // b_D = b_A = 0.5, w_D = 2; r^A = a z - b c - w_A cost_A.
+            let r_d = -0.5 * num("z") + 0.5 * num("c") - 2.0 * num("defender_cost");
+            let r_a = num("z") - 0.5 * num("c") - 0.25 * num("attacker_cost");
+            assert!((num(DEFENDER_UTILITY_COLUMN) - r_d).abs() < 1e-12, "{row:?}");
+            assert!((num("applied_utility") - r_a).abs() < 1e-12, "{row:?}");
+            total += num(DEFENDER_UTILITY_COLUMN);
+        }
+        let summary = Summary::new("g.toml", &general, &run);
+        let got = summary.total_defender_utility.unwrap();
+        assert!((got - total).abs() < 1e-12 * total.abs().max(1.0), "{got} vs {total}");
+        assert!(summary.games.iter().zip(&run.games).all(|(g, r)| g.defender_value == Some(r.defender_value)));
+        assert_eq!(serde_json::from_str::<Summary>(&summary.to_json()).unwrap(), summary);
+        let human = summary.human(&general);
+        assert!(human.contains("\n  general-sum: r^A = 1 z - 0.5 c - 0.25 cost_A; r^D = -0.5 z + 0.5 c - 2 cost_D\n"));
+        assert!(human.contains(&format!(
+            "\n  total utility: attacker {} (applied), defender {}   final z",
+            float(summary.total_applied_utility),
+            float(got)
+        )));
+    }
+
+    #[test]
+    fn the_non_uniform_form_names_each_players_games() {
+        let scenario = path3(4, 1, "").with_values(&[("attacker.horizon", toml::Value::Integer(1))]).unwrap();
+        let run = run_of(&scenario);
+        let summary = Summary::new("n.toml", &scenario, &run);
+        assert_eq!(summary.timing.attacker, crate::rolling::Clock { horizon: 1, period: 1 });
+        assert_eq!(summary.timing.defender, crate::rolling::Clock { horizon: 2, period: 1 });
+        // Both players recompute at every step: one game each per step.
+        let games: Vec<(usize, Option<Player>)> = summary.games.iter().map(|g| (g.k, g.player)).collect();
+        let expected: Vec<(usize, Option<Player>)> =
+            (0..4).flat_map(|k| [(k, Some(Player::Attacker)), (k, Some(Player::Defender))]).collect();
+        assert_eq!(games, expected);
+        let json = summary.to_json();
+        assert!(json.contains("\"player\": \"attacker\"") && json.contains("\"player\": \"defender\""));
+        assert_eq!(serde_json::from_str::<Summary>(&json).unwrap(), summary);
+        let human = summary.human(&scenario);
+        assert!(human.contains("\n  game form: attacker h = 1, T = 1; defender h = 2, T = 1\n"), "{human}");
+    }
+
+    #[test]
+    fn bracketed_game_values_have_their_own_fields() {
+        let text = r#"{"k": 3, "lower": 1.5, "upper": 2.0, "gap": 0.5}"#;
+        let game: GameSummary = serde_json::from_str(text).unwrap();
+        assert_eq!((game.k, game.value, game.lower, game.upper, game.gap), (3, None, Some(1.5), Some(2.0), Some(0.5)));
+        assert_eq!(serde_json::to_string(&game).unwrap(), r#"{"k":3,"lower":1.5,"upper":2.0,"gap":0.5}"#);
+        assert!(serde_json::from_str::<GameSummary>(r#"{"k": 3, "bound": 1}"#).is_err());
     }
 }

@@ -29,7 +29,7 @@ use std::sync::Arc;
 
 use toml::de::{DeTable, DeValue};
 
-use crate::game::{AttackerParams, DefenderParams, GeneralSum, Model, Reading, Utility};
+use crate::game::{AttackerParams, DefenderParams, GeneralSum, Model, Reading, Utility, WeightsScheme};
 use crate::graph::{Graph, MAX_EDGES};
 use crate::input::{a_type, in_file_order, io_reason};
 use crate::rolling::{Clock, Timing};
@@ -270,6 +270,27 @@ impl Scenario {
     #[must_use]
     pub fn table(&self) -> toml::Table {
         self.origin.table()
+    }
+
+    /// How the edge weights were derived: `graph.weights_scheme` and
+    /// `graph.weight_scale` as checked, or their defaults (`uniform`, 1)
+    /// when the scenario does not set them, as for a scenario built in code
+    /// without a table, whose weights are those of its graph.
+    #[must_use]
+    pub fn weights_scheme(&self) -> (WeightsScheme, f64) {
+        let scheme = self
+            .origin
+            .get("graph.weights_scheme")
+            .and_then(toml::Value::as_str)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_default();
+        #[expect(clippy::cast_precision_loss, reason = "a checked scale written as an integer is small")]
+        let scale = match self.origin.get("graph.weight_scale") {
+            Some(toml::Value::Float(f)) => *f,
+            Some(toml::Value::Integer(i)) => *i as f64,
+            _ => 1.0,
+        };
+        (scheme, scale)
     }
 
     /// The scenario's table as TOML text.
