@@ -331,3 +331,99 @@ fn missing_sweep_file_is_refused() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("no/such/sweep.toml: cannot read sweep file"));
     assert!(!out.exists());
 }
+
+/// A sweep over readings, a player's horizon and a general-sum key, with
+/// report steps.
+fn forms_sweep_text(states: u64) -> String {
+    format!(
+        "base = {:?}\nreport_steps = [4, 19]\n[axes]\n\"model.attacker_ties\" = [\"paper\", \"spend_at_end\"]\n\
+         \"attacker.horizon\" = [1, 2]\n\"defender.cost_weight\" = [0, 0.5]\n\
+         [initial_states]\ncount = {states}\nlow = -1.0\nhigh = 1.0\nseed = 5\n",
+        path4()
+    )
+}
+
+#[test]
+fn report_steps_and_string_axes_are_deterministic_across_threads_shards_and_resumes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = write(tmp.path(), "forms.sweep.toml", &forms_sweep_text(3));
+    let (one, two) = (tmp.path().join("one"), tmp.path().join("two"));
+    ok(&sweep(&file, &one, &["--threads", "1"]));
+    ok(&sweep(&file, &two, &["--threads", "2"]));
+    assert_same_results(&one, &two);
+    let cases = String::from_utf8(read(&one, "cases.csv")).unwrap();
+    let header: Vec<&str> = cases.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[3..6], ["model.attacker_ties", "attacker.horizon", "defender.cost_weight"]);
+    assert_eq!(
+        header[15..],
+        [
+            "total_defender_utility",
+            "strong_to_4",
+            "normal_to_4",
+            "recovered_to_4",
+            "utility_to_4",
+            "defender_utility_to_4",
+            "strong_to_19",
+            "normal_to_19",
+            "recovered_to_19",
+            "utility_to_19",
+            "defender_utility_to_19"
+        ]
+    );
+    // The string axis is written as its option's name.
+    let row =
+        |case: usize| -> Vec<String> { cases.lines().nth(case + 1).unwrap().split(',').map(str::to_string).collect() };
+    assert_eq!(row(0)[3..6], ["paper", "1", "0"]);
+    assert_eq!(row(12)[3..6], ["spend_at_end", "1", "0"]);
+    // Up to k = 19 = K - 1: the run's totals.
+    for case in 0..24 {
+        let r = row(case);
+        let col = |name: &str| &r[header.iter().position(|h| *h == name).unwrap()];
+        assert_eq!(col("strong_to_19"), col("strong_attacks"), "case {case}");
+        assert_eq!(col("utility_to_19"), col("total_applied_utility"), "case {case}");
+        assert_eq!(col("defender_utility_to_19"), col("total_defender_utility"), "case {case}");
+    }
+    let aggregate = String::from_utf8(read(&one, "aggregate.csv")).unwrap();
+    assert!(aggregate.lines().next().unwrap().contains(",utility_to_4_mean,utility_to_4_std,"));
+    assert!(aggregate.lines().nth(1).unwrap().starts_with("0,paper,1,0,3,"));
+
+    // Two shards merged.
+    let shards: Vec<PathBuf> = (0..2).map(|i| tmp.path().join(format!("shard-{i}"))).collect();
+    for (i, dir) in shards.iter().enumerate() {
+        ok(&sweep(&file, dir, &["--shard", &format!("{i}/2")]));
+    }
+    let merged = tmp.path().join("merged");
+    ok(&rhgame(&[
+        "merge",
+        "--out",
+        merged.to_str().unwrap(),
+        shards[0].to_str().unwrap(),
+        shards[1].to_str().unwrap(),
+    ]));
+    assert_same_results(&one, &merged);
+
+    // Resumed from a journal cut short, its last line torn.
+    let journal = String::from_utf8(read(&two, "journal.csv")).unwrap();
+    let kept: String = journal.lines().take(7).map(|l| format!("{l}\n")).collect();
+    std::fs::write(two.join("journal.csv"), format!("{kept}5,1.25,0.5")).unwrap();
+    std::fs::remove_file(two.join("cases.csv")).unwrap();
+    let o = sweep(&file, &two, &[]);
+    ok(&o);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("ran 17 cases"), "{}", String::from_utf8_lossy(&o.stdout));
+    assert_same_results(&one, &two);
+
+    // Changing the report steps is another sweep.
+    write(tmp.path(), "forms.sweep.toml", &forms_sweep_text(3).replace("[4, 19]", "[4, 18]"));
+    let o = sweep(&file, &one, &[]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("another sweep"), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+fn a_report_step_beyond_the_run_is_refused() {
+    refused(
+        &sweep_text(2).replace("[axes]", "report_steps = [5, 20]\n[axes]"),
+        &[],
+        &["bad.sweep.toml", "item 2 of `report_steps`, k = 20, is not a step of grid point 0", "k = 0..=19"],
+    );
+}

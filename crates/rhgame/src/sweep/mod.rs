@@ -19,6 +19,13 @@
 //! "game.b" = "1 - game.a"
 //! ```
 //!
+//! A top-level `report_steps = [9, 19]` (0-based steps, each below every
+//! point's K) adds to each case the totals over the steps 0..=k of the
+//! attacks, recoveries and utilities ([`results::step_columns`]). Any
+//! scenario key is an axis, the readings of `[model]` and each player's
+//! `[attacker]`/`[defender]` keys included (docs/MODEL.md, "Model
+//! variants" and "Game forms"); string values name their option.
+//!
 //! Every grid point is the base scenario's TOML table with the axis keys
 //! set, then the derived keys, validated as [`Scenario::with_values`]
 //! validates a scenario with changed keys, so that every check and message
@@ -175,6 +182,12 @@ pub struct Sweep {
     pub states: InitialStates,
     /// The grid points, row-major in the order of the axes.
     pub points: Vec<Point>,
+    /// The steps k (0-based) up to which each case also reports its totals,
+    /// in file order (`report_steps`; empty: none).
+    pub report_steps: Vec<usize>,
+    /// True when a grid point's game is general-sum: every case then also
+    /// reports the defender's utilities.
+    pub general_sum: bool,
     /// The distinct warnings of the points' scenarios (about the base
     /// scenario, or the values the axes give it).
     pub warnings: Vec<String>,
@@ -182,8 +195,8 @@ pub struct Sweep {
     /// value.
     pub file_warnings: Vec<String>,
     /// A hash of everything that determines the results (16 hex digits):
-    /// the points' full scenarios, the initial states, the columns and the
-    /// rhgame version.
+    /// the points' full scenarios, the initial states, the columns, the
+    /// report steps and the rhgame version.
     pub fingerprint: String,
 }
 
@@ -353,6 +366,7 @@ impl Sweep {
         let scenario = self.scenario(case);
         let run = rolling::simulate_monitored(&scenario, scenario.solver.build().as_ref(), &mut [], monitor)?;
         let summary = Summary::new(&self.base, &scenario, &run);
+        let general = self.general_sum;
         Ok(CaseResult {
             case,
             total_applied_utility: summary.total_applied_utility,
@@ -364,6 +378,13 @@ impl Sweep {
             strong_attacks: summary.actions.strong,
             recoveries: summary.actions.recovered,
             nodes: summary.solver.nodes,
+            total_defender_utility: general
+                .then(|| run.steps.iter().map(|s| s.outcome.defender_payoff).sum::<f64>() + 0.0),
+            to_steps: self
+                .report_steps
+                .iter()
+                .map(|&k| results::Cumulative::of(&run.steps[..=k.min(run.steps.len().saturating_sub(1))], general))
+                .collect(),
             seconds: clock.elapsed().as_secs_f64(),
         })
     }
@@ -397,7 +418,7 @@ pub fn column_value(v: &toml::Value) -> String {
 type Value<'i> = Spanned<DeValue<'i>>;
 
 /// Top-level keys of a sweep file, for messages.
-const TOP_KEYS: [&str; 4] = ["base", "axes", "initial_states", "derive"];
+const TOP_KEYS: [&str; 5] = ["base", "axes", "initial_states", "derive", "report_steps"];
 const RANGE_KEYS: [&str; 3] = ["from", "to", "step"];
 const STATE_KEYS: [&str; 4] = ["count", "low", "high", "seed"];
 
@@ -532,6 +553,7 @@ impl Reader<'_> {
         })?;
         let doc = doc.get_ref();
         let (mut base, mut axes, mut states, mut derived) = (None, Vec::new(), InitialStates::Base, Vec::new());
+        let mut report_steps = Vec::new();
         for (name, span, value) in in_file_order(doc) {
             match name {
                 "base" => match value.get_ref() {
@@ -547,6 +569,7 @@ impl Reader<'_> {
                 "axes" => axes = self.axes(self.table(name, &span, value)?)?,
                 "initial_states" => states = self.states(self.table(name, &span, value)?, &span)?,
                 "derive" => derived = self.derive(self.table(name, &span, value)?)?,
+                "report_steps" => report_steps = self.report_steps(&span, value)?,
                 other => return Err(self.unknown(other, &span, other, &TOP_KEYS, "a sweep file")),
             }
         }
@@ -573,9 +596,56 @@ impl Reader<'_> {
         // Relative paths of the base (`graph.file`) resolve against the
         // directory of the name it goes by.
         let base = Origin::new(Arc::new(base_table), &base_file, Path::new(&base_file).parent());
-        let mut sweep = self.expand(&base, axes, derived, states)?;
+        let mut sweep = self.expand(&base, axes, derived, states, &report_steps)?;
         sweep.file_warnings = file_warnings;
         Ok(sweep)
+    }
+
+    /// `report_steps = [9, 19]`: distinct whole numbers, steps counted from
+    /// 0 (checked against each point's K once the points are known).
+    fn report_steps(&self, span: &Range<usize>, value: &Value<'_>) -> Res<Vec<(usize, Range<usize>)>> {
+        let DeValue::Array(items) = value.get_ref() else {
+            return Err(self.fail(
+                "report_steps",
+                span,
+                &format!(
+                    "`report_steps` must be a list of steps such as [9, 19] (k counted from 0), found {}",
+                    a_type(value.get_ref())
+                ),
+            ));
+        };
+        let mut out: Vec<(usize, Range<usize>)> = Vec::with_capacity(items.len());
+        for (i, item) in items.iter().enumerate() {
+            let k = match exact_number(item.get_ref()) {
+                Some((r, true)) if !r.is_negative() => usize::try_from(r.floor()).ok(),
+                _ => None,
+            };
+            let Some(k) = k else {
+                let found = match item.get_ref() {
+                    DeValue::Integer(i) => i.as_str().to_string(),
+                    DeValue::Float(f) => f.as_str().to_string(),
+                    other => a_type(other).to_string(),
+                };
+                return Err(self.fail(
+                    "report_steps",
+                    &item.span(),
+                    &format!("item {} of `report_steps` must be a step k, a whole number >= 0, found {found}", i + 1),
+                ));
+            };
+            if let Some(first) = out.iter().position(|(seen, _)| *seen == k) {
+                return Err(self.fail(
+                    "report_steps",
+                    &item.span(),
+                    &format!(
+                        "`report_steps` lists k = {k} twice (items {} and {}); give each step once",
+                        first + 1,
+                        i + 1
+                    ),
+                ));
+            }
+            out.push((k, item.span()));
+        }
+        Ok(out)
     }
 
     fn axes(&self, table: &DeTable<'_>) -> Res<Vec<Axis>> {
@@ -884,7 +954,14 @@ impl Reader<'_> {
 
     /// Every grid point of `base` (the base scenario, unchecked) with the
     /// axes, derived keys and initial states set.
-    fn expand(&self, base: &Origin, axes: Vec<Axis>, derived: Vec<Derived>, states: InitialStates) -> Res<Sweep> {
+    fn expand(
+        &self,
+        base: &Origin,
+        axes: Vec<Axis>,
+        derived: Vec<Derived>,
+        states: InitialStates,
+        report_steps: &[(usize, Range<usize>)],
+    ) -> Res<Sweep> {
         let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
         let total =
             sizes.iter().try_fold(1usize, |acc, &s| acc.checked_mul(s)).filter(|&t| t <= MAX_POINTS).ok_or_else(
@@ -917,6 +994,10 @@ impl Reader<'_> {
         for d in &derived {
             let _ = writeln!(hashed, "derive {} = {}", d.key, d.text);
         }
+        let steps: Vec<usize> = report_steps.iter().map(|(k, _)| *k).collect();
+        if !steps.is_empty() {
+            let _ = writeln!(hashed, "report_steps {steps:?}");
+        }
         let mut points = Vec::with_capacity(total);
         let mut warnings: Vec<String> = Vec::new();
         let mut index = vec![0usize; axes.len()];
@@ -928,6 +1009,26 @@ impl Reader<'_> {
                 rest /= size;
             }
             let (point, text) = self.point(p, &index, &parts)?;
+            if let Some((i, (k, span))) = report_steps.iter().enumerate().find(|(_, (k, _))| *k >= point.scenario.steps)
+            {
+                let steps = point.scenario.steps;
+                return Err(self.fail(
+                    "report_steps",
+                    span,
+                    &format!(
+                        "item {} of `report_steps`, k = {k}, is not a step of grid point {p}{}, whose run has \
+                         K = {} (k = 0..={}); report steps count from 0 and must be below every point's game.steps",
+                        i + 1,
+                        if names.is_empty() {
+                            String::new()
+                        } else {
+                            format!(" ({})", describe(&names, &point.columns))
+                        },
+                        report::count(steps, "step"),
+                        steps - 1
+                    ),
+                ));
+            }
             for w in &point.scenario.warnings {
                 if !warnings.contains(w) {
                     warnings.push(w.clone());
@@ -936,6 +1037,7 @@ impl Reader<'_> {
             let _ = writeln!(hashed, "point {p} {:?}\n{text}", point.columns);
             points.push(point);
         }
+        let general_sum = points.iter().any(|p| p.scenario.model.general.is_some());
         Ok(Sweep {
             file: self.file.to_string(),
             base: base.name().to_string(),
@@ -943,6 +1045,8 @@ impl Reader<'_> {
             derived,
             states,
             points,
+            report_steps: steps,
+            general_sum,
             warnings,
             file_warnings: Vec::new(),
             fingerprint: format!("{:016x}", fnv1a(hashed.as_bytes())),

@@ -3,6 +3,12 @@
 //! `timings.csv`; and the [`Manifest`] that says which sweep a directory
 //! holds. Nothing here touches the file system.
 //!
+//! Every sweep has the columns of [`RESULT_COLUMNS`] (totals over the run,
+//! Sec. 8's quantities). A sweep with a general-sum grid point adds the
+//! defender's total utility, and one with `report_steps` the totals up to
+//! each listed step k ([`step_columns`]); the manifest records both, so the
+//! journal can be read back without the sweep file.
+//!
 //! The final files are always rendered from results read back from
 //! journal text, whether the cases ran in one go, resumed after an
 //! interruption, or came from several shards: floats are written in their
@@ -15,13 +21,16 @@ use std::io::Write;
 use serde::{Deserialize, Serialize};
 
 use super::{Shard, Sweep, SweepError};
+use crate::graph::EdgeSet;
 use crate::report::{count, float, plural};
 
 /// Format version of the manifest and the journal.
 pub const FORMAT: u32 = 1;
 
-/// The result columns of `cases.csv`, after `case,point,state` and the
-/// point columns. All are numbers; `aggregate.csv` summarises each.
+/// The result columns of every sweep's `cases.csv`, after
+/// `case,point,state` and the point columns. All are numbers;
+/// `aggregate.csv` summarises each. A sweep may add more
+/// ([`Manifest::result_columns`]).
 pub const RESULT_COLUMNS: [&str; 9] = [
     "total_applied_utility",
     "final_z",
@@ -37,6 +46,57 @@ pub const RESULT_COLUMNS: [&str; 9] = [
 /// The summary statistics of `aggregate.csv`, suffixed to each result
 /// column (`final_z_mean`).
 pub const STATISTICS: [&str; 4] = ["mean", "std", "min", "max"];
+
+/// The column a sweep with a general-sum grid point adds after
+/// [`RESULT_COLUMNS`]: the sum of the defender's utilities r^D_k.
+pub const DEFENDER_TOTAL_COLUMN: &str = "total_defender_utility";
+
+/// The names of the columns of report step `k` (`strong_to_9`, ...): the
+/// strong, normal and recovered edge-steps and the applied utility summed
+/// over steps 0..=k, then the defender's utility when `general_sum`.
+#[must_use]
+pub fn step_columns(k: usize, general_sum: bool) -> Vec<String> {
+    let mut names: Vec<String> =
+        ["strong", "normal", "recovered", "utility"].iter().map(|what| format!("{what}_to_{k}")).collect();
+    if general_sum {
+        names.push(format!("defender_utility_to_{k}"));
+    }
+    names
+}
+
+/// Totals over the steps 0..=k of a run, for one report step k.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cumulative {
+    /// Edge-steps strongly attacked, sum of |S_t|.
+    pub strong: u64,
+    /// Edge-steps normally attacked, sum of |N_t|.
+    pub normal: u64,
+    /// Edge-steps recovered, sum of |D_t|.
+    pub recovered: u64,
+    /// Sum of the applied utilities r_t.
+    pub utility: f64,
+    /// Sum of the defender's utilities r^D_t (-r_t in a zero-sum game),
+    /// in a sweep with a general-sum grid point only.
+    pub defender_utility: Option<f64>,
+}
+
+impl Cumulative {
+    /// The totals of `steps` (the steps 0..=k of a run); the defender's
+    /// utility when `general_sum`.
+    #[must_use]
+    pub fn of(steps: &[crate::rolling::StepRecord], general_sum: bool) -> Self {
+        let edges = |f: fn(&crate::game::StepActions) -> EdgeSet| {
+            steps.iter().map(|s| u64::from(f(&s.actions).count_ones())).sum::<u64>()
+        };
+        Cumulative {
+            strong: edges(|a| a.strong),
+            normal: edges(|a| a.normal),
+            recovered: edges(|a| a.recovered),
+            utility: steps.iter().map(|s| s.outcome.payoff).sum::<f64>() + 0.0,
+            defender_utility: general_sum.then(|| steps.iter().map(|s| s.outcome.defender_payoff).sum::<f64>() + 0.0),
+        }
+    }
+}
 
 /// What one case produced.
 #[derive(Clone, Debug, PartialEq)]
@@ -61,16 +121,22 @@ pub struct CaseResult {
     pub recoveries: u64,
     /// Solver nodes over all games.
     pub nodes: u64,
+    /// Sum of the defender's utilities r^D_k, in a sweep with a general-sum
+    /// grid point only.
+    pub total_defender_utility: Option<f64>,
+    /// The totals up to each of the sweep's report steps, in their order.
+    pub to_steps: Vec<Cumulative>,
     /// Wall-clock seconds of the case (journal and `timings.csv` only).
     pub seconds: f64,
 }
 
 impl CaseResult {
-    /// The result columns as numbers, in [`RESULT_COLUMNS`] order.
+    /// The result columns as numbers, in the order of
+    /// [`Manifest::result_columns`].
     #[must_use]
     #[expect(clippy::cast_precision_loss, reason = "counts far below 2^53")]
-    pub fn values(&self) -> [f64; 9] {
-        [
+    pub fn values(&self) -> Vec<f64> {
+        let mut out = vec![
             self.total_applied_utility,
             self.final_z,
             self.clusters_by_links as f64,
@@ -80,11 +146,17 @@ impl CaseResult {
             self.strong_attacks as f64,
             self.recoveries as f64,
             self.nodes as f64,
-        ]
+        ];
+        out.extend(self.total_defender_utility);
+        for c in &self.to_steps {
+            out.extend([c.strong as f64, c.normal as f64, c.recovered as f64, c.utility]);
+            out.extend(c.defender_utility);
+        }
+        out
     }
 
-    fn result_fields(&self) -> [String; 9] {
-        [
+    fn result_fields(&self) -> Vec<String> {
+        let mut out = vec![
             float(self.total_applied_utility),
             float(self.final_z),
             self.clusters_by_links.to_string(),
@@ -94,7 +166,13 @@ impl CaseResult {
             self.strong_attacks.to_string(),
             self.recoveries.to_string(),
             self.nodes.to_string(),
-        ]
+        ];
+        out.extend(self.total_defender_utility.map(float));
+        for c in &self.to_steps {
+            out.extend([c.strong.to_string(), c.normal.to_string(), c.recovered.to_string(), float(c.utility)]);
+            out.extend(c.defender_utility.map(float));
+        }
+        out
     }
 
     /// The journal line: `case,<result columns>,seconds` and a newline.
@@ -111,14 +189,26 @@ impl CaseResult {
         line
     }
 
-    /// Reads a journal line (without its newline); `None` when damaged.
+    /// Reads a journal line (without its newline) of the sweep of
+    /// `manifest`, whose columns it must have; `None` when damaged.
     #[must_use]
-    pub fn parse_journal_line(line: &str) -> Option<Self> {
+    pub fn parse_journal_line(line: &str, manifest: &Manifest) -> Option<Self> {
         let f: Vec<&str> = line.split(',').collect();
-        if f.len() != 11 {
+        if f.len() != 2 + manifest.result_columns().len() {
             return None;
         }
         let real = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
+        let mut rest = f[10..f.len() - 1].iter().copied();
+        let mut next_real = || rest.next().and_then(real);
+        let total_defender_utility = if manifest.general_sum { Some(next_real()?) } else { None };
+        let mut to_steps = Vec::with_capacity(manifest.report_steps.len());
+        for _ in &manifest.report_steps {
+            let mut count = || rest.next().and_then(|s| s.parse::<u64>().ok());
+            let (strong, normal, recovered) = (count()?, count()?, count()?);
+            let utility = rest.next().and_then(real)?;
+            let defender_utility = if manifest.general_sum { Some(rest.next().and_then(real)?) } else { None };
+            to_steps.push(Cumulative { strong, normal, recovered, utility, defender_utility });
+        }
         Some(CaseResult {
             case: f[0].parse().ok()?,
             total_applied_utility: real(f[1])?,
@@ -134,7 +224,9 @@ impl CaseResult {
             strong_attacks: f[7].parse().ok()?,
             recoveries: f[8].parse().ok()?,
             nodes: f[9].parse().ok()?,
-            seconds: real(f[10])?,
+            total_defender_utility,
+            to_steps,
+            seconds: real(f[f.len() - 1])?,
         })
     }
 }
@@ -162,6 +254,14 @@ pub struct Manifest {
     pub shard: String,
     /// The point column values of every grid point.
     pub points: Vec<Vec<String>>,
+    /// The sweep's report steps ([`Sweep::report_steps`]); absent when
+    /// none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub report_steps: Vec<usize>,
+    /// True when a grid point is general-sum: the defender's utility
+    /// columns are written ([`Sweep::general_sum`]); absent when false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub general_sum: bool,
 }
 
 impl Manifest {
@@ -178,7 +278,24 @@ impl Manifest {
             cases: sweep.cases(),
             shard: shard.to_string(),
             points: sweep.points.iter().map(|p| p.columns.clone()).collect(),
+            report_steps: sweep.report_steps.clone(),
+            general_sum: sweep.general_sum,
         }
+    }
+
+    /// The result columns of `cases.csv`: [`RESULT_COLUMNS`], then
+    /// [`DEFENDER_TOTAL_COLUMN`] when general-sum, then the
+    /// [`step_columns`] of each report step.
+    #[must_use]
+    pub fn result_columns(&self) -> Vec<String> {
+        let mut out: Vec<String> = RESULT_COLUMNS.iter().map(ToString::to_string).collect();
+        if self.general_sum {
+            out.push(DEFENDER_TOTAL_COLUMN.to_string());
+        }
+        for &k in &self.report_steps {
+            out.extend(step_columns(k, self.general_sum));
+        }
+        out
     }
 
     /// As pretty JSON, newline-terminated.
@@ -248,7 +365,7 @@ pub fn parse_journal(text: &str, path: &str, manifest: &Manifest) -> Result<Jour
     let mut seen = std::collections::HashSet::new();
     let mut records = Vec::new();
     for (i, line) in text[..complete_len].lines().enumerate() {
-        let record = CaseResult::parse_journal_line(line)
+        let record = CaseResult::parse_journal_line(line, manifest)
             .filter(|r| r.case < manifest.cases && shard.contains(r.case))
             .ok_or_else(|| SweepError::Results {
                 path: path.to_string(),
@@ -279,7 +396,12 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
     // (case, part) for every record, sorted: repeats are neighbours, gaps are missing cases.
     let mut owned: Vec<(u64, usize)> = Vec::new();
     for (i, (name, m, records)) in parts.iter().enumerate() {
-        if m.fingerprint != manifest.fingerprint || m.points != manifest.points || m.columns != manifest.columns {
+        let same = m.fingerprint == manifest.fingerprint
+            && m.points == manifest.points
+            && m.columns == manifest.columns
+            && m.report_steps == manifest.report_steps
+            && m.general_sum == manifest.general_sum;
+        if !same {
             return Err(SweepError::Results {
                 path: name.clone(),
                 message: format!(
@@ -346,7 +468,7 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
 pub fn write_cases_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseResult]) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     let header = ["case", "point", "state"].into_iter().map(str::to_string).chain(manifest.columns.iter().cloned());
-    w.write_record(header.chain(RESULT_COLUMNS.iter().map(ToString::to_string)))?;
+    w.write_record(header.chain(manifest.result_columns()))?;
     for r in records {
         let (point, state) = (r.case / manifest.states, r.case % manifest.states);
         let columns = usize::try_from(point).ok().and_then(|p| manifest.points.get(p)).map_or(&[][..], Vec::as_slice);
@@ -397,7 +519,8 @@ pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[Cas
     let mut header: Vec<String> = vec!["point".to_string()];
     header.extend(manifest.columns.iter().cloned());
     header.push("cases".to_string());
-    for column in RESULT_COLUMNS {
+    let results = manifest.result_columns();
+    for column in &results {
         header.extend(STATISTICS.iter().map(|s| format!("{column}_{s}")));
     }
     w.write_record(&header)?;
@@ -407,9 +530,9 @@ pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[Cas
         let mut row: Vec<String> = vec![point.to_string()];
         row.extend(columns.iter().cloned());
         row.push(group.len().to_string());
-        let values: Vec<[f64; 9]> = group.iter().map(CaseResult::values).collect();
-        for c in 0..RESULT_COLUMNS.len() {
-            let column: Vec<f64> = values.iter().map(|v| v[c]).collect();
+        let values: Vec<Vec<f64>> = group.iter().map(CaseResult::values).collect();
+        for c in 0..results.len() {
+            let column: Vec<f64> = values.iter().map(|v| v.get(c).copied().unwrap_or(f64::NAN)).collect();
             row.extend(statistics(&column).iter().map(|&s| float(s)));
         }
         w.write_record(&row)?;
@@ -434,7 +557,25 @@ mod tests {
             strong_attacks: 5,
             recoveries: 6,
             nodes: 700,
+            total_defender_utility: None,
+            to_steps: Vec::new(),
             seconds: 0.001_25,
+        }
+    }
+
+    /// `record` of a sweep with report steps 3 and 9, general-sum.
+    fn extended(case: u64) -> CaseResult {
+        let step = |k: u32, general: f64| Cumulative {
+            strong: u64::from(k),
+            normal: 2 * u64::from(k),
+            recovered: u64::from(k / 2),
+            utility: 0.1 * f64::from(k) + 0.2,
+            defender_utility: Some(general),
+        };
+        CaseResult {
+            total_defender_utility: Some(-2.5),
+            to_steps: vec![step(3, -0.75), step(9, 1.0 / 3.0)],
+            ..record(case, 1.5)
         }
     }
 
@@ -449,18 +590,76 @@ mod tests {
             cases: points as u64 * states,
             shard: shard.to_string(),
             points: (0..points).map(|p| vec![format!("0.{p}")]).collect(),
+            report_steps: Vec::new(),
+            general_sum: false,
         }
     }
 
     #[test]
     fn journal_lines_round_trip_exactly() {
+        let m = manifest(1, 1, "0/1");
         let r = record(12, -1.0 / 3.0);
         let line = r.journal_line();
         assert_eq!(line, "12,-0.3333333333333333,0.30000000000000004,2,3,1,4,5,6,700,0.00125\n");
-        assert_eq!(CaseResult::parse_journal_line(line.trim_end()), Some(r));
-        assert_eq!(CaseResult::parse_journal_line("12,1,2"), None);
-        assert_eq!(CaseResult::parse_journal_line("12,nan,0,2,3,1,4,5,6,700,0"), None);
-        assert_eq!(CaseResult::parse_journal_line("12,0,0,2,3,yes,4,5,6,700,0"), None);
+        assert_eq!(CaseResult::parse_journal_line(line.trim_end(), &m), Some(r));
+        assert_eq!(CaseResult::parse_journal_line("12,1,2", &m), None);
+        assert_eq!(CaseResult::parse_journal_line("12,nan,0,2,3,1,4,5,6,700,0", &m), None);
+        assert_eq!(CaseResult::parse_journal_line("12,0,0,2,3,yes,4,5,6,700,0", &m), None);
+    }
+
+    #[test]
+    fn report_steps_and_the_defender_add_columns_that_round_trip() {
+        let m = Manifest { report_steps: vec![3, 9], general_sum: true, ..manifest(1, 2, "0/1") };
+        assert_eq!(
+            m.result_columns()[RESULT_COLUMNS.len()..],
+            [
+                "total_defender_utility",
+                "strong_to_3",
+                "normal_to_3",
+                "recovered_to_3",
+                "utility_to_3",
+                "defender_utility_to_3",
+                "strong_to_9",
+                "normal_to_9",
+                "recovered_to_9",
+                "utility_to_9",
+                "defender_utility_to_9"
+            ]
+        );
+        let r = extended(1);
+        let line = r.journal_line();
+        assert_eq!(
+            line,
+            "1,1.5,0.30000000000000004,2,3,0,4,5,6,700,-2.5,3,6,1,0.5,-0.75,9,18,4,1.1,0.3333333333333333,0.00125\n"
+        );
+        assert_eq!(r.values().len(), m.result_columns().len());
+        assert_eq!(CaseResult::parse_journal_line(line.trim_end(), &m), Some(r.clone()));
+        // A line of another layout is damaged for this one.
+        assert_eq!(CaseResult::parse_journal_line(line.trim_end(), &manifest(1, 2, "0/1")), None);
+        let zero_sum = Manifest { general_sum: false, ..m.clone() };
+        assert_eq!(CaseResult::parse_journal_line(line.trim_end(), &zero_sum), None);
+        assert_eq!(CaseResult::parse_journal_line(&line.replace(",3,6,1,", ",3,6.5,1,"), &m), None);
+        // The manifest keeps the layout; a plain sweep's manifest has no such keys.
+        let json = m.to_json();
+        assert!(json.contains("\"report_steps\"") && json.contains("\"general_sum\": true"), "{json}");
+        assert_eq!(Manifest::from_json(&json, "m").unwrap(), m);
+        let plain = manifest(1, 2, "0/1").to_json();
+        assert!(!plain.contains("report_steps") && !plain.contains("general_sum"), "{plain}");
+        // Both files carry the columns; the aggregate their statistics.
+        let records = [extended(0), r];
+        let mut cases = Vec::new();
+        write_cases_csv(&mut cases, &m, &records).unwrap();
+        let cases = String::from_utf8(cases).unwrap();
+        assert!(cases.lines().next().unwrap().ends_with(",nodes,total_defender_utility,strong_to_3,normal_to_3,recovered_to_3,utility_to_3,defender_utility_to_3,strong_to_9,normal_to_9,recovered_to_9,utility_to_9,defender_utility_to_9"));
+        assert!(cases.lines().nth(2).unwrap().ends_with(",700,-2.5,3,6,1,0.5,-0.75,9,18,4,1.1,0.3333333333333333"));
+        let mut agg = Vec::new();
+        write_aggregate_csv(&mut agg, &m, &records).unwrap();
+        let agg = String::from_utf8(agg).unwrap();
+        let header: Vec<&str> = agg.lines().next().unwrap().split(',').collect();
+        assert_eq!(header.len(), 3 + 4 * m.result_columns().len());
+        let row: Vec<&str> = agg.lines().nth(1).unwrap().split(',').collect();
+        let at = |name: &str| row[header.iter().position(|h| *h == name).unwrap()];
+        assert_eq!((at("strong_to_9_mean"), at("strong_to_9_std"), at("utility_to_3_max")), ("9", "0", "0.5"));
     }
 
     #[test]
@@ -509,6 +708,10 @@ mod tests {
         assert!(e.to_string().contains("case 4 is beyond the sweep's 4 cases"), "{e}");
         let mut other = part("1/2", &[1, 3]);
         other.1.fingerprint = "g".to_string();
+        let e = merge(&[part("0/2", &[0, 2]), other]).unwrap_err();
+        assert!(e.to_string().contains("another sweep"), "{e}");
+        let mut other = part("1/2", &[1, 3]);
+        other.1.report_steps = vec![1];
         let e = merge(&[part("0/2", &[0, 2]), other]).unwrap_err();
         assert!(e.to_string().contains("another sweep"), "{e}");
         assert!(merge(&[]).is_err());

@@ -355,3 +355,141 @@ fn a_base_from_memory_gives_the_same_sweep() {
     assert_eq!(key.as_deref(), Some("base"));
     assert!(message.contains("cannot read base scenario built-in path4.toml"), "{message}");
 }
+
+#[test]
+fn readings_and_player_keys_are_axes() {
+    let s = sweep(&format!(
+        "{BASE}[axes]\n\"model.attacker_ties\" = [\"paper\", \"spend_at_end\"]\n\"attacker.horizon\" = [1, 2, 3]\n"
+    ))
+    .unwrap();
+    assert_eq!(s.columns(), ["model.attacker_ties", "attacker.horizon"]);
+    assert_eq!(s.points[4].columns, ["spend_at_end", "2"]);
+    assert_eq!(s.describe_point(3), "model.attacker_ties = spend_at_end, attacker.horizon = 1");
+    let point = &s.points[3].scenario;
+    assert_eq!(point.model.reading.attacker_ties, crate::game::Ties::SpendAtEnd);
+    assert_eq!((point.timing.attacker.horizon, point.timing.defender.horizon), (1, 2));
+    assert!(!point.timing.is_uniform() && s.points[4].scenario.timing.is_uniform());
+    // A case runs as the scenario file with those keys would.
+    let text = std::fs::read_to_string(examples().join("path4.toml")).unwrap();
+    let text = text.replace("beta_strong = 2.0", "beta_strong = 2.0\nhorizon = 1")
+        + "\n[model]\nattacker_ties = \"spend_at_end\"\n";
+    let alone = Scenario::from_toml_str(&text, "p.toml").unwrap();
+    let run = rolling::simulate(&alone, alone.solver.build().as_ref(), &mut []).unwrap();
+    let r = s.run_case(3).unwrap();
+    assert_eq!(r.total_applied_utility, run.total_applied_utility() + 0.0);
+    assert_eq!(r.nodes, run.nodes());
+    // String axes are refused with the scenario's message for a bad option.
+    refused(
+        &format!("{BASE}[axes]\n\"model.supply\" = [\"after_step\", \"later\"]\n"),
+        "model.supply",
+        &["grid point 1 (model.supply = later)", "\"before_step\""],
+    );
+}
+
+/// The applied utility summed over steps 0..=k: with `last_game = "full"`
+/// the first k + 1 steps of a run are those of a run of K = k + 1 steps.
+fn utility_of_shorter_run(scenario: &Scenario, k: usize) -> (f64, u64) {
+    let short = scenario.with_values(&[("game.steps", toml::Value::Integer(i64::try_from(k).unwrap() + 1))]).unwrap();
+    let run = rolling::simulate(&short, short.solver.build().as_ref(), &mut []).unwrap();
+    let summary = Summary::new("x", &short, &run);
+    (summary.total_applied_utility, summary.actions.strong + summary.actions.normal + summary.actions.recovered)
+}
+
+#[test]
+fn report_steps_give_totals_up_to_each_step() {
+    let s = sweep(&format!(
+        "{BASE}report_steps = [0, 9, 19]\n[axes]\n\"game.horizon\" = [1, 2]\n\
+         [initial_states]\ncount = 2\nlow = -1\nhigh = 1\nseed = 3\n"
+    ))
+    .unwrap();
+    assert_eq!(s.report_steps, [0, 9, 19]);
+    assert!(!s.general_sum);
+    for case in 0..s.cases() {
+        let r = s.run_case(case).unwrap();
+        assert_eq!(r.total_defender_utility, None);
+        assert_eq!(r.to_steps.len(), 3);
+        let scenario = s.scenario(case);
+        for (&k, c) in s.report_steps.iter().zip(&r.to_steps) {
+            let (utility, edge_steps) = utility_of_shorter_run(&scenario, k);
+            assert!((c.utility - utility).abs() <= 1e-12 * utility.abs().max(1.0), "case {case}, k = {k}");
+            assert_eq!(c.strong + c.normal + c.recovered, edge_steps, "case {case}, k = {k}");
+            assert_eq!(c.defender_utility, None);
+        }
+        // Up to the last step: the run's totals.
+        let last = &r.to_steps[2];
+        assert_eq!((last.strong, last.normal, last.recovered), (r.strong_attacks, r.normal_attacks, r.recoveries));
+        assert_eq!(last.utility, r.total_applied_utility);
+        // Totals grow with k: edge-steps never come undone.
+        assert!(r.to_steps.windows(2).all(|w| w[0].strong <= w[1].strong && w[0].recovered <= w[1].recovered));
+    }
+    let manifest = results::Manifest::new(&s, Shard::WHOLE);
+    assert!(manifest.result_columns().contains(&"recovered_to_9".to_string()));
+}
+
+#[test]
+fn a_general_sum_point_adds_the_defender_utility() {
+    let s = sweep(&format!("{BASE}report_steps = [4]\n[axes]\n\"defender.cost_weight\" = [0, 1.5]\n")).unwrap();
+    assert!(s.general_sum);
+    assert!(s.points[0].scenario.model.general.is_none() && s.points[1].scenario.model.general.is_some());
+    // The zero-sum point: r^D = -r, so the defender's totals are the attacker's negated.
+    let zero = s.run_case(0).unwrap();
+    assert_eq!(zero.total_defender_utility, Some(-zero.total_applied_utility));
+    let c = &zero.to_steps[0];
+    assert_eq!(c.defender_utility, Some(-c.utility));
+    // The general-sum point: the sum of r^D_k that the run reports.
+    let general = s.run_case(1).unwrap();
+    let scenario = s.scenario(1);
+    let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []).unwrap();
+    let summary = Summary::new("x", &scenario, &run);
+    assert_eq!(general.total_defender_utility, summary.total_defender_utility);
+    let columns = results::Manifest::new(&s, Shard::WHOLE).result_columns();
+    assert_eq!(
+        columns[9..],
+        [
+            "total_defender_utility",
+            "strong_to_4",
+            "normal_to_4",
+            "recovered_to_4",
+            "utility_to_4",
+            "defender_utility_to_4"
+        ]
+    );
+}
+
+#[test]
+fn bad_report_steps_are_refused() {
+    refused(
+        &format!("{BASE}report_steps = [9, 20]\n[axes]\n\"game.horizon\" = [1, 2]\n"),
+        "report_steps",
+        &[
+            "item 2 of `report_steps`, k = 20, is not a step of grid point 0 (game.horizon = 1)",
+            "K = 20 steps (k = 0..=19)",
+            "line 2",
+        ],
+    );
+    // Each point's own K.
+    refused(
+        &format!("{BASE}report_steps = [9]\n[axes]\n\"game.steps\" = [20, 9]\n"),
+        "report_steps",
+        &["k = 9, is not a step of grid point 1 (game.steps = 9)"],
+    );
+    let m = refused(&format!("{BASE}report_steps = [20]\n"), "report_steps", &["grid point 0, whose run has"]);
+    assert!(!m.contains("()"), "{m}");
+    refused(&format!("{BASE}report_steps = 9\n"), "report_steps", &["must be a list of steps such as [9, 19]"]);
+    refused(&format!("{BASE}report_steps = [1, -1]\n"), "report_steps", &["item 2", "whole number >= 0, found -1"]);
+    refused(&format!("{BASE}report_steps = [1.5]\n"), "report_steps", &["found 1.5"]);
+    refused(&format!("{BASE}report_steps = [\"9\"]\n"), "report_steps", &["found a string"]);
+    refused(&format!("{BASE}report_steps = [3, 1, 3]\n"), "report_steps", &["lists k = 3 twice (items 1 and 3)"]);
+    refused(&format!("{BASE}report_step = [3]\n"), "report_step", &["did you mean `report_steps`?"]);
+}
+
+#[test]
+fn the_fingerprint_follows_the_report_steps() {
+    let text = format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n");
+    let plain = sweep(&text).unwrap().fingerprint;
+    assert_eq!(sweep(&format!("report_steps = []\n{text}")).unwrap().fingerprint, plain);
+    let nine = sweep(&format!("report_steps = [9]\n{text}")).unwrap().fingerprint;
+    assert_ne!(nine, plain);
+    assert_ne!(sweep(&format!("report_steps = [9, 10]\n{text}")).unwrap().fingerprint, nine);
+    assert_ne!(sweep(&format!("report_steps = [10]\n{text}")).unwrap().fingerprint, nine);
+}
