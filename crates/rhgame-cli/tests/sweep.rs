@@ -404,7 +404,7 @@ fn report_steps_and_string_axes_are_deterministic_across_threads_shards_and_resu
 
     // Resumed from a journal cut short, its last line torn.
     let journal = String::from_utf8(read(&two, "journal.csv")).unwrap();
-    let kept: String = journal.lines().take(7).map(|l| format!("{l}\n")).collect();
+    let kept: String = journal.split_inclusive('\n').take(7).collect();
     std::fs::write(two.join("journal.csv"), format!("{kept}5,1.25,0.5")).unwrap();
     std::fs::remove_file(two.join("cases.csv")).unwrap();
     let o = sweep(&file, &two, &[]);
