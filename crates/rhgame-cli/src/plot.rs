@@ -4,7 +4,11 @@
 //! `cases` and the mean, std, min and max of every result column). With one
 //! axis it draws the mean of COLUMN against it, one line per combination of
 //! the other axes; with two it draws a heatmap of the mean over both (the
-//! other axes must then hold one value each). Axes are labelled in words
+//! other axes must then hold one value each). An axis whose values are not
+//! all numbers (a reading of the model such as `model.attacker_ties`) is a
+//! list of categories in the order of the sweep: on the horizontal axis of
+//! lines it gives bars, one per combination of the other axes in each
+//! category; on a heatmap, named rows or columns. Axes are labelled in words
 //! ([`rhgame_plot::label`]) unless `--x-label` / `--y-label` say otherwise.
 //! Writes `DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg` and `.png`, or with `--out
 //! FILE` the one file FILE in the format its extension names (`.svg` or
@@ -15,7 +19,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use rhgame_plot::{Chart, Heatmap, LineChart, Series, heatmap, label, line_chart};
+use rhgame_plot::{
+    BarChart, Bars, Chart, Heatmap, LineChart, Series, bar_chart, category_heatmap, heatmap, label, line_chart,
+};
 
 use crate::InputError;
 use crate::output::Output;
@@ -139,11 +145,186 @@ impl Table {
         })
     }
 
+    /// True when every value of column `col` is a number; otherwise the
+    /// column is a list of categories.
+    fn numeric(&self, col: usize) -> bool {
+        self.rows.iter().all(|row| row[col].parse::<f64>().is_ok())
+    }
+
+    /// The distinct values of column `col` in the order of the rows (the
+    /// order of the sweep's axis).
+    fn categories(&self, col: usize) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for row in &self.rows {
+            if !out.contains(&row[col]) {
+                out.push(row[col].clone());
+            }
+        }
+        out
+    }
+
+    /// The positions of column `col` on a plot axis: its numbers, sorted
+    /// and distinct, or for categories 0, 1, 2, ... with their names; and
+    /// the position of each row.
+    fn positions(&self, col: usize) -> Result<(Vec<f64>, Vec<String>, Vec<f64>)> {
+        if self.numeric(col) {
+            let at: Vec<f64> = (0..self.rows.len()).map(|r| self.number(r, col)).collect::<Result<_>>()?;
+            let mut values = at.clone();
+            values.sort_by(f64::total_cmp);
+            values.dedup();
+            return Ok((values, Vec::new(), at));
+        }
+        let names = self.categories(col);
+        #[expect(clippy::cast_precision_loss, reason = "a small count of categories")]
+        let index = |v: &str| names.iter().position(|n| n == v).unwrap_or(0) as f64;
+        let at = self.rows.iter().map(|row| index(&row[col])).collect();
+        #[expect(clippy::cast_precision_loss, reason = "a small count of categories")]
+        let values = (0..names.len()).map(|i| i as f64).collect();
+        Ok((values, names, at))
+    }
+
     fn number(&self, row: usize, col: usize) -> Result<f64> {
         let text = &self.rows[row][col];
         text.parse().map_err(|_| {
             InputError(format!("aggregate.csv: `{text}` in column {} is not a number", self.columns[col])).into()
         })
+    }
+}
+
+/// What one plot is made of: the table and its chosen columns, and the
+/// words of its title and horizontal axis.
+struct Request<'a> {
+    args: &'a PlotArgs,
+    table: Table,
+    /// The `--x` column.
+    first_col: usize,
+    /// The mean of the `--y` column.
+    value_col: usize,
+    /// The other axes (neither `--x` nor `--x2`).
+    others: Vec<usize>,
+    title: String,
+    x_label: String,
+}
+
+impl Request<'_> {
+    /// The other axes that vary with x: derived columns that follow from x
+    /// (such as b = 1 - a) do not split lines or bars.
+    fn splitting(&self) -> Vec<usize> {
+        self.others.iter().copied().filter(|&o| !self.table.determined_by(&[self.first_col], o)).collect()
+    }
+
+    /// The legend key of `row`'s series: `h = 2, rho_A = 1` over `axes`.
+    fn series_key(&self, axes: &[usize], row: usize) -> Vec<String> {
+        let t = &self.table;
+        axes.iter().map(|&o| format!("{} = {}", label(&t.columns[o]).symbol, t.rows[row][o])).collect()
+    }
+
+    fn y_label(&self) -> String {
+        self.args.y_label.clone().unwrap_or_else(|| label(&self.args.y).text)
+    }
+
+    /// A heatmap of the mean over x and `x2_name`.
+    fn heatmap(&self, x2_name: &str) -> Result<Chart> {
+        let (table, first_col) = (&self.table, self.first_col);
+        let second_col = table.axis(x2_name, "--x2")?;
+        // Every (x, x2) cell must be one grid point: another independent axis
+        // would need a heatmap per value.
+        let mut seen = std::collections::BTreeSet::new();
+        for row in &table.rows {
+            if !seen.insert((row[first_col].clone(), row[second_col].clone())) {
+                let varying: Vec<&str> = self
+                    .others
+                    .iter()
+                    .filter(|&&o| !table.determined_by(&[first_col, second_col], o))
+                    .map(|&o| table.columns[o].as_str())
+                    .collect();
+                return Err(InputError(format!(
+                    "a heatmap over {} and {x2_name} needs one grid point per cell, but {} also vary; sweep them in separate runs or plot lines",
+                    self.args.x,
+                    varying.join(", ")
+                ))
+                .into());
+            }
+        }
+        let (xs, x_names, x_at) = table.positions(first_col)?;
+        let (ys, y_names, y_at) = table.positions(second_col)?;
+        let mut cells = BTreeMap::new();
+        for row in 0..table.rows.len() {
+            cells.insert((x_at[row].to_bits(), y_at[row].to_bits()), table.number(row, self.value_col)?);
+        }
+        let values = ys
+            .iter()
+            .map(|b| xs.iter().map(|a| cells.get(&(a.to_bits(), b.to_bits())).copied().unwrap_or(f64::NAN)).collect())
+            .collect();
+        let y_words = label(&self.args.y);
+        let spec = Heatmap {
+            title: self.title.clone(),
+            x_label: self.x_label.clone(),
+            y_label: self.args.y_label.clone().unwrap_or_else(|| label(x2_name).text),
+            x: xs,
+            y: ys,
+            values,
+            value_label: y_words.text,
+            value_scale: y_words.scale,
+            overlays: Vec::new(),
+        };
+        Ok(if x_names.is_empty() && y_names.is_empty() {
+            heatmap(&spec)
+        } else {
+            category_heatmap(&spec, x_names, y_names)
+        })
+    }
+
+    /// Categories along x: bars, one series per combination of the other
+    /// axes.
+    fn bars(&self) -> Result<Chart> {
+        let table = &self.table;
+        let splitting = self.splitting();
+        let categories = table.categories(self.first_col);
+        let mut groups: BTreeMap<Vec<String>, Vec<f64>> = BTreeMap::new();
+        for row in 0..table.rows.len() {
+            let slot = categories.iter().position(|c| *c == table.rows[row][self.first_col]).unwrap_or(0);
+            groups.entry(self.series_key(&splitting, row)).or_insert_with(|| vec![f64::NAN; categories.len()])[slot] =
+                table.number(row, self.value_col)?;
+        }
+        let series = groups.into_iter().map(|(key, values)| Bars::new(key.join(", "), values)).collect();
+        Ok(bar_chart(&BarChart {
+            title: self.title.clone(),
+            x_label: self.x_label.clone(),
+            y_label: self.y_label(),
+            categories,
+            series,
+            y_scale: label(&self.args.y).scale,
+        }))
+    }
+
+    /// Numbers along x: one line per combination of the other axes.
+    fn lines(&self) -> Result<Chart> {
+        let table = &self.table;
+        let splitting = self.splitting();
+        let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
+        for row in 0..table.rows.len() {
+            let point = (table.number(row, self.first_col)?, table.number(row, self.value_col)?);
+            groups.entry(self.series_key(&splitting, row)).or_default().push(point);
+        }
+        let y_words = label(&self.args.y);
+        let series = groups
+            .into_iter()
+            .map(|(key, mut points)| {
+                points.sort_by(|p, q| p.0.total_cmp(&q.0));
+                let name = if key.is_empty() { y_words.symbol.clone() } else { key.join(", ") };
+                Series::new(name, points)
+            })
+            .collect();
+        Ok(line_chart(&LineChart {
+            title: self.title.clone(),
+            x_label: self.x_label.clone(),
+            y_label: self.y_label(),
+            series,
+            markers: Vec::new(),
+            integer_x: label(&self.args.x).scale == rhgame_plot::Scale::Count,
+            y_scale: y_words.scale,
+        }))
     }
 }
 
@@ -159,88 +340,15 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         .filter(|a| **a != args.x && Some(*a) != args.x2.as_ref())
         .map(|a| table.axis(a, "axis"))
         .collect::<Result<_>>()?;
-    let (x_words, y_words) = (label(&args.x), label(&args.y));
-    let title = args.title.clone().unwrap_or_else(|| format!("{} (mean over initial states)", y_words.text));
-    let x_label = args.x_label.clone().unwrap_or_else(|| x_words.text.clone());
+    let title = args.title.clone().unwrap_or_else(|| format!("{} (mean over initial states)", label(&args.y).text));
+    let x_label = args.x_label.clone().unwrap_or_else(|| label(&args.x).text);
+    let request = Request { args, table, first_col, value_col, others, title, x_label };
     let (chart, stem) = if let Some(x2_name) = &args.x2 {
-        let second_col = table.axis(x2_name, "--x2")?;
-        // Every (x, x2) cell must be one grid point: another independent axis
-        // would need a heatmap per value.
-        let mut seen = std::collections::BTreeSet::new();
-        for row in &table.rows {
-            if !seen.insert((row[first_col].clone(), row[second_col].clone())) {
-                let varying: Vec<&str> = others
-                    .iter()
-                    .filter(|&&o| !table.determined_by(&[first_col, second_col], o))
-                    .map(|&o| table.columns[o].as_str())
-                    .collect();
-                return Err(InputError(format!(
-                    "a heatmap over {} and {x2_name} needs one grid point per cell, but {} also vary; sweep them in separate runs or plot lines",
-                    args.x,
-                    varying.join(", ")
-                ))
-                .into());
-            }
-        }
-        let mut xs: Vec<f64> = Vec::new();
-        let mut ys: Vec<f64> = Vec::new();
-        let mut cells = BTreeMap::new();
-        for row in 0..table.rows.len() {
-            let (a, b, v) =
-                (table.number(row, first_col)?, table.number(row, second_col)?, table.number(row, value_col)?);
-            xs.push(a);
-            ys.push(b);
-            cells.insert((a.to_bits(), b.to_bits()), v);
-        }
-        for v in [&mut xs, &mut ys] {
-            v.sort_by(f64::total_cmp);
-            v.dedup();
-        }
-        let values = ys
-            .iter()
-            .map(|b| xs.iter().map(|a| cells.get(&(a.to_bits(), b.to_bits())).copied().unwrap_or(f64::NAN)).collect())
-            .collect();
-        let spec = Heatmap {
-            title,
-            x_label,
-            y_label: args.y_label.clone().unwrap_or_else(|| label(x2_name).text),
-            x: xs,
-            y: ys,
-            values,
-            value_label: y_words.text,
-            value_scale: y_words.scale,
-            overlays: Vec::new(),
-        };
-        (heatmap(&spec), format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
+        (request.heatmap(x2_name)?, format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
+    } else if request.table.numeric(first_col) {
+        (request.lines()?, format!("plot-{}-vs-{}", args.y, args.x))
     } else {
-        // Derived columns that follow from x (such as b = 1 - a) do not split lines.
-        let others: Vec<usize> = others.into_iter().filter(|&o| !table.determined_by(&[first_col], o)).collect();
-        let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
-        for row in 0..table.rows.len() {
-            let key = others
-                .iter()
-                .map(|&o| format!("{} = {}", label(&table.columns[o]).symbol, table.rows[row][o]))
-                .collect();
-            groups.entry(key).or_default().push((table.number(row, first_col)?, table.number(row, value_col)?));
-        }
-        let series = groups
-            .into_iter()
-            .map(|(key, mut points)| {
-                points.sort_by(|p, q| p.0.total_cmp(&q.0));
-                let name = if key.is_empty() { y_words.symbol.clone() } else { key.join(", ") };
-                Series::new(name, points)
-            })
-            .collect();
-        let spec = LineChart {
-            title,
-            x_label,
-            y_label: args.y_label.clone().unwrap_or(y_words.text),
-            series,
-            markers: Vec::new(),
-            integer_x: x_words.scale == rhgame_plot::Scale::Count,
-            y_scale: y_words.scale,
-        };
-        (line_chart(&spec), format!("plot-{}-vs-{}", args.y, args.x))
+        (request.bars()?, format!("plot-{}-vs-{}", args.y, args.x))
     };
     write(args, format, &chart, &stem)
 }

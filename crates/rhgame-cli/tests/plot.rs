@@ -7,11 +7,14 @@ use common::rhgame;
 
 use std::path::{Path, PathBuf};
 
-/// The bodies of the SVG's `<text>` elements, trimmed, unescaped `&amp;`.
+/// The bodies of the SVG's `<text>` elements, trimmed, unescaped.
 fn texts(svg: &str) -> Vec<String> {
     svg.split("<text ")
         .skip(1)
-        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.trim().replace("&amp;", "&")))
+        .filter_map(|t| {
+            let body = t.split_once('>')?.1.split_once("</text>")?.0.trim();
+            Some(body.replace("&lt;", "<").replace("&gt;", ">").replace("&apos;", "'").replace("&amp;", "&"))
+        })
         .collect()
 }
 
@@ -177,4 +180,82 @@ fn titles_and_axis_labels_can_be_given() {
     let ticks = y_ticks(&svg);
     assert!(ticks.iter().any(|t| t == "0") && ticks.iter().any(|t| t == "1"), "{ticks:?}");
     assert!(!ticks.iter().any(|t| t.parse::<f64>().is_ok_and(|v| !(0.0..=1.0).contains(&v))), "{ticks:?}");
+}
+
+/// A 2 x 2 sweep over a reading (a string axis) and the attacker's
+/// horizon, with a report step.
+fn readings_sweep(tmp: &Path) -> PathBuf {
+    let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml");
+    let file = tmp.join("readings.sweep.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "base = {:?}\nreport_steps = [4]\n[axes]\n\"model.attacker_ties\" = [\"spend\", \"paper\"]\n\
+             \"attacker.horizon\" = [1, 2]\n",
+            base.display().to_string()
+        ),
+    )
+    .unwrap();
+    let out = tmp.join("readings");
+    let o = rhgame(&["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
+
+/// The number of `<rect>`s filled with `fill`.
+fn rects(svg: &str, fill: &str) -> usize {
+    svg.split("<rect ").skip(1).filter(|r| r.split_once("/>").is_some_and(|(a, _)| a.contains(fill))).count()
+}
+
+#[test]
+fn a_string_axis_plots_as_categories() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = readings_sweep(tmp.path());
+    let d = dir.to_str().unwrap();
+    // Along x: bars, the categories in the sweep's order, one series per h_A.
+    let o = rhgame(&["plot", d, "--x", "model.attacker_ties", "--y", "strong_to_4"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(dir.join("plot-strong_to_4-vs-model.attacker_ties.svg")).unwrap();
+    for text in [
+        "spend",
+        "paper",
+        "tie-break of the attacker (attacker_ties)",
+        "strong edge-steps by k = 4, sum_{t<=4} |S_t|",
+        "h_A = 1",
+        "h_A = 2",
+    ] {
+        assert!(has(&svg, text), "{text}: {:?}", texts(&svg));
+    }
+    let all = texts(&svg);
+    let (spend, paper) = (all.iter().position(|t| t == "spend"), all.iter().position(|t| t == "paper"));
+    assert!(spend < paper, "categories in the order of the axis");
+    // Two bars per series (blue and orange) and a legend box each.
+    assert_eq!((rects(&svg, "fill=\"#1F77B4\""), rects(&svg, "fill=\"#FF7F0E\"")), (3, 3));
+
+    // As the other axis: one line per option, named as in the file.
+    let o = rhgame(&["plot", d, "--x", "attacker.horizon", "--y", "utility_to_4"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(dir.join("plot-utility_to_4-vs-attacker.horizon.svg")).unwrap();
+    for text in ["attacker_ties = paper", "attacker_ties = spend", "attacker's horizon h_A (steps)"] {
+        assert!(has(&svg, text), "{text}: {:?}", texts(&svg));
+    }
+
+    // A heatmap with a category axis names its rows.
+    let target = tmp.path().join("heat.svg");
+    let o = rhgame(&[
+        "plot",
+        d,
+        "--x",
+        "attacker.horizon",
+        "--x2",
+        "model.attacker_ties",
+        "--y",
+        "recovered_to_4",
+        "--out",
+        target.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(&target).unwrap();
+    let ticks = y_ticks(&svg);
+    assert!(ticks.iter().any(|t| t == "spend") && ticks.iter().any(|t| t == "paper"), "{ticks:?}");
 }

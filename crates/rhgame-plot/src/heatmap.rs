@@ -1,5 +1,6 @@
-//! Heatmaps: a value for every cell of a grid over two numeric axes (a
-//! parameter sweep, say), the value written in its cell, a colour scale
+//! Heatmaps: a value for every cell of a grid over two axes (a parameter
+//! sweep, say), numeric or of named categories, the value written in its
+//! cell, a colour scale
 //! beside the plot and optional overlay lines in data coordinates (a
 //! theoretical boundary such as rho_A / beta_strong = |E|), listed in a
 //! legend below the plot.
@@ -14,7 +15,7 @@ use crate::PlotError;
 use crate::labels::Scale;
 use crate::style::{
     AXIS_DESC_SIZE, Dash, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,
-    nice_ticks, row_legend, row_legend_height, ticked,
+    name_at, nice_ticks, row_legend, row_legend_height, ticked,
 };
 
 /// A heatmap: what [`crate::heatmap`] draws.
@@ -186,11 +187,41 @@ fn clip(a: (f64, f64), b: (f64, f64), x: &Range<f64>, y: &Range<f64>) -> Option<
 /// Width of the colour-scale column, in pixels.
 const SCALE_WIDTH: u32 = 150;
 
-/// Pixels left of the plot: the margin and the y label area.
-const LEFT: i32 = 16 + 96;
+/// The width of the y label area in pixels, unless category names need more.
+const Y_LABEL_AREA: u32 = 96;
 
-pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Heatmap) -> Result<(), PlotError> {
+/// Names for the columns or rows of a heatmap whose axis is a list of
+/// categories rather than numbers (empty: numbers).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Categories {
+    /// `x[i]` names the column centred on i.
+    pub x: Vec<String>,
+    /// `y[j]` names the row centred on j.
+    pub y: Vec<String>,
+}
+
+fn check_categories(name: &str, names: &[String], centres: &[f64]) -> Result<(), PlotError> {
+    #[expect(clippy::cast_precision_loss, clippy::float_cmp, reason = "small whole numbers, exactly")]
+    let at_positions = centres.len() == names.len() && centres.iter().enumerate().all(|(i, &c)| c == i as f64);
+    if names.is_empty() || at_positions {
+        Ok(())
+    } else {
+        Err(PlotError::Data(format!(
+            "heatmap has {} {name} categories; its {name} values must be 0, 1, ..., {}",
+            names.len(),
+            names.len().saturating_sub(1)
+        )))
+    }
+}
+
+pub(crate) fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    spec: &Heatmap,
+    categories: &Categories,
+) -> Result<(), PlotError> {
     check(spec)?;
+    check_categories("x", &categories.x, &spec.x)?;
+    check_categories("y", &categories.y, &spec.y)?;
     let (xe, ye) = (cell_edges(&spec.x), cell_edges(&spec.y));
     let (x_range, y_range) = (grid_range(&xe), grid_range(&ye));
     let v_range = axis_range(spec.values.iter().flatten().copied(), 0.0);
@@ -198,24 +229,39 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
         if v.is_finite() { viridis((v - v_range.start) / (v_range.end - v_range.start)) } else { MISSING }
     };
 
+    // Room for the longest row name beside the axis description.
+    let mut y_area = Y_LABEL_AREA;
+    for name in &categories.y {
+        y_area = y_area.max(root.estimate_text_size(name, &font(TICK_SIZE)).map_err(draw_err)?.0 + 48);
+    }
+    let y_area = y_area.min(root.dim_in_pixel().0 / 3);
+    // Pixels left of the plot: the margin and the y label area.
+    let left = 16 + i32::try_from(y_area).unwrap_or(0);
     let labels: Vec<&str> = spec.overlays.iter().map(|o| o.label.as_str()).collect();
-    let legend_h = if labels.is_empty() { 0 } else { row_legend_height(root, LEFT, &labels)? + 16 };
+    let legend_h = if labels.is_empty() { 0 } else { row_legend_height(root, left, &labels)? + 16 };
     let (width, height) = root.dim_in_pixel();
     let (upper, legend_area) = root.split_vertically(height.saturating_sub(legend_h));
     let (plot_area, scale_area) = upper.split_horizontally(width.saturating_sub(SCALE_WIDTH));
 
     let max_x = usize::try_from(plot_area.dim_in_pixel().0 / 70).unwrap_or(1);
     let max_y = usize::try_from(plot_area.dim_in_pixel().1 / 30).unwrap_or(1);
-    // Label every cell centre when they fit, else round values.
-    let ticks = |centres: &[f64], range: &Range<f64>, max: usize| {
-        if !centres.is_empty() && centres.len() <= max { centres.to_vec() } else { nice_ticks(range, max, false) }
+    // Label every cell centre when they fit (always for categories), else
+    // round values.
+    let ticks = |centres: &[f64], range: &Range<f64>, max: usize, named: bool| {
+        if !centres.is_empty() && (named || centres.len() <= max) {
+            centres.to_vec()
+        } else {
+            nice_ticks(range, max, false)
+        }
     };
-    let (x_ticks, y_ticks) = (ticks(&spec.x, &x_range, max_x), ticks(&spec.y, &y_range, max_y));
+    let x_ticks = ticks(&spec.x, &x_range, max_x, !categories.x.is_empty());
+    let y_ticks = ticks(&spec.y, &y_range, max_y, !categories.y.is_empty());
+    let tick_text = |names: &[String], v: f64| if names.is_empty() { format_number(v) } else { name_at(names, v) };
     let mut chart = ChartBuilder::on(&plot_area)
         .caption(&spec.title, font(TITLE_SIZE))
         .margin(16)
         .x_label_area_size(64)
-        .y_label_area_size(96)
+        .y_label_area_size(y_area)
         .build_cartesian_2d(ticked(&x_range, x_ticks), ticked(&y_range, y_ticks))
         .map_err(draw_err)?;
     chart
@@ -225,8 +271,8 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
         .y_desc(&spec.y_label)
         .axis_desc_style(font(AXIS_DESC_SIZE))
         .label_style(font(TICK_SIZE))
-        .x_label_formatter(&|v| format_number(*v))
-        .y_label_formatter(&|v| format_number(*v))
+        .x_label_formatter(&|v| tick_text(&categories.x, *v))
+        .y_label_formatter(&|v| tick_text(&categories.y, *v))
         .draw()
         .map_err(draw_err)?;
 
@@ -276,7 +322,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Hea
 
     let (_, rows) = chart.plotting_area().get_pixel_range();
     draw_scale(&scale_area, spec, &v_range, rows)?;
-    row_legend(&legend_area, LEFT, &entries)
+    row_legend(&legend_area, left, &entries)
 }
 
 /// The colour scale: a bar from the smallest to the largest value as high

@@ -7,8 +7,10 @@
 //! recovered, red dashes = normally attacked and not recovered, a purple
 //! cross and no line = strongly attacked). Two generic charts serve
 //! parameter sweeps and paper reproductions: [`line_chart`] (named series
-//! with distinct colours, markers and dashes; vertical markers) and
-//! [`heatmap`] (a value per cell, a colour scale, overlay lines). [`label`]
+//! with distinct colours, markers and dashes; vertical markers),
+//! [`bar_chart`] (a value per category and series, for axes of named
+//! options such as a reading of the model) and [`heatmap`] (a value per
+//! cell, a colour scale, overlay lines). [`label`]
 //! turns scenario keys and result columns into axis words and says what
 //! kind of range their axis needs.
 //!
@@ -58,12 +60,14 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 use thiserror::Error;
 
+mod bar;
 mod heatmap;
 mod labels;
 mod line;
 mod run;
 mod style;
 
+pub use bar::{BarChart, Bars};
 pub use heatmap::{Heatmap, Overlay};
 pub use labels::{Label, Scale, label};
 pub use line::{LineChart, Marker, Series};
@@ -107,7 +111,8 @@ pub const MIN_SIDE: u32 = 300;
 pub const MAX_SIDE: u32 = 8192;
 
 /// A chart ready to render, with its size. Build one with
-/// [`states_chart`], [`edges_chart`], [`line_chart`] or [`heatmap`].
+/// [`states_chart`], [`edges_chart`], [`line_chart`], [`bar_chart`],
+/// [`heatmap`] or [`category_heatmap`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chart {
     body: Body,
@@ -118,7 +123,8 @@ pub struct Chart {
 #[derive(Clone, Debug, PartialEq)]
 enum Body {
     Line(LineChart),
-    Heatmap(Heatmap),
+    Bar(BarChart),
+    Heatmap(Heatmap, heatmap::Categories),
     Edges(run::EdgeTimeline),
 }
 
@@ -128,10 +134,27 @@ pub fn line_chart(spec: &LineChart) -> Chart {
     Chart::new(Body::Line(spec.clone()), DEFAULT_SIZE)
 }
 
+/// A chart of values over named categories, one bar per series in each
+/// (see [`BarChart`]).
+#[must_use]
+pub fn bar_chart(spec: &BarChart) -> Chart {
+    Chart::new(Body::Bar(spec.clone()), DEFAULT_SIZE)
+}
+
 /// A chart of a grid of values with a colour scale (see [`Heatmap`]).
 #[must_use]
 pub fn heatmap(spec: &Heatmap) -> Chart {
-    Chart::new(Body::Heatmap(spec.clone()), DEFAULT_SIZE)
+    Chart::new(Body::Heatmap(spec.clone(), heatmap::Categories::default()), DEFAULT_SIZE)
+}
+
+/// A heatmap whose axes are named categories (the options of a reading,
+/// say): `x_names[i]` names the column at x = i and `y_names[j]` the row at
+/// y = j, so `spec.x` must be 0, 1, ..., `x_names.len()` - 1 when `x_names`
+/// is not empty, and likewise `spec.y`; an empty list keeps that axis
+/// numeric. Rendering checks this ([`PlotError::Data`]).
+#[must_use]
+pub fn category_heatmap(spec: &Heatmap, x_names: Vec<String>, y_names: Vec<String>) -> Chart {
+    Chart::new(Body::Heatmap(spec.clone(), heatmap::Categories { x: x_names, y: y_names }), DEFAULT_SIZE)
 }
 
 impl Chart {
@@ -205,7 +228,8 @@ impl Chart {
         root.fill(&WHITE).map_err(style::draw_err)?;
         match &self.body {
             Body::Line(spec) => line::draw(root, spec),
-            Body::Heatmap(spec) => heatmap::draw(root, spec),
+            Body::Bar(spec) => bar::draw(root, spec),
+            Body::Heatmap(spec, categories) => heatmap::draw(root, spec, categories),
             Body::Edges(spec) => run::draw_edges(root, spec),
         }
     }

@@ -75,6 +75,18 @@ pub(crate) fn format_number(v: f64) -> String {
     if s == "-0" { "0".to_string() } else { s }
 }
 
+/// The name of position `v` of a category axis, whose categories sit at
+/// 0, 1, 2, ...: `names[v]` when `v` is one of those, else nothing.
+pub(crate) fn name_at(names: &[String], v: f64) -> String {
+    let i = v.round();
+    if !v.is_finite() || (v - i).abs() > 1e-6 || i < 0.0 {
+        return String::new();
+    }
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "a whole number >= 0")]
+    let index = i as usize;
+    names.get(index).cloned().unwrap_or_default()
+}
+
 fn trim_zeros(s: &str) -> &str {
     if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { s }
 }
@@ -313,6 +325,8 @@ pub(crate) enum Sample {
     Double(RGBColor, u32),
     /// No line, a cross in the middle of the gap.
     Cross(RGBColor),
+    /// A filled box with a black marker on it, as a bar chart's bars.
+    Bar { color: RGBColor, marker: Shape },
 }
 
 /// Pixels between the two strokes of a [`Sample::Double`] line, centre to
@@ -359,6 +373,12 @@ pub(crate) fn legend_entry<DB: DrawingBackend>(
             draw_path(area, vec![(x, y + half), (x + SAMPLE_WIDTH, y + half)], color, width, Dash::Solid)?;
         }
         Sample::Cross(color) => draw_marker(area, Shape::Cross, middle, MARKER_RADIUS + 1, color)?,
+        Sample::Bar { color, marker } => {
+            let corners = [(x + 8, y - 9), (x + SAMPLE_WIDTH - 8, y + 9)];
+            area.draw(&Rectangle::new(corners, color.filled())).map_err(draw_err)?;
+            area.draw(&Rectangle::new(corners, BLACK.stroke_width(1))).map_err(draw_err)?;
+            draw_marker(area, marker, middle, MARKER_RADIUS, BLACK)?;
+        }
     }
     let style = font(size).pos(Pos::new(HPos::Left, VPos::Center));
     area.draw(&Text::new(label.to_string(), (x + SAMPLE_WIDTH + 10, y), style)).map_err(draw_err)
@@ -446,6 +466,16 @@ mod tests {
         assert_eq!(format_number(1234.5678), "1235");
         assert_eq!(format_number(1e300), "1e300");
         assert_eq!(format_number(f64::NAN), "");
+    }
+
+    #[test]
+    fn category_ticks_name_their_position_only() {
+        let names = vec!["paper".to_string(), "save".to_string()];
+        assert_eq!(name_at(&names, 0.0), "paper");
+        assert_eq!(name_at(&names, 1.000_000_1), "save");
+        for v in [0.5, 2.0, -1.0, f64::NAN, f64::INFINITY, 1e300] {
+            assert_eq!(name_at(&names, v), "", "{v}");
+        }
     }
 
     #[test]

@@ -6,7 +6,10 @@ use std::collections::BTreeSet;
 
 use rhgame::rolling::{self, Run};
 use rhgame::{EdgeSet, Scenario};
-use rhgame_plot::{Chart, Heatmap, LineChart, Marker, Overlay, PlotError, Series, edges_chart, heatmap, line_chart};
+use rhgame_plot::{
+    BarChart, Bars, Chart, Heatmap, LineChart, Marker, Overlay, PlotError, Series, bar_chart, category_heatmap,
+    edges_chart, heatmap, line_chart,
+};
 
 /// A scenario on the path of `n` agents with initial states `x` and the
 /// given `[attacker]` / `[defender]` energies (kappa, rho, beta[, beta_strong]).
@@ -541,4 +544,99 @@ fn series_share_a_colour_by_palette_slot() {
     assert!(strokes.iter().any(|s| s == "#FF7F0E"), "{strokes:?}");
     assert!(!strokes.iter().any(|s| s == "#1F77B4"), "{strokes:?}");
     renders(&line_chart(&spec));
+}
+
+/// `(x, y, width, height)` of every `<rect>` filled with `fill`.
+fn rects(svg: &str, fill: &str) -> Vec<(i32, i32, i32, i32)> {
+    svg.split("<rect ")
+        .skip(1)
+        .map(|r| r.split_once("/>").unwrap().0)
+        .filter(|attrs| attrs.contains(&format!("fill=\"{fill}\"")))
+        .map(|a| {
+            let n = |name: &str| attr(a, name).parse::<i32>().unwrap();
+            (n("x"), n("y"), n("width"), n("height"))
+        })
+        .collect()
+}
+
+fn sample_bar_chart() -> BarChart {
+    BarChart {
+        title: "consensus by tie-break".into(),
+        x_label: "tie-break of the attacker (attacker_ties)".into(),
+        y_label: "fraction".into(),
+        categories: vec!["paper".into(), "save".into(), "spend_at_end".into()],
+        series: vec![Bars::new("h_A = 1", vec![0.25, 0.5, 1.0]), Bars::new("h_A = 2", vec![0.75, f64::NAN, 0.0])],
+        y_scale: rhgame_plot::Scale::Fraction,
+    }
+}
+
+#[test]
+fn bar_chart_names_its_categories_and_draws_one_bar_per_value() {
+    let svg = bar_chart(&sample_bar_chart()).svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in ["consensus by tie-break", "paper", "save", "spend_at_end", "h_A = 1", "h_A = 2", "fraction"] {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    // Series 0 (blue): three bars and a legend box; the taller the value,
+    // the taller the bar, all standing on one baseline.
+    let blue = rects(&svg, "#1F77B4");
+    assert_eq!(blue.len(), 4, "{blue:?}");
+    let bars = &blue[..3];
+    assert!(bars[0].3 < bars[1].3 && bars[1].3 < bars[2].3, "{bars:?}");
+    let bottoms: BTreeSet<i32> = bars.iter().map(|b| b.1 + b.3).collect();
+    assert_eq!(bottoms.len(), 1, "{bars:?}");
+    assert!(bars[0].0 < bars[1].0 && bars[1].0 < bars[2].0, "left to right in category order");
+    // Series 1 (orange): no bar for NaN; its bar in a category is right of series 0's.
+    let orange = rects(&svg, "#FF7F0E");
+    assert_eq!(orange.len(), 3, "two bars (one of height 0) and a legend box: {orange:?}");
+    assert!(orange[0].0 > bars[0].0 && orange[0].0 < bars[1].0);
+    renders(&bar_chart(&sample_bar_chart()));
+}
+
+#[test]
+fn bar_chart_rejects_mismatched_series_and_survives_odd_data() {
+    let bad = BarChart { series: vec![Bars::new("short", vec![1.0])], ..sample_bar_chart() };
+    assert!(matches!(bar_chart(&bad).svg(), Err(PlotError::Data(_))));
+    let odd = [
+        BarChart::default(),
+        BarChart { series: Vec::new(), ..sample_bar_chart() },
+        BarChart { series: vec![Bars::new("", vec![f64::NAN; 3])], ..sample_bar_chart() },
+        BarChart { series: vec![Bars::new("neg", vec![-3.0, -1e300, f64::INFINITY])], ..sample_bar_chart() },
+        BarChart {
+            series: (0..25).map(|i| Bars::new(format!("s{i}"), vec![f64::from(i); 3])).collect(),
+            y_scale: rhgame_plot::Scale::Count,
+            ..sample_bar_chart()
+        },
+    ];
+    for c in &odd {
+        renders(&bar_chart(c));
+    }
+}
+
+#[test]
+fn category_heatmaps_name_their_rows_and_columns() {
+    let spec = Heatmap {
+        x: vec![0.0, 1.0],
+        y: vec![0.0, 1.0, 2.0],
+        values: vec![vec![1.0, 2.0], vec![3.0, 4.0], vec![5.0, 6.0]],
+        overlays: Vec::new(),
+        ..sample_heatmap()
+    };
+    let names = |v: &[&str]| v.iter().map(ToString::to_string).collect::<Vec<_>>();
+    let chart =
+        category_heatmap(&spec, names(&["next", "current"]), names(&["groups_squared", "components", "connectivity"]));
+    let svg = chart.svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in ["next", "current", "groups_squared", "components", "connectivity", "6"] {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    assert!(!bodies.iter().any(|b| b == "0.5"), "no numeric ticks on a category axis: {bodies:?}");
+    renders(&chart);
+    // One numeric axis, one of categories.
+    renders(&category_heatmap(&Heatmap { x: vec![0.5, 0.75], ..spec.clone() }, Vec::new(), names(&["a", "b", "c"])));
+    // Categories must sit at 0, 1, 2, ...
+    let bad = category_heatmap(&Heatmap { x: vec![0.5, 0.75], ..spec.clone() }, names(&["a", "b"]), Vec::new());
+    assert!(matches!(bad.svg(), Err(PlotError::Data(_))));
+    let bad = category_heatmap(&spec, names(&["only one"]), Vec::new());
+    assert!(matches!(bad.png(), Err(PlotError::Data(_))));
 }
