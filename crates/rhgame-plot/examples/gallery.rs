@@ -2,13 +2,13 @@
 //! `cargo run -p rhgame-plot --example gallery -- OUT_DIR`.
 //!
 //! The states and edge charts come from `examples/path4.toml`; the line
-//! chart and the heatmap use made-up sweep data with a marker and an
-//! overlay line.
+//! chart, the bar chart and the heatmap use made-up sweep data with a
+//! marker and an overlay line.
 
 use std::path::PathBuf;
 
 use rhgame::{Scenario, rolling};
-use rhgame_plot::{Chart, Heatmap, LineChart, Marker, Overlay, Series};
+use rhgame_plot::{BarChart, Bars, Chart, Heatmap, LineChart, Marker, Overlay, Series};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "gallery".to_string()));
@@ -57,16 +57,30 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         overlays: vec![Overlay::new("rho_A / beta_strong = |E| (lem3.5)", vec![(0.0, 0.0), (4.5, 1.5)])],
     };
 
-    let charts: [(&str, Chart); 4] = [
+    let bars = BarChart {
+        title: "Consensus by the attacker's tie-break".to_string(),
+        x_label: rhgame_plot::label("model.attacker_ties").text,
+        y_label: rhgame_plot::label("consensus").text,
+        categories: ["paper", "save", "spend", "spend_at_end"].map(String::from).to_vec(),
+        series: vec![
+            Bars::new("h_A = 1", vec![0.6, 0.7, 0.35, 0.55]),
+            Bars::new("h_A = 2", vec![0.45, 0.5, 0.2, 0.4]),
+            Bars::new("h_A = 3", vec![0.3, 0.4, 0.1, 0.25]),
+        ],
+        y_scale: rhgame_plot::label("consensus").scale,
+    };
+
+    let charts: [(&str, Chart); 5] = [
         ("states", rhgame_plot::states_chart(&run, "path4: agent states")),
         ("edges", rhgame_plot::edges_chart(&scenario, &run, "path4: edges of G^D_k")),
         ("line", rhgame_plot::line_chart(&line)),
+        ("bars", rhgame_plot::bar_chart(&bars)),
         ("heatmap", rhgame_plot::heatmap(&map)),
     ];
     for (name, chart) in charts {
         std::fs::write(out.join(format!("{name}.svg")), chart.svg()?)?;
         std::fs::write(out.join(format!("{name}.png")), chart.png()?)?;
     }
-    println!("wrote {}/{{states,edges,line,heatmap}}.{{svg,png}}", out.display());
+    println!("wrote {}/{{states,edges,line,bars,heatmap}}.{{svg,png}}", out.display());
     Ok(())
 }
