@@ -220,7 +220,7 @@ fn a_string_axis_plots_as_categories() {
         "spend",
         "paper",
         "tie-break of the attacker (attacker_ties)",
-        "strong edge-steps by k = 4, sum_{t<=4} |S_t|",
+        "strong edge-steps by k = 4",
         "h_A = 1",
         "h_A = 2",
     ] {

@@ -106,7 +106,8 @@ const KNOWN: &[(&str, &str, &str, Scale)] = &[
 /// ```
 ///
 /// The totals of a sweep's report step k are named too:
-/// `strong_to_9` is "strong edge-steps by k = 9, sum_{t<=9} |S_t|".
+/// `strong_to_9` is "strong edge-steps by k = 9", its symbol
+/// `sum_{t<=9} |S_t|`.
 #[must_use]
 pub fn label(key: &str) -> Label {
     if let Some(found) = KNOWN.iter().find(|k| k.0 == key) {
@@ -134,7 +135,7 @@ fn step_total(key: &str) -> Option<Label> {
     }
     let &(_, words, term, scale) = STEP_TOTALS.iter().find(|t| t.0 == prefix)?;
     let symbol = format!("sum_{{t<={k}}} {term}");
-    Some(Label { text: format!("{words} by k = {k}, {symbol}"), symbol, scale })
+    Some(Label { text: format!("{words} by k = {k}"), symbol, scale })
 }
 
 #[cfg(test)]
@@ -159,7 +160,8 @@ mod tests {
         assert_eq!(label("model.attacker_ties").symbol, "attacker_ties");
         assert!(label("model.attacker_ties").text.starts_with("tie-break of the attacker"));
         let strong = label("strong_to_9");
-        assert_eq!(strong.text, "strong edge-steps by k = 9, sum_{t<=9} |S_t|");
+        assert_eq!(strong.text, "strong edge-steps by k = 9");
+        assert_eq!(strong.symbol, "sum_{t<=9} |S_t|");
         assert_eq!(strong.scale, Scale::Count);
         assert_eq!(label("defender_utility_to_19").symbol, "sum_{t<=19} r^D_t");
         assert_eq!(label("utility_to_0").scale, Scale::Auto);

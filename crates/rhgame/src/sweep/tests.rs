@@ -328,6 +328,9 @@ fn shipped_sweeps_load() {
     assert_eq!(s.model.attacker.kappa.to_string(), "7");
     assert_eq!(s.model.attacker.beta_strong.to_string(), "1");
     assert!(s.x0.iter().all(|x| (-1.0..1.0).contains(x)));
+    let forms = Sweep::load(&examples().join("sweeps/path4-forms.sweep.toml")).unwrap();
+    assert_eq!((forms.points.len(), forms.cases(), forms.report_steps.as_slice()), (8, 160, &[9, 19][..]));
+    assert!(forms.general_sum);
     let weights = Sweep::load(&examples().join("sweeps/path4-weights.sweep.toml")).unwrap();
     assert_eq!((weights.points.len(), weights.cases()), (189, 3780));
     assert_eq!(weights.points[7 * 9].columns, ["0.35", "1", "1", "0.65"]);
