@@ -1,0 +1,40 @@
+"""rhgame: the rolling-horizon attack/recovery game on consensus networks.
+
+The exact equilibrium solver and simulation of the ``rhgame`` Rust library,
+for the game of Nugraha, Cetinkaya, Hayakawa, Ishii and Zhu, *A Rolling
+Horizon Game Considering Network Effect in Cluster Forming for Dynamic
+Resilient Multiagent Systems*: n agents run consensus over a graph, an
+attacker jams edges under an energy budget, a defender recovers them, and
+every T steps both play the subgame-perfect equilibrium of the game over the
+next h steps.
+
+>>> import rhgame
+>>> scenario = rhgame.Scenario.from_toml("examples/path4.toml")  # doctest: +SKIP
+>>> result = rhgame.run(scenario)                                # doctest: +SKIP
+>>> result.trajectory.shape                                      # doctest: +SKIP
+(21, 4)
+
+Scenarios: :class:`Scenario` (``from_toml``, ``from_dict``, ``to_toml``,
+``replace``), :func:`from_networkx`, :func:`from_adjacency`. Results:
+:func:`run` (a :class:`Run`), :func:`analyze`, :func:`sweep`. Errors:
+:class:`ScenarioError`, :class:`BudgetError`.
+"""
+
+from ._api import Clusters, Run, analyze, run, sweep
+from ._graphs import from_adjacency, from_networkx
+from ._rhgame import Scenario, __version__
+from .errors import BudgetError, ScenarioError
+
+__all__ = [
+    "BudgetError",
+    "Clusters",
+    "Run",
+    "Scenario",
+    "ScenarioError",
+    "__version__",
+    "analyze",
+    "from_adjacency",
+    "from_networkx",
+    "run",
+    "sweep",
+]

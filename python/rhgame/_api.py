@@ -1,0 +1,257 @@
+"""Runs, analyses and sweeps: the library's results as NumPy arrays, pandas
+tables and plain dicts, with the values of the command line's files."""
+
+from __future__ import annotations
+
+import json
+import os
+from functools import cached_property
+from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NamedTuple, Optional, Union
+
+import numpy as np
+
+from . import _plot
+from ._rhgame import Scenario
+from ._rhgame import analyze as _analyze
+from ._rhgame import run as _run
+from ._rhgame import sweep as _sweep
+
+if TYPE_CHECKING:
+    import pandas
+    from matplotlib.axes import Axes
+
+__all__ = ["Clusters", "Run", "analyze", "run", "sweep"]
+
+ScenarioLike = Union[Scenario, str, "os.PathLike[str]"]
+"""A :class:`Scenario`, or what :meth:`Scenario.from_toml` reads: a path or TOML text."""
+
+#: The columns of ``steps.csv`` whose values are edge sets ("1-2 3-4").
+EDGE_SET_COLUMNS = ("strong", "normal", "recovered")
+#: The integer columns of ``steps.csv``.
+INTEGER_STEP_COLUMNS = ("k", "c", "groups")
+
+
+def _scenario(scenario: ScenarioLike) -> Scenario:
+    return scenario if isinstance(scenario, Scenario) else Scenario.from_toml(scenario)
+
+
+def _table(columns: Dict[str, np.ndarray]) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
+    """A DataFrame of the columns when pandas is installed, else the dict."""
+    try:
+        import pandas
+    except ImportError:
+        return columns
+    return pandas.DataFrame(columns)
+
+
+class Clusters(NamedTuple):
+    """The clusters a run ends with (paper Sec. 3), 1-based agents as in
+    ``summary.json``: agent ``i`` is the ``i``-th agent of the scenario (for
+    :func:`rhgame.from_networkx`, ``list(G.nodes)[i - 1]``)."""
+
+    by_links: List[List[int]]
+    """Components of the union of G^D_k over the last ``cluster_window`` steps."""
+    by_state: List[List[int]]
+    """Agents whose final states agree within ``cluster_tol`` times the initial spread."""
+    consensus: bool
+    """True iff the link clusters number one."""
+
+
+class Run:
+    """One rolling-horizon run of a scenario (paper Secs. 2.1 and 4), as
+    returned by :func:`run`.
+
+    Its values are those of the files ``rhgame run`` writes: :attr:`steps`
+    holds ``steps.csv``, :attr:`trajectory` ``trajectory.csv`` and
+    :attr:`summary` ``summary.json``.
+    """
+
+    def __init__(self, data: Any, scenario: Scenario) -> None:
+        self._data = data
+        self.scenario: Scenario = scenario
+        """The scenario that was run."""
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return (
+            f"<rhgame.Run {s['scenario']}: K={s['steps']}, total applied utility "
+            f"{s['total_applied_utility']}, {len(s['clusters_by_links'])} link cluster(s)>"
+        )
+
+    @cached_property
+    def trajectory(self) -> np.ndarray:
+        """The states x[k], shape (K+1, n): row k is x[k] for k = 0..K."""
+        x = np.array(self._data.trajectory(), dtype=np.float64).reshape(-1, self.scenario.n)
+        x.setflags(write=False)
+        return x
+
+    @cached_property
+    def steps(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
+        """One row per step k, with exactly the columns and values of
+        ``steps.csv``: ``k, strong, normal, recovered, attacker_cost,
+        defender_cost, attacker_energy, defender_energy, z, c, groups,
+        applied_utility``.
+
+        Edge sets are strings of space-separated 1-based ``i-j`` pairs (empty
+        when none); energies and costs are the exact decimals read as floats;
+        ``z`` is z_k, ``c`` is c(G^D_k), ``groups`` its number of components.
+        A pandas DataFrame when pandas is installed, else a dict of NumPy
+        arrays by column.
+        """
+        raw = self._data.steps_columns()
+        columns: Dict[str, np.ndarray] = {}
+        for name, values in raw.items():
+            if name in EDGE_SET_COLUMNS:
+                columns[name] = np.array(values, dtype=object)
+            elif name in INTEGER_STEP_COLUMNS:
+                columns[name] = np.array(values, dtype=np.int64)
+            else:
+                columns[name] = np.array(values, dtype=np.float64)
+        return _table(columns)
+
+    @cached_property
+    def summary(self) -> Dict[str, Any]:
+        """The content of ``summary.json``: ``scenario, n, m, horizon, period,
+        steps, total_applied_utility, final_z, final_groups,
+        clusters_by_links, clusters_by_state, consensus, actions,
+        final_attacker_energy, final_defender_energy, solver, warnings``."""
+        summary: Dict[str, Any] = json.loads(self._data.summary_json())
+        return summary
+
+    @property
+    def clusters(self) -> Clusters:
+        """The final clusters, by links and by state (1-based agents)."""
+        s = self.summary
+        return Clusters(s["clusters_by_links"], s["clusters_by_state"], s["consensus"])
+
+    @cached_property
+    def games(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
+        """One row per game solved: ``game`` (l, from 1), ``start`` (t0),
+        ``value`` (the attacker's equilibrium utility U^A_l), ``nodes`` and
+        ``seconds`` (the solver's)."""
+        rows = self._data.games()
+        names = ("game", "start", "value", "nodes", "seconds")
+        types = (np.int64, np.int64, np.float64, np.int64, np.float64)
+        return _table({n: np.array([r[i] for r in rows], dtype=t) for i, (n, t) in enumerate(zip(names, types))})
+
+    def edge_status(self) -> np.ndarray:
+        """Each edge's status at each step, shape (m, K): 0 not attacked,
+        1 recovered, 2 normally attacked and not recovered, 3 strongly
+        attacked (the four lines of the paper's Figs. 2 and 4)."""
+        status = np.frombuffer(self._data.edge_status(), dtype=np.uint8).astype(np.int8)
+        return status.reshape(self.scenario.m, -1)
+
+    def plot_states(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
+        """Plots the agent states x_i[k] over k, one line per agent (the
+        paper's Figs. 1 and 3) on ``ax`` (a new figure when ``None``) and
+        returns the axes. Needs matplotlib."""
+        return _plot.states(self, ax, title)
+
+    def plot_edges(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
+        """Plots each edge's status over k in the paper's legend (Figs. 2
+        and 4): solid black not attacked, dashed black recovered, dashed red
+        normally attacked and not recovered, no line strongly attacked.
+        One row per edge, the first on top; returns the axes. Needs
+        matplotlib."""
+        return _plot.edges(self, ax, title)
+
+
+def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[int] = None) -> Run:
+    """Runs the rolling-horizon game of ``scenario`` (paper Secs. 2.1 and 4).
+
+    Args:
+        scenario: A :class:`Scenario`, or a scenario file's path or TOML text.
+        solver: ``"exact"`` or ``"brute"``; ``None`` uses the scenario's
+            ``game.solver`` (default ``"exact"``). Both give the same
+            equilibrium.
+        threads: Threads for the search; ``None`` uses every core. The
+            results do not depend on it.
+
+    Raises:
+        ScenarioError: ``scenario`` is a path or text that is not a valid
+            scenario.
+        BudgetError: A game needs more than ``game.max_nodes`` search nodes.
+        KeyboardInterrupt: Ctrl-C during the solve.
+    """
+    s = _scenario(scenario)
+    return Run(_run(s, solver, threads), s)
+
+
+def analyze(
+    scenario: ScenarioLike,
+    check: bool = False,
+    *,
+    theta_budget: int = 50_000_000,
+    solver: Optional[str] = None,
+    threads: Optional[int] = None,
+) -> Dict[str, Any]:
+    """The paper's theory for ``scenario`` (Secs. 5-7): the content of
+    ``rhgame analyze --json``: ``n, m, lambda, theta, group_index,
+    conditions, cluster_bound, recovery_interval``, ...
+
+    Args:
+        scenario: A :class:`Scenario`, or a scenario file's path or TOML text.
+        check: Also run the scenario and put each prediction beside what
+            happened (``rhgame analyze --check``).
+        theta_budget: Search budget for Theta, in nodes.
+        solver: The solver for ``check`` (``None``: the scenario's).
+        threads: Threads for ``check``'s run (``None``: every core).
+
+    Raises:
+        ScenarioError: Invalid scenario, or numbers too large to compute exactly.
+        BudgetError: Theta, or a game of ``check``'s run, over its budget.
+    """
+    s = _scenario(scenario)
+    result: Dict[str, Any] = json.loads(_analyze(s, check, theta_budget, solver, threads))
+    return result
+
+
+def _typed(values: List[str]) -> np.ndarray:
+    """A column of ``cases.csv`` text: integers if all are, else floats if
+    all are, else strings."""
+    for kind in (int, float):
+        try:
+            return np.array([kind(v) for v in values], dtype=np.int64 if kind is int else np.float64)
+        except (ValueError, OverflowError):
+            continue
+    return np.array(values, dtype=object)
+
+
+def sweep(
+    sweep: Union[str, "os.PathLike[str]", Mapping[str, Any]],
+    threads: Optional[int] = None,
+    *,
+    name: Optional[str] = None,
+) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
+    """Runs every case of a parameter sweep and returns its ``cases.csv``
+    table: one row per case, columns ``case, point, state``, the axis and
+    derived keys (``game.a``, ...), then ``total_applied_utility, final_z,
+    clusters_by_links, clusters_by_state, consensus, normal_attacks,
+    strong_attacks, recoveries, nodes``.
+
+    The table is the same, value for value, as the one ``rhgame sweep``
+    writes, whatever the number of threads. Nothing is written to disk.
+
+    Args:
+        sweep: A sweep file's path, its TOML text, or a dict of the same
+            schema (``{"base": "path4.toml", "axes": {...}, ...}``). The
+            ``base`` of text or a dict is relative to the current directory.
+        threads: Worker threads; ``None`` uses every core.
+        name: The name of text or a dict in messages (default ``<input>``,
+            ``<dict>``).
+
+    Raises:
+        ScenarioError: An invalid sweep file, base scenario or grid point.
+        BudgetError: A case needs more than ``game.max_nodes`` nodes.
+        KeyboardInterrupt: Ctrl-C.
+    """
+    raw = _sweep(sweep, threads, name=name)
+    columns: Dict[str, np.ndarray] = {}
+    for key, values in raw.items():
+        if key in ("total_applied_utility", "final_z"):
+            columns[key] = np.array(values, dtype=np.float64)
+        elif isinstance(values, list) and values and isinstance(values[0], str):
+            columns[key] = _typed(values)
+        else:
+            columns[key] = np.array(values, dtype=np.int64)
+    return _table(columns)

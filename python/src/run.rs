@@ -1,0 +1,156 @@
+//! `rhgame.run` and `rhgame.analyze`: one rolling-horizon run of a scenario
+//! (paper Secs. 2.1 and 4) and the paper's theory for it (Secs. 5-7).
+//!
+//! The run's data leave Rust in the form of the command line's files:
+//! `steps.csv` as columns, `trajectory.csv` as rows of floats and
+//! `summary.json` as its text, so that Python sees the same values.
+
+use std::sync::Arc;
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rhgame::report::Summary;
+use rhgame::rolling::{self, Run};
+use rhgame::theory::analysis::Analysis;
+use rhgame::theory::check;
+use rhgame::{Scenario, SolveError, SolverKind};
+
+use crate::errors;
+use crate::interrupt::{self, Monitor};
+use crate::scenario::{PyScenario, energy_float};
+
+/// A rayon pool of `threads` workers (`None`: every core).
+pub fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+    if threads == Some(0) {
+        return Err(PyValueError::new_err("threads must be at least 1 (or None for every core)"));
+    }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| PyValueError::new_err(format!("cannot start the search threads: {e}")))
+}
+
+/// The scenario with the solver `solver` (`None`: the scenario's own).
+fn with_solver(scenario: &PyScenario, solver: Option<&str>) -> PyResult<Arc<Scenario>> {
+    match solver {
+        None => Ok(Arc::clone(&scenario.scenario)),
+        Some(name) => {
+            let kind: SolverKind = name.parse().map_err(PyValueError::new_err)?;
+            let mut s = (*scenario.scenario).clone();
+            s.solver = kind;
+            Ok(Arc::new(s))
+        }
+    }
+}
+
+/// Simulates `scenario` on `threads` workers, interruptibly.
+fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<usize>) -> PyResult<Result<Run, SolveError>> {
+    let pool = pool(threads)?;
+    interrupt::run(py, move |_monitor: &Monitor| {
+        pool.install(|| rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []))
+    })
+}
+
+/// The results of one run, as the native half of `rhgame.Run`.
+#[pyclass(frozen, module = "rhgame._rhgame")]
+pub struct RunData {
+    scenario: Arc<Scenario>,
+    file: String,
+    run: Run,
+}
+
+#[pymethods]
+impl RunData {
+    /// The columns of `steps.csv`, by name, one value per step.
+    fn steps_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let graph = &self.scenario.model.graph;
+        let steps = &self.run.steps;
+        let cols = PyDict::new(py);
+        cols.set_item("k", steps.iter().map(|s| s.k).collect::<Vec<_>>())?;
+        cols.set_item("strong", steps.iter().map(|s| graph.format_edges(s.actions.strong)).collect::<Vec<_>>())?;
+        cols.set_item("normal", steps.iter().map(|s| graph.format_edges(s.actions.normal)).collect::<Vec<_>>())?;
+        cols.set_item("recovered", steps.iter().map(|s| graph.format_edges(s.actions.recovered)).collect::<Vec<_>>())?;
+        cols.set_item("attacker_cost", steps.iter().map(|s| energy_float(s.attacker_cost)).collect::<Vec<_>>())?;
+        cols.set_item("defender_cost", steps.iter().map(|s| energy_float(s.defender_cost)).collect::<Vec<_>>())?;
+        cols.set_item("attacker_energy", steps.iter().map(|s| energy_float(s.attacker_energy)).collect::<Vec<_>>())?;
+        cols.set_item("defender_energy", steps.iter().map(|s| energy_float(s.defender_energy)).collect::<Vec<_>>())?;
+        // + 0.0: no negative zero, as in the CSV.
+        cols.set_item("z", steps.iter().map(|s| s.outcome.z + 0.0).collect::<Vec<_>>())?;
+        cols.set_item("c", steps.iter().map(|s| s.outcome.group_index).collect::<Vec<_>>())?;
+        cols.set_item("groups", steps.iter().map(|s| s.outcome.groups).collect::<Vec<_>>())?;
+        cols.set_item("applied_utility", steps.iter().map(|s| s.outcome.payoff + 0.0).collect::<Vec<_>>())?;
+        Ok(cols)
+    }
+
+    /// The states x[k] for k = 0..K, one row per k.
+    fn trajectory(&self) -> Vec<Vec<f64>> {
+        self.run.trajectory.iter().map(|x| x.iter().map(|v| v + 0.0).collect()).collect()
+    }
+
+    /// `summary.json`, as the command line writes it.
+    fn summary_json(&self) -> String {
+        Summary::new(&self.file, &self.scenario, &self.run).to_json()
+    }
+
+    /// Each edge's status at each step, as bytes, edge after edge (m rows
+    /// of K): 0 not attacked, 1 recovered, 2 normally attacked and not
+    /// recovered, 3 strongly attacked.
+    fn edge_status(&self) -> Vec<u8> {
+        let m = self.scenario.model.graph.m();
+        let mut out = Vec::with_capacity(m * self.run.steps.len());
+        for e in 0..m {
+            let bit = |set: u64| set >> e & 1 == 1;
+            out.extend(self.run.steps.iter().map(|s| {
+                let a = s.actions;
+                match (bit(a.strong), bit(a.normal), bit(a.recovered)) {
+                    (true, _, _) => 3,
+                    (false, true, false) => 2,
+                    (false, true, true) => 1,
+                    (false, false, _) => 0,
+                }
+            }));
+        }
+        out
+    }
+
+    /// The games solved: index l, first step t0, the attacker's
+    /// equilibrium utility, nodes and seconds.
+    fn games(&self) -> Vec<(usize, usize, f64, u64, f64)> {
+        self.run.games.iter().map(|g| (g.index, g.start, g.value, g.nodes, g.seconds)).collect()
+    }
+}
+
+/// Runs the rolling-horizon game of `scenario`.
+#[pyfunction]
+#[pyo3(signature = (scenario, solver = None, threads = None))]
+pub fn run(py: Python<'_>, scenario: &PyScenario, solver: Option<&str>, threads: Option<usize>) -> PyResult<RunData> {
+    let chosen = with_solver(scenario, solver)?;
+    let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_solve(&scenario.file, &e))?;
+    Ok(RunData { scenario: chosen, file: scenario.file.clone(), run })
+}
+
+/// The paper's theory for `scenario` as the JSON text of `rhgame analyze --json`.
+#[pyfunction]
+#[pyo3(signature = (scenario, check = false, theta_budget = rhgame::theory::DEFAULT_THETA_BUDGET, solver = None, threads = None))]
+pub fn analyze(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    check: bool,
+    theta_budget: u64,
+    solver: Option<&str>,
+    threads: Option<usize>,
+) -> PyResult<String> {
+    let chosen = with_solver(scenario, solver)?;
+    let file = scenario.file.clone();
+    let worked = Arc::clone(&chosen);
+    let worked_file = file.clone();
+    let mut analysis =
+        interrupt::run(py, move |_monitor: &Monitor| Analysis::new(&worked_file, &worked, theta_budget))?
+            .map_err(|e| errors::from_theory(&file, &e))?;
+    if check {
+        let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_solve(&file, &e))?;
+        check::attach(&mut analysis, &chosen, &run);
+    }
+    Ok(analysis.to_json())
+}

@@ -1,0 +1,139 @@
+//! `rhgame.sweep`: every case of a parameter sweep, run in parallel, as the
+//! columns of `cases.csv` (the table `rhgame sweep` writes).
+//!
+//! Cases run on a rayon pool in any order and are returned by case index,
+//! each computed from its own scenario and initial state alone, so the
+//! table is the same whatever the number of threads. Nothing is written to
+//! disk: a sweep from Python has no journal and does not resume.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+use rhgame::sweep::results::{CaseResult, RESULT_COLUMNS};
+use rhgame::{SolveError, Sweep};
+
+use crate::errors;
+use crate::interrupt::{self, Monitor};
+use crate::run::pool;
+use crate::scenario::Source;
+use crate::values;
+
+/// The sweep's message without the " (line N)" that points into TOML text
+/// generated from a dict.
+fn strip_line(err: rhgame::SweepError) -> rhgame::SweepError {
+    match err {
+        rhgame::SweepError::Definition { file, key, message } => {
+            let message = match message.rfind(" (line ") {
+                Some(start) if message.ends_with(')') => message[..start].to_string(),
+                _ => message,
+            };
+            rhgame::SweepError::Definition { file, key, message }
+        }
+        other => other,
+    }
+}
+
+fn load(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Sweep> {
+    let here = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+    if source.is_instance_of::<pyo3::types::PyDict>() {
+        let file = name.unwrap_or_else(|| "<dict>".to_string());
+        let table = values::table(source, "").map_err(|bad| {
+            let key = (!bad.key.is_empty()).then_some(bad.key.as_str());
+            errors::scenario_error(&file, key, &bad.message)
+        })?;
+        let text = toml::to_string(&table).map_err(|e| errors::scenario_error(&file, None, &e.to_string()))?;
+        return Sweep::from_toml_str(&text, &file, &here).map_err(|e| errors::from_sweep(&strip_line(e)));
+    }
+    let sweep = match Source::of(source)? {
+        Source::Path(path, _) => match name {
+            Some(file) => {
+                let text = std::fs::read_to_string(&path).map_err(|_| {
+                    Sweep::load(&path).err().map_or_else(
+                        || errors::scenario_error(&file, None, "cannot read sweep file"),
+                        |e| errors::from_sweep(&e),
+                    )
+                })?;
+                Sweep::from_toml_str(&text, &file, path.parent().unwrap_or(Path::new("")))
+            }
+            None => Sweep::load(&path),
+        },
+        Source::Text(text) => Sweep::from_toml_str(&text, &name.unwrap_or_else(|| "<input>".to_string()), &here),
+    };
+    sweep.map_err(|e| errors::from_sweep(&e))
+}
+
+/// Runs every case of `sweep`; the lowest failing case's error, if any.
+fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, SolveError)> {
+    let cases: Vec<u64> = (0..sweep.cases()).collect();
+    // Cases above a failed one are skipped; those below still run, so the
+    // error reported is always the lowest failing case's.
+    let failed = AtomicU64::new(u64::MAX);
+    let results: Vec<Option<Result<CaseResult, SolveError>>> = cases
+        .par_iter()
+        .map(|&case| {
+            if monitor.is_cancelled() || case > failed.load(Ordering::Relaxed) {
+                return None;
+            }
+            let result = sweep.run_case(case);
+            if result.is_err() {
+                failed.fetch_min(case, Ordering::Relaxed);
+            }
+            Some(result)
+        })
+        .collect();
+    let mut out = Vec::with_capacity(results.len());
+    for (case, result) in cases.into_iter().zip(results) {
+        match result {
+            Some(Ok(r)) => out.push(r),
+            Some(Err(e)) => return Err((case, e)),
+            None => {}
+        }
+    }
+    Ok(out)
+}
+
+/// Runs a sweep (a sweep file's path, TOML text or a dict) and returns the
+/// columns of its `cases.csv`: `case`, `point`, `state`, the axis and
+/// derived keys (as written in the CSV), then the result columns.
+#[pyfunction]
+#[pyo3(signature = (source, threads = None, *, name = None))]
+pub fn sweep<'py>(
+    py: Python<'py>,
+    source: &Bound<'py, PyAny>,
+    threads: Option<usize>,
+    name: Option<String>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let sweep = Arc::new(load(source, name)?);
+    let pool = pool(threads)?;
+    let worked = Arc::clone(&sweep);
+    let records = interrupt::run(py, move |monitor: &Monitor| pool.install(|| run_all(&worked, monitor)))?;
+    let records = records.map_err(|(case, e)| {
+        let (point, state) = sweep.locate(case);
+        let context =
+            format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point));
+        errors::from_solve(&context, &e)
+    })?;
+    let (points, states): (Vec<usize>, Vec<u64>) = records.iter().map(|r| sweep.locate(r.case)).unzip();
+    let cols = PyDict::new(py);
+    cols.set_item("case", records.iter().map(|r| r.case).collect::<Vec<_>>())?;
+    cols.set_item("point", &points)?;
+    cols.set_item("state", states)?;
+    for (i, column) in sweep.columns().iter().enumerate() {
+        let values: Vec<&str> = points.iter().map(|&p| sweep.points[p].columns[i].as_str()).collect();
+        cols.set_item(column, values)?;
+    }
+    let values: Vec<[f64; 9]> = records.iter().map(CaseResult::values).collect();
+    for (c, column) in RESULT_COLUMNS.iter().enumerate() {
+        if matches!(*column, "total_applied_utility" | "final_z") {
+            cols.set_item(column, values.iter().map(|v| v[c]).collect::<Vec<_>>())?;
+        } else {
+            #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "counts, exact in f64")]
+            cols.set_item(column, values.iter().map(|v| v[c] as u64).collect::<Vec<_>>())?;
+        }
+    }
+    Ok(cols)
+}

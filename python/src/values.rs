@@ -1,0 +1,143 @@
+//! Python values as TOML values: a scenario given as a dict, or keys set
+//! with `Scenario.replace`, is checked by the very code that checks
+//! scenario files, so it gets the same rules and the same messages.
+//!
+//! `bool`, `int`, `float`, `str`, lists and tuples, dicts with `str` keys
+//! map to their TOML counterparts; NumPy arrays and scalars (anything with
+//! `tolist()`) are converted first, and other objects with `__index__` or
+//! `__float__` count as integers or floats.
+
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+
+/// A Python value that cannot be written in a scenario, with the dotted
+/// key where it was found.
+#[derive(Debug)]
+pub struct BadValue {
+    /// The dotted key (`game.a`, `graph.edges`), or "" at the top.
+    pub key: String,
+    /// What is wrong, naming the key.
+    pub message: String,
+}
+
+fn child(key: &str, name: &str) -> String {
+    if key.is_empty() { name.to_string() } else { format!("{key}.{name}") }
+}
+
+fn type_name(value: &Bound<'_, PyAny>) -> String {
+    value.get_type().name().map_or_else(|_| "?".to_string(), |n| n.to_string())
+}
+
+/// A dict of sections as a TOML table.
+///
+/// # Errors
+/// [`BadValue`] for a value with no TOML counterpart or a key that is not
+/// a string.
+pub fn table(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Table, BadValue> {
+    match to_toml(value, key)? {
+        toml::Value::Table(t) => Ok(t),
+        _ => Err(BadValue {
+            key: key.to_string(),
+            message: format!(
+                "expected a dict of sections such as {{\"graph\": {{...}}, \"game\": {{...}}}}, found {}",
+                type_name(value)
+            ),
+        }),
+    }
+}
+
+/// One Python value as a TOML value; `key` names it in messages.
+///
+/// # Errors
+/// [`BadValue`] for a value with no TOML counterpart.
+pub fn to_toml(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Value, BadValue> {
+    let label = if key.is_empty() { "the scenario".to_string() } else { format!("`{key}`") };
+    let bad = |message: String| BadValue { key: key.to_string(), message };
+    if value.is_instance_of::<PyBool>() {
+        return Ok(toml::Value::Boolean(value.is_truthy().unwrap_or(false)));
+    }
+    if value.is_instance_of::<PyInt>() {
+        return value
+            .extract::<i64>()
+            .map(toml::Value::Integer)
+            .map_err(|_| bad(format!("{label} = {value} is too large")));
+    }
+    if value.is_instance_of::<PyFloat>() {
+        return Ok(toml::Value::Float(value.extract::<f64>().unwrap_or(f64::NAN)));
+    }
+    if let Ok(s) = value.cast::<PyString>() {
+        return Ok(toml::Value::String(s.to_string()));
+    }
+    if let Ok(dict) = value.cast::<PyDict>() {
+        let mut out = toml::Table::new();
+        for (k, v) in dict.iter() {
+            let Ok(name) = k.cast::<PyString>() else {
+                return Err(bad(format!(
+                    "{label} has the key {} of type {}; keys must be strings",
+                    k.repr().map_or_else(|_| "?".to_string(), |r| r.to_string()),
+                    type_name(&k)
+                )));
+            };
+            let name = name.to_string();
+            let inner = child(key, &name);
+            out.insert(name, to_toml(&v, &inner)?);
+        }
+        return Ok(toml::Value::Table(out));
+    }
+    if value.is_instance_of::<PyList>() || value.is_instance_of::<PyTuple>() {
+        let mut items = Vec::new();
+        for (i, item) in value.try_iter().map_err(|e| bad(e.to_string()))?.enumerate() {
+            let item = item.map_err(|e| bad(e.to_string()))?;
+            items.push(to_toml(&item, &format!("{key}[{i}]"))?);
+        }
+        return Ok(toml::Value::Array(items));
+    }
+    if value.is_none() {
+        return Err(bad(format!("{label} is None; give a value, or leave the key out")));
+    }
+    // NumPy arrays and scalars, and anything else that converts itself.
+    if let Ok(listed) = value.call_method0("tolist") {
+        if !listed.is(value) {
+            return to_toml(&listed, key);
+        }
+    }
+    if value.hasattr("__index__").unwrap_or(false) {
+        if let Ok(i) = value.call_method0("__index__") {
+            return to_toml(&i, key);
+        }
+    }
+    if value.hasattr("__float__").unwrap_or(false) {
+        if let Ok(f) = value.call_method0("__float__") {
+            return to_toml(&f, key);
+        }
+    }
+    Err(bad(format!(
+        "{label} is a {}, which a scenario cannot hold; use a number, a string, a boolean, a list or a dict",
+        type_name(value)
+    )))
+}
+
+/// A TOML value as a Python value (tables as dicts, arrays as lists).
+pub fn to_python<'py>(py: Python<'py>, value: &toml::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match value {
+        toml::Value::String(s) => s.into_pyobject(py)?.into_any(),
+        toml::Value::Integer(i) => i.into_pyobject(py)?.into_any(),
+        toml::Value::Float(f) => f.into_pyobject(py)?.into_any(),
+        toml::Value::Boolean(b) => b.into_pyobject(py)?.to_owned().into_any(),
+        toml::Value::Datetime(d) => d.to_string().into_pyobject(py)?.into_any(),
+        toml::Value::Array(items) => {
+            let list = PyList::empty(py);
+            for item in items {
+                list.append(to_python(py, item)?)?;
+            }
+            list.into_any()
+        }
+        toml::Value::Table(t) => {
+            let dict = PyDict::new(py);
+            for (k, v) in t {
+                dict.set_item(k, to_python(py, v)?)?;
+            }
+            dict.into_any()
+        }
+    })
+}
