@@ -30,7 +30,8 @@ def cli() -> Path:
     if given:
         return Path(given)
     subprocess.run(
-        ["cargo", "build", "--release", "--locked", "--quiet", "-p", "rhgame-cli", "--bin", "rhgame"],
+        # The default members, as CI and the README build them: no rebuild.
+        ["cargo", "build", "--release", "--locked", "--quiet"],
         cwd=ROOT,
         check=True,
     )
