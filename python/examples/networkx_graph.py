@@ -20,7 +20,8 @@ out = Path(sys.argv[1]) if len(sys.argv) > 1 else Path("out/python")
 out.mkdir(parents=True, exist_ok=True)
 
 # 10 agents named a..j, 15 edges, every agent of degree 3: a_ij = 0.3 keeps
-# each agent's weights summing to 0.9 < 1.
+# each agent's weights summing to 0.9 < 1. With rho_A / beta_strong = 6 the
+# attacker can cut 6 edges at every step, and b = 0: lem5.5 applies.
 G = nx.relabel_nodes(nx.petersen_graph(), {i: "abcdefghij"[i] for i in range(10)})
 x0 = {node: (i - 4.5) / 4.5 for i, node in enumerate(G.nodes)}
 
@@ -28,7 +29,7 @@ scenario = rhgame.from_networkx(
     G,
     weight=0.3,
     x0=x0,
-    attacker={"kappa": 3.0, "rho": 3.0, "beta": 0.5, "beta_strong": 1.0},
+    attacker={"kappa": 6.0, "rho": 6.0, "beta": 0.5, "beta_strong": 1.0},
     defender={"kappa": 1.0, "rho": 0.5, "beta": 1.0},
     game={"a": 1.0, "b": 0.0, "horizon": 1, "steps": 30},
     name="petersen",
@@ -48,7 +49,7 @@ colour = {node: c for c, members in enumerate(clusters) for node in members}
 fig, ax = plt.subplots(figsize=(5, 5))
 nx.draw(
     G,
-    pos=nx.shell_layout(G, [nodes[5:], nodes[:5]]),
+    pos=nx.shell_layout(G, [nodes[5:], nodes[:5]], rotate=0),
     ax=ax,
     with_labels=True,
     node_color=[colour[n] for n in nodes],

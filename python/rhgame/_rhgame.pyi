@@ -1,0 +1,136 @@
+"""Type stubs of the native module ``rhgame._rhgame`` (Rust, PyO3)."""
+
+import os
+from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
+
+__version__: str
+
+class Scenario:
+    """A rolling-horizon game scenario, checked: a connected graph with
+    weights summing below one per agent, 1 <= T <= h, exact energies.
+
+    Immutable; :meth:`replace` returns a new scenario.
+    """
+
+    @staticmethod
+    def from_toml(source: Union[str, "os.PathLike[str]"], *, name: Optional[str] = None) -> "Scenario":
+        """Reads a scenario file (a path: any ``os.PathLike``, or a str
+        without a newline or ``=``) or TOML text (a str with either).
+
+        ``name`` names the scenario in messages and summaries (default: the
+        path as given, or ``<input>`` for text).
+
+        Raises:
+            ScenarioError: With the message ``rhgame run`` prints.
+        """
+    @staticmethod
+    def from_dict(data: Mapping[str, Any], *, name: Optional[str] = None) -> "Scenario":
+        """Builds a scenario from a dict of sections with the schema of
+        scenario files (``{"graph": {...}, "initial": {...}, ...}``). Values
+        may be Python or NumPy numbers, strings, booleans, lists and arrays;
+        floats mean their shortest decimal (0.1 is exactly 1/10).
+
+        Raises:
+            ScenarioError: With the messages of a scenario file (without
+                line numbers); ``file`` is ``name`` (default ``<dict>``).
+        """
+    def to_toml(self) -> str:
+        """The scenario as TOML text (``Scenario.from_toml`` reads it back)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The scenario as a dict of sections (``Scenario.from_dict`` reads it back)."""
+    def replace(self, **values: Any) -> "Scenario":
+        """A new scenario with dotted keys set, such as
+        ``replace(**{"game.horizon": 3, "attacker.rho": 1.5})``; ``None``
+        removes a key. The result is checked like a file.
+
+        Raises:
+            ScenarioError: An unknown key, or a value the file would refuse.
+        """
+    @property
+    def file(self) -> str:
+        """The file as given, or the scenario's name (``<input>``, ``<dict>``, ...)."""
+    @property
+    def n(self) -> int:
+        """Number of agents n."""
+    @property
+    def m(self) -> int:
+        """Number of edges m."""
+    @property
+    def edges(self) -> List[Tuple[int, int]]:
+        """The edges e_0..e_{m-1}, 1-based pairs (i, j) with i < j."""
+    @property
+    def weights(self) -> List[float]:
+        """The weights a_ij, in edge order."""
+    @property
+    def x0(self) -> List[float]:
+        """The initial states x[0]."""
+    @property
+    def horizon(self) -> int:
+        """The horizon h."""
+    @property
+    def period(self) -> int:
+        """The game period T."""
+    @property
+    def steps(self) -> int:
+        """The number of simulated steps K."""
+    @property
+    def a(self) -> float:
+        """The weight a of the state difference z."""
+    @property
+    def b(self) -> float:
+        """The weight b of the agent-group index c."""
+    @property
+    def solver(self) -> str:
+        """``"exact"`` or ``"brute"``."""
+    @property
+    def attacker(self) -> Dict[str, float]:
+        """``kappa, rho, beta, beta_strong`` (exact decimals, read as floats)."""
+    @property
+    def defender(self) -> Dict[str, float]:
+        """``kappa, rho, beta`` (exact decimals, read as floats)."""
+    @property
+    def cluster_window(self) -> int:
+        """W: link clusters are taken over the last W steps."""
+    @property
+    def cluster_tol(self) -> float:
+        """State clusters: final states within this times the initial spread."""
+    @property
+    def max_nodes(self) -> int:
+        """The search budget per game, in nodes."""
+    @property
+    def warnings(self) -> List[str]:
+        """Remarks on the paper's assumptions that the parameters break."""
+
+class RunData:
+    """The native results of one run; see :class:`rhgame.Run`."""
+
+    def steps_columns(self) -> Dict[str, list]:
+        """The columns of ``steps.csv``."""
+    def trajectory(self) -> List[List[float]]:
+        """x[k] for k = 0..K."""
+    def summary_json(self) -> str:
+        """``summary.json``."""
+    def edge_status(self) -> bytes:
+        """Each edge's status at each step, edge after edge (0-3)."""
+    def games(self) -> List[Tuple[int, int, float, int, float]]:
+        """(index, start, value, nodes, seconds) per game."""
+
+def run(scenario: Scenario, solver: Optional[str] = None, threads: Optional[int] = None) -> RunData:
+    """Runs the rolling-horizon game; see :func:`rhgame.run`."""
+
+def analyze(
+    scenario: Scenario,
+    check: bool = False,
+    theta_budget: int = 50_000_000,
+    solver: Optional[str] = None,
+    threads: Optional[int] = None,
+) -> str:
+    """``rhgame analyze --json``; see :func:`rhgame.analyze`."""
+
+def sweep(
+    source: Union[str, "os.PathLike[str]", Mapping[str, Any]],
+    threads: Optional[int] = None,
+    *,
+    name: Optional[str] = None,
+) -> Dict[str, list]:
+    """The columns of ``cases.csv``; see :func:`rhgame.sweep`."""

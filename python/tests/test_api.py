@@ -1,0 +1,237 @@
+"""The Python API: scenarios and their properties, dicts and TOML in and
+out, NetworkX graphs and adjacency matrices, runs, tables without pandas."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, Dict
+
+import numpy as np
+import pytest
+
+import rhgame
+
+from conftest import ROOT
+
+PATH4 = ROOT / "examples" / "path4.toml"
+PARAMS: Dict[str, Any] = dict(
+    attacker={"kappa": 2.6, "rho": 2.6, "beta": 1.0, "beta_strong": 2.0},
+    defender={"kappa": 0.8, "rho": 0.3, "beta": 1.0},
+    game={"a": 0.9, "b": 0.1, "horizon": 2, "period": 1, "steps": 20},
+)
+X0 = [1.0, 0.75, 0.75, -1.0]
+
+
+def same_run(a: rhgame.Run, b: rhgame.Run) -> None:
+    assert a.steps.equals(b.steps)
+    assert np.array_equal(a.trajectory, b.trajectory)
+    sa, sb = dict(a.summary), dict(b.summary)
+    for s in (sa, sb):
+        s.pop("scenario")
+        s["solver"] = {k: v for k, v in s["solver"].items() if k != "seconds"}
+    assert sa == sb
+
+
+@pytest.fixture(scope="module")
+def path4() -> rhgame.Scenario:
+    return rhgame.Scenario.from_toml(PATH4)
+
+
+@pytest.fixture(scope="module")
+def path4_run(path4: rhgame.Scenario) -> rhgame.Run:
+    return rhgame.run(path4)
+
+
+def test_properties_are_the_files_values(path4: rhgame.Scenario) -> None:
+    assert path4.file == str(PATH4)
+    assert (path4.n, path4.m, path4.horizon, path4.period, path4.steps) == (4, 3, 2, 1, 20)
+    assert path4.edges == [(1, 2), (2, 3), (3, 4)]
+    assert path4.weights == [0.2, 0.2, 0.2]
+    assert path4.x0 == X0
+    assert (path4.a, path4.b, path4.solver) == (0.9, 0.1, "exact")
+    assert path4.attacker == {"kappa": 2.6, "rho": 2.6, "beta": 1.0, "beta_strong": 2.0}
+    assert path4.defender == {"kappa": 0.8, "rho": 0.3, "beta": 1.0}
+    assert (path4.cluster_window, path4.cluster_tol, path4.max_nodes) == (10, 1e-3, 1_000_000_000)
+    assert path4.warnings == []
+    with pytest.raises(AttributeError):
+        path4.n = 5  # type: ignore[misc]
+    assert "examples/path4.toml" in repr(path4)
+
+
+def test_toml_and_dict_round_trips(path4: rhgame.Scenario, path4_run: rhgame.Run) -> None:
+    text = path4.to_toml()
+    again = rhgame.Scenario.from_toml(text)
+    assert again.file == "<input>"
+    assert again.to_toml() == text
+    data = path4.to_dict()
+    assert data["graph"] == {"n": 4, "kind": "path", "weight": 0.2}
+    from_dict = rhgame.Scenario.from_dict(data)
+    assert from_dict.file == "<dict>"
+    assert from_dict.to_dict() == data
+    same_run(rhgame.run(from_dict), path4_run)
+    # A path given as str or Path, and text, all read the same scenario.
+    same_run(rhgame.run(str(PATH4)), path4_run)
+    same_run(rhgame.run(PATH4.read_text()), path4_run)
+
+
+def test_dicts_take_numpy_values(path4: rhgame.Scenario) -> None:
+    data = path4.to_dict()
+    data["initial"]["x"] = np.array(X0)
+    data["game"]["horizon"] = np.int64(2)
+    data["game"]["a"] = np.float32(0.5)
+    s = rhgame.Scenario.from_dict(data)
+    assert s.x0 == X0
+    assert s.horizon == 2
+    assert s.a == 0.5
+
+
+def test_replace_returns_a_new_checked_scenario(path4: rhgame.Scenario) -> None:
+    longer = path4.replace(**{"game.horizon": 3, "game.steps": 4})
+    assert (longer.horizon, longer.steps) == (3, 4)
+    assert (path4.horizon, path4.steps) == (2, 20)
+    assert longer.file == path4.file
+    # Replacing a generated graph by an edge list: remove one key, set the other.
+    listed = path4.replace(**{"graph.kind": None, "graph.edges": [[1, 2], [2, 3], [3, 4], [1, 4]]})
+    assert listed.m == 4
+    # Energies given as floats are their shortest decimals: 0.1 is 1/10, not
+    # the binary double 0.1000000000000000055..., so the energies stay short.
+    tenths = path4.replace(
+        **{"attacker.kappa": 0.3, "attacker.rho": 0.3, "attacker.beta": 0.1, "attacker.beta_strong": 0.3}
+    )
+    summary = rhgame.run(tenths).summary
+    assert len(summary["final_attacker_energy"].partition(".")[2]) <= 1, summary["final_attacker_energy"]
+    assert summary["actions"]["strong"] + summary["actions"]["normal"] > 0
+
+
+def test_networkx_graphs(path4_run: rhgame.Run) -> None:
+    nx = pytest.importorskip("networkx")
+    # The path of examples/path4.toml, with named agents.
+    G = nx.relabel_nodes(nx.path_graph(4), dict(enumerate("wxyz")))
+    scenario = rhgame.from_networkx(G, weight=0.2, x0=dict(zip("wxyz", X0)), **PARAMS)
+    assert scenario.file == "<networkx>"
+    assert scenario.edges == [(1, 2), (2, 3), (3, 4)]
+    same_run(rhgame.run(scenario), path4_run)
+    # Weights from an edge attribute; node order is list(G.nodes).
+    H = nx.Graph()
+    H.add_nodes_from(["c", "a", "b"])
+    H.add_edge("a", "b", w=0.1)
+    H.add_edge("c", "a", w=0.3)
+    s = rhgame.from_networkx(H, weight="w", x0=[1.0, 0.0, -1.0], **PARAMS, name="h")
+    assert s.edges == [(1, 2), (2, 3)]  # c-a, a-b: agents c = 1, a = 2, b = 3
+    assert s.weights == [0.3, 0.1]
+    assert s.n == 3 and s.file == "h"
+
+
+def test_adjacency_matrices(path4_run: rhgame.Run) -> None:
+    A = np.zeros((4, 4))
+    for i in range(3):
+        A[i, i + 1] = A[i + 1, i] = 0.2
+    A[2, 2] = 7.0  # the diagonal is ignored
+    scenario = rhgame.from_adjacency(A, x0=X0, **PARAMS)
+    assert scenario.edges == [(1, 2), (2, 3), (3, 4)]
+    assert scenario.file == "<adjacency>"
+    same_run(rhgame.run(scenario), path4_run)
+    ring = rhgame.from_adjacency(
+        [[0, 0.1, 0, 0.2], [0.1, 0, 0.3, 0], [0, 0.3, 0, 0.4], [0.2, 0, 0.4, 0]], x0=X0, **PARAMS
+    )
+    assert ring.edges == [(1, 2), (1, 4), (2, 3), (3, 4)]
+    assert ring.weights == [0.1, 0.2, 0.3, 0.4]
+
+
+def test_runs_do_not_depend_on_threads_or_solver(path4: rhgame.Scenario, path4_run: rhgame.Run) -> None:
+    short = path4.replace(**{"game.steps": 6})
+    one = rhgame.run(short, threads=1)
+    two = rhgame.run(short, threads=2)
+    same_run(one, two)
+    brute = rhgame.run(short, solver="brute")
+    assert brute.summary["solver"]["name"] == "brute"
+    assert brute.steps.equals(one.steps)
+    assert path4_run.summary["solver"]["name"] == "exact"
+
+
+def test_run_tables(path4_run: rhgame.Run) -> None:
+    steps = path4_run.steps
+    assert steps["k"].tolist() == list(range(20))
+    assert steps["k"].dtype == np.int64 and steps["z"].dtype == np.float64
+    # Energies: e[k+1] = e[k] - cost + rho, exactly for the decimal values.
+    e = steps["attacker_energy"].to_numpy()
+    cost = steps["attacker_cost"].to_numpy()
+    assert np.allclose(e[1:], e[:-1] - cost[:-1] + 2.6)
+    games = path4_run.games
+    assert games["game"].tolist() == list(range(1, 21)) and games["start"].tolist() == list(range(20))
+    assert games["nodes"].sum() == path4_run.summary["solver"]["nodes"]
+    status = path4_run.edge_status()
+    assert status.shape == (3, 20)
+    # Status 3 (strong) exactly where the edge is in the strong set, and so on.
+    for k, (strong, normal, recovered) in enumerate(zip(steps["strong"], steps["normal"], steps["recovered"])):
+        for e, label in enumerate(["1-2", "2-3", "3-4"]):
+            expected = 3 if label in strong.split() else (1 if label in recovered.split() else (2 if label in normal.split() else 0))
+            assert status[e, k] == expected, (k, label)
+    assert not path4_run.trajectory.flags.writeable
+
+
+def test_tables_without_pandas(path4: rhgame.Scenario, path4_run: rhgame.Run, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    plain = rhgame.run(path4)
+    steps = plain.steps
+    assert isinstance(steps, dict)
+    assert list(steps) == list(path4_run.steps.columns)
+    for column, values in steps.items():
+        assert isinstance(values, np.ndarray)
+        assert values.tolist() == path4_run.steps[column].tolist(), column
+    cases = rhgame.sweep({"base": str(PATH4), "axes": {"game.horizon": [1, 2]}})
+    assert isinstance(cases, dict) and cases["game.horizon"].tolist() == [1, 2]
+
+
+def test_plots_need_matplotlib(path4_run: rhgame.Run, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    with pytest.raises(ImportError, match=r"Run.plot_states needs matplotlib.*pip install matplotlib"):
+        path4_run.plot_states()
+    with pytest.raises(ImportError, match=r"Run.plot_edges needs matplotlib"):
+        path4_run.plot_edges()
+
+
+def test_plots_draw_the_runs_data(path4_run: rhgame.Run) -> None:
+    pytest.importorskip("matplotlib")
+    import matplotlib.pyplot as plt
+
+    ax = path4_run.plot_states()
+    lines = ax.get_lines()
+    assert [line.get_label() for line in lines] == [f"agent {i}" for i in range(1, 5)]
+    assert np.array_equal(lines[3].get_ydata(), path4_run.trajectory[:, 3])
+    plt.close(ax.figure)
+
+    ax = path4_run.plot_edges()
+    status = path4_run.edge_status()
+    drawn = [line for line in ax.get_lines() if line.get_xdata().size == 2]
+    # Every drawn step is covered by a segment of its status, and strongly
+    # attacked steps by none.
+    styles = {(c, s): code for code, (c, s, _) in enumerate(rhgame._plot.EDGE_STYLES) if c}
+    covered = np.full(status.shape, -1)
+    for line in drawn:
+        (x0, x1), (y, _) = line.get_xdata(), line.get_ydata()
+        code = styles[(line.get_color(), line.get_linestyle().replace("--", "dashed").replace("-", "solid"))]
+        covered[3 - 1 - int(y), int(x0) : int(x1)] = code
+    assert np.array_equal(np.where(status == 3, -1, status), covered)
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["3-4", "2-3", "1-2"]
+    plt.close(ax.figure)
+
+
+def test_sweep_sources_agree(tmp_path: Path) -> None:
+    text = f'base = "{PATH4.as_posix()}"\n[axes]\n"game.a" = {{ from = 0.1, to = 0.3, step = 0.1 }}\n[derive]\n"game.b" = "1 - game.a"\n'
+    file = tmp_path / "s.sweep.toml"
+    file.write_text(text)
+    from_file = rhgame.sweep(file)
+    from_text = rhgame.sweep(text)
+    from_dict = rhgame.sweep(
+        {"base": str(PATH4), "axes": {"game.a": {"from": 0.1, "to": 0.3, "step": 0.1}}, "derive": {"game.b": "1 - game.a"}}
+    )
+    assert from_file.equals(from_text) and from_file.equals(from_dict)
+    assert from_file["game.a"].tolist() == [0.1, 0.2, 0.3]
+    assert from_file["game.b"].tolist() == [0.9, 0.8, 0.7]
+    # Each case is the run of its grid point's scenario.
+    for row in from_file.itertuples():
+        alone = rhgame.run(rhgame.Scenario.from_toml(PATH4).replace(**{"game.a": row[4], "game.b": row[5]}))
+        assert alone.summary["total_applied_utility"] == row.total_applied_utility
+        assert alone.summary["solver"]["nodes"] == row.nodes
