@@ -3,12 +3,13 @@ states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4)."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Optional
+from typing import TYPE_CHECKING, Any, Optional, Tuple, cast
 
 import numpy as np
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
     from ._api import Run
 
@@ -33,14 +34,15 @@ def _matplotlib(what: str) -> Any:
     return matplotlib
 
 
-def _axes(ax: Optional["Axes"], what: str, size: tuple = (8, 4.5)) -> "Axes":
+def _axes(ax: Optional["Axes"], what: str, size: Tuple[float, float] = (8, 4.5)) -> Tuple["Axes", Optional["Figure"]]:
+    """The axes to draw on, and the figure when it is a new one of ours."""
     _matplotlib(what)
     if ax is not None:
-        return ax
+        return ax, None
     import matplotlib.pyplot as plt
 
-    _, ax = plt.subplots(figsize=size)
-    return ax
+    figure, new = plt.subplots(figsize=size)
+    return new, figure
 
 
 def _integer_ticks(ax: "Axes") -> None:
@@ -57,7 +59,7 @@ def _name(run: "Run") -> str:
 
 def states(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     """The agent states x_i[k] over k = 0..K, one line per agent."""
-    ax = _axes(ax, "Run.plot_states")
+    ax, _ = _axes(ax, "Run.plot_states")
     x = run.trajectory
     k = np.arange(x.shape[0])
     for i in range(x.shape[1]):
@@ -78,7 +80,7 @@ def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
 
     status = run.edge_status()
     m, steps = status.shape
-    ax = _axes(ax, "Run.plot_edges", (8, max(3.0, 1.2 + 0.35 * m)))
+    ax, new = _axes(ax, "Run.plot_edges", (8, max(3.0, 1.2 + 0.35 * m)))
     labels = [f"{i}-{j}" for i, j in run.scenario.edges]
     for e in range(m):
         y = m - 1 - e
@@ -102,9 +104,10 @@ def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     ax.set_ylabel("edge")
     ax.set_title(title if title is not None else f"{_name(run)}: edges of $G^D_k$")
     handles = [
-        Line2D([], [], color=c or "none", linestyle=s or "solid", linewidth=2.5, label=label)
+        Line2D([], [], color=c or "none", linestyle=cast(Any, s or "solid"), linewidth=2.5, label=label)
         for c, s, label in EDGE_STYLES
     ]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize="small")
-    ax.figure.tight_layout()
+    if new is not None:
+        new.tight_layout()  # room for the legend below
     return ax

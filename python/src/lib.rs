@@ -2,10 +2,10 @@
 //! glue over the `rhgame` library (PyO3).
 //!
 //! It owns what must be exact or fast: checking scenarios and sweeps
-//! ([`scenario`], [`sweep`]), solving and simulating the rolling-horizon
-//! game (paper Secs. 2-4, [`run`]), the paper's theory (Secs. 5-7) and the
-//! library's error messages ([`errors`]). Solves run without the GIL and
-//! stop on Ctrl-C ([`interrupt`]). The pure-Python half (`python/rhgame/`)
+//! (`scenario`, `sweep`), solving and simulating the rolling-horizon
+//! game (paper Secs. 2-4, `run`), the paper's theory (Secs. 5-7) and the
+//! library's error messages (`errors`). Solves run without the GIL and
+//! stop on Ctrl-C (`interrupt`). The pure-Python half (`python/rhgame/`)
 //! turns the results into NumPy arrays, pandas tables and matplotlib plots.
 
 use pyo3::prelude::*;
