@@ -17,13 +17,20 @@ next h steps.
 Scenarios: :class:`Scenario` (``from_toml``, ``from_dict``, ``to_toml``,
 ``replace``), :func:`from_networkx`, :func:`from_adjacency`. Results:
 :func:`run` (a :class:`Run`), :func:`analyze`, :func:`sweep`. Errors:
-:class:`ScenarioError`, :class:`BudgetError`.
+:class:`ScenarioError`, :class:`BudgetError`; warnings:
+:class:`ScenarioWarning`.
 """
 
 from ._api import Clusters, Run, analyze, run, sweep
 from ._graphs import from_adjacency, from_networkx
 from ._rhgame import Scenario, __version__
-from .errors import BudgetError, ScenarioError
+from .errors import BudgetError, ScenarioError, ScenarioWarning
+
+
+def _restore_scenario(text: str, name: str) -> Scenario:
+    """Unpickles a :class:`Scenario` (its TOML text and name)."""
+    return Scenario.from_toml(text, name=name)
+
 
 __all__ = [
     "BudgetError",
@@ -31,6 +38,7 @@ __all__ = [
     "Run",
     "Scenario",
     "ScenarioError",
+    "ScenarioWarning",
     "__version__",
     "analyze",
     "from_adjacency",

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NamedTuple, Optional, Union
 
@@ -15,6 +16,7 @@ from ._rhgame import Scenario
 from ._rhgame import analyze as _analyze
 from ._rhgame import run as _run
 from ._rhgame import sweep as _sweep
+from .errors import ScenarioWarning
 
 if TYPE_CHECKING:
     import pandas
@@ -167,6 +169,9 @@ def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[
         threads: Threads for the search; ``None`` uses every core. The
             results do not depend on it.
 
+    Warns:
+        ScenarioWarning: For each of the paper's assumptions the scenario breaks.
+
     Raises:
         ScenarioError: ``scenario`` is a path or text that is not a valid
             scenario.
@@ -174,6 +179,8 @@ def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[
         KeyboardInterrupt: Ctrl-C during the solve.
     """
     s = _scenario(scenario)
+    for remark in s.warnings:
+        warnings.warn(f"{s.file}: {remark}", ScenarioWarning, stacklevel=2)
     return Run(_run(s, solver, threads), s)
 
 
@@ -240,12 +247,17 @@ def sweep(
         name: The name of text or a dict in messages (default ``<input>``,
             ``<dict>``).
 
+    Warns:
+        ScenarioWarning: For each distinct remark on the grid points' scenarios.
+
     Raises:
         ScenarioError: An invalid sweep file, base scenario or grid point.
         BudgetError: A case needs more than ``game.max_nodes`` nodes.
         KeyboardInterrupt: Ctrl-C.
     """
-    raw = _sweep(sweep, threads, name=name)
+    raw, remarks = _sweep(sweep, threads, name=name)
+    for remark in remarks:
+        warnings.warn(remark, ScenarioWarning, stacklevel=2)
     columns: Dict[str, np.ndarray] = {}
     for key, values in raw.items():
         if key in ("total_applied_utility", "final_z"):

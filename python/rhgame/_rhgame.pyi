@@ -132,5 +132,5 @@ def sweep(
     threads: Optional[int] = None,
     *,
     name: Optional[str] = None,
-) -> Dict[str, list]:
-    """The columns of ``cases.csv``; see :func:`rhgame.sweep`."""
+) -> Tuple[Dict[str, list], List[str]]:
+    """The columns of ``cases.csv`` and the sweep's warnings; see :func:`rhgame.sweep`."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Optional
 
-__all__ = ["ScenarioError", "BudgetError"]
+__all__ = ["BudgetError", "ScenarioError", "ScenarioWarning"]
 
 
 class ScenarioError(ValueError):
@@ -58,3 +58,10 @@ class BudgetError(RuntimeError):
 
     def __str__(self) -> str:
         return f"{self.context}: {self.message}"
+
+
+class ScenarioWarning(UserWarning):
+    """A scenario whose parameters break one of the paper's assumptions
+    (``beta_strong > beta``, ``kappa >= rho``): it runs, and
+    :func:`rhgame.run` and :func:`rhgame.sweep` warn as the command line
+    does (``"FILE: remark"``)."""

@@ -270,6 +270,12 @@ impl PyScenario {
         self.scenario.warnings.clone()
     }
 
+    /// Pickles as its TOML text and name (see `rhgame._restore_scenario`).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+        let restore = py.import("rhgame")?.getattr("_restore_scenario")?;
+        Ok((restore, (self.to_toml()?, self.file.clone())))
+    }
+
     fn __repr__(&self) -> String {
         let s = &self.scenario;
         format!(

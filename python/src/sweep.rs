@@ -97,8 +97,9 @@ fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, So
 }
 
 /// Runs a sweep (a sweep file's path, TOML text or a dict) and returns the
-/// columns of its `cases.csv`: `case`, `point`, `state`, the axis and
-/// derived keys (as written in the CSV), then the result columns.
+/// columns of its `cases.csv` (`case`, `point`, `state`, the axis and
+/// derived keys as written in the CSV, then the result columns) and the
+/// distinct warnings of its grid points' scenarios (`"BASE: remark"`).
 #[pyfunction]
 #[pyo3(signature = (source, threads = None, *, name = None))]
 pub fn sweep<'py>(
@@ -106,7 +107,7 @@ pub fn sweep<'py>(
     source: &Bound<'py, PyAny>,
     threads: Option<usize>,
     name: Option<String>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<(Bound<'py, PyDict>, Vec<String>)> {
     let sweep = Arc::new(load(source, name)?);
     let pool = pool(threads)?;
     let worked = Arc::clone(&sweep);
@@ -135,5 +136,6 @@ pub fn sweep<'py>(
             cols.set_item(column, values.iter().map(|v| v[c] as u64).collect::<Vec<_>>())?;
         }
     }
-    Ok(cols)
+    let remarks = sweep.warnings.iter().map(|w| format!("{}: {w}", sweep.base)).collect();
+    Ok((cols, remarks))
 }

@@ -235,3 +235,30 @@ def test_sweep_sources_agree(tmp_path: Path) -> None:
         alone = rhgame.run(rhgame.Scenario.from_toml(PATH4).replace(**{"game.a": row[4], "game.b": row[5]}))
         assert alone.summary["total_applied_utility"] == row.total_applied_utility
         assert alone.summary["solver"]["nodes"] == row.nodes
+
+
+def test_scenarios_pickle(path4: rhgame.Scenario, path4_run: rhgame.Run) -> None:
+    import copy
+    import pickle
+
+    again = pickle.loads(pickle.dumps(path4))
+    assert isinstance(again, rhgame.Scenario)
+    assert again.file == path4.file and again.to_toml() == path4.to_toml()
+    same_run(rhgame.run(again), path4_run)
+    assert copy.deepcopy(path4).to_dict() == path4.to_dict()
+
+
+def test_broken_assumptions_warn_as_the_cli_does(path4: rhgame.Scenario, run_cli: Any, tmp_path: Path) -> None:
+    cheap = path4.replace(**{"attacker.beta_strong": 1.0, "game.steps": 2})
+    file = tmp_path / "cheap.toml"
+    file.write_text(cheap.to_toml())
+    done = run_cli("run", file, "--out", tmp_path / "out")
+    assert done.returncode == 0
+    expected = [line[len("rhgame: warning: ") :] for line in done.stderr.splitlines()]
+    assert len(expected) == 1 and "beta_strong" in expected[0]
+    with pytest.warns(rhgame.ScenarioWarning) as caught:
+        rhgame.run(str(file))
+    assert [str(w.message) for w in caught] == expected
+    sweep = f'base = "{file.as_posix()}"\n[axes]\n"game.a" = [0.5, 0.6]\n'
+    with pytest.warns(rhgame.ScenarioWarning, match=r"cheap.toml: attacker.beta_strong = 1 is not greater"):
+        rhgame.sweep(sweep)
