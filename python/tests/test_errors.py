@@ -253,29 +253,46 @@ max_nodes = 2.5e6
 """
 
 
-class Stop(Exception):
-    pass
+def ctrl_c_after(seconds: float) -> threading.Timer:
+    """Sends SIGINT to this process's main thread, as Ctrl-C does, after
+    `seconds`, with Python's own handler (KeyboardInterrupt) in place."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    main = threading.main_thread().ident
+    assert main is not None
+    timer = threading.Timer(seconds, signal.pthread_kill, (main, signal.SIGINT))
+    timer.start()
+    return timer
 
 
-@pytest.mark.skipif(sys.platform == "win32", reason="needs SIGALRM")
-def test_a_signal_handler_interrupts_a_solve() -> None:
-    """Ctrl-C runs Python's SIGINT handler; any handler that raises during a
-    solve stops it with that exception (here a timer's)."""
-
-    def handler(signum: int, frame: Any) -> None:
-        raise Stop
-
+@pytest.mark.skipif(sys.platform == "win32", reason="needs pthread_kill")
+def test_ctrl_c_interrupts_a_solve() -> None:
     scenario = rhgame.Scenario.from_toml(SLOW)
-    old = signal.signal(signal.SIGALRM, handler)
+    start = time.monotonic()
+    timer = ctrl_c_after(0.3)
     try:
-        start = time.monotonic()
-        signal.setitimer(signal.ITIMER_REAL, 0.3)
-        with pytest.raises(Stop):
+        with pytest.raises(KeyboardInterrupt):
             rhgame.run(scenario, threads=1)
         assert time.monotonic() - start < 5
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+        timer.cancel()
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="needs pthread_kill")
+def test_ctrl_c_interrupts_a_sweep() -> None:
+    """A sweep of 200,000 cases (minutes of work) stops at once."""
+    sweep = {
+        "base": (ROOT / "examples" / "path4.toml").as_posix(),
+        "axes": {"game.horizon": [1, 2]},
+        "initial_states": {"count": 100_000, "low": -1.0, "high": 1.0, "seed": 1},
+    }
+    start = time.monotonic()
+    timer = ctrl_c_after(0.3)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            rhgame.sweep(sweep)
+        assert time.monotonic() - start < 5
+    finally:
+        timer.cancel()
 
 
 def test_solves_release_the_gil() -> None:
@@ -303,3 +320,4 @@ def test_solves_release_the_gil() -> None:
     middle = [t for t in stamps if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
     assert end - start > 0.1
     assert len(middle) > 10
+
