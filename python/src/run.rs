@@ -20,13 +20,22 @@ use crate::errors;
 use crate::interrupt::{self, Monitor};
 use crate::scenario::{PyScenario, energy_float};
 
-/// A rayon pool of `threads` workers (`None`: every core).
-pub fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
-    if threads == Some(0) {
-        return Err(PyValueError::new_err("threads must be at least 1 (or None for every core)"));
-    }
+/// A rayon pool of `threads` workers (`None`: every core), 1 to 65535 as
+/// the command line's `--threads`.
+pub fn pool(threads: Option<i64>) -> PyResult<rayon::ThreadPool> {
+    let count = match threads {
+        None => 0,
+        Some(n) => match u16::try_from(n) {
+            Ok(n) if n >= 1 => usize::from(n),
+            _ => {
+                return Err(PyValueError::new_err(format!(
+                    "threads must be between 1 and 65535 (or None for every core), found {n}"
+                )));
+            }
+        },
+    };
     rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
+        .num_threads(count)
         .build()
         .map_err(|e| PyValueError::new_err(format!("cannot start the search threads: {e}")))
 }
@@ -45,7 +54,7 @@ fn with_solver(scenario: &PyScenario, solver: Option<&str>) -> PyResult<Arc<Scen
 }
 
 /// Simulates `scenario` on `threads` workers, interruptibly.
-fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<usize>) -> PyResult<Result<Run, SolveError>> {
+fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> PyResult<Result<Run, SolveError>> {
     let pool = pool(threads)?;
     interrupt::run(py, move |_monitor: &Monitor| {
         pool.install(|| rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []))
@@ -124,7 +133,7 @@ impl RunData {
 /// Runs the rolling-horizon game of `scenario`.
 #[pyfunction]
 #[pyo3(signature = (scenario, solver = None, threads = None))]
-pub fn run(py: Python<'_>, scenario: &PyScenario, solver: Option<&str>, threads: Option<usize>) -> PyResult<RunData> {
+pub fn run(py: Python<'_>, scenario: &PyScenario, solver: Option<&str>, threads: Option<i64>) -> PyResult<RunData> {
     let chosen = with_solver(scenario, solver)?;
     let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_solve(&scenario.file, &e))?;
     Ok(RunData { scenario: chosen, file: scenario.file.clone(), run })
@@ -139,7 +148,7 @@ pub fn analyze(
     check: bool,
     theta_budget: u64,
     solver: Option<&str>,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<String> {
     let chosen = with_solver(scenario, solver)?;
     let file = scenario.file.clone();

@@ -105,7 +105,7 @@ fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, So
 pub fn sweep<'py>(
     py: Python<'py>,
     source: &Bound<'py, PyAny>,
-    threads: Option<usize>,
+    threads: Option<i64>,
     name: Option<String>,
 ) -> PyResult<(Bound<'py, PyDict>, Vec<String>)> {
     let sweep = Arc::new(load(source, name)?);

@@ -46,13 +46,26 @@ pub fn table(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Table, BadValu
     }
 }
 
+/// Nesting deeper than any scenario or sweep (and than a dict that
+/// contains itself can reach).
+const MAX_DEPTH: usize = 16;
+
 /// One Python value as a TOML value; `key` names it in messages.
 ///
 /// # Errors
 /// [`BadValue`] for a value with no TOML counterpart.
 pub fn to_toml(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Value, BadValue> {
+    nested(value, key, 0)
+}
+
+fn nested(value: &Bound<'_, PyAny>, key: &str, depth: usize) -> Result<toml::Value, BadValue> {
     let label = if key.is_empty() { "the scenario".to_string() } else { format!("`{key}`") };
     let bad = |message: String| BadValue { key: key.to_string(), message };
+    if depth > MAX_DEPTH {
+        return Err(bad(format!(
+            "{label} is nested more than {MAX_DEPTH} levels deep; a scenario has sections of keys"
+        )));
+    }
     if value.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(value.is_truthy().unwrap_or(false)));
     }
@@ -80,7 +93,7 @@ pub fn to_toml(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Value, BadVa
             };
             let name = name.to_string();
             let inner = child(key, &name);
-            out.insert(name, to_toml(&v, &inner)?);
+            out.insert(name, nested(&v, &inner, depth + 1)?);
         }
         return Ok(toml::Value::Table(out));
     }
@@ -88,7 +101,7 @@ pub fn to_toml(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Value, BadVa
         let mut items = Vec::new();
         for (i, item) in value.try_iter().map_err(|e| bad(e.to_string()))?.enumerate() {
             let item = item.map_err(|e| bad(e.to_string()))?;
-            items.push(to_toml(&item, &format!("{key}[{i}]"))?);
+            items.push(nested(&item, &format!("{key}[{i}]"), depth + 1)?);
         }
         return Ok(toml::Value::Array(items));
     }
@@ -98,17 +111,17 @@ pub fn to_toml(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Value, BadVa
     // NumPy arrays and scalars, and anything else that converts itself.
     if let Ok(listed) = value.call_method0("tolist") {
         if !listed.is(value) {
-            return to_toml(&listed, key);
+            return nested(&listed, key, depth + 1);
         }
     }
     if value.hasattr("__index__").unwrap_or(false) {
         if let Ok(i) = value.call_method0("__index__") {
-            return to_toml(&i, key);
+            return nested(&i, key, depth + 1);
         }
     }
     if value.hasattr("__float__").unwrap_or(false) {
         if let Ok(f) = value.call_method0("__float__") {
-            return to_toml(&f, key);
+            return nested(&f, key, depth + 1);
         }
     }
     Err(bad(format!(

@@ -165,6 +165,10 @@ def test_python_values_a_scenario_cannot_hold() -> None:
         scenario.replace(**{"game.steps": 10**20})
     with pytest.raises(rhgame.ScenarioError, match="which a scenario cannot hold"):
         scenario.replace(**{"game.a": object()})
+    loop: Dict[str, Any] = {}
+    loop["graph"] = loop
+    with pytest.raises(rhgame.ScenarioError, match="nested more than 16 levels deep"):
+        rhgame.Scenario.from_dict(loop)
 
 
 def test_replace_checks_keys_and_values() -> None:
@@ -220,8 +224,9 @@ def test_bad_arguments() -> None:
     scenario = rhgame.Scenario.from_toml(VALID)
     with pytest.raises(ValueError, match='unknown solver "fast"'):
         rhgame.run(scenario, solver="fast")
-    with pytest.raises(ValueError, match="threads must be at least 1"):
-        rhgame.run(scenario, threads=0)
+    for threads in (0, -1, 70000):
+        with pytest.raises(ValueError, match=f"threads must be between 1 and 65535.*found {threads}"):
+            rhgame.run(scenario, threads=threads)
     with pytest.raises(TypeError, match="expected a file path"):
         rhgame.Scenario.from_toml(42)  # type: ignore[arg-type]
 
