@@ -13,6 +13,7 @@ from .errors import ScenarioError
 __all__ = ["from_adjacency", "from_networkx"]
 
 StatesLike = Union[Sequence[float], np.ndarray, Mapping[Hashable, float]]
+NodeStates = Union[StatesLike, str]
 
 
 def _sections(
@@ -35,7 +36,7 @@ def _sections(
 def from_networkx(
     G: Any,
     *,
-    x0: StatesLike,
+    x0: NodeStates,
     attacker: Mapping[str, Any],
     defender: Mapping[str, Any],
     game: Mapping[str, Any],
@@ -50,8 +51,8 @@ def from_networkx(
 
     Args:
         G: An undirected ``networkx.Graph`` (not directed, not a multigraph).
-        x0: The initial states: a sequence in node order, or a mapping
-            from node to state.
+        x0: The initial states: a sequence in node order, a mapping from
+            node to state, or the name of a node attribute holding them.
         attacker: The ``[attacker]`` section: ``kappa, rho, beta, beta_strong``.
         defender: The ``[defender]`` section: ``kappa, rho, beta``.
         game: The ``[game]`` section: ``a, b, horizon, steps`` and the
@@ -94,11 +95,17 @@ def from_networkx(
         graph["weights"] = weights
     else:
         graph["weight"] = weight
+    if isinstance(x0, str):
+        attribute = x0
+        x0 = {node: data[attribute] for node, data in G.nodes(data=True) if attribute in data}
+        where = f"attribute {attribute!r}"
+    else:
+        where = "x0"
     if isinstance(x0, Mapping):
         missing = [node for node in nodes if node not in x0]
         if missing:
             raise ScenarioError(
-                name, "initial.x", f"x0 has no state for node {missing[0]!r}; give one initial state per node"
+                name, "initial.x", f"{where} has no state for node {missing[0]!r}; give one initial state per node"
             )
         states: Any = [x0[node] for node in nodes]
     else:

@@ -121,6 +121,12 @@ def test_networkx_graphs(path4_run: rhgame.Run) -> None:
     assert s.edges == [(1, 2), (2, 3)]  # c-a, a-b: agents c = 1, a = 2, b = 3
     assert s.weights == [0.3, 0.1]
     assert s.n == 3 and s.file == "h"
+    # States from a node attribute.
+    nx.set_node_attributes(H, {"a": 0.5, "b": -0.5, "c": 2.0}, "x")
+    assert rhgame.from_networkx(H, weight="w", x0="x", **PARAMS).x0 == [2.0, 0.5, -0.5]
+    del H.nodes["b"]["x"]
+    with pytest.raises(rhgame.ScenarioError, match="attribute 'x' has no state for node 'b'"):
+        rhgame.from_networkx(H, weight="w", x0="x", **PARAMS)
 
 
 def test_adjacency_matrices(path4_run: rhgame.Run) -> None:
