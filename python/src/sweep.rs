@@ -6,7 +6,7 @@
 //! table is the same whatever the number of threads. Nothing is written to
 //! disk: a sweep from Python has no journal and does not resume.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -37,9 +37,10 @@ fn strip_line(err: rhgame::SweepError) -> rhgame::SweepError {
     }
 }
 
+/// The sweep of a path, TOML text or a dict; `name` names text or a dict.
 fn load(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Sweep> {
     let here = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
-    if source.is_instance_of::<pyo3::types::PyDict>() {
+    if source.is_instance_of::<PyDict>() {
         let file = name.unwrap_or_else(|| "<dict>".to_string());
         let table = values::table(source, "").map_err(|bad| {
             let key = (!bad.key.is_empty()).then_some(bad.key.as_str());
@@ -49,18 +50,7 @@ fn load(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Sweep> {
         return Sweep::from_toml_str(&text, &file, &here).map_err(|e| errors::from_sweep(&strip_line(e)));
     }
     let sweep = match Source::of(source)? {
-        Source::Path(path, _) => match name {
-            Some(file) => {
-                let text = std::fs::read_to_string(&path).map_err(|_| {
-                    Sweep::load(&path).err().map_or_else(
-                        || errors::scenario_error(&file, None, "cannot read sweep file"),
-                        |e| errors::from_sweep(&e),
-                    )
-                })?;
-                Sweep::from_toml_str(&text, &file, path.parent().unwrap_or(Path::new("")))
-            }
-            None => Sweep::load(&path),
-        },
+        Source::Path(path, _) => Sweep::load(&path),
         Source::Text(text) => Sweep::from_toml_str(&text, &name.unwrap_or_else(|| "<input>".to_string()), &here),
     };
     sweep.map_err(|e| errors::from_sweep(&e))
