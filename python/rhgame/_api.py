@@ -150,11 +150,12 @@ class Run:
         return _plot.states(self, ax, title)
 
     def plot_edges(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
-        """Plots each edge's status over k in the paper's legend (Figs. 2
-        and 4): solid black not attacked, dashed black recovered, dashed red
-        normally attacked and not recovered, no line strongly attacked.
-        One row per edge, the first on top; returns the axes. Needs
-        matplotlib."""
+        """Plots each edge's status over k (the paper's Figs. 2 and 4) as the
+        command line's edge chart draws it: a thick black line when not
+        attacked, a blue double line when recovered, red dashes when
+        normally attacked and not recovered, a purple cross (no line) when
+        strongly attacked; every step drawn on its own. One row per edge,
+        the first on top; returns the axes. Needs matplotlib."""
         return _plot.edges(self, ax, title)
 
 

@@ -3,7 +3,7 @@ states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4)."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Optional, Tuple, cast
+from typing import TYPE_CHECKING, Any, Optional, Tuple
 
 import numpy as np
 
@@ -13,13 +13,18 @@ if TYPE_CHECKING:
 
     from ._api import Run
 
-#: Line style per edge status (0 not attacked, 1 recovered, 2 normally
-#: attacked and not recovered, 3 strongly attacked: no line), and its label.
-EDGE_STYLES = (
-    ("black", "solid", "not attacked"),
-    ("black", "dashed", "recovered"),
-    ("red", "dashed", "normally attacked, not recovered"),
-    (None, None, "strongly attacked (no line)"),
+#: The four statuses of an edge at a step (codes of Run.edge_status()), as
+#: the command line's edge chart draws them: each differs from the others in
+#: colour and in shape, and every step is drawn on its own, so a status that
+#: lasts one step shows (the paper's Figs. 2 and 4 use line styles alone).
+INTACT, RECOVERED, NORMAL, STRONG = 0, 1, 2, 3
+RECOVERED_COLOR = "#005ac8"
+STRONG_COLOR = "#960096"
+LABELS = (
+    "not attacked (black line)",
+    "normally attacked and recovered (blue double line)",
+    "normally attacked, not recovered (red dashes)",
+    "strongly attacked (cross, no line)",
 )
 
 
@@ -64,6 +69,7 @@ def states(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     k = np.arange(x.shape[0])
     for i in range(x.shape[1]):
         ax.plot(k, x[:, i], label=f"agent {i + 1}")
+    ax.set_xlim(0, max(x.shape[0] - 1, 1))
     _integer_ticks(ax)
     ax.set_xlabel("k")
     ax.set_ylabel("$x_i[k]$")
@@ -74,13 +80,15 @@ def states(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
 
 def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     """Each edge's status over k: one row per edge (first on top), step k
-    drawn over [k, k+1], consecutive steps of one status as one line."""
+    drawn over [k, k+1]: a thick black line when not attacked, a blue
+    double line when recovered, red dashes when normally attacked and not
+    recovered, a purple cross (no line) when strongly attacked."""
     _matplotlib("Run.plot_edges")
     from matplotlib.lines import Line2D
 
     status = run.edge_status()
     m, steps = status.shape
-    ax, new = _axes(ax, "Run.plot_edges", (8, max(3.0, 1.2 + 0.35 * m)))
+    ax, new = _axes(ax, "Run.plot_edges", (8, max(3.0, 1.2 + 0.4 * m)))
     labels = [f"{i}-{j}" for i, j in run.scenario.edges]
     for e in range(m):
         y = m - 1 - e
@@ -88,12 +96,22 @@ def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
             ax.axhspan(y - 0.5, y + 0.5, color="0.93", zorder=0)
         start = 0
         while start < steps:
-            end = start
-            while end < steps and status[e, end] == status[e, start]:
-                end += 1
-            color, style, _ = EDGE_STYLES[status[e, start]]
-            if color is not None:
-                ax.plot([start, end], [y, y], color=color, linestyle=style, linewidth=2.5)
+            code = status[e, start]
+            end = start + 1
+            if code in (INTACT, RECOVERED):
+                # Solid lines of consecutive steps join into one.
+                while end < steps and status[e, end] == code:
+                    end += 1
+            if code == INTACT:
+                ax.plot([start, end], [y, y], color="black", linewidth=3)
+            elif code == RECOVERED:
+                for dy in (-0.05, 0.05):
+                    ax.plot([start, end], [y + dy, y + dy], color=RECOVERED_COLOR, linewidth=1.5)
+            elif code == NORMAL:
+                # Dashes that start afresh in every step, with a gap at both ends.
+                ax.plot([start + 0.1, end - 0.1], [y, y], color="red", linewidth=2.5, dashes=(3, 1.5))
+            else:
+                ax.plot([start + 0.5], [y], color=STRONG_COLOR, marker="x", markersize=7, markeredgewidth=2)
             start = end
     ax.set_yticks(range(m))
     ax.set_yticklabels(list(reversed(labels)))
@@ -104,8 +122,10 @@ def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     ax.set_ylabel("edge")
     ax.set_title(title if title is not None else f"{_name(run)}: edges of $G^D_k$")
     handles = [
-        Line2D([], [], color=c or "none", linestyle=cast(Any, s or "solid"), linewidth=2.5, label=label)
-        for c, s, label in EDGE_STYLES
+        Line2D([], [], color="black", linewidth=3, label=LABELS[INTACT]),
+        Line2D([], [], color=RECOVERED_COLOR, linewidth=1.5, label=LABELS[RECOVERED]),
+        Line2D([], [], color="red", linewidth=2.5, dashes=(3, 1.5), label=LABELS[NORMAL]),
+        Line2D([], [], color=STRONG_COLOR, linestyle="none", marker="x", markeredgewidth=2, label=LABELS[STRONG]),
     ]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize="small")
     if new is not None:

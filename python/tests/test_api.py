@@ -210,17 +210,26 @@ def test_plots_draw_the_runs_data(path4_run: rhgame.Run) -> None:
 
     ax = path4_run.plot_edges()
     status = path4_run.edge_status()
-    drawn = [line for line in ax.get_lines() if line.get_xdata().size == 2]
-    # Every drawn step is covered by a segment of its status, and strongly
-    # attacked steps by none.
-    styles = {(c, s): code for code, (c, s, _) in enumerate(rhgame._plot.EDGE_STYLES) if c}
+    codes = {"black": 0, "#005ac8": 1, "red": 2, "#960096": 3}
     covered = np.full(status.shape, -1)
-    for line in drawn:
-        (x0, x1), (y, _) = line.get_xdata(), line.get_ydata()
-        code = styles[(line.get_color(), line.get_linestyle().replace("--", "dashed").replace("-", "solid"))]
-        covered[3 - 1 - int(y), int(x0) : int(x1)] = code
-    assert np.array_equal(np.where(status == 3, -1, status), covered)
+    rows = np.zeros(status.shape, dtype=int)  # lines per cell: the double line draws two
+    for line in ax.get_lines():
+        x, y = line.get_xdata(), line.get_ydata()
+        code = codes[line.get_color()]
+        e = 3 - 1 - int(round(y[0]))
+        if code == 3:
+            assert line.get_marker() == "x" and len(x) == 1
+            k = int(x[0])
+            covered[e, k] = 3
+            rows[e, k] += 1
+        else:
+            ks = slice(int(np.floor(x[0])), int(np.ceil(x[1])))
+            covered[e, ks] = code
+            rows[e, ks] += 1
+    assert np.array_equal(covered, status)
+    assert np.array_equal(rows, np.where(status == 1, 2, 1))
     assert [t.get_text() for t in ax.get_yticklabels()] == ["3-4", "2-3", "1-2"]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == list(rhgame._plot.LABELS)
     plt.close(ax.figure)
 
 
