@@ -153,8 +153,8 @@ fn instances(args: &BenchArgs) -> Result<Vec<(String, Scenario)>> {
 fn first_game(scenario: &Scenario, args: &BenchArgs, bar: &ProgressBar) -> Result<FirstGame> {
     use rhgame::{SolveOptions, Solver};
     let model = &scenario.model;
-    let root = State { x: scenario.x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
-    let options = SolveOptions { max_nodes: u64::MAX, path_steps: scenario.period };
+    let root = model.initial_state(&scenario.x0);
+    let options = SolveOptions::new(scenario.period);
     let solve = |solver: &dyn Solver, reps: usize| -> Result<(rhgame::Solution, f64)> {
         let mut times = Vec::new();
         let mut last = None;

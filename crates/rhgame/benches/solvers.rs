@@ -15,12 +15,12 @@ use rhgame::{Scenario, SolveOptions, Solver, State};
 fn load(name: &str) -> (Scenario, State) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench").join(name);
     let s = Scenario::load(&path).expect("benchmark instance");
-    let root = State { x: s.x0.clone(), e_a: s.model.attacker.kappa, e_d: s.model.defender.kappa };
+    let root = s.model.initial_state(&s.x0);
     (s, root)
 }
 
 fn first_game(c: &mut Criterion) {
-    let options = SolveOptions { max_nodes: u64::MAX, path_steps: 1 };
+    let options = SolveOptions::new(1);
     let mut group = c.benchmark_group("first game");
     group.sample_size(10);
     for name in ["k5.toml", "ten-h2.toml", "ten-h3.toml", "scale-m12.toml", "scale-m16.toml", "scale-m20.toml"] {

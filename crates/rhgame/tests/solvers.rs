@@ -17,7 +17,7 @@ fn root(s: &Scenario) -> State {
 fn full_paths_and_values_agree_on_random_games() {
     for seed in 0..400u64 {
         let s = common::random_scenario(0xface_0000 + seed, common::SMALL);
-        let options = SolveOptions { max_nodes: u64::MAX, path_steps: s.model.horizon };
+        let options = SolveOptions::new(s.model.horizon);
         let b = Brute.solve(&s.model, &root(&s), options).unwrap();
         let e = Exact.solve(&s.model, &root(&s), options).unwrap();
         assert_eq!(b.path, e.path, "seed {seed}");
@@ -53,7 +53,7 @@ fn exact_is_the_same_with_one_thread_and_all_threads() {
 #[test]
 fn exact_equals_brute_on_the_k5_benchmark_first_game() {
     let s = bench_scenario("k5.toml", 1);
-    let options = SolveOptions { max_nodes: u64::MAX, path_steps: 2 };
+    let options = SolveOptions::new(2);
     let b = Brute.solve(&s.model, &root(&s), options).unwrap();
     let e = Exact.solve(&s.model, &root(&s), options).unwrap();
     assert_eq!(b.path, e.path);
@@ -97,4 +97,25 @@ fn perft_counts_the_brute_force_tree() {
         let walked = walked as f64;
         assert!((estimate::brute_tree_size(&s.model, &root(&s)) - walked).abs() < 0.5, "seed {seed}");
     }
+}
+
+#[test]
+fn a_small_memory_budget_changes_no_equilibrium() {
+    // Large enough games that tables of a megabyte or two must forget
+    // positions; the equilibrium path and value stay those of a roomy run.
+    let path4 = Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml")).unwrap();
+    let mut deep = path4.clone();
+    deep.model.horizon = 6;
+    let games = [(deep, 3), (bench_scenario("k5.toml", 1), 2), (bench_scenario("ten-h3.toml", 1), 3)];
+    let mut forgot = 0;
+    for (s, path_steps) in games {
+        let roomy = SolveOptions::new(path_steps);
+        let tight = SolveOptions { max_memory: 16 << 20, ..roomy };
+        let a = Exact.solve(&s.model, &root(&s), roomy).unwrap();
+        let b = Exact.solve(&s.model, &root(&s), tight).unwrap();
+        assert_eq!(a.path, b.path);
+        assert_eq!(a.value.to_bits(), b.value.to_bits());
+        forgot += usize::from(b.nodes != a.nodes);
+    }
+    assert!(forgot >= 1, "the budget was small enough to matter");
 }

@@ -13,12 +13,19 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::game::{Model, State, StepActions};
+pub(crate) use budget::Meter;
+pub use budget::{Monitor, bytes_text, count_text, nodes_text};
+pub use general::Pair;
 
-mod bounds;
+use crate::game::{Model, State, StepActions};
+use crate::graph::EdgeSet;
+
 pub mod brute;
+mod budget;
 pub mod estimate;
 pub mod exact;
+mod general;
+mod table;
 
 /// Which solver a scenario asks for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -76,6 +83,9 @@ pub struct Solution {
     pub path: Vec<StepActions>,
     /// The attacker's equilibrium utility U^A of the game.
     pub value: f64,
+    /// The defender's equilibrium utility U^D of the game (-U^A when the
+    /// game is zero-sum).
+    pub defender_value: f64,
     /// Game-tree nodes visited (one node = one step evaluated: a pair of
     /// moves applied to a state).
     pub nodes: u64,
@@ -84,36 +94,97 @@ pub struct Solution {
 /// Why a game could not be solved.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SolveError {
-    /// The search would need more nodes than the budget allows.
+    /// Refused before searching: the search would need more nodes than the
+    /// budget allows.
     #[error(
-        "the {solver} search of this game would visit about {estimate:.3e} nodes, more than the budget game.max_nodes = {max_nodes:.3e}; \
-         use solver = \"exact\", a shorter game.horizon or fewer edges, or raise game.max_nodes if you can wait"
+        "the {solver} search would visit about {} nodes ({basis}), more than game.max_nodes = {}; {advice}",
+        count_text(*estimate),
+        nodes_text(*max_nodes)
     )]
-    BudgetExceeded {
+    TooManyNodes {
         /// The solver's name.
         solver: &'static str,
-        /// Estimated (or, when the search ran out, at least this many) nodes.
+        /// Estimated nodes.
         estimate: f64,
         /// The budget.
         max_nodes: u64,
+        /// How the estimate was made.
+        basis: String,
+        /// What to change.
+        advice: String,
     },
+    /// The search used up its node budget without finishing.
+    #[error(
+        "the {solver} search visited game.max_nodes = {} nodes without finishing; {}",
+        nodes_text(*max_nodes),
+        node_advice(solver)
+    )]
+    NodeBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// The budget.
+        max_nodes: u64,
+    },
+    /// Something the search needs does not fit in the memory budget.
+    #[error(
+        "the {solver} search needs about {} for {what}, more than game.max_memory = {}; {advice}",
+        bytes_text(*needed),
+        bytes_text(u64_f64(*max_memory))
+    )]
+    MemoryBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// What needs the memory.
+        what: String,
+        /// Bytes needed.
+        needed: f64,
+        /// The budget in bytes.
+        max_memory: u64,
+        /// What to change.
+        advice: String,
+    },
+    /// The caller stopped the search through its [`Monitor`].
+    #[error("the search was interrupted")]
+    Interrupted,
 }
 
+#[expect(clippy::cast_precision_loss, reason = "a size to read")]
+fn u64_f64(v: u64) -> f64 {
+    v as f64
+}
+
+fn node_advice(solver: &str) -> &'static str {
+    if solver == "brute" {
+        "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or fewer edges, \
+         or raise game.max_nodes if you can wait"
+    } else {
+        "lower game.horizon or the players' energies, or raise game.max_nodes if you can wait"
+    }
+}
+
+/// Default `game.max_memory`: 4 GiB per run.
+pub const DEFAULT_MAX_MEMORY: u64 = 4 * 1024 * 1024 * 1024;
+
 /// What a caller asks of a solve.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SolveOptions {
+#[derive(Clone, Copy, Debug)]
+pub struct SolveOptions<'m> {
     /// Search budget in nodes; the solve fails rather than exceed it.
     pub max_nodes: u64,
+    /// Memory budget in bytes for the search's tables and move lists;
+    /// tables stay within it (results do not depend on it, only speed).
+    pub max_memory: u64,
     /// How many steps of the equilibrium path to return (1..=h): the
     /// rolling simulation plays only T of them.
     pub path_steps: usize,
+    /// Watches the search and can interrupt it.
+    pub monitor: Option<&'m Monitor>,
 }
 
-impl SolveError {
-    /// The search of `solver` has visited `nodes` nodes, more than `max_nodes`.
-    pub(crate) fn ran_out(solver: &'static str, nodes: u64, max_nodes: u64) -> Self {
-        #[expect(clippy::cast_precision_loss, reason = "reporting only")]
-        SolveError::BudgetExceeded { solver, estimate: nodes as f64, max_nodes }
+impl SolveOptions<'_> {
+    /// Unlimited nodes, the default memory budget, no monitor.
+    #[must_use]
+    pub fn new(path_steps: usize) -> Self {
+        SolveOptions { max_nodes: u64::MAX, max_memory: DEFAULT_MAX_MEMORY, path_steps, monitor: None }
     }
 }
 
@@ -129,9 +200,127 @@ pub trait Solver: Send + Sync {
     /// returns the first `options.path_steps` steps of its equilibrium path.
     ///
     /// # Errors
-    /// [`SolveError::BudgetExceeded`] when the search would visit more than
-    /// `options.max_nodes` nodes.
-    fn solve(&self, model: &Model, root: &State, options: SolveOptions) -> Result<Solution, SolveError>;
+    /// A [`SolveError`] when the search would exceed, or has used up, the
+    /// node or memory budget of `options`, or was interrupted.
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError>;
+
+    /// A [`Session`] for games of up to `model.horizon` steps under
+    /// `options` (its node budget applies to each question).
+    ///
+    /// # Errors
+    /// As [`Solver::preflight`] for the game at `root`.
+    fn session<'a>(
+        &self,
+        model: &'a Model,
+        root: &State,
+        options: SolveOptions<'a>,
+    ) -> Result<Box<dyn Session + 'a>, SolveError>;
+
+    /// Checks, before any game of a run is solved, that the search of the
+    /// game at `root` can fit the budgets of `options`: a run that cannot
+    /// is refused at once rather than after its budget is spent. The
+    /// default accepts everything.
+    ///
+    /// # Errors
+    /// [`SolveError::TooManyNodes`] or [`SolveError::MemoryBudget`] with
+    /// the estimate and what to change.
+    fn preflight(&self, _model: &Model, _root: &State, _options: SolveOptions<'_>) -> Result<(), SolveError> {
+        Ok(())
+    }
+}
+
+/// A search that answers the two questions of a step, the attacker's move
+/// and the defender's reply, in the uniform game of any number of steps
+/// from any state (docs/MODEL.md, "Game forms"), and keeps what it learns
+/// between questions. Every answer is the tie-broken subgame-perfect
+/// choice that [`Solver::solve`]'s path would make there.
+pub trait Session {
+    /// The attacker's equilibrium move at `state` in the uniform game of
+    /// `steps` steps, and both players' values of that game.
+    ///
+    /// # Errors
+    /// As [`Solver::solve`]; the node budget applies to each question.
+    fn attack(&mut self, state: &State, steps: usize) -> Result<(crate::game::Attack, Pair), SolveError>;
+
+    /// The defender's equilibrium reply to `attack` at `state` in the
+    /// uniform game of `steps` steps.
+    ///
+    /// # Errors
+    /// As [`Session::attack`].
+    fn reply(&mut self, state: &State, attack: crate::game::Attack, steps: usize) -> Result<EdgeSet, SolveError>;
+
+    /// Nodes visited so far, over every question.
+    fn nodes(&self) -> u64;
+}
+
+/// The equilibrium path of the uniform game of `model.horizon` steps from
+/// `root` (its first `path_steps` steps), asked of `session`.
+///
+/// # Errors
+/// As [`Session::attack`].
+pub fn solve_path<S: Session + ?Sized>(
+    session: &mut S,
+    model: &Model,
+    root: &State,
+    path_steps: usize,
+) -> Result<Solution, SolveError> {
+    let h = model.horizon;
+    let mut state = root.clone();
+    let mut next = root.clone();
+    let mut path = Vec::with_capacity(h);
+    let mut root_value = Pair::default();
+    for played in 0..path_steps.clamp(1, h) {
+        let (attack, value) = session.attack(&state, h - played)?;
+        if played == 0 {
+            root_value = value;
+        }
+        let recovered = session.reply(&state, attack, h - played)?;
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        model.apply(&state, actions, &mut next);
+        std::mem::swap(&mut state, &mut next);
+        path.push(actions);
+    }
+    Ok(Solution { path, value: root_value.attacker, defender_value: root_value.defender, nodes: session.nodes() })
+}
+
+/// Memory a run needs besides its search: the program, the run's records,
+/// allocator slack.
+pub(crate) const BASELINE_BYTES: u64 = 8 << 20;
+
+/// Refuses a game whose attacker move lists cannot fit the memory budget;
+/// returns their size. `bytes_at(depth)` is what one listed move costs at
+/// that depth of the game (all lists a search holds there at once).
+pub(crate) fn check_move_lists(
+    solver: &'static str,
+    model: &Model,
+    root: &State,
+    options: SolveOptions<'_>,
+    bytes_at: impl Fn(usize) -> usize,
+) -> Result<u64, SolveError> {
+    let counts = estimate::attack_counts_by_depth(model, root);
+    #[expect(clippy::cast_precision_loss, reason = "an estimate")]
+    let bytes: f64 = counts.iter().enumerate().map(|(depth, &count)| count * bytes_at(depth) as f64).sum();
+    #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+    let (allowed, baseline) = (options.max_memory.saturating_sub(BASELINE_BYTES) as f64, BASELINE_BYTES as f64);
+    if bytes > allowed {
+        let most = counts.iter().copied().fold(0.0, f64::max);
+        let needed = bytes + baseline;
+        return Err(SolveError::MemoryBudget {
+            solver,
+            what: format!(
+                "the attacker's move lists (up to {} affordable moves at a position) and the program itself ({})",
+                count_text(most),
+                bytes_text(baseline)
+            ),
+            needed,
+            max_memory: options.max_memory,
+            advice: "lower the attacker's energy (attacker.kappa, attacker.rho), game.horizon or the number of \
+                     edges, or raise game.max_memory"
+                .to_string(),
+        });
+    }
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "0 <= bytes <= max_memory")]
+    Ok(bytes as u64)
 }
 
 /// A backward-induction value function: what a brute-force-shaped search
@@ -177,7 +366,6 @@ pub(crate) fn equilibrium_path<V: Values>(
     root: &State,
     path_steps: usize,
 ) -> Result<(Vec<StepActions>, f64), SolveError> {
-    use crate::game::{choose_max, choose_min};
     let h = model.horizon;
     let mut state = root.clone();
     let mut next = root.clone();
@@ -185,31 +373,56 @@ pub(crate) fn equilibrium_path<V: Values>(
     let mut root_value = None;
     for played in 0..path_steps.clamp(1, h) {
         let steps_left = h - played;
-        let rich_a = model.attacker_rich(state.e_a, steps_left);
-        let attacks = model.attacks(state.e_a);
-        let mut scored = Vec::with_capacity(attacks.len());
-        for &attack in &attacks {
-            let v = defender_value(values, model, &state, attack, steps_left, &mut next)?;
-            scored.push((model.attack_key(attack, rich_a), v));
-        }
-        let (ia, value) = choose_max(&scored).expect("the empty attack is always affordable");
+        let (attack, value) = attacker_choice(values, model, &state, steps_left, &mut next)?;
         root_value.get_or_insert(value);
-        let attack = attacks[ia];
-        let rich_d = model.defender_rich(state.e_d, steps_left);
-        let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
-        let mut scored = Vec::with_capacity(defenses.len());
-        for &recovered in &defenses {
-            let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-            let v = step_value(values, model, &state, actions, steps_left, &mut next)?;
-            scored.push((Model::defense_key(recovered, rich_d), v));
-        }
-        let (id, _) = choose_min(&scored).expect("the empty recovery is always affordable");
-        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered: defenses[id] };
+        let recovered = defender_choice(values, model, &state, attack, steps_left, &mut next)?;
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
         path.push(actions);
         model.apply(&state, actions, &mut next);
         std::mem::swap(&mut state, &mut next);
     }
     Ok((path, root_value.unwrap_or(0.0)))
+}
+
+/// The attacker's tie-broken best move at `state` with `steps_left` steps
+/// to go, and its value.
+pub(crate) fn attacker_choice<V: Values>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<(crate::game::Attack, f64), SolveError> {
+    let rich_a = model.attacker_rich(state.e_a, steps_left);
+    let attacks = model.attacks(state.e_a);
+    let mut scored = Vec::with_capacity(attacks.len());
+    for &attack in &attacks {
+        let v = defender_value(values, model, state, attack, steps_left, next)?;
+        scored.push((model.attack_key(attack, rich_a), v));
+    }
+    let (ia, value) = model.choose_max(&scored).expect("the empty attack is always affordable");
+    Ok((attacks[ia], value))
+}
+
+/// The defender's tie-broken best reply to `attack` at `state`.
+pub(crate) fn defender_choice<V: Values>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    attack: crate::game::Attack,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<EdgeSet, SolveError> {
+    let rich_d = model.defender_rich(state.e_d, steps_left);
+    let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
+    let mut scored = Vec::with_capacity(defenses.len());
+    for &recovered in &defenses {
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        let v = step_value(values, model, state, actions, steps_left, next)?;
+        scored.push((Model::defense_key(recovered, rich_d), v));
+    }
+    let (id, _) = model.choose_min(&scored).expect("the empty recovery is always affordable");
+    Ok(defenses[id])
 }
 
 /// The defender's equilibrium value (the attacker's utility it concedes)

@@ -20,8 +20,10 @@
 //! ```
 //!
 //! Every grid point is the base scenario's TOML table with the axis keys
-//! set, then the derived keys, validated by [`Scenario::from_toml_str`] so
-//! that every check and message of a scenario file applies; all points are
+//! set, then the derived keys, validated as [`Scenario::with_values`]
+//! validates a scenario with changed keys, so that every check and message
+//! of a scenario file applies (relative paths such as `graph.file` still
+//! resolve against the base scenario's directory); all points are
 //! validated before anything runs. Range values `from + i step` and derived
 //! values are computed exactly ([`exact`]), so 0.05 steps give 0.35.
 //!
@@ -34,15 +36,16 @@ use std::fmt::{self, Write as _};
 use std::ops::Range;
 use std::path::Path;
 use std::str::FromStr;
+use std::sync::Arc;
 use std::time::Instant;
 
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
+use crate::input::{self, a_type, in_file_order};
 use crate::report::{self, Summary};
 use crate::rolling;
-use crate::scenario::{self, Scenario, a_type, in_file_order};
-use crate::solver::SolveError;
+use crate::scenario::{self, Origin, Scenario};
 
 pub mod exact;
 pub mod results;
@@ -172,8 +175,12 @@ pub struct Sweep {
     pub states: InitialStates,
     /// The grid points, row-major in the order of the axes.
     pub points: Vec<Point>,
-    /// The distinct warnings of the points' scenarios.
+    /// The distinct warnings of the points' scenarios (about the base
+    /// scenario, or the values the axes give it).
     pub warnings: Vec<String>,
+    /// Warnings about the sweep file itself, such as an axis that repeats a
+    /// value.
+    pub file_warnings: Vec<String>,
     /// A hash of everything that determines the results (16 hex digits):
     /// the points' full scenarios, the initial states, the columns and the
     /// rhgame version.
@@ -250,7 +257,7 @@ impl Sweep {
         let text = std::fs::read_to_string(path).map_err(|e| SweepError::Definition {
             file: file.clone(),
             key: None,
-            message: format!("cannot read sweep file: {}", scenario::io_reason(&e)),
+            message: format!("cannot read sweep file: {}", input::io_reason(&e)),
         })?;
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_toml_str(&text, &file, dir)
@@ -311,6 +318,8 @@ impl Sweep {
         let mut scenario = self.points[point].scenario.clone();
         if let InitialStates::Random { low, high, seed, .. } = self.states {
             scenario.x0 = rng::initial_state(seed, state, scenario.model.graph.n(), low, high);
+            let x = scenario.x0.iter().map(|&x| toml::Value::Float(x)).collect();
+            scenario.origin.set("initial.x", toml::Value::Array(x));
         }
         scenario
     }
@@ -318,14 +327,31 @@ impl Sweep {
     /// Runs one case.
     ///
     /// # Errors
-    /// A [`SolveError`] when one of its games exceeds the node budget.
+    /// A [`rolling::RunError`] when one of its games exceeds the node or
+    /// memory budget.
     ///
     /// # Panics
     /// When `case >= self.cases()`.
-    pub fn run_case(&self, case: u64) -> Result<CaseResult, SolveError> {
+    pub fn run_case(&self, case: u64) -> Result<CaseResult, rolling::RunError> {
+        self.run_case_monitored(case, None)
+    }
+
+    /// As [`Sweep::run_case`], its searches watched by `monitor`.
+    ///
+    /// # Errors
+    /// As [`Sweep::run_case`], and [`crate::SolveError::Interrupted`] (in
+    /// the [`rolling::RunError`]) when the monitor was cancelled.
+    ///
+    /// # Panics
+    /// When `case >= self.cases()`.
+    pub fn run_case_monitored(
+        &self,
+        case: u64,
+        monitor: Option<&crate::solver::Monitor>,
+    ) -> Result<CaseResult, rolling::RunError> {
         let clock = Instant::now();
         let scenario = self.scenario(case);
-        let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;
+        let run = rolling::simulate_monitored(&scenario, scenario.solver.build().as_ref(), &mut [], monitor)?;
         let summary = Summary::new(&self.base, &scenario, &run);
         Ok(CaseResult {
             case,
@@ -417,30 +443,29 @@ fn to_value(v: &DeValue<'_>) -> Option<toml::Value> {
     })
 }
 
-fn get_key<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
-    let mut parts = dotted.split('.');
-    let mut value = table.get(parts.next()?)?;
-    for part in parts {
-        value = value.as_table()?.get(part)?;
-    }
-    Some(value)
-}
-
-fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
-    match dotted.split_once('.') {
-        None => {
-            table.insert(dotted.to_string(), value);
-        }
-        Some((head, rest)) => {
-            let entry = table.entry(head.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-            if !entry.is_table() {
-                *entry = toml::Value::Table(toml::Table::new());
-            }
-            if let toml::Value::Table(inner) = entry {
-                set_key(inner, rest, value);
+/// A warning for every axis value given more than once: its grid points
+/// repeat the same cases.
+fn repeated_values(axes: &[Axis]) -> Vec<String> {
+    let mut out = Vec::new();
+    for axis in axes {
+        let written: Vec<String> = axis.values.iter().map(column_value).collect();
+        for (i, value) in written.iter().enumerate() {
+            let first = written.iter().position(|w| w == value).unwrap_or(i);
+            if first == i {
+                let at: Vec<String> =
+                    written.iter().enumerate().filter(|(_, w)| *w == value).map(|(j, _)| (j + 1).to_string()).collect();
+                if at.len() > 1 {
+                    out.push(format!(
+                        "axis `{}` has the value {value} {} times (values {}); its grid points repeat the same cases",
+                        axis.key,
+                        at.len(),
+                        at.join(", ")
+                    ));
+                }
             }
         }
     }
+    out
 }
 
 /// FNV-1a, 64 bits: a hash that is the same on every platform and release.
@@ -448,13 +473,14 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
 }
 
-/// A scenario error's message without the line number, which would point
-/// into the generated text of a grid point rather than the base file.
-fn without_line(message: &str) -> &str {
-    match message.rfind(" (line ") {
-        Some(pos) if message.ends_with(')') => &message[..pos],
-        _ => message,
-    }
+/// What every grid point is built from.
+struct Parts<'a> {
+    base: &'a Origin,
+    axes: &'a [Axis],
+    derived: &'a [Derived],
+    states: &'a InitialStates,
+    /// The point columns: the axis keys then the derived keys.
+    names: &'a [String],
 }
 
 struct Reader<'t> {
@@ -466,7 +492,7 @@ type Res<T> = Result<T, SweepError>;
 
 impl Reader<'_> {
     fn line(&self, offset: usize) -> usize {
-        scenario::line_col(self.text, offset).0
+        input::line_col(self.text, offset).0
     }
 
     fn error(&self, key: Option<&str>, message: String) -> SweepError {
@@ -489,7 +515,7 @@ impl Reader<'_> {
     }
 
     fn unknown(&self, key: &str, span: &Range<usize>, name: &str, known: &[&str], what: &str) -> SweepError {
-        let hint = scenario::nearest(name, known.iter().copied()).map_or_else(
+        let hint = input::nearest(name, known.iter().copied()).map_or_else(
             || format!("; the keys of {what} are {}", known.join(", ")),
             |k| format!("; did you mean `{k}`?"),
         );
@@ -533,7 +559,7 @@ impl Reader<'_> {
         self.check_consistency(&axes, &derived, states)?;
         let (base_file, base_text) = read_base(&base);
         let base_text = base_text.map_err(|e| {
-            self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", scenario::io_reason(&e)))
+            self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", input::io_reason(&e)))
         })?;
         let Ok(base_table) = toml::from_str::<toml::Table>(&base_text) else {
             // Let the scenario checker word the syntax error, with its line.
@@ -543,7 +569,13 @@ impl Reader<'_> {
             };
             return Err(self.error(Some("base"), message));
         };
-        self.expand(&base_table, &base_file, axes, derived, states)
+        let file_warnings = repeated_values(&axes);
+        // Relative paths of the base (`graph.file`) resolve against the
+        // directory of the name it goes by.
+        let base = Origin::new(Arc::new(base_table), &base_file, Path::new(&base_file).parent());
+        let mut sweep = self.expand(&base, axes, derived, states)?;
+        sweep.file_warnings = file_warnings;
+        Ok(sweep)
     }
 
     fn axes(&self, table: &DeTable<'_>) -> Res<Vec<Axis>> {
@@ -570,7 +602,8 @@ impl Reader<'_> {
                                 &label,
                                 &item.span(),
                                 &format!(
-                                    "value {i} of axis `{key}` must be a number, string, boolean or array, found {}",
+                                    "value {} of axis `{key}` must be a number, string, boolean or array, found {}",
+                                    i + 1,
                                     a_type(item.get_ref())
                                 ),
                             )
@@ -781,19 +814,18 @@ impl Reader<'_> {
         Ok(())
     }
 
-    /// The value of derived key `d` at grid point `p`, whose table so far
-    /// is `table` and columns so far `columns`.
+    /// The value of derived key `d` at grid point `p`, whose scenario so
+    /// far is `point` and columns so far `columns`.
     fn derive_value(
         &self,
         p: usize,
         d: &Derived,
-        base: &toml::Table,
-        table: &toml::Table,
+        point: &Origin,
         names: &[String],
         columns: &[String],
     ) -> Res<toml::Value> {
         let lookup = |key: &str| -> Result<Ratio, String> {
-            match get_key(table, key) {
+            match point.get(key) {
                 Some(toml::Value::Integer(i)) => Ok(Ratio::int(i128::from(*i))),
                 Some(toml::Value::Float(f)) => {
                     Ratio::from_f64(*f).ok_or_else(|| format!("`{key}` = {f} is not a finite number"))
@@ -809,18 +841,50 @@ impl Reader<'_> {
             )
         })?;
         // An integer where the base has one (or nothing), so that counts stay counts.
-        let integer = matches!(get_key(base, &d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
+        let integer = matches!(point.base_get(&d.key), Some(toml::Value::Integer(_)) | None) && value.is_integer();
         Ok(value.to_toml(integer))
     }
 
-    fn expand(
-        &self,
-        base: &toml::Table,
-        base_file: &str,
-        axes: Vec<Axis>,
-        derived: Vec<Derived>,
-        states: InitialStates,
-    ) -> Res<Sweep> {
+    /// The scenario at grid point `p` (indices `index` into the axes), its
+    /// columns and its TOML text.
+    fn point(&self, p: usize, index: &[usize], parts: &Parts<'_>) -> Res<(Point, String)> {
+        let Parts { base, axes, derived, states, names } = parts;
+        let mut point = Origin::clone(base);
+        let mut columns = Vec::with_capacity(names.len());
+        for (axis, &i) in axes.iter().zip(index) {
+            point.set(&axis.key, axis.values[i].clone());
+            columns.push(column_value(&axis.values[i]));
+        }
+        for d in *derived {
+            let value = self.derive_value(p, d, &point, names, &columns)?;
+            columns.push(column_value(&value));
+            point.set(&d.key, value);
+        }
+        if let InitialStates::Random { low, high, seed, .. } = states {
+            // Validate with a state of the right length; each case draws its own.
+            if let Some(n) = point.get("graph.n").and_then(toml::Value::as_integer) {
+                let n = usize::try_from(n).unwrap_or(0).min(MAX_DRAWN_AGENTS);
+                let x = rng::initial_state(*seed, 0, n, *low, *high);
+                point.set("initial.x", toml::Value::Array(x.into_iter().map(toml::Value::Float).collect()));
+            }
+        }
+        let (scenario, text) = Scenario::from_origin(point).map_err(|e| {
+            self.error(
+                e.key.as_deref(),
+                format!(
+                    "grid point {p} ({}) is not a valid scenario: {}: {}",
+                    describe(names, &columns),
+                    e.file,
+                    e.message
+                ),
+            )
+        })?;
+        Ok((Point { columns, scenario }, text))
+    }
+
+    /// Every grid point of `base` (the base scenario, unchecked) with the
+    /// axes, derived keys and initial states set.
+    fn expand(&self, base: &Origin, axes: Vec<Axis>, derived: Vec<Derived>, states: InitialStates) -> Res<Sweep> {
         let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
         let total =
             sizes.iter().try_fold(1usize, |acc, &s| acc.checked_mul(s)).filter(|&t| t <= MAX_POINTS).ok_or_else(
@@ -835,8 +899,9 @@ impl Reader<'_> {
             return Err(self.error(
                 Some("initial_states.count"),
                 format!(
-                    "{total} grid points x {} initial states is more than {MAX_CASES} cases; split the sweep",
-                    states.count()
+                    "{} x {} is more than {MAX_CASES} cases; split the sweep",
+                    report::count(total, "grid point"),
+                    report::count(states.count(), "initial state"),
                 ),
             ));
         }
@@ -855,68 +920,31 @@ impl Reader<'_> {
         let mut points = Vec::with_capacity(total);
         let mut warnings: Vec<String> = Vec::new();
         let mut index = vec![0usize; axes.len()];
+        let parts = Parts { base, axes: &axes, derived: &derived, states: &states, names: &names };
         for p in 0..total {
             let mut rest = p;
             for (slot, size) in index.iter_mut().zip(&sizes).rev() {
                 *slot = rest % size;
                 rest /= size;
             }
-            let mut table = base.clone();
-            let mut columns = Vec::with_capacity(names.len());
-            for (axis, &i) in axes.iter().zip(&index) {
-                set_key(&mut table, &axis.key, axis.values[i].clone());
-                columns.push(column_value(&axis.values[i]));
-            }
-            for d in &derived {
-                let value = self.derive_value(p, d, base, &table, &names, &columns)?;
-                columns.push(column_value(&value));
-                set_key(&mut table, &d.key, value);
-            }
-            if let InitialStates::Random { low, high, seed, .. } = states {
-                // Validate with a state of the right length; each case draws its own.
-                if let Some(n) = get_key(&table, "graph.n").and_then(toml::Value::as_integer) {
-                    let n = usize::try_from(n).unwrap_or(0).min(MAX_DRAWN_AGENTS);
-                    let x = rng::initial_state(seed, 0, n, low, high);
-                    set_key(
-                        &mut table,
-                        "initial.x",
-                        toml::Value::Array(x.into_iter().map(toml::Value::Float).collect()),
-                    );
-                }
-            }
-            let text = toml::to_string(&table).map_err(|e| {
-                self.error(
-                    None,
-                    format!("grid point {p} ({}): cannot write its scenario: {e}", describe(&names, &columns)),
-                )
-            })?;
-            let scenario = Scenario::from_toml_str(&text, base_file).map_err(|e| {
-                self.error(
-                    e.key.as_deref(),
-                    format!(
-                        "grid point {p} ({}) is not a valid scenario: {}: {}",
-                        describe(&names, &columns),
-                        e.file,
-                        without_line(&e.message)
-                    ),
-                )
-            })?;
-            for w in &scenario.warnings {
+            let (point, text) = self.point(p, &index, &parts)?;
+            for w in &point.scenario.warnings {
                 if !warnings.contains(w) {
                     warnings.push(w.clone());
                 }
             }
-            let _ = writeln!(hashed, "point {p} {columns:?}\n{text}");
-            points.push(Point { columns, scenario });
+            let _ = writeln!(hashed, "point {p} {:?}\n{text}", point.columns);
+            points.push(point);
         }
         Ok(Sweep {
             file: self.file.to_string(),
-            base: base_file.to_string(),
+            base: base.name().to_string(),
             axes,
             derived,
             states,
             points,
             warnings,
+            file_warnings: Vec::new(),
             fingerprint: format!("{:016x}", fnv1a(hashed.as_bytes())),
         })
     }

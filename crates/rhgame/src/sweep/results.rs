@@ -503,6 +503,10 @@ mod tests {
         assert!(e.to_string().contains("case 1 is also in dir-1/2"), "{e}");
         let e = merge(&[part("0/2", &[0, 2])]).unwrap_err();
         assert!(e.to_string().contains("2 of the sweep's 4 cases are missing (cases 1, 3"), "{e}");
+        let e = merge(&[part("0/2", &[0, 2]), part("1/2", &[1])]).unwrap_err();
+        assert!(e.to_string().contains("1 of the sweep's 4 cases is missing (case 3;"), "{e}");
+        let e = merge(&[part("0/2", &[0, 2, 4])]).unwrap_err();
+        assert!(e.to_string().contains("case 4 is beyond the sweep's 4 cases"), "{e}");
         let mut other = part("1/2", &[1, 3]);
         other.1.fingerprint = "g".to_string();
         let e = merge(&[part("0/2", &[0, 2]), other]).unwrap_err();

@@ -1,7 +1,13 @@
 //! Seeded random scenarios for the cross-check and property tests.
 
 #![allow(dead_code)]
-#![allow(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_lossless, clippy::struct_field_names)]
+#![allow(
+    clippy::cast_precision_loss,
+    clippy::cast_possible_wrap,
+    clippy::cast_lossless,
+    clippy::struct_field_names,
+    clippy::float_cmp
+)]
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
@@ -85,6 +91,8 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
                 rho: decimal(&mut rng, 1, 20),
                 beta: decimal(&mut rng, 5, 15),
             },
+            reading: rhgame::game::Reading::default(),
+            general: None,
         };
         let x0: Vec<f64> = (0..n).map(|_| (rng.random_range(-1000..=1000) as f64) / 1000.0).collect();
         let root = State { x: x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
@@ -103,12 +111,104 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             model,
             x0,
             period,
+            timing: rhgame::rolling::Timing::uniform(horizon, period),
             steps: rng.random_range(1..=limits.max_steps),
             solver: SolverKind::Brute,
             cluster_window: rng.random_range(1..=10),
             cluster_tol: 1e-3,
             max_nodes: 1_000_000_000,
+            max_memory: rhgame::scenario::DEFAULT_MAX_MEMORY,
             warnings: Vec::new(),
+            origin: rhgame::scenario::Origin::default(),
         };
+    }
+}
+
+/// A random scenario from `seed` under a random reading of the model
+/// (every `[model]` option and weights scheme), small enough for brute
+/// force.
+pub fn random_variant(seed: u64) -> Scenario {
+    use rhgame::game::{GroupIndex, LastGame, Reading, Supply, Ties, ZState};
+    fn pick<T: Copy>(rng: &mut StdRng, options: &[(&str, T)]) -> T {
+        options[rng.random_range(0..options.len())].1
+    }
+    let mut scenario = random_scenario(seed, SMALL);
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x7a71_a7e5);
+    scenario.model.reading = Reading {
+        supply: pick(&mut rng, Supply::OPTIONS),
+        attacker_ties: pick(&mut rng, Ties::OPTIONS),
+        defender_ties: pick(&mut rng, Ties::OPTIONS),
+        z_state: pick(&mut rng, ZState::OPTIONS),
+        index: pick(&mut rng, GroupIndex::OPTIONS),
+        last_game: pick(&mut rng, LastGame::OPTIONS),
+        tie_tolerance: [1e-9, 0.0, 1e-6][rng.random_range(0..3)],
+    };
+    let scale = [1.0, 0.8, 0.5][rng.random_range(0..3)];
+    let degree = scenario.model.graph.degrees();
+    let graph = &scenario.model.graph;
+    scenario.model.graph = match rng.random_range(0..3) {
+        0 => graph.clone(),
+        1 => graph
+            .reweighted(|i, j| {
+                let w = scale / (1 + degree[i].max(degree[j])) as f64;
+                (w, w)
+            })
+            .expect("metropolis weights are valid"),
+        _ => graph
+            .reweighted(|i, j| (scale / (1 + degree[i]) as f64, scale / (1 + degree[j]) as f64))
+            .expect("out-degree weights are valid"),
+    };
+    scenario
+}
+
+/// A random general-sum scenario from `seed`: a random reading as in
+/// [`random_variant`], and the players' own utility weights.
+pub fn random_general(seed: u64) -> Scenario {
+    use rhgame::game::{GeneralSum, Utility};
+    let mut scenario = random_variant(seed);
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x9e4e_7a15);
+    let model = &mut scenario.model;
+    let weights = [0.0, 0.1, 0.5, 1.0];
+    let defender = Utility {
+        a: [model.a, 0.0, 0.3, 1.0][rng.random_range(0..4)],
+        b: [model.b, 0.0, 0.2, 1.0][rng.random_range(0..4)],
+        cost_weight: weights[rng.random_range(0..4)],
+    };
+    let attacker_cost_weight = weights[rng.random_range(0..4)];
+    let zero_sum =
+        defender.a == model.a && defender.b == model.b && defender.cost_weight == 0.0 && attacker_cost_weight == 0.0;
+    model.general =
+        Some(GeneralSum { attacker_cost_weight: if zero_sum { 0.25 } else { attacker_cost_weight }, defender });
+    scenario
+}
+
+/// A random non-uniform game from `seed`: each player its own horizon and
+/// period (not both equal), a random reading, and half the time
+/// general-sum utilities.
+pub fn random_nonuniform(seed: u64) -> Scenario {
+    use rhgame::rolling::{Clock, Timing};
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x40f0_12a5);
+    // A draw with h >= 2, so that the players' horizons (at most h, which
+    // keeps the trees small enough for brute force) can differ.
+    let mut draw = seed;
+    let mut scenario = loop {
+        let s = if draw % 2 == 0 { random_variant(draw) } else { random_general(draw) };
+        if s.model.horizon >= 2 {
+            break s;
+        }
+        draw = draw.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(1);
+    };
+    let h = scenario.model.horizon;
+    loop {
+        let mut clock = || {
+            let horizon = rng.random_range(1..=h);
+            Clock { horizon, period: rng.random_range(1..=horizon) }
+        };
+        let timing = Timing { attacker: clock(), defender: clock() };
+        if !timing.is_uniform() {
+            scenario.timing = timing;
+            scenario.model.horizon = timing.attacker.horizon.max(timing.defender.horizon);
+            return scenario;
+        }
     }
 }
