@@ -21,15 +21,17 @@ Scenarios: :class:`Scenario` (``from_toml``, ``from_dict``, ``to_toml``,
 :class:`ScenarioWarning`.
 """
 
+from typing import Optional
+
 from ._api import Clusters, Run, analyze, run, sweep
 from ._graphs import from_adjacency, from_networkx
 from ._rhgame import Scenario, __version__
 from .errors import BudgetError, ScenarioError, ScenarioWarning
 
 
-def _restore_scenario(text: str, name: str) -> Scenario:
-    """Unpickles a :class:`Scenario` (its TOML text and name)."""
-    return Scenario.from_toml(text, name=name)
+def _restore_scenario(text: str, name: str, dir: Optional[str]) -> Scenario:
+    """Unpickles a :class:`Scenario` (its TOML text, name and directory)."""
+    return Scenario.from_toml(text, name=name, dir=dir)
 
 
 __all__ = [

@@ -13,22 +13,36 @@ class Scenario:
     """
 
     @staticmethod
-    def from_toml(source: Union[str, "os.PathLike[str]"], *, name: Optional[str] = None) -> "Scenario":
+    def from_toml(
+        source: Union[str, "os.PathLike[str]"],
+        *,
+        name: Optional[str] = None,
+        dir: Union[str, "os.PathLike[str]", None] = None,
+    ) -> "Scenario":
         """Reads a scenario file (a path: any ``os.PathLike``, or a str
         without a newline or ``=``) or TOML text (a str with either).
 
         ``name`` names the scenario in messages and summaries (default: the
-        path as given, or ``<input>`` for text).
+        path as given, or ``<input>`` for text). Relative paths in the
+        scenario (``graph.file``) resolve against the file's directory, or
+        for text against ``dir`` (default: the current directory).
 
         Raises:
             ScenarioError: With the message ``rhgame run`` prints.
         """
     @staticmethod
-    def from_dict(data: Mapping[str, Any], *, name: Optional[str] = None) -> "Scenario":
+    def from_dict(
+        data: Mapping[str, Any],
+        *,
+        name: Optional[str] = None,
+        dir: Union[str, "os.PathLike[str]", None] = None,
+    ) -> "Scenario":
         """Builds a scenario from a dict of sections with the schema of
         scenario files (``{"graph": {...}, "initial": {...}, ...}``). Values
         may be Python or NumPy numbers, strings, booleans, lists and arrays;
-        floats mean their shortest decimal (0.1 is exactly 1/10).
+        floats mean their shortest decimal (0.1 is exactly 1/10). Relative
+        paths (``graph.file``) resolve against ``dir`` (default: the current
+        directory).
 
         Raises:
             ScenarioError: With the messages of a scenario file (without
@@ -97,6 +111,9 @@ class Scenario:
     @property
     def max_nodes(self) -> int:
         """The search budget per game, in nodes."""
+    @property
+    def max_memory(self) -> int:
+        """The solvers' memory budget per run, in bytes."""
     @property
     def warnings(self) -> List[str]:
         """Remarks on the paper's assumptions that the parameters break."""

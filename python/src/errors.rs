@@ -3,11 +3,12 @@
 //!
 //! Bad input (a scenario or sweep file, a value given from Python) raises
 //! `ScenarioError`, a subclass of `ValueError` with `.file`, `.key` and
-//! `.message`; a search over its node budget raises `BudgetError`, a
-//! subclass of `RuntimeError`.
+//! `.message`; a search over its node or memory budget raises
+//! `BudgetError`, a subclass of `RuntimeError`.
 
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
+use rhgame::rolling::RunError;
 use rhgame::theory::TheoryError;
 use rhgame::{ScenarioError as LibScenarioError, SolveError, SweepError};
 
@@ -33,11 +34,17 @@ pub fn from_sweep(err: &SweepError) -> PyErr {
     }
 }
 
-/// `BudgetError(context, message)`: `str()` is `"CONTEXT: message"`, the
-/// context naming the file (and for a sweep the case).
-pub fn from_solve(context: &str, err: &SolveError) -> PyErr {
-    match err {
-        SolveError::BudgetExceeded { .. } => BudgetError::new_err((context.to_string(), err.to_string())),
+/// A game that could not be solved, `BudgetError(context, message)`:
+/// `str()` is `"CONTEXT: game l, solved at step k = t0: why"`, the context
+/// naming the file (and for a sweep the case), as the command line words it.
+/// An interrupted search is not reported this way: the signal handler's
+/// exception that interrupted it is raised instead.
+pub fn from_run(context: &str, err: &RunError) -> PyErr {
+    match err.error {
+        SolveError::Interrupted => PyRuntimeError::new_err(format!("{context}: {err}")),
+        SolveError::TooManyNodes { .. } | SolveError::NodeBudget { .. } | SolveError::MemoryBudget { .. } => {
+            BudgetError::new_err((context.to_string(), err.to_string()))
+        }
     }
 }
 

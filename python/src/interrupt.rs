@@ -4,42 +4,24 @@
 //! thread detaches from the interpreter, so other Python threads run
 //! meanwhile, and every [`POLL`] it attaches briefly to run Python's
 //! signal handlers. When one raises (`KeyboardInterrupt` on Ctrl-C), the
-//! work's [`Monitor`] is cancelled and the exception is raised to the
-//! caller.
+//! work's [`Monitor`] is cancelled (its searches return
+//! `SolveError::Interrupted`) and the exception is raised to the caller.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, mpsc};
 use std::time::Duration;
 
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
+use rhgame::solver::Monitor;
 
 /// How often the waiting thread checks for signals.
 const POLL: Duration = Duration::from_millis(50);
 
-/// A cancellation flag shared by the caller and the work.
-#[derive(Debug, Default)]
-pub struct Monitor {
-    cancelled: AtomicBool,
-}
-
-impl Monitor {
-    /// A flag not yet raised.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Asks the work to stop.
-    pub fn cancel(&self) {
-        self.cancelled.store(true, Ordering::Relaxed);
-    }
-
-    /// True once [`Monitor::cancel`] has been called.
-    pub fn is_cancelled(&self) -> bool {
-        self.cancelled.load(Ordering::Relaxed)
-    }
-}
+/// How long an interrupted call waits for its work to stop (a search
+/// watched by the monitor stops within a few thousand nodes) before it
+/// returns and leaves the worker to finish on its own.
+const STOP_WAIT: Duration = Duration::from_secs(2);
 
 /// Runs `work` on a worker thread without the GIL and returns its result;
 /// a signal handler's exception (Ctrl-C) cancels the work and is raised.
@@ -75,6 +57,8 @@ where
                     let signals = Python::attach(|py| py.check_signals());
                     if let Err(err) = signals {
                         monitor.cancel();
+                        // The work's result, if it comes, is not wanted.
+                        let _ = rx.recv_timeout(STOP_WAIT);
                         return Err(err);
                     }
                 }

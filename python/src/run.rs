@@ -11,13 +11,15 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rhgame::report::Summary;
+use rhgame::rolling::RunError;
 use rhgame::rolling::{self, Run};
+use rhgame::solver::Monitor;
 use rhgame::theory::analysis::Analysis;
 use rhgame::theory::check;
-use rhgame::{Scenario, SolveError, SolverKind};
+use rhgame::{Scenario, SolverKind};
 
 use crate::errors;
-use crate::interrupt::{self, Monitor};
+use crate::interrupt;
 use crate::scenario::{PyScenario, energy_float};
 
 /// A rayon pool of `threads` workers (`None`: every core), 1 to 65535 as
@@ -54,10 +56,12 @@ fn with_solver(scenario: &PyScenario, solver: Option<&str>) -> PyResult<Arc<Scen
 }
 
 /// Simulates `scenario` on `threads` workers, interruptibly.
-fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> PyResult<Result<Run, SolveError>> {
+fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> PyResult<Result<Run, RunError>> {
     let pool = pool(threads)?;
-    interrupt::run(py, move |_monitor: &Monitor| {
-        pool.install(|| rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []))
+    interrupt::run(py, move |monitor: &Monitor| {
+        pool.install(|| {
+            rolling::simulate_monitored(&scenario, scenario.solver.build().as_ref(), &mut [], Some(monitor))
+        })
     })
 }
 
@@ -135,8 +139,8 @@ impl RunData {
 #[pyo3(signature = (scenario, solver = None, threads = None))]
 pub fn run(py: Python<'_>, scenario: &PyScenario, solver: Option<&str>, threads: Option<i64>) -> PyResult<RunData> {
     let chosen = with_solver(scenario, solver)?;
-    let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_solve(&scenario.file, &e))?;
-    Ok(RunData { scenario: chosen, file: scenario.file.clone(), run })
+    let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_run(scenario.file(), &e))?;
+    Ok(RunData { scenario: chosen, file: scenario.file().to_string(), run })
 }
 
 /// The paper's theory for `scenario` as the JSON text of `rhgame analyze --json`.
@@ -151,14 +155,14 @@ pub fn analyze(
     threads: Option<i64>,
 ) -> PyResult<String> {
     let chosen = with_solver(scenario, solver)?;
-    let file = scenario.file.clone();
+    let file = scenario.file().to_string();
     let worked = Arc::clone(&chosen);
     let worked_file = file.clone();
     let mut analysis =
         interrupt::run(py, move |_monitor: &Monitor| Analysis::new(&worked_file, &worked, theta_budget))?
             .map_err(|e| errors::from_theory(&file, &e))?;
     if check {
-        let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_solve(&file, &e))?;
+        let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_run(&file, &e))?;
         check::attach(&mut analysis, &chosen, &run);
     }
     Ok(analysis.to_json())

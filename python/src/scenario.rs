@@ -2,11 +2,14 @@
 //! Secs. 2-4), read from a TOML file or text or built from a dict, with the
 //! library's checks and messages.
 //!
-//! A scenario keeps the TOML table it was read from, so that
-//! [`PyScenario::replace`] can set keys and check the result again, and
-//! [`PyScenario::to_toml`] can write it out.
+//! The library keeps the TOML table a scenario was checked from
+//! (`Scenario::table`), so that [`PyScenario::replace`] can set keys and
+//! check the result again (`Scenario::with_values`), and
+//! [`PyScenario::to_toml`] can write it out. Tables built in Python are
+//! checked by `Scenario::from_table`: the checks and messages of a file,
+//! without line numbers.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use pyo3::exceptions::PyTypeError;
@@ -48,59 +51,48 @@ impl Source {
     }
 }
 
-/// A scenario message without the " (line N)" that points into TOML text
-/// generated from a dict, where it means nothing to the caller.
-fn without_line(message: &str) -> String {
-    if let Some(start) = message.rfind(" (line ") {
-        let rest = &message[start + 7..];
-        if rest.strip_suffix(')').is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit())) {
-            return message[..start].to_string();
-        }
-    }
-    message.to_string()
-}
-
-/// Checks a table as a scenario named `file` (the table was not written
-/// by the user, so messages carry no line numbers).
-fn check_table(table: toml::Table, file: &str) -> PyResult<PyScenario> {
-    let text = toml::to_string(&table).map_err(|e| errors::scenario_error(file, None, &e.to_string()))?;
-    match Scenario::from_toml_str(&text, file) {
-        Ok(scenario) => Ok(PyScenario { scenario: Arc::new(scenario), file: file.to_string(), table }),
-        Err(err) => Err(errors::scenario_error(&err.file, err.key.as_deref(), &without_line(&err.message))),
-    }
-}
-
 /// A rolling-horizon game scenario, checked: a connected graph with
 /// weights summing below one per agent, 1 <= T <= h, exact energies.
 #[pyclass(frozen, module = "rhgame", name = "Scenario")]
 pub struct PyScenario {
     /// The checked scenario.
     pub scenario: Arc<Scenario>,
-    /// The file it came from as given (`<input>` for text, `<dict>` for a dict).
-    pub file: String,
-    /// The TOML table it was checked from.
-    table: toml::Table,
 }
 
 impl PyScenario {
-    /// The scenario read from `source`; text is named `name` (default `<input>`).
-    pub fn load(source: Source, name: Option<String>) -> PyResult<Self> {
-        let (text, file) = match source {
-            Source::Path(path, shown) => match std::fs::read_to_string(&path) {
-                Ok(text) => (text, name.unwrap_or(shown)),
-                // The library words the error.
+    fn new(scenario: Scenario) -> Self {
+        PyScenario { scenario: Arc::new(scenario) }
+    }
+
+    /// The file the scenario came from as given, or its name.
+    pub fn file(&self) -> &str {
+        self.scenario.origin.name()
+    }
+
+    /// The scenario read from `source`; `name` names it in messages
+    /// (default: the path as given, `<input>` for text) and `dir` is where
+    /// the relative paths of text resolve (default: the current directory).
+    pub fn load(source: Source, name: Option<String>, dir: Option<PathBuf>) -> PyResult<Self> {
+        let checked = match (source, name) {
+            (Source::Path(path, _), None) => Scenario::load(&path),
+            (Source::Path(path, shown), Some(name)) => match std::fs::read_to_string(&path) {
+                Ok(text) => Scenario::from_toml_str_in(&text, &name, path.parent().unwrap_or(Path::new(""))),
                 Err(_) => {
-                    return Err(match Scenario::load(&path) {
-                        Err(err) => errors::from_scenario(&err),
-                        Ok(_) => errors::scenario_error(&shown, None, "cannot read scenario file"),
-                    });
+                    return Err(Scenario::load(&path).err().map_or_else(
+                        || errors::scenario_error(&shown, None, "cannot read scenario file"),
+                        |e| errors::from_scenario(&e),
+                    ));
                 }
             },
-            Source::Text(text) => (text, name.unwrap_or_else(|| "<input>".to_string())),
+            (Source::Text(text), name) => {
+                let name = name.unwrap_or_else(|| "<input>".to_string());
+                match dir {
+                    Some(dir) => Scenario::from_toml_str_in(&text, &name, &dir),
+                    None => Scenario::from_toml_str(&text, &name),
+                }
+            }
         };
-        let scenario = Scenario::from_toml_str(&text, &file).map_err(|e| errors::from_scenario(&e))?;
-        let table = text.parse::<toml::Table>().map_err(|e| errors::scenario_error(&file, None, &e.to_string()))?;
-        Ok(PyScenario { scenario: Arc::new(scenario), file, table })
+        checked.map(Self::new).map_err(|e| errors::from_scenario(&e))
     }
 }
 
@@ -108,62 +100,81 @@ impl PyScenario {
 impl PyScenario {
     /// Reads a scenario from a TOML file (a path) or from TOML text.
     #[staticmethod]
-    #[pyo3(signature = (source, *, name = None))]
-    fn from_toml(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Self> {
-        Self::load(Source::of(source)?, name)
+    #[pyo3(signature = (source, *, name = None, dir = None))]
+    fn from_toml(source: &Bound<'_, PyAny>, name: Option<String>, dir: Option<PathBuf>) -> PyResult<Self> {
+        Self::load(Source::of(source)?, name, dir)
     }
 
     /// Builds a scenario from a dict with the sections of a scenario file.
+    /// Relative paths in it (`graph.file`) resolve against `dir`
+    /// (default: the current directory).
     #[staticmethod]
-    #[pyo3(signature = (data, *, name = None))]
-    fn from_dict(data: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Self> {
+    #[pyo3(signature = (data, *, name = None, dir = None))]
+    #[expect(clippy::needless_pass_by_value, reason = "PyO3 hands over arguments by value")]
+    fn from_dict(data: &Bound<'_, PyAny>, name: Option<String>, dir: Option<PathBuf>) -> PyResult<Self> {
         let file = name.unwrap_or_else(|| "<dict>".to_string());
         let table = values::table(data, "").map_err(|bad| {
             let key = (!bad.key.is_empty()).then_some(bad.key.as_str());
             errors::scenario_error(&file, key, &bad.message)
         })?;
-        check_table(table, &file)
+        Scenario::from_table(&table, &file, dir.as_deref()).map(Self::new).map_err(|e| errors::from_scenario(&e))
     }
 
     /// The scenario as TOML text.
-    fn to_toml(&self) -> PyResult<String> {
-        toml::to_string(&self.table).map_err(|e| errors::scenario_error(&self.file, None, &e.to_string()))
+    fn to_toml(&self) -> String {
+        self.scenario.to_toml_string()
     }
 
     /// The scenario as a dict of sections (the schema of scenario files).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        values::to_python(py, &toml::Value::Table(self.table.clone()))
+        values::to_python(py, &toml::Value::Table(self.scenario.table()))
     }
 
     /// A new scenario with dotted keys set (`None` removes a key), checked.
     #[pyo3(signature = (**values))]
     fn replace(&self, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut table = self.table.clone();
-        let fail = |key: &str, message: &str| errors::scenario_error(&self.file, Some(key), message);
+        let file = self.file();
+        let fail = |key: &str, message: &str| errors::scenario_error(file, Some(key), message);
+        let mut set: Vec<(String, toml::Value)> = Vec::new();
+        let mut removed: Vec<String> = Vec::new();
         for (k, v) in values.into_iter().flat_map(PyDictMethods::iter) {
             let key: String = k.extract()?;
             rhgame::scenario::check_key(&key).map_err(|m| fail(&key, &m))?;
-            let (section, name) = key.split_once('.').unwrap_or((key.as_str(), ""));
             if v.is_none() {
+                removed.push(key);
+            } else {
+                let value = values::to_toml(&v, &key).map_err(|bad| fail(&bad.key, &bad.message))?;
+                set.push((key, value));
+            }
+        }
+        let checked = if removed.is_empty() {
+            self.scenario.with_values(&set)
+        } else {
+            // Removing keys: check the edited table again, as from_dict would.
+            let mut table = self.scenario.table();
+            for key in &removed {
+                let (section, name) = key.split_once('.').unwrap_or((key.as_str(), ""));
                 if let Some(toml::Value::Table(t)) = table.get_mut(section) {
                     t.remove(name);
                 }
-                continue;
             }
-            let value = values::to_toml(&v, &key).map_err(|bad| fail(&bad.key, &bad.message))?;
-            let entry = table.entry(section.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-            if let toml::Value::Table(t) = entry {
-                t.insert(name.to_string(), value);
+            for (key, value) in set {
+                let (section, name) = key.split_once('.').unwrap_or((key.as_str(), ""));
+                let entry = table.entry(section.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                if let toml::Value::Table(t) = entry {
+                    t.insert(name.to_string(), value);
+                }
             }
-        }
-        check_table(table, &self.file)
+            Scenario::from_table(&table, file, self.scenario.origin.dir())
+        };
+        checked.map(Self::new).map_err(|e| errors::from_scenario(&e))
     }
 
     /// The file the scenario was read from, as given (`<input>` for text,
     /// `<dict>` for a dict, unless named).
-    #[getter]
-    fn file(&self) -> &str {
-        &self.file
+    #[getter(file)]
+    fn file_name(&self) -> &str {
+        self.file()
     }
 
     /// Number of agents n.
@@ -264,23 +275,32 @@ impl PyScenario {
         self.scenario.max_nodes
     }
 
+    /// The solvers' memory budget per run, in bytes.
+    #[getter]
+    fn max_memory(&self) -> u64 {
+        self.scenario.max_memory
+    }
+
     /// Remarks on the paper's assumptions that the parameters break.
     #[getter]
     fn warnings(&self) -> Vec<String> {
         self.scenario.warnings.clone()
     }
 
-    /// Pickles as its TOML text and name (see `rhgame._restore_scenario`).
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+    /// Pickles as its TOML text, name and directory (see
+    /// `rhgame._restore_scenario`).
+    #[expect(clippy::type_complexity, reason = "the shape __reduce__ must have")]
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String, Option<PathBuf>))> {
         let restore = py.import("rhgame")?.getattr("_restore_scenario")?;
-        Ok((restore, (self.to_toml()?, self.file.clone())))
+        let dir = self.scenario.origin.dir().map(Path::to_path_buf);
+        Ok((restore, (self.to_toml(), self.file().to_string(), dir)))
     }
 
     fn __repr__(&self) -> String {
         let s = &self.scenario;
         format!(
             "<rhgame.Scenario {}: n={}, m={}, h={}, T={}, K={}>",
-            self.file,
+            self.file(),
             s.model.graph.n(),
             s.model.graph.m(),
             s.model.horizon,

@@ -13,11 +13,13 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
+use rhgame::Sweep;
+use rhgame::rolling::RunError;
+use rhgame::solver::Monitor;
 use rhgame::sweep::results::{CaseResult, RESULT_COLUMNS};
-use rhgame::{SolveError, Sweep};
 
 use crate::errors;
-use crate::interrupt::{self, Monitor};
+use crate::interrupt;
 use crate::run::pool;
 use crate::scenario::Source;
 use crate::values;
@@ -57,18 +59,18 @@ fn load(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Sweep> {
 }
 
 /// Runs every case of `sweep`; the lowest failing case's error, if any.
-fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, SolveError)> {
+fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, RunError)> {
     let cases: Vec<u64> = (0..sweep.cases()).collect();
     // Cases above a failed one are skipped; those below still run, so the
     // error reported is always the lowest failing case's.
     let failed = AtomicU64::new(u64::MAX);
-    let results: Vec<Option<Result<CaseResult, SolveError>>> = cases
+    let results: Vec<Option<Result<CaseResult, RunError>>> = cases
         .par_iter()
         .map(|&case| {
             if monitor.is_cancelled() || case > failed.load(Ordering::Relaxed) {
                 return None;
             }
-            let result = sweep.run_case(case);
+            let result = sweep.run_case_monitored(case, Some(monitor));
             if result.is_err() {
                 failed.fetch_min(case, Ordering::Relaxed);
             }
@@ -106,7 +108,7 @@ pub fn sweep<'py>(
         let (point, state) = sweep.locate(case);
         let context =
             format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point));
-        errors::from_solve(&context, &e)
+        errors::from_run(&context, &e)
     })?;
     let (points, states): (Vec<usize>, Vec<u64>) = records.iter().map(|r| sweep.locate(r.case)).unzip();
     let cols = PyDict::new(py);

@@ -127,9 +127,9 @@ def test_search_over_its_budget_matches_the_cli(tmp_path: Path, run_cli: Any) ->
         rhgame.run(scenario)
     assert isinstance(caught.value, RuntimeError)
     assert str(caught.value) == expected
-    assert "more than the budget game.max_nodes" in caught.value.message
+    assert caught.value.message.startswith("game 1, solved at step k = 0: the exact search visited game.max_nodes")
     # Brute force counts the tree before it starts, and says so.
-    with pytest.raises(rhgame.BudgetError, match="brute search"):
+    with pytest.raises(rhgame.BudgetError, match="the brute search would visit about"):
         rhgame.run(scenario, solver="brute")
 
 
@@ -232,7 +232,7 @@ def test_bad_arguments() -> None:
 
 
 # A game whose search runs into its budget of 2.5e6 nodes (about 2 s):
-# the complete graph on 8 agents, h = 3.
+# the complete graph on 8 agents, h = 2.
 SLOW = """\
 [graph]
 n = 8
@@ -252,7 +252,7 @@ beta = 1.0
 [game]
 a = 1.0
 b = 0.5
-horizon = 3
+horizon = 2
 steps = 50
 max_nodes = 2.5e6
 """
