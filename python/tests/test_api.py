@@ -277,3 +277,29 @@ def test_broken_assumptions_warn_as_the_cli_does(path4: rhgame.Scenario, run_cli
     sweep = f'base = "{file.as_posix()}"\n[axes]\n"game.a" = [0.5, 0.6]\n'
     with pytest.warns(rhgame.ScenarioWarning, match=r"cheap.toml: attacker.beta_strong = 1 is not greater"):
         rhgame.sweep(sweep)
+
+
+def test_graph_files_resolve_against_the_scenarios_directory(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    example = ROOT / "examples" / "ten-graphml.toml"
+    from_file = rhgame.Scenario.from_toml(example)
+    assert from_file.to_dict()["graph"]["file"] == "graphs/ten.graphml"
+    # The same text elsewhere: relative to dir, or to the current directory.
+    monkeypatch.chdir(tmp_path)
+    text = example.read_text()
+    with pytest.raises(rhgame.ScenarioError) as caught:
+        rhgame.Scenario.from_toml(text)
+    assert caught.value.key == "graph.file"
+    for again in (
+        rhgame.Scenario.from_toml(text, dir=example.parent),
+        rhgame.Scenario.from_dict(from_file.to_dict(), dir=str(example.parent)),
+        pickle_round_trip(from_file),
+    ):
+        assert (again.n, again.edges, again.weights) == (from_file.n, from_file.edges, from_file.weights)
+
+
+def pickle_round_trip(scenario: rhgame.Scenario) -> rhgame.Scenario:
+    import pickle
+
+    again = pickle.loads(pickle.dumps(scenario))
+    assert isinstance(again, rhgame.Scenario)
+    return again
