@@ -121,6 +121,11 @@ def test_networkx_graphs(path4_run: rhgame.Run) -> None:
     assert s.edges == [(1, 2), (2, 3)]  # c-a, a-b: agents c = 1, a = 2, b = 3
     assert s.weights == [0.3, 0.1]
     assert s.n == 3 and s.file == "h"
+    # Further sections pass through, checked like a file's.
+    variant = rhgame.from_networkx(G, weight=0.2, x0=dict(zip("wxyz", X0)), model={"supply": "before_step"}, **PARAMS)
+    same_run(rhgame.run(variant), rhgame.run(rhgame.Scenario.from_toml(PATH4).replace(**{"model.supply": "before_step"})))
+    with pytest.raises(rhgame.ScenarioError, match="model.suply"):
+        rhgame.from_networkx(G, weight=0.2, x0=X0, model={"suply": "before_step"}, **PARAMS)
     # States from a node attribute.
     nx.set_node_attributes(H, {"a": 0.5, "b": -0.5, "c": 2.0}, "x")
     assert rhgame.from_networkx(H, weight="w", x0="x", **PARAMS).x0 == [2.0, 0.5, -0.5]
