@@ -13,7 +13,8 @@
 //!   for every graph the game supports (m <= 64). The cost is described below.
 //!
 //! Its submodules hold the conditions ([`analysis`]: lem1, lem1b, lem2,
-//! lem3.4, lem3, lem3.5, lem3.2, lem5.5, lem6), their comparison with a run
+//! lem3.4, lem3, lem3.5, lem3.2, lem5.5, lem6), which of them a scenario's
+//! game form and reading keep (`scope`), their comparison with a run
 //! ([`check`]) and a seeded search for runs that contradict them ([`hunt`]).
 //!
 //! # How Theta is computed
@@ -55,6 +56,7 @@ use crate::graph::Graph;
 pub mod analysis;
 pub mod check;
 pub mod hunt;
+mod scope;
 
 /// Default search budget for [`theta`], in nodes (about 15 s at most).
 pub const DEFAULT_THETA_BUDGET: u64 = 50_000_000;

@@ -8,15 +8,22 @@
 //! energies ([`Energy::raw`]): a >= k b is decided as floor(a / b) >= k in
 //! integers, never in floating point, so kappa = rho = beta_strong sits
 //! exactly on its threshold.
+//!
+//! Each result also says whether it applies to the scenario's game form and
+//! reading, and why ([`super::scope`]); where it carries over with other
+//! numbers (the energy at step 0 under `supply = "before_step"`, a player's
+//! own horizon and period, a first game cut at K), those are the numbers
+//! filled in.
 
 use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize};
 
+use super::scope::{Form, NOT_ESTABLISHED, Verdict};
 use super::{TheoryError, Theta, edge_connectivity, theta};
 use crate::energy::Energy;
-use crate::payoff::ZLaplacian;
 use crate::report::count;
+use crate::rolling::Timing;
 use crate::scenario::Scenario;
 
 /// What kind of statement a condition is.
@@ -39,8 +46,13 @@ pub struct Condition {
     pub label: String,
     /// Necessary, sufficient or an energy threshold.
     pub kind: Kind,
-    /// Whether the result's assumptions (b = 0, h = 1, complete graph) hold.
+    /// Whether the result applies here: its hypotheses (b = 0, h = 1, a
+    /// complete graph) hold and the scenario's game form and reading keep
+    /// the assumptions of its proof.
     pub applies: bool,
+    /// Why it applies, or which hypothesis or assumption fails (the result
+    /// is then not established here, which is not to say it is false).
+    pub reason: String,
     /// The inequality with the numbers filled in.
     pub inequality: String,
     /// Whether the inequality holds (`None` when the result does not apply).
@@ -55,8 +67,11 @@ pub struct Condition {
 pub struct ClusterBound {
     /// `lem5.5`.
     pub label: String,
-    /// Whether b = 0, the result's assumption.
+    /// Whether lem5.5 (and lem6) apply: b = 0 and the assumptions of the
+    /// proof hold for this game.
     pub applies: bool,
+    /// Why it applies, or what fails.
+    pub reason: String,
     /// floor(rho_A / beta_strong): the edges the attacker can strongly
     /// attack at every step.
     pub index: usize,
@@ -72,6 +87,15 @@ pub struct ClusterBound {
     pub formula: String,
 }
 
+impl ClusterBound {
+    /// lem6 as a result of its own: it applies where lem5.5 does, on a
+    /// complete graph.
+    #[must_use]
+    pub fn lem6_applies(&self) -> bool {
+        self.applies && self.complete_graph_bound.is_some()
+    }
+}
+
 /// lem2's interval: a recovery, or no normal attack, at least once every
 /// `steps` steps.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -79,7 +103,13 @@ pub struct ClusterBound {
 pub struct RecoveryInterval {
     /// `lem2`.
     pub label: String,
-    /// ceil((h m beta_D - rho_D) / (rho_D T) + 1); `None` when rho_D = 0.
+    /// Whether lem2 applies to this game.
+    pub applies: bool,
+    /// Why it applies, or what fails.
+    pub reason: String,
+    /// ceil((h m beta_D - rho_D) / (rho_D T) + 1), with the defender's own
+    /// h_D and T_D under non-uniform timing; `None` when rho_D = 0. For
+    /// reference only when `applies` is false.
     pub steps: Option<u64>,
     /// The formula with the numbers filled in.
     pub formula: String,
@@ -97,21 +127,30 @@ pub struct Analysis {
     pub n: usize,
     /// Edges m.
     pub m: usize,
-    /// Horizon h.
+    /// Horizon h (the longer of h_A and h_D under non-uniform timing).
     pub horizon: usize,
-    /// Game period T.
+    /// Game period T (`game.period`).
     pub period: usize,
-    /// Utility weight a.
+    /// Each player's horizon and period.
+    pub timing: Timing,
+    /// Utility weight a (the attacker's a_A).
     pub a: f64,
-    /// Utility weight b.
+    /// Utility weight b (the attacker's b_A).
     pub b: f64,
+    /// Whether the game is zero-sum (U^D = -U^A).
+    pub zero_sum: bool,
+    /// How the game departs from the paper's (the readings of docs/MODEL.md
+    /// "Model variants" and its "Game forms"), one entry each; empty for
+    /// the paper's game.
+    pub variants: Vec<String>,
     /// Whether G is complete.
     pub complete_graph: bool,
     /// lambda, the edge connectivity of G.
     pub lambda: usize,
     /// Theta_j for j = 1..m (entry j - 1).
     pub theta: Vec<usize>,
-    /// c(G), the agent-group index of G itself (0: G is connected).
+    /// c(G), the agent-group index of G itself under `model.index` (0 for
+    /// the connected G, except under `index = "connectivity"`: lambda).
     pub group_index: i64,
     /// lem3.4, lem3, lem3.5, lem3.2, lem1, lem1b.
     pub conditions: Vec<Condition>,
@@ -213,6 +252,7 @@ impl Analysis {
         }
         let complete = m == n * (n - 1) / 2;
         let p = Params::of(scenario, lambda, complete);
+        let variants = p.form.variants();
         let mut conditions = vec![p.lem3_4(), p.lem3(), p.lem3_5(), p.lem3_2()];
         conditions.push(p.lem1()?);
         conditions.push(p.lem1b()?);
@@ -224,12 +264,15 @@ impl Analysis {
             m,
             horizon: model.horizon,
             period: scenario.period,
+            timing: scenario.timing,
             a: model.a,
             b: model.b,
+            zero_sum: model.is_zero_sum(),
+            variants,
             complete_graph: complete,
             lambda,
             theta: th.values,
-            group_index: graph.groups(graph.all_edges()).group_index(),
+            group_index: model.group_index(graph.all_edges()).0,
             conditions,
             cluster_bound,
             recovery_interval,
@@ -259,18 +302,28 @@ impl Analysis {
     pub fn human(&self) -> String {
         const INDENT: &str = "           ";
         let mut out = String::new();
+        let Timing { attacker, defender } = self.timing;
+        let clocks = if self.timing.is_uniform() {
+            format!("h = {}, T = {}", attacker.horizon, attacker.period)
+        } else {
+            format!(
+                "h_A = {}, T_A = {}, h_D = {}, T_D = {}",
+                attacker.horizon, attacker.period, defender.horizon, defender.period
+            )
+        };
         let _ = writeln!(
             out,
-            "{}: n = {}, m = {}{}, h = {}, T = {}, a = {}, b = {}",
+            "{}: n = {}, m = {}{}, {clocks}, a = {}, b = {}",
             self.scenario,
             count(self.n, "agent"),
             count(self.m, "edge"),
             if self.complete_graph { " (complete)" } else { "" },
-            self.horizon,
-            self.period,
             crate::report::float(self.a),
             crate::report::float(self.b)
         );
+        if !self.variants.is_empty() {
+            let _ = writeln!(out, "  beyond the paper's game: {}", self.variants.join("; "));
+        }
         for w in &self.warnings {
             let _ = writeln!(out, "  warning: {w}");
         }
@@ -288,6 +341,14 @@ impl Analysis {
             theta.join(", "),
             self.m
         );
+        // Beyond the paper's game, say why each result still applies; for
+        // one whose proof the game breaks, show its numbers for reference.
+        let beyond = !self.variants.is_empty();
+        let why = |out: &mut String, applies: bool, reason: &str| {
+            if applies && beyond {
+                let _ = writeln!(out, "{INDENT}applies here: {reason}");
+            }
+        };
         for c in &self.conditions {
             match c.holds {
                 Some(h) => {
@@ -296,15 +357,21 @@ impl Analysis {
                 }
                 None => {
                     let _ = writeln!(out, "  {:<8} {}", c.label, c.implies);
+                    if c.implies.starts_with(NOT_ESTABLISHED) {
+                        let _ = writeln!(out, "{INDENT}for reference: {}", c.inequality);
+                    }
                 }
             }
+            why(&mut out, c.applies, &c.reason);
         }
         let cb = &self.cluster_bound;
         let _ = writeln!(out, "  {:<8} {}", cb.label, cb.text);
         let _ = writeln!(out, "{INDENT}{}", cb.formula);
+        why(&mut out, cb.applies, &cb.reason);
         let ri = &self.recovery_interval;
         let _ = writeln!(out, "  {:<8} {}", ri.label, ri.text);
         let _ = writeln!(out, "{INDENT}{}", ri.formula);
+        why(&mut out, ri.applies, &ri.reason);
         if let Some(run) = &self.observed {
             let _ = writeln!(out, "  check: one run of {run}");
             for item in &self.check {
@@ -319,12 +386,22 @@ impl Analysis {
 struct Params {
     n: usize,
     m: usize,
-    h: usize,
-    t: usize,
-    b: f64,
     lambda: usize,
     complete: bool,
-    laplacian: ZLaplacian,
+    /// What the game form and reading keep of each proof.
+    form: Form,
+    /// The attacker's first game: its horizon (cut at K under
+    /// `last_game = "cut"`), and whether it was cut.
+    h_a1: (usize, bool),
+    /// The defender's first game, likewise.
+    h_d1: (usize, bool),
+    /// The defender's h_D and T_D (the shared h and T when uniform).
+    h_d: usize,
+    t_d: usize,
+    uniform: bool,
+    /// The energies available at step 0.
+    e_a0: Energy,
+    e_d0: Energy,
     kappa_a: Energy,
     rho_a: Energy,
     beta: Energy,
@@ -337,15 +414,23 @@ struct Params {
 impl Params {
     fn of(scenario: &Scenario, lambda: usize, complete: bool) -> Self {
         let model = &scenario.model;
+        let form = Form::of(scenario, complete);
+        let (e_a0, e_d0) = form.initial_energies();
+        let (h_a1, h_d1) = (form.first_attacker_horizon(), form.first_defender_horizon());
+        let Timing { attacker, defender } = scenario.timing;
         Params {
             n: model.graph.n(),
             m: model.graph.m(),
-            h: model.horizon,
-            t: scenario.period,
-            b: model.b,
             lambda,
             complete,
-            laplacian: model.z_laplacian,
+            h_a1: (h_a1, h_a1 < attacker.horizon),
+            h_d1: (h_d1, h_d1 < defender.horizon),
+            h_d: defender.horizon,
+            t_d: defender.period,
+            uniform: scenario.timing.is_uniform(),
+            form,
+            e_a0,
+            e_d0,
             kappa_a: model.attacker.kappa,
             rho_a: model.attacker.rho,
             beta: model.attacker.beta,
@@ -356,187 +441,234 @@ impl Params {
         }
     }
 
-    fn b_text(&self) -> String {
-        crate::report::float(self.b)
-    }
-
     /// rho_A / beta_strong as text.
     fn ratio_s(&self) -> String {
         format!("{}/{} = {}", self.rho_a, self.beta_s, ratio_text(self.rho_a, self.beta_s))
     }
 
-    fn lem3_4(&self) -> Condition {
-        let q = floor_count(self.rho_a, self.beta);
-        let holds = q >= self.lambda;
-        Condition {
-            label: "lem3.4".into(),
-            kind: Kind::Necessary,
-            applies: true,
-            inequality: format!(
-                "floor(rho_A/beta) = floor({}/{}) = {q} >= lambda = {}",
-                self.rho_a, self.beta, self.lambda
-            ),
-            holds: Some(holds),
-            implies: necessary_text(holds, ""),
+    /// The name of a player's horizon in a formula: h, h_A or h_D, as
+    /// min(h, K) when the first game is cut at K.
+    fn h_name(&self, player: &str, cut: bool) -> String {
+        let h = if self.uniform { "h".to_string() } else { format!("h_{player}") };
+        if cut { format!("min({h}, K)") } else { h }
+    }
+
+    /// The energy at step 0 of a player: kappa, or kappa + rho when the
+    /// supply of a step arrives before its actions.
+    fn step0(&self, player: &str, kappa: Energy, e0: Energy) -> String {
+        if self.form.supply_before() {
+            format!("kappa_{player} + rho_{player} = {e0}")
+        } else {
+            format!("kappa_{player} = {kappa}")
         }
     }
 
-    fn lem3(&self) -> Condition {
-        let applies = self.b == 0.0;
-        let holds = at_least(self.rho_a, u64_of(self.lambda), self.beta_s);
+    /// A condition with `verdict` deciding whether `holds` is reported.
+    fn condition(
+        label: &str,
+        kind: Kind,
+        verdict: &Verdict,
+        inequality: String,
+        holds: bool,
+        implies: impl FnOnce() -> String,
+    ) -> Condition {
+        let applies = verdict.applies();
         Condition {
-            label: "lem3".into(),
-            kind: Kind::Necessary,
+            label: label.into(),
+            kind,
             applies,
-            inequality: format!("rho_A/beta_strong = {} >= lambda = {}", self.ratio_s(), self.lambda),
+            reason: verdict.reason(),
+            inequality,
             holds: applies.then_some(holds),
-            implies: if applies {
-                necessary_text(holds, ", b = 0")
-            } else {
-                format!("does not apply: needs b = 0 (here b = {})", self.b_text())
-            },
+            implies: if applies { implies() } else { verdict.not_applicable() },
         }
+    }
+
+    fn lem3_4(&self) -> Condition {
+        let q = floor_count(self.rho_a, self.beta);
+        let holds = q >= self.lambda;
+        Self::condition(
+            "lem3.4",
+            Kind::Necessary,
+            &self.form.lem3_4(),
+            format!("floor(rho_A/beta) = floor({}/{}) = {q} >= lambda = {}", self.rho_a, self.beta, self.lambda),
+            holds,
+            || necessary_text(holds, ""),
+        )
+    }
+
+    fn lem3(&self) -> Condition {
+        let holds = at_least(self.rho_a, u64_of(self.lambda), self.beta_s);
+        Self::condition(
+            "lem3",
+            Kind::Necessary,
+            &self.form.lem3(),
+            format!("rho_A/beta_strong = {} >= lambda = {}", self.ratio_s(), self.lambda),
+            holds,
+            || necessary_text(holds, ", b = 0"),
+        )
     }
 
     fn lem3_5(&self) -> Condition {
         let holds = at_least(self.rho_a, u64_of(self.m), self.beta_s);
-        let mut implies = if holds {
-            format!(
-                "sufficient for no consensus: the attacker strongly attacks every edge at every step and all n = {} \
-                 agents stay apart",
-                self.n
-            )
-        } else {
-            "sufficient for no consensus: no conclusion".to_string()
+        let implies = || {
+            let mut implies = if holds {
+                format!(
+                    "sufficient for no consensus: the attacker strongly attacks every edge at every step and all n = \
+                     {} agents stay apart",
+                    self.n
+                )
+            } else {
+                "sufficient for no consensus: no conclusion".to_string()
+            };
+            if holds && !at_least(self.e_a0, u64_of(self.m), self.beta_s) {
+                let _ = write!(
+                    implies,
+                    " (from step 1: at step 0 {} < m beta_strong = {})",
+                    self.step0("A", self.kappa_a, self.e_a0),
+                    self.beta_s.saturating_mul(u64_of(self.m))
+                );
+            }
+            implies
         };
-        if holds && !at_least(self.kappa_a, u64_of(self.m), self.beta_s) {
-            let _ = write!(
-                implies,
-                " (from step 1: at step 0 kappa_A = {} < m beta_strong = {})",
-                self.kappa_a,
-                self.beta_s.saturating_mul(u64_of(self.m))
-            );
-        }
-        if holds && self.laplacian == ZLaplacian::Graph {
-            implies.push_str(" (but the paper's remark after lem3.5: not guaranteed with z_laplacian = \"graph\")");
-        }
-        Condition {
-            label: "lem3.5".into(),
-            kind: Kind::Sufficient,
-            applies: true,
-            inequality: format!("rho_A/beta_strong = {} >= m = {}", self.ratio_s(), self.m),
-            holds: Some(holds),
+        Self::condition(
+            "lem3.5",
+            Kind::Sufficient,
+            &self.form.lem3_5(),
+            format!("rho_A/beta_strong = {} >= m = {}", self.ratio_s(), self.m),
+            holds,
             implies,
-        }
+        )
     }
 
     fn lem3_2(&self) -> Condition {
-        let applies = self.b == 0.0 && self.h == 1 && self.complete;
         let holds = at_least(self.rho_a, u64_of(self.n - 1), self.beta_s);
-        let implies = if !applies {
-            format!(
-                "does not apply: needs b = 0, h = 1 and a complete graph (here b = {}, h = {}, {})",
-                self.b_text(),
-                self.h,
-                if self.complete { "complete" } else { "not complete" }
-            )
-        } else if holds {
-            "sufficient for no consensus (complete graph, b = 0, h = 1): consensus is prevented".to_string()
-        } else {
-            "sufficient for no consensus (complete graph, b = 0, h = 1): no conclusion".to_string()
-        };
-        Condition {
-            label: "lem3.2".into(),
-            kind: Kind::Sufficient,
-            applies,
-            inequality: format!("rho_A/beta_strong = {} >= n - 1 = {}", self.ratio_s(), self.n - 1),
-            holds: applies.then_some(holds),
-            implies,
-        }
+        Self::condition(
+            "lem3.2",
+            Kind::Sufficient,
+            &self.form.lem3_2(),
+            format!("rho_A/beta_strong = {} >= n - 1 = {}", self.ratio_s(), self.n - 1),
+            holds,
+            || {
+                if holds {
+                    "sufficient for no consensus (complete graph, b = 0, h = 1): consensus is prevented".to_string()
+                } else {
+                    "sufficient for no consensus (complete graph, b = 0, h = 1): no conclusion".to_string()
+                }
+            },
+        )
     }
 
     fn lem1(&self) -> Result<Condition, TheoryError> {
-        let need = times(self.beta_d, self.h.saturating_mul(self.m), "lem1's h m beta_D")?;
-        let holds = self.kappa_d >= need;
-        Ok(Condition {
-            label: "lem1".into(),
-            kind: Kind::Threshold,
-            applies: true,
-            inequality: format!(
-                "kappa_D = {} >= h m beta_D = {}*{}*{} = {need}",
-                self.kappa_d, self.h, self.m, self.beta_d
+        let (h, cut) = self.h_d1;
+        let need = times(self.beta_d, h.saturating_mul(self.m), "lem1's h m beta_D")?;
+        let holds = self.e_d0 >= need;
+        Ok(Self::condition(
+            "lem1",
+            Kind::Threshold,
+            &self.form.lem1(),
+            format!(
+                "{} >= {} m beta_D = {h}*{}*{} = {need}",
+                self.step0("D", self.kappa_d, self.e_d0),
+                self.h_name("D", cut),
+                self.m,
+                self.beta_d
             ),
-            holds: Some(holds),
-            implies: if holds {
-                "the defender recovers every normally attacked edge from step 1 of game 1".to_string()
-            } else {
-                "below this threshold the defender may save energy in game 1: no conclusion".to_string()
+            holds,
+            || {
+                if holds {
+                    "the defender recovers every normally attacked edge from step 1 of game 1".to_string()
+                } else {
+                    "below this threshold the defender may save energy in game 1: no conclusion".to_string()
+                }
             },
-        })
+        ))
     }
 
     fn lem1b(&self) -> Result<Condition, TheoryError> {
+        let (h, cut) = self.h_a1;
         let per_step = times(self.beta_s, self.m, "lem1b's m beta_strong")?;
-        let per_game = times(per_step, self.h, "lem1b's h m beta_strong")?;
+        let per_game = times(per_step, h, "lem1b's h m beta_strong")?;
         let by_rho = self.rho_a >= per_step;
-        let by_kappa = self.kappa_a >= per_game;
-        let implies = if by_rho {
-            "the attacker strongly attacks all edges at every step of every game (once it can afford it)".to_string()
-        } else if by_kappa {
-            "the attacker strongly attacks all edges at every step of game 1".to_string()
-        } else {
-            "below both thresholds the attacker may save energy: no conclusion".to_string()
-        };
-        Ok(Condition {
-            label: "lem1b".into(),
-            kind: Kind::Threshold,
-            applies: true,
-            inequality: format!(
-                "rho_A = {} >= m beta_strong = {per_step} ({}) or kappa_A = {} >= h m beta_strong = {per_game} ({})",
+        let by_kappa = self.e_a0 >= per_game;
+        Ok(Self::condition(
+            "lem1b",
+            Kind::Threshold,
+            &self.form.lem1b(),
+            format!(
+                "rho_A = {} >= m beta_strong = {per_step} ({}) or {} >= {} m beta_strong = {per_game} ({})",
                 self.rho_a,
                 yes_no(by_rho),
-                self.kappa_a,
+                self.step0("A", self.kappa_a, self.e_a0),
+                self.h_name("A", cut),
                 yes_no(by_kappa)
             ),
-            holds: Some(by_rho || by_kappa),
-            implies,
-        })
+            by_rho || by_kappa,
+            || {
+                if by_rho {
+                    "the attacker strongly attacks all edges at every step of every game (once it can afford it)"
+                        .to_string()
+                } else if by_kappa {
+                    "the attacker strongly attacks all edges at every step of game 1".to_string()
+                } else {
+                    "below both thresholds the attacker may save energy: no conclusion".to_string()
+                }
+            },
+        ))
     }
 
     fn lem2(&self) -> Result<RecoveryInterval, TheoryError> {
         let label = "lem2".to_string();
+        let verdict = self.form.lem2();
+        let (applies, reason) = (verdict.applies(), verdict.reason());
+        let (h, t) = if self.uniform { ("h", "T") } else { ("h_D", "T_D") };
         let filled = format!(
-            "ceil((h m beta_D - rho_D)/(rho_D T) + 1) = ceil(({}*{}*{} - {rho})/({rho}*{}) + 1)",
-            self.h,
+            "ceil(({h} m beta_D - rho_D)/(rho_D {t}) + 1) = ceil(({}*{}*{} - {rho})/({rho}*{}) + 1)",
+            self.h_d,
             self.m,
             self.beta_d,
-            self.t,
+            self.t_d,
             rho = self.rho_d
         );
+        let reference = |formula: String| if applies { formula } else { format!("for reference: {formula}") };
         if !self.rho_d.is_positive() {
             return Ok(RecoveryInterval {
                 label,
+                applies,
+                reason,
                 steps: None,
-                formula: format!("{filled}: undefined for rho_D = 0"),
-                text: "no bound: with rho_D = 0 the defender never recharges".to_string(),
+                formula: reference(format!("{filled}: undefined for rho_D = 0")),
+                text: if applies {
+                    "no bound: with rho_D = 0 the defender never recharges".to_string()
+                } else {
+                    verdict.not_applicable()
+                },
             });
         }
         let overflow = || TheoryError::Overflow("lem2's interval".to_string());
-        let hmb = times(self.beta_d, self.h.saturating_mul(self.m), "lem2's h m beta_D")?;
+        let hmb = times(self.beta_d, self.h_d.saturating_mul(self.m), "lem2's h m beta_D")?;
         let num = hmb.raw().checked_sub(self.rho_d.raw()).ok_or_else(overflow)?;
-        let den = self.rho_d.raw().checked_mul(i128::try_from(self.t).map_err(|_| overflow())?).ok_or_else(overflow)?;
+        let den =
+            self.rho_d.raw().checked_mul(i128::try_from(self.t_d).map_err(|_| overflow())?).ok_or_else(overflow)?;
         let steps = ceil_div(num, den).checked_add(1).ok_or_else(overflow)?;
         let steps = u64::try_from(steps.max(1)).map_err(|_| overflow())?;
         Ok(RecoveryInterval {
             label,
+            applies,
+            reason,
             steps: Some(steps),
-            formula: format!("{filled} = {steps}"),
-            text: format!("a recovery, or no normal attack, at least once every {}", count(steps, "step")),
+            formula: reference(format!("{filled} = {steps}")),
+            text: if applies {
+                format!("a recovery, or no normal attack, at least once every {}", count(steps, "step"))
+            } else {
+                verdict.not_applicable()
+            },
         })
     }
 
     fn cluster_bound(&self, th: &Theta) -> Result<ClusterBound, TheoryError> {
-        let applies = self.b == 0.0;
+        let verdict = self.form.lem5_5();
+        let applies = verdict.applies();
         let index = floor_count(self.rho_a, self.beta_s);
         let bound = th.at(index);
         let complete_graph_bound = if self.complete { Some(self.lem6()?) } else { None };
@@ -563,18 +695,24 @@ impl Params {
         if let Some(c) = complete_graph_bound {
             let _ = write!(formula, "; lem6 (complete graph): {c}");
         }
-        let text = if applies {
-            format!("at most {} at infinite time (b = 0)", count(bound, "cluster"))
-        } else {
-            format!(
-                "at most {} if b were 0 (lem5.5 assumes b = 0; here b = {})",
-                count(bound, "cluster"),
-                self.b_text()
-            )
+        let clusters = count(bound, "cluster");
+        let text = match (self.form.b_text(), verdict.obstacles.is_empty()) {
+            (None, true) => format!("at most {clusters} at infinite time (b = 0)"),
+            (Some(b), true) => format!("at most {clusters} if b were 0 (lem5.5 assumes b = 0; here {b})"),
+            (Some(b), false) => format!(
+                "at most {clusters} if b were 0 (lem5.5 assumes b = 0; here {b}), and not established for this game \
+                 even then: {}",
+                verdict.obstacles.join("; ")
+            ),
+            (None, false) => {
+                formula = format!("for reference: {formula}");
+                verdict.not_applicable()
+            }
         };
         Ok(ClusterBound {
             label: "lem5.5".into(),
             applies,
+            reason: verdict.reason(),
             index,
             bound,
             graph_free_bound,

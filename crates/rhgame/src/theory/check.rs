@@ -6,13 +6,16 @@
 //! time (the necessary and sufficient conditions for consensus, the cluster
 //! bounds) are judged on the end of a finite run: the link clusters of the
 //! last W steps (docs/MODEL.md), also reported by state; results about every
-//! step (lem1, lem1b, lem2) are judged on every step played.
+//! step (lem1, lem1b, lem2) are judged on every step played. A result that
+//! does not apply to the scenario's game (its hypotheses fail, or the game
+//! form or reading breaks its proof) is listed as not checked, with the
+//! reason, and never counts as contradicted.
 
 use std::fmt::{self, Write as _};
 
 use serde::{Deserialize, Serialize};
 
-use super::analysis::Analysis;
+use super::analysis::{Analysis, Kind};
 use crate::graph::EdgeSet;
 use crate::report::{count, plural};
 use crate::rolling::{Run, StepRecord};
@@ -36,10 +39,35 @@ pub struct Item {
     /// A caveat about judging this run, if any.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+    /// Why the result was not checked: it does not apply to this game
+    /// (`agrees` is then `None`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub not_checked: Option<String>,
+}
+
+impl Item {
+    /// The item of a result that does not apply here, for `reason` (the
+    /// analysis' reason: "needs b = 0 (here b = 1)", or an assumption of
+    /// the proof that fails).
+    fn not_applicable(label: &str, reason: &str, at_infinity: bool) -> Self {
+        let reason = if reason.starts_with("needs ") { format!("it {reason}") } else { reason.to_string() };
+        Item {
+            label: label.to_string(),
+            prediction: "nothing here".to_string(),
+            observed: "not compared".to_string(),
+            agrees: None,
+            at_infinity,
+            note: None,
+            not_checked: Some(reason),
+        }
+    }
 }
 
 impl fmt::Display for Item {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(reason) = &self.not_checked {
+            return write!(f, "{:<7} not checked: does not apply because {reason}", self.label);
+        }
         let verdict = match self.agrees {
             Some(true) => "agrees",
             Some(false) => "CONTRADICTS",
@@ -123,8 +151,9 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
     let obs = Observed::of(run);
     let window = scenario.cluster_window;
     let clusters = obs.clusters_text();
-    let settle_note = match analysis.recovery_interval.steps {
-        Some(l) if u64::try_from(window).unwrap_or(u64::MAX) < l => Some(format!(
+    let ri = &analysis.recovery_interval;
+    let settle_note = match ri.steps {
+        Some(l) if ri.applies && u64::try_from(window).unwrap_or(u64::MAX) < l => Some(format!(
             "the window W = {window} is shorter than lem2's interval {l}: the link clusters may not show the limit"
         )),
         _ => None,
@@ -136,9 +165,14 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
         agrees,
         at_infinity: true,
         note: settle_note.clone(),
+        not_checked: None,
     };
     let mut out = Vec::new();
-    for c in analysis.conditions.iter().filter(|c| c.applies) {
+    for c in &analysis.conditions {
+        if !c.applies {
+            out.push(Item::not_applicable(&c.label, &c.reason, c.kind != Kind::Threshold));
+            continue;
+        }
         let holds = c.holds == Some(true);
         match c.label.as_str() {
             "lem3.4" | "lem3" if !holds => {
@@ -162,6 +196,15 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
         if let Some(c) = cb.complete_graph_bound {
             out.push(limit("lem6", format!("at most {}", count(c, "cluster")), Some(obs.by_links <= c)));
         }
+    } else {
+        out.push(Item::not_applicable(&cb.label, &cb.reason, true));
+        if cb.complete_graph_bound.is_some() {
+            out.push(Item::not_applicable("lem6", &cb.reason, true));
+        }
+    }
+    if !ri.applies {
+        out.push(Item::not_applicable(&ri.label, &ri.reason, false));
+        return out;
     }
     let (stretch, start) = obs.longest_without_recovery;
     let observed = if stretch == 0 {
@@ -176,7 +219,15 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
         ),
         None => ("nothing (no bound when rho_D = 0)".to_string(), None),
     };
-    out.push(Item { label: "lem2".into(), prediction, observed, agrees, at_infinity: false, note: None });
+    out.push(Item {
+        label: "lem2".into(),
+        prediction,
+        observed,
+        agrees,
+        at_infinity: false,
+        note: None,
+        not_checked: None,
+    });
     out
 }
 
@@ -190,9 +241,10 @@ fn steps_text(n: usize) -> String {
     if n <= 1 { "k = 0".to_string() } else { format!("k = 0..{}", n - 1) }
 }
 
-/// The steps of game 1 that were played: k = 0..min(T, K).
+/// The steps of the defender's game 1 that were played: k = 0..min(T_D, K)
+/// (T_D = T in the uniform game, the only one where lem1 applies).
 fn first_game(scenario: &Scenario, run: &Run) -> usize {
-    scenario.period.min(run.steps.len())
+    scenario.timing.defender.period.min(run.steps.len())
 }
 
 fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
@@ -209,6 +261,7 @@ fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
         agrees: Some(played.iter().all(|s| s.actions.recovered == s.actions.normal)),
         at_infinity: false,
         note: None,
+        not_checked: None,
     }
 }
 
@@ -226,7 +279,7 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
             ),
         )
     } else {
-        let played = first_game(scenario, run);
+        let played = scenario.timing.attacker.period.min(run.steps.len());
         (
             run.steps[..played].iter().collect(),
             format!(
@@ -258,5 +311,6 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
         agrees: Some(removed == steps.len()),
         at_infinity: false,
         note: None,
+        not_checked: None,
     }
 }
