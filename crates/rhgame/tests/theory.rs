@@ -349,3 +349,268 @@ fn thresholds_are_exact() {
     // lem2: ceil((1*2*0.1 - 0.1)/(0.1*1) + 1) = 2.
     assert_eq!(a.recovery_interval.steps, Some(2));
 }
+
+// ---------------------------------------------------------------------------
+// Beyond the paper's game: which results each variant and game form keeps
+// (docs/THEORY.md, "Beyond the paper's game").
+
+/// The paper's game on K_4 with b = 0 and h = 1, where every result
+/// applies: a strong defender (rich at every step), rho_A / beta_strong = 6
+/// = m, and kappa >= rho for both players.
+const K4: &str = "[graph]\nn = 4\nkind = \"complete\"\nweight = 0.2\n[initial]\nx = [-1, -0.2, 0.3, 1]\n\
+    [attacker]\nkappa = 6\nrho = 6\nbeta = 0.5\nbeta_strong = 1\n\
+    [defender]\nkappa = 6\nrho = 6\nbeta = 1\n[game]\na = 1\nb = 0\nhorizon = 1\nperiod = 1\nsteps = 12\n";
+
+/// Every result `analyze` reports, in its order.
+const RESULTS: [&str; 8] = ["lem3.4", "lem3", "lem3.5", "lem3.2", "lem1", "lem1b", "lem5.5", "lem2"];
+
+/// `base` with the `(section, line)` pairs inserted at the end of their
+/// sections (a section not in `base` is appended).
+fn with_keys(base: &str, keys: &[(&str, &str)]) -> String {
+    let mut out = base.to_string();
+    for (section, line) in keys {
+        let header = format!("[{section}]\n");
+        match out.find(&header) {
+            Some(at) => out.insert_str(at + header.len(), &format!("{line}\n")),
+            None => out.push_str(&format!("{header}{line}\n")),
+        }
+    }
+    out
+}
+
+fn analysis_of(text: &str) -> Analysis {
+    let s = Scenario::from_toml_str(text, "t.toml").unwrap_or_else(|e| panic!("{e}\n{text}"));
+    Analysis::new("t.toml", &s, DEFAULT_THETA_BUDGET).unwrap()
+}
+
+/// The results that do not apply, in `RESULTS` order, each checked for a
+/// consistent report: no verdict, a reason, and the reason in its text.
+fn not_applicable(a: &Analysis) -> Vec<&'static str> {
+    let mut out = Vec::new();
+    for label in RESULTS {
+        let (applies, reason, text) = match label {
+            "lem5.5" => (a.cluster_bound.applies, &a.cluster_bound.reason, &a.cluster_bound.text),
+            "lem2" => (a.recovery_interval.applies, &a.recovery_interval.reason, &a.recovery_interval.text),
+            _ => {
+                let c = a.condition(label).unwrap();
+                assert_eq!(c.holds.is_some(), c.applies, "{label}: {c:?}");
+                (c.applies, &c.reason, &c.implies)
+            }
+        };
+        assert!(!reason.is_empty(), "{label}");
+        if !applies {
+            assert!(text.contains(reason.as_str()) || label == "lem5.5", "{label}: {text:?} lacks {reason:?}");
+            out.push(label);
+        }
+    }
+    out
+}
+
+#[test]
+fn the_paper_game_keeps_every_result() {
+    let a = analysis_of(K4);
+    assert!(a.variants.is_empty(), "{:?}", a.variants);
+    assert!(not_applicable(&a).is_empty());
+    assert!(a.zero_sum);
+}
+
+#[test]
+fn each_variant_and_game_form_flags_exactly_the_results_its_proofs_lose() {
+    // Each row: the keys set on K4, the variant named, the results flagged.
+    // Why each is flagged (or kept) is in docs/THEORY.md, "Beyond the
+    // paper's game".
+    let cases: &[(&[(&str, &str)], &str, &[&str])] = &[
+        // Energy at step 0 only: every result keeps its proof.
+        (&[("model", "supply = \"before_step\"")], "supply = before_step", &[]),
+        // The rich tie-break of the attacker carries lem1b and lem3.5.
+        (&[("model", "attacker_ties = \"save\"")], "attacker_ties = save", &["lem3.5", "lem1b"]),
+        // The defender's carries lem1, hence lem2, lem3 and lem5.5.
+        (&[("model", "defender_ties = \"save\"")], "defender_ties = save", &["lem3", "lem1", "lem5.5", "lem2"]),
+        // Always rich, or rich at the end: rich whenever the paper's test is.
+        (
+            &[("model", "attacker_ties = \"spend\""), ("model", "defender_ties = \"spend_at_end\"")],
+            "attacker_ties = spend",
+            &[],
+        ),
+        // With b = 0, the stage's z no longer moves with its moves.
+        (&[("model", "z_state = \"current\"")], "z_state = current", &["lem3", "lem3.5", "lem3.2", "lem1b", "lem5.5"]),
+        // Any of the three indices is nondecreasing in the edges.
+        (&[("model", "index = \"connectivity\"")], "index = connectivity", &[]),
+        (&[("model", "last_game = \"cut\"")], "last_game = cut", &[]),
+        (&[("model", "tie_tolerance = 0")], "tie_tolerance = 0", &[]),
+        // The paper's remark after lem3.5: z with the Laplacian of G can grow.
+        (
+            &[("game", "z_laplacian = \"graph\"")],
+            "z_laplacian = graph",
+            &["lem3", "lem3.5", "lem3.2", "lem1", "lem1b", "lem5.5", "lem2"],
+        ),
+        // Each player its own clock: the shared-game argument of lem1 is lost.
+        (&[("attacker", "horizon = 2")], "non-uniform timing", &["lem3", "lem3.2", "lem1", "lem5.5", "lem2"]),
+        (
+            &[("defender", "horizon = 3"), ("defender", "period = 2")],
+            "non-uniform timing",
+            &["lem3", "lem3.2", "lem1", "lem5.5", "lem2"],
+        ),
+        // The attacker pays for attacks in utility.
+        (&[("attacker", "cost_weight = 0.1")], "general-sum", &["lem3.5", "lem3.2", "lem1b"]),
+        // The defender pays for recoveries in utility.
+        (&[("defender", "cost_weight = 0.1")], "general-sum", &["lem3", "lem1", "lem5.5", "lem2"]),
+        // The defender weighs z otherwise: U^D = -U^A is lost.
+        (&[("defender", "a = 2")], "general-sum", &["lem3", "lem1", "lem5.5", "lem2"]),
+        // b_D > 0: lem3 and lem5.5 assume b = 0 for both.
+        (&[("defender", "b = 1")], "general-sum", &["lem3", "lem3.2", "lem1", "lem5.5", "lem2"]),
+    ];
+    for (keys, variant, expected) in cases {
+        let text = with_keys(K4, keys);
+        let a = analysis_of(&text);
+        assert!(a.variants.iter().any(|v| v.starts_with(variant)), "{keys:?}: {:?}", a.variants);
+        assert_eq!(not_applicable(&a), *expected, "{keys:?}");
+    }
+}
+
+#[test]
+fn readings_that_are_not_variants_of_the_form_flag_what_their_proofs_need() {
+    // b = 1 in the paper's game: the results stated for b = 0.
+    let a = analysis_of(&K4.replace("\nb = 0\n", "\nb = 1\n"));
+    assert_eq!(not_applicable(&a), ["lem3", "lem3.2", "lem5.5"]);
+    assert_eq!(a.condition("lem3").unwrap().implies, "does not apply: needs b = 0 (here b = 1)");
+    // ... and under z_state = current b > 0 still makes removing every edge
+    // strictly best for the attacker: lem1b and lem3.5 keep their proof.
+    let a = analysis_of(&with_keys(&K4.replace("\nb = 0\n", "\nb = 1\n"), &[("model", "z_state = \"current\"")]));
+    assert_eq!(not_applicable(&a), ["lem3", "lem3.2", "lem5.5"]);
+    // a = b = 0: removing edges gains the attacker nothing.
+    let a = analysis_of(&K4.replace("\na = 1\n", "\na = 0\n"));
+    assert_eq!(not_applicable(&a), ["lem3.5", "lem3.2", "lem1b"]);
+    // kappa_D < rho_D: lem2's worst case (the defender starts with rho_D)
+    // fails, and with it lem3 and lem5.5; unless the supply of step 0
+    // arrives first.
+    let low = K4.replace("[defender]\nkappa = 6", "[defender]\nkappa = 5");
+    assert_eq!(not_applicable(&analysis_of(&low)), ["lem3", "lem5.5", "lem2"]);
+    let early = with_keys(&low, &[("model", "supply = \"before_step\"")]);
+    assert!(not_applicable(&analysis_of(&early)).is_empty());
+}
+
+#[test]
+fn weights_that_are_not_symmetric_lose_the_consensus_arguments() {
+    // A star: out_degree weights differ between the centre and a leaf.
+    let star = "[graph]\nn = 4\nkind = \"star\"\nweights_scheme = \"out_degree\"\n[initial]\nx = [-1, -0.2, 0.3, 1]\n\
+        [attacker]\nkappa = 3\nrho = 3\nbeta = 0.5\nbeta_strong = 1\n\
+        [defender]\nkappa = 6\nrho = 6\nbeta = 1\n[game]\na = 1\nb = 0\nhorizon = 1\nperiod = 1\nsteps = 12\n";
+    let a = analysis_of(star);
+    assert!(a.variants.iter().any(|v| v.contains("not symmetric")), "{:?}", a.variants);
+    // lem3.2 also for its own hypothesis (a star is not complete).
+    assert_eq!(not_applicable(&a), RESULTS);
+    // With a = 0 z leaves the utilities: only the consensus steps are lost
+    // (and the results stated for b = 0).
+    let a = analysis_of(&star.replace("a = 1\nb = 0\n", "a = 0\nb = 1\n"));
+    assert_eq!(not_applicable(&a), ["lem3.4", "lem3", "lem3.2", "lem5.5"]);
+    // Metropolis weights are symmetric: the paper's game.
+    let a = analysis_of(&star.replace("out_degree", "metropolis"));
+    assert!(a.variants.is_empty(), "{:?}", a.variants);
+    assert_eq!(not_applicable(&a), ["lem3.2"]);
+}
+
+#[test]
+fn carried_results_have_their_numbers_adjusted() {
+    // kappa_D = 3 < h m beta_D = 4 <= kappa_D + rho_D: lem1 holds only when
+    // step 0's supply arrives first; likewise lem1b's kappa part, 3 < 4 <= 4.
+    let text = "[graph]\nn = 3\nkind = \"path\"\nweight = 0.2\n[initial]\nx = [1, 0, -1]\n\
+        [attacker]\nkappa = 3\nrho = 1\nbeta = 0.5\nbeta_strong = 1\n\
+        [defender]\nkappa = 3\nrho = 1\nbeta = 1\n[game]\na = 1\nb = 0\nhorizon = 2\nperiod = 1\nsteps = 5\n";
+    let paper = analysis_of(text);
+    let early = analysis_of(&with_keys(text, &[("model", "supply = \"before_step\"")]));
+    let (lem1, lem1_early) = (paper.condition("lem1").unwrap(), early.condition("lem1").unwrap());
+    assert_eq!(lem1.holds, Some(false), "{}", lem1.inequality);
+    assert_eq!(lem1_early.holds, Some(true), "{}", lem1_early.inequality);
+    assert_eq!(lem1_early.inequality, "kappa_D + rho_D = 4 >= h m beta_D = 2*2*1 = 4");
+    let lem1b = early.condition("lem1b").unwrap();
+    assert_eq!(lem1b.holds, Some(true), "{}", lem1b.inequality);
+    assert!(lem1b.inequality.contains("kappa_A + rho_A = 4 >= h m beta_strong = 4 (holds)"), "{}", lem1b.inequality);
+    assert!(early.condition("lem1").unwrap().reason.contains("supply = before_step"), "{lem1_early:?}");
+    // lem2's interval is the same: after any recovery the defender has at
+    // least rho_D under either reading. 1 + ceil((2*2*1 - 1)/(1*1)) = 4.
+    assert_eq!((paper.recovery_interval.steps, early.recovery_interval.steps), (Some(4), Some(4)));
+
+    // The attacker's own clock: lem1b's game 1 has h_A = 1 step, so
+    // kappa_A = 3 >= 1*2*1 holds (with the shared h = 2 it would not).
+    let own = analysis_of(&with_keys(text, &[("attacker", "horizon = 1")]));
+    let lem1b = own.condition("lem1b").unwrap();
+    assert!(lem1b.applies, "{lem1b:?}");
+    assert!(lem1b.inequality.contains("kappa_A = 3 >= h_A m beta_strong = 2 (holds)"), "{}", lem1b.inequality);
+    // lem2 for reference in the defender's own game: h_D = 3, T_D = 2,
+    // 1 + ceil((3*2*1 - 1)/(1*2)) = 4.
+    let own = analysis_of(&with_keys(text, &[("defender", "horizon = 3"), ("defender", "period = 2")]));
+    assert!(!own.recovery_interval.applies);
+    assert_eq!(own.recovery_interval.steps, Some(4));
+    assert!(
+        own.recovery_interval.formula.starts_with("for reference: ceil((h_D m beta_D"),
+        "{}",
+        own.recovery_interval.formula
+    );
+
+    // A first game cut at K = 1 < h = 2: lem1's threshold is 1*2*1 = 2.
+    let cut = analysis_of(&with_keys(&text.replace("steps = 5", "steps = 1"), &[("model", "last_game = \"cut\"")]));
+    let lem1 = cut.condition("lem1").unwrap();
+    assert_eq!(lem1.inequality, "kappa_D = 3 >= min(h, K) m beta_D = 1*2*1 = 2");
+    assert_eq!(lem1.holds, Some(true));
+
+    // c(G) under the connectivity index is lambda: 3 on K_4.
+    let a = analysis_of(&with_keys(K4, &[("model", "index = \"connectivity\"")]));
+    assert_eq!((a.group_index, a.lambda), (3, 3));
+}
+
+#[test]
+fn check_marks_what_does_not_apply_as_not_checked() {
+    // Runs where a result that does not apply would be contradicted if it
+    // were checked: it is listed as not checked, never as contradicted.
+    let general = with_keys(K4, &[("attacker", "cost_weight = 100")]);
+    let current = with_keys(K4, &[("model", "z_state = \"current\"")]);
+    for (text, why) in [(general, "cost weight w_A = 100"), (current, "z_state = current")] {
+        let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
+        let mut a = Analysis::new("t.toml", &s, DEFAULT_THETA_BUDGET).unwrap();
+        let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
+        // rho_A / beta_strong = m, yet the agents reach consensus: with a
+        // cost of at least 100 * 0.5 per attack against z <= 4 * 2^2 the
+        // attacker never attacks; with z on x[k] every move of the one-step
+        // game ties, the rich attacker jams every edge normally (the
+        // cheapest way to act on the most edges) and the rich defender
+        // recovers them all.
+        assert!(run.clusters.consensus(), "{why}: {:?}", run.clusters);
+        assert!(run.steps.iter().all(|st| st.actions.removed() == 0), "{why}");
+        check::attach(&mut a, &s, &run);
+        let item = a.check.iter().find(|i| i.label == "lem3.5").unwrap();
+        assert_eq!(item.agrees, None, "{why}: {item:?}");
+        assert!(item.not_checked.as_deref().unwrap().contains(why), "{item:?}");
+        assert!(item.to_string().starts_with("lem3.5  not checked: does not apply because "), "{item}");
+        assert!(a.check.iter().all(|i| i.agrees != Some(false)), "{why}: {:?}", a.check);
+        // The same run judged as if lem3.5 applied is a contradiction.
+        let mut paper = a.clone();
+        for c in &mut paper.conditions {
+            c.applies = true;
+            c.holds = Some(c.label == "lem3.5");
+        }
+        let judged = check::check(&paper, &s, &run);
+        assert!(judged.iter().any(|i| i.label == "lem3.5" && i.agrees == Some(false)), "{why}: {judged:?}");
+    }
+}
+
+#[test]
+fn check_lists_every_result_that_does_not_apply() {
+    // Non-uniform timing with a general-sum defender: each result that does
+    // not apply has its "not checked" item, and no item contradicts.
+    let text = with_keys(K4, &[("attacker", "horizon = 2"), ("defender", "cost_weight = 0.2")]);
+    let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
+    let mut a = Analysis::new("t.toml", &s, DEFAULT_THETA_BUDGET).unwrap();
+    let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
+    check::attach(&mut a, &s, &run);
+    let mut skipped: Vec<&str> = a.check.iter().filter(|i| i.not_checked.is_some()).map(|i| i.label.as_str()).collect();
+    skipped.sort_unstable();
+    let mut expected = not_applicable(&a);
+    expected.push("lem6"); // K_4 is complete: lem6 goes with lem5.5
+    expected.sort_unstable();
+    assert_eq!(skipped, expected);
+    assert!(a.check.iter().all(|i| i.agrees != Some(false)), "{:?}", a.check);
+    assert!(a.check.iter().filter(|i| i.not_checked.is_some()).all(|i| i.agrees.is_none()));
+    let json: Analysis = serde_json::from_str(&a.to_json()).unwrap();
+    assert_eq!(json, a);
+}

@@ -373,10 +373,7 @@ impl Form {
         } else {
             judge.note(
                 Variant::DefenderTies,
-                format!(
-                    "defender_ties = {}: rich whenever the paper's test says so",
-                    self.reading.defender_ties
-                ),
+                format!("defender_ties = {}: rich whenever the paper's test says so", self.reading.defender_ties),
             );
         }
         if a_d > 0.0 {
@@ -440,22 +437,16 @@ impl Form {
         } else {
             judge.note(
                 Variant::AttackerTies,
-                format!(
-                    "attacker_ties = {}: rich whenever the paper's test says so",
-                    self.reading.attacker_ties
-                ),
+                format!("attacker_ties = {}: rich whenever the paper's test says so", self.reading.attacker_ties),
             );
         }
         if w_a == 0.0 {
             judge.note(Variant::General, "only the attacker's own utility enters, and w_A = 0".to_string());
         }
-        judge.note(
-            Variant::Index,
-            format!("index = {} is, like c, least for the empty graph", self.reading.index),
-        );
+        judge.note(Variant::Index, format!("index = {} is, like c, least for the empty graph", self.reading.index));
         judge.note(
             Variant::Timing,
-            format!("in the attacker's own game ({})", clock_text("A", self.timing.attacker)),
+            format!("non-uniform timing: the attacker's own game ({})", clock_text("A", self.timing.attacker)),
         );
     }
 
