@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{example, examples_dir, rhgame};
+use common::{example, examples_dir, rhgame, rhgame_in};
 
 use std::path::Path;
 use std::process::Output;
@@ -63,10 +63,20 @@ fn json_report_on_every_example_has_the_documented_keys() {
         assert_eq!(v["theta"].as_array().unwrap().len() as u64, m, "{file}: one Theta_j per edge");
         assert_eq!(v["group_index"], 0, "{file}: G is connected");
         for c in v["conditions"].as_array().unwrap() {
-            for key in ["label", "inequality", "holds", "implies"] {
+            for key in ["label", "inequality", "holds", "implies", "applies", "reason"] {
                 assert!(c.get(key).is_some(), "{file}: a condition lacks {key}: {c}");
             }
+            // A verdict exactly when the result applies.
+            assert_eq!(c["holds"].is_null(), c["applies"] == false, "{file}: {c}");
         }
+        for part in ["cluster_bound", "recovery_interval"] {
+            for key in ["applies", "reason"] {
+                assert!(v[part].get(key).is_some(), "{file}: {part} lacks {key}");
+            }
+        }
+        // The shipped examples are the paper's game.
+        assert_eq!(v["variants"], serde_json::json!([]), "{file}");
+        assert_eq!(v["zero_sum"], true, "{file}");
         assert!(v.get("check").is_none(), "{file}: no check without --check");
         // The format is pinned: it parses back into the library's type.
         let _: Analysis = serde_json::from_value(v).unwrap();
@@ -274,4 +284,115 @@ fn a_count_of_one_takes_the_singular() {
     }
     let slips: Vec<String> = all.iter().flat_map(|t| plural_slips(t)).collect();
     assert!(slips.is_empty(), "{slips:#?}");
+}
+
+#[test]
+fn the_readme_shows_the_report_of_the_gap_example() {
+    // The paper's game prints no word about variants: the README's sample
+    // is the report as it is.
+    let root = examples_dir().join("..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let start = readme.find("$ rhgame analyze examples/gap.toml\n").expect("the sample in the README");
+    let sample = &readme[start..];
+    let sample = &sample[sample.find('\n').unwrap() + 1..];
+    let sample = &sample[..sample.find("```").unwrap()];
+    let text = stdout_of(&rhgame_in(&root, &["analyze", "examples/gap.toml"]));
+    assert_eq!(text, sample);
+}
+
+/// A scenario on K_4 (b = 0, h = 1) where every result of the paper
+/// applies, with `extra` keys in its sections.
+fn k4(attacker: &str, defender: &str, model: &str) -> String {
+    format!(
+        "[graph]\nn = 4\nkind = \"complete\"\nweight = 0.2\n[initial]\nx = [-1, -0.2, 0.3, 1]\n\
+         [attacker]\nkappa = 6\nrho = 6\nbeta = 0.5\nbeta_strong = 1\n{attacker}\
+         [defender]\nkappa = 6\nrho = 6\nbeta = 1\n{defender}\
+         [game]\na = 1\nb = 0\nhorizon = 1\nperiod = 1\nsteps = 12\n{model}"
+    )
+}
+
+#[test]
+fn variants_and_game_forms_say_what_applies() {
+    let tmp = tempfile::tempdir().unwrap();
+    let paper = write(&tmp, "paper.toml", &k4("", "", ""));
+    let v = json_of(&["analyze", &paper, "--json"]);
+    let applies = |v: &Value| -> Vec<bool> {
+        let mut out: Vec<bool> = v["conditions"].as_array().unwrap().iter().map(|c| c["applies"] == true).collect();
+        out.push(v["cluster_bound"]["applies"] == true);
+        out.push(v["recovery_interval"]["applies"] == true);
+        out
+    };
+    assert!(applies(&v).iter().all(|&a| a), "{v}");
+    let text = stdout_of(&rhgame(&["analyze", &paper]));
+    assert!(!text.contains("beyond the paper's game") && !text.contains("applies here"), "{text}");
+
+    // Each player its own horizon: the shared-game results are not
+    // established; lem3.4, lem3.5 and lem1b carry over.
+    let own = write(&tmp, "own.toml", &k4("horizon = 2\n", "", ""));
+    let v = json_of(&["analyze", &own, "--json"]);
+    assert_eq!(v["variants"], serde_json::json!(["non-uniform timing (h_A = 2, T_A = 1; h_D = 1, T_D = 1)"]));
+    // lem3.4, lem3, lem3.5, lem3.2, lem1, lem1b, lem5.5, lem2
+    assert_eq!(applies(&v), [true, false, true, false, false, true, false, false]);
+    let text = stdout_of(&rhgame(&["analyze", &own]));
+    assert!(text.contains("h_A = 2, T_A = 1, h_D = 1, T_D = 1, a = 1, b = 0"), "{text}");
+    assert!(text.contains("  beyond the paper's game: non-uniform timing"), "{text}");
+    assert!(
+        text.contains("  lem1     not established for this game: the proof has both players solve one game"),
+        "{text}"
+    );
+    assert!(text.contains("           for reference: kappa_D = 6 >= h_D m beta_D = 1*6*1 = 6"), "{text}");
+    assert!(text.contains("           applies here: its proof uses only what the attacker can afford"), "{text}");
+    assert!(text.lines().count() <= 40, "{text}");
+
+    // General-sum: the attacker pays for its attacks.
+    let paid = write(&tmp, "paid.toml", &k4("cost_weight = 0.5\n", "", ""));
+    let v = json_of(&["analyze", &paid, "--json"]);
+    assert_eq!(v["zero_sum"], false);
+    assert_eq!(applies(&v), [true, true, false, false, true, false, true, true]);
+    let lem1b = v["conditions"].as_array().unwrap().iter().find(|c| c["label"] == "lem1b").unwrap().clone();
+    assert_eq!(lem1b["holds"], Value::Null);
+    assert!(lem1b["reason"].as_str().unwrap().contains("w_A = 0.5"), "{lem1b}");
+}
+
+#[test]
+fn check_on_a_nonuniform_and_a_general_sum_run_marks_what_does_not_apply() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "own.toml",
+            k4("horizon = 2\n", "horizon = 1\n", ""),
+            &["lem3", "lem3.2", "lem1", "lem5.5", "lem6", "lem2"][..],
+        ),
+        ("paid.toml", k4("cost_weight = 100\n", "", ""), &["lem3.5", "lem3.2", "lem1b"][..]),
+        (
+            "both.toml",
+            k4("horizon = 2\n", "cost_weight = 0.3\n", "[model]\nsupply = \"before_step\"\n"),
+            &["lem3", "lem3.2", "lem1", "lem5.5", "lem6", "lem2"][..],
+        ),
+    ];
+    for (name, text, skipped) in cases {
+        let file = write(&tmp, name, &text);
+        let out = stdout_of(&rhgame(&["analyze", &file, "--check"]));
+        assert!(!out.contains("CONTRADICTS"), "{name}:\n{out}");
+        for label in skipped {
+            let line = format!("    {label:<7} not checked: does not apply because ");
+            assert!(out.contains(&line), "{name}: no {line:?} in\n{out}");
+        }
+        let v = json_of(&["analyze", &file, "--check", "--json"]);
+        let items = v["check"].as_array().unwrap();
+        let not_checked: Vec<&str> =
+            items.iter().filter(|i| i.get("not_checked").is_some()).map(|i| i["label"].as_str().unwrap()).collect();
+        assert_eq!(not_checked, skipped, "{name}");
+        for i in items.iter().filter(|i| i.get("not_checked").is_some()) {
+            assert_eq!(i["agrees"], Value::Null, "{name}: {i}");
+        }
+        let _: Analysis = serde_json::from_value(v).unwrap();
+    }
+    // The attacker paying 100 per unit of energy never attacks: the run
+    // reaches consensus, which lem3.5 (rho_A / beta_strong = m) would call a
+    // contradiction if it applied.
+    let file = write(&tmp, "paid.toml", &k4("cost_weight = 100\n", "", ""));
+    let out = stdout_of(&rhgame(&["analyze", &file, "--check"]));
+    assert!(out.contains("consensus: yes"), "{out}");
+    assert!(out.contains("lem3.5  not checked: does not apply because the attacker's cost weight w_A = 100"), "{out}");
 }

@@ -370,9 +370,12 @@ fn with_keys(base: &str, keys: &[(&str, &str)]) -> String {
     let mut out = base.to_string();
     for (section, line) in keys {
         let header = format!("[{section}]\n");
-        match out.find(&header) {
-            Some(at) => out.insert_str(at + header.len(), &format!("{line}\n")),
-            None => out.push_str(&format!("{header}{line}\n")),
+        if let Some(at) = out.find(&header) {
+            out.insert_str(at + header.len(), &format!("{line}\n"));
+        } else {
+            out.push_str(&header);
+            out.push_str(line);
+            out.push('\n');
         }
     }
     out
@@ -414,12 +417,15 @@ fn the_paper_game_keeps_every_result() {
     assert!(a.zero_sum);
 }
 
+/// Keys set on K4, the variant it makes, the results it flags.
+type Case<'a> = (&'a [(&'a str, &'a str)], &'a str, &'a [&'a str]);
+
 #[test]
 fn each_variant_and_game_form_flags_exactly_the_results_its_proofs_lose() {
     // Each row: the keys set on K4, the variant named, the results flagged.
     // Why each is flagged (or kept) is in docs/THEORY.md, "Beyond the
     // paper's game".
-    let cases: &[(&[(&str, &str)], &str, &[&str])] = &[
+    let cases: &[Case] = &[
         // Energy at step 0 only: every result keeps its proof.
         (&[("model", "supply = \"before_step\"")], "supply = before_step", &[]),
         // The rich tie-break of the attacker carries lem1b and lem3.5.

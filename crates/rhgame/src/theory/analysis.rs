@@ -350,16 +350,13 @@ impl Analysis {
             }
         };
         for c in &self.conditions {
-            match c.holds {
-                Some(h) => {
-                    let _ = writeln!(out, "  {:<8} {}: {}", c.label, c.inequality, yes_no(h));
-                    let _ = writeln!(out, "{INDENT}{}", c.implies);
-                }
-                None => {
-                    let _ = writeln!(out, "  {:<8} {}", c.label, c.implies);
-                    if c.implies.starts_with(NOT_ESTABLISHED) {
-                        let _ = writeln!(out, "{INDENT}for reference: {}", c.inequality);
-                    }
+            if let Some(h) = c.holds {
+                let _ = writeln!(out, "  {:<8} {}: {}", c.label, c.inequality, yes_no(h));
+                let _ = writeln!(out, "{INDENT}{}", c.implies);
+            } else {
+                let _ = writeln!(out, "  {:<8} {}", c.label, c.implies);
+                if c.implies.starts_with(NOT_ESTABLISHED) {
+                    let _ = writeln!(out, "{INDENT}for reference: {}", c.inequality);
                 }
             }
             why(&mut out, c.applies, &c.reason);
@@ -415,22 +412,22 @@ impl Params {
     fn of(scenario: &Scenario, lambda: usize, complete: bool) -> Self {
         let model = &scenario.model;
         let form = Form::of(scenario, complete);
-        let (e_a0, e_d0) = form.initial_energies();
-        let (h_a1, h_d1) = (form.first_attacker_horizon(), form.first_defender_horizon());
+        let start = form.initial_energies();
+        let first = (form.first_attacker_horizon(), form.first_defender_horizon());
         let Timing { attacker, defender } = scenario.timing;
         Params {
             n: model.graph.n(),
             m: model.graph.m(),
             lambda,
             complete,
-            h_a1: (h_a1, h_a1 < attacker.horizon),
-            h_d1: (h_d1, h_d1 < defender.horizon),
+            h_a1: (first.0, first.0 < attacker.horizon),
+            h_d1: (first.1, first.1 < defender.horizon),
             h_d: defender.horizon,
             t_d: defender.period,
             uniform: scenario.timing.is_uniform(),
             form,
-            e_a0,
-            e_d0,
+            e_a0: start.0,
+            e_d0: start.1,
             kappa_a: model.attacker.kappa,
             rho_a: model.attacker.rho,
             beta: model.attacker.beta,

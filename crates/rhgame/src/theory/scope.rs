@@ -12,6 +12,8 @@
 //! (docs/THEORY.md, "Beyond the paper's game", has the reasoning per
 //! result).
 
+use std::fmt::Write as _;
+
 use crate::energy::Energy;
 use crate::game::{LastGame, Reading, Supply, Ties, ZState};
 use crate::payoff::ZLaplacian;
@@ -142,7 +144,7 @@ impl Judge<'_> {
             self.form.present.iter().filter(|v| !self.seen.contains(v)).map(|&v| self.form.name(v)).collect();
         if !idle.is_empty() {
             let verb = if idle.len() == 1 { "does" } else { "do" };
-            reason.push_str(&format!("; {} {verb} not enter it", idle.join(", ")));
+            let _ = write!(reason, "; {} {verb} not enter it", idle.join(", "));
         }
         Verdict { hypothesis: self.hypothesis, obstacles: self.broken, carries: reason }
     }
@@ -161,7 +163,7 @@ impl Form {
             None => (true, (a, b, 0.0), (a, b, 0.0)),
             Some(g) => (false, (a, b, g.attacker_cost_weight), (g.defender.a, g.defender.b, g.defender.cost_weight)),
         };
-        let (e_a0, e_d0) = model.initial_energies();
+        let start = model.initial_energies();
         let reading = model.reading;
         let default = Reading::default();
         let mut present = Vec::new();
@@ -193,8 +195,8 @@ impl Form {
             zero_sum,
             attacker,
             defender,
-            e_a0,
-            e_d0,
+            e_a0: start.0,
+            e_d0: start.1,
             rho_d: model.defender.rho,
             kappa_d: model.defender.kappa,
             present,
@@ -241,6 +243,16 @@ impl Form {
 
     fn judge(&self) -> Judge<'_> {
         Judge { form: self, hypothesis: None, broken: Vec::new(), notes: Vec::new(), seen: Vec::new() }
+    }
+
+    /// True when the defender weighs z and c as the attacker does
+    /// (a_D = a_A, b_D = b_A): its utility is then the attacker's z and c
+    /// terms negated, less its own cost term.
+    fn same_z_and_c(&self) -> bool {
+        let ((a_a, b_a, _), (a_d, b_d, _)) = (self.attacker, self.defender);
+        #[expect(clippy::float_cmp, reason = "the very same weights, as the scenario's zero-sum test")]
+        let same = a_d == a_a && b_d == b_a;
+        same
     }
 
     fn uniform(&self) -> bool {
@@ -328,7 +340,7 @@ impl Form {
         }
         let ((a_a, b_a, w_a), (a_d, b_d, w_d)) = (self.attacker, self.defender);
         if !self.zero_sum {
-            if a_d != a_a || b_d != b_a {
+            if !self.same_z_and_c() {
                 judge.breaks(
                     Some(Variant::General),
                     format!(
@@ -352,7 +364,7 @@ impl Form {
                     ),
                 );
             }
-            if a_d == a_a && b_d == b_a && w_d == 0.0 {
+            if self.same_z_and_c() && w_d == 0.0 {
                 judge.note(
                     Variant::General,
                     format!(
@@ -518,19 +530,14 @@ impl Form {
     pub(super) fn lem3_2(&self) -> Verdict {
         let mut j = self.judge();
         let (b0, complete) = (self.b_text().is_none(), self.complete);
-        let (a, d) = (self.timing.attacker, self.timing.defender);
-        let h1 = a.horizon == 1 && d.horizon == 1;
-        if !(b0 && h1 && complete) {
-            let h = if self.uniform() {
-                format!("h = {}", a.horizon)
-            } else {
-                format!("h_A = {}, h_D = {}", a.horizon, d.horizon)
-            };
-            let b = self.b_text().unwrap_or_else(|| "b = 0".to_string());
-            let g = if complete { "complete" } else { "not complete" };
+        let (h_a, h_d) = (self.timing.attacker.horizon, self.timing.defender.horizon);
+        if !(b0 && h_a == 1 && h_d == 1 && complete) {
+            let horizons = if self.uniform() { format!("h = {h_a}") } else { format!("h_A = {h_a}, h_D = {h_d}") };
+            let weights = self.b_text().unwrap_or_else(|| "b = 0".to_string());
+            let graph = if complete { "complete" } else { "not complete" };
             j.needs(
                 (!self.uniform()).then_some(Variant::Timing),
-                format!("needs b = 0, h = 1 and a complete graph (here {b}, {h}, {g})"),
+                format!("needs b = 0, h = 1 and a complete graph (here {weights}, {horizons}, {graph})"),
             );
         }
         let (a_a, _, w_a) = self.attacker;
