@@ -620,3 +620,37 @@ fn check_lists_every_result_that_does_not_apply() {
     let json: Analysis = serde_json::from_str(&a.to_json()).unwrap();
     assert_eq!(json, a);
 }
+
+#[test]
+fn out_degree_weights_can_make_keeping_edges_pay_and_check_does_not_count_it() {
+    // The star 1-2, 1-3, 1-4, 1-5 with out_degree weights (1/5 for the
+    // centre, 1/2 for a leaf) at x = [-2, -1, -1, 2, 2], z = 70. Removing
+    // every edge keeps z = 70; removing 1-4 and 1-5 only moves the centre
+    // to -2 + 2/5 = -1.6 and agents 2, 3 to -1.5, and z grows to 74.94
+    // (0.01 * 2 + 3.6^2 * 2 + 3.5^2 * 4). So a rich one-step attacker
+    // (rho_A = m beta_strong) does not remove every edge: lem1b's proof,
+    // which takes z to be nonincreasing, is lost, and the run would
+    // contradict lem1b if it were checked.
+    let text = "[graph]\nn = 5\nkind = \"star\"\nweights_scheme = \"out_degree\"\n[initial]\nx = [-2, -1, -1, 2, 2]\n\
+        [attacker]\nkappa = 4\nrho = 4\nbeta = 0.5\nbeta_strong = 1\n\
+        [defender]\nkappa = 4\nrho = 4\nbeta = 1\n[game]\na = 1\nb = 0\nhorizon = 1\nperiod = 1\nsteps = 3\n";
+    let s = Scenario::from_toml_str(text, "star.toml").unwrap();
+    let mut a = Analysis::new("star.toml", &s, DEFAULT_THETA_BUDGET).unwrap();
+    let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
+    let first = &run.steps[0];
+    assert!((first.outcome.z - 74.94).abs() < 1e-9, "{first:?}");
+    assert!(run.steps.iter().all(|st| st.actions.removed() != s.model.graph.all_edges()), "{:?}", run.steps);
+    check::attach(&mut a, &s, &run);
+    for label in ["lem1b", "lem3.5"] {
+        let item = a.check.iter().find(|i| i.label == label).unwrap();
+        assert!(item.not_checked.as_deref().unwrap().contains("not symmetric"), "{item:?}");
+    }
+    assert!(a.check.iter().all(|i| i.agrees != Some(false)), "{:?}", a.check);
+    let mut paper = a.clone();
+    for c in &mut paper.conditions {
+        c.applies = true;
+        c.holds = Some(c.label == "lem1b");
+    }
+    let judged = check::check(&paper, &s, &run);
+    assert!(judged.iter().any(|i| i.label == "lem1b" && i.agrees == Some(false)), "{judged:?}");
+}
