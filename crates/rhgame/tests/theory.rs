@@ -442,6 +442,7 @@ fn each_variant_and_game_form_flags_exactly_the_results_its_proofs_lose() {
         (&[("model", "z_state = \"current\"")], "z_state = current", &["lem3", "lem3.5", "lem3.2", "lem1b", "lem5.5"]),
         // Any of the three indices is nondecreasing in the edges.
         (&[("model", "index = \"connectivity\"")], "index = connectivity", &[]),
+        (&[("model", "index = \"components\"")], "index = components", &[]),
         (&[("model", "last_game = \"cut\"")], "last_game = cut", &[]),
         (&[("model", "tie_tolerance = 0")], "tie_tolerance = 0", &[]),
         // The paper's remark after lem3.5: z with the Laplacian of G can grow.
