@@ -10,7 +10,7 @@
 //! exactly on its threshold.
 //!
 //! Each result also says whether it applies to the scenario's game form and
-//! reading, and why ([`super::scope`]); where it carries over with other
+//! reading, and why (`theory/scope.rs`); where it carries over with other
 //! numbers (the energy at step 0 under `supply = "before_step"`, a player's
 //! own horizon and period, a first game cut at K), those are the numbers
 //! filled in.
