@@ -298,6 +298,19 @@ fn the_readme_shows_the_report_of_the_gap_example() {
     let sample = &sample[..sample.find("```").unwrap()];
     let text = stdout_of(&rhgame_in(&root, &["analyze", "examples/gap.toml"]));
     assert_eq!(text, sample);
+    // The sample beyond the paper's game: K_4 with the attacker on its own
+    // horizon; each line shown is a line of the report.
+    let start = readme.find("$ rhgame analyze own-horizon.toml").expect("the sample in the README");
+    let sample = &readme[start..];
+    let sample = &sample[sample.find('\n').unwrap() + 1..];
+    let sample = &sample[..sample.find("```").unwrap()];
+    let tmp = tempfile::tempdir().unwrap();
+    write(&tmp, "own-horizon.toml", &k4("horizon = 2\n", "", ""));
+    let text = stdout_of(&rhgame_in(tmp.path(), &["analyze", "own-horizon.toml"]));
+    let lines: Vec<&str> = text.lines().collect();
+    for line in sample.lines().filter(|l| l.trim() != "...") {
+        assert!(lines.contains(&line), "{line:?} is not in\n{text}");
+    }
 }
 
 /// A scenario on K_4 (b = 0, h = 1) where every result of the paper
