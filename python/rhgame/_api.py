@@ -92,7 +92,8 @@ class Run:
         """One row per step k, with exactly the columns and values of
         ``steps.csv``: ``k, strong, normal, recovered, attacker_cost,
         defender_cost, attacker_energy, defender_energy, z, c, groups,
-        applied_utility``.
+        applied_utility``, and ``defender_utility`` (r^D_k) in a general-sum
+        game.
 
         Edge sets are strings of space-separated 1-based ``i-j`` pairs (empty
         when none); energies and costs are the exact decimals read as floats;
@@ -235,7 +236,9 @@ def sweep(
     table: one row per case, columns ``case, point, state``, the axis and
     derived keys (``game.a``, ...), then ``total_applied_utility, final_z,
     clusters_by_links, clusters_by_state, consensus, normal_attacks,
-    strong_attacks, recoveries, nodes``.
+    strong_attacks, recoveries, nodes``, and the columns a general-sum
+    point (``total_defender_utility``) or ``report_steps`` (``strong_to_9``,
+    ...) add.
 
     The table is the same, value for value, as the one ``rhgame sweep``
     writes, whatever the number of threads. Nothing is written to disk.

@@ -75,7 +75,8 @@ pub struct RunData {
 
 #[pymethods]
 impl RunData {
-    /// The columns of `steps.csv`, by name, one value per step.
+    /// The columns of `steps.csv`, by name, one value per step (with
+    /// `defender_utility` in a general-sum game).
     fn steps_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let graph = &self.scenario.model.graph;
         let steps = &self.run.steps;
@@ -93,6 +94,10 @@ impl RunData {
         cols.set_item("c", steps.iter().map(|s| s.outcome.group_index).collect::<Vec<_>>())?;
         cols.set_item("groups", steps.iter().map(|s| s.outcome.groups).collect::<Vec<_>>())?;
         cols.set_item("applied_utility", steps.iter().map(|s| s.outcome.payoff + 0.0).collect::<Vec<_>>())?;
+        if self.scenario.model.general.is_some() {
+            let defender: Vec<f64> = steps.iter().map(|s| s.outcome.defender_payoff + 0.0).collect();
+            cols.set_item(rhgame::report::DEFENDER_UTILITY_COLUMN, defender)?;
+        }
         Ok(cols)
     }
 

@@ -16,7 +16,7 @@ use rayon::prelude::*;
 use rhgame::Sweep;
 use rhgame::rolling::RunError;
 use rhgame::solver::Monitor;
-use rhgame::sweep::results::{CaseResult, RESULT_COLUMNS};
+use rhgame::sweep::results::CaseResult;
 
 use crate::errors;
 use crate::interrupt;
@@ -119,9 +119,10 @@ pub fn sweep<'py>(
         let values: Vec<&str> = points.iter().map(|&p| sweep.points[p].columns[i].as_str()).collect();
         cols.set_item(column, values)?;
     }
-    let values: Vec<[f64; 9]> = records.iter().map(CaseResult::values).collect();
-    for (c, column) in RESULT_COLUMNS.iter().enumerate() {
-        if matches!(*column, "total_applied_utility" | "final_z") {
+    let values: Vec<Vec<f64>> = records.iter().map(CaseResult::values).collect();
+    for (c, column) in sweep.result_columns().iter().enumerate() {
+        // Utilities and z are reals; every other result column counts.
+        if column == "final_z" || column.contains("utility") {
             cols.set_item(column, values.iter().map(|v| v[c]).collect::<Vec<_>>())?;
         } else {
             #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "counts, exact in f64")]

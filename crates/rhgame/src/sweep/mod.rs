@@ -314,6 +314,14 @@ impl Sweep {
         self.axes.iter().map(|a| a.key.clone()).chain(self.derived.iter().map(|d| d.key.clone())).collect()
     }
 
+    /// The names of the result columns of `cases.csv`, in the order of
+    /// [`CaseResult::values`]: those of every sweep, then those its
+    /// general-sum points and report steps add ([`results::result_columns`]).
+    #[must_use]
+    pub fn result_columns(&self) -> Vec<String> {
+        results::result_columns(&self.report_steps, self.general_sum)
+    }
+
     /// The grid point and initial state of a case.
     #[must_use]
     pub fn locate(&self, case: u64) -> (usize, u64) {

@@ -64,6 +64,22 @@ pub fn step_columns(k: usize, general_sum: bool) -> Vec<String> {
     names
 }
 
+/// The result columns of `cases.csv` for a sweep with `report_steps`,
+/// general-sum or not: [`RESULT_COLUMNS`], then [`DEFENDER_TOTAL_COLUMN`]
+/// when general-sum, then the [`step_columns`] of each report step, the
+/// order of [`CaseResult::values`].
+#[must_use]
+pub fn result_columns(report_steps: &[usize], general_sum: bool) -> Vec<String> {
+    let mut out: Vec<String> = RESULT_COLUMNS.iter().map(ToString::to_string).collect();
+    if general_sum {
+        out.push(DEFENDER_TOTAL_COLUMN.to_string());
+    }
+    for &k in report_steps {
+        out.extend(step_columns(k, general_sum));
+    }
+    out
+}
+
 /// Totals over the steps 0..=k of a run, for one report step k.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cumulative {
@@ -131,8 +147,7 @@ pub struct CaseResult {
 }
 
 impl CaseResult {
-    /// The result columns as numbers, in the order of
-    /// [`Manifest::result_columns`].
+    /// The result columns as numbers, in the order of [`result_columns`].
     #[must_use]
     #[expect(clippy::cast_precision_loss, reason = "counts far below 2^53")]
     pub fn values(&self) -> Vec<f64> {
@@ -283,19 +298,10 @@ impl Manifest {
         }
     }
 
-    /// The result columns of `cases.csv`: [`RESULT_COLUMNS`], then
-    /// [`DEFENDER_TOTAL_COLUMN`] when general-sum, then the
-    /// [`step_columns`] of each report step.
+    /// The result columns of `cases.csv` ([`result_columns`]).
     #[must_use]
     pub fn result_columns(&self) -> Vec<String> {
-        let mut out: Vec<String> = RESULT_COLUMNS.iter().map(ToString::to_string).collect();
-        if self.general_sum {
-            out.push(DEFENDER_TOTAL_COLUMN.to_string());
-        }
-        for &k in &self.report_steps {
-            out.extend(step_columns(k, self.general_sum));
-        }
-        out
+        result_columns(&self.report_steps, self.general_sum)
     }
 
     /// As pretty JSON, newline-terminated.
