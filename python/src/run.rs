@@ -118,7 +118,7 @@ impl RunData {
         let m = self.scenario.model.graph.m();
         let mut out = Vec::with_capacity(m * self.run.steps.len());
         for e in 0..m {
-            let bit = |set: u64| set >> e & 1 == 1;
+            let bit = |set: rhgame::bits::EdgeSet| rhgame::bits::Bits::contains(set, e);
             out.extend(self.run.steps.iter().map(|s| {
                 let a = s.actions;
                 match (bit(a.strong), bit(a.normal), bit(a.recovered)) {

@@ -284,11 +284,38 @@ fn bad_graph_files_are_refused() {
 }
 
 #[test]
-fn more_than_64_edges_is_refused() {
+fn more_than_1024_edges_is_refused() {
+    let x: Vec<String> = (1..=46).map(|i| i.to_string()).collect();
     let text = valid()
-        .replace("n = 4\nkind = \"path\"\nweight = 0.2", "n = 12\nkind = \"complete\"\nweight = 0.01")
-        .replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]");
-    refused(&text, &["66 edges", "64"]);
+        .replace("n = 4\nkind = \"path\"\nweight = 0.2", "n = 46\nkind = \"complete\"\nweight = 0.001")
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")));
+    refused(&text, &["1035 edges", "1024"]);
+}
+
+#[test]
+fn networks_past_64_edges_and_65_agents_run() {
+    // The complete graph on 13 agents (78 edges), and a path of 100 agents.
+    let dir = tempfile::tempdir().unwrap();
+    let x13: Vec<String> = (0..13).map(|i| format!("{}", f64::from(i) / 13.0)).collect();
+    let x100: Vec<String> = (0..100).map(|i| format!("{}", f64::from(i) / 100.0)).collect();
+    let budget = "[attacker]\nkappa = 1\nrho = 1\nbeta = 1\nbeta_strong = 1\n\
+                  [defender]\nkappa = 1\nrho = 1\nbeta = 1\n\
+                  [game]\na = 1\nb = 0.1\nhorizon = 2\nsteps = 3\n";
+    for (name, graph, x, m) in [
+        ("k13", "n = 13\nkind = \"complete\"\nweight = 0.01", x13, 78),
+        ("path100", "n = 100\nkind = \"path\"\nweight = 0.3", x100, 99),
+    ] {
+        let file = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&file, format!("[graph]\n{graph}\n[initial]\nx = [{}]\n{budget}", x.join(", "))).unwrap();
+        let out = dir.path().join(name);
+        let o = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json"]);
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+        let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(summary["m"], m, "{name}");
+        // One strong jam a step: the attacker cuts an edge at every step.
+        let steps = std::fs::read_to_string(out.join("steps.csv")).unwrap();
+        assert_eq!(steps.lines().skip(1).filter(|l| l.split(',').nth(1).is_some_and(|s| !s.is_empty())).count(), 3);
+    }
 }
 
 #[test]

@@ -6,6 +6,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use rhgame::Scenario;
+use rhgame::bits::{Bits as _, EdgeSet};
 use rhgame::rolling::Run;
 
 use crate::labels::Scale;
@@ -134,7 +135,7 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
             let a = s.actions;
             let status = (0..labels.len())
                 .map(|e| {
-                    let bit = |set: u64| set >> e & 1 == 1;
+                    let bit = |set: EdgeSet| set.contains(e);
                     if bit(a.strong) {
                         Status::Strong
                     } else if bit(a.normal) {

@@ -4,6 +4,7 @@
 
 use std::collections::BTreeSet;
 
+use rhgame::bits::Bits as _;
 use rhgame::rolling::{self, Run};
 use rhgame::{EdgeSet, Scenario};
 use rhgame_plot::{
@@ -126,7 +127,7 @@ enum Drawn {
 /// What the run says edge `e` was at step index `k`.
 fn status(run: &Run, k: usize, e: usize) -> Drawn {
     let a = run.steps[k].actions;
-    let bit = |set: EdgeSet| set >> e & 1 == 1;
+    let bit = |set: EdgeSet| set.contains(e);
     match (bit(a.strong), bit(a.normal), bit(a.recovered)) {
         (true, _, _) => Drawn::Strong,
         (false, true, true) => Drawn::Recovered,
@@ -239,7 +240,7 @@ fn every_status_is_drawn_apart_even_for_one_step() {
         [Drawn::Recovered, Drawn::Normal],
     ];
     for (step, statuses) in run.steps.iter_mut().zip(pattern) {
-        let (mut strong, mut normal, mut recovered) = (0, 0, 0);
+        let (mut strong, mut normal, mut recovered) = (0u64, 0u64, 0u64);
         for (e, st) in statuses.iter().enumerate() {
             let bit = 1 << e;
             match st {
@@ -252,7 +253,8 @@ fn every_status_is_drawn_apart_even_for_one_step() {
                 Drawn::Intact => {}
             }
         }
-        (step.actions.strong, step.actions.normal, step.actions.recovered) = (strong, normal, recovered);
+        (step.actions.strong, step.actions.normal, step.actions.recovered) =
+            (EdgeSet::from(strong), EdgeSet::from(normal), EdgeSet::from(recovered));
     }
     let seen = cells_match(&s, &run);
     assert_eq!(seen.len(), 4, "the crafted run has every status");
@@ -369,7 +371,7 @@ fn degenerate_runs_do_not_panic() {
         }),
         with(&|r| r.trajectory.iter_mut().for_each(Vec::clear)),
         with(&|r| r.steps[0].k = 1_000_000),
-        with(&|r| r.steps[1].actions.strong = u64::MAX),
+        with(&|r| r.steps[1].actions.strong = EdgeSet::from(u64::MAX)),
     ];
     let s = unrecovered();
     for run in &odd_runs {

@@ -5,17 +5,18 @@
 //! sum_j a_ij < 1 for every agent (symmetric or not) each new state is a
 //! convex combination of old ones, so the states never spread apart.
 
-use crate::graph::{EdgeSet, Graph};
+use crate::bits::Bits;
+use crate::graph::Graph;
 
 /// One consensus step over the subgraph (V, `active`): writes x\[k+1\] into `out`.
 ///
 /// `x` and `out` must both have length n.
-pub fn consensus_step(graph: &Graph, x: &[f64], active: EdgeSet, out: &mut [f64]) {
+pub fn consensus_step<B: Bits>(graph: &Graph, x: &[f64], active: B, out: &mut [f64]) {
     out.copy_from_slice(x);
     match graph.reverse_weights() {
         None => {
             for (idx, (&(i, j), &w)) in graph.edges().iter().zip(graph.weights()).enumerate() {
-                if active >> idx & 1 == 1 {
+                if active.contains(idx) {
                     let flow = w * (x[j] - x[i]);
                     out[i] += flow;
                     out[j] -= flow;
@@ -24,7 +25,7 @@ pub fn consensus_step(graph: &Graph, x: &[f64], active: EdgeSet, out: &mut [f64]
         }
         Some(reverse) => {
             for (idx, ((&(i, j), &w), &w_back)) in graph.edges().iter().zip(graph.weights()).zip(reverse).enumerate() {
-                if active >> idx & 1 == 1 {
+                if active.contains(idx) {
                     out[i] += w * (x[j] - x[i]);
                     out[j] += w_back * (x[i] - x[j]);
                 }

@@ -2,8 +2,9 @@
 //!
 //! Agents are `0..n` inside the library (1-based only in files and output).
 //! Edges keep the order the scenario gives them; edge `e_i` is bit `i` of an
-//! [`EdgeSet`], so a subgraph such as G^D_k is one `u64` and at most 64 edges
-//! are supported. This module also owns the groups of a subgraph (its
+//! edge set ([`crate::bits`]: a `u64` for networks of at most 64 edges, wider
+//! sets up to [`MAX_EDGES`] edges), so a subgraph such as G^D_k is one set.
+//! This module also owns the groups of a subgraph (its
 //! connected components), from which the agent-group index c of Sec. 3 and
 //! the link clusters are computed, and the standard graph families (path,
 //! cycle, star, complete; the most connected graph of Fig. `fig13`, grids
@@ -13,13 +14,13 @@ use std::fmt::Write as _;
 
 use thiserror::Error;
 
-/// A set of edges of G: bit `i` stands for edge `e_i`.
-pub type EdgeSet = u64;
+pub use crate::bits::{Bits, EdgeSet, MAX_EDGES, Subsets};
 
-/// The most edges a graph may have (one bit each in an [`EdgeSet`]).
-pub const MAX_EDGES: usize = 64;
+/// The most agents a network may have.
+pub const MAX_AGENTS: usize = MAX_EDGES + 1;
 
-/// An undirected, connected, weighted graph with at most 64 edges.
+/// An undirected, connected, weighted graph with at most [`MAX_EDGES`]
+/// edges.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Graph {
     n: usize,
@@ -76,7 +77,7 @@ pub enum GraphError {
         j: usize,
     },
     /// More than [`MAX_EDGES`] edges.
-    #[error("the graph has {0} edges; at most 64 are supported")]
+    #[error("the graph has {0} edges; at most 1024 are supported")]
     TooManyEdges(usize),
     /// Weights and edges differ in number.
     #[error("{weights} weights were given for {edges} edges")]
@@ -197,7 +198,7 @@ impl Graph {
                 graph.neighbours[j] |= 1 << i;
             }
         }
-        let groups = graph.groups(graph.all_edges());
+        let groups = graph.groups(graph.all_edges::<EdgeSet>());
         if groups.count() > 1 {
             let label0 = groups.label(0);
             let component = (0..n).filter(|&v| groups.label(v) != label0).map(|v| v + 1).collect();
@@ -271,31 +272,31 @@ impl Graph {
     /// Unit-capacity max-flow from agent 0 to every other agent (any
     /// minimum cut separates agent 0 from some agent).
     #[must_use]
-    pub fn edge_connectivity(&self, active: EdgeSet) -> usize {
+    pub fn edge_connectivity<B: Bits>(&self, active: B) -> usize {
         if self.n < 2 {
             return 0;
         }
         let edges: Vec<(usize, usize)> =
-            self.edges.iter().enumerate().filter(|(e, _)| active >> e & 1 == 1).map(|(_, &p)| p).collect();
+            self.edges.iter().enumerate().filter(|&(e, _)| active.contains(e)).map(|(_, &p)| p).collect();
         edge_connectivity_of(self.n, &edges)
     }
 
     /// The set of all edges E.
     #[must_use]
-    pub fn all_edges(&self) -> EdgeSet {
-        full_set(self.m())
+    pub fn all_edges<B: Bits>(&self) -> B {
+        B::full(self.m())
     }
 
     /// The groups (connected components) of the subgraph (V, `active`).
     #[must_use]
-    pub fn groups(&self, active: EdgeSet) -> Groups {
+    pub fn groups<B: Bits>(&self, active: B) -> Groups {
         Groups::of(self.n, &self.edges, active)
     }
 
     /// The agent-group index c and the number of groups of (V, `active`),
     /// without allocating (the game-tree search calls this at every node).
     #[must_use]
-    pub fn group_stats(&self, active: EdgeSet) -> (i64, usize) {
+    pub fn group_stats<B: Bits>(&self, active: B) -> (i64, usize) {
         // The neighbours of each agent in (V, active): G's, less the
         // endpoints of the removed edges; then each group is grown from its
         // smallest agent by whole bit sets at a time.
@@ -303,18 +304,73 @@ impl Graph {
         if n > 64 {
             return self.group_stats_by_union(active);
         }
-        let mut neighbours = [0u64; MAX_EDGES + 1];
+        // The agents that lost a neighbour, and the neighbours each lost (a
+        // short list: few edges are removed at once).
+        let mut touched = 0u64;
+        let mut lost = [(0usize, 0u64); 16];
+        let mut lost_len = 0;
+        let removed = !active & B::full(self.m());
+        if removed.count() > 8 {
+            return self.group_stats_copied(removed);
+        }
+        for e in removed.edges() {
+            let (i, j) = self.edges[e];
+            for (v, w) in [(i, j), (j, i)] {
+                if touched >> v & 1 == 1 {
+                    if let Some(slot) = lost[..lost_len].iter_mut().find(|(u, _)| *u == v) {
+                        slot.1 |= 1 << w;
+                    }
+                } else {
+                    touched |= 1 << v;
+                    lost[lost_len] = (v, 1 << w);
+                    lost_len += 1;
+                }
+            }
+        }
+        let neighbours = |v: usize| {
+            let all = self.neighbours[v];
+            if touched >> v & 1 == 0 {
+                return all;
+            }
+            all & !lost[..lost_len].iter().find(|(u, _)| *u == v).map_or(0, |l| l.1)
+        };
+        let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
+        let (mut squares, mut groups) = (0i64, 0usize);
+        while left != 0 {
+            let seed = left & left.wrapping_neg();
+            let (mut group, mut frontier) = (seed, seed);
+            while frontier != 0 {
+                let mut reached = 0;
+                let mut f = frontier;
+                while f != 0 {
+                    reached |= neighbours(f.trailing_zeros() as usize);
+                    f &= f - 1;
+                }
+                frontier = reached & !group;
+                group |= frontier;
+            }
+            left &= !group;
+            let size = i64::from(group.count_ones());
+            squares += size * size;
+            groups += 1;
+        }
+        let n = i64::try_from(n).unwrap_or(i64::MAX);
+        (squares - n * n, groups)
+    }
+
+    /// As [`Graph::group_stats`] for graphs of at most 64 agents, for many
+    /// removed edges: each agent's neighbours copied, then cut.
+    fn group_stats_copied<B: Bits>(&self, removed: B) -> (i64, usize) {
+        let n = self.n;
+        let mut neighbours = [0u64; 64];
         neighbours[..n].copy_from_slice(&self.neighbours);
-        let mut removed = !active & full_set(self.m());
-        while removed != 0 {
-            let e = removed.trailing_zeros() as usize;
-            removed &= removed - 1;
+        for e in removed.edges() {
             let (i, j) = self.edges[e];
             neighbours[i] &= !(1 << j);
             neighbours[j] &= !(1 << i);
         }
-        let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
         let (mut squares, mut groups) = (0i64, 0usize);
+        let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
         while left != 0 {
             let seed = left & left.wrapping_neg();
             let (mut group, mut frontier) = (seed, seed);
@@ -339,40 +395,33 @@ impl Graph {
 
     /// As [`Graph::group_stats`], by union-find over the active edges (for
     /// graphs of more than 64 agents).
-    fn group_stats_by_union(&self, active: EdgeSet) -> (i64, usize) {
-        // n <= MAX_EDGES + 1 for a connected graph, so u8 labels suffice.
+    fn group_stats_by_union<B: Bits>(&self, active: B) -> (i64, usize) {
         let n = self.n;
-        let mut parent = [0u8; MAX_EDGES + 1];
-        for (v, p) in parent.iter_mut().enumerate().take(n) {
-            *p = u8::try_from(v).unwrap_or(u8::MAX);
-        }
-        let find = |parent: &mut [u8; MAX_EDGES + 1], mut v: usize| {
-            while usize::from(parent[v]) != v {
-                let up = usize::from(parent[v]);
+        let mut parent: Vec<usize> = (0..n).collect();
+        let find = |parent: &mut [usize], mut v: usize| {
+            while parent[v] != v {
+                let up = parent[v];
                 parent[v] = parent[up];
                 v = up;
             }
             v
         };
-        let mut set = active & full_set(self.m());
-        while set != 0 {
-            let idx = set.trailing_zeros() as usize;
-            set &= set - 1;
-            let (i, j) = self.edges[idx];
+        for e in (active & B::full(self.m())).edges() {
+            let (i, j) = self.edges[e];
             let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
             if ri != rj {
-                parent[ri.max(rj)] = u8::try_from(ri.min(rj)).unwrap_or(u8::MAX);
+                parent[ri.max(rj)] = ri.min(rj);
             }
         }
-        let mut size = [0u8; MAX_EDGES + 1];
+        let mut size = vec![0i64; n];
         for v in 0..n {
             let r = find(&mut parent, v);
             size[r] += 1;
         }
         let (mut squares, mut groups) = (0i64, 0usize);
-        for &s in &size[..n] {
+        for &s in &size {
             if s > 0 {
-                squares += i64::from(s) * i64::from(s);
+                squares += s * s;
                 groups += 1;
             }
         }
@@ -383,10 +432,10 @@ impl Graph {
     /// Formats an edge set as space-separated `i-j` pairs (1-based, i<j, in
     /// edge order); the empty string for the empty set.
     #[must_use]
-    pub fn format_edges(&self, set: EdgeSet) -> String {
+    pub fn format_edges<B: Bits>(&self, set: B) -> String {
         let mut out = String::new();
         for (idx, &(i, j)) in self.edges.iter().enumerate() {
-            if set >> idx & 1 == 1 {
+            if set.contains(idx) {
                 if !out.is_empty() {
                     out.push(' ');
                 }
@@ -453,7 +502,7 @@ fn max_flow(n: usize, edges: &[(usize, usize)], adj: &[Vec<(usize, usize)>], s: 
 /// The set of the first `m` edges.
 #[must_use]
 pub fn full_set(m: usize) -> EdgeSet {
-    if m >= 64 { u64::MAX } else { (1u64 << m) - 1 }
+    EdgeSet::full(m)
 }
 
 /// The partition of the agents into groups (connected components) of a
@@ -467,7 +516,7 @@ pub struct Groups {
 impl Groups {
     /// Components of (0..n, the `active` edges among `edges`).
     #[must_use]
-    pub fn of(n: usize, edges: &[(usize, usize)], active: EdgeSet) -> Self {
+    pub fn of<B: Bits>(n: usize, edges: &[(usize, usize)], active: B) -> Self {
         fn find(parent: &mut [usize], mut v: usize) -> usize {
             while parent[v] != v {
                 parent[v] = parent[parent[v]];
@@ -477,7 +526,7 @@ impl Groups {
         }
         let mut parent: Vec<usize> = (0..n).collect();
         for (idx, &(i, j)) in edges.iter().enumerate() {
-            if active >> idx & 1 == 1 {
+            if active.contains(idx) {
                 let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
                 if ri != rj {
                     parent[ri.max(rj)] = ri.min(rj);
@@ -541,71 +590,6 @@ impl Groups {
 
 fn to_i64(v: usize) -> i64 {
     i64::try_from(v).unwrap_or(i64::MAX)
-}
-
-/// The subsets of `mask` with exactly `count` elements, in increasing
-/// numeric order, without allocating (Gosper's hack over the positions of
-/// `mask`'s bits, deposited back into those positions).
-#[derive(Clone, Debug)]
-pub struct Subsets {
-    mask: EdgeSet,
-    /// Current combination over the compressed positions 0..width.
-    current: u128,
-    limit: u128,
-    done: bool,
-}
-
-impl Subsets {
-    /// All `count`-element subsets of `mask`.
-    #[must_use]
-    pub fn new(mask: EdgeSet, count: u32) -> Self {
-        let width = mask.count_ones();
-        let done = count > width;
-        let current = if count == 0 { 0 } else { (1u128 << count) - 1 };
-        Subsets { mask, current, limit: 1u128 << width, done }
-    }
-}
-
-/// Places the low bits of `compressed` at the positions of the set bits of
-/// `mask` (a software PDEP).
-fn deposit(mask: EdgeSet, compressed: u128) -> EdgeSet {
-    let mut out = 0;
-    let mut m = mask;
-    let mut c = compressed;
-    while m != 0 && c != 0 {
-        let low = m & m.wrapping_neg();
-        if c & 1 == 1 {
-            out |= low;
-        }
-        m &= m - 1;
-        c >>= 1;
-    }
-    out
-}
-
-impl Iterator for Subsets {
-    type Item = EdgeSet;
-    fn next(&mut self) -> Option<EdgeSet> {
-        if self.done {
-            return None;
-        }
-        let item = deposit(self.mask, self.current);
-        if self.current == 0 {
-            self.done = true;
-        } else {
-            // Gosper's hack: the next integer with the same number of bits.
-            let c = self.current;
-            let low = c & c.wrapping_neg();
-            let ripple = c + low;
-            let next = (((ripple ^ c) >> 2) / low) | ripple;
-            if next >= self.limit {
-                self.done = true;
-            } else {
-                self.current = next;
-            }
-        }
-        Some(item)
-    }
 }
 
 /// Standard graph families, as 0-based edge lists in a fixed order.
@@ -780,8 +764,11 @@ mod tests {
             active ^= active << 13;
             active ^= active >> 7;
             active ^= active << 17;
-            let set = active & g.all_edges();
+            let set = active & g.all_edges::<u64>();
             assert_eq!(g.group_stats(set), g.group_stats_by_union(set), "{set:b}");
+            // Few edges removed: the other way of cutting the neighbours.
+            let few = g.all_edges::<u64>() & !(active & (active >> 11) & (active >> 23));
+            assert_eq!(g.group_stats(few), g.group_stats_by_union(few), "{few:b}");
         }
     }
 
@@ -801,11 +788,11 @@ mod tests {
 
     #[test]
     fn subsets_are_complete_and_ordered() {
-        let seen: Vec<EdgeSet> = Subsets::new(0b10110, 2).collect();
+        let seen: Vec<u64> = Subsets::new(0b10110u64, 2).collect();
         assert_eq!(seen, vec![0b00110, 0b10010, 0b10100]);
         assert_eq!(Subsets::new(u64::MAX >> 54, 3).count(), 120);
-        assert_eq!(Subsets::new(0b11, 0).collect::<Vec<_>>(), vec![0]);
-        assert_eq!(Subsets::new(0b11, 3).count(), 0);
+        assert_eq!(Subsets::new(0b11u64, 0).collect::<Vec<_>>(), vec![0]);
+        assert_eq!(Subsets::new(0b11u64, 3).count(), 0);
         assert_eq!(Subsets::new(0b11, 2).collect::<Vec<_>>(), vec![0b11]);
         // All 64 edges: the widest mask.
         assert_eq!(Subsets::new(u64::MAX, 1).count(), 64);
@@ -863,7 +850,7 @@ mod tests {
         assert!(Graph::new(8, &a, &vec![0.01; a.len()]).is_ok());
         let fail = families::erdos_renyi(30, 0.01, 1, 5).unwrap_err();
         assert_eq!((fail.tries, fail.disconnected, fail.too_many_edges), (5, 5, 0));
-        let fail = families::erdos_renyi(30, 1.0, 1, 3).unwrap_err();
+        let fail = families::erdos_renyi(50, 1.0, 1, 3).unwrap_err();
         assert_eq!(fail.too_many_edges, 3);
     }
 

@@ -50,6 +50,7 @@
 //! assert_eq!(run.steps.len(), 5);
 //! ```
 
+pub mod bits;
 pub mod dynamics;
 pub mod energy;
 pub mod game;

@@ -19,6 +19,7 @@ use std::io::Write;
 
 use serde::{Deserialize, Serialize};
 
+use crate::bits::Bits as _;
 use crate::game::{GroupIndex, LastGame, Reading, Supply, Ties, WeightsScheme, ZState};
 use crate::rolling::{Player, Run, Timing};
 use crate::scenario::Scenario;
@@ -360,9 +361,9 @@ impl Summary {
             final_spread: spread(run.trajectory.last().map_or(&[][..], Vec::as_slice)) + 0.0,
             consensus: run.clusters.consensus(),
             actions: ActionTotals {
-                strong: count(|a| u64::from(a.strong.count_ones())),
-                normal: count(|a| u64::from(a.normal.count_ones())),
-                recovered: count(|a| u64::from(a.recovered.count_ones())),
+                strong: count(|a| u64::from(a.strong.count())),
+                normal: count(|a| u64::from(a.normal.count())),
+                recovered: count(|a| u64::from(a.recovered.count())),
             },
             final_attacker_energy: final_a.to_string(),
             final_defender_energy: final_d.to_string(),

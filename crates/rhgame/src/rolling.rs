@@ -11,6 +11,7 @@
 
 use std::time::Instant;
 
+use crate::bits::Bits as _;
 use crate::energy::Energy;
 use crate::game::{LastGame, Model, StageOutcome, State, StepActions};
 use crate::graph::{EdgeSet, Groups};
@@ -274,12 +275,12 @@ impl<'o, 'r> Recorder<'o, 'r> {
     }
 
     /// Plays `actions` at the current step.
-    fn play(&mut self, actions: StepActions) {
+    fn play(&mut self, actions: &StepActions) {
         let model = self.model;
-        let outcome = model.apply(&self.state, actions, &mut self.next);
+        let outcome = model.apply(&self.state, *actions, &mut self.next);
         let record = StepRecord {
             k: self.k(),
-            actions,
+            actions: *actions,
             attacker_cost: model.attack_cost(actions.attack()),
             defender_cost: model.defense_cost(actions.recovered),
             attacker_energy: self.state.e_a,
@@ -336,7 +337,7 @@ fn uniform(
             player: None,
         });
         for &actions in solution.path.iter().take(scenario.period.min(scenario.steps - k)) {
-            recorder.play(actions);
+            recorder.play(&actions);
         }
     }
     Ok(())
@@ -392,7 +393,7 @@ fn nonuniform(
             });
         }
         let recovered = session.reply(&state, attack, s_d).map_err(|e| recorder.failed(e))?;
-        recorder.play(StepActions { strong: attack.strong, normal: attack.normal, recovered });
+        recorder.play(&StepActions { strong: attack.strong, normal: attack.normal, recovered });
     }
     if let Some(last) = recorder.games.last_mut() {
         last.nodes += session.nodes() - counted;
@@ -436,7 +437,8 @@ pub fn state_clusters(initial_x: &[f64], final_x: &[f64], tol: f64) -> Vec<Vec<u
 #[must_use]
 pub fn union_groups(scenario: &Scenario, steps: &[StepRecord]) -> Groups {
     let graph = &scenario.model.graph;
-    let union: EdgeSet = steps.iter().fold(0, |acc, s| acc | (graph.all_edges() & !s.actions.removed()));
+    let union: EdgeSet =
+        steps.iter().fold(EdgeSet::EMPTY, |acc, s| acc | (graph.all_edges::<EdgeSet>() & !s.actions.removed()));
     graph.groups(union)
 }
 

@@ -108,7 +108,7 @@ impl TheoryError {
 /// lambda: the edge connectivity of `graph` (0 for one agent).
 #[must_use]
 pub fn edge_connectivity(graph: &Graph) -> usize {
-    graph.edge_connectivity(graph.all_edges())
+    graph.edge_connectivity(graph.all_edges::<crate::bits::EdgeSet>())
 }
 
 pub use crate::graph::edge_connectivity_of;

@@ -71,3 +71,19 @@ fn exact_equals_brute_on_random_general_sum_games() {
 fn exact_equals_brute_on_random_nonuniform_games() {
     cross_check(0x40f0_0000, common::random_nonuniform);
 }
+
+/// Networks past 64 edges and 65 agents, where edge sets are wider than one
+/// machine word: `RHGAME_WIDE_CASES` (default 60) seeds.
+#[test]
+fn exact_equals_brute_on_networks_past_64_edges() {
+    let count: u64 = std::env::var("RHGAME_WIDE_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(60);
+    let mut failures = Vec::new();
+    for seed in (0..count).map(|i| 0x71de_0000 + i) {
+        let scenario = common::random_wide(seed);
+        assert!(scenario.model.graph.m() > 64);
+        if let Err(e) = compare(seed, &scenario) {
+            failures.push(e);
+        }
+    }
+    assert!(failures.is_empty(), "{} disagree:\n{}", failures.len(), failures.join("\n"));
+}

@@ -8,6 +8,7 @@
 mod common;
 
 use proptest::prelude::*;
+use rhgame::bits::Bits as _;
 use rhgame::payoff::ZLaplacian;
 use rhgame::{SolverKind, report, rolling};
 
@@ -72,7 +73,7 @@ proptest! {
             prop_assert!(s.actions.strong & s.actions.normal == 0);
             prop_assert!(s.actions.recovered & !s.actions.normal == 0);
             prop_assert!(s.outcome.group_index <= 0);
-            let active = model.graph.all_edges() & !s.actions.removed();
+            let active: u64 = (model.graph.all_edges::<rhgame::EdgeSet>() & !s.actions.removed()).to();
             let sizes = dfs_components(model.graph.n(), model.graph.edges(), active);
             prop_assert_eq!(sizes.len(), s.outcome.groups, "seed {}: group count at {}", seed, s.k);
             let nn = model.graph.n() as i64;

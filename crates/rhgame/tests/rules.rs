@@ -2,6 +2,7 @@
 //! edge case kappa = rho = beta_strong, and the shipped examples (exact ==
 //! brute on each).
 
+use rhgame::bits::Bits as _;
 use rhgame::solver::estimate;
 use rhgame::{Scenario, SolverKind, State, rolling};
 
@@ -52,7 +53,7 @@ fn attacker_not_rich_prefers_the_cheaper_of_equal_attacks() {
     );
     let r = run(&s);
     for st in &r.steps {
-        assert_eq!((st.actions.strong, st.actions.normal), (0, 0b11), "step {}", st.k);
+        assert_eq!((st.actions.strong.to::<u64>(), st.actions.normal.to::<u64>()), (0, 0b11), "step {}", st.k);
         assert_eq!(st.outcome.group_index, -6);
     }
 }
@@ -69,7 +70,7 @@ fn equal_cost_ties_go_to_the_smaller_edge_set() {
         FLAT,
     );
     for st in &run(&s).steps {
-        assert_eq!((st.actions.strong, st.actions.normal), (0, 0b01));
+        assert_eq!((st.actions.strong.to::<u64>(), st.actions.normal.to::<u64>()), (0, 0b01));
         assert_eq!(st.outcome.group_index, -4);
     }
 }
@@ -87,7 +88,7 @@ fn rich_attacker_acts_on_every_edge() {
     );
     let r = run(&s);
     for st in &r.steps {
-        assert_eq!((st.actions.strong, st.actions.normal), (0, 0b11));
+        assert_eq!((st.actions.strong.to::<u64>(), st.actions.normal.to::<u64>()), (0, 0b11));
     }
 }
 

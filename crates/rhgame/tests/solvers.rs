@@ -68,7 +68,7 @@ fn walk(model: &Model, state: &State, steps_left: usize) -> u64 {
     }
     let mut next = state.clone();
     let mut count = 0;
-    for attack in model.attacks(state.e_a) {
+    for attack in model.attacks::<u64>(state.e_a) {
         for recovered in model.defenses(attack.normal, state.e_d) {
             let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
             model.apply(state, actions, &mut next);

@@ -13,8 +13,9 @@ use std::path::{Path, PathBuf};
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
+use rhgame::bits::Bits;
 use rhgame::energy::Energy;
-use rhgame::graph::{Groups, families, full_set};
+use rhgame::graph::{Groups, families};
 use rhgame::payoff::ZLaplacian;
 use rhgame::theory::analysis::{Analysis, lem6_bound};
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET, check, hunt};
@@ -51,9 +52,10 @@ fn brute_force(n: usize, edges: &[(usize, usize)]) -> (Vec<usize>, usize) {
     let m = edges.len();
     let mut theta = vec![0; m + 1];
     let mut lambda = usize::MAX;
-    for removed in 0..=full_set(m) {
+    let all = <u64 as Bits>::full(m);
+    for removed in 0..=all {
         let j = removed.count_ones() as usize;
-        let comps = Groups::of(n, edges, full_set(m) & !removed).count();
+        let comps = Groups::of(n, edges, all & !removed).count();
         theta[j] = theta[j].max(comps);
         if comps > 1 {
             lambda = lambda.min(j);
@@ -180,7 +182,7 @@ fn rich_attacker_separates_every_agent_lem3_5() {
         s.x0 = distinct_states(&mut rng, s.model.graph.n());
         s.solver = SolverKind::Exact;
         let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
-        let all = s.model.graph.all_edges();
+        let all: rhgame::EdgeSet = s.model.graph.all_edges();
         for step in &run.steps {
             assert_eq!(step.actions.strong, all, "seed {seed}: step {} is not all-strong: {step:?}", step.k);
         }
@@ -208,7 +210,7 @@ fn attacker_that_can_never_afford_an_attack_attacks_nothing() {
         assert!(most < cheapest, "seed {seed}: the construction");
         let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
         for step in &run.steps {
-            assert_eq!((step.actions.strong, step.actions.normal, step.actions.recovered), (0, 0, 0), "seed {seed}");
+            assert!(step.actions.strong.is_empty() && step.actions.normal.is_empty(), "seed {seed}");
         }
         assert!(run.clusters.consensus(), "seed {seed}: G^D = G at every step");
     }
@@ -236,7 +238,7 @@ fn disconnected_steps_are_paid_for_lem3_4() {
             "seed {seed}: {disconnected} disconnected steps"
         );
         for st in &run.steps {
-            let removed = st.actions.removed().count_ones() as usize;
+            let removed = st.actions.removed().count() as usize;
             assert!(st.outcome.groups <= th.at(removed), "seed {seed}: step {}", st.k);
         }
     }
@@ -583,7 +585,7 @@ fn check_marks_what_does_not_apply_as_not_checked() {
         // cheapest way to act on the most edges) and the rich defender
         // recovers them all.
         assert!(run.clusters.consensus(), "{why}: {:?}", run.clusters);
-        assert!(run.steps.iter().all(|st| st.actions.removed() == 0), "{why}");
+        assert!(run.steps.iter().all(|st| st.actions.removed().is_empty()), "{why}");
         check::attach(&mut a, &s, &run);
         let item = a.check.iter().find(|i| i.label == "lem3.5").unwrap();
         assert_eq!(item.agrees, None, "{why}: {item:?}");
@@ -640,7 +642,11 @@ fn out_degree_weights_can_make_keeping_edges_pay_and_check_does_not_count_it() {
     let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
     let first = &run.steps[0];
     assert!((first.outcome.z - 74.94).abs() < 1e-9, "{first:?}");
-    assert!(run.steps.iter().all(|st| st.actions.removed() != s.model.graph.all_edges()), "{:?}", run.steps);
+    assert!(
+        run.steps.iter().all(|st| st.actions.removed() != s.model.graph.all_edges::<rhgame::EdgeSet>()),
+        "{:?}",
+        run.steps
+    );
     check::attach(&mut a, &s, &run);
     for label in ["lem1b", "lem3.5"] {
         let item = a.check.iter().find(|i| i.label == label).unwrap();

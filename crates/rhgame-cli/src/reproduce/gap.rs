@@ -5,6 +5,7 @@
 //! k = 20? A table of z_20 and the verdict per ratio, and the states and
 //! edges of every run.
 
+use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
 use anyhow::Result;
@@ -110,9 +111,9 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
             r.run.clusters.by_state.len().to_string(),
             u8::from(r.consensus()).to_string(),
             r.scenario.model.graph.format_edges(r.always_cut),
-            sum(|a| u64::from(a.strong.count_ones())),
-            sum(|a| u64::from(a.normal.count_ones())),
-            sum(|a| u64::from(a.recovered.count_ones())),
+            sum(|a| u64::from(a.strong.count())),
+            sum(|a| u64::from(a.normal.count())),
+            sum(|a| u64::from(a.recovered.count())),
             r.lambda.to_string(),
             r.m.to_string(),
             u8::from(r.ratio >= count_f64(r.lambda)).to_string(),

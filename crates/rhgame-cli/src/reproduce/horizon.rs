@@ -10,6 +10,7 @@
 //! paper's statements are checked one by one for each reading, and the
 //! reading that satisfies more of them is named.
 
+use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
 use anyhow::Result;
@@ -100,7 +101,7 @@ impl Group {
 
     fn set(&self, s: EdgeSet) -> String {
         let names: Vec<&str> =
-            self.edge_names.iter().enumerate().filter(|(e, _)| s >> e & 1 == 1).map(|(_, n)| n.as_str()).collect();
+            self.edge_names.iter().enumerate().filter(|&(e, _)| s.contains(e)).map(|(_, n)| n.as_str()).collect();
         names.join(" ")
     }
 }
@@ -144,9 +145,9 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
             state: sweep.locate(case).1,
             x0: scenario.x0.clone(),
             cum,
-            s0: run.steps.first().map_or(0, |s| s.actions.strong),
-            normal: AT.map(|k| through(k, |a| a.normal.count_ones())),
-            strong: AT.map(|k| through(k, |a| a.strong.count_ones())),
+            s0: run.steps.first().map_or(EdgeSet::EMPTY, |s| s.actions.strong),
+            normal: AT.map(|k| through(k, |a| a.normal.count())),
+            strong: AT.map(|k| through(k, |a| a.strong.count())),
         }
     })?;
     let mut groups = Vec::with_capacity(sweep.points.len());
@@ -250,8 +251,8 @@ impl Study {
                             graph.to_string(),
                             c2.state.to_string(),
                             c2.x0.iter().map(|&v| float(v)).collect::<Vec<_>>().join(" "),
-                            c2.s0.count_ones().to_string(),
-                            c3.s0.count_ones().to_string(),
+                            c2.s0.count().to_string(),
+                            c3.s0.count().to_string(),
                             g2.set(c2.s0),
                             g3.set(c3.s0),
                             float(c2.cum.last().copied().unwrap_or(0.0)),
@@ -352,7 +353,7 @@ impl Study {
                     holds: p2 - p1 > c2 - c1,
                 });
                 let rows = self.tab2(reading, "path");
-                let more = rows.iter().filter(|r| r.1.s0.count_ones() > r.3.s0.count_ones()).count();
+                let more = rows.iter().filter(|r| r.1.s0.count() > r.3.s0.count()).count();
                 let differ = verb(rows.len(), "states differs", "states differ");
                 let better = rows.iter().filter(|r| r.3.cum.last() > r.1.cum.last()).count();
                 out.push(Check {
@@ -549,7 +550,7 @@ impl Study {
         let mut t = Table::new(&["state", "x0", "S_0 (h = 2)", "S_0 (h = 3)", "sum r (h = 2)", "sum r (h = 3)"]);
         for (g2, c2, g3, c3) in rows.iter().take(10) {
             let set = |g: &Group, c: &CaseData| {
-                format!("{} ({})", c.s0.count_ones(), if c.s0 == 0 { "none".to_string() } else { g.set(c.s0) })
+                format!("{} ({})", c.s0.count(), if c.s0.is_empty() { "none".to_string() } else { g.set(c.s0) })
             };
             t.push(vec![
                 c2.state.to_string(),

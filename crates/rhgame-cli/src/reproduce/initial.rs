@@ -2,6 +2,7 @@
 //! graph of the paper's Fig. 16 (Sec. 8.1.2, Figs. 7-9): the states and
 //! edges of each case, and which agents end up apart.
 
+use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
 use anyhow::Result;
@@ -44,7 +45,7 @@ impl Case {
 
     /// Steps at which `edge` is strongly attacked.
     fn strong_steps(&self, edge: (usize, usize)) -> usize {
-        self.edge_index(edge).map_or(0, |e| self.run.steps.iter().filter(|s| s.actions.strong >> e & 1 == 1).count())
+        self.edge_index(edge).map_or(0, |e| self.run.steps.iter().filter(|s| s.actions.strong.contains(e)).count())
     }
 
     fn agrees(&self) -> bool {
@@ -137,9 +138,9 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Initial> {
             u8::from(case.run.clusters.consensus()).to_string(),
             num(case.run.steps.last().map_or(0.0, |s| s.outcome.z)),
             case.scenario.model.graph.format_edges(case.always_cut),
-            sum(|a| a.strong.count_ones()).to_string(),
-            sum(|a| a.normal.count_ones()).to_string(),
-            sum(|a| a.recovered.count_ones()).to_string(),
+            sum(|a| a.strong.count()).to_string(),
+            sum(|a| a.normal.count()).to_string(),
+            sum(|a| a.recovered.count()).to_string(),
             num(z),
             num(c),
         ]);
@@ -163,7 +164,7 @@ fn edge_name((i, j): (usize, usize)) -> String {
 impl Initial {
     fn case_text(n: usize, case: &Case) -> String {
         let cut = case.scenario.model.graph.format_edges(case.always_cut);
-        let cut = match case.always_cut.count_ones() {
+        let cut = match case.always_cut.count() {
             0 => "no edge".to_string(),
             1 => format!("edge {cut}"),
             _ => format!("edges {cut}"),

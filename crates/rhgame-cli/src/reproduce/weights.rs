@@ -4,6 +4,7 @@
 //! jumps; and the same critical a for other weights a_ij, which the paper
 //! does not give.
 
+use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
 use anyhow::Result;
@@ -46,7 +47,7 @@ fn point(scenario: &Scenario, run: &Run) -> Point {
         total: run.total_applied_utility(),
         clusters: run.clusters.by_links.len(),
         consensus: run.clusters.consensus(),
-        edge34_present: e34.map_or(0, |e| run.steps.iter().filter(|s| s.actions.removed() >> e & 1 == 0).count()),
+        edge34_present: e34.map_or(0, |e| run.steps.iter().filter(|s| !s.actions.removed().contains(e)).count()),
     }
 }
 

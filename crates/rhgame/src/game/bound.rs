@@ -22,8 +22,8 @@
 
 use std::sync::{Arc, Mutex, PoisonError};
 
+use crate::bits::{Bits, EdgeSet, Subsets, with_width};
 use crate::game::{GroupIndex, Model, ZState};
-use crate::graph::{EdgeSet, Subsets};
 
 /// The quadratic model of z_c around the current states, in buffers that
 /// a search reuses from one last-step position to the next.
@@ -65,7 +65,7 @@ impl Quadratic {
         self.symmetric = graph.reverse_weights().is_none();
         let mean = x.iter().sum::<f64>() / nf;
         self.base.resize(n, 0.0);
-        crate::dynamics::consensus_step(graph, x, graph.all_edges(), &mut self.base);
+        with_width!(graph.m(), B => crate::dynamics::consensus_step(graph, x, graph.all_edges::<B>(), &mut self.base));
         for v in &mut self.base {
             *v -= mean;
         }
@@ -108,12 +108,12 @@ impl Quadratic {
         v[j] += self.coef[e].1;
     }
 
-    fn gain(&self, vector: &[f64], edge: usize, rest: EdgeSet) -> f64 {
+    fn gain<B: Bits>(&self, vector: &[f64], edge: usize, rest: B) -> f64 {
         let (from, to) = self.ends[edge];
         let (ci, cj) = self.coef[edge];
         let pair: f64 = self.pairs[self.starts[edge]..self.starts[edge + 1]]
             .iter()
-            .filter(|&&(other, _)| rest >> other & 1 == 1)
+            .filter(|&&(other, _)| rest.contains(other))
             .map(|&(_, p)| p)
             .sum();
         if self.symmetric {
@@ -123,22 +123,15 @@ impl Quadratic {
         }
     }
 
-    fn z_upper(&self, v: &[f64], rest: EdgeSet, slots: usize) -> f64 {
-        // The `slots` largest positive gains, by partial selection in a
-        // small stack buffer (at most 64 edges).
-        let mut gains = [0.0f64; 64];
-        let mut count = 0;
-        let mut set = rest;
-        while set != 0 {
-            let e = set.trailing_zeros() as usize;
-            set &= set - 1;
+    fn z_upper<B: Bits>(&self, v: &[f64], rest: B, slots: usize, gains: &mut Vec<f64>) -> f64 {
+        // The `slots` largest positive gains.
+        gains.clear();
+        for e in rest.edges() {
             let g = self.gain(v, e, rest);
             if g > 0.0 {
-                gains[count] = g;
-                count += 1;
+                gains.push(g);
             }
         }
-        let gains = &mut gains[..count];
         gains.sort_unstable_by(|a, b| b.total_cmp(a));
         let norm: f64 = v.iter().map(|t| t * t).sum();
         self.n * (norm + gains.iter().take(slots).sum::<f64>())
@@ -204,7 +197,7 @@ impl LastStepBound {
 
     /// A guide for ordering the edges: how much removing `e` alone may add
     /// to z.
-    pub(crate) fn gain(&self, v: &[f64], e: usize, rest: EdgeSet) -> f64 {
+    pub(crate) fn gain<B: Bits>(&self, v: &[f64], e: usize, rest: B) -> f64 {
         match self.z {
             ZBound::Quadratic => self.quadratic.gain(v, e, rest),
             ZBound::Constant(_) => 0.0,
@@ -213,10 +206,10 @@ impl LastStepBound {
 
     /// An upper bound on r over the removed sets that add at most `slots`
     /// edges of `rest` to the set whose vector is `v`, and have at most
-    /// `grown` edges in all.
-    pub(crate) fn upper(&self, v: &[f64], rest: EdgeSet, slots: usize, grown: usize) -> f64 {
+    /// `grown` edges in all (`scratch` holds the gains meanwhile).
+    pub(crate) fn upper<B: Bits>(&self, v: &[f64], rest: B, slots: usize, grown: usize, scratch: &mut Vec<f64>) -> f64 {
         let z = match self.z {
-            ZBound::Quadratic => self.quadratic.z_upper(v, rest, slots),
+            ZBound::Quadratic => self.quadratic.z_upper(v, rest, slots, scratch),
             ZBound::Constant(z) => z,
         };
         self.a * z + self.b * f64::from(i32::try_from(self.negative_c[grown]).unwrap_or(i32::MAX))
@@ -290,10 +283,10 @@ impl Model {
             }
             let value = if ways <= ENUMERATION_CAP {
                 let k32 = u32::try_from(k).unwrap_or(u32::MAX);
-                Subsets::new(graph.all_edges(), k32)
-                    .map(|u| -self.group_index(graph.all_edges() & !u).0)
-                    .max()
-                    .unwrap_or(0)
+                with_width!(m, B => {
+                    let all: B = graph.all_edges();
+                    Subsets::new(all, k32).map(|u| -self.group_index(all & !u).0).max().unwrap_or(0)
+                })
             } else {
                 bound.get_or_insert_with(|| self.negative_index_bound())[k]
             };
@@ -316,7 +309,7 @@ impl Model {
         const NONE: i64 = i64::MAX;
         let graph = &self.graph;
         let (n, m) = (graph.n(), graph.m());
-        let lambda = graph.edge_connectivity(graph.all_edges());
+        let lambda = graph.edge_connectivity(graph.all_edges::<EdgeSet>());
         let delta = graph.degrees().into_iter().min().unwrap_or(0);
         let cut = |s: usize| {
             let inside = |s: usize| s * (delta + 1).saturating_sub(s);
@@ -412,7 +405,7 @@ mod tests {
                 let bound = m.negative_index_bound();
                 for (k, &b) in bound.iter().enumerate() {
                     let k32 = u32::try_from(k).unwrap();
-                    let all = m.graph.all_edges();
+                    let all: u64 = m.graph.all_edges();
                     let truth = Subsets::new(all, k32).map(|u| -m.group_index(all & !u).0).max().unwrap();
                     assert!(b >= truth, "{index:?}, k = {k}: bound {b} < {truth}");
                 }
@@ -451,7 +444,7 @@ mod tests {
                         }
                         let rest = all & !partial;
                         let slots = rest.count_ones() as usize;
-                        let upper = bound.upper(&v, rest, slots, m.m()) + 1e-9;
+                        let upper = bound.upper(&v, rest, slots, m.m(), &mut Vec::new()) + 1e-9;
                         let mut superset = rest;
                         loop {
                             let r = m.removal_payoff(&x, partial | superset, &mut scratch);

@@ -15,9 +15,10 @@
 
 use std::cmp::Ordering;
 
+use crate::bits::{Bits, EdgeSet, Subsets};
 use crate::dynamics::consensus_step;
 use crate::energy::Energy;
-use crate::graph::{EdgeSet, Graph, Subsets};
+use crate::graph::Graph;
 use crate::payoff::{ZLaplacian, stage_payoff, state_difference};
 
 pub(crate) mod bound;
@@ -109,37 +110,58 @@ pub struct State {
     pub e_d: Energy,
 }
 
-/// The attacker's move at one step.
+/// The attacker's move at one step (edge sets of width `B`; what a run
+/// reports uses the widest, [`EdgeSet`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub struct Attack {
+pub struct Attack<B = EdgeSet> {
     /// Strongly jammed edges S (cannot be recovered).
-    pub strong: EdgeSet,
+    pub strong: B,
     /// Normally jammed edges N (disjoint from S).
-    pub normal: EdgeSet,
+    pub normal: B,
+}
+
+impl<B: Bits> Attack<B> {
+    /// The same move with edge sets of another width.
+    #[must_use]
+    pub fn to<C: Bits>(self) -> Attack<C> {
+        Attack { strong: self.strong.to(), normal: self.normal.to() }
+    }
 }
 
 /// Both players' moves at one step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub struct StepActions {
+pub struct StepActions<B = EdgeSet> {
     /// Strongly jammed edges S.
-    pub strong: EdgeSet,
+    pub strong: B,
     /// Normally jammed edges N.
-    pub normal: EdgeSet,
+    pub normal: B,
     /// Recovered edges D, a subset of N.
-    pub recovered: EdgeSet,
+    pub recovered: B,
 }
 
-impl StepActions {
+impl<B: Bits> StepActions<B> {
+    /// The attack `attack` and the reply `recovered`.
+    #[must_use]
+    pub fn of(attack: Attack<B>, recovered: B) -> Self {
+        StepActions { strong: attack.strong, normal: attack.normal, recovered }
+    }
+
     /// The edges missing from G^D: S plus the unrecovered part of N.
     #[must_use]
-    pub fn removed(&self) -> EdgeSet {
+    pub fn removed(&self) -> B {
         self.strong | (self.normal & !self.recovered)
     }
 
     /// The attacker's part.
     #[must_use]
-    pub fn attack(&self) -> Attack {
+    pub fn attack(&self) -> Attack<B> {
         Attack { strong: self.strong, normal: self.normal }
+    }
+
+    /// The same moves with edge sets of another width.
+    #[must_use]
+    pub fn to<C: Bits>(self) -> StepActions<C> {
+        StepActions { strong: self.strong.to(), normal: self.normal.to(), recovered: self.recovered.to() }
     }
 }
 
@@ -162,13 +184,13 @@ pub struct StageOutcome {
 
 /// A total order on the attacker's moves encoding MODEL.md's tie-break:
 /// among tied moves the smallest key is played.
-pub type AttackKey = (i128, i128, EdgeSet, EdgeSet);
+pub type AttackKey<B = EdgeSet> = (i128, i128, B, B);
 
 /// A total order on the defender's moves encoding MODEL.md's tie-break.
-pub type DefenseKey = (i64, EdgeSet);
+pub type DefenseKey<B = EdgeSet> = (i64, B);
 
-fn popcount(set: EdgeSet) -> u64 {
-    u64::from(set.count_ones())
+fn popcount<B: Bits>(set: B) -> u64 {
+    u64::from(set.count())
 }
 
 /// A count of edges (at most 64) as `u32`.
@@ -221,13 +243,13 @@ impl Model {
 
     /// The attacker's cost beta_strong |S| + beta |N|.
     #[must_use]
-    pub fn attack_cost(&self, attack: Attack) -> Energy {
+    pub fn attack_cost<B: Bits>(&self, attack: Attack<B>) -> Energy {
         self.attack_cost_of(popcount(attack.strong), popcount(attack.normal))
     }
 
     /// The defender's cost beta_D |D|.
     #[must_use]
-    pub fn defense_cost(&self, recovered: EdgeSet) -> Energy {
+    pub fn defense_cost<B: Bits>(&self, recovered: B) -> Energy {
         self.defense_cost_of(popcount(recovered))
     }
 
@@ -317,8 +339,8 @@ impl Model {
     /// The tie-break key of an attack: not rich (save energy), the smallest
     /// (cost, |S|+|N|, S, N); rich, the smallest (-(|S|+|N|), cost, S, N).
     #[must_use]
-    pub fn attack_key(&self, attack: Attack, rich: bool) -> AttackKey {
-        let count = i128::from(attack.strong.count_ones() + attack.normal.count_ones());
+    pub fn attack_key<B: Bits>(&self, attack: Attack<B>, rich: bool) -> AttackKey<B> {
+        let count = i128::from(attack.strong.count() + attack.normal.count());
         let cost = self.attack_cost(attack).raw();
         if rich { (-count, cost, attack.strong, attack.normal) } else { (cost, count, attack.strong, attack.normal) }
     }
@@ -326,8 +348,8 @@ impl Model {
     /// The tie-break key of a recovery: not rich, the smallest (|D|, D);
     /// rich, the smallest (-|D|, D).
     #[must_use]
-    pub fn defense_key(recovered: EdgeSet, rich: bool) -> DefenseKey {
-        let count = i64::from(recovered.count_ones());
+    pub fn defense_key<B: Bits>(recovered: B, rich: bool) -> DefenseKey<B> {
+        let count = i64::from(recovered.count());
         (if rich { -count } else { count }, recovered)
     }
 
@@ -374,16 +396,16 @@ impl Model {
 
     /// Every affordable attack with energy `e_a`, in no particular order.
     #[must_use]
-    pub fn attacks(&self, e_a: Energy) -> Vec<Attack> {
+    pub fn attacks<B: Bits>(&self, e_a: Energy) -> Vec<Attack<B>> {
         let mut out = Vec::new();
         self.attacks_into(e_a, &mut out);
         out
     }
 
     /// As [`Model::attacks`], into `out` (cleared first).
-    pub fn attacks_into(&self, e_a: Energy, out: &mut Vec<Attack>) {
+    pub fn attacks_into<B: Bits>(&self, e_a: Energy, out: &mut Vec<Attack<B>>) {
         out.clear();
-        let all = self.graph.all_edges();
+        let all: B = self.graph.all_edges();
         for s_count in 0..=self.max_strong(e_a) {
             let max_normal = self.max_normal(e_a, s_count);
             for strong in Subsets::new(all, count_u32(s_count)) {
@@ -396,7 +418,7 @@ impl Model {
 
     /// Every affordable recovery of (a subset of) `normal` with energy `e_d`,
     /// by increasing size.
-    pub fn defenses(&self, normal: EdgeSet, e_d: Energy) -> impl Iterator<Item = EdgeSet> + use<> {
+    pub fn defenses<B: Bits>(&self, normal: B, e_d: Energy) -> impl Iterator<Item = B> + use<B> {
         let max = count_u32(self.max_recoveries(e_d).min(popcount(normal)));
         (0..=max).flat_map(move |count| Subsets::new(normal, count))
     }
@@ -405,9 +427,9 @@ impl Model {
 
     /// Plays one step from `state`: returns the outcome and writes the next
     /// state into `next` (energies recharged by rho, costs paid).
-    pub fn apply(&self, state: &State, actions: StepActions, next: &mut State) -> StageOutcome {
+    pub fn apply<B: Bits>(&self, state: &State, actions: StepActions<B>, next: &mut State) -> StageOutcome {
         let removed = actions.removed();
-        let active = self.graph.all_edges() & !removed;
+        let active = self.graph.all_edges::<B>() & !removed;
         next.x.resize(state.x.len(), 0.0);
         consensus_step(&self.graph, &state.x, active, &mut next.x);
         let (attack_cost, defense_cost) = (self.attack_cost(actions.attack()), self.defense_cost(actions.recovered));
@@ -420,7 +442,7 @@ impl Model {
     /// z, c and the number of groups of the step from states `x` to
     /// `x_next` over the subgraph `active`.
     #[must_use]
-    pub fn stage(&self, x: &[f64], x_next: &[f64], active: EdgeSet) -> (f64, i64, usize) {
+    pub fn stage<B: Bits>(&self, x: &[f64], x_next: &[f64], active: B) -> (f64, i64, usize) {
         let z = self.state_difference(match self.reading.z_state {
             ZState::Next => x_next,
             ZState::Current => x,
@@ -450,7 +472,7 @@ impl Model {
     /// The zero-sum stage outcome of the step from states `x` to `x_next`
     /// over the subgraph `active` (costs do not enter it).
     #[must_use]
-    pub fn outcome(&self, x: &[f64], x_next: &[f64], active: EdgeSet) -> StageOutcome {
+    pub fn outcome<B: Bits>(&self, x: &[f64], x_next: &[f64], active: B) -> StageOutcome {
         let (z, group_index, groups) = self.stage(x, x_next, active);
         let payoff = stage_payoff(self.a, self.b, z, group_index);
         StageOutcome { z, group_index, groups, payoff, defender_payoff: -payoff + 0.0 }
@@ -466,15 +488,15 @@ impl Model {
 
     /// The attacker's stage payoff of removing `removed` at states `x`
     /// (`scratch` receives x\[k+1\]).
-    pub fn removal_payoff(&self, x: &[f64], removed: EdgeSet, scratch: &mut [f64]) -> f64 {
+    pub fn removal_payoff<B: Bits>(&self, x: &[f64], removed: B, scratch: &mut [f64]) -> f64 {
         let z = self.removal_z(x, removed, scratch);
-        self.payoff(z, self.group_index(self.graph.all_edges() & !removed).0)
+        self.payoff(z, self.group_index(self.graph.all_edges::<B>() & !removed).0)
     }
 
     /// z of the step that removes `removed` at states `x` (`scratch`
     /// receives x\[k+1\]).
-    pub fn removal_z(&self, x: &[f64], removed: EdgeSet, scratch: &mut [f64]) -> f64 {
-        consensus_step(&self.graph, x, self.graph.all_edges() & !removed, scratch);
+    pub fn removal_z<B: Bits>(&self, x: &[f64], removed: B, scratch: &mut [f64]) -> f64 {
+        consensus_step(&self.graph, x, self.graph.all_edges::<B>() & !removed, scratch);
         self.state_difference(match self.reading.z_state {
             ZState::Next => scratch,
             ZState::Current => x,
@@ -496,7 +518,7 @@ impl Model {
     /// The agent-group index c of the subgraph (V, `active`) under
     /// `model.index`, and its number of groups.
     #[must_use]
-    pub fn group_index(&self, active: EdgeSet) -> (i64, usize) {
+    pub fn group_index<B: Bits>(&self, active: B) -> (i64, usize) {
         let (squares, groups) = self.graph.group_stats(active);
         let split = -i64::try_from(groups).unwrap_or(i64::MAX) + 1;
         let c = match self.reading.index {

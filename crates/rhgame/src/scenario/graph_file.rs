@@ -283,13 +283,13 @@ mod tests {
             at(3, "agent j \"x\" must be an integer >= 1 (agents are numbered from 1)".into())
         );
         assert_eq!(e("i,j\n0,2\n").message, "agent i \"0\" must be an integer >= 1 (agents are numbered from 1)");
-        assert!(e("i,j\n1,66\n").message.contains("agent j 66 is too large"));
+        assert!(e("i,j\n1,1026\n").message.contains("agent j 1026 is too large"));
         assert_eq!(e("i,j,weight\n1,2,0.1\n2,3,-1\n"), at(3, "weight \"-1\" must be a finite number > 0".into()));
         assert_eq!(e("i,j\n1,2\n2,3,4\n").line, Some(3));
         assert!(e("i,j\n1,2\n2,3,4\n").message.contains("3 fields but the header row has 2"));
         assert_eq!(e("i,j\n").message, "the file has no edges; a game needs at least one edge");
-        let rows = (1..=65).map(|k| format!("{k},{}\n", k + 1)).collect::<Vec<_>>().concat();
-        assert_eq!(e(&format!("i,j\n{rows}")).line, Some(66));
+        let rows = (1..=1025).map(|k| format!("{k},{}\n", k + 1)).collect::<Vec<_>>().concat();
+        assert_eq!(e(&format!("i,j\n{rows}")).line, Some(1026));
     }
 
     const NETWORKX: &str = r#"<?xml version='1.0' encoding='utf-8'?>
@@ -348,8 +348,8 @@ mod tests {
         let missing = e(&NETWORKX.replace("<data key=\"d0\">0.3</data>", ""));
         assert_eq!(missing.line, Some(12));
         assert!(missing.message.contains("has no weight"), "{}", missing.message);
-        let nodes = (0..66).map(|k| format!("<node id=\"{k}\"/>")).collect::<Vec<_>>().concat();
-        assert!(e(&format!("<graphml><graph>{nodes}</graph></graphml>")).message.starts_with("more than 65 nodes"));
+        let nodes = (0..1026).map(|k| format!("<node id=\"{k}\"/>")).collect::<Vec<_>>().concat();
+        assert!(e(&format!("<graphml><graph>{nodes}</graph></graphml>")).message.starts_with("more than 1025 nodes"));
         assert_eq!(
             e("<graphml><graph><node id=\"1\"/></graph></graphml>").message,
             "the file has no edges; a game needs at least one edge"

@@ -215,7 +215,7 @@ fn family_keys_are_checked() {
         "graph.m",
         &["`graph.m` = 4 is out of range for `graph.n` = 6", "between 5 and 15 edges"],
     );
-    assert_err(&g("n = 12\nkind = \"max_connectivity\"\nm = 65\nweight = 0.01", 12), "graph.m", &["at most 64"]);
+    assert_err(&g("n = 50\nkind = \"max_connectivity\"\nm = 1025\nweight = 0.001", 50), "graph.m", &["at most 1024"]);
     assert_err(
         &g("n = 4\nkind = \"path\"\nm = 3\nweight = 0.2", 4),
         "graph.m",
@@ -238,12 +238,16 @@ fn family_keys_are_checked() {
         &["2 x 3 grid has 6 agents"],
     );
     assert_err(&g("kind = \"grid\"\nrows = 1\ncols = 1\nweight = 0.2", 1), "graph.rows", &["at least 2 agents"]);
-    assert_err(&g("kind = \"grid\"\nrows = 6\ncols = 7\nweight = 0.2", 42), "graph.rows", &["71 edges", "at most 64"]);
+    assert_err(
+        &g("kind = \"grid\"\nrows = 24\ncols = 24\nweight = 0.2", 576),
+        "graph.rows",
+        &["1104 edges", "at most 1024"],
+    );
     assert_err(&g("kind = \"grid\"\nrows = 0\ncols = 3\nweight = 0.2", 3), "graph.rows", &[">= 1"]);
     assert_err(
         &g("kind = \"grid\"\nrows = 1000000000000\ncols = 1000000000\nweight = 0.2", 3),
         "graph.rows",
-        &["1000000000000 x 1000000000 grid", "at most 64"],
+        &["1000000000000 x 1000000000 grid", "at most 1024"],
     );
     assert_err(&g("kind = \"grid\"\nrows = 2\ncols = 3\nweight = 0.4", 6), "graph.weight", &["agent 2"]);
     assert_err(&g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nweight = 0.1", 7), "graph.seed", &["missing key"]);
@@ -256,9 +260,9 @@ fn family_keys_are_checked() {
         &["no connected graph", "1000 tries", "raise `graph.p`"],
     );
     assert_err(
-        &g("n = 30\nkind = \"erdos_renyi\"\np = 0.9\nseed = 1\nweight = 0.01", 30),
+        &g("n = 60\nkind = \"erdos_renyi\"\np = 0.9\nseed = 1\nweight = 0.001", 60),
         "graph.p",
-        &["more than 64 edges", "lower `graph.p`"],
+        &["more than 1024 edges", "lower `graph.p`"],
     );
     assert_err(&g("n = 4\nkind = \"grd\"\nweight = 0.2", 4), "graph.kind", &["did you mean \"grid\"?"]);
     assert_err(&g("n = 4\nkind = \"path\"\nsed = 3\nweight = 0.2", 4), "graph.sed", &["did you mean `graph.seed`?"]);
@@ -277,25 +281,25 @@ fn unknown_family_lists_the_valid_ones() {
 
 #[test]
 fn complete_graph_too_big_is_rejected_before_building() {
-    let x: Vec<String> = (0..12).map(|_| "0.0".to_string()).collect();
+    let x: Vec<String> = (0..46).map(|_| "0.0".to_string()).collect();
     let text = with("edges", "kind = \"complete\"")
-        .replace("n = 4", "n = 12")
+        .replace("n = 4", "n = 46")
         .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")))
-        .replace("weight = 0.2", "weight = 0.01");
-    assert_err(&text, "graph.kind", &["66 edges", "at most 64"]);
-    // A cycle on 65 agents has 65 edges.
-    let x: Vec<String> = (0..65).map(|_| "0.0".to_string()).collect();
+        .replace("weight = 0.2", "weight = 0.001");
+    assert_err(&text, "graph.kind", &["1035 edges", "at most 1024"]);
+    // A cycle on 1025 agents has 1025 edges.
+    let x: Vec<String> = (0..1025).map(|_| "0.0".to_string()).collect();
     let text = with("edges", "kind = \"cycle\"")
-        .replace("n = 4", "n = 65")
+        .replace("n = 4", "n = 1025")
         .replace("x = [1.0, 0.75, 0.75, -1.0]", &format!("x = [{}]", x.join(", ")));
-    assert_err(&text, "graph.kind", &["65 edges", "at most 64"]);
+    assert_err(&text, "graph.kind", &["1025 edges", "at most 1024"]);
 }
 
 #[test]
 fn too_many_listed_edges() {
-    let edges: Vec<String> = (1..=65).map(|i| format!("[{i},{}]", i + 1)).collect();
+    let edges: Vec<String> = (1..=1025).map(|i| format!("[{i},{}]", i + 1)).collect();
     let text = with("edges", &format!("edges = [{}]", edges.join(",")));
-    assert_err(&text, "graph.edges", &["65 edges", "at most 64"]);
+    assert_err(&text, "graph.edges", &["1025 edges", "at most 1024"]);
 }
 
 #[test]
@@ -416,10 +420,10 @@ fn integer_keys_need_whole_numbers() {
 }
 
 #[test]
-fn n_must_be_between_2_and_65() {
+fn n_must_be_between_2_and_1025() {
     assert_err(&with("n =", "n = 1"), "graph.n", &["`graph.n` must be an integer >= 2", "at least one edge"]);
-    assert_err(&with("n =", "n = 66"), "graph.n", &["n <= 65"]);
-    assert_err(&with("n =", "n = 1e12"), "graph.n", &["n <= 65"]);
+    assert_err(&with("n =", "n = 1026"), "graph.n", &["n <= 1025"]);
+    assert_err(&with("n =", "n = 1e12"), "graph.n", &["n <= 1025"]);
 }
 
 #[test]
@@ -928,8 +932,8 @@ fn graph_file_errors_name_both_files_and_the_line() {
     );
     fails("g.csv", "i,j,weight\n1,2,0.2\n3,4,0.2\n", "graph.file", &["`graph.file`: the graph is not connected"]);
     fails("g.csv", "i,j,weight\n1,2,0.6\n2,3,0.6\n3,4,0.2\n", "graph.file", &["agent 2 sum to 1.2", "in", "g.csv"]);
-    let rows = (1..=65).map(|k| format!("{k},{},0.01\n", k + 1)).collect::<Vec<_>>().concat();
-    fails("g.csv", &format!("i,j,weight\n{rows}"), "graph.file", &["line 66: more than 64 edges"]);
+    let rows = (1..=1025).map(|k| format!("{k},{},0.0001\n", k + 1)).collect::<Vec<_>>().concat();
+    fails("g.csv", &format!("i,j,weight\n{rows}"), "graph.file", &["line 1026: more than 1024 edges"]);
     // n from a CSV file is its largest agent; a given n is checked against the edges.
     let e = load_in(
         &dir,

@@ -5,9 +5,10 @@
 //! defender is tried at every step of the horizon; values are combined by
 //! backward induction (max for the attacker, min for the defender).
 
-use crate::game::Attack;
-use crate::game::{Model, State};
-use crate::graph::EdgeSet;
+use std::marker::PhantomData;
+
+use crate::bits::{Bits, EdgeSet, with_width};
+use crate::game::{Attack, Model, State};
 use crate::solver::general::plain::Plain;
 use crate::solver::{
     Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, Values, attacker_choice, check_move_lists,
@@ -18,15 +19,16 @@ use crate::solver::{
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Brute;
 
-struct Search<'m> {
+struct Search<'m, B> {
     meter: Meter<'m>,
+    width: PhantomData<B>,
 }
 
-impl Values for Search<'_> {
+impl<B: Bits> Values<B> for Search<'_, B> {
     fn attacker_value(&mut self, model: &Model, state: &State, steps_left: usize) -> Result<f64, SolveError> {
         let mut next = state.clone();
         let mut best = f64::NEG_INFINITY;
-        for attack in model.attacks(state.e_a) {
+        for attack in model.attacks::<B>(state.e_a) {
             best = best.max(defender_value(self, model, state, attack, steps_left, &mut next)?);
         }
         Ok(best)
@@ -42,26 +44,26 @@ impl Values for Search<'_> {
 }
 
 /// A brute-force session: every question searched afresh.
-struct BruteSession<'a> {
+struct BruteSession<'a, B> {
     model: &'a Model,
-    search: Search<'a>,
+    search: Search<'a, B>,
 }
 
-impl Session for BruteSession<'_> {
+impl<B: Bits> Session for BruteSession<'_, B> {
     fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
         self.search.meter.renew();
         let mut next = state.clone();
         let (attack, value) = attacker_choice(&mut self.search, self.model, state, steps, &mut next)?;
         self.search.meter.publish()?;
-        Ok((attack, Pair { attacker: value, defender: -value + 0.0 }))
+        Ok((attack.to(), Pair { attacker: value, defender: -value + 0.0 }))
     }
 
     fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
         self.search.meter.renew();
         let mut next = state.clone();
-        let recovered = defender_choice(&mut self.search, self.model, state, attack, steps, &mut next)?;
+        let recovered = defender_choice(&mut self.search, self.model, state, attack.to(), steps, &mut next)?;
         self.search.meter.publish()?;
-        Ok(recovered)
+        Ok(recovered.to())
     }
 
     fn nodes(&self) -> u64 {
@@ -72,10 +74,41 @@ impl Session for BruteSession<'_> {
 /// Bytes one listed attack takes: every depth lists the attacks of the
 /// position searched there; the positions of the equilibrium path also
 /// score them with their tie-break keys.
-fn bytes_per_move(depth: usize, path_steps: usize) -> usize {
-    let listed = std::mem::size_of::<crate::game::Attack>();
-    let scored = 2 * listed + std::mem::size_of::<(crate::game::AttackKey, f64)>();
+fn bytes_per_move<B: Bits>(depth: usize, path_steps: usize) -> usize {
+    let listed = std::mem::size_of::<Attack<B>>();
+    let scored = 2 * listed + std::mem::size_of::<(crate::game::AttackKey<B>, f64)>();
     if depth < path_steps { listed + scored } else { listed }
+}
+
+impl Brute {
+    /// [`Solver::solve`] with edge sets of width `B`.
+    fn solve_as<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
+        // The path is read off by re-searching the subtrees it passes
+        // through, which costs a fraction more than one tree.
+        let meter =
+            Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
+        if !model.is_zero_sum() {
+            let mut search = Plain::<B> { model, meter, width: PhantomData };
+            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            search.meter.publish()?;
+            return Ok(solution);
+        }
+        let mut search = Search::<B> { meter, width: PhantomData };
+        let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
+        search.meter.publish()?;
+        let path = path.into_iter().map(crate::game::StepActions::to).collect();
+        Ok(Solution { path, value, defender_value: -value + 0.0, nodes: search.nodes() })
+    }
+
+    /// [`Solver::session`] with edge sets of width `B`.
+    fn session_as<'a, B: Bits>(model: &'a Model, options: SolveOptions<'a>) -> Box<dyn Session + 'a> {
+        let meter = Meter::new("brute", options.max_nodes, options.monitor);
+        if model.is_zero_sum() {
+            Box::new(BruteSession::<B> { model, search: Search { meter, width: PhantomData } })
+        } else {
+            Box::new(Plain::<B> { model, meter, width: PhantomData })
+        }
+    }
 }
 
 impl Solver for Brute {
@@ -85,20 +118,7 @@ impl Solver for Brute {
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
         self.preflight(model, root, options)?;
-        // The path is read off by re-searching the subtrees it passes
-        // through, which costs a fraction more than one tree.
-        let meter =
-            Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
-        if !model.is_zero_sum() {
-            let mut search = Plain { model, meter };
-            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
-            search.meter.publish()?;
-            return Ok(solution);
-        }
-        let mut search = Search { meter };
-        let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
-        search.meter.publish()?;
-        Ok(Solution { path, value, defender_value: -value + 0.0, nodes: search.nodes() })
+        with_width!(model.m(), B => Self::solve_as::<B>(model, root, options))
     }
 
     fn session<'a>(
@@ -108,12 +128,7 @@ impl Solver for Brute {
         options: SolveOptions<'a>,
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
         self.preflight(model, root, options)?;
-        let meter = Meter::new("brute", options.max_nodes, options.monitor);
-        if model.is_zero_sum() {
-            Ok(Box::new(BruteSession { model, search: Search { meter } }))
-        } else {
-            Ok(Box::new(Plain { model, meter }))
-        }
+        with_width!(model.m(), B => Ok(Self::session_as::<B>(model, options)))
     }
 
     fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
@@ -135,6 +150,9 @@ impl Solver for Brute {
                     .to_string(),
             });
         }
-        check_move_lists("brute", model, root, options, |depth| bytes_per_move(depth, options.path_steps)).map(|_| ())
+        with_width!(model.m(), B => check_move_lists("brute", model, root, options, |depth| {
+            bytes_per_move::<B>(depth, options.path_steps)
+        }))
+        .map(|_| ())
     }
 }

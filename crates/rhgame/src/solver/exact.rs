@@ -27,9 +27,9 @@ use std::sync::Arc;
 
 use rayon::prelude::*;
 
+use crate::bits::{Bits, EdgeSet, Subsets, with_width};
 use crate::game::bound::LastStepBound;
 use crate::game::{Attack, Model, State, StepActions};
-use crate::graph::{EdgeSet, Subsets};
 use crate::solver::general::fast::{Fast, Memory};
 use crate::solver::table::{Bounds, EdgeMap, Table, hash};
 use crate::solver::{
@@ -39,7 +39,7 @@ use crate::solver::{
 
 /// What one parallel task of the root search returns: its best value and
 /// move, its node count and what it learnt.
-type Outcome<'a> = Result<(f64, Option<Attack>, Meter<'a>, Table), SolveError>;
+type Outcome<'a, B> = Result<(f64, Option<Attack<B>>, Meter<'a>, Table<Bounds<B>>), SolveError>;
 
 /// Parallel tasks at the root of a search (fixed, whatever the thread
 /// count).
@@ -55,10 +55,10 @@ pub struct Exact;
 /// main search); the last step lists none (its branch and bound walks
 /// jammed sets); positions of the equilibrium path list and sort theirs by
 /// tie-break key.
-fn bytes_per_move(depth: usize, horizon: usize, path_steps: usize) -> usize {
-    let listed = std::mem::size_of::<Attack>();
-    let ordered = listed + std::mem::size_of::<(f64, Attack)>();
-    let sorted = listed + std::mem::size_of::<(crate::game::AttackKey, usize)>();
+fn bytes_per_move<B: Bits>(depth: usize, horizon: usize, path_steps: usize) -> usize {
+    let listed = std::mem::size_of::<Attack<B>>();
+    let ordered = listed + std::mem::size_of::<(f64, Attack<B>)>();
+    let sorted = listed + std::mem::size_of::<(crate::game::AttackKey<B>, usize)>();
     let interior = if depth + 1 < horizon { ordered * if depth == 0 { 1 } else { 1 + TASKS } } else { 0 };
     let path = if depth < path_steps { sorted } else { 0 };
     interior + path
@@ -107,7 +107,7 @@ impl Share {
 }
 
 /// The state of one last-step branch and bound.
-struct LastStepWalk<'q> {
+struct LastStepWalk<'q, B: Bits> {
     bound: &'q LastStepBound,
     max_jammed: usize,
     recoveries: u64,
@@ -120,18 +120,18 @@ struct LastStepWalk<'q> {
     /// of the walk), `start` (the vector of the empty set), `kept[k]` (the
     /// most edges that stay removed when k are jammed, the most strongly,
     /// and the defender recovers all it can of the rest).
-    buffers: WalkBuffers,
+    buffers: WalkBuffers<B>,
 }
 
-impl LastStepWalk<'_> {
+impl<B: Bits> LastStepWalk<'_, B> {
     /// An upper bound on the value of every jammed set of `lo..=hi` edges
     /// drawn from `candidates`, from the defender's power to recover: the
     /// removed set it leaves when it recovers all it can is one of at most
     /// `kept[k]` edges of the candidates, and the defender's best reply is
     /// no worse for it than that one.
-    fn recovered_upper(&self, candidates: EdgeSet, lo: usize, hi: usize) -> f64 {
+    fn recovered_upper(&mut self, candidates: B, lo: usize, hi: usize) -> f64 {
         let kept = self.buffers.kept[lo..=hi].iter().copied().max().unwrap_or(0);
-        let upper = self.bound.upper(&self.buffers.start, candidates, kept, kept);
+        let upper = self.bound.upper(&self.buffers.start, candidates, kept, kept, &mut self.buffers.gains);
         upper + 1e-9 * 1f64.max(upper.abs())
     }
 }
@@ -139,29 +139,29 @@ impl LastStepWalk<'_> {
 /// Buffers the search reuses rather than allocating at every node: free
 /// lists that a node takes from and gives back to.
 #[derive(Default)]
-struct Pools {
-    moves: Vec<Vec<Attack>>,
+struct Pools<B: Bits> {
+    moves: Vec<Vec<Attack<B>>>,
     floats: Vec<Vec<f64>>,
-    scored: Vec<Vec<(f64, Attack)>>,
+    scored: Vec<Vec<(f64, Attack<B>)>>,
     states: Vec<State>,
     /// The buffers of a last-step walk (one at a time).
-    walk: WalkBuffers,
+    walk: WalkBuffers<B>,
 }
 
 /// The buffers of a [`LastStepWalk`].
 #[derive(Default)]
-struct WalkBuffers {
+struct WalkBuffers<B: Bits> {
     order: Vec<usize>,
     gains: Vec<f64>,
-    suffix: Vec<EdgeSet>,
+    suffix: Vec<B>,
     kept: Vec<usize>,
     pull: Vec<f64>,
     start: Vec<f64>,
     vectors: Vec<Vec<f64>>,
 }
 
-impl Pools {
-    fn moves(&mut self) -> Vec<Attack> {
+impl<B: Bits> Pools<B> {
+    fn moves(&mut self) -> Vec<Attack<B>> {
         self.moves.pop().unwrap_or_default()
     }
 
@@ -169,7 +169,7 @@ impl Pools {
         self.floats.pop().unwrap_or_default()
     }
 
-    fn scored(&mut self) -> Vec<(f64, Attack)> {
+    fn scored(&mut self) -> Vec<(f64, Attack<B>)> {
         self.scored.pop().unwrap_or_default()
     }
 
@@ -185,22 +185,22 @@ impl Pools {
     }
 }
 
-struct Search<'a, 's> {
+struct Search<'a, 's, B: Bits> {
     model: &'a Model,
     meter: Meter<'a>,
-    table: Table,
+    table: Table<Bounds<B>>,
     /// A read-only table of the search this one was forked from.
-    shared: Option<&'s Table>,
+    shared: Option<&'s Table<Bounds<B>>>,
     /// Memory for each parallel task forked from this search.
     fork_share: Share,
     /// Stage payoffs of the current last-step position, by removed set.
-    leaf: EdgeMap<f64>,
+    leaf: EdgeMap<B, f64>,
     leaf_x: State,
     /// The largest -c over removed sets of each size.
     negative_c: Arc<[i64]>,
     /// The last-step bound, reset at each last-step position.
     bound: LastStepBound,
-    pools: Pools,
+    pools: Pools<B>,
     /// Words of a position key.
     words: usize,
     /// The key of the position being searched with s steps left, at
@@ -231,38 +231,34 @@ fn pull_into(model: &Model, x: &[f64], out: &mut Vec<f64>) {
     );
 }
 
-fn sum_over(q: &[f64], mut set: EdgeSet) -> f64 {
+fn sum_over<B: Bits>(q: &[f64], set: B) -> f64 {
     let mut s = 0.0;
-    while set != 0 {
-        s += q[set.trailing_zeros() as usize];
-        set &= set - 1;
+    for e in set.edges() {
+        s += q[e];
     }
     s
 }
 
 /// The `d` edges of `normal` with the largest pull: the recovery a
 /// defender would try first.
-fn greedy_recovery(q: &[f64], normal: EdgeSet, d: u64) -> EdgeSet {
-    let mut chosen = 0;
+fn greedy_recovery<B: Bits>(q: &[f64], normal: B, d: u64) -> B {
+    let mut chosen = B::EMPTY;
     for _ in 0..d {
         let mut best: Option<usize> = None;
-        let mut rest = normal & !chosen;
-        while rest != 0 {
-            let e = rest.trailing_zeros() as usize;
-            rest &= rest - 1;
+        for e in (normal & !chosen).edges() {
             if best.is_none_or(|b| q[e] > q[b]) {
                 best = Some(e);
             }
         }
         match best {
-            Some(e) => chosen |= 1 << e,
+            Some(e) => chosen |= B::bit(e),
             None => break,
         }
     }
     chosen
 }
 
-impl<'a> Search<'a, '_> {
+impl<'a, B: Bits> Search<'a, '_, B> {
     fn new(model: &'a Model, root: &State, meter: Meter<'a>, share: Share, fork_share: Share) -> Self {
         let words = key_words(root.x.len());
         Search {
@@ -283,7 +279,7 @@ impl<'a> Search<'a, '_> {
 
     /// A search for one parallel task: it reads `shared`, writes its own
     /// table, and may use what is left of the budget.
-    fn fork<'t>(&self, shared: &'t Table) -> Search<'a, 't> {
+    fn fork<'t>(&self, shared: &'t Table<Bounds<B>>) -> Search<'a, 't, B> {
         Search {
             model: self.model,
             meter: self.meter.fork(),
@@ -316,14 +312,14 @@ impl<'a> Search<'a, '_> {
     }
 
     /// What is known of the position loaded for `steps_left`.
-    fn bounds(&self, steps_left: usize, tag: u64) -> Option<Bounds> {
+    fn bounds(&self, steps_left: usize, tag: u64) -> Option<Bounds<B>> {
         let key = self.key(steps_left);
         self.table.get(key, tag).or_else(|| self.shared.and_then(|t| t.get(key, tag))).copied()
     }
 
     /// Records that `value`, found with window (alpha, beta), bounds the
     /// position loaded for `steps_left`.
-    fn record(&mut self, steps_left: usize, tag: u64, value: f64, alpha: f64, beta: f64, best: Option<Attack>) {
+    fn record(&mut self, steps_left: usize, tag: u64, value: f64, alpha: f64, beta: f64, best: Option<Attack<B>>) {
         let key = &self.keys[steps_left * self.words..(steps_left + 1) * self.words];
         let known = self.shared.and_then(|t| t.get(key, tag)).copied();
         let Some(entry) = self.table.entry(key, tag, || known.unwrap_or(Bounds::UNKNOWN)) else {
@@ -343,7 +339,7 @@ impl<'a> Search<'a, '_> {
     }
 
     /// Takes in what a finished parallel task learnt.
-    fn absorb(&mut self, meter: &Meter<'_>, table: &Table) -> Result<(), SolveError> {
+    fn absorb(&mut self, meter: &Meter<'_>, table: &Table<Bounds<B>>) -> Result<(), SolveError> {
         self.meter.absorb(meter)?;
         for (key, tag, learnt) in table.iter() {
             if let Some(entry) = self.table.entry(key, tag, || *learnt) {
@@ -357,14 +353,14 @@ impl<'a> Search<'a, '_> {
         self.meter.count()
     }
 
-    fn attacks(&self, state: &State) -> Result<Vec<Attack>, SolveError> {
+    fn attacks(&self, state: &State) -> Result<Vec<Attack<B>>, SolveError> {
         let mut out = Vec::new();
         self.attacks_into(state, &mut out)?;
         Ok(out)
     }
 
     /// As [`Search::attacks`], into `out`.
-    fn attacks_into(&self, state: &State, out: &mut Vec<Attack>) -> Result<(), SolveError> {
+    fn attacks_into(&self, state: &State, out: &mut Vec<Attack<B>>) -> Result<(), SolveError> {
         let branching = estimate::attack_count(self.model, state.e_a);
         let max_nodes = self.meter.max_nodes();
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
@@ -390,21 +386,21 @@ impl<'a> Search<'a, '_> {
     /// Orders attacks by a static score (strongest first): pull of the
     /// strongly jammed edges plus that of the normal ones a greedy defender
     /// would leave jammed. `first` (a table hint) goes to the front.
-    fn order_attacks(moves: &mut [Attack], q: &[f64], d: u64, first: Option<Attack>) {
+    fn order_attacks(moves: &mut [Attack<B>], q: &[f64], d: u64, first: Option<Attack<B>>) {
         Self::order_attacks_with(moves, q, d, first, &mut Vec::new());
     }
 
     /// As [`Search::order_attacks`], scoring into `scored`.
     fn order_attacks_with(
-        moves: &mut [Attack],
+        moves: &mut [Attack<B>],
         q: &[f64],
         d: u64,
-        first: Option<Attack>,
-        scored: &mut Vec<(f64, Attack)>,
+        first: Option<Attack<B>>,
+        scored: &mut Vec<(f64, Attack<B>)>,
     ) {
-        let score = |a: &Attack| {
+        let score = |a: &Attack<B>| {
             let kept = a.normal & !greedy_recovery(q, a.normal, d);
-            sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count_ones())
+            sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count())
         };
         scored.clear();
         scored.extend(moves.iter().map(|a| (score(a), *a)));
@@ -425,11 +421,11 @@ impl<'a> Search<'a, '_> {
     /// same removed set, so each such family goes to one task, whose table
     /// then finds the transpositions; families go, largest first, to the
     /// task with the fewest moves, and each task keeps the moves' order.
-    fn deal(moves: &[Attack]) -> Vec<Vec<Attack>> {
-        let mut families: Vec<((EdgeSet, u32), Vec<usize>)> = Vec::new();
-        let mut index: rustc_hash::FxHashMap<(EdgeSet, u32), usize> = rustc_hash::FxHashMap::default();
+    fn deal(moves: &[Attack<B>]) -> Vec<Vec<Attack<B>>> {
+        let mut families: Vec<((B, u32), Vec<usize>)> = Vec::new();
+        let mut index: rustc_hash::FxHashMap<(B, u32), usize> = rustc_hash::FxHashMap::default();
         for (i, a) in moves.iter().enumerate() {
-            let key = (a.strong, a.normal.count_ones());
+            let key = (a.strong, a.normal.count());
             let slot = *index.entry(key).or_insert_with(|| {
                 families.push((key, Vec::new()));
                 families.len() - 1
@@ -484,8 +480,8 @@ impl<'a> Search<'a, '_> {
         steps_left: usize,
         alpha: f64,
         beta: f64,
-        hint: Option<Attack>,
-    ) -> Result<(f64, Option<Attack>), SolveError> {
+        hint: Option<Attack<B>>,
+    ) -> Result<(f64, Option<Attack<B>>), SolveError> {
         let mut q = self.pools.floats();
         pull_into(self.model, &state.x, &mut q);
         let d = self.recoveries(state);
@@ -516,7 +512,7 @@ impl<'a> Search<'a, '_> {
     fn defender(
         &mut self,
         state: &State,
-        attack: Attack,
+        attack: Attack<B>,
         steps_left: usize,
         alpha: f64,
         beta: f64,
@@ -548,7 +544,7 @@ impl<'a> Search<'a, '_> {
     }
 
     /// The stage payoff of removing `removed` at a last-step position (cached).
-    fn leaf_payoff(&mut self, state: &State, removed: EdgeSet) -> Result<f64, SolveError> {
+    fn leaf_payoff(&mut self, state: &State, removed: B) -> Result<f64, SolveError> {
         if let Some(v) = self.leaf.get(removed) {
             return Ok(v);
         }
@@ -611,9 +607,9 @@ impl<'a> Search<'a, '_> {
         let gains = &b.gains;
         b.order.sort_by(|&x, &y| gains[y].total_cmp(&gains[x]).then(x.cmp(&y)));
         b.suffix.clear();
-        b.suffix.resize(b.order.len() + 1, 0);
+        b.suffix.resize(b.order.len() + 1, B::EMPTY);
         for i in (0..b.order.len()).rev() {
-            b.suffix[i] = b.suffix[i + 1] | 1 << b.order[i];
+            b.suffix[i] = b.suffix[i + 1] | B::bit(b.order[i]);
         }
         let recoveries = self.recoveries(state);
         b.kept.clear();
@@ -626,14 +622,15 @@ impl<'a> Search<'a, '_> {
         b.vectors.resize_with(max_jammed + 1, Vec::new);
         let mut walk = LastStepWalk { bound, max_jammed, recoveries, alpha, beta, best: f64::NEG_INFINITY, buffers: b };
         // Nothing at this position can beat alpha: a fail-low with no node.
-        let top = bound.upper(&walk.buffers.start, all, max_jammed, max_jammed);
+        let WalkBuffers { start, gains, .. } = &mut walk.buffers;
+        let top = bound.upper(start, all, max_jammed, max_jammed, gains);
         let top = (top + 1e-9 * 1f64.max(top.abs())).min(walk.recovered_upper(all, 0, max_jammed));
         let result = if top <= alpha {
             Ok(top)
         } else {
             let WalkBuffers { vectors, start, .. } = &mut walk.buffers;
             vectors[0].clone_from(start);
-            self.jammed_sets(state, &mut walk, 0, 0).map(|_| walk.best)
+            self.jammed_sets(state, &mut walk, 0, B::EMPTY).map(|_| walk.best)
         };
         self.pools.walk = walk.buffers;
         result
@@ -644,16 +641,16 @@ impl<'a> Search<'a, '_> {
     fn jammed_sets(
         &mut self,
         state: &State,
-        walk: &mut LastStepWalk<'_>,
+        walk: &mut LastStepWalk<'_, B>,
         start: usize,
-        jammed: EdgeSet,
+        jammed: B,
     ) -> Result<bool, SolveError> {
         let value = self.jammed_value(state, walk, jammed)?;
         walk.best = walk.best.max(value);
         if walk.best >= walk.beta {
             return Ok(true);
         }
-        let size = jammed.count_ones() as usize;
+        let size = jammed.count() as usize;
         if size >= walk.max_jammed {
             return Ok(false);
         }
@@ -661,21 +658,22 @@ impl<'a> Search<'a, '_> {
         for idx in start..walk.buffers.order.len() {
             let e = walk.buffers.order[idx];
             let rest = walk.buffers.suffix[idx + 1];
-            let (parent, child) = walk.buffers.vectors.split_at_mut(size + 1);
+            let WalkBuffers { vectors, gains, .. } = &mut walk.buffers;
+            let (parent, child) = vectors.split_at_mut(size + 1);
             child[0].clone_from(&parent[size]);
             walk.bound.add(&mut child[0], e);
-            let grown = size + 1 + slots.min(rest.count_ones() as usize);
-            let upper = walk.bound.upper(&child[0], rest, slots, grown);
+            let grown = size + 1 + slots.min(rest.count() as usize);
+            let upper = walk.bound.upper(&child[0], rest, slots, grown, gains);
             let mut upper = upper + 1e-9 * 1f64.max(upper.abs());
             let floor = walk.alpha.max(walk.best);
             if upper > floor && walk.recoveries > 0 {
-                upper = upper.min(walk.recovered_upper(jammed | 1 << e | rest, size + 1, grown));
+                upper = upper.min(walk.recovered_upper(jammed | B::bit(e) | rest, size + 1, grown));
             }
             let cut = if upper <= floor {
                 walk.best = walk.best.max(upper);
                 false
             } else {
-                self.jammed_sets(state, walk, idx + 1, jammed | 1 << e)?
+                self.jammed_sets(state, walk, idx + 1, jammed | B::bit(e))?
             };
             if cut {
                 return Ok(true);
@@ -686,9 +684,9 @@ impl<'a> Search<'a, '_> {
 
     /// The value of jamming exactly `jammed` (best affordable split into
     /// strong and normal), or an upper bound when it cannot beat the floor.
-    fn jammed_value(&mut self, state: &State, walk: &LastStepWalk<'_>, jammed: EdgeSet) -> Result<f64, SolveError> {
+    fn jammed_value(&mut self, state: &State, walk: &LastStepWalk<'_, B>, jammed: B) -> Result<f64, SolveError> {
         let model = self.model;
-        let size = u64::from(jammed.count_ones());
+        let size = u64::from(jammed.count());
         let Some(strong_count) = model.most_strong(size, state.e_a) else {
             return Ok(f64::NEG_INFINITY);
         };
@@ -725,7 +723,7 @@ impl<'a> Search<'a, '_> {
     /// At a last-step position whose payoffs are in the leaf cache: the
     /// defender's best reply value to `attack`, or a bound <= `floor` once
     /// a reply that low is found.
-    fn last_step_reply(&mut self, state: &State, attack: Attack, floor: f64) -> Result<f64, SolveError> {
+    fn last_step_reply(&mut self, state: &State, attack: Attack<B>, floor: f64) -> Result<f64, SolveError> {
         let mut reply = f64::INFINITY;
         for recovered in self.model.defenses(attack.normal, state.e_d) {
             reply = reply.min(self.leaf_payoff(state, attack.strong | (attack.normal & !recovered))?);
@@ -761,7 +759,7 @@ impl<'a> Search<'a, '_> {
         let shares = Self::deal(&moves[1..]);
         let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
         let this = &*self;
-        let outcomes: Vec<Outcome<'a>> = shares
+        let outcomes: Vec<Outcome<'a, B>> = shares
             .par_iter()
             .map(|share| {
                 let mut task = this.fork(&table);
@@ -793,7 +791,7 @@ impl<'a> Search<'a, '_> {
 
     /// The tie-broken equilibrium move pair at `state`, and the attacker's
     /// value M of the position.
-    fn equilibrium_step(&mut self, state: &State, steps_left: usize) -> Result<(StepActions, f64), SolveError> {
+    fn equilibrium_step(&mut self, state: &State, steps_left: usize) -> Result<(StepActions<B>, f64), SolveError> {
         let (attack, attack_value, value) = self.attack_step(state, steps_left)?;
         let recovered = self.reply_to(state, attack, attack_value, steps_left)?;
         Ok((StepActions { strong: attack.strong, normal: attack.normal, recovered }, value))
@@ -801,7 +799,7 @@ impl<'a> Search<'a, '_> {
 
     /// The attacker's tie-broken equilibrium move at `state`, its value and
     /// the value M of the position (the two are tied).
-    fn attack_step(&mut self, state: &State, steps_left: usize) -> Result<(Attack, f64, f64), SolveError> {
+    fn attack_step(&mut self, state: &State, steps_left: usize) -> Result<(Attack<B>, f64, f64), SolveError> {
         let model = self.model;
         let value = self.value(state, steps_left)?;
         let q = pull(model, &state.x);
@@ -829,7 +827,7 @@ impl<'a> Search<'a, '_> {
 
     /// The defender's tie-broken equilibrium reply to `attack`, whatever the
     /// attacker's own choice would be.
-    fn reply_step(&mut self, state: &State, attack: Attack, steps_left: usize) -> Result<EdgeSet, SolveError> {
+    fn reply_step(&mut self, state: &State, attack: Attack<B>, steps_left: usize) -> Result<B, SolveError> {
         let attack_value = if steps_left == 1 {
             self.leaf.clear();
             self.last_step_reply(state, attack, f64::NEG_INFINITY)?
@@ -845,13 +843,13 @@ impl<'a> Search<'a, '_> {
     fn reply_to(
         &mut self,
         state: &State,
-        attack: Attack,
+        attack: Attack<B>,
         attack_value: f64,
         steps_left: usize,
-    ) -> Result<EdgeSet, SolveError> {
+    ) -> Result<B, SolveError> {
         let model = self.model;
         let rich_d = model.defender_rich(state.e_d, steps_left);
-        let mut replies: Vec<EdgeSet> = model.defenses(attack.normal, state.e_d).collect();
+        let mut replies: Vec<B> = model.defenses(attack.normal, state.e_d).collect();
         replies.sort_by_key(|&d| Model::defense_key(d, rich_d));
         let above = attack_value + model.tie_margin(attack_value);
         let mut next = state.clone();
@@ -873,23 +871,23 @@ impl<'a> Search<'a, '_> {
 }
 
 /// A session of the zero-sum exact search: one table for every question.
-struct ExactSession<'a> {
-    search: Search<'a, 'static>,
+struct ExactSession<'a, B: Bits> {
+    search: Search<'a, 'static, B>,
 }
 
-impl Session for ExactSession<'_> {
+impl<B: Bits> Session for ExactSession<'_, B> {
     fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
         self.search.meter.renew();
         let (attack, _, value) = self.search.attack_step(state, steps)?;
         self.search.meter.publish()?;
-        Ok((attack, Pair { attacker: value, defender: -value + 0.0 }))
+        Ok((attack.to(), Pair { attacker: value, defender: -value + 0.0 }))
     }
 
     fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
         self.search.meter.renew();
-        let recovered = self.search.reply_step(state, attack, steps)?;
+        let recovered = self.search.reply_step(state, attack.to(), steps)?;
         self.search.meter.publish()?;
-        Ok(recovered)
+        Ok(recovered.to())
     }
 
     fn nodes(&self) -> u64 {
@@ -898,11 +896,58 @@ impl Session for ExactSession<'_> {
 }
 
 impl Exact {
-    fn check_lists(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<u64, SolveError> {
+    fn check_lists<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<u64, SolveError> {
         let (horizon, path_steps) = (model.horizon, options.path_steps);
-        check_move_lists("exact", model, root, options, |depth| bytes_per_move(depth, horizon, path_steps))
+        check_move_lists("exact", model, root, options, |depth| bytes_per_move::<B>(depth, horizon, path_steps))
     }
 
+    /// [`Solver::solve`] with edge sets of width `B`.
+    fn solve_as<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
+        let lists = Self::check_lists::<B>(model, root, options)?;
+        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        if !model.is_zero_sum() {
+            let meter = Meter::new("exact", options.max_nodes, options.monitor);
+            let mut search = Fast::<B>::new(model, meter, model.horizon, general_memory(free));
+            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            search.meter().publish()?;
+            return Ok(solution);
+        }
+        let share = Share::of(free / 2);
+        let fork_share = Share::of(free / 2 / TASKS as u64);
+        let meter = Meter::new("exact", options.max_nodes, options.monitor);
+        let mut search = Search::<B>::new(model, root, meter, share, fork_share);
+        let mut state = root.clone();
+        let mut next = root.clone();
+        let mut path = Vec::with_capacity(model.horizon);
+        let mut root_value = 0.0;
+        for played in 0..options.path_steps.clamp(1, model.horizon) {
+            let (actions, value) = search.equilibrium_step(&state, model.horizon - played)?;
+            if played == 0 {
+                root_value = value;
+            }
+            model.apply(&state, actions, &mut next);
+            std::mem::swap(&mut state, &mut next);
+            path.push(actions.to());
+        }
+        search.meter.publish()?;
+        Ok(Solution { path, value: root_value, defender_value: -root_value + 0.0, nodes: search.meter.nodes() })
+    }
+
+    /// [`Solver::session`] with edge sets of width `B`.
+    fn session_as<'a, B: Bits>(
+        model: &'a Model,
+        root: &State,
+        options: SolveOptions<'a>,
+    ) -> Result<Box<dyn Session + 'a>, SolveError> {
+        let lists = Self::check_lists::<B>(model, root, options)?;
+        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        let meter = Meter::new("exact", options.max_nodes, options.monitor);
+        if !model.is_zero_sum() {
+            return Ok(Box::new(Fast::<B>::new(model, meter, model.horizon, general_memory(free))));
+        }
+        let search = Search::<B>::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64));
+        Ok(Box::new(ExactSession { search }))
+    }
     /// The preflight estimate: the same game solved with horizons 1, 2, ...
     /// while that stays cheap, extrapolated to the full horizon.
     fn extrapolate(self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
@@ -1006,34 +1051,7 @@ impl Solver for Exact {
     }
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
-        let lists = Self::check_lists(model, root, options)?;
-        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
-        if !model.is_zero_sum() {
-            let meter = Meter::new("exact", options.max_nodes, options.monitor);
-            let mut search = Fast::new(model, meter, model.horizon, general_memory(free));
-            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
-            search.meter().publish()?;
-            return Ok(solution);
-        }
-        let share = Share::of(free / 2);
-        let fork_share = Share::of(free / 2 / TASKS as u64);
-        let meter = Meter::new("exact", options.max_nodes, options.monitor);
-        let mut search = Search::new(model, root, meter, share, fork_share);
-        let mut state = root.clone();
-        let mut next = root.clone();
-        let mut path = Vec::with_capacity(model.horizon);
-        let mut root_value = 0.0;
-        for played in 0..options.path_steps.clamp(1, model.horizon) {
-            let (actions, value) = search.equilibrium_step(&state, model.horizon - played)?;
-            if played == 0 {
-                root_value = value;
-            }
-            model.apply(&state, actions, &mut next);
-            std::mem::swap(&mut state, &mut next);
-            path.push(actions);
-        }
-        search.meter.publish()?;
-        Ok(Solution { path, value: root_value, defender_value: -root_value + 0.0, nodes: search.meter.nodes() })
+        with_width!(model.m(), B => Self::solve_as::<B>(model, root, options))
     }
 
     fn session<'a>(
@@ -1043,18 +1061,11 @@ impl Solver for Exact {
         options: SolveOptions<'a>,
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
         self.preflight(model, root, options)?;
-        let lists = Self::check_lists(model, root, options)?;
-        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
-        let meter = Meter::new("exact", options.max_nodes, options.monitor);
-        if !model.is_zero_sum() {
-            return Ok(Box::new(Fast::new(model, meter, model.horizon, general_memory(free))));
-        }
-        let search = Search::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64));
-        Ok(Box::new(ExactSession { search }))
+        with_width!(model.m(), B => Self::session_as::<B>(model, root, options))
     }
 
     fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
-        Self::check_lists(model, root, options)?;
+        with_width!(model.m(), B => Self::check_lists::<B>(model, root, options))?;
         if model.horizon < 3 {
             return Ok(());
         }
@@ -1078,13 +1089,18 @@ mod tests {
         scenario.model.horizon = 6;
         let root = scenario.model.initial_state(&scenario.x0);
         let share = Share::of(256 * 1024);
-        let mut search =
-            Search::new(&scenario.model, &root, Meter::new("exact", u64::MAX, None), share, Share::of(64 * 1024));
+        let mut search = Search::<u64>::new(
+            &scenario.model,
+            &root,
+            Meter::new("exact", u64::MAX, None),
+            share,
+            Share::of(64 * 1024),
+        );
         let value = search.value(&root, 6).unwrap();
         assert!(search.table.bytes() as u64 <= share.table_bytes, "{} > {}", search.table.bytes(), share.table_bytes);
         assert!(search.leaf.len() <= 2 * share.leaf_entries);
         // Against a search with room for every position.
-        let mut roomy = Search::new(
+        let mut roomy = Search::<u64>::new(
             &scenario.model,
             &root,
             Meter::new("exact", u64::MAX, None),

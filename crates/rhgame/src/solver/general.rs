@@ -17,8 +17,8 @@
 
 use rustc_hash::FxHashMap;
 
+use crate::bits::{Bits, EdgeSet};
 use crate::game::{Attack, GroupIndex, Model, State, StepActions};
-use crate::graph::EdgeSet;
 use crate::solver::table::{Table, hash};
 use crate::solver::{Meter, Session, SolveError};
 
@@ -42,20 +42,21 @@ impl Pair {
 
 /// Plain backward induction over every move pair.
 pub(crate) mod plain {
-    use super::{Attack, EdgeSet, Meter, Model, Pair, Session, SolveError, State, StepActions};
+    use super::{Attack, Bits, EdgeSet, Meter, Model, Pair, Session, SolveError, State, StepActions};
 
     /// The search.
-    pub(crate) struct Plain<'a> {
+    pub(crate) struct Plain<'a, B> {
         pub(crate) model: &'a Model,
         pub(crate) meter: Meter<'a>,
+        pub(crate) width: std::marker::PhantomData<B>,
     }
 
-    impl Plain<'_> {
+    impl<B: Bits> Plain<'_, B> {
         /// The attacker's tie-broken choice at `state` and its pair.
-        fn position(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
+        fn position(&mut self, state: &State, steps: usize) -> Result<(Attack<B>, Pair), SolveError> {
             let model = self.model;
             let rich = model.attacker_rich(state.e_a, steps);
-            let attacks = model.attacks(state.e_a);
+            let attacks: Vec<Attack<B>> = model.attacks(state.e_a);
             let mut scored = Vec::with_capacity(attacks.len());
             let mut pairs = Vec::with_capacity(attacks.len());
             for &attack in &attacks {
@@ -68,13 +69,13 @@ pub(crate) mod plain {
         }
 
         /// The defender's tie-broken reply to `attack` and its pair.
-        fn defender(&mut self, state: &State, attack: Attack, steps: usize) -> Result<(EdgeSet, Pair), SolveError> {
+        fn defender(&mut self, state: &State, attack: Attack<B>, steps: usize) -> Result<(B, Pair), SolveError> {
             let model = self.model;
             let rich = model.defender_rich(state.e_d, steps);
             let mut next = state.clone();
             let mut scored = Vec::new();
             let mut pairs = Vec::new();
-            let replies: Vec<EdgeSet> = model.defenses(attack.normal, state.e_d).collect();
+            let replies: Vec<B> = model.defenses(attack.normal, state.e_d).collect();
             for &recovered in &replies {
                 self.meter.count()?;
                 let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
@@ -93,19 +94,19 @@ pub(crate) mod plain {
         }
     }
 
-    impl Session for Plain<'_> {
+    impl<B: Bits> Session for Plain<'_, B> {
         fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
             self.meter.renew();
-            let found = self.position(state, steps)?;
+            let (attack, pair) = self.position(state, steps)?;
             self.meter.publish()?;
-            Ok(found)
+            Ok((attack.to(), pair))
         }
 
         fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
             self.meter.renew();
-            let found = self.defender(state, attack, steps)?.0;
+            let found = self.defender(state, attack.to(), steps)?.0;
             self.meter.publish()?;
-            Ok(found)
+            Ok(found.to())
         }
 
         fn nodes(&self) -> u64 {
@@ -120,15 +121,15 @@ pub(crate) mod plain {
 /// The fast general-sum search.
 pub(crate) mod fast {
     use super::{
-        Attack, EdgeSet, FxHashMap, GroupIndex, Meter, Model, Pair, Session, SolveError, State, StepActions, Table,
-        hash,
+        Attack, Bits, EdgeSet, FxHashMap, GroupIndex, Meter, Model, Pair, Session, SolveError, State, StepActions,
+        Table, hash,
     };
 
     /// A solved position: its pair and the attacker's choice.
     #[derive(Clone, Copy, Debug, Default)]
-    struct Entry {
+    struct Entry<B> {
         pair: Pair,
-        attack: Attack,
+        attack: Attack<B>,
     }
 
     /// z, c and the groups of one removed set at one state.
@@ -152,16 +153,16 @@ pub(crate) mod fast {
     }
 
     /// The search.
-    pub(crate) struct Fast<'a> {
+    pub(crate) struct Fast<'a, B> {
         model: &'a Model,
         meter: Meter<'a>,
-        positions: Table<Entry>,
+        positions: Table<Entry<B>>,
         /// Stage payoffs of the last step by state and removed set, shared
         /// by positions that differ only in energy.
         stages: Table<Stage>,
         /// Stage payoffs of the last-step position being searched, by
         /// removed set.
-        leaf: FxHashMap<EdgeSet, Stage>,
+        leaf: FxHashMap<B, Stage>,
         leaf_entries: usize,
         /// The state whose stage payoffs `leaf` holds.
         leaf_state: Vec<u64>,
@@ -192,9 +193,11 @@ pub(crate) mod fast {
             let (c_lo, c_hi) = match model.reading.index {
                 GroupIndex::GroupsSquared => (n - n * n, 0),
                 GroupIndex::Components => (1 - n, 0),
-                GroupIndex::Connectivity => {
-                    (1 - n, i64::try_from(model.graph.edge_connectivity(model.graph.all_edges())).unwrap_or(i64::MAX))
-                }
+                GroupIndex::Connectivity => (
+                    1 - n,
+                    i64::try_from(model.graph.edge_connectivity(model.graph.all_edges::<EdgeSet>()))
+                        .unwrap_or(i64::MAX),
+                ),
             };
             let db = model.b - g.defender.b;
             #[expect(clippy::cast_precision_loss, reason = "|c| <= n^2 is small")]
@@ -252,7 +255,7 @@ pub(crate) mod fast {
         out[n + 4] = steps as u64;
     }
 
-    impl<'a> Fast<'a> {
+    impl<'a, B: Bits> Fast<'a, B> {
         /// A search of games up to `max_steps` steps long.
         pub(crate) fn new(model: &'a Model, meter: Meter<'a>, max_steps: usize, memory: Memory) -> Self {
             let n = model.graph.n();
@@ -261,13 +264,13 @@ pub(crate) mod fast {
                 model,
                 meter,
                 positions: Table::with_empty(words, memory.positions, Entry::default()),
-                stages: Table::with_empty(n + 1, memory.stages, Stage::default()),
+                stages: Table::with_empty(n + B::WORDS, memory.stages, Stage::default()),
                 leaf: FxHashMap::default(),
                 leaf_entries: memory.leaf_entries,
                 leaf_state: Vec::new(),
                 words,
                 keys: vec![0; (max_steps + 1) * words],
-                stage_key: vec![0; n + 1],
+                stage_key: vec![0; n + B::WORDS],
                 sum_cap: SumCap::new(model),
                 scratch: vec![0.0; n],
             }
@@ -282,7 +285,7 @@ pub(crate) mod fast {
         /// left, or `None` once its best U^A leaves the defender less than
         /// `defender_floor` (the parent defender's best so far, net of the
         /// stage that leads here).
-        fn position(&mut self, state: &State, steps: usize, defender_floor: f64) -> Found<Attack> {
+        fn position(&mut self, state: &State, steps: usize, defender_floor: f64) -> Found<Attack<B>> {
             let slot = &mut self.keys[steps * self.words..(steps + 1) * self.words];
             write_key(state, steps, slot);
             let tag = hash(slot);
@@ -321,7 +324,7 @@ pub(crate) mod fast {
 
         /// The defender's tie-broken reply to `attack`, or `None` once its
         /// best U^D leaves the attacker less than `attacker_floor`.
-        fn defender(&mut self, state: &State, attack: Attack, steps: usize, attacker_floor: f64) -> Found<EdgeSet> {
+        fn defender(&mut self, state: &State, attack: Attack<B>, steps: usize, attacker_floor: f64) -> Found<B> {
             let model = self.model;
             let rich = model.defender_rich(state.e_d, steps);
             let attack_cost = model.attack_cost(attack);
@@ -330,7 +333,7 @@ pub(crate) mod fast {
             let mut scored = Vec::new();
             let mut pairs = Vec::new();
             let mut best = f64::NEG_INFINITY;
-            let mut replies: Vec<EdgeSet> = model.defenses(attack.normal, state.e_d).collect();
+            let mut replies: Vec<B> = model.defenses(attack.normal, state.e_d).collect();
             replies.sort_by_key(|&d| Model::defense_key(d, true));
             for &recovered in &replies {
                 let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
@@ -364,7 +367,7 @@ pub(crate) mod fast {
         }
 
         /// z and c of removing `removed` at the last-step position `state`.
-        fn leaf_stage(&mut self, state: &State, removed: EdgeSet) -> Result<Stage, SolveError> {
+        fn leaf_stage(&mut self, state: &State, removed: B) -> Result<Stage, SolveError> {
             let n = state.x.len();
             let same_state =
                 self.leaf_state.len() == n && self.leaf_state.iter().zip(&state.x).all(|(b, v)| *b == v.to_bits());
@@ -375,13 +378,15 @@ pub(crate) mod fast {
                 return Ok(s);
             }
             self.stage_key[..n].copy_from_slice(&self.leaf_state);
-            self.stage_key[n] = removed;
+            for k in 0..B::WORDS {
+                self.stage_key[n + k] = removed.word(k);
+            }
             let tag = hash(&self.stage_key);
             let found = if let Some(&known) = self.stages.get(&self.stage_key, tag) {
                 known
             } else {
                 self.meter.count()?;
-                let active = self.model.graph.all_edges() & !removed;
+                let active = self.model.graph.all_edges::<B>() & !removed;
                 crate::dynamics::consensus_step(&self.model.graph, &state.x, active, &mut self.scratch);
                 let (z, c, _) = self.model.stage(&state.x, &self.scratch, active);
                 let computed = Stage { z, c };
@@ -398,19 +403,19 @@ pub(crate) mod fast {
         }
     }
 
-    impl Session for Fast<'_> {
+    impl<B: Bits> Session for Fast<'_, B> {
         fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
             self.meter.renew();
-            let found = self.position(state, steps, f64::NEG_INFINITY)?.expect("a root is never pruned");
+            let (attack, pair) = self.position(state, steps, f64::NEG_INFINITY)?.expect("a root is never pruned");
             self.meter.publish()?;
-            Ok(found)
+            Ok((attack.to(), pair))
         }
 
         fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
             self.meter.renew();
-            let found = self.defender(state, attack, steps, f64::NEG_INFINITY)?.expect("a root is never pruned").0;
+            let found = self.defender(state, attack.to(), steps, f64::NEG_INFINITY)?.expect("a root is never pruned").0;
             self.meter.publish()?;
-            Ok(found)
+            Ok(found.to())
         }
 
         fn nodes(&self) -> u64 {

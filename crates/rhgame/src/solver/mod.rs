@@ -17,6 +17,7 @@ pub(crate) use budget::Meter;
 pub use budget::{Monitor, bytes_text, count_text, nodes_text};
 pub use general::Pair;
 
+use crate::bits::Bits;
 use crate::game::{Model, State, StepActions};
 use crate::graph::EdgeSet;
 
@@ -325,7 +326,7 @@ pub(crate) fn check_move_lists(
 
 /// A backward-induction value function: what a brute-force-shaped search
 /// provides so that [`equilibrium_path`] can read off the tie-broken path.
-pub(crate) trait Values {
+pub(crate) trait Values<B: Bits> {
     /// The attacker's utility over the rest of the game from `state`, with
     /// `steps_left >= 1` steps to go, both players playing the equilibrium.
     fn attacker_value(&mut self, model: &Model, state: &State, steps_left: usize) -> Result<f64, SolveError>;
@@ -340,11 +341,11 @@ pub(crate) trait Values {
 /// The value of playing `actions` at `state`: its stage payoff plus the
 /// equilibrium value of the rest of the game. Shared by every search so
 /// that all of them add the same floats in the same order.
-pub(crate) fn step_value<V: Values>(
+pub(crate) fn step_value<B: Bits, V: Values<B>>(
     values: &mut V,
     model: &Model,
     state: &State,
-    actions: StepActions,
+    actions: StepActions<B>,
     steps_left: usize,
     next: &mut State,
 ) -> Result<f64, SolveError> {
@@ -360,12 +361,12 @@ pub(crate) fn step_value<V: Values>(
 
 /// Reads the equilibrium path off a value function: at every step the
 /// attacker's tie-broken best move, then the defender's tie-broken reply.
-pub(crate) fn equilibrium_path<V: Values>(
+pub(crate) fn equilibrium_path<B: Bits, V: Values<B>>(
     values: &mut V,
     model: &Model,
     root: &State,
     path_steps: usize,
-) -> Result<(Vec<StepActions>, f64), SolveError> {
+) -> Result<(Vec<StepActions<B>>, f64), SolveError> {
     let h = model.horizon;
     let mut state = root.clone();
     let mut next = root.clone();
@@ -386,15 +387,15 @@ pub(crate) fn equilibrium_path<V: Values>(
 
 /// The attacker's tie-broken best move at `state` with `steps_left` steps
 /// to go, and its value.
-pub(crate) fn attacker_choice<V: Values>(
+pub(crate) fn attacker_choice<B: Bits, V: Values<B>>(
     values: &mut V,
     model: &Model,
     state: &State,
     steps_left: usize,
     next: &mut State,
-) -> Result<(crate::game::Attack, f64), SolveError> {
+) -> Result<(crate::game::Attack<B>, f64), SolveError> {
     let rich_a = model.attacker_rich(state.e_a, steps_left);
-    let attacks = model.attacks(state.e_a);
+    let attacks: Vec<crate::game::Attack<B>> = model.attacks(state.e_a);
     let mut scored = Vec::with_capacity(attacks.len());
     for &attack in &attacks {
         let v = defender_value(values, model, state, attack, steps_left, next)?;
@@ -405,14 +406,14 @@ pub(crate) fn attacker_choice<V: Values>(
 }
 
 /// The defender's tie-broken best reply to `attack` at `state`.
-pub(crate) fn defender_choice<V: Values>(
+pub(crate) fn defender_choice<B: Bits, V: Values<B>>(
     values: &mut V,
     model: &Model,
     state: &State,
-    attack: crate::game::Attack,
+    attack: crate::game::Attack<B>,
     steps_left: usize,
     next: &mut State,
-) -> Result<EdgeSet, SolveError> {
+) -> Result<B, SolveError> {
     let rich_d = model.defender_rich(state.e_d, steps_left);
     let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
     let mut scored = Vec::with_capacity(defenses.len());
@@ -427,11 +428,11 @@ pub(crate) fn defender_choice<V: Values>(
 
 /// The defender's equilibrium value (the attacker's utility it concedes)
 /// after the attacker played `attack`.
-pub(crate) fn defender_value<V: Values>(
+pub(crate) fn defender_value<B: Bits, V: Values<B>>(
     values: &mut V,
     model: &Model,
     state: &State,
-    attack: crate::game::Attack,
+    attack: crate::game::Attack<B>,
     steps_left: usize,
     next: &mut State,
 ) -> Result<f64, SolveError> {

@@ -14,23 +14,24 @@
 //! on the budget. Everything is deterministic: the same sequence of
 //! insertions gives the same table.
 
+use crate::bits::{Bits, EdgeSet};
 use crate::game::Attack;
 
 /// What is known of a position's value v: lower <= v <= upper, and the
 /// best attack found there.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Bounds {
+pub(crate) struct Bounds<B = EdgeSet> {
     pub(crate) lower: f64,
     pub(crate) upper: f64,
-    pub(crate) best: Option<Attack>,
+    pub(crate) best: Option<Attack<B>>,
 }
 
-impl Bounds {
+impl<B: Bits> Bounds<B> {
     /// Nothing known.
-    pub(crate) const UNKNOWN: Bounds = Bounds { lower: f64::NEG_INFINITY, upper: f64::INFINITY, best: None };
+    pub(crate) const UNKNOWN: Bounds<B> = Bounds { lower: f64::NEG_INFINITY, upper: f64::INFINITY, best: None };
 
     /// Takes in what another search learnt of the same position.
-    pub(crate) fn merge(&mut self, other: &Bounds) {
+    pub(crate) fn merge(&mut self, other: &Bounds<B>) {
         self.lower = self.lower.max(other.lower);
         self.upper = self.upper.min(other.upper);
         if other.best.is_some() {
@@ -80,7 +81,7 @@ pub(crate) fn hash(key: &[u64]) -> u64 {
     h | 1
 }
 
-impl Table<Bounds> {
+impl<B: Bits> Table<Bounds<B>> {
     /// An empty table of [`Bounds`] for keys of `words` words that never
     /// takes more than `max_bytes` (but at least its smallest size).
     pub(crate) fn new(words: usize, max_bytes: u64) -> Self {
@@ -235,8 +236,8 @@ impl<V: Copy> Table<V> {
 /// position, cleared at every last-step position) and of agent-group
 /// indices (per search) use it. When it is at its largest and half full it
 /// is emptied, which only costs recomputation.
-pub(crate) struct EdgeMap<V> {
-    keys: Vec<EdgeSetKey>,
+pub(crate) struct EdgeMap<K, V> {
+    keys: Vec<EdgeSetKey<K>>,
     values: Vec<V>,
     generation: u32,
     len: usize,
@@ -246,12 +247,12 @@ pub(crate) struct EdgeMap<V> {
 
 /// A slot's key and the generation that wrote it (0: never written).
 #[derive(Clone, Copy, Default)]
-struct EdgeSetKey {
-    set: u64,
+struct EdgeSetKey<K> {
+    set: K,
     generation: u32,
 }
 
-impl<V: Copy> EdgeMap<V> {
+impl<K: Bits, V: Copy> EdgeMap<K, V> {
     /// An empty map that never holds more than `max_entries` entries (but
     /// at least its smallest size); `empty` fills unused slots.
     pub(crate) fn new(max_entries: usize, empty: V) -> Self {
@@ -266,10 +267,10 @@ impl<V: Copy> EdgeMap<V> {
         }
     }
 
-    fn home(&self, set: u64) -> usize {
+    fn home(&self, set: K) -> usize {
         // Fibonacci hashing: the high bits of the product pick the slot.
         let bits = self.keys.len().trailing_zeros();
-        usize::try_from(set.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> (64 - bits)).unwrap_or(0)
+        usize::try_from(set.fold().wrapping_mul(0x9e37_79b9_7f4a_7c15) >> (64 - bits)).unwrap_or(0)
     }
 
     /// Forgets every entry.
@@ -285,7 +286,7 @@ impl<V: Copy> EdgeMap<V> {
 
     /// The value stored for `set`.
     #[inline]
-    pub(crate) fn get(&self, set: u64) -> Option<V> {
+    pub(crate) fn get(&self, set: K) -> Option<V> {
         let mask = self.keys.len() - 1;
         let mut slot = self.home(set);
         loop {
@@ -301,7 +302,7 @@ impl<V: Copy> EdgeMap<V> {
     }
 
     /// Stores `value` for `set` (not already stored).
-    pub(crate) fn insert(&mut self, set: u64, value: V) {
+    pub(crate) fn insert(&mut self, set: K, value: V) {
         if 2 * (self.len + 1) > self.keys.len() {
             if self.keys.len() < self.max_slots {
                 self.grow();
@@ -391,7 +392,7 @@ mod tests {
 
     #[test]
     fn edge_maps_forget_on_clear_and_stay_bounded() {
-        let mut m: EdgeMap<f64> = EdgeMap::new(100, 0.0);
+        let mut m: EdgeMap<u64, f64> = EdgeMap::new(100, 0.0);
         for set in 0..80u64 {
             m.insert(set * 7, f64::from(u32::try_from(set).unwrap()));
         }
@@ -408,7 +409,7 @@ mod tests {
     #[test]
     fn the_same_insertions_give_the_same_table() {
         let fill = || {
-            let mut t = Table::new(2, 16 * 1024);
+            let mut t: Table<Bounds<u64>> = Table::new(2, 16 * 1024);
             for i in 0..5000u64 {
                 let key = [i * 31 % 977, i % 3];
                 if let Some(e) = t.entry(&key, hash(&key), || Bounds::UNKNOWN) {

@@ -16,6 +16,7 @@
 //! are byte-identical in every case. Wall-clock time, the one thing that
 //! differs between runs, goes to `timings.csv` only.
 
+use crate::bits::Bits as _;
 use std::io::Write;
 
 use serde::{Deserialize, Serialize};
@@ -102,7 +103,7 @@ impl Cumulative {
     #[must_use]
     pub fn of(steps: &[crate::rolling::StepRecord], general_sum: bool) -> Self {
         let edges = |f: fn(&crate::game::StepActions) -> EdgeSet| {
-            steps.iter().map(|s| u64::from(f(&s.actions).count_ones())).sum::<u64>()
+            steps.iter().map(|s| u64::from(f(&s.actions).count())).sum::<u64>()
         };
         Cumulative {
             strong: edges(|a| a.strong),

@@ -272,7 +272,7 @@ impl Analysis {
             complete_graph: complete,
             lambda,
             theta: th.values,
-            group_index: model.group_index(graph.all_edges()).0,
+            group_index: model.group_index(graph.all_edges::<crate::bits::EdgeSet>()).0,
             conditions,
             cluster_bound,
             recovery_interval,

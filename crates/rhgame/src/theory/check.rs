@@ -11,6 +11,7 @@
 //! form or reading breaks its proof) is listed as not checked, with the
 //! reason, and never counts as contradicted.
 
+use crate::bits::Bits as _;
 use std::fmt::{self, Write as _};
 
 use serde::{Deserialize, Serialize};
@@ -102,7 +103,7 @@ impl Observed {
         let mut best = (0, 0);
         let mut current = 0;
         for s in &run.steps {
-            if s.actions.normal != 0 && s.actions.recovered == 0 {
+            if !s.actions.normal.is_empty() && s.actions.recovered.is_empty() {
                 current += 1;
                 if current > best.0 {
                     best = (current, s.k + 1 - current);
@@ -249,8 +250,8 @@ fn first_game(scenario: &Scenario, run: &Run) -> usize {
 
 fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
     let played = &run.steps[..first_game(scenario, run)];
-    let attacked: u32 = played.iter().map(|s| s.actions.normal.count_ones()).sum();
-    let recovered: u32 = played.iter().map(|s| s.actions.recovered.count_ones()).sum();
+    let attacked: u32 = played.iter().map(|s| s.actions.normal.count()).sum();
+    let recovered: u32 = played.iter().map(|s| s.actions.recovered.count()).sum();
     Item {
         label: "lem1".into(),
         prediction: format!(

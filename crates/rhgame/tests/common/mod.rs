@@ -212,3 +212,59 @@ pub fn random_nonuniform(seed: u64) -> Scenario {
         }
     }
 }
+
+/// A random scenario from `seed` on a network of 65 to 140 edges (edge sets
+/// wider than 64 bits), budgets small enough for brute force: at most a
+/// couple of jams and one recovery a step.
+pub fn random_wide(seed: u64) -> Scenario {
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x3d1d_e5e7);
+    loop {
+        let n = rng.random_range(14..=40);
+        let max_m = (n * (n - 1) / 2).min(140);
+        if max_m < 65 {
+            continue;
+        }
+        let mut graph = random_graph(&mut rng, n, max_m);
+        if graph.m() < 65 {
+            continue;
+        }
+        // Weights small enough for every agent of a dense graph.
+        let degree = graph.degrees();
+        graph = graph
+            .reweighted(|i, j| {
+                let w = 0.9 / (1 + degree[i].max(degree[j])) as f64;
+                (w, w)
+            })
+            .expect("metropolis-like weights are valid");
+        let mut scenario = random_variant(seed);
+        // The edge-connectivity index costs a max-flow per position: the
+        // small-graph cross-checks cover it.
+        if scenario.model.reading.index == rhgame::game::GroupIndex::Connectivity {
+            scenario.model.reading.index = rhgame::game::GroupIndex::GroupsSquared;
+        }
+        let horizon = rng.random_range(1..=2);
+        scenario.model.graph = graph;
+        scenario.model.horizon = horizon;
+        scenario.period = 1;
+        scenario.timing = rhgame::rolling::Timing::uniform(horizon, 1);
+        scenario.model.reading.last_game = rhgame::game::LastGame::Full;
+        scenario.steps = rng.random_range(1..=2);
+        scenario.x0 = (0..n).map(|_| (rng.random_range(-1000..=1000) as f64) / 1000.0).collect();
+        scenario.model.attacker = AttackerParams {
+            kappa: decimal(&mut rng, 5, 12),
+            rho: decimal(&mut rng, 5, 12),
+            beta: Energy::from_int(1),
+            beta_strong: decimal(&mut rng, 10, 20),
+        };
+        scenario.model.defender = DefenderParams {
+            kappa: decimal(&mut rng, 0, 12),
+            rho: decimal(&mut rng, 0, 12),
+            beta: Energy::from_int(1),
+        };
+        let root = scenario.model.initial_state(&scenario.x0);
+        if estimate::brute_tree_size(&scenario.model, &root) > 3.0e5 {
+            continue;
+        }
+        return scenario;
+    }
+}
