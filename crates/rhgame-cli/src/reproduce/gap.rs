@@ -2,17 +2,20 @@
 //! triangle 2-3-4 under an attacker with 1 <= rho_A / beta_strong <= 2 (lem3's
 //! necessary condition holds, lem3.5's sufficient one does not) and a
 //! defender that recovers every normal attack: does consensus happen by
-//! k = 20? A table of z_20 and the verdict per ratio, and the states and
-//! edges of every run.
+//! k = 20? A table of z_20 and the verdict per ratio under every reading of
+//! the model ([`super::readings`]), and the states and edges of every run
+//! under the defaults.
 
 use std::fmt::Write as _;
 
 use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::graph::EdgeSet;
+use rhgame::report::count;
 use rhgame::rolling::Run;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 
+use super::readings::Reading;
 use super::table::{Table, Verdict, count_f64, fixed, groups, num};
 use super::{Ctx, Files, Links};
 
@@ -20,6 +23,8 @@ const NAME: &str = "gap";
 
 /// One ratio's run and the theory's numbers for it.
 pub(crate) struct Row {
+    /// The reading of the model (its label).
+    reading: String,
     pub(crate) ratio: f64,
     scenario: Scenario,
     run: Run,
@@ -51,34 +56,43 @@ impl Row {
 
 /// The experiment's results.
 pub(crate) struct Gap {
+    /// The readings run, in order.
+    readings: Vec<Reading>,
+    /// Every reading's rows, reading by reading.
     rows: Vec<Row>,
     z0: f64,
 }
 
 pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
-    let sweep = ctx.sweep("gap.sweep.toml")?;
-    let runs = ctx.runs(&sweep, |_, scenario, run| (scenario.clone(), run.clone()))?;
-    let mut rows = Vec::with_capacity(runs.len());
-    for (scenario, run) in runs {
-        let graph = &scenario.model.graph;
-        let attacker = &scenario.model.attacker;
-        let ratio = attacker.rho.ratio(attacker.beta_strong);
-        let theta = theory::theta(graph, DEFAULT_THETA_BUDGET)?;
-        let window = &run.steps[run.steps.len().saturating_sub(scenario.cluster_window)..];
-        let always_cut = window.iter().fold(graph.all_edges(), |acc, s| acc & s.actions.removed());
-        rows.push(Row {
-            ratio,
-            lambda: theory::edge_connectivity(graph),
-            m: graph.m(),
-            theta_bound: theta.at(usize::try_from(attacker.rho.units_of(attacker.beta_strong)).unwrap_or(usize::MAX)),
-            always_cut,
-            scenario,
-            run,
-        });
+    let mut rows = Vec::new();
+    for reading in &ctx.readings {
+        let sweep = ctx.sweep_under("gap.sweep.toml", reading)?;
+        let runs = ctx.runs(&sweep, |_, scenario, run| (scenario.clone(), run.clone()))?;
+        for (scenario, run) in runs {
+            let graph = &scenario.model.graph;
+            let attacker = &scenario.model.attacker;
+            let ratio = attacker.rho.ratio(attacker.beta_strong);
+            let theta = theory::theta(graph, DEFAULT_THETA_BUDGET)?;
+            let window = &run.steps[run.steps.len().saturating_sub(scenario.cluster_window)..];
+            let always_cut = window.iter().fold(graph.all_edges(), |acc, s| acc & s.actions.removed());
+            rows.push(Row {
+                reading: reading.label.clone(),
+                ratio,
+                lambda: theory::edge_connectivity(graph),
+                m: graph.m(),
+                theta_bound: theta
+                    .at(usize::try_from(attacker.rho.units_of(attacker.beta_strong)).unwrap_or(usize::MAX)),
+                always_cut,
+                scenario,
+                run,
+            });
+        }
     }
     let z0 = rows.first().map_or(0.0, |r| r.scenario.model.state_difference(&r.scenario.x0));
+    let defaults = ctx.readings.iter().find(|r| r.is_default()).map(|r| r.label.clone());
 
     let mut table = Table::new(&[
+        "reading",
         "ratio",
         "rho_A",
         "kappa_A",
@@ -96,12 +110,13 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
         "lem3_5_sufficient_holds",
         "lem5_5_theta_bound",
     ]);
-    let mut traj = Table::new(&["ratio", "k", "x1", "x2", "x3", "x4"]);
+    let mut traj = Table::new(&["reading", "ratio", "k", "x1", "x2", "x3", "x4"]);
     for r in &rows {
         let a = &r.scenario.model.attacker;
         let sum =
             |f: fn(&rhgame::StepActions) -> u64| r.run.steps.iter().map(|s| f(&s.actions)).sum::<u64>().to_string();
         table.push(vec![
+            r.reading.clone(),
             r.label(),
             a.rho.to_string(),
             a.kappa.to_string(),
@@ -120,10 +135,14 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
             r.theta_bound.to_string(),
         ]);
         for (k, x) in r.run.trajectory.iter().enumerate() {
-            let mut row = vec![r.label(), k.to_string()];
+            let mut row = vec![r.reading.clone(), r.label(), k.to_string()];
             row.extend(x.iter().map(|&v| num(v)));
-            row.resize(6, String::new());
+            row.resize(7, String::new());
             traj.push(row);
+        }
+        // Figures of the defaults only: the tables compare the readings.
+        if defaults.as_ref() != Some(&r.reading) {
+            continue;
         }
         let title = format!("gap, rho_A/beta_strong = {}", r.label());
         files.chart(
@@ -137,25 +156,67 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
     }
     files.table("table.csv", &table)?;
     files.table("trajectories.csv", &traj)?;
-    Ok(Gap { rows, z0 })
+    Ok(Gap { readings: ctx.readings.clone(), rows, z0 })
+}
+
+/// A reading's label in a sentence: "the defaults", or the label.
+fn the(label: &str) -> String {
+    if label == "defaults" { "the defaults".to_string() } else { label.to_string() }
 }
 
 impl Gap {
+    /// The rows of `reading` (a label).
+    fn rows_of<'a>(&'a self, reading: &'a str) -> impl Iterator<Item = &'a Row> + 'a {
+        self.rows.iter().filter(move |r| r.reading == reading)
+    }
+
+    /// The reading whose rows the tables and figures show in detail: the
+    /// defaults, or the first reading run.
+    fn shown(&self) -> &str {
+        self.readings.iter().find(|r| r.is_default()).or(self.readings.first()).map_or("", |r| r.label.as_str())
+    }
+
+    /// The ratios in [1, 2] at which consensus is prevented and reached
+    /// under `reading`.
+    fn outcome(&self, reading: &str) -> (Vec<String>, Vec<String>) {
+        let paper: Vec<&Row> = self.rows_of(reading).filter(|r| r.paper_ratio()).collect();
+        let prevented = paper.iter().filter(|r| !r.consensus()).map(|r| r.label()).collect();
+        let reached = paper.iter().filter(|r| r.consensus()).map(|r| r.label()).collect();
+        (prevented, reached)
+    }
+
+    /// How many of the paper's statements hold under `reading` (one: that
+    /// consensus can be prevented in the gap), of how many.
+    pub(crate) fn score(&self, reading: &str) -> (usize, usize) {
+        (usize::from(!self.outcome(reading).0.is_empty()), 1)
+    }
+
     pub(crate) fn verdict(&self) -> Verdict {
-        let paper: Vec<&Row> = self.rows.iter().filter(|r| r.paper_ratio()).collect();
-        let prevented: Vec<String> = paper.iter().filter(|r| !r.consensus()).map(|r| r.label()).collect();
-        let reached: Vec<String> = paper.iter().filter(|r| r.consensus()).map(|r| r.label()).collect();
         let list = |v: &[String]| match v.len() {
             0 => "no ratio".to_string(),
             1 => format!("ratio {}", v[0]),
             _ => format!("ratios {}", v.join(", ")),
         };
-        let text = format!(
-            "with 1 <= rho_A/beta_strong <= 2 (below lem3.5's |E| = 4) consensus is prevented at {} and reached at {}",
-            list(&prevented),
-            list(&reached)
+        let sentence = |reading: &str| {
+            let (prevented, reached) = self.outcome(reading);
+            format!("consensus is prevented at {} and reached at {}", list(&prevented), list(&reached))
+        };
+        let shown = self.shown();
+        let mut text = format!(
+            "with 1 <= rho_A/beta_strong <= 2 (below lem3.5's |E| = 4) {}{}",
+            sentence(shown),
+            if self.readings.len() > 1 { format!(" under {}", the(shown)) } else { String::new() }
         );
-        Verdict::of(&[!prevented.is_empty()], text)
+        let others: Vec<&Reading> = self.readings.iter().filter(|r| r.label != shown).collect();
+        let differ: Vec<&&Reading> = others.iter().filter(|r| self.outcome(&r.label) != self.outcome(shown)).collect();
+        if !others.is_empty() && differ.is_empty() {
+            text.push_str(&format!(", and the same under each of the other {}", count(others.len(), "reading")));
+        }
+        for r in differ {
+            text.push_str(&format!("; under {} {}", the(&r.label), sentence(&r.label)));
+        }
+        let holds = self.readings.iter().any(|r| self.score(&r.label).0 == 1);
+        Verdict::of(&[holds], text)
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -181,7 +242,8 @@ impl Gap {
             "link clusters",
             "lem5.5 bound",
         ]);
-        for r in &self.rows {
+        let shown = self.shown();
+        for r in self.rows_of(shown) {
             let cut = r.scenario.model.graph.format_edges(r.always_cut);
             t.push(vec![
                 if r.paper_ratio() { r.label() } else { format!("{} (control)", r.label()) },
@@ -195,25 +257,50 @@ impl Gap {
         }
         let _ = write!(
             s,
-            "**rhgame.** z at k = 0 is {}. Consensus is one link cluster, as docs/MODEL.md defines it (the union of G^D_k over \
-             k = 10..19 is connected). `table.csv` has every column, `trajectories.csv` the states.\n\n{}\n",
+            "**rhgame**, under {}: z at k = 0 is {}. Consensus is one link cluster, as docs/MODEL.md defines it (the \
+             union of G^D_k over k = 10..19 is connected). `table.csv` has every column for every reading, \
+             `trajectories.csv` the states.\n\n{}\n",
+            the(shown),
             fixed(self.z0, 1),
             t.markdown()
         );
         let figures: Vec<(String, String)> = self
-            .rows
-            .iter()
+            .rows_of(shown)
             .map(|r| (format!("states-r{}.png", r.label()), format!("rho_A/beta_strong = {}", r.label())))
             .collect();
         s.push_str(&super::image_grid(links, NAME, &figures, 2));
         s.push_str("\nEdge timelines: ");
         let edges: Vec<String> = self
-            .rows
-            .iter()
+            .rows_of(shown)
             .map(|r| format!("[{}]({})", r.label(), links.path(NAME, &format!("edges-r{}.png", r.label()))))
             .collect();
         s.push_str(&edges.join(", "));
         s.push_str(".\n\n");
+        if self.readings.len() > 1 {
+            let mut header = vec!["rho_A/beta_strong".to_string()];
+            header.extend(self.readings.iter().map(|r| r.label.clone()));
+            let mut by = Table::new(&header.iter().map(String::as_str).collect::<Vec<_>>());
+            for r in self.rows_of(shown) {
+                let mut row = vec![r.label()];
+                for reading in &self.readings {
+                    let cell =
+                        self.rows_of(&reading.label).find(|o| o.label() == r.label()).map_or_else(String::new, |o| {
+                            format!(
+                                "{}, z_20 = {}",
+                                if o.consensus() { "consensus" } else { "no consensus" },
+                                fixed(o.z_final(), 3)
+                            )
+                        });
+                    row.push(cell);
+                }
+                by.push(row);
+            }
+            let _ = write!(
+                s,
+                "Under every reading of the model ([Readings](#readings); `table.csv`):\n\n{}\n",
+                by.markdown()
+            );
+        }
         let v = self.verdict();
         let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
         s

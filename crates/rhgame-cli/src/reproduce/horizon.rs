@@ -1,14 +1,15 @@
 //! `horizon` and `period`: the players' performance under varying horizon
 //! length h (T = 1) and game period T (h = 3) on the 3-agent path and
 //! complete graphs over 1000 random initial states (paper Sec. 8.2,
-//! Figs. 11a and 13a, Tables tab2 and tab3), for both readings of the
+//! Figs. 11a and 13a, Tables tab2 and tab3), under every reading of the
+//! model's open choices ([`super::readings`]) and both readings of the
 //! paper's "beta_strong = 2 beta = 1".
 //!
 //! Every case is reduced to its per-step data (cumulative applied utility at
 //! each k, S_0, cumulative attacks at k = 9 and 19); the means are summed in
 //! case order, so they are the same bytes on any number of threads. The
 //! paper's statements are checked one by one for each reading, and the
-//! reading that satisfies more of them is named.
+//! readings under which most of them hold are named.
 
 use std::fmt::Write as _;
 
@@ -17,6 +18,7 @@ use rhgame::graph::EdgeSet;
 use rhgame::report::float;
 use rhgame_plot::{LineChart, Series};
 
+use super::readings::Reading;
 use super::table::{Table, Verdict, count_f64, fixed, verb};
 use super::{Ctx, Files, Links};
 use crate::InputError;
@@ -73,6 +75,8 @@ pub(crate) struct CaseData {
 /// The cases of one grid point and their means.
 #[derive(Clone, Debug)]
 pub(crate) struct Group {
+    /// The reading of the model's open choices (its label).
+    model: String,
     /// beta_strong and beta, exact decimals.
     beta_strong: String,
     beta: String,
@@ -90,7 +94,12 @@ pub(crate) struct Group {
 }
 
 impl Group {
+    /// The whole reading: the model's, then beta_strong and beta.
     fn reading(&self) -> String {
+        format!("{}; {}", self.model, self.betas())
+    }
+
+    fn betas(&self) -> String {
         format!("beta_strong = {}, beta = {}", self.beta_strong, self.beta)
     }
 
@@ -116,6 +125,8 @@ pub(crate) struct Check {
 /// The experiment's results.
 pub(crate) struct Study {
     kind: Kind,
+    /// The readings of the model run, in order.
+    models: Vec<Reading>,
     pub(crate) groups: Vec<Group>,
     states: u64,
 }
@@ -125,12 +136,25 @@ fn mean(values: impl Iterator<Item = f64>, count: usize) -> f64 {
 }
 
 pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
-    let sweep = ctx.sweep(kind.file())?;
+    let mut groups = Vec::new();
+    let mut states = 0;
+    for reading in &ctx.readings {
+        let sweep = ctx.sweep_under(kind.file(), reading)?;
+        states = sweep.states.count();
+        groups.extend(run_reading(ctx, &sweep, reading)?);
+    }
+    let study = Study { kind, models: ctx.readings.clone(), groups, states };
+    study.write(files)?;
+    Ok(study)
+}
+
+/// The groups of one reading's sweep, in point order.
+fn run_reading(ctx: &Ctx, sweep: &rhgame::Sweep, reading: &Reading) -> Result<Vec<Group>> {
     let Some(kind_column) = sweep.columns().iter().position(|c| c == "graph.kind") else {
         return Err(InputError(format!("{}: expected a `graph.kind` axis (path, complete)", sweep.file)).into());
     };
     let count = usize::try_from(sweep.states.count()).unwrap_or(usize::MAX);
-    let data = ctx.runs(&sweep, |case, scenario, run| {
+    let data = ctx.runs(sweep, |case, scenario, run| {
         let mut cum = Vec::with_capacity(run.steps.len());
         let mut acc = 0.0;
         for s in &run.steps {
@@ -158,6 +182,7 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
         #[expect(clippy::cast_precision_loss, reason = "counts of a few dozen edge-steps")]
         let avg = |f: &dyn Fn(&CaseData) -> u64| mean(cases.iter().map(|c| f(c) as f64), cases.len());
         groups.push(Group {
+            model: reading.label.clone(),
             beta_strong: s.model.attacker.beta_strong.to_string(),
             beta: s.model.attacker.beta.to_string(),
             graph: point.columns[kind_column].clone(),
@@ -170,14 +195,13 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
             edge_names: s.model.graph.edges().iter().map(|&(i, j)| format!("{}-{}", i + 1, j + 1)).collect(),
         });
     }
-    let study = Study { kind, groups, states: sweep.states.count() };
-    study.write(files)?;
-    Ok(study)
+    Ok(groups)
 }
 
 impl Study {
-    /// The readings of "beta_strong = 2 beta = 1", in file order.
-    fn readings(&self) -> Vec<String> {
+    /// Every reading run, in run order: each reading of the model by
+    /// beta_strong.
+    pub(crate) fn readings(&self) -> Vec<String> {
         let mut out: Vec<String> = Vec::new();
         for g in &self.groups {
             if !out.contains(&g.reading()) {
@@ -185,6 +209,27 @@ impl Study {
             }
         }
         out
+    }
+
+    /// The first group of `reading`.
+    fn first(&self, reading: &str) -> Option<&Group> {
+        self.groups.iter().find(|g| g.reading() == reading)
+    }
+
+    /// The reading of the model that `reading` belongs to.
+    fn model_of(&self, reading: &str) -> Option<&Reading> {
+        let g = self.first(reading)?;
+        self.models.iter().find(|m| m.label == g.model)
+    }
+
+    /// The label of the reading of the model that `reading` belongs to.
+    pub(crate) fn model_label(&self, reading: &str) -> Option<String> {
+        self.first(reading).map(|g| g.model.clone())
+    }
+
+    /// True when `reading` has the model's default reading.
+    pub(crate) fn is_default(&self, reading: &str) -> bool {
+        self.model_of(reading).is_some_and(Reading::is_default)
     }
 
     fn find(&self, reading: &str, graph: &str, h: usize, t: usize) -> Option<&Group> {
@@ -199,9 +244,18 @@ impl Study {
         }
     }
 
+    /// The chart of `reading` (a PNG name without `.png`).
+    fn chart_name(&self, reading: &str) -> String {
+        let bs = self.first(reading).map_or_else(String::new, |g| g.beta_strong.clone());
+        let stem = format!("utility-bs{bs}");
+        self.model_of(reading).map_or(stem.clone(), |m| m.file(&stem))
+    }
+
     fn write(&self, files: &mut Files) -> Result<()> {
-        let mut cum = Table::new(&["beta_strong", "beta", "graph", "h", "T", "k", "mean_cumulative_applied_utility"]);
+        let mut cum =
+            Table::new(&["reading", "beta_strong", "beta", "graph", "h", "T", "k", "mean_cumulative_applied_utility"]);
         let mut attacks = Table::new(&[
+            "reading",
             "beta_strong",
             "beta",
             "graph",
@@ -214,7 +268,14 @@ impl Study {
             "mean_strong_k19",
         ]);
         for g in &self.groups {
-            let key = [g.beta_strong.clone(), g.beta.clone(), g.graph.clone(), g.h.to_string(), g.t.to_string()];
+            let key = [
+                g.model.clone(),
+                g.beta_strong.clone(),
+                g.beta.clone(),
+                g.graph.clone(),
+                g.h.to_string(),
+                g.t.to_string(),
+            ];
             for (k, v) in g.mean_cum.iter().enumerate() {
                 let mut row = key.to_vec();
                 row.extend([k.to_string(), float(*v)]);
@@ -229,6 +290,7 @@ impl Study {
         files.table("attacks.csv", &attacks)?;
         if self.kind == Kind::Horizon {
             let mut t = Table::new(&[
+                "reading",
                 "beta_strong",
                 "beta",
                 "graph",
@@ -245,6 +307,7 @@ impl Study {
                 for graph in ["path", "complete"] {
                     for (g2, c2, g3, c3) in self.tab2(&reading, graph) {
                         t.push(vec![
+                            g2.model.clone(),
                             g2.beta_strong.clone(),
                             g2.beta.clone(),
                             graph.to_string(),
@@ -262,11 +325,8 @@ impl Study {
             }
             files.table("tab2.csv", &t)?;
         }
-        for (i, reading) in self.readings().iter().enumerate() {
-            let chart = self.chart(reading);
-            let label =
-                self.groups.iter().find(|g| &g.reading() == reading).map_or(i.to_string(), |g| g.beta_strong.clone());
-            files.chart(&format!("utility-bs{label}"), &chart)?;
+        for reading in self.readings() {
+            files.chart(&self.chart_name(&reading), &self.chart(&reading))?;
         }
         Ok(())
     }
@@ -303,8 +363,13 @@ impl Study {
             Kind::Horizon => "T = 1",
             Kind::Period => "h = 3",
         };
+        // The defaults' titles name beta only.
+        let what = match self.first(reading) {
+            Some(g) if self.is_default(reading) => g.betas(),
+            _ => reading.to_string(),
+        };
         rhgame_plot::line_chart(&LineChart {
-            title: format!("Mean cumulative utility, {fixed_param} ({reading})"),
+            title: format!("Mean cumulative utility, {fixed_param} ({what})"),
             x_label: "time step k".to_string(),
             y_label: "mean cumulative utility sum_{t <= k} r_t".to_string(),
             series,
@@ -412,29 +477,38 @@ impl Study {
                     ),
                     holds: !strict.is_empty() && !equal.is_empty() && min_strict > max_equal,
                 });
-                let best = rows.iter().max_by(|a, b| a.mean_strong[1].total_cmp(&b.mean_strong[1]));
+                // "More than the other cases": (3, 1) alone at the top.
+                let most = rows.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
+                let top: Vec<&Group> = rows.iter().copied().filter(|g| g.mean_strong[1] >= most).collect();
                 out.push(Check {
                     paper: "tab3 (path): h = 3, T = 1 has the most strong attacks by k = 19".to_string(),
-                    rhgame: best.map_or_else(String::new, |g| {
-                        format!("most: ({}, {}) with {}", g.h, g.t, fixed(g.mean_strong[1], 2))
-                    }),
-                    holds: best.is_some_and(|g| g.h == 3 && g.t == 1),
+                    rhgame: if top.is_empty() {
+                        String::new()
+                    } else {
+                        format!("most: {} with {}", rows_of(&top), fixed(most, 2))
+                    },
+                    holds: top.len() == 1 && top[0].h == 3 && top[0].t == 1,
                 });
             }
         }
         out
     }
 
-    /// The reading that satisfies more of the paper's statements, and the
-    /// checks of every reading.
-    fn judged(&self, horizon: Option<&Study>) -> (Option<String>, Vec<(String, Vec<Check>)>) {
+    /// How many of the paper's statements hold under `reading`, of how
+    /// many.
+    pub(crate) fn score(&self, reading: &str, horizon: Option<&Study>) -> (usize, usize) {
+        let checks = self.checks(reading, horizon);
+        (checks.iter().filter(|c| c.holds).count(), checks.len())
+    }
+
+    /// The readings under which most of the paper's statements hold, and
+    /// the checks of every reading.
+    fn judged(&self, horizon: Option<&Study>) -> (Vec<String>, Vec<(String, Vec<Check>)>) {
         let all: Vec<(String, Vec<Check>)> =
             self.readings().into_iter().map(|r| (r.clone(), self.checks(&r, horizon))).collect();
-        let score = |c: &[Check]| c.iter().filter(|c| c.holds).count();
-        let best = all.iter().map(|(_, c)| score(c)).max().unwrap_or(0);
-        let leaders: Vec<&String> = all.iter().filter(|(_, c)| score(c) == best).map(|(r, _)| r).collect();
-        let winner = if leaders.len() == 1 { Some(leaders[0].clone()) } else { None };
-        (winner, all)
+        let best = all.iter().map(|(_, c)| holding(c)).max().unwrap_or(0);
+        let leaders = all.iter().filter(|(_, c)| holding(c) == best).map(|(r, _)| r.clone()).collect();
+        (leaders, all)
     }
 
     pub(crate) fn verdict(&self) -> Verdict {
@@ -442,23 +516,22 @@ impl Study {
     }
 
     fn verdict_with(&self, horizon: Option<&Study>) -> Verdict {
-        let (winner, all) = self.judged(horizon);
-        let parts: Vec<String> = all
+        let (leaders, all) = self.judged(horizon);
+        let total = all.first().map_or(0, |(_, c)| c.len());
+        let best = all.iter().find(|(r, _)| leaders.first() == Some(r));
+        let most = best.map_or(0, |(_, c)| holding(c));
+        let defaults: Vec<String> = all
             .iter()
-            .map(|(r, c)| {
-                let holds = c.iter().filter(|c| c.holds).count();
-                format!("{holds} of {} {} with {r}", c.len(), verb(holds, "holds", "hold"))
-            })
+            .filter(|(r, _)| self.is_default(r))
+            .map(|(r, c)| format!("{} with {}", holding(c), self.first(r).map_or_else(String::new, Group::betas)))
             .collect();
         let text = format!(
-            "of the paper's statements, {}; {}",
-            parts.join("; "),
-            winner.as_ref().map_or_else(
-                || "both readings match equally well".to_string(),
-                |w| format!("{w} matches the paper better")
-            )
+            "at most {most} of the paper's {total} statements {} under one reading, under {}; under the \
+             defaults {}",
+            verb(most, "holds", "hold"),
+            list(&leaders),
+            defaults.join(" and ")
         );
-        let best = winner.as_ref().and_then(|w| all.iter().find(|(r, _)| r == w)).or(all.first());
         let checks: Vec<bool> = best.map(|(_, c)| c.iter().map(|c| c.holds).collect()).unwrap_or_default();
         Verdict::of(&checks, text)
     }
@@ -472,7 +545,8 @@ impl Study {
              graphs, rho_A = 1.1, kappa_A = 7, \"beta_strong = 2 beta = 1\", a_ij = a_hat < 1/3, up to 1000 initial \
              states uniform in [-1, 1], {}. Chosen: a_hat = 0.3, the defender kappa_D = 1, rho_D = 0.5, beta_D = 1, \
              a = 0.9, b = 0.1, K = 20 (k = 0..19), seed 1. \"beta_strong = 2 beta = 1\" is run both as \
-             beta_strong = 1, beta = 0.5 and as beta_strong = 2, beta = 1. This run: {} initial states per point.\n\n",
+             beta_strong = 1, beta = 0.5 and as beta_strong = 2, beta = 1, under each reading of the model \
+             ([Readings](#readings)). This run: {} initial states per point.\n\n",
             self.kind.file(),
             match self.kind {
                 Kind::Horizon => "h = 1, 2, 3 with T = 1",
@@ -497,19 +571,40 @@ impl Study {
         let readings = self.readings();
         let figures: Vec<(String, String)> = readings
             .iter()
-            .filter_map(|r| self.groups.iter().find(|g| &g.reading() == r))
-            .map(|g| {
-                (format!("utility-bs{}.png", g.beta_strong), format!("{}: path solid, complete dashed", g.reading()))
-            })
+            .map(|r| (format!("{}.png", self.chart_name(r)), format!("{r}: path solid, complete dashed")))
             .collect();
-        s.push_str(&super::image_grid(links, name, &figures, 1));
+        // A row per reading of the model, a column per beta reading.
+        let betas = readings.len().div_ceil(self.models.len().max(1)).clamp(1, 2);
+        s.push_str(&super::image_grid(links, name, &figures, betas));
         s.push('\n');
-        let (winner, all) = self.judged(horizon);
+        let (leaders, all) = self.judged(horizon);
+        let mut statements = Table::new(&["", "the paper says"]);
+        if let Some((_, checks)) = all.first() {
+            for (i, c) in checks.iter().enumerate() {
+                statements.push(vec![format!("S{}", i + 1), c.paper.clone()]);
+            }
+        }
+        let _ = write!(s, "The paper's statements, checked under every reading:\n\n{}\n", statements.markdown());
+        let n = all.first().map_or(0, |(_, c)| c.len());
+        let mut header = vec!["reading".to_string()];
+        header.extend((1..=n).map(|i| format!("S{i}")));
+        header.push("hold".to_string());
+        let mut matrix = Table::new(&header.iter().map(String::as_str).collect::<Vec<_>>());
         for (reading, checks) in &all {
-            let _ = writeln!(
+            let mut row = vec![if leaders.contains(reading) { format!("**{reading}**") } else { reading.clone() }];
+            row.extend(checks.iter().map(|c| if c.holds { "yes".to_string() } else { "no".to_string() }));
+            row.push(format!("{} of {}", holding(checks), checks.len()));
+            matrix.push(row);
+        }
+        s.push_str(&matrix.markdown());
+        let _ = writeln!(s, "\nMost statements hold under {} (in bold).\n", list(&leaders));
+        for (reading, checks) in &all {
+            let open = if self.is_default(reading) { " open" } else { "" };
+            let _ = write!(
                 s,
-                "**{reading}**{}\n",
-                if winner.as_ref() == Some(reading) { " (matches better)" } else { "" }
+                "<details{open}><summary>{reading}: {} of {} hold</summary>\n\n",
+                holding(checks),
+                checks.len()
             );
             let mut t = Table::new(&["the paper says", "rhgame", "holds"]);
             for c in checks {
@@ -525,12 +620,10 @@ impl Study {
                 Kind::Horizon => s.push_str(&self.tab2_markdown(reading)),
                 Kind::Period => s.push_str(&tab3_markdown(self, horizon, reading)),
             }
+            s.push_str("</details>\n\n");
         }
         let v = self.verdict_with(horizon);
         let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
-        if let (Kind::Period, Some(h)) = (self.kind, horizon) {
-            let _ = writeln!(s, "\n{}", overall(h, self));
-        }
         s
     }
 
@@ -566,43 +659,28 @@ impl Study {
     }
 }
 
+/// The number of checks that hold.
+fn holding(checks: &[Check]) -> usize {
+    checks.iter().filter(|c| c.holds).count()
+}
+
+/// Readings in a sentence: "`A`", "each of the 3 readings `A`, `B` and
+/// `C`".
+pub(crate) fn list(readings: &[String]) -> String {
+    match readings {
+        [] => "no reading".to_string(),
+        [one] => format!("`{one}`"),
+        [init @ .., last] => {
+            let quoted: Vec<String> = init.iter().map(|r| format!("`{r}`")).collect();
+            format!("each of the {} readings {} and `{last}`", readings.len(), quoted.join(", "))
+        }
+    }
+}
+
 /// Two curves that look the same on a chart: within 0.1% of the larger
 /// magnitude at every k.
 fn same_curve(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-3 * x.abs().max(y.abs()).max(1e-12))
-}
-
-/// Which reading of "beta_strong = 2 beta = 1" satisfies more of the
-/// paper's statements over both experiments.
-fn overall(horizon: &Study, period: &Study) -> String {
-    let scores: Vec<(String, usize, usize)> = period
-        .readings()
-        .into_iter()
-        .map(|r| {
-            let checks: Vec<Check> =
-                horizon.checks(&r, None).into_iter().chain(period.checks(&r, Some(horizon))).collect();
-            let holds = checks.iter().filter(|c| c.holds).count();
-            (r, holds, checks.len())
-        })
-        .collect();
-    let best = scores.iter().map(|s| s.1).max().unwrap_or(0);
-    let leaders: Vec<&str> = scores.iter().filter(|s| s.1 == best).map(|s| s.0.as_str()).collect();
-    format!(
-        "**Both experiments (Secs. 8.2.1 and 8.2.2) together:** {}; {}.",
-        scores
-            .iter()
-            .map(|(r, h, n)| format!(
-                "{r}: {h} of {n} {}",
-                if *h == 1 { "statements holds" } else { "statements hold" }
-            ))
-            .collect::<Vec<_>>()
-            .join("; "),
-        if leaders.len() == 1 {
-            format!("the paper's \"beta_strong = 2 beta = 1\" is better read as {}", leaders[0])
-        } else {
-            "neither reading matches better".to_string()
-        }
-    )
 }
 
 /// Table tab3's rows for the path graph: (1, 1) and (2, 1) from the horizon

@@ -11,6 +11,11 @@
 //! SVG files are the same bytes on any number of threads. The verdicts in
 //! the report are computed from the data, never written by hand.
 //!
+//! `gap`, `horizon` and `period` run under several readings of the model's
+//! open choices ([`readings`]), plus the user's own (`--reading
+//! KEY=VALUE`); the report shows which of the paper's statements hold under
+//! each and names the readings under which most hold.
+//!
 //! `--quick` runs 50 random initial states instead of the sweep files'
 //! 1000 (`horizon`, `period`) and the odd whole ratios 1, 3, ..., 11
 //! instead of every 0.5 (`clusters`); the other experiments are small and
@@ -36,9 +41,11 @@ mod clusters;
 mod gap;
 mod horizon;
 mod initial;
+mod readings;
 mod table;
 mod weights;
 
+use readings::Reading;
 use table::{Table, Verdict};
 
 /// Arguments of `rhgame reproduce`.
@@ -73,6 +80,11 @@ pub struct ReproduceArgs {
     /// printed).
     #[arg(long)]
     quiet: bool,
+    /// A scenario key and value, such as model.defender_ties=spend_at_end:
+    /// all --reading pairs together make one more reading that gap,
+    /// horizon and period are run and compared under.
+    #[arg(long = "reading", value_name = "KEY=VALUE")]
+    readings: Vec<String>,
 }
 
 /// One experiment of the paper.
@@ -104,6 +116,17 @@ impl Experiment {
             Experiment::Clusters => "clusters",
             Experiment::Horizon => "horizon",
             Experiment::Period => "period",
+        }
+    }
+
+    /// The sweep files this experiment runs under every reading (none: it
+    /// runs under the defaults only).
+    fn reading_files(self) -> &'static [&'static str] {
+        match self {
+            Experiment::Gap => &["gap.sweep.toml"],
+            Experiment::Horizon => &["horizon.sweep.toml"],
+            Experiment::Period => &["period.sweep.toml"],
+            Experiment::Weights | Experiment::Initial | Experiment::Clusters => &[],
         }
     }
 
@@ -172,23 +195,50 @@ fn built_in(name: &str) -> (String, std::io::Result<String>) {
 }
 
 /// What every experiment gets: where its files are (`None`: built in),
-/// the mode, a progress bar.
+/// the mode, a progress bar, the readings to run under.
 pub(crate) struct Ctx {
     examples: Option<PathBuf>,
     quick: bool,
     bar: ProgressBar,
+    /// The built-in readings, then the one given with `--reading`.
+    readings: Vec<Reading>,
 }
 
 impl Ctx {
     /// Loads sweep file `name` (from the examples directory, or built in),
     /// with 50 initial states in quick mode.
     fn sweep(&self, name: &str) -> Result<Sweep> {
+        Ok(self.load(name, None)?)
+    }
+
+    /// As [`Ctx::sweep`], with `reading` laid over the sweep; an error
+    /// names the reading.
+    fn sweep_under(&self, name: &str, reading: &Reading) -> Result<Sweep> {
+        if reading.is_default() {
+            return self.sweep(name);
+        }
+        self.load(name, Some(reading)).with_context(|| {
+            if reading.given {
+                format!("--reading {}", reading.label)
+            } else {
+                format!("the reading {}", reading.label)
+            }
+        })
+    }
+
+    fn load(&self, name: &str, reading: Option<&Reading>) -> Result<Sweep> {
+        let laid = |text: &str| reading.map_or_else(|| text.to_string(), |r| readings::lay_over(text, r));
         let mut sweep = if let Some(dir) = &self.examples {
-            Sweep::load(&dir.join(name))?
+            let path = dir.join(name);
+            match (reading, fs::read_to_string(&path)) {
+                (Some(_), Ok(text)) => Sweep::from_toml_str(&laid(&text), &path.display().to_string(), dir)?,
+                // The sweep engine words the error of a file it cannot read.
+                _ => Sweep::load(&path)?,
+            }
         } else {
             let (file, text) = built_in(name);
             let text = text.map_err(|e| InputError(format!("{file}: {e}")))?;
-            Sweep::from_toml_str_with_base(&text, &file, built_in)?
+            Sweep::from_toml_str_with_base(&laid(&text), &file, built_in)?
         };
         if self.quick {
             if let InitialStates::Random { count, .. } = &mut sweep.states {
@@ -302,6 +352,8 @@ struct Finished {
     body: Body,
     seconds: f64,
     runs: u64,
+    /// The readings it ran under.
+    readings: Vec<Reading>,
 }
 
 fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
@@ -315,18 +367,57 @@ fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
     })
 }
 
-fn run_one(e: Experiment, examples: Option<&Path>, quick: bool, quiet: bool) -> Result<Finished> {
-    // The total grows as the experiment loads its sweeps.
-    let bar = progress::bar(0, "runs", quiet);
-    bar.set_prefix(format!("{:>8} ", e.name()));
-    let ctx = Ctx { examples: examples.map(Path::to_path_buf), quick, bar };
+/// How an experiment is run: where its files are, the mode, the readings.
+struct Setup<'a> {
+    examples: Option<&'a Path>,
+    quick: bool,
+    quiet: bool,
+    readings: &'a [Reading],
+}
+
+impl Setup<'_> {
+    fn ctx(&self, e: Experiment) -> Ctx {
+        // The total grows as the experiment loads its sweeps.
+        let bar = progress::bar(0, "runs", self.quiet);
+        bar.set_prefix(format!("{:>8} ", e.name()));
+        let readings = if e.reading_files().is_empty() { self.readings[..1].to_vec() } else { self.readings.to_vec() };
+        Ctx { examples: self.examples.map(Path::to_path_buf), quick: self.quick, bar, readings }
+    }
+}
+
+/// Loads every sweep of the experiments under the reading given with
+/// `--reading`, so that a bad value stops the command before anything runs.
+fn check_given(experiments: &[Experiment], setup: &Setup<'_>) -> Result<()> {
+    let Some(given) = setup.readings.iter().find(|r| r.given) else {
+        return Ok(());
+    };
+    let using: Vec<Experiment> = experiments.iter().copied().filter(|e| !e.reading_files().is_empty()).collect();
+    if using.is_empty() {
+        return Err(InputError(format!(
+            "--reading applies to gap, horizon and period, and none of them is selected (selected: {})",
+            experiments.iter().map(|e| e.name()).collect::<Vec<_>>().join(", ")
+        ))
+        .into());
+    }
+    let quiet = Setup { quiet: true, ..*setup };
+    for e in using {
+        let ctx = quiet.ctx(e);
+        for file in e.reading_files() {
+            ctx.sweep_under(file, given)?;
+        }
+    }
+    Ok(())
+}
+
+fn run_one(e: Experiment, setup: &Setup<'_>) -> Result<Finished> {
+    let ctx = setup.ctx(e);
     let clock = Instant::now();
     let mut files = Files::default();
     let body = body_of(e, &ctx, &mut files);
     let runs = ctx.bar.position();
     ctx.bar.finish_and_clear();
     let body = body?;
-    Ok(Finished { experiment: e, files, body, seconds: clock.elapsed().as_secs_f64(), runs })
+    Ok(Finished { experiment: e, files, body, seconds: clock.elapsed().as_secs_f64(), runs, readings: ctx.readings })
 }
 
 /// `rhgame reproduce`.
@@ -339,6 +430,15 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         )
         .into());
     }
+    if args.docs.is_some() && !args.readings.is_empty() {
+        return Err(InputError(
+            "--docs writes the report of the built-in readings; leave --reading out (without --docs the report \
+             in --out compares your reading too)"
+                .to_string(),
+        )
+        .into());
+    }
+    let readings = readings::readings(&args.readings)?;
     if let Some(dir) = args.examples.as_ref().filter(|d| !d.is_dir()) {
         return Err(InputError(format!(
             "--examples {}: not a directory; pass the directory of gap.sweep.toml and the other experiment \
@@ -353,6 +453,8 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     }
     let pool = pool.build().context("cannot start worker threads")?;
     let threads = pool.current_num_threads();
+    let setup = Setup { examples: args.examples.as_deref(), quick: args.quick, quiet: args.quiet, readings: &readings };
+    check_given(&experiments, &setup)?;
     let mode = if args.quick { "quick" } else { "full" };
     let note = |line: String| {
         if !args.quiet {
@@ -369,7 +471,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let mut done = Vec::with_capacity(experiments.len());
     for &e in &experiments {
         note(format!("rhgame: {}: {} ...", e.name(), e.paper()));
-        let finished = pool.install(|| run_one(e, args.examples.as_deref(), args.quick, args.quiet))?;
+        let finished = pool.install(|| run_one(e, &setup))?;
         note(format!("rhgame: {}: {} in {:.1} s", e.name(), count(finished.runs, "run"), finished.seconds));
         done.push(finished);
     }
@@ -510,6 +612,10 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
     }
     s.push_str(&overview.markdown());
     s.push('\n');
+    let readings = readings_section(done);
+    if let Some((_, best)) = &readings {
+        let _ = writeln!(s, "{best} See [Readings](#readings).\n");
+    }
     s.push_str("## Run times\n\n");
     if times.is_empty() {
         let _ = writeln!(
@@ -525,7 +631,7 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
             let _ = writeln!(s, "| {} | {} | {:.1} |", t.mode, t.threads, t.seconds);
         }
         s.push_str(
-            "\n(On a machine shared with other work the times vary; `--quick` must stay under 2 minutes and \
+            "\n(On a machine shared with other work the times vary; `--quick` is meant to stay under 90 s and \
              the full run under 10 minutes on 2 cores.)\n\n",
         );
     }
@@ -535,6 +641,9 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
         let _ = writeln!(s, "| {} | {} | {seconds:.1} |", f.experiment.name(), f.runs);
     }
     s.push('\n');
+    if let Some((section, _)) = &readings {
+        s.push_str(section);
+    }
     let horizon = done.iter().find_map(|f| match &f.body {
         Body::Horizon(h) => Some(h),
         _ => None,
@@ -554,6 +663,82 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
         s.push('\n');
     }
     s
+}
+
+/// The `## Readings` section: how many of the paper's statements hold
+/// under each reading, over gap, horizon and period (those of them that
+/// ran); and the sentence naming the readings under which most hold.
+/// `None` when none of them ran.
+fn readings_section(done: &[Finished]) -> Option<(String, String)> {
+    let (mut gap, mut horizon, mut period) = (None, None, None);
+    for f in done {
+        match &f.body {
+            Body::Gap(g) => gap = Some(g),
+            Body::Horizon(h) => horizon = Some(h),
+            Body::Period(p) => period = Some(p),
+            _ => {}
+        }
+    }
+    let models: Vec<Reading> = done.iter().find(|f| !f.experiment.reading_files().is_empty())?.readings.clone();
+    // A row per reading: each of the model by beta_strong where horizon or
+    // period ran (gap has no beta reading: its score is its model's).
+    let rows: Vec<(String, String)> = match horizon.or(period) {
+        Some(study) => study.readings().into_iter().filter_map(|r| Some((study.model_label(&r)?, r))).collect(),
+        None => models.iter().map(|m| (m.label.clone(), m.label.clone())).collect(),
+    };
+    let mut header = vec!["reading"];
+    header.extend(gap.map(|_| "gap"));
+    header.extend(horizon.map(|_| "horizon"));
+    header.extend(period.map(|_| "period"));
+    header.push("all");
+    let mut scored = Vec::with_capacity(rows.len());
+    for (model, reading) in &rows {
+        let mut cells = Vec::new();
+        cells.extend(gap.map(|g| g.score(model)));
+        cells.extend(horizon.map(|h| h.score(reading, None)));
+        cells.extend(period.map(|p| p.score(reading, horizon)));
+        let all = cells.iter().fold((0, 0), |acc, c| (acc.0 + c.0, acc.1 + c.1));
+        scored.push((reading.clone(), cells, all));
+    }
+    let best = scored.iter().map(|s| s.2.0).max().unwrap_or(0);
+    let leaders: Vec<String> = scored.iter().filter(|s| s.2.0 == best).map(|s| s.0.clone()).collect();
+    let mut t = Table::new(&header);
+    for (reading, cells, all) in &scored {
+        let name = if leaders.contains(reading) { format!("**{reading}**") } else { reading.clone() };
+        let mut row = vec![name];
+        row.extend(cells.iter().chain([all]).map(|(h, n)| format!("{h} of {n}")));
+        t.push(row);
+    }
+    let total = scored.first().map_or(0, |s| s.2.1);
+    let sentence = format!(
+        "**Best reading:** of the paper's {total} statements checked in {}, most ({best}) hold under {}{}.",
+        table::and_list(&header[1..header.len() - 1]),
+        horizon::list(&leaders),
+        if leaders.len() > 1 { format!(", a tie of {} readings", leaders.len()) } else { String::new() }
+    );
+    let mut s = String::from("## Readings\n\n");
+    s.push_str(
+        "The paper leaves open when a step's energy supply arrives and how a player breaks ties near the end \
+         of a game (docs/MODEL.md, \"Model variants\"), and its \"beta_strong = 2 beta = 1\" (Sec. 8.2) has \
+         two readings. `gap`, `horizon` and `period` run under each reading of the model: the defaults of \
+         docs/MODEL.md, `model.supply = before_step` (a step's supply arrives before its actions), \
+         `model.attacker_ties = spend_at_end` (the attacker spends at the last step of each game, where saved \
+         energy has no value) and both together - the product of the two choices, since each changes how \
+         much energy the attacker has or when it spends it, and they can interact. `horizon` and `period` run \
+         each of these with beta_strong = 1, beta = 0.5 and with beta_strong = 2, beta = 1 (8 readings); \
+         `gap` sets beta_strong = 1 and beta = 0.5 itself (the paper gives only their ratio there), so the \
+         beta readings do not apply to it and its score is that of the model's reading. ",
+    );
+    if let Some(given) = models.iter().find(|m| m.given) {
+        let _ = write!(s, "This run adds the reading given with `--reading`: {}. ", given.label);
+    }
+    s.push_str(
+        "The statements are the ones checked in each experiment's section; a reading's score is how many \
+         of them hold.\n\n",
+    );
+    s.push_str(&t.markdown());
+    let _ = writeln!(s, "\n{sentence}\n");
+    Some((s, sentence))
 }
 
 #[cfg(test)]

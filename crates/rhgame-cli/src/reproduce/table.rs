@@ -63,6 +63,17 @@ pub(crate) fn verb(n: usize, one: &'static str, many: &'static str) -> &'static 
     if n == 1 { one } else { many }
 }
 
+/// Words joined as in a sentence: "a", "a and b", "a, b and c".
+pub(crate) fn and_list<S: AsRef<str>>(words: &[S]) -> String {
+    match words {
+        [] => String::new(),
+        [one] => one.as_ref().to_string(),
+        [init @ .., last] => {
+            format!("{} and {}", init.iter().map(AsRef::as_ref).collect::<Vec<_>>().join(", "), last.as_ref())
+        }
+    }
+}
+
 /// A count as a float (for means and chart coordinates).
 #[expect(clippy::cast_precision_loss, reason = "counts far below 2^52")]
 pub(crate) fn count_f64(n: usize) -> f64 {
@@ -120,6 +131,8 @@ mod tests {
         assert_eq!(fixed(-1.5, 1), "-1.5");
         assert_eq!(groups(&[vec![0, 1], vec![2]]), "{1,2} {3}");
         assert_eq!(sentence("with a"), "With a");
+        assert_eq!(and_list(&["a"]), "a");
+        assert_eq!(and_list(&["a", "b", "c"]), "a, b and c");
         assert_eq!(sentence(""), "");
         let mut t = Table::new(&["a", "b"]);
         t.push(vec!["1".into(), "x|y".into()]);
