@@ -41,6 +41,7 @@ mod clusters;
 mod gap;
 mod horizon;
 mod initial;
+mod nonuniform;
 mod readings;
 mod table;
 mod weights;
@@ -52,7 +53,7 @@ use table::{Table, Verdict};
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
     /// Experiments to run: gap, weights, initial, clusters, horizon, period,
-    /// or all (the default).
+    /// nonuniform, or all (the default).
     #[arg(value_name = "NAME")]
     names: Vec<String>,
     /// Directory for the results: DIR/NAME/ per experiment and
@@ -96,15 +97,17 @@ enum Experiment {
     Clusters,
     Horizon,
     Period,
+    Nonuniform,
 }
 
-const ALL: [Experiment; 6] = [
+const ALL: [Experiment; 7] = [
     Experiment::Gap,
     Experiment::Weights,
     Experiment::Initial,
     Experiment::Clusters,
     Experiment::Horizon,
     Experiment::Period,
+    Experiment::Nonuniform,
 ];
 
 impl Experiment {
@@ -116,6 +119,7 @@ impl Experiment {
             Experiment::Clusters => "clusters",
             Experiment::Horizon => "horizon",
             Experiment::Period => "period",
+            Experiment::Nonuniform => "nonuniform",
         }
     }
 
@@ -126,7 +130,7 @@ impl Experiment {
             Experiment::Gap => &["gap.sweep.toml"],
             Experiment::Horizon => &["horizon.sweep.toml"],
             Experiment::Period => &["period.sweep.toml"],
-            Experiment::Weights | Experiment::Initial | Experiment::Clusters => &[],
+            Experiment::Weights | Experiment::Initial | Experiment::Clusters | Experiment::Nonuniform => &[],
         }
     }
 
@@ -138,6 +142,7 @@ impl Experiment {
             Experiment::Clusters => "Sec. 8.1.3, clusters against rho_A / beta_strong and |E| (Fig. 13)",
             Experiment::Horizon => "Sec. 8.2.1, varying the horizon h (Fig. 11a, Table tab2)",
             Experiment::Period => "Sec. 8.2.2, varying the game period T (Fig. 13a, Table tab3)",
+            Experiment::Nonuniform => "Sec. 9 (conclusion), non-uniform horizons and periods: not in the paper",
         }
     }
 }
@@ -167,7 +172,7 @@ fn select(names: &[String]) -> Result<Vec<Experiment>, InputError> {
 
 /// The experiments' files as they are in the repository's `examples/paper/`,
 /// built into the binary so that `rhgame reproduce` runs from any directory.
-const BUILT_IN: [(&str, &str); 14] = [
+const BUILT_IN: [(&str, &str); 18] = [
     ("gap.toml", include_str!("../../../../examples/paper/gap.toml")),
     ("gap.sweep.toml", include_str!("../../../../examples/paper/gap.sweep.toml")),
     ("weights.toml", include_str!("../../../../examples/paper/weights.toml")),
@@ -182,6 +187,13 @@ const BUILT_IN: [(&str, &str); 14] = [
     ("period.sweep.toml", include_str!("../../../../examples/paper/period.sweep.toml")),
     ("horizon-path.toml", include_str!("../../../../examples/paper/horizon-path.toml")),
     ("horizon-path.sweep.toml", include_str!("../../../../examples/paper/horizon-path.sweep.toml")),
+    ("nonuniform-ten.sweep.toml", include_str!("../../../../examples/paper/nonuniform-ten.sweep.toml")),
+    ("nonuniform-ten-period.sweep.toml", include_str!("../../../../examples/paper/nonuniform-ten-period.sweep.toml")),
+    ("nonuniform-path.sweep.toml", include_str!("../../../../examples/paper/nonuniform-path.sweep.toml")),
+    (
+        "nonuniform-path-period.sweep.toml",
+        include_str!("../../../../examples/paper/nonuniform-path-period.sweep.toml"),
+    ),
 ];
 
 /// The built-in copy of experiment file `name`, with the name it goes by in
@@ -255,9 +267,19 @@ impl Ctx {
         F: Fn(u64, &rhgame::Scenario, &Run) -> T + Sync,
     {
         let cases: Vec<u64> = (0..sweep.cases()).collect();
+        self.runs_of(sweep, &cases, reduce)
+    }
+
+    /// Runs the cases `cases` of `sweep` and reduces each run, in the order
+    /// of `cases`.
+    fn runs_of<T, F>(&self, sweep: &Sweep, cases: &[u64], reduce: F) -> Result<Vec<T>>
+    where
+        T: Send,
+        F: Fn(u64, &rhgame::Scenario, &Run) -> T + Sync,
+    {
         self.bar.inc_length(cases.len() as u64);
         let out = sweep
-            .map_runs(&cases, |case, scenario, run| {
+            .map_runs(cases, |case, scenario, run| {
                 let value = reduce(case, scenario, run);
                 self.bar.inc(1);
                 value
@@ -344,6 +366,7 @@ enum Body {
     Clusters(clusters::Clusters),
     Horizon(horizon::Study),
     Period(horizon::Study),
+    Nonuniform(nonuniform::Nonuniform),
 }
 
 struct Finished {
@@ -364,6 +387,7 @@ fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
         Experiment::Clusters => Body::Clusters(clusters::run(ctx, files)?),
         Experiment::Horizon => Body::Horizon(horizon::run(ctx, files, horizon::Kind::Horizon)?),
         Experiment::Period => Body::Period(horizon::run(ctx, files, horizon::Kind::Period)?),
+        Experiment::Nonuniform => Body::Nonuniform(nonuniform::run(ctx, files)?),
     })
 }
 
@@ -540,6 +564,7 @@ fn verdict(body: &Body) -> Verdict {
         Body::Initial(i) => i.verdict(),
         Body::Clusters(c) => c.verdict(),
         Body::Horizon(s) | Body::Period(s) => s.verdict(),
+        Body::Nonuniform(n) => n.verdict(),
     }
 }
 
@@ -658,6 +683,7 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
             Body::Clusters(c) => c.section(links),
             Body::Horizon(h) => h.section(links, None),
             Body::Period(p) => p.section(links, horizon),
+            Body::Nonuniform(n) => n.section(links),
         };
         s.push_str(&section);
         s.push('\n');
@@ -753,7 +779,7 @@ mod tests {
         assert_eq!(names(&["period", "gap", "gap"]).unwrap(), [Experiment::Gap, Experiment::Period]);
         let err = names(&["gap", "gaps"]).unwrap_err().0;
         assert!(err.contains("unknown experiment `gaps`"), "{err}");
-        assert!(err.contains("gap, weights, initial, clusters, horizon, period (or all)"), "{err}");
+        assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform (or all)"), "{err}");
     }
 
     #[test]

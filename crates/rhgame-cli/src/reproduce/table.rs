@@ -84,7 +84,7 @@ pub(crate) fn count_f64(n: usize) -> f64 {
 /// computed from the data.
 #[derive(Clone, Debug)]
 pub(crate) struct Verdict {
-    /// "agrees", "differs", "partly agrees".
+    /// "agrees", "differs", "partly agrees", or "not in the paper".
     pub(crate) word: &'static str,
     /// Why, with the numbers.
     pub(crate) text: String,
@@ -102,6 +102,11 @@ impl Verdict {
             "differs"
         };
         Verdict { word, text }
+    }
+
+    /// The verdict of an experiment the paper has no numbers for.
+    pub(crate) fn not_in_paper(text: String) -> Self {
+        Verdict { word: "not in the paper", text }
     }
 }
 
