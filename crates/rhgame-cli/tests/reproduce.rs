@@ -2,8 +2,10 @@
 //! its figures, the data obey what the paper's own theory guarantees
 //! (lem1: a rich defender recovers every normal attack; lem3.5: with
 //! rho_A / beta_strong >= |E| every agent is its own cluster; the energy
-//! budget), the files are the same bytes on every run and thread count,
-//! and bad arguments exit with status 2.
+//! budget under each reading of the energy supply; with h_A = h_D the
+//! non-uniform game is the uniform one), the files are the same bytes on
+//! every run and thread count, a reading given with `--reading` is laid
+//! over the experiments, and bad arguments exit with status 2.
 
 mod common;
 
@@ -39,14 +41,14 @@ fn reproduce(names: &[&str], out: &Path, extra: &[&str]) -> Output {
 
 /// A CSV file as rows of column name -> value.
 fn csv(path: &Path) -> Vec<BTreeMap<String, String>> {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(str::to_string).collect();
-    lines
-        .map(|line| {
-            let cells: Vec<&str> = line.split(',').collect();
-            assert_eq!(cells.len(), header.len(), "{}: {line}", path.display());
-            header.iter().cloned().zip(cells.iter().map(|c| (*c).to_string())).collect()
+    let mut reader = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_string).collect();
+    reader
+        .records()
+        .map(|record| {
+            let record = record.unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert_eq!(record.len(), header.len(), "{}: {record:?}", path.display());
+            header.iter().cloned().zip(record.iter().map(str::to_string)).collect()
         })
         .collect()
 }
@@ -87,15 +89,30 @@ fn gap_writes_its_table_and_figures_and_obeys_the_theory() {
     ok(&o);
     let dir = out.join("gap");
     let rows = csv(&dir.join("table.csv"));
-    let ratios: Vec<&str> = rows.iter().map(|r| r["ratio"].as_str()).collect();
-    assert_eq!(ratios, ["1", "1.1", "1.2", "1.4", "1.8", "2", "4"]);
+    let readings: Vec<&str> = rows.iter().map(|r| r["reading"].as_str()).step_by(7).collect();
+    assert_eq!(
+        readings,
+        [
+            "defaults",
+            "model.supply = before_step",
+            "model.attacker_ties = spend_at_end",
+            "model.supply = before_step, model.attacker_ties = spend_at_end"
+        ]
+    );
+    for chunk in rows.chunks(7) {
+        let ratios: Vec<&str> = chunk.iter().map(|r| r["ratio"].as_str()).collect();
+        assert_eq!(ratios, ["1", "1.1", "1.2", "1.4", "1.8", "2", "4"]);
+    }
     for r in &rows {
         let ratio = f(r, "ratio");
         // lem1: the defender (kappa_D = rho_D = m beta_D) is rich at every
         // step and recovers every normal attack.
         assert_eq!(r["normal_attacks"], r["recoveries"], "{r:?}");
-        // The energy budget at the last step, k = 19: strong attacks cost 1.
-        assert!(f(r, "strong_attacks") + 0.5 * f(r, "normal_attacks") <= ratio * 20.0 + 1e-9, "{r:?}");
+        // The energy budget by the last step, k = 19 (strong attacks cost 1,
+        // kappa_A = rho_A = ratio): kappa_A + 19 rho_A, and one supply more
+        // when it arrives before the step's actions.
+        let supplies = if r["reading"].contains("before_step") { 20.0 } else { 19.0 };
+        assert!(f(r, "strong_attacks") + 0.5 * f(r, "normal_attacks") <= ratio * (1.0 + supplies) + 1e-9, "{r:?}");
         assert_eq!(r["lambda"], "1");
         assert_eq!(r["m"], "4");
         assert_eq!(r["lem3_necessary_holds"], "1");
@@ -115,7 +132,7 @@ fn gap_writes_its_table_and_figures_and_obeys_the_theory() {
         }
     }
     let traj = csv(&dir.join("trajectories.csv"));
-    assert_eq!(traj.len(), 7 * 21);
+    assert_eq!(traj.len(), 4 * 7 * 21, "4 readings, 7 ratios, x[0..=20]");
     assert_eq!(traj[0]["x3"], "-20");
     for r in ["1", "1.1", "1.2", "1.4", "1.8", "2", "4"] {
         assert_figure(&dir, &format!("states-r{r}"));
@@ -125,6 +142,7 @@ fn gap_writes_its_table_and_figures_and_obeys_the_theory() {
     assert!(report.contains("## gap"), "{report}");
     assert!(report.contains("**Verdict: "), "{report}");
     assert!(report.contains("(gap/states-r1.4.png)"), "{report}");
+    assert!(report.contains("## Readings"), "{report}");
     assert!(!report.contains("## weights"));
 }
 
@@ -208,19 +226,24 @@ fn horizon_and_period_quick_are_the_same_on_one_and_two_threads() {
     for exp in ["horizon", "period"] {
         let dir = one.join(exp);
         let attacks = csv(&dir.join("attacks.csv"));
-        assert_eq!(attacks.len(), 12, "2 readings x 2 graphs x 3 values");
+        assert_eq!(attacks.len(), 4 * 12, "4 readings of the model x 2 of beta x 2 graphs x 3 values");
         for r in &attacks {
             assert_eq!(r["cases"], "50", "--quick runs 50 initial states");
-            // The attacker's budget by k = 19: kappa_A + 19 rho_A = 27.9.
+            // The attacker's budget by k = 19: kappa_A + 19 rho_A = 27.9,
+            // 29 when the supply arrives before the step's actions.
+            let budget = if r["reading"].contains("before_step") { 29.0 } else { 27.9 };
             let spent = f(r, "mean_strong_k19") * f(r, "beta_strong") + f(r, "mean_normal_k19") * f(r, "beta");
-            assert!(spent <= 27.9 + 1e-9, "{r:?}");
+            assert!(spent <= budget + 1e-9, "{r:?}");
             assert!(f(r, "mean_strong_k19") >= f(r, "mean_strong_k9"));
             assert!(f(r, "mean_normal_k19") >= f(r, "mean_normal_k9"));
         }
         let cum = csv(&dir.join("mean-cumulative-utility.csv"));
-        assert_eq!(cum.len(), 12 * 20);
-        assert_figure(&dir, "utility-bs1");
-        assert_figure(&dir, "utility-bs2");
+        assert_eq!(cum.len(), 4 * 12 * 20);
+        for bs in ["bs1", "bs2"] {
+            for tag in ["", "-before-step", "-spend-at-end", "-before-step-spend-at-end"] {
+                assert_figure(&dir, &format!("utility-{bs}{tag}"));
+            }
+        }
     }
     let tab2 = csv(&one.join("horizon/tab2.csv"));
     for r in &tab2 {
@@ -229,7 +252,11 @@ fn horizon_and_period_quick_are_the_same_on_one_and_two_threads() {
     let report = std::fs::read_to_string(one.join("REPRODUCTION.md")).unwrap();
     assert!(report.contains("Table tab3, path graph"), "{report}");
     assert!(report.contains("| (1, 1) |"), "tab3 has the horizon rows when both run");
-    assert!(report.contains("Both experiments (Secs. 8.2.1 and 8.2.2) together"), "{report}");
+    assert!(report.contains("## Readings"), "{report}");
+    assert!(
+        report.contains("**Best reading:** of the paper's 12 statements checked in horizon and period"),
+        "{report}"
+    );
 }
 
 #[test]
@@ -265,7 +292,7 @@ fn an_unknown_experiment_is_refused_with_the_valid_names() {
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("unknown experiment `clustrs`"), "{err}");
-    assert!(err.contains("gap, weights, initial, clusters, horizon, period (or all)"), "{err}");
+    assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform (or all)"), "{err}");
     assert!(!out.exists(), "nothing is written");
 }
 
@@ -302,4 +329,153 @@ fn bad_arguments_exit_with_status_2_and_write_nothing() {
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("gap.sweep.toml"));
     assert!(!out.exists() && !docs.exists());
+}
+
+#[test]
+fn nonuniform_quick_is_the_same_on_one_and_two_threads_and_uniform_where_the_clocks_agree() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (one, two) = (tmp.path().join("one"), tmp.path().join("two"));
+    ok(&reproduce(&["horizon", "nonuniform"], &one, &["--threads", "1"]));
+    ok(&reproduce(&["nonuniform"], &two, &["--threads", "2"]));
+    let (a, b) = (files(&one.join("nonuniform")), files(&two.join("nonuniform")));
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (name, bytes) in &a {
+        assert!(bytes == &b[name], "{} differs between 1 and 2 threads", name.display());
+    }
+    let dir = one.join("nonuniform");
+    for net in ["ten", "path"] {
+        for name in ["utility-NET-t1", "utility-NET-th", "clusters-NET", "groups-NET"] {
+            assert_figure(&dir, &name.replace("NET", net));
+        }
+    }
+    let summary = csv(&dir.join("summary.csv"));
+    assert_eq!(summary.len(), 2 * 2 * 4 * 2, "2 graphs x 2 period rules x h_A = 1..4 x h_D = 1, 2");
+    for r in &summary {
+        let (h_a, t_a, h_d, t_d) = (f(r, "h_A"), f(r, "T_A"), f(r, "h_D"), f(r, "T_D"));
+        assert!((1.0..=4.0).contains(&h_a) && (1.0..=2.0).contains(&h_d), "{r:?}");
+        let want = if r["periods"] == "t1" { (1.0, 1.0) } else { (h_a, h_d) };
+        assert_eq!((t_a, t_d), want, "{r:?}");
+        // The budgets by the last step: kappa + (K - 1) rho.
+        let (cases, attacker, defender) = if r["graph"] == "ten" {
+            ("1", 2.1 + 29.0 * 2.1, 0.7 + 29.0 * 0.7) // --quick: Case 1 alone; beta_strong = 2, beta = 1
+        } else {
+            ("50", 7.0 + 19.0 * 1.1, 1.0 + 19.0 * 0.5) // beta_strong = 2, beta = 1
+        };
+        assert_eq!(r["cases"], cases, "{r:?}");
+        let spent = 2.0 * f(r, "mean_strong_attacks") + f(r, "mean_normal_attacks");
+        assert!(spent <= attacker + 1e-9, "{r:?}");
+        assert!(f(r, "mean_recoveries") <= defender + 1e-9, "{r:?}");
+        assert!(f(r, "mean_recoveries") <= f(r, "mean_normal_attacks") + 1e-9, "only normal attacks are recovered");
+    }
+    // h_A = h_D = 1: both period rules are T = 1, the same game.
+    for net in ["ten", "path"] {
+        let at = |periods: &str| {
+            let r = summary
+                .iter()
+                .find(|r| r["graph"] == net && r["periods"] == periods && r["h_A"] == "1" && r["h_D"] == "1")
+                .unwrap();
+            let mut r = r.clone();
+            r.remove("periods");
+            r
+        };
+        assert_eq!(at("t1"), at("th"), "{net}");
+    }
+    // With h_A = h_D = h and T_A = T_D = 1 each player's game is the
+    // uniform game of horizon h (docs/MODEL.md): the path's curves are the
+    // horizon experiment's (same base, beta_strong = 2, same 50 states).
+    let uniform = csv(&one.join("horizon/mean-cumulative-utility.csv"));
+    let nonuniform = csv(&dir.join("mean-cumulative-utility.csv"));
+    for h in ["1", "2"] {
+        let want: Vec<&str> = uniform
+            .iter()
+            .filter(|r| r["reading"] == "defaults" && r["beta_strong"] == "2" && r["graph"] == "path")
+            .filter(|r| r["h"] == h && r["T"] == "1")
+            .map(|r| r["mean_cumulative_applied_utility"].as_str())
+            .collect();
+        let got: Vec<&str> = nonuniform
+            .iter()
+            .filter(|r| r["graph"] == "path" && r["periods"] == "t1" && r["h_A"] == h && r["h_D"] == h)
+            .map(|r| r["mean_cumulative_applied_utility"].as_str())
+            .collect();
+        assert_eq!(got.len(), 20, "k = 0..19");
+        assert_eq!(got, want, "h = {h}");
+    }
+    let report = std::fs::read_to_string(one.join("REPRODUCTION.md")).unwrap();
+    assert!(report.contains("## nonuniform"), "{report}");
+    assert!(report.contains("**Verdict: not in the paper.**"), "{report}");
+    assert!(report.contains("the paper has no numbers for them"), "{report}");
+}
+
+#[test]
+fn a_given_reading_is_run_beside_the_built_in_ones() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("repro");
+    // The same keys as a built-in reading give the same rows.
+    ok(&reproduce(&["gap"], &out, &["--reading", "model.supply=before_step"]));
+    let rows = csv(&out.join("gap/table.csv"));
+    assert_eq!(rows.len(), 5 * 7, "4 built-in readings and the given one");
+    let of = |reading: &str| -> Vec<BTreeMap<String, String>> {
+        rows.iter()
+            .filter(|r| r["reading"] == reading)
+            .map(|r| {
+                let mut r = r.clone();
+                r.remove("reading");
+                r
+            })
+            .collect()
+    };
+    let given = of("model.supply = before_step");
+    assert_eq!(given.len(), 2 * 7, "the built-in reading and the given one have one label");
+    assert_eq!(given[..7], given[7..]);
+    assert_ne!(of("defaults"), given[..7], "the supply reading changes the runs");
+    let report = std::fs::read_to_string(out.join("REPRODUCTION.md")).unwrap();
+    assert!(report.contains("This run adds the reading given with `--reading`"), "{report}");
+
+    // A reading wins over the sweep's axis of the same key, and the sweep's
+    // derived keys still follow it: beta_strong = 2 (beta = 1) alone.
+    let out = tmp.path().join("beta");
+    ok(&reproduce(&["horizon"], &out, &["--reading", "attacker.beta_strong=2.0"]));
+    let attacks = csv(&out.join("horizon/attacks.csv"));
+    let strip = |r: &BTreeMap<String, String>| {
+        let mut r = r.clone();
+        r.remove("reading");
+        r
+    };
+    let given: Vec<_> = attacks.iter().filter(|r| r["reading"] == "attacker.beta_strong = 2").map(strip).collect();
+    let defaults: Vec<_> =
+        attacks.iter().filter(|r| r["reading"] == "defaults" && r["beta_strong"] == "2").map(strip).collect();
+    assert_eq!(given.len(), 6, "2 graphs x 3 horizons, beta_strong = 2 only");
+    assert!(given.iter().all(|r| r["beta"] == "1"), "{given:?}");
+    assert_eq!(given, defaults);
+    assert_figure(&out.join("horizon"), "utility-bs2-given");
+}
+
+#[test]
+fn bad_readings_exit_with_status_2_and_write_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("repro");
+    let fails = |names: &[&str], extra: &[&str], words: &[&str]| {
+        let o = reproduce(names, &out, extra);
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        for w in words {
+            assert!(err.contains(w), "{extra:?}: {err}");
+        }
+        assert!(!out.exists(), "{extra:?}: nothing is written");
+    };
+    fails(&["gap"], &["--reading", "model.supply"], &["--reading model.supply", "expected KEY=VALUE"]);
+    fails(&["gap"], &["--reading", "supply=before_step"], &["unknown key `supply`", "did you mean `model.supply`?"]);
+    fails(&["gap"], &["--reading", "model.suply=before_step"], &["did you mean `model.supply`?"]);
+    fails(
+        &["gap", "horizon"],
+        &["--reading", "model.supply=later"],
+        &["--reading model.supply = later", "`model.supply` must be one of \"after_step\", \"before_step\""],
+    );
+    // Valid for the period sweep (h = 3), not for the horizon sweep (h = 1).
+    fails(&["period", "horizon"], &["--reading", "game.period=2"], &["horizon.sweep.toml", "1 <= T <= h"]);
+    fails(&["gap"], &["--reading", "game.a=1", "--reading", "game.a=2"], &["given twice"]);
+    fails(&["weights"], &["--reading", "game.a=1"], &["gap, horizon and period"]);
+    let docs = tmp.path().join("docs");
+    fails(&["all"], &["--reading", "game.a=1", "--docs", docs.to_str().unwrap()], &["--docs", "--reading"]);
+    assert!(!docs.exists());
 }

@@ -190,10 +190,7 @@ const BUILT_IN: [(&str, &str); 18] = [
     ("nonuniform-ten.sweep.toml", include_str!("../../../../examples/paper/nonuniform-ten.sweep.toml")),
     ("nonuniform-ten-period.sweep.toml", include_str!("../../../../examples/paper/nonuniform-ten-period.sweep.toml")),
     ("nonuniform-path.sweep.toml", include_str!("../../../../examples/paper/nonuniform-path.sweep.toml")),
-    (
-        "nonuniform-path-period.sweep.toml",
-        include_str!("../../../../examples/paper/nonuniform-path-period.sweep.toml"),
-    ),
+    ("nonuniform-path-period.sweep.toml", include_str!("../../../../examples/paper/nonuniform-path-period.sweep.toml")),
 ];
 
 /// The built-in copy of experiment file `name`, with the name it goes by in

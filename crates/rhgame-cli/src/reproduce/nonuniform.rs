@@ -193,8 +193,7 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Nonuniform> {
         let x_column = sweep.columns().iter().position(|c| c == "initial.x");
         let points: Vec<usize> = (0..sweep.points.len())
             .filter(|&p| {
-                !ctx.quick
-                    || x_column.is_none_or(|i| sweep.points[p].columns[i] == sweep.points[0].columns[i])
+                !ctx.quick || x_column.is_none_or(|i| sweep.points[p].columns[i] == sweep.points[0].columns[i])
             })
             .collect();
         let count = sweep.states.count();
@@ -540,7 +539,13 @@ impl Nonuniform {
     pub(crate) fn verdict(&self) -> Verdict {
         let utility = |change| {
             let t = NETS.iter().fold(Tally::default(), |acc, &net| acc.plus(self.tally(change, net, Group::total)));
-            format!("raises it in {} of {} settings, lowers it in {} and leaves it in {}", t.up, t.total(), t.down, t.same)
+            format!(
+                "raises it in {} of {} settings, lowers it in {} and leaves it in {}",
+                t.up,
+                t.total(),
+                t.down,
+                t.same
+            )
         };
         let text = format!(
             "the paper has no numbers to compare with. On both networks together, a longer attacker horizon {}; a \
@@ -584,10 +589,7 @@ impl Nonuniform {
         }
         for m in MEASURES.iter().skip(1) {
             for net in NETS {
-                figures.push((
-                    format!("{}-{}.png", m.file, net.name()),
-                    format!("{}, {}", m.title, net.words()),
-                ));
+                figures.push((format!("{}-{}.png", m.file, net.name()), format!("{}, {}", m.title, net.words())));
             }
         }
         s.push_str(&super::image_grid(links, NAME, &figures, 2));
@@ -621,9 +623,9 @@ impl Nonuniform {
             let label = format!("Case {case}");
             let mut row = vec![label.clone()];
             for h_a in ATTACKER_HORIZONS {
-                let cell = self.find(Net::Ten, Periods::One, h_a, 1).and_then(|g| {
-                    g.labels.iter().position(|l| *l == label).map(|i| groups(&g.cases[i].clusters))
-                });
+                let cell = self
+                    .find(Net::Ten, Periods::One, h_a, 1)
+                    .and_then(|g| g.labels.iter().position(|l| *l == label).map(|i| groups(&g.cases[i].clusters)));
                 row.push(cell.unwrap_or_default());
             }
             ten.push(row);

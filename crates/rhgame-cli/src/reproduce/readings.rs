@@ -15,8 +15,13 @@
 //! horizon and period sweep files carry it as their `attacker.beta_strong`
 //! axis.
 
+use std::fmt::Write as _;
+
 use anyhow::Result;
+use rhgame::input::in_file_order;
 use rhgame::sweep::column_value;
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
 
 use crate::InputError;
 
@@ -113,45 +118,90 @@ fn parse_pair(arg: &str) -> Result<(String, toml::Value), InputError> {
 }
 
 /// The sweep text `text` with `reading` laid over it: each of its keys
-/// replaces the axis or derived key of that name by a one-value axis. Text
-/// that is not a TOML table is returned as it is, for the sweep reader to
-/// word the error.
+/// replaces the axis or derived key of that name by a one-value axis (after
+/// the sweep's own axes, so that the order of the grid points stays). The
+/// text is written anew from the file's own value texts, in file order.
+/// Text that is not TOML is returned as it is, for the sweep reader to word
+/// the error.
 pub(crate) fn lay_over(text: &str, reading: &Reading) -> String {
     if reading.values.is_empty() {
         return text.to_string();
     }
-    let Ok(mut table) = toml::from_str::<toml::Table>(text) else {
+    let Ok(doc) = DeTable::parse(text) else {
         return text.to_string();
     };
-    for (key, value) in &reading.values {
-        for section in ["axes", "derive"] {
-            if let Some(toml::Value::Table(t)) = table.get_mut(section) {
-                remove(t, key);
+    let set = |key: &str| reading.values.iter().any(|(k, _)| k == key);
+    let (mut top, mut axes, mut states, mut derive) = (String::new(), String::new(), String::new(), String::new());
+    for (name, _, value) in in_file_order(doc.get_ref()) {
+        match (name, value.get_ref()) {
+            ("axes", DeValue::Table(t)) => {
+                for (key, v) in flatten(text, "", t) {
+                    if !set(&key) {
+                        let _ = writeln!(axes, "{} = {v}", quoted(&key));
+                    }
+                }
+            }
+            ("derive", DeValue::Table(t)) => {
+                for (key, v) in flatten(text, "", t) {
+                    if !set(&key) {
+                        let _ = writeln!(derive, "{} = {v}", quoted(&key));
+                    }
+                }
+            }
+            ("initial_states", DeValue::Table(t)) => {
+                for (key, v) in flatten(text, "", t) {
+                    let _ = writeln!(states, "{} = {v}", quoted(&key));
+                }
+            }
+            // `base` and anything the sweep reader will refuse, as written.
+            _ => {
+                let _ = writeln!(top, "{} = {}", quoted(name), source(text, value));
             }
         }
-        let axes = table.entry("axes").or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        if let toml::Value::Table(axes) = axes {
-            axes.insert(key.clone(), toml::Value::Array(vec![value.clone()]));
+    }
+    for (key, value) in &reading.values {
+        let _ = writeln!(axes, "{} = [{value}]", quoted(key));
+    }
+    let mut out = top;
+    for (section, body) in [("axes", axes), ("initial_states", states), ("derive", derive)] {
+        if !body.is_empty() {
+            let _ = write!(out, "\n[{section}]\n{body}");
         }
     }
-    toml::to_string(&table).unwrap_or_else(|_| text.to_string())
+    out
 }
 
-/// Removes the dotted key `dotted` from `table`, however it is written
-/// (`"game.a" = ...` or `[game] a = ...`); tables left empty go too.
-fn remove(table: &mut toml::Table, dotted: &str) {
-    table.remove(dotted);
-    let mut at = 0;
-    while let Some(dot) = dotted[at..].find('.') {
-        let (head, rest) = (&dotted[..at + dot], &dotted[at + dot + 1..]);
-        if let Some(toml::Value::Table(inner)) = table.get_mut(head) {
-            remove(inner, rest);
-            if inner.is_empty() {
-                table.remove(head);
+/// The entries of a table as dotted keys and value texts, nested tables
+/// flattened (a table with the range keys `from`, `to`, `step` is a value,
+/// written inline).
+fn flatten(text: &str, prefix: &str, table: &DeTable<'_>) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for (name, _, value) in in_file_order(table) {
+        let key = if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") };
+        match value.get_ref() {
+            DeValue::Table(inner) if inner.keys().any(|k| RANGE_KEYS.contains(&k.get_ref().as_ref())) => {
+                let parts: Vec<String> =
+                    flatten(text, "", inner).into_iter().map(|(k, v)| format!("{} = {v}", quoted(&k))).collect();
+                out.push((key, format!("{{ {} }}", parts.join(", "))));
             }
+            DeValue::Table(inner) => out.extend(flatten(text, &key, inner)),
+            _ => out.push((key, source(text, value))),
         }
-        at += dot + 1;
     }
+    out
+}
+
+/// The keys of a range axis.
+const RANGE_KEYS: [&str; 3] = ["from", "to", "step"];
+
+/// The text of a value as the file writes it.
+fn source(text: &str, value: &Spanned<DeValue<'_>>) -> String {
+    text.get(value.span()).unwrap_or_default().trim().to_string()
+}
+
+/// A key as a quoted TOML key.
+fn quoted(key: &str) -> String {
+    toml::Value::String(key.to_string()).to_string()
 }
 
 #[cfg(test)]
@@ -210,25 +260,32 @@ mod tests {
     }
 
     #[test]
-    fn a_reading_replaces_the_axis_or_derived_key_it_sets() {
-        let text = "base = \"h.toml\"\n[axes]\n\"attacker.beta_strong\" = [1.0, 2.0]\n\"game.horizon\" = [1, 2]\n\
+    fn a_reading_replaces_the_axis_or_derived_key_it_sets_and_keeps_the_order() {
+        let text = "base = \"h.toml\"\n[axes]\n\"graph.kind\" = [\"path\", \"complete\"]  # a comment\n\
+                    \"attacker.beta_strong\" = [1.0, 2.0]\n\"game.a\" = { from = 0.0, to = 1.0, step = 0.05 }\n\
+                    [initial_states]\ncount = 10\nlow = -1.0\nhigh = 1.0\nseed = 1\n\
                     [derive]\n\"attacker.beta\" = \"attacker.beta_strong / 2\"\n";
         let reading = |pairs: &[&str]| {
             let r = readings(&pairs.iter().map(ToString::to_string).collect::<Vec<_>>()).unwrap();
             r.last().unwrap().clone()
         };
-        let laid: toml::Table = toml::from_str(&lay_over(text, &reading(&["attacker.beta=0.25"]))).unwrap();
-        assert!(!laid.contains_key("derive"), "{laid}");
-        assert_eq!(laid["axes"]["attacker.beta"], toml::Value::Array(vec![toml::Value::Float(0.25)]));
-        assert_eq!(laid["axes"]["attacker.beta_strong"].as_array().unwrap().len(), 2);
-        let laid: toml::Table = toml::from_str(&lay_over(text, &reading(&["attacker.beta_strong=2.0"]))).unwrap();
-        assert_eq!(laid["axes"]["attacker.beta_strong"].as_array().unwrap().len(), 1);
-        assert!(laid["derive"].get("attacker.beta").is_some(), "the tie stays");
-        // A nested axis goes too.
-        let nested = "base = \"h.toml\"\n[axes.game]\nhorizon = [1, 2]\n";
-        let laid: toml::Table = toml::from_str(&lay_over(nested, &reading(&["game.horizon=3"]))).unwrap();
-        assert!(laid["axes"].get("game").is_none(), "{laid}");
-        assert_eq!(laid["axes"]["game.horizon"], toml::Value::Array(vec![toml::Value::Integer(3)]));
+        assert_eq!(
+            lay_over(text, &reading(&["attacker.beta=0.25", "model.supply=before_step"])),
+            "\"base\" = \"h.toml\"\n\n[axes]\n\"graph.kind\" = [\"path\", \"complete\"]\n\
+             \"attacker.beta_strong\" = [1.0, 2.0]\n\"game.a\" = { \"from\" = 0.0, \"to\" = 1.0, \"step\" = 0.05 }\n\
+             \"attacker.beta\" = [0.25]\n\"model.supply\" = [\"before_step\"]\n\n\
+             [initial_states]\n\"count\" = 10\n\"low\" = -1.0\n\"high\" = 1.0\n\"seed\" = 1\n"
+        );
+        let laid = lay_over(text, &reading(&["attacker.beta_strong=2.0"]));
+        assert!(laid.contains("\"attacker.beta_strong\" = [2.0]\n"), "{laid}");
+        assert!(!laid.contains("[1.0, 2.0]"), "{laid}");
+        assert!(laid.contains("[derive]\n\"attacker.beta\" = \"attacker.beta_strong / 2\""), "the tie stays: {laid}");
+        // Nested axes are flattened, and the one set goes.
+        let nested = "base = \"h.toml\"\n[axes.game]\nhorizon = [1, 2]\na = [0.5]\n";
+        assert_eq!(
+            lay_over(nested, &reading(&["game.horizon=3"])),
+            "\"base\" = \"h.toml\"\n\n[axes]\n\"game.a\" = [0.5]\n\"game.horizon\" = [3]\n"
+        );
         // The defaults leave the text alone; text that is not TOML too.
         assert_eq!(lay_over(text, &readings(&[]).unwrap()[0]), text);
         assert_eq!(lay_over("not = [toml", &reading(&["game.a=1"])), "not = [toml");
