@@ -210,10 +210,10 @@ impl Gap {
         let others: Vec<&Reading> = self.readings.iter().filter(|r| r.label != shown).collect();
         let differ: Vec<&&Reading> = others.iter().filter(|r| self.outcome(&r.label) != self.outcome(shown)).collect();
         if !others.is_empty() && differ.is_empty() {
-            text.push_str(&format!(", and the same under each of the other {}", count(others.len(), "reading")));
+            let _ = write!(text, ", and the same under each of the other {}", count(others.len(), "reading"));
         }
         for r in differ {
-            text.push_str(&format!("; under {} {}", the(&r.label), sentence(&r.label)));
+            let _ = write!(text, "; under {} {}", the(&r.label), sentence(&r.label));
         }
         let holds = self.readings.iter().any(|r| self.score(&r.label).0 == 1);
         Verdict::of(&[holds], text)

@@ -388,109 +388,116 @@ impl Study {
     /// Table tab3, for one reading. `horizon` supplies tab3's rows
     /// (1, 1) and (2, 1) to the period study.
     pub(crate) fn checks(&self, reading: &str, horizon: Option<&Study>) -> Vec<Check> {
+        match self.kind {
+            Kind::Horizon => self.horizon_checks(reading),
+            Kind::Period => self.period_checks(reading, horizon),
+        }
+    }
+
+    /// Fig. 11a and Table tab2.
+    fn horizon_checks(&self, reading: &str) -> Vec<Check> {
         let f = |graph: &str, p: usize| self.final_of(reading, graph, p);
+        let two = |a: f64, b: f64| format!("{} vs {}", fixed(a, 2), fixed(b, 2));
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
         let mut out = Vec::new();
+        let (p1, p2, p3) = (f("path", 1), f("path", 2), f("path", 3));
+        let (c1, c2, c3) = (f("complete", 1), f("complete", 2), f("complete", 3));
+        out.push(Check {
+            paper: "path: h = 1 is far below h = 2 and 3 (at k = 19, more than 5% below h = 2)".to_string(),
+            rhgame: format!("h = 1, 2, 3: {}, {}, {}", fixed(p1, 2), fixed(p2, 2), fixed(p3, 2)),
+            holds: p1 < 0.95 * p2 && p1 < 0.95 * p3,
+        });
+        out.push(Check {
+            paper: "path: h = 2 and h = 3 almost identical (within 5% at k = 19)".to_string(),
+            rhgame: format!("{} ({}% apart)", two(p2, p3), fixed(100.0 * rel(p3, p2), 1)),
+            holds: rel(p3, p2) <= 0.05,
+        });
+        out.push(Check {
+            paper: "complete: h = 3 above h = 2 at k = 19".to_string(),
+            rhgame: two(c3, c2),
+            holds: c3 > c2,
+        });
+        out.push(Check {
+            paper: "the gain from h = 1 to h = 2 is larger in the path than in the complete graph".to_string(),
+            rhgame: format!("path {}, complete {}", fixed(p2 - p1, 2), fixed(c2 - c1, 2)),
+            holds: p2 - p1 > c2 - c1,
+        });
+        let rows = self.tab2(reading, "path");
+        let more = rows.iter().filter(|r| r.1.s0.count_ones() > r.3.s0.count_ones()).count();
+        let differ = verb(rows.len(), "states differs", "states differ");
+        let better = rows.iter().filter(|r| r.3.cum.last() > r.1.cum.last()).count();
+        out.push(Check {
+            paper: "tab2: where the first strong attacks differ (path), h = 2 attacks more edges at k = 0 \
+                    than h = 3 (in most such states)"
+                .to_string(),
+            rhgame: format!("{} of {} {}; h = 2 attacks more in {more}", rows.len(), self.states, differ),
+            holds: !rows.is_empty() && 2 * more > rows.len(),
+        });
+        out.push(Check {
+            paper: "tab2: there h = 3 ends with the higher applied utility (in most such states)".to_string(),
+            rhgame: format!("h = 3 higher in {better} of {}", rows.len()),
+            holds: !rows.is_empty() && 2 * better > rows.len(),
+        });
+        out
+    }
+
+    /// Fig. 13a and Table tab3; `horizon` supplies tab3's rows (1, 1) and
+    /// (2, 1).
+    fn period_checks(&self, reading: &str, horizon: Option<&Study>) -> Vec<Check> {
+        let f = |graph: &str, p: usize| self.final_of(reading, graph, p);
         let two = |a: f64, b: f64| format!("{} vs {}", fixed(a, 2), fixed(b, 2));
-        match self.kind {
-            Kind::Horizon => {
-                let (p1, p2, p3) = (f("path", 1), f("path", 2), f("path", 3));
-                let (c1, c2, c3) = (f("complete", 1), f("complete", 2), f("complete", 3));
-                out.push(Check {
-                    paper: "path: h = 1 is far below h = 2 and 3 (at k = 19, more than 5% below h = 2)".to_string(),
-                    rhgame: format!("h = 1, 2, 3: {}, {}, {}", fixed(p1, 2), fixed(p2, 2), fixed(p3, 2)),
-                    holds: p1 < 0.95 * p2 && p1 < 0.95 * p3,
-                });
-                out.push(Check {
-                    paper: "path: h = 2 and h = 3 almost identical (within 5% at k = 19)".to_string(),
-                    rhgame: format!("{} ({}% apart)", two(p2, p3), fixed(100.0 * rel(p3, p2), 1)),
-                    holds: rel(p3, p2) <= 0.05,
-                });
-                out.push(Check {
-                    paper: "complete: h = 3 above h = 2 at k = 19".to_string(),
-                    rhgame: two(c3, c2),
-                    holds: c3 > c2,
-                });
-                out.push(Check {
-                    paper: "the gain from h = 1 to h = 2 is larger in the path than in the complete graph".to_string(),
-                    rhgame: format!("path {}, complete {}", fixed(p2 - p1, 2), fixed(c2 - c1, 2)),
-                    holds: p2 - p1 > c2 - c1,
-                });
-                let rows = self.tab2(reading, "path");
-                let more = rows.iter().filter(|r| r.1.s0.count_ones() > r.3.s0.count_ones()).count();
-                let differ = verb(rows.len(), "states differs", "states differ");
-                let better = rows.iter().filter(|r| r.3.cum.last() > r.1.cum.last()).count();
-                out.push(Check {
-                    paper: "tab2: where the first strong attacks differ (path), h = 2 attacks more edges at k = 0 \
-                            than h = 3 (in most such states)"
-                        .to_string(),
-                    rhgame: format!("{} of {} {}; h = 2 attacks more in {more}", rows.len(), self.states, differ),
-                    holds: !rows.is_empty() && 2 * more > rows.len(),
-                });
-                out.push(Check {
-                    paper: "tab2: there h = 3 ends with the higher applied utility (in most such states)".to_string(),
-                    rhgame: format!("h = 3 higher in {better} of {}", rows.len()),
-                    holds: !rows.is_empty() && 2 * better > rows.len(),
-                });
-            }
-            Kind::Period => {
-                for graph in ["path", "complete"] {
-                    let (a, c) = (f(graph, 1), f(graph, 3));
-                    out.push(Check {
-                        paper: format!("{graph}: shorter T, higher applied utility (T = 1 above T = 3 at k = 19)"),
-                        rhgame: format!("T = 1, 2, 3: {}, {}, {}", fixed(a, 2), fixed(f(graph, 2), 2), fixed(c, 2)),
-                        holds: a > c,
-                    });
-                }
-                let (p1, p2) = (f("path", 1), f("path", 2));
-                out.push(Check {
-                    paper: "path: T = 1 and T = 2 almost identical (within 5% at k = 19)".to_string(),
-                    rhgame: format!("{} ({}% apart)", two(p1, p2), fixed(100.0 * rel(p2, p1), 1)),
-                    holds: rel(p2, p1) <= 0.05,
-                });
-                let rows = tab3_rows(self, horizon, reading);
-                let strict: Vec<&Group> = rows.iter().copied().filter(|g| g.h > g.t).collect();
-                let equal: Vec<&Group> = rows.iter().copied().filter(|g| g.h == g.t).collect();
-                let max_normal = strict.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
-                let equal_normal = equal.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
-                let rows_of =
-                    |gs: &[&Group]| gs.iter().map(|g| format!("({}, {})", g.h, g.t)).collect::<Vec<_>>().join(" ");
-                out.push(Check {
-                    paper: "tab3 (path): for h > T the attacker never attacks normally, for h = T it does".to_string(),
-                    rhgame: format!(
-                        "most mean normal attacks by k = 19 with h > T {} (rows {}), with h = T {} (rows {})",
-                        fixed(max_normal, 3),
-                        rows_of(&strict),
-                        fixed(equal_normal, 3),
-                        rows_of(&equal)
-                    ),
-                    holds: !strict.is_empty() && max_normal <= 0.0 && equal_normal > 0.0,
-                });
-                let min_strict = strict.iter().map(|g| g.mean_strong[1]).fold(f64::INFINITY, f64::min);
-                let max_equal = equal.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
-                out.push(Check {
-                    paper: "tab3 (path): more strong attacks by k = 19 with h > T than with h = T".to_string(),
-                    rhgame: format!(
-                        "fewest with h > T {}, most with h = T {}",
-                        fixed(min_strict, 2),
-                        fixed(max_equal, 2)
-                    ),
-                    holds: !strict.is_empty() && !equal.is_empty() && min_strict > max_equal,
-                });
-                // "More than the other cases": (3, 1) alone at the top.
-                let most = rows.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
-                let top: Vec<&Group> = rows.iter().copied().filter(|g| g.mean_strong[1] >= most).collect();
-                out.push(Check {
-                    paper: "tab3 (path): h = 3, T = 1 has the most strong attacks by k = 19".to_string(),
-                    rhgame: if top.is_empty() {
-                        String::new()
-                    } else {
-                        format!("most: {} with {}", rows_of(&top), fixed(most, 2))
-                    },
-                    holds: top.len() == 1 && top[0].h == 3 && top[0].t == 1,
-                });
-            }
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
+        let mut out = Vec::new();
+        for graph in ["path", "complete"] {
+            let (a, c) = (f(graph, 1), f(graph, 3));
+            out.push(Check {
+                paper: format!("{graph}: shorter T, higher applied utility (T = 1 above T = 3 at k = 19)"),
+                rhgame: format!("T = 1, 2, 3: {}, {}, {}", fixed(a, 2), fixed(f(graph, 2), 2), fixed(c, 2)),
+                holds: a > c,
+            });
         }
+        let (p1, p2) = (f("path", 1), f("path", 2));
+        out.push(Check {
+            paper: "path: T = 1 and T = 2 almost identical (within 5% at k = 19)".to_string(),
+            rhgame: format!("{} ({}% apart)", two(p1, p2), fixed(100.0 * rel(p2, p1), 1)),
+            holds: rel(p2, p1) <= 0.05,
+        });
+        let rows = tab3_rows(self, horizon, reading);
+        let strict: Vec<&Group> = rows.iter().copied().filter(|g| g.h > g.t).collect();
+        let equal: Vec<&Group> = rows.iter().copied().filter(|g| g.h == g.t).collect();
+        let max_normal = strict.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
+        let equal_normal = equal.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
+        let rows_of = |gs: &[&Group]| gs.iter().map(|g| format!("({}, {})", g.h, g.t)).collect::<Vec<_>>().join(" ");
+        out.push(Check {
+            paper: "tab3 (path): for h > T the attacker never attacks normally, for h = T it does".to_string(),
+            rhgame: format!(
+                "most mean normal attacks by k = 19 with h > T {} (rows {}), with h = T {} (rows {})",
+                fixed(max_normal, 3),
+                rows_of(&strict),
+                fixed(equal_normal, 3),
+                rows_of(&equal)
+            ),
+            holds: !strict.is_empty() && max_normal <= 0.0 && equal_normal > 0.0,
+        });
+        let min_strict = strict.iter().map(|g| g.mean_strong[1]).fold(f64::INFINITY, f64::min);
+        let max_equal = equal.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
+        out.push(Check {
+            paper: "tab3 (path): more strong attacks by k = 19 with h > T than with h = T".to_string(),
+            rhgame: format!("fewest with h > T {}, most with h = T {}", fixed(min_strict, 2), fixed(max_equal, 2)),
+            holds: !strict.is_empty() && !equal.is_empty() && min_strict > max_equal,
+        });
+        // "More than the other cases": (3, 1) alone at the top.
+        let most = rows.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
+        let top: Vec<&Group> = rows.iter().copied().filter(|g| g.mean_strong[1] >= most).collect();
+        out.push(Check {
+            paper: "tab3 (path): h = 3, T = 1 has the most strong attacks by k = 19".to_string(),
+            rhgame: if top.is_empty() {
+                String::new()
+            } else {
+                format!("most: {} with {}", rows_of(&top), fixed(most, 2))
+            },
+            holds: top.len() == 1 && top[0].h == 3 && top[0].t == 1,
+        });
         out
     }
 

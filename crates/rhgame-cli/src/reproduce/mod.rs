@@ -17,9 +17,10 @@
 //! each and names the readings under which most hold.
 //!
 //! `--quick` runs 50 random initial states instead of the sweep files'
-//! 1000 (`horizon`, `period`) and the odd whole ratios 1, 3, ..., 11
-//! instead of every 0.5 (`clusters`); the other experiments are small and
-//! run in full.
+//! 1000 (`horizon`, `period`, `nonuniform` on the path), the odd whole
+//! ratios 1, 3, ..., 11 instead of every 0.5 (`clusters`) and Case 1 alone
+//! of `nonuniform` on the 10-agent graph; the other experiments are small
+//! and run in full.
 
 use std::fmt::Write as _;
 use std::fs;
@@ -60,8 +61,9 @@ pub struct ReproduceArgs {
     /// DIR/REPRODUCTION.md.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
-    /// Fewer random initial states (50) and a coarser clusters grid: a
-    /// check that everything runs, in well under two minutes.
+    /// Fewer random initial states (50), a coarser clusters grid and one
+    /// initial state for nonuniform on the 10-agent graph: a check that
+    /// everything runs, in well under two minutes.
     #[arg(long)]
     quick: bool,
     /// Also write DOCS/REPRODUCTION.md and DOCS/figures/*.png (needs all
@@ -217,7 +219,7 @@ impl Ctx {
     /// Loads sweep file `name` (from the examples directory, or built in),
     /// with 50 initial states in quick mode.
     fn sweep(&self, name: &str) -> Result<Sweep> {
-        Ok(self.load(name, None)?)
+        self.load(name, None)
     }
 
     /// As [`Ctx::sweep`], with `reading` laid over the sweep; an error
@@ -441,8 +443,8 @@ fn run_one(e: Experiment, setup: &Setup<'_>) -> Result<Finished> {
     Ok(Finished { experiment: e, files, body, seconds: clock.elapsed().as_secs_f64(), runs, readings: ctx.readings })
 }
 
-/// `rhgame reproduce`.
-pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
+/// The experiments and readings the arguments ask for, checked.
+fn checked(args: &ReproduceArgs) -> Result<(Vec<Experiment>, Vec<Reading>)> {
     let experiments = select(&args.names)?;
     if args.docs.is_some() && experiments != ALL {
         return Err(InputError(
@@ -468,6 +470,12 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         ))
         .into());
     }
+    Ok((experiments, readings))
+}
+
+/// `rhgame reproduce`.
+pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
+    let (experiments, readings) = checked(args)?;
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(n) = args.threads {
         pool = pool.num_threads(usize::from(n));

@@ -296,6 +296,10 @@ impl Tally {
     }
 }
 
+/// A setting of one network: when the players solve their games, h_A and
+/// h_D.
+type Setting = (Periods, usize, usize);
+
 /// A quantity the report compares between settings.
 struct Measure {
     words: &'static str,
@@ -366,7 +370,7 @@ impl Nonuniform {
 
     /// The pairs of settings (from, to) that `change` compares on `net`.
     fn pairs(&self, change: Change, net: Net) -> Vec<(&Group, &Group)> {
-        let mut settings: Vec<((Periods, usize, usize), (Periods, usize, usize))> = Vec::new();
+        let mut settings: Vec<(Setting, Setting)> = Vec::new();
         match change {
             Change::AttackerHorizon => {
                 for periods in PERIODS {
