@@ -1,0 +1,133 @@
+"""matplotlib charts of one run, as the paper's Sec. 8.1 figures: the agent
+states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Optional, Tuple
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+    from ._api import Run
+
+#: The four statuses of an edge at a step (codes of Run.edge_status()), as
+#: the command line's edge chart draws them: each differs from the others in
+#: colour and in shape, and every step is drawn on its own, so a status that
+#: lasts one step shows (the paper's Figs. 2 and 4 use line styles alone).
+INTACT, RECOVERED, NORMAL, STRONG = 0, 1, 2, 3
+RECOVERED_COLOR = "#005ac8"
+STRONG_COLOR = "#960096"
+LABELS = (
+    "not attacked (black line)",
+    "normally attacked and recovered (blue double line)",
+    "normally attacked, not recovered (red dashes)",
+    "strongly attacked (cross, no line)",
+)
+
+
+def _matplotlib(what: str) -> Any:
+    try:
+        import matplotlib
+    except ImportError as err:
+        raise ImportError(
+            f"{what} needs matplotlib, which is not installed; install it with "
+            "`pip install matplotlib` (or `pip install 'rhgame[plot]'`)"
+        ) from err
+    return matplotlib
+
+
+def _axes(ax: Optional["Axes"], what: str, size: Tuple[float, float] = (8, 4.5)) -> Tuple["Axes", Optional["Figure"]]:
+    """The axes to draw on, and the figure when it is a new one of ours."""
+    _matplotlib(what)
+    if ax is not None:
+        return ax, None
+    import matplotlib.pyplot as plt
+
+    figure, new = plt.subplots(figsize=size)
+    return new, figure
+
+
+def _integer_ticks(ax: "Axes") -> None:
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+
+
+def _name(run: "Run") -> str:
+    file = run.scenario.file
+    base = file.replace("\\", "/").rsplit("/", 1)[-1]
+    return base[:-5] if base.endswith(".toml") else base
+
+
+def states(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
+    """The agent states x_i[k] over k = 0..K, one line per agent."""
+    ax, _ = _axes(ax, "Run.plot_states")
+    x = run.trajectory
+    k = np.arange(x.shape[0])
+    for i in range(x.shape[1]):
+        ax.plot(k, x[:, i], label=f"agent {i + 1}")
+    ax.set_xlim(0, max(x.shape[0] - 1, 1))
+    _integer_ticks(ax)
+    ax.set_xlabel("k")
+    ax.set_ylabel("$x_i[k]$")
+    ax.set_title(title if title is not None else f"{_name(run)}: agent states")
+    ax.legend(loc="best", fontsize="small")
+    return ax
+
+
+def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
+    """Each edge's status over k: one row per edge (first on top), step k
+    drawn over [k, k+1]: a thick black line when not attacked, a blue
+    double line when recovered, red dashes when normally attacked and not
+    recovered, a purple cross (no line) when strongly attacked."""
+    _matplotlib("Run.plot_edges")
+    from matplotlib.lines import Line2D
+
+    status = run.edge_status()
+    m, steps = status.shape
+    ax, new = _axes(ax, "Run.plot_edges", (8, max(3.0, 1.2 + 0.4 * m)))
+    labels = [f"{i}-{j}" for i, j in run.scenario.edges]
+    for e in range(m):
+        y = m - 1 - e
+        if e % 2 == 0:
+            ax.axhspan(y - 0.5, y + 0.5, color="0.93", zorder=0)
+        start = 0
+        while start < steps:
+            code = status[e, start]
+            end = start + 1
+            if code in (INTACT, RECOVERED):
+                # Solid lines of consecutive steps join into one.
+                while end < steps and status[e, end] == code:
+                    end += 1
+            if code == INTACT:
+                ax.plot([start, end], [y, y], color="black", linewidth=3)
+            elif code == RECOVERED:
+                for dy in (-0.05, 0.05):
+                    ax.plot([start, end], [y + dy, y + dy], color=RECOVERED_COLOR, linewidth=1.5)
+            elif code == NORMAL:
+                # Dashes that start afresh in every step, with a gap at both ends.
+                ax.plot([start + 0.1, end - 0.1], [y, y], color="red", linewidth=2.5, dashes=(3, 1.5))
+            else:
+                ax.plot([start + 0.5], [y], color=STRONG_COLOR, marker="x", markersize=7, markeredgewidth=2)
+            start = end
+    ax.set_yticks(range(m))
+    ax.set_yticklabels(list(reversed(labels)))
+    ax.set_ylim(-0.5, m - 0.5)
+    ax.set_xlim(0, max(steps, 1))
+    _integer_ticks(ax)
+    ax.set_xlabel("k")
+    ax.set_ylabel("edge")
+    ax.set_title(title if title is not None else f"{_name(run)}: edges of $G^D_k$")
+    handles = [
+        Line2D([], [], color="black", linewidth=3, label=LABELS[INTACT]),
+        Line2D([], [], color=RECOVERED_COLOR, linewidth=1.5, label=LABELS[RECOVERED]),
+        Line2D([], [], color="red", linewidth=2.5, dashes=(3, 1.5), label=LABELS[NORMAL]),
+        Line2D([], [], color=STRONG_COLOR, linestyle="none", marker="x", markeredgewidth=2, label=LABELS[STRONG]),
+    ]
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize="small")
+    if new is not None:
+        new.tight_layout()  # room for the legend below
+    return ax
