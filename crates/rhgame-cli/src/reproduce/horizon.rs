@@ -117,7 +117,7 @@ impl Group {
 /// One of the paper's statements, checked.
 #[derive(Clone, Debug)]
 pub(crate) struct Check {
-    paper: String,
+    pub(crate) paper: String,
     rhgame: String,
     pub(crate) holds: bool,
 }

@@ -747,6 +747,10 @@ fn readings_section(done: &[Finished]) -> Option<(String, String)> {
         horizon::list(&leaders),
         if leaders.len() > 1 { format!(", a tie of {} readings", leaders.len()) } else { String::new() }
     );
+    let notes = [("horizon", horizon, None), ("period", period, horizon)]
+        .into_iter()
+        .filter_map(|(name, study, h)| Some(statement_notes(name, study?, h)))
+        .collect::<String>();
     let mut s = String::from("## Readings\n\n");
     s.push_str(
         "The paper leaves open when a step's energy supply arrives and how a player breaks ties near the end \
@@ -769,7 +773,35 @@ fn readings_section(done: &[Finished]) -> Option<(String, String)> {
     );
     s.push_str(&t.markdown());
     let _ = writeln!(s, "\n{sentence}\n");
+    s.push_str(&notes);
     Some((s, sentence))
+}
+
+/// The statements of `study` (experiment `name`) that hold under no
+/// reading, and those that hold under some reading but under none of the
+/// defaults: a list, or nothing.
+fn statement_notes(name: &str, study: &horizon::Study, horizon: Option<&horizon::Study>) -> String {
+    let all: Vec<(String, Vec<horizon::Check>)> =
+        study.readings().into_iter().map(|r| (r.clone(), study.checks(&r, horizon))).collect();
+    let n = all.first().map_or(0, |(_, c)| c.len());
+    let mut s = String::new();
+    for i in 0..n {
+        let holding: Vec<&String> = all.iter().filter(|(_, c)| c[i].holds).map(|(r, _)| r).collect();
+        let paper = &all[0].1[i].paper;
+        if holding.is_empty() {
+            let _ = writeln!(s, "- `{name}` S{}, \"{paper}\", holds under no reading.", i + 1);
+        } else if holding.iter().all(|r| !study.is_default(r)) {
+            let readings: Vec<String> = holding.iter().map(|r| (*r).clone()).collect();
+            let _ = writeln!(
+                s,
+                "- `{name}` S{}, \"{paper}\", holds under none of the defaults, but under {}.",
+                i + 1,
+                horizon::list(&readings)
+            );
+        }
+    }
+    s.push_str(if s.is_empty() { "" } else { "\n" });
+    s
 }
 
 #[cfg(test)]

@@ -541,10 +541,10 @@ impl Nonuniform {
     }
 
     pub(crate) fn verdict(&self) -> Verdict {
-        let utility = |change| {
+        let utility = |change, [up, down, same]: [&str; 3]| {
             let t = NETS.iter().fold(Tally::default(), |acc, &net| acc.plus(self.tally(change, net, Group::total)));
             format!(
-                "raises it in {} of {} settings, lowers it in {} and leaves it in {}",
+                "{up} it in {} of {} comparisons, {down} it in {} and {same} it in {}",
                 t.up,
                 t.total(),
                 t.down,
@@ -554,9 +554,9 @@ impl Nonuniform {
         let text = format!(
             "the paper has no numbers to compare with. On both networks together, a longer attacker horizon {}; a \
              longer defender horizon {}; shorter periods {} (it: the attacker's mean total applied utility)",
-            utility(Change::AttackerHorizon),
-            utility(Change::DefenderHorizon),
-            utility(Change::ShorterPeriods),
+            utility(Change::AttackerHorizon, ["raises", "lowers", "leaves"]),
+            utility(Change::DefenderHorizon, ["raises", "lowers", "leaves"]),
+            utility(Change::ShorterPeriods, ["raise", "lower", "leave"]),
         );
         Verdict::not_in_paper(text)
     }
