@@ -479,3 +479,20 @@ fn bad_readings_exit_with_status_2_and_write_nothing() {
     fails(&["all"], &["--reading", "game.a=1", "--docs", docs.to_str().unwrap()], &["--docs", "--reading"]);
     assert!(!docs.exists());
 }
+
+#[test]
+fn a_closed_stdout_does_not_stop_the_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("repro");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_rhgame"))
+        .args(["reproduce", "gap", "--quick", "--quiet", "--examples", &examples(), "--out", out.to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The reader goes away before rhgame prints its summary (`| head -0`).
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "status {:?}: {}", o.status, String::from_utf8_lossy(&o.stderr));
+    assert!(out.join("REPRODUCTION.md").is_file());
+}

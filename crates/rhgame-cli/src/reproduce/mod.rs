@@ -24,6 +24,7 @@
 
 use std::fmt::Write as _;
 use std::fs;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -517,7 +518,11 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let mut out = Output::default();
     out.add("REPRODUCTION.md", report(&done, Links::OutDir, &timing, &[]).into_bytes());
     out.commit(&args.out)?;
-    println!(
+    // What was written, on stdout; a reader that has gone (a closed pipe)
+    // does not stop the docs from being written.
+    let mut stdout = std::io::stdout().lock();
+    let _ = writeln!(
+        stdout,
         "wrote {}/REPRODUCTION.md and {} in {total:.1} s",
         args.out.display(),
         if done.len() == 1 {
@@ -528,7 +533,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     );
     for f in &done {
         let v = verdict(&f.body);
-        println!("  {}: {}: {}", f.experiment.name(), v.word, v.text);
+        let _ = writeln!(stdout, "  {}: {}: {}", f.experiment.name(), v.word, v.text);
     }
 
     if let Some(docs) = &args.docs {
@@ -544,7 +549,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         }
         out.commit(docs)?;
         if args.quick {
-            println!("recorded the quick run's time in {}", times_path.display());
+            let _ = writeln!(stdout, "recorded the quick run's time in {}", times_path.display());
         } else {
             let mut figures = Output::default();
             for f in &done {
@@ -555,7 +560,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
                 }
             }
             figures.commit(&docs.join("figures"))?;
-            println!("wrote {}/REPRODUCTION.md and {}/figures/", docs.display(), docs.display());
+            let _ = writeln!(stdout, "wrote {}/REPRODUCTION.md and {}/figures/", docs.display(), docs.display());
         }
     }
     Ok(())
