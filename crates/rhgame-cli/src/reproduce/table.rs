@@ -63,6 +63,17 @@ pub(crate) fn verb(n: usize, one: &'static str, many: &'static str) -> &'static 
     if n == 1 { one } else { many }
 }
 
+/// Words joined as in a sentence: "a", "a and b", "a, b and c".
+pub(crate) fn and_list<S: AsRef<str>>(words: &[S]) -> String {
+    match words {
+        [] => String::new(),
+        [one] => one.as_ref().to_string(),
+        [init @ .., last] => {
+            format!("{} and {}", init.iter().map(AsRef::as_ref).collect::<Vec<_>>().join(", "), last.as_ref())
+        }
+    }
+}
+
 /// A count as a float (for means and chart coordinates).
 #[expect(clippy::cast_precision_loss, reason = "counts far below 2^52")]
 pub(crate) fn count_f64(n: usize) -> f64 {
@@ -73,7 +84,7 @@ pub(crate) fn count_f64(n: usize) -> f64 {
 /// computed from the data.
 #[derive(Clone, Debug)]
 pub(crate) struct Verdict {
-    /// "agrees", "differs", "partly agrees".
+    /// "agrees", "differs", "partly agrees", or "not in the paper".
     pub(crate) word: &'static str,
     /// Why, with the numbers.
     pub(crate) text: String,
@@ -91,6 +102,11 @@ impl Verdict {
             "differs"
         };
         Verdict { word, text }
+    }
+
+    /// The verdict of an experiment the paper has no numbers for.
+    pub(crate) fn not_in_paper(text: String) -> Self {
+        Verdict { word: "not in the paper", text }
     }
 }
 
@@ -120,6 +136,8 @@ mod tests {
         assert_eq!(fixed(-1.5, 1), "-1.5");
         assert_eq!(groups(&[vec![0, 1], vec![2]]), "{1,2} {3}");
         assert_eq!(sentence("with a"), "With a");
+        assert_eq!(and_list(&["a"]), "a");
+        assert_eq!(and_list(&["a", "b", "c"]), "a, b and c");
         assert_eq!(sentence(""), "");
         let mut t = Table::new(&["a", "b"]);
         t.push(vec!["1".into(), "x|y".into()]);
