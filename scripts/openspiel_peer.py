@@ -10,7 +10,8 @@ alpha-beta of `open_spiel.python.algorithms.minimax` is the one that can
 solve a Python game; it calls the game through pyspiel's `State` API
 (`clone`, `legal_actions`, `apply_action`, `player_return`) like any other.
 
-The game (docs/MODEL.md, default reading): two players, zero-sum, perfect
+The game (docs/MODEL.md, its default reading, sections 1-5, and the uniform
+zero-sum game form; other readings and forms are refused): two players, zero-sum, perfect
 information, sequential. At each of the h steps the attacker (player 0,
 maximising) picks disjoint edge sets (S, N) with beta_strong |S| + beta |N|
 <= e_A, then the defender (player 1) picks D, a subset of N, with
@@ -35,10 +36,9 @@ target/openspiel-venv):
                                   others_cores, nodes, moves, best_action,
                                   openspiel)
   first-game SCENARIO OUT         write a copy of SCENARIO whose run is the
-                                  first game alone, played to its end
-                                  (game.steps = game.period = h): rhgame's
-                                  total applied utility of that run is the
-                                  game's value; print its shape (n, m, h)
+                                  first game alone (game.steps = 1; rhgame's
+                                  summary.json gives its value as
+                                  games[0].value); print its shape (n, m, h)
   check-small --rhgame BIN        solve a few tiny scenarios both ways and
                                   compare the values (exit 1 on a mismatch)
 
@@ -84,10 +84,24 @@ def agree(u, v):
 # supports; everything else is refused rather than read differently).
 
 KEYS = {
-    "graph": {"n", "edges", "kind", "file", "weight", "weights", "m", "rows", "cols", "p", "seed"},
+    "graph": {
+        "n",
+        "edges",
+        "kind",
+        "file",
+        "weight",
+        "weights",
+        "weights_scheme",
+        "weight_scale",
+        "m",
+        "rows",
+        "cols",
+        "p",
+        "seed",
+    },
     "initial": {"x"},
-    "attacker": {"kappa", "rho", "beta", "beta_strong"},
-    "defender": {"kappa", "rho", "beta"},
+    "attacker": {"kappa", "rho", "beta", "beta_strong", "horizon", "period", "a", "b", "cost_weight"},
+    "defender": {"kappa", "rho", "beta", "horizon", "period", "a", "b", "cost_weight"},
     # period, steps and the rest do not change the first game.
     "game": {
         "a",
@@ -102,6 +116,32 @@ KEYS = {
         "max_nodes",
         "max_memory",
     },
+    "model": {"supply", "attacker_ties", "defender_ties", "z_state", "index", "last_game", "tie_tolerance"},
+}
+
+# The keys of other readings and game forms, with the value that keeps the
+# default reading of the uniform zero-sum game ((section, key) of the
+# default when it is another key's value).
+DEFAULTS = {
+    ("model", "supply"): "after_step",
+    ("model", "attacker_ties"): "paper",
+    ("model", "defender_ties"): "paper",
+    ("model", "z_state"): "next",
+    ("model", "index"): "groups_squared",
+    ("model", "last_game"): "full",
+    ("model", "tie_tolerance"): decimal.Decimal("1e-9"),
+    ("graph", "weights_scheme"): "uniform",
+    ("graph", "weight_scale"): 1,
+    ("attacker", "horizon"): ("game", "horizon"),
+    ("attacker", "period"): ("game", "period"),
+    ("attacker", "a"): ("game", "a"),
+    ("attacker", "b"): ("game", "b"),
+    ("attacker", "cost_weight"): 0,
+    ("defender", "horizon"): ("game", "horizon"),
+    ("defender", "period"): ("game", "period"),
+    ("defender", "a"): ("game", "a"),
+    ("defender", "b"): ("game", "b"),
+    ("defender", "cost_weight"): 0,
 }
 
 
@@ -126,6 +166,24 @@ class Reader:
             for key in value:
                 if key not in KEYS[section]:
                     raise InputError(f"{self.path}: unknown key {section}.{key}")
+
+    def defaults_only(self):
+        """Refuses a key that selects another reading or game form."""
+        for (section, key), default in DEFAULTS.items():
+            if not self.has(section, key):
+                continue
+            if isinstance(default, tuple):
+                default = self.raw(*default, 1 if default == ("game", "period") else None)
+            value = self.raw(section, key)
+            same = value == default if isinstance(default, str) else self.number(section, key) == default
+            if not same:
+                self.fail(
+                    section,
+                    key,
+                    f"{shown(value)} selects another reading or game form than docs/MODEL.md's default "
+                    f"(sections 1-5, the uniform zero-sum game), the only one this script implements; "
+                    f"the default is {shown(default)}",
+                )
 
     def fail(self, section, key, problem):
         raise InputError(f"{self.path}: {section}.{key}: {problem}")
@@ -197,6 +255,7 @@ class Spec:
 
     def __init__(self, path):
         r = Reader(path)
+        r.defaults_only()
         self.path = r.path
         self.n = n = r.count("graph", "n", 2)
         sources = [k for k in ("edges", "kind", "file") if r.has("graph", k)]
@@ -593,15 +652,12 @@ def rewrite(text, changes):
 
 
 def first_game_copy(source, target, changes=None):
-    """Writes a copy of `source` whose run is its first game alone (after `changes`)."""
-    text = Path(source).read_text(encoding="utf-8")
-    if changes:
-        text = rewrite(text, changes)
+    """Writes a copy of `source` (after `changes`) whose run is its first
+    game alone, one step of it played (the game is still solved over its
+    whole horizon), and returns the game."""
+    text = rewrite(Path(source).read_text(encoding="utf-8"), {**(changes or {}), ("game", "steps"): "1"})
     Path(target).write_text(text, encoding="utf-8")
-    spec = Spec(target)
-    h = str(spec.horizon)
-    Path(target).write_text(rewrite(text, {("game", "steps"): h, ("game", "period"): h}), encoding="utf-8")
-    return spec
+    return Spec(target)
 
 
 def cmd_first_game(args):
@@ -640,8 +696,8 @@ SMALL = [
 
 
 def rhgame_value(rhgame, scenario, work):
-    """The value of the first game by rhgame: the total applied utility of
-    the run that plays the first game alone to its end."""
+    """The value of the first game by rhgame (the scenario's run being that
+    game alone): summary.json's games[0].value."""
     out = Path(work) / "out"
     done = subprocess.run(
         [rhgame, "run", str(scenario), "--out", str(out), "--json", "--quiet", "--threads", "1"],
@@ -652,7 +708,7 @@ def rhgame_value(rhgame, scenario, work):
     if done.returncode != 0:
         raise RuntimeError(f"rhgame run {scenario} failed: {done.stderr.strip()}")
     summary = json.loads(done.stdout)
-    return summary["total_applied_utility"]
+    return summary["games"][0]["value"]
 
 
 def cmd_check_small(args):
