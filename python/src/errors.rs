@@ -45,6 +45,7 @@ pub fn from_run(context: &str, err: &RunError) -> PyErr {
         SolveError::TooManyNodes { .. } | SolveError::NodeBudget { .. } | SolveError::MemoryBudget { .. } => {
             BudgetError::new_err((context.to_string(), err.to_string()))
         }
+        SolveError::Unsupported { .. } => scenario_error(context, Some("game.solver"), &err.to_string()),
     }
 }
 

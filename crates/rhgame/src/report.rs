@@ -264,7 +264,7 @@ pub struct GameSummary {
     /// An upper bound on the attacker's value.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub upper: Option<f64>,
-    /// `upper - lower`.
+    /// The relative gap (upper - lower) / max(1, |upper|).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gap: Option<f64>,
 }
@@ -380,11 +380,11 @@ impl Summary {
                 .map(|g| GameSummary {
                     k: g.start,
                     player: g.player,
-                    value: Some(g.value + 0.0),
+                    value: g.bracket.is_none().then_some(g.value + 0.0),
                     defender_value: general.then_some(g.defender_value + 0.0),
-                    lower: None,
-                    upper: None,
-                    gap: None,
+                    lower: g.bracket.map(|b| b.lower + 0.0),
+                    upper: g.bracket.map(|b| b.upper + 0.0),
+                    gap: g.bracket.map(|b| b.gap() + 0.0),
                 })
                 .collect(),
         }
@@ -495,7 +495,30 @@ impl Summary {
             count(self.solver.nodes, "node"),
             self.solver.seconds
         );
+        if let Some((median, worst)) = self.gaps() {
+            let _ = writeln!(
+                out,
+                "  bracket on the game values (bounded solver): relative gap median {:.2}%, worst {:.2}%",
+                100.0 * median,
+                100.0 * worst
+            );
+        }
         out
+    }
+
+    /// The median and largest relative gap of the bounded solver's
+    /// brackets (`None` for the other solvers).
+    #[must_use]
+    pub fn gaps(&self) -> Option<(f64, f64)> {
+        let mut gaps: Vec<f64> = self.games.iter().filter_map(|g| g.gap).collect();
+        gaps.sort_by(f64::total_cmp);
+        let half = gaps.len() / 2;
+        let median = match gaps.len() {
+            0 => return None,
+            len if len % 2 == 1 => gaps[half],
+            _ => f64::midpoint(gaps[half - 1], gaps[half]),
+        };
+        Some((median, gaps[gaps.len() - 1]))
     }
 }
 

@@ -16,7 +16,7 @@ use crate::energy::Energy;
 use crate::game::{LastGame, Model, StageOutcome, State, StepActions};
 use crate::graph::{EdgeSet, Groups};
 use crate::scenario::Scenario;
-use crate::solver::{Monitor, SolveError, SolveOptions, Solver};
+use crate::solver::{Bracket, Monitor, SolveError, SolveOptions, Solver};
 
 /// What happened at one step k.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,6 +55,9 @@ pub struct GameRecord {
     /// Whose game it is in the non-uniform game form (`None`: the game
     /// both players share).
     pub player: Option<Player>,
+    /// The bounded solver's bracket on the value of the whole game (`None`:
+    /// `value` is the equilibrium value).
+    pub bracket: Option<Bracket>,
 }
 
 /// Receives the progress of a simulation. Every method has an empty default.
@@ -313,6 +316,7 @@ fn uniform(
             max_memory: scenario.max_memory,
             path_steps: scenario.period.min(scenario.steps - k),
             monitor,
+            candidates: scenario.candidates,
         };
         // `model.last_game = "cut"`: a game that would run past K is solved
         // over the steps left.
@@ -335,6 +339,7 @@ fn uniform(
             nodes: solution.nodes,
             seconds: clock.elapsed().as_secs_f64(),
             player: None,
+            bracket: solution.bracket,
         });
         for &actions in solution.path.iter().take(scenario.period.min(scenario.steps - k)) {
             recorder.play(&actions);
@@ -356,8 +361,13 @@ fn nonuniform(
     let Timing { attacker, defender } = scenario.timing;
     let cut = scenario.model.reading.last_game == LastGame::Cut;
     let longest = Model { horizon: attacker.horizon.max(defender.horizon), ..scenario.model.clone() };
-    let options =
-        SolveOptions { max_nodes: scenario.max_nodes, max_memory: scenario.max_memory, path_steps: 1, monitor };
+    let options = SolveOptions {
+        max_nodes: scenario.max_nodes,
+        max_memory: scenario.max_memory,
+        path_steps: 1,
+        monitor,
+        candidates: scenario.candidates,
+    };
     let mut session = solver.session(&longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
     let mut counted = 0;
     while recorder.k() < scenario.steps {
@@ -376,6 +386,7 @@ fn nonuniform(
                 nodes,
                 seconds: clock.elapsed().as_secs_f64(),
                 player: Some(Player::Attacker),
+                bracket: None,
             });
         }
         if defender.recomputes(k) {
@@ -390,6 +401,7 @@ fn nonuniform(
                 nodes,
                 seconds: clock.elapsed().as_secs_f64(),
                 player: Some(Player::Defender),
+                bracket: None,
             });
         }
         let recovered = session.reply(&state, attack, s_d).map_err(|e| recorder.failed(e))?;

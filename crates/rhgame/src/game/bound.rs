@@ -20,10 +20,12 @@
 //!   where that is cheap, and bounded elsewhere by the cuts the parts of
 //!   G minus U need ([`Model::negative_index_bound`]).
 
+use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::bits::{Bits, EdgeSet, Subsets, with_width};
-use crate::game::{GroupIndex, Model, ZState};
+use crate::energy::Energy;
+use crate::game::{GroupIndex, Model, State, ZState};
 
 /// The quadratic model of z_c around the current states, in buffers that
 /// a search reuses from one last-step position to the next.
@@ -146,6 +148,14 @@ struct TableKey {
     index: GroupIndex,
 }
 
+/// Bounds on z at each step of a game ([`Model::game_upper_bound`]).
+struct StageZ {
+    /// At the first step, by the most edges it removes.
+    first: Vec<f64>,
+    /// At step t >= 1 (index t).
+    later: Vec<f64>,
+}
+
 /// How z is bounded at a last-step position.
 enum ZBound {
     /// z depends on the removed set: the quadratic model.
@@ -236,6 +246,126 @@ impl Model {
             bound.negative_c = Arc::clone(negative_c);
         }
         true
+    }
+
+    /// A sound upper bound on the attacker's equilibrium value of the game of
+    /// `self.horizon` steps from `root` (docs/MODEL.md, "The bounded
+    /// solver"), or `None` when the payoff admits none here (a general-sum
+    /// game, a negative weight a or b).
+    ///
+    /// Two relaxations, each of which can only raise the value. First, the
+    /// defender plays one fixed strategy, recovering as many of the normally
+    /// jammed edges as it can afford at every step (against any one
+    /// defender strategy the attacker gets at least its equilibrium value);
+    /// then r normal and s strong jams remove s + max(0, r - d) edges, d the
+    /// recoveries the defender affords. Second, each step's payoff is
+    /// bounded on its own, given only how many edges it removes: a z + b (-c)
+    /// with -c from [`Model::negative_index_table`] and z bounded over the
+    /// states the dynamics can reach. At the first step z is bounded by the
+    /// quadratic model of the last-step bound; later, every agent's state
+    /// stays in the hull of its neighbours' earlier states (the weights of
+    /// an agent sum to less than 1), and with symmetric weights z_c never
+    /// grows from one step to the next. The jams of each step are then
+    /// chosen, over both players' exact energies, to make the sum largest.
+    #[must_use]
+    pub fn game_upper_bound(&self, root: &State) -> Option<f64> {
+        if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 {
+            return None;
+        }
+        let h = self.horizon.max(1);
+        // The moves of one step: (strong, normal, edges removed).
+        let moves = |e_a: Energy, e_d: Energy| {
+            let recoveries = self.max_recoveries(e_d);
+            let mut out = Vec::new();
+            for strong in 0..=self.max_strong(e_a) {
+                for normal in 0..=self.max_normal(e_a, strong) {
+                    let removed = strong + normal.saturating_sub(recoveries);
+                    out.push((strong, normal, normal.min(recoveries), usize::try_from(removed).unwrap_or(usize::MAX)));
+                }
+            }
+            out
+        };
+        let first_slots = moves(root.e_a, root.e_d).iter().map(|m| m.3).max().unwrap_or(0);
+        let stage_z = self.stage_z_bounds(&root.x, first_slots);
+        let negative_c = self.shared_negative_index_table();
+        let mut positions: BTreeMap<(Energy, Energy), f64> = BTreeMap::from([((root.e_a, root.e_d), 0.0)]);
+        for t in 0..h {
+            let mut next: BTreeMap<(Energy, Energy), f64> = BTreeMap::new();
+            for (&(e_a, e_d), &so_far) in &positions {
+                for (strong, normal, recovered, removed) in moves(e_a, e_d) {
+                    let z = if t == 0 { stage_z.first[removed.min(first_slots)] } else { stage_z.later[t] };
+                    let c = negative_c.get(removed).copied().unwrap_or(i64::MAX);
+                    #[expect(clippy::cast_precision_loss, reason = "-c is at most n^2")]
+                    let value = so_far + self.a * z + self.b * c as f64;
+                    let after = self.next_energies(
+                        e_a,
+                        e_d,
+                        self.attack_cost_of(strong, normal),
+                        self.defense_cost_of(recovered),
+                    );
+                    let slot = next.entry(after).or_insert(f64::NEG_INFINITY);
+                    *slot = slot.max(value);
+                }
+            }
+            positions = next;
+        }
+        let top = positions.into_values().fold(f64::NEG_INFINITY, f64::max);
+        #[expect(clippy::cast_precision_loss, reason = "h is small")]
+        let margin = 1e-9 * top.abs().max(1.0) * h as f64;
+        top.is_finite().then_some(top + margin)
+    }
+
+    /// Bounds on the z of each step of a game from states `x` (as
+    /// [`Model::game_upper_bound`] describes): `first[r]` for the first
+    /// step when it removes at most r <= `first_slots` edges, `later[t]`
+    /// for step t >= 1 whatever it removes.
+    fn stage_z_bounds(&self, x: &[f64], first_slots: usize) -> StageZ {
+        let h = self.horizon.max(1);
+        let mut quadratic = Quadratic::default();
+        quadratic.reset(self, x);
+        let base = quadratic.base.clone();
+        let mut gains = Vec::new();
+        let first_next: Vec<f64> = with_width!(self.m(), B => {
+            let all: B = self.graph.all_edges();
+            (0..=first_slots).map(|r| quadratic.z_upper(&base, all, r, &mut gains)).collect()
+        });
+        #[expect(clippy::cast_precision_loss, reason = "n is small")]
+        let nf = x.len() as f64;
+        let mean = x.iter().sum::<f64>() / nf;
+        let z0 = nf * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>();
+        let symmetric = self.graph.reverse_weights().is_none();
+        let reach_first = first_next.last().copied().unwrap_or(z0);
+        // after[t]: a bound on z_c(x[t]), t >= 1, from the hull of the
+        // states each agent can reach in t steps.
+        let mut after = vec![f64::INFINITY; h + 2];
+        let mut neighbours = vec![Vec::new(); x.len()];
+        for &(i, j) in self.graph.edges() {
+            neighbours[i].push(j);
+            neighbours[j].push(i);
+        }
+        let (mut lo, mut hi) = (x.to_vec(), x.to_vec());
+        for (t, slot) in after.iter_mut().enumerate().skip(1) {
+            let (prev_lo, prev_hi) = (lo.clone(), hi.clone());
+            for (i, near) in neighbours.iter().enumerate() {
+                for &j in near {
+                    lo[i] = lo[i].min(prev_lo[j]);
+                    hi[i] = hi[i].max(prev_hi[j]);
+                }
+            }
+            let low = lo.iter().copied().fold(f64::INFINITY, f64::min);
+            let high = hi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let centre = f64::midpoint(low, high);
+            let boxed = nf * lo.iter().zip(&hi).map(|(l, u)| (u - centre).max(centre - l).powi(2)).sum::<f64>();
+            *slot = match (t, symmetric) {
+                (1, _) => boxed.min(reach_first),
+                (_, true) => boxed.min(reach_first).min(z0),
+                (_, false) => boxed,
+            };
+        }
+        match self.reading.z_state {
+            ZState::Next => StageZ { first: first_next, later: after[1..].to_vec() },
+            ZState::Current => StageZ { first: vec![self.state_difference(x); first_slots + 1], later: after },
+        }
     }
 
     /// [`Model::negative_index_table`], computed once per network and index
@@ -386,6 +516,7 @@ mod tests {
             defender: DefenderParams { kappa: e, rho: e, beta: e },
             reading,
             general: None,
+            attackable: None,
         }
     }
 

@@ -73,6 +73,11 @@ pub struct Model {
     /// The players' own utilities when the game is not zero-sum (`None`:
     /// the defender's utility is -r, docs/MODEL.md "Payoffs").
     pub general: Option<GeneralSum>,
+    /// The edges the attacker may jam (`None`: every edge). The bounded
+    /// solver plays the restricted game of a candidate set
+    /// (docs/MODEL.md, "The bounded solver"); the rest of the rules, the
+    /// "rich" test included, are those of the whole network.
+    pub attackable: Option<EdgeSet>,
 }
 
 /// A player's stage utility weights in a general-sum game (docs/MODEL.md,
@@ -209,6 +214,20 @@ impl Model {
         self.m() as u64
     }
 
+    /// The edges the attacker may jam: every edge, or the candidate set of
+    /// a restricted game.
+    #[must_use]
+    pub fn attackable<B: Bits>(&self) -> B {
+        let all = self.graph.all_edges::<B>();
+        self.attackable.map_or(all, |set| set.to::<B>() & all)
+    }
+
+    /// How many edges the attacker may jam.
+    #[must_use]
+    pub fn attackable_count(&self) -> usize {
+        self.attackable.map_or(self.m(), |set| (set & self.graph.all_edges::<EdgeSet>()).count() as usize)
+    }
+
     // -- energy (Sec. 2.2) ------------------------------------------------
 
     /// The energies available at step 0: kappa, or kappa + rho when each
@@ -280,10 +299,11 @@ impl Model {
         e_d + self.defender.rho.saturating_mul(steps)
     }
 
-    /// The most strong jams energy `e_a` affords (at most m).
+    /// The most strong jams energy `e_a` affords (at most the attackable
+    /// edges).
     #[must_use]
     pub fn max_strong(&self, e_a: Energy) -> u64 {
-        e_a.units_of(self.attacker.beta_strong).min(self.m_u64())
+        e_a.units_of(self.attacker.beta_strong).min(self.attackable_count() as u64)
     }
 
     /// The most normal jams energy `e_a` affords besides `strong` strong
@@ -291,14 +311,14 @@ impl Model {
     #[must_use]
     pub fn max_normal(&self, e_a: Energy, strong: u64) -> u64 {
         let left = e_a - self.attacker.beta_strong.saturating_mul(strong);
-        left.units_of(self.attacker.beta).min(self.m_u64() - strong)
+        left.units_of(self.attacker.beta).min((self.attackable_count() as u64).saturating_sub(strong))
     }
 
     /// The most edges energy `e_a` can jam at once, strongly or normally.
     #[must_use]
     pub fn max_jammed(&self, e_a: Energy) -> usize {
         let cheapest = self.attacker.beta.min(self.attacker.beta_strong);
-        usize::try_from(e_a.units_of(cheapest)).unwrap_or(usize::MAX).min(self.m())
+        usize::try_from(e_a.units_of(cheapest)).unwrap_or(usize::MAX).min(self.attackable_count())
     }
 
     /// The most of `jammed` edges energy `e_a` can jam strongly (the rest
@@ -405,7 +425,7 @@ impl Model {
     /// As [`Model::attacks`], into `out` (cleared first).
     pub fn attacks_into<B: Bits>(&self, e_a: Energy, out: &mut Vec<Attack<B>>) {
         out.clear();
-        let all: B = self.graph.all_edges();
+        let all: B = self.attackable();
         for s_count in 0..=self.max_strong(e_a) {
             let max_normal = self.max_normal(e_a, s_count);
             for strong in Subsets::new(all, count_u32(s_count)) {
@@ -569,6 +589,7 @@ mod tests {
             defender: DefenderParams { kappa: e(1), rho: e(1), beta: e(1) },
             reading,
             general: None,
+            attackable: None,
         }
     }
 

@@ -71,6 +71,9 @@ pub struct Scenario {
     pub steps: usize,
     /// Which solver to use.
     pub solver: crate::solver::SolverKind,
+    /// How many edges the bounded solver lets the attacker jam in each
+    /// game (`game.candidates`).
+    pub candidates: usize,
     /// W: the link clusters are the components of the union of `G^D_k` over
     /// the last W steps (>= 1, default 10).
     pub cluster_window: usize,
@@ -606,15 +609,34 @@ impl Checker<'_> {
             defender,
             reading,
             general: (!zero_sum).then_some(GeneralSum { attacker_cost_weight, defender: own }),
+            attackable: None,
         };
         let warnings = check::warnings(&attacker, &defender, v);
+        let solver = self.chosen(v, "game.solver", &schema::SOLVERS)?;
+        if solver == crate::solver::SolverKind::Bounded {
+            let unsupported = if !timing.is_uniform() {
+                Some("non-uniform horizons or periods (the per-player `horizon` and `period` keys)")
+            } else if !model.is_zero_sum() {
+                Some("general-sum utilities (the per-player `a`, `b` and `cost_weight` keys)")
+            } else {
+                None
+            };
+            if let Some(what) = unsupported {
+                let message = format!(
+                    "`game.solver` = \"bounded\" brackets the value of zero-sum games with uniform horizons only, \
+                     and this scenario has {what}; use solver = \"exact\""
+                );
+                return Err(self.error(Some("game.solver"), message));
+            }
+        }
         Ok(Scenario {
             model,
             x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
             period: if timing.is_uniform() { timing.attacker.period } else { count("game.period")? },
             timing,
             steps: count("game.steps")?,
-            solver: v.choice("game.solver", &schema::SOLVERS).ok_or_else(|| self.missing("game.solver"))?,
+            solver,
+            candidates: count("game.candidates")?,
             cluster_window: count("game.cluster_window")?,
             cluster_tol: real("game.cluster_tol")?,
             max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,

@@ -169,8 +169,9 @@ pub(crate) const fn names<T: Copy, const N: usize>(options: &[(&'static str, T);
 pub(crate) const Z_LAPLACIANS: [(&str, ZLaplacian); 2] =
     [("complete", ZLaplacian::Complete), ("graph", ZLaplacian::Graph)];
 const Z_LAPLACIAN_NAMES: [&str; 2] = names(&Z_LAPLACIANS);
-pub(crate) const SOLVERS: [(&str, SolverKind); 2] = [("exact", SolverKind::Exact), ("brute", SolverKind::Brute)];
-const SOLVER_NAMES: [&str; 2] = names(&SOLVERS);
+pub(crate) const SOLVERS: [(&str, SolverKind); 3] =
+    [("exact", SolverKind::Exact), ("brute", SolverKind::Brute), ("bounded", SolverKind::Bounded)];
+const SOLVER_NAMES: [&str; 3] = names(&SOLVERS);
 
 pub(crate) const SUPPLIES: [(&str, Supply); 2] = choices(Supply::OPTIONS);
 pub(crate) const TIES: [(&str, Ties); 4] = choices(Ties::OPTIONS);
@@ -425,9 +426,16 @@ pub(crate) const SECTIONS: &[Section] = &[
             ),
             optional(
                 "solver",
-                "the equilibrium solver, \"exact\" or \"brute\"",
+                "the equilibrium solver: \"exact\", \"brute\" (the reference) or \"bounded\" (the attacker \
+                 restricted to candidate edges, with a certified bracket on each game's value)",
                 Kind::Choice(&SOLVER_NAMES),
                 DefaultValue::Choice("exact"),
+            ),
+            optional(
+                "candidates",
+                "the number of edges the bounded solver lets the attacker jam in each game, an integer >= 1",
+                POSITIVE_COUNT,
+                DefaultValue::Count(crate::solver::bounded::DEFAULT_CANDIDATES),
             ),
             optional(
                 "cluster_window",

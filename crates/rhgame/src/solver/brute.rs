@@ -97,7 +97,7 @@ impl Brute {
         let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
         search.meter.publish()?;
         let path = path.into_iter().map(crate::game::StepActions::to).collect();
-        Ok(Solution { path, value, defender_value: -value + 0.0, nodes: search.nodes() })
+        Ok(Solution { path, value, defender_value: -value + 0.0, nodes: search.nodes(), bracket: None })
     }
 
     /// [`Solver::session`] with edge sets of width `B`.

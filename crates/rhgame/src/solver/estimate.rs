@@ -34,7 +34,7 @@ fn binomial(n: u64, k: u64) -> f64 {
 
 /// The affordable (s, n, d) count triples at one step with their multiplicity.
 fn move_classes(model: &Model, e_a: Energy, e_d: Energy) -> Vec<(u64, u64, u64, f64)> {
-    let m = model.m() as u64;
+    let m = model.attackable_count() as u64;
     let mut out = Vec::new();
     for s in 0..=model.max_strong(e_a) {
         for n in 0..=model.max_normal(e_a, s) {

@@ -597,13 +597,17 @@ impl<'a, B: Bits> Search<'a, '_, B> {
     ) -> Result<f64, SolveError> {
         let model = self.model;
         let max_jammed = model.max_jammed(state.e_a);
-        let all = model.graph.all_edges();
+        let all: B = model.attackable();
         let mut b = std::mem::take(&mut self.pools.walk);
         bound.start(&mut b.start);
         b.order.clear();
-        b.order.extend(0..model.m());
+        b.order.extend(all.edges());
+        // Gains by edge number (the order lists the attackable edges).
         b.gains.clear();
-        b.gains.extend(b.order.iter().map(|&e| bound.gain(&b.start, e, all)));
+        b.gains.resize(model.m(), 0.0);
+        for &e in &b.order {
+            b.gains[e] = bound.gain(&b.start, e, all);
+        }
         let gains = &b.gains;
         b.order.sort_by(|&x, &y| gains[y].total_cmp(&gains[x]).then(x.cmp(&y)));
         b.suffix.clear();
@@ -930,7 +934,13 @@ impl Exact {
             path.push(actions.to());
         }
         search.meter.publish()?;
-        Ok(Solution { path, value: root_value, defender_value: -root_value + 0.0, nodes: search.meter.nodes() })
+        Ok(Solution {
+            path,
+            value: root_value,
+            defender_value: -root_value + 0.0,
+            nodes: search.meter.nodes(),
+            bracket: None,
+        })
     }
 
     /// [`Solver::session`] with edge sets of width `B`.

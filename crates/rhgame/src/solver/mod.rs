@@ -21,6 +21,7 @@ use crate::bits::Bits;
 use crate::game::{Model, State, StepActions};
 use crate::graph::EdgeSet;
 
+pub mod bounded;
 pub mod brute;
 mod budget;
 pub mod estimate;
@@ -37,6 +38,9 @@ pub enum SolverKind {
     /// The fast exact search (same equilibrium as brute force).
     #[default]
     Exact,
+    /// Restricted play with a certified bracket on each game's value, for
+    /// networks the exact search cannot finish.
+    Bounded,
 }
 
 impl SolverKind {
@@ -46,6 +50,7 @@ impl SolverKind {
         match self {
             SolverKind::Brute => "brute",
             SolverKind::Exact => "exact",
+            SolverKind::Bounded => "bounded",
         }
     }
 
@@ -55,6 +60,7 @@ impl SolverKind {
         match self {
             SolverKind::Brute => Box::new(brute::Brute),
             SolverKind::Exact => Box::new(exact::Exact),
+            SolverKind::Bounded => Box::new(bounded::Bounded),
         }
     }
 }
@@ -71,7 +77,8 @@ impl FromStr for SolverKind {
         match s {
             "brute" => Ok(SolverKind::Brute),
             "exact" => Ok(SolverKind::Exact),
-            other => Err(format!("unknown solver \"{other}\"; expected \"exact\" or \"brute\"")),
+            "bounded" => Ok(SolverKind::Bounded),
+            other => Err(format!("unknown solver \"{other}\"; expected \"exact\", \"brute\" or \"bounded\"")),
         }
     }
 }
@@ -90,6 +97,27 @@ pub struct Solution {
     /// Game-tree nodes visited (one node = one step evaluated: a pair of
     /// moves applied to a state).
     pub nodes: u64,
+    /// The bounded solver's bracket on the value of the whole game
+    /// (`None`: `value` is the equilibrium value itself).
+    pub bracket: Option<Bracket>,
+}
+
+/// Bounds on the attacker's equilibrium value V of a game:
+/// `lower <= V <= upper`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bracket {
+    /// A lower bound: the value of the game with the attacker restricted.
+    pub lower: f64,
+    /// An upper bound, from a relaxation of the game.
+    pub upper: f64,
+}
+
+impl Bracket {
+    /// The relative gap (upper - lower) / max(1, |upper|).
+    #[must_use]
+    pub fn gap(&self) -> f64 {
+        (self.upper - self.lower) / self.upper.abs().max(1.0)
+    }
 }
 
 /// Why a game could not be solved.
@@ -147,6 +175,14 @@ pub enum SolveError {
     /// The caller stopped the search through its [`Monitor`].
     #[error("the search was interrupted")]
     Interrupted,
+    /// The solver does not handle this kind of game.
+    #[error("the {solver} solver does not handle {what}; use solver = \"exact\"")]
+    Unsupported {
+        /// The solver's name.
+        solver: &'static str,
+        /// What it does not handle.
+        what: &'static str,
+    },
 }
 
 #[expect(clippy::cast_precision_loss, reason = "a size to read")]
@@ -179,13 +215,22 @@ pub struct SolveOptions<'m> {
     pub path_steps: usize,
     /// Watches the search and can interrupt it.
     pub monitor: Option<&'m Monitor>,
+    /// How many edges the bounded solver lets the attacker jam
+    /// (`game.candidates`); the other solvers ignore it.
+    pub candidates: usize,
 }
 
 impl SolveOptions<'_> {
     /// Unlimited nodes, the default memory budget, no monitor.
     #[must_use]
     pub fn new(path_steps: usize) -> Self {
-        SolveOptions { max_nodes: u64::MAX, max_memory: DEFAULT_MAX_MEMORY, path_steps, monitor: None }
+        SolveOptions {
+            max_nodes: u64::MAX,
+            max_memory: DEFAULT_MAX_MEMORY,
+            path_steps,
+            monitor: None,
+            candidates: bounded::DEFAULT_CANDIDATES,
+        }
     }
 }
 
@@ -281,7 +326,13 @@ pub fn solve_path<S: Session + ?Sized>(
         std::mem::swap(&mut state, &mut next);
         path.push(actions);
     }
-    Ok(Solution { path, value: root_value.attacker, defender_value: root_value.defender, nodes: session.nodes() })
+    Ok(Solution {
+        path,
+        value: root_value.attacker,
+        defender_value: root_value.defender,
+        nodes: session.nodes(),
+        bracket: None,
+    })
 }
 
 /// Memory a run needs besides its search: the program, the run's records,

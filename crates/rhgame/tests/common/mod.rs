@@ -93,6 +93,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             },
             reading: rhgame::game::Reading::default(),
             general: None,
+            attackable: None,
         };
         let x0: Vec<f64> = (0..n).map(|_| (rng.random_range(-1000..=1000) as f64) / 1000.0).collect();
         let root = State { x: x0.clone(), e_a: model.attacker.kappa, e_d: model.defender.kappa };
@@ -114,6 +115,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             timing: rhgame::rolling::Timing::uniform(horizon, period),
             steps: rng.random_range(1..=limits.max_steps),
             solver: SolverKind::Brute,
+            candidates: rhgame::solver::bounded::DEFAULT_CANDIDATES,
             cluster_window: rng.random_range(1..=10),
             cluster_tol: 1e-3,
             max_nodes: 1_000_000_000,

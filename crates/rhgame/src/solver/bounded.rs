@@ -1,0 +1,179 @@
+//! The bounded solver: play on networks the exact search cannot finish,
+//! with a certified bracket on every game's value (the game of paper
+//! Sec. 4 with the attacker restricted; docs/MODEL.md, "The bounded
+//! solver").
+//!
+//! Each game is played as a restricted game: the attacker may jam only the
+//! edges of a candidate set C chosen by [`candidates`], the defender answers
+//! exactly, and [`Exact`] solves that game exactly. Its value L is a lower
+//! bound on the value V of the whole game: at each of its positions the
+//! attacker maximises over a subset of its moves, and (by induction over
+//! the steps left) every position it leads to is worth at most what it is
+//! worth in the whole game, while the defender's options are the same. The
+//! upper bound U comes from a relaxation of the whole game,
+//! [`Model::game_upper_bound`]. So L <= V <= U; the path played is the
+//! restricted game's equilibrium path. The bracket needs a zero-sum game
+//! (in a general-sum one, restricting a player does not bound its value).
+
+use crate::bits::{Bits, EdgeSet};
+use crate::game::{Model, State};
+use crate::solver::exact::Exact;
+use crate::solver::{Bracket, Session, Solution, SolveError, SolveOptions, Solver};
+
+/// The default size of the attacker's candidate set (`game.candidates`).
+pub const DEFAULT_CANDIDATES: usize = 16;
+
+/// The bounded solver.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Bounded;
+
+/// The attacker's candidate edges for the game at `root`, at most `cap` of
+/// them (docs/MODEL.md, "The bounded solver"). With J the most edges the
+/// attacker can jam at one step of the game (all its energy saved until
+/// the last step):
+/// 1. **edges of small cuts**, up to half of `cap`: first the bridges (an
+///    edge whose removal alone splits the network), the ones whose
+///    removal lowers the index c the most first; then, agent by agent, the
+///    edges that isolate an agent of degree at most J, cheapest agent (least
+///    degree) first, ties to the agent farthest from the mean state, while
+///    they fit;
+/// 2. **edges between far-apart states**, until `cap` edges are chosen:
+///    the largest pull a_ij |x_i - x_j| + a_ji |x_j - x_i| first.
+///
+/// Remaining ties go to the lower edge or agent number. With `cap >= m`
+/// every edge is a candidate, and the restricted game is the whole game.
+#[must_use]
+pub fn candidates(model: &Model, root: &State, cap: usize) -> EdgeSet {
+    let graph = &model.graph;
+    let m = graph.m();
+    let all: EdgeSet = graph.all_edges();
+    if cap >= m {
+        return all;
+    }
+    let x = &root.x;
+    let mut chosen = EdgeSet::EMPTY;
+    let mut count = 0;
+    let cut_slots = cap / 2;
+    // Bridges, the largest split first.
+    let mut bridges: Vec<(i64, usize)> = (0..m)
+        .filter_map(|e| {
+            let (index, groups) = model.group_index(all & !EdgeSet::bit(e));
+            (groups > 1).then_some((index, e))
+        })
+        .collect();
+    bridges.sort_unstable();
+    for &(_, e) in &bridges {
+        if count < cut_slots {
+            chosen |= EdgeSet::bit(e);
+            count += 1;
+        }
+    }
+    // Agents cheap to isolate.
+    let reach = model.max_jammed(model.attacker_energy_saving(root.e_a, model.horizon.saturating_sub(1) as u64));
+    let mut incident = vec![EdgeSet::EMPTY; graph.n()];
+    for (e, &(i, j)) in graph.edges().iter().enumerate() {
+        incident[i] |= EdgeSet::bit(e);
+        incident[j] |= EdgeSet::bit(e);
+    }
+    #[expect(clippy::cast_precision_loss, reason = "n is small")]
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let mut agents: Vec<usize> = (0..graph.n()).collect();
+    agents.sort_by(|&u, &v| {
+        let (du, dv) = (incident[u].count(), incident[v].count());
+        du.cmp(&dv).then((x[v] - mean).abs().total_cmp(&(x[u] - mean).abs())).then(u.cmp(&v))
+    });
+    for &agent in &agents {
+        let edges = incident[agent];
+        let degree = edges.count() as usize;
+        if degree == 0 || degree > reach {
+            continue;
+        }
+        let new = (edges & !chosen).count() as usize;
+        if count + new <= cut_slots {
+            chosen |= edges;
+            count += new;
+        }
+    }
+    // Far-apart states.
+    let mut pulls: Vec<(f64, usize)> = graph
+        .edges()
+        .iter()
+        .enumerate()
+        .filter(|&(e, _)| !chosen.contains(e))
+        .map(|(e, &(i, j))| {
+            let (w, back) = graph.weight_pair(e);
+            (w * (x[i] - x[j]).abs() + back * (x[j] - x[i]).abs(), e)
+        })
+        .collect();
+    pulls.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    for &(_, e) in pulls.iter().take(cap - count) {
+        chosen |= EdgeSet::bit(e);
+    }
+    chosen
+}
+
+impl Bounded {
+    /// The restricted game of the game at `root`.
+    fn restricted(model: &Model, root: &State, cap: usize) -> Model {
+        Model { attackable: Some(candidates(model, root, cap)), ..model.clone() }
+    }
+
+    fn check(model: &Model) -> Result<(), SolveError> {
+        if model.is_zero_sum() {
+            Ok(())
+        } else {
+            Err(SolveError::Unsupported { solver: "bounded", what: "general-sum games" })
+        }
+    }
+}
+
+/// An error of the exact search of a restricted game, as the bounded
+/// solver's: its name, and the candidate count among the advice.
+fn renamed(error: SolveError) -> SolveError {
+    let advise = |advice: String| format!("lower game.candidates, or {advice}");
+    match error {
+        SolveError::TooManyNodes { estimate, max_nodes, basis, advice, .. } => {
+            SolveError::TooManyNodes { solver: "bounded", estimate, max_nodes, basis, advice: advise(advice) }
+        }
+        SolveError::NodeBudget { max_nodes, .. } => SolveError::NodeBudget { solver: "bounded", max_nodes },
+        SolveError::MemoryBudget { what, needed, max_memory, advice, .. } => {
+            SolveError::MemoryBudget { solver: "bounded", what, needed, max_memory, advice: advise(advice) }
+        }
+        other => other,
+    }
+}
+
+impl Solver for Bounded {
+    fn name(&self) -> &'static str {
+        "bounded"
+    }
+
+    fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
+        Self::check(model)?;
+        let upper = model
+            .game_upper_bound(root)
+            .ok_or(SolveError::Unsupported { solver: "bounded", what: "negative payoff weights a or b" })?;
+        let restricted = Self::restricted(model, root, options.candidates);
+        let whole = restricted.attackable_count() == model.m();
+        let mut solution = Exact.solve(&restricted, root, options).map_err(renamed)?;
+        let lower = solution.value;
+        // Every edge a candidate: the restricted game is the whole game.
+        let upper = if whole { lower } else { upper.max(lower) };
+        solution.bracket = Some(Bracket { lower, upper });
+        Ok(solution)
+    }
+
+    fn session<'a>(
+        &self,
+        _model: &'a Model,
+        _root: &State,
+        _options: SolveOptions<'a>,
+    ) -> Result<Box<dyn Session + 'a>, SolveError> {
+        Err(SolveError::Unsupported { solver: "bounded", what: "non-uniform horizons or periods" })
+    }
+
+    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+        Self::check(model)?;
+        Exact.preflight(&Self::restricted(model, root, options.candidates), root, options).map_err(renamed)
+    }
+}
