@@ -95,7 +95,7 @@ class Scenario:
         """The weight b of the agent-group index c."""
     @property
     def solver(self) -> str:
-        """``"exact"`` or ``"brute"``."""
+        """``"exact"``, ``"brute"`` or ``"bounded"``."""
     @property
     def attacker(self) -> Dict[str, float]:
         """``kappa, rho, beta, beta_strong`` (exact decimals, read as floats)."""

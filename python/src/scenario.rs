@@ -237,7 +237,7 @@ impl PyScenario {
         self.scenario.model.b
     }
 
-    /// The solver the scenario asks for, `"exact"` or `"brute"`.
+    /// The solver the scenario asks for, `"exact"`, `"brute"` or `"bounded"`.
     #[getter]
     fn solver(&self) -> &'static str {
         self.scenario.solver.as_str()

@@ -319,6 +319,45 @@ fn networks_past_64_edges_and_65_agents_run() {
 }
 
 #[test]
+fn bounded_runs_report_a_bracket_per_game() {
+    // A 30-agent random network: the attacker limited to 8 candidates.
+    let dir = tempfile::tempdir().unwrap();
+    let x: Vec<String> = (0..30).map(|i| format!("{}", f64::from((i * 7) % 30) / 15.0 - 1.0)).collect();
+    let text = format!(
+        "[graph]\nn = 30\nkind = \"erdos_renyi\"\np = 0.15\nseed = 4\nweights_scheme = \"metropolis\"\n\
+         [initial]\nx = [{}]\n\
+         [attacker]\nkappa = 3\nrho = 3\nbeta = 1\nbeta_strong = 2\n\
+         [defender]\nkappa = 1\nrho = 1\nbeta = 1\n\
+         [game]\na = 0.9\nb = 0.1\nhorizon = 2\nsteps = 4\nsolver = \"bounded\"\ncandidates = 8\n",
+        x.join(", ")
+    );
+    let file = dir.path().join("net.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.path().join("out");
+    let o = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("relative gap median"), "{text}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let games = summary["games"].as_array().unwrap();
+    assert_eq!(games.len(), 4);
+    for (k, game) in games.iter().enumerate() {
+        assert_eq!(game["k"], k);
+        assert!(game.get("value").is_none(), "{game}");
+        let (lower, upper, gap) =
+            (game["lower"].as_f64().unwrap(), game["upper"].as_f64().unwrap(), game["gap"].as_f64().unwrap());
+        assert!(lower <= upper, "{game}");
+        assert!((gap - (upper - lower) / upper.abs().max(1.0)).abs() < 1e-12, "{game}");
+    }
+    // The same steps on one thread.
+    let again = dir.path().join("again");
+    let o = rhgame(&["run", file.to_str().unwrap(), "--out", again.to_str().unwrap(), "--threads", "1"]);
+    assert!(o.status.success());
+    assert_eq!(std::fs::read(out.join("steps.csv")).unwrap(), std::fs::read(again.join("steps.csv")).unwrap());
+}
+
+#[test]
 fn a_search_over_budget_stops_with_the_estimate() {
     let text = valid().replace("solver = \"exact\"", "solver = \"brute\"\nmax_nodes = 1000");
     refused(&text, &["max_nodes", "nodes"]);
