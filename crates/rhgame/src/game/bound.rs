@@ -148,6 +148,14 @@ struct TableKey {
     index: GroupIndex,
 }
 
+/// The most removed sets [`Model::negative_index_bound`] enumerates to
+/// find the parts with small boundaries.
+const BOUNDARY_SETS: f64 = 3.0e5;
+
+/// The most removed sets of a first step over which
+/// [`Model::game_upper_bound`] takes its bound one step deeper.
+pub const EXPANDED_SETS: f64 = 2.0e4;
+
 /// Bounds on z at each step of a game ([`Model::game_upper_bound`]).
 struct StageZ {
     /// At the first step, by the most edges it removes.
@@ -267,24 +275,83 @@ impl Model {
     /// an agent sum to less than 1), and with symmetric weights z_c never
     /// grows from one step to the next. The jams of each step are then
     /// chosen, over both players' exact energies, to make the sum largest.
+    ///
+    /// When the game has more than one step and the first step removes few
+    /// enough edges (at most [`EXPANDED_SETS`] removed sets), the bound is
+    /// taken one step deeper: the largest, over every removed set R of the
+    /// first step, of its exact stage payoff plus this bound on the rest of
+    /// the game from the states and energies R leads to (the attacker's
+    /// value is at most that for its best first move against the fixed
+    /// defender), and the smaller of the two bounds is returned.
     #[must_use]
     pub fn game_upper_bound(&self, root: &State) -> Option<f64> {
+        let stepwise = self.stepwise_upper_bound(root)?;
+        if self.horizon < 2 {
+            return Some(stepwise);
+        }
+        let classes = self.relaxed_moves(root.e_a, root.e_d);
+        let most = classes.iter().map(|c| c.3).max().unwrap_or(0);
+        let m = self.m();
+        let mut sets = 0.0_f64;
+        let mut ways = 1.0_f64;
+        for r in 0..=most {
+            sets += ways;
+            #[expect(clippy::cast_precision_loss, reason = "a count of sets")]
+            {
+                ways = ways * (m - r) as f64 / (r + 1) as f64;
+            }
+        }
+        if sets > EXPANDED_SETS {
+            return Some(stepwise);
+        }
+        let rest = Model { horizon: self.horizon - 1, ..self.clone() };
+        let mut scratch = vec![0.0; root.x.len()];
+        let mut best = f64::NEG_INFINITY;
+        with_width!(m, B => {
+            let all: B = self.graph.all_edges();
+            for r in 0..=most {
+                for removed in Subsets::new(all, u32::try_from(r).unwrap_or(u32::MAX)) {
+                    let payoff = self.removal_payoff(&root.x, removed, &mut scratch);
+                    for &(strong, normal, recovered, _) in classes.iter().filter(|c| c.3 == r) {
+                        let (e_a, e_d) = self.next_energies(
+                            root.e_a,
+                            root.e_d,
+                            self.attack_cost_of(strong, normal),
+                            self.defense_cost_of(recovered),
+                        );
+                        let next = State { x: scratch.clone(), e_a, e_d };
+                        let value = payoff + rest.game_upper_bound(&next)?;
+                        best = best.max(value);
+                    }
+                }
+            }
+        });
+        let margin = 1e-9 * best.abs().max(1.0);
+        Some(stepwise.min(best + margin))
+    }
+
+    /// The moves of one step against the defender that recovers all it can:
+    /// (strong, normal, recovered, edges removed) for every affordable count.
+    fn relaxed_moves(&self, e_a: Energy, e_d: Energy) -> Vec<(u64, u64, u64, usize)> {
+        let recoveries = self.max_recoveries(e_d);
+        let mut out = Vec::new();
+        for strong in 0..=self.max_strong(e_a) {
+            for normal in 0..=self.max_normal(e_a, strong) {
+                let removed = strong + normal.saturating_sub(recoveries);
+                out.push((strong, normal, normal.min(recoveries), usize::try_from(removed).unwrap_or(usize::MAX)));
+            }
+        }
+        out
+    }
+
+    /// [`Model::game_upper_bound`] with every step bounded on its own.
+    fn stepwise_upper_bound(&self, root: &State) -> Option<f64> {
         if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 {
             return None;
         }
         let h = self.horizon.max(1);
         // The moves of one step: (strong, normal, edges removed).
-        let moves = |e_a: Energy, e_d: Energy| {
-            let recoveries = self.max_recoveries(e_d);
-            let mut out = Vec::new();
-            for strong in 0..=self.max_strong(e_a) {
-                for normal in 0..=self.max_normal(e_a, strong) {
-                    let removed = strong + normal.saturating_sub(recoveries);
-                    out.push((strong, normal, normal.min(recoveries), usize::try_from(removed).unwrap_or(usize::MAX)));
-                }
-            }
-            out
-        };
+        let moves = |e_a: Energy, e_d: Energy| self.relaxed_moves(e_a, e_d);
         let first_slots = moves(root.e_a, root.e_d).iter().map(|m| m.3).max().unwrap_or(0);
         let stage_z = self.stage_z_bounds(&root.x, first_slots);
         let negative_c = self.shared_negative_index_table();
@@ -334,6 +401,9 @@ impl Model {
         let mean = x.iter().sum::<f64>() / nf;
         let z0 = nf * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>();
         let symmetric = self.graph.reverse_weights().is_none();
+        // With symmetric weights z_c(x[1]) <= z_c(x[0]) whatever is removed.
+        let first_next: Vec<f64> =
+            if symmetric { first_next.into_iter().map(|z| z.min(z0)).collect() } else { first_next };
         let reach_first = first_next.last().copied().unwrap_or(z0);
         // after[t]: a bound on z_c(x[t]), t >= 1, from the hull of the
         // states each agent can reach in t steps.
@@ -435,15 +505,89 @@ impl Model {
     /// U, each counted by the two parts it joins. So parts of sizes s_p
     /// need sum b(s_p) <= 2k, and a program over part sizes gives the
     /// largest n^2 - sum s_p^2 (or number of parts) within that budget.
+    /// The fewest edges joining a connected set of s agents to the rest,
+    /// for each s, where that number is at most `known` (the second value):
+    /// every connected part with a boundary of t <= `known` edges is a
+    /// component of G minus those t edges, so enumerating the removed sets
+    /// of up to `known` edges (as many as fit [`BOUNDARY_SETS`]) finds them
+    /// all. Sizes with no such part get `usize::MAX`.
+    fn small_boundaries(&self) -> (Vec<usize>, usize) {
+        let graph = &self.graph;
+        let (n, m) = (graph.n(), graph.m());
+        let mut best = vec![usize::MAX; n + 1];
+        let mut known = 0;
+        let mut sets = 1.0_f64;
+        let mut ways = 1.0_f64;
+        let mut parent = vec![0usize; n];
+        let mut size = vec![0usize; n];
+        let mut boundary = vec![0usize; n];
+        for t in 1..=m {
+            #[expect(clippy::cast_precision_loss, reason = "a count of sets")]
+            {
+                ways = ways * (m - t + 1) as f64 / t as f64;
+            }
+            sets += ways;
+            if sets > BOUNDARY_SETS {
+                break;
+            }
+            with_width!(m, B => {
+                let all: B = graph.all_edges();
+                for removed in Subsets::new(all, u32::try_from(t).unwrap_or(u32::MAX)) {
+                    for (v, p) in parent.iter_mut().enumerate() {
+                        *p = v;
+                    }
+                    let find = |parent: &mut [usize], mut v: usize| {
+                        while parent[v] != v {
+                            parent[v] = parent[parent[v]];
+                            v = parent[v];
+                        }
+                        v
+                    };
+                    for (e, &(i, j)) in graph.edges().iter().enumerate() {
+                        if !removed.contains(e) {
+                            let (a, b) = (find(&mut parent, i), find(&mut parent, j));
+                            if a != b {
+                                parent[a] = b;
+                            }
+                        }
+                    }
+                    size.fill(0);
+                    boundary.fill(0);
+                    for v in 0..n {
+                        let root = find(&mut parent, v);
+                        size[root] += 1;
+                    }
+                    for e in removed.edges() {
+                        let (from, to) = graph.edges()[e];
+                        let (left, right) = (find(&mut parent, from), find(&mut parent, to));
+                        if left != right {
+                            boundary[left] += 1;
+                            boundary[right] += 1;
+                        }
+                    }
+                    for v in 0..n {
+                        if size[v] > 0 && size[v] < n && boundary[v] > 0 {
+                            best[size[v]] = best[size[v]].min(boundary[v]);
+                        }
+                    }
+                }
+            });
+            known = t;
+        }
+        (best, known)
+    }
+
     pub(crate) fn negative_index_bound(&self) -> Vec<i64> {
         const NONE: i64 = i64::MAX;
         let graph = &self.graph;
         let (n, m) = (graph.n(), graph.m());
         let lambda = graph.edge_connectivity(graph.all_edges::<EdgeSet>());
         let delta = graph.degrees().into_iter().min().unwrap_or(0);
+        let (small, known) = self.small_boundaries();
         let cut = |s: usize| {
             let inside = |s: usize| s * (delta + 1).saturating_sub(s);
-            lambda.max(inside(s)).max(inside(n - s))
+            let general = lambda.max(inside(s)).max(inside(n - s));
+            if small[s] <= known { small[s] } else { general.max(known + 1) }
         };
         let budget = 2 * m;
         // fewest[t][b]: the least sum of squares of parts (each of fewer than
