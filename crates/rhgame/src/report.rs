@@ -148,8 +148,11 @@ pub struct ActionTotals {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SolverSummary {
-    /// `"exact"` or `"brute"`.
+    /// `"exact"`, `"brute"` or `"bounded"`.
     pub name: String,
+    /// The bounded solver's candidate edges per game (`game.candidates`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub candidates: Option<usize>,
     /// Games solved.
     pub games: usize,
     /// Nodes searched over all games.
@@ -369,6 +372,7 @@ impl Summary {
             final_defender_energy: final_d.to_string(),
             solver: SolverSummary {
                 name: run.solver.to_string(),
+                candidates: (run.solver == "bounded").then_some(scenario.candidates),
                 games: run.games.len(),
                 nodes: run.nodes(),
                 seconds: run.seconds(),
