@@ -7,8 +7,8 @@
 //! This module also owns the groups of a subgraph (its
 //! connected components), from which the agent-group index c of Sec. 3 and
 //! the link clusters are computed, and the standard graph families (path,
-//! cycle, star, complete; the most connected graph of Fig. `fig13`, grids
-//! and seeded G(n, p) random graphs).
+//! cycle, star, complete; the most connected graph of Fig. `fig13`, grids,
+//! seeded G(n, p) random graphs and seeded random geometric graphs).
 
 use std::fmt::Write as _;
 
@@ -121,7 +121,7 @@ impl Graph {
     ///
     /// # Errors
     /// A [`GraphError`] for out-of-range endpoints, self-loops, duplicates,
-    /// more than 64 edges, bad weights, weight sums of 1 or more, or a
+    /// more than [`MAX_EDGES`] edges, bad weights, weight sums of 1 or more, or a
     /// disconnected graph.
     pub fn new(n: usize, edges: &[(usize, usize)], weights: &[f64]) -> Result<Self, GraphError> {
         if weights.len() != edges.len() {
@@ -721,9 +721,9 @@ pub mod families {
     /// A seeded G(n, p) random graph: each pair i < j is an edge with
     /// probability `p`, drawn in lexicographic order from a
     /// [`crate::rng::SplitMix64`] stream seeded with `seed`. Graphs that are
-    /// disconnected or have more than 64 edges are rejected and redrawn
-    /// (from the same stream), at most `tries` times. Edges come in
-    /// lexicographic order. The same arguments always give the same graph.
+    /// disconnected or have more than [`super::MAX_EDGES`] edges are rejected
+    /// and redrawn (from the same stream), at most `tries` times. Edges come
+    /// in lexicographic order. The same arguments always give the same graph.
     ///
     /// # Errors
     /// [`RandomGraphFailure`] when every one of the `tries` draws was rejected.
@@ -749,6 +749,75 @@ pub mod families {
             }
         }
         Err(failure)
+    }
+
+    /// Why [`geometric`] found no usable graph.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum GeometricFailure {
+        /// No connected graph on n agents has m edges that fit: m is below
+        /// n - 1, above n(n-1)/2 or above [`super::MAX_EDGES`] (or n < 2).
+        EdgeCount,
+        /// Each of `tries` drawings left the graph of its m closest pairs
+        /// disconnected.
+        Disconnected {
+            /// Drawings made.
+            tries: usize,
+        },
+    }
+
+    /// A seeded random geometric graph with `m` edges: `n` points drawn
+    /// uniformly in the unit square from a [`crate::rng::SplitMix64`] stream
+    /// seeded with `seed` (x then y of each point, in agent order), and its
+    /// `m` closest pairs as the edges ([`closest_pairs`]). A drawing whose
+    /// closest pairs leave the graph disconnected is rejected and redrawn
+    /// from the same stream, at most `tries` times. Edges come in
+    /// lexicographic order. The same arguments always give the same graph.
+    ///
+    /// # Errors
+    /// [`GeometricFailure::EdgeCount`] unless n >= 2 and
+    /// n - 1 <= m <= min(n(n-1)/2, [`super::MAX_EDGES`]);
+    /// [`GeometricFailure::Disconnected`] when every drawing was rejected.
+    pub fn geometric(n: usize, m: usize, seed: u64, tries: usize) -> Result<Vec<(usize, usize)>, GeometricFailure> {
+        if n < 2 || m < n - 1 || m > n * (n - 1) / 2 || m > super::MAX_EDGES {
+            return Err(GeometricFailure::EdgeCount);
+        }
+        let mut rng = crate::rng::SplitMix64::new(seed);
+        for _ in 0..tries {
+            let points: Vec<(f64, f64)> = (0..n).map(|_| (rng.next_f64(), rng.next_f64())).collect();
+            let edges = closest_pairs(&points, m);
+            if super::Groups::of(n, &edges, super::full_set(edges.len())).count() == 1 {
+                return Ok(edges);
+            }
+        }
+        Err(GeometricFailure::Disconnected { tries })
+    }
+
+    /// The `m` closest pairs i < j of `points`, in lexicographic order.
+    /// Pairs are ranked by the squared Euclidean distance
+    /// (x_i - x_j)^2 + (y_i - y_j)^2 computed in f64, ties by (i, j)
+    /// lexicographic; all pairs when `m` is larger than their number.
+    #[must_use]
+    pub fn closest_pairs(points: &[(f64, f64)], m: usize) -> Vec<(usize, usize)> {
+        let n = points.len();
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+        for (i, &(xi, yi)) in points.iter().enumerate() {
+            for (j, &(xj, yj)) in points.iter().enumerate().skip(i + 1) {
+                let (dx, dy) = (xi - xj, yi - yj);
+                pairs.push((dx * dx + dy * dy, i, j));
+            }
+        }
+        let rank =
+            |a: &(f64, usize, usize), b: &(f64, usize, usize)| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2)));
+        if m < pairs.len() {
+            // Only the m smallest are wanted: select them, then order them.
+            if m > 0 {
+                pairs.select_nth_unstable_by(m - 1, rank);
+            }
+            pairs.truncate(m);
+        }
+        let mut edges: Vec<(usize, usize)> = pairs.iter().map(|&(_, i, j)| (i, j)).collect();
+        edges.sort_unstable();
+        edges
     }
 }
 
@@ -852,6 +921,99 @@ mod tests {
         assert_eq!((fail.tries, fail.disconnected, fail.too_many_edges), (5, 5, 0));
         let fail = families::erdos_renyi(50, 1.0, 1, 3).unwrap_err();
         assert_eq!(fail.too_many_edges, 3);
+    }
+
+    /// The graph of `kind = "geometric"` computed from its definition alone:
+    /// points drawn try after try, every pair sorted by distance, the first
+    /// drawing whose m closest pairs connect the agents (by a search).
+    fn geometric_by_definition(n: usize, m: usize, seed: u64, tries: usize) -> Option<Vec<(usize, usize)>> {
+        let mut rng = crate::rng::SplitMix64::new(seed);
+        for _ in 0..tries {
+            let mut points = Vec::new();
+            for _ in 0..n {
+                let x = rng.next_f64();
+                let y = rng.next_f64();
+                points.push((x, y));
+            }
+            let mut pairs = Vec::new();
+            for i in 0..n {
+                for j in i + 1..n {
+                    let d = (points[i].0 - points[j].0).hypot(points[i].1 - points[j].1);
+                    pairs.push((d, i, j));
+                }
+            }
+            pairs.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            let mut edges: Vec<(usize, usize)> = pairs[..m].iter().map(|&(_, i, j)| (i, j)).collect();
+            edges.sort_unstable();
+            let mut reached = vec![false; n];
+            reached[0] = true;
+            let mut stack = vec![0];
+            while let Some(v) = stack.pop() {
+                for &(i, j) in &edges {
+                    let w = if i == v {
+                        j
+                    } else if j == v {
+                        i
+                    } else {
+                        continue;
+                    };
+                    if !reached[w] {
+                        reached[w] = true;
+                        stack.push(w);
+                    }
+                }
+            }
+            if reached.iter().all(|&r| r) {
+                return Some(edges);
+            }
+        }
+        None
+    }
+
+    #[test]
+    fn geometric_graphs_are_the_closest_pairs_of_their_points() {
+        for (n, m, seed) in [(8, 10, 1), (8, 7, 2), (12, 20, 5), (12, 66, 3), (30, 60, 9), (2, 1, 0)] {
+            let edges = families::geometric(n, m, seed, 1000).unwrap();
+            assert_eq!(edges.len(), m, "n = {n}, m = {m}, seed = {seed}");
+            assert!(edges.windows(2).all(|w| w[0] < w[1]) && edges.iter().all(|&(i, j)| i < j && j < n));
+            assert_eq!(
+                Some(edges.clone()),
+                geometric_by_definition(n, m, seed, 1000),
+                "n = {n}, m = {m}, seed = {seed}"
+            );
+            assert_eq!(edges, families::geometric(n, m, seed, 1000).unwrap(), "the same graph for a seed");
+            assert!(Graph::new(n, &edges, &vec![0.001; m]).is_ok(), "connected");
+        }
+        assert_ne!(families::geometric(30, 60, 9, 1000), families::geometric(30, 60, 10, 1000));
+        // These took redrawing: their first drawings were disconnected.
+        for (n, m, seed) in [(8, 7, 2), (30, 60, 9)] {
+            assert!(families::geometric(n, m, seed, 1).is_err() && geometric_by_definition(n, m, seed, 1).is_none());
+        }
+    }
+
+    #[test]
+    fn closest_pairs_break_ties_lexicographically() {
+        // The corners of the unit square: four sides of length 1, then the
+        // two diagonals; points 0-3 are (0,0), (1,0), (0,1), (1,1).
+        let square = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)];
+        assert_eq!(families::closest_pairs(&square, 3), vec![(0, 1), (0, 2), (1, 3)]);
+        assert_eq!(families::closest_pairs(&square, 4), vec![(0, 1), (0, 2), (1, 3), (2, 3)]);
+        assert_eq!(families::closest_pairs(&square, 5), vec![(0, 1), (0, 2), (0, 3), (1, 3), (2, 3)]);
+        assert_eq!(families::closest_pairs(&square, 9).len(), 6);
+        assert_eq!(families::closest_pairs(&square, 0), vec![]);
+    }
+
+    #[test]
+    fn geometric_graphs_refuse_impossible_edge_counts() {
+        use families::GeometricFailure;
+        assert_eq!(families::geometric(5, 3, 1, 10), Err(GeometricFailure::EdgeCount));
+        assert_eq!(families::geometric(5, 11, 1, 10), Err(GeometricFailure::EdgeCount));
+        assert_eq!(families::geometric(1, 0, 1, 10), Err(GeometricFailure::EdgeCount));
+        assert_eq!(families::geometric(100, MAX_EDGES + 1, 1, 10), Err(GeometricFailure::EdgeCount));
+        assert_eq!(families::geometric(5, 10, 1, 1).map(|e| e.len()), Ok(10), "complete: always connected");
+        // A tree of closest pairs on 40 random points is all but impossible.
+        assert_eq!(families::geometric(40, 39, 1, 20), Err(GeometricFailure::Disconnected { tries: 20 }));
+        assert_eq!(geometric_by_definition(40, 39, 1, 20), None);
     }
 
     #[test]

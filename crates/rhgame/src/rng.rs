@@ -1,6 +1,7 @@
 //! A small deterministic pseudo-random generator for seeded graph families
-//! (`kind = "erdos_renyi"`), the theory hunt ([`crate::theory::hunt`]) and
-//! the initial states of sweeps ([`crate::sweep`]).
+//! (`kind = "erdos_renyi"` and `kind = "geometric"`), the theory hunt
+//! ([`crate::theory::hunt`]) and the initial states of sweeps
+//! ([`crate::sweep`]).
 //!
 //! SplitMix64 (Steele, Lea and Flood, 2014): a 64-bit state advanced by a
 //! constant and mixed by two multiply-xorshift rounds. It is tiny, has no

@@ -9,9 +9,10 @@ use std::path::PathBuf;
 
 use super::graph_file::{self, Format, GraphFile};
 use super::read::Values;
-use super::schema::{MAX_TIE_TOLERANCE, Need, SECTIONS, WEIGHTS_SCHEMES};
-use super::{Checker, MAX_AGENTS, Res};
+use super::schema::{MAX_TIE_TOLERANCE, Need, SECTIONS, WEIGHTS_SCHEMES, kind_list};
+use super::{Checker, MAX_AGENTS, Res, ScenarioError};
 use crate::game::{AttackerParams, DefenderParams, WeightsScheme};
+use crate::graph::families::GeometricFailure;
 use crate::graph::{Graph, GraphError, MAX_EDGES, families};
 use crate::report::count;
 
@@ -30,9 +31,10 @@ pub(crate) enum Family {
     MaxConnectivity,
     Grid,
     ErdosRenyi,
+    Geometric,
 }
 
-pub(crate) const FAMILIES: [(&str, Family); 7] = [
+pub(crate) const FAMILIES: [(&str, Family); 8] = [
     ("path", Family::Path),
     ("cycle", Family::Cycle),
     ("complete", Family::Complete),
@@ -40,11 +42,12 @@ pub(crate) const FAMILIES: [(&str, Family); 7] = [
     ("max_connectivity", Family::MaxConnectivity),
     ("grid", Family::Grid),
     ("erdos_renyi", Family::ErdosRenyi),
+    ("geometric", Family::Geometric),
 ];
 
-pub(crate) const FAMILY_NAMES: [&str; 7] = super::schema::names(&FAMILIES);
+pub(crate) const FAMILY_NAMES: [&str; 8] = super::schema::names(&FAMILIES);
 
-/// Draws of `kind = "erdos_renyi"` before giving up.
+/// Draws of `kind = "erdos_renyi"` or `kind = "geometric"` before giving up.
 const RANDOM_GRAPH_TRIES: usize = 1000;
 
 impl Family {
@@ -59,7 +62,7 @@ impl Family {
             Family::Cycle if n >= 3 => Some(n),
             Family::Path | Family::Star | Family::Cycle => Some(n.saturating_sub(1)),
             Family::Complete => Some(n.saturating_mul(n.saturating_sub(1)) / 2),
-            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi => None,
+            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi | Family::Geometric => None,
         }
     }
 
@@ -69,7 +72,7 @@ impl Family {
             Family::Cycle => families::cycle(n),
             Family::Complete => families::complete(n),
             Family::Star => families::star(n),
-            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi => Vec::new(),
+            Family::MaxConnectivity | Family::Grid | Family::ErdosRenyi | Family::Geometric => Vec::new(),
         }
     }
 }
@@ -297,26 +300,29 @@ impl Checker<'_> {
         let graph = &SECTIONS[0];
         let family_keys = || {
             graph.keys.iter().filter_map(|k| match k.need {
-                Need::WithKind(owner) => Some((k, owner)),
+                Need::WithKinds(owners) => Some((k, owners)),
                 _ => None,
             })
         };
-        for (spec, owner) in family_keys() {
+        for (spec, owners) in family_keys() {
             let key = format!("graph.{}", spec.name);
             let given = v.given(&key);
-            let owned = kind.is_some_and(|f| f.name() == owner);
-            if given && !owned {
+            let owner = kind.map(Family::name).filter(|name| owners.contains(name));
+            if given && owner.is_none() {
                 let here = match kind {
                     Some(f) => format!("here `graph.kind` = \"{}\"", f.name()),
                     None if v.given("graph.file") => "here the edges come from `graph.file`".to_string(),
                     None => "here the edges are listed in `graph.edges`".to_string(),
                 };
-                let message = format!("`{key}` is only used with `graph.kind` = \"{owner}\" ({here}); remove it");
+                let message =
+                    format!("`{key}` is only used with `graph.kind` = {} ({here}); remove it", kind_list(owners));
                 return Err(self.fail(&key, v.span(&key), &message));
             }
-            if !given && owned {
-                let needs: Vec<String> =
-                    family_keys().filter(|(_, o)| *o == owner).map(|(k, _)| format!("`graph.{}`", k.name)).collect();
+            if let (false, Some(owner)) = (given, owner) {
+                let needs: Vec<String> = family_keys()
+                    .filter(|(_, o)| o.contains(&owner))
+                    .map(|(k, _)| format!("`graph.{}`", k.name))
+                    .collect();
                 let message = format!(
                     "missing key `{key}` ({}); `graph.kind` = \"{owner}\" needs {}",
                     spec.what,
@@ -358,29 +364,13 @@ impl Checker<'_> {
     }
 
     /// The edges of a family with parameters (`max_connectivity`, `grid`,
-    /// `erdos_renyi`), after [`Checker::check_family_keys`].
+    /// `erdos_renyi`, `geometric`), after [`Checker::check_family_keys`].
     fn family_edges(&self, v: &Values, family: Family, n: usize) -> Res<Vec<(usize, usize)>> {
         let span_of = |k: &str| v.span(k).cloned();
         match family {
             Family::MaxConnectivity => {
-                let m = v.count("graph.m").ok_or_else(|| self.missing("graph.m"))?;
-                let most = n.saturating_mul(n - 1) / 2;
-                if m > MAX_EDGES {
-                    let message = format!("`graph.m` = {m}: at most {MAX_EDGES} edges are supported; lower it");
-                    return Err(self.fail("graph.m", span_of("graph.m").as_ref(), &message));
-                }
-                families::max_connectivity(n, m).ok_or_else(|| {
-                    let range = if most == n - 1 {
-                        format!("exactly {}", count(most, "edge"))
-                    } else {
-                        format!("between {} and {most} edges", n - 1)
-                    };
-                    let message = format!(
-                        "`graph.m` = {m} is out of range for `graph.n` = {n}: a connected graph on {n} agents has \
-                         {range}"
-                    );
-                    self.fail("graph.m", span_of("graph.m").as_ref(), &message)
-                })
+                let m = self.edge_count(v, n)?;
+                families::max_connectivity(n, m).ok_or_else(|| self.edge_count_out_of_range(v, n, m))
             }
             Family::Grid => {
                 let rows = v.count("graph.rows").ok_or_else(|| self.missing("graph.rows"))?;
@@ -393,11 +383,27 @@ impl Checker<'_> {
                 }
                 Ok(families::grid(rows, cols))
             }
+            Family::Geometric => {
+                let m = self.edge_count(v, n)?;
+                let seed = v.whole("graph.seed").ok_or_else(|| self.missing("graph.seed"))?;
+                families::geometric(n, m, seed, RANDOM_GRAPH_TRIES).map_err(|failure| match failure {
+                    GeometricFailure::EdgeCount => self.edge_count_out_of_range(v, n, m),
+                    GeometricFailure::Disconnected { tries } => {
+                        let most = (n * (n - 1) / 2).min(MAX_EDGES);
+                        let message = format!(
+                            "`graph.m` = {m} is too few edges for `graph.kind` = \"geometric\" with n = {n}, seed = \
+                             {seed}: in each of {tries} drawings of the points, the {m} closest pairs left the graph \
+                             disconnected; raise `graph.m` (at most {most}) or try another `graph.seed`"
+                        );
+                        self.fail("graph.m", span_of("graph.m").as_ref(), &message)
+                    }
+                })
+            }
             _ => {
                 let p = v.real("graph.p").ok_or_else(|| self.missing("graph.p"))?;
                 let seed = v.whole("graph.seed").ok_or_else(|| self.missing("graph.seed"))?;
                 families::erdos_renyi(n, p, seed, RANDOM_GRAPH_TRIES).map_err(|f| {
-                    #[expect(clippy::cast_precision_loss, reason = "n <= 65")]
+                    #[expect(clippy::cast_precision_loss, reason = "n <= 1025")]
                     let nf = n as f64;
                     let hint = if f.too_many_edges > f.disconnected {
                         format!(
@@ -421,6 +427,33 @@ impl Checker<'_> {
                 })
             }
         }
+    }
+
+    /// `graph.m` of a family with a number of edges, at most [`MAX_EDGES`].
+    fn edge_count(&self, v: &Values, n: usize) -> Res<usize> {
+        let m = v.count("graph.m").ok_or_else(|| self.missing("graph.m"))?;
+        if m > MAX_EDGES {
+            let message = format!("`graph.m` = {m}: at most {MAX_EDGES} edges are supported; lower it");
+            return Err(self.fail("graph.m", v.span("graph.m"), &message));
+        }
+        if m < n.saturating_sub(1) || m > n.saturating_mul(n.saturating_sub(1)) / 2 {
+            return Err(self.edge_count_out_of_range(v, n, m));
+        }
+        Ok(m)
+    }
+
+    /// The error of a `graph.m` that no connected graph on `n` agents has.
+    fn edge_count_out_of_range(&self, v: &Values, n: usize, m: usize) -> ScenarioError {
+        let most = n.saturating_mul(n.saturating_sub(1)) / 2;
+        let fewest = n.saturating_sub(1);
+        let range = if most == fewest {
+            format!("exactly {}", count(most, "edge"))
+        } else {
+            format!("between {fewest} and {most} edges")
+        };
+        let message =
+            format!("`graph.m` = {m} is out of range for `graph.n` = {n}: a connected graph on {n} agents has {range}");
+        self.fail("graph.m", v.span("graph.m"), &message)
     }
 
     pub(crate) fn check_states(&self, v: &Values) -> Res<()> {

@@ -502,7 +502,7 @@ impl Checker<'_> {
                 let required = match spec.need {
                     Need::Required => true,
                     Need::RequiredUnless { kind, unless } => !kind_is(kind) && !has(unless),
-                    Need::Optional | Need::WithKind(_) | Need::OneOf(_) | Need::OneOfUnless { .. } => false,
+                    Need::Optional | Need::WithKinds(_) | Need::OneOf(_) | Need::OneOfUnless { .. } => false,
                 };
                 if required && !has(spec.name) {
                     let message =

@@ -40,9 +40,9 @@ pub(crate) enum Need {
         kind: &'static str,
         unless: &'static str,
     },
-    /// Used only with the section's `kind` equal to this family, and
-    /// required with it (checked after the values are read).
-    WithKind(&'static str),
+    /// Used only with the section's `kind` equal to one of these families,
+    /// and required with each of them (checked after the values are read).
+    WithKinds(&'static [&'static str]),
 }
 
 /// The sign a real number must have.
@@ -64,7 +64,7 @@ pub(crate) enum Items {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Kind {
     /// The number of agents `graph.n`: a count >= 2 that a connected graph
-    /// with at most 64 edges can have.
+    /// with at most [`crate::graph::MAX_EDGES`] edges can have.
     Agents,
     /// A count of things (`usize`), at least `min`.
     Count { min: u64 },
@@ -232,8 +232,8 @@ pub(crate) const SECTIONS: &[Section] = &[
             key(
                 "kind",
                 Need::OneOf(EDGE_SOURCES),
-                "a graph family: \"path\", \"cycle\", \"complete\", \"star\", \"max_connectivity\", \"grid\" \
-                 or \"erdos_renyi\"",
+                "a graph family: \"path\", \"cycle\", \"complete\", \"star\", \"max_connectivity\", \"grid\", \
+                 \"erdos_renyi\" or \"geometric\"",
                 Kind::Choice(&FAMILY_NAMES),
             ),
             key(
@@ -265,32 +265,32 @@ pub(crate) const SECTIONS: &[Section] = &[
             ),
             key(
                 "m",
-                Need::WithKind("max_connectivity"),
-                "the number of edges of kind = \"max_connectivity\", an integer >= 1",
+                Need::WithKinds(&["max_connectivity", "geometric"]),
+                "the number of edges of kind = \"max_connectivity\" or \"geometric\", an integer >= 1",
                 POSITIVE_COUNT,
             ),
             key(
                 "rows",
-                Need::WithKind("grid"),
+                Need::WithKinds(&["grid"]),
                 "the number of rows of kind = \"grid\", an integer >= 1",
                 POSITIVE_COUNT,
             ),
             key(
                 "cols",
-                Need::WithKind("grid"),
+                Need::WithKinds(&["grid"]),
                 "the number of columns of kind = \"grid\", an integer >= 1",
                 POSITIVE_COUNT,
             ),
             key(
                 "p",
-                Need::WithKind("erdos_renyi"),
+                Need::WithKinds(&["erdos_renyi"]),
                 "the edge probability of kind = \"erdos_renyi\", a number with 0 < p <= 1",
                 Kind::Probability,
             ),
             key(
                 "seed",
-                Need::WithKind("erdos_renyi"),
-                "the random seed of kind = \"erdos_renyi\", an integer >= 0",
+                Need::WithKinds(&["erdos_renyi", "geometric"]),
+                "the random seed of kind = \"erdos_renyi\" or \"geometric\", an integer >= 0",
                 Kind::Whole { min: 0 },
             ),
         ],
@@ -525,10 +525,20 @@ pub(crate) fn needs(section: &Section) -> String {
             Need::OneOfUnless { group, unless } if group.first() == Some(&spec.name) => {
                 parts.push(format!("{} (unless {} gives them)", one_of(group), unless.join(" or ")));
             }
-            Need::OneOf(_) | Need::OneOfUnless { .. } | Need::Optional | Need::WithKind(_) => {}
+            Need::OneOf(_) | Need::OneOfUnless { .. } | Need::Optional | Need::WithKinds(_) => {}
         }
     }
     parts.join(", ")
+}
+
+/// The families of a [`Need::WithKinds`] key as a message gives them:
+/// "\"grid\"", "\"max_connectivity\" or \"geometric\"".
+pub(crate) fn kind_list(kinds: &[&str]) -> String {
+    let quoted: Vec<String> = kinds.iter().map(|k| format!("\"{k}\"")).collect();
+    match quoted.split_last() {
+        Some((last, init)) if !init.is_empty() => format!("{} or {last}", init.join(", ")),
+        _ => quoted.join(""),
+    }
 }
 
 /// "one of edges, kind or file".
@@ -629,7 +639,9 @@ pub fn keys() -> Vec<KeyDoc> {
                 Need::RequiredUnless { kind, unless } => {
                     format!("required unless {} = \"{kind}\" or {} is given", dotted("kind"), dotted(unless))
                 }
-                Need::WithKind(kind) => format!("required with {} = \"{kind}\", and only then", dotted("kind")),
+                Need::WithKinds(kinds) => {
+                    format!("required with {} = {}, and only then", dotted("kind"), kind_list(kinds))
+                }
             };
             out.push(KeyDoc {
                 key: format!("{}.{}", section.name, spec.name),

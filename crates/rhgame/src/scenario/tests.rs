@@ -200,6 +200,11 @@ fn generated_families() {
     let b = Scenario::from_toml_str(&text, "s").unwrap();
     assert_eq!(a.model.graph, b.model.graph, "deterministic given the seed");
     assert_eq!(a.model.graph.edges(), families::erdos_renyi(7, 0.5, 3, 1000).unwrap().as_slice());
+    let text = with_graph("n = 9\nkind = \"geometric\"\nm = 14\nseed = 4\nweight = 0.05", 9);
+    let a = Scenario::from_toml_str(&text, "s").unwrap();
+    assert_eq!(a.model.graph, Scenario::from_toml_str(&text, "s").unwrap().model.graph, "deterministic given the seed");
+    assert_eq!(a.model.graph.m(), 14);
+    assert_eq!(a.model.graph.edges(), families::geometric(9, 14, 4, 1000).unwrap().as_slice());
 }
 
 #[test]
@@ -219,7 +224,9 @@ fn family_keys_are_checked() {
     assert_err(
         &g("n = 4\nkind = \"path\"\nm = 3\nweight = 0.2", 4),
         "graph.m",
-        &["`graph.m` is only used with `graph.kind` = \"max_connectivity\" (here `graph.kind` = \"path\")"],
+        &[
+            "`graph.m` is only used with `graph.kind` = \"max_connectivity\" or \"geometric\" (here `graph.kind` = \"path\")",
+        ],
     );
     assert_err(
         &g("n = 4\nedges = [[1,2],[2,3],[3,4]]\nrows = 2\nweight = 0.2", 4),
@@ -264,8 +271,73 @@ fn family_keys_are_checked() {
         "graph.p",
         &["more than 1024 edges", "lower `graph.p`"],
     );
+    assert_err(
+        &g("n = 7\nkind = \"erdos_renyi\"\np = 0.5\nseed = 1\nm = 9\nweight = 0.1", 7),
+        "graph.m",
+        &[
+            "`graph.m` is only used with `graph.kind` = \"max_connectivity\" or \"geometric\" (here `graph.kind` = \"erdos_renyi\")",
+        ],
+    );
+    assert_err(
+        &g("n = 6\nkind = \"max_connectivity\"\nm = 9\nseed = 1\nweight = 0.1", 6),
+        "graph.seed",
+        &[
+            "`graph.seed` is only used with `graph.kind` = \"erdos_renyi\" or \"geometric\" (here `graph.kind` = \"max_connectivity\")",
+        ],
+    );
     assert_err(&g("n = 4\nkind = \"grd\"\nweight = 0.2", 4), "graph.kind", &["did you mean \"grid\"?"]);
     assert_err(&g("n = 4\nkind = \"path\"\nsed = 3\nweight = 0.2", 4), "graph.sed", &["did you mean `graph.seed`?"]);
+}
+
+#[test]
+fn geometric_keys_are_checked() {
+    let g = |graph: &str, n| with_graph(graph, n);
+    assert_err(
+        &g("n = 6\nkind = \"geometric\"\nm = 4\nseed = 1\nweight = 0.1", 6),
+        "graph.m",
+        &["`graph.m` = 4 is out of range for `graph.n` = 6", "between 5 and 15 edges"],
+    );
+    assert_err(
+        &g("n = 6\nkind = \"geometric\"\nm = 16\nseed = 1\nweight = 0.1", 6),
+        "graph.m",
+        &["`graph.m` = 16 is out of range for `graph.n` = 6", "between 5 and 15 edges"],
+    );
+    assert_err(
+        &g("n = 2\nkind = \"geometric\"\nm = 2\nseed = 1\nweight = 0.1", 2),
+        "graph.m",
+        &["`graph.m` = 2 is out of range for `graph.n` = 2", "exactly 1 edge"],
+    );
+    assert_err(
+        &g("n = 60\nkind = \"geometric\"\nm = 1025\nseed = 1\nweight = 0.001", 60),
+        "graph.m",
+        &["at most 1024"],
+    );
+    assert_err(
+        &g("n = 6\nkind = \"geometric\"\nm = 9\nweight = 0.1", 6),
+        "graph.seed",
+        &["missing key `graph.seed`", "`graph.kind` = \"geometric\" needs `graph.m` and `graph.seed`"],
+    );
+    assert_err(
+        &g("n = 6\nkind = \"geometric\"\nseed = 1\nweight = 0.1", 6),
+        "graph.m",
+        &["missing key `graph.m`", "`graph.kind` = \"geometric\" needs `graph.m` and `graph.seed`"],
+    );
+    assert_err(
+        &g("n = 6\nkind = \"geometric\"\nm = 9\nseed = 1\np = 0.5\nweight = 0.1", 6),
+        "graph.p",
+        &["`graph.p` is only used with `graph.kind` = \"erdos_renyi\" (here `graph.kind` = \"geometric\")"],
+    );
+    assert_err(&g("n = 6\nkind = \"geometric\"\nm = 9\nseed = -1\nweight = 0.1", 6), "graph.seed", &[">= 0"]);
+    // A tree of closest pairs on 40 random points: every drawing fails.
+    assert_err(
+        &g("n = 40\nkind = \"geometric\"\nm = 39\nseed = 1\nweight = 0.01", 40),
+        "graph.m",
+        &[
+            "`graph.m` = 39 is too few edges for `graph.kind` = \"geometric\" with n = 40, seed = 1",
+            "each of 1000 drawings",
+            "raise `graph.m` (at most 780) or try another `graph.seed`",
+        ],
+    );
 }
 
 #[test]
@@ -703,7 +775,11 @@ fn key_list_gives_needs_and_defaults() {
     assert_eq!(find("game.steps").need, "required");
     assert_eq!(find("game.steps").default, None);
     assert!(find("graph.kind").need.starts_with("exactly one of `graph.edges`, `graph.kind`"));
-    assert!(find("graph.rows").need.contains("\"grid\""));
+    assert_eq!(find("graph.rows").need, "required with `graph.kind` = \"grid\", and only then");
+    assert_eq!(
+        find("graph.m").need,
+        "required with `graph.kind` = \"max_connectivity\" or \"geometric\", and only then"
+    );
     // Every default is read back as the value it stands for.
     let s = Scenario::from_toml_str(VALID, "s").unwrap();
     let text = all.iter().filter(|k| k.key.starts_with("game.")).fold(VALID.to_string(), |text, k| match &k.default {
