@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use crate::stdout::out;
 use anyhow::{Context, Result};
 use clap::Args;
 use rhgame::theory::analysis::Analysis;
@@ -58,9 +59,9 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<()> {
         check::attach(&mut analysis, &scenario, &run);
     }
     if args.json {
-        print!("{}", analysis.to_json());
+        out!("{}", analysis.to_json())?;
     } else {
-        print!("{}", analysis.human());
+        out!("{}", analysis.human())?;
     }
     Ok(())
 }

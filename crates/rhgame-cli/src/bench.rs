@@ -23,6 +23,7 @@ use rhgame::solver::estimate;
 use rhgame::{Scenario, SolverKind, State};
 
 use crate::progress::{self, ProgressBar};
+use crate::stdout::{out, outln};
 
 /// Arguments of `rhgame bench`.
 #[derive(Debug, Args)]
@@ -246,7 +247,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
     bar.finish_and_clear();
     let section = render(&rows, threads, args.reps);
     let Some(file) = &args.write else {
-        print!("{section}");
+        out!("{section}")?;
         return Ok(());
     };
     let previous = match std::fs::read_to_string(file) {
@@ -256,7 +257,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
     };
     let text = replace_section(&previous, &section);
     std::fs::write(file, text).with_context(|| format!("cannot write {}", file.display()))?;
-    println!("wrote the \"Solver benchmarks\" section of {}", file.display());
+    outln!("wrote the \"Solver benchmarks\" section of {}", file.display())?;
     Ok(())
 }
 

@@ -15,6 +15,7 @@ use rhgame::report::count;
 use rhgame::theory::hunt::{self, CaseOutcome, HuntConfig};
 
 use crate::output::Output;
+use crate::stdout::outln;
 
 /// Arguments of `rhgame hunt`.
 #[derive(Debug, Args)]
@@ -41,10 +42,15 @@ pub fn hunt(args: &HuntArgs) -> Result<()> {
     let cases = usize::try_from(args.cases).unwrap_or(usize::MAX);
     let config = HuntConfig { cases, seed: args.seed };
     let stop_at_first = args.out.is_some() && !args.all;
+    // A line that cannot be printed (stdout closed) stops the hunt.
+    let mut unprinted = None;
     let mut progress = |case: usize, outcome: &CaseOutcome| {
         if let CaseOutcome::Ran(items) = outcome {
             for item in items {
-                println!("case {case}: {item}");
+                if let Err(err) = outln!("case {case}: {item}") {
+                    unprinted = Some(err);
+                    return ControlFlow::Break(());
+                }
             }
             if stop_at_first && !items.is_empty() {
                 return ControlFlow::Break(());
@@ -53,19 +59,22 @@ pub fn hunt(args: &HuntArgs) -> Result<()> {
         ControlFlow::Continue(())
     };
     let summary = hunt::hunt(config, &mut progress);
+    if let Some(err) = unprinted {
+        return Err(err);
+    }
     let tried = summary.cases + summary.skipped;
     let stopped = if tried < cases { " (stopped at the first contradiction; --all runs every case)" } else { "" };
-    println!(
+    outln!(
         "hunt --seed {}: {} run, {} skipped (a game over its node budget), {}{stopped}",
         args.seed,
         count(summary.cases, "case"),
         summary.skipped,
         count(summary.findings.len(), "contradiction")
-    );
+    )?;
     let smallest = summary.smallest();
     for f in &smallest {
         let (n, m, h, k) = f.size;
-        println!("  smallest against {}: case {} (n = {n}, m = {m}, h = {h}, K = {k})", f.label, f.case);
+        outln!("  smallest against {}: case {} (n = {n}, m = {m}, h = {h}, K = {k})", f.label, f.case)?;
     }
     if let Some(dir) = &args.out {
         let mut out = Output::default();
@@ -78,7 +87,7 @@ pub fn hunt(args: &HuntArgs) -> Result<()> {
             }
         }
         for path in out.commit(dir)? {
-            println!("  wrote {}", path.display());
+            outln!("  wrote {}", path.display())?;
         }
     }
     Ok(())

@@ -3,7 +3,8 @@
 //! Raw arguments are parsed by clap, turned once into checked settings, and
 //! every failure is mapped to an exit status in [`main`]: 2 for bad input
 //! (scenario files, arguments, a search over its budget), 1 for anything
-//! else (such as a write error), 0 on success.
+//! else (such as a write error), 0 on success and when the reader of stdout
+//! has gone (a closed pipe, [`stdout`]).
 
 use std::process::ExitCode;
 
@@ -17,6 +18,7 @@ mod plot;
 pub mod progress;
 mod reproduce;
 mod run;
+mod stdout;
 mod sweep;
 
 /// Rolling-horizon attack/recovery games on consensus networks.
@@ -61,13 +63,11 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader of stdout has gone (`rhgame run ... | head -1`):
+        // nothing more is wanted, and that is not a failure.
+        Err(err) if err.chain().any(<dyn std::error::Error>::is::<stdout::Closed>) => ExitCode::SUCCESS,
         Err(err) => {
             let user = is_user_error(&err);
-            if let Some(io) = err.downcast_ref::<std::io::Error>() {
-                if io.kind() == std::io::ErrorKind::BrokenPipe {
-                    return ExitCode::SUCCESS;
-                }
-            }
             eprintln!("rhgame: error: {err:#}");
             if user { ExitCode::from(2) } else { ExitCode::from(1) }
         }

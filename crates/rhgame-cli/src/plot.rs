@@ -25,6 +25,7 @@ use rhgame_plot::{
 
 use crate::InputError;
 use crate::output::Output;
+use crate::stdout::outln;
 
 /// Arguments of `rhgame plot`.
 #[derive(Debug, Args)]
@@ -367,7 +368,7 @@ fn write(args: &PlotArgs, format: Option<Format>, chart: &Chart, stem: &str) -> 
         args.dir.clone()
     };
     for p in out.commit(&dir).context("writing the plot")? {
-        println!("wrote {}", p.display());
+        outln!("wrote {}", p.display())?;
     }
     Ok(())
 }

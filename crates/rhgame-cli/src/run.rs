@@ -12,6 +12,7 @@ use rhgame::{Scenario, SolverKind, rolling};
 
 use crate::output::Output;
 use crate::progress::{self, ProgressBar};
+use crate::stdout::{out, outln};
 
 /// Arguments of `rhgame run`.
 #[derive(Debug, Args)]
@@ -105,11 +106,11 @@ pub fn run(args: &RunArgs) -> Result<()> {
     }
     let written = out.commit(&args.out)?;
     if args.json {
-        print!("{json}");
+        out!("{json}")?;
     } else {
-        print!("{}", summary.human(&scenario));
+        out!("{}", summary.human(&scenario))?;
         let names: Vec<_> = written.iter().filter_map(|p| p.file_name()).map(|n| n.to_string_lossy()).collect();
-        println!("  wrote {}/{{{}}}", args.out.display(), names.join(", "));
+        outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
     }
     Ok(())
 }

@@ -24,6 +24,7 @@ use rhgame::{Shard, Sweep, SweepError};
 
 use crate::output::Output;
 use crate::progress::{self, ProgressBar};
+use crate::stdout::outln;
 
 const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";
@@ -231,24 +232,24 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
     let names = write_results(&args.out, &manifest, &records, false)?;
 
     let shard_note = if shard == Shard::WHOLE { String::new() } else { format!("; shard {shard}: {expected} cases") };
-    println!(
+    outln!(
         "{}: {} grid points x {} initial states = {} cases{shard_note}",
         sweep.file,
         sweep.points.len(),
         sweep.states.count(),
         sweep.cases()
-    );
+    )?;
     #[expect(clippy::cast_precision_loss, reason = "a rate for people")]
     let rate = todo.len() as f64 / seconds.max(1e-9);
-    println!(
+    outln!(
         "  ran {} cases in {seconds:.3} s ({rate:.1} cases/s, {} threads); {} were already done",
         todo.len(),
         if threads == 0 { rayon::current_num_threads() } else { threads },
         done.len()
-    );
-    println!("  wrote {}/{{{}}}", args.out.display(), names.join(", "));
+    )?;
+    outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
     if shard != Shard::WHOLE {
-        println!("  when every shard is done: rhgame merge --out DIR SHARD_DIR...");
+        outln!("  when every shard is done: rhgame merge --out DIR SHARD_DIR...")?;
     }
     Ok(())
 }
@@ -277,7 +278,7 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
         }
     }
     let names = write_results(&args.out, &manifest, &records, true)?;
-    println!("merged {} shard directories: {} cases of {}", args.shards.len(), records.len(), manifest.sweep);
-    println!("  wrote {}/{{{}}}", args.out.display(), names.join(", "));
+    outln!("merged {} shard directories: {} cases of {}", args.shards.len(), records.len(), manifest.sweep)?;
+    outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
     Ok(())
 }
