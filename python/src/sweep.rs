@@ -8,11 +8,9 @@
 
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rayon::prelude::*;
 use rhgame::Sweep;
 use rhgame::rolling::RunError;
 use rhgame::solver::Monitor;
@@ -58,34 +56,11 @@ fn load(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Sweep> {
     sweep.map_err(|e| errors::from_sweep(&e))
 }
 
-/// Runs every case of `sweep`; the lowest failing case's error, if any.
+/// Runs every case of `sweep`; the lowest failing case's error, if any
+/// ([`rhgame::sweep::try_map_cases`]).
 fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, RunError)> {
     let cases: Vec<u64> = (0..sweep.cases()).collect();
-    // Cases above a failed one are skipped; those below still run, so the
-    // error reported is always the lowest failing case's.
-    let failed = AtomicU64::new(u64::MAX);
-    let results: Vec<Option<Result<CaseResult, RunError>>> = cases
-        .par_iter()
-        .map(|&case| {
-            if monitor.is_cancelled() || case > failed.load(Ordering::Relaxed) {
-                return None;
-            }
-            let result = sweep.run_case_monitored(case, Some(monitor));
-            if result.is_err() {
-                failed.fetch_min(case, Ordering::Relaxed);
-            }
-            Some(result)
-        })
-        .collect();
-    let mut out = Vec::with_capacity(results.len());
-    for (case, result) in cases.into_iter().zip(results) {
-        match result {
-            Some(Ok(r)) => out.push(r),
-            Some(Err(e)) => return Err((case, e)),
-            None => {}
-        }
-    }
-    Ok(out)
+    rhgame::sweep::try_map_cases(&cases, |case| sweep.run_case_monitored(case, Some(monitor)))
 }
 
 /// Runs a sweep (a sweep file's path, TOML text or a dict) and returns the

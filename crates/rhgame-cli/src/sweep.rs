@@ -17,7 +17,6 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use rayon::prelude::*;
 use rhgame::solver::Monitor;
 use rhgame::sweep::results::{self, CaseResult, Manifest};
 use rhgame::{Shard, Sweep, SweepError};
@@ -147,8 +146,11 @@ fn run_cases(sweep: &Sweep, cases: &[u64], threads: usize, journal: File, quiet:
     })
 }
 
+/// Runs `cases`, appending each result to `journal` as it finishes. When
+/// cases fail, the error is the lowest-numbered failing case's, whatever
+/// the thread count ([`rhgame::sweep::try_map_cases`]).
 fn run_all(sweep: &Sweep, cases: &[u64], journal: &Mutex<File>, monitor: &Monitor, bar: &ProgressBar) -> Result<()> {
-    cases.par_iter().try_for_each(|&case| -> Result<()> {
+    rhgame::sweep::try_map_cases(cases, |case| -> Result<()> {
         let result = sweep.run_case_monitored(case, Some(monitor)).with_context(|| {
             let (point, state) = sweep.locate(case);
             format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point))
@@ -163,6 +165,8 @@ fn run_all(sweep: &Sweep, cases: &[u64], journal: &Mutex<File>, monitor: &Monito
         bar.inc(1);
         Ok(())
     })
+    .map(drop)
+    .map_err(|(_, err)| err)
 }
 
 /// Writes the result files of `records` (sorted by case) into `dir`; the

@@ -427,3 +427,30 @@ fn a_report_step_beyond_the_run_is_refused() {
         &["bad.sweep.toml", "item 2 of `report_steps`, k = 20, is not a step of grid point 0", "k = 0..=19"],
     );
 }
+
+#[test]
+fn the_lowest_failing_case_is_reported_whatever_the_threads() {
+    // Cases 1 and 2 exceed their node budget at once; case 0, before case
+    // 1, takes a while (the 10-agent game of ten-graphml.toml), so on two
+    // threads case 2 fails first.
+    let tmp = tempfile::tempdir().unwrap();
+    let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/ten-graphml.toml");
+    let text = format!(
+        "base = {:?}\n[axes]\n\"game.max_nodes\" = [1000000000000, 10, 20, 1000000000001]\n",
+        base.display().to_string()
+    );
+    let file = write(tmp.path(), "s.sweep.toml", &text);
+    for threads in ["1", "2"] {
+        for attempt in 0..5 {
+            let out = tmp.path().join(format!("out-{threads}-{attempt}"));
+            let o = sweep(&file, &out, &["--threads", threads, "--quiet"]);
+            let stderr = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{stderr}");
+            assert!(
+                stderr.contains(&format!("{file}: case 1 (grid point 1: game.max_nodes = 10; state 0)")),
+                "{threads} threads, attempt {attempt}: {stderr}"
+            );
+            assert!(!stderr.contains("case 2"), "{stderr}");
+        }
+    }
+}

@@ -61,7 +61,7 @@ pub mod runs;
 
 use exact::{Expr, Ratio};
 use results::CaseResult;
-pub use runs::CaseError;
+pub use runs::{CaseError, try_map_cases};
 
 /// The most grid points a sweep may have.
 pub const MAX_POINTS: usize = 1_000_000;

@@ -5,6 +5,10 @@
 //! [`rolling::Run`] to a caller-supplied reducer and returns the reduced
 //! values in the order the cases were given, so the result does not depend
 //! on the number of threads or on which case finished first.
+//! [`try_map_cases`] is the parallel loop under every runner of cases
+//! (this one, `rhgame sweep` and the Python `sweep`): when cases fail, the
+//! error is that of the lowest-numbered failing case, whatever the thread
+//! count and timing.
 //!
 //! ```
 //! use std::path::Path;
@@ -18,6 +22,8 @@
 //! let first = sweep.map_runs(&cases, |_case, _scenario, run| run.steps[0].outcome.payoff).unwrap();
 //! assert_eq!(first.len(), 6);
 //! ```
+
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use rayon::prelude::*;
 
@@ -42,6 +48,53 @@ pub struct CaseError {
     pub source: Box<RunError>,
 }
 
+/// Runs `work(case)` for every case of `cases` in parallel on the current
+/// rayon pool and returns the values in the order of `cases`.
+///
+/// Once a case has failed, the cases numbered above it are not started
+/// (their values would not be returned); those below it still run, as one
+/// of them may fail too. So the work done after a failure is bounded, and
+/// the error returned is always the same.
+///
+/// # Errors
+/// The lowest-numbered failing case and its error, whatever the number of
+/// threads and whichever case failed first.
+pub fn try_map_cases<T, E, F>(cases: &[u64], work: F) -> Result<Vec<T>, (u64, E)>
+where
+    T: Send,
+    E: Send,
+    F: Fn(u64) -> Result<T, E> + Sync,
+{
+    let lowest_failed = AtomicU64::new(u64::MAX);
+    let results: Vec<Option<Result<T, E>>> = cases
+        .par_iter()
+        .map(|&case| {
+            if case > lowest_failed.load(Ordering::Relaxed) {
+                return None;
+            }
+            let result = work(case);
+            if result.is_err() {
+                lowest_failed.fetch_min(case, Ordering::Relaxed);
+            }
+            Some(result)
+        })
+        .collect();
+    let mut values = Vec::with_capacity(cases.len());
+    let mut lowest: Option<(u64, E)> = None;
+    for (&case, result) in cases.iter().zip(results) {
+        match result {
+            Some(Ok(value)) => values.push(value),
+            Some(Err(e)) if lowest.as_ref().is_none_or(|(failed, _)| case < *failed) => lowest = Some((case, e)),
+            // A case skipped above a failed one, or a higher failure.
+            Some(Err(_)) | None => {}
+        }
+    }
+    match lowest {
+        Some(failure) => Err(failure),
+        None => Ok(values),
+    }
+}
+
 impl Sweep {
     /// Runs `cases` (indices below [`Sweep::cases`]) in parallel on the
     /// current rayon pool and returns `reduce(case, scenario, run)` for each,
@@ -50,8 +103,9 @@ impl Sweep {
     /// returns for a case depends on that case alone.
     ///
     /// # Errors
-    /// The [`CaseError`] of the first case in `cases` whose run failed (a
-    /// game over the scenario's node budget).
+    /// The [`CaseError`] of the lowest-numbered case in `cases` whose run
+    /// failed (a game over the scenario's node budget), whatever the number
+    /// of threads ([`try_map_cases`]).
     ///
     /// # Panics
     /// When a case is not below [`Sweep::cases`].
@@ -60,26 +114,23 @@ impl Sweep {
         T: Send,
         F: Fn(u64, &Scenario, &Run) -> T + Sync,
     {
-        let results: Vec<Result<T, CaseError>> = cases
-            .par_iter()
-            .map(|&case| {
-                let scenario = self.scenario(case);
-                match rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []) {
-                    Ok(run) => Ok(reduce(case, &scenario, &run)),
-                    Err(source) => {
-                        let (point, state) = self.locate(case);
-                        Err(CaseError {
-                            case,
-                            point,
-                            point_description: self.describe_point(point),
-                            state,
-                            source: Box::new(source),
-                        })
-                    }
+        try_map_cases(cases, |case| {
+            let scenario = self.scenario(case);
+            match rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut []) {
+                Ok(run) => Ok(reduce(case, &scenario, &run)),
+                Err(source) => {
+                    let (point, state) = self.locate(case);
+                    Err(CaseError {
+                        case,
+                        point,
+                        point_description: self.describe_point(point),
+                        state,
+                        source: Box::new(source),
+                    })
                 }
-            })
-            .collect();
-        results.into_iter().collect()
+            }
+        })
+        .map_err(|(_, err)| err)
     }
 }
 
@@ -119,6 +170,25 @@ mod tests {
     }
 
     #[test]
+    fn the_lowest_failing_case_is_reported_on_any_number_of_threads() {
+        // Cases 3, 7, 8 and 40 fail; the work does not depend on timing.
+        let work = |case: u64| if [3, 7, 8, 40].contains(&case) { Err(format!("case {case}")) } else { Ok(case * 2) };
+        let cases: Vec<u64> = (0..64).collect();
+        let ok: Vec<u64> = (0..64).filter(|c| ![3, 7, 8, 40].contains(c)).collect();
+        for threads in [1, 2, 4] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            for _ in 0..20 {
+                assert_eq!(pool.install(|| try_map_cases(&cases, work)), Err((3, "case 3".to_string())), "{threads}");
+                // Given in any order, the lowest-numbered one still.
+                let reversed: Vec<u64> = cases.iter().rev().copied().collect();
+                assert_eq!(pool.install(|| try_map_cases(&reversed, work)).unwrap_err().0, 3, "{threads}");
+                let values = pool.install(|| try_map_cases(&ok, work)).unwrap();
+                assert_eq!(values, ok.iter().map(|c| c * 2).collect::<Vec<_>>());
+            }
+        }
+    }
+
+    #[test]
     fn a_failing_case_is_named() {
         let s = sweep("base = \"path4.toml\"\n[axes]\n\"game.max_nodes\" = [1000000000, 10]\n");
         let err = s.map_runs(&[0, 1], |_, _, run| run.steps.len()).unwrap_err();
@@ -126,5 +196,14 @@ mod tests {
         assert!(err.source.to_string().contains("game.max_nodes = 10 nodes"), "{}", err.source);
         assert_eq!((err.source.game, err.source.k), (1, 0));
         assert!(matches!(err.source.error, crate::SolveError::NodeBudget { max_nodes: 10, .. }));
+        // Two failing cases, given highest first: the lower one is named.
+        let s = sweep("base = \"path4.toml\"\n[axes]\n\"game.max_nodes\" = [1000000000, 10, 20]\n");
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            for _ in 0..5 {
+                let err = pool.install(|| s.map_runs(&[2, 1, 0], |_, _, run| run.steps.len())).unwrap_err();
+                assert_eq!(err.case, 1, "{threads} threads");
+            }
+        }
     }
 }
