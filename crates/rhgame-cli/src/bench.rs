@@ -72,16 +72,31 @@ fn games(scenario: &Scenario) -> u64 {
     scenario.steps.div_ceil(scenario.period) as u64
 }
 
+/// A pool of `threads` threads for timed solves.
+fn pool(threads: usize) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start threads")
+}
+
+/// Runs `work` on `pool` and times it there: every timed solve goes through
+/// this, so it runs on the thread count its column reports.
+fn timed_in<T: Send>(pool: &rayon::ThreadPool, work: impl FnOnce() -> T + Send) -> (T, f64) {
+    pool.install(|| {
+        let clock = Instant::now();
+        let out = work();
+        (out, clock.elapsed().as_secs_f64())
+    })
+}
+
 fn timed(scenario: &Scenario, kind: SolverKind, threads: usize, reps: usize, bar: &ProgressBar) -> Result<Timed> {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start threads")?;
+    let pool = pool(threads)?;
     let mut times = Vec::with_capacity(reps);
     let mut last = None;
     for _ in 0..reps.max(1) {
         let mut observer = Games { bar, nodes: 0, seconds: 0.0 };
-        let clock = Instant::now();
-        let run = pool.install(|| rolling::simulate(scenario, kind.build().as_ref(), &mut [&mut observer]))?;
-        times.push(clock.elapsed().as_secs_f64());
-        last = Some(run);
+        let (run, seconds) =
+            timed_in(&pool, || rolling::simulate(scenario, kind.build().as_ref(), &mut [&mut observer]));
+        times.push(seconds);
+        last = Some(run?);
     }
     times.sort_by(f64::total_cmp);
     Ok(Timed { run: last.expect("at least one run"), median: times[times.len() / 2] })
@@ -152,19 +167,20 @@ fn instances(args: &BenchArgs) -> Result<Vec<(String, Scenario)>> {
 }
 
 /// The first game alone, exact against brute force (when its tree fits the
-/// brute-force node limit): the per-game comparison.
-fn first_game(scenario: &Scenario, args: &BenchArgs, bar: &ProgressBar) -> Result<FirstGame> {
+/// brute-force node limit), on `threads` threads: the per-game comparison.
+fn first_game(scenario: &Scenario, args: &BenchArgs, threads: usize, bar: &ProgressBar) -> Result<FirstGame> {
     use rhgame::{SolveOptions, Solver};
     let model = &scenario.model;
     let root = model.initial_state(&scenario.x0);
     let options = SolveOptions::new(scenario.period);
+    let pool = pool(threads)?;
     let solve = |solver: &dyn Solver, reps: usize| -> Result<(rhgame::Solution, f64)> {
         let mut times = Vec::new();
         let mut last = None;
         for _ in 0..reps.max(1) {
-            let clock = Instant::now();
-            last = Some(solver.solve(model, &root, options)?);
-            times.push(clock.elapsed().as_secs_f64());
+            let (solution, seconds) = timed_in(&pool, || solver.solve(model, &root, options));
+            last = Some(solution?);
+            times.push(seconds);
             bar.inc(1);
         }
         times.sort_by(f64::total_cmp);
@@ -224,7 +240,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
             None
         };
         phase(&name, "first game");
-        let first_game = first_game(&scenario, args, &bar)?;
+        let first_game = first_game(&scenario, args, threads, &bar)?;
         let model = &scenario.model;
         rows.push(Row {
             first_game,
@@ -338,7 +354,8 @@ fn render(rows: &[Row], threads: usize, reps: usize) -> String {
     let _ = writeln!(
         s,
         "\n### First game only\n\nThe first game of each run, solved alone by both solvers where brute force's \
-         tree fits the node limit (identical paths checked).\n"
+         tree fits the node limit (identical paths checked), on {}.\n",
+        count(threads, "thread")
     );
     let _ = writeln!(s, "| instance | exact nodes | brute nodes | node ratio | exact s | brute s | time ratio |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
@@ -378,6 +395,15 @@ mod tests {
     use std::path::Path;
 
     use super::*;
+
+    #[test]
+    fn timed_work_runs_on_the_pool_it_is_given() {
+        for threads in [1, 3] {
+            let (seen, seconds) = timed_in(&pool(threads).unwrap(), rayon::current_num_threads);
+            assert_eq!(seen, threads);
+            assert!(seconds >= 0.0);
+        }
+    }
 
     #[test]
     fn replaces_only_its_own_section() {
