@@ -53,7 +53,11 @@ pub fn from_run(context: &str, err: &RunError) -> PyErr {
 /// is a bug.
 pub fn from_theory(file: &str, err: &TheoryError) -> PyErr {
     match err {
-        TheoryError::BudgetExceeded { .. } => BudgetError::new_err((file.to_string(), err.to_string())),
+        // Python sets Theta's budget with an argument, not a flag.
+        TheoryError::BudgetExceeded { .. } => BudgetError::new_err((
+            file.to_string(),
+            err.message_raising_budget_by("the theta_budget argument of rhgame.analyze"),
+        )),
         _ if err.is_user_error() => scenario_error(file, None, &err.to_string()),
         _ => PyRuntimeError::new_err(format!("{file}: {err}")),
     }

@@ -128,9 +128,29 @@ def test_search_over_its_budget_matches_the_cli(tmp_path: Path, run_cli: Any) ->
     assert isinstance(caught.value, RuntimeError)
     assert str(caught.value) == expected
     assert caught.value.message.startswith("game 1, solved at step k = 0: the exact search visited game.max_nodes")
+    # The advice names the scenario key, which Python sets too, not a flag.
+    assert "raise game.max_nodes" in caught.value.message and "--" not in caught.value.message
     # Brute force counts the tree before it starts, and says so.
-    with pytest.raises(rhgame.BudgetError, match="the brute search would visit about"):
+    with pytest.raises(rhgame.BudgetError, match="the brute search would visit about") as caught:
         rhgame.run(scenario, solver="brute")
+    assert "raise game.max_nodes" in caught.value.message and "--" not in caught.value.message
+
+
+def test_theta_over_its_budget_names_the_argument_that_raises_it(tmp_path: Path, run_cli: Any) -> None:
+    file = tmp_path / "k10.toml"
+    x = ", ".join(str(i) for i in range(10))
+    file.write_text(
+        edited("n = 4\nedges = [[1, 2], [2, 3], [3, 4]]\nweight = 0.2", 'n = 10\nkind = "complete"\nweight = 0.05')
+        .replace("x = [1.0, 0.75, 0.75, -1.0]", f"x = [{x}]")
+    )
+    cli = cli_message(run_cli, "analyze", file, "--theta-budget", "1000")
+    assert "or raise the budget (--theta-budget) if you can wait" in cli
+    with pytest.raises(rhgame.BudgetError) as caught:
+        rhgame.analyze(str(file), theta_budget=1000)
+    assert caught.value.message.endswith("or raise the budget (the theta_budget argument of rhgame.analyze) if you can wait")
+    assert "--" not in caught.value.message
+    # Otherwise the command line's words.
+    assert str(caught.value) == cli.replace("(--theta-budget)", "(the theta_budget argument of rhgame.analyze)")
 
 
 def test_sweep_mistakes_match_the_cli(tmp_path: Path, run_cli: Any) -> None:

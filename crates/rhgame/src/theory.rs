@@ -70,12 +70,10 @@ const MAX_LIVE_BYTES: usize = 192 << 20;
 /// Why a theoretical quantity could not be computed.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum TheoryError {
-    /// Theta needs more search nodes than the budget allows.
-    #[error(
-        "computing Theta exactly needs more than the budget of {budget} search nodes: the hardest part of the \
-         graph is a block of {agents} agents and {edges} edges (estimated {estimate:.2e} nodes); use a smaller \
-         or sparser graph, or raise the budget (--theta-budget) if you can wait"
-    )]
+    /// Theta needs more search nodes than the budget allows. The message
+    /// names the command line's `--theta-budget`; [`TheoryError::message_raising_budget_by`]
+    /// words it for another way of setting the budget.
+    #[error("{}", budget_message(*budget, *agents, *edges, *estimate, "--theta-budget"))]
     BudgetExceeded {
         /// The budget, in nodes.
         budget: u64,
@@ -100,6 +98,28 @@ impl TheoryError {
     pub fn is_user_error(&self) -> bool {
         !matches!(self, TheoryError::Internal(_))
     }
+
+    /// The message, with Theta's budget raised by `how` instead of the
+    /// command line's `--theta-budget` (the Python `theta_budget` argument).
+    #[must_use]
+    pub fn message_raising_budget_by(&self, how: &str) -> String {
+        match *self {
+            TheoryError::BudgetExceeded { budget, agents, edges, estimate } => {
+                budget_message(budget, agents, edges, estimate, how)
+            }
+            _ => self.to_string(),
+        }
+    }
+}
+
+/// The message of [`TheoryError::BudgetExceeded`], `how` naming the way to
+/// raise the budget.
+fn budget_message(budget: u64, agents: usize, edges: usize, estimate: f64, how: &str) -> String {
+    format!(
+        "computing Theta exactly needs more than the budget of {budget} search nodes: the hardest part of the graph \
+         is a block of {agents} agents and {edges} edges (estimated {estimate:.2e} nodes); use a smaller or sparser \
+         graph, or raise the budget ({how}) if you can wait"
+    )
 }
 
 // ---------------------------------------------------------------------------
@@ -767,7 +787,13 @@ mod tests {
         let e = theta_of(10, &families::complete(10), 1000).unwrap_err();
         assert!(matches!(e, TheoryError::BudgetExceeded { budget: 1000, agents: 10, edges: 45, .. }), "{e}");
         assert!(e.is_user_error());
-        assert!(e.to_string().contains("--theta-budget"));
+        assert!(e.to_string().contains("or raise the budget (--theta-budget) if you can wait"), "{e}");
+        let other = e.message_raising_budget_by("theta_budget");
+        assert_eq!(other, e.to_string().replace("--theta-budget", "theta_budget"));
+        assert_eq!(
+            TheoryError::Overflow("x".into()).message_raising_budget_by("y"),
+            "x is too large to compute exactly; use smaller energies, horizon or period"
+        );
     }
 
     #[test]
