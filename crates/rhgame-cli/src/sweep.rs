@@ -17,13 +17,13 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use rayon::prelude::*;
 use rhgame::solver::Monitor;
 use rhgame::sweep::results::{self, CaseResult, Manifest};
 use rhgame::{Shard, Sweep, SweepError};
 
 use crate::output::Output;
 use crate::progress::{self, ProgressBar};
+use crate::stdout::outln;
 
 const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";
@@ -146,8 +146,11 @@ fn run_cases(sweep: &Sweep, cases: &[u64], threads: usize, journal: File, quiet:
     })
 }
 
+/// Runs `cases`, appending each result to `journal` as it finishes. When
+/// cases fail, the error is the lowest-numbered failing case's, whatever
+/// the thread count ([`rhgame::sweep::try_map_cases`]).
 fn run_all(sweep: &Sweep, cases: &[u64], journal: &Mutex<File>, monitor: &Monitor, bar: &ProgressBar) -> Result<()> {
-    cases.par_iter().try_for_each(|&case| -> Result<()> {
+    rhgame::sweep::try_map_cases(cases, |case| -> Result<()> {
         let result = sweep.run_case_monitored(case, Some(monitor)).with_context(|| {
             let (point, state) = sweep.locate(case);
             format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point))
@@ -162,6 +165,8 @@ fn run_all(sweep: &Sweep, cases: &[u64], journal: &Mutex<File>, monitor: &Monito
         bar.inc(1);
         Ok(())
     })
+    .map(drop)
+    .map_err(|(_, err)| err)
 }
 
 /// Writes the result files of `records` (sorted by case) into `dir`; the
@@ -231,24 +236,24 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
     let names = write_results(&args.out, &manifest, &records, false)?;
 
     let shard_note = if shard == Shard::WHOLE { String::new() } else { format!("; shard {shard}: {expected} cases") };
-    println!(
+    outln!(
         "{}: {} grid points x {} initial states = {} cases{shard_note}",
         sweep.file,
         sweep.points.len(),
         sweep.states.count(),
         sweep.cases()
-    );
+    )?;
     #[expect(clippy::cast_precision_loss, reason = "a rate for people")]
     let rate = todo.len() as f64 / seconds.max(1e-9);
-    println!(
+    outln!(
         "  ran {} cases in {seconds:.3} s ({rate:.1} cases/s, {} threads); {} were already done",
         todo.len(),
         if threads == 0 { rayon::current_num_threads() } else { threads },
         done.len()
-    );
-    println!("  wrote {}/{{{}}}", args.out.display(), names.join(", "));
+    )?;
+    outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
     if shard != Shard::WHOLE {
-        println!("  when every shard is done: rhgame merge --out DIR SHARD_DIR...");
+        outln!("  when every shard is done: rhgame merge --out DIR SHARD_DIR...")?;
     }
     Ok(())
 }
@@ -277,7 +282,7 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
         }
     }
     let names = write_results(&args.out, &manifest, &records, true)?;
-    println!("merged {} shard directories: {} cases of {}", args.shards.len(), records.len(), manifest.sweep);
-    println!("  wrote {}/{{{}}}", args.out.display(), names.join(", "));
+    outln!("merged {} shard directories: {} cases of {}", args.shards.len(), records.len(), manifest.sweep)?;
+    outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
     Ok(())
 }
