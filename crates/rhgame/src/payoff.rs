@@ -38,7 +38,7 @@ pub fn state_difference(graph: &Graph, laplacian: ZLaplacian, x: &[f64]) -> f64 
     match laplacian {
         ZLaplacian::Complete => {
             // sum_{i<j} (x_i - x_j)^2 = n * sum_i (x_i - mean)^2, in O(n).
-            #[expect(clippy::cast_precision_loss, reason = "n <= 65")]
+            #[expect(clippy::cast_precision_loss, reason = "n <= 1025")]
             let n = x.len() as f64;
             let mean = x.iter().sum::<f64>() / n;
             n * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()

@@ -154,7 +154,7 @@ const BOUNDARY_SETS: f64 = 3.0e5;
 
 /// The most removed sets of a first step over which
 /// [`Model::game_upper_bound`] takes its bound one step deeper.
-pub const EXPANDED_SETS: f64 = 2.0e4;
+const EXPANDED_SETS: f64 = 2.0e4;
 
 /// Bounds on z at each step of a game ([`Model::game_upper_bound`]).
 struct StageZ {
@@ -268,7 +268,7 @@ impl Model {
     /// then r normal and s strong jams remove s + max(0, r - d) edges, d the
     /// recoveries the defender affords. Second, each step's payoff is
     /// bounded on its own, given only how many edges it removes: a z + b (-c)
-    /// with -c from [`Model::negative_index_table`] and z bounded over the
+    /// with -c from the table of the largest -c by removed-set size and z bounded over the
     /// states the dynamics can reach. At the first step z is bounded by the
     /// quadratic model of the last-step bound; later, every agent's state
     /// stays in the hull of its neighbours' earlier states (the weights of
@@ -277,7 +277,7 @@ impl Model {
     /// chosen, over both players' exact energies, to make the sum largest.
     ///
     /// When the game has more than one step and the first step removes few
-    /// enough edges (at most [`EXPANDED_SETS`] removed sets), the bound is
+    /// enough edges (at most 20,000 removed sets), the bound is
     /// taken one step deeper: the largest, over every removed set R of the
     /// first step, of its exact stage payoff plus this bound on the rest of
     /// the game from the states and energies R leads to (the attacker's
