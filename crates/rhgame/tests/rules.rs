@@ -156,7 +156,10 @@ fn examples_agree_between_solvers() {
             let s = Scenario::load(&path).unwrap();
             let root = State { x: s.x0.clone(), e_a: s.model.attacker.kappa, e_d: s.model.defender.kappa };
             if estimate::brute_tree_size(&s.model, &root) > BRUTE_LIMIT {
-                rolling::simulate(&s, SolverKind::Exact.build().as_ref(), &mut []).unwrap();
+                // Too large for brute force: the example runs with its own
+                // solver (the exact one, or the bounded one on networks
+                // past exact search).
+                rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
                 continue;
             }
             run(&s);
