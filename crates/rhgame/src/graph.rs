@@ -334,28 +334,7 @@ impl Graph {
             }
             all & !lost[..lost_len].iter().find(|(u, _)| *u == v).map_or(0, |l| l.1)
         };
-        let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
-        let (mut squares, mut groups) = (0i64, 0usize);
-        while left != 0 {
-            let seed = left & left.wrapping_neg();
-            let (mut group, mut frontier) = (seed, seed);
-            while frontier != 0 {
-                let mut reached = 0;
-                let mut f = frontier;
-                while f != 0 {
-                    reached |= neighbours(f.trailing_zeros() as usize);
-                    f &= f - 1;
-                }
-                frontier = reached & !group;
-                group |= frontier;
-            }
-            left &= !group;
-            let size = i64::from(group.count_ones());
-            squares += size * size;
-            groups += 1;
-        }
-        let n = i64::try_from(n).unwrap_or(i64::MAX);
-        (squares - n * n, groups)
+        flood_groups(n, neighbours)
     }
 
     /// As [`Graph::group_stats`] for graphs of at most 64 agents, for many
@@ -369,64 +348,16 @@ impl Graph {
             neighbours[i] &= !(1 << j);
             neighbours[j] &= !(1 << i);
         }
-        let (mut squares, mut groups) = (0i64, 0usize);
-        let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
-        while left != 0 {
-            let seed = left & left.wrapping_neg();
-            let (mut group, mut frontier) = (seed, seed);
-            while frontier != 0 {
-                let mut reached = 0;
-                let mut f = frontier;
-                while f != 0 {
-                    reached |= neighbours[f.trailing_zeros() as usize];
-                    f &= f - 1;
-                }
-                frontier = reached & !group;
-                group |= frontier;
-            }
-            left &= !group;
-            let size = i64::from(group.count_ones());
-            squares += size * size;
-            groups += 1;
-        }
-        let n = i64::try_from(n).unwrap_or(i64::MAX);
-        (squares - n * n, groups)
+        flood_groups(n, |v| neighbours[v])
     }
 
-    /// As [`Graph::group_stats`], by union-find over the active edges (for
+    /// As [`Graph::group_stats`], by the union-find of [`Groups::of`] (for
     /// graphs of more than 64 agents).
     fn group_stats_by_union<B: Bits>(&self, active: B) -> (i64, usize) {
-        let n = self.n;
-        let mut parent: Vec<usize> = (0..n).collect();
-        let find = |parent: &mut [usize], mut v: usize| {
-            while parent[v] != v {
-                let up = parent[v];
-                parent[v] = parent[up];
-                v = up;
-            }
-            v
-        };
-        for e in (active & B::full(self.m())).edges() {
-            let (i, j) = self.edges[e];
-            let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
-            if ri != rj {
-                parent[ri.max(rj)] = ri.min(rj);
-            }
-        }
-        let mut size = vec![0i64; n];
-        for v in 0..n {
-            let r = find(&mut parent, v);
-            size[r] += 1;
-        }
-        let (mut squares, mut groups) = (0i64, 0usize);
-        for &s in &size {
-            if s > 0 {
-                squares += s * s;
-                groups += 1;
-            }
-        }
-        let n = i64::try_from(n).unwrap_or(i64::MAX);
-        (squares - n * n, groups)
+        let groups = self.groups(active & B::full(self.m()));
+        let squares: i64 = groups.sizes().iter().map(|&s| i64::try_from(s * s).unwrap_or(i64::MAX)).sum();
+        let n = i64::try_from(self.n).unwrap_or(i64::MAX);
+        (squares - n * n, groups.count())
     }
 
     /// Formats an edge set as space-separated `i-j` pairs (1-based, i<j, in
@@ -511,6 +442,35 @@ pub fn full_set(m: usize) -> EdgeSet {
 pub struct Groups {
     labels: Vec<usize>,
     count: usize,
+}
+
+/// The agent-group index c = sum of squared group sizes - n^2 and the number
+/// of groups of a graph on n <= 64 agents given each agent's neighbours as
+/// a bit set: each group grown from its smallest agent by whole bit sets.
+#[inline]
+fn flood_groups(n: usize, neighbours: impl Fn(usize) -> u64) -> (i64, usize) {
+    let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
+    let (mut squares, mut groups) = (0i64, 0usize);
+    while left != 0 {
+        let seed = left & left.wrapping_neg();
+        let (mut group, mut frontier) = (seed, seed);
+        while frontier != 0 {
+            let mut reached = 0;
+            let mut f = frontier;
+            while f != 0 {
+                reached |= neighbours(f.trailing_zeros() as usize);
+                f &= f - 1;
+            }
+            frontier = reached & !group;
+            group |= frontier;
+        }
+        left &= !group;
+        let size = i64::from(group.count_ones());
+        squares += size * size;
+        groups += 1;
+    }
+    let n = i64::try_from(n).unwrap_or(i64::MAX);
+    (squares - n * n, groups)
 }
 
 impl Groups {

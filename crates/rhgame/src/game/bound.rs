@@ -26,6 +26,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 use crate::bits::{Bits, EdgeSet, Subsets, with_width};
 use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
+use crate::solver::estimate::binomial;
 
 /// The quadratic model of z_c around the current states, in buffers that
 /// a search reuses from one last-step position to the next.
@@ -268,8 +269,8 @@ impl Model {
     /// then r normal and s strong jams remove s + max(0, r - d) edges, d the
     /// recoveries the defender affords. Second, each step's payoff is
     /// bounded on its own, given only how many edges it removes: a z + b (-c)
-    /// with -c from the table of the largest -c by removed-set size and z bounded over the
-    /// states the dynamics can reach. At the first step z is bounded by the
+    /// with -c from the table of the largest -c by removed-set size and z
+    /// bounded over the states the dynamics can reach. At the first step z is bounded by the
     /// quadratic model of the last-step bound; later, every agent's state
     /// stays in the hull of its neighbours' earlier states (the weights of
     /// an agent sum to less than 1), and with symmetric weights z_c never
@@ -277,32 +278,34 @@ impl Model {
     /// chosen, over both players' exact energies, to make the sum largest.
     ///
     /// When the game has more than one step and the first step removes few
-    /// enough edges (at most 20,000 removed sets), the bound is
-    /// taken one step deeper: the largest, over every removed set R of the
-    /// first step, of its exact stage payoff plus this bound on the rest of
-    /// the game from the states and energies R leads to (the attacker's
+    /// enough edges, the bound is taken one step deeper: the largest, over
+    /// every removed set R of the first step, of its exact stage payoff plus
+    /// this bound on the rest of the game from the states and energies R
+    /// leads to, taken deeper in turn while the removed sets of all the
+    /// steps expanded number at most 20,000 (the attacker's
     /// value is at most that for its best first move against the fixed
     /// defender), and the smaller of the two bounds is returned.
     #[must_use]
     pub fn game_upper_bound(&self, root: &State) -> Option<f64> {
-        let stepwise = self.stepwise_upper_bound(root)?;
+        if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 {
+            return None;
+        }
+        Some(self.upper_bound_within(root, &self.shared_negative_index_table(), EXPANDED_SETS))
+    }
+
+    /// [`Model::game_upper_bound`], taken deeper while the removed sets
+    /// expanded number at most `budget`.
+    fn upper_bound_within(&self, root: &State, negative_c: &[i64], budget: f64) -> f64 {
+        let stepwise = self.stepwise_upper_bound(root, negative_c);
         if self.horizon < 2 {
-            return Some(stepwise);
+            return stepwise;
         }
         let classes = self.relaxed_moves(root.e_a, root.e_d);
         let most = classes.iter().map(|c| c.3).max().unwrap_or(0);
         let m = self.m();
-        let mut sets = 0.0_f64;
-        let mut ways = 1.0_f64;
-        for r in 0..=most {
-            sets += ways;
-            #[expect(clippy::cast_precision_loss, reason = "a count of sets")]
-            {
-                ways = ways * (m - r) as f64 / (r + 1) as f64;
-            }
-        }
-        if sets > EXPANDED_SETS {
-            return Some(stepwise);
+        let sets: f64 = (0..=most).map(|r| binomial(m as u64, r as u64)).sum();
+        if sets > budget {
+            return stepwise;
         }
         let rest = Model { horizon: self.horizon - 1, ..self.clone() };
         let mut scratch = vec![0.0; root.x.len()];
@@ -320,14 +323,14 @@ impl Model {
                             self.defense_cost_of(recovered),
                         );
                         let next = State { x: scratch.clone(), e_a, e_d };
-                        let value = payoff + rest.game_upper_bound(&next)?;
+                        let value = payoff + rest.upper_bound_within(&next, negative_c, budget / sets);
                         best = best.max(value);
                     }
                 }
             }
         });
         let margin = 1e-9 * best.abs().max(1.0);
-        Some(stepwise.min(best + margin))
+        stepwise.min(best + margin)
     }
 
     /// The moves of one step against the defender that recovers all it can:
@@ -345,16 +348,12 @@ impl Model {
     }
 
     /// [`Model::game_upper_bound`] with every step bounded on its own.
-    fn stepwise_upper_bound(&self, root: &State) -> Option<f64> {
-        if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 {
-            return None;
-        }
+    fn stepwise_upper_bound(&self, root: &State, negative_c: &[i64]) -> f64 {
         let h = self.horizon.max(1);
         // The moves of one step: (strong, normal, edges removed).
         let moves = |e_a: Energy, e_d: Energy| self.relaxed_moves(e_a, e_d);
         let first_slots = moves(root.e_a, root.e_d).iter().map(|m| m.3).max().unwrap_or(0);
         let stage_z = self.stage_z_bounds(&root.x, first_slots);
-        let negative_c = self.shared_negative_index_table();
         let mut positions: BTreeMap<(Energy, Energy), f64> = BTreeMap::from([((root.e_a, root.e_d), 0.0)]);
         for t in 0..h {
             let mut next: BTreeMap<(Energy, Energy), f64> = BTreeMap::new();
@@ -379,7 +378,7 @@ impl Model {
         let top = positions.into_values().fold(f64::NEG_INFINITY, f64::max);
         #[expect(clippy::cast_precision_loss, reason = "h is small")]
         let margin = 1e-9 * top.abs().max(1.0) * h as f64;
-        top.is_finite().then_some(top + margin)
+        top + margin
     }
 
     /// Bounds on the z of each step of a game from states `x` (as
@@ -474,14 +473,7 @@ impl Model {
         let mut previous = i64::MIN;
         let mut bound = None;
         for k in 0..=m {
-            let mut ways = 1.0_f64;
-            for i in 0..k {
-                #[expect(clippy::cast_precision_loss, reason = "an estimate")]
-                {
-                    ways = ways * (m - i) as f64 / (i + 1) as f64;
-                }
-            }
-            let value = if ways <= ENUMERATION_CAP {
+            let value = if binomial(m as u64, k as u64) <= ENUMERATION_CAP {
                 let k32 = u32::try_from(k).unwrap_or(u32::MAX);
                 with_width!(m, B => {
                     let all: B = graph.all_edges();
@@ -517,57 +509,28 @@ impl Model {
         let mut best = vec![usize::MAX; n + 1];
         let mut known = 0;
         let mut sets = 1.0_f64;
-        let mut ways = 1.0_f64;
-        let mut parent = vec![0usize; n];
-        let mut size = vec![0usize; n];
-        let mut boundary = vec![0usize; n];
         for t in 1..=m {
-            #[expect(clippy::cast_precision_loss, reason = "a count of sets")]
-            {
-                ways = ways * (m - t + 1) as f64 / t as f64;
-            }
-            sets += ways;
+            sets += binomial(m as u64, t as u64);
             if sets > BOUNDARY_SETS {
                 break;
             }
             with_width!(m, B => {
                 let all: B = graph.all_edges();
                 for removed in Subsets::new(all, u32::try_from(t).unwrap_or(u32::MAX)) {
-                    for (v, p) in parent.iter_mut().enumerate() {
-                        *p = v;
-                    }
-                    let find = |parent: &mut [usize], mut v: usize| {
-                        while parent[v] != v {
-                            parent[v] = parent[parent[v]];
-                            v = parent[v];
-                        }
-                        v
-                    };
-                    for (e, &(i, j)) in graph.edges().iter().enumerate() {
-                        if !removed.contains(e) {
-                            let (a, b) = (find(&mut parent, i), find(&mut parent, j));
-                            if a != b {
-                                parent[a] = b;
-                            }
-                        }
-                    }
-                    size.fill(0);
-                    boundary.fill(0);
-                    for v in 0..n {
-                        let root = find(&mut parent, v);
-                        size[root] += 1;
-                    }
+                    let groups = graph.groups(all & !removed);
+                    let sizes = groups.sizes();
+                    let mut boundary = vec![0usize; groups.count()];
                     for e in removed.edges() {
                         let (from, to) = graph.edges()[e];
-                        let (left, right) = (find(&mut parent, from), find(&mut parent, to));
+                        let (left, right) = (groups.label(from), groups.label(to));
                         if left != right {
                             boundary[left] += 1;
                             boundary[right] += 1;
                         }
                     }
-                    for v in 0..n {
-                        if size[v] > 0 && size[v] < n && boundary[v] > 0 {
-                            best[size[v]] = best[size[v]].min(boundary[v]);
+                    for (&size, &edges) in sizes.iter().zip(&boundary) {
+                        if size < n && edges > 0 {
+                            best[size] = best[size].min(edges);
                         }
                     }
                 }

@@ -17,7 +17,7 @@ use crate::energy::Energy;
 use crate::game::{Model, State};
 
 /// Binomial coefficient as a float (exact below 2^53).
-fn binomial(n: u64, k: u64) -> f64 {
+pub(crate) fn binomial(n: u64, k: u64) -> f64 {
     if k > n {
         return 0.0;
     }

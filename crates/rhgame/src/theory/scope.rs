@@ -150,6 +150,22 @@ impl Judge<'_> {
     }
 }
 
+/// The proofs' use of a player's tie-break: rich in energy, it `acts` on
+/// more edges among equally good moves, which `ties = "save"` never does.
+fn rich_acts_more(judge: &mut Judge<'_>, variant: Variant, player: &str, ties: Ties, acts: &str) {
+    if ties == Ties::Save {
+        judge.breaks(
+            Some(variant),
+            format!(
+                "{player}_ties = save: the proof's {player}, rich in energy, {acts} more edges among equally good \
+                 moves (the paper's tie-break); under save it never does"
+            ),
+        );
+    } else {
+        judge.note(variant, format!("{player}_ties = {ties}: rich whenever the paper's test says so"));
+    }
+}
+
 fn clock_text(name: &str, c: Clock) -> String {
     format!("h_{name} = {}, T_{name} = {}", c.horizon, c.period)
 }
@@ -375,19 +391,7 @@ impl Form {
                 );
             }
         }
-        if self.reading.defender_ties == Ties::Save {
-            judge.breaks(
-                Some(Variant::DefenderTies),
-                "defender_ties = save: the proof's defender, rich in energy, recovers more edges among equally \
-                 good moves (the paper's tie-break); under save it never does"
-                    .to_string(),
-            );
-        } else {
-            judge.note(
-                Variant::DefenderTies,
-                format!("defender_ties = {}: rich whenever the paper's test says so", self.reading.defender_ties),
-            );
-        }
+        rich_acts_more(judge, Variant::DefenderTies, "defender", self.reading.defender_ties, "recovers");
         if a_d > 0.0 {
             self.z_can_grow(judge);
         }
@@ -439,19 +443,7 @@ impl Form {
             judge.note(Variant::GraphLaplacian, "with a_A = 0, z does not enter the attacker's utility".to_string());
             judge.note(Variant::Asymmetric, "with a_A = 0, z does not enter the attacker's utility".to_string());
         }
-        if self.reading.attacker_ties == Ties::Save {
-            judge.breaks(
-                Some(Variant::AttackerTies),
-                "attacker_ties = save: the proof's attacker, rich in energy, attacks more edges among equally \
-                 good moves (the paper's tie-break); under save it never does"
-                    .to_string(),
-            );
-        } else {
-            judge.note(
-                Variant::AttackerTies,
-                format!("attacker_ties = {}: rich whenever the paper's test says so", self.reading.attacker_ties),
-            );
-        }
+        rich_acts_more(judge, Variant::AttackerTies, "attacker", self.reading.attacker_ties, "attacks");
         if w_a == 0.0 {
             judge.note(Variant::General, "only the attacker's own utility enters, and w_A = 0".to_string());
         }
