@@ -437,6 +437,42 @@ impl<B: Bits> Iterator for Subsets<B> {
     }
 }
 
+/// A block of [`Subsets`]: the sets `top + L` for every `k`-edge subset L
+/// of `below` (every edge of `below` is smaller than `top`'s).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SubsetBlock<B: Bits> {
+    /// The block's highest edge, alone (empty for the one block of the
+    /// empty subset).
+    pub top: B,
+    /// The edges the rest of each subset is drawn from.
+    pub below: B,
+    /// The number of edges drawn from `below`.
+    pub k: u32,
+}
+
+impl<B: Bits> SubsetBlock<B> {
+    /// The `count`-edge subsets of `mask` as blocks, one per highest edge:
+    /// in order, the blocks' sets are [`Subsets::new`]'s, in its order
+    /// (the sets come as the integers they spell, so those with the same
+    /// highest edge are consecutive). The blocks are small enough to share
+    /// the walk of a large family of subsets among threads.
+    #[must_use]
+    pub fn split(mask: B, count: u32) -> Vec<Self> {
+        let Some(k) = count.checked_sub(1) else {
+            return vec![SubsetBlock { top: B::EMPTY, below: B::EMPTY, k: 0 }];
+        };
+        mask.edges()
+            .map(|top| SubsetBlock { top: B::bit(top), below: mask & B::full(top), k })
+            .filter(|block| block.below.count() >= k)
+            .collect()
+    }
+
+    /// The block's sets, in [`Subsets`]'s order.
+    pub fn sets(self) -> impl Iterator<Item = B> {
+        Subsets::new(self.below, self.k).map(move |lower| lower | self.top)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -478,5 +514,22 @@ mod tests {
             .collect();
         assert_eq!(pairs, want);
         assert_eq!(Subsets::new(big, 2).count(), 200 * 199 / 2);
+    }
+
+    #[test]
+    fn blocks_spell_the_subsets_in_order() {
+        for mask in [0b1011_0110u64, 0, 0b1, u64::MAX >> 50] {
+            for k in 0..=mask.count_ones() + 1 {
+                let whole: Vec<u64> = Subsets::new(mask, k).collect();
+                let blocks = SubsetBlock::split(mask, k);
+                let joined: Vec<u64> = blocks.iter().flat_map(|b| b.sets()).collect();
+                assert_eq!(joined, whole, "mask {mask:#b}, k = {k}");
+                assert!(blocks.iter().all(|b| b.sets().next().is_some()), "no empty block");
+            }
+        }
+        let big = Wide::<4>::full(150) & !Wide::<4>::bit(7);
+        let whole: Vec<Wide<4>> = Subsets::new(big, 2).collect();
+        let joined: Vec<Wide<4>> = SubsetBlock::split(big, 2).into_iter().flat_map(SubsetBlock::sets).collect();
+        assert_eq!(joined, whole);
     }
 }

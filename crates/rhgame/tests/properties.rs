@@ -52,6 +52,35 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 200, .. ProptestConfig::default() })]
 
     #[test]
+    fn attacks_by_key_walk_the_sorted_list(seed in any::<u64>(), same_costs in any::<bool>(), restrict in any::<u64>(), tenths in 0i64..60) {
+        // Strong and normal jams of the same cost merge the size classes;
+        // a candidate set restricts the edges; some energies afford nothing.
+        let mut model = common::random_scenario(seed, common::SMALL).model;
+        if same_costs {
+            model.attacker.beta_strong = model.attacker.beta;
+        }
+        if restrict % 3 == 0 {
+            model.attackable = Some(rhgame::bits::EdgeSet::from_words(&[restrict >> 2]) & model.graph.all_edges());
+        }
+        let e_a = rhgame::Energy::parse_decimal(&format!("{}", tenths as f64 / 10.0)).unwrap();
+        for rich in [false, true] {
+            let mut want: Vec<rhgame::game::Attack<u64>> = model.attacks(e_a);
+            want.sort_by_key(|&a| model.attack_key(a, rich));
+            let got: Vec<rhgame::game::Attack<u64>> = model.attacks_by_key(e_a, rich).collect();
+            prop_assert_eq!(got, want, "seed {}, rich {}", seed, rich);
+        }
+        // Past 64 edges (the sets of the widest width).
+        let wide = common::random_wide(seed).model;
+        let e_a = rhgame::Energy::parse_decimal(&format!("{}", tenths as f64 / 20.0)).unwrap();
+        for rich in [false, true] {
+            let mut want: Vec<rhgame::game::Attack> = wide.attacks(e_a);
+            want.sort_by_key(|&a| wide.attack_key(a, rich));
+            let got: Vec<rhgame::game::Attack> = wide.attacks_by_key(e_a, rich).collect();
+            prop_assert!(got == want, "seed {}, rich {}: {} moves against {}", seed, rich, got.len(), want.len());
+        }
+    }
+
+    #[test]
     fn model_invariants_hold(seed in any::<u64>()) {
         let scenario = common::random_scenario(seed, common::SMALL);
         let run = rolling::simulate(&scenario, SolverKind::Exact.build().as_ref(), &mut []).unwrap();

@@ -23,7 +23,9 @@
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, PoisonError};
 
-use crate::bits::{Bits, EdgeSet, Subsets, with_width};
+use rayon::prelude::*;
+
+use crate::bits::{Bits, EdgeSet, SubsetBlock, Subsets, with_width};
 use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
 use crate::solver::estimate::binomial;
@@ -477,7 +479,12 @@ impl Model {
                 let k32 = u32::try_from(k).unwrap_or(u32::MAX);
                 with_width!(m, B => {
                     let all: B = graph.all_edges();
-                    Subsets::new(all, k32).map(|u| -self.group_index(all & !u).0).max().unwrap_or(0)
+                    SubsetBlock::split(all, k32)
+                        .into_par_iter()
+                        .with_max_len(1)
+                        .map(|block| block.sets().map(|u| -self.group_index(all & !u).0).max().unwrap_or(0))
+                        .max()
+                        .unwrap_or(0)
                 })
             } else {
                 bound.get_or_insert_with(|| self.negative_index_bound())[k]
@@ -514,27 +521,40 @@ impl Model {
             if sets > BOUNDARY_SETS {
                 break;
             }
-            with_width!(m, B => {
+            // Each block's least boundaries by part size, merged by minimum:
+            // the same whatever the threads.
+            let found = with_width!(m, B => {
                 let all: B = graph.all_edges();
-                for removed in Subsets::new(all, u32::try_from(t).unwrap_or(u32::MAX)) {
-                    let groups = graph.groups(all & !removed);
-                    let sizes = groups.sizes();
-                    let mut boundary = vec![0usize; groups.count()];
-                    for e in removed.edges() {
-                        let (from, to) = graph.edges()[e];
-                        let (left, right) = (groups.label(from), groups.label(to));
-                        if left != right {
-                            boundary[left] += 1;
-                            boundary[right] += 1;
+                SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX))
+                    .into_par_iter()
+                    .with_max_len(1)
+                    .map(|block| {
+                        let mut best = vec![usize::MAX; n + 1];
+                        for removed in block.sets() {
+                            let groups = graph.groups(all & !removed);
+                            let sizes = groups.sizes();
+                            let mut boundary = vec![0usize; groups.count()];
+                            for e in removed.edges() {
+                                let (from, to) = graph.edges()[e];
+                                let (left, right) = (groups.label(from), groups.label(to));
+                                if left != right {
+                                    boundary[left] += 1;
+                                    boundary[right] += 1;
+                                }
+                            }
+                            for (&size, &edges) in sizes.iter().zip(&boundary) {
+                                if size < n && edges > 0 {
+                                    best[size] = best[size].min(edges);
+                                }
+                            }
                         }
-                    }
-                    for (&size, &edges) in sizes.iter().zip(&boundary) {
-                        if size < n && edges > 0 {
-                            best[size] = best[size].min(edges);
-                        }
-                    }
-                }
+                        best
+                    })
+                    .reduce(|| vec![usize::MAX; n + 1], |a, b| a.iter().zip(&b).map(|(&x, &y)| x.min(y)).collect())
             });
+            for (slot, found) in best.iter_mut().zip(found) {
+                *slot = (*slot).min(found);
+            }
             known = t;
         }
         (best, known)

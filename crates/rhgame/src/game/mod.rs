@@ -115,6 +115,43 @@ pub struct State {
     pub e_d: Energy,
 }
 
+/// The attacks of [`Model::attacks_by_key`], in increasing key order.
+#[derive(Debug)]
+pub struct AttacksByKey<'m, B: Bits> {
+    model: &'m Model,
+    /// The groups of (|S|, |N|) classes still to come, the next one last.
+    groups: Vec<Vec<(u64, u64)>>,
+    /// The current group's attacks, in key order, and the next to give.
+    buffer: Vec<Attack<B>>,
+    next: usize,
+}
+
+impl<B: Bits> Iterator for AttacksByKey<'_, B> {
+    type Item = Attack<B>;
+
+    fn next(&mut self) -> Option<Attack<B>> {
+        while self.next == self.buffer.len() {
+            let group = self.groups.pop()?;
+            self.buffer.clear();
+            self.next = 0;
+            let all: B = self.model.attackable();
+            for &(s_count, n_count) in &group {
+                for strong in Subsets::new(all, count_u32(s_count)) {
+                    self.buffer.extend(
+                        Subsets::new(all & !strong, count_u32(n_count)).map(|normal| Attack { strong, normal }),
+                    );
+                }
+            }
+            if group.len() > 1 {
+                self.buffer.sort_unstable_by_key(|a| (a.strong, a.normal));
+            }
+        }
+        let attack = self.buffer[self.next];
+        self.next += 1;
+        Some(attack)
+    }
+}
+
 /// The attacker's move at one step (edge sets of width `B`; what a run
 /// reports uses the widest, [`EdgeSet`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -422,18 +459,63 @@ impl Model {
         out
     }
 
-    /// As [`Model::attacks`], into `out` (cleared first).
+    /// As [`Model::attacks`], into `out` (cleared first): by the strong sets
+    /// of [`Model::strong_sets`], each followed by its normal sets
+    /// ([`Model::attacks_with_strong`]).
     pub fn attacks_into<B: Bits>(&self, e_a: Energy, out: &mut Vec<Attack<B>>) {
         out.clear();
+        for strong in self.strong_sets(e_a) {
+            self.attacks_with_strong(e_a, strong, out);
+        }
+    }
+
+    /// Every strong set S energy `e_a` affords, by size and then as the
+    /// integers they spell.
+    pub fn strong_sets<B: Bits>(&self, e_a: Energy) -> impl Iterator<Item = B> + use<'_, B> {
         let all: B = self.attackable();
+        (0..=self.max_strong(e_a)).flat_map(move |s_count| Subsets::new(all, count_u32(s_count)))
+    }
+
+    /// Appends to `out` every affordable attack with strong set `strong`
+    /// (one of [`Model::strong_sets`]): by the size of N, then as the
+    /// integers N spells.
+    pub fn attacks_with_strong<B: Bits>(&self, e_a: Energy, strong: B, out: &mut Vec<Attack<B>>) {
+        let rest = self.attackable::<B>() & !strong;
+        for n_count in 0..=self.max_normal(e_a, u64::from(strong.count())) {
+            out.extend(Subsets::new(rest, count_u32(n_count)).map(|normal| Attack { strong, normal }));
+        }
+    }
+
+    /// Every affordable attack with energy `e_a`, in increasing order of
+    /// [`Model::attack_key`] with `rich`, generated as it is consumed: the
+    /// key's first two parts depend only on (|S|, |N|), so the moves come
+    /// class by class, and within a class as the pairs (S, N) compare (the
+    /// order [`Subsets`] walks them). A scan that stops at the first move
+    /// it wants never builds or sorts the rest.
+    #[must_use]
+    pub fn attacks_by_key<B: Bits>(&self, e_a: Energy, rich: bool) -> AttacksByKey<'_, B> {
+        let mut classes: Vec<((i128, i128), u64, u64)> = Vec::new();
         for s_count in 0..=self.max_strong(e_a) {
-            let max_normal = self.max_normal(e_a, s_count);
-            for strong in Subsets::new(all, count_u32(s_count)) {
-                for n_count in 0..=max_normal {
-                    out.extend(Subsets::new(all & !strong, count_u32(n_count)).map(|normal| Attack { strong, normal }));
-                }
+            for n_count in 0..=self.max_normal(e_a, s_count) {
+                let count = i128::from(s_count + n_count);
+                let cost = self.attack_cost_of(s_count, n_count).raw();
+                classes.push((if rich { (-count, cost) } else { (cost, count) }, s_count, n_count));
             }
         }
+        // Classes with the same first two key parts (possible when strong
+        // and normal jams cost the same) are one group, merged by (S, N).
+        classes.sort_unstable();
+        let mut groups: Vec<Vec<(u64, u64)>> = Vec::new();
+        for (i, &(prefix, s_count, n_count)) in classes.iter().enumerate() {
+            if i == 0 || classes[i - 1].0 != prefix {
+                groups.push(Vec::new());
+            }
+            if let Some(group) = groups.last_mut() {
+                group.push((s_count, n_count));
+            }
+        }
+        groups.reverse();
+        AttacksByKey { model: self, groups, buffer: Vec::new(), next: 0 }
     }
 
     /// Every affordable recovery of (a subset of) `normal` with energy `e_d`,

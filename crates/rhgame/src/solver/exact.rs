@@ -36,6 +36,9 @@ use crate::solver::{
     BASELINE_BYTES, Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text,
     estimate, nodes_text,
 };
+use root::RootSplit;
+
+mod root;
 
 /// What one parallel task of the root search returns: its best value and
 /// move, its node count and what it learnt.
@@ -52,15 +55,20 @@ pub struct Exact;
 /// Bytes the attack lists of a search hold per listed move at `depth` of a
 /// game of `horizon` steps: interior positions list and order their moves
 /// (one list per parallel task running, at most [`TASKS`] besides the
-/// main search); the last step lists none (its branch and bound walks
-/// jammed sets); positions of the equilibrium path list and sort theirs by
-/// tie-break key.
+/// main search); the root of a game with more than one step splits its
+/// moves among the tasks ([`root::bytes_per_move`]); the last step lists
+/// none (its branch and bound walks jammed sets); positions of the
+/// equilibrium path walk theirs in tie-break order, one group of moves of
+/// the same sizes at a time (at most all of them).
 fn bytes_per_move<B: Bits>(depth: usize, horizon: usize, path_steps: usize) -> usize {
     let listed = std::mem::size_of::<Attack<B>>();
     let ordered = listed + std::mem::size_of::<(f64, Attack<B>)>();
-    let sorted = listed + std::mem::size_of::<(crate::game::AttackKey<B>, usize)>();
-    let interior = if depth + 1 < horizon { ordered * if depth == 0 { 1 } else { 1 + TASKS } } else { 0 };
-    let path = if depth < path_steps { sorted } else { 0 };
+    let interior = match depth {
+        _ if depth + 1 >= horizon => 0,
+        0 => root::bytes_per_move::<B>(),
+        _ => ordered * (1 + TASKS),
+    };
+    let path = if depth < path_steps { listed } else { 0 };
     interior + path
 }
 /// Bytes one cached last-step payoff takes in its map.
@@ -239,6 +247,13 @@ fn sum_over<B: Bits>(q: &[f64], set: B) -> f64 {
     s
 }
 
+/// The static score attacks are ordered by (higher first): the pull of the strongly jammed edges plus that of the normal
+/// ones a greedy defender with `d` recoveries would leave jammed.
+fn attack_score<B: Bits>(q: &[f64], d: u64, a: &Attack<B>) -> f64 {
+    let kept = a.normal & !greedy_recovery(q, a.normal, d);
+    sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count())
+}
+
 /// The `d` edges of `normal` with the largest pull: the recovery a
 /// defender would try first.
 fn greedy_recovery<B: Bits>(q: &[f64], normal: B, d: u64) -> B {
@@ -361,6 +376,13 @@ impl<'a, B: Bits> Search<'a, '_, B> {
 
     /// As [`Search::attacks`], into `out`.
     fn attacks_into(&self, state: &State, out: &mut Vec<Attack<B>>) -> Result<(), SolveError> {
+        self.check_branching(state)?;
+        self.model.attacks_into(state.e_a, out);
+        Ok(())
+    }
+
+    /// Refuses a position whose attacker has more moves than the node budget.
+    fn check_branching(&self, state: &State) -> Result<(), SolveError> {
         let branching = estimate::attack_count(self.model, state.e_a);
         let max_nodes = self.meter.max_nodes();
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
@@ -375,7 +397,6 @@ impl<'a, B: Bits> Search<'a, '_, B> {
                     .to_string(),
             });
         }
-        self.model.attacks_into(state.e_a, out);
         Ok(())
     }
 
@@ -383,14 +404,9 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         self.model.max_recoveries(state.e_d)
     }
 
-    /// Orders attacks by a static score (strongest first): pull of the
-    /// strongly jammed edges plus that of the normal ones a greedy defender
-    /// would leave jammed. `first` (a table hint) goes to the front.
-    fn order_attacks(moves: &mut [Attack<B>], q: &[f64], d: u64, first: Option<Attack<B>>) {
-        Self::order_attacks_with(moves, q, d, first, &mut Vec::new());
-    }
-
-    /// As [`Search::order_attacks`], scoring into `scored`.
+    /// Orders attacks by their static score ([`attack_score`], strongest
+    /// first), scoring into `scored`; `first` (a table hint) goes to the
+    /// front.
     fn order_attacks_with(
         moves: &mut [Attack<B>],
         q: &[f64],
@@ -398,12 +414,8 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         first: Option<Attack<B>>,
         scored: &mut Vec<(f64, Attack<B>)>,
     ) {
-        let score = |a: &Attack<B>| {
-            let kept = a.normal & !greedy_recovery(q, a.normal, d);
-            sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count())
-        };
         scored.clear();
-        scored.extend(moves.iter().map(|a| (score(a), *a)));
+        scored.extend(moves.iter().map(|a| (attack_score(q, d, a), *a)));
         scored.sort_by(|x, y| y.0.total_cmp(&x.0));
         for (slot, &(_, a)) in moves.iter_mut().zip(scored.iter()) {
             *slot = a;
@@ -413,40 +425,6 @@ impl<'a, B: Bits> Search<'a, '_, B> {
                 moves[..=pos].rotate_right(1);
             }
         }
-    }
-
-    /// Deals `moves` to at most TASKS parallel tasks. Attacks with the same
-    /// strong set and the same number of normal jams reach the same
-    /// positions when the defender recovers the same number of edges to the
-    /// same removed set, so each such family goes to one task, whose table
-    /// then finds the transpositions; families go, largest first, to the
-    /// task with the fewest moves, and each task keeps the moves' order.
-    fn deal(moves: &[Attack<B>]) -> Vec<Vec<Attack<B>>> {
-        let mut families: Vec<((B, u32), Vec<usize>)> = Vec::new();
-        let mut index: rustc_hash::FxHashMap<(B, u32), usize> = rustc_hash::FxHashMap::default();
-        for (i, a) in moves.iter().enumerate() {
-            let key = (a.strong, a.normal.count());
-            let slot = *index.entry(key).or_insert_with(|| {
-                families.push((key, Vec::new()));
-                families.len() - 1
-            });
-            families[slot].1.push(i);
-        }
-        families.sort_by(|x, y| y.1.len().cmp(&x.1.len()).then(x.1[0].cmp(&y.1[0])));
-        let tasks = TASKS.min(families.len()).max(1);
-        let mut shares: Vec<Vec<usize>> = vec![Vec::new(); tasks];
-        for (_, members) in families {
-            let lightest = (0..tasks).min_by_key(|&t| (shares[t].len(), t)).unwrap_or(0);
-            shares[lightest].extend(members);
-        }
-        shares
-            .into_iter()
-            .filter(|s| !s.is_empty())
-            .map(|mut s| {
-                s.sort_unstable();
-                s.into_iter().map(|i| moves[i]).collect()
-            })
-            .collect()
     }
 
     /// The attacker's value of `state` with `steps_left` steps to go,
@@ -746,30 +724,29 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         }
         let q = pull(self.model, &state.x);
         let d = self.recoveries(state);
-        let mut moves = self.attacks(state)?;
-        Self::order_attacks(&mut moves, &q, d, None);
-        if moves.len() < 2 * TASKS {
+        self.check_branching(state)?;
+        let split = RootSplit::<B>::new(self.model, state.e_a, &q, d);
+        if split.moves < 2 * TASKS {
             return self.attacker(state, steps_left, f64::NEG_INFINITY, f64::INFINITY);
         }
-        // Young brothers wait: the first (best-ordered) move alone, then the
-        // others dealt to TASKS parallel tasks (see `deal`), each searching
-        // its moves with the best value it knows (the first move's, then its
-        // own) as alpha. The split depends only on the position, never on
-        // the thread count, so node counts and results are the same with any
-        // number of threads.
-        let mut best = self.defender(state, moves[0], steps_left, f64::NEG_INFINITY, f64::INFINITY, &q)?;
-        let mut best_move = moves[0];
+        // Young brothers wait: the first (best-ranked) move alone, then the
+        // others dealt to at most TASKS parallel tasks (see `RootSplit`),
+        // each searching its moves with the best value it knows (the first
+        // move's, then its own) as alpha. The split depends only on the
+        // position, never on the thread count, so node counts and results
+        // are the same with any number of threads.
+        let mut best = self.defender(state, split.first, steps_left, f64::NEG_INFINITY, f64::INFINITY, &q)?;
+        let mut best_move = split.first;
         let first = best;
-        let shares = Self::deal(&moves[1..]);
         let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
         let this = &*self;
-        let outcomes: Vec<Outcome<'a, B>> = shares
-            .par_iter()
-            .map(|share| {
+        let outcomes: Vec<Outcome<'a, B>> = (0..split.tasks())
+            .into_par_iter()
+            .map(|t| {
                 let mut task = this.fork(&table);
                 let mut local = f64::NEG_INFINITY;
                 let mut local_move = None;
-                for &attack in share {
+                for attack in split.task_moves(t, &q, d) {
                     let v = task.defender(state, attack, steps_left, first.max(local), f64::INFINITY, &q)?;
                     if v > local {
                         local = v;
@@ -809,14 +786,13 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         let q = pull(model, &state.x);
         // The first move in tie-break order whose value equals M.
         let rich_a = model.attacker_rich(state.e_a, steps_left);
-        let mut moves = self.attacks(state)?;
-        moves.sort_by_cached_key(|a| model.attack_key(*a, rich_a));
+        self.check_branching(state)?;
         let below = value - model.tie_margin(value);
         if steps_left == 1 {
             // The stage payoffs of this position, shared by every move.
             self.leaf.clear();
         }
-        for attack in moves {
+        for attack in model.attacks_by_key::<B>(state.e_a, rich_a) {
             let v = if steps_left == 1 {
                 self.last_step_reply(state, attack, below)?
             } else {

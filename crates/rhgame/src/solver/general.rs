@@ -295,10 +295,10 @@ pub(crate) mod fast {
             let model = self.model;
             let cap = self.sum_cap.over(&state.x, steps);
             let rich = model.attacker_rich(state.e_a, steps);
-            let mut attacks = model.attacks(state.e_a);
-            // The moves most likely to be best first: then shallow pruning
-            // cuts the rest early.
-            attacks.sort_by_cached_key(|&a| model.attack_key(a, true));
+            // The moves most likely to be best first (the most edges jammed,
+            // the rich attacker's tie-break order): then shallow pruning cuts
+            // the rest early.
+            let attacks: Vec<Attack<B>> = model.attacks_by_key(state.e_a, true).collect();
             let mut scored = Vec::with_capacity(attacks.len());
             let mut pairs = Vec::with_capacity(attacks.len());
             let mut best = f64::NEG_INFINITY;
