@@ -441,8 +441,8 @@ impl<B: Bits> Iterator for Subsets<B> {
 /// of `below` (every edge of `below` is smaller than `top`'s).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SubsetBlock<B: Bits> {
-    /// The block's highest edge, alone (empty for the one block of the
-    /// empty subset).
+    /// The edges every set of the block holds, each above those of
+    /// `below`.
     pub top: B,
     /// The edges the rest of each subset is drawn from.
     pub below: B,
@@ -451,20 +451,39 @@ pub struct SubsetBlock<B: Bits> {
 }
 
 impl<B: Bits> SubsetBlock<B> {
-    /// The `count`-edge subsets of `mask` as blocks, one per highest edge:
-    /// in order, the blocks' sets are [`Subsets::new`]'s, in its order
-    /// (the sets come as the integers they spell, so those with the same
-    /// highest edge are consecutive). The blocks are small enough to share
-    /// the walk of a large family of subsets among threads.
+    /// The `count`-edge subsets of `mask` as blocks of at most `cap` sets
+    /// each (a block of one set is never split): in order, the blocks' sets
+    /// are [`Subsets::new`]'s, in its order. The sets come as the integers
+    /// they spell, so those with the same highest edge are consecutive: a
+    /// block too large is cut by its highest edge below `top`, and so on.
+    /// Small blocks share the walk of a large family of subsets among
+    /// threads without one block holding up the rest.
     #[must_use]
-    pub fn split(mask: B, count: u32) -> Vec<Self> {
-        let Some(k) = count.checked_sub(1) else {
-            return vec![SubsetBlock { top: B::EMPTY, below: B::EMPTY, k: 0 }];
-        };
-        mask.edges()
-            .map(|top| SubsetBlock { top: B::bit(top), below: mask & B::full(top), k })
-            .filter(|block| block.below.count() >= k)
-            .collect()
+    pub fn split(mask: B, count: u32, cap: f64) -> Vec<Self> {
+        let mut blocks = Vec::new();
+        SubsetBlock { top: B::EMPTY, below: mask, k: count }.refine(cap.max(1.0), &mut blocks);
+        blocks
+    }
+
+    /// The number of sets in the block.
+    #[must_use]
+    pub fn size(self) -> f64 {
+        crate::solver::estimate::binomial(u64::from(self.below.count()), u64::from(self.k))
+    }
+
+    fn refine(self, cap: f64, out: &mut Vec<Self>) {
+        let len = self.size();
+        if len < 1.0 {
+            return;
+        }
+        if self.k == 0 || len <= cap {
+            out.push(self);
+            return;
+        }
+        for e in self.below.edges() {
+            let below = self.below & B::full(e);
+            SubsetBlock { top: self.top | B::bit(e), below, k: self.k - 1 }.refine(cap, out);
+        }
     }
 
     /// The block's sets, in [`Subsets`]'s order.
@@ -521,15 +540,20 @@ mod tests {
         for mask in [0b1011_0110u64, 0, 0b1, u64::MAX >> 50] {
             for k in 0..=mask.count_ones() + 1 {
                 let whole: Vec<u64> = Subsets::new(mask, k).collect();
-                let blocks = SubsetBlock::split(mask, k);
-                let joined: Vec<u64> = blocks.iter().flat_map(|b| b.sets()).collect();
-                assert_eq!(joined, whole, "mask {mask:#b}, k = {k}");
-                assert!(blocks.iter().all(|b| b.sets().next().is_some()), "no empty block");
+                for cap in [1.0, 2.0, 5.0, f64::INFINITY] {
+                    let blocks = SubsetBlock::split(mask, k, cap);
+                    let joined: Vec<u64> = blocks.iter().flat_map(|b| b.sets()).collect();
+                    assert_eq!(joined, whole, "mask {mask:#b}, k = {k}, cap {cap}");
+                    for b in &blocks {
+                        assert!(b.size() >= 1.0 && (b.size() <= cap || b.k == 0), "mask {mask:#b}, k = {k}: {b:?}");
+                        assert_eq!(Some(b.sets().count()), format!("{}", b.size()).parse().ok());
+                    }
+                }
             }
         }
         let big = Wide::<4>::full(150) & !Wide::<4>::bit(7);
         let whole: Vec<Wide<4>> = Subsets::new(big, 2).collect();
-        let joined: Vec<Wide<4>> = SubsetBlock::split(big, 2).into_iter().flat_map(SubsetBlock::sets).collect();
+        let joined: Vec<Wide<4>> = SubsetBlock::split(big, 2, 100.0).into_iter().flat_map(SubsetBlock::sets).collect();
         assert_eq!(joined, whole);
     }
 }

@@ -35,8 +35,9 @@ fn bench_scenario(name: &str, steps: usize) -> Scenario {
 
 #[test]
 fn exact_is_the_same_with_one_thread_and_all_threads() {
-    // Instances large enough for the parallel root search to split.
-    for (name, steps) in [("k5.toml", 3), ("ten-h2.toml", 6), ("scale-m12.toml", 1)] {
+    // Instances large enough for the parallel root search to split and for
+    // the tie-break scan to go parallel (harary12-m24).
+    for (name, steps) in [("k5.toml", 3), ("ten-h2.toml", 6), ("scale-m12.toml", 1), ("harary12-m24.toml", 1)] {
         let s = bench_scenario(name, steps);
         let run = |threads: usize| {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
@@ -48,6 +49,51 @@ fn exact_is_the_same_with_one_thread_and_all_threads() {
         let values: Vec<u64> = one.games.iter().map(|g| g.value.to_bits()).collect();
         assert_eq!(values, many.games.iter().map(|g| g.value.to_bits()).collect::<Vec<_>>());
     }
+}
+
+#[test]
+fn the_parallel_tie_break_scan_picks_brute_forces_move() {
+    // An attacker that breaks ties by acting on more edges (its tie-break
+    // order walks the largest attacks first), paid only by the number of
+    // groups it makes (a = 0), against a defender that cannot recover: on
+    // most of these networks of 14 edges its move lies past the first 256
+    // moves, which the scan tries one by one before it goes parallel.
+    let mut past = 0;
+    for seed in 0..12u64 {
+        let mut s = common::random_scenario(0x5ca1_0000 + seed, common::SMALL);
+        let mut pairs: Vec<(usize, usize)> = (0..7).flat_map(|i| (i + 1..7).map(move |j| (i, j))).collect();
+        let mut draw = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        for i in (1..pairs.len()).rev() {
+            draw ^= draw << 13;
+            draw ^= draw >> 7;
+            draw ^= draw << 17;
+            pairs.swap(i, usize::try_from(draw % (i as u64 + 1)).unwrap());
+        }
+        pairs.truncate(14);
+        s.model.graph = rhgame::Graph::new(7, &pairs, &[0.1; 14]).unwrap();
+        s.x0 = (0..7).map(|i| f64::from(i) / 7.0).collect();
+        (s.model.a, s.model.b, s.model.horizon) = (0.0, 1.0, 2);
+        s.model.attackable = None;
+        let e = |v: i64| rhgame::Energy::from_int(v);
+        s.model.attacker = rhgame::game::AttackerParams { kappa: e(4), rho: e(0), beta: e(1), beta_strong: e(9) };
+        s.model.defender = rhgame::game::DefenderParams { kappa: e(0), rho: e(0), beta: e(1) };
+        s.model.reading = rhgame::game::Reading {
+            attacker_ties: rhgame::game::Ties::Spend,
+            index: rhgame::game::GroupIndex::Components,
+            ..rhgame::game::Reading::default()
+        };
+        s.model.general = None;
+        let options = SolveOptions::new(2);
+        let b = Brute.solve(&s.model, &root(&s), options).unwrap();
+        let x = Exact.solve(&s.model, &root(&s), options).unwrap();
+        assert_eq!(b.path, x.path, "seed {seed}");
+        assert_eq!(b.value.to_bits(), x.value.to_bits(), "seed {seed}");
+        let rich = s.model.attacker_rich(s.model.attacker.kappa, 2);
+        let first = b.path[0].attack().to::<u64>();
+        let at = s.model.attacks_by_key::<u64>(s.model.attacker.kappa, rich).position(|a| a == first).unwrap();
+        past += usize::from(at >= 256);
+    }
+    assert!(past > 0, "no equilibrium move lay past the first 256 of the scan");
 }
 
 #[test]

@@ -30,6 +30,10 @@ use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
 use crate::solver::estimate::binomial;
 
+/// Blocks a walk over removed sets is cut into to share it among threads
+/// (whatever their number).
+const PIECES: f64 = 64.0;
+
 /// The quadratic model of z_c around the current states, in buffers that
 /// a search reuses from one last-step position to the next.
 #[derive(Default)]
@@ -479,7 +483,7 @@ impl Model {
                 let k32 = u32::try_from(k).unwrap_or(u32::MAX);
                 with_width!(m, B => {
                     let all: B = graph.all_edges();
-                    SubsetBlock::split(all, k32)
+                    SubsetBlock::split(all, k32, binomial(m as u64, k as u64) / PIECES)
                         .into_par_iter()
                         .with_max_len(1)
                         .map(|block| block.sets().map(|u| -self.group_index(all & !u).0).max().unwrap_or(0))
@@ -525,7 +529,7 @@ impl Model {
             // the same whatever the threads.
             let found = with_width!(m, B => {
                 let all: B = graph.all_edges();
-                SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX))
+                SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX), binomial(m as u64, t as u64) / PIECES)
                     .into_par_iter()
                     .with_max_len(1)
                     .map(|block| {

@@ -15,7 +15,12 @@
 //! - the **tie set only where the tie-break needs it**: the value M of each
 //!   position on the equilibrium path is found with a full window, then the
 //!   moves are tried in tie-break order with a narrow window that only
-//!   decides "tied with M or not" (exact when tied, a cheap bound when not).
+//!   decides "tied with M or not" (exact when tied, a cheap bound when not);
+//! - **both cores on one game**: the root of each game is split among a
+//!   fixed number of parallel tasks (see `root`), and past its first moves
+//!   the tie-break scan tries chunks of moves in parallel slices. The
+//!   splits depend only on the position, so results and node counts are
+//!   the same with any number of threads.
 //!
 //! Floats: values are the same sums brute force forms (stage payoff plus the
 //! value of the rest), and max/min are exact, so an exact value found here
@@ -44,6 +49,17 @@ mod root;
 /// move, its node count and what it learnt.
 type Outcome<'a, B> = Result<(f64, Option<Attack<B>>, Meter<'a>, Table<Bounds<B>>), SolveError>;
 
+/// What one slice of the parallel tie-break scan returns: its first move
+/// tied with the position's value (and that value), its node count and
+/// what it learnt.
+type ScanOutcome<'a, B> = Result<(Option<(Attack<B>, f64)>, Meter<'a>, Table<Bounds<B>>), SolveError>;
+
+/// Moves the tie-break scan of a position on the equilibrium path tries
+/// one by one before it goes parallel, and the most it then tries at once
+/// (fixed, whatever the thread count).
+const SCAN_ALONE: usize = 256;
+const SCAN_CHUNK: usize = 1 << 15;
+
 /// Parallel tasks at the root of a search (fixed, whatever the thread
 /// count).
 const TASKS: usize = 16;
@@ -68,7 +84,8 @@ fn bytes_per_move<B: Bits>(depth: usize, horizon: usize, path_steps: usize) -> u
         0 => root::bytes_per_move::<B>(),
         _ => ordered * (1 + TASKS),
     };
-    let path = if depth < path_steps { listed } else { 0 };
+    // A group of the tie-break walk and a chunk of the parallel scan.
+    let path = if depth < path_steps { 2 * listed } else { 0 };
     interior + path
 }
 /// Bytes one cached last-step payoff takes in its map.
@@ -356,12 +373,17 @@ impl<'a, B: Bits> Search<'a, '_, B> {
     /// Takes in what a finished parallel task learnt.
     fn absorb(&mut self, meter: &Meter<'_>, table: &Table<Bounds<B>>) -> Result<(), SolveError> {
         self.meter.absorb(meter)?;
+        self.learn(table);
+        Ok(())
+    }
+
+    /// Takes in the bounds a parallel task's table holds.
+    fn learn(&mut self, table: &Table<Bounds<B>>) {
         for (key, tag, learnt) in table.iter() {
             if let Some(entry) = self.table.entry(key, tag, || *learnt) {
                 entry.merge(learnt);
             }
         }
-        Ok(())
     }
 
     fn count_node(&mut self) -> Result<(), SolveError> {
@@ -792,13 +814,60 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             // The stage payoffs of this position, shared by every move.
             self.leaf.clear();
         }
-        for attack in model.attacks_by_key::<B>(state.e_a, rich_a) {
+        let tied = |v: f64| v > below && model.utilities_equal(v, value);
+        let mut walk = model.attacks_by_key::<B>(state.e_a, rich_a);
+        let first = if steps_left == 1 { usize::MAX } else { SCAN_ALONE };
+        for attack in walk.by_ref().take(first) {
             let v = if steps_left == 1 {
                 self.last_step_reply(state, attack, below)?
             } else {
                 self.defender(state, attack, steps_left, below, f64::INFINITY, &q)?
             };
-            if v > below && model.utilities_equal(v, value) {
+            if tied(v) {
+                return Ok((attack, v, value));
+            }
+        }
+        // Past the first moves, chunks of growing size, each cut into at
+        // most TASKS slices searched in parallel, each slice up to its first
+        // tied move: the first slice with one holds the move. Chunks and
+        // slices depend only on the position, never on the thread count.
+        let mut size = SCAN_ALONE;
+        loop {
+            size = (2 * size).min(SCAN_CHUNK);
+            let chunk: Vec<Attack<B>> = walk.by_ref().take(size).collect();
+            if chunk.is_empty() {
+                break;
+            }
+            let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
+            let this = &*self;
+            let found: Vec<ScanOutcome<'a, B>> = chunk
+                .par_chunks(chunk.len().div_ceil(TASKS))
+                .map(|slice| {
+                    let mut task = this.fork(&table);
+                    let mut hit = None;
+                    for &attack in slice {
+                        let v = task.defender(state, attack, steps_left, below, f64::INFINITY, &q)?;
+                        if tied(v) {
+                            hit = Some((attack, v));
+                            break;
+                        }
+                    }
+                    task.meter.publish()?;
+                    Ok((hit, task.meter, task.table))
+                })
+                .collect();
+            self.table = table;
+            let mut winner = None;
+            for outcome in found {
+                let (hit, meter, learnt) = outcome?;
+                self.meter.absorb(&meter)?;
+                if winner.is_none() && hit.is_some() {
+                    // What the search of the move learnt serves its reply.
+                    self.learn(&learnt);
+                    winner = hit;
+                }
+            }
+            if let Some((attack, v)) = winner {
                 return Ok((attack, v, value));
             }
         }

@@ -21,6 +21,11 @@ use super::{TASKS, attack_score};
 use crate::bits::{Bits, SubsetBlock};
 use crate::energy::Energy;
 use crate::game::{Attack, Model};
+use crate::solver::estimate::binomial;
+
+/// Blocks per task the root's list is cut into, at least, so that the
+/// first pass shares it evenly among threads.
+const PIECES: usize = 16;
 
 /// Where a move stands in the root's order.
 #[derive(Clone, Copy, Debug)]
@@ -101,12 +106,14 @@ impl<B: Bits> RootSplit<B> {
     /// and `d` recoveries. Attacks with the same strong set and the same
     /// number of normal jams (a family) reach the same positions when the
     /// defender recovers the same number of edges to the same removed set,
-    /// so each family goes to one task, whose table then finds the
-    /// transpositions. Families go, largest first (then by their best
-    /// move's rank), to the task with the fewest moves; the first move
-    /// belongs to none.
+    /// so a family goes to one task, whose table then finds the
+    /// transpositions; a family of more than 1/TASKS of the moves is cut
+    /// into runs of consecutive blocks of at most that many, so that no
+    /// task holds up the others. Those units go, largest first (then by
+    /// their best move's rank), to the task with the fewest moves; the
+    /// first move belongs to none.
     pub(super) fn new(model: &Model, e_a: Energy, q: &[f64], d: u64) -> Self {
-        let (blocks, families) = blocks(model, e_a);
+        let blocks = blocks(model, e_a);
         let summaries: Vec<Best> = blocks
             .par_iter()
             .enumerate()
@@ -119,49 +126,60 @@ impl<B: Bits> RootSplit<B> {
                 best
             })
             .collect();
-        let mut family = vec![Best::default(); families];
-        for (&(_, _, f), summary) in blocks.iter().zip(&summaries) {
-            family[f as usize].merge(summary);
+        // Units: each family, cut into runs of consecutive blocks of at
+        // most 1/TASKS of all the moves when it is larger.
+        let moves: usize = summaries.iter().map(|b| b.count).sum();
+        let cap = moves.div_ceil(TASKS).max(1);
+        let mut units: Vec<(Vec<usize>, Best)> = Vec::new();
+        let mut last_family = None;
+        for (i, (&(_, _, f), summary)) in blocks.iter().zip(&summaries).enumerate() {
+            let fresh = match units.last() {
+                Some((_, unit)) => last_family != Some(f) || unit.count + summary.count > cap,
+                None => true,
+            };
+            if fresh {
+                units.push((Vec::new(), Best::default()));
+            }
+            if let Some((members, unit)) = units.last_mut() {
+                members.push(i);
+                unit.merge(summary);
+            }
+            last_family = Some(f);
         }
-        let moves = family.iter().map(|f| f.count).sum();
-        // The empty attack is always affordable, so some family has a move.
-        let (first_family, first_rank) = family
+        // The empty attack is always affordable, so some unit has a move.
+        let (first_unit, first_rank) = units
             .iter()
             .enumerate()
-            .filter_map(|(f, best)| best.first.map(|rank| (f, rank)))
+            .filter_map(|(u, (_, best))| best.first.map(|rank| (u, rank)))
             .min_by(|x, y| x.1.order(&y.1))
             .unwrap_or((0, Rank { score: 0.0, block: 0, pos: 0 }));
         let first = blocks
             .get(first_rank.block)
             .and_then(|&(strong, sets, _)| sets.sets().nth(first_rank.pos).map(|normal| Attack { strong, normal }))
             .unwrap_or_default();
-        // Each family without the first move: its size and its best rank.
-        let left = |f: usize| {
-            let best = &family[f];
-            if f == first_family { (best.count.saturating_sub(1), best.second) } else { (best.count, best.first) }
-        };
-        let mut order: Vec<(usize, usize, Rank)> = (0..families)
-            .filter_map(|f| match left(f) {
-                (count, Some(rank)) if count > 0 => Some((f, count, rank)),
-                _ => None,
+        // Each unit without the first move: its size and its best rank.
+        let mut order: Vec<(usize, usize, Rank)> = units
+            .iter()
+            .enumerate()
+            .filter_map(|(u, (_, best))| {
+                let (count, rank) = if u == first_unit {
+                    (best.count.saturating_sub(1), best.second)
+                } else {
+                    (best.count, best.first)
+                };
+                rank.filter(|_| count > 0).map(|rank| (u, count, rank))
             })
             .collect();
         order.sort_by(|x, y| y.1.cmp(&x.1).then(x.2.order(&y.2)));
         let tasks = TASKS.min(order.len()).max(1);
         let mut loads = vec![0usize; tasks];
-        let mut task_of = vec![None; families];
-        for &(f, count, _) in &order {
+        let mut dealt: Vec<Vec<usize>> = vec![Vec::new(); tasks];
+        for &(u, count, _) in &order {
             let lightest = (0..tasks).min_by_key(|&t| (loads[t], t)).unwrap_or(0);
             loads[lightest] += count;
-            task_of[f] = Some(lightest);
+            dealt[lightest].extend_from_slice(&units[u].0);
         }
-        let mut dealt = vec![Vec::new(); tasks];
-        for (i, &(_, _, f)) in blocks.iter().enumerate() {
-            if let Some(t) = task_of[f as usize] {
-                dealt[t].push(i);
-            }
-        }
-        dealt.retain(|blocks: &Vec<usize>| !blocks.is_empty());
+        dealt.retain(|blocks| !blocks.is_empty());
         RootSplit { blocks, first, first_rank, tasks: dealt, moves }
     }
 
@@ -188,21 +206,28 @@ impl<B: Bits> RootSplit<B> {
     }
 }
 
-/// The affordable attacks with energy `e_a` as blocks, and the number of
-/// families (S, |N|). In order, the blocks spell [`Model::attacks_into`]'s
-/// list.
-fn blocks<B: Bits>(model: &Model, e_a: Energy) -> (Vec<Block<B>>, usize) {
+/// The affordable attacks with energy `e_a` as blocks, with the numbers of
+/// their families (S, |N|). In order, the blocks spell
+/// [`Model::attacks_into`]'s list.
+fn blocks<B: Bits>(model: &Model, e_a: Energy) -> Vec<Block<B>> {
     let all: B = model.attackable();
+    let classes: Vec<(B, u32)> = model
+        .strong_sets::<B>(e_a)
+        .flat_map(|strong| {
+            let most = u32::try_from(model.max_normal(e_a, u64::from(strong.count()))).unwrap_or(u32::MAX);
+            (0..=most).map(move |n| (strong, n))
+        })
+        .collect();
+    let moves: f64 =
+        classes.iter().map(|&(strong, n)| binomial(u64::from((all & !strong).count()), u64::from(n))).sum();
+    #[expect(clippy::cast_precision_loss, reason = "a block size")]
+    let cap = moves / (TASKS * PIECES) as f64;
     let mut blocks = Vec::new();
-    let mut families = 0u32;
-    for strong in model.strong_sets::<B>(e_a) {
-        for n in 0..=model.max_normal(e_a, u64::from(strong.count())) {
-            let n = u32::try_from(n).unwrap_or(u32::MAX);
-            blocks.extend(SubsetBlock::split(all & !strong, n).into_iter().map(|sets| (strong, sets, families)));
-            families += 1;
-        }
+    for (family, &(strong, n)) in classes.iter().enumerate() {
+        let family = u32::try_from(family).unwrap_or(u32::MAX);
+        blocks.extend(SubsetBlock::split(all & !strong, n, cap).into_iter().map(|sets| (strong, sets, family)));
     }
-    (blocks, families as usize)
+    blocks
 }
 
 #[cfg(test)]
