@@ -23,6 +23,10 @@ use crate::energy::Energy;
 use crate::game::{Attack, Model};
 use crate::solver::estimate::binomial;
 
+/// A family of more than 1/CUT of the root's moves is cut into units of
+/// at most that many (see [`RootSplit::new`]).
+const CUT: usize = 4;
+
 /// Blocks per task the root's list is cut into, at least, so that the
 /// first pass shares it evenly among threads.
 const PIECES: usize = 16;
@@ -107,9 +111,10 @@ impl<B: Bits> RootSplit<B> {
     /// number of normal jams (a family) reach the same positions when the
     /// defender recovers the same number of edges to the same removed set,
     /// so a family goes to one task, whose table then finds the
-    /// transpositions; a family of more than 1/TASKS of the moves is cut
+    /// transpositions; a family of more than 1/CUT of the moves is cut
     /// into runs of consecutive blocks of at most that many, so that no
-    /// task holds up the others. Those units go, largest first (then by
+    /// task holds up the others (cutting families finer costs more nodes
+    /// than it saves time). Those units go, largest first (then by
     /// their best move's rank), to the task with the fewest moves; the
     /// first move belongs to none.
     pub(super) fn new(model: &Model, e_a: Energy, q: &[f64], d: u64) -> Self {
@@ -127,9 +132,9 @@ impl<B: Bits> RootSplit<B> {
             })
             .collect();
         // Units: each family, cut into runs of consecutive blocks of at
-        // most 1/TASKS of all the moves when it is larger.
+        // most 1/CUT of all the moves when it is larger.
         let moves: usize = summaries.iter().map(|b| b.count).sum();
-        let cap = moves.div_ceil(TASKS).max(1);
+        let cap = moves.div_ceil(CUT).max(1);
         let mut units: Vec<(Vec<usize>, Best)> = Vec::new();
         let mut last_family = None;
         for (i, (&(_, _, f), summary)) in blocks.iter().zip(&summaries).enumerate() {
