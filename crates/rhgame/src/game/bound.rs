@@ -28,6 +28,7 @@ use rayon::prelude::*;
 use crate::bits::{Bits, EdgeSet, SubsetBlock, Subsets, with_width};
 use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
+use crate::payoff::{ZLaplacian, state_difference};
 use crate::solver::estimate::binomial;
 
 /// Blocks a walk over removed sets is cut into to share it among threads
@@ -356,15 +357,13 @@ impl Model {
     /// [`Model::game_upper_bound`] with every step bounded on its own.
     fn stepwise_upper_bound(&self, root: &State, negative_c: &[i64]) -> f64 {
         let h = self.horizon.max(1);
-        // The moves of one step: (strong, normal, edges removed).
-        let moves = |e_a: Energy, e_d: Energy| self.relaxed_moves(e_a, e_d);
-        let first_slots = moves(root.e_a, root.e_d).iter().map(|m| m.3).max().unwrap_or(0);
+        let first_slots = self.relaxed_moves(root.e_a, root.e_d).iter().map(|m| m.3).max().unwrap_or(0);
         let stage_z = self.stage_z_bounds(&root.x, first_slots);
         let mut positions: BTreeMap<(Energy, Energy), f64> = BTreeMap::from([((root.e_a, root.e_d), 0.0)]);
         for t in 0..h {
             let mut next: BTreeMap<(Energy, Energy), f64> = BTreeMap::new();
             for (&(e_a, e_d), &so_far) in &positions {
-                for (strong, normal, recovered, removed) in moves(e_a, e_d) {
+                for (strong, normal, recovered, removed) in self.relaxed_moves(e_a, e_d) {
                     let z = if t == 0 { stage_z.first[removed.min(first_slots)] } else { stage_z.later[t] };
                     let c = negative_c.get(removed).copied().unwrap_or(i64::MAX);
                     #[expect(clippy::cast_precision_loss, reason = "-c is at most n^2")]
@@ -403,8 +402,7 @@ impl Model {
         });
         #[expect(clippy::cast_precision_loss, reason = "n is small")]
         let nf = x.len() as f64;
-        let mean = x.iter().sum::<f64>() / nf;
-        let z0 = nf * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>();
+        let z0 = state_difference(&self.graph, ZLaplacian::Complete, x);
         let symmetric = self.graph.reverse_weights().is_none();
         // With symmetric weights z_c(x[1]) <= z_c(x[0]) whatever is removed.
         let first_next: Vec<f64> =
@@ -633,7 +631,6 @@ mod tests {
     use crate::energy::Energy;
     use crate::game::{AttackerParams, DefenderParams, Reading};
     use crate::graph::{Graph, families};
-    use crate::payoff::ZLaplacian;
 
     fn model(graph: Graph, reading: Reading) -> Model {
         let e = Energy::from_int(1);

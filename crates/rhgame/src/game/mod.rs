@@ -459,31 +459,27 @@ impl Model {
         out
     }
 
-    /// As [`Model::attacks`], into `out` (cleared first): by the strong sets
-    /// of [`Model::strong_sets`], each followed by its normal sets
-    /// ([`Model::attacks_with_strong`]).
+    /// As [`Model::attacks`], into `out` (cleared first): class by class
+    /// ([`Model::attack_classes`]), the normal sets of each as the integers
+    /// they spell.
     pub fn attacks_into<B: Bits>(&self, e_a: Energy, out: &mut Vec<Attack<B>>) {
         out.clear();
-        for strong in self.strong_sets(e_a) {
-            self.attacks_with_strong(e_a, strong, out);
-        }
-    }
-
-    /// Every strong set S energy `e_a` affords, by size and then as the
-    /// integers they spell.
-    pub fn strong_sets<B: Bits>(&self, e_a: Energy) -> impl Iterator<Item = B> + use<'_, B> {
         let all: B = self.attackable();
-        (0..=self.max_strong(e_a)).flat_map(move |s_count| Subsets::new(all, count_u32(s_count)))
+        for (strong, n_count) in self.attack_classes::<B>(e_a) {
+            out.extend(Subsets::new(all & !strong, n_count).map(|normal| Attack { strong, normal }));
+        }
     }
 
-    /// Appends to `out` every affordable attack with strong set `strong`
-    /// (one of [`Model::strong_sets`]): by the size of N, then as the
-    /// integers N spells.
-    pub fn attacks_with_strong<B: Bits>(&self, e_a: Energy, strong: B, out: &mut Vec<Attack<B>>) {
-        let rest = self.attackable::<B>() & !strong;
-        for n_count in 0..=self.max_normal(e_a, u64::from(strong.count())) {
-            out.extend(Subsets::new(rest, count_u32(n_count)).map(|normal| Attack { strong, normal }));
-        }
+    /// The classes of the attacks energy `e_a` affords: every affordable
+    /// strong set S (by size, then as the integers they spell), each with
+    /// every number of normal jams it leaves affordable, in increasing
+    /// order.
+    pub fn attack_classes<B: Bits>(&self, e_a: Energy) -> impl Iterator<Item = (B, u32)> + use<'_, B> {
+        let all: B = self.attackable();
+        (0..=self.max_strong(e_a)).flat_map(move |s_count| {
+            let most = count_u32(self.max_normal(e_a, s_count));
+            Subsets::new(all, count_u32(s_count)).flat_map(move |strong| (0..=most).map(move |n| (strong, n)))
+        })
     }
 
     /// Every affordable attack with energy `e_a`, in increasing order of
@@ -505,16 +501,11 @@ impl Model {
         // Classes with the same first two key parts (possible when strong
         // and normal jams cost the same) are one group, merged by (S, N).
         classes.sort_unstable();
-        let mut groups: Vec<Vec<(u64, u64)>> = Vec::new();
-        for (i, &(prefix, s_count, n_count)) in classes.iter().enumerate() {
-            if i == 0 || classes[i - 1].0 != prefix {
-                groups.push(Vec::new());
-            }
-            if let Some(group) = groups.last_mut() {
-                group.push((s_count, n_count));
-            }
-        }
-        groups.reverse();
+        let groups = classes
+            .chunk_by(|x, y| x.0 == y.0)
+            .rev()
+            .map(|group| group.iter().map(|&(_, s_count, n_count)| (s_count, n_count)).collect())
+            .collect();
         AttacksByKey { model: self, groups, buffer: Vec::new(), next: 0 }
     }
 

@@ -45,14 +45,9 @@ use root::RootSplit;
 
 mod root;
 
-/// What one parallel task of the root search returns: its best value and
-/// move, its node count and what it learnt.
-type Outcome<'a, B> = Result<(f64, Option<Attack<B>>, Meter<'a>, Table<Bounds<B>>), SolveError>;
-
-/// What one slice of the parallel tie-break scan returns: its first move
-/// tied with the position's value (and that value), its node count and
-/// what it learnt.
-type ScanOutcome<'a, B> = Result<(Option<(Attack<B>, f64)>, Meter<'a>, Table<Bounds<B>>), SolveError>;
+/// What one parallel task of a search returns ([`Search::in_forks`]): what
+/// it found, its node count and what it learnt.
+type Forked<'a, B, T> = Result<(T, Meter<'a>, Table<Bounds<B>>), SolveError>;
 
 /// Moves the tie-break scan of a position on the equilibrium path tries
 /// one by one before it goes parallel, and the most it then tries at once
@@ -264,8 +259,9 @@ fn sum_over<B: Bits>(q: &[f64], set: B) -> f64 {
     s
 }
 
-/// The static score attacks are ordered by (higher first): the pull of the strongly jammed edges plus that of the normal
-/// ones a greedy defender with `d` recoveries would leave jammed.
+/// The static score attacks are ordered by (higher first): the pull of the
+/// strongly jammed edges plus that of the normal ones a greedy defender
+/// with `d` recoveries would leave jammed.
 fn attack_score<B: Bits>(q: &[f64], d: u64, a: &Attack<B>) -> f64 {
     let kept = a.normal & !greedy_recovery(q, a.normal, d);
     sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count())
@@ -368,6 +364,29 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         if best.is_some() {
             entry.best = best;
         }
+    }
+
+    /// Runs `work` for tasks `0..tasks` in parallel, each on a fork of this
+    /// search that reads its table and writes its own; returns, in task
+    /// order, what each found with its node count and table.
+    fn in_forks<T: Send>(
+        &mut self,
+        tasks: usize,
+        work: impl Fn(&mut Search<'a, '_, B>, usize) -> Result<T, SolveError> + Sync,
+    ) -> Vec<Forked<'a, B, T>> {
+        let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
+        let this = &*self;
+        let outcomes = (0..tasks)
+            .into_par_iter()
+            .map(|t| {
+                let mut task = this.fork(&table);
+                let found = work(&mut task, t)?;
+                task.meter.publish()?;
+                Ok((found, task.meter, task.table))
+            })
+            .collect();
+        self.table = table;
+        outcomes
     }
 
     /// Takes in what a finished parallel task learnt.
@@ -760,28 +779,20 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         let mut best = self.defender(state, split.first, steps_left, f64::NEG_INFINITY, f64::INFINITY, &q)?;
         let mut best_move = split.first;
         let first = best;
-        let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
-        let this = &*self;
-        let outcomes: Vec<Outcome<'a, B>> = (0..split.tasks())
-            .into_par_iter()
-            .map(|t| {
-                let mut task = this.fork(&table);
-                let mut local = f64::NEG_INFINITY;
-                let mut local_move = None;
-                for attack in split.task_moves(t, &q, d) {
-                    let v = task.defender(state, attack, steps_left, first.max(local), f64::INFINITY, &q)?;
-                    if v > local {
-                        local = v;
-                        local_move = Some(attack);
-                    }
+        let outcomes = self.in_forks(split.tasks(), |task, t| {
+            let mut local = f64::NEG_INFINITY;
+            let mut local_move = None;
+            for attack in split.task_moves(t, &q, d) {
+                let v = task.defender(state, attack, steps_left, first.max(local), f64::INFINITY, &q)?;
+                if v > local {
+                    local = v;
+                    local_move = Some(attack);
                 }
-                task.meter.publish()?;
-                Ok((local, local_move, task.meter, task.table))
-            })
-            .collect();
-        self.table = table;
+            }
+            Ok((local, local_move))
+        });
         for outcome in outcomes {
-            let (local, local_move, meter, learnt) = outcome?;
+            let ((local, local_move), meter, learnt) = outcome?;
             self.absorb(&meter, &learnt)?;
             if local > best {
                 best = local;
@@ -838,25 +849,16 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             if chunk.is_empty() {
                 break;
             }
-            let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
-            let this = &*self;
-            let found: Vec<ScanOutcome<'a, B>> = chunk
-                .par_chunks(chunk.len().div_ceil(TASKS))
-                .map(|slice| {
-                    let mut task = this.fork(&table);
-                    let mut hit = None;
-                    for &attack in slice {
-                        let v = task.defender(state, attack, steps_left, below, f64::INFINITY, &q)?;
-                        if tied(v) {
-                            hit = Some((attack, v));
-                            break;
-                        }
+            let slices: Vec<&[Attack<B>]> = chunk.chunks(chunk.len().div_ceil(TASKS)).collect();
+            let found = self.in_forks(slices.len(), |task, t| {
+                for &attack in slices[t] {
+                    let v = task.defender(state, attack, steps_left, below, f64::INFINITY, &q)?;
+                    if tied(v) {
+                        return Ok(Some((attack, v)));
                     }
-                    task.meter.publish()?;
-                    Ok((hit, task.meter, task.table))
-                })
-                .collect();
-            self.table = table;
+                }
+                Ok(None)
+            });
             let mut winner = None;
             for outcome in found {
                 let (hit, meter, learnt) = outcome?;

@@ -14,6 +14,7 @@
 //! counts of the search.
 
 use std::cmp::Ordering;
+use std::ops::Range;
 
 use rayon::prelude::*;
 
@@ -135,7 +136,7 @@ impl<B: Bits> RootSplit<B> {
         // most 1/CUT of all the moves when it is larger.
         let moves: usize = summaries.iter().map(|b| b.count).sum();
         let cap = moves.div_ceil(CUT).max(1);
-        let mut units: Vec<(Vec<usize>, Best)> = Vec::new();
+        let mut units: Vec<(Range<usize>, Best)> = Vec::new();
         let mut last_family = None;
         for (i, (&(_, _, f), summary)) in blocks.iter().zip(&summaries).enumerate() {
             let fresh = match units.last() {
@@ -143,10 +144,10 @@ impl<B: Bits> RootSplit<B> {
                 None => true,
             };
             if fresh {
-                units.push((Vec::new(), Best::default()));
+                units.push((i..i, Best::default()));
             }
             if let Some((members, unit)) = units.last_mut() {
-                members.push(i);
+                members.end = i + 1;
                 unit.merge(summary);
             }
             last_family = Some(f);
@@ -182,7 +183,7 @@ impl<B: Bits> RootSplit<B> {
         for &(u, count, _) in &order {
             let lightest = (0..tasks).min_by_key(|&t| (loads[t], t)).unwrap_or(0);
             loads[lightest] += count;
-            dealt[lightest].extend_from_slice(&units[u].0);
+            dealt[lightest].extend(units[u].0.clone());
         }
         dealt.retain(|blocks| !blocks.is_empty());
         RootSplit { blocks, first, first_rank, tasks: dealt, moves }
@@ -216,13 +217,7 @@ impl<B: Bits> RootSplit<B> {
 /// [`Model::attacks_into`]'s list.
 fn blocks<B: Bits>(model: &Model, e_a: Energy) -> Vec<Block<B>> {
     let all: B = model.attackable();
-    let classes: Vec<(B, u32)> = model
-        .strong_sets::<B>(e_a)
-        .flat_map(|strong| {
-            let most = u32::try_from(model.max_normal(e_a, u64::from(strong.count()))).unwrap_or(u32::MAX);
-            (0..=most).map(move |n| (strong, n))
-        })
-        .collect();
+    let classes: Vec<(B, u32)> = model.attack_classes(e_a).collect();
     let moves: f64 =
         classes.iter().map(|&(strong, n)| binomial(u64::from((all & !strong).count()), u64::from(n))).sum();
     #[expect(clippy::cast_precision_loss, reason = "a block size")]
