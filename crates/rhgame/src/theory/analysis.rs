@@ -19,8 +19,11 @@ use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize};
 
+use super::connectivity::edge_connectivity;
+use super::error::TheoryError;
+use super::item::Item;
 use super::scope::{Form, NOT_ESTABLISHED, Verdict};
-use super::{TheoryError, Theta, edge_connectivity, theta};
+use super::theta::{Theta, theta};
 use crate::energy::Energy;
 use crate::report::count;
 use crate::rolling::Timing;
@@ -167,7 +170,7 @@ pub struct Analysis {
     pub observed: Option<String>,
     /// Predictions beside what the simulated run did (`analyze --check`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub check: Vec<super::check::Item>,
+    pub check: Vec<Item>,
 }
 
 // ---------------------------------------------------------------------------

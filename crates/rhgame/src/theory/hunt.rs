@@ -21,7 +21,9 @@ use std::fmt::Write as _;
 use std::ops::ControlFlow;
 
 use super::analysis::Analysis;
-use super::check::{Item, check};
+use super::check::check;
+use super::item::Item;
+use super::theta::DEFAULT_THETA_BUDGET;
 use crate::rng::SplitMix64;
 use crate::rolling::{self, Run};
 use crate::scenario::Scenario;
@@ -164,7 +166,7 @@ pub fn hunt(config: HuntConfig, progress: &mut dyn FnMut(usize, &CaseOutcome) ->
 /// or a game exceeds the scenario's node budget.
 pub fn run_case(text: &str, file: &str) -> Result<(Scenario, Vec<Item>), String> {
     let scenario = Scenario::from_toml_str(text, file).map_err(|e| e.to_string())?;
-    let analysis = Analysis::new(file, &scenario, super::DEFAULT_THETA_BUDGET).map_err(|e| e.to_string())?;
+    let analysis = Analysis::new(file, &scenario, DEFAULT_THETA_BUDGET).map_err(|e| e.to_string())?;
     let solver = scenario.solver.build();
     let run = rolling::simulate(&scenario, solver.as_ref(), &mut []).map_err(|e| e.to_string())?;
     let contradicted = |items: Vec<Item>, scenario: &Scenario, run: &Run| -> Vec<Item> {
