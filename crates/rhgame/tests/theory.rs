@@ -612,7 +612,7 @@ fn check_lists_every_result_that_does_not_apply() {
     let mut a = Analysis::new("t.toml", &s, DEFAULT_THETA_BUDGET).unwrap();
     let run = rolling::simulate(&s, s.solver.build().as_ref(), &mut []).unwrap();
     check::attach(&mut a, &s, &run);
-    let mut skipped: Vec<&str> = a.check.iter().filter(|i| i.not_checked.is_some()).map(|i| i.label.as_str()).collect();
+    let mut skipped: Vec<&str> = a.check.iter().filter(|i| i.not_checked.is_some()).map(|i| i.label.label()).collect();
     skipped.sort_unstable();
     let mut expected = not_applicable(&a);
     expected.push("lem6"); // K_4 is complete: lem6 goes with lem5.5

@@ -22,6 +22,7 @@ use serde::{Deserialize, Serialize};
 use super::connectivity::edge_connectivity;
 use super::error::TheoryError;
 use super::item::Item;
+use super::lemma::Lemma;
 use super::scope::{Form, NOT_ESTABLISHED, Verdict};
 use super::theta::{Theta, theta};
 use crate::energy::Energy;
@@ -46,7 +47,7 @@ pub enum Kind {
 #[serde(deny_unknown_fields)]
 pub struct Condition {
     /// The result's `\label` in the paper (`lem3.4`).
-    pub label: String,
+    pub label: Lemma,
     /// Necessary, sufficient or an energy threshold.
     pub kind: Kind,
     /// Whether the result applies here: its hypotheses (b = 0, h = 1, a
@@ -69,7 +70,7 @@ pub struct Condition {
 #[serde(deny_unknown_fields)]
 pub struct ClusterBound {
     /// `lem5.5`.
-    pub label: String,
+    pub label: Lemma,
     /// Whether lem5.5 (and lem6) apply: b = 0 and the assumptions of the
     /// proof hold for this game.
     pub applies: bool,
@@ -90,22 +91,13 @@ pub struct ClusterBound {
     pub formula: String,
 }
 
-impl ClusterBound {
-    /// lem6 as a result of its own: it applies where lem5.5 does, on a
-    /// complete graph.
-    #[must_use]
-    pub fn lem6_applies(&self) -> bool {
-        self.applies && self.complete_graph_bound.is_some()
-    }
-}
-
 /// lem2's interval: a recovery, or no normal attack, at least once every
 /// `steps` steps.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RecoveryInterval {
     /// `lem2`.
-    pub label: String,
+    pub label: Lemma,
     /// Whether lem2 applies to this game.
     pub applies: bool,
     /// Why it applies, or what fails.
@@ -286,10 +278,14 @@ impl Analysis {
         })
     }
 
-    /// The condition labelled `label`, if any.
+    /// The condition of `lemma`, if any: a [`Lemma`] or its label
+    /// (`"lem3.4"`).
     #[must_use]
-    pub fn condition(&self, label: &str) -> Option<&Condition> {
-        self.conditions.iter().find(|c| c.label == label)
+    pub fn condition<L>(&self, lemma: L) -> Option<&Condition>
+    where
+        Lemma: PartialEq<L>,
+    {
+        self.conditions.iter().find(|c| c.label == lemma)
     }
 
     /// The analysis as pretty JSON, newline-terminated.
@@ -465,7 +461,7 @@ impl Params {
 
     /// A condition with `verdict` deciding whether `holds` is reported.
     fn condition(
-        label: &str,
+        label: Lemma,
         kind: Kind,
         verdict: &Verdict,
         inequality: String,
@@ -474,7 +470,7 @@ impl Params {
     ) -> Condition {
         let applies = verdict.applies();
         Condition {
-            label: label.into(),
+            label,
             kind,
             applies,
             reason: verdict.reason(),
@@ -488,7 +484,7 @@ impl Params {
         let q = floor_count(self.rho_a, self.beta);
         let holds = q >= self.lambda;
         Self::condition(
-            "lem3.4",
+            Lemma::Lem3_4,
             Kind::Necessary,
             &self.form.lem3_4(),
             format!("floor(rho_A/beta) = floor({}/{}) = {q} >= lambda = {}", self.rho_a, self.beta, self.lambda),
@@ -500,7 +496,7 @@ impl Params {
     fn lem3(&self) -> Condition {
         let holds = at_least(self.rho_a, u64_of(self.lambda), self.beta_s);
         Self::condition(
-            "lem3",
+            Lemma::Lem3,
             Kind::Necessary,
             &self.form.lem3(),
             format!("rho_A/beta_strong = {} >= lambda = {}", self.ratio_s(), self.lambda),
@@ -532,7 +528,7 @@ impl Params {
             implies
         };
         Self::condition(
-            "lem3.5",
+            Lemma::Lem3_5,
             Kind::Sufficient,
             &self.form.lem3_5(),
             format!("rho_A/beta_strong = {} >= m = {}", self.ratio_s(), self.m),
@@ -544,7 +540,7 @@ impl Params {
     fn lem3_2(&self) -> Condition {
         let holds = at_least(self.rho_a, u64_of(self.n - 1), self.beta_s);
         Self::condition(
-            "lem3.2",
+            Lemma::Lem3_2,
             Kind::Sufficient,
             &self.form.lem3_2(),
             format!("rho_A/beta_strong = {} >= n - 1 = {}", self.ratio_s(), self.n - 1),
@@ -564,7 +560,7 @@ impl Params {
         let need = times(self.beta_d, h.saturating_mul(self.m), "lem1's h m beta_D")?;
         let holds = self.e_d0 >= need;
         Ok(Self::condition(
-            "lem1",
+            Lemma::Lem1,
             Kind::Threshold,
             &self.form.lem1(),
             format!(
@@ -592,7 +588,7 @@ impl Params {
         let by_rho = self.rho_a >= per_step;
         let by_kappa = self.e_a0 >= per_game;
         Ok(Self::condition(
-            "lem1b",
+            Lemma::Lem1b,
             Kind::Threshold,
             &self.form.lem1b(),
             format!(
@@ -618,7 +614,7 @@ impl Params {
     }
 
     fn lem2(&self) -> Result<RecoveryInterval, TheoryError> {
-        let label = "lem2".to_string();
+        let label = Lemma::Lem2;
         let verdict = self.form.lem2();
         let (applies, reason) = (verdict.applies(), verdict.reason());
         let (h, t) = if self.uniform { ("h", "T") } else { ("h_D", "T_D") };
@@ -710,7 +706,7 @@ impl Params {
             }
         };
         Ok(ClusterBound {
-            label: "lem5.5".into(),
+            label: Lemma::Lem5_5,
             applies,
             reason: verdict.reason(),
             index,

@@ -16,6 +16,7 @@ use std::fmt::Write as _;
 
 use super::analysis::{Analysis, Kind};
 pub use super::item::Item;
+use super::lemma::Lemma;
 use crate::graph::EdgeSet;
 use crate::report::{count, plural};
 use crate::rolling::{Run, StepRecord};
@@ -98,8 +99,8 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
         )),
         _ => None,
     };
-    let limit = |label: &str, prediction: String, agrees: Option<bool>| Item {
-        label: label.to_string(),
+    let limit = |label: Lemma, prediction: String, agrees: Option<bool>| Item {
+        label,
         prediction,
         observed: clusters.clone(),
         agrees,
@@ -110,40 +111,40 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
     let mut out = Vec::new();
     for c in &analysis.conditions {
         if !c.applies {
-            out.push(Item::not_applicable(&c.label, &c.reason, c.kind != Kind::Threshold));
+            out.push(Item::not_applicable(c.label, &c.reason, c.kind != Kind::Threshold));
             continue;
         }
         let holds = c.holds == Some(true);
-        match c.label.as_str() {
-            "lem3.4" | "lem3" if !holds => {
-                out.push(limit(&c.label, "consensus (the necessary condition fails)".into(), Some(obs.consensus)));
+        match c.label {
+            Lemma::Lem3_4 | Lemma::Lem3 if !holds => {
+                out.push(limit(c.label, "consensus (the necessary condition fails)".into(), Some(obs.consensus)));
             }
-            "lem3.5" if holds => {
+            Lemma::Lem3_5 if holds => {
                 let n = analysis.n;
-                out.push(limit(&c.label, format!("n = {}", count(n, "cluster")), Some(obs.by_links == n)));
+                out.push(limit(c.label, format!("n = {}", count(n, "cluster")), Some(obs.by_links == n)));
             }
-            "lem3.2" if holds => {
-                out.push(limit(&c.label, "no consensus".into(), Some(!obs.consensus)));
+            Lemma::Lem3_2 if holds => {
+                out.push(limit(c.label, "no consensus".into(), Some(!obs.consensus)));
             }
-            "lem1" if holds => out.push(lem1_item(scenario, run)),
-            "lem1b" if holds => out.push(lem1b_item(scenario, run)),
+            Lemma::Lem1 if holds => out.push(lem1_item(scenario, run)),
+            Lemma::Lem1b if holds => out.push(lem1b_item(scenario, run)),
             _ => {}
         }
     }
     let cb = &analysis.cluster_bound;
     if cb.applies {
-        out.push(limit(&cb.label, format!("at most {}", count(cb.bound, "cluster")), Some(obs.by_links <= cb.bound)));
+        out.push(limit(cb.label, format!("at most {}", count(cb.bound, "cluster")), Some(obs.by_links <= cb.bound)));
         if let Some(c) = cb.complete_graph_bound {
-            out.push(limit("lem6", format!("at most {}", count(c, "cluster")), Some(obs.by_links <= c)));
+            out.push(limit(Lemma::Lem6, format!("at most {}", count(c, "cluster")), Some(obs.by_links <= c)));
         }
     } else {
-        out.push(Item::not_applicable(&cb.label, &cb.reason, true));
+        out.push(Item::not_applicable(cb.label, &cb.reason, true));
         if cb.complete_graph_bound.is_some() {
-            out.push(Item::not_applicable("lem6", &cb.reason, true));
+            out.push(Item::not_applicable(Lemma::Lem6, &cb.reason, true));
         }
     }
     if !ri.applies {
-        out.push(Item::not_applicable(&ri.label, &ri.reason, false));
+        out.push(Item::not_applicable(ri.label, &ri.reason, false));
         return out;
     }
     let (stretch, start) = obs.longest_without_recovery;
@@ -160,7 +161,7 @@ pub fn check(analysis: &Analysis, scenario: &Scenario, run: &Run) -> Vec<Item> {
         None => ("nothing (no bound when rho_D = 0)".to_string(), None),
     };
     out.push(Item {
-        label: "lem2".into(),
+        label: Lemma::Lem2,
         prediction,
         observed,
         agrees,
@@ -192,7 +193,7 @@ fn lem1_item(scenario: &Scenario, run: &Run) -> Item {
     let attacked: u32 = played.iter().map(|s| s.actions.normal.count()).sum();
     let recovered: u32 = played.iter().map(|s| s.actions.recovered.count()).sum();
     Item {
-        label: "lem1".into(),
+        label: Lemma::Lem1,
         prediction: format!(
             "the defender recovers every normally attacked edge at {} (game 1)",
             steps_text(played.len())
@@ -245,7 +246,7 @@ fn lem1b_item(scenario: &Scenario, run: &Run) -> Item {
         );
     }
     Item {
-        label: "lem1b".into(),
+        label: Lemma::Lem1b,
         prediction,
         observed,
         agrees: Some(removed == steps.len()),

@@ -23,6 +23,7 @@ use std::ops::ControlFlow;
 use super::analysis::Analysis;
 use super::check::check;
 use super::item::Item;
+use super::lemma::Lemma;
 use super::theta::DEFAULT_THETA_BUDGET;
 use crate::rng::SplitMix64;
 use crate::rolling::{self, Run};
@@ -41,7 +42,7 @@ pub struct HuntConfig {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Finding {
     /// The claim contradicted (`lem5.5`).
-    pub label: String,
+    pub label: Lemma,
     /// The case number in its hunt (0-based).
     pub case: usize,
     /// The case's own seed ([`case_toml`]).
@@ -97,7 +98,7 @@ impl HuntSummary {
                 None => best.push(f),
             }
         }
-        best.sort_by(|a, b| a.label.cmp(&b.label));
+        best.sort_by(|a, b| a.label.label().cmp(b.label.label()));
         best
     }
 }
@@ -136,7 +137,7 @@ pub fn hunt(config: HuntConfig, progress: &mut dyn FnMut(usize, &CaseOutcome) ->
                 let model = &scenario.model;
                 for item in &contradictions {
                     summary.findings.push(Finding {
-                        label: item.label.clone(),
+                        label: item.label,
                         case,
                         case_seed: seed,
                         size: (model.graph.n(), model.m(), model.horizon, scenario.steps),
@@ -213,16 +214,16 @@ fn persistent(item: &Item, analysis: &Analysis, scenario: &Scenario, run: &Run) 
         let end_energy = last.attacker_energy - last.attacker_cost + scenario.model.attacker.rho;
         end_energy >= steps[steps.len() - w].attacker_energy
     };
-    match item.label.as_str() {
+    match item.label {
         // Predicted consensus, observed none.
-        "lem3.4" | "lem3" => sustained && by_state > 1 && counts.iter().all(|&c| c > 1),
+        Lemma::Lem3_4 | Lemma::Lem3 => sustained && by_state > 1 && counts.iter().all(|&c| c > 1),
         // Predicted at most B clusters, observed more.
-        "lem5.5" | "lem6" => {
+        Lemma::Lem5_5 | Lemma::Lem6 => {
             let bound = analysis.cluster_bound.bound;
             sustained && by_state > bound && counts.iter().all(|&c| c > bound)
         }
         // Predicted no consensus (lem3.2) or n clusters (lem3.5), observed fewer.
-        "lem3.2" => counts.iter().all(|&c| c == 1),
+        Lemma::Lem3_2 => counts.iter().all(|&c| c == 1),
         _ => counts.iter().all(|&c| c < analysis.n),
     }
 }

@@ -6,12 +6,14 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
+use super::lemma::Lemma;
+
 /// One prediction and what happened.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Item {
-    /// The result's label (`lem3.5`).
-    pub label: String,
+    /// The result (its label, `lem3.5`, in JSON).
+    pub label: Lemma,
     /// What the result predicts here, in words.
     pub prediction: String,
     /// What the run did, in words.
@@ -34,10 +36,10 @@ impl Item {
     /// The item of a result that does not apply here, for `reason` (the
     /// analysis' reason: "needs b = 0 (here b = 1)", or an assumption of
     /// the proof that fails).
-    pub(super) fn not_applicable(label: &str, reason: &str, at_infinity: bool) -> Self {
+    pub(super) fn not_applicable(label: Lemma, reason: &str, at_infinity: bool) -> Self {
         let reason = if reason.starts_with("needs ") { format!("it {reason}") } else { reason.to_string() };
         Item {
-            label: label.to_string(),
+            label,
             prediction: "nothing here".to_string(),
             observed: "not compared".to_string(),
             agrees: None,
