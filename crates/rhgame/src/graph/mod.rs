@@ -4,17 +4,26 @@
 //! Edges keep the order the scenario gives them; edge `e_i` is bit `i` of an
 //! edge set ([`crate::bits`]: a `u64` for networks of at most 64 edges, wider
 //! sets up to [`MAX_EDGES`] edges), so a subgraph such as G^D_k is one set.
-//! This module also owns the groups of a subgraph (its
-//! connected components), from which the agent-group index c of Sec. 3 and
-//! the link clusters are computed, and the standard graph families (path,
-//! cycle, star, complete; the most connected graph of Fig. `fig13`, grids,
-//! seeded G(n, p) random graphs and seeded random geometric graphs).
+//! This file owns the [`Graph`] type and its basics; beside it, `groups.rs`
+//! owns the groups of a subgraph ([`Groups`]: its connected components),
+//! from which the agent-group index c of Sec. 3 and the link clusters are
+//! computed, `flow.rs` the max-flow behind the edge connectivity
+//! ([`edge_connectivity_of`]), and [`families`] the standard graph families
+//! (path, cycle, star, complete; the most connected graph of Fig. `fig13`,
+//! grids, seeded G(n, p) random graphs and seeded random geometric graphs).
 
 use std::fmt::Write as _;
 
 use thiserror::Error;
 
+pub mod families;
+mod flow;
+mod groups;
+
 pub use crate::bits::{Bits, EdgeSet, MAX_EDGES, Subsets};
+pub use flow::edge_connectivity_of;
+use groups::flood_groups;
+pub use groups::{Groups, full_set};
 
 /// The most agents a network may have.
 pub const MAX_AGENTS: usize = MAX_EDGES + 1;
@@ -377,410 +386,6 @@ impl Graph {
     }
 }
 
-/// The edge connectivity of the simple graph (0..n, `edges`): the fewest
-/// edges whose removal disconnects it; 0 when it is disconnected or n < 2.
-/// Unit-capacity max-flow from agent 0 to every other agent (any minimum
-/// cut separates agent 0 from some agent).
-#[must_use]
-pub fn edge_connectivity_of(n: usize, edges: &[(usize, usize)]) -> usize {
-    if n < 2 {
-        return 0;
-    }
-    let mut adj: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
-    for (e, &(a, b)) in edges.iter().enumerate() {
-        adj[a].push((b, e));
-        adj[b].push((a, e));
-    }
-    (1..n).map(|t| max_flow(n, edges, &adj, 0, t)).min().unwrap_or(0)
-}
-
-/// Unit-capacity undirected max-flow by BFS augmenting paths.
-fn max_flow(n: usize, edges: &[(usize, usize)], adj: &[Vec<(usize, usize)>], s: usize, t: usize) -> usize {
-    // flow[e] = +1 when one unit goes from edges[e].0 to edges[e].1.
-    let mut flow = vec![0i8; edges.len()];
-    let mut value = 0;
-    loop {
-        let mut via: Vec<Option<(usize, usize)>> = vec![None; n];
-        let mut seen = vec![false; n];
-        seen[s] = true;
-        let mut queue = std::collections::VecDeque::from([s]);
-        while let Some(u) = queue.pop_front() {
-            if u == t {
-                break;
-            }
-            for &(v, e) in &adj[u] {
-                let forward = edges[e].0 == u;
-                let residual = if forward { 1 - flow[e] } else { 1 + flow[e] };
-                if !seen[v] && residual > 0 {
-                    seen[v] = true;
-                    via[v] = Some((u, e));
-                    queue.push_back(v);
-                }
-            }
-        }
-        if !seen[t] {
-            return value;
-        }
-        let mut v = t;
-        while let Some((u, e)) = via[v] {
-            flow[e] += if edges[e].0 == u { 1 } else { -1 };
-            v = u;
-        }
-        value += 1;
-    }
-}
-
-/// The set of the first `m` edges.
-#[must_use]
-pub fn full_set(m: usize) -> EdgeSet {
-    EdgeSet::full(m)
-}
-
-/// The partition of the agents into groups (connected components) of a
-/// subgraph, with labels numbered by their smallest agent.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Groups {
-    labels: Vec<usize>,
-    count: usize,
-}
-
-/// The agent-group index c = sum of squared group sizes - n^2 and the number
-/// of groups of a graph on n <= 64 agents given each agent's neighbours as
-/// a bit set: each group grown from its smallest agent by whole bit sets.
-#[inline]
-fn flood_groups(n: usize, neighbours: impl Fn(usize) -> u64) -> (i64, usize) {
-    let mut left: u64 = if n == 64 { u64::MAX } else { (1u64 << n) - 1 };
-    let (mut squares, mut groups) = (0i64, 0usize);
-    while left != 0 {
-        let seed = left & left.wrapping_neg();
-        let (mut group, mut frontier) = (seed, seed);
-        while frontier != 0 {
-            let mut reached = 0;
-            let mut f = frontier;
-            while f != 0 {
-                reached |= neighbours(f.trailing_zeros() as usize);
-                f &= f - 1;
-            }
-            frontier = reached & !group;
-            group |= frontier;
-        }
-        left &= !group;
-        let size = i64::from(group.count_ones());
-        squares += size * size;
-        groups += 1;
-    }
-    let n = i64::try_from(n).unwrap_or(i64::MAX);
-    (squares - n * n, groups)
-}
-
-impl Groups {
-    /// Components of (0..n, the `active` edges among `edges`).
-    #[must_use]
-    pub fn of<B: Bits>(n: usize, edges: &[(usize, usize)], active: B) -> Self {
-        fn find(parent: &mut [usize], mut v: usize) -> usize {
-            while parent[v] != v {
-                parent[v] = parent[parent[v]];
-                v = parent[v];
-            }
-            v
-        }
-        let mut parent: Vec<usize> = (0..n).collect();
-        for (idx, &(i, j)) in edges.iter().enumerate() {
-            if active.contains(idx) {
-                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
-                if ri != rj {
-                    parent[ri.max(rj)] = ri.min(rj);
-                }
-            }
-        }
-        let mut labels = vec![usize::MAX; n];
-        let mut root_label = vec![usize::MAX; n];
-        let mut count = 0;
-        for (v, label) in labels.iter_mut().enumerate() {
-            let r = find(&mut parent, v);
-            if root_label[r] == usize::MAX {
-                root_label[r] = count;
-                count += 1;
-            }
-            *label = root_label[r];
-        }
-        Groups { labels, count }
-    }
-
-    /// Number of groups.
-    #[must_use]
-    pub fn count(&self) -> usize {
-        self.count
-    }
-
-    /// The group of agent `v` (0-based labels in order of smallest member).
-    #[must_use]
-    pub fn label(&self, v: usize) -> usize {
-        self.labels[v]
-    }
-
-    /// The size of every group, in label order.
-    #[must_use]
-    pub fn sizes(&self) -> Vec<usize> {
-        let mut sizes = vec![0; self.count];
-        for &l in &self.labels {
-            sizes[l] += 1;
-        }
-        sizes
-    }
-
-    /// The members of every group (0-based agents, ascending), in label order.
-    #[must_use]
-    pub fn members(&self) -> Vec<Vec<usize>> {
-        let mut out = vec![Vec::new(); self.count];
-        for (v, &l) in self.labels.iter().enumerate() {
-            out[l].push(v);
-        }
-        out
-    }
-
-    /// The agent-group index c = sum_p |V_p|^2 - n^2 (Sec. 3, eq. (5)); <= 0.
-    #[must_use]
-    pub fn group_index(&self) -> i64 {
-        let n = self.labels.len();
-        let sq: usize = self.sizes().iter().map(|s| s * s).sum();
-        to_i64(sq) - to_i64(n * n)
-    }
-}
-
-fn to_i64(v: usize) -> i64 {
-    i64::try_from(v).unwrap_or(i64::MAX)
-}
-
-/// Standard graph families, as 0-based edge lists in a fixed order.
-pub mod families {
-    /// The path 1-2-...-n.
-    #[must_use]
-    pub fn path(n: usize) -> Vec<(usize, usize)> {
-        (1..n).map(|i| (i - 1, i)).collect()
-    }
-
-    /// The cycle 1-2-...-n-1 (a path for n < 3).
-    #[must_use]
-    pub fn cycle(n: usize) -> Vec<(usize, usize)> {
-        let mut e = path(n);
-        if n >= 3 {
-            e.push((0, n - 1));
-        }
-        e
-    }
-
-    /// The complete graph, edges in lexicographic order (1-2, 1-3, ..., 2-3, ...).
-    #[must_use]
-    pub fn complete(n: usize) -> Vec<(usize, usize)> {
-        (0..n).flat_map(|i| (i + 1..n).map(move |j| (i, j))).collect()
-    }
-
-    /// The star with centre agent 1.
-    #[must_use]
-    pub fn star(n: usize) -> Vec<(usize, usize)> {
-        (1..n).map(|j| (0, j)).collect()
-    }
-
-    /// The most connected graph on `n >= 2` agents with `m` edges (the
-    /// topologies of the paper's Fig. `fig13`): the Harary graph H_{k,n}
-    /// with k = floor(2m/n), which is k-connected with ceil(kn/2) edges,
-    /// plus the remaining edges by increasing circular distance. Its edge
-    /// connectivity is floor(2m/n), the most any graph with n agents and m
-    /// edges can have (lambda <= minimum degree <= 2m/n).
-    ///
-    /// Agents sit on a circle 1..n. For k = 1 the graph is the path.
-    /// `None` unless n - 1 <= m <= n(n-1)/2.
-    #[must_use]
-    pub fn max_connectivity(n: usize, m: usize) -> Option<Vec<(usize, usize)>> {
-        fn push(edges: &mut Vec<(usize, usize)>, i: usize, j: usize) {
-            let e = (i.min(j), i.max(j));
-            if i != j && !edges.contains(&e) {
-                edges.push(e);
-            }
-        }
-        if n < 2 || m < n - 1 || m > n * (n - 1) / 2 {
-            return None;
-        }
-        let k = 2 * m / n;
-        let mut edges: Vec<(usize, usize)> = Vec::with_capacity(m);
-        if k <= 1 {
-            edges = path(n);
-        } else {
-            let r = k / 2;
-            for d in 1..=r {
-                for i in 0..n {
-                    push(&mut edges, i, (i + d) % n);
-                }
-            }
-            if k % 2 == 1 {
-                if n % 2 == 0 {
-                    for i in 0..n / 2 {
-                        push(&mut edges, i, i + n / 2);
-                    }
-                } else {
-                    for i in 0..=(n - 1) / 2 {
-                        push(&mut edges, i, (i + n.div_ceil(2)) % n);
-                    }
-                }
-            }
-        }
-        let mut d = 1;
-        while edges.len() < m && d < n {
-            for i in 0..n {
-                if edges.len() == m {
-                    break;
-                }
-                push(&mut edges, i, (i + d) % n);
-            }
-            d += 1;
-        }
-        (edges.len() == m).then_some(edges)
-    }
-
-    /// The `rows` x `cols` grid: agent `r * cols + c` (0-based) is joined to
-    /// its right and lower neighbours; horizontal edges of a row come first,
-    /// then the vertical edges below it.
-    #[must_use]
-    pub fn grid(rows: usize, cols: usize) -> Vec<(usize, usize)> {
-        let mut edges = Vec::new();
-        for r in 0..rows {
-            for c in 0..cols {
-                let v = r * cols + c;
-                if c + 1 < cols {
-                    edges.push((v, v + 1));
-                }
-            }
-            if r + 1 < rows {
-                for c in 0..cols {
-                    let v = r * cols + c;
-                    edges.push((v, v + cols));
-                }
-            }
-        }
-        edges
-    }
-
-    /// The number of edges of the `rows` x `cols` grid, without building it.
-    #[must_use]
-    pub fn grid_edge_count(rows: usize, cols: usize) -> usize {
-        rows.saturating_mul(cols.saturating_sub(1)).saturating_add(cols.saturating_mul(rows.saturating_sub(1)))
-    }
-
-    /// Why [`erdos_renyi`] found no usable graph.
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    pub struct RandomGraphFailure {
-        /// Graphs drawn.
-        pub tries: usize,
-        /// Of those, how many were disconnected.
-        pub disconnected: usize,
-        /// Of those, how many had more than [`super::MAX_EDGES`] edges.
-        pub too_many_edges: usize,
-    }
-
-    /// A seeded G(n, p) random graph: each pair i < j is an edge with
-    /// probability `p`, drawn in lexicographic order from a
-    /// [`crate::rng::SplitMix64`] stream seeded with `seed`. Graphs that are
-    /// disconnected or have more than [`super::MAX_EDGES`] edges are rejected
-    /// and redrawn (from the same stream), at most `tries` times. Edges come
-    /// in lexicographic order. The same arguments always give the same graph.
-    ///
-    /// # Errors
-    /// [`RandomGraphFailure`] when every one of the `tries` draws was rejected.
-    pub fn erdos_renyi(n: usize, p: f64, seed: u64, tries: usize) -> Result<Vec<(usize, usize)>, RandomGraphFailure> {
-        let mut rng = crate::rng::SplitMix64::new(seed);
-        let mut failure = RandomGraphFailure { tries: 0, disconnected: 0, too_many_edges: 0 };
-        while failure.tries < tries {
-            failure.tries += 1;
-            let mut edges = Vec::new();
-            for i in 0..n {
-                for j in i + 1..n {
-                    if rng.chance(p) {
-                        edges.push((i, j));
-                    }
-                }
-            }
-            if edges.len() > super::MAX_EDGES {
-                failure.too_many_edges += 1;
-            } else if super::Groups::of(n, &edges, super::full_set(edges.len())).count() != 1 {
-                failure.disconnected += 1;
-            } else {
-                return Ok(edges);
-            }
-        }
-        Err(failure)
-    }
-
-    /// Why [`geometric`] found no usable graph.
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    pub enum GeometricFailure {
-        /// No connected graph on n agents has m edges that fit: m is below
-        /// n - 1, above n(n-1)/2 or above [`super::MAX_EDGES`] (or n < 2).
-        EdgeCount,
-        /// Each of `tries` drawings left the graph of its m closest pairs
-        /// disconnected.
-        Disconnected {
-            /// Drawings made.
-            tries: usize,
-        },
-    }
-
-    /// A seeded random geometric graph with `m` edges: `n` points drawn
-    /// uniformly in the unit square from a [`crate::rng::SplitMix64`] stream
-    /// seeded with `seed` (x then y of each point, in agent order), and its
-    /// `m` closest pairs as the edges ([`closest_pairs`]). A drawing whose
-    /// closest pairs leave the graph disconnected is rejected and redrawn
-    /// from the same stream, at most `tries` times. Edges come in
-    /// lexicographic order. The same arguments always give the same graph.
-    ///
-    /// # Errors
-    /// [`GeometricFailure::EdgeCount`] unless n >= 2 and
-    /// n - 1 <= m <= min(n(n-1)/2, [`super::MAX_EDGES`]);
-    /// [`GeometricFailure::Disconnected`] when every drawing was rejected.
-    pub fn geometric(n: usize, m: usize, seed: u64, tries: usize) -> Result<Vec<(usize, usize)>, GeometricFailure> {
-        if n < 2 || m < n - 1 || m > n * (n - 1) / 2 || m > super::MAX_EDGES {
-            return Err(GeometricFailure::EdgeCount);
-        }
-        let mut rng = crate::rng::SplitMix64::new(seed);
-        for _ in 0..tries {
-            let points: Vec<(f64, f64)> = (0..n).map(|_| (rng.next_f64(), rng.next_f64())).collect();
-            let edges = closest_pairs(&points, m);
-            if super::Groups::of(n, &edges, super::full_set(edges.len())).count() == 1 {
-                return Ok(edges);
-            }
-        }
-        Err(GeometricFailure::Disconnected { tries })
-    }
-
-    /// The `m` closest pairs i < j of `points`, in lexicographic order.
-    /// Pairs are ranked by the squared Euclidean distance
-    /// (x_i - x_j)^2 + (y_i - y_j)^2 computed in f64, ties by (i, j)
-    /// lexicographic; all pairs when `m` is larger than their number.
-    #[must_use]
-    pub fn closest_pairs(points: &[(f64, f64)], m: usize) -> Vec<(usize, usize)> {
-        let n = points.len();
-        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(n * n.saturating_sub(1) / 2);
-        for (i, &(xi, yi)) in points.iter().enumerate() {
-            for (j, &(xj, yj)) in points.iter().enumerate().skip(i + 1) {
-                let (dx, dy) = (xi - xj, yi - yj);
-                pairs.push((dx * dx + dy * dy, i, j));
-            }
-        }
-        let rank =
-            |a: &(f64, usize, usize), b: &(f64, usize, usize)| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2)));
-        if m < pairs.len() {
-            // Only the m smallest are wanted: select them, then order them.
-            if m > 0 {
-                pairs.select_nth_unstable_by(m - 1, rank);
-            }
-            pairs.truncate(m);
-        }
-        let mut edges: Vec<(usize, usize)> = pairs.iter().map(|&(_, i, j)| (i, j)).collect();
-        edges.sort_unstable();
-        edges
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -801,20 +406,6 @@ mod tests {
         }
     }
 
-    fn groups_of_sizes(sizes: &[usize]) -> Groups {
-        // Paths inside each group, nothing between groups.
-        let n: usize = sizes.iter().sum();
-        let mut edges = Vec::new();
-        let mut start = 0;
-        for &s in sizes {
-            for v in start + 1..start + s {
-                edges.push((v - 1, v));
-            }
-            start += s;
-        }
-        Groups::of(n, &edges, full_set(edges.len()))
-    }
-
     #[test]
     fn subsets_are_complete_and_ordered() {
         let seen: Vec<u64> = Subsets::new(0b10110u64, 2).collect();
@@ -832,15 +423,6 @@ mod tests {
             assert!(s > previous && s.count_ones() == 4 && s & !0b1011_0110_1101 == 0);
             previous = s;
         }
-    }
-
-    #[test]
-    fn group_index_matches_paper_fig_clus() {
-        // Fig. `fig:clus`: 7 agents, groups {7}, {6,1}, {5,1,1}, {4,3}.
-        assert_eq!(groups_of_sizes(&[7]).group_index(), 0);
-        assert_eq!(groups_of_sizes(&[6, 1]).group_index(), -12);
-        assert_eq!(groups_of_sizes(&[5, 1, 1]).group_index(), -22);
-        assert_eq!(groups_of_sizes(&[4, 3]).group_index(), -24);
     }
 
     #[test]
@@ -952,18 +534,6 @@ mod tests {
     }
 
     #[test]
-    fn closest_pairs_break_ties_lexicographically() {
-        // The corners of the unit square: four sides of length 1, then the
-        // two diagonals; points 0-3 are (0,0), (1,0), (0,1), (1,1).
-        let square = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)];
-        assert_eq!(families::closest_pairs(&square, 3), vec![(0, 1), (0, 2), (1, 3)]);
-        assert_eq!(families::closest_pairs(&square, 4), vec![(0, 1), (0, 2), (1, 3), (2, 3)]);
-        assert_eq!(families::closest_pairs(&square, 5), vec![(0, 1), (0, 2), (0, 3), (1, 3), (2, 3)]);
-        assert_eq!(families::closest_pairs(&square, 9).len(), 6);
-        assert_eq!(families::closest_pairs(&square, 0), vec![]);
-    }
-
-    #[test]
     fn geometric_graphs_refuse_impossible_edge_counts() {
         use families::GeometricFailure;
         assert_eq!(families::geometric(5, 3, 1, 10), Err(GeometricFailure::EdgeCount));
@@ -974,13 +544,5 @@ mod tests {
         // A tree of closest pairs on 40 random points is all but impossible.
         assert_eq!(families::geometric(40, 39, 1, 20), Err(GeometricFailure::Disconnected { tries: 20 }));
         assert_eq!(geometric_by_definition(40, 39, 1, 20), None);
-    }
-
-    #[test]
-    fn families_have_expected_sizes() {
-        assert_eq!(families::complete(5).len(), 10);
-        assert_eq!(families::cycle(5).len(), 5);
-        assert_eq!(families::star(5).len(), 4);
-        assert_eq!(families::path(1).len(), 0);
     }
 }

@@ -1,0 +1,57 @@
+//! Max-flow on a network's edges and what it gives: the edge connectivity
+//! of a subgraph, the fewest edges whose removal disconnects it (lambda of
+//! Sec. 5 for G itself), by unit-capacity max-flow between agent 0 and every
+//! other agent.
+
+/// The edge connectivity of the simple graph (0..n, `edges`): the fewest
+/// edges whose removal disconnects it; 0 when it is disconnected or n < 2.
+/// Unit-capacity max-flow from agent 0 to every other agent (any minimum
+/// cut separates agent 0 from some agent).
+#[must_use]
+pub fn edge_connectivity_of(n: usize, edges: &[(usize, usize)]) -> usize {
+    if n < 2 {
+        return 0;
+    }
+    let mut adj: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
+    for (e, &(a, b)) in edges.iter().enumerate() {
+        adj[a].push((b, e));
+        adj[b].push((a, e));
+    }
+    (1..n).map(|t| max_flow(n, edges, &adj, 0, t)).min().unwrap_or(0)
+}
+
+/// Unit-capacity undirected max-flow by BFS augmenting paths.
+fn max_flow(n: usize, edges: &[(usize, usize)], adj: &[Vec<(usize, usize)>], s: usize, t: usize) -> usize {
+    // flow[e] = +1 when one unit goes from edges[e].0 to edges[e].1.
+    let mut flow = vec![0i8; edges.len()];
+    let mut value = 0;
+    loop {
+        let mut via: Vec<Option<(usize, usize)>> = vec![None; n];
+        let mut seen = vec![false; n];
+        seen[s] = true;
+        let mut queue = std::collections::VecDeque::from([s]);
+        while let Some(u) = queue.pop_front() {
+            if u == t {
+                break;
+            }
+            for &(v, e) in &adj[u] {
+                let forward = edges[e].0 == u;
+                let residual = if forward { 1 - flow[e] } else { 1 + flow[e] };
+                if !seen[v] && residual > 0 {
+                    seen[v] = true;
+                    via[v] = Some((u, e));
+                    queue.push_back(v);
+                }
+            }
+        }
+        if !seen[t] {
+            return value;
+        }
+        let mut v = t;
+        while let Some((u, e)) = via[v] {
+            flow[e] += if edges[e].0 == u { 1 } else { -1 };
+            v = u;
+        }
+        value += 1;
+    }
+}
