@@ -21,7 +21,7 @@ use std::io::Write;
 
 use serde::{Deserialize, Serialize};
 
-use super::{Shard, Sweep, SweepError};
+use super::types::{Shard, Sweep, SweepError};
 use crate::graph::EdgeSet;
 use crate::report::{count, float, plural};
 
@@ -79,6 +79,16 @@ pub fn result_columns(report_steps: &[usize], general_sum: bool) -> Vec<String> 
         out.extend(step_columns(k, general_sum));
     }
     out
+}
+
+impl Sweep {
+    /// The names of the result columns of `cases.csv`, in the order of
+    /// [`CaseResult::values`]: those of every sweep, then those its
+    /// general-sum points and report steps add ([`result_columns`]).
+    #[must_use]
+    pub fn result_columns(&self) -> Vec<String> {
+        result_columns(&self.report_steps, self.general_sum)
+    }
 }
 
 /// Totals over the steps 0..=k of a run, for one report step k.

@@ -1,4 +1,5 @@
-//! Running a sweep's cases for callers that need more than the per-case
+//! Running a sweep's cases: one case to its totals ([`Sweep::run_case`], a
+//! row of `cases.csv`), and for callers that need more than the per-case
 //! totals of `cases.csv`: the cumulative utility at every step, the attacks
 //! of one step, the trajectory. [`Sweep::map_runs`] runs the cases in
 //! parallel on the current rayon pool, hands each case's whole
@@ -24,10 +25,13 @@
 //! ```
 
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Instant;
 
 use rayon::prelude::*;
 
-use super::Sweep;
+use super::results::{self, CaseResult};
+use super::types::Sweep;
+use crate::report::Summary;
 use crate::rolling::{self, Run, RunError};
 use crate::scenario::Scenario;
 
@@ -96,6 +100,58 @@ where
 }
 
 impl Sweep {
+    /// Runs one case.
+    ///
+    /// # Errors
+    /// A [`rolling::RunError`] when one of its games exceeds the node or
+    /// memory budget.
+    ///
+    /// # Panics
+    /// When `case >= self.cases()`.
+    pub fn run_case(&self, case: u64) -> Result<CaseResult, rolling::RunError> {
+        self.run_case_monitored(case, None)
+    }
+
+    /// As [`Sweep::run_case`], its searches watched by `monitor`.
+    ///
+    /// # Errors
+    /// As [`Sweep::run_case`], and [`crate::SolveError::Interrupted`] (in
+    /// the [`rolling::RunError`]) when the monitor was cancelled.
+    ///
+    /// # Panics
+    /// When `case >= self.cases()`.
+    pub fn run_case_monitored(
+        &self,
+        case: u64,
+        monitor: Option<&crate::solver::Monitor>,
+    ) -> Result<CaseResult, rolling::RunError> {
+        let clock = Instant::now();
+        let scenario = self.scenario(case);
+        let run = rolling::simulate_monitored(&scenario, scenario.solver.build().as_ref(), &mut [], monitor)?;
+        let summary = Summary::new(&self.base, &scenario, &run);
+        let general = self.general_sum;
+        Ok(CaseResult {
+            case,
+            total_applied_utility: summary.total_applied_utility,
+            final_z: summary.final_z + 0.0,
+            clusters_by_links: summary.clusters_by_links.len() as u64,
+            clusters_by_state: summary.clusters_by_state.len() as u64,
+            consensus: summary.consensus,
+            normal_attacks: summary.actions.normal,
+            strong_attacks: summary.actions.strong,
+            recoveries: summary.actions.recovered,
+            nodes: summary.solver.nodes,
+            total_defender_utility: general
+                .then(|| run.steps.iter().map(|s| s.outcome.defender_payoff).sum::<f64>() + 0.0),
+            to_steps: self
+                .report_steps
+                .iter()
+                .map(|&k| results::Cumulative::of(&run.steps[..=k.min(run.steps.len().saturating_sub(1))], general))
+                .collect(),
+            seconds: clock.elapsed().as_secs_f64(),
+        })
+    }
+
     /// Runs `cases` (indices below [`Sweep::cases`]) in parallel on the
     /// current rayon pool and returns `reduce(case, scenario, run)` for each,
     /// in the order of `cases`. `reduce` may be called from several threads

@@ -3,6 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use super::*;
+use crate::report::Summary;
+use crate::rolling;
+use crate::scenario::Scenario;
 
 fn examples() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
