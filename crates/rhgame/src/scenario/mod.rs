@@ -36,6 +36,7 @@ use crate::rolling::{Clock, Timing};
 
 mod check;
 mod graph_file;
+mod network;
 mod read;
 mod schema;
 
