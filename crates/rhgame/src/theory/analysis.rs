@@ -281,7 +281,7 @@ impl Analysis {
     /// The condition of `lemma`, if any: a [`Lemma`] or its label
     /// (`"lem3.4"`).
     #[must_use]
-    pub fn condition<L>(&self, lemma: L) -> Option<&Condition>
+    pub fn condition<L: Copy>(&self, lemma: L) -> Option<&Condition>
     where
         Lemma: PartialEq<L>,
     {

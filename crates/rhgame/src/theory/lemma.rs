@@ -137,7 +137,8 @@ mod tests {
             assert_eq!(lemma.to_string(), lemma.label());
             assert_eq!(serde_json::to_string(&lemma).unwrap(), format!("\"{}\"", lemma.label()));
             assert_eq!(serde_json::from_str::<Lemma>(&format!("\"{lemma}\"")).unwrap(), lemma);
-            assert!(lemma == lemma.label() && lemma == *lemma.label() && lemma == lemma.label().to_string());
+            let owned: String = lemma.label().into();
+            assert!(lemma == lemma.label() && lemma == *lemma.label() && lemma == owned);
         }
         assert!(Lemma::ALL.windows(2).all(|w| w[0].label() < w[1].label()), "ALL is in label order");
         assert_eq!("lem4".parse::<Lemma>(), Err(UnknownLemma("lem4".to_string())));
