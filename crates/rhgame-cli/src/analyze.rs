@@ -25,7 +25,7 @@ pub struct AnalyzeArgs {
     #[arg(long, value_name = "N", default_value_t = DEFAULT_THETA_BUDGET, value_parser = parse_count)]
     theta_budget: u64,
     /// Override the scenario's solver (for --check).
-    #[arg(long, value_name = "brute|exact")]
+    #[arg(long, value_name = rhgame::solver::NAMES)]
     solver: Option<SolverKind>,
 }
 

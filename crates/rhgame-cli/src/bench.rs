@@ -175,6 +175,8 @@ fn first_game(scenario: &Scenario, args: &BenchArgs, threads: usize, bar: &Progr
     let options = SolveOptions::new(scenario.period);
     let pool = pool(threads)?;
     let solve = |solver: &dyn Solver, reps: usize| -> Result<(rhgame::Solution, f64)> {
+        let form = rhgame::solver::GameForm::of(model, true);
+        rhgame::solver::check_game(solver, form, true, model, &root, options)?;
         let mut times = Vec::new();
         let mut last = None;
         for _ in 0..reps.max(1) {

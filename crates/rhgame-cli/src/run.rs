@@ -27,7 +27,7 @@ pub struct RunArgs {
     #[arg(long)]
     json: bool,
     /// Override the scenario's solver.
-    #[arg(long, value_name = "brute|exact")]
+    #[arg(long, value_name = rhgame::solver::NAMES)]
     solver: Option<SolverKind>,
     /// Threads for the search (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]

@@ -150,7 +150,8 @@ pub struct ActionTotals {
 pub struct SolverSummary {
     /// `"exact"`, `"brute"` or `"bounded"`.
     pub name: String,
-    /// The bounded solver's candidate edges per game (`game.candidates`).
+    /// The candidate edges per game (`game.candidates`), for a solver that
+    /// reads them (the bounded solver).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub candidates: Option<usize>,
     /// Games solved.
@@ -372,7 +373,9 @@ impl Summary {
             final_defender_energy: final_d.to_string(),
             solver: SolverSummary {
                 name: run.solver.to_string(),
-                candidates: (run.solver == "bounded").then_some(scenario.candidates),
+                candidates: crate::solver::find(run.solver)
+                    .is_some_and(|info| info.reads(crate::solver::Setting::Candidates))
+                    .then_some(scenario.candidates),
                 games: run.games.len(),
                 nodes: run.nodes(),
                 seconds: run.seconds(),

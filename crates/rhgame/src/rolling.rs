@@ -16,7 +16,7 @@ use crate::energy::Energy;
 use crate::game::{LastGame, Model, StageOutcome, State, StepActions};
 use crate::graph::{EdgeSet, Groups};
 use crate::scenario::Scenario;
-use crate::solver::{Bracket, Monitor, SolveError, SolveOptions, Solver};
+use crate::solver::{Bracket, GameForm, Monitor, SolveError, SolveOptions, Solver, check_game};
 
 /// What happened at one step k.
 #[derive(Clone, Debug, PartialEq)]
@@ -327,9 +327,8 @@ fn uniform(
         } else {
             model
         };
-        if k == 0 {
-            solver.preflight(game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
-        }
+        let form = GameForm::of(game_model, true);
+        check_game(solver, form, k == 0, game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
         let solution = solver.solve(game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
         recorder.game(GameRecord {
             index: recorder.games.len() + 1,
@@ -368,6 +367,8 @@ fn nonuniform(
         monitor,
         candidates: scenario.candidates,
     };
+    let form = GameForm::of(&longest, false);
+    check_game(solver, form, true, &longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
     let mut session = solver.session(&longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
     let mut counted = 0;
     while recorder.k() < scenario.steps {

@@ -19,6 +19,9 @@
 //!   [`GroupIndex`]; its maximum over |U| = k is tabulated by enumeration
 //!   where that is cheap, and bounded elsewhere by the cuts the parts of
 //!   G minus U need ([`Model::negative_index_bound`]).
+//!
+//! For the general-sum search's shallow pruning, `SumCap` bounds the sum
+//! U^A + U^D that a step can add (docs/MODEL.md, "General-sum utilities").
 
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, PoisonError};
@@ -622,6 +625,58 @@ impl Model {
                 }
             })
             .collect()
+    }
+}
+
+/// A bound on U^A + U^D per step: (a_A - a_D) z - (b_A - b_D) c minus
+/// both players' weighted costs, with z at most its value at the
+/// current state (consensus never spreads the states) and c within
+/// its range.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SumCap {
+    z_weight: f64,
+    c_part: f64,
+    symmetric: bool,
+}
+
+impl SumCap {
+    /// The bound of the general-sum `model`.
+    pub(crate) fn new(model: &Model) -> Self {
+        let g = model.general.expect("a general-sum model");
+        let n = i64::try_from(model.graph.n()).unwrap_or(i64::MAX);
+        let (c_lo, c_hi) = match model.reading.index {
+            GroupIndex::GroupsSquared => (n - n * n, 0),
+            GroupIndex::Components => (1 - n, 0),
+            GroupIndex::Connectivity => (
+                1 - n,
+                i64::try_from(model.graph.edge_connectivity(model.graph.all_edges::<EdgeSet>())).unwrap_or(i64::MAX),
+            ),
+        };
+        let db = model.b - g.defender.b;
+        #[expect(clippy::cast_precision_loss, reason = "|c| <= n^2 is small")]
+        let c_part = if db >= 0.0 { -db * c_lo as f64 } else { -db * c_hi as f64 };
+        SumCap {
+            z_weight: (model.a - g.defender.a).max(0.0),
+            c_part,
+            symmetric: model.graph.reverse_weights().is_none(),
+        }
+    }
+
+    /// U^A + U^D over `steps` steps from states `x`, at most.
+    pub(crate) fn over(&self, x: &[f64], steps: usize) -> f64 {
+        #[expect(clippy::cast_precision_loss, reason = "n and h are small")]
+        let (n, steps) = (x.len() as f64, steps as f64);
+        let z_cap = if self.z_weight == 0.0 {
+            0.0
+        } else if self.symmetric {
+            let mean = x.iter().sum::<f64>() / n;
+            n * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()
+        } else {
+            let hi = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let lo = x.iter().copied().fold(f64::INFINITY, f64::min);
+            n * n * (hi - lo) * (hi - lo) / 4.0
+        };
+        steps * (self.z_weight * z_cap + self.c_part)
     }
 }
 

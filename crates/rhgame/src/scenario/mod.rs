@@ -613,21 +613,9 @@ impl Checker<'_> {
         };
         let warnings = check::warnings(&attacker, &defender, v);
         let solver = self.chosen(v, "game.solver", &schema::SOLVERS)?;
-        if solver == crate::solver::SolverKind::Bounded {
-            let unsupported = if !timing.is_uniform() {
-                Some("non-uniform horizons or periods (the per-player `horizon` and `period` keys)")
-            } else if !model.is_zero_sum() {
-                Some("general-sum utilities (the per-player `a`, `b` and `cost_weight` keys)")
-            } else {
-                None
-            };
-            if let Some(what) = unsupported {
-                let message = format!(
-                    "`game.solver` = \"bounded\" brackets the value of zero-sum games with uniform horizons only, \
-                     and this scenario has {what}; use solver = \"exact\""
-                );
-                return Err(self.error(Some("game.solver"), message));
-            }
+        let form = crate::solver::GameForm::of(&model, timing.is_uniform());
+        if let Some(feature) = solver.info().refused(form) {
+            return Err(self.error(Some("game.solver"), solver.info().refusal(feature)));
         }
         Ok(Scenario {
             model,

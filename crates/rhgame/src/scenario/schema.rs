@@ -169,9 +169,8 @@ pub(crate) const fn names<T: Copy, const N: usize>(options: &[(&'static str, T);
 pub(crate) const Z_LAPLACIANS: [(&str, ZLaplacian); 2] =
     [("complete", ZLaplacian::Complete), ("graph", ZLaplacian::Graph)];
 const Z_LAPLACIAN_NAMES: [&str; 2] = names(&Z_LAPLACIANS);
-pub(crate) const SOLVERS: [(&str, SolverKind); 3] =
-    [("exact", SolverKind::Exact), ("brute", SolverKind::Brute), ("bounded", SolverKind::Bounded)];
-const SOLVER_NAMES: [&str; 3] = names(&SOLVERS);
+pub(crate) const SOLVERS: [(&str, SolverKind); SolverKind::ALL.len()] = crate::solver::choices();
+const SOLVER_NAMES: [&str; SolverKind::ALL.len()] = names(&SOLVERS);
 
 pub(crate) const SUPPLIES: [(&str, Supply); 2] = choices(Supply::OPTIONS);
 pub(crate) const TIES: [(&str, Ties); 4] = choices(Ties::OPTIONS);
@@ -426,10 +425,9 @@ pub(crate) const SECTIONS: &[Section] = &[
             ),
             optional(
                 "solver",
-                "the equilibrium solver: \"exact\", \"brute\" (the reference) or \"bounded\" (the attacker \
-                 restricted to candidate edges, with a certified bracket on each game's value)",
+                crate::solver::KEY_TEXT,
                 Kind::Choice(&SOLVER_NAMES),
-                DefaultValue::Choice("exact"),
+                DefaultValue::Choice(SolverKind::DEFAULT.as_str()),
             ),
             optional(
                 "candidates",

@@ -18,7 +18,10 @@
 use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
 use crate::solver::exact::Exact;
-use crate::solver::{Bracket, Session, Solution, SolveError, SolveOptions, Solver};
+use crate::solver::{
+    Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveError, SolveOptions,
+    Solver, SolverInfo,
+};
 
 /// The default size of the attacker's candidate set (`game.candidates`).
 pub const DEFAULT_CANDIDATES: usize = 16;
@@ -26,6 +29,24 @@ pub const DEFAULT_CANDIDATES: usize = 16;
 /// The bounded solver.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Bounded;
+
+/// The bounded solver's declaration: zero-sum games on one clock only (its
+/// bracket needs a zero-sum game, and it has no sessions); it reads
+/// `game.candidates`, and runs the exact solver's preflight on the
+/// restricted game.
+pub const INFO: SolverInfo = SolverInfo {
+    name: "bounded",
+    description: "the attacker restricted to candidate edges, with a certified bracket on each game's value",
+    note: "the attacker restricted to candidate edges, with a certified bracket on each game's value",
+    limits: Limits {
+        refuses: &[Feature::NonUniform, Feature::GeneralSum],
+        scope: "brackets the value of zero-sum games with uniform horizons only",
+    },
+    reads: &[Setting::Candidates],
+    preflight: Preflight::FirstGame,
+    node_advice: DEFAULT_NODE_ADVICE,
+    make: || Box::new(Bounded),
+};
 
 /// The attacker's candidate edges for the game at `root`, at most `cap` of
 /// them (docs/MODEL.md, "The bounded solver"). With J the most edges the
@@ -119,11 +140,7 @@ impl Bounded {
     }
 
     fn check(model: &Model) -> Result<(), SolveError> {
-        if model.is_zero_sum() {
-            Ok(())
-        } else {
-            Err(SolveError::Unsupported { solver: "bounded", what: "general-sum games" })
-        }
+        if model.is_zero_sum() { Ok(()) } else { Err(INFO.unsupported(Feature::GeneralSum)) }
     }
 }
 
@@ -144,8 +161,8 @@ fn renamed(error: SolveError) -> SolveError {
 }
 
 impl Solver for Bounded {
-    fn name(&self) -> &'static str {
-        "bounded"
+    fn info(&self) -> &'static SolverInfo {
+        &INFO
     }
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
@@ -169,7 +186,7 @@ impl Solver for Bounded {
         _root: &State,
         _options: SolveOptions<'a>,
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
-        Err(SolveError::Unsupported { solver: "bounded", what: "non-uniform horizons or periods" })
+        Err(INFO.unsupported(Feature::NonUniform))
     }
 
     fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {

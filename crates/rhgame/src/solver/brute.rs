@@ -8,16 +8,154 @@
 use std::marker::PhantomData;
 
 use crate::bits::{Bits, EdgeSet, with_width};
-use crate::game::{Attack, Model, State};
+use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::general::plain::Plain;
 use crate::solver::{
-    Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, Values, attacker_choice, check_move_lists,
-    count_text, defender_choice, defender_value, equilibrium_path, estimate,
+    Limits, Meter, Pair, Preflight, Session, Solution, SolveError, SolveOptions, Solver, SolverInfo, check_move_lists,
+    count_text, estimate,
 };
 
 /// The exhaustive reference solver.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Brute;
+
+/// What to change when brute force is too slow.
+const ADVICE: &str = "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or \
+                      fewer edges, or raise game.max_nodes if you can wait";
+
+/// Brute force's declaration: every game form; its preflight, a count of
+/// the tree, is cheap enough to repeat before every game.
+pub const INFO: SolverInfo = SolverInfo {
+    name: "brute",
+    description: "exhaustive enumeration of every move of both players, the reference",
+    note: "the reference",
+    limits: Limits::NONE,
+    reads: &[],
+    preflight: Preflight::EachGame,
+    node_advice: ADVICE,
+    make: || Box::new(Brute),
+};
+
+/// A backward-induction value function: what a brute-force-shaped search
+/// provides so that [`equilibrium_path`] can read off the tie-broken path.
+trait Values<B: Bits> {
+    /// The attacker's utility over the rest of the game from `state`, with
+    /// `steps_left >= 1` steps to go, both players playing the equilibrium.
+    fn attacker_value(&mut self, model: &Model, state: &State, steps_left: usize) -> Result<f64, SolveError>;
+
+    /// Nodes visited so far.
+    fn nodes(&self) -> u64;
+
+    /// Counts one node, failing past the budget.
+    fn count_node(&mut self) -> Result<(), SolveError>;
+}
+
+/// The value of playing `actions` at `state`: its stage payoff plus the
+/// equilibrium value of the rest of the game. Shared by the value search
+/// and the path read off it, so that both add the same floats in the same
+/// order.
+fn step_value<B: Bits, V: Values<B>>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    actions: StepActions<B>,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<f64, SolveError> {
+    values.count_node()?;
+    let outcome = model.apply(state, actions, next);
+    if steps_left > 1 {
+        let rest = values.attacker_value(model, next, steps_left - 1)?;
+        Ok(outcome.payoff + rest)
+    } else {
+        Ok(outcome.payoff)
+    }
+}
+
+/// Reads the equilibrium path off a value function: at every step the
+/// attacker's tie-broken best move, then the defender's tie-broken reply.
+fn equilibrium_path<B: Bits, V: Values<B>>(
+    values: &mut V,
+    model: &Model,
+    root: &State,
+    path_steps: usize,
+) -> Result<(Vec<StepActions<B>>, f64), SolveError> {
+    let h = model.horizon;
+    let mut state = root.clone();
+    let mut next = root.clone();
+    let mut path = Vec::with_capacity(h);
+    let mut root_value = None;
+    for played in 0..path_steps.clamp(1, h) {
+        let steps_left = h - played;
+        let (attack, value) = attacker_choice(values, model, &state, steps_left, &mut next)?;
+        root_value.get_or_insert(value);
+        let recovered = defender_choice(values, model, &state, attack, steps_left, &mut next)?;
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        path.push(actions);
+        model.apply(&state, actions, &mut next);
+        std::mem::swap(&mut state, &mut next);
+    }
+    Ok((path, root_value.unwrap_or(0.0)))
+}
+
+/// The attacker's tie-broken best move at `state` with `steps_left` steps
+/// to go, and its value.
+fn attacker_choice<B: Bits, V: Values<B>>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<(Attack<B>, f64), SolveError> {
+    let rich_a = model.attacker_rich(state.e_a, steps_left);
+    let attacks: Vec<Attack<B>> = model.attacks(state.e_a);
+    let mut scored = Vec::with_capacity(attacks.len());
+    for &attack in &attacks {
+        let v = defender_value(values, model, state, attack, steps_left, next)?;
+        scored.push((model.attack_key(attack, rich_a), v));
+    }
+    let (ia, value) = model.choose_max(&scored).expect("the empty attack is always affordable");
+    Ok((attacks[ia], value))
+}
+
+/// The defender's tie-broken best reply to `attack` at `state`.
+fn defender_choice<B: Bits, V: Values<B>>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    attack: Attack<B>,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<B, SolveError> {
+    let rich_d = model.defender_rich(state.e_d, steps_left);
+    let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
+    let mut scored = Vec::with_capacity(defenses.len());
+    for &recovered in &defenses {
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        let v = step_value(values, model, state, actions, steps_left, next)?;
+        scored.push((Model::defense_key(recovered, rich_d), v));
+    }
+    let (id, _) = model.choose_min(&scored).expect("the empty recovery is always affordable");
+    Ok(defenses[id])
+}
+
+/// The defender's equilibrium value (the attacker's utility it concedes)
+/// after the attacker played `attack`.
+fn defender_value<B: Bits, V: Values<B>>(
+    values: &mut V,
+    model: &Model,
+    state: &State,
+    attack: Attack<B>,
+    steps_left: usize,
+    next: &mut State,
+) -> Result<f64, SolveError> {
+    let mut best = f64::INFINITY;
+    for recovered in model.defenses(attack.normal, state.e_d) {
+        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
+        best = best.min(step_value(values, model, state, actions, steps_left, next)?);
+    }
+    Ok(best)
+}
 
 struct Search<'m, B> {
     meter: Meter<'m>,
@@ -96,7 +234,7 @@ impl Brute {
         let mut search = Search::<B> { meter, width: PhantomData };
         let (path, value) = equilibrium_path(&mut search, model, root, options.path_steps)?;
         search.meter.publish()?;
-        let path = path.into_iter().map(crate::game::StepActions::to).collect();
+        let path = path.into_iter().map(StepActions::to).collect();
         Ok(Solution { path, value, defender_value: -value + 0.0, nodes: search.nodes(), bracket: None })
     }
 
@@ -112,22 +250,20 @@ impl Brute {
 }
 
 impl Solver for Brute {
-    fn name(&self) -> &'static str {
-        "brute"
+    fn info(&self) -> &'static SolverInfo {
+        &INFO
     }
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
-        self.preflight(model, root, options)?;
         with_width!(model.m(), B => Self::solve_as::<B>(model, root, options))
     }
 
     fn session<'a>(
         &self,
         model: &'a Model,
-        root: &State,
+        _root: &State,
         options: SolveOptions<'a>,
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
-        self.preflight(model, root, options)?;
         with_width!(model.m(), B => Ok(Self::session_as::<B>(model, options)))
     }
 
@@ -145,9 +281,7 @@ impl Solver for Brute {
                 estimate: tree,
                 max_nodes: options.max_nodes,
                 basis,
-                advice: "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or \
-                         fewer edges, or raise game.max_nodes if you can wait"
-                    .to_string(),
+                advice: ADVICE.to_string(),
             });
         }
         with_width!(model.m(), B => check_move_lists("brute", model, root, options, |depth| {

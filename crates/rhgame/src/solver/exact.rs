@@ -38,8 +38,8 @@ use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::general::fast::{Fast, Memory};
 use crate::solver::table::{Bounds, EdgeMap, Table, hash};
 use crate::solver::{
-    BASELINE_BYTES, Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text,
-    estimate, nodes_text,
+    BASELINE_BYTES, DEFAULT_NODE_ADVICE, Limits, Meter, Pair, Preflight, Session, Solution, SolveError, SolveOptions,
+    Solver, SolverInfo, check_move_lists, count_text, estimate, nodes_text,
 };
 use root::RootSplit;
 
@@ -62,6 +62,19 @@ const TASKS: usize = 16;
 /// The fast exact solver.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
+
+/// The exact solver's declaration: every game form; its preflight probes
+/// shorter games, so it runs once, before a run's first game.
+pub const INFO: SolverInfo = SolverInfo {
+    name: "exact",
+    description: "the fast exact search: brute force's equilibrium, found with far less work",
+    note: "",
+    limits: Limits::NONE,
+    reads: &[],
+    preflight: Preflight::FirstGame,
+    node_advice: DEFAULT_NODE_ADVICE,
+    make: || Box::new(Exact),
+};
 
 /// Bytes the attack lists of a search hold per listed move at `depth` of a
 /// game of `horizon` steps: interior positions list and order their moves
@@ -1103,8 +1116,8 @@ const PROBE_MIN: u64 = 100_000;
 const PROBE_MARGIN: f64 = 4.0;
 
 impl Solver for Exact {
-    fn name(&self) -> &'static str {
-        "exact"
+    fn info(&self) -> &'static SolverInfo {
+        &INFO
     }
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
@@ -1117,7 +1130,6 @@ impl Solver for Exact {
         root: &State,
         options: SolveOptions<'a>,
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
-        self.preflight(model, root, options)?;
         with_width!(model.m(), B => Self::session_as::<B>(model, root, options))
     }
 

@@ -18,7 +18,7 @@
 use rustc_hash::FxHashMap;
 
 use crate::bits::{Bits, EdgeSet};
-use crate::game::{Attack, GroupIndex, Model, State, StepActions};
+use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::table::{Table, hash};
 use crate::solver::{Meter, Session, SolveError};
 
@@ -121,9 +121,9 @@ pub(crate) mod plain {
 /// The fast general-sum search.
 pub(crate) mod fast {
     use super::{
-        Attack, Bits, EdgeSet, FxHashMap, GroupIndex, Meter, Model, Pair, Session, SolveError, State, StepActions,
-        Table, hash,
+        Attack, Bits, EdgeSet, FxHashMap, Meter, Model, Pair, Session, SolveError, State, StepActions, Table, hash,
     };
+    use crate::game::bound::SumCap;
 
     /// A solved position: its pair and the attacker's choice.
     #[derive(Clone, Copy, Debug, Default)]
@@ -173,58 +173,6 @@ pub(crate) mod fast {
         /// The most U^A + U^D can gain per step, at most.
         sum_cap: SumCap,
         scratch: Vec<f64>,
-    }
-
-    /// A bound on U^A + U^D per step: (a_A - a_D) z - (b_A - b_D) c minus
-    /// both players' weighted costs, with z at most its value at the
-    /// current state (consensus never spreads the states) and c within
-    /// its range.
-    #[derive(Clone, Copy, Debug)]
-    struct SumCap {
-        z_weight: f64,
-        c_part: f64,
-        symmetric: bool,
-    }
-
-    impl SumCap {
-        fn new(model: &Model) -> Self {
-            let g = model.general.expect("a general-sum model");
-            let n = i64::try_from(model.graph.n()).unwrap_or(i64::MAX);
-            let (c_lo, c_hi) = match model.reading.index {
-                GroupIndex::GroupsSquared => (n - n * n, 0),
-                GroupIndex::Components => (1 - n, 0),
-                GroupIndex::Connectivity => (
-                    1 - n,
-                    i64::try_from(model.graph.edge_connectivity(model.graph.all_edges::<EdgeSet>()))
-                        .unwrap_or(i64::MAX),
-                ),
-            };
-            let db = model.b - g.defender.b;
-            #[expect(clippy::cast_precision_loss, reason = "|c| <= n^2 is small")]
-            let c_part = if db >= 0.0 { -db * c_lo as f64 } else { -db * c_hi as f64 };
-            SumCap {
-                z_weight: (model.a - g.defender.a).max(0.0),
-                c_part,
-                symmetric: model.graph.reverse_weights().is_none(),
-            }
-        }
-
-        /// U^A + U^D over `steps` steps from states `x`, at most.
-        fn over(&self, x: &[f64], steps: usize) -> f64 {
-            #[expect(clippy::cast_precision_loss, reason = "n and h are small")]
-            let (n, steps) = (x.len() as f64, steps as f64);
-            let z_cap = if self.z_weight == 0.0 {
-                0.0
-            } else if self.symmetric {
-                let mean = x.iter().sum::<f64>() / n;
-                n * x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()
-            } else {
-                let hi = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                let lo = x.iter().copied().fold(f64::INFINITY, f64::min);
-                n * n * (hi - lo) * (hi - lo) / 4.0
-            };
-            steps * (self.z_weight * z_cap + self.c_part)
-        }
     }
 
     /// True when `bound` cannot reach `target` even with the tie

@@ -6,18 +6,20 @@
 //! every step, as the paper does. [`exact::Exact`] must return the same
 //! equilibrium path, action for action; the test suite checks this on
 //! thousands of seeded random games.
+//!
+//! The solvers a scenario can name are declared in one table, [`SOLVERS`]
+//! (each solver's file holds its [`SolverInfo`]), from which [`SolverKind`],
+//! name parsing and the scenario check of what a solver handles come. The
+//! driver of a run, not the solver, runs the preflight ([`check_game`]).
 
-use std::fmt;
-use std::str::FromStr;
-
-use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 pub(crate) use budget::Meter;
 pub use budget::{Monitor, bytes_text, count_text, nodes_text};
 pub use general::Pair;
+pub use registry::{Feature, GameForm, Limits, NAMES, Preflight, SOLVERS, Setting, SolverInfo, SolverKind, find};
+pub(crate) use registry::{KEY_TEXT, choices};
 
-use crate::bits::Bits;
 use crate::game::{Model, State, StepActions};
 use crate::graph::EdgeSet;
 
@@ -27,61 +29,8 @@ mod budget;
 pub mod estimate;
 pub mod exact;
 mod general;
+mod registry;
 mod table;
-
-/// Which solver a scenario asks for.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum SolverKind {
-    /// Exhaustive enumeration, the reference.
-    Brute,
-    /// The fast exact search (same equilibrium as brute force).
-    #[default]
-    Exact,
-    /// Restricted play with a certified bracket on each game's value, for
-    /// networks the exact search cannot finish.
-    Bounded,
-}
-
-impl SolverKind {
-    /// The name used in scenario files and on the command line.
-    #[must_use]
-    pub fn as_str(self) -> &'static str {
-        match self {
-            SolverKind::Brute => "brute",
-            SolverKind::Exact => "exact",
-            SolverKind::Bounded => "bounded",
-        }
-    }
-
-    /// A solver of this kind.
-    #[must_use]
-    pub fn build(self) -> Box<dyn Solver> {
-        match self {
-            SolverKind::Brute => Box::new(brute::Brute),
-            SolverKind::Exact => Box::new(exact::Exact),
-            SolverKind::Bounded => Box::new(bounded::Bounded),
-        }
-    }
-}
-
-impl fmt::Display for SolverKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for SolverKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "brute" => Ok(SolverKind::Brute),
-            "exact" => Ok(SolverKind::Exact),
-            "bounded" => Ok(SolverKind::Bounded),
-            other => Err(format!("unknown solver \"{other}\"; expected \"exact\", \"brute\" or \"bounded\"")),
-        }
-    }
-}
 
 /// The equilibrium of one game, as the rolling simulation needs it.
 #[derive(Clone, Debug, PartialEq)]
@@ -190,14 +139,15 @@ fn u64_f64(v: u64) -> f64 {
     v as f64
 }
 
+/// What to change once `solver` used up its node budget, as it declares.
 fn node_advice(solver: &str) -> &'static str {
-    if solver == "brute" {
-        "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or fewer edges, \
-         or raise game.max_nodes if you can wait"
-    } else {
-        "lower game.horizon or the players' energies, or raise game.max_nodes if you can wait"
-    }
+    find(solver).map_or(DEFAULT_NODE_ADVICE, |info| info.node_advice)
 }
+
+/// What to change once a search used up its node budget, unless its
+/// solver declares otherwise.
+pub const DEFAULT_NODE_ADVICE: &str =
+    "lower game.horizon or the players' energies, or raise game.max_nodes if you can wait";
 
 /// Default `game.max_memory`: 4 GiB per run.
 pub const DEFAULT_MAX_MEMORY: u64 = 4 * 1024 * 1024 * 1024;
@@ -239,8 +189,14 @@ impl SolveOptions<'_> {
 /// Implementations must agree with [`brute::Brute`] action for action: the
 /// same equilibrium path under MODEL.md's tie-break.
 pub trait Solver: Send + Sync {
-    /// Short name (`"brute"`, `"exact"`).
-    fn name(&self) -> &'static str;
+    /// What the solver declares about itself (one of [`SOLVERS`] for the
+    /// solvers a scenario can name).
+    fn info(&self) -> &'static SolverInfo;
+
+    /// Short name (`"brute"`, `"exact"`), its declaration's.
+    fn name(&self) -> &'static str {
+        self.info().name
+    }
 
     /// Solves the game of `model.horizon` steps that starts at `root` and
     /// returns the first `options.path_steps` steps of its equilibrium path.
@@ -254,7 +210,8 @@ pub trait Solver: Send + Sync {
     /// `options` (its node budget applies to each question).
     ///
     /// # Errors
-    /// As [`Solver::preflight`] for the game at `root`.
+    /// A [`SolveError`] when the search's move lists cannot fit the memory
+    /// budget, or the solver has no sessions.
     fn session<'a>(
         &self,
         model: &'a Model,
@@ -264,8 +221,10 @@ pub trait Solver: Send + Sync {
 
     /// Checks, before any game of a run is solved, that the search of the
     /// game at `root` can fit the budgets of `options`: a run that cannot
-    /// is refused at once rather than after its budget is spent. The
-    /// default accepts everything.
+    /// is refused at once rather than after its budget is spent. The driver
+    /// of a run calls it ([`check_game`]), when the declaration's
+    /// [`Preflight`] says; [`Solver::solve`] and [`Solver::session`] do
+    /// not. The default accepts everything.
     ///
     /// # Errors
     /// [`SolveError::TooManyNodes`] or [`SolveError::MemoryBudget`] with
@@ -273,6 +232,32 @@ pub trait Solver: Send + Sync {
     fn preflight(&self, _model: &Model, _root: &State, _options: SolveOptions<'_>) -> Result<(), SolveError> {
         Ok(())
     }
+}
+
+/// What the driver of a run does before it solves a game or opens a
+/// session: refuses a game whose `form` the solver's declaration does not
+/// handle ([`SolveError::Unsupported`]), then runs [`Solver::preflight`]
+/// before the run's first game (`first`) and, for a solver whose
+/// [`Preflight`] is [`Preflight::EachGame`], before every game.
+///
+/// # Errors
+/// As [`Solver::preflight`], or [`SolveError::Unsupported`].
+pub fn check_game(
+    solver: &dyn Solver,
+    form: GameForm,
+    first: bool,
+    model: &Model,
+    root: &State,
+    options: SolveOptions<'_>,
+) -> Result<(), SolveError> {
+    let info = solver.info();
+    if let Some(feature) = info.refused(form) {
+        return Err(info.unsupported(feature));
+    }
+    if first || info.preflight == Preflight::EachGame {
+        solver.preflight(model, root, options)?;
+    }
+    Ok(())
 }
 
 /// A search that answers the two questions of a step, the attacker's move
@@ -373,124 +358,4 @@ pub(crate) fn check_move_lists(
     }
     #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "0 <= bytes <= max_memory")]
     Ok(bytes as u64)
-}
-
-/// A backward-induction value function: what a brute-force-shaped search
-/// provides so that [`equilibrium_path`] can read off the tie-broken path.
-pub(crate) trait Values<B: Bits> {
-    /// The attacker's utility over the rest of the game from `state`, with
-    /// `steps_left >= 1` steps to go, both players playing the equilibrium.
-    fn attacker_value(&mut self, model: &Model, state: &State, steps_left: usize) -> Result<f64, SolveError>;
-
-    /// Nodes visited so far.
-    fn nodes(&self) -> u64;
-
-    /// Counts one node, failing past the budget.
-    fn count_node(&mut self) -> Result<(), SolveError>;
-}
-
-/// The value of playing `actions` at `state`: its stage payoff plus the
-/// equilibrium value of the rest of the game. Shared by every search so
-/// that all of them add the same floats in the same order.
-pub(crate) fn step_value<B: Bits, V: Values<B>>(
-    values: &mut V,
-    model: &Model,
-    state: &State,
-    actions: StepActions<B>,
-    steps_left: usize,
-    next: &mut State,
-) -> Result<f64, SolveError> {
-    values.count_node()?;
-    let outcome = model.apply(state, actions, next);
-    if steps_left > 1 {
-        let rest = values.attacker_value(model, next, steps_left - 1)?;
-        Ok(outcome.payoff + rest)
-    } else {
-        Ok(outcome.payoff)
-    }
-}
-
-/// Reads the equilibrium path off a value function: at every step the
-/// attacker's tie-broken best move, then the defender's tie-broken reply.
-pub(crate) fn equilibrium_path<B: Bits, V: Values<B>>(
-    values: &mut V,
-    model: &Model,
-    root: &State,
-    path_steps: usize,
-) -> Result<(Vec<StepActions<B>>, f64), SolveError> {
-    let h = model.horizon;
-    let mut state = root.clone();
-    let mut next = root.clone();
-    let mut path = Vec::with_capacity(h);
-    let mut root_value = None;
-    for played in 0..path_steps.clamp(1, h) {
-        let steps_left = h - played;
-        let (attack, value) = attacker_choice(values, model, &state, steps_left, &mut next)?;
-        root_value.get_or_insert(value);
-        let recovered = defender_choice(values, model, &state, attack, steps_left, &mut next)?;
-        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-        path.push(actions);
-        model.apply(&state, actions, &mut next);
-        std::mem::swap(&mut state, &mut next);
-    }
-    Ok((path, root_value.unwrap_or(0.0)))
-}
-
-/// The attacker's tie-broken best move at `state` with `steps_left` steps
-/// to go, and its value.
-pub(crate) fn attacker_choice<B: Bits, V: Values<B>>(
-    values: &mut V,
-    model: &Model,
-    state: &State,
-    steps_left: usize,
-    next: &mut State,
-) -> Result<(crate::game::Attack<B>, f64), SolveError> {
-    let rich_a = model.attacker_rich(state.e_a, steps_left);
-    let attacks: Vec<crate::game::Attack<B>> = model.attacks(state.e_a);
-    let mut scored = Vec::with_capacity(attacks.len());
-    for &attack in &attacks {
-        let v = defender_value(values, model, state, attack, steps_left, next)?;
-        scored.push((model.attack_key(attack, rich_a), v));
-    }
-    let (ia, value) = model.choose_max(&scored).expect("the empty attack is always affordable");
-    Ok((attacks[ia], value))
-}
-
-/// The defender's tie-broken best reply to `attack` at `state`.
-pub(crate) fn defender_choice<B: Bits, V: Values<B>>(
-    values: &mut V,
-    model: &Model,
-    state: &State,
-    attack: crate::game::Attack<B>,
-    steps_left: usize,
-    next: &mut State,
-) -> Result<B, SolveError> {
-    let rich_d = model.defender_rich(state.e_d, steps_left);
-    let defenses: Vec<_> = model.defenses(attack.normal, state.e_d).collect();
-    let mut scored = Vec::with_capacity(defenses.len());
-    for &recovered in &defenses {
-        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-        let v = step_value(values, model, state, actions, steps_left, next)?;
-        scored.push((Model::defense_key(recovered, rich_d), v));
-    }
-    let (id, _) = model.choose_min(&scored).expect("the empty recovery is always affordable");
-    Ok(defenses[id])
-}
-
-/// The defender's equilibrium value (the attacker's utility it concedes)
-/// after the attacker played `attack`.
-pub(crate) fn defender_value<B: Bits, V: Values<B>>(
-    values: &mut V,
-    model: &Model,
-    state: &State,
-    attack: crate::game::Attack<B>,
-    steps_left: usize,
-    next: &mut State,
-) -> Result<f64, SolveError> {
-    let mut best = f64::INFINITY;
-    for recovered in model.defenses(attack.normal, state.e_d) {
-        let actions = StepActions { strong: attack.strong, normal: attack.normal, recovered };
-        best = best.min(step_value(values, model, state, actions, steps_left, next)?);
-    }
-    Ok(best)
 }
