@@ -238,6 +238,31 @@ fn bad_game_parameters_are_refused() {
 }
 
 #[test]
+fn the_solver_names_listed_are_the_registrys() {
+    use rhgame::solver::{NAMES, SOLVERS};
+    let names: Vec<&str> = SOLVERS.iter().map(|info| info.name).collect();
+    assert_eq!(NAMES, names.join("|"));
+    for command in ["run", "analyze"] {
+        let help = String::from_utf8(rhgame(&[command, "--help"]).stdout).unwrap();
+        assert!(help.contains(&format!("--solver <{NAMES}>")), "{command} --help: {help}");
+    }
+    // On the command line: the registry's own message.
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "out");
+    let o = rhgame(&["run", &example("path4.toml"), "--out", out.to_str().unwrap(), "--solver", "fast"]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "stderr: {stderr}");
+    let message = "fast".parse::<rhgame::SolverKind>().unwrap_err();
+    assert!(message.ends_with("expected \"exact\", \"brute\" or \"bounded\""), "{message}");
+    assert!(stderr.contains(&message), "expected {message:?} in: {stderr}");
+    assert!(!out.exists());
+    // In a scenario file: the registry's names, in its order.
+    let quoted: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
+    let listed = format!("`game.solver` must be one of {}, found \"fast\"", quoted.join(", "));
+    refused(&valid().replace("solver = \"exact\"", "solver = \"fast\""), &[&listed]);
+}
+
+#[test]
 fn a_graphml_graph_gives_the_steps_of_its_edge_list() {
     let tmp = tempfile::tempdir().unwrap();
     let (graphml, listed) = (out_dir(&tmp, "graphml"), out_dir(&tmp, "listed"));

@@ -1,29 +1,88 @@
-//! Solver-level checks: full equilibrium paths agree between solvers, the
-//! exact solver gives the same answer with any number of threads, and the
-//! brute-force tree count (perft) matches an independent enumeration.
+//! Solver-level checks: every registered solver agrees with brute force,
+//! path for path and run for run, on the game forms it declares it handles;
+//! the exact solver gives the same answer with any number of threads; and
+//! the brute-force tree count (perft) matches an independent enumeration.
 
 mod common;
 
 use std::path::Path;
 
-use rhgame::solver::{brute::Brute, estimate, exact::Exact};
+use rhgame::solver::{GameForm, SOLVERS, SolverInfo, brute::Brute, estimate, exact::Exact};
 use rhgame::{Model, Scenario, SolveOptions, Solver, SolverKind, State, StepActions, rolling};
 
 fn root(s: &Scenario) -> State {
     State { x: s.x0.clone(), e_a: s.model.attacker.kappa, e_d: s.model.defender.kappa }
 }
 
+/// The registered solvers that declare they handle the games of `s`.
+fn handling(s: &Scenario) -> impl Iterator<Item = &'static SolverInfo> {
+    let form = GameForm::of(&s.model, s.timing.is_uniform());
+    SOLVERS.iter().filter(move |info| info.refused(form).is_none())
+}
+
 #[test]
 fn full_paths_and_values_agree_on_random_games() {
+    let mut solved = vec![0; SOLVERS.len()];
     for seed in 0..400u64 {
+        // Up to 7 edges, all of them candidates of the bounded solver.
         let s = common::random_scenario(0xface_0000 + seed, common::SMALL);
         let options = SolveOptions::new(s.model.horizon);
         let b = Brute.solve(&s.model, &root(&s), options).unwrap();
-        let e = Exact.solve(&s.model, &root(&s), options).unwrap();
-        assert_eq!(b.path, e.path, "seed {seed}");
-        assert_eq!(b.value.to_bits(), e.value.to_bits(), "seed {seed}: {} vs {}", b.value, e.value);
         assert_eq!(b.path.len(), s.model.horizon);
+        for info in handling(&s) {
+            let x = (info.make)().solve(&s.model, &root(&s), options).unwrap();
+            assert_eq!(b.path, x.path, "seed {seed}: {}", info.name);
+            assert_eq!(b.value.to_bits(), x.value.to_bits(), "seed {seed}: {}: {} vs {}", info.name, b.value, x.value);
+            solved[SOLVERS.iter().position(|i| i.name == info.name).unwrap()] += 1;
+        }
     }
+    assert!(solved.iter().all(|&n| n == 400), "every solver handles these games: {solved:?}");
+}
+
+/// Every registered solver plays brute force's runs, step for step and
+/// game value for game value, on seeded random games of each form it
+/// declares it handles (every edge a candidate: the bounded solver's
+/// restricted game is then the whole game). A failure names the seed.
+#[test]
+fn every_registered_solver_plays_brute_forces_runs() {
+    type Draw = fn(u64) -> Scenario;
+    let draws: [(u64, Draw); 4] = [
+        (0x4e91_0000, |seed| common::random_scenario(seed, common::SMALL)),
+        (0x4e92_0000, common::random_variant),
+        (0x4e93_0000, common::random_general),
+        (0x4e94_0000, common::random_nonuniform),
+    ];
+    let mut failures = Vec::new();
+    let mut runs = vec![0; SOLVERS.len()];
+    for (first, draw) in draws {
+        for seed in first..first + 100 {
+            let mut s = draw(seed);
+            s.candidates = s.model.m();
+            let brute = rolling::simulate(&s, &Brute, &mut []).unwrap_or_else(|e| panic!("seed {seed}: brute: {e}"));
+            let form = GameForm::of(&s.model, s.timing.is_uniform());
+            for (i, info) in SOLVERS.iter().enumerate() {
+                if info.refused(form).is_some() {
+                    continue;
+                }
+                runs[i] += 1;
+                let run = match rolling::simulate(&s, (info.make)().as_ref(), &mut []) {
+                    Ok(run) => run,
+                    Err(e) => {
+                        failures.push(format!("seed {seed}: {}: {e}", info.name));
+                        continue;
+                    }
+                };
+                let values = |r: &rolling::Run| r.games.iter().map(|g| g.value.to_bits()).collect::<Vec<_>>();
+                if run.steps != brute.steps || values(&run) != values(&brute) {
+                    failures.push(format!("seed {seed}: {} plays another run than brute force", info.name));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} disagree:\n{}", failures.len(), failures.join("\n"));
+    // Each solver ran on every form it handles: all 400 draws, or the 200
+    // zero-sum games on one clock.
+    assert!(runs.iter().all(|&n| n >= 200), "runs per solver: {runs:?}");
 }
 
 fn bench_scenario(name: &str, steps: usize) -> Scenario {

@@ -1134,3 +1134,37 @@ fn weights_schemes_derive_the_weights() {
     let same = Scenario::from_toml_str(&insert("weight = 0.2", "weight_scale = 1"), "s").unwrap();
     assert_eq!(same.model, Scenario::from_toml_str(VALID, "s").unwrap().model);
 }
+
+#[test]
+fn the_check_refuses_what_a_solver_declares_with_its_message() {
+    use crate::solver::{Feature, SOLVERS};
+    let with_feature = |feature: Feature| match feature {
+        Feature::NonUniform => insert("beta_strong", "horizon = 1"),
+        Feature::GeneralSum => insert("rho = 0.3", "cost_weight = 0.5"),
+    };
+    let mut refused = 0;
+    for info in SOLVERS {
+        for feature in Feature::ALL {
+            // `VALID` ends in its [game] section.
+            let text = with_feature(feature) + &format!("solver = \"{}\"\n", info.name);
+            if info.limits.refuses.contains(&feature) {
+                let e = assert_err(&text, "game.solver", &[]);
+                assert_eq!(e.message, info.refusal(feature), "{} with {feature:?}", info.name);
+                refused += 1;
+            } else {
+                let s = Scenario::from_toml_str(&text, "s.toml").unwrap_or_else(|e| panic!("{}: {e}", info.name));
+                assert_eq!(s.solver.as_str(), info.name);
+            }
+        }
+    }
+    assert!(refused >= 2, "some solver refuses each feature");
+    // The bounded solver's words, as its declaration gives them.
+    let e = err(&(insert("rho = 0.3", "cost_weight = 0.5") + "solver = \"bounded\"\n"));
+    assert_eq!(
+        e.message,
+        "`game.solver` = \"bounded\" brackets the value of zero-sum games with uniform horizons only, and this \
+         scenario has general-sum utilities (the per-player `a`, `b` and `cost_weight` keys); use solver = \"exact\""
+    );
+    let e = err(&(insert("beta_strong", "horizon = 1") + "solver = \"bounded\"\n"));
+    assert!(e.message.contains("this scenario has non-uniform horizons or periods (the per-player"), "{}", e.message);
+}
