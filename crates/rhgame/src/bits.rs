@@ -437,6 +437,22 @@ impl<B: Bits> Iterator for Subsets<B> {
     }
 }
 
+/// Binomial coefficient as a float (exact below 2^53).
+pub(crate) fn binomial(n: u64, k: u64) -> f64 {
+    if k > n {
+        return 0.0;
+    }
+    let k = k.min(n - k);
+    let mut acc = 1.0_f64;
+    for i in 0..k {
+        #[expect(clippy::cast_precision_loss, reason = "counts are estimates")]
+        {
+            acc = acc * (n - i) as f64 / (i + 1) as f64;
+        }
+    }
+    acc.round()
+}
+
 /// A block of [`Subsets`]: the sets `top + L` for every `k`-edge subset L
 /// of `below` (every edge of `below` is smaller than `top`'s).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -468,7 +484,7 @@ impl<B: Bits> SubsetBlock<B> {
     /// The number of sets in the block.
     #[must_use]
     pub fn size(self) -> f64 {
-        crate::solver::estimate::binomial(u64::from(self.below.count()), u64::from(self.k))
+        binomial(u64::from(self.below.count()), u64::from(self.k))
     }
 
     fn refine(self, cap: f64, out: &mut Vec<Self>) {

@@ -25,11 +25,10 @@ use std::sync::{Arc, Mutex, PoisonError};
 
 use rayon::prelude::*;
 
-use crate::bits::{Bits, EdgeSet, SubsetBlock, Subsets, with_width};
+use crate::bits::{Bits, EdgeSet, SubsetBlock, Subsets, binomial, with_width};
 use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
 use crate::payoff::{ZLaplacian, state_difference};
-use crate::solver::estimate::binomial;
 
 /// Blocks a walk over removed sets is cut into to share it among threads
 /// (whatever their number).

@@ -13,24 +13,9 @@
 
 use std::collections::HashMap;
 
+use crate::bits::binomial;
 use crate::energy::Energy;
 use crate::game::{Model, State};
-
-/// Binomial coefficient as a float (exact below 2^53).
-pub(crate) fn binomial(n: u64, k: u64) -> f64 {
-    if k > n {
-        return 0.0;
-    }
-    let k = k.min(n - k);
-    let mut acc = 1.0_f64;
-    for i in 0..k {
-        #[expect(clippy::cast_precision_loss, reason = "counts are estimates")]
-        {
-            acc = acc * (n - i) as f64 / (i + 1) as f64;
-        }
-    }
-    acc.round()
-}
 
 /// The affordable (s, n, d) count triples at one step with their multiplicity.
 fn move_classes(model: &Model, e_a: Energy, e_d: Energy) -> Vec<(u64, u64, u64, f64)> {

@@ -19,10 +19,9 @@ use std::ops::Range;
 use rayon::prelude::*;
 
 use super::{TASKS, attack_score};
-use crate::bits::{Bits, SubsetBlock};
+use crate::bits::{Bits, SubsetBlock, binomial};
 use crate::energy::Energy;
 use crate::game::{Attack, Model};
-use crate::solver::estimate::binomial;
 
 /// A family of more than 1/CUT of the root's moves is cut into units of
 /// at most that many (see [`RootSplit::new`]).
