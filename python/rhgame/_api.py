@@ -148,7 +148,7 @@ class Run:
         """Plots the agent states x_i[k] over k, one line per agent (the
         paper's Figs. 1 and 3) on ``ax`` (a new figure when ``None``) and
         returns the axes. Needs matplotlib."""
-        return _plot.states(self, ax, title)
+        return _plot.states(self.trajectory, _plot.run_name(self.scenario.file), ax, title)
 
     def plot_edges(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
         """Plots each edge's status over k (the paper's Figs. 2 and 4) as the
@@ -157,7 +157,7 @@ class Run:
         normally attacked and not recovered, a purple cross (no line) when
         strongly attacked; every step drawn on its own. One row per edge,
         the first on top; returns the axes. Needs matplotlib."""
-        return _plot.edges(self, ax, title)
+        return _plot.edges(self.edge_status(), self.scenario.edges, _plot.run_name(self.scenario.file), ax, title)
 
 
 def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[int] = None) -> Run:

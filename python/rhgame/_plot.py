@@ -1,17 +1,17 @@
 """matplotlib charts of one run, as the paper's Sec. 8.1 figures: the agent
-states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4)."""
+states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4). The
+charts take the run's arrays and names (what ``Run.plot_states`` and
+``Run.plot_edges`` hand them), not the run itself."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Optional, Tuple
+from typing import TYPE_CHECKING, Any, Optional, Sequence, Tuple
 
 import numpy as np
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
-
-    from ._api import Run
 
 #: The four statuses of an edge at a step (codes of Run.edge_status()), as
 #: the command line's edge chart draws them: each differs from the others in
@@ -56,16 +56,17 @@ def _integer_ticks(ax: "Axes") -> None:
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
-def _name(run: "Run") -> str:
-    file = run.scenario.file
+def run_name(file: str) -> str:
+    """The name a chart's title gives the run of scenario ``file``: its
+    base name without ``.toml``."""
     base = file.replace("\\", "/").rsplit("/", 1)[-1]
     return base[:-5] if base.endswith(".toml") else base
 
 
-def states(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
-    """The agent states x_i[k] over k = 0..K, one line per agent."""
+def states(x: np.ndarray, name: str, ax: Optional["Axes"], title: Optional[str]) -> "Axes":
+    """The agent states x_i[k] over k = 0..K (``x``, shape (K + 1, n)), one
+    line per agent, of the run called ``name``."""
     ax, _ = _axes(ax, "Run.plot_states")
-    x = run.trajectory
     k = np.arange(x.shape[0])
     for i in range(x.shape[1]):
         ax.plot(k, x[:, i], label=f"agent {i + 1}")
@@ -73,23 +74,30 @@ def states(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     _integer_ticks(ax)
     ax.set_xlabel("k")
     ax.set_ylabel("$x_i[k]$")
-    ax.set_title(title if title is not None else f"{_name(run)}: agent states")
+    ax.set_title(title if title is not None else f"{name}: agent states")
     ax.legend(loc="best", fontsize="small")
     return ax
 
 
-def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
-    """Each edge's status over k: one row per edge (first on top), step k
-    drawn over [k, k+1]: a thick black line when not attacked, a blue
-    double line when recovered, red dashes when normally attacked and not
-    recovered, a purple cross (no line) when strongly attacked."""
+def edges(
+    status: np.ndarray,
+    edges: Sequence[Tuple[int, int]],
+    name: str,
+    ax: Optional["Axes"],
+    title: Optional[str],
+) -> "Axes":
+    """Each edge's status over k (``status``, shape (m, K), the codes of
+    ``Run.edge_status()``; ``edges`` the scenario's edges, 1-based) of the
+    run called ``name``: one row per edge (first on top), step k drawn over
+    [k, k+1]: a thick black line when not attacked, a blue double line when
+    recovered, red dashes when normally attacked and not recovered, a purple
+    cross (no line) when strongly attacked."""
     _matplotlib("Run.plot_edges")
     from matplotlib.lines import Line2D
 
-    status = run.edge_status()
     m, steps = status.shape
     ax, new = _axes(ax, "Run.plot_edges", (8, max(3.0, 1.2 + 0.4 * m)))
-    labels = [f"{i}-{j}" for i, j in run.scenario.edges]
+    labels = [f"{i}-{j}" for i, j in edges]
     for e in range(m):
         y = m - 1 - e
         if e % 2 == 0:
@@ -120,7 +128,7 @@ def edges(run: "Run", ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     _integer_ticks(ax)
     ax.set_xlabel("k")
     ax.set_ylabel("edge")
-    ax.set_title(title if title is not None else f"{_name(run)}: edges of $G^D_k$")
+    ax.set_title(title if title is not None else f"{name}: edges of $G^D_k$")
     handles = [
         Line2D([], [], color="black", linewidth=3, label=LABELS[INTACT]),
         Line2D([], [], color=RECOVERED_COLOR, linewidth=1.5, label=LABELS[RECOVERED]),

@@ -60,7 +60,7 @@ fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> Py
     let pool = pool(threads)?;
     interrupt::run(py, move |monitor: &Monitor| {
         pool.install(|| {
-            rolling::simulate_monitored(&scenario, scenario.solver.build().as_ref(), &mut [], Some(monitor))
+            rolling::simulate_monitored(scenario.spec(), scenario.solver.build().as_ref(), &mut [], Some(monitor))
         })
     })
 }

@@ -17,9 +17,9 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use rhgame::report::count;
 use rhgame::rolling::{self, GameRecord, Observer, Run};
 use rhgame::solver::estimate;
+use rhgame::text::count;
 use rhgame::{Scenario, SolverKind, State};
 
 use crate::progress::{self, ProgressBar};

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
-use rhgame::report::count;
+use rhgame::text::count;
 use rhgame::theory::hunt::{self, CaseOutcome, HuntConfig};
 
 use crate::output::Output;

@@ -11,7 +11,7 @@
 //! | [`dynamics`] | Sec. 2: consensus update (1)-(2) |
 //! | [`energy`] | Sec. 2.2: exact energy budgets (3)-(4) |
 //! | [`payoff`] | Sec. 3: z, c and utilities (5)-(8) |
-//! | [`game`] | Secs. 2-4: the rules of one game and the tie-break |
+//! | [`game`] | Secs. 2-4: the rules of one game, the tie-break, who plays when |
 //! | [`solver`] | Sec. 4: subgame-perfect equilibrium by backward induction |
 //! | [`rolling`] | Secs. 2.1, 4, 8.2: the rolling-horizon simulation |
 //! | [`theory`] | Secs. 5-7: connectivity, Theta and the paper's conditions |
@@ -20,6 +20,7 @@
 //! | [`sweep`] | parameter sweeps: grids of scenarios and initial states |
 //! | [`rng`] | a seeded generator for random graphs and hunts |
 //! | [`input`] | reading input files: positions, typo suggestions, byte sizes |
+//! | [`text`] | how printed text words numbers and counts |
 //!
 //! ```
 //! use rhgame::{rolling, scenario::Scenario};
@@ -63,6 +64,7 @@ pub mod rolling;
 pub mod scenario;
 pub mod solver;
 pub mod sweep;
+pub mod text;
 pub mod theory;
 
 pub use energy::Energy;

@@ -21,8 +21,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::bits::Bits as _;
 use crate::game::{GroupIndex, LastGame, Reading, Supply, Ties, WeightsScheme, ZState};
-use crate::rolling::{Player, Run, Timing};
+use crate::game::{Player, Timing};
+use crate::rolling::Run;
 use crate::scenario::Scenario;
+use crate::text::{count, float};
 
 /// The header of `steps.csv`.
 pub const STEPS_HEADER: [&str; 12] = [
@@ -53,29 +55,6 @@ pub fn steps_header(scenario: &Scenario) -> Vec<&'static str> {
         header.push(DEFENDER_UTILITY_COLUMN);
     }
     header
-}
-
-/// A float in plain decimal notation (shortest round-trip digits, no
-/// exponent, no negative zero).
-#[must_use]
-pub fn float(v: f64) -> String {
-    format!("{}", v + 0.0)
-}
-
-/// `noun` in the plural (an `s` added) unless `n` is 1: every count that
-/// rhgame prints goes through here or [`count`].
-#[must_use]
-pub fn plural(n: impl std::fmt::Display, noun: &str) -> String {
-    if n.to_string() == "1" { noun.to_string() } else { format!("{noun}s") }
-}
-
-/// `n` and `noun`, in the plural unless `n` is 1: `count(1, "cluster")` is
-/// "1 cluster", `count(3, "cluster")` "3 clusters".
-#[must_use]
-pub fn count(n: impl std::fmt::Display, noun: &str) -> String {
-    let n = n.to_string();
-    let word = plural(&n, noun);
-    format!("{n} {word}")
 }
 
 /// max - min of `x` (0 for no agents).
@@ -531,15 +510,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn counts_agree_with_their_number() {
-        assert_eq!(count(1, "cluster"), "1 cluster");
-        assert_eq!(count(0_u64, "cluster"), "0 clusters");
-        assert_eq!(count(2_usize, "contradiction"), "2 contradictions");
-        assert_eq!(plural(1, "step"), "step");
-        assert_eq!(plural(11, "step"), "steps");
-    }
-
-    #[test]
     fn the_summary_says_what_its_verdicts_mean() {
         let text = "[graph]\nn = 2\nedges = [[1, 2]]\nweight = 0.25\n[initial]\nx = [2.0, 0.0]\n\
                     [attacker]\nkappa = 1\nrho = 1\nbeta = 0.5\nbeta_strong = 1\n\
@@ -700,8 +670,8 @@ mod tests {
         let scenario = path3(4, 1, "").with_values(&[("attacker.horizon", toml::Value::Integer(1))]).unwrap();
         let run = run_of(&scenario);
         let summary = Summary::new("n.toml", &scenario, &run);
-        assert_eq!(summary.timing.attacker, crate::rolling::Clock { horizon: 1, period: 1 });
-        assert_eq!(summary.timing.defender, crate::rolling::Clock { horizon: 2, period: 1 });
+        assert_eq!(summary.timing.attacker, crate::game::Clock { horizon: 1, period: 1 });
+        assert_eq!(summary.timing.defender, crate::game::Clock { horizon: 2, period: 1 });
         // Both players recompute at every step: one game each per step.
         let games: Vec<(usize, Option<Player>)> = summary.games.iter().map(|g| (g.k, g.player)).collect();
         let expected: Vec<(usize, Option<Player>)> =

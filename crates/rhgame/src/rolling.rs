@@ -6,16 +6,18 @@
 //! first T steps of its equilibrium path; the run covers k = 0..K-1 and a
 //! last game may be cut short at K (played only up to K; solved over its
 //! whole h, or over the steps left under `model.last_game = "cut"`). The driver knows nothing of how an
-//! equilibrium is found: it calls a [`Solver`] and hands every game and
-//! every step to the attached [`Observer`]s (writers, plots, progress).
+//! equilibrium is found: it calls a [`Solver`] and hands every game solved
+//! to the attached [`Observer`]s (progress). What it runs is a [`RunSpec`]:
+//! the game, the initial states, both players' clocks, the number of steps
+//! and the solver's budgets, as a checked scenario gives them
+//! (`Scenario::spec`), or as built in code.
 
 use std::time::Instant;
 
 use crate::bits::Bits as _;
 use crate::energy::Energy;
-use crate::game::{LastGame, Model, StageOutcome, State, StepActions};
-use crate::graph::{EdgeSet, Groups};
-use crate::scenario::Scenario;
+use crate::game::{LastGame, Model, Player, StageOutcome, State, StepActions, Timing};
+use crate::graph::{EdgeSet, Graph, Groups};
 use crate::solver::{Bracket, Monitor, SolveError, SolveOptions, Solver};
 
 /// What happened at one step k.
@@ -64,8 +66,45 @@ pub struct GameRecord {
 pub trait Observer {
     /// A game has been solved (before its steps are played).
     fn on_game(&mut self, _game: &GameRecord) {}
-    /// Step `step.k` has been played; `x_next` is x\[k+1\].
-    fn on_step(&mut self, _step: &StepRecord, _x_next: &[f64]) {}
+}
+
+/// What one simulation runs: the game, where it starts, both players'
+/// clocks, how many steps, the solver's budgets and how the final clusters
+/// are read. A checked scenario gives the spec of its run
+/// (`Scenario::spec`, or `From<&Scenario>`, so that [`simulate`] takes the
+/// scenario itself); the fields are those of the scenario it came from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSpec<'a> {
+    /// The game's rules (graph, weights, horizon, budgets).
+    pub model: &'a Model,
+    /// Initial states x\[0\], length n.
+    pub x0: &'a [f64],
+    /// Game period T (1 <= T <= h).
+    pub period: usize,
+    /// Each player's horizon and period (both (h, T) unless the game form
+    /// is non-uniform).
+    pub timing: Timing,
+    /// Number of simulated steps K (>= 1).
+    pub steps: usize,
+    /// How many edges the bounded solver lets the attacker jam in each
+    /// game.
+    pub candidates: usize,
+    /// W: the link clusters are the components of the union of `G^D_k` over
+    /// the last W steps (>= 1).
+    pub cluster_window: usize,
+    /// State clusters: agents whose final states differ by at most this
+    /// times the initial spread (single linkage).
+    pub cluster_tol: f64,
+    /// Search budget per game, in nodes.
+    pub max_nodes: u64,
+    /// Memory budget of the solvers per run, in bytes.
+    pub max_memory: u64,
+}
+
+impl<'a> From<&RunSpec<'a>> for RunSpec<'a> {
+    fn from(spec: &RunSpec<'a>) -> Self {
+        *spec
+    }
 }
 
 /// The clusters a run ends with (Sec. 3), 0-based agents, each cluster
@@ -134,18 +173,19 @@ pub struct RunError {
     pub error: SolveError,
 }
 
-/// Runs the rolling-horizon game of `scenario` with `solver`.
+/// Runs the rolling-horizon game of `spec` (a [`RunSpec`], or a checked
+/// scenario, which gives one) with `solver`.
 ///
 /// # Errors
 /// A [`RunError`] naming the game that exceeded the scenario's node or
 /// memory budget (before any work when the first game's search obviously
 /// cannot fit).
-pub fn simulate(
-    scenario: &Scenario,
+pub fn simulate<'a>(
+    spec: impl Into<RunSpec<'a>>,
     solver: &dyn Solver,
     observers: &mut [&mut dyn Observer],
 ) -> Result<Run, RunError> {
-    simulate_monitored(scenario, solver, observers, None)
+    simulate_monitored(spec, solver, observers, None)
 }
 
 /// As [`simulate`], with a [`Monitor`] that sees the nodes searched and can
@@ -153,85 +193,22 @@ pub fn simulate(
 ///
 /// # Errors
 /// As [`simulate`].
-pub fn simulate_monitored(
-    scenario: &Scenario,
+pub fn simulate_monitored<'a>(
+    spec: impl Into<RunSpec<'a>>,
     solver: &dyn Solver,
     observers: &mut [&mut dyn Observer],
     monitor: Option<&Monitor>,
 ) -> Result<Run, RunError> {
-    let mut recorder = Recorder::new(scenario, observers);
-    if scenario.timing.is_uniform() {
-        uniform(scenario, solver, monitor, &mut recorder)?;
+    let spec = spec.into();
+    let mut recorder = Recorder::new(&spec, observers);
+    if spec.timing.is_uniform() {
+        uniform(&spec, solver, monitor, &mut recorder)?;
     } else {
-        nonuniform(scenario, solver, monitor, &mut recorder)?;
+        nonuniform(&spec, solver, monitor, &mut recorder)?;
     }
     let Recorder { steps, trajectory, games, .. } = recorder;
-    let clusters = clusters(scenario, &steps, &trajectory);
+    let clusters = clusters(&spec, &steps, &trajectory);
     Ok(Run { solver: solver.name(), steps, trajectory, games, clusters })
-}
-
-/// Each player's horizon and period (docs/MODEL.md, "Game forms").
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Clock {
-    /// The player's horizon h_i.
-    pub horizon: usize,
-    /// The player's period T_i, 1 <= T_i <= h_i.
-    pub period: usize,
-}
-
-impl Clock {
-    /// At step k of a run of `steps` steps: the steps left in the player's
-    /// current game, this one included (its game began at T_i floor(k /
-    /// T_i); `cut` ends it at the run's end).
-    #[must_use]
-    pub fn steps_left(&self, k: usize, steps: usize, cut: bool) -> usize {
-        let start = self.period * (k / self.period);
-        let end = if cut { (start + self.horizon).min(steps) } else { start + self.horizon };
-        end - k
-    }
-
-    /// True when the player solves a new game at step k.
-    #[must_use]
-    pub fn recomputes(&self, k: usize) -> bool {
-        k % self.period == 0
-    }
-}
-
-/// Both players' clocks: the same for the uniform rolling horizon of the
-/// paper, different in the non-uniform game form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Timing {
-    /// The attacker's h_A and T_A.
-    pub attacker: Clock,
-    /// The defender's h_D and T_D.
-    pub defender: Clock,
-}
-
-impl Timing {
-    /// Both players on the clock (h, T).
-    #[must_use]
-    pub fn uniform(horizon: usize, period: usize) -> Self {
-        let clock = Clock { horizon, period };
-        Timing { attacker: clock, defender: clock }
-    }
-
-    /// True when both players share one clock.
-    #[must_use]
-    pub fn is_uniform(&self) -> bool {
-        self.attacker == self.defender
-    }
-}
-
-/// Which player a game belongs to, in the non-uniform game form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Player {
-    /// The attacker's own game of h_A steps.
-    Attacker,
-    /// The defender's own game of h_D steps.
-    Defender,
 }
 
 /// What a run has recorded so far, and the observers that see it.
@@ -246,14 +223,14 @@ struct Recorder<'o, 'r> {
 }
 
 impl<'o, 'r> Recorder<'o, 'r> {
-    fn new(scenario: &'o Scenario, observers: &'o mut [&'r mut dyn Observer]) -> Self {
-        let state = scenario.model.initial_state(&scenario.x0);
-        let mut trajectory = Vec::with_capacity(scenario.steps + 1);
+    fn new(spec: &RunSpec<'o>, observers: &'o mut [&'r mut dyn Observer]) -> Self {
+        let state = spec.model.initial_state(spec.x0);
+        let mut trajectory = Vec::with_capacity(spec.steps + 1);
         trajectory.push(state.x.clone());
         Recorder {
             observers,
-            model: &scenario.model,
-            steps: Vec::with_capacity(scenario.steps),
+            model: spec.model,
+            steps: Vec::with_capacity(spec.steps),
             trajectory,
             games: Vec::new(),
             next: state.clone(),
@@ -290,9 +267,6 @@ impl<'o, 'r> Recorder<'o, 'r> {
             defender_energy: self.state.e_d,
             outcome,
         };
-        for o in self.observers.iter_mut() {
-            o.on_step(&record, &self.next.x);
-        }
         self.steps.push(record);
         self.trajectory.push(self.next.x.clone());
         std::mem::swap(&mut self.state, &mut self.next);
@@ -302,27 +276,27 @@ impl<'o, 'r> Recorder<'o, 'r> {
 /// The paper's rolling horizon: a game every T steps, its first T steps
 /// played.
 fn uniform(
-    scenario: &Scenario,
+    spec: &RunSpec<'_>,
     solver: &dyn Solver,
     monitor: Option<&Monitor>,
     recorder: &mut Recorder<'_, '_>,
 ) -> Result<(), RunError> {
-    let model = &scenario.model;
-    while recorder.k() < scenario.steps {
+    let model = spec.model;
+    while recorder.k() < spec.steps {
         let k = recorder.k();
         let clock = Instant::now();
         let options = SolveOptions {
-            max_nodes: scenario.max_nodes,
-            max_memory: scenario.max_memory,
-            path_steps: scenario.period.min(scenario.steps - k),
+            max_nodes: spec.max_nodes,
+            max_memory: spec.max_memory,
+            path_steps: spec.period.min(spec.steps - k),
             monitor,
-            candidates: scenario.candidates,
+            candidates: spec.candidates,
         };
         // `model.last_game = "cut"`: a game that would run past K is solved
         // over the steps left.
         let cut;
-        let game_model = if model.reading.last_game == LastGame::Cut && k + model.horizon > scenario.steps {
-            cut = Model { horizon: scenario.steps - k, ..model.clone() };
+        let game_model = if model.reading.last_game == LastGame::Cut && k + model.horizon > spec.steps {
+            cut = Model { horizon: spec.steps - k, ..model.clone() };
             &cut
         } else {
             model
@@ -341,7 +315,7 @@ fn uniform(
             player: None,
             bracket: solution.bracket,
         });
-        for &actions in solution.path.iter().take(scenario.period.min(scenario.steps - k)) {
+        for &actions in solution.path.iter().take(spec.period.min(spec.steps - k)) {
             recorder.play(&actions);
         }
     }
@@ -353,26 +327,26 @@ fn uniform(
 /// at step k is the choice at the root of the uniform game of its steps
 /// left from the actual state.
 fn nonuniform(
-    scenario: &Scenario,
+    spec: &RunSpec<'_>,
     solver: &dyn Solver,
     monitor: Option<&Monitor>,
     recorder: &mut Recorder<'_, '_>,
 ) -> Result<(), RunError> {
-    let Timing { attacker, defender } = scenario.timing;
-    let cut = scenario.model.reading.last_game == LastGame::Cut;
-    let longest = Model { horizon: attacker.horizon.max(defender.horizon), ..scenario.model.clone() };
+    let Timing { attacker, defender } = spec.timing;
+    let cut = spec.model.reading.last_game == LastGame::Cut;
+    let longest = Model { horizon: attacker.horizon.max(defender.horizon), ..spec.model.clone() };
     let options = SolveOptions {
-        max_nodes: scenario.max_nodes,
-        max_memory: scenario.max_memory,
+        max_nodes: spec.max_nodes,
+        max_memory: spec.max_memory,
         path_steps: 1,
         monitor,
-        candidates: scenario.candidates,
+        candidates: spec.candidates,
     };
     let mut session = solver.session(&longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
     let mut counted = 0;
-    while recorder.k() < scenario.steps {
+    while recorder.k() < spec.steps {
         let k = recorder.k();
-        let (s_a, s_d) = (attacker.steps_left(k, scenario.steps, cut), defender.steps_left(k, scenario.steps, cut));
+        let (s_a, s_d) = (attacker.steps_left(k, spec.steps, cut), defender.steps_left(k, spec.steps, cut));
         let clock = Instant::now();
         let state = recorder.state.clone();
         let (attack, value) = session.attack(&state, s_a).map_err(|e| recorder.failed(e))?;
@@ -413,10 +387,10 @@ fn nonuniform(
     Ok(())
 }
 
-fn clusters(scenario: &Scenario, steps: &[StepRecord], trajectory: &[Vec<f64>]) -> Clusters {
-    let window = &steps[steps.len().saturating_sub(scenario.cluster_window)..];
-    let by_links = union_groups(scenario, window).members();
-    let by_state = state_clusters(&trajectory[0], &trajectory[trajectory.len() - 1], scenario.cluster_tol);
+fn clusters(spec: &RunSpec<'_>, steps: &[StepRecord], trajectory: &[Vec<f64>]) -> Clusters {
+    let window = &steps[steps.len().saturating_sub(spec.cluster_window)..];
+    let by_links = union_groups(&spec.model.graph, window).members();
+    let by_state = state_clusters(&trajectory[0], &trajectory[trajectory.len() - 1], spec.cluster_tol);
     Clusters { by_links, by_state }
 }
 
@@ -444,11 +418,10 @@ pub fn state_clusters(initial_x: &[f64], final_x: &[f64], tol: f64) -> Vec<Vec<u
     out
 }
 
-/// The groups of the union of the active edges of `steps` (for callers
-/// that want link clusters over another window).
+/// The groups of `graph` under the union of the active edges of `steps`
+/// (for callers that want link clusters over another window).
 #[must_use]
-pub fn union_groups(scenario: &Scenario, steps: &[StepRecord]) -> Groups {
-    let graph = &scenario.model.graph;
+pub fn union_groups(graph: &Graph, steps: &[StepRecord]) -> Groups {
     let union: EdgeSet =
         steps.iter().fold(EdgeSet::EMPTY, |acc, s| acc | (graph.all_edges::<EdgeSet>() & !s.actions.removed()));
     graph.groups(union)
@@ -457,6 +430,7 @@ pub fn union_groups(scenario: &Scenario, steps: &[StepRecord]) -> Groups {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenario::Scenario;
     use crate::solver::SolverKind;
 
     /// docs/MODEL.md: with equal horizons and periods the game form's
@@ -476,10 +450,11 @@ mod tests {
             scenario.steps = scenario.steps.min(8);
             for kind in [SolverKind::Exact, SolverKind::Brute] {
                 let solver = kind.build();
-                let mut a = Recorder::new(&scenario, &mut []);
-                uniform(&scenario, solver.as_ref(), None, &mut a).unwrap();
-                let mut b = Recorder::new(&scenario, &mut []);
-                nonuniform(&scenario, solver.as_ref(), None, &mut b).unwrap();
+                let spec = scenario.spec();
+                let mut a = Recorder::new(&spec, &mut []);
+                uniform(&spec, solver.as_ref(), None, &mut a).unwrap();
+                let mut b = Recorder::new(&spec, &mut []);
+                nonuniform(&spec, solver.as_ref(), None, &mut b).unwrap();
                 assert_eq!(a.steps, b.steps, "{} with {kind}", file.display());
             }
         }

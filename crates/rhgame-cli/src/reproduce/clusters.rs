@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 
 use anyhow::Result;
-use rhgame::report::count;
+use rhgame::text::count;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 use rhgame_plot::{Heatmap, Overlay};
 

@@ -12,8 +12,8 @@ use std::fmt::Write as _;
 use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::graph::EdgeSet;
-use rhgame::report::count;
 use rhgame::rolling::Run;
+use rhgame::text::count;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 
 use super::readings::Reading;

@@ -16,7 +16,7 @@ use std::fmt::Write as _;
 
 use anyhow::Result;
 use rhgame::graph::EdgeSet;
-use rhgame::report::float;
+use rhgame::text::float;
 use rhgame_plot::{LineChart, Series};
 
 use super::readings::Reading;

@@ -31,9 +31,9 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use rhgame::Sweep;
-use rhgame::report::count;
 use rhgame::rolling::Run;
 use rhgame::sweep::InitialStates;
+use rhgame::text::count;
 
 use crate::InputError;
 use crate::output::Output;

@@ -18,8 +18,8 @@ use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
 use anyhow::Result;
-use rhgame::report::float;
-use rhgame::rolling::Clock;
+use rhgame::game::Clock;
+use rhgame::text::float;
 use rhgame_plot::{LineChart, Series};
 
 use super::table::{Table, Verdict, count_f64, fixed, groups};

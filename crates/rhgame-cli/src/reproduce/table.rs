@@ -2,7 +2,7 @@
 //! report), and the verdict every experiment ends with.
 
 use anyhow::Result;
-use rhgame::report::float;
+use rhgame::text::float;
 
 /// Rows under a header; every cell already formatted.
 #[derive(Clone, Debug, Default)]
@@ -58,7 +58,7 @@ pub(crate) fn fixed(v: f64, digits: usize) -> String {
 }
 
 /// `one` when `n` is 1, else `many`: the verb (or words) that agree with a
-/// count ([`rhgame::report::count`] does the nouns).
+/// count ([`rhgame::text::count`] does the nouns).
 pub(crate) fn verb(n: usize, one: &'static str, many: &'static str) -> &'static str {
     if n == 1 { one } else { many }
 }

@@ -23,8 +23,10 @@ use crate::payoff::{ZLaplacian, stage_payoff, state_difference};
 
 pub(crate) mod bound;
 pub mod reading;
+mod timing;
 
 pub use reading::{GroupIndex, LastGame, Reading, Supply, Ties, WeightsScheme, ZState};
+pub use timing::{Clock, Player, Timing};
 
 /// The attacker's energy parameters (Sec. 2.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

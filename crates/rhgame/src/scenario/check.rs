@@ -14,7 +14,7 @@ use super::{Checker, MAX_AGENTS, Res, ScenarioError};
 use crate::game::{AttackerParams, DefenderParams, WeightsScheme};
 use crate::graph::families::GeometricFailure;
 use crate::graph::{Graph, GraphError, MAX_EDGES, families};
-use crate::report::count;
+use crate::text::count;
 
 /// Weights, the key they come from and the span of each.
 type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);

@@ -29,10 +29,10 @@ use std::sync::Arc;
 
 use toml::de::{DeTable, DeValue};
 
-use crate::game::{AttackerParams, DefenderParams, GeneralSum, Model, Reading, Utility, WeightsScheme};
+use crate::game::{AttackerParams, Clock, DefenderParams, GeneralSum, Model, Reading, Timing, Utility, WeightsScheme};
 use crate::graph::{Graph, MAX_EDGES};
 use crate::input::{a_type, in_file_order, io_reason};
-use crate::rolling::{Clock, Timing};
+use crate::rolling::RunSpec;
 
 mod check;
 mod graph_file;
@@ -66,7 +66,7 @@ pub struct Scenario {
     pub period: usize,
     /// Each player's horizon and period (both (h, T) unless the game form
     /// is non-uniform).
-    pub timing: crate::rolling::Timing,
+    pub timing: Timing,
     /// Number of simulated steps K (>= 1).
     pub steps: usize,
     /// Which solver to use.
@@ -91,6 +91,12 @@ pub struct Scenario {
     /// directory ([`Scenario::table`], [`Scenario::with_values`]).
     /// `Origin::default()` for a scenario built in code.
     pub origin: Origin,
+}
+
+impl<'a> From<&'a Scenario> for RunSpec<'a> {
+    fn from(scenario: &'a Scenario) -> Self {
+        scenario.spec()
+    }
 }
 
 /// Where a checked scenario came from: the TOML table it was checked from,
@@ -192,6 +198,25 @@ pub struct ScenarioError {
 }
 
 impl Scenario {
+    /// What a simulation of the scenario runs: its game, initial states,
+    /// clocks, steps, budgets and cluster readings, for
+    /// [`crate::rolling::simulate`] (which also takes the scenario itself).
+    #[must_use]
+    pub fn spec(&self) -> RunSpec<'_> {
+        RunSpec {
+            model: &self.model,
+            x0: &self.x0,
+            period: self.period,
+            timing: self.timing,
+            steps: self.steps,
+            candidates: self.candidates,
+            cluster_window: self.cluster_window,
+            cluster_tol: self.cluster_tol,
+            max_nodes: self.max_nodes,
+            max_memory: self.max_memory,
+        }
+    }
+
     /// Reads and validates a scenario file; `graph.file` is relative to its
     /// directory.
     ///

@@ -15,7 +15,7 @@ use super::{Checker, MAX_AGENTS, Res};
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
 use crate::graph::{GraphError, MAX_EDGES};
 use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
-use crate::report::count;
+use crate::text::count;
 
 /// Values read from an array, with the span of each item.
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);

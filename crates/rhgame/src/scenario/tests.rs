@@ -1098,8 +1098,8 @@ fn players_may_have_their_own_clocks_and_utilities() {
     let text = insert("beta_strong", "horizon = 3\nperiod = 2\ncost_weight = 0.5")
         .replace("beta = 1.0\n[game]", "beta = 1.0\na = 0.4\n[game]");
     let s = Scenario::from_toml_str(&text, "s").unwrap();
-    assert_eq!(s.timing.attacker, crate::rolling::Clock { horizon: 3, period: 2 });
-    assert_eq!(s.timing.defender, crate::rolling::Clock { horizon: 2, period: 1 });
+    assert_eq!(s.timing.attacker, crate::game::Clock { horizon: 3, period: 2 });
+    assert_eq!(s.timing.defender, crate::game::Clock { horizon: 2, period: 1 });
     assert_eq!(s.model.horizon, 3);
     let general = s.model.general.expect("general-sum");
     assert_eq!((general.attacker_cost_weight, general.defender.a, general.defender.b), (0.5, 0.4, 0.1));

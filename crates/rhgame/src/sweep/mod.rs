@@ -50,7 +50,7 @@ use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 use crate::input::{self, a_type, in_file_order};
-use crate::report::{self, Summary};
+use crate::report::Summary;
 use crate::rolling;
 use crate::scenario::{self, Origin, Scenario};
 
@@ -413,7 +413,7 @@ fn describe(names: &[String], values: &[String]) -> String {
 #[must_use]
 pub fn column_value(v: &toml::Value) -> String {
     match v {
-        toml::Value::Float(f) => report::float(*f),
+        toml::Value::Float(f) => crate::text::float(*f),
         toml::Value::Integer(i) => i.to_string(),
         toml::Value::String(s) => s.clone(),
         other => other.to_string(),
@@ -985,8 +985,8 @@ impl Reader<'_> {
                 Some("initial_states.count"),
                 format!(
                     "{} x {} is more than {MAX_CASES} cases; split the sweep",
-                    report::count(total, "grid point"),
-                    report::count(states.count(), "initial state"),
+                    crate::text::count(total, "grid point"),
+                    crate::text::count(states.count(), "initial state"),
                 ),
             ));
         }
@@ -1032,7 +1032,7 @@ impl Reader<'_> {
                         } else {
                             format!(" ({})", describe(&names, &point.columns))
                         },
-                        report::count(steps, "step"),
+                        crate::text::count(steps, "step"),
                         steps - 1
                     ),
                 ));

@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Shard, Sweep, SweepError};
 use crate::graph::EdgeSet;
-use crate::report::{count, float, plural};
+use crate::text::{count, float, plural};
 
 /// Format version of the manifest and the journal.
 pub const FORMAT: u32 = 1;

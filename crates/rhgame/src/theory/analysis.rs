@@ -22,9 +22,9 @@ use serde::{Deserialize, Serialize};
 use super::scope::{Form, NOT_ESTABLISHED, Verdict};
 use super::{TheoryError, Theta, edge_connectivity, theta};
 use crate::energy::Energy;
-use crate::report::count;
-use crate::rolling::Timing;
+use crate::game::Timing;
 use crate::scenario::Scenario;
+use crate::text::count;
 
 /// What kind of statement a condition is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -318,8 +318,8 @@ impl Analysis {
             count(self.n, "agent"),
             count(self.m, "edge"),
             if self.complete_graph { " (complete)" } else { "" },
-            crate::report::float(self.a),
-            crate::report::float(self.b)
+            crate::text::float(self.a),
+            crate::text::float(self.b)
         );
         if !self.variants.is_empty() {
             let _ = writeln!(out, "  beyond the paper's game: {}", self.variants.join("; "));

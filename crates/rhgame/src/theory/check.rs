@@ -18,9 +18,9 @@ use serde::{Deserialize, Serialize};
 
 use super::analysis::{Analysis, Kind};
 use crate::graph::EdgeSet;
-use crate::report::{count, plural};
 use crate::rolling::{Run, StepRecord};
 use crate::scenario::Scenario;
+use crate::text::{count, plural};
 
 /// One prediction and what happened.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -203,7 +203,7 @@ fn persistent(item: &Item, analysis: &Analysis, scenario: &Scenario, run: &Run) 
     }
     // Link clusters of every window ending in the last W steps.
     let counts: Vec<usize> = (steps.len() - w..=steps.len())
-        .map(|end| rolling::union_groups(scenario, &steps[end - w..end]).count())
+        .map(|end| rolling::union_groups(&scenario.model.graph, &steps[end - w..end]).count())
         .collect();
     let by_state = run.clusters.by_state.len();
     let sustained = {

@@ -15,11 +15,11 @@
 use std::fmt::Write as _;
 
 use crate::energy::Energy;
+use crate::game::{Clock, Timing};
 use crate::game::{LastGame, Reading, Supply, Ties, ZState};
 use crate::payoff::ZLaplacian;
-use crate::report::float;
-use crate::rolling::{Clock, Timing};
 use crate::scenario::Scenario;
+use crate::text::float;
 
 /// A way the scenario's game departs from the paper's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

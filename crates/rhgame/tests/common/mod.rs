@@ -112,7 +112,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             model,
             x0,
             period,
-            timing: rhgame::rolling::Timing::uniform(horizon, period),
+            timing: rhgame::game::Timing::uniform(horizon, period),
             steps: rng.random_range(1..=limits.max_steps),
             solver: SolverKind::Brute,
             candidates: rhgame::solver::bounded::DEFAULT_CANDIDATES,
@@ -188,7 +188,7 @@ pub fn random_general(seed: u64) -> Scenario {
 /// period (not both equal), a random reading, and half the time
 /// general-sum utilities.
 pub fn random_nonuniform(seed: u64) -> Scenario {
-    use rhgame::rolling::{Clock, Timing};
+    use rhgame::game::{Clock, Timing};
     let mut rng = StdRng::seed_from_u64(seed ^ 0x40f0_12a5);
     // A draw with h >= 2, so that the players' horizons (at most h, which
     // keeps the trees small enough for brute force) can differ.
@@ -248,7 +248,7 @@ pub fn random_wide(seed: u64) -> Scenario {
         scenario.model.graph = graph;
         scenario.model.horizon = horizon;
         scenario.period = 1;
-        scenario.timing = rhgame::rolling::Timing::uniform(horizon, 1);
+        scenario.timing = rhgame::game::Timing::uniform(horizon, 1);
         scenario.model.reading.last_game = rhgame::game::LastGame::Full;
         scenario.steps = rng.random_range(1..=2);
         scenario.x0 = (0..n).map(|_| (rng.random_range(-1000..=1000) as f64) / 1000.0).collect();
