@@ -7,45 +7,19 @@
 use std::ops::Range;
 use std::path::PathBuf;
 
+use super::checker::{Checker, Res, ScenarioError};
 use super::graph_file::{self, Format, GraphFile};
 use super::read::Values;
-use super::schema::{MAX_TIE_TOLERANCE, Need, SECTIONS, WEIGHTS_SCHEMES, kind_list};
-use super::{Checker, MAX_AGENTS, Res, ScenarioError};
+use super::schema::{FAMILIES, Family, MAX_TIE_TOLERANCE, Need, SECTIONS, WEIGHTS_SCHEMES, kind_list};
 use crate::game::{AttackerParams, DefenderParams, WeightsScheme};
 use crate::graph::families::GeometricFailure;
-use crate::graph::{Graph, GraphError, MAX_EDGES, families};
+use crate::graph::{Graph, GraphError, MAX_AGENTS, MAX_EDGES, families};
 use crate::text::count;
 
 /// Weights, the key they come from and the span of each.
 type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);
 /// Each edge's pair of weights, the key they come from, the span of each.
 type Weighted = (Vec<(f64, f64)>, &'static str, Vec<Range<usize>>);
-
-/// Graph families accepted by `graph.kind`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Family {
-    Path,
-    Cycle,
-    Complete,
-    Star,
-    MaxConnectivity,
-    Grid,
-    ErdosRenyi,
-    Geometric,
-}
-
-pub(crate) const FAMILIES: [(&str, Family); 8] = [
-    ("path", Family::Path),
-    ("cycle", Family::Cycle),
-    ("complete", Family::Complete),
-    ("star", Family::Star),
-    ("max_connectivity", Family::MaxConnectivity),
-    ("grid", Family::Grid),
-    ("erdos_renyi", Family::ErdosRenyi),
-    ("geometric", Family::Geometric),
-];
-
-pub(crate) const FAMILY_NAMES: [&str; 8] = super::schema::names(&FAMILIES);
 
 /// Draws of `kind = "erdos_renyi"` or `kind = "geometric"` before giving up.
 const RANDOM_GRAPH_TRIES: usize = 1000;

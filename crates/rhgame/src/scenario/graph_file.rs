@@ -19,8 +19,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use super::MAX_AGENTS;
-use crate::graph::MAX_EDGES;
+use crate::graph::{MAX_AGENTS, MAX_EDGES};
 use crate::input::io_reason;
 
 /// The network of a graph file.

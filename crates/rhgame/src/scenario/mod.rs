@@ -12,8 +12,10 @@
 //!
 //! The keys, what they need, how they are read and their defaults are
 //! declared once, in the schema table of `scenario/schema.rs` ([`keys`]
-//! lists them); `scenario/read.rs` holds the typed value readers and
-//! `scenario/check.rs` the checks across keys. Every error names the file,
+//! lists them, with the graph families `graph.kind` names);
+//! `scenario/read.rs` holds the typed value readers, `scenario/check.rs`
+//! the checks across keys and `scenario/checker.rs` the checker they share
+//! and its errors. Every error names the file,
 //! the dotted key and the fix; nothing deeper in the library re-checks the
 //! input.
 //!
@@ -23,37 +25,30 @@
 //! changed and checked again ([`Scenario::with_values`]), as sweeps do for
 //! each grid point.
 
-use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use toml::de::{DeTable, DeValue};
 
 use crate::game::{AttackerParams, Clock, DefenderParams, GeneralSum, Model, Reading, Timing, Utility, WeightsScheme};
-use crate::graph::{Graph, MAX_EDGES};
+use crate::graph::Graph;
 use crate::input::{a_type, in_file_order, io_reason};
 use crate::rolling::RunSpec;
 
 mod check;
+mod checker;
 mod graph_file;
 mod read;
 mod schema;
 
-use read::{At, Values};
-pub use schema::{KeyDoc, keys};
+pub use checker::ScenarioError;
+use checker::{At, Checker, Res};
+use read::Values;
+pub use schema::{DEFAULT_MAX_NODES, KeyDoc, MIN_MAX_MEMORY, keys};
 use schema::{Need, SECTIONS, Section};
-
-/// Default `game.max_nodes`: search budget per game.
-pub const DEFAULT_MAX_NODES: u64 = 1_000_000_000;
 
 /// Default `game.max_memory`: memory budget of the solvers per run, 4GiB.
 pub use crate::solver::DEFAULT_MAX_MEMORY;
-
-/// The smallest `game.max_memory` accepted, 1MiB.
-pub const MIN_MAX_MEMORY: u64 = 1024 * 1024;
-
-/// The most agents a connected graph with at most [`MAX_EDGES`] edges has.
-const MAX_AGENTS: usize = MAX_EDGES + 1;
 
 /// A checked scenario: every invariant of docs/MODEL.md holds.
 #[derive(Clone, Debug, PartialEq)]
@@ -183,18 +178,6 @@ fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
             }
         }
     }
-}
-
-/// A scenario file that cannot be used, with the file, key and problem.
-#[derive(Debug, thiserror::Error, Clone, PartialEq, Eq)]
-#[error("{file}: {message}")]
-pub struct ScenarioError {
-    /// The file (as given by the user), or `<input>` for text.
-    pub file: String,
-    /// The dotted key at fault (`attacker.kappa`), when there is one.
-    pub key: Option<String>,
-    /// What is wrong and how to fix it, without the file name.
-    pub message: String,
 }
 
 impl Scenario {
@@ -374,18 +357,6 @@ pub fn check_key(dotted: &str) -> Result<(), String> {
     schema::check_key(dotted)
 }
 
-/// The checker of one scenario text.
-struct Checker<'t> {
-    text: &'t str,
-    file: &'t str,
-    /// Whether messages cite lines of `text` (not for generated text).
-    lines: bool,
-    /// The directory relative paths resolve against.
-    dir: Option<&'t Path>,
-}
-
-type Res<T> = Result<T, ScenarioError>;
-
 impl Checker<'_> {
     fn check(&self) -> Res<Scenario> {
         let doc = DeTable::parse(self.text).map_err(|e| self.syntax_error(&e))?;
@@ -428,46 +399,6 @@ impl Checker<'_> {
             None => self.build_graph(&values, file.as_ref())?,
         };
         self.assemble(&values, graph)
-    }
-
-    // -- errors -------------------------------------------------------------
-
-    /// The 1-based line and column (in characters) of a byte offset.
-    fn line_col(&self, offset: usize) -> (usize, usize) {
-        crate::input::line_col(self.text, offset)
-    }
-
-    fn error(&self, key: Option<&str>, message: String) -> ScenarioError {
-        ScenarioError { file: self.file.to_string(), key: key.map(str::to_string), message }
-    }
-
-    /// An error at a place in the text: the message ends with its line.
-    fn fail(&self, key: &str, span: Option<&Range<usize>>, message: &str) -> ScenarioError {
-        let message = match span {
-            Some(span) if self.lines => format!("{message} (line {})", self.line_col(span.start).0),
-            _ => message.to_string(),
-        };
-        self.error(Some(key), message)
-    }
-
-    fn fail_at(&self, at: &At<'_>, message: &str) -> ScenarioError {
-        self.fail(at.key, Some(&at.span), message)
-    }
-
-    fn syntax_error(&self, e: &toml::de::Error) -> ScenarioError {
-        let message = match e.span() {
-            Some(span) if self.lines => {
-                let (line, col) = self.line_col(span.start);
-                format!("TOML syntax error at line {line}, column {col}: {}", e.message())
-            }
-            _ => format!("TOML syntax error: {}", e.message()),
-        };
-        self.error(None, message)
-    }
-
-    /// An internal fallback: the passes above make this unreachable.
-    fn missing(&self, dotted: &str) -> ScenarioError {
-        self.error(Some(dotted), format!("missing key `{dotted}`"))
     }
 
     // -- pass 2: unknown sections and keys ------------------------------------

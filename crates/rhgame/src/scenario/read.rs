@@ -10,10 +10,10 @@ use std::ops::Range;
 
 use toml::de::DeValue;
 
+use super::checker::{At, Checker, Res};
 use super::schema::{DefaultValue, Items, KeySpec, Kind, Sign};
-use super::{Checker, MAX_AGENTS, Res};
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
-use crate::graph::{GraphError, MAX_EDGES};
+use crate::graph::{GraphError, MAX_AGENTS, MAX_EDGES};
 use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
 use crate::text::count;
 
@@ -174,15 +174,6 @@ impl Values {
             _ => None,
         }
     }
-}
-
-/// Where an error points: the key reported in [`super::ScenarioError::key`],
-/// what the message calls the value (`` `game.a` ``, "edge 3 of
-/// `` `graph.edges` ``", 1-based like the agents), and its span in the text.
-pub(crate) struct At<'a> {
-    pub key: &'a str,
-    pub label: &'a str,
-    pub span: Range<usize>,
 }
 
 /// A number as written: an integer, or a float with its literal text.

@@ -13,12 +13,16 @@
 
 use toml::de::{DeTable, DeValue};
 
-use super::check::FAMILY_NAMES;
-use super::{DEFAULT_MAX_MEMORY, DEFAULT_MAX_NODES, MIN_MAX_MEMORY};
 use crate::game::{GroupIndex, LastGame, Supply, Ties, WeightsScheme, ZState};
 use crate::input::{format_byte_size, nearest};
 use crate::payoff::ZLaplacian;
-use crate::solver::SolverKind;
+use crate::solver::{DEFAULT_MAX_MEMORY, SolverKind};
+
+/// Default `game.max_nodes`: search budget per game.
+pub const DEFAULT_MAX_NODES: u64 = 1_000_000_000;
+
+/// The smallest `game.max_memory` accepted, 1MiB.
+pub const MIN_MAX_MEMORY: u64 = 1024 * 1024;
 
 /// Whether a key must be present.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -165,6 +169,32 @@ pub(crate) const fn names<T: Copy, const N: usize>(options: &[(&'static str, T);
     }
     out
 }
+
+/// Graph families accepted by `graph.kind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Family {
+    Path,
+    Cycle,
+    Complete,
+    Star,
+    MaxConnectivity,
+    Grid,
+    ErdosRenyi,
+    Geometric,
+}
+
+pub(crate) const FAMILIES: [(&str, Family); 8] = [
+    ("path", Family::Path),
+    ("cycle", Family::Cycle),
+    ("complete", Family::Complete),
+    ("star", Family::Star),
+    ("max_connectivity", Family::MaxConnectivity),
+    ("grid", Family::Grid),
+    ("erdos_renyi", Family::ErdosRenyi),
+    ("geometric", Family::Geometric),
+];
+
+pub(crate) const FAMILY_NAMES: [&str; 8] = names(&FAMILIES);
 
 pub(crate) const Z_LAPLACIANS: [(&str, ZLaplacian); 2] =
     [("complete", ZLaplacian::Complete), ("graph", ZLaplacian::Graph)];
