@@ -17,11 +17,10 @@
 
 use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
+use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
-use crate::solver::{Bracket, Session, Solution, SolveError, SolveOptions, Solver};
-
-/// The default size of the attacker's candidate set (`game.candidates`).
-pub const DEFAULT_CANDIDATES: usize = 16;
+pub use crate::solver::solve::DEFAULT_CANDIDATES;
+use crate::solver::solve::{Bracket, Session, Solution, SolveOptions, Solver};
 
 /// The bounded solver.
 #[derive(Clone, Copy, Debug, Default)]

@@ -9,10 +9,12 @@ use std::marker::PhantomData;
 
 use crate::bits::{Bits, EdgeSet, with_width};
 use crate::game::{Attack, Model, State};
+use crate::solver::budget::{Meter, SolveError, count_text};
+use crate::solver::estimate;
 use crate::solver::general::plain::Plain;
-use crate::solver::{
-    Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, Values, attacker_choice, check_move_lists,
-    count_text, defender_choice, defender_value, equilibrium_path, estimate,
+use crate::solver::solve::{
+    Pair, Session, Solution, SolveOptions, Solver, Values, attacker_choice, check_move_lists, defender_choice,
+    defender_value, equilibrium_path, solve_path,
 };
 
 /// The exhaustive reference solver.
@@ -89,7 +91,7 @@ impl Brute {
             Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
         if !model.is_zero_sum() {
             let mut search = Plain::<B> { model, meter, width: PhantomData };
-            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            let solution = solve_path(&mut search, model, root, options.path_steps)?;
             search.meter.publish()?;
             return Ok(solution);
         }

@@ -1,6 +1,8 @@
 //! What bounds a search (paper Sec. 4's backward induction made safe to run
 //! on a shared machine): a node budget, a memory budget, and a [`Monitor`]
-//! through which a caller watches the node count and can interrupt.
+//! through which a caller watches the node count and can interrupt; and
+//! [`SolveError`], what a solve that a budget stops (or that a caller
+//! interrupts) returns.
 //!
 //! Every search counts its nodes with a [`Meter`]. The meter fails the
 //! search as soon as the game's node budget is spent, and every
@@ -10,7 +12,7 @@
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-use crate::solver::SolveError;
+use thiserror::Error;
 
 /// Nodes a meter counts between two visits to its monitor.
 pub(crate) const FLUSH: u64 = 1 << 12;
@@ -202,6 +204,92 @@ pub fn bytes_text(bytes: f64) -> String {
     let text = if (value - value.round()).abs() < 0.05 { format!("{value:.0}") } else { format!("{value:.1}") };
     format!("{text} {}", UNITS[unit])
 }
+
+/// Why a game could not be solved.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SolveError {
+    /// Refused before searching: the search would need more nodes than the
+    /// budget allows.
+    #[error(
+        "the {solver} search would visit about {} nodes ({basis}), more than game.max_nodes = {}; {advice}",
+        count_text(*estimate),
+        nodes_text(*max_nodes)
+    )]
+    TooManyNodes {
+        /// The solver's name.
+        solver: &'static str,
+        /// Estimated nodes.
+        estimate: f64,
+        /// The budget.
+        max_nodes: u64,
+        /// How the estimate was made.
+        basis: String,
+        /// What to change.
+        advice: String,
+    },
+    /// The search used up its node budget without finishing.
+    #[error(
+        "the {solver} search visited game.max_nodes = {} nodes without finishing; {}",
+        nodes_text(*max_nodes),
+        node_advice(solver)
+    )]
+    NodeBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// The budget.
+        max_nodes: u64,
+    },
+    /// Something the search needs does not fit in the memory budget.
+    #[error(
+        "the {solver} search needs about {} for {what}, more than game.max_memory = {}; {advice}",
+        bytes_text(*needed),
+        bytes_text(u64_f64(*max_memory))
+    )]
+    MemoryBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// What needs the memory.
+        what: String,
+        /// Bytes needed.
+        needed: f64,
+        /// The budget in bytes.
+        max_memory: u64,
+        /// What to change.
+        advice: String,
+    },
+    /// The caller stopped the search through its [`Monitor`].
+    #[error("the search was interrupted")]
+    Interrupted,
+    /// The solver does not handle this kind of game.
+    #[error("the {solver} solver does not handle {what}; use solver = \"exact\"")]
+    Unsupported {
+        /// The solver's name.
+        solver: &'static str,
+        /// What it does not handle.
+        what: &'static str,
+    },
+}
+
+#[expect(clippy::cast_precision_loss, reason = "a size to read")]
+fn u64_f64(v: u64) -> f64 {
+    v as f64
+}
+
+fn node_advice(solver: &str) -> &'static str {
+    if solver == "brute" {
+        "use solver = \"exact\" (the same equilibrium, far fewer nodes), a shorter game.horizon or fewer edges, \
+         or raise game.max_nodes if you can wait"
+    } else {
+        "lower game.horizon or the players' energies, or raise game.max_nodes if you can wait"
+    }
+}
+
+/// Default `game.max_memory`: 4 GiB per run.
+pub const DEFAULT_MAX_MEMORY: u64 = 4 * 1024 * 1024 * 1024;
+
+/// Memory a run needs besides its search: the program, the run's records,
+/// allocator slack.
+pub(crate) const BASELINE_BYTES: u64 = 8 << 20;
 
 #[cfg(test)]
 mod tests {

@@ -35,14 +35,15 @@ use rayon::prelude::*;
 use crate::bits::{Bits, EdgeSet, Subsets, with_width};
 use crate::game::bound::LastStepBound;
 use crate::game::{Attack, Model, State, StepActions};
+use crate::solver::budget::{BASELINE_BYTES, Meter, SolveError, count_text, nodes_text};
+use crate::solver::estimate;
 use crate::solver::general::fast::{Fast, Memory};
+use crate::solver::solve::{Pair, Session, Solution, SolveOptions, Solver, check_move_lists, solve_path};
 use crate::solver::table::{Bounds, EdgeMap, Table, hash};
-use crate::solver::{
-    BASELINE_BYTES, Meter, Pair, Session, Solution, SolveError, SolveOptions, Solver, check_move_lists, count_text,
-    estimate, nodes_text,
-};
-use root::RootSplit;
+use order::{attack_score, greedy_recovery};
+use root::{RootSplit, TASKS};
 
+mod order;
 mod root;
 
 /// What one parallel task of a search returns ([`Search::in_forks`]): what
@@ -54,10 +55,6 @@ type Forked<'a, B, T> = Result<(T, Meter<'a>, Table<Bounds<B>>), SolveError>;
 /// (fixed, whatever the thread count).
 const SCAN_ALONE: usize = 256;
 const SCAN_CHUNK: usize = 1 << 15;
-
-/// Parallel tasks at the root of a search (fixed, whatever the thread
-/// count).
-const TASKS: usize = 16;
 
 /// The fast exact solver.
 #[derive(Clone, Copy, Debug, Default)]
@@ -249,41 +246,6 @@ fn pull_into(model: &Model, x: &[f64], out: &mut Vec<f64>) {
     out.extend(
         model.graph.edges().iter().zip(model.graph.weights()).map(|(&(i, j), &w)| w * (x[i] - x[j]) * (x[i] - x[j])),
     );
-}
-
-fn sum_over<B: Bits>(q: &[f64], set: B) -> f64 {
-    let mut s = 0.0;
-    for e in set.edges() {
-        s += q[e];
-    }
-    s
-}
-
-/// The static score attacks are ordered by (higher first): the pull of the
-/// strongly jammed edges plus that of the normal ones a greedy defender
-/// with `d` recoveries would leave jammed.
-fn attack_score<B: Bits>(q: &[f64], d: u64, a: &Attack<B>) -> f64 {
-    let kept = a.normal & !greedy_recovery(q, a.normal, d);
-    sum_over(q, a.strong) + sum_over(q, kept) + 1e-3 * f64::from((a.strong | a.normal).count())
-}
-
-/// The `d` edges of `normal` with the largest pull: the recovery a
-/// defender would try first.
-fn greedy_recovery<B: Bits>(q: &[f64], normal: B, d: u64) -> B {
-    let mut chosen = B::EMPTY;
-    for _ in 0..d {
-        let mut best: Option<usize> = None;
-        for e in (normal & !chosen).edges() {
-            if best.is_none_or(|b| q[e] > q[b]) {
-                best = Some(e);
-            }
-        }
-        match best {
-            Some(e) => chosen |= B::bit(e),
-            None => break,
-        }
-    }
-    chosen
 }
 
 impl<'a, B: Bits> Search<'a, '_, B> {
@@ -959,7 +921,7 @@ impl Exact {
         if !model.is_zero_sum() {
             let meter = Meter::new("exact", options.max_nodes, options.monitor);
             let mut search = Fast::<B>::new(model, meter, model.horizon, general_memory(free));
-            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            let solution = solve_path(&mut search, model, root, options.path_steps)?;
             search.meter().publish()?;
             return Ok(solution);
         }

@@ -19,23 +19,9 @@ use rustc_hash::FxHashMap;
 
 use crate::bits::{Bits, EdgeSet};
 use crate::game::{Attack, GroupIndex, Model, State, StepActions};
+use crate::solver::budget::{Meter, SolveError};
+use crate::solver::solve::{Pair, Session};
 use crate::solver::table::{Table, hash};
-use crate::solver::{Meter, Session, SolveError};
-
-/// Both players' utilities over the rest of a game.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Pair {
-    /// The attacker's U^A.
-    pub attacker: f64,
-    /// The defender's U^D.
-    pub defender: f64,
-}
-
-impl Pair {
-    fn plus(self, stage: (f64, f64)) -> Pair {
-        Pair { attacker: stage.0 + self.attacker, defender: stage.1 + self.defender }
-    }
-}
 
 // ---------------------------------------------------------------------------
 // The reference: every move pair.

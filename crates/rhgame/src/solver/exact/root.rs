@@ -18,10 +18,14 @@ use std::ops::Range;
 
 use rayon::prelude::*;
 
-use super::{TASKS, attack_score};
+use super::order::attack_score;
 use crate::bits::{Bits, SubsetBlock, binomial};
 use crate::energy::Energy;
 use crate::game::{Attack, Model};
+
+/// Parallel tasks at the root of a search (fixed, whatever the thread
+/// count).
+pub(super) const TASKS: usize = 16;
 
 /// A family of more than 1/CUT of the root's moves is cut into units of
 /// at most that many (see [`RootSplit::new`]).
