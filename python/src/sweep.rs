@@ -57,10 +57,10 @@ fn load(source: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Sweep> {
 }
 
 /// Runs every case of `sweep`; the lowest failing case's error, if any
-/// ([`rhgame::sweep::try_map_cases`]).
+/// ([`rhgame::sweep::runs::try_map_cases`]).
 fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, RunError)> {
     let cases: Vec<u64> = (0..sweep.cases()).collect();
-    rhgame::sweep::try_map_cases(&cases, |case| sweep.run_case_monitored(case, Some(monitor)))
+    rhgame::sweep::runs::try_map_cases(&cases, |case| sweep.run_case_monitored(case, Some(monitor)))
 }
 
 /// Runs a sweep (a sweep file's path, TOML text or a dict) and returns the

@@ -148,9 +148,9 @@ fn run_cases(sweep: &Sweep, cases: &[u64], threads: usize, journal: File, quiet:
 
 /// Runs `cases`, appending each result to `journal` as it finishes. When
 /// cases fail, the error is the lowest-numbered failing case's, whatever
-/// the thread count ([`rhgame::sweep::try_map_cases`]).
+/// the thread count ([`rhgame::sweep::runs::try_map_cases`]).
 fn run_all(sweep: &Sweep, cases: &[u64], journal: &Mutex<File>, monitor: &Monitor, bar: &ProgressBar) -> Result<()> {
-    rhgame::sweep::try_map_cases(cases, |case| -> Result<()> {
+    rhgame::sweep::runs::try_map_cases(cases, |case| -> Result<()> {
         let result = sweep.run_case_monitored(case, Some(monitor)).with_context(|| {
             let (point, state) = sweep.locate(case);
             format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point))

@@ -39,10 +39,9 @@
 //! into `cases.csv` and `aggregate.csv`, and holds the journal and
 //! manifest formats that make a sweep resumable and shardable.
 
-use std::fmt::{self, Write as _};
+use std::fmt::Write as _;
 use std::ops::Range;
 use std::path::Path;
-use std::str::FromStr;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -58,10 +57,11 @@ pub mod exact;
 pub mod results;
 pub mod rng;
 pub mod runs;
+mod shard;
 
 use exact::{Expr, Ratio};
-use results::CaseResult;
-pub use runs::{CaseError, try_map_cases};
+use results::{CaseResult, Manifest};
+pub use shard::{Shard, SweepError};
 
 /// The most grid points a sweep may have.
 pub const MAX_POINTS: usize = 1_000_000;
@@ -73,39 +73,6 @@ pub const MAX_AXIS_VALUES: usize = 1_000_000;
 /// a grid point, so that an absurd `graph.n` allocates nothing before the
 /// scenario checker refuses it.
 const MAX_DRAWN_AGENTS: usize = crate::graph::MAX_EDGES + 2;
-
-/// Why a sweep cannot be run, or its results cannot be used.
-#[derive(Debug, thiserror::Error, Clone, PartialEq, Eq)]
-pub enum SweepError {
-    /// The sweep file, its base scenario or one of its grid points is
-    /// invalid.
-    #[error("{file}: {message}")]
-    Definition {
-        /// The sweep file as given.
-        file: String,
-        /// The dotted key at fault (`axes.game.a`, `game.period`), if any.
-        key: Option<String>,
-        /// What is wrong and how to fix it.
-        message: String,
-    },
-    /// A shard specification that is not `I/N` with `0 <= I < N`.
-    #[error("invalid --shard `{spec}`: {message}")]
-    Shard {
-        /// The specification as given.
-        spec: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// Results on disk that do not belong to this sweep, or are damaged,
-    /// or do not add up (merging).
-    #[error("{path}: {message}")]
-    Results {
-        /// The directory or file at fault.
-        path: String,
-        /// What is wrong and what to do.
-        message: String,
-    },
-}
 
 /// The values of one axis.
 #[derive(Clone, Debug, PartialEq)]
@@ -198,65 +165,6 @@ pub struct Sweep {
     /// the points' full scenarios, the initial states, the columns, the
     /// report steps and the rhgame version.
     pub fingerprint: String,
-}
-
-/// Cases `index mod count == index` of a sweep (`0/1` is the whole sweep).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Shard {
-    /// I, with 0 <= I < N.
-    pub index: u64,
-    /// N >= 1.
-    pub count: u64,
-}
-
-impl Shard {
-    /// The whole sweep, `0/1`.
-    pub const WHOLE: Shard = Shard { index: 0, count: 1 };
-
-    /// True when `case` belongs to this shard.
-    #[must_use]
-    pub fn contains(self, case: u64) -> bool {
-        case % self.count == self.index
-    }
-
-    /// The cases of this shard among `0..total`, ascending.
-    pub fn cases(self, total: u64) -> impl Iterator<Item = u64> {
-        (self.index..total).step_by(usize::try_from(self.count).unwrap_or(usize::MAX))
-    }
-}
-
-impl fmt::Display for Shard {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}/{}", self.index, self.count)
-    }
-}
-
-impl FromStr for Shard {
-    type Err = SweepError;
-
-    /// Parses `I/N`.
-    fn from_str(spec: &str) -> Result<Self, SweepError> {
-        let fail = |message: String| SweepError::Shard { spec: spec.to_string(), message };
-        let Some((i, n)) = spec.split_once('/') else {
-            return Err(fail("expected I/N, such as 0/4 (shard I of N, 0 <= I < N)".to_string()));
-        };
-        let parse = |s: &str, what: &str| {
-            s.trim()
-                .parse::<u64>()
-                .map_err(|_| fail(format!("{what} `{s}` is not a whole number >= 0; expected I/N, such as 0/4")))
-        };
-        let (index, count) = (parse(i, "I")?, parse(n, "N")?);
-        if count == 0 {
-            return Err(fail("N must be at least 1".to_string()));
-        }
-        if index >= count {
-            return Err(fail(format!(
-                "I must satisfy 0 <= I < N; the shards of {count} are 0/{count} to {}/{count}",
-                count - 1
-            )));
-        }
-        Ok(Shard { index, count })
-    }
 }
 
 impl Sweep {
@@ -401,6 +309,26 @@ impl Sweep {
     #[must_use]
     pub fn describe_point(&self, point: usize) -> String {
         describe(&self.columns(), &self.points[point].columns)
+    }
+}
+
+impl Manifest {
+    /// The manifest of shard `shard` of `sweep`.
+    #[must_use]
+    pub fn new(sweep: &Sweep, shard: Shard) -> Self {
+        Manifest {
+            format: results::FORMAT,
+            rhgame: env!("CARGO_PKG_VERSION").to_string(),
+            fingerprint: sweep.fingerprint.clone(),
+            sweep: sweep.file.clone(),
+            columns: sweep.columns(),
+            states: sweep.states.count(),
+            cases: sweep.cases(),
+            shard: shard.to_string(),
+            points: sweep.points.iter().map(|p| p.columns.clone()).collect(),
+            report_steps: sweep.report_steps.clone(),
+            general_sum: sweep.general_sum,
+        }
     }
 }
 

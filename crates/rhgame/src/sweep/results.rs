@@ -21,7 +21,7 @@ use std::io::Write;
 
 use serde::{Deserialize, Serialize};
 
-use super::{Shard, Sweep, SweepError};
+use super::shard::{Shard, SweepError};
 use crate::graph::EdgeSet;
 use crate::text::{count, float, plural};
 
@@ -256,7 +256,7 @@ pub struct Manifest {
     pub format: u32,
     /// The rhgame version that wrote it.
     pub rhgame: String,
-    /// [`Sweep::fingerprint`].
+    /// [`Sweep::fingerprint`](super::Sweep::fingerprint).
     pub fingerprint: String,
     /// The sweep file as given (for people; not compared).
     pub sweep: String,
@@ -270,35 +270,17 @@ pub struct Manifest {
     pub shard: String,
     /// The point column values of every grid point.
     pub points: Vec<Vec<String>>,
-    /// The sweep's report steps ([`Sweep::report_steps`]); absent when
+    /// The sweep's report steps ([`Sweep::report_steps`](super::Sweep::report_steps)); absent when
     /// none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub report_steps: Vec<usize>,
     /// True when a grid point is general-sum: the defender's utility
-    /// columns are written ([`Sweep::general_sum`]); absent when false.
+    /// columns are written ([`Sweep::general_sum`](super::Sweep::general_sum)); absent when false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub general_sum: bool,
 }
 
 impl Manifest {
-    /// The manifest of shard `shard` of `sweep`.
-    #[must_use]
-    pub fn new(sweep: &Sweep, shard: Shard) -> Self {
-        Manifest {
-            format: FORMAT,
-            rhgame: env!("CARGO_PKG_VERSION").to_string(),
-            fingerprint: sweep.fingerprint.clone(),
-            sweep: sweep.file.clone(),
-            columns: sweep.columns(),
-            states: sweep.states.count(),
-            cases: sweep.cases(),
-            shard: shard.to_string(),
-            points: sweep.points.iter().map(|p| p.columns.clone()).collect(),
-            report_steps: sweep.report_steps.clone(),
-            general_sum: sweep.general_sum,
-        }
-    }
-
     /// The result columns of `cases.csv` ([`result_columns`]).
     #[must_use]
     pub fn result_columns(&self) -> Vec<String> {
