@@ -23,7 +23,7 @@ use rhgame_plot::{
     BarChart, Bars, Chart, Heatmap, LineChart, Series, bar_chart, category_heatmap, heatmap, label, line_chart,
 };
 
-use crate::InputError;
+use crate::input::InputError;
 use crate::output::Output;
 use crate::stdout::outln;
 

@@ -36,10 +36,10 @@ pub struct RunArgs {
     #[arg(long)]
     png: bool,
     /// Override the scenario's node budget per game (game.max_nodes).
-    #[arg(long, value_name = "N", value_parser = crate::parse_budget)]
+    #[arg(long, value_name = "N", value_parser = crate::input::parse_budget)]
     max_nodes: Option<u64>,
     /// Override the scenario's memory budget (game.max_memory), e.g. 4GiB.
-    #[arg(long, value_name = "SIZE", value_parser = crate::parse_size)]
+    #[arg(long, value_name = "SIZE", value_parser = crate::input::parse_size)]
     max_memory: Option<u64>,
     /// No progress bar on stderr.
     #[arg(long)]

@@ -11,8 +11,8 @@ use rhgame::text::count;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 use rhgame_plot::{Heatmap, Overlay};
 
+use super::context::{Ctx, Files, Links};
 use super::table::{Table, Verdict, count_f64, fixed, num, verb};
-use super::{Ctx, Files, Links};
 
 const NAME: &str = "clusters";
 
@@ -231,7 +231,7 @@ impl Clusters {
             "**Paper.** With rho_A/beta_strong >= |E| all 5 agents are separated (lem3.5), in the other corner \
              the agents reach one cluster, and more connected graphs form fewer clusters.\n\n",
         );
-        s.push_str(&super::image_grid(
+        s.push_str(&super::context::image_grid(
             links,
             NAME,
             &[("heatmap.png".to_string(), "Clusters at k = 50 (Fig. 13)".to_string())],

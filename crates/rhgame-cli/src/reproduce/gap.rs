@@ -16,9 +16,9 @@ use rhgame::rolling::Run;
 use rhgame::text::count;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 
+use super::context::{Ctx, Files, Links};
 use super::readings::Reading;
 use super::table::{Table, Verdict, count_f64, fixed, groups, num};
-use super::{Ctx, Files, Links};
 
 const NAME: &str = "gap";
 
@@ -269,7 +269,7 @@ impl Gap {
             .rows_of(shown)
             .map(|r| (format!("states-r{}.png", r.label()), format!("rho_A/beta_strong = {}", r.label())))
             .collect();
-        s.push_str(&super::image_grid(links, NAME, &figures, 2));
+        s.push_str(&super::context::image_grid(links, NAME, &figures, 2));
         s.push_str("\nEdge timelines: ");
         let edges: Vec<String> = self
             .rows_of(shown)

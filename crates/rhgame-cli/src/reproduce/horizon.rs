@@ -19,10 +19,10 @@ use rhgame::graph::EdgeSet;
 use rhgame::text::float;
 use rhgame_plot::{LineChart, Series};
 
+use super::context::{Ctx, Files, Links};
 use super::readings::Reading;
 use super::table::{Table, Verdict, count_f64, fixed, verb};
-use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::input::InputError;
 
 /// Which of the two experiments.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -583,7 +583,7 @@ impl Study {
             .collect();
         // A row per reading of the model, a column per beta reading.
         let betas = readings.len().div_ceil(self.models.len().max(1)).clamp(1, 2);
-        s.push_str(&super::image_grid(links, name, &figures, betas));
+        s.push_str(&super::context::image_grid(links, name, &figures, betas));
         s.push('\n');
         let (leaders, all) = self.judged(horizon);
         let mut statements = Table::new(&["", "the paper says"]);

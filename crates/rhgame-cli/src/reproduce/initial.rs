@@ -10,9 +10,9 @@ use rhgame::Scenario;
 use rhgame::graph::EdgeSet;
 use rhgame::rolling::Run;
 
+use super::context::{Ctx, Files, Links};
 use super::table::{Table, Verdict, count_f64, fixed, group, groups, num};
-use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::input::InputError;
 
 const NAME: &str = "initial";
 
@@ -217,7 +217,7 @@ impl Initial {
             figures.push((format!("states-case{n}.png"), format!("Case {n}: states (Fig. {})", 6 + n)));
             figures.push((format!("edges-case{n}.png"), format!("Case {n}: edges")));
         }
-        s.push_str(&super::image_grid(links, NAME, &figures, 2));
+        s.push_str(&super::context::image_grid(links, NAME, &figures, 2));
         let mut t = Table::new(&[
             "case",
             "link clusters",

@@ -22,9 +22,9 @@ use rhgame::game::Clock;
 use rhgame::text::float;
 use rhgame_plot::{LineChart, Series};
 
+use super::context::{Ctx, Files, Links};
 use super::table::{Table, Verdict, count_f64, fixed, groups};
-use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::input::InputError;
 
 const NAME: &str = "nonuniform";
 
@@ -597,7 +597,7 @@ impl Nonuniform {
                 figures.push((format!("{}-{}.png", m.file, net.name()), format!("{}, {}", m.title, net.words())));
             }
         }
-        s.push_str(&super::image_grid(links, NAME, &figures, 2));
+        s.push_str(&super::context::image_grid(links, NAME, &figures, 2));
         s.push('\n');
         for net in NETS {
             let mut header = vec!["h_A".to_string()];

@@ -23,7 +23,7 @@ use rhgame::sweep::column_value;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
-use crate::InputError;
+use crate::input::InputError;
 
 /// One reading: keys and values laid over every grid point.
 #[derive(Clone, Debug, PartialEq)]

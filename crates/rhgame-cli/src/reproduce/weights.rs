@@ -12,9 +12,9 @@ use rhgame::Scenario;
 use rhgame::rolling::Run;
 use rhgame_plot::{LineChart, Marker, Scale, Series};
 
+use super::context::{Ctx, Files, Links};
 use super::table::{Table, Verdict, fixed, num};
-use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::input::InputError;
 
 const NAME: &str = "weights";
 
@@ -239,7 +239,7 @@ impl Weights {
             ("sum-c.png", "-sum c against a (Fig. 5)"),
         ]
         .map(|(f, c)| (f.to_string(), c.to_string()));
-        s.push_str(&super::image_grid(links, NAME, &figures, 2));
+        s.push_str(&super::context::image_grid(links, NAME, &figures, 2));
         let mut t = Table::new(&["a", "z_20", "-sum c", "clusters (links)", "consensus"]);
         for p in &self.points {
             t.push(vec![
