@@ -11,7 +11,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::PlotError;
+use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::line::series_color;
 use crate::style::{

@@ -11,7 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::PlotError;
+use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::style::{
     AXIS_DESC_SIZE, Dash, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,

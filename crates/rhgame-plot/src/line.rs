@@ -12,7 +12,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::PlotError;
+use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::style::{
     AXIS_DESC_SIZE, DASH, Dash, GAP, LEGEND_SIZE, MARKER_RADIUS, PALETTE, Sample, Shape, TICK_SIZE, TITLE_SIZE,

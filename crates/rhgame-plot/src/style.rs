@@ -10,7 +10,7 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::PlotError;
+use crate::error::PlotError;
 use crate::labels::Scale;
 
 /// The one font family registered (the embedded DejaVu Sans).

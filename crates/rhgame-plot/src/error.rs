@@ -1,0 +1,34 @@
+//! Why a chart could not be rendered: the one error of the crate, which
+//! every chart returns rather than panic.
+
+use thiserror::Error;
+
+/// Why a chart could not be rendered.
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum PlotError {
+    /// The embedded font could not be registered with plotters.
+    #[error("cannot load the embedded DejaVu Sans font")]
+    Font,
+    /// The requested picture size is outside what can be drawn.
+    #[error("a chart of {width}x{height} pixels cannot be drawn; use {min} to {max} pixels a side")]
+    Size {
+        /// The requested width.
+        width: u32,
+        /// The requested height.
+        height: u32,
+        /// The smallest side allowed.
+        min: u32,
+        /// The largest side allowed.
+        max: u32,
+    },
+    /// The data given cannot form the chart (a heatmap whose values do not
+    /// match its axes, say); the message says what is wrong.
+    #[error("cannot plot: {0}")]
+    Data(String),
+    /// plotters failed while drawing.
+    #[error("drawing failed: {0}")]
+    Draw(String),
+    /// The PNG encoder failed.
+    #[error("PNG encoding failed: {0}")]
+    Encode(String),
+}
