@@ -1,40 +1,14 @@
-//! The checks of a scenario that involve several keys: the graph families
-//! accepted by `graph.kind` (the network itself, paper Sec. 2, is built and
-//! checked in `network.rs`), the initial states, the energy ever available
-//! (Sec. 2.2) and 1 <= T <= h (Sec. 2.1); and the paper's assumptions that
-//! only earn a warning.
+//! The checks of a scenario that involve several keys (the network itself,
+//! paper Sec. 2, is built and checked in `network.rs`, and the graph
+//! families accepted by `graph.kind` are listed in `schema.rs`): the
+//! initial states, the energy ever available (Sec. 2.2) and 1 <= T <= h
+//! (Sec. 2.1); and the paper's assumptions that only earn a warning.
 
+use super::checker::{Checker, Res};
 use super::read::Values;
 use super::schema::MAX_TIE_TOLERANCE;
-use super::{Checker, Res};
 use crate::game::{AttackerParams, DefenderParams};
-use crate::report::count;
-
-/// Graph families accepted by `graph.kind`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Family {
-    Path,
-    Cycle,
-    Complete,
-    Star,
-    MaxConnectivity,
-    Grid,
-    ErdosRenyi,
-    Geometric,
-}
-
-pub(crate) const FAMILIES: [(&str, Family); 8] = [
-    ("path", Family::Path),
-    ("cycle", Family::Cycle),
-    ("complete", Family::Complete),
-    ("star", Family::Star),
-    ("max_connectivity", Family::MaxConnectivity),
-    ("grid", Family::Grid),
-    ("erdos_renyi", Family::ErdosRenyi),
-    ("geometric", Family::Geometric),
-];
-
-pub(crate) const FAMILY_NAMES: [&str; 8] = super::schema::names(&FAMILIES);
+use crate::text::count;
 
 impl Checker<'_> {
     pub(crate) fn check_states(&self, v: &Values) -> Res<()> {

@@ -8,15 +8,14 @@
 use std::ops::Range;
 use std::path::PathBuf;
 
-use super::check::{FAMILIES, Family};
+use super::checker::{Checker, Res, ScenarioError};
 use super::graph_file::{self, Format, GraphFile};
 use super::read::Values;
-use super::schema::{Need, SECTIONS, WEIGHTS_SCHEMES, kind_list};
-use super::{Checker, MAX_AGENTS, Res, ScenarioError};
+use super::schema::{FAMILIES, Family, Need, SECTIONS, WEIGHTS_SCHEMES, kind_list};
 use crate::game::WeightsScheme;
 use crate::graph::families::GeometricFailure;
-use crate::graph::{Graph, GraphError, MAX_EDGES, families};
-use crate::report::count;
+use crate::graph::{Graph, GraphError, MAX_AGENTS, MAX_EDGES, families};
+use crate::text::count;
 
 /// Weights, the key they come from and the span of each.
 type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);

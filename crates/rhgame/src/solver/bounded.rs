@@ -17,14 +17,14 @@
 
 use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
+use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
-use crate::solver::{
-    Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveError, SolveOptions,
-    Solver, SolverInfo,
+pub use crate::solver::solve::DEFAULT_CANDIDATES;
+use crate::solver::budget::SolveError;
+use crate::solver::solve::{
+    Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions, Solver,
+    SolverInfo,
 };
-
-/// The default size of the attacker's candidate set (`game.candidates`).
-pub const DEFAULT_CANDIDATES: usize = 16;
 
 /// The bounded solver.
 #[derive(Clone, Copy, Debug, Default)]
@@ -152,7 +152,9 @@ fn renamed(error: SolveError) -> SolveError {
         SolveError::TooManyNodes { estimate, max_nodes, basis, advice, .. } => {
             SolveError::TooManyNodes { solver: "bounded", estimate, max_nodes, basis, advice: advise(advice) }
         }
-        SolveError::NodeBudget { max_nodes, .. } => SolveError::NodeBudget { solver: "bounded", max_nodes },
+        SolveError::NodeBudget { max_nodes, .. } => {
+            SolveError::NodeBudget { solver: INFO.name, max_nodes, advice: INFO.node_advice }
+        }
         SolveError::MemoryBudget { what, needed, max_memory, advice, .. } => {
             SolveError::MemoryBudget { solver: "bounded", what, needed, max_memory, advice: advise(advice) }
         }

@@ -9,10 +9,11 @@ use std::marker::PhantomData;
 
 use crate::bits::{Bits, EdgeSet, with_width};
 use crate::game::{Attack, Model, State, StepActions};
+use crate::solver::budget::{Meter, SolveError, count_text};
+use crate::solver::estimate;
 use crate::solver::general::plain::Plain;
-use crate::solver::{
-    Limits, Meter, Pair, Preflight, Session, Solution, SolveError, SolveOptions, Solver, SolverInfo, check_move_lists,
-    count_text, estimate,
+use crate::solver::solve::{
+    Limits, Pair, Preflight, Session, Solution, SolveOptions, Solver, SolverInfo, check_move_lists, solve_path,
 };
 
 /// The exhaustive reference solver.
@@ -224,10 +225,10 @@ impl Brute {
         // The path is read off by re-searching the subtrees it passes
         // through, which costs a fraction more than one tree.
         let meter =
-            Meter::new("brute", options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
+            Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
         if !model.is_zero_sum() {
             let mut search = Plain::<B> { model, meter, width: PhantomData };
-            let solution = crate::solver::solve_path(&mut search, model, root, options.path_steps)?;
+            let solution = solve_path(&mut search, model, root, options.path_steps)?;
             search.meter.publish()?;
             return Ok(solution);
         }
@@ -240,7 +241,7 @@ impl Brute {
 
     /// [`Solver::session`] with edge sets of width `B`.
     fn session_as<'a, B: Bits>(model: &'a Model, options: SolveOptions<'a>) -> Box<dyn Session + 'a> {
-        let meter = Meter::new("brute", options.max_nodes, options.monitor);
+        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor);
         if model.is_zero_sum() {
             Box::new(BruteSession::<B> { model, search: Search { meter, width: PhantomData } })
         } else {

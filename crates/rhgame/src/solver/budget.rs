@@ -1,6 +1,8 @@
 //! What bounds a search (paper Sec. 4's backward induction made safe to run
 //! on a shared machine): a node budget, a memory budget, and a [`Monitor`]
-//! through which a caller watches the node count and can interrupt.
+//! through which a caller watches the node count and can interrupt; and
+//! [`SolveError`], what a solve that a budget stops (or that a caller
+//! interrupts) returns.
 //!
 //! Every search counts its nodes with a [`Meter`]. The meter fails the
 //! search as soon as the game's node budget is spent, and every
@@ -10,7 +12,7 @@
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-use crate::solver::SolveError;
+use thiserror::Error;
 
 /// Nodes a meter counts between two visits to its monitor.
 pub(crate) const FLUSH: u64 = 1 << 12;
@@ -66,6 +68,8 @@ impl Monitor {
 /// against the game's node budget.
 pub(crate) struct Meter<'m> {
     solver: &'static str,
+    /// What a message advises once the budget is spent.
+    advice: &'static str,
     /// Nodes counted by this meter.
     nodes: u64,
     /// Nodes already published to the monitor.
@@ -79,9 +83,15 @@ pub(crate) struct Meter<'m> {
 }
 
 impl<'m> Meter<'m> {
-    /// A meter for a search of `solver` with the game's budget `max_nodes`.
-    pub(crate) fn new(solver: &'static str, max_nodes: u64, monitor: Option<&'m Monitor>) -> Self {
-        Meter { solver, nodes: 0, published: 0, limit: max_nodes, max_nodes, monitor }
+    /// A meter for a search of `solver` with the game's budget `max_nodes`;
+    /// `advice` is what its message says to change once the budget is spent.
+    pub(crate) fn new(
+        solver: &'static str,
+        advice: &'static str,
+        max_nodes: u64,
+        monitor: Option<&'m Monitor>,
+    ) -> Self {
+        Meter { solver, advice, nodes: 0, published: 0, limit: max_nodes, max_nodes, monitor }
     }
 
     /// The same meter, failing only past `limit` nodes (a search that
@@ -151,7 +161,7 @@ impl<'m> Meter<'m> {
     }
 
     fn out_of_nodes(&self) -> SolveError {
-        SolveError::NodeBudget { solver: self.solver, max_nodes: self.max_nodes }
+        SolveError::NodeBudget { solver: self.solver, max_nodes: self.max_nodes, advice: self.advice }
     }
 }
 
@@ -203,6 +213,86 @@ pub fn bytes_text(bytes: f64) -> String {
     format!("{text} {}", UNITS[unit])
 }
 
+/// Why a game could not be solved.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SolveError {
+    /// Refused before searching: the search would need more nodes than the
+    /// budget allows.
+    #[error(
+        "the {solver} search would visit about {} nodes ({basis}), more than game.max_nodes = {}; {advice}",
+        count_text(*estimate),
+        nodes_text(*max_nodes)
+    )]
+    TooManyNodes {
+        /// The solver's name.
+        solver: &'static str,
+        /// Estimated nodes.
+        estimate: f64,
+        /// The budget.
+        max_nodes: u64,
+        /// How the estimate was made.
+        basis: String,
+        /// What to change.
+        advice: String,
+    },
+    /// The search used up its node budget without finishing.
+    #[error(
+        "the {solver} search visited game.max_nodes = {} nodes without finishing; {}",
+        nodes_text(*max_nodes),
+        advice
+    )]
+    NodeBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// The budget.
+        max_nodes: u64,
+        /// What to change, as the solver declares
+        /// ([`SolverInfo::node_advice`](crate::solver::SolverInfo::node_advice)).
+        advice: &'static str,
+    },
+    /// Something the search needs does not fit in the memory budget.
+    #[error(
+        "the {solver} search needs about {} for {what}, more than game.max_memory = {}; {advice}",
+        bytes_text(*needed),
+        bytes_text(u64_f64(*max_memory))
+    )]
+    MemoryBudget {
+        /// The solver's name.
+        solver: &'static str,
+        /// What needs the memory.
+        what: String,
+        /// Bytes needed.
+        needed: f64,
+        /// The budget in bytes.
+        max_memory: u64,
+        /// What to change.
+        advice: String,
+    },
+    /// The caller stopped the search through its [`Monitor`].
+    #[error("the search was interrupted")]
+    Interrupted,
+    /// The solver does not handle this kind of game.
+    #[error("the {solver} solver does not handle {what}; use solver = \"exact\"")]
+    Unsupported {
+        /// The solver's name.
+        solver: &'static str,
+        /// What it does not handle.
+        what: &'static str,
+    },
+}
+
+#[expect(clippy::cast_precision_loss, reason = "a size to read")]
+fn u64_f64(v: u64) -> f64 {
+    v as f64
+}
+
+/// Default `game.max_memory`: 4 GiB per run.
+pub const DEFAULT_MAX_MEMORY: u64 = 4 * 1024 * 1024 * 1024;
+
+/// Memory a run needs besides its search: the program, the run's records,
+/// allocator slack.
+pub(crate) const BASELINE_BYTES: u64 = 8 << 20;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -221,7 +311,7 @@ mod tests {
 
     #[test]
     fn meter_fails_past_the_budget_and_forks_share_it() {
-        let mut meter = Meter::new("exact", 10, None);
+        let mut meter = Meter::new("exact", "advice", 10, None);
         for _ in 0..6 {
             meter.count().unwrap();
         }
@@ -230,14 +320,14 @@ mod tests {
             fork.count().unwrap();
         }
         let err = fork.count().unwrap_err();
-        assert_eq!(err, SolveError::NodeBudget { solver: "exact", max_nodes: 10 });
+        assert_eq!(err, SolveError::NodeBudget { solver: "exact", max_nodes: 10, advice: "advice" });
         assert!(meter.absorb(&fork).is_err());
     }
 
     #[test]
     fn monitor_sees_nodes_and_stops_searches() {
         let monitor = Monitor::new();
-        let mut meter = Meter::new("brute", u64::MAX, Some(&monitor));
+        let mut meter = Meter::new("brute", "advice", u64::MAX, Some(&monitor));
         for _ in 0..FLUSH {
             meter.count().unwrap();
         }

@@ -17,156 +17,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::game::Model;
-use crate::solver::{SolveError, Solver};
-
-/// A feature of a game that a solver may not handle (docs/MODEL.md,
-/// "Game forms" and "General-sum utilities").
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Feature {
-    /// Per-player horizons or periods: the non-uniform game form.
-    NonUniform,
-    /// Per-player utilities: a general-sum game.
-    GeneralSum,
-}
-
-impl Feature {
-    /// Every feature, in the order a refusal looks for them.
-    pub const ALL: [Feature; 2] = [Feature::NonUniform, Feature::GeneralSum];
-
-    /// What a [`SolveError::Unsupported`] calls it.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Feature::NonUniform => "non-uniform horizons or periods",
-            Feature::GeneralSum => "general-sum games",
-        }
-    }
-
-    /// What the scenario check calls it: the feature and the keys that give
-    /// it.
-    #[must_use]
-    pub fn keys(self) -> &'static str {
-        match self {
-            Feature::NonUniform => "non-uniform horizons or periods (the per-player `horizon` and `period` keys)",
-            Feature::GeneralSum => "general-sum utilities (the per-player `a`, `b` and `cost_weight` keys)",
-        }
-    }
-}
-
-/// The form of a game to solve: which [`Feature`]s it has.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct GameForm {
-    /// Both players on one clock (docs/MODEL.md, "Game forms").
-    pub uniform: bool,
-    /// The defender's utility is minus the attacker's.
-    pub zero_sum: bool,
-}
-
-impl GameForm {
-    /// The form of `model`'s games, played on one clock (`uniform`) or not.
-    #[must_use]
-    pub fn of(model: &Model, uniform: bool) -> Self {
-        GameForm { uniform, zero_sum: model.is_zero_sum() }
-    }
-
-    /// True when games of this form have `feature`.
-    #[must_use]
-    pub fn has(self, feature: Feature) -> bool {
-        match feature {
-            Feature::NonUniform => !self.uniform,
-            Feature::GeneralSum => !self.zero_sum,
-        }
-    }
-}
-
-/// What a solver does not handle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Limits {
-    /// The game features it refuses.
-    pub refuses: &'static [Feature],
-    /// What it handles, as the scenario check's refusal words it after
-    /// `` `game.solver` = "NAME" `` (empty when it refuses nothing).
-    pub scope: &'static str,
-}
-
-impl Limits {
-    /// A solver that handles every game.
-    pub const NONE: Limits = Limits { refuses: &[], scope: "" };
-}
-
-/// A scenario setting that only some solvers read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Setting {
-    /// `game.candidates`: how many edges the attacker may jam.
-    Candidates,
-}
-
-/// When the driver of a run checks a game's budgets before solving it
-/// ([`Solver::preflight`], called by [`check_game`](super::check_game)).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Preflight {
-    /// Before the run's first game only (an estimate that costs searches).
-    FirstGame,
-    /// Before every game (an estimate cheap enough to repeat).
-    EachGame,
-}
-
-/// What a solver declares about itself.
-#[derive(Clone, Copy, Debug)]
-pub struct SolverInfo {
-    /// Its name in scenario files and on the command line.
-    pub name: &'static str,
-    /// What it is, in one line.
-    pub description: &'static str,
-    /// What the `game.solver` key's description says of it, in
-    /// parentheses after its name (empty: nothing).
-    pub note: &'static str,
-    /// The game forms it does not handle.
-    pub limits: Limits,
-    /// The settings it reads besides the ones every solver reads (and the
-    /// summary reports with it).
-    pub reads: &'static [Setting],
-    /// When its preflight runs.
-    pub preflight: Preflight,
-    /// What a message advises once it used up its node budget.
-    pub node_advice: &'static str,
-    /// A solver of this kind.
-    pub make: fn() -> Box<dyn Solver>,
-}
-
-impl SolverInfo {
-    /// The first feature of `form` this solver refuses, if any.
-    #[must_use]
-    pub fn refused(&self, form: GameForm) -> Option<Feature> {
-        Feature::ALL.into_iter().find(|&f| form.has(f) && self.limits.refuses.contains(&f))
-    }
-
-    /// The solve error for a game with `feature`.
-    #[must_use]
-    pub fn unsupported(&self, feature: Feature) -> SolveError {
-        SolveError::Unsupported { solver: self.name, what: feature.name() }
-    }
-
-    /// The scenario check's message for a scenario with `feature`, naming
-    /// the first registered solver that handles it.
-    #[must_use]
-    pub fn refusal(&self, feature: Feature) -> String {
-        let instead = SOLVERS.iter().find(|s| !s.limits.refuses.contains(&feature)).map_or("exact", |s| s.name);
-        format!(
-            "`game.solver` = \"{}\" {}, and this scenario has {}; use solver = \"{instead}\"",
-            self.name,
-            self.limits.scope,
-            feature.keys()
-        )
-    }
-
-    /// True when it reads `setting`.
-    #[must_use]
-    pub fn reads(&self, setting: Setting) -> bool {
-        self.reads.contains(&setting)
-    }
-}
+use crate::solver::solve::{Feature, SolverInfo, Solver};
 
 /// Builds [`SolverKind`] and [`SOLVERS`] from one list: a kind per
 /// declaration, in the same order.
@@ -258,6 +109,21 @@ impl<'de> Deserialize<'de> for SolverKind {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         let name = String::deserialize(deserializer)?;
         name.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+impl SolverInfo {
+    /// The scenario check's message for a scenario with `feature`, naming
+    /// the first registered solver that handles it.
+    #[must_use]
+    pub fn refusal(&self, feature: Feature) -> String {
+        let instead = SOLVERS.iter().find(|s| !s.limits.refuses.contains(&feature)).map_or("exact", |s| s.name);
+        format!(
+            "`game.solver` = \"{}\" {}, and this scenario has {}; use solver = \"{instead}\"",
+            self.name,
+            self.limits.scope,
+            feature.keys()
+        )
     }
 }
 

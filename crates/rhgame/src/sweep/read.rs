@@ -15,7 +15,7 @@ use super::exact::{Expr, Ratio};
 use super::rng;
 use super::types::{Axis, Derived, InitialStates, Point, Sweep, SweepError, column_value, describe};
 use crate::input::{self, a_type, in_file_order};
-use crate::report;
+use crate::text;
 use crate::scenario::{self, Origin, Scenario};
 
 /// The most grid points a sweep may have.
@@ -635,8 +635,8 @@ impl Reader<'_> {
                 Some("initial_states.count"),
                 format!(
                     "{} x {} is more than {MAX_CASES} cases; split the sweep",
-                    report::count(total, "grid point"),
-                    report::count(states.count(), "initial state"),
+                    text::count(total, "grid point"),
+                    text::count(states.count(), "initial state"),
                 ),
             ));
         }
@@ -682,7 +682,7 @@ impl Reader<'_> {
                         } else {
                             format!(" ({})", describe(&names, &point.columns))
                         },
-                        report::count(steps, "step"),
+                        text::count(steps, "step"),
                         steps - 1
                     ),
                 ));

@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use super::types::{Shard, Sweep, SweepError};
 use crate::graph::EdgeSet;
-use crate::report::{count, float, plural};
+use crate::text::{count, float, plural};
 
 /// Format version of the manifest and the journal.
 pub const FORMAT: u32 = 1;
@@ -266,7 +266,7 @@ pub struct Manifest {
     pub format: u32,
     /// The rhgame version that wrote it.
     pub rhgame: String,
-    /// [`Sweep::fingerprint`].
+    /// [`Sweep::fingerprint`](super::Sweep::fingerprint).
     pub fingerprint: String,
     /// The sweep file as given (for people; not compared).
     pub sweep: String,
@@ -280,12 +280,12 @@ pub struct Manifest {
     pub shard: String,
     /// The point column values of every grid point.
     pub points: Vec<Vec<String>>,
-    /// The sweep's report steps ([`Sweep::report_steps`]); absent when
+    /// The sweep's report steps ([`Sweep::report_steps`](super::Sweep::report_steps)); absent when
     /// none.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub report_steps: Vec<usize>,
     /// True when a grid point is general-sum: the defender's utility
-    /// columns are written ([`Sweep::general_sum`]); absent when false.
+    /// columns are written ([`Sweep::general_sum`](super::Sweep::general_sum)); absent when false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub general_sum: bool,
 }

@@ -8,7 +8,7 @@ use std::str::FromStr;
 
 use super::exact::Expr;
 use super::rng;
-use crate::report;
+use crate::text;
 use crate::scenario::Scenario;
 
 /// Why a sweep cannot be run, or its results cannot be used.
@@ -249,7 +249,7 @@ pub(super) fn describe(names: &[String], values: &[String]) -> String {
 #[must_use]
 pub fn column_value(v: &toml::Value) -> String {
     match v {
-        toml::Value::Float(f) => report::float(*f),
+        toml::Value::Float(f) => text::float(*f),
         toml::Value::Integer(i) => i.to_string(),
         toml::Value::String(s) => s.clone(),
         other => other.to_string(),

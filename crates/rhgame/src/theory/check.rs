@@ -18,9 +18,9 @@ use super::analysis::{Analysis, Kind};
 pub use super::item::Item;
 use super::lemma::Lemma;
 use crate::graph::EdgeSet;
-use crate::report::{count, plural};
 use crate::rolling::{Run, StepRecord};
 use crate::scenario::Scenario;
+use crate::text::{count, plural};
 
 /// What a run shows, as the checks read it.
 #[derive(Clone, Debug, PartialEq, Eq)]
