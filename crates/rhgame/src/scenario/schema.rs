@@ -8,6 +8,9 @@
 //! the value lands in [`super::Values`] under its dotted name) and the key
 //! list of [`keys`] for the documentation. Adding a plain key is one entry
 //! here plus the line of `assemble` that puts its value in the [`Scenario`].
+//! The options of the keys that name one are here too, the graph families
+//! of `graph.kind` ([`FAMILIES`]) among them, and the defaults of the
+//! budgets.
 //!
 //! [`Scenario`]: super::Scenario
 
