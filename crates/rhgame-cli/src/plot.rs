@@ -23,6 +23,9 @@ use rhgame_plot::{
     BarChart, Bars, Chart, Heatmap, LineChart, Series, bar_chart, category_heatmap, heatmap, label, line_chart,
 };
 
+use rhgame::format::files;
+use rhgame::sweep::results::{ResultTable, TableError};
+
 use crate::InputError;
 use crate::output::Output;
 use crate::stdout::outln;
@@ -88,45 +91,56 @@ impl Format {
     }
 }
 
+/// `DIR/aggregate.csv`, read by column name.
 struct Table {
+    /// The file, typed as [`rhgame::format`] describes it.
+    file: ResultTable,
+    /// The axis columns: the sweep's axis keys, then its derived keys.
     axes: Vec<String>,
-    columns: Vec<String>,
-    rows: Vec<Vec<String>>,
 }
 
 fn read(dir: &Path) -> Result<Table> {
-    let path = dir.join("aggregate.csv");
-    let mut reader = csv::Reader::from_path(&path).map_err(|e| {
+    let path = dir.join(files::AGGREGATE);
+    let cannot = |e: &dyn std::fmt::Display| {
         InputError(format!(
             "{}: cannot read the sweep's aggregate ({e}); is this a sweep output directory?",
             path.display()
         ))
+    };
+    let text = std::fs::File::open(&path).map_err(|e| cannot(&e))?;
+    let file = ResultTable::read_aggregate(text, &path.display().to_string()).map_err(|e| match e {
+        TableError::Csv(e) => anyhow::Error::from(e),
+        columns @ TableError::Columns { .. } => InputError(columns.to_string()).into(),
     })?;
-    let columns: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
-    let start = columns.iter().position(|c| c == "point").map_or(0, |p| p + 1);
-    let end = columns
-        .iter()
-        .position(|c| c == "cases")
-        .ok_or_else(|| InputError(format!("{}: no `cases` column", path.display())))?;
-    let axes = columns[start..end].to_vec();
-    let rows = reader.records().map(|r| r.map(|r| r.iter().map(str::to_string).collect())).collect::<Result<_, _>>()?;
-    Ok(Table { axes, columns, rows })
+    let axes = file.point_columns().iter().map(|c| c.name.to_string()).collect();
+    Ok(Table { file, axes })
 }
 
 impl Table {
-    fn column(&self, name: &str, what: &str) -> Result<usize> {
-        self.columns.iter().position(|c| c == name).ok_or_else(|| {
-            let valid: Vec<&str> = self.columns.iter().filter_map(|c| c.strip_suffix("_mean")).collect();
-            InputError(format!(
-                "unknown {what} `{}`; the sweep has: {}",
-                name.trim_end_matches("_mean"),
-                valid.join(", ")
-            ))
-            .into()
-        })
+    /// The cell of column `col` in row `row`.
+    fn text(&self, row: usize, col: &str) -> &str {
+        self.file.row(row).text(col).unwrap_or_default()
     }
 
-    fn axis(&self, name: &str, flag: &str) -> Result<usize> {
+    fn rows(&self) -> std::ops::Range<usize> {
+        0..self.file.len()
+    }
+
+    /// `name`, when the file has such a column.
+    fn column(&self, name: &str, what: &str) -> Result<String> {
+        if self.file.column(name).is_some() {
+            return Ok(name.to_string());
+        }
+        let valid: Vec<&str> = self.file.columns().iter().filter_map(|c| c.name.strip_suffix("_mean")).collect();
+        Err(InputError(format!(
+            "unknown {what} `{}`; the sweep has: {}",
+            name.trim_end_matches("_mean"),
+            valid.join(", ")
+        ))
+        .into())
+    }
+
+    fn axis(&self, name: &str, flag: &str) -> Result<String> {
         if !self.axes.iter().any(|a| a == name) {
             return Err(InputError(format!(
                 "{flag}: `{name}` is not an axis of this sweep; its axes are: {}",
@@ -138,27 +152,28 @@ impl Table {
     }
 
     /// True when column `col` has one value for each combination of `by`.
-    fn determined_by(&self, by: &[usize], col: usize) -> bool {
+    fn determined_by(&self, by: &[&str], col: &str) -> bool {
         let mut map: BTreeMap<Vec<&str>, &str> = BTreeMap::new();
-        self.rows.iter().all(|row| {
-            let key: Vec<&str> = by.iter().map(|&b| row[b].as_str()).collect();
-            *map.entry(key).or_insert(row[col].as_str()) == row[col]
+        self.rows().all(|row| {
+            let key: Vec<&str> = by.iter().map(|&b| self.text(row, b)).collect();
+            *map.entry(key).or_insert(self.text(row, col)) == self.text(row, col)
         })
     }
 
     /// True when every value of column `col` is a number; otherwise the
     /// column is a list of categories.
-    fn numeric(&self, col: usize) -> bool {
-        self.rows.iter().all(|row| row[col].parse::<f64>().is_ok())
+    fn numeric(&self, col: &str) -> bool {
+        self.file.rows().all(|row| row.number(col).is_some())
     }
 
     /// The distinct values of column `col` in the order of the rows (the
     /// order of the sweep's axis).
-    fn categories(&self, col: usize) -> Vec<String> {
+    fn categories(&self, col: &str) -> Vec<String> {
         let mut out: Vec<String> = Vec::new();
-        for row in &self.rows {
-            if !out.contains(&row[col]) {
-                out.push(row[col].clone());
+        for row in self.rows() {
+            let value = self.text(row, col);
+            if !out.iter().any(|v| v == value) {
+                out.push(value.to_string());
             }
         }
         out
@@ -167,9 +182,9 @@ impl Table {
     /// The positions of column `col` on a plot axis: its numbers, sorted
     /// and distinct, or for categories 0, 1, 2, ... with their names; and
     /// the position of each row.
-    fn positions(&self, col: usize) -> Result<(Vec<f64>, Vec<String>, Vec<f64>)> {
+    fn positions(&self, col: &str) -> Result<(Vec<f64>, Vec<String>, Vec<f64>)> {
         if self.numeric(col) {
-            let at: Vec<f64> = (0..self.rows.len()).map(|r| self.number(r, col)).collect::<Result<_>>()?;
+            let at: Vec<f64> = self.rows().map(|r| self.number(r, col)).collect::<Result<_>>()?;
             let mut values = at.clone();
             values.sort_by(f64::total_cmp);
             values.dedup();
@@ -178,16 +193,16 @@ impl Table {
         let names = self.categories(col);
         #[expect(clippy::cast_precision_loss, reason = "a small count of categories")]
         let index = |v: &str| names.iter().position(|n| n == v).unwrap_or(0) as f64;
-        let at = self.rows.iter().map(|row| index(&row[col])).collect();
+        let at = self.rows().map(|row| index(self.text(row, col))).collect();
         #[expect(clippy::cast_precision_loss, reason = "a small count of categories")]
         let values = (0..names.len()).map(|i| i as f64).collect();
         Ok((values, names, at))
     }
 
-    fn number(&self, row: usize, col: usize) -> Result<f64> {
-        let text = &self.rows[row][col];
-        text.parse().map_err(|_| {
-            InputError(format!("aggregate.csv: `{text}` in column {} is not a number", self.columns[col])).into()
+    fn number(&self, row: usize, col: &str) -> Result<f64> {
+        self.file.row(row).number(col).ok_or_else(|| {
+            let text = self.text(row, col);
+            InputError(format!("{}: `{text}` in column {col} is not a number", files::AGGREGATE)).into()
         })
     }
 }
@@ -198,11 +213,11 @@ struct Request<'a> {
     args: &'a PlotArgs,
     table: Table,
     /// The `--x` column.
-    first_col: usize,
+    first_col: String,
     /// The mean of the `--y` column.
-    value_col: usize,
+    value_col: String,
     /// The other axes (neither `--x` nor `--x2`).
-    others: Vec<usize>,
+    others: Vec<String>,
     title: String,
     x_label: String,
 }
@@ -210,14 +225,13 @@ struct Request<'a> {
 impl Request<'_> {
     /// The other axes that vary with x: derived columns that follow from x
     /// (such as b = 1 - a) do not split lines or bars.
-    fn splitting(&self) -> Vec<usize> {
-        self.others.iter().copied().filter(|&o| !self.table.determined_by(&[self.first_col], o)).collect()
+    fn splitting(&self) -> Vec<&str> {
+        self.others.iter().map(String::as_str).filter(|o| !self.table.determined_by(&[&self.first_col], o)).collect()
     }
 
     /// The legend key of `row`'s series: `h = 2, rho_A = 1` over `axes`.
-    fn series_key(&self, axes: &[usize], row: usize) -> Vec<String> {
-        let t = &self.table;
-        axes.iter().map(|&o| format!("{} = {}", label(&t.columns[o]).symbol, t.rows[row][o])).collect()
+    fn series_key(&self, axes: &[&str], row: usize) -> Vec<String> {
+        axes.iter().map(|&o| format!("{} = {}", label(o).symbol, self.table.text(row, o))).collect()
     }
 
     fn y_label(&self) -> String {
@@ -226,18 +240,19 @@ impl Request<'_> {
 
     /// A heatmap of the mean over x and `x2_name`.
     fn heatmap(&self, x2_name: &str) -> Result<Chart> {
-        let (table, first_col) = (&self.table, self.first_col);
+        let (table, first_col) = (&self.table, self.first_col.as_str());
         let second_col = table.axis(x2_name, "--x2")?;
+        let second_col = second_col.as_str();
         // Every (x, x2) cell must be one grid point: another independent axis
         // would need a heatmap per value.
         let mut seen = std::collections::BTreeSet::new();
-        for row in &table.rows {
-            if !seen.insert((row[first_col].clone(), row[second_col].clone())) {
+        for row in table.rows() {
+            if !seen.insert((table.text(row, first_col), table.text(row, second_col))) {
                 let varying: Vec<&str> = self
                     .others
                     .iter()
-                    .filter(|&&o| !table.determined_by(&[first_col, second_col], o))
-                    .map(|&o| table.columns[o].as_str())
+                    .map(String::as_str)
+                    .filter(|o| !table.determined_by(&[first_col, second_col], o))
                     .collect();
                 return Err(InputError(format!(
                     "a heatmap over {} and {x2_name} needs one grid point per cell, but {} also vary; sweep them in separate runs or plot lines",
@@ -250,8 +265,8 @@ impl Request<'_> {
         let (xs, x_names, x_at) = table.positions(first_col)?;
         let (ys, y_names, y_at) = table.positions(second_col)?;
         let mut cells = BTreeMap::new();
-        for row in 0..table.rows.len() {
-            cells.insert((x_at[row].to_bits(), y_at[row].to_bits()), table.number(row, self.value_col)?);
+        for row in table.rows() {
+            cells.insert((x_at[row].to_bits(), y_at[row].to_bits()), table.number(row, &self.value_col)?);
         }
         let values = ys
             .iter()
@@ -281,12 +296,12 @@ impl Request<'_> {
     fn bars(&self) -> Result<Chart> {
         let table = &self.table;
         let splitting = self.splitting();
-        let categories = table.categories(self.first_col);
+        let categories = table.categories(&self.first_col);
         let mut groups: BTreeMap<Vec<String>, Vec<f64>> = BTreeMap::new();
-        for row in 0..table.rows.len() {
-            let slot = categories.iter().position(|c| *c == table.rows[row][self.first_col]).unwrap_or(0);
+        for row in table.rows() {
+            let slot = categories.iter().position(|c| c == table.text(row, &self.first_col)).unwrap_or(0);
             groups.entry(self.series_key(&splitting, row)).or_insert_with(|| vec![f64::NAN; categories.len()])[slot] =
-                table.number(row, self.value_col)?;
+                table.number(row, &self.value_col)?;
         }
         let series = groups.into_iter().map(|(key, values)| Bars::new(key.join(", "), values)).collect();
         Ok(bar_chart(&BarChart {
@@ -304,8 +319,8 @@ impl Request<'_> {
         let table = &self.table;
         let splitting = self.splitting();
         let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
-        for row in 0..table.rows.len() {
-            let point = (table.number(row, self.first_col)?, table.number(row, self.value_col)?);
+        for row in table.rows() {
+            let point = (table.number(row, &self.first_col)?, table.number(row, &self.value_col)?);
             groups.entry(self.series_key(&splitting, row)).or_default().push(point);
         }
         let y_words = label(&self.args.y);
@@ -335,7 +350,7 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
     let table = read(&args.dir)?;
     let first_col = table.axis(&args.x, "--x")?;
     let value_col = table.column(&format!("{}_mean", args.y), "result column")?;
-    let others: Vec<usize> = table
+    let others: Vec<String> = table
         .axes
         .iter()
         .filter(|a| **a != args.x && Some(*a) != args.x2.as_ref())
@@ -346,7 +361,7 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
     let request = Request { args, table, first_col, value_col, others, title, x_label };
     let (chart, stem) = if let Some(x2_name) = &args.x2 {
         (request.heatmap(x2_name)?, format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
-    } else if request.table.numeric(first_col) {
+    } else if request.table.numeric(&request.first_col) {
         (request.lines()?, format!("plot-{}-vs-{}", args.y, args.x))
     } else {
         (request.bars()?, format!("plot-{}-vs-{}", args.y, args.x))

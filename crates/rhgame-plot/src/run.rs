@@ -6,7 +6,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use rhgame::Scenario;
-use rhgame::bits::{Bits as _, EdgeSet};
+use rhgame::format::run::EdgeStatus;
 use rhgame::rolling::Run;
 
 use crate::labels::Scale;
@@ -53,40 +53,30 @@ fn step_x(k: usize) -> f64 {
     k as f64
 }
 
-/// What an edge is at one step. Each status has its own colour and its own
-/// shape, so that none can pass for another in gray-scale or at one step
-/// long.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Status {
-    /// In S_k: no line, a purple cross.
-    Strong,
-    /// In N_k and not in D_k: a red dash (at least one gap per step).
-    Normal,
-    /// In N_k and in D_k: a thin blue double line.
-    Recovered,
-    /// Not attacked: a thick black line.
-    Intact,
+/// How the chart draws an edge's status at one step. Each status has its
+/// own colour and its own shape, so that none can pass for another in
+/// gray-scale or at one step long: [`EdgeStatus::Strong`] no line but a
+/// purple cross, [`EdgeStatus::Normal`] a red dash (at least one gap per
+/// step), [`EdgeStatus::Recovered`] a thin blue double line,
+/// [`EdgeStatus::Up`] a thick black line.
+fn sample(status: EdgeStatus) -> Sample {
+    match status {
+        EdgeStatus::Strong => Sample::Cross(STRONG_COLOR),
+        EdgeStatus::Normal => {
+            Sample::Line { color: NORMAL_COLOR, width: NORMAL_WIDTH, dash: Dash::Dashed, marker: None }
+        }
+        EdgeStatus::Recovered => Sample::Double(RECOVERED_COLOR, RECOVERED_WIDTH),
+        EdgeStatus::Up => Sample::Line { color: BLACK, width: INTACT_WIDTH, dash: Dash::Solid, marker: None },
+    }
 }
 
-impl Status {
-    fn sample(self) -> Sample {
-        match self {
-            Status::Strong => Sample::Cross(STRONG_COLOR),
-            Status::Normal => {
-                Sample::Line { color: NORMAL_COLOR, width: NORMAL_WIDTH, dash: Dash::Dashed, marker: None }
-            }
-            Status::Recovered => Sample::Double(RECOVERED_COLOR, RECOVERED_WIDTH),
-            Status::Intact => Sample::Line { color: BLACK, width: INTACT_WIDTH, dash: Dash::Solid, marker: None },
-        }
-    }
-
-    fn label(self) -> &'static str {
-        match self {
-            Status::Strong => "strongly attacked (cross, no line)",
-            Status::Normal => "normally attacked, not recovered (red dashes)",
-            Status::Recovered => "normally attacked and recovered (blue double line)",
-            Status::Intact => "not attacked (black line)",
-        }
+/// The legend's words for a status.
+fn label(status: EdgeStatus) -> &'static str {
+    match status {
+        EdgeStatus::Strong => "strongly attacked (cross, no line)",
+        EdgeStatus::Normal => "normally attacked, not recovered (red dashes)",
+        EdgeStatus::Recovered => "normally attacked and recovered (blue double line)",
+        EdgeStatus::Up => "not attacked (black line)",
     }
 }
 
@@ -108,7 +98,7 @@ pub(crate) struct EdgeTimeline {
     /// "i-j" per edge, in edge order.
     labels: Vec<String>,
     /// Per step: its k and every edge's status.
-    steps: Vec<(usize, Vec<Status>)>,
+    steps: Vec<(usize, Vec<EdgeStatus>)>,
 }
 
 /// The status of every edge of `scenario`'s graph at every step of `run`:
@@ -132,19 +122,7 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
         .steps
         .iter()
         .map(|s| {
-            let a = s.actions;
-            let status = (0..labels.len())
-                .map(|e| {
-                    let bit = |set: EdgeSet| set.contains(e);
-                    if bit(a.strong) {
-                        Status::Strong
-                    } else if bit(a.normal) {
-                        if bit(a.recovered) { Status::Recovered } else { Status::Normal }
-                    } else {
-                        Status::Intact
-                    }
-                })
-                .collect();
+            let status = (0..labels.len()).map(|e| EdgeStatus::of(&s.actions, e)).collect();
             (s.k, status)
         })
         .collect();
@@ -154,7 +132,7 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
 }
 
 /// The legend entries of the edge chart.
-const LEGEND: [Status; 4] = [Status::Intact, Status::Recovered, Status::Normal, Status::Strong];
+const LEGEND: [EdgeStatus; 4] = [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
 
 pub(crate) fn draw_edges<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -162,7 +140,7 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     const LEFT: u32 = 16 + 90;
     let left = i32::try_from(LEFT).unwrap_or(0);
-    let labels: Vec<&str> = LEGEND.iter().map(|s| s.label()).collect();
+    let labels: Vec<&str> = LEGEND.iter().map(|&s| label(s)).collect();
     let legend_h = row_legend_height(root, left, &labels)? + 16;
     let (_, height) = root.dim_in_pixel();
     let (plot_area, legend_area) = root.split_vertically(height.saturating_sub(legend_h));
@@ -226,27 +204,27 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
         }
     }
 
-    let entries: Vec<(Sample, String)> = LEGEND.iter().map(|s| (s.sample(), s.label().to_string())).collect();
+    let entries: Vec<(Sample, String)> = LEGEND.iter().map(|&s| (sample(s), label(s).to_string())).collect();
     row_legend(&legend_area, left, &entries)
 }
 
 /// Draws one step of one edge, over pixels `x0..x1` of row `y`.
 fn draw_step<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    status: Status,
+    status: EdgeStatus,
     x0: i32,
     x1: i32,
     y: i32,
 ) -> Result<(), PlotError> {
     let w = x1 - x0;
     match status {
-        Status::Intact => draw_path(root, vec![(x0, y), (x1, y)], BLACK, INTACT_WIDTH, Dash::Solid),
-        Status::Recovered => {
+        EdgeStatus::Up => draw_path(root, vec![(x0, y), (x1, y)], BLACK, INTACT_WIDTH, Dash::Solid),
+        EdgeStatus::Recovered => {
             let half = DOUBLE_SPACING / 2;
             draw_path(root, vec![(x0, y - half), (x1, y - half)], RECOVERED_COLOR, RECOVERED_WIDTH, Dash::Solid)?;
             draw_path(root, vec![(x0, y + half), (x1, y + half)], RECOVERED_COLOR, RECOVERED_WIDTH, Dash::Solid)
         }
-        Status::Normal => {
+        EdgeStatus::Normal => {
             // Dashes that start afresh in every step, with a gap at both
             // ends, so even a one-step attack reads as dashed.
             let inset = if w >= 16 { 3 } else { (w / 4).max(1) };
@@ -257,7 +235,7 @@ fn draw_step<DB: DrawingBackend>(
             let dash = if w >= 16 { Dash::Dashed } else { Dash::Solid };
             draw_path(root, vec![(a, y), (b, y)], NORMAL_COLOR, NORMAL_WIDTH, dash)
         }
-        Status::Strong => {
+        EdgeStatus::Strong => {
             let r = (w / 2 - 1).clamp(2, MARKER_RADIUS + 1);
             draw_marker(root, Shape::Cross, ((x0 + x1) / 2, y), r, STRONG_COLOR)
         }

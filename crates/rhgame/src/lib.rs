@@ -17,6 +17,7 @@
 //! | [`theory`] | Secs. 5-7: connectivity, Theta and the paper's conditions |
 //! | [`scenario`] | scenario files and their validation |
 //! | [`report`] | what a run reports: steps, trajectory, summary |
+//! | [`format`] | the columns of every file rhgame writes, with their types |
 //! | [`sweep`] | parameter sweeps: grids of scenarios and initial states |
 //! | [`rng`] | a seeded generator for random graphs and hunts |
 //! | [`input`] | reading input files: positions, typo suggestions, byte sizes |
@@ -53,6 +54,7 @@
 pub mod bits;
 pub mod dynamics;
 pub mod energy;
+pub mod format;
 pub mod game;
 pub mod graph;
 pub mod input;

@@ -10,9 +10,11 @@
 //! the defender's utility r^D_k to the per-step table and its total to the
 //! summary; a zero-sum game's files keep their columns.
 //!
-//! Numbers in the CSV files are plain decimals: energies exact (fixed
-//! point), floats in their shortest round-trip form, never in exponent
-//! notation.
+//! The columns of the CSV files, their types and meanings, are those
+//! [`crate::format::run`] describes; the keys of `summary.json` are the
+//! fields of [`Summary`], each described by its doc comment. Numbers in the
+//! CSV files are plain decimals: energies exact (fixed point), floats in
+//! their shortest round-trip form, never in exponent notation.
 
 use std::fmt::Write as _;
 use std::io::Write;
@@ -20,39 +22,41 @@ use std::io::Write;
 use serde::{Deserialize, Serialize};
 
 use crate::bits::Bits as _;
+use crate::format::{self, Column, Value};
 use crate::game::{GroupIndex, LastGame, Reading, Supply, Ties, WeightsScheme, ZState};
-use crate::rolling::{Player, Run, Timing};
+use crate::rolling::{Player, Run, StepRecord, Timing};
 use crate::scenario::Scenario;
 
-/// The header of `steps.csv`.
-pub const STEPS_HEADER: [&str; 12] = [
-    "k",
-    "strong",
-    "normal",
-    "recovered",
-    "attacker_cost",
-    "defender_cost",
-    "attacker_energy",
-    "defender_energy",
-    "z",
-    "c",
-    "groups",
-    "applied_utility",
-];
-
-/// The last column of `steps.csv` in a general-sum game: r^D_k, the
-/// defender's stage utility.
-pub const DEFENDER_UTILITY_COLUMN: &str = "defender_utility";
-
-/// The header of `steps.csv` for a run of `scenario`: [`STEPS_HEADER`],
-/// then [`DEFENDER_UTILITY_COLUMN`] when the game is general-sum.
+/// The columns of `steps.csv` for a run of `scenario`
+/// ([`format::run::steps_columns`]): the defender's utility is the last
+/// when the game is general-sum.
 #[must_use]
-pub fn steps_header(scenario: &Scenario) -> Vec<&'static str> {
-    let mut header = STEPS_HEADER.to_vec();
-    if scenario.model.general.is_some() {
-        header.push(DEFENDER_UTILITY_COLUMN);
-    }
-    header
+pub fn steps_columns(scenario: &Scenario) -> Vec<Column> {
+    format::run::steps_columns(scenario.model.general.is_some())
+}
+
+/// The row of `steps.csv` for step `s` of a run of `scenario`, one value
+/// per column of [`steps_columns`].
+#[must_use]
+pub fn steps_row(scenario: &Scenario, s: &StepRecord) -> Vec<Value> {
+    let graph = &scenario.model.graph;
+    let general = scenario.model.general.is_some();
+    let defender = general.then_some(Value::Float(s.outcome.defender_payoff));
+    let row = [
+        Value::Integer(s.k as i128),
+        Value::EdgeSet(graph.format_edges(s.actions.strong)),
+        Value::EdgeSet(graph.format_edges(s.actions.normal)),
+        Value::EdgeSet(graph.format_edges(s.actions.recovered)),
+        Value::Decimal(s.attacker_cost),
+        Value::Decimal(s.defender_cost),
+        Value::Decimal(s.attacker_energy),
+        Value::Decimal(s.defender_energy),
+        Value::Float(s.outcome.z),
+        Value::Integer(i128::from(s.outcome.group_index)),
+        Value::Integer(s.outcome.groups as i128),
+        Value::Float(s.outcome.payoff),
+    ];
+    row.into_iter().chain(defender).collect()
 }
 
 /// A float in plain decimal notation (shortest round-trip digits, no
@@ -86,46 +90,29 @@ fn spread(x: &[f64]) -> f64 {
     x.iter().copied().fold(f64::NEG_INFINITY, f64::max) - x.iter().copied().fold(f64::INFINITY, f64::min)
 }
 
-/// Writes `steps.csv`: one row per step k, the columns of
-/// [`steps_header`].
+/// Writes `steps.csv`: one row per step k ([`steps_row`]), the columns of
+/// [`steps_columns`].
 ///
 /// # Errors
 /// Any I/O error of `out`.
 pub fn write_steps_csv<W: Write>(out: W, scenario: &Scenario, run: &Run) -> std::io::Result<()> {
-    let graph = &scenario.model.graph;
-    let general = scenario.model.general.is_some();
     let mut w = csv::Writer::from_writer(out);
-    w.write_record(steps_header(scenario))?;
+    w.write_record(format::names(&steps_columns(scenario)))?;
     for s in &run.steps {
-        let defender = general.then(|| float(s.outcome.defender_payoff));
-        let row = [
-            s.k.to_string(),
-            graph.format_edges(s.actions.strong),
-            graph.format_edges(s.actions.normal),
-            graph.format_edges(s.actions.recovered),
-            s.attacker_cost.to_string(),
-            s.defender_cost.to_string(),
-            s.attacker_energy.to_string(),
-            s.defender_energy.to_string(),
-            float(s.outcome.z),
-            s.outcome.group_index.to_string(),
-            s.outcome.groups.to_string(),
-            float(s.outcome.payoff),
-        ];
-        w.write_record(row.into_iter().chain(defender))?;
+        w.write_record(steps_row(scenario, s).iter().map(Value::text))?;
     }
     w.flush()
 }
 
-/// Writes `trajectory.csv`: `k,x1,...,xn` for k = 0..=K.
+/// Writes `trajectory.csv`: the columns of
+/// [`format::run::trajectory_columns`], `k,x1,...,xn`, for k = 0..=K.
 ///
 /// # Errors
 /// Any I/O error of `out`.
 pub fn write_trajectory_csv<W: Write>(out: W, run: &Run) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     let n = run.trajectory.first().map_or(0, Vec::len);
-    let header: Vec<String> = std::iter::once("k".to_string()).chain((1..=n).map(|i| format!("x{i}"))).collect();
-    w.write_record(&header)?;
+    w.write_record(format::names(&format::run::trajectory_columns(n)))?;
     for (k, x) in run.trajectory.iter().enumerate() {
         w.write_record(std::iter::once(k.to_string()).chain(x.iter().map(|&v| float(v))))?;
     }
@@ -272,7 +259,8 @@ pub struct GameSummary {
     pub gap: Option<f64>,
 }
 
-/// `summary.json`.
+/// `summary.json`: its keys are these fields (and those of the structs
+/// they hold), each meaning what its doc comment says.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Summary {
@@ -608,7 +596,7 @@ mod tests {
         }
         // Zero-sum: no defender column or total, the JSON parses back.
         let (header, _) = steps_rows(&scenario, &run);
-        assert_eq!(header, STEPS_HEADER);
+        assert_eq!(header, format::names(&format::run::STEPS));
         assert_eq!(summary.total_defender_utility, None);
         let json = summary.to_json();
         assert!(!json.contains("defender_utility") && !json.contains("defender_value"), "{json}");
@@ -667,8 +655,8 @@ mod tests {
             .unwrap();
         let run = run_of(&general);
         let (header, rows) = steps_rows(&general, &run);
-        assert_eq!(header.len(), STEPS_HEADER.len() + 1);
-        assert_eq!(header.last().map(String::as_str), Some(DEFENDER_UTILITY_COLUMN));
+        assert_eq!(header.len(), format::run::STEPS.len() + 1);
+        assert_eq!(header.last().map(String::as_str), Some("defender_utility"));
         let col = |name: &str| header.iter().position(|h| h == name).unwrap();
         let mut total = 0.0;
         for row in &rows {
@@ -677,9 +665,9 @@ mod tests {
             // b_D = b_A = 0.5, w_D = 2; r^A = a z - b c - w_A cost_A.
             let r_d = -0.5 * num("z") + 0.5 * num("c") - 2.0 * num("defender_cost");
             let r_a = num("z") - 0.5 * num("c") - 0.25 * num("attacker_cost");
-            assert!((num(DEFENDER_UTILITY_COLUMN) - r_d).abs() < 1e-12, "{row:?}");
+            assert!((num("defender_utility") - r_d).abs() < 1e-12, "{row:?}");
             assert!((num("applied_utility") - r_a).abs() < 1e-12, "{row:?}");
-            total += num(DEFENDER_UTILITY_COLUMN);
+            total += num("defender_utility");
         }
         let summary = Summary::new("g.toml", &general, &run);
         let got = summary.total_defender_utility.unwrap();

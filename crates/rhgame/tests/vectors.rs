@@ -1,10 +1,12 @@
 //! The reference vectors: 30 scenarios whose `steps.csv` an independent
 //! implementation of docs/MODEL.md wrote. Both solvers must reproduce every one:
-//! edge sets, c and groups exactly, energies exactly, other numbers within
-//! a relative 1e-9 (1e-6 for z and utilities).
+//! edge sets, k, c and groups exactly, energies exactly, z and the
+//! utilities within a relative 1e-6 (each column compared as its type in
+//! [`rhgame::format::run::STEPS`] says).
 
 use std::path::{Path, PathBuf};
 
+use rhgame::format::{self, ColumnType};
 use rhgame::{Energy, Scenario, SolverKind, report, rolling};
 
 fn vector_dir() -> PathBuf {
@@ -42,15 +44,13 @@ fn check(case: &Path, kind: SolverKind) -> Result<(), String> {
         return Err(format!("{} rows, expected {}", ours.len(), expected.len()));
     }
     for (k, (o, e)) in ours.iter().zip(&expected).enumerate() {
-        for (col, name) in report::STEPS_HEADER.iter().enumerate() {
-            let (a, b) = (&o[col], &e[col]);
-            let ok = match *name {
-                "k" | "strong" | "normal" | "recovered" | "c" | "groups" => a == b,
-                "attacker_cost" | "defender_cost" | "attacker_energy" | "defender_energy" => {
-                    Energy::parse_decimal(a) == Energy::parse_decimal(b)
-                }
-                "z" | "applied_utility" => close(a.parse().unwrap(), b.parse().unwrap(), 1e-6),
-                _ => close(a.parse().unwrap(), b.parse().unwrap(), 1e-9),
+        for (col, column) in format::run::STEPS.iter().enumerate() {
+            let (a, b, name) = (&o[col], &e[col], &column.name);
+            let ok = match column.ty {
+                ColumnType::Integer | ColumnType::EdgeSet | ColumnType::Bool | ColumnType::Text => a == b,
+                ColumnType::Decimal => Energy::parse_decimal(a) == Energy::parse_decimal(b),
+                // z and the utilities.
+                ColumnType::Float => close(a.parse().unwrap(), b.parse().unwrap(), 1e-6),
             };
             if !ok {
                 return Err(format!("step {k}, column {name}: ours {a:?}, expected {b:?}\n ours: {o:?}\n want: {e:?}"));

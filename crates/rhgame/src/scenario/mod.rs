@@ -40,6 +40,7 @@ mod read;
 mod schema;
 
 use read::{At, Values};
+pub(crate) use schema::column_type;
 pub use schema::{KeyDoc, keys};
 use schema::{Need, SECTIONS, Section};
 

@@ -15,6 +15,7 @@ use toml::de::{DeTable, DeValue};
 
 use super::check::FAMILY_NAMES;
 use super::{DEFAULT_MAX_MEMORY, DEFAULT_MAX_NODES, MIN_MAX_MEMORY};
+use crate::format::ColumnType;
 use crate::game::{GroupIndex, LastGame, Supply, Ties, WeightsScheme, ZState};
 use crate::input::{format_byte_size, nearest};
 use crate::payoff::ZLaplacian;
@@ -609,6 +610,20 @@ pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
         return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
     };
     if section.key(name).is_some() { Ok(()) } else { Err(unknown_key(section, name)) }
+}
+
+/// The type of the values of the key `dotted` in the columns of a sweep's
+/// result files ([`crate::format::sweep::point_column`]), and what the key
+/// is; `None` when it is not a key.
+pub(crate) fn column_type(dotted: &str) -> Option<(ColumnType, &'static str)> {
+    let (section_name, name) = dotted.split_once('.')?;
+    let spec = SECTIONS.iter().find(|s| s.name == section_name)?.key(name)?;
+    let ty = match spec.kind {
+        Kind::Agents | Kind::Count { .. } | Kind::Whole { .. } => ColumnType::Integer,
+        Kind::Real(_) | Kind::Probability | Kind::Energy { .. } => ColumnType::Float,
+        Kind::Reals(..) | Kind::Choice(_) | Kind::Edges | Kind::Bytes { .. } | Kind::Path => ColumnType::Text,
+    };
+    Some((ty, spec.what))
 }
 
 /// One key of scenario files, for documentation.

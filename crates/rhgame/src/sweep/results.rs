@@ -3,11 +3,14 @@
 //! `timings.csv`; and the [`Manifest`] that says which sweep a directory
 //! holds. Nothing here touches the file system.
 //!
-//! Every sweep has the columns of [`RESULT_COLUMNS`] (totals over the run,
-//! Sec. 8's quantities). A sweep with a general-sum grid point adds the
-//! defender's total utility, and one with `report_steps` the totals up to
-//! each listed step k ([`step_columns`]); the manifest records both, so the
-//! journal can be read back without the sweep file.
+//! The files' columns are those [`crate::format::sweep`] describes. Every
+//! sweep has the result columns of [`format::sweep::RESULTS`] (totals over
+//! the run, Sec. 8's quantities). A sweep with a general-sum grid point
+//! adds the defender's total utility, and one with `report_steps` the
+//! totals up to each listed step k ([`step_columns`]); the manifest records
+//! both, so the journal can be read back without the sweep file.
+//! [`ResultTable`] reads `cases.csv` and `aggregate.csv` back, by column
+//! name, each cell of its column's type.
 //!
 //! The final files are always rendered from results read back from
 //! journal text, whether the cases ran in one go, resumed after an
@@ -22,63 +25,26 @@ use std::io::Write;
 use serde::{Deserialize, Serialize};
 
 use super::{Shard, Sweep, SweepError};
+use crate::format::{self, Column, Value};
 use crate::graph::EdgeSet;
 use crate::report::{count, float, plural};
 
 /// Format version of the manifest and the journal.
 pub const FORMAT: u32 = 1;
 
-/// The result columns of every sweep's `cases.csv`, after
-/// `case,point,state` and the point columns. All are numbers;
-/// `aggregate.csv` summarises each. A sweep may add more
-/// ([`Manifest::result_columns`]).
-pub const RESULT_COLUMNS: [&str; 9] = [
-    "total_applied_utility",
-    "final_z",
-    "clusters_by_links",
-    "clusters_by_state",
-    "consensus",
-    "normal_attacks",
-    "strong_attacks",
-    "recoveries",
-    "nodes",
-];
-
-/// The summary statistics of `aggregate.csv`, suffixed to each result
-/// column (`final_z_mean`).
-pub const STATISTICS: [&str; 4] = ["mean", "std", "min", "max"];
-
-/// The column a sweep with a general-sum grid point adds after
-/// [`RESULT_COLUMNS`]: the sum of the defender's utilities r^D_k.
-pub const DEFENDER_TOTAL_COLUMN: &str = "total_defender_utility";
-
-/// The names of the columns of report step `k` (`strong_to_9`, ...): the
-/// strong, normal and recovered edge-steps and the applied utility summed
-/// over steps 0..=k, then the defender's utility when `general_sum`.
+/// The names of the columns of report step `k` (`strong_to_9`, ...):
+/// [`format::sweep::step_totals`].
 #[must_use]
 pub fn step_columns(k: usize, general_sum: bool) -> Vec<String> {
-    let mut names: Vec<String> =
-        ["strong", "normal", "recovered", "utility"].iter().map(|what| format!("{what}_to_{k}")).collect();
-    if general_sum {
-        names.push(format!("defender_utility_to_{k}"));
-    }
-    names
+    format::sweep::step_totals(k, general_sum).into_iter().map(|c| c.name.into_owned()).collect()
 }
 
-/// The result columns of `cases.csv` for a sweep with `report_steps`,
-/// general-sum or not: [`RESULT_COLUMNS`], then [`DEFENDER_TOTAL_COLUMN`]
-/// when general-sum, then the [`step_columns`] of each report step, the
-/// order of [`CaseResult::values`].
+/// The names of the result columns of `cases.csv` for a sweep with
+/// `report_steps`, general-sum or not ([`format::sweep::result_columns`]),
+/// the order of [`CaseResult::values`].
 #[must_use]
 pub fn result_columns(report_steps: &[usize], general_sum: bool) -> Vec<String> {
-    let mut out: Vec<String> = RESULT_COLUMNS.iter().map(ToString::to_string).collect();
-    if general_sum {
-        out.push(DEFENDER_TOTAL_COLUMN.to_string());
-    }
-    for &k in report_steps {
-        out.extend(step_columns(k, general_sum));
-    }
-    out
+    format::sweep::result_columns(report_steps, general_sum).into_iter().map(|c| c.name.into_owned()).collect()
 }
 
 /// Totals over the steps 0..=k of a run, for one report step k.
@@ -148,47 +114,39 @@ pub struct CaseResult {
 }
 
 impl CaseResult {
-    /// The result columns as numbers, in the order of [`result_columns`].
+    /// The result columns' values, in the order of
+    /// [`format::sweep::result_columns`].
     #[must_use]
-    #[expect(clippy::cast_precision_loss, reason = "counts far below 2^53")]
-    pub fn values(&self) -> Vec<f64> {
+    pub fn cells(&self) -> Vec<Value> {
+        let count = |n: u64| Value::Integer(i128::from(n));
         let mut out = vec![
-            self.total_applied_utility,
-            self.final_z,
-            self.clusters_by_links as f64,
-            self.clusters_by_state as f64,
-            f64::from(u8::from(self.consensus)),
-            self.normal_attacks as f64,
-            self.strong_attacks as f64,
-            self.recoveries as f64,
-            self.nodes as f64,
+            Value::Float(self.total_applied_utility),
+            Value::Float(self.final_z),
+            count(self.clusters_by_links),
+            count(self.clusters_by_state),
+            Value::Bool(self.consensus),
+            count(self.normal_attacks),
+            count(self.strong_attacks),
+            count(self.recoveries),
+            count(self.nodes),
         ];
-        out.extend(self.total_defender_utility);
+        out.extend(self.total_defender_utility.map(Value::Float));
         for c in &self.to_steps {
-            out.extend([c.strong as f64, c.normal as f64, c.recovered as f64, c.utility]);
-            out.extend(c.defender_utility);
+            out.extend([count(c.strong), count(c.normal), count(c.recovered), Value::Float(c.utility)]);
+            out.extend(c.defender_utility.map(Value::Float));
         }
         out
     }
 
+    /// The result columns as numbers (a boolean is 1 or 0), in the order
+    /// of [`result_columns`].
+    #[must_use]
+    pub fn values(&self) -> Vec<f64> {
+        self.cells().iter().map(|v| v.number().unwrap_or(f64::NAN)).collect()
+    }
+
     fn result_fields(&self) -> Vec<String> {
-        let mut out = vec![
-            float(self.total_applied_utility),
-            float(self.final_z),
-            self.clusters_by_links.to_string(),
-            self.clusters_by_state.to_string(),
-            u8::from(self.consensus).to_string(),
-            self.normal_attacks.to_string(),
-            self.strong_attacks.to_string(),
-            self.recoveries.to_string(),
-            self.nodes.to_string(),
-        ];
-        out.extend(self.total_defender_utility.map(float));
-        for c in &self.to_steps {
-            out.extend([c.strong.to_string(), c.normal.to_string(), c.recovered.to_string(), float(c.utility)]);
-            out.extend(c.defender_utility.map(float));
-        }
-        out
+        self.cells().iter().map(Value::text).collect()
     }
 
     /// The journal line: `case,<result columns>,seconds` and a newline.
@@ -303,6 +261,20 @@ impl Manifest {
     #[must_use]
     pub fn result_columns(&self) -> Vec<String> {
         result_columns(&self.report_steps, self.general_sum)
+    }
+
+    /// The columns of this sweep's `cases.csv`
+    /// ([`format::sweep::cases_columns`]).
+    #[must_use]
+    pub fn cases_columns(&self) -> Vec<Column> {
+        format::sweep::cases_columns(&self.columns, &self.report_steps, self.general_sum)
+    }
+
+    /// The columns of this sweep's `aggregate.csv`
+    /// ([`format::sweep::aggregate_columns`]).
+    #[must_use]
+    pub fn aggregate_columns(&self) -> Vec<Column> {
+        format::sweep::aggregate_columns(&self.columns, &self.report_steps, self.general_sum)
     }
 
     /// As pretty JSON, newline-terminated.
@@ -474,8 +446,7 @@ pub fn merge(parts: &[(String, Manifest, Vec<CaseResult>)]) -> Result<(Manifest,
 /// Any I/O error of `out`.
 pub fn write_cases_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseResult]) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
-    let header = ["case", "point", "state"].into_iter().map(str::to_string).chain(manifest.columns.iter().cloned());
-    w.write_record(header.chain(manifest.result_columns()))?;
+    w.write_record(format::names(&manifest.cases_columns()))?;
     for r in records {
         let (point, state) = (r.case / manifest.states, r.case % manifest.states);
         let columns = usize::try_from(point).ok().and_then(|p| manifest.points.get(p)).map_or(&[][..], Vec::as_slice);
@@ -485,13 +456,59 @@ pub fn write_cases_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseRes
     w.flush()
 }
 
+/// The table `cases.csv` holds for `records` (sorted by case), column by
+/// column: each column of [`Manifest::cases_columns`] with its values, one
+/// per record, of the column's type. A point column whose text is not all
+/// of its key's type (a manifest written by hand) is given as text, as
+/// the file holds it.
+#[must_use]
+pub fn cases_table(manifest: &Manifest, records: &[CaseResult]) -> Vec<(Column, Vec<Value>)> {
+    let states = manifest.states.max(1);
+    let mut columns = manifest.cases_columns();
+    let mut table: Vec<(Column, Vec<Value>)> = Vec::with_capacity(columns.len());
+    let fixed = format::sweep::CASE_COLUMNS.len();
+    let rest = columns.split_off(fixed);
+    let integer =
+        |f: fn(u64, u64) -> u64| records.iter().map(|r| Value::Integer(i128::from(f(r.case, states)))).collect();
+    table.extend(columns.into_iter().zip([integer(|c, _| c), integer(|c, s| c / s), integer(|c, s| c % s)]));
+    let (points, results) = rest.split_at(manifest.columns.len());
+    for (i, column) in points.iter().enumerate() {
+        let text: Vec<&str> = records
+            .iter()
+            .map(|r| {
+                usize::try_from(r.case / states)
+                    .ok()
+                    .and_then(|p| manifest.points.get(p))
+                    .and_then(|p| p.get(i))
+                    .map_or("", String::as_str)
+            })
+            .collect();
+        let typed: Option<Vec<Value>> = text.iter().map(|t| column.ty.parse(t)).collect();
+        table.push(match typed {
+            Some(values) => (column.clone(), values),
+            None => (
+                Column { ty: format::ColumnType::Text, ..column.clone() },
+                text.iter().map(|t| Value::Text((*t).to_string())).collect(),
+            ),
+        });
+    }
+    let cells: Vec<Vec<Value>> = records.iter().map(CaseResult::cells).collect();
+    for (c, column) in results.iter().enumerate() {
+        table.push((
+            column.clone(),
+            cells.iter().map(|row| row.get(c).cloned().unwrap_or(Value::Float(f64::NAN))).collect(),
+        ));
+    }
+    table
+}
+
 /// Writes `timings.csv`: `case,seconds`, one row per record.
 ///
 /// # Errors
 /// Any I/O error of `out`.
 pub fn write_timings_csv<W: Write>(out: W, records: &[CaseResult]) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
-    w.write_record(["case", "seconds"])?;
+    w.write_record(format::names(&format::sweep::TIMINGS))?;
     for r in records {
         w.write_record([r.case.to_string(), float(r.seconds)])?;
     }
@@ -523,14 +540,8 @@ pub fn statistics(values: &[f64]) -> [f64; 4] {
 /// Any I/O error of `out`.
 pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseResult]) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
-    let mut header: Vec<String> = vec!["point".to_string()];
-    header.extend(manifest.columns.iter().cloned());
-    header.push("cases".to_string());
-    let results = manifest.result_columns();
-    for column in &results {
-        header.extend(STATISTICS.iter().map(|s| format!("{column}_{s}")));
-    }
-    w.write_record(&header)?;
+    w.write_record(format::names(&manifest.aggregate_columns()))?;
+    let results = manifest.result_columns().len();
     for group in records.chunk_by(|a, b| a.case / manifest.states == b.case / manifest.states) {
         let point = group[0].case / manifest.states;
         let columns = usize::try_from(point).ok().and_then(|p| manifest.points.get(p)).map_or(&[][..], Vec::as_slice);
@@ -538,13 +549,201 @@ pub fn write_aggregate_csv<W: Write>(out: W, manifest: &Manifest, records: &[Cas
         row.extend(columns.iter().cloned());
         row.push(group.len().to_string());
         let values: Vec<Vec<f64>> = group.iter().map(CaseResult::values).collect();
-        for c in 0..results.len() {
+        for c in 0..results {
             let column: Vec<f64> = values.iter().map(|v| v.get(c).copied().unwrap_or(f64::NAN)).collect();
             row.extend(statistics(&column).iter().map(|&s| float(s)));
         }
         w.write_record(&row)?;
     }
     w.flush()
+}
+
+/// Why a result file cannot be read back.
+#[derive(Debug, thiserror::Error)]
+pub enum TableError {
+    /// The text is not CSV, or a row has more or fewer cells than the
+    /// header.
+    #[error(transparent)]
+    Csv(#[from] csv::Error),
+    /// The header is not that of the file.
+    #[error("{path}: {message}")]
+    Columns {
+        /// The file, as named to the reader.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// `cases.csv` or `aggregate.csv` read back: its columns, typed as
+/// [`crate::format::sweep`] describes them, and its rows, each cell read
+/// by column name. Columns the format does not know are text.
+#[derive(Clone, Debug)]
+pub struct ResultTable {
+    columns: Vec<Column>,
+    /// The positions of the point columns (axis keys, then derived keys).
+    points: std::ops::Range<usize>,
+    /// The position of each column name (the first, for a repeated name).
+    index: std::collections::HashMap<String, usize>,
+    rows: Vec<csv::StringRecord>,
+}
+
+impl ResultTable {
+    /// Reads `aggregate.csv` text: `point`, the point columns, `cases`, then
+    /// statistic columns; `path` names the file in messages.
+    ///
+    /// # Errors
+    /// [`TableError::Csv`] for text that is not CSV, [`TableError::Columns`]
+    /// when there is no `cases` column (or `point` comes after it).
+    pub fn read_aggregate<R: std::io::Read>(text: R, path: &str) -> Result<Self, TableError> {
+        let mut reader = csv::Reader::from_reader(text);
+        let header: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
+        let fail = |message: &str| TableError::Columns { path: path.to_string(), message: message.to_string() };
+        let start = header.iter().position(|c| *c == format::sweep::AGGREGATE_POINT.name).map_or(0, |p| p + 1);
+        let end = header
+            .iter()
+            .position(|c| *c == format::sweep::AGGREGATE_CASES.name)
+            .ok_or_else(|| fail("no `cases` column"))?;
+        if start > end {
+            return Err(fail("the `point` column comes after the `cases` column"));
+        }
+        let columns = header
+            .iter()
+            .enumerate()
+            .map(|(i, name)| match i {
+                _ if i + 1 == start => format::sweep::AGGREGATE_POINT,
+                _ if i == end => format::sweep::AGGREGATE_CASES,
+                _ if (start..end).contains(&i) => format::sweep::point_column(name),
+                _ if i > end => {
+                    format::sweep::statistic_column_named(name).unwrap_or_else(|| format::sweep::unknown_column(name))
+                }
+                _ => format::sweep::unknown_column(name),
+            })
+            .collect();
+        Self::new(columns, start..end, reader)
+    }
+
+    /// Reads `cases.csv` text: `case,point,state`, the point columns, then
+    /// the result columns from `total_applied_utility` on; `path` names
+    /// the file in messages.
+    ///
+    /// # Errors
+    /// [`TableError::Csv`] for text that is not CSV, [`TableError::Columns`]
+    /// when the header does not start with `case,point,state` or has no
+    /// result columns.
+    pub fn read_cases<R: std::io::Read>(text: R, path: &str) -> Result<Self, TableError> {
+        let mut reader = csv::Reader::from_reader(text);
+        let header: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
+        let fixed = &format::sweep::CASE_COLUMNS;
+        if header.len() < fixed.len() || header.iter().zip(fixed).any(|(h, c)| *h != c.name) {
+            return Err(TableError::Columns {
+                path: path.to_string(),
+                message: format!("the columns do not start with {}", format::names(fixed).join(",")),
+            });
+        }
+        let first = &format::sweep::RESULTS[0].name;
+        let end = header
+            .iter()
+            .position(|c| c == first)
+            .ok_or_else(|| TableError::Columns { path: path.to_string(), message: format!("no `{first}` column") })?;
+        let columns = header
+            .iter()
+            .enumerate()
+            .map(|(i, name)| match i {
+                _ if i < fixed.len() => fixed[i].clone(),
+                _ if i < end => format::sweep::point_column(name),
+                _ => format::sweep::result_column(name).unwrap_or_else(|| format::sweep::unknown_column(name)),
+            })
+            .collect();
+        Self::new(columns, fixed.len()..end, reader)
+    }
+
+    fn new<R: std::io::Read>(
+        columns: Vec<Column>,
+        points: std::ops::Range<usize>,
+        mut reader: csv::Reader<R>,
+    ) -> Result<Self, TableError> {
+        let rows = reader.records().collect::<Result<Vec<_>, _>>()?;
+        let mut index = std::collections::HashMap::new();
+        for (i, c) in columns.iter().enumerate() {
+            index.entry(c.name.to_string()).or_insert(i);
+        }
+        Ok(ResultTable { columns, points, index, rows })
+    }
+
+    /// The columns, in the order of the header.
+    #[must_use]
+    pub fn columns(&self) -> &[Column] {
+        &self.columns
+    }
+
+    /// The column named `name`.
+    #[must_use]
+    pub fn column(&self, name: &str) -> Option<&Column> {
+        self.index.get(name).map(|&i| &self.columns[i])
+    }
+
+    /// The point columns: the sweep's axis keys, then its derived keys.
+    #[must_use]
+    pub fn point_columns(&self) -> &[Column] {
+        &self.columns[self.points.clone()]
+    }
+
+    /// The number of rows.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// True when there are no rows.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// Row `i` (from 0, in the order of the file).
+    ///
+    /// # Panics
+    /// When `i >= self.len()`.
+    #[must_use]
+    pub fn row(&self, i: usize) -> Row<'_> {
+        Row { table: self, record: &self.rows[i] }
+    }
+
+    /// The rows, in the order of the file.
+    pub fn rows(&self) -> impl Iterator<Item = Row<'_>> {
+        self.rows.iter().map(|record| Row { table: self, record })
+    }
+}
+
+/// One row of a [`ResultTable`].
+#[derive(Clone, Copy, Debug)]
+pub struct Row<'a> {
+    table: &'a ResultTable,
+    record: &'a csv::StringRecord,
+}
+
+impl<'a> Row<'a> {
+    /// The text of the cell of column `name`; `None` when there is no such
+    /// column.
+    #[must_use]
+    pub fn text(&self, name: &str) -> Option<&'a str> {
+        self.table.index.get(name).and_then(|&i| self.record.get(i))
+    }
+
+    /// The value of the cell of column `name`, of the column's type;
+    /// `None` when there is no such column or the text is not of its type.
+    #[must_use]
+    pub fn value(&self, name: &str) -> Option<Value> {
+        self.table.column(name)?.ty.parse(self.text(name)?)
+    }
+
+    /// The cell of column `name` as a number, whatever the column's type;
+    /// `None` when there is no such column or the text is not a number.
+    #[must_use]
+    pub fn number(&self, name: &str) -> Option<f64> {
+        self.text(name)?.parse().ok()
+    }
 }
 
 #[cfg(test)]
@@ -618,7 +817,7 @@ mod tests {
     fn report_steps_and_the_defender_add_columns_that_round_trip() {
         let m = Manifest { report_steps: vec![3, 9], general_sum: true, ..manifest(1, 2, "0/1") };
         assert_eq!(
-            m.result_columns()[RESULT_COLUMNS.len()..],
+            m.result_columns()[format::sweep::RESULTS.len()..],
             [
                 "total_defender_utility",
                 "strong_to_3",
@@ -753,7 +952,7 @@ mod tests {
         let agg = String::from_utf8(agg).unwrap();
         let header: Vec<&str> = agg.lines().next().unwrap().split(',').collect();
         assert_eq!(header[..4], ["point", "game.a", "cases", "total_applied_utility_mean"]);
-        assert_eq!(header.len(), 3 + 4 * RESULT_COLUMNS.len());
+        assert_eq!(header.len(), 3 + 4 * format::sweep::RESULTS.len());
         let row: Vec<&str> = agg.lines().nth(2).unwrap().split(',').collect();
         assert_eq!(row[..7], ["1", "0.1", "2", "2.5", "0.5", "2", "3"]);
         let mut timings = Vec::new();
