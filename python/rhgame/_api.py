@@ -27,14 +27,27 @@ __all__ = ["Clusters", "Run", "analyze", "run", "sweep"]
 ScenarioLike = Union[Scenario, str, "os.PathLike[str]"]
 """A :class:`Scenario`, or what :meth:`Scenario.from_toml` reads: a path or TOML text."""
 
-#: The columns of ``steps.csv`` whose values are edge sets ("1-2 3-4").
-EDGE_SET_COLUMNS = ("strong", "normal", "recovered")
-#: The integer columns of ``steps.csv``.
-INTEGER_STEP_COLUMNS = ("k", "c", "groups")
+#: The dtype of a column of each type of the file formats (``rhgame::format``):
+#: integers, floats and exact decimals (energies) as numbers, booleans as
+#: booleans, text and edge sets ("1-2 3-4") as strings.
+DTYPES: Dict[str, Any] = {
+    "integer": np.int64,
+    "float": np.float64,
+    "decimal": np.float64,
+    "bool": np.bool_,
+    "text": object,
+    "edge_set": object,
+}
 
 
 def _scenario(scenario: ScenarioLike) -> Scenario:
     return scenario if isinstance(scenario, Scenario) else Scenario.from_toml(scenario)
+
+
+def _columns(raw: Mapping[str, Any]) -> Dict[str, np.ndarray]:
+    """The native module's columns (name -> (type, values)) as arrays, each
+    of the dtype of its type."""
+    return {name: np.array(values, dtype=DTYPES[kind]) for name, (kind, values) in raw.items()}
 
 
 def _table(columns: Dict[str, np.ndarray]) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
@@ -98,19 +111,12 @@ class Run:
         Edge sets are strings of space-separated 1-based ``i-j`` pairs (empty
         when none); energies and costs are the exact decimals read as floats;
         ``z`` is z_k, ``c`` is c(G^D_k), ``groups`` its number of components.
-        A pandas DataFrame when pandas is installed, else a dict of NumPy
-        arrays by column.
+        Each column has the dtype of its type in the file format
+        (:data:`DTYPES`): ``k``, ``c`` and ``groups`` int64, edge sets
+        object, the others float64. A pandas DataFrame when pandas is
+        installed, else a dict of NumPy arrays by column.
         """
-        raw = self._data.steps_columns()
-        columns: Dict[str, np.ndarray] = {}
-        for name, values in raw.items():
-            if name in EDGE_SET_COLUMNS:
-                columns[name] = np.array(values, dtype=object)
-            elif name in INTEGER_STEP_COLUMNS:
-                columns[name] = np.array(values, dtype=np.int64)
-            else:
-                columns[name] = np.array(values, dtype=np.float64)
-        return _table(columns)
+        return _table(_columns(self._data.steps_columns()))
 
     @cached_property
     def summary(self) -> Dict[str, Any]:
@@ -215,17 +221,6 @@ def analyze(
     return result
 
 
-def _typed(values: List[str]) -> np.ndarray:
-    """A column of ``cases.csv`` text: integers if all are, else floats if
-    all are, else strings."""
-    for kind in (int, float):
-        try:
-            return np.array([kind(v) for v in values], dtype=np.int64 if kind is int else np.float64)
-        except (ValueError, OverflowError):
-            continue
-    return np.array(values, dtype=object)
-
-
 def sweep(
     sweep: Union[str, "os.PathLike[str]", Mapping[str, Any]],
     threads: Optional[int] = None,
@@ -242,6 +237,12 @@ def sweep(
 
     The table is the same, value for value, as the one ``rhgame sweep``
     writes, whatever the number of threads. Nothing is written to disk.
+    Each column has the dtype of its type in the file format
+    (:data:`DTYPES`): counts and indices int64, utilities and ``final_z``
+    float64, ``consensus`` bool (1 or 0 in the file); an axis or derived
+    key has the type of the scenario key (``game.horizon`` int64,
+    ``game.a`` float64, named options such as ``model.attacker_ties``
+    strings).
 
     Args:
         sweep: A sweep file's path, its TOML text, or a dict of the same
@@ -262,12 +263,4 @@ def sweep(
     raw, remarks = _sweep(sweep, threads, name=name)
     for remark in remarks:
         warnings.warn(remark, ScenarioWarning, stacklevel=2)
-    columns: Dict[str, np.ndarray] = {}
-    for key, values in raw.items():
-        if key in ("total_applied_utility", "final_z"):
-            columns[key] = np.array(values, dtype=np.float64)
-        elif isinstance(values, list) and values and isinstance(values[0], str):
-            columns[key] = _typed(values)
-        else:
-            columns[key] = np.array(values, dtype=np.int64)
-    return _table(columns)
+    return _table(_columns(raw))

@@ -121,8 +121,8 @@ class Scenario:
 class RunData:
     """The native results of one run; see :class:`rhgame.Run`."""
 
-    def steps_columns(self) -> Dict[str, list]:
-        """The columns of ``steps.csv``."""
+    def steps_columns(self) -> Dict[str, Tuple[str, list]]:
+        """The columns of ``steps.csv``: name -> (type, values)."""
     def trajectory(self) -> List[List[float]]:
         """x[k] for k = 0..K."""
     def summary_json(self) -> str:
@@ -149,5 +149,6 @@ def sweep(
     threads: Optional[int] = None,
     *,
     name: Optional[str] = None,
-) -> Tuple[Dict[str, list], List[str]]:
-    """The columns of ``cases.csv`` and the sweep's warnings; see :func:`rhgame.sweep`."""
+) -> Tuple[Dict[str, Tuple[str, list]], List[str]]:
+    """The columns of ``cases.csv`` (name -> (type, values)) and the sweep's
+    warnings; see :func:`rhgame.sweep`."""

@@ -10,6 +10,7 @@
 
 use pyo3::prelude::*;
 
+mod columns;
 mod errors;
 mod interrupt;
 mod run;

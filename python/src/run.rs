@@ -2,15 +2,18 @@
 //! (paper Secs. 2.1 and 4) and the paper's theory for it (Secs. 5-7).
 //!
 //! The run's data leave Rust in the form of the command line's files:
-//! `steps.csv` as columns, `trajectory.csv` as rows of floats and
-//! `summary.json` as its text, so that Python sees the same values.
+//! `steps.csv` as its columns, typed as [`rhgame::format`] describes them,
+//! `trajectory.csv` as rows of floats and `summary.json` as its text, so
+//! that Python sees the same values.
 
 use std::sync::Arc;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rhgame::report::Summary;
+use rhgame::format::Value;
+use rhgame::format::run::EdgeStatus;
+use rhgame::report::{self, Summary};
 use rhgame::rolling::RunError;
 use rhgame::rolling::{self, Run};
 use rhgame::solver::Monitor;
@@ -18,9 +21,10 @@ use rhgame::theory::analysis::Analysis;
 use rhgame::theory::check;
 use rhgame::{Scenario, SolverKind};
 
+use crate::columns;
 use crate::errors;
 use crate::interrupt;
-use crate::scenario::{PyScenario, energy_float};
+use crate::scenario::PyScenario;
 
 /// A rayon pool of `threads` workers (`None`: every core), 1 to 65535 as
 /// the command line's `--threads`.
@@ -75,30 +79,13 @@ pub struct RunData {
 
 #[pymethods]
 impl RunData {
-    /// The columns of `steps.csv`, by name, one value per step (with
-    /// `defender_utility` in a general-sum game).
+    /// The columns of `steps.csv` ([`rhgame::format::run::steps_columns`]),
+    /// by name: the name of each column's type and its values, one per
+    /// step.
     fn steps_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let graph = &self.scenario.model.graph;
-        let steps = &self.run.steps;
-        let cols = PyDict::new(py);
-        cols.set_item("k", steps.iter().map(|s| s.k).collect::<Vec<_>>())?;
-        cols.set_item("strong", steps.iter().map(|s| graph.format_edges(s.actions.strong)).collect::<Vec<_>>())?;
-        cols.set_item("normal", steps.iter().map(|s| graph.format_edges(s.actions.normal)).collect::<Vec<_>>())?;
-        cols.set_item("recovered", steps.iter().map(|s| graph.format_edges(s.actions.recovered)).collect::<Vec<_>>())?;
-        cols.set_item("attacker_cost", steps.iter().map(|s| energy_float(s.attacker_cost)).collect::<Vec<_>>())?;
-        cols.set_item("defender_cost", steps.iter().map(|s| energy_float(s.defender_cost)).collect::<Vec<_>>())?;
-        cols.set_item("attacker_energy", steps.iter().map(|s| energy_float(s.attacker_energy)).collect::<Vec<_>>())?;
-        cols.set_item("defender_energy", steps.iter().map(|s| energy_float(s.defender_energy)).collect::<Vec<_>>())?;
-        // + 0.0: no negative zero, as in the CSV.
-        cols.set_item("z", steps.iter().map(|s| s.outcome.z + 0.0).collect::<Vec<_>>())?;
-        cols.set_item("c", steps.iter().map(|s| s.outcome.group_index).collect::<Vec<_>>())?;
-        cols.set_item("groups", steps.iter().map(|s| s.outcome.groups).collect::<Vec<_>>())?;
-        cols.set_item("applied_utility", steps.iter().map(|s| s.outcome.payoff + 0.0).collect::<Vec<_>>())?;
-        if self.scenario.model.general.is_some() {
-            let defender: Vec<f64> = steps.iter().map(|s| s.outcome.defender_payoff + 0.0).collect();
-            cols.set_item(rhgame::report::DEFENDER_UTILITY_COLUMN, defender)?;
-        }
-        Ok(cols)
+        let columns = report::steps_columns(&self.scenario);
+        let rows: Vec<Vec<Value>> = self.run.steps.iter().map(|s| report::steps_row(&self.scenario, s)).collect();
+        columns::table(py, columns.iter().enumerate().map(|(c, column)| (column, rows.iter().map(|r| &r[c]).collect())))
     }
 
     /// The states x[k] for k = 0..K, one row per k.
@@ -112,22 +99,14 @@ impl RunData {
     }
 
     /// Each edge's status at each step, as bytes, edge after edge (m rows
-    /// of K): 0 not attacked, 1 recovered, 2 normally attacked and not
-    /// recovered, 3 strongly attacked.
+    /// of K): the codes of [`EdgeStatus::code`], 0 not attacked, 1
+    /// recovered, 2 normally attacked and not recovered, 3 strongly
+    /// attacked.
     fn edge_status(&self) -> Vec<u8> {
         let m = self.scenario.model.graph.m();
         let mut out = Vec::with_capacity(m * self.run.steps.len());
         for e in 0..m {
-            let bit = |set: rhgame::bits::EdgeSet| rhgame::bits::Bits::contains(set, e);
-            out.extend(self.run.steps.iter().map(|s| {
-                let a = s.actions;
-                match (bit(a.strong), bit(a.normal), bit(a.recovered)) {
-                    (true, _, _) => 3,
-                    (false, true, false) => 2,
-                    (false, true, true) => 1,
-                    (false, false, _) => 0,
-                }
-            }));
+            out.extend(self.run.steps.iter().map(|s| EdgeStatus::of(&s.actions, e).code()));
         }
         out
     }

@@ -1,5 +1,6 @@
 //! `rhgame.sweep`: every case of a parameter sweep, run in parallel, as the
-//! columns of `cases.csv` (the table `rhgame sweep` writes).
+//! columns of `cases.csv` (the table `rhgame sweep` writes), typed as
+//! [`rhgame::format`] describes them.
 //!
 //! Cases run on a rayon pool in any order and are returned by case index,
 //! each computed from its own scenario and initial state alone, so the
@@ -11,11 +12,13 @@ use std::sync::Arc;
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use rhgame::Shard;
 use rhgame::Sweep;
 use rhgame::rolling::RunError;
 use rhgame::solver::Monitor;
-use rhgame::sweep::results::CaseResult;
+use rhgame::sweep::results::{self, CaseResult, Manifest};
 
+use crate::columns;
 use crate::errors;
 use crate::interrupt;
 use crate::run::pool;
@@ -64,9 +67,10 @@ fn run_all(sweep: &Sweep, monitor: &Monitor) -> Result<Vec<CaseResult>, (u64, Ru
 }
 
 /// Runs a sweep (a sweep file's path, TOML text or a dict) and returns the
-/// columns of its `cases.csv` (`case`, `point`, `state`, the axis and
-/// derived keys as written in the CSV, then the result columns) and the
-/// distinct warnings of its grid points' scenarios (`"BASE: remark"`).
+/// columns of its `cases.csv` ([`results::cases_table`]: `case`, `point`,
+/// `state`, the axis and derived keys, then the result columns), each as
+/// the name of its type and its values, and the distinct warnings of its
+/// grid points' scenarios (`"BASE: remark"`).
 #[pyfunction]
 #[pyo3(signature = (source, threads = None, *, name = None))]
 pub fn sweep<'py>(
@@ -85,25 +89,9 @@ pub fn sweep<'py>(
             format!("{}: case {case} (grid point {point}: {}; state {state})", sweep.file, sweep.describe_point(point));
         errors::from_run(&context, &e)
     })?;
-    let (points, states): (Vec<usize>, Vec<u64>) = records.iter().map(|r| sweep.locate(r.case)).unzip();
-    let cols = PyDict::new(py);
-    cols.set_item("case", records.iter().map(|r| r.case).collect::<Vec<_>>())?;
-    cols.set_item("point", &points)?;
-    cols.set_item("state", states)?;
-    for (i, column) in sweep.columns().iter().enumerate() {
-        let values: Vec<&str> = points.iter().map(|&p| sweep.points[p].columns[i].as_str()).collect();
-        cols.set_item(column, values)?;
-    }
-    let values: Vec<Vec<f64>> = records.iter().map(CaseResult::values).collect();
-    for (c, column) in sweep.result_columns().iter().enumerate() {
-        // Utilities and z are reals; every other result column counts.
-        if column == "final_z" || column.contains("utility") {
-            cols.set_item(column, values.iter().map(|v| v[c]).collect::<Vec<_>>())?;
-        } else {
-            #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "counts, exact in f64")]
-            cols.set_item(column, values.iter().map(|v| v[c] as u64).collect::<Vec<_>>())?;
-        }
-    }
+    let manifest = Manifest::new(&sweep, Shard::WHOLE);
+    let table = results::cases_table(&manifest, &records);
+    let cols = columns::table(py, table.iter().map(|(column, values)| (column, values.iter().collect())))?;
     let remarks = sweep.warnings.iter().map(|w| format!("{}: {w}", sweep.base)).collect();
     Ok((cols, remarks))
 }

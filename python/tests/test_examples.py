@@ -68,5 +68,9 @@ def test_sweep_heatmap(tmp_path: Path) -> None:
         header, *rows = list(csv.reader(f))
     cases = rhgame.sweep(ROOT / "examples" / "sweeps" / "path4-budgets.sweep.toml")
     assert header == list(cases.columns)
-    assert np.array_equal(np.array(rows, dtype=float), cases.to_numpy(dtype=float))
+    # pandas writes the boolean column consensus as True/False.
+    number = {"True": "1", "False": "0"}
+    written = np.array([[number.get(v, v) for v in row] for row in rows], dtype=float)
+    assert np.array_equal(written, cases.to_numpy(dtype=float))
+    assert {row[header.index("consensus")] for row in rows} == {"True", "False"}
     drawn_image(tmp_path / "budgets-heatmap.png")

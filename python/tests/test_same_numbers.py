@@ -133,3 +133,106 @@ def test_sweep_with_states_matches_the_cli_on_any_thread_count(run_cli: Any, tmp
     assert len(one) == 2 * 3 * 4
     assert one.equals(two)
     compare_cases(one, tmp_path / "cli" / "cases.csv")
+
+
+#: The dtype of each column of ``examples/sweeps/path4-forms.sweep.toml``'s
+#: table: every kind of column a sweep has (a named option, an integer and a
+#: float axis, float totals, counts, a boolean, a general-sum point's
+#: defender totals, report steps).
+FORMS_DTYPES = {
+    "case": np.int64,
+    "point": np.int64,
+    "state": np.int64,
+    "model.attacker_ties": object,
+    "attacker.horizon": np.int64,
+    "defender.cost_weight": np.float64,
+    "total_applied_utility": np.float64,
+    "final_z": np.float64,
+    "clusters_by_links": np.int64,
+    "clusters_by_state": np.int64,
+    "consensus": np.bool_,
+    "normal_attacks": np.int64,
+    "strong_attacks": np.int64,
+    "recoveries": np.int64,
+    "nodes": np.int64,
+    "total_defender_utility": np.float64,
+    **{
+        f"{what}_to_{k}": dtype
+        for k in (9, 19)
+        for what, dtype in (
+            ("strong", np.int64),
+            ("normal", np.int64),
+            ("recovered", np.int64),
+            ("utility", np.float64),
+            ("defender_utility", np.float64),
+        )
+    },
+}
+
+
+def cell(dtype: Any, text: str) -> Any:
+    """The value of a cases.csv cell as a column of ``dtype`` holds it."""
+    if dtype is np.int64:
+        return int(text)
+    if dtype is np.float64:
+        return float(text)
+    if dtype is np.bool_:
+        assert text in ("0", "1"), text
+        return text == "1"
+    return text
+
+
+def test_every_column_kind_of_a_sweep_is_the_clis_value_for_value(run_cli: Any, tmp_path: Path, at_root: Path) -> None:
+    sweep = "examples/sweeps/path4-forms.sweep.toml"
+    done = run_cli("sweep", sweep, "--out", tmp_path / "cli")
+    assert done.returncode == 0, done.stderr
+    rows = read_csv(tmp_path / "cli" / "cases.csv")
+    for table in (rhgame.sweep(sweep), _without_pandas(lambda: rhgame.sweep(sweep))):
+        assert list(table) == list(rows[0].keys()) == list(FORMS_DTYPES)
+        for column, dtype in FORMS_DTYPES.items():
+            values = np.asarray(table[column])
+            if dtype is object:
+                assert values.dtype.kind in "OU" or str(values.dtype) == "str", (column, values.dtype)
+            else:
+                assert values.dtype == dtype, (column, values.dtype)
+            # Floats compare exactly: the CSV holds shortest round-trip decimals.
+            assert values.tolist() == [cell(dtype, row[column]) for row in rows], column
+    # Utilities are reals, not truncated to whole numbers.
+    defender = np.asarray(rhgame.sweep(sweep)["total_defender_utility"])
+    assert np.any(defender != np.round(defender))
+
+
+def _without_pandas(call: Any) -> Any:
+    import sys
+
+    saved = sys.modules.get("pandas")
+    sys.modules["pandas"] = None  # type: ignore[assignment]
+    try:
+        return call()
+    finally:
+        if saved is None:
+            del sys.modules["pandas"]
+        else:
+            sys.modules["pandas"] = saved
+
+
+def test_the_steps_table_has_the_header_of_steps_csv(run_cli: Any, tmp_path: Path) -> None:
+    path4 = rhgame.Scenario.from_toml(ROOT / "examples" / "path4.toml")
+    general = path4.replace(**{"defender.cost_weight": 0.5})
+    for name, scenario in (("zero-sum", path4), ("general-sum", general)):
+        file = tmp_path / f"{name}.toml"
+        file.write_text(scenario.to_toml())
+        done = run_cli("run", file, "--out", tmp_path / name)
+        assert done.returncode == 0, done.stderr
+        header = (tmp_path / name / "steps.csv").read_text().splitlines()[0].split(",")
+        steps = rhgame.run(file).steps
+        assert list(steps.columns) == header, name
+        assert ("defender_utility" in header) == (name == "general-sum")
+        for column in header:
+            kind = steps[column].dtype
+            if column in EDGE_SETS:
+                assert kind == object or str(kind) == "str", (column, kind)
+            elif column in INTEGERS:
+                assert kind == np.int64, (column, kind)
+            else:
+                assert kind == np.float64, (column, kind)
