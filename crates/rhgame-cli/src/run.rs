@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use rhgame::format::files;
 use rhgame::report::{self, Summary};
 use rhgame::rolling::{GameRecord, Observer};
 use rhgame::solver::Monitor;
@@ -92,9 +93,9 @@ pub fn run(args: &RunArgs) -> Result<()> {
     report::write_trajectory_csv(&mut trajectory, &run)?;
     let json = summary.to_json();
     let mut out = Output::default();
-    out.add("steps.csv", steps);
-    out.add("trajectory.csv", trajectory);
-    out.add("summary.json", json.clone().into_bytes());
+    out.add(files::STEPS, steps);
+    out.add(files::TRAJECTORY, trajectory);
+    out.add(files::SUMMARY, json.clone().into_bytes());
     let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
     let states = rhgame_plot::states_chart(&run, &format!("{name}: agent states"));
     let edges = rhgame_plot::edges_chart(&scenario, &run, &format!("{name}: edges of G^D_k"));

@@ -17,6 +17,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use rhgame::format::files;
 use rhgame::solver::Monitor;
 use rhgame::sweep::results::{self, CaseResult, Manifest};
 use rhgame::{Shard, Sweep, SweepError};
@@ -185,15 +186,15 @@ fn write_results(dir: &Path, manifest: &Manifest, records: &[CaseResult], journa
     }
     let mut cases = Vec::new();
     results::write_cases_csv(&mut cases, manifest, records)?;
-    add("cases.csv", cases);
+    add(files::CASES, cases);
     if manifest.shard == Shard::WHOLE.to_string() {
         let mut aggregate = Vec::new();
         results::write_aggregate_csv(&mut aggregate, manifest, records)?;
-        add("aggregate.csv", aggregate);
+        add(files::AGGREGATE, aggregate);
     }
     let mut timings = Vec::new();
     results::write_timings_csv(&mut timings, records)?;
-    add("timings.csv", timings);
+    add(files::TIMINGS, timings);
     out.commit(dir)?;
     Ok(names)
 }

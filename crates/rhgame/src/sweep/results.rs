@@ -464,42 +464,31 @@ pub fn write_cases_csv<W: Write>(out: W, manifest: &Manifest, records: &[CaseRes
 #[must_use]
 pub fn cases_table(manifest: &Manifest, records: &[CaseResult]) -> Vec<(Column, Vec<Value>)> {
     let states = manifest.states.max(1);
-    let mut columns = manifest.cases_columns();
-    let mut table: Vec<(Column, Vec<Value>)> = Vec::with_capacity(columns.len());
-    let fixed = format::sweep::CASE_COLUMNS.len();
-    let rest = columns.split_off(fixed);
-    let integer =
-        |f: fn(u64, u64) -> u64| records.iter().map(|r| Value::Integer(i128::from(f(r.case, states)))).collect();
-    table.extend(columns.into_iter().zip([integer(|c, _| c), integer(|c, s| c / s), integer(|c, s| c % s)]));
-    let (points, results) = rest.split_at(manifest.columns.len());
-    for (i, column) in points.iter().enumerate() {
-        let text: Vec<&str> = records
-            .iter()
-            .map(|r| {
-                usize::try_from(r.case / states)
-                    .ok()
-                    .and_then(|p| manifest.points.get(p))
-                    .and_then(|p| p.get(i))
-                    .map_or("", String::as_str)
-            })
-            .collect();
-        let typed: Option<Vec<Value>> = text.iter().map(|t| column.ty.parse(t)).collect();
-        table.push(match typed {
-            Some(values) => (column.clone(), values),
-            None => (
-                Column { ty: format::ColumnType::Text, ..column.clone() },
-                text.iter().map(|t| Value::Text((*t).to_string())).collect(),
-            ),
-        });
+    let rows: Vec<Vec<Value>> = records
+        .iter()
+        .map(|r| {
+            let index = [r.case, r.case / states, r.case % states].map(|i| Value::Integer(i.into()));
+            let point = usize::try_from(r.case / states).ok().and_then(|p| manifest.points.get(p));
+            let points = (0..manifest.columns.len())
+                .map(|i| Value::Text(point.and_then(|p| p.get(i)).cloned().unwrap_or_default()));
+            index.into_iter().chain(points).chain(r.cells()).collect()
+        })
+        .collect();
+    let column_of = |c: usize| rows.iter().map(move |row| row.get(c).cloned().unwrap_or(Value::Float(f64::NAN)));
+    manifest.cases_columns().into_iter().enumerate().map(|(c, column)| typed(column, column_of(c).collect())).collect()
+}
+
+/// `values` of `column`, the text of a point column read as the column's
+/// type; all text, and the column text, when some value is not of it.
+fn typed(column: Column, values: Vec<Value>) -> (Column, Vec<Value>) {
+    let read = |v: &Value| match v {
+        Value::Text(t) => column.ty.parse(t),
+        other => Some(other.clone()),
+    };
+    match values.iter().map(read).collect::<Option<Vec<Value>>>() {
+        Some(read) => (column, read),
+        None => (Column { ty: format::ColumnType::Text, ..column }, values),
     }
-    let cells: Vec<Vec<Value>> = records.iter().map(CaseResult::cells).collect();
-    for (c, column) in results.iter().enumerate() {
-        table.push((
-            column.clone(),
-            cells.iter().map(|row| row.get(c).cloned().unwrap_or(Value::Float(f64::NAN))).collect(),
-        ));
-    }
-    table
 }
 
 /// Writes `timings.csv`: `case,seconds`, one row per record.
