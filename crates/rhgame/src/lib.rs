@@ -17,7 +17,7 @@
 //! | [`theory`] | Secs. 5-7: connectivity, Theta and the paper's conditions |
 //! | [`scenario`] | scenario files and their validation |
 //! | [`report`] | what a run reports: steps, trajectory, summary |
-//! | [`format`] | the columns of every file rhgame writes, with their types |
+//! | [`format`](mod@format) | the columns of every file rhgame writes, with their types |
 //! | [`sweep`] | parameter sweeps: grids of scenarios and initial states |
 //! | [`rng`] | a seeded generator for random graphs and hunts |
 //! | [`input`] | reading input files: positions, typo suggestions, byte sizes |
