@@ -3,11 +3,11 @@
 //! G^D_k over k (Figs. 2 and 4).
 
 use rhgame::Scenario;
-use rhgame::bits::{Bits as _, EdgeSet};
+use rhgame::format::run::EdgeStatus;
 use rhgame::rolling::Run;
 
 use crate::chart::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, line_chart};
-use crate::edges::{EdgeTimeline, Status, step_x};
+use crate::edges::{EdgeTimeline, step_x};
 use crate::labels::Scale;
 use crate::line::{LineChart, Series};
 
@@ -66,19 +66,7 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
         .steps
         .iter()
         .map(|s| {
-            let a = s.actions;
-            let status = (0..labels.len())
-                .map(|e| {
-                    let bit = |set: EdgeSet| set.contains(e);
-                    if bit(a.strong) {
-                        Status::Strong
-                    } else if bit(a.normal) {
-                        if bit(a.recovered) { Status::Recovered } else { Status::Normal }
-                    } else {
-                        Status::Intact
-                    }
-                })
-                .collect();
+            let status = (0..labels.len()).map(|e| EdgeStatus::of(&s.actions, e)).collect();
             (s.k, status)
         })
         .collect();

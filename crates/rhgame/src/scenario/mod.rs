@@ -45,6 +45,7 @@ mod schema;
 pub use checker::ScenarioError;
 use checker::{At, Checker, Res};
 use read::Values;
+pub(crate) use schema::column_type;
 pub use schema::{DEFAULT_MAX_NODES, KeyDoc, MIN_MAX_MEMORY, keys};
 use schema::{Need, SECTIONS, Section};
 

@@ -20,7 +20,6 @@ use crate::game::{Model, State};
 use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
 pub use crate::solver::solve::DEFAULT_CANDIDATES;
-use crate::solver::budget::SolveError;
 use crate::solver::solve::{
     Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions, Solver,
     SolverInfo,

@@ -18,7 +18,7 @@
 use rustc_hash::FxHashMap;
 
 use crate::bits::{Bits, EdgeSet};
-use crate::game::{Attack, GroupIndex, Model, State, StepActions};
+use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::budget::{Meter, SolveError};
 use crate::solver::solve::{Pair, Session};
 use crate::solver::table::{Table, hash};

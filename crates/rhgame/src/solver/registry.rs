@@ -227,6 +227,7 @@ const fn text(bytes: &'static [u8]) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::solve::GameForm;
 
     #[test]
     fn the_lists_name_every_solver_in_order() {

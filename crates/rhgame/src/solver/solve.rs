@@ -6,7 +6,6 @@
 //! of a run checks before a game ([`check_game`]), and the reading of a
 //! tie-broken equilibrium path off a session ([`solve_path`]).
 
-use crate::bits::Bits;
 use crate::game::{Model, State, StepActions};
 use crate::graph::EdgeSet;
 use crate::solver::budget::{BASELINE_BYTES, DEFAULT_MAX_MEMORY, Monitor, SolveError, bytes_text, count_text};
