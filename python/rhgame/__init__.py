@@ -16,7 +16,9 @@ next h steps.
 
 Scenarios: :class:`Scenario` (``from_toml``, ``from_dict``, ``to_toml``,
 ``replace``), :func:`from_networkx`, :func:`from_adjacency`. Results:
-:func:`run` (a :class:`Run`), :func:`analyze`, :func:`sweep`. Errors:
+:func:`run` (a :class:`Run`), :func:`analyze`, :func:`sweep`. The paper's
+experiments and the benchmarks: :func:`reproduce` (a
+:class:`Reproduction`), :func:`bench`. Errors:
 :class:`ScenarioError`, :class:`BudgetError`; warnings:
 :class:`ScenarioWarning`.
 """
@@ -25,6 +27,7 @@ from typing import Optional
 
 from ._api import Clusters, Run, analyze, run, sweep
 from ._graphs import from_adjacency, from_networkx
+from ._lab import Reproduction, Verdict, bench, reproduce
 from ._rhgame import Scenario, __version__
 from .errors import BudgetError, ScenarioError, ScenarioWarning
 
@@ -37,14 +40,18 @@ def _restore_scenario(text: str, name: str, dir: Optional[str]) -> Scenario:
 __all__ = [
     "BudgetError",
     "Clusters",
+    "Reproduction",
     "Run",
     "Scenario",
     "ScenarioError",
     "ScenarioWarning",
+    "Verdict",
     "__version__",
     "analyze",
+    "bench",
     "from_adjacency",
     "from_networkx",
+    "reproduce",
     "run",
     "sweep",
 ]

@@ -151,3 +151,25 @@ def sweep(
     name: Optional[str] = None,
 ) -> Tuple[Dict[str, list], List[str]]:
     """The columns of ``cases.csv`` and the sweep's warnings; see :func:`rhgame.sweep`."""
+
+def reproduce(
+    names: List[str],
+    out: str,
+    quick: bool = False,
+    threads: Optional[int] = None,
+    readings: List[str] = ...,
+    examples: Optional[str] = None,
+    docs: Optional[str] = None,
+) -> Tuple[str, str, int, float, List[Tuple[str, str, str, str, int, float]], List[str]]:
+    """(out, mode, threads, seconds, per experiment (name, paper, word,
+    text, runs, seconds), the lines ``rhgame reproduce`` prints); see
+    :func:`rhgame.reproduce`."""
+
+def bench(
+    instances: List[str] = ...,
+    reps: int = 3,
+    brute_max_nodes: Optional[float] = None,
+    write: Optional[str] = None,
+    threads: Optional[int] = None,
+) -> str:
+    """The Markdown report of ``rhgame bench``; see :func:`rhgame.bench`."""

@@ -44,7 +44,8 @@ class BudgetError(RuntimeError):
     (``game.max_nodes`` for a game, ``theta_budget`` for Theta).
 
     Attributes:
-        context: The file, and for a sweep the case, that failed.
+        context: The file, and for a sweep the case, that failed (empty
+            when the message names neither, as for a benchmark's run).
         message: The solver's explanation, with the budget and what to change.
     """
 
@@ -57,7 +58,7 @@ class BudgetError(RuntimeError):
         self.message = message
 
     def __str__(self) -> str:
-        return f"{self.context}: {self.message}"
+        return f"{self.context}: {self.message}" if self.context else self.message
 
 
 class ScenarioWarning(UserWarning):

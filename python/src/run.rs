@@ -25,21 +25,27 @@ use crate::scenario::{PyScenario, energy_float};
 /// A rayon pool of `threads` workers (`None`: every core), 1 to 65535 as
 /// the command line's `--threads`.
 pub fn pool(threads: Option<i64>) -> PyResult<rayon::ThreadPool> {
-    let count = match threads {
-        None => 0,
-        Some(n) => match u16::try_from(n) {
-            Ok(n) if n >= 1 => usize::from(n),
-            _ => {
-                return Err(PyValueError::new_err(format!(
-                    "threads must be between 1 and 65535 (or None for every core), found {n}"
-                )));
-            }
-        },
-    };
     rayon::ThreadPoolBuilder::new()
-        .num_threads(count)
+        .num_threads(thread_count(threads)?.unwrap_or(0))
         .build()
         .map_err(|e| PyValueError::new_err(format!("cannot start the search threads: {e}")))
+}
+
+/// `threads` checked as the command line's `--threads`: 1 to 65535, or
+/// `None` for every core.
+///
+/// # Errors
+/// `ValueError` naming the bounds.
+pub fn thread_count(threads: Option<i64>) -> PyResult<Option<usize>> {
+    match threads {
+        None => Ok(None),
+        Some(n) => match u16::try_from(n) {
+            Ok(n) if n >= 1 => Ok(Some(usize::from(n))),
+            _ => Err(PyValueError::new_err(format!(
+                "threads must be between 1 and 65535 (or None for every core), found {n}"
+            ))),
+        },
+    }
 }
 
 /// The scenario with the solver `solver` (`None`: the scenario's own).

@@ -14,8 +14,8 @@ use clap::Args;
 use rhgame::report::count;
 use rhgame::theory::hunt::{self, CaseOutcome, HuntConfig};
 
-use crate::output::Output;
 use crate::stdout::outln;
+use rhgame_lab::output::Output;
 
 /// Arguments of `rhgame hunt`.
 #[derive(Debug, Args)]

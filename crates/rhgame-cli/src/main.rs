@@ -13,7 +13,6 @@ use clap::{Parser, Subcommand};
 mod analyze;
 mod bench;
 mod hunt;
-mod output;
 mod plot;
 pub mod progress;
 mod reproduce;
@@ -81,6 +80,7 @@ fn is_user_error(err: &anyhow::Error) -> bool {
             || cause.is::<rhgame::rolling::RunError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
+            || cause.downcast_ref::<rhgame_lab::LabError>().is_some_and(rhgame_lab::LabError::is_input)
             || cause
                 .downcast_ref::<rhgame::theory::TheoryError>()
                 .is_some_and(rhgame::theory::TheoryError::is_user_error)
@@ -98,26 +98,19 @@ fn parse_budget(text: &str) -> Result<u64, String> {
     Ok(value as u64)
 }
 
-/// A memory size given on the command line (`4GiB`, `512MiB`, ...).
-fn parse_size(text: &str) -> Result<u64, String> {
-    let t = text.trim();
-    let split = t.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(t.len());
-    let (number, unit) = t.split_at(split);
-    let factor: f64 = match unit.trim().to_ascii_lowercase().as_str() {
-        "" | "b" => 1.0,
-        "kib" => 1024.0,
-        "mib" => 1024.0 * 1024.0,
-        "gib" => 1024.0 * 1024.0 * 1024.0,
-        "tib" => 1024.0 * 1024.0 * 1024.0 * 1024.0,
-        _ => return Err(format!("`{text}` is not a size such as 4GiB or 512MiB")),
-    };
-    let value: f64 = number.parse().map_err(|_| format!("`{text}` is not a size such as 4GiB or 512MiB"))?;
-    let bytes = value * factor;
-    if !(1024.0 * 1024.0..1.8e19).contains(&bytes) {
-        return Err(format!("`{text}` must be at least 1MiB"));
+/// A memory size given on the command line, read as scenario files read
+/// `game.max_memory` (`4GiB`, `512MiB`, `2GB`, ...), and at least as large.
+fn parse_memory(text: &str) -> Result<u64, String> {
+    use rhgame::input::{format_byte_size, parse_byte_size};
+    use rhgame::scenario::MIN_MAX_MEMORY;
+    let bytes = parse_byte_size(text).map_err(|reason| format!("`--max-memory` {reason}"))?;
+    if bytes < MIN_MAX_MEMORY {
+        return Err(format!(
+            "`--max-memory` must be at least {} ({MIN_MAX_MEMORY} bytes), found \"{text}\"",
+            format_byte_size(MIN_MAX_MEMORY)
+        ));
     }
-    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "checked range")]
-    Ok(bytes as u64)
+    Ok(bytes)
 }
 
 /// Bad input detected by the binary itself (exit status 2).
@@ -135,6 +128,16 @@ impl std::error::Error for InputError {}
 #[cfg(test)]
 mod tests {
     use std::collections::BTreeSet;
+
+    #[test]
+    fn memory_sizes_are_read_as_in_scenario_files() {
+        assert_eq!(super::parse_memory("2GB"), Ok(2_000_000_000));
+        assert_eq!(super::parse_memory("512MiB"), Ok(512 << 20));
+        let e = super::parse_memory("4 gigs").unwrap_err();
+        assert_eq!(e, "`--max-memory` must be a size such as \"4GiB\" or \"512MiB\", found \"4 gigs\"");
+        let e = super::parse_memory("64KiB").unwrap_err();
+        assert_eq!(e, "`--max-memory` must be at least 1MiB (1048576 bytes), found \"64KiB\"");
+    }
 
     use clap::CommandFactory;
 

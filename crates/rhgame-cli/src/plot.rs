@@ -24,8 +24,8 @@ use rhgame_plot::{
 };
 
 use crate::InputError;
-use crate::output::Output;
 use crate::stdout::outln;
+use rhgame_lab::output::Output;
 
 /// Arguments of `rhgame plot`.
 #[derive(Debug, Args)]

@@ -8,7 +8,8 @@
 //! A bar reads `elapsed [=====>    ] pos/len UNIT  rate UNIT/s  ETA left  MESSAGE`.
 //! The message slot is free for a second rate the position does not show
 //! (nodes per second while games are counted, say): set it with
-//! [`ProgressBar::set_message`] and [`rate`].
+//! [`ProgressBar::set_message`] and [`rate`]. [`Bars`] shows the progress
+//! of `reproduce` and `bench` ([`rhgame_lab::progress`]) this way.
 
 use std::io::IsTerminal as _;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -16,8 +17,62 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressDrawTarget, ProgressState, ProgressStyle};
 use rhgame::solver::Monitor;
+use rhgame_lab::progress::{Bar, Progress, number, rate};
 
 pub use indicatif::ProgressBar;
+
+/// The progress of the lab's work on stderr: each of its bars a [`bar`],
+/// its notes lines; none of them when `quiet`.
+pub struct Bars {
+    /// `--quiet`.
+    pub quiet: bool,
+}
+
+impl Progress for Bars {
+    fn bar(&self, total: u64, unit: &str) -> Box<dyn Bar + '_> {
+        Box::new(Shown { bar: bar(total, unit, self.quiet), quiet: self.quiet })
+    }
+
+    fn note(&self, line: &str) {
+        if !self.quiet {
+            eprintln!("{line}");
+        }
+    }
+}
+
+/// One bar of [`Bars`]; its notes are printed only where it is not drawn.
+struct Shown {
+    bar: ProgressBar,
+    quiet: bool,
+}
+
+impl Bar for Shown {
+    fn set_prefix(&self, prefix: &str) {
+        self.bar.set_prefix(prefix.to_string());
+    }
+
+    fn set_message(&self, message: &str) {
+        self.bar.set_message(message.to_string());
+    }
+
+    fn inc_length(&self, delta: u64) {
+        self.bar.inc_length(delta);
+    }
+
+    fn inc(&self, delta: u64) {
+        self.bar.inc(delta);
+    }
+
+    fn note(&self, line: &str) {
+        if !self.quiet && self.bar.is_hidden() {
+            eprintln!("{line}");
+        }
+    }
+
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}
 
 /// A bar on stderr counting `total` things named `unit` ("runs", "games",
 /// ...), with elapsed time, rate per second and time left. Hidden when
@@ -100,30 +155,6 @@ pub fn style(unit: &str) -> ProgressStyle {
         .progress_chars("=> ")
 }
 
-/// `count` things named `unit` over `elapsed`, as a rate for a bar's
-/// message: `"2.50e6 nodes/s"`, `"12.3 games/s"`; `"- UNIT/s"` before any
-/// time has passed.
-#[expect(clippy::cast_precision_loss, reason = "a rate to show")]
-#[must_use]
-pub fn rate(count: u64, elapsed: Duration, unit: &str) -> String {
-    let seconds = elapsed.as_secs_f64();
-    if seconds <= 0.0 {
-        return format!("- {unit}/s");
-    }
-    format!("{} {unit}/s", number(count as f64 / seconds))
-}
-
-/// A rate in three significant figures: plain below 10^5, scientific above.
-fn number(x: f64) -> String {
-    if !x.is_finite() {
-        "-".to_string()
-    } else if x < 100_000.0 {
-        format!("{x:.1}")
-    } else {
-        format!("{x:.2e}")
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,10 +169,12 @@ mod tests {
     }
 
     #[test]
-    fn rates_read_per_second() {
-        assert_eq!(rate(25, Duration::from_secs(2), "games"), "12.5 games/s");
-        assert_eq!(rate(5_000_000, Duration::from_secs(2), "nodes"), "2.50e6 nodes/s");
-        assert_eq!(rate(1, Duration::ZERO, "nodes"), "- nodes/s");
-        assert_eq!(number(f64::INFINITY), "-");
+    fn quiet_lab_bars_are_hidden() {
+        let bars = Bars { quiet: true };
+        let b = bars.bar(1, "runs");
+        b.inc(1);
+        b.note("not printed");
+        b.finish();
+        bars.note("not printed either");
     }
 }

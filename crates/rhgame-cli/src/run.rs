@@ -10,9 +10,9 @@ use rhgame::rolling::{GameRecord, Observer};
 use rhgame::solver::Monitor;
 use rhgame::{Scenario, SolverKind, rolling};
 
-use crate::output::Output;
 use crate::progress::{self, ProgressBar};
 use crate::stdout::{out, outln};
+use rhgame_lab::output::Output;
 
 /// Arguments of `rhgame run`.
 #[derive(Debug, Args)]
@@ -38,8 +38,8 @@ pub struct RunArgs {
     /// Override the scenario's node budget per game (game.max_nodes).
     #[arg(long, value_name = "N", value_parser = crate::parse_budget)]
     max_nodes: Option<u64>,
-    /// Override the scenario's memory budget (game.max_memory), e.g. 4GiB.
-    #[arg(long, value_name = "SIZE", value_parser = crate::parse_size)]
+    /// Override the scenario's memory budget (game.max_memory), e.g. 4GiB or 2GB.
+    #[arg(long, value_name = "SIZE", value_parser = crate::parse_memory)]
     max_memory: Option<u64>,
     /// No progress bar on stderr.
     #[arg(long)]

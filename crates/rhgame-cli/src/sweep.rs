@@ -21,9 +21,9 @@ use rhgame::solver::Monitor;
 use rhgame::sweep::results::{self, CaseResult, Manifest};
 use rhgame::{Shard, Sweep, SweepError};
 
-use crate::output::Output;
 use crate::progress::{self, ProgressBar};
 use crate::stdout::outln;
+use rhgame_lab::output::Output;
 
 const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";

@@ -119,3 +119,29 @@ fn a_budget_too_small_for_the_program_is_refused() {
     assert!(stderr.contains("more than game.max_memory = 4 MiB"), "{stderr}");
     assert!(!out.exists());
 }
+
+#[test]
+fn memory_sizes_on_the_command_line_are_read_as_in_scenario_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("p.toml");
+    std::fs::write(&file, path4(2, 3, "")).unwrap();
+    let out = tmp.path().join("out");
+    let run =
+        |size: &str| rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--max-memory", size]);
+    // Decimal units, as game.max_memory = "2GB" reads.
+    let o = run("2GB");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary.contains("\"steps\": 3"), "{summary}");
+    std::fs::remove_dir_all(&out).unwrap();
+    for (bad, words) in [
+        ("4 gigs", "`--max-memory` must be a size such as \"4GiB\" or \"512MiB\", found \"4 gigs\""),
+        ("64KiB", "`--max-memory` must be at least 1MiB (1048576 bytes), found \"64KiB\""),
+    ] {
+        let o = run(bad);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {stderr}");
+        assert!(stderr.contains("--max-memory <SIZE>") && stderr.contains(words), "{bad}: {stderr}");
+        assert!(!out.exists());
+    }
+}

@@ -302,6 +302,22 @@ impl Sweep {
         Reader { text, file }.read(read_base)
     }
 
+    /// Checks a sweep file already parsed: `table` is the file's table as
+    /// [`DeTable::parse`] gives it, perhaps with keys set or removed since
+    /// (entries are taken in the order of their key spans), and `text` the
+    /// text its spans point into, which the line numbers of messages count
+    /// in. `file` and `read_base` are as for
+    /// [`Sweep::from_toml_str_with_base`].
+    ///
+    /// # Errors
+    /// As [`Sweep::load`].
+    pub fn from_table<F>(table: &DeTable<'_>, text: &str, file: &str, read_base: F) -> Result<Self, SweepError>
+    where
+        F: FnOnce(&str) -> (String, std::io::Result<String>),
+    {
+        Reader { text, file }.read_table(table, read_base)
+    }
+
     /// Total number of cases: grid points times states per point.
     #[must_use]
     pub fn cases(&self) -> u64 {
@@ -559,7 +575,14 @@ impl Reader<'_> {
             };
             self.error(None, message)
         })?;
-        let doc = doc.get_ref();
+        self.read_table(doc.get_ref(), read_base)
+    }
+
+    fn read_table(
+        &self,
+        doc: &DeTable<'_>,
+        read_base: impl FnOnce(&str) -> (String, std::io::Result<String>),
+    ) -> Res<Sweep> {
         let (mut base, mut axes, mut states, mut derived) = (None, Vec::new(), InitialStates::Base, Vec::new());
         let mut report_steps = Vec::new();
         for (name, span, value) in in_file_order(doc) {

@@ -6,13 +6,13 @@
 
 use std::fmt::Write as _;
 
-use anyhow::Result;
 use rhgame::report::count;
 use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 use rhgame_plot::{Heatmap, Overlay};
 
 use super::table::{Table, Verdict, count_f64, fixed, num, verb};
 use super::{Ctx, Files, Links};
+use crate::LabError;
 
 const NAME: &str = "clusters";
 
@@ -61,7 +61,7 @@ fn quick_ratio(r: f64) -> bool {
     (r.rem_euclid(2.0) - 1.0).abs() < 1e-9
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Clusters> {
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Clusters, LabError> {
     let mut sweep = ctx.sweep("clusters.sweep.toml")?;
     if ctx.quick {
         sweep.points.retain(|p| quick_ratio(ratio_of(&p.scenario)));

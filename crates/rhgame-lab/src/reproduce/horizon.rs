@@ -14,7 +14,6 @@
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
-use anyhow::Result;
 use rhgame::graph::EdgeSet;
 use rhgame::report::float;
 use rhgame_plot::{LineChart, Series};
@@ -22,7 +21,7 @@ use rhgame_plot::{LineChart, Series};
 use super::readings::Reading;
 use super::table::{Table, Verdict, count_f64, fixed, verb};
 use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::LabError;
 
 /// Which of the two experiments.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -136,7 +135,7 @@ fn mean(values: impl Iterator<Item = f64>, count: usize) -> f64 {
     values.sum::<f64>() / count_f64(count.max(1))
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
+pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study, LabError> {
     let mut groups = Vec::new();
     let mut states = 0;
     for reading in &ctx.readings {
@@ -150,9 +149,9 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study> {
 }
 
 /// The groups of one reading's sweep, in point order.
-fn run_reading(ctx: &Ctx, sweep: &rhgame::Sweep, reading: &Reading) -> Result<Vec<Group>> {
+fn run_reading(ctx: &Ctx, sweep: &rhgame::Sweep, reading: &Reading) -> Result<Vec<Group>, LabError> {
     let Some(kind_column) = sweep.columns().iter().position(|c| c == "graph.kind") else {
-        return Err(InputError(format!("{}: expected a `graph.kind` axis (path, complete)", sweep.file)).into());
+        return Err(LabError::Input(format!("{}: expected a `graph.kind` axis (path, complete)", sweep.file)));
     };
     let count = usize::try_from(sweep.states.count()).unwrap_or(usize::MAX);
     let data = ctx.runs(sweep, |case, scenario, run| {
@@ -252,7 +251,7 @@ impl Study {
         self.model_of(reading).map_or(stem.clone(), |m| m.file(&stem))
     }
 
-    fn write(&self, files: &mut Files) -> Result<()> {
+    fn write(&self, files: &mut Files) -> Result<(), LabError> {
         let mut cum =
             Table::new(&["reading", "beta_strong", "beta", "graph", "h", "T", "k", "mean_cumulative_applied_utility"]);
         let mut attacks = Table::new(&[

@@ -9,7 +9,6 @@
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
-use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::graph::EdgeSet;
 use rhgame::report::count;
@@ -19,6 +18,7 @@ use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 use super::readings::Reading;
 use super::table::{Table, Verdict, count_f64, fixed, groups, num};
 use super::{Ctx, Files, Links};
+use crate::LabError;
 
 const NAME: &str = "gap";
 
@@ -64,7 +64,7 @@ pub(crate) struct Gap {
     z0: f64,
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap> {
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
     let mut rows = Vec::new();
     for reading in &ctx.readings {
         let sweep = ctx.sweep_under("gap.sweep.toml", reading)?;

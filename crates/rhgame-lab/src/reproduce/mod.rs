@@ -12,7 +12,7 @@
 //! the report are computed from the data, never written by hand.
 //!
 //! `gap`, `horizon` and `period` run under several readings of the model's
-//! open choices ([`readings`]), plus the user's own (`--reading
+//! open choices (the module `readings`), plus the user's own (`--reading
 //! KEY=VALUE`); the report shows which of the paper's statements hold under
 //! each and names the readings under which most hold.
 //!
@@ -24,20 +24,18 @@
 
 use std::fmt::Write as _;
 use std::fs;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use anyhow::{Context, Result};
-use clap::Args;
 use rhgame::Sweep;
 use rhgame::report::count;
 use rhgame::rolling::Run;
 use rhgame::sweep::InitialStates;
 
-use crate::InputError;
+use crate::LabError;
 use crate::output::Output;
-use crate::progress::{self, ProgressBar};
+use crate::progress::{Bar, Progress, Quiet};
 
 mod clusters;
 mod gap;
@@ -49,46 +47,186 @@ mod table;
 mod weights;
 
 use readings::Reading;
-use table::{Table, Verdict};
+use table::Table;
+pub use table::Verdict;
 
-/// Arguments of `rhgame reproduce`.
-#[derive(Debug, Args)]
-pub struct ReproduceArgs {
-    /// Experiments to run: gap, weights, initial, clusters, horizon, period,
-    /// nonuniform, or all (the default).
-    #[arg(value_name = "NAME")]
-    names: Vec<String>,
-    /// Directory for the results: DIR/NAME/ per experiment and
-    /// DIR/REPRODUCTION.md.
-    #[arg(long, value_name = "DIR")]
-    out: PathBuf,
+/// What to reproduce and where, as given (the arguments of `rhgame
+/// reproduce`); [`Options::settings`] checks it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// Experiments to run: gap, weights, initial, clusters, horizon,
+    /// period, nonuniform, or all; none means all.
+    pub names: Vec<String>,
+    /// Directory for the results: `OUT/NAME/` per experiment and
+    /// `OUT/REPRODUCTION.md`.
+    pub out: PathBuf,
     /// Fewer random initial states (50), a coarser clusters grid and one
-    /// initial state for nonuniform on the 10-agent graph: a check that
-    /// everything runs, in well under two minutes.
-    #[arg(long)]
+    /// initial state for nonuniform on the 10-agent graph.
+    pub quick: bool,
+    /// Worker threads (`None`: every core). Results do not depend on it.
+    pub threads: Option<usize>,
+    /// The directory of the experiments' scenario and sweep files (`None`:
+    /// the copies built in, those of the repository's `examples/paper/`).
+    pub examples: Option<PathBuf>,
+    /// `KEY=VALUE` pairs (`model.supply=before_step`): together one more
+    /// reading that gap, horizon and period are run and compared under.
+    pub readings: Vec<String>,
+    /// Also write `DOCS/REPRODUCTION.md` and `DOCS/figures/*.png` (needs all
+    /// experiments in full); with `quick`, only records the run time in
+    /// `DOCS/reproduce-times.csv`.
+    pub docs: Option<PathBuf>,
+}
+
+impl Options {
+    /// Every experiment in full into `out`, on every core, from the
+    /// built-in files.
+    pub fn new(out: impl Into<PathBuf>) -> Self {
+        Options {
+            names: Vec::new(),
+            out: out.into(),
+            quick: false,
+            threads: None,
+            examples: None,
+            readings: Vec::new(),
+            docs: None,
+        }
+    }
+
+    /// The options checked: the experiments named, the readings, the
+    /// examples directory.
+    ///
+    /// # Errors
+    /// [`LabError::Input`] for an unknown experiment, `docs` without every
+    /// experiment or with a reading, a bad reading, an examples directory
+    /// that is not one, or `threads` = 0.
+    pub fn settings(&self) -> Result<Settings, LabError> {
+        let experiments = select(&self.names)?;
+        if self.docs.is_some() && experiments != ALL {
+            return Err(LabError::Input(
+                "--docs writes the whole report and needs every experiment: use `rhgame reproduce all --docs DIR`"
+                    .to_string(),
+            ));
+        }
+        if self.docs.is_some() && !self.readings.is_empty() {
+            return Err(LabError::Input(
+                "--docs writes the report of the built-in readings; leave --reading out (without --docs the report \
+                 in --out compares your reading too)"
+                    .to_string(),
+            ));
+        }
+        let readings = readings::readings(&self.readings)?;
+        if let Some(dir) = self.examples.as_ref().filter(|d| !d.is_dir()) {
+            return Err(LabError::Input(format!(
+                "--examples {}: not a directory; pass the directory of gap.sweep.toml and the other experiment \
+                 files, or leave --examples out to use the built-in copies",
+                dir.display()
+            )));
+        }
+        if self.threads == Some(0) {
+            return Err(LabError::Input("--threads must be at least 1".to_string()));
+        }
+        Ok(Settings {
+            experiments,
+            readings,
+            out: self.out.clone(),
+            quick: self.quick,
+            threads: self.threads,
+            examples: self.examples.clone(),
+            docs: self.docs.clone(),
+        })
+    }
+}
+
+/// Checked [`Options`]: what [`Settings::run`] runs.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    experiments: Vec<Experiment>,
+    /// The built-in readings, then the one given, if any.
+    readings: Vec<Reading>,
+    out: PathBuf,
     quick: bool,
-    /// Also write DOCS/REPRODUCTION.md and DOCS/figures/*.png (needs all
-    /// experiments in full). With --quick, only records the run time in
-    /// DOCS/reproduce-times.csv, for the next full run's report.
-    #[arg(long, value_name = "DOCS")]
-    docs: Option<PathBuf>,
-    /// Worker threads (default: every core). Results do not depend on it.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
-    threads: Option<u16>,
-    /// Read the experiments' scenario and sweep files from DIR instead of
-    /// the copies built into rhgame (those of the repository's
-    /// `examples/paper/`).
-    #[arg(long, value_name = "DIR")]
+    threads: Option<usize>,
     examples: Option<PathBuf>,
-    /// No progress bar and no progress lines on stderr (errors are still
-    /// printed).
-    #[arg(long)]
-    quiet: bool,
-    /// A scenario key and value, such as model.defender_ties=spend_at_end:
-    /// all --reading pairs together make one more reading that gap,
-    /// horizon and period are run and compared under.
-    #[arg(long = "reading", value_name = "KEY=VALUE")]
-    readings: Vec<String>,
+    docs: Option<PathBuf>,
+}
+
+/// Checks `options` and runs them ([`Options::settings`], [`Settings::run`]).
+///
+/// # Errors
+/// As those.
+pub fn reproduce(options: &Options, progress: &dyn Progress) -> Result<Reproduction, LabError> {
+    options.settings()?.run(progress)
+}
+
+/// What a reproduction did: what `rhgame reproduce` prints
+/// ([`Reproduction::lines`]).
+#[derive(Clone, Debug)]
+pub struct Reproduction {
+    /// The output directory: `OUT/REPRODUCTION.md` and `OUT/NAME/`.
+    pub out: PathBuf,
+    /// `"quick"` or `"full"`.
+    pub mode: &'static str,
+    /// Worker threads used.
+    pub threads: usize,
+    /// Wall-clock seconds of the experiments.
+    pub seconds: f64,
+    /// Each experiment run, in the paper's order.
+    pub experiments: Vec<Outcome>,
+    /// What went into the docs directory, with `docs`.
+    pub docs: Option<Docs>,
+}
+
+/// One experiment of a [`Reproduction`].
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// Its name (`gap`, `weights`, ...): its files are in `OUT/NAME/`.
+    pub name: &'static str,
+    /// Where it is in the paper.
+    pub paper: &'static str,
+    /// What the data say against the paper's statements.
+    pub verdict: Verdict,
+    /// Rolling-horizon runs made.
+    pub runs: u64,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+}
+
+/// What a reproduction wrote into the docs directory.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Docs {
+    /// A quick run: its time, in this file (`DOCS/reproduce-times.csv`).
+    TimeRecorded(PathBuf),
+    /// A full run: `DOCS/REPRODUCTION.md` and `DOCS/figures/`, in this
+    /// directory.
+    Written(PathBuf),
+}
+
+impl Reproduction {
+    /// The lines `rhgame reproduce` prints on stdout: what was written, and
+    /// each experiment's verdict.
+    #[must_use]
+    pub fn lines(&self) -> Vec<String> {
+        let dirs = if self.experiments.len() == 1 {
+            "1 experiment directory".to_string()
+        } else {
+            format!("{} experiment directories", self.experiments.len())
+        };
+        let mut lines =
+            vec![format!("wrote {}/REPRODUCTION.md and {dirs} in {:.1} s", self.out.display(), self.seconds)];
+        for e in &self.experiments {
+            lines.push(format!("  {}: {}: {}", e.name, e.verdict.word, e.verdict.text));
+        }
+        match &self.docs {
+            Some(Docs::TimeRecorded(path)) => {
+                lines.push(format!("recorded the quick run's time in {}", path.display()));
+            }
+            Some(Docs::Written(docs)) => {
+                lines.push(format!("wrote {}/REPRODUCTION.md and {}/figures/", docs.display(), docs.display()));
+            }
+            None => {}
+        }
+        lines
+    }
 }
 
 /// One experiment of the paper.
@@ -112,6 +250,12 @@ const ALL: [Experiment; 7] = [
     Experiment::Period,
     Experiment::Nonuniform,
 ];
+
+/// The experiments' names, in the paper's order.
+#[must_use]
+pub fn names() -> [&'static str; 7] {
+    ALL.map(Experiment::name)
+}
 
 impl Experiment {
     fn name(self) -> &'static str {
@@ -150,9 +294,8 @@ impl Experiment {
     }
 }
 
-/// The experiments named on the command line, in the order of [`ALL`],
-/// each once.
-fn select(names: &[String]) -> Result<Vec<Experiment>, InputError> {
+/// The experiments named, in the order of [`ALL`], each once.
+fn select(names: &[String]) -> Result<Vec<Experiment>, LabError> {
     let valid = || format!("{} (or all)", ALL.map(Experiment::name).join(", "));
     let mut chosen = Vec::new();
     for name in names {
@@ -163,7 +306,7 @@ fn select(names: &[String]) -> Result<Vec<Experiment>, InputError> {
         match ALL.iter().find(|e| e.name() == name) {
             Some(&e) => chosen.push(e),
             None => {
-                return Err(InputError(format!("unknown experiment `{name}`; the experiments are {}", valid())));
+                return Err(LabError::Input(format!("unknown experiment `{name}`; the experiments are {}", valid())));
             }
         }
     }
@@ -174,7 +317,7 @@ fn select(names: &[String]) -> Result<Vec<Experiment>, InputError> {
 }
 
 /// The experiments' files as they are in the repository's `examples/paper/`,
-/// built into the binary so that `rhgame reproduce` runs from any directory.
+/// built into the library so that a reproduction runs from any directory.
 const BUILT_IN: [(&str, &str); 18] = [
     ("gap.toml", include_str!("../../../../examples/paper/gap.toml")),
     ("gap.sweep.toml", include_str!("../../../../examples/paper/gap.sweep.toml")),
@@ -208,49 +351,61 @@ fn built_in(name: &str) -> (String, std::io::Result<String>) {
 
 /// What every experiment gets: where its files are (`None`: built in),
 /// the mode, a progress bar, the readings to run under.
-pub(crate) struct Ctx {
-    examples: Option<PathBuf>,
+pub(crate) struct Ctx<'a> {
+    examples: Option<&'a Path>,
     quick: bool,
-    bar: ProgressBar,
+    bar: Box<dyn Bar + 'a>,
+    progress: &'a dyn Progress,
+    /// Runs made so far.
+    runs: AtomicU64,
     /// The built-in readings, then the one given with `--reading`.
     readings: Vec<Reading>,
 }
 
-impl Ctx {
+impl Ctx<'_> {
     /// Loads sweep file `name` (from the examples directory, or built in),
     /// with 50 initial states in quick mode.
-    fn sweep(&self, name: &str) -> Result<Sweep> {
+    fn sweep(&self, name: &str) -> Result<Sweep, LabError> {
         self.load(name, None)
     }
 
     /// As [`Ctx::sweep`], with `reading` laid over the sweep; an error
     /// names the reading.
-    fn sweep_under(&self, name: &str, reading: &Reading) -> Result<Sweep> {
+    fn sweep_under(&self, name: &str, reading: &Reading) -> Result<Sweep, LabError> {
         if reading.is_default() {
             return self.sweep(name);
         }
-        self.load(name, Some(reading)).with_context(|| {
-            if reading.given {
+        self.load(name, Some(reading)).map_err(|e| {
+            let context = if reading.given {
                 format!("--reading {}", reading.label)
             } else {
                 format!("the reading {}", reading.label)
-            }
+            };
+            LabError::context(context, e)
         })
     }
 
-    fn load(&self, name: &str, reading: Option<&Reading>) -> Result<Sweep> {
-        let laid = |text: &str| reading.map_or_else(|| text.to_string(), |r| readings::lay_over(text, r));
-        let mut sweep = if let Some(dir) = &self.examples {
+    fn load(&self, name: &str, reading: Option<&Reading>) -> Result<Sweep, LabError> {
+        let mut sweep = if let Some(dir) = self.examples {
             let path = dir.join(name);
             match (reading, fs::read_to_string(&path)) {
-                (Some(_), Ok(text)) => Sweep::from_toml_str(&laid(&text), &path.display().to_string(), dir)?,
+                (Some(reading), Ok(text)) => {
+                    let read_base = |base: &str| {
+                        let path = dir.join(base);
+                        (path.display().to_string(), fs::read_to_string(&path))
+                    };
+                    readings::sweep_under(&text, &path.display().to_string(), reading, read_base)?
+                }
                 // The sweep engine words the error of a file it cannot read.
                 _ => Sweep::load(&path)?,
             }
         } else {
             let (file, text) = built_in(name);
-            let text = text.map_err(|e| InputError(format!("{file}: {e}")))?;
-            Sweep::from_toml_str_with_base(&laid(&text), &file, built_in)?
+            let text = text.map_err(|e| LabError::Input(format!("{file}: {e}")))?;
+            match reading {
+                Some(reading) => readings::sweep_under(&text, &file, reading, built_in)?,
+                None => Sweep::from_toml_str_with_base(&text, &file, built_in)?,
+            }
         };
         if self.quick {
             if let InitialStates::Random { count, .. } = &mut sweep.states {
@@ -261,7 +416,7 @@ impl Ctx {
     }
 
     /// Runs every case of `sweep` and reduces each run, in case order.
-    fn runs<T, F>(&self, sweep: &Sweep, reduce: F) -> Result<Vec<T>>
+    fn runs<T, F>(&self, sweep: &Sweep, reduce: F) -> Result<Vec<T>, LabError>
     where
         T: Send,
         F: Fn(u64, &rhgame::Scenario, &Run) -> T + Sync,
@@ -272,19 +427,23 @@ impl Ctx {
 
     /// Runs the cases `cases` of `sweep` and reduces each run, in the order
     /// of `cases`.
-    fn runs_of<T, F>(&self, sweep: &Sweep, cases: &[u64], reduce: F) -> Result<Vec<T>>
+    fn runs_of<T, F>(&self, sweep: &Sweep, cases: &[u64], reduce: F) -> Result<Vec<T>, LabError>
     where
         T: Send,
         F: Fn(u64, &rhgame::Scenario, &Run) -> T + Sync,
     {
+        if self.progress.stopped() {
+            return Err(LabError::Stopped);
+        }
         self.bar.inc_length(cases.len() as u64);
         let out = sweep
             .map_runs(cases, |case, scenario, run| {
                 let value = reduce(case, scenario, run);
+                self.runs.fetch_add(1, Ordering::Relaxed);
                 self.bar.inc(1);
                 value
             })
-            .with_context(|| sweep.file.clone())?;
+            .map_err(|e| LabError::context(sweep.file.clone(), e))?;
         Ok(out)
     }
 }
@@ -305,13 +464,13 @@ impl Files {
         self.files.push((name.to_string(), bytes));
     }
 
-    fn table(&mut self, name: &str, table: &Table) -> Result<()> {
+    fn table(&mut self, name: &str, table: &Table) -> Result<(), LabError> {
         self.add(name, table.csv()?);
         Ok(())
     }
 
     /// `NAME.svg` and `NAME.png`; the PNG goes into the report.
-    fn chart(&mut self, name: &str, chart: &rhgame_plot::Chart) -> Result<()> {
+    fn chart(&mut self, name: &str, chart: &rhgame_plot::Chart) -> Result<(), LabError> {
         self.add(&format!("{name}.svg"), chart.svg()?.into_bytes());
         self.add(&format!("{name}.png"), chart.png()?);
         self.figures.push(format!("{name}.png"));
@@ -379,7 +538,7 @@ struct Finished {
     readings: Vec<Reading>,
 }
 
-fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
+fn body_of(e: Experiment, ctx: &Ctx<'_>, files: &mut Files) -> Result<Body, LabError> {
     Ok(match e {
         Experiment::Gap => Body::Gap(gap::run(ctx, files)?),
         Experiment::Weights => Body::Weights(weights::run(ctx, files)?),
@@ -391,179 +550,165 @@ fn body_of(e: Experiment, ctx: &Ctx, files: &mut Files) -> Result<Body> {
     })
 }
 
-/// How an experiment is run: where its files are, the mode, the readings.
-struct Setup<'a> {
-    examples: Option<&'a Path>,
-    quick: bool,
-    quiet: bool,
-    readings: &'a [Reading],
-}
+impl Settings {
+    /// The names of the experiments to run, in the paper's order.
+    #[must_use]
+    pub fn experiments(&self) -> Vec<&'static str> {
+        self.experiments.iter().map(|e| e.name()).collect()
+    }
 
-impl Setup<'_> {
-    fn ctx(&self, e: Experiment) -> Ctx {
+    /// The context of experiment `e`: its bar on `progress` and the
+    /// readings it runs under.
+    fn ctx<'a>(&'a self, e: Experiment, progress: &'a dyn Progress) -> Ctx<'a> {
         // The total grows as the experiment loads its sweeps.
-        let bar = progress::bar(0, "runs", self.quiet);
-        bar.set_prefix(format!("{:>8} ", e.name()));
-        let readings = if e.reading_files().is_empty() { self.readings[..1].to_vec() } else { self.readings.to_vec() };
-        Ctx { examples: self.examples.map(Path::to_path_buf), quick: self.quick, bar, readings }
+        let bar = progress.bar(0, "runs");
+        bar.set_prefix(&format!("{:>8} ", e.name()));
+        let readings = if e.reading_files().is_empty() { self.readings[..1].to_vec() } else { self.readings.clone() };
+        Ctx { examples: self.examples.as_deref(), quick: self.quick, bar, progress, runs: AtomicU64::new(0), readings }
     }
-}
 
-/// Loads every sweep of the experiments under the reading given with
-/// `--reading`, so that a bad value stops the command before anything runs.
-fn check_given(experiments: &[Experiment], setup: &Setup<'_>) -> Result<()> {
-    let Some(given) = setup.readings.iter().find(|r| r.given) else {
-        return Ok(());
-    };
-    let using: Vec<Experiment> = experiments.iter().copied().filter(|e| !e.reading_files().is_empty()).collect();
-    if using.is_empty() {
-        return Err(InputError(format!(
-            "--reading applies to gap, horizon and period, and none of them is selected (selected: {})",
-            experiments.iter().map(|e| e.name()).collect::<Vec<_>>().join(", ")
-        ))
-        .into());
-    }
-    let quiet = Setup { quiet: true, ..*setup };
-    for e in using {
-        let ctx = quiet.ctx(e);
-        for file in e.reading_files() {
-            ctx.sweep_under(file, given)?;
+    /// Loads every sweep of the experiments under the reading given with
+    /// `--reading`, so that a bad value stops the command before anything
+    /// runs.
+    fn check_given(&self) -> Result<(), LabError> {
+        let Some(given) = self.readings.iter().find(|r| r.given) else {
+            return Ok(());
+        };
+        let using: Vec<Experiment> =
+            self.experiments.iter().copied().filter(|e| !e.reading_files().is_empty()).collect();
+        if using.is_empty() {
+            return Err(LabError::Input(format!(
+                "--reading applies to gap, horizon and period, and none of them is selected (selected: {})",
+                self.experiments().join(", ")
+            )));
         }
-    }
-    Ok(())
-}
-
-fn run_one(e: Experiment, setup: &Setup<'_>) -> Result<Finished> {
-    let ctx = setup.ctx(e);
-    let clock = Instant::now();
-    let mut files = Files::default();
-    let body = body_of(e, &ctx, &mut files);
-    let runs = ctx.bar.position();
-    ctx.bar.finish_and_clear();
-    let body = body?;
-    Ok(Finished { experiment: e, files, body, seconds: clock.elapsed().as_secs_f64(), runs, readings: ctx.readings })
-}
-
-/// The experiments and readings the arguments ask for, checked.
-fn checked(args: &ReproduceArgs) -> Result<(Vec<Experiment>, Vec<Reading>)> {
-    let experiments = select(&args.names)?;
-    if args.docs.is_some() && experiments != ALL {
-        return Err(InputError(
-            "--docs writes the whole report and needs every experiment: use `rhgame reproduce all --docs DIR`"
-                .to_string(),
-        )
-        .into());
-    }
-    if args.docs.is_some() && !args.readings.is_empty() {
-        return Err(InputError(
-            "--docs writes the report of the built-in readings; leave --reading out (without --docs the report \
-             in --out compares your reading too)"
-                .to_string(),
-        )
-        .into());
-    }
-    let readings = readings::readings(&args.readings)?;
-    if let Some(dir) = args.examples.as_ref().filter(|d| !d.is_dir()) {
-        return Err(InputError(format!(
-            "--examples {}: not a directory; pass the directory of gap.sweep.toml and the other experiment \
-             files, or leave --examples out to use the built-in copies",
-            dir.display()
-        ))
-        .into());
-    }
-    Ok((experiments, readings))
-}
-
-/// `rhgame reproduce`.
-pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
-    let (experiments, readings) = checked(args)?;
-    let mut pool = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = args.threads {
-        pool = pool.num_threads(usize::from(n));
-    }
-    let pool = pool.build().context("cannot start worker threads")?;
-    let threads = pool.current_num_threads();
-    let setup = Setup { examples: args.examples.as_deref(), quick: args.quick, quiet: args.quiet, readings: &readings };
-    check_given(&experiments, &setup)?;
-    let mode = if args.quick { "quick" } else { "full" };
-    let note = |line: String| {
-        if !args.quiet {
-            eprintln!("{line}");
+        for e in using {
+            let ctx = self.ctx(e, &Quiet);
+            for file in e.reading_files() {
+                ctx.sweep_under(file, given)?;
+            }
         }
-    };
-    note(format!(
-        "rhgame: reproduce {} ({mode}, {}) into {}",
-        experiments.iter().map(|e| e.name()).collect::<Vec<_>>().join(" "),
-        count(threads, "thread"),
-        args.out.display()
-    ));
-    let clock = Instant::now();
-    let mut done = Vec::with_capacity(experiments.len());
-    for &e in &experiments {
-        note(format!("rhgame: {}: {} ...", e.name(), e.paper()));
-        let finished = pool.install(|| run_one(e, &setup))?;
-        note(format!("rhgame: {}: {} in {:.1} s", e.name(), count(finished.runs, "run"), finished.seconds));
-        done.push(finished);
+        Ok(())
     }
-    let total = clock.elapsed().as_secs_f64();
 
-    let timing = Timing { mode, threads, total, per: done.iter().map(|f| (f.experiment, f.seconds)).collect() };
-    for f in &done {
+    fn run_one(&self, e: Experiment, progress: &dyn Progress) -> Result<Finished, LabError> {
+        if progress.stopped() {
+            return Err(LabError::Stopped);
+        }
+        let ctx = self.ctx(e, progress);
+        let clock = Instant::now();
+        let mut files = Files::default();
+        let body = body_of(e, &ctx, &mut files);
+        ctx.bar.finish();
+        let body = body?;
+        Ok(Finished {
+            experiment: e,
+            files,
+            body,
+            seconds: clock.elapsed().as_secs_f64(),
+            runs: ctx.runs.load(Ordering::Relaxed),
+            readings: ctx.readings,
+        })
+    }
+
+    /// Runs the experiments and writes their files: `OUT/NAME/*` and
+    /// `OUT/REPRODUCTION.md`, and with `docs` the docs' report, figures
+    /// and run times. Notes on `progress` say what runs (the lines
+    /// `rhgame reproduce` prints on stderr). The CSV and SVG files are the
+    /// same bytes on every run and thread count.
+    ///
+    /// # Errors
+    /// [`LabError`]: bad input (an invalid experiment file or reading, a
+    /// run over its budget) before anything is written, a file that cannot
+    /// be written, [`LabError::Stopped`].
+    pub fn run(&self, progress: &dyn Progress) -> Result<Reproduction, LabError> {
+        let mut pool = rayon::ThreadPoolBuilder::new();
+        if let Some(n) = self.threads {
+            pool = pool.num_threads(n);
+        }
+        let pool = pool.build().map_err(|e| LabError::Failed(format!("cannot start worker threads: {e}")))?;
+        let threads = pool.current_num_threads();
+        self.check_given()?;
+        let mode = if self.quick { "quick" } else { "full" };
+        progress.note(&format!(
+            "rhgame: reproduce {} ({mode}, {}) into {}",
+            self.experiments().join(" "),
+            count(threads, "thread"),
+            self.out.display()
+        ));
+        let clock = Instant::now();
+        let mut done = Vec::with_capacity(self.experiments.len());
+        for &e in &self.experiments {
+            progress.note(&format!("rhgame: {}: {} ...", e.name(), e.paper()));
+            let finished = pool.install(|| self.run_one(e, progress))?;
+            progress.note(&format!(
+                "rhgame: {}: {} in {:.1} s",
+                e.name(),
+                count(finished.runs, "run"),
+                finished.seconds
+            ));
+            done.push(finished);
+        }
+        let total = clock.elapsed().as_secs_f64();
+        if progress.stopped() {
+            return Err(LabError::Stopped);
+        }
+
+        let timing = Timing { mode, threads, total, per: done.iter().map(|f| (f.experiment, f.seconds)).collect() };
+        for f in &done {
+            let mut out = Output::default();
+            for (name, bytes) in &f.files.files {
+                out.add(name, bytes.clone());
+            }
+            out.commit(&self.out.join(f.experiment.name()))?;
+        }
         let mut out = Output::default();
-        for (name, bytes) in &f.files.files {
-            out.add(name, bytes.clone());
-        }
-        out.commit(&args.out.join(f.experiment.name()))?;
-    }
-    let mut out = Output::default();
-    out.add("REPRODUCTION.md", report(&done, Links::OutDir, &timing, &[]).into_bytes());
-    out.commit(&args.out)?;
-    // What was written, on stdout; a reader that has gone (a closed pipe)
-    // does not stop the docs from being written.
-    let mut stdout = std::io::stdout().lock();
-    let _ = writeln!(
-        stdout,
-        "wrote {}/REPRODUCTION.md and {} in {total:.1} s",
-        args.out.display(),
-        if done.len() == 1 {
-            "1 experiment directory".to_string()
-        } else {
-            format!("{} experiment directories", done.len())
-        }
-    );
-    for f in &done {
-        let v = verdict(&f.body);
-        let _ = writeln!(stdout, "  {}: {}: {}", f.experiment.name(), v.word, v.text);
+        out.add("REPRODUCTION.md", report(&done, Links::OutDir, &timing, &[]).into_bytes());
+        out.commit(&self.out)?;
+        let docs = match &self.docs {
+            Some(docs) => Some(self.write_docs(docs, &done, &timing)?),
+            None => None,
+        };
+        let experiments = done
+            .iter()
+            .map(|f| Outcome {
+                name: f.experiment.name(),
+                paper: f.experiment.paper(),
+                verdict: verdict(&f.body),
+                runs: f.runs,
+                seconds: f.seconds,
+            })
+            .collect();
+        Ok(Reproduction { out: self.out.clone(), mode, threads, seconds: total, experiments, docs })
     }
 
-    if let Some(docs) = &args.docs {
+    /// The docs' run times, and after a full run their report and figures.
+    fn write_docs(&self, docs: &Path, done: &[Finished], timing: &Timing) -> Result<Docs, LabError> {
         let times_path = docs.join(TIMES);
         let mut times = read_times(&times_path)?;
-        times.retain(|t| t.mode != mode);
-        times.push(TimeRow { mode: mode.to_string(), threads, seconds: total });
+        times.retain(|t| t.mode != timing.mode);
+        times.push(TimeRow { mode: timing.mode.to_string(), threads: timing.threads, seconds: timing.total });
         times.sort_by(|a, b| b.mode.cmp(&a.mode));
         let mut out = Output::default();
         out.add(TIMES, write_times(&times).into_bytes());
-        if !args.quick {
-            out.add("REPRODUCTION.md", report(&done, Links::Docs, &timing, &times).into_bytes());
+        if !self.quick {
+            out.add("REPRODUCTION.md", report(done, Links::Docs, timing, &times).into_bytes());
         }
         out.commit(docs)?;
-        if args.quick {
-            let _ = writeln!(stdout, "recorded the quick run's time in {}", times_path.display());
-        } else {
-            let mut figures = Output::default();
-            for f in &done {
-                for name in &f.files.figures {
-                    if let Some((_, bytes)) = f.files.files.iter().find(|(n, _)| n == name) {
-                        figures.add(&format!("{}-{name}", f.experiment.name()), bytes.clone());
-                    }
+        if self.quick {
+            return Ok(Docs::TimeRecorded(times_path));
+        }
+        let mut figures = Output::default();
+        for f in done {
+            for name in &f.files.figures {
+                if let Some((_, bytes)) = f.files.files.iter().find(|(n, _)| n == name) {
+                    figures.add(&format!("{}-{name}", f.experiment.name()), bytes.clone());
                 }
             }
-            figures.commit(&docs.join("figures"))?;
-            let _ = writeln!(stdout, "wrote {}/REPRODUCTION.md and {}/figures/", docs.display(), docs.display());
         }
+        figures.commit(&docs.join("figures"))?;
+        Ok(Docs::Written(docs.to_path_buf()))
     }
-    Ok(())
 }
 
 /// The experiment's verdict.
@@ -594,11 +739,11 @@ struct TimeRow {
     seconds: f64,
 }
 
-fn read_times(path: &Path) -> Result<Vec<TimeRow>> {
+fn read_times(path: &Path) -> Result<Vec<TimeRow>, LabError> {
     let text = match fs::read_to_string(path) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+        Err(e) => return Err(LabError::io(format!("cannot read {}", path.display()), e)),
     };
     // A damaged file only loses the old times.
     Ok(text
@@ -819,7 +964,7 @@ mod tests {
         assert_eq!(names(&[]).unwrap(), ALL);
         assert_eq!(names(&["all"]).unwrap(), ALL);
         assert_eq!(names(&["period", "gap", "gap"]).unwrap(), [Experiment::Gap, Experiment::Period]);
-        let err = names(&["gap", "gaps"]).unwrap_err().0;
+        let err = names(&["gap", "gaps"]).unwrap_err().to_string();
         assert!(err.contains("unknown experiment `gaps`"), "{err}");
         assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform (or all)"), "{err}");
     }

@@ -17,14 +17,13 @@
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
-use anyhow::Result;
 use rhgame::report::float;
 use rhgame::rolling::Clock;
 use rhgame_plot::{LineChart, Series};
 
 use super::table::{Table, Verdict, count_f64, fixed, groups};
 use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::LabError;
 
 const NAME: &str = "nonuniform";
 
@@ -186,7 +185,7 @@ pub(crate) struct Nonuniform {
     ten_cases: usize,
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Nonuniform> {
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Nonuniform, LabError> {
     let mut groups: Vec<Group> = Vec::new();
     for (net, periods, file) in FILES {
         let sweep = ctx.sweep(file)?;
@@ -226,14 +225,13 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Nonuniform> {
         })?;
         for (timing, label, case) in data {
             if !periods.fits(timing.attacker, timing.defender) {
-                return Err(InputError(format!(
+                return Err(LabError::Input(format!(
                     "{}: expected {} at every grid point, found T_A = {}, T_D = {}",
                     sweep.file,
                     periods.label(),
                     timing.attacker.period,
                     timing.defender.period
-                ))
-                .into());
+                )));
             }
             let slot = groups.iter().position(|g| {
                 g.net == net && g.periods == periods && g.attacker == timing.attacker && g.defender == timing.defender
@@ -411,7 +409,7 @@ impl Nonuniform {
         t
     }
 
-    fn write(&self, files: &mut Files) -> Result<()> {
+    fn write(&self, files: &mut Files) -> Result<(), LabError> {
         let key = ["graph", "periods", "h_A", "T_A", "h_D", "T_D"];
         let mut summary = Table::new(
             &[

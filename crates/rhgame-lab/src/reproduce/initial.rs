@@ -5,14 +5,13 @@
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
-use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::graph::EdgeSet;
 use rhgame::rolling::Run;
 
 use super::table::{Table, Verdict, count_f64, fixed, group, groups, num};
 use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::LabError;
 
 const NAME: &str = "initial";
 
@@ -82,16 +81,15 @@ pub(crate) struct Initial {
     pub(crate) cases: Vec<Case>,
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Initial> {
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Initial, LabError> {
     let sweep = ctx.sweep("initial.sweep.toml")?;
     if sweep.cases() != FINDINGS.len() as u64 {
-        return Err(InputError(format!(
+        return Err(LabError::Input(format!(
             "{}: expected the paper's {} initial states, found {} cases",
             sweep.file,
             FINDINGS.len(),
             sweep.cases()
-        ))
-        .into());
+        )));
     }
     let runs = ctx.runs(&sweep, |_, scenario, run| (scenario.clone(), run.clone()))?;
     let mut cases = Vec::with_capacity(runs.len());

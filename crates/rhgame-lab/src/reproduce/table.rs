@@ -1,8 +1,9 @@
 //! A table of strings, written as CSV (data files) or Markdown (the
 //! report), and the verdict every experiment ends with.
 
-use anyhow::Result;
 use rhgame::report::float;
+
+use crate::LabError;
 
 /// Rows under a header; every cell already formatted.
 #[derive(Clone, Debug, Default)]
@@ -21,13 +22,14 @@ impl Table {
         self.rows.push(row);
     }
 
-    pub(crate) fn csv(&self) -> Result<Vec<u8>> {
+    pub(crate) fn csv(&self) -> Result<Vec<u8>, LabError> {
+        let failed = |e: csv::Error| LabError::Failed(e.to_string());
         let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(&self.header)?;
+        w.write_record(&self.header).map_err(failed)?;
         for row in &self.rows {
-            w.write_record(row)?;
+            w.write_record(row).map_err(failed)?;
         }
-        w.into_inner().map_err(|e| anyhow::anyhow!("cannot write a CSV table: {e}"))
+        w.into_inner().map_err(|e| LabError::Failed(format!("cannot write a CSV table: {e}")))
     }
 
     /// The table in Markdown, `|` in cells escaped.
@@ -82,12 +84,12 @@ pub(crate) fn count_f64(n: usize) -> f64 {
 
 /// An experiment's conclusion: one word for the overview and a sentence
 /// computed from the data.
-#[derive(Clone, Debug)]
-pub(crate) struct Verdict {
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Verdict {
     /// "agrees", "differs", "partly agrees", or "not in the paper".
-    pub(crate) word: &'static str,
+    pub word: &'static str,
     /// Why, with the numbers.
-    pub(crate) text: String,
+    pub text: String,
 }
 
 impl Verdict {

@@ -7,14 +7,13 @@
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
 
-use anyhow::Result;
 use rhgame::Scenario;
 use rhgame::rolling::Run;
 use rhgame_plot::{LineChart, Marker, Scale, Series};
 
 use super::table::{Table, Verdict, fixed, num};
 use super::{Ctx, Files, Links};
-use crate::InputError;
+use crate::LabError;
 
 const NAME: &str = "weights";
 
@@ -73,18 +72,17 @@ pub(crate) struct Weights {
     by_weight: Vec<(f64, Vec<Point>)>,
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Weights> {
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Weights, LabError> {
     let sweep = ctx.sweep("weights.sweep.toml")?;
     let runs = ctx.runs(&sweep, |_, scenario, run| (scenario.clone(), run.clone()))?;
     let points: Vec<Point> = runs.iter().map(|(s, r)| point(s, r)).collect();
     let mut panels = Vec::new();
     for target in [0.1, 0.9] {
         let Some((scenario, run)) = runs.iter().find(|(s, _)| (s.model.a - target).abs() < 1e-12) else {
-            return Err(InputError(format!(
+            return Err(LabError::Input(format!(
                 "{}: no grid point with game.a = {target} (the panels of Figs. 1-4)",
                 sweep.file
-            ))
-            .into());
+            )));
         };
         let label = num(target);
         let title = format!("path, a = {label}, b = {}", num(scenario.model.b));
