@@ -80,6 +80,17 @@ def test_bad_arguments_raise_the_command_lines_message(run_cli: Any, tmp_path: P
         assert not out.exists(), "nothing is written"
 
 
+def test_a_run_over_its_budget_raises_a_budget_error(run_cli: Any, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    done = run_cli("reproduce", "gap", "--quick", "--quiet", "--out", out, "--reading", "game.max_nodes=1")
+    assert done.returncode == 2, done.stderr
+    with pytest.raises(rhgame.BudgetError) as err:
+        rhgame.reproduce("gap", quick=True, out=out, readings="game.max_nodes=1")
+    assert done.stderr == f"rhgame: error: {err.value}\n"
+    assert err.value.context.startswith("examples/paper/gap.sweep.toml (built in): case 0 (grid point 0: ")
+    assert not out.exists()
+
+
 def test_an_unknown_experiment_names_the_experiments(tmp_path: Path) -> None:
     with pytest.raises(rhgame.ScenarioError, match="unknown experiment `gaps`") as err:
         rhgame.reproduce("gaps", out=tmp_path)
