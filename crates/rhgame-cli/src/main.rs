@@ -15,7 +15,6 @@ mod analyze;
 mod bench;
 mod hunt;
 mod input;
-mod output;
 mod plot;
 pub mod progress;
 mod reproduce;
@@ -83,6 +82,7 @@ fn is_user_error(err: &anyhow::Error) -> bool {
             || cause.is::<rhgame::rolling::RunError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
+            || cause.downcast_ref::<rhgame_lab::LabError>().is_some_and(rhgame_lab::LabError::is_input)
             || cause
                 .downcast_ref::<rhgame::theory::TheoryError>()
                 .is_some_and(rhgame::theory::TheoryError::is_user_error)
@@ -92,6 +92,16 @@ fn is_user_error(err: &anyhow::Error) -> bool {
 #[cfg(test)]
 mod tests {
     use std::collections::BTreeSet;
+
+    #[test]
+    fn memory_sizes_are_read_as_in_scenario_files() {
+        assert_eq!(super::input::parse_memory("2GB"), Ok(2_000_000_000));
+        assert_eq!(super::input::parse_memory("512MiB"), Ok(512 << 20));
+        let e = super::input::parse_memory("4 gigs").unwrap_err();
+        assert_eq!(e, "`--max-memory` must be a size such as \"4GiB\" or \"512MiB\", found \"4 gigs\"");
+        let e = super::input::parse_memory("64KiB").unwrap_err();
+        assert_eq!(e, "`--max-memory` must be at least 1MiB (1048576 bytes), found \"64KiB\"");
+    }
 
     use clap::CommandFactory;
 

@@ -25,9 +25,9 @@ use rhgame_plot::{
 
 use rhgame::format::files;
 use rhgame::sweep::results::{ResultTable, TableError};
+use rhgame_lab::output::Output;
 
 use crate::input::InputError;
-use crate::output::Output;
 use crate::stdout::outln;
 
 /// Arguments of `rhgame plot`.

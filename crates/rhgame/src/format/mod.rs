@@ -152,7 +152,7 @@ impl Value {
     pub fn text(&self) -> String {
         match self {
             Value::Integer(i) => i.to_string(),
-            Value::Float(v) => crate::report::float(*v),
+            Value::Float(v) => crate::text::float(*v),
             Value::Decimal(e) => e.to_string(),
             Value::Bool(b) => u8::from(*b).to_string(),
             Value::Text(s) | Value::EdgeSet(s) => s.clone(),

@@ -224,8 +224,8 @@ impl Brute {
     fn solve_as<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
         // The path is read off by re-searching the subtrees it passes
         // through, which costs a fraction more than one tree.
-        let meter =
-            Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).allowing(options.max_nodes.saturating_mul(2));
+        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor)
+            .allowing(options.max_nodes.saturating_mul(2));
         if !model.is_zero_sum() {
             let mut search = Plain::<B> { model, meter, width: PhantomData };
             let solution = solve_path(&mut search, model, root, options.path_steps)?;

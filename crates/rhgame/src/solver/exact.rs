@@ -38,9 +38,9 @@ use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::budget::{BASELINE_BYTES, Meter, SolveError, count_text, nodes_text};
 use crate::solver::estimate;
 use crate::solver::general::fast::{Fast, Memory};
+use crate::solver::solve::{DEFAULT_NODE_ADVICE, Limits, Preflight, SolverInfo};
 use crate::solver::solve::{Pair, Session, Solution, SolveOptions, Solver, check_move_lists, solve_path};
 use crate::solver::table::{Bounds, EdgeMap, Table, hash};
-use crate::solver::solve::{Limits, Preflight, SolverInfo, DEFAULT_NODE_ADVICE};
 use order::{attack_score, greedy_recovery};
 use root::{RootSplit, TASKS};
 

@@ -18,11 +18,11 @@
 //! this module only declares the files and re-exports their public items.
 
 pub use budget::{DEFAULT_MAX_MEMORY, Monitor, SolveError, bytes_text, count_text, nodes_text};
-pub use registry::{NAMES, SOLVERS, SolverKind, find};
 pub(crate) use registry::{KEY_TEXT, choices};
+pub use registry::{NAMES, SOLVERS, SolverKind, find};
 pub use solve::{
-    Bracket, DEFAULT_NODE_ADVICE, Feature, GameForm, Limits, Pair, Preflight, Session, Setting, Solution,
-    SolveOptions, Solver, SolverInfo, check_game, solve_path,
+    Bracket, DEFAULT_NODE_ADVICE, Feature, GameForm, Limits, Pair, Preflight, Session, Setting, Solution, SolveOptions,
+    Solver, SolverInfo, check_game, solve_path,
 };
 
 pub mod bounded;

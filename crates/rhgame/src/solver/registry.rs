@@ -17,7 +17,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::solver::solve::{Feature, SolverInfo, Solver};
+use crate::solver::solve::{Feature, Solver, SolverInfo};
 
 /// Builds [`SolverKind`] and [`SOLVERS`] from one list: a kind per
 /// declaration, in the same order.

@@ -15,8 +15,8 @@ use super::exact::{Expr, Ratio};
 use super::rng;
 use super::types::{Axis, Derived, InitialStates, Point, Sweep, SweepError, column_value, describe};
 use crate::input::{self, a_type, in_file_order};
-use crate::text;
 use crate::scenario::{self, Origin, Scenario};
+use crate::text;
 
 /// The most grid points a sweep may have.
 pub const MAX_POINTS: usize = 1_000_000;
@@ -70,6 +70,22 @@ impl Sweep {
         F: FnOnce(&str) -> (String, std::io::Result<String>),
     {
         Reader { text, file }.read(read_base)
+    }
+
+    /// Checks a sweep file already parsed: `table` is the file's table as
+    /// [`DeTable::parse`] gives it, perhaps with keys set or removed since
+    /// (entries are taken in the order of their key spans), and `text` the
+    /// text its spans point into, which the line numbers of messages count
+    /// in. `file` and `read_base` are as for
+    /// [`Sweep::from_toml_str_with_base`].
+    ///
+    /// # Errors
+    /// As [`Sweep::load`].
+    pub fn from_table<F>(table: &DeTable<'_>, text: &str, file: &str, read_base: F) -> Result<Self, SweepError>
+    where
+        F: FnOnce(&str) -> (String, std::io::Result<String>),
+    {
+        Reader { text, file }.read_table(table, read_base)
     }
 }
 
@@ -209,7 +225,14 @@ impl Reader<'_> {
             };
             self.error(None, message)
         })?;
-        let doc = doc.get_ref();
+        self.read_table(doc.get_ref(), read_base)
+    }
+
+    fn read_table(
+        &self,
+        doc: &DeTable<'_>,
+        read_base: impl FnOnce(&str) -> (String, std::io::Result<String>),
+    ) -> Res<Sweep> {
         let (mut base, mut axes, mut states, mut derived) = (None, Vec::new(), InitialStates::Base, Vec::new());
         let mut report_steps = Vec::new();
         for (name, span, value) in in_file_order(doc) {

@@ -8,8 +8,8 @@ use std::str::FromStr;
 
 use super::exact::Expr;
 use super::rng;
-use crate::text;
 use crate::scenario::Scenario;
+use crate::text;
 
 /// Why a sweep cannot be run, or its results cannot be used.
 #[derive(Debug, thiserror::Error, Clone, PartialEq, Eq)]
