@@ -1,3 +1,4 @@
+//! Tests of the scenario module: reading scenario files, their checks and messages.
 #![expect(clippy::float_cmp, reason = "the values are parsed, not computed")]
 use super::*;
 use crate::energy::Energy;

@@ -1,3 +1,4 @@
+//! Tests of the sweep module: sweep files and their checks, grids, initial states and result files.
 #![expect(clippy::float_cmp, reason = "the values must be exact, bit for bit")]
 
 use std::path::{Path, PathBuf};
