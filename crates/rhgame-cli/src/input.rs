@@ -40,3 +40,27 @@ impl std::fmt::Display for InputError {
 }
 
 impl std::error::Error for InputError {}
+
+/// Parses `--gap`: a number with 0 <= gap < 1 (game.gap).
+pub fn parse_gap(text: &str) -> Result<f64, String> {
+    let value: f64 = text.parse().map_err(|_| format!("`--gap` (game.gap) `{text}` is not a number"))?;
+    if !(0.0..1.0).contains(&value) {
+        return Err(format!("`--gap` (game.gap) must be >= 0 and < 1, found {text}"));
+    }
+    Ok(value + 0.0)
+}
+
+/// Parses `--time-limit`: seconds per game, a number > 0 (game.time_limit).
+pub fn parse_time_limit(text: &str) -> Result<f64, String> {
+    let value: f64 = text.parse().map_err(|_| format!("`--time-limit` (game.time_limit) `{text}` is not a number"))?;
+    if !(value > 0.0 && value.is_finite()) {
+        return Err(format!("`--time-limit` (game.time_limit) must be a number of seconds > 0, found {text}"));
+    }
+    Ok(value)
+}
+
+/// Parses `--node-limit`: nodes per game, a whole number >= 1
+/// (game.node_limit).
+pub fn parse_node_limit(text: &str) -> Result<u64, String> {
+    parse_budget(text).map_err(|reason| format!("`--node-limit` (game.node_limit): {reason}"))
+}

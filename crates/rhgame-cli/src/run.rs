@@ -42,6 +42,19 @@ pub struct RunArgs {
     /// Override the scenario's memory budget (game.max_memory), e.g. 4GiB or 2GB.
     #[arg(long, value_name = "SIZE", value_parser = crate::input::parse_memory)]
     max_memory: Option<u64>,
+    /// Override the scenario's gap target of the bounded solver's anytime
+    /// search (game.gap, 0 <= gap < 1).
+    #[arg(long, value_name = "GAP", value_parser = crate::input::parse_gap)]
+    gap: Option<f64>,
+    /// Override the scenario's seconds per game of the bounded solver's
+    /// anytime search (game.time_limit, > 0).
+    #[arg(long, value_name = "SECONDS", value_parser = crate::input::parse_time_limit)]
+    time_limit: Option<f64>,
+    /// Override the scenario's nodes per game of the bounded solver's
+    /// anytime search (game.node_limit, >= 1; the same result on every
+    /// machine).
+    #[arg(long, value_name = "N", value_parser = crate::input::parse_node_limit)]
+    node_limit: Option<u64>,
     /// No progress bar on stderr.
     #[arg(long)]
     quiet: bool,
@@ -69,6 +82,16 @@ pub fn run(args: &RunArgs) -> Result<()> {
     if let Some(bytes) = args.max_memory {
         scenario.max_memory = bytes;
     }
+    if args.gap.is_some() {
+        scenario.anytime.gap = args.gap;
+    }
+    if args.time_limit.is_some() {
+        scenario.anytime.time_limit = args.time_limit;
+    }
+    if args.node_limit.is_some() {
+        scenario.anytime.node_limit = args.node_limit;
+    }
+    scenario.check_settings(&file)?;
     for w in &scenario.warnings {
         eprintln!("rhgame: warning: {file}: {w}");
     }

@@ -209,6 +209,30 @@ impl ModelSummary {
     }
 }
 
+/// A warning for each game whose anytime search reached `game.node_limit`
+/// or `game.time_limit` within its first candidate level: its bracket is
+/// that level's.
+fn limit_warnings(scenario: &Scenario, run: &Run) -> Vec<String> {
+    run.games
+        .iter()
+        .filter_map(|g| {
+            let bracket = g.bracket?;
+            let key = match bracket.stopped_by? {
+                crate::solver::Stop::Nodes => "game.node_limit",
+                crate::solver::Stop::Time => "game.time_limit",
+                crate::solver::Stop::Gap | crate::solver::Stop::Exact => return None,
+            };
+            (bracket.levels == 1).then(|| {
+                format!(
+                    "the game at step {} reached `{key}` within its first candidate level ({} edges): its bracket \
+                     is that level's",
+                    g.start, scenario.candidates
+                )
+            })
+        })
+        .collect()
+}
+
 /// One game solved in a run: where it starts and its equilibrium values.
 /// A solver that brackets a game's value rather than finding it reports
 /// `lower`, `upper` and `gap` instead of `value`; absent fields are left
@@ -237,6 +261,17 @@ pub struct GameSummary {
     /// The relative gap (upper - lower) / max(1, |upper|).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gap: Option<f64>,
+    /// Nodes the game's anytime search visited (only in a run with
+    /// `game.gap`, `game.time_limit` or `game.node_limit`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nodes: Option<u64>,
+    /// Seconds the game's anytime search took (as `nodes`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<f64>,
+    /// What ended the game's anytime search: `gap`, `time`, `nodes` or
+    /// `exact` (as `nodes`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<crate::solver::Stop>,
 }
 
 /// `summary.json`: its keys are these fields (and those of the structs
@@ -347,7 +382,7 @@ impl Summary {
                 nodes: run.nodes(),
                 seconds: run.seconds(),
             },
-            warnings: scenario.warnings.clone(),
+            warnings: scenario.warnings.iter().cloned().chain(limit_warnings(scenario, run)).collect(),
             games: run
                 .games
                 .iter()
@@ -359,6 +394,9 @@ impl Summary {
                     lower: g.bracket.map(|b| b.lower + 0.0),
                     upper: g.bracket.map(|b| b.upper + 0.0),
                     gap: g.bracket.map(|b| b.gap() + 0.0),
+                    nodes: g.bracket.and_then(|b| b.stopped_by).map(|_| g.nodes),
+                    seconds: g.bracket.and_then(|b| b.stopped_by).map(|_| g.seconds + 0.0),
+                    stopped_by: g.bracket.and_then(|b| b.stopped_by),
                 })
                 .collect(),
         }
@@ -477,7 +515,25 @@ impl Summary {
                 100.0 * worst
             );
         }
+        let stops = self.stops();
+        if !stops.is_empty() {
+            let parts: Vec<String> = stops.iter().map(|(stop, count)| format!("{count} by {}", stop.as_str())).collect();
+            let _ = writeln!(out, "  stopped: {}", parts.join(", ").replace("by exact", "exact"));
+        }
         out
+    }
+
+    /// How the games' anytime searches stopped, as counts by
+    /// [`Stop`](crate::solver::Stop) in the order gap, time, nodes, exact
+    /// (empty without an anytime search).
+    #[must_use]
+    pub fn stops(&self) -> Vec<(crate::solver::Stop, usize)> {
+        use crate::solver::Stop;
+        [Stop::Gap, Stop::Time, Stop::Nodes, Stop::Exact]
+            .into_iter()
+            .map(|stop| (stop, self.games.iter().filter(|g| g.stopped_by == Some(stop)).count()))
+            .filter(|&(_, count)| count > 0)
+            .collect()
     }
 
     /// The median and largest relative gap of the bounded solver's

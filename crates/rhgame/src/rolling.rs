@@ -18,7 +18,7 @@ use crate::bits::Bits as _;
 use crate::energy::Energy;
 use crate::game::{LastGame, Model, Player, StageOutcome, State, StepActions, Timing};
 use crate::graph::{EdgeSet, Graph, Groups};
-use crate::solver::{Bracket, GameForm, Monitor, SolveError, SolveOptions, Solver, check_game};
+use crate::solver::{Anytime, Bracket, GameForm, Monitor, SolveError, SolveOptions, Solver, check_game};
 
 /// What happened at one step k.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,6 +89,9 @@ pub struct RunSpec<'a> {
     /// How many edges the bounded solver lets the attacker jam in each
     /// game.
     pub candidates: usize,
+    /// The bounded solver's anytime search (`game.gap`, `game.time_limit`,
+    /// `game.node_limit`).
+    pub anytime: Anytime,
     /// W: the link clusters are the components of the union of `G^D_k` over
     /// the last W steps (>= 1).
     pub cluster_window: usize,
@@ -291,6 +294,7 @@ fn uniform(
             path_steps: spec.period.min(spec.steps - k),
             monitor,
             candidates: spec.candidates,
+            anytime: spec.anytime,
         };
         // `model.last_game = "cut"`: a game that would run past K is solved
         // over the steps left.
@@ -340,6 +344,7 @@ fn nonuniform(
         path_steps: 1,
         monitor,
         candidates: spec.candidates,
+        anytime: spec.anytime,
     };
     let form = GameForm::of(&longest, false);
     check_game(solver, form, true, &longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;

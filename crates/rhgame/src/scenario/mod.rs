@@ -71,6 +71,9 @@ pub struct Scenario {
     /// How many edges the bounded solver lets the attacker jam in each
     /// game (`game.candidates`).
     pub candidates: usize,
+    /// The bounded solver's anytime search (`game.gap`, `game.time_limit`,
+    /// `game.node_limit`; all `None` when not given).
+    pub anytime: crate::solver::Anytime,
     /// W: the link clusters are the components of the union of `G^D_k` over
     /// the last W steps (>= 1, default 10).
     pub cluster_window: usize,
@@ -195,6 +198,7 @@ impl Scenario {
             timing: self.timing,
             steps: self.steps,
             candidates: self.candidates,
+            anytime: self.anytime,
             cluster_window: self.cluster_window,
             cluster_tol: self.cluster_tol,
             max_nodes: self.max_nodes,
@@ -575,6 +579,14 @@ impl Checker<'_> {
         if let Some(feature) = solver.info().refused(form) {
             return Err(self.error(Some("game.solver"), solver.info().refusal(feature)));
         }
+        let anytime = crate::solver::Anytime {
+            gap: v.real("game.gap"),
+            time_limit: v.real("game.time_limit"),
+            node_limit: v.whole("game.node_limit"),
+        };
+        if let Some((key, message)) = unread_setting(solver, anytime) {
+            return Err(self.error(Some(key), message));
+        }
         Ok(Scenario {
             model,
             x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
@@ -583,6 +595,7 @@ impl Checker<'_> {
             steps: count("game.steps")?,
             solver,
             candidates: count("game.candidates")?,
+            anytime,
             cluster_window: count("game.cluster_window")?,
             cluster_tol: real("game.cluster_tol")?,
             max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,
@@ -590,6 +603,45 @@ impl Checker<'_> {
             warnings,
             origin: Origin::default(),
         })
+    }
+}
+
+/// The first anytime setting of `anytime` (`game.gap`, `game.time_limit`,
+/// `game.node_limit`) that `solver` does not read, as its key and what a
+/// refusal says.
+fn unread_setting(solver: crate::solver::SolverKind, anytime: crate::solver::Anytime) -> Option<(&'static str, String)> {
+    use crate::solver::Setting;
+    let given = |setting: Setting| match setting {
+        Setting::Gap => anytime.gap.is_some(),
+        Setting::TimeLimit => anytime.time_limit.is_some(),
+        Setting::NodeLimit => anytime.node_limit.is_some(),
+        Setting::Candidates => false,
+    };
+    let info = solver.info();
+    Setting::ANYTIME.into_iter().find(|&s| given(s) && !info.reads(s)).map(|s| {
+        let readers: Vec<String> = crate::solver::SOLVERS
+            .iter()
+            .filter(|other| other.reads(s))
+            .map(|other| format!("solver = \"{}\"", other.name))
+            .collect();
+        let key = s.key();
+        (key, format!("`{key}` is read only by the anytime search of {0}, not by solver = \"{1}\": use {0}, or drop `{key}`", or_list(&readers), info.name))
+    })
+}
+
+impl Scenario {
+    /// Checks that the scenario's solver reads its anytime settings, as
+    /// loading does; for a solver set after loading (`rhgame run
+    /// --solver`), with `file` naming the scenario.
+    ///
+    /// # Errors
+    /// A [`ScenarioError`] naming the first setting the solver does not
+    /// read.
+    pub fn check_settings(&self, file: &str) -> Result<(), ScenarioError> {
+        match unread_setting(self.solver, self.anytime) {
+            Some((key, message)) => Err(ScenarioError { file: file.to_string(), key: Some(key.to_string()), message }),
+            None => Ok(()),
+        }
     }
 }
 

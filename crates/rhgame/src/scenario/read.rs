@@ -296,6 +296,7 @@ impl Checker<'_> {
             Sign::Any => None,
             Sign::NonNegative => (x < 0.0).then_some(">= 0"),
             Sign::Positive => (x <= 0.0).then_some("> 0"),
+            Sign::Fraction => (!(0.0..1.0).contains(&x)).then_some(">= 0 and < 1"),
         };
         match bad {
             Some(cond) => Err(self.fail_at(at, &format!("{} must be {cond}, found {}", at.label, num.text()))),

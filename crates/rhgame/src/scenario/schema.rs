@@ -59,6 +59,8 @@ pub(crate) enum Sign {
     Any,
     NonNegative,
     Positive,
+    /// A fraction: 0 <= x < 1.
+    Fraction,
 }
 
 /// What the items of an array belong to, for messages.
@@ -468,6 +470,25 @@ pub(crate) const SECTIONS: &[Section] = &[
                 "the number of edges the bounded solver lets the attacker jam in each game, an integer >= 1",
                 POSITIVE_COUNT,
                 DefaultValue::Count(crate::solver::bounded::DEFAULT_CANDIDATES),
+            ),
+            key(
+                "gap",
+                Need::Optional,
+                "the bounded solver's anytime search stops a game once its relative gap is at most this, a number \
+                 with 0 <= gap < 1",
+                Kind::Real(Sign::Fraction),
+            ),
+            key(
+                "time_limit",
+                Need::Optional,
+                "the bounded solver's anytime search: seconds per game, a number > 0",
+                Kind::Real(Sign::Positive),
+            ),
+            key(
+                "node_limit",
+                Need::Optional,
+                "the bounded solver's anytime search: nodes per game, a whole number >= 1",
+                Kind::Whole { min: 1 },
             ),
             optional(
                 "cluster_window",

@@ -14,6 +14,13 @@
 //! [`Model::game_upper_bound`]. So L <= V <= U; the path played is the
 //! restricted game's equilibrium path. The bracket needs a zero-sum game
 //! (in a general-sum one, restricting a player does not bound its value).
+//!
+//! With `game.gap`, `game.time_limit` or `game.node_limit` the search is
+//! anytime ([`Anytime`]): each game widens its candidate set from C to
+//! 2C, 4C, ... edges up to all m, keeps the best lower bound found (with its
+//! path), and stops once the gap target is met, a limit is reached, or
+//! every edge is a candidate (then the restricted game is the whole game,
+//! solved exactly).
 
 use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
@@ -21,8 +28,8 @@ use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
 pub use crate::solver::solve::DEFAULT_CANDIDATES;
 use crate::solver::solve::{
-    Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions, Solver,
-    SolverInfo,
+    Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions,
+    Solver, SolverInfo, Stop,
 };
 
 /// The bounded solver.
@@ -31,7 +38,8 @@ pub struct Bounded;
 
 /// The bounded solver's declaration: zero-sum games on one clock only (its
 /// bracket needs a zero-sum game, and it has no sessions); it reads
-/// `game.candidates`, and runs the exact solver's preflight on the
+/// `game.candidates` and the anytime search's `game.gap`,
+/// `game.time_limit` and `game.node_limit`, and runs the exact solver's preflight on the
 /// restricted game.
 pub const INFO: SolverInfo = SolverInfo {
     name: "bounded",
@@ -41,7 +49,7 @@ pub const INFO: SolverInfo = SolverInfo {
         refuses: &[Feature::NonUniform, Feature::GeneralSum],
         scope: "brackets the value of zero-sum games with uniform horizons only",
     },
-    reads: &[Setting::Candidates],
+    reads: &[Setting::Candidates, Setting::Gap, Setting::TimeLimit, Setting::NodeLimit],
     preflight: Preflight::FirstGame,
     node_advice: DEFAULT_NODE_ADVICE,
     make: || Box::new(Bounded),
@@ -138,6 +146,86 @@ impl Bounded {
         Model { attackable: Some(candidates(model, root, cap)), ..model.clone() }
     }
 
+    /// The anytime search of the game at `root` (docs/MODEL.md, "The
+    /// bounded solver"): candidate levels C, 2C, 4C, ... up to all m edges,
+    /// each solved exactly; the first level always completes, and the gap
+    /// target and the limits are checked after each level. A later level
+    /// runs within what is left of the node limit (and of the time limit, at
+    /// the node rate of the levels before it); a level cut short by a
+    /// budget ends the search with the levels before it.
+    fn widen(
+        model: &Model,
+        root: &State,
+        options: SolveOptions<'_>,
+        anytime: Anytime,
+        relaxed: f64,
+    ) -> Result<Solution, SolveError> {
+        let clock = std::time::Instant::now();
+        let m = model.m();
+        let mut cap = options.candidates.max(1);
+        let mut best: Option<Solution> = None;
+        let mut nodes = 0u64;
+        let mut levels = 0;
+        let stop = loop {
+            let restricted = Self::restricted(model, root, cap);
+            let whole = restricted.attackable_count() == m;
+            let mut budget = options.max_nodes;
+            if levels > 0 {
+                if let Some(limit) = anytime.node_limit {
+                    budget = budget.min(limit.saturating_sub(nodes));
+                }
+                if let Some(limit) = anytime.time_limit {
+                    let spent = clock.elapsed().as_secs_f64();
+                    #[expect(clippy::cast_precision_loss, reason = "a rate")]
+                    let rate = nodes as f64 / spent.max(1e-9);
+                    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "a budget >= 0")]
+                    let left = (rate * (limit - spent)).max(0.0) as u64;
+                    budget = budget.min(left);
+                }
+            }
+            let level = Exact.solve(&restricted, root, SolveOptions { max_nodes: budget, ..options });
+            let solution = match level {
+                Ok(solution) => solution,
+                Err(error) if levels == 0 => return Err(renamed(error)),
+                Err(SolveError::NodeBudget { .. } | SolveError::MemoryBudget { .. }) => {
+                    let by_time = anytime.time_limit.is_some()
+                        && anytime.node_limit.is_none_or(|limit| budget < limit.saturating_sub(nodes));
+                    nodes = nodes.saturating_add(budget);
+                    break if by_time { Stop::Time } else { Stop::Nodes };
+                }
+                Err(error) => return Err(renamed(error)),
+            };
+            levels += 1;
+            nodes = nodes.saturating_add(solution.nodes);
+            if whole || best.as_ref().is_none_or(|b| solution.value > b.value) {
+                best = Some(solution);
+            }
+            let lower = best.as_ref().map_or(f64::NEG_INFINITY, |b| b.value);
+            if whole {
+                break Stop::Exact;
+            }
+            let gap = Bracket { lower, upper: relaxed.max(lower), stopped_by: None, levels }.gap();
+            if anytime.gap.is_some_and(|target| target > 0.0 && gap <= target) {
+                break Stop::Gap;
+            }
+            if anytime.node_limit.is_some_and(|limit| nodes >= limit) {
+                break Stop::Nodes;
+            }
+            if anytime.time_limit.is_some_and(|limit| clock.elapsed().as_secs_f64() >= limit) {
+                break Stop::Time;
+            }
+            cap = cap.saturating_mul(2).min(m);
+        };
+        let Some(mut solution) = best else {
+            unreachable!("the first level completes or fails the solve")
+        };
+        let lower = solution.value;
+        let upper = if stop == Stop::Exact { lower } else { relaxed.max(lower) };
+        solution.nodes = nodes;
+        solution.bracket = Some(Bracket { lower, upper, stopped_by: Some(stop), levels });
+        Ok(solution)
+    }
+
     fn check(model: &Model) -> Result<(), SolveError> {
         if model.is_zero_sum() { Ok(()) } else { Err(INFO.unsupported(Feature::GeneralSum)) }
     }
@@ -171,13 +259,16 @@ impl Solver for Bounded {
         let upper = model
             .game_upper_bound(root)
             .ok_or(SolveError::Unsupported { solver: "bounded", what: "negative payoff weights a or b" })?;
+        if options.anytime.is_on() {
+            return Self::widen(model, root, options, options.anytime, upper);
+        }
         let restricted = Self::restricted(model, root, options.candidates);
         let whole = restricted.attackable_count() == model.m();
         let mut solution = Exact.solve(&restricted, root, options).map_err(renamed)?;
         let lower = solution.value;
         // Every edge a candidate: the restricted game is the whole game.
         let upper = if whole { lower } else { upper.max(lower) };
-        solution.bracket = Some(Bracket { lower, upper });
+        solution.bracket = Some(Bracket { lower, upper, stopped_by: None, levels: 0 });
         Ok(solution)
     }
 

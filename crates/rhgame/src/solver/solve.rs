@@ -56,6 +56,60 @@ pub struct Bracket {
     pub lower: f64,
     /// An upper bound, from a relaxation of the game.
     pub upper: f64,
+    /// How the anytime search of the game ended (`None`: no anytime
+    /// search, one candidate level).
+    pub stopped_by: Option<Stop>,
+    /// The candidate levels the anytime search completed (0 without one).
+    pub levels: usize,
+}
+
+/// What ended the anytime search of a game (docs/MODEL.md, "The bounded
+/// solver").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stop {
+    /// The relative gap met `game.gap`.
+    Gap,
+    /// `game.time_limit` was reached.
+    Time,
+    /// `game.node_limit` (or the game's node or memory budget) was reached.
+    Nodes,
+    /// Every edge became a candidate: the game was solved exactly.
+    Exact,
+}
+
+impl Stop {
+    /// Its name in summary.json and the text summary.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Stop::Gap => "gap",
+            Stop::Time => "time",
+            Stop::Nodes => "nodes",
+            Stop::Exact => "exact",
+        }
+    }
+}
+
+/// The bounded solver's anytime search (`game.gap`, `game.time_limit`,
+/// `game.node_limit`): absent settings are `None`, and with all three
+/// absent a game is solved at one candidate level.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Anytime {
+    /// Stop a game once its relative gap is at most this (0 <= gap < 1).
+    pub gap: Option<f64>,
+    /// Seconds per game (> 0).
+    pub time_limit: Option<f64>,
+    /// Nodes per game (>= 1).
+    pub node_limit: Option<u64>,
+}
+
+impl Anytime {
+    /// True when any of the three settings is given.
+    #[must_use]
+    pub fn is_on(&self) -> bool {
+        self.gap.is_some() || self.time_limit.is_some() || self.node_limit.is_some()
+    }
 }
 
 impl Bracket {
@@ -82,6 +136,8 @@ pub struct SolveOptions<'m> {
     /// How many edges the bounded solver lets the attacker jam
     /// (`game.candidates`); the other solvers ignore it.
     pub candidates: usize,
+    /// The bounded solver's anytime search; the other solvers ignore it.
+    pub anytime: Anytime,
 }
 
 impl SolveOptions<'_> {
@@ -94,6 +150,7 @@ impl SolveOptions<'_> {
             path_steps,
             monitor: None,
             candidates: DEFAULT_CANDIDATES,
+            anytime: Anytime::default(),
         }
     }
 }
@@ -178,6 +235,28 @@ impl Limits {
 pub enum Setting {
     /// `game.candidates`: how many edges the attacker may jam.
     Candidates,
+    /// `game.gap`: the anytime search's gap target.
+    Gap,
+    /// `game.time_limit`: the anytime search's seconds per game.
+    TimeLimit,
+    /// `game.node_limit`: the anytime search's nodes per game.
+    NodeLimit,
+}
+
+impl Setting {
+    /// The settings of the anytime search.
+    pub const ANYTIME: [Setting; 3] = [Setting::Gap, Setting::TimeLimit, Setting::NodeLimit];
+
+    /// Its key in a scenario file.
+    #[must_use]
+    pub fn key(self) -> &'static str {
+        match self {
+            Setting::Candidates => "game.candidates",
+            Setting::Gap => "game.gap",
+            Setting::TimeLimit => "game.time_limit",
+            Setting::NodeLimit => "game.node_limit",
+        }
+    }
 }
 
 /// When the driver of a run checks a game's budgets before solving it

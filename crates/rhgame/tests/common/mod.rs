@@ -116,6 +116,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             steps: rng.random_range(1..=limits.max_steps),
             solver: SolverKind::Brute,
             candidates: rhgame::solver::bounded::DEFAULT_CANDIDATES,
+            anytime: rhgame::solver::Anytime::default(),
             cluster_window: rng.random_range(1..=10),
             cluster_tol: 1e-3,
             max_nodes: 1_000_000_000,
