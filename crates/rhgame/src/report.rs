@@ -507,6 +507,14 @@ impl Summary {
             count(self.solver.nodes, "node"),
             self.solver.seconds
         );
+        out.push_str(&self.bracket_lines());
+        out
+    }
+
+    /// The text summary's lines on the bounded solver's brackets and how
+    /// its anytime searches stopped (empty for the other solvers).
+    fn bracket_lines(&self) -> String {
+        let mut out = String::new();
         if let Some((median, worst)) = self.gaps() {
             let _ = writeln!(
                 out,
@@ -517,7 +525,8 @@ impl Summary {
         }
         let stops = self.stops();
         if !stops.is_empty() {
-            let parts: Vec<String> = stops.iter().map(|(stop, count)| format!("{count} by {}", stop.as_str())).collect();
+            let parts: Vec<String> =
+                stops.iter().map(|(stop, count)| format!("{count} by {}", stop.as_str())).collect();
             let _ = writeln!(out, "  stopped: {}", parts.join(", ").replace("by exact", "exact"));
         }
         out

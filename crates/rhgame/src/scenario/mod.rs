@@ -609,7 +609,10 @@ impl Checker<'_> {
 /// The first anytime setting of `anytime` (`game.gap`, `game.time_limit`,
 /// `game.node_limit`) that `solver` does not read, as its key and what a
 /// refusal says.
-fn unread_setting(solver: crate::solver::SolverKind, anytime: crate::solver::Anytime) -> Option<(&'static str, String)> {
+fn unread_setting(
+    solver: crate::solver::SolverKind,
+    anytime: crate::solver::Anytime,
+) -> Option<(&'static str, String)> {
     use crate::solver::Setting;
     let given = |setting: Setting| match setting {
         Setting::Gap => anytime.gap.is_some(),
@@ -625,7 +628,14 @@ fn unread_setting(solver: crate::solver::SolverKind, anytime: crate::solver::Any
             .map(|other| format!("solver = \"{}\"", other.name))
             .collect();
         let key = s.key();
-        (key, format!("`{key}` is read only by the anytime search of {0}, not by solver = \"{1}\": use {0}, or drop `{key}`", or_list(&readers), info.name))
+        (
+            key,
+            format!(
+                "`{key}` is read only by the anytime search of {0}, not by solver = \"{1}\": use {0}, or drop `{key}`",
+                or_list(&readers),
+                info.name
+            ),
+        )
     })
 }
 

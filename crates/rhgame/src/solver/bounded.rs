@@ -216,9 +216,7 @@ impl Bounded {
             }
             cap = cap.saturating_mul(2).min(m);
         };
-        let Some(mut solution) = best else {
-            unreachable!("the first level completes or fails the solve")
-        };
+        let Some(mut solution) = best else { unreachable!("the first level completes or fails the solve") };
         let lower = solution.value;
         let upper = if stop == Stop::Exact { lower } else { relaxed.max(lower) };
         solution.nodes = nodes;

@@ -21,8 +21,8 @@ pub use budget::{DEFAULT_MAX_MEMORY, Monitor, SolveError, bytes_text, count_text
 pub(crate) use registry::{KEY_TEXT, choices};
 pub use registry::{NAMES, SOLVERS, SolverKind, find};
 pub use solve::{
-    Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, GameForm, Limits, Pair, Preflight, Session, Setting, Solution, SolveOptions,
-    Solver, SolverInfo, Stop, check_game, solve_path,
+    Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, GameForm, Limits, Pair, Preflight, Session, Setting, Solution,
+    SolveOptions, Solver, SolverInfo, Stop, check_game, solve_path,
 };
 
 pub mod bounded;
