@@ -427,3 +427,89 @@ fn run_writes_svg_plots_and_pngs_on_request() {
     let stdout = String::from_utf8(o.stdout).unwrap();
     assert!(stdout.contains("states.png, edges.png"), "{stdout}");
 }
+
+/// The anytime keys: out of range, or with a solver other than
+/// "bounded", in the scenario or on the command line, exit 2 naming the
+/// key, with nothing written.
+#[test]
+fn anytime_keys_out_of_range_or_with_another_solver_are_refused() {
+    let bounded = valid().replace("solver = \"exact\"", "solver = \"bounded\"");
+    for (line, key, problem) in [
+        ("gap = -0.1", "game.gap", ">= 0 and < 1"),
+        ("gap = 1", "game.gap", ">= 0 and < 1"),
+        ("gap = 1.5", "game.gap", ">= 0 and < 1"),
+        ("time_limit = 0", "game.time_limit", "> 0"),
+        ("time_limit = -1", "game.time_limit", "> 0"),
+        ("node_limit = 0", "game.node_limit", ">= 1"),
+    ] {
+        refused(&format!("{bounded}{line}\n"), &[key, problem]);
+    }
+    for solver in ["exact", "brute"] {
+        let text = bounded.replace("solver = \"bounded\"", &format!("solver = \"{solver}\""));
+        for line in ["gap = 0.1", "time_limit = 5", "node_limit = 1000"] {
+            let key = format!("game.{}", line.split(' ').next().unwrap());
+            refused(&format!("{text}{line}\n"), &[&key, "use solver = \"bounded\""]);
+        }
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("bad.toml");
+    std::fs::write(&file, &bounded).unwrap();
+    let out = out_dir(&tmp, "out");
+    let (file, out) = (file.to_str().unwrap(), out.to_str().unwrap());
+    for extra in [
+        &["--gap", "1"][..],
+        &["--gap", "-0.5"],
+        &["--time-limit", "0"],
+        &["--node-limit", "0"],
+        &["--node-limit", "1", "--solver", "exact"],
+        &["--gap", "0.1", "--solver", "brute"],
+        &["--time-limit", "3", "--solver", "exact"],
+    ] {
+        let mut args = vec!["run", file, "--out", out];
+        args.extend_from_slice(extra);
+        let o = rhgame(&args);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {stderr}");
+        let key = extra[0].trim_start_matches("--").replace('-', "_");
+        assert!(stderr.contains(&key), "{extra:?} names the key: {stderr}");
+        assert!(!Path::new(out).exists(), "{extra:?}: no partial output");
+    }
+}
+
+/// An anytime run reports each game's nodes, seconds and what stopped it,
+/// and the text summary counts the stops; without the keys none of that
+/// appears.
+#[test]
+fn anytime_runs_report_how_games_stopped() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("path4.toml");
+    let text = valid().replace("solver = \"exact\"", "solver = \"bounded\"\ncandidates = 1");
+    std::fs::write(&file, &text).unwrap();
+    let run = |name: &str, extra: &[&str]| {
+        let out = out_dir(&tmp, name);
+        let mut args = vec!["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"];
+        args.extend_from_slice(extra);
+        let o = rhgame(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+        (String::from_utf8(o.stdout).unwrap(), json)
+    };
+    let (stdout, json) = run("plain", &[]);
+    assert!(!stdout.contains("stopped:"), "{stdout}");
+    for g in json["games"].as_array().unwrap() {
+        let fields: Vec<&str> = g.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(fields, ["gap", "k", "lower", "upper"]);
+    }
+    let (stdout, json) = run("exact", &["--gap", "0"]);
+    assert!(stdout.contains("stopped: 20 exact"), "{stdout}");
+    for g in json["games"].as_array().unwrap() {
+        let fields: Vec<&str> = g.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(fields, ["gap", "k", "lower", "nodes", "seconds", "stopped_by", "upper"]);
+        assert_eq!((g["stopped_by"].as_str(), g["gap"].as_f64()), (Some("exact"), Some(0.0)));
+    }
+    let (stdout, json) = run("nodes", &["--node-limit", "1"]);
+    assert!(stdout.contains("stopped: 20 by nodes"), "{stdout}");
+    assert!(json["games"].as_array().unwrap().iter().all(|g| g["stopped_by"] == "nodes"));
+    assert!(!json["warnings"].as_array().unwrap().is_empty(), "the first level passed the limit: {json}");
+}

@@ -222,7 +222,7 @@ fn limit_warnings(scenario: &Scenario, run: &Run) -> Vec<String> {
                 crate::solver::Stop::Time => "game.time_limit",
                 crate::solver::Stop::Gap | crate::solver::Stop::Exact => return None,
             };
-            (bracket.levels == 1).then(|| {
+            bracket.first_over.then(|| {
                 format!(
                     "the game at step {} reached `{key}` within its first candidate level ({} edges): its bracket \
                      is that level's",

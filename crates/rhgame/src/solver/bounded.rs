@@ -166,6 +166,7 @@ impl Bounded {
         let mut best: Option<Solution> = None;
         let mut nodes = 0u64;
         let mut levels = 0;
+        let mut first_over = false;
         let stop = loop {
             let restricted = Self::restricted(model, root, cap);
             let whole = restricted.attackable_count() == m;
@@ -187,7 +188,9 @@ impl Bounded {
             let solution = match level {
                 Ok(solution) => solution,
                 Err(error) if levels == 0 => return Err(renamed(error)),
-                Err(SolveError::NodeBudget { .. } | SolveError::MemoryBudget { .. }) => {
+                Err(
+                    SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. },
+                ) => {
                     let by_time = anytime.time_limit.is_some()
                         && anytime.node_limit.is_none_or(|limit| budget < limit.saturating_sub(nodes));
                     nodes = nodes.saturating_add(budget);
@@ -204,14 +207,16 @@ impl Bounded {
             if whole {
                 break Stop::Exact;
             }
-            let gap = Bracket { lower, upper: relaxed.max(lower), stopped_by: None, levels }.gap();
+            let gap = Bracket { lower, upper: relaxed.max(lower), stopped_by: None, levels, first_over: false }.gap();
             if anytime.gap.is_some_and(|target| target > 0.0 && gap <= target) {
                 break Stop::Gap;
             }
             if anytime.node_limit.is_some_and(|limit| nodes >= limit) {
+                first_over = levels == 1;
                 break Stop::Nodes;
             }
             if anytime.time_limit.is_some_and(|limit| clock.elapsed().as_secs_f64() >= limit) {
+                first_over = levels == 1;
                 break Stop::Time;
             }
             cap = cap.saturating_mul(2).min(m);
@@ -220,7 +225,7 @@ impl Bounded {
         let lower = solution.value;
         let upper = if stop == Stop::Exact { lower } else { relaxed.max(lower) };
         solution.nodes = nodes;
-        solution.bracket = Some(Bracket { lower, upper, stopped_by: Some(stop), levels });
+        solution.bracket = Some(Bracket { lower, upper, stopped_by: Some(stop), levels, first_over });
         Ok(solution)
     }
 
@@ -266,7 +271,7 @@ impl Solver for Bounded {
         let lower = solution.value;
         // Every edge a candidate: the restricted game is the whole game.
         let upper = if whole { lower } else { upper.max(lower) };
-        solution.bracket = Some(Bracket { lower, upper, stopped_by: None, levels: 0 });
+        solution.bracket = Some(Bracket { lower, upper, stopped_by: None, levels: 0, first_over: false });
         Ok(solution)
     }
 

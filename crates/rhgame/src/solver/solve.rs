@@ -61,6 +61,9 @@ pub struct Bracket {
     pub stopped_by: Option<Stop>,
     /// The candidate levels the anytime search completed (0 without one).
     pub levels: usize,
+    /// True when the anytime search's first level alone reached its node
+    /// or time limit (the bracket is that level's, as it always completes).
+    pub first_over: bool,
 }
 
 /// What ended the anytime search of a game (docs/MODEL.md, "The bounded
