@@ -458,7 +458,7 @@ fn anytime_keys_out_of_range_or_with_another_solver_are_refused() {
     let (file, out) = (file.to_str().unwrap(), out.to_str().unwrap());
     for extra in [
         &["--gap", "1"][..],
-        &["--gap", "-0.5"],
+        &["--gap=-0.5"],
         &["--time-limit", "0"],
         &["--node-limit", "0"],
         &["--node-limit", "1", "--solver", "exact"],
@@ -470,7 +470,7 @@ fn anytime_keys_out_of_range_or_with_another_solver_are_refused() {
         let o = rhgame(&args);
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{extra:?}: {stderr}");
-        let key = extra[0].trim_start_matches("--").replace('-', "_");
+        let key = extra[0].trim_start_matches("--").split('=').next().unwrap().replace('-', "_");
         assert!(stderr.contains(&key), "{extra:?} names the key: {stderr}");
         assert!(!Path::new(out).exists(), "{extra:?}: no partial output");
     }

@@ -45,7 +45,7 @@ fn bracket_holds_whatever_stopped_the_search() {
         {
             failures.push(format!("seed {seed}: {settings:?}: L = {} V = {v} U = {}", bracket.lower, bracket.upper));
         }
-        if stop == Stop::Gap && !(bracket.gap() <= settings.gap.unwrap()) {
+        if stop == Stop::Gap && bracket.gap() > settings.gap.unwrap() {
             failures.push(format!("seed {seed}: stopped by gap at gap {}", bracket.gap()));
         }
         if stop == Stop::Exact && bracket.lower.to_bits() != v.to_bits() {
