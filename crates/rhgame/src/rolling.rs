@@ -295,6 +295,7 @@ fn uniform(
             monitor,
             candidates: spec.candidates,
             anytime: spec.anytime,
+            deadline: None,
         };
         // `model.last_game = "cut"`: a game that would run past K is solved
         // over the steps left.
@@ -345,6 +346,7 @@ fn nonuniform(
         monitor,
         candidates: spec.candidates,
         anytime: spec.anytime,
+        deadline: None,
     };
     let form = GameForm::of(&longest, false);
     check_game(solver, form, true, &longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;

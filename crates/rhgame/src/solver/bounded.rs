@@ -150,9 +150,9 @@ impl Bounded {
     /// bounded solver"): candidate levels C, 2C, 4C, ... up to all m edges,
     /// each solved exactly; the first level always completes, and the gap
     /// target and the limits are checked after each level. A later level
-    /// runs within what is left of the node limit (and of the time limit, at
-    /// the node rate of the levels before it); a level cut short by a
-    /// budget ends the search with the levels before it.
+    /// runs within what is left of the node limit and stops at the time
+    /// limit; a level cut short by a budget or the time limit ends the
+    /// search with the levels before it.
     fn widen(
         model: &Model,
         root: &State,
@@ -171,30 +171,31 @@ impl Bounded {
             let restricted = Self::restricted(model, root, cap);
             let whole = restricted.attackable_count() == m;
             let mut budget = options.max_nodes;
+            let mut deadline = None;
             if levels > 0 {
+                deadline = anytime
+                    .time_limit
+                    .and_then(|limit| std::time::Duration::try_from_secs_f64(limit).ok())
+                    .and_then(|limit| clock.checked_add(limit));
                 if let Some(limit) = anytime.node_limit {
                     budget = budget.min(limit.saturating_sub(nodes));
                 }
-                if let Some(limit) = anytime.time_limit {
-                    let spent = clock.elapsed().as_secs_f64();
-                    #[expect(clippy::cast_precision_loss, reason = "a rate")]
-                    let rate = nodes as f64 / spent.max(1e-9);
-                    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "a budget >= 0")]
-                    let left = (rate * (limit - spent)).max(0.0) as u64;
-                    budget = budget.min(left);
-                }
             }
-            let level = Exact.solve(&restricted, root, SolveOptions { max_nodes: budget, ..options });
+            let level = Exact.solve(&restricted, root, SolveOptions { max_nodes: budget, deadline, ..options });
             let solution = match level {
                 Ok(solution) => solution,
                 Err(error) if levels == 0 => return Err(renamed(error)),
                 Err(
                     SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. },
                 ) => {
-                    let by_time = anytime.time_limit.is_some()
-                        && anytime.node_limit.is_none_or(|limit| budget < limit.saturating_sub(nodes));
                     nodes = nodes.saturating_add(budget);
-                    break if by_time { Stop::Time } else { Stop::Nodes };
+                    break Stop::Nodes;
+                }
+                Err(SolveError::Interrupted)
+                    if deadline.is_some_and(|d| std::time::Instant::now() >= d)
+                        && options.monitor.is_none_or(|m| !m.is_cancelled()) =>
+                {
+                    break Stop::Time;
                 }
                 Err(error) => return Err(renamed(error)),
             };

@@ -80,6 +80,9 @@ pub(crate) struct Meter<'m> {
     /// The game's whole budget, for messages.
     max_nodes: u64,
     monitor: Option<&'m Monitor>,
+    /// The search stops with [`SolveError::Interrupted`] once this instant
+    /// has passed (checked when the count is published).
+    deadline: Option<std::time::Instant>,
 }
 
 impl<'m> Meter<'m> {
@@ -91,7 +94,12 @@ impl<'m> Meter<'m> {
         max_nodes: u64,
         monitor: Option<&'m Monitor>,
     ) -> Self {
-        Meter { solver, advice, nodes: 0, published: 0, limit: max_nodes, max_nodes, monitor }
+        Meter { solver, advice, nodes: 0, published: 0, limit: max_nodes, max_nodes, monitor, deadline: None }
+    }
+
+    /// The same meter, stopping once `deadline` (if any) has passed.
+    pub(crate) fn until(self, deadline: Option<std::time::Instant>) -> Self {
+        Meter { deadline, ..self }
     }
 
     /// The same meter, failing only past `limit` nodes (a search that
@@ -157,6 +165,9 @@ impl<'m> Meter<'m> {
             }
         }
         self.published = self.nodes;
+        if self.deadline.is_some_and(|deadline| std::time::Instant::now() >= deadline) {
+            return Err(SolveError::Interrupted);
+        }
         Ok(())
     }
 

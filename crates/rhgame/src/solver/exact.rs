@@ -933,7 +933,8 @@ impl Exact {
         let lists = Self::check_lists::<B>(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
         if !model.is_zero_sum() {
-            let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor);
+            let meter =
+                Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
             let mut search = Fast::<B>::new(model, meter, model.horizon, general_memory(free));
             let solution = solve_path(&mut search, model, root, options.path_steps)?;
             search.meter().publish()?;
@@ -941,7 +942,7 @@ impl Exact {
         }
         let share = Share::of(free / 2);
         let fork_share = Share::of(free / 2 / TASKS as u64);
-        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor);
+        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
         let mut search = Search::<B>::new(model, root, meter, share, fork_share);
         let mut state = root.clone();
         let mut next = root.clone();
@@ -974,7 +975,7 @@ impl Exact {
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
         let lists = Self::check_lists::<B>(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
-        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor);
+        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
         if !model.is_zero_sum() {
             return Ok(Box::new(Fast::<B>::new(model, meter, model.horizon, general_memory(free))));
         }

@@ -141,6 +141,10 @@ pub struct SolveOptions<'m> {
     pub candidates: usize,
     /// The bounded solver's anytime search; the other solvers ignore it.
     pub anytime: Anytime,
+    /// The exact search stops with [`SolveError::Interrupted`] once this
+    /// instant has passed (the anytime search's `game.time_limit`, for its
+    /// levels after the first; `None`: no deadline).
+    pub deadline: Option<std::time::Instant>,
 }
 
 impl SolveOptions<'_> {
@@ -154,6 +158,7 @@ impl SolveOptions<'_> {
             monitor: None,
             candidates: DEFAULT_CANDIDATES,
             anytime: Anytime::default(),
+            deadline: None,
         }
     }
 }
