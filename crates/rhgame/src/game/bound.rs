@@ -11,8 +11,10 @@
 //!   agent j. For any constant m, z_c(x') <= n ||x' - m||^2 (the mean of
 //!   x' minimises the right side; with symmetric weights it is the mean m
 //!   of x), a quadratic in U whose pair terms <g_e, g_e'> vanish unless e
-//!   and e' share an agent: a bound on adding edges is the sum of the
-//!   largest positive marginal gains. The graph Laplacian's z is at most
+//!   and e' share an agent: a bound on adding at most s edges is the sum
+//!   of the s largest positive marginal gains, where an edge's gain counts
+//!   its own terms and only its s - 1 largest positive pair terms (it
+//!   meets at most s - 1 other added edges). The graph Laplacian's z is at most
 //!   z_c (L_c - L_G is a Laplacian), so the same bound serves both. When z
 //!   measures x\[k\] (`model.z_state = "current"`) it does not depend on U.
 //! - -c(U) never decreases as U grows, for every index of
@@ -104,12 +106,15 @@ impl Quadratic {
             self.adjacent.clear();
             self.adjacent.extend(self.incident[i].iter().chain(&self.incident[j]).copied().filter(|&f| f != e));
             self.adjacent.sort_unstable();
+            let from = self.pairs.len();
             for &f in &self.adjacent {
                 let inner = entry(e, i) * entry(f, i) + entry(e, j) * entry(f, j);
                 if inner > 0.0 {
                     self.pairs.push((f, inner));
                 }
             }
+            // Largest first, so that the largest few are a prefix.
+            self.pairs[from..].sort_by(|p, q| q.1.total_cmp(&p.1).then(p.0.cmp(&q.0)));
         }
         self.starts.push(self.pairs.len());
     }
@@ -120,12 +125,18 @@ impl Quadratic {
         v[j] += self.coef[e].1;
     }
 
-    fn gain<B: Bits>(&self, vector: &[f64], edge: usize, rest: B) -> f64 {
+    /// A bound on what `edge` adds to z when it joins the removed set whose
+    /// vector is `vector` together with at most `partners` other edges of
+    /// `rest`: its own terms, and its largest `partners` positive pair
+    /// terms <g_e, g_e'> with edges e' of `rest` (each edge of an added set
+    /// meets at most that many others of it).
+    fn gain<B: Bits>(&self, vector: &[f64], edge: usize, rest: B, partners: usize) -> f64 {
         let (from, to) = self.ends[edge];
         let (ci, cj) = self.coef[edge];
         let pair: f64 = self.pairs[self.starts[edge]..self.starts[edge + 1]]
             .iter()
             .filter(|&&(other, _)| rest.contains(other))
+            .take(partners)
             .map(|&(_, p)| p)
             .sum();
         if self.symmetric {
@@ -135,11 +146,44 @@ impl Quadratic {
         }
     }
 
+    /// A bound on z over the removed sets of an attack of `strong` strong
+    /// and `normal` normal jams of edges of `rest`, added to the set whose
+    /// vector is `v`, when the defender recovers `recovered` of the normal
+    /// ones. With u_1 >= u_2 >= ... the positive gains (an edge's bound on
+    /// what it adds, zero past the last), the removed set's z is at most
+    /// n (||v||^2 + the sum of u over its edges), and against the reply
+    /// that recovers the normal jams of the largest u, the attacker does
+    /// best with its strong jams on u_1..u_s and its normal ones on the
+    /// next k: n (||v||^2 + u_1 + ... + u_s + u_(s+d+1) + ... + u_(s+k)).
+    /// The defender's best reply is no worse for it than that one.
+    fn z_upper_split<B: Bits>(
+        &self,
+        v: &[f64],
+        rest: B,
+        (strong, normal, recovered): (usize, usize, usize),
+        gains: &mut Vec<f64>,
+    ) -> f64 {
+        let partners = (strong + normal).saturating_sub(recovered).saturating_sub(1);
+        gains.clear();
+        for e in rest.edges() {
+            let g = self.gain(v, e, rest, partners);
+            if g > 0.0 {
+                gains.push(g);
+            }
+        }
+        gains.sort_unstable_by(|a, b| b.total_cmp(a));
+        let kept = gains.iter().take(strong).sum::<f64>()
+            + gains.iter().skip(strong + recovered).take(normal.saturating_sub(recovered)).sum::<f64>();
+        let norm: f64 = v.iter().map(|t| t * t).sum();
+        self.n * (norm + kept)
+    }
+
     fn z_upper<B: Bits>(&self, v: &[f64], rest: B, slots: usize, gains: &mut Vec<f64>) -> f64 {
         // The `slots` largest positive gains.
         gains.clear();
+        let partners = slots.saturating_sub(1);
         for e in rest.edges() {
-            let g = self.gain(v, e, rest);
+            let g = self.gain(v, e, rest, partners);
             if g > 0.0 {
                 gains.push(g);
             }
@@ -158,9 +202,23 @@ struct TableKey {
     index: GroupIndex,
 }
 
-/// The most removed sets [`Model::negative_index_bound`] enumerates to
-/// find the parts with small boundaries.
-const BOUNDARY_SETS: f64 = 3.0e5;
+/// The most work, in removed sets times agents and edges, that
+/// [`Model::negative_index_table`] and [`Model::negative_index_bound`]
+/// spend enumerating removed sets (each set's groups cost about n + m).
+/// Once per network and index in a process: about a second on a network
+/// of 78 edges, where the table then holds every removed set of up to 4.
+const ENUMERATION_WORK: f64 = 3.5e8;
+
+/// Removed sets of one size few enough to enumerate whatever the cap.
+const FEW_SETS: f64 = 2.0e5;
+
+/// The most removed sets of `m` edges over `n` agents an enumeration may
+/// walk within [`ENUMERATION_WORK`].
+fn enumeration_cap(n: usize, m: usize) -> f64 {
+    #[expect(clippy::cast_precision_loss, reason = "a budget")]
+    let per_set = (n + m).max(1) as f64;
+    ENUMERATION_WORK / per_set
+}
 
 /// The most removed sets of a first step over which
 /// [`Model::game_upper_bound`] takes its bound one step deeper.
@@ -170,6 +228,10 @@ const EXPANDED_SETS: f64 = 2.0e4;
 struct StageZ {
     /// At the first step, by the most edges it removes.
     first: Vec<f64>,
+    /// At the first step, for each of the root's relaxed moves (in the
+    /// order of [`Model::relaxed_moves`]), at most `first` of its removed
+    /// edges.
+    first_moves: Vec<f64>,
     /// At step t >= 1 (index t).
     later: Vec<f64>,
 }
@@ -227,7 +289,7 @@ impl LastStepBound {
     /// to z.
     pub(crate) fn gain<B: Bits>(&self, v: &[f64], e: usize, rest: B) -> f64 {
         match self.z {
-            ZBound::Quadratic => self.quadratic.gain(v, e, rest),
+            ZBound::Quadratic => self.quadratic.gain(v, e, rest, usize::MAX),
             ZBound::Constant(_) => 0.0,
         }
     }
@@ -304,7 +366,7 @@ impl Model {
 
     /// [`Model::game_upper_bound`], taken deeper while the removed sets
     /// expanded number at most `budget`.
-    fn upper_bound_within(&self, root: &State, negative_c: &[i64], budget: f64) -> f64 {
+    pub(crate) fn upper_bound_within(&self, root: &State, negative_c: &[i64], budget: f64) -> f64 {
         let stepwise = self.stepwise_upper_bound(root, negative_c);
         if self.horizon < 2 {
             return stepwise;
@@ -344,7 +406,7 @@ impl Model {
 
     /// The moves of one step against the defender that recovers all it can:
     /// (strong, normal, recovered, edges removed) for every affordable count.
-    fn relaxed_moves(&self, e_a: Energy, e_d: Energy) -> Vec<(u64, u64, u64, usize)> {
+    pub(crate) fn relaxed_moves(&self, e_a: Energy, e_d: Energy) -> Vec<(u64, u64, u64, usize)> {
         let recoveries = self.max_recoveries(e_d);
         let mut out = Vec::new();
         for strong in 0..=self.max_strong(e_a) {
@@ -360,13 +422,19 @@ impl Model {
     fn stepwise_upper_bound(&self, root: &State, negative_c: &[i64]) -> f64 {
         let h = self.horizon.max(1);
         let first_slots = self.relaxed_moves(root.e_a, root.e_d).iter().map(|m| m.3).max().unwrap_or(0);
-        let stage_z = self.stage_z_bounds(&root.x, first_slots);
+        let root_moves = self.relaxed_moves(root.e_a, root.e_d);
+        let stage_z = self.stage_z_bounds(&root.x, first_slots, &root_moves);
         let mut positions: BTreeMap<(Energy, Energy), f64> = BTreeMap::from([((root.e_a, root.e_d), 0.0)]);
         for t in 0..h {
             let mut next: BTreeMap<(Energy, Energy), f64> = BTreeMap::new();
             for (&(e_a, e_d), &so_far) in &positions {
-                for (strong, normal, recovered, removed) in self.relaxed_moves(e_a, e_d) {
-                    let z = if t == 0 { stage_z.first[removed.min(first_slots)] } else { stage_z.later[t] };
+                for (index, (strong, normal, recovered, removed)) in self.relaxed_moves(e_a, e_d).into_iter().enumerate() {
+                    // At t = 0 the only position is the root's: its moves.
+                    let z = if t == 0 {
+                        stage_z.first_moves[index].min(stage_z.first[removed.min(first_slots)])
+                    } else {
+                        stage_z.later[t]
+                    };
                     let c = negative_c.get(removed).copied().unwrap_or(i64::MAX);
                     #[expect(clippy::cast_precision_loss, reason = "-c is at most n^2")]
                     let value = so_far + self.a * z + self.b * c as f64;
@@ -392,7 +460,7 @@ impl Model {
     /// [`Model::game_upper_bound`] describes): `first[r]` for the first
     /// step when it removes at most r <= `first_slots` edges, `later[t]`
     /// for step t >= 1 whatever it removes.
-    fn stage_z_bounds(&self, x: &[f64], first_slots: usize) -> StageZ {
+    fn stage_z_bounds(&self, x: &[f64], first_slots: usize, moves: &[(u64, u64, u64, usize)]) -> StageZ {
         let h = self.horizon.max(1);
         let mut quadratic = Quadratic::default();
         quadratic.reset(self, x);
@@ -401,6 +469,14 @@ impl Model {
         let first_next: Vec<f64> = with_width!(self.m(), B => {
             let all: B = self.graph.all_edges();
             (0..=first_slots).map(|r| quadratic.z_upper(&base, all, r, &mut gains)).collect()
+        });
+        let first_moves: Vec<f64> = with_width!(self.m(), B => {
+            let all: B = self.graph.all_edges();
+            let count = |c: u64| usize::try_from(c).unwrap_or(usize::MAX);
+            moves
+                .iter()
+                .map(|&(s, k, d, _)| quadratic.z_upper_split(&base, all, (count(s), count(k), count(d)), &mut gains))
+                .collect()
         });
         #[expect(clippy::cast_precision_loss, reason = "n is small")]
         let nf = x.len() as f64;
@@ -438,8 +514,12 @@ impl Model {
             };
         }
         match self.reading.z_state {
-            ZState::Next => StageZ { first: first_next, later: after[1..].to_vec() },
-            ZState::Current => StageZ { first: vec![self.state_difference(x); first_slots + 1], later: after },
+            ZState::Next => StageZ { first: first_next, first_moves, later: after[1..].to_vec() },
+            ZState::Current => StageZ {
+                first: vec![self.state_difference(x); first_slots + 1],
+                first_moves: vec![f64::INFINITY; moves.len()],
+                later: after,
+            },
         }
     }
 
@@ -472,14 +552,21 @@ impl Model {
     /// under `model.index` (non-decreasing in k): by enumeration where that
     /// is cheap, else by [`Model::negative_index_bound`].
     pub(crate) fn negative_index_table(&self) -> Vec<i64> {
-        const ENUMERATION_CAP: f64 = 2.0e5;
         let graph = &self.graph;
         let m = graph.m();
         let mut out = Vec::with_capacity(m + 1);
         let mut previous = i64::MIN;
         let mut bound = None;
+        // Sizes whose sets are few are always enumerated; the others while
+        // the sets walked fit the cap together.
+        let mut left = enumeration_cap(graph.n(), m);
         for k in 0..=m {
-            let value = if binomial(m as u64, k as u64) <= ENUMERATION_CAP {
+            let sets = binomial(m as u64, k as u64);
+            let enumerate = sets <= FEW_SETS || sets <= left;
+            if sets > FEW_SETS && enumerate {
+                left -= sets;
+            }
+            let value = if enumerate {
                 let k32 = u32::try_from(k).unwrap_or(u32::MAX);
                 with_width!(m, B => {
                     let all: B = graph.all_edges();
@@ -512,7 +599,7 @@ impl Model {
     /// for each s, where that number is at most `known` (the second value):
     /// every connected part with a boundary of t <= `known` edges is a
     /// component of G minus those t edges, so enumerating the removed sets
-    /// of up to `known` edges (as many as fit [`BOUNDARY_SETS`]) finds them
+    /// of up to `known` edges (as many as fit [`ENUMERATION_WORK`]) finds them
     /// all. Sizes with no such part get `usize::MAX`.
     fn small_boundaries(&self) -> (Vec<usize>, usize) {
         let graph = &self.graph;
@@ -522,7 +609,7 @@ impl Model {
         let mut sets = 1.0_f64;
         for t in 1..=m {
             sets += binomial(m as u64, t as u64);
-            if sets > BOUNDARY_SETS {
+            if sets > enumeration_cap(n, m) {
                 break;
             }
             // Each block's least boundaries by part size, merged by minimum:

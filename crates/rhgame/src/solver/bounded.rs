@@ -26,11 +26,16 @@ use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
 use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
+use crate::solver::upper::deep_upper;
 pub use crate::solver::solve::DEFAULT_CANDIDATES;
 use crate::solver::solve::{
     Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions,
     Solver, SolverInfo, Stop,
 };
+
+/// The most nodes the deep upper bound takes per game without the anytime
+/// search (with it, its limits apply).
+pub const DEEP_NODES: u64 = 4_000_000;
 
 /// The bounded solver.
 #[derive(Clone, Copy, Debug, Default)]
@@ -158,9 +163,13 @@ impl Bounded {
         root: &State,
         options: SolveOptions<'_>,
         anytime: Anytime,
-        relaxed: f64,
+        mut relaxed: f64,
     ) -> Result<Solution, SolveError> {
         let clock = std::time::Instant::now();
+        let time_limit = anytime
+            .time_limit
+            .and_then(|limit| std::time::Duration::try_from_secs_f64(limit).ok())
+            .and_then(|limit| clock.checked_add(limit));
         let m = model.m();
         let mut cap = options.candidates.max(1);
         let mut best: Option<Solution> = None;
@@ -173,10 +182,7 @@ impl Bounded {
             let mut budget = options.max_nodes;
             let mut deadline = None;
             if levels > 0 {
-                deadline = anytime
-                    .time_limit
-                    .and_then(|limit| std::time::Duration::try_from_secs_f64(limit).ok())
-                    .and_then(|limit| clock.checked_add(limit));
+                deadline = time_limit;
                 if let Some(limit) = anytime.node_limit {
                     budget = budget.min(limit.saturating_sub(nodes));
                 }
@@ -207,6 +213,19 @@ impl Bounded {
             let lower = best.as_ref().map_or(f64::NEG_INFINITY, |b| b.value);
             if whole {
                 break Stop::Exact;
+            }
+            if levels == 1 {
+                // The deep upper bound, lowered until it meets the gap target.
+                let goal = anytime.gap.filter(|&g| g > 0.0).map_or(lower, |g| lower + g * lower.abs().max(1.0));
+                let mut budget = options.max_nodes.saturating_sub(nodes);
+                if let Some(limit) = anytime.node_limit {
+                    budget = budget.min(limit.saturating_sub(nodes));
+                }
+                let deep_options = SolveOptions { max_nodes: budget, deadline: time_limit, ..options };
+                if let Some(deep) = deep_upper(model, root, goal, deep_options)? {
+                    relaxed = relaxed.min(deep.upper);
+                    nodes = nodes.saturating_add(deep.nodes);
+                }
             }
             let gap = Bracket { lower, upper: relaxed.max(lower), stopped_by: None, levels, first_over: false }.gap();
             if anytime.gap.is_some_and(|target| target > 0.0 && gap <= target) {
@@ -270,6 +289,15 @@ impl Solver for Bounded {
         let whole = restricted.attackable_count() == model.m();
         let mut solution = Exact.solve(&restricted, root, options).map_err(renamed)?;
         let lower = solution.value;
+        let mut upper = upper;
+        if !whole {
+            let budget = options.max_nodes.saturating_sub(solution.nodes).min(DEEP_NODES);
+            let options = SolveOptions { max_nodes: budget, ..options };
+            if let Some(deep) = deep_upper(model, root, lower, options)? {
+                upper = upper.min(deep.upper);
+                solution.nodes = solution.nodes.saturating_add(deep.nodes);
+            }
+        }
         // Every edge a candidate: the restricted game is the whole game.
         let upper = if whole { lower } else { upper.max(lower) };
         solution.bracket = Some(Bracket { lower, upper, stopped_by: None, levels: 0, first_over: false });

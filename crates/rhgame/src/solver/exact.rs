@@ -967,6 +967,46 @@ impl Exact {
         })
     }
 
+    /// A fail-soft search of the zero-sum game at `root` within the window
+    /// (`alpha`, `beta`), without the equilibrium path: a value v <= alpha
+    /// is an upper bound on the game's value, v >= beta a lower bound, and
+    /// a v between them the value itself. Returns v and the nodes taken:
+    /// what a bound on a larger game asks of a smaller one.
+    ///
+    /// # Errors
+    /// As [`Solver::solve`]: a budget, the deadline, or an interruption.
+    pub fn window(
+        model: &Model,
+        root: &State,
+        alpha: f64,
+        beta: f64,
+        options: SolveOptions<'_>,
+    ) -> Result<(f64, u64), SolveError> {
+        with_width!(model.m(), B => Self::window_as::<B>(model, root, alpha, beta, options))
+    }
+
+    /// [`Exact::window`] with edge sets of width `B`.
+    fn window_as<B: Bits>(
+        model: &Model,
+        root: &State,
+        alpha: f64,
+        beta: f64,
+        options: SolveOptions<'_>,
+    ) -> Result<(f64, u64), SolveError> {
+        if !model.is_zero_sum() {
+            return Err(SolveError::Unsupported { solver: INFO.name, what: "a windowed search of a general-sum game" });
+        }
+        // No path: no position of the equilibrium path lists its moves.
+        let options = SolveOptions { path_steps: 0, ..options };
+        let lists = Self::check_lists::<B>(model, root, options)?;
+        let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
+        let mut search = Search::<B>::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64));
+        let value = search.attacker(root, model.horizon.max(1), alpha, beta)?;
+        search.meter.publish()?;
+        Ok((value, search.meter.nodes()))
+    }
+
     /// [`Solver::session`] with edge sets of width `B`.
     fn session_as<'a, B: Bits>(
         model: &'a Model,

@@ -34,3 +34,4 @@ mod general;
 mod registry;
 mod solve;
 mod table;
+mod upper;
