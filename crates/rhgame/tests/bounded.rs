@@ -158,3 +158,39 @@ fn bounded_refuses_what_it_cannot_bracket() {
     let e = Scenario::from_toml_str(&nonuniform, "n.toml").unwrap_err().to_string();
     assert!(e.contains("game.solver") && e.contains("non-uniform"), "{e}");
 }
+
+/// The deep upper bound (the first step relaxed, the rest searched) is
+/// never above the cheap relaxation of the whole game, never below the
+/// value, and closes the bracket on most small random games: the first
+/// step's relaxation is usually what the defender plays.
+#[test]
+fn deep_upper_bound_tightens_the_cheap_one() {
+    let (mut checked, mut tighter, mut closed) = (0, 0, 0);
+    let mut failures = Vec::new();
+    for seed in 0xd0_0000..0xd0_0000 + 200 {
+        let scenario = common::random_variant(seed);
+        if !scenario.model.is_zero_sum() || scenario.model.horizon < 2 {
+            continue;
+        }
+        let (model, root) = first_game(&scenario);
+        let Some(cheap) = model.game_upper_bound(&root) else { continue };
+        let cap = 1.max(model.m() / 2);
+        let (Ok(exact), Ok(bounded)) = (Exact.solve(&model, &root, options(cap)), Bounded.solve(&model, &root, options(cap)))
+        else {
+            continue;
+        };
+        let bracket = bounded.bracket.expect("a bracket");
+        let v = exact.value;
+        let tol = 1e-9 * v.abs().max(1.0);
+        checked += 1;
+        if bracket.upper > cheap + tol || bracket.upper < v - tol {
+            failures.push(format!("seed {seed}: V = {v} U = {} cheap = {cheap}", bracket.upper));
+        }
+        tighter += usize::from(bracket.upper < cheap - tol);
+        closed += usize::from(bracket.upper <= v + 1e-6 * v.abs().max(1.0));
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert!(checked >= 50, "only {checked} games with two or more steps");
+    assert!(tighter * 2 >= checked, "the deep bound is tighter on only {tighter} of {checked} games");
+    assert!(closed * 2 >= checked, "the deep bound closes the bracket on only {closed} of {checked} games");
+}
