@@ -175,7 +175,8 @@ fn deep_upper_bound_tightens_the_cheap_one() {
         let (model, root) = first_game(&scenario);
         let Some(cheap) = model.game_upper_bound(&root) else { continue };
         let cap = 1.max(model.m() / 2);
-        let (Ok(exact), Ok(bounded)) = (Exact.solve(&model, &root, options(cap)), Bounded.solve(&model, &root, options(cap)))
+        let (Ok(exact), Ok(bounded)) =
+            (Exact.solve(&model, &root, options(cap)), Bounded.solve(&model, &root, options(cap)))
         else {
             continue;
         };

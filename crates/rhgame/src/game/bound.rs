@@ -428,7 +428,9 @@ impl Model {
         for t in 0..h {
             let mut next: BTreeMap<(Energy, Energy), f64> = BTreeMap::new();
             for (&(e_a, e_d), &so_far) in &positions {
-                for (index, (strong, normal, recovered, removed)) in self.relaxed_moves(e_a, e_d).into_iter().enumerate() {
+                for (index, (strong, normal, recovered, removed)) in
+                    self.relaxed_moves(e_a, e_d).into_iter().enumerate()
+                {
                     // At t = 0 the only position is the root's: its moves.
                     let z = if t == 0 {
                         stage_z.first_moves[index].min(stage_z.first[removed.min(first_slots)])

@@ -26,12 +26,12 @@ use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
 use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
-use crate::solver::upper::deep_upper;
 pub use crate::solver::solve::DEFAULT_CANDIDATES;
 use crate::solver::solve::{
     Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions,
     Solver, SolverInfo, Stop,
 };
+use crate::solver::upper::deep_upper;
 
 /// The most nodes the deep upper bound takes per game without the anytime
 /// search (with it, its limits apply).

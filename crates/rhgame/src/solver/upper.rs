@@ -142,9 +142,7 @@ fn kept_outcomes(model: &Model, root: &State) -> Vec<(usize, (Energy, Energy))> 
     out.sort_unstable();
     out.dedup();
     let all = out.clone();
-    out.retain(|&(r, (a, d))| {
-        !all.iter().any(|&(r2, (a2, d2))| r2 == r && a2 >= a && d2 <= d && (a2, d2) != (a, d))
-    });
+    out.retain(|&(r, (a, d))| !all.iter().any(|&(r2, (a2, d2))| r2 == r && a2 >= a && d2 <= d && (a2, d2) != (a, d)));
     out
 }
 
@@ -182,7 +180,12 @@ fn level<B: Bits>(o: &Outcome<B>, goal: f64, next_hi: f64) -> f64 {
     if target > floor && target < o.hi - margin { target } else { f64::midpoint(floor.min(o.hi), o.hi) }
 }
 
-fn deep_as<B: Bits>(model: &Model, root: &State, goal: f64, options: SolveOptions<'_>) -> Result<Option<Deep>, SolveError> {
+fn deep_as<B: Bits>(
+    model: &Model,
+    root: &State,
+    goal: f64,
+    options: SolveOptions<'_>,
+) -> Result<Option<Deep>, SolveError> {
     let kept = kept_outcomes(model, root);
     let mut sizes: Vec<usize> = kept.iter().map(|k| k.0).collect();
     sizes.dedup();
@@ -245,7 +248,9 @@ fn deep_as<B: Bits>(model: &Model, root: &State, goal: f64, options: SolveOption
                         o.lo = o.lo.max(low);
                     }
                 }
-                Err(SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. }) => {
+                Err(
+                    SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. },
+                ) => {
                     nodes = nodes.saturating_add(budget);
                     if budget < left {
                         all[i].hard = true;
