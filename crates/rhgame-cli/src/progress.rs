@@ -127,7 +127,11 @@ pub fn with_node_rate<T: Send>(
                     let nodes = monitor.nodes();
                     #[expect(clippy::cast_precision_loss, reason = "a count to show")]
                     let count = rhgame::solver::count_text(nodes as f64);
-                    bar.set_message(format!("{count} nodes, {}", rate(nodes, start.elapsed(), "nodes")));
+                    let mut message = format!("{count} nodes, {}", rate(nodes, start.elapsed(), "nodes"));
+                    if let Some((lower, upper)) = monitor.bracket() {
+                        message.push_str(&bracket_text(lower, upper));
+                    }
+                    bar.set_message(message);
                     bar.tick();
                 }
             });
@@ -137,6 +141,13 @@ pub fn with_node_rate<T: Send>(
         bar.finish_and_clear();
         out
     })
+}
+
+/// The bracket of the game being solved, for the bar's message: the
+/// bounds and the relative gap (U - L) / max(1, |U|).
+fn bracket_text(lower: f64, upper: f64) -> String {
+    let gap = (upper - lower) / upper.abs().max(1.0);
+    format!(", this game's value in [{lower:.4}, {upper:.4}] (gap {:.2}%)", 100.0 * gap)
 }
 
 /// The style of [`bar`]: a prefix (set with [`ProgressBar::set_prefix`],
@@ -158,6 +169,12 @@ pub fn style(unit: &str) -> ProgressStyle {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bracket_text_gives_both_bounds_and_the_gap() {
+        assert_eq!(bracket_text(222.536, 245.656), ", this game's value in [222.5360, 245.6560] (gap 9.41%)");
+        assert_eq!(bracket_text(-0.5, 0.5), ", this game's value in [-0.5000, 0.5000] (gap 100.00%)");
+    }
 
     #[test]
     fn quiet_bars_are_hidden_but_still_count() {

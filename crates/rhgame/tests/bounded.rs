@@ -195,3 +195,31 @@ fn deep_upper_bound_tightens_the_cheap_one() {
     assert!(tighter * 2 >= checked, "the deep bound is tighter on only {tighter} of {checked} games");
     assert!(closed * 2 >= checked, "the deep bound closes the bracket on only {closed} of {checked} games");
 }
+
+/// A monitor shows the bounded solver's bracket: after a solve, the one
+/// the solution reports; a new solve forgets the last game's.
+#[test]
+fn monitor_shows_the_bracket() {
+    let monitor = rhgame::solver::Monitor::new();
+    assert_eq!(monitor.bracket(), None);
+    let mut shown = 0;
+    for seed in 0xe0_0000..0xe0_0000 + 40 {
+        let scenario = common::random_variant(seed);
+        if !scenario.model.is_zero_sum() {
+            continue;
+        }
+        let (model, root) = first_game(&scenario);
+        let options = SolveOptions { monitor: Some(&monitor), ..options(1.max(model.m() / 2)) };
+        let Ok(solution) = Bounded.solve(&model, &root, options) else { continue };
+        let bracket = solution.bracket.expect("a bracket");
+        assert_eq!(monitor.bracket(), Some((bracket.lower, bracket.upper)), "seed {seed}");
+        shown += 1;
+        let Ok(_) = Exact.solve(&model, &root, options) else { continue };
+        assert_eq!(
+            monitor.bracket(),
+            Some((bracket.lower, bracket.upper)),
+            "seed {seed}: the exact solver leaves it as it was"
+        );
+    }
+    assert!(shown >= 10, "only {shown} games");
+}

@@ -214,6 +214,9 @@ impl Bounded {
             if whole {
                 break Stop::Exact;
             }
+            if let Some(monitor) = options.monitor {
+                monitor.report_bracket(lower, relaxed.max(lower));
+            }
             if levels == 1 {
                 // The deep upper bound, lowered until it meets the gap target.
                 let goal = anytime.gap.filter(|&g| g > 0.0).map_or(lower, |g| lower + g * lower.abs().max(1.0));
@@ -244,6 +247,9 @@ impl Bounded {
         let Some(mut solution) = best else { unreachable!("the first level completes or fails the solve") };
         let lower = solution.value;
         let upper = if stop == Stop::Exact { lower } else { relaxed.max(lower) };
+        if let Some(monitor) = options.monitor {
+            monitor.report_bracket(lower, upper);
+        }
         solution.nodes = nodes;
         solution.bracket = Some(Bracket { lower, upper, stopped_by: Some(stop), levels, first_over });
         Ok(solution)
@@ -279,6 +285,9 @@ impl Solver for Bounded {
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
         Self::check(model)?;
+        if let Some(monitor) = options.monitor {
+            monitor.clear_bracket();
+        }
         let upper = model
             .game_upper_bound(root)
             .ok_or(SolveError::Unsupported { solver: "bounded", what: "negative payoff weights a or b" })?;
@@ -290,6 +299,9 @@ impl Solver for Bounded {
         let mut solution = Exact.solve(&restricted, root, options).map_err(renamed)?;
         let lower = solution.value;
         let mut upper = upper;
+        if let Some(monitor) = options.monitor {
+            monitor.report_bracket(lower, upper.max(lower));
+        }
         if !whole {
             let budget = options.max_nodes.saturating_sub(solution.nodes).min(DEEP_NODES);
             let options = SolveOptions { max_nodes: budget, ..options };
@@ -300,6 +312,9 @@ impl Solver for Bounded {
         }
         // Every edge a candidate: the restricted game is the whole game.
         let upper = if whole { lower } else { upper.max(lower) };
+        if let Some(monitor) = options.monitor {
+            monitor.report_bracket(lower, upper);
+        }
         solution.bracket = Some(Bracket { lower, upper, stopped_by: None, levels: 0, first_over: false });
         Ok(solution)
     }

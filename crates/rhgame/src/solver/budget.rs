@@ -31,6 +31,11 @@ pub(crate) const FLUSH: u64 = 1 << 12;
 pub struct Monitor {
     nodes: AtomicU64,
     cancelled: AtomicBool,
+    /// The bracket [L, U] of the game being solved by the bounded solver,
+    /// as the bits of the two floats, while `bracketed` is set.
+    lower: AtomicU64,
+    upper: AtomicU64,
+    bracketed: AtomicBool,
 }
 
 impl Monitor {
@@ -61,6 +66,34 @@ impl Monitor {
 
     fn add(&self, nodes: u64) {
         self.nodes.fetch_add(nodes, Ordering::Relaxed);
+    }
+
+    /// The bracket [L, U] on the value of the game being solved, as the
+    /// bounded solver last reported it (`None`: no bracket yet, or another
+    /// solver). For display: the two ends may come from moments a few
+    /// nodes apart.
+    #[must_use]
+    pub fn bracket(&self) -> Option<(f64, f64)> {
+        self.bracketed.load(Ordering::Relaxed).then(|| {
+            (f64::from_bits(self.lower.load(Ordering::Relaxed)), f64::from_bits(self.upper.load(Ordering::Relaxed)))
+        })
+    }
+
+    /// Reports the bracket of the game being solved.
+    pub(crate) fn report_bracket(&self, lower: f64, upper: f64) {
+        self.lower.store(lower.to_bits(), Ordering::Relaxed);
+        self.upper.store(upper.to_bits(), Ordering::Relaxed);
+        self.bracketed.store(true, Ordering::Relaxed);
+    }
+
+    /// Reports a lower upper end of the bracket of the game being solved.
+    pub(crate) fn report_upper(&self, upper: f64) {
+        self.upper.store(upper.to_bits(), Ordering::Relaxed);
+    }
+
+    /// Forgets the bracket (a new game starts).
+    pub(crate) fn clear_bracket(&self) {
+        self.bracketed.store(false, Ordering::Relaxed);
     }
 }
 

@@ -268,6 +268,9 @@ fn deep_as<B: Bits>(
                 Err(error) => return Err(error),
             }
         }
+        if let Some(monitor) = options.monitor {
+            monitor.report_upper(all.iter().map(|o| o.hi).fold(f64::NEG_INFINITY, f64::max));
+        }
         if stop.is_some() {
             break stop;
         }
