@@ -146,24 +146,10 @@ impl Quadratic {
         }
     }
 
-    /// A bound on z over the removed sets of an attack of `strong` strong
-    /// and `normal` normal jams of edges of `rest`, added to the set whose
-    /// vector is `v`, when the defender recovers `recovered` of the normal
-    /// ones. With u_1 >= u_2 >= ... the positive gains (an edge's bound on
-    /// what it adds, zero past the last), the removed set's z is at most
-    /// n (||v||^2 + the sum of u over its edges), and against the reply
-    /// that recovers the normal jams of the largest u, the attacker does
-    /// best with its strong jams on u_1..u_s and its normal ones on the
-    /// next k: n (||v||^2 + u_1 + ... + u_s + u_(s+d+1) + ... + u_(s+k)).
-    /// The defender's best reply is no worse for it than that one.
-    fn z_upper_split<B: Bits>(
-        &self,
-        v: &[f64],
-        rest: B,
-        (strong, normal, recovered): (usize, usize, usize),
-        gains: &mut Vec<f64>,
-    ) -> f64 {
-        let partners = (strong + normal).saturating_sub(recovered).saturating_sub(1);
+    /// The positive gains of the edges of `rest` joining the set whose
+    /// vector is `v` with at most `partners` others, largest first, into
+    /// `gains`.
+    fn sorted_gains<B: Bits>(&self, v: &[f64], rest: B, partners: usize, gains: &mut Vec<f64>) {
         gains.clear();
         for e in rest.edges() {
             let g = self.gain(v, e, rest, partners);
@@ -172,6 +158,20 @@ impl Quadratic {
             }
         }
         gains.sort_unstable_by(|a, b| b.total_cmp(a));
+    }
+
+    /// A bound on z over the removed sets of an attack of `strong` strong
+    /// and `normal` normal jams, added to the set whose vector is `v`, when
+    /// the defender recovers `recovered` of the normal ones, given `gains`
+    /// ([`Quadratic::sorted_gains`] for at least as many partners as such a
+    /// removed set has edges besides one). With u_1 >= u_2 >= ... those
+    /// gains (zero past the last), the removed set's z is at most
+    /// n (||v||^2 + the sum of u over its edges), and against the reply
+    /// that recovers the normal jams of the largest u, the attacker does
+    /// best with its strong jams on u_1..u_s and its normal ones on the
+    /// next k: n (||v||^2 + u_1 + ... + u_s + u_(s+d+1) + ... + u_(s+k)).
+    /// The defender's best reply is no worse for it than that one.
+    fn z_upper_split(&self, v: &[f64], gains: &[f64], (strong, normal, recovered): (usize, usize, usize)) -> f64 {
         let kept = gains.iter().take(strong).sum::<f64>()
             + gains.iter().skip(strong + recovered).take(normal.saturating_sub(recovered)).sum::<f64>();
         let norm: f64 = v.iter().map(|t| t * t).sum();
@@ -472,14 +472,17 @@ impl Model {
             let all: B = self.graph.all_edges();
             (0..=first_slots).map(|r| quadratic.z_upper(&base, all, r, &mut gains)).collect()
         });
-        let first_moves: Vec<f64> = with_width!(self.m(), B => {
+        // One list of gains for every move: partners enough for the move
+        // that removes the most.
+        with_width!(self.m(), B => {
             let all: B = self.graph.all_edges();
-            let count = |c: u64| usize::try_from(c).unwrap_or(usize::MAX);
-            moves
-                .iter()
-                .map(|&(s, k, d, _)| quadratic.z_upper_split(&base, all, (count(s), count(k), count(d)), &mut gains))
-                .collect()
+            quadratic.sorted_gains(&base, all, first_slots.saturating_sub(1), &mut gains);
         });
+        let count = |c: u64| usize::try_from(c).unwrap_or(usize::MAX);
+        let first_moves: Vec<f64> = moves
+            .iter()
+            .map(|&(s, k, d, _)| quadratic.z_upper_split(&base, &gains, (count(s), count(k), count(d))))
+            .collect();
         #[expect(clippy::cast_precision_loss, reason = "n is small")]
         let nf = x.len() as f64;
         let z0 = state_difference(&self.graph, ZLaplacian::Complete, x);
