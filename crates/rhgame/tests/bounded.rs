@@ -197,7 +197,7 @@ fn deep_upper_bound_tightens_the_cheap_one() {
 }
 
 /// A monitor shows the bounded solver's bracket: after a solve, the one
-/// the solution reports; a new solve forgets the last game's.
+/// the solution reports, which an exact solve leaves as it was.
 #[test]
 fn monitor_shows_the_bracket() {
     let monitor = rhgame::solver::Monitor::new();

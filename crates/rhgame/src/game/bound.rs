@@ -35,6 +35,12 @@ use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
 use crate::payoff::{ZLaplacian, state_difference};
 
+/// Room for the rounding of the float sums that formed `value`: a bound
+/// padded by it stays sound.
+pub(crate) fn room(value: f64) -> f64 {
+    1e-9 * value.abs().max(1.0)
+}
+
 /// Blocks a walk over removed sets is cut into to share it among threads
 /// (whatever their number).
 const PIECES: f64 = 64.0;
@@ -400,8 +406,7 @@ impl Model {
                 }
             }
         });
-        let margin = 1e-9 * best.abs().max(1.0);
-        stepwise.min(best + margin)
+        stepwise.min(best + room(best))
     }
 
     /// The moves of one step against the defender that recovers all it can:

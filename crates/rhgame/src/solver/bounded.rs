@@ -187,23 +187,18 @@ impl Bounded {
                     budget = budget.min(limit.saturating_sub(nodes));
                 }
             }
-            let level = Exact.solve(&restricted, root, SolveOptions { max_nodes: budget, deadline, ..options });
-            let solution = match level {
+            let level_options = SolveOptions { max_nodes: budget, deadline, ..options };
+            let solution = match Exact.solve(&restricted, root, level_options) {
                 Ok(solution) => solution,
                 Err(error) if levels == 0 => return Err(renamed(error)),
-                Err(
-                    SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. },
-                ) => {
-                    nodes = nodes.saturating_add(budget);
-                    break Stop::Nodes;
-                }
-                Err(SolveError::Interrupted)
-                    if deadline.is_some_and(|d| std::time::Instant::now() >= d)
-                        && options.monitor.is_none_or(|m| !m.is_cancelled()) =>
-                {
-                    break Stop::Time;
-                }
-                Err(error) => return Err(renamed(error)),
+                Err(error) => match Stop::of(&error, &level_options) {
+                    Some(Stop::Nodes) => {
+                        nodes = nodes.saturating_add(budget);
+                        break Stop::Nodes;
+                    }
+                    Some(stop) => break stop,
+                    None => return Err(renamed(error)),
+                },
             };
             levels += 1;
             nodes = nodes.saturating_add(solution.nodes);

@@ -33,7 +33,7 @@ use std::sync::Arc;
 use rayon::prelude::*;
 
 use crate::bits::{Bits, EdgeSet, Subsets, with_width};
-use crate::game::bound::LastStepBound;
+use crate::game::bound::{LastStepBound, room};
 use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::budget::{BASELINE_BYTES, Meter, SolveError, count_text, nodes_text};
 use crate::solver::estimate;
@@ -163,7 +163,7 @@ impl<B: Bits> LastStepWalk<'_, B> {
     fn recovered_upper(&mut self, candidates: B, lo: usize, hi: usize) -> f64 {
         let kept = self.buffers.kept[lo..=hi].iter().copied().max().unwrap_or(0);
         let upper = self.bound.upper(&self.buffers.start, candidates, kept, kept, &mut self.buffers.gains);
-        upper + 1e-9 * 1f64.max(upper.abs())
+        upper + room(upper)
     }
 }
 
@@ -623,7 +623,7 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         // Nothing at this position can beat alpha: a fail-low with no node.
         let WalkBuffers { start, gains, .. } = &mut walk.buffers;
         let top = bound.upper(start, all, max_jammed, max_jammed, gains);
-        let top = (top + 1e-9 * 1f64.max(top.abs())).min(walk.recovered_upper(all, 0, max_jammed));
+        let top = (top + room(top)).min(walk.recovered_upper(all, 0, max_jammed));
         let result = if top <= alpha {
             Ok(top)
         } else {
@@ -663,7 +663,7 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             walk.bound.add(&mut child[0], e);
             let grown = size + 1 + slots.min(rest.count() as usize);
             let upper = walk.bound.upper(&child[0], rest, slots, grown, gains);
-            let mut upper = upper + 1e-9 * 1f64.max(upper.abs());
+            let mut upper = upper + room(upper);
             let floor = walk.alpha.max(walk.best);
             if upper > floor && walk.recoveries > 0 {
                 upper = upper.min(walk.recovered_upper(jammed | B::bit(e) | rest, size + 1, grown));
@@ -922,6 +922,18 @@ impl<B: Bits> Session for ExactSession<'_, B> {
     }
 }
 
+/// The meter of a search within `options`' node budget, monitor and
+/// deadline.
+fn meter(options: SolveOptions<'_>) -> Meter<'_> {
+    Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline)
+}
+
+/// The zero-sum search of a game from `root` with `free` bytes for its
+/// tables: half for its own, half shared among its parallel tasks.
+fn zero_sum_search<'a, 's, B: Bits>(model: &'a Model, root: &State, meter: Meter<'a>, free: u64) -> Search<'a, 's, B> {
+    Search::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64))
+}
+
 impl Exact {
     fn check_lists<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<u64, SolveError> {
         let (horizon, path_steps) = (model.horizon, options.path_steps);
@@ -933,17 +945,12 @@ impl Exact {
         let lists = Self::check_lists::<B>(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
         if !model.is_zero_sum() {
-            let meter =
-                Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
-            let mut search = Fast::<B>::new(model, meter, model.horizon, general_memory(free));
+            let mut search = Fast::<B>::new(model, meter(options), model.horizon, general_memory(free));
             let solution = solve_path(&mut search, model, root, options.path_steps)?;
             search.meter().publish()?;
             return Ok(solution);
         }
-        let share = Share::of(free / 2);
-        let fork_share = Share::of(free / 2 / TASKS as u64);
-        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
-        let mut search = Search::<B>::new(model, root, meter, share, fork_share);
+        let mut search = zero_sum_search::<B>(model, root, meter(options), free);
         let mut state = root.clone();
         let mut next = root.clone();
         let mut path = Vec::with_capacity(model.horizon);
@@ -1000,8 +1007,7 @@ impl Exact {
         let options = SolveOptions { path_steps: 0, ..options };
         let lists = Self::check_lists::<B>(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
-        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
-        let mut search = Search::<B>::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64));
+        let mut search = zero_sum_search::<B>(model, root, meter(options), free);
         let value = search.attacker(root, model.horizon.max(1), alpha, beta)?;
         search.meter.publish()?;
         Ok((value, search.meter.nodes()))
@@ -1015,11 +1021,10 @@ impl Exact {
     ) -> Result<Box<dyn Session + 'a>, SolveError> {
         let lists = Self::check_lists::<B>(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
-        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor).until(options.deadline);
         if !model.is_zero_sum() {
-            return Ok(Box::new(Fast::<B>::new(model, meter, model.horizon, general_memory(free))));
+            return Ok(Box::new(Fast::<B>::new(model, meter(options), model.horizon, general_memory(free))));
         }
-        let search = Search::<B>::new(model, root, meter, Share::of(free / 2), Share::of(free / 2 / TASKS as u64));
+        let search = zero_sum_search::<B>(model, root, meter(options), free);
         Ok(Box::new(ExactSession { search }))
     }
     /// The preflight estimate: the same game solved with horizons 1, 2, ...

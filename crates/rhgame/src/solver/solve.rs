@@ -82,6 +82,25 @@ pub enum Stop {
 }
 
 impl Stop {
+    /// The limit a search run with `options` stopped at when it failed
+    /// with `error`: its node or memory budget, or its deadline (and not
+    /// the monitor's cancellation); `None` for any other failure.
+    #[must_use]
+    pub(crate) fn of(error: &SolveError, options: &SolveOptions<'_>) -> Option<Stop> {
+        match error {
+            SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. } => {
+                Some(Stop::Nodes)
+            }
+            SolveError::Interrupted
+                if options.deadline.is_some_and(|d| std::time::Instant::now() >= d)
+                    && options.monitor.is_none_or(|m| !m.is_cancelled()) =>
+            {
+                Some(Stop::Time)
+            }
+            _ => None,
+        }
+    }
+
     /// Its name in summary.json and the text summary.
     #[must_use]
     pub fn as_str(self) -> &'static str {

@@ -42,6 +42,7 @@ use rayon::prelude::*;
 
 use crate::bits::{Bits, Subsets, binomial, with_width};
 use crate::energy::Energy;
+use crate::game::bound::room;
 use crate::game::{Model, State};
 use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
@@ -73,9 +74,6 @@ pub(crate) struct Deep {
     pub upper: f64,
     /// Nodes the exact searches of the rest took.
     pub nodes: u64,
-    /// Why the search stopped before every outcome was settled (`None`:
-    /// it settled them all, and `upper` is the relaxation's exact value).
-    pub stopped_by: Option<Stop>,
 }
 
 /// One first-step outcome: its removed set, the energies it leaves, its
@@ -93,13 +91,8 @@ struct Outcome<B: Bits> {
 impl<B: Bits> Outcome<B> {
     /// Whether the interval is closed, up to rounding.
     fn settled(&self) -> bool {
-        self.hard || self.hi - self.lo <= 1e-9 * self.hi.abs().max(1.0)
+        self.hard || self.hi - self.lo <= room(self.hi)
     }
-}
-
-/// A bound `value` with room for the rounding of the sums that formed it.
-fn padded(value: f64) -> f64 {
-    value + 1e-9 * value.abs().max(1.0)
 }
 
 /// The deep upper bound on the value of the game of `model` at `root`
@@ -147,8 +140,13 @@ fn kept_outcomes(model: &Model, root: &State) -> Vec<(usize, (Energy, Energy))> 
 }
 
 /// Every first-step outcome with its cheap bound, in enumeration order.
-fn outcomes<B: Bits>(model: &Model, rest: &Model, root: &State, sizes: &[usize]) -> Vec<Outcome<B>> {
-    let kept = kept_outcomes(model, root);
+fn outcomes<B: Bits>(
+    model: &Model,
+    rest: &Model,
+    root: &State,
+    kept: &[(usize, (Energy, Energy))],
+    sizes: &[usize],
+) -> Vec<Outcome<B>> {
     let all: B = model.attackable();
     let removed_sets: Vec<B> =
         sizes.iter().flat_map(|&r| Subsets::new(all, u32::try_from(r).unwrap_or(u32::MAX))).collect();
@@ -163,7 +161,8 @@ fn outcomes<B: Bits>(model: &Model, rest: &Model, root: &State, sizes: &[usize])
                 .filter(|k| k.0 == size)
                 .map(|&(_, energies)| {
                     let next = State { x: x.clone(), e_a: energies.0, e_d: energies.1 };
-                    let hi = padded(payoff + rest.upper_bound_within(&next, &negative_c, REST_SETS));
+                    let hi = payoff + rest.upper_bound_within(&next, &negative_c, REST_SETS);
+                    let hi = hi + room(hi);
                     Outcome { removed, energies, payoff, lo: f64::NEG_INFINITY, hi, hard: false }
                 })
                 .collect::<Vec<_>>()
@@ -176,8 +175,7 @@ fn outcomes<B: Bits>(model: &Model, rest: &Model, root: &State, sizes: &[usize])
 fn level<B: Bits>(o: &Outcome<B>, goal: f64, next_hi: f64) -> f64 {
     let floor = if o.lo.is_finite() { o.lo.max(goal) } else { goal };
     let target = goal.max(next_hi);
-    let margin = 1e-9 * o.hi.abs().max(1.0);
-    if target > floor && target < o.hi - margin { target } else { f64::midpoint(floor.min(o.hi), o.hi) }
+    if target > floor && target < o.hi - room(o.hi) { target } else { f64::midpoint(floor.min(o.hi), o.hi) }
 }
 
 fn deep_as<B: Bits>(
@@ -200,24 +198,22 @@ fn deep_as<B: Bits>(
         return Ok(None);
     }
     let rest = Model { horizon: model.horizon - 1, ..model.clone() };
-    let mut all = outcomes::<B>(model, &rest, root, &sizes);
+    let mut all = outcomes::<B>(model, &rest, root, &kept, &sizes);
     let mut nodes = 0u64;
     let mut stalled = 0;
-    let stopped_by = loop {
+    loop {
         // The outcomes by hi, largest first (ties in enumeration order).
         let mut order: Vec<usize> = (0..all.len()).collect();
         order.sort_by(|&p, &q| all[q].hi.total_cmp(&all[p].hi).then(p.cmp(&q)));
         let upper = all[order[0]].hi;
-        if upper <= goal {
-            break Some(Stop::Gap);
-        }
-        if all[order[0]].settled() {
-            break None;
+        if upper <= goal || all[order[0]].settled() {
+            break;
         }
         let batch: Vec<usize> = order.iter().copied().take(BATCH).take_while(|&i| !all[i].settled()).collect();
         let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
         let left = options.max_nodes.saturating_sub(nodes);
         let budget = left.min(TEST_NODES);
+        let test_options = SolveOptions { max_nodes: budget, ..options };
         let tests: Vec<(usize, f64)> = batch.iter().map(|&i| (i, level(&all[i], goal, next_hi))).collect();
         let searched: Vec<Result<(f64, u64), SolveError>> = tests
             .par_iter()
@@ -228,10 +224,10 @@ fn deep_as<B: Bits>(
                 let state = State { x, e_a: o.energies.0, e_d: o.energies.1 };
                 let alpha = t - o.payoff;
                 let beta = alpha + 1e-12 * alpha.abs().max(1.0);
-                Exact::window(&rest, &state, alpha, beta, SolveOptions { max_nodes: budget, ..options })
+                Exact::window(&rest, &state, alpha, beta, test_options)
             })
             .collect();
-        let mut stop = None;
+        let mut stopped = false;
         let mut progress = false;
         for (&(i, t), result) in tests.iter().zip(searched) {
             match result {
@@ -240,48 +236,38 @@ fn deep_as<B: Bits>(
                     let o = &mut all[i];
                     let sum = o.payoff + value;
                     if value <= t - o.payoff {
-                        progress |= padded(sum) < o.hi;
-                        o.hi = o.hi.min(padded(sum));
+                        let high = sum + room(sum);
+                        progress |= high < o.hi;
+                        o.hi = o.hi.min(high);
                     } else {
-                        let low = sum - 1e-9 * sum.abs().max(1.0);
+                        let low = sum - room(sum);
                         progress |= low > o.lo;
                         o.lo = o.lo.max(low);
                     }
                 }
-                Err(
-                    SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. } | SolveError::MemoryBudget { .. },
-                ) => {
-                    nodes = nodes.saturating_add(budget);
-                    if budget < left {
+                Err(error) => match Stop::of(&error, &test_options) {
+                    Some(Stop::Nodes) if budget < left => {
+                        nodes = nodes.saturating_add(budget);
                         all[i].hard = true;
                         progress = true;
-                    } else {
-                        stop = Some(Stop::Nodes);
                     }
-                }
-                Err(SolveError::Interrupted)
-                    if options.deadline.is_some_and(|d| std::time::Instant::now() >= d)
-                        && options.monitor.is_none_or(|m| !m.is_cancelled()) =>
-                {
-                    stop = stop.or(Some(Stop::Time));
-                }
-                Err(error) => return Err(error),
+                    Some(Stop::Nodes) => {
+                        nodes = nodes.saturating_add(budget);
+                        stopped = true;
+                    }
+                    Some(_) => stopped = true,
+                    None => return Err(error),
+                },
             }
         }
         if let Some(monitor) = options.monitor {
             monitor.report_upper(all.iter().map(|o| o.hi).fold(f64::NEG_INFINITY, f64::max));
         }
-        if stop.is_some() {
-            break stop;
-        }
-        if nodes >= options.max_nodes {
-            break Some(Stop::Nodes);
-        }
         stalled = if progress { 0 } else { stalled + 1 };
-        if stalled >= STALLED_ROUNDS {
-            break None;
+        if stopped || nodes >= options.max_nodes || stalled >= STALLED_ROUNDS {
+            break;
         }
-    };
+    }
     let upper = all.iter().map(|o| o.hi).fold(f64::NEG_INFINITY, f64::max);
-    Ok(Some(Deep { upper, nodes, stopped_by }))
+    Ok(Some(Deep { upper, nodes }))
 }
