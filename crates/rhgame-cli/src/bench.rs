@@ -1,6 +1,7 @@
 //! `rhgame bench`: the arguments of [`rhgame_lab::bench`], the solver
-//! benchmarks of `BENCHMARKS.md`; the report goes to stdout, or with
-//! `--write FILE` into that file's "Solver benchmarks" section.
+//! benchmarks of `BENCHMARKS.md`, and with `--anytime` of
+//! [`rhgame_lab::anytime`], the anytime search's gap against time; the
+//! report goes to stdout, or with `--write FILE` into that file's section.
 
 use std::path::PathBuf;
 
@@ -31,10 +32,27 @@ pub struct BenchArgs {
     /// No progress bar and no progress lines on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Measure the bounded solver's anytime search instead: the gap of each
+    /// game's bracket against time (section "Anytime search").
+    #[arg(long, conflicts_with_all = ["reps", "brute_max_nodes"])]
+    anytime: bool,
+    /// With --anytime: games measured per instance (the first of its run).
+    #[arg(long, value_name = "N", default_value_t = 3, requires = "anytime")]
+    games: usize,
+    /// With --anytime: each game's time limit, in seconds.
+    #[arg(long, value_name = "S", default_value_t = 60.0, requires = "anytime")]
+    seconds: f64,
+    /// With --anytime: also draw the median gap against time into FILE
+    /// (.svg or .png).
+    #[arg(long, value_name = "FILE", requires = "anytime")]
+    plot: Option<PathBuf>,
 }
 
 /// Runs the benchmarks and prints or writes the report.
 pub fn bench(args: &BenchArgs) -> Result<()> {
+    if args.anytime {
+        return anytime(args);
+    }
     let options = Options {
         instances: args.instances.clone(),
         reps: args.reps,
@@ -45,6 +63,24 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
     let report = rhgame_lab::bench::bench(&options, &Bars { quiet: args.quiet })?;
     match &report.written {
         Some(file) => outln!("wrote the \"Solver benchmarks\" section of {}", file.display())?,
+        None => out!("{}", report.markdown)?,
+    }
+    Ok(())
+}
+
+/// `rhgame bench --anytime`.
+fn anytime(args: &BenchArgs) -> Result<()> {
+    let options = rhgame_lab::anytime::Options {
+        instances: args.instances.clone(),
+        games: args.games,
+        seconds: args.seconds,
+        write: args.write.clone(),
+        plot: args.plot.clone(),
+        ..rhgame_lab::anytime::Options::default()
+    };
+    let report = rhgame_lab::anytime::bench(&options, &Bars { quiet: args.quiet })?;
+    match &options.write {
+        Some(file) => outln!("wrote the \"Anytime search\" section of {}", file.display())?,
         None => out!("{}", report.markdown)?,
     }
     Ok(())

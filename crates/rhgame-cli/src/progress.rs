@@ -146,7 +146,7 @@ pub fn with_node_rate<T: Send>(
 /// The bracket of the game being solved, for the bar's message: the
 /// bounds and the relative gap (U - L) / max(1, |U|).
 fn bracket_text(lower: f64, upper: f64) -> String {
-    let gap = (upper - lower) / upper.abs().max(1.0);
+    let gap = rhgame::solver::relative_gap(lower, upper);
     format!(", this game's value in [{lower:.4}, {upper:.4}] (gap {:.2}%)", 100.0 * gap)
 }
 

@@ -182,12 +182,11 @@ fn built_in(name: &str, text: &str) -> Result<(String, Scenario), LabError> {
 /// The instances to run, (name, scenario), every one checked before any
 /// runs: the files or built-in instances named, or every built-in one. A
 /// name that is not a file but a built-in instance's is that instance.
-fn instances(options: &Options) -> Result<Vec<(String, Scenario)>, LabError> {
-    if options.instances.is_empty() {
+pub(crate) fn instances(paths: &[PathBuf]) -> Result<Vec<(String, Scenario)>, LabError> {
+    if paths.is_empty() {
         return BUILT_IN.iter().map(|(name, text)| built_in(name, text)).collect();
     }
-    options
-        .instances
+    paths
         .iter()
         .map(|path| {
             let named = BUILT_IN.iter().find(|(name, _)| Path::new(name) == path);
@@ -253,7 +252,7 @@ pub fn bench(options: &Options, progress: &dyn Progress) -> Result<Report, LabEr
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
     };
-    let scenarios = instances(options)?;
+    let scenarios = instances(&options.instances)?;
     let reps = options.reps.max(1) as u64;
     // Exact runs on all threads and on one, and the first game alone; brute
     // force joins the total where it runs.
@@ -315,28 +314,36 @@ pub fn bench(options: &Options, progress: &dyn Progress) -> Result<Report, LabEr
     let Some(file) = &options.write else {
         return Ok(Report { markdown, written: None });
     };
-    let previous = match std::fs::read_to_string(file) {
-        Ok(text) => text,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
-        Err(e) => return Err(LabError::io(format!("cannot read {}", file.display()), e)),
-    };
-    let text = replace_section(&previous, &markdown);
-    std::fs::write(file, text).map_err(|e| LabError::io(format!("cannot write {}", file.display()), e))?;
+    write_section(file, HEADING, &markdown)?;
     Ok(Report { markdown, written: Some(file.clone()) })
 }
 
 const HEADING: &str = "## Solver benchmarks";
 
-fn replace_section(previous: &str, section: &str) -> String {
+/// Replaces the section under `heading` (a `## ` line, up to the next
+/// one) of `file` with `section`, leaving the rest of the file as it is;
+/// the section is added at the end when the file has none, and the file
+/// is created when missing.
+pub(crate) fn write_section(file: &Path, heading: &str, section: &str) -> Result<(), LabError> {
+    let previous = match std::fs::read_to_string(file) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        Err(e) => return Err(LabError::io(format!("cannot read {}", file.display()), e)),
+    };
+    let text = replace_section(&previous, heading, section);
+    std::fs::write(file, text).map_err(|e| LabError::io(format!("cannot write {}", file.display()), e))
+}
+
+fn replace_section(previous: &str, heading: &str, section: &str) -> String {
     let mut out = String::new();
     if previous.trim().is_empty() {
         out.push_str("# Benchmarks\n\n");
         out.push_str(section);
         return out;
     }
-    if let Some(start) = previous.find(HEADING) {
-        let rest = &previous[start + HEADING.len()..];
-        let end = rest.find("\n## ").map_or(previous.len(), |i| start + HEADING.len() + i + 1);
+    if let Some(start) = previous.find(heading) {
+        let rest = &previous[start + heading.len()..];
+        let end = rest.find("\n## ").map_or(previous.len(), |i| start + heading.len() + i + 1);
         out.push_str(&previous[..start]);
         out.push_str(section);
         out.push_str(&previous[end..]);
@@ -456,11 +463,12 @@ mod tests {
     #[test]
     fn replaces_only_its_own_section() {
         let before = "# Benchmarks\n\n## Solver benchmarks\nold\n\n## Sweep throughput\nkeep\n";
-        let after = replace_section(before, "## Solver benchmarks\nnew\n\n");
+        let after = replace_section(before, HEADING, "## Solver benchmarks\nnew\n\n");
         assert_eq!(after, "# Benchmarks\n\n## Solver benchmarks\nnew\n\n## Sweep throughput\nkeep\n");
-        let appended = replace_section("# Benchmarks\n\n## Sweep throughput\nkeep\n", "## Solver benchmarks\nnew\n");
+        let appended =
+            replace_section("# Benchmarks\n\n## Sweep throughput\nkeep\n", HEADING, "## Solver benchmarks\nnew\n");
         assert!(appended.contains("keep") && appended.ends_with("new\n"));
-        assert!(replace_section("", "## Solver benchmarks\nx\n").starts_with("# Benchmarks"));
+        assert!(replace_section("", HEADING, "## Solver benchmarks\nx\n").starts_with("# Benchmarks"));
     }
 
     #[test]
@@ -468,13 +476,13 @@ mod tests {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench");
         let options =
             |names: &[&str]| Options { instances: names.iter().map(PathBuf::from).collect(), ..Options::default() };
-        let got = instances(&options(&["k5", dir.join("ten-h2.toml").to_str().unwrap()])).unwrap();
+        let got = instances(&options(&["k5", dir.join("ten-h2.toml").to_str().unwrap()]).instances).unwrap();
         let names: Vec<&str> = got.iter().map(|(n, _)| n.as_str()).collect();
         assert_eq!(names, ["k5", "ten-h2"]);
         assert_eq!(got[0].1.model.graph.n(), 5);
-        let all = instances(&Options::default()).unwrap();
+        let all = instances(&Options::default().instances).unwrap();
         assert_eq!(all.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>(), INSTANCES);
-        let err = instances(&options(&["k9"])).unwrap_err();
+        let err = instances(&options(&["k9"]).instances).unwrap_err();
         assert!(err.is_input());
         assert!(err.to_string().starts_with("k9: cannot read scenario file"), "{err}");
     }

@@ -9,6 +9,9 @@
 //!   statements beside what rhgame computes.
 //! - [`bench`](mod@bench): the exact solver against brute force, the "Solver
 //!   benchmarks" section of `BENCHMARKS.md`.
+//! - [`anytime`]: the bounded solver's anytime search, its bracket's gap
+//!   against time per game, the "Anytime search" section of
+//!   `BENCHMARKS.md`.
 //! - [`output`]: the all-or-nothing writer of result files.
 //! - [`progress`]: how the work reports its progress ([`progress::Quiet`]
 //!   for none).
@@ -29,6 +32,7 @@
 //! # Ok::<(), rhgame_lab::LabError>(())
 //! ```
 
+pub mod anytime;
 pub mod bench;
 mod error;
 pub mod output;

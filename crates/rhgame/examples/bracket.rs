@@ -10,12 +10,11 @@
 
 use std::time::Instant;
 
-use rhgame::game::{LastGame, Model};
+use rhgame::Scenario;
 use rhgame::rolling;
 use rhgame::solver::bounded::Bounded;
 use rhgame::solver::exact::Exact;
 use rhgame::solver::{SolveOptions, Solver, SolverKind};
-use rhgame::{Scenario, State};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
@@ -36,24 +35,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let bounded_s = clock.elapsed().as_secs_f64();
         for game in &run.games {
             let k = game.start;
-            let (e_a, e_d) = if k == 0 {
-                scenario.model.initial_energies()
-            } else {
-                let last = &run.steps[k - 1];
-                scenario.model.next_energies(
-                    last.attacker_energy,
-                    last.defender_energy,
-                    last.attacker_cost,
-                    last.defender_cost,
-                )
-            };
-            let root = State { x: run.trajectory[k].clone(), e_a, e_d };
-            let model =
-                if scenario.model.reading.last_game == LastGame::Cut && k + scenario.model.horizon > scenario.steps {
-                    Model { horizon: scenario.steps - k, ..scenario.model.clone() }
-                } else {
-                    scenario.model.clone()
-                };
+            let root = run.position(k).ok_or("a game starts past the last step")?;
+            let model = rolling::game_model(&scenario.model, k, scenario.steps);
             let options = SolveOptions { max_nodes: scenario.max_nodes, ..SolveOptions::new(1) };
             let clock = Instant::now();
             let exact = Exact.solve(&model, &root, options)?;

@@ -145,6 +145,15 @@ pub struct Run {
 }
 
 impl Run {
+    /// The position (x\[k\], e_A\[k\], e_D\[k\]) the run reached at step
+    /// k, before its actions (`None` past the last step played): the root
+    /// of a game that starts at k.
+    #[must_use]
+    pub fn position(&self, k: usize) -> Option<State> {
+        let step = self.steps.get(k)?;
+        Some(State { x: self.trajectory[k].clone(), e_a: step.attacker_energy, e_d: step.defender_energy })
+    }
+
     /// Sum of the applied utilities r_k over the run.
     #[must_use]
     pub fn total_applied_utility(&self) -> f64 {
@@ -276,6 +285,18 @@ impl<'o, 'r> Recorder<'o, 'r> {
     }
 }
 
+/// The game solved at step k of a run of `steps` steps: `model` itself,
+/// or under `model.last_game = "cut"` a game that would run past K cut to
+/// the steps left.
+#[must_use]
+pub fn game_model(model: &Model, k: usize, steps: usize) -> std::borrow::Cow<'_, Model> {
+    if model.reading.last_game == LastGame::Cut && k + model.horizon > steps {
+        std::borrow::Cow::Owned(Model { horizon: steps - k, ..model.clone() })
+    } else {
+        std::borrow::Cow::Borrowed(model)
+    }
+}
+
 /// The paper's rolling horizon: a game every T steps, its first T steps
 /// played.
 fn uniform(
@@ -297,15 +318,8 @@ fn uniform(
             anytime: spec.anytime,
             deadline: None,
         };
-        // `model.last_game = "cut"`: a game that would run past K is solved
-        // over the steps left.
-        let cut;
-        let game_model = if model.reading.last_game == LastGame::Cut && k + model.horizon > spec.steps {
-            cut = Model { horizon: spec.steps - k, ..model.clone() };
-            &cut
-        } else {
-            model
-        };
+        let game_model = game_model(model, k, spec.steps);
+        let game_model = game_model.as_ref();
         let form = GameForm::of(game_model, true);
         check_game(solver, form, k == 0, game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
         let solution = solver.solve(game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;

@@ -22,7 +22,7 @@ pub(crate) use registry::{KEY_TEXT, choices};
 pub use registry::{NAMES, SOLVERS, SolverKind, find};
 pub use solve::{
     Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, GameForm, Limits, Pair, Preflight, Session, Setting, Solution,
-    SolveOptions, Solver, SolverInfo, Stop, check_game, solve_path,
+    SolveOptions, Solver, SolverInfo, Stop, check_game, relative_gap, solve_path,
 };
 
 pub mod bounded;

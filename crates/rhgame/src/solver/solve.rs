@@ -138,8 +138,15 @@ impl Bracket {
     /// The relative gap (upper - lower) / max(1, |upper|).
     #[must_use]
     pub fn gap(&self) -> f64 {
-        (self.upper - self.lower) / self.upper.abs().max(1.0)
+        relative_gap(self.lower, self.upper)
     }
+}
+
+/// The relative gap (upper - lower) / max(1, |upper|) of a bracket
+/// [lower, upper]: what `game.gap` bounds.
+#[must_use]
+pub fn relative_gap(lower: f64, upper: f64) -> f64 {
+    (upper - lower) / upper.abs().max(1.0)
 }
 
 /// What a caller asks of a solve.
