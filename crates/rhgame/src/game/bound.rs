@@ -194,9 +194,15 @@ impl Quadratic {
                 gains.push(g);
             }
         }
+        // Only the largest `slots` are summed: select them, then sort those
+        // few, so that they are added in the same order as by a full sort.
+        if gains.len() > slots {
+            gains.select_nth_unstable_by(slots, |a, b| b.total_cmp(a));
+            gains.truncate(slots);
+        }
         gains.sort_unstable_by(|a, b| b.total_cmp(a));
         let norm: f64 = v.iter().map(|t| t * t).sum();
-        self.n * (norm + gains.iter().take(slots).sum::<f64>())
+        self.n * (norm + gains.iter().sum::<f64>())
     }
 }
 

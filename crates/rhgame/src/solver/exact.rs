@@ -160,6 +160,25 @@ impl<B: Bits> LastStepWalk<'_, B> {
     /// removed set it leaves when it recovers all it can is one of at most
     /// `kept[k]` edges of the candidates, and the defender's best reply is
     /// no worse for it than that one.
+    /// Whether no jammed set that adds at most `slots` edges of
+    /// `order[from..]` to `jammed` (of `size` edges, vector
+    /// `vectors[size]`) can beat `floor`; if so, that bound joins `best`.
+    fn group_pruned(&mut self, jammed: B, size: usize, slots: usize, from: usize, floor: f64) -> bool {
+        let rest = self.buffers.suffix[from];
+        let grown = size + slots.min(rest.count() as usize);
+        let WalkBuffers { vectors, gains, .. } = &mut self.buffers;
+        let upper = self.bound.upper(&vectors[size], rest, slots, grown, gains);
+        let mut upper = upper + room(upper);
+        if upper > floor && self.recoveries > 0 {
+            upper = upper.min(self.recovered_upper(jammed | rest, size + 1, grown));
+        }
+        if upper <= floor {
+            self.best = self.best.max(upper);
+            return true;
+        }
+        false
+    }
+
     fn recovered_upper(&mut self, candidates: B, lo: usize, hi: usize) -> f64 {
         let kept = self.buffers.kept[lo..=hi].iter().copied().max().unwrap_or(0);
         let upper = self.bound.upper(&self.buffers.start, candidates, kept, kept, &mut self.buffers.gains);
@@ -670,6 +689,12 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             }
             let cut = if upper <= floor {
                 walk.best = walk.best.max(upper);
+                // Every later child adds at most `slots + 1` edges of the
+                // rest to `jammed`: one bound for all of them may end the
+                // walk here.
+                if idx + 1 < walk.buffers.order.len() && walk.group_pruned(jammed, size, slots + 1, idx + 1, floor) {
+                    return Ok(false);
+                }
                 false
             } else {
                 self.jammed_sets(state, walk, idx + 1, jammed | B::bit(e))?

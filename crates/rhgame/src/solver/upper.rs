@@ -51,7 +51,7 @@ use crate::solver::solve::{SolveOptions, Stop};
 /// The most work the bound spends on the cheap bounds of the first-step
 /// outcomes, in outcomes times edges; beyond it the cheap bound of the
 /// whole game alone is used.
-const MAX_WORK: f64 = 8.0e5;
+const MAX_WORK: f64 = 1.0e7;
 
 /// First-step outcomes tested at once.
 const BATCH: usize = 8;
