@@ -511,5 +511,7 @@ fn anytime_runs_report_how_games_stopped() {
     let (stdout, json) = run("nodes", &["--node-limit", "1"]);
     assert!(stdout.contains("stopped: 20 by nodes"), "{stdout}");
     assert!(json["games"].as_array().unwrap().iter().all(|g| g["stopped_by"] == "nodes"));
-    assert!(!json["warnings"].as_array().unwrap().is_empty(), "the first level passed the limit: {json}");
+    let stopped = "`game.node_limit` before its first candidate level (1 edges) finished";
+    let warned = |w: &serde_json::Value| w.as_str().is_some_and(|w| w.contains(stopped) && w.contains("no jamming"));
+    assert!(json["warnings"].as_array().unwrap().iter().any(warned), "the limit stopped the first level: {json}");
 }

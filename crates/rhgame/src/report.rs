@@ -210,8 +210,8 @@ impl ModelSummary {
 }
 
 /// A warning for each game whose anytime search reached `game.node_limit`
-/// or `game.time_limit` within its first candidate level: its bracket is
-/// that level's.
+/// or `game.time_limit` before its first candidate level finished: its
+/// lower bound is that of the attacker jamming nothing.
 fn limit_warnings(scenario: &Scenario, run: &Run) -> Vec<String> {
     run.games
         .iter()
@@ -224,8 +224,8 @@ fn limit_warnings(scenario: &Scenario, run: &Run) -> Vec<String> {
             };
             bracket.first_over.then(|| {
                 format!(
-                    "the game at step {} reached `{key}` within its first candidate level ({} edges): its bracket \
-                     is that level's",
+                    "the game at step {} reached `{key}` before its first candidate level ({} edges) finished: \
+                     its lower bound is that of no jamming",
                     g.start, scenario.candidates
                 )
             })

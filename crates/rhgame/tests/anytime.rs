@@ -1,26 +1,35 @@
 //! The bounded solver's anytime search (docs/MODEL.md, "The bounded
 //! solver"): its bracket holds against the exact value whatever stopped
-//! it, it tightens as the node limit grows, with `gap = 0` and no limits it
-//! is the exact solver, and a node limit gives the same result on any
-//! number of threads.
+//! it, a limit reached before the first level finished leaves the
+//! no-jamming bracket, it tightens as the node limit grows, with `gap = 0`
+//! and no limits it is the exact solver, and a node limit gives the same
+//! result on any number of threads.
 
 mod common;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
-use rhgame::solver::bounded::Bounded;
+use rhgame::bits::Bits;
+use rhgame::solver::bounded::{Bounded, candidates};
 use rhgame::solver::exact::Exact;
 use rhgame::solver::{Anytime, SolveOptions, Solver, Stop};
-use rhgame::{Scenario, SolverKind, report, rolling};
+use rhgame::{EdgeSet, Model, Scenario, Solution, SolveError, SolverKind, State, report, rolling};
 
 fn anytime(candidates: usize, path_steps: usize, anytime: Anytime) -> SolveOptions<'static> {
     SolveOptions { candidates, anytime, ..SolveOptions::new(path_steps) }
+}
+
+/// The game at `root` with the attacker jamming nothing, solved exactly.
+fn no_jamming(model: &Model, root: &State, path_steps: usize) -> Solution {
+    let quiet = Model { attackable: Some(EdgeSet::EMPTY), ..model.clone() };
+    Exact.solve(&quiet, root, SolveOptions::new(path_steps)).unwrap()
 }
 
 #[test]
 fn bracket_holds_whatever_stopped_the_search() {
     let mut failures = Vec::new();
     let mut stops = std::collections::BTreeMap::new();
+    let mut first_over = 0;
     for seed in 0xa0_0000..0xa0_0000 + 300 {
         let scenario = common::random_variant(seed);
         if !scenario.model.is_zero_sum() {
@@ -29,13 +38,16 @@ fn bracket_holds_whatever_stopped_the_search() {
         let (model, root) = (&scenario.model, scenario.model.initial_state(&scenario.x0));
         let mut rng = StdRng::seed_from_u64(seed);
         let cap = rng.random_range(1..=model.m().div_ceil(2));
-        let settings = match seed % 3 {
+        let path_steps = rng.random_range(1..=model.horizon);
+        let settings = match seed % 4 {
             0 => Anytime { gap: Some(rng.random_range(0.0..0.9)), ..Anytime::default() },
             1 => Anytime { node_limit: Some(rng.random_range(1..=2000)), ..Anytime::default() },
-            _ => Anytime { gap: Some(0.0), node_limit: Some(rng.random_range(1..=500)), ..Anytime::default() },
+            2 => Anytime { gap: Some(0.0), node_limit: Some(rng.random_range(1..=500)), ..Anytime::default() },
+            // Small enough to stop the first level.
+            _ => Anytime { node_limit: Some(rng.random_range(1..=50)), ..Anytime::default() },
         };
         let v = Exact.solve(model, &root, SolveOptions::new(1)).unwrap().value;
-        let solution = Bounded.solve(model, &root, anytime(cap, 1, settings)).unwrap();
+        let solution = Bounded.solve(model, &root, anytime(cap, path_steps, settings)).unwrap();
         let bracket = solution.bracket.unwrap();
         let stop = bracket.stopped_by.unwrap();
         *stops.entry(stop.as_str()).or_insert(0) += 1;
@@ -44,6 +56,19 @@ fn bracket_holds_whatever_stopped_the_search() {
             || solution.value.to_bits() != bracket.lower.to_bits()
         {
             failures.push(format!("seed {seed}: {settings:?}: L = {} V = {v} U = {}", bracket.lower, bracket.upper));
+        }
+        if solution.path.len() != path_steps {
+            failures.push(format!("seed {seed}: {} steps played, {path_steps} asked", solution.path.len()));
+        }
+        if bracket.first_over != (bracket.levels == 0) || (bracket.first_over && stop != Stop::Nodes) {
+            failures.push(format!("seed {seed}: {settings:?}: {bracket:?}"));
+        }
+        if bracket.first_over {
+            first_over += 1;
+            let quiet = no_jamming(model, &root, path_steps);
+            if (quiet.value.to_bits(), &quiet.path) != (solution.value.to_bits(), &solution.path) {
+                failures.push(format!("seed {seed}: the first level cut short, but not the no-jamming play"));
+            }
         }
         if stop == Stop::Gap && bracket.gap() > settings.gap.unwrap() {
             failures.push(format!("seed {seed}: stopped by gap at gap {}", bracket.gap()));
@@ -56,6 +81,81 @@ fn bracket_holds_whatever_stopped_the_search() {
     for stop in ["gap", "nodes", "exact"] {
         assert!(stops.get(stop).copied().unwrap_or(0) >= 5, "too few games stopped by {stop}: {stops:?}");
     }
+    assert!(first_over >= 5, "only {first_over} games stopped within their first level");
+}
+
+#[test]
+fn a_time_limit_stops_the_first_level() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bench/bounded/geometric-n50-m120.toml");
+    let scenario = Scenario::load(&path).unwrap();
+    let (model, root) = (&scenario.model, scenario.model.initial_state(&scenario.x0));
+    let settings = Anytime { time_limit: Some(1e-6), ..Anytime::default() };
+    let options = SolveOptions { max_nodes: scenario.max_nodes, ..anytime(scenario.candidates, 1, settings) };
+    let solution = Bounded.solve(model, &root, options).unwrap();
+    let bracket = solution.bracket.unwrap();
+    assert_eq!((bracket.stopped_by, bracket.levels, bracket.first_over), (Some(Stop::Time), 0, true), "{bracket:?}");
+    let quiet = no_jamming(model, &root, 1);
+    assert_eq!(bracket.lower.to_bits(), quiet.value.to_bits());
+    assert_eq!(solution.value.to_bits(), bracket.lower.to_bits());
+    assert_eq!(solution.path, quiet.path);
+    assert!(bracket.lower <= bracket.upper, "{bracket:?}");
+    // The first level alone takes far more than the nodes before the
+    // search first looks at the clock.
+    let restricted = Model { attackable: Some(candidates(model, &root, scenario.candidates)), ..model.clone() };
+    let first = Exact.solve(&restricted, &root, SolveOptions { max_nodes: 100_000, ..SolveOptions::new(1) });
+    assert!(matches!(first, Err(SolveError::NodeBudget { .. })), "{first:?}");
+}
+
+#[test]
+fn the_node_budget_still_fails_the_first_level() {
+    let mut checked = 0;
+    for seed in 0xa4_0000..0xa4_0000 + 100 {
+        let scenario = common::random_variant(seed);
+        if !scenario.model.is_zero_sum() {
+            continue;
+        }
+        let (model, root) = (&scenario.model, scenario.model.initial_state(&scenario.x0));
+        let nodes = Exact.solve(model, &root, SolveOptions::new(1)).unwrap().nodes;
+        let max_nodes = nodes / 2;
+        if max_nodes <= 4 * no_jamming(model, &root, 1).nodes {
+            continue;
+        }
+        let solve = |settings: Anytime| {
+            let options = SolveOptions { max_nodes, ..anytime(model.m(), 1, settings) };
+            Bounded.solve(model, &root, options)
+        };
+        // The game's own budget: the run fails, as without the limits.
+        for settings in [
+            Anytime { time_limit: Some(1e9), ..Anytime::default() },
+            Anytime { node_limit: Some(2 * max_nodes), ..Anytime::default() },
+        ] {
+            let error = solve(settings).unwrap_err();
+            assert!(
+                matches!(
+                    error,
+                    SolveError::NodeBudget { solver: "bounded", .. }
+                        | SolveError::TooManyNodes { solver: "bounded", .. }
+                ),
+                "seed {seed}: {settings:?}: {error:?}"
+            );
+        }
+        // A smaller node limit: the game stops with the no-jamming bracket,
+        // unless a position has more moves than the game's own budget.
+        let settings = Anytime { node_limit: Some(max_nodes - 1), ..Anytime::default() };
+        match solve(settings) {
+            Ok(solution) => {
+                let bracket = solution.bracket.unwrap();
+                let stop = (bracket.stopped_by, bracket.levels, bracket.first_over);
+                assert_eq!(stop, (Some(Stop::Nodes), 0, true), "seed {seed}");
+                assert_eq!(bracket.lower.to_bits(), no_jamming(model, &root, 1).value.to_bits(), "seed {seed}");
+                checked += 1;
+            }
+            #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+            Err(SolveError::TooManyNodes { estimate, .. }) if estimate > max_nodes as f64 => {}
+            Err(error) => panic!("seed {seed}: {error:?}"),
+        }
+    }
+    assert!(checked >= 10, "only {checked} games stopped by the node limit");
 }
 
 #[test]

@@ -16,11 +16,13 @@
 //! (in a general-sum one, restricting a player does not bound its value).
 //!
 //! With `game.gap`, `game.time_limit` or `game.node_limit` the search is
-//! anytime ([`Anytime`]): each game widens its candidate set from C to
-//! 2C, 4C, ... edges up to all m, keeps the best lower bound found (with its
-//! path), and stops once the gap target is met, a limit is reached, or
-//! every edge is a candidate (then the restricted game is the whole game,
-//! solved exactly).
+//! anytime ([`Anytime`]): each game starts from the game with no candidate
+//! edges (a lower bound and a legal path for a few nodes), widens its
+//! candidate set from C to 2C, 4C, ... edges up to all m, each level
+//! within the limits, keeps the best lower bound found (with its path),
+//! and stops once the gap target is met, a limit is reached, or every edge
+//! is a candidate (then the restricted game is the whole game, solved
+//! exactly).
 
 use crate::bits::{Bits, EdgeSet};
 use crate::game::{Model, State};
@@ -152,12 +154,15 @@ impl Bounded {
     }
 
     /// The anytime search of the game at `root` (docs/MODEL.md, "The
-    /// bounded solver"): candidate levels C, 2C, 4C, ... up to all m edges,
-    /// each solved exactly; the first level always completes, and the gap
-    /// target and the limits are checked after each level. A later level
-    /// runs within what is left of the node limit and stops at the time
-    /// limit; a level cut short by a budget or the time limit ends the
-    /// search with the levels before it.
+    /// bounded solver"): first the game with no candidate edges (the
+    /// attacker jamming nothing), whose value is a lower bound and whose
+    /// path is a legal play; then candidate levels C, 2C, 4C, ... up to all
+    /// m edges, each solved exactly within what is left of the node limit
+    /// and of the node budget, and stopped at the time limit. The gap
+    /// target and the limits are checked after each level; a level cut
+    /// short by the node limit or the time limit ends the search with the
+    /// levels before it (none: the no-jamming bracket). The first level
+    /// cut short by the game's own node or memory budget fails the solve.
     fn widen(
         model: &Model,
         root: &State,
@@ -172,26 +177,31 @@ impl Bounded {
             .and_then(|limit| clock.checked_add(limit));
         let m = model.m();
         let mut cap = options.candidates.max(1);
-        let mut best: Option<Solution> = None;
-        let mut nodes = 0u64;
+        // The attacker jamming nothing: a few nodes a step.
+        let quiet = Self::restricted(model, root, 0);
+        let mut best = Exact.solve(&quiet, root, SolveOptions { deadline: None, ..options }).map_err(renamed)?;
+        let mut nodes = best.nodes;
+        if let Some(monitor) = options.monitor {
+            monitor.report_bracket(best.value, relaxed.max(best.value));
+        }
         let mut levels = 0;
-        let mut first_over = false;
         let stop = loop {
+            if anytime.node_limit.is_some_and(|limit| nodes >= limit) {
+                break Stop::Nodes;
+            }
             let restricted = Self::restricted(model, root, cap);
             let whole = restricted.attackable_count() == m;
             let mut budget = options.max_nodes;
-            let mut deadline = None;
-            if levels > 0 {
-                deadline = time_limit;
-                if let Some(limit) = anytime.node_limit {
-                    budget = budget.min(limit.saturating_sub(nodes));
-                }
+            if let Some(limit) = anytime.node_limit {
+                budget = budget.min(limit.saturating_sub(nodes));
             }
-            let level_options = SolveOptions { max_nodes: budget, deadline, ..options };
+            let level_options = SolveOptions { max_nodes: budget, deadline: time_limit, ..options };
             let solution = match Exact.solve(&restricted, root, level_options) {
                 Ok(solution) => solution,
-                Err(error) if levels == 0 => return Err(renamed(error)),
                 Err(error) => match Stop::of(&error, &level_options) {
+                    Some(_) if levels == 0 && !Self::limited(&error, budget, options.max_nodes) => {
+                        return Err(renamed(error));
+                    }
                     Some(Stop::Nodes) => {
                         nodes = nodes.saturating_add(budget);
                         break Stop::Nodes;
@@ -202,10 +212,14 @@ impl Bounded {
             };
             levels += 1;
             nodes = nodes.saturating_add(solution.nodes);
-            if whole || best.as_ref().is_none_or(|b| solution.value > b.value) {
-                best = Some(solution);
+            // The first level's game contains the no-jamming one (ties go to
+            // the level); a later level replaces the best only with a larger
+            // L.
+            let replaces = if levels == 1 { solution.value >= best.value } else { solution.value > best.value };
+            if whole || replaces {
+                best = solution;
             }
-            let lower = best.as_ref().map_or(f64::NEG_INFINITY, |b| b.value);
+            let lower = best.value;
             if whole {
                 break Stop::Exact;
             }
@@ -230,24 +244,38 @@ impl Bounded {
                 break Stop::Gap;
             }
             if anytime.node_limit.is_some_and(|limit| nodes >= limit) {
-                first_over = levels == 1;
                 break Stop::Nodes;
             }
             if anytime.time_limit.is_some_and(|limit| clock.elapsed().as_secs_f64() >= limit) {
-                first_over = levels == 1;
                 break Stop::Time;
             }
             cap = cap.saturating_mul(2).min(m);
         };
-        let Some(mut solution) = best else { unreachable!("the first level completes or fails the solve") };
+        let mut solution = best;
         let lower = solution.value;
         let upper = if stop == Stop::Exact { lower } else { relaxed.max(lower) };
         if let Some(monitor) = options.monitor {
             monitor.report_bracket(lower, upper);
         }
+        let first_over = levels == 0 && matches!(stop, Stop::Nodes | Stop::Time);
         solution.nodes = nodes;
         solution.bracket = Some(Bracket { lower, upper, stopped_by: Some(stop), levels, first_over });
         Ok(solution)
+    }
+
+    /// True when a level's search, run within `budget` nodes, failed with
+    /// `error` because of the node limit or the time limit rather than the
+    /// game's own node budget `max_nodes` or its memory budget: a deadline,
+    /// or a node budget below `max_nodes` (a branching refused only when it
+    /// fits `max_nodes`, as the game's own budget would refuse it too).
+    fn limited(error: &SolveError, budget: u64, max_nodes: u64) -> bool {
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        match error {
+            SolveError::Interrupted => true,
+            SolveError::NodeBudget { .. } => budget < max_nodes,
+            SolveError::TooManyNodes { estimate, .. } => budget < max_nodes && *estimate <= max_nodes as f64,
+            _ => false,
+        }
     }
 
     fn check(model: &Model) -> Result<(), SolveError> {

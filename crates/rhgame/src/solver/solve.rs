@@ -61,8 +61,9 @@ pub struct Bracket {
     pub stopped_by: Option<Stop>,
     /// The candidate levels the anytime search completed (0 without one).
     pub levels: usize,
-    /// True when the anytime search's first level alone reached its node
-    /// or time limit (the bracket is that level's, as it always completes).
+    /// True when the anytime search reached its node or time limit before
+    /// its first candidate level finished: the lower bound is that of the
+    /// attacker jamming nothing (`levels` is 0).
     pub first_over: bool,
 }
 
@@ -161,8 +162,8 @@ pub struct SolveOptions<'m> {
     /// The bounded solver's anytime search; the other solvers ignore it.
     pub anytime: Anytime,
     /// The exact search stops with [`SolveError::Interrupted`] once this
-    /// instant has passed (the anytime search's `game.time_limit`, for its
-    /// levels after the first; `None`: no deadline).
+    /// instant has passed (the anytime search's `game.time_limit`, for
+    /// each of its levels; `None`: no deadline).
     pub deadline: Option<std::time::Instant>,
 }
 
