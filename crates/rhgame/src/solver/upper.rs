@@ -38,6 +38,8 @@
 //! its node count are the same with any number of threads (a deadline
 //! aside).
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use rayon::prelude::*;
 
 use crate::bits::{Bits, Subsets, binomial, with_width};
@@ -98,8 +100,9 @@ impl<B: Bits> Outcome<B> {
 /// The deep upper bound on the value of the game of `model` at `root`
 /// (see the module's documentation), lowered until it reaches `goal`,
 /// within `options.max_nodes` and `options.deadline`; `None` when the game
-/// has one step, the payoff admits no bound, or the first step has more
-/// outcomes than [`MAX_WORK`] allows.
+/// has one step, the payoff admits no bound, the first step has more
+/// outcomes than [`MAX_WORK`] allows, or the deadline passes before they
+/// are all listed.
 ///
 /// # Errors
 /// An interruption by the monitor (a deadline or a budget only stops the
@@ -139,21 +142,28 @@ fn kept_outcomes(model: &Model, root: &State) -> Vec<(usize, (Energy, Energy))> 
     out
 }
 
-/// Every first-step outcome with its cheap bound, in enumeration order.
+/// Every first-step outcome with its cheap bound, in enumeration order;
+/// `None` once `deadline` passes.
 fn outcomes<B: Bits>(
     model: &Model,
     rest: &Model,
     root: &State,
     kept: &[(usize, (Energy, Energy))],
     sizes: &[usize],
-) -> Vec<Outcome<B>> {
+    deadline: Option<std::time::Instant>,
+) -> Option<Vec<Outcome<B>>> {
     let all: B = model.attackable();
     let removed_sets: Vec<B> =
         sizes.iter().flat_map(|&r| Subsets::new(all, u32::try_from(r).unwrap_or(u32::MAX))).collect();
     let negative_c = model.shared_negative_index_table();
-    removed_sets
+    let late = AtomicBool::new(false);
+    let all = removed_sets
         .par_iter()
         .flat_map_iter(|&removed| {
+            if late.load(Ordering::Relaxed) || deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+                late.store(true, Ordering::Relaxed);
+                return Vec::new();
+            }
             let mut x = vec![0.0; root.x.len()];
             let payoff = model.removal_payoff(&root.x, removed, &mut x);
             let size = removed.count() as usize;
@@ -167,7 +177,8 @@ fn outcomes<B: Bits>(
                 })
                 .collect::<Vec<_>>()
         })
-        .collect()
+        .collect();
+    (!late.load(Ordering::Relaxed)).then_some(all)
 }
 
 /// The level outcome `o` is tested at, given the goal and the largest hi
@@ -198,7 +209,9 @@ fn deep_as<B: Bits>(
         return Ok(None);
     }
     let rest = Model { horizon: model.horizon - 1, ..model.clone() };
-    let mut all = outcomes::<B>(model, &rest, root, &kept, &sizes);
+    let Some(mut all) = outcomes::<B>(model, &rest, root, &kept, &sizes, options.deadline) else {
+        return Ok(None);
+    };
     let mut nodes = 0u64;
     let mut stalled = 0;
     loop {
