@@ -306,6 +306,30 @@ impl LastStepBound {
         }
     }
 
+    /// What edge `e` adds to z when it joins the set whose vector is `v`
+    /// together with at most `partners` other edges of `rest` (its own
+    /// terms and its largest `partners` positive pair terms; 0 when z is a
+    /// constant): z over such an added set is at most n (||v||^2 + the sum
+    /// of these over its edges).
+    pub(crate) fn partner_gain<B: Bits>(&self, v: &[f64], e: usize, rest: B, partners: usize) -> f64 {
+        match self.z {
+            ZBound::Quadratic => self.quadratic.gain(v, e, rest, partners),
+            ZBound::Constant(_) => 0.0,
+        }
+    }
+
+    /// The bound on r over removed sets of at most `grown` edges whose z is
+    /// at most n (`norm` + `gains`), `norm` the squared norm of the vector
+    /// of the set they grow and `gains` a bound on what their added edges
+    /// add ([`LastStepBound::partner_gain`]).
+    pub(crate) fn upper_from(&self, norm: f64, gains: f64, grown: usize) -> f64 {
+        let z = match self.z {
+            ZBound::Quadratic => self.quadratic.n * (norm + gains),
+            ZBound::Constant(z) => z,
+        };
+        self.a * z + self.b * f64::from(i32::try_from(self.negative_c[grown]).unwrap_or(i32::MAX))
+    }
+
     /// An upper bound on r over the removed sets that add at most `slots`
     /// edges of `rest` to the set whose vector is `v`, and have at most
     /// `grown` edges in all (`scratch` holds the gains meanwhile).

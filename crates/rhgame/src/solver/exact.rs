@@ -150,27 +150,71 @@ struct LastStepWalk<'q, B: Bits> {
     /// first guess), `vectors[k]` (the bound's vector for the set at depth k
     /// of the walk), `start` (the vector of the empty set), `kept[k]` (the
     /// most edges that stay removed when k are jammed, the most strongly,
-    /// and the defender recovers all it can of the rest).
+    /// and the defender recovers all it can of the rest), and per depth the
+    /// gains of [`LastStepWalk::rank`] (`node_gains`, `ranked`, `norms`).
     buffers: WalkBuffers<B>,
 }
 
 impl<B: Bits> LastStepWalk<'_, B> {
-    /// An upper bound on the value of every jammed set of `lo..=hi` edges
-    /// drawn from `candidates`, from the defender's power to recover: the
-    /// removed set it leaves when it recovers all it can is one of at most
-    /// `kept[k]` edges of the candidates, and the defender's best reply is
-    /// no worse for it than that one.
+    /// Ranks the edges `order[start..]` for the children of the set at
+    /// depth `size` (vector `vectors[size]`): `node_gains[size]` holds the
+    /// gain of each with `slots` partners among them, `ranked[size]` their
+    /// positions, largest gain first, `norms[size]` the vector's squared
+    /// norm. The sets below that node add at most `slots + 1` of these
+    /// edges, each meeting at most `slots` others, so for any of them z is
+    /// at most n (||v||^2 + the sum of these gains over the edges added).
+    fn rank(&mut self, size: usize, start: usize, slots: usize) {
+        let depth = self.max_jammed + 1;
+        let b = &mut self.buffers;
+        b.node_gains.resize_with(depth, Vec::new);
+        b.ranked.resize_with(depth, Vec::new);
+        b.norms.resize(depth, 0.0);
+        let rest = b.suffix[start];
+        let v = &b.vectors[size];
+        b.norms[size] = v.iter().map(|t| t * t).sum();
+        let gains = &mut b.node_gains[size];
+        gains.clear();
+        gains.extend(b.order[start..].iter().map(|&e| self.bound.partner_gain(v, e, rest, slots)));
+        let ranked = &mut b.ranked[size];
+        ranked.clear();
+        ranked.extend(0..gains.len());
+        ranked.sort_unstable_by(|&p, &q| gains[q].total_cmp(&gains[p]).then(p.cmp(&q)));
+    }
+
+    /// The sum of the `count` largest positive gains of [`Self::rank`] at
+    /// depth `size` (ranked from `start`) among the edges `order[from..]`.
+    fn top(&self, size: usize, start: usize, from: usize, count: usize) -> f64 {
+        let gains = &self.buffers.node_gains[size];
+        let mut sum = 0.0;
+        let mut taken = 0;
+        for &p in &self.buffers.ranked[size] {
+            if taken == count || gains[p] <= 0.0 {
+                break;
+            }
+            if start + p >= from {
+                sum += gains[p];
+                taken += 1;
+            }
+        }
+        sum
+    }
+
     /// Whether no jammed set that adds at most `slots` edges of
     /// `order[from..]` to `jammed` (of `size` edges, vector
-    /// `vectors[size]`) can beat `floor`; if so, that bound joins `best`.
-    fn group_pruned(&mut self, jammed: B, size: usize, slots: usize, from: usize, floor: f64) -> bool {
+    /// `vectors[size]`, ranked from `start`) can beat `floor`; if so, that
+    /// bound joins `best`.
+    fn group_pruned(&mut self, jammed: B, size: usize, slots: usize, start: usize, from: usize, floor: f64) -> bool {
         let rest = self.buffers.suffix[from];
         let grown = size + slots.min(rest.count() as usize);
-        let WalkBuffers { vectors, gains, .. } = &mut self.buffers;
-        let upper = self.bound.upper(&vectors[size], rest, slots, grown, gains);
-        let mut upper = upper + room(upper);
+        let quick = self.bound.upper_from(self.buffers.norms[size], self.top(size, start, from, slots), grown);
+        let mut upper = quick + room(quick);
+        if upper > floor {
+            let WalkBuffers { vectors, gains, .. } = &mut self.buffers;
+            let precise = self.bound.upper(&vectors[size], rest, slots, grown, gains);
+            upper = upper.min(precise + room(precise));
+        }
         if upper > floor && self.recoveries > 0 {
-            upper = upper.min(self.recovered_upper(jammed | rest, size + 1, grown));
+            upper = upper.min(self.recovered_upper(jammed | rest, size + 1, grown, floor));
         }
         if upper <= floor {
             self.best = self.best.max(upper);
@@ -179,10 +223,55 @@ impl<B: Bits> LastStepWalk<'_, B> {
         false
     }
 
-    fn recovered_upper(&mut self, candidates: B, lo: usize, hi: usize) -> f64 {
+    /// An upper bound on the value of every jammed set of `lo..=hi` edges
+    /// drawn from `candidates`, from the defender's power to recover: the
+    /// removed set it leaves when it recovers all it can is one of at most
+    /// `kept[k]` edges of the candidates, and the defender's best reply is
+    /// no worse for it than that one.
+    /// First from the gains of the empty set's edges ranked once per walk
+    /// (`root_gains`, with as many partners as the most edges kept), and
+    /// only when that bound is above `floor` from the candidates' own.
+    fn recovered_upper(&mut self, candidates: B, lo: usize, hi: usize, floor: f64) -> f64 {
         let kept = self.buffers.kept[lo..=hi].iter().copied().max().unwrap_or(0);
+        let b = &self.buffers;
+        let mut sum = 0.0;
+        let mut taken = 0;
+        for &e in &b.root_ranked {
+            if taken == kept || b.root_gains[e] <= 0.0 {
+                break;
+            }
+            if candidates.contains(e) {
+                sum += b.root_gains[e];
+                taken += 1;
+            }
+        }
+        let quick = self.bound.upper_from(b.root_norm, sum, kept);
+        let quick = quick + room(quick);
+        if quick <= floor {
+            return quick;
+        }
         let upper = self.bound.upper(&self.buffers.start, candidates, kept, kept, &mut self.buffers.gains);
-        upper + room(upper)
+        (upper + room(upper)).min(quick)
+    }
+
+    /// Ranks every attackable edge by its gain from the empty set with as
+    /// many partners as the most edges kept ([`Self::recovered_upper`]).
+    fn rank_root(&mut self, all: B) {
+        let most = self.buffers.kept.iter().copied().max().unwrap_or(0);
+        let b = &mut self.buffers;
+        b.root_norm = b.start.iter().map(|t| t * t).sum();
+        b.root_gains.clear();
+        b.root_gains.resize(b.suffix.len(), 0.0);
+        b.root_ranked.clear();
+        for e in all.edges() {
+            if e >= b.root_gains.len() {
+                b.root_gains.resize(e + 1, 0.0);
+            }
+            b.root_gains[e] = self.bound.partner_gain(&b.start, e, all, most.saturating_sub(1));
+            b.root_ranked.push(e);
+        }
+        let gains = &b.root_gains;
+        b.root_ranked.sort_unstable_by(|&p, &q| gains[q].total_cmp(&gains[p]).then(p.cmp(&q)));
     }
 }
 
@@ -208,6 +297,12 @@ struct WalkBuffers<B: Bits> {
     pull: Vec<f64>,
     start: Vec<f64>,
     vectors: Vec<Vec<f64>>,
+    node_gains: Vec<Vec<f64>>,
+    ranked: Vec<Vec<usize>>,
+    norms: Vec<f64>,
+    root_gains: Vec<f64>,
+    root_ranked: Vec<usize>,
+    root_norm: f64,
 }
 
 impl<B: Bits> Pools<B> {
@@ -642,7 +737,8 @@ impl<'a, B: Bits> Search<'a, '_, B> {
         // Nothing at this position can beat alpha: a fail-low with no node.
         let WalkBuffers { start, gains, .. } = &mut walk.buffers;
         let top = bound.upper(start, all, max_jammed, max_jammed, gains);
-        let top = (top + room(top)).min(walk.recovered_upper(all, 0, max_jammed));
+        walk.rank_root(all);
+        let top = (top + room(top)).min(walk.recovered_upper(all, 0, max_jammed, alpha));
         let result = if top <= alpha {
             Ok(top)
         } else {
@@ -673,30 +769,53 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             return Ok(false);
         }
         let slots = walk.max_jammed - size - 1;
+        walk.rank(size, start, slots);
         for idx in start..walk.buffers.order.len() {
             let e = walk.buffers.order[idx];
             let rest = walk.buffers.suffix[idx + 1];
-            let WalkBuffers { vectors, gains, .. } = &mut walk.buffers;
-            let (parent, child) = vectors.split_at_mut(size + 1);
-            child[0].clone_from(&parent[size]);
-            walk.bound.add(&mut child[0], e);
             let grown = size + 1 + slots.min(rest.count() as usize);
-            let upper = walk.bound.upper(&child[0], rest, slots, grown, gains);
-            let mut upper = upper + room(upper);
             let floor = walk.alpha.max(walk.best);
+            // First the node's own gains: the child's edge and the `slots`
+            // best of the rest, then, if that does not cut, the child's.
+            let own = walk.buffers.node_gains[size][idx - start];
+            let quick =
+                walk.bound.upper_from(walk.buffers.norms[size], own + walk.top(size, start, idx + 1, slots), grown);
+            let mut upper = quick + room(quick);
+            if upper > floor {
+                let WalkBuffers { vectors, gains, .. } = &mut walk.buffers;
+                let (parent, child) = vectors.split_at_mut(size + 1);
+                child[0].clone_from(&parent[size]);
+                walk.bound.add(&mut child[0], e);
+                let precise = walk.bound.upper(&child[0], rest, slots, grown, gains);
+                upper = upper.min(precise + room(precise));
+            }
             if upper > floor && walk.recoveries > 0 {
-                upper = upper.min(walk.recovered_upper(jammed | B::bit(e) | rest, size + 1, grown));
+                // Its candidates hold every later child's sets, of at most
+                // as many edges: a cut here cuts them all.
+                let recovered = walk.recovered_upper(jammed | B::bit(e) | rest, size + 1, grown, floor);
+                if recovered <= floor {
+                    walk.best = walk.best.max(recovered);
+                    return Ok(false);
+                }
             }
             let cut = if upper <= floor {
                 walk.best = walk.best.max(upper);
                 // Every later child adds at most `slots + 1` edges of the
                 // rest to `jammed`: one bound for all of them may end the
                 // walk here.
-                if idx + 1 < walk.buffers.order.len() && walk.group_pruned(jammed, size, slots + 1, idx + 1, floor) {
+                if idx + 1 < walk.buffers.order.len()
+                    && walk.group_pruned(jammed, size, slots + 1, start, idx + 1, floor)
+                {
                     return Ok(false);
                 }
                 false
             } else {
+                if size + 1 < walk.max_jammed {
+                    let WalkBuffers { vectors, .. } = &mut walk.buffers;
+                    let (parent, child) = vectors.split_at_mut(size + 1);
+                    child[0].clone_from(&parent[size]);
+                    walk.bound.add(&mut child[0], e);
+                }
                 self.jammed_sets(state, walk, idx + 1, jammed | B::bit(e))?
             };
             if cut {
