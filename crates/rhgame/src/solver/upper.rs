@@ -34,7 +34,7 @@
 //! is (still sound), and that outcome is not tested again.
 //!
 //! The outcomes of the largest hi_o are tested in batches of [`BATCH`] in
-//! parallel; batches and levels depend only on the game, so the bound and
+//! parallel, sharing what is left of the node budget; batches and levels depend only on the game, so the bound and
 //! its node count are the same with any number of threads (a deadline
 //! aside).
 
@@ -224,8 +224,10 @@ fn deep_as<B: Bits>(
         }
         let batch: Vec<usize> = order.iter().copied().take(BATCH).take_while(|&i| !all[i].settled()).collect();
         let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
+        // The batch's tests share what is left of the budget.
         let left = options.max_nodes.saturating_sub(nodes);
-        let budget = left.min(TEST_NODES);
+        let share = left / u64::try_from(batch.len().max(1)).unwrap_or(1);
+        let budget = share.clamp(1, TEST_NODES);
         let test_options = SolveOptions { max_nodes: budget, ..options };
         let tests: Vec<(usize, f64)> = batch.iter().map(|&i| (i, level(&all[i], goal, next_hi))).collect();
         let searched: Vec<Result<(f64, u64), SolveError>> = tests
@@ -259,7 +261,7 @@ fn deep_as<B: Bits>(
                     }
                 }
                 Err(error) => match Stop::of(&error, &test_options) {
-                    Some(Stop::Nodes) if budget < left => {
+                    Some(Stop::Nodes) if budget == TEST_NODES => {
                         nodes = nodes.saturating_add(budget);
                         all[i].hard = true;
                         progress = true;
