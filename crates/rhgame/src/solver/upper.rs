@@ -33,8 +33,9 @@
 //! needs more than [`TEST_NODES`] nodes leaves its outcome's bound as it
 //! is (still sound), and that outcome is not tested again.
 //!
-//! The outcomes of the largest hi_o are tested in batches of [`BATCH`] in
-//! parallel, sharing what is left of the node budget; batches and levels depend only on the game, so the bound and
+//! The outcomes of the largest hi_o are tested in batches of up to
+//! [`BATCH`] in parallel (as many as what is left of the node budget pays
+//! [`TEST_NODES`] each, one at least); batches and levels depend only on the game, so the bound and
 //! its node count are the same with any number of threads (a deadline
 //! aside).
 
@@ -222,12 +223,14 @@ fn deep_as<B: Bits>(
         if upper <= goal || all[order[0]].settled() {
             break;
         }
-        let batch: Vec<usize> = order.iter().copied().take(BATCH).take_while(|&i| !all[i].settled()).collect();
-        let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
-        // The batch's tests share what is left of the budget.
+        // As many tests as what is left of the budget pays in full (one at
+        // least, with what is left): the largest tops first.
         let left = options.max_nodes.saturating_sub(nodes);
-        let share = left / u64::try_from(batch.len().max(1)).unwrap_or(1);
-        let budget = share.clamp(1, TEST_NODES);
+        let affordable = usize::try_from(left / TEST_NODES).unwrap_or(BATCH).clamp(1, BATCH);
+        let batch: Vec<usize> =
+            order.iter().copied().take(affordable).take_while(|&i| !all[i].settled()).collect();
+        let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
+        let budget = left.clamp(1, TEST_NODES);
         let test_options = SolveOptions { max_nodes: budget, ..options };
         let tests: Vec<(usize, f64)> = batch.iter().map(|&i| (i, level(&all[i], goal, next_hi))).collect();
         let searched: Vec<Result<(f64, u64), SolveError>> = tests
@@ -261,7 +264,7 @@ fn deep_as<B: Bits>(
                     }
                 }
                 Err(error) => match Stop::of(&error, &test_options) {
-                    Some(Stop::Nodes) if budget == TEST_NODES => {
+                    Some(Stop::Nodes) if budget == TEST_NODES && left > TEST_NODES => {
                         nodes = nodes.saturating_add(budget);
                         all[i].hard = true;
                         progress = true;
