@@ -37,7 +37,7 @@ use crate::solver::upper::deep_upper;
 
 /// The most nodes the deep upper bound takes per game without the anytime
 /// search (with it, its limits apply).
-pub const DEEP_NODES: u64 = 4_000_000;
+pub const DEEP_NODES: u64 = 1_000_000;
 
 /// The bounded solver.
 #[derive(Clone, Copy, Debug, Default)]

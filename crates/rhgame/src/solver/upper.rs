@@ -227,8 +227,7 @@ fn deep_as<B: Bits>(
         // least, with what is left): the largest tops first.
         let left = options.max_nodes.saturating_sub(nodes);
         let affordable = usize::try_from(left / TEST_NODES).unwrap_or(BATCH).clamp(1, BATCH);
-        let batch: Vec<usize> =
-            order.iter().copied().take(affordable).take_while(|&i| !all[i].settled()).collect();
+        let batch: Vec<usize> = order.iter().copied().take(affordable).take_while(|&i| !all[i].settled()).collect();
         let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
         let budget = left.clamp(1, TEST_NODES);
         let test_options = SolveOptions { max_nodes: budget, ..options };
