@@ -52,9 +52,13 @@ use crate::solver::exact::Exact;
 use crate::solver::solve::{SolveOptions, Stop};
 
 /// The most work the bound spends on the cheap bounds of the first-step
-/// outcomes, in outcomes times edges; beyond it the cheap bound of the
-/// whole game alone is used.
+/// outcomes, in outcomes times edges, in the anytime search; beyond it the
+/// cheap bound of the whole game alone is used.
 const MAX_WORK: f64 = 1.0e7;
+
+/// [`MAX_WORK`] without the anytime search, where a game's bound must stay
+/// quick: networks of up to about 100 edges.
+const QUICK_WORK: f64 = 8.0e5;
 
 /// First-step outcomes tested at once.
 const BATCH: usize = 8;
@@ -102,7 +106,7 @@ impl<B: Bits> Outcome<B> {
 /// (see the module's documentation), lowered until it reaches `goal`,
 /// within `options.max_nodes` and `options.deadline`; `None` when the game
 /// has one step, the payoff admits no bound, the first step has more
-/// outcomes than [`MAX_WORK`] allows, or the deadline passes before they
+/// outcomes than [`MAX_WORK`] (or [`QUICK_WORK`]) allows, or the deadline passes before they
 /// are all listed.
 ///
 /// # Errors
@@ -206,7 +210,7 @@ fn deep_as<B: Bits>(
         .map(|&r| binomial(m as u64, r as u64) * kept.iter().filter(|k| k.0 == r).count() as f64)
         .sum::<f64>()
         * model.m() as f64;
-    if work > MAX_WORK {
+    if work > if options.anytime.is_on() { MAX_WORK } else { QUICK_WORK } {
         return Ok(None);
     }
     let rest = Model { horizon: model.horizon - 1, ..model.clone() };
