@@ -184,19 +184,15 @@ impl<B: Bits> LastStepWalk<'_, B> {
     /// The sum of the `count` largest positive gains of [`Self::rank`] at
     /// depth `size` (ranked from `start`) among the edges `order[from..]`.
     fn top(&self, size: usize, start: usize, from: usize, count: usize) -> f64 {
-        let gains = &self.buffers.node_gains[size];
-        let mut sum = 0.0;
-        let mut taken = 0;
-        for &p in &self.buffers.ranked[size] {
-            if taken == count || gains[p] <= 0.0 {
-                break;
-            }
-            if start + p >= from {
-                sum += gains[p];
-                taken += 1;
-            }
-        }
-        sum
+        top_gains(&self.buffers.ranked[size], &self.buffers.node_gains[size], count, |p| start + p >= from)
+    }
+
+    /// Writes the vector of the set at depth `size` with edge `e` added
+    /// into `vectors[size + 1]`.
+    fn grow(&mut self, size: usize, e: usize) {
+        let (parent, child) = self.buffers.vectors.split_at_mut(size + 1);
+        child[0].clone_from(&parent[size]);
+        self.bound.add(&mut child[0], e);
     }
 
     /// Whether no jammed set that adds at most `slots` edges of
@@ -234,17 +230,7 @@ impl<B: Bits> LastStepWalk<'_, B> {
     fn recovered_upper(&mut self, candidates: B, lo: usize, hi: usize, floor: f64) -> f64 {
         let kept = self.buffers.kept[lo..=hi].iter().copied().max().unwrap_or(0);
         let b = &self.buffers;
-        let mut sum = 0.0;
-        let mut taken = 0;
-        for &e in &b.root_ranked {
-            if taken == kept || b.root_gains[e] <= 0.0 {
-                break;
-            }
-            if candidates.contains(e) {
-                sum += b.root_gains[e];
-                taken += 1;
-            }
-        }
+        let sum = top_gains(&b.root_ranked, &b.root_gains, kept, |e| candidates.contains(e));
         let quick = self.bound.upper_from(b.root_norm, sum, kept);
         let quick = quick + room(quick);
         if quick <= floor {
@@ -261,18 +247,32 @@ impl<B: Bits> LastStepWalk<'_, B> {
         let b = &mut self.buffers;
         b.root_norm = b.start.iter().map(|t| t * t).sum();
         b.root_gains.clear();
-        b.root_gains.resize(b.suffix.len(), 0.0);
         b.root_ranked.clear();
         for e in all.edges() {
-            if e >= b.root_gains.len() {
-                b.root_gains.resize(e + 1, 0.0);
-            }
+            b.root_gains.resize(b.root_gains.len().max(e + 1), 0.0);
             b.root_gains[e] = self.bound.partner_gain(&b.start, e, all, most.saturating_sub(1));
             b.root_ranked.push(e);
         }
         let gains = &b.root_gains;
         b.root_ranked.sort_unstable_by(|&p, &q| gains[q].total_cmp(&gains[p]).then(p.cmp(&q)));
     }
+}
+
+/// The sum of the first `count` positive `gains[p]` of `ranked` (positions,
+/// largest gain first) whose position `keep` accepts.
+fn top_gains(ranked: &[usize], gains: &[f64], count: usize, keep: impl Fn(usize) -> bool) -> f64 {
+    let mut sum = 0.0;
+    let mut taken = 0;
+    for &p in ranked {
+        if taken == count || gains[p] <= 0.0 {
+            break;
+        }
+        if keep(p) {
+            sum += gains[p];
+            taken += 1;
+        }
+    }
+    sum
 }
 
 /// Buffers the search reuses rather than allocating at every node: free
@@ -781,12 +781,11 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             let quick =
                 walk.bound.upper_from(walk.buffers.norms[size], own + walk.top(size, start, idx + 1, slots), grown);
             let mut upper = quick + room(quick);
-            if upper > floor {
+            let grown_vector = upper > floor;
+            if grown_vector {
+                walk.grow(size, e);
                 let WalkBuffers { vectors, gains, .. } = &mut walk.buffers;
-                let (parent, child) = vectors.split_at_mut(size + 1);
-                child[0].clone_from(&parent[size]);
-                walk.bound.add(&mut child[0], e);
-                let precise = walk.bound.upper(&child[0], rest, slots, grown, gains);
+                let precise = walk.bound.upper(&vectors[size + 1], rest, slots, grown, gains);
                 upper = upper.min(precise + room(precise));
             }
             if upper > floor && walk.recoveries > 0 {
@@ -810,11 +809,8 @@ impl<'a, B: Bits> Search<'a, '_, B> {
                 }
                 false
             } else {
-                if size + 1 < walk.max_jammed {
-                    let WalkBuffers { vectors, .. } = &mut walk.buffers;
-                    let (parent, child) = vectors.split_at_mut(size + 1);
-                    child[0].clone_from(&parent[size]);
-                    walk.bound.add(&mut child[0], e);
+                if !grown_vector && size + 1 < walk.max_jammed {
+                    walk.grow(size, e);
                 }
                 self.jammed_sets(state, walk, idx + 1, jammed | B::bit(e))?
             };
