@@ -14,6 +14,7 @@
 //! | [`game`] | Secs. 2-4: the rules of one game, the tie-break, who plays when |
 //! | [`solver`] | Sec. 4: subgame-perfect equilibrium by backward induction |
 //! | [`rolling`] | Secs. 2.1, 4, 8.2: the rolling-horizon simulation |
+//! | [`incomplete`] | Sec. 9 (extension): private types, beliefs, the sequence-form equilibrium |
 //! | [`theory`] | Secs. 5-7: connectivity, Theta and the paper's conditions |
 //! | [`scenario`] | scenario files and their validation |
 //! | [`report`] | what a run reports: steps, trajectory, summary |
@@ -58,6 +59,7 @@ pub mod energy;
 pub mod format;
 pub mod game;
 pub mod graph;
+pub mod incomplete;
 pub mod input;
 pub mod payoff;
 pub mod report;

@@ -18,6 +18,7 @@ use crate::bits::Bits as _;
 use crate::energy::Energy;
 use crate::game::{LastGame, Model, Player, StageOutcome, State, StepActions, Timing};
 use crate::graph::{EdgeSet, Graph, Groups};
+use crate::incomplete::{Belief, Types};
 use crate::solver::{Anytime, Bracket, GameForm, Monitor, SolveError, SolveOptions, Solver, check_game};
 
 /// What happened at one step k.
@@ -60,6 +61,9 @@ pub struct GameRecord {
     /// The bounded solver's bracket on the value of the whole game (`None`:
     /// `value` is the equilibrium value).
     pub bracket: Option<Bracket>,
+    /// The public belief the game started from (`None`: complete
+    /// information).
+    pub belief: Option<Belief>,
 }
 
 /// Receives the progress of a simulation. Every method has an empty default.
@@ -102,6 +106,11 @@ pub struct RunSpec<'a> {
     pub max_nodes: u64,
     /// Memory budget of the solvers per run, in bytes.
     pub max_memory: u64,
+    /// The players' private types (`None`: complete information, one type
+    /// per player, known to both).
+    pub types: Option<&'a Types>,
+    /// The random stream the true types draw their moves from.
+    pub seed: u64,
 }
 
 impl<'a> From<&RunSpec<'a>> for RunSpec<'a> {
@@ -142,6 +151,9 @@ pub struct Run {
     pub games: Vec<GameRecord>,
     /// The final clusters.
     pub clusters: Clusters,
+    /// The public belief mu_k before acting at k, for k = 0..=K (the last
+    /// is the final posterior); empty under complete information.
+    pub beliefs: Vec<Belief>,
 }
 
 impl Run {
@@ -212,15 +224,20 @@ pub fn simulate_monitored<'a>(
     monitor: Option<&Monitor>,
 ) -> Result<Run, RunError> {
     let spec = spec.into();
+    if let Some(types) = spec.types {
+        let true_model = types.true_model(spec.model);
+        let spec = RunSpec { model: &true_model, ..spec };
+        let mut recorder = Recorder::new(&spec, observers);
+        with_types(&spec, types, solver, monitor, &mut recorder)?;
+        return Ok(recorder.finish(&spec, solver));
+    }
     let mut recorder = Recorder::new(&spec, observers);
     if spec.timing.is_uniform() {
         uniform(&spec, solver, monitor, &mut recorder)?;
     } else {
         nonuniform(&spec, solver, monitor, &mut recorder)?;
     }
-    let Recorder { steps, trajectory, games, .. } = recorder;
-    let clusters = clusters(&spec, &steps, &trajectory);
-    Ok(Run { solver: solver.name(), steps, trajectory, games, clusters })
+    Ok(recorder.finish(&spec, solver))
 }
 
 /// What a run has recorded so far, and the observers that see it.
@@ -230,6 +247,7 @@ struct Recorder<'o, 'r> {
     steps: Vec<StepRecord>,
     trajectory: Vec<Vec<f64>>,
     games: Vec<GameRecord>,
+    beliefs: Vec<Belief>,
     state: State,
     next: State,
 }
@@ -245,9 +263,17 @@ impl<'o, 'r> Recorder<'o, 'r> {
             steps: Vec::with_capacity(spec.steps),
             trajectory,
             games: Vec::new(),
+            beliefs: Vec::new(),
             next: state.clone(),
             state,
         }
+    }
+
+    /// The run recorded.
+    fn finish(self, spec: &RunSpec<'_>, solver: &dyn Solver) -> Run {
+        let Recorder { steps, trajectory, games, beliefs, .. } = self;
+        let clusters = clusters(spec, &steps, &trajectory);
+        Run { solver: solver.name(), steps, trajectory, games, clusters, beliefs }
     }
 
     fn k(&self) -> usize {
@@ -332,11 +358,124 @@ fn uniform(
             seconds: clock.elapsed().as_secs_f64(),
             player: None,
             bracket: solution.bracket,
+            belief: None,
         });
         for &actions in solution.path.iter().take(spec.period.min(spec.steps - k)) {
             recorder.play(&actions);
         }
     }
+    Ok(())
+}
+
+/// The rolling horizon with private types (docs/MODEL.md, "Incomplete
+/// information"): each game is solved under the current public belief and
+/// its first T steps played, the true types' moves drawn from their
+/// equilibrium strategies and the belief updated after each. While the
+/// belief is sure of both types, the game is the complete game of those
+/// types, solved by `solver` with its tie-break.
+fn with_types(
+    spec: &RunSpec<'_>,
+    types: &Types,
+    solver: &dyn Solver,
+    monitor: Option<&Monitor>,
+    recorder: &mut Recorder<'_, '_>,
+) -> Result<(), RunError> {
+    let base = spec.model;
+    let attackers: Vec<Model> = (0..types.attacker.len()).map(|i| types.profile_model(base, i, 0)).collect();
+    let defenders: Vec<Model> = (0..types.defender.len()).map(|j| types.profile_model(base, 0, j)).collect();
+    let mut e_a: Vec<Energy> = attackers.iter().map(|m| m.initial_energies().0).collect();
+    let mut e_d: Vec<Energy> = defenders.iter().map(|m| m.initial_energies().1).collect();
+    let (truth_a, truth_d) = (types.attacker.truth, types.defender.truth);
+    let mut belief = types.prior();
+    let mut rng = crate::rng::SplitMix64::new(spec.seed);
+    // Each type's energy after a step.
+    let spend = |e_a: &mut [Energy], e_d: &mut [Energy], actions: &StepActions| {
+        for (e, m) in e_a.iter_mut().zip(&attackers) {
+            *e = m.next_energies(*e, Energy::ZERO, m.attack_cost(actions.attack()), Energy::ZERO).0;
+        }
+        for (e, m) in e_d.iter_mut().zip(&defenders) {
+            *e = m.next_energies(Energy::ZERO, *e, Energy::ZERO, m.defense_cost(actions.recovered)).1;
+        }
+    };
+    while recorder.k() < spec.steps {
+        let k = recorder.k();
+        let clock = Instant::now();
+        let played = spec.period.min(spec.steps - k);
+        let game_model = game_model(base, k, spec.steps);
+        let game_model = game_model.as_ref();
+        let start = belief.clone();
+        let (support_a, support_d) = (belief.attacker_support(), belief.defender_support());
+        if support_a.len() == 1 && support_d.len() == 1 {
+            let profile = types.profile_model(game_model, support_a[0], support_d[0]);
+            let options = SolveOptions {
+                max_nodes: spec.max_nodes,
+                max_memory: spec.max_memory,
+                path_steps: played,
+                monitor,
+                candidates: spec.candidates,
+                anytime: spec.anytime,
+                deadline: None,
+            };
+            let form = GameForm::of(&profile, true);
+            check_game(solver, form, k == 0, &profile, &recorder.state, options).map_err(|e| recorder.failed(e))?;
+            let solution = solver.solve(&profile, &recorder.state, options).map_err(|e| recorder.failed(e))?;
+            recorder.game(GameRecord {
+                index: recorder.games.len() + 1,
+                start: k,
+                value: solution.value,
+                defender_value: solution.defender_value,
+                nodes: solution.nodes,
+                seconds: clock.elapsed().as_secs_f64(),
+                player: None,
+                bracket: solution.bracket,
+                belief: Some(start),
+            });
+            for actions in solution.path.iter().take(played) {
+                recorder.beliefs.push(belief.clone());
+                recorder.play(actions);
+                spend(&mut e_a, &mut e_d, actions);
+            }
+            continue;
+        }
+        let x = recorder.state.x.clone();
+        let solution = crate::incomplete::solve_game(
+            game_model,
+            types,
+            &belief,
+            &x,
+            (&e_a, &e_d),
+            (spec.max_nodes, spec.max_memory),
+        )
+        .map_err(|e| recorder.failed(e))?;
+        if monitor.is_some_and(Monitor::is_cancelled) {
+            return Err(recorder.failed(SolveError::Interrupted));
+        }
+        recorder.game(GameRecord {
+            index: recorder.games.len() + 1,
+            start: k,
+            value: solution.value,
+            defender_value: -solution.value + 0.0,
+            nodes: solution.nodes,
+            seconds: clock.elapsed().as_secs_f64(),
+            player: None,
+            bracket: None,
+            belief: Some(start),
+        });
+        let mut node = Some(0);
+        for _ in 0..played {
+            let here = node.expect("a game covers the steps it plays");
+            let arm = solution.draw_attack(here, truth_a, &mut rng);
+            let reply = solution.draw_reply(arm, truth_d, &mut rng);
+            recorder.beliefs.push(belief.clone());
+            solution.observe_attack(arm, &mut belief.attacker);
+            solution.observe_reply(reply, &mut belief.defender);
+            let actions = solution.actions(reply);
+            recorder.play(&actions);
+            spend(&mut e_a, &mut e_d, &actions);
+            node = solution.child(reply);
+        }
+    }
+    recorder.beliefs.push(belief);
     Ok(())
 }
 
@@ -383,6 +522,7 @@ fn nonuniform(
                 seconds: clock.elapsed().as_secs_f64(),
                 player: Some(Player::Attacker),
                 bracket: None,
+                belief: None,
             });
         }
         if defender.recomputes(k) {
@@ -398,6 +538,7 @@ fn nonuniform(
                 seconds: clock.elapsed().as_secs_f64(),
                 player: Some(Player::Defender),
                 bracket: None,
+                belief: None,
             });
         }
         let recovered = session.reply(&state, attack, s_d).map_err(|e| recorder.failed(e))?;

@@ -85,6 +85,12 @@ pub struct Scenario {
     /// Memory budget of the solvers per run, in bytes (>= 1MiB, default
     /// [`DEFAULT_MAX_MEMORY`]).
     pub max_memory: u64,
+    /// Each player's types (docs/MODEL.md, "Incomplete information");
+    /// one type per player, known to both, when the scenario lists none.
+    pub types: crate::incomplete::Types,
+    /// `game.seed`: the random stream the true types draw their moves from
+    /// (default 0).
+    pub seed: u64,
     /// Non-fatal remarks (the paper's assumptions that do not hold).
     pub warnings: Vec<String>,
     /// Where the scenario was read from: its TOML table, its name and
@@ -203,6 +209,8 @@ impl Scenario {
             cluster_tol: self.cluster_tol,
             max_nodes: self.max_nodes,
             max_memory: self.max_memory,
+            types: self.types.declared().then_some(&self.types),
+            seed: self.seed,
         }
     }
 
@@ -587,6 +595,7 @@ impl Checker<'_> {
         if let Some((key, message)) = unread_setting(solver, anytime) {
             return Err(self.error(Some(key), message));
         }
+        let types = crate::incomplete::Types::complete(&model);
         Ok(Scenario {
             model,
             x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
@@ -600,6 +609,8 @@ impl Checker<'_> {
             cluster_tol: real("game.cluster_tol")?,
             max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,
             max_memory: v.bytes("game.max_memory").ok_or_else(|| self.missing("game.max_memory"))?,
+            types,
+            seed: 0,
             warnings,
             origin: Origin::default(),
         })

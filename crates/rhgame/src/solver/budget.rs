@@ -323,6 +323,14 @@ pub enum SolveError {
         /// What it does not handle.
         what: &'static str,
     },
+    /// The linear program of a game with private types failed, or its
+    /// strategies did not pass the certificate (docs/MODEL.md,
+    /// "Incomplete information").
+    #[error("the linear program of the game with private types {problem}")]
+    LinearProgram {
+        /// What went wrong.
+        problem: String,
+    },
 }
 
 #[expect(clippy::cast_precision_loss, reason = "a size to read")]

@@ -108,7 +108,9 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
         {
             continue;
         }
+        let types = rhgame::incomplete::Types::complete(&model);
         return Scenario {
+            types,
             model,
             x0,
             period,
@@ -121,6 +123,7 @@ pub fn random_scenario(seed: u64, limits: Limits) -> Scenario {
             cluster_tol: 1e-3,
             max_nodes: 1_000_000_000,
             max_memory: rhgame::scenario::DEFAULT_MAX_MEMORY,
+            seed: 0,
             warnings: Vec::new(),
             origin: rhgame::scenario::Origin::default(),
         };
