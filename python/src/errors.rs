@@ -41,7 +41,9 @@ pub fn from_sweep(err: &SweepError) -> PyErr {
 /// exception that interrupted it is raised instead.
 pub fn from_run(context: &str, err: &RunError) -> PyErr {
     match err.error {
-        SolveError::Interrupted => PyRuntimeError::new_err(format!("{context}: {err}")),
+        SolveError::Interrupted | SolveError::LinearProgram { .. } => {
+            PyRuntimeError::new_err(format!("{context}: {err}"))
+        }
         SolveError::TooManyNodes { .. } | SolveError::NodeBudget { .. } | SolveError::MemoryBudget { .. } => {
             BudgetError::new_err((context.to_string(), err.to_string()))
         }
