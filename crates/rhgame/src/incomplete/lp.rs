@@ -140,7 +140,7 @@ pub fn solve_game(
         .map(|i| belief.attacker[i] * best_attack(&solution, 0, i, &belief.defender))
         .sum();
     let value = 0.5 * (lower + upper);
-    if !(upper - lower <= LP_TOLERANCE * value.abs().max(1.0)) {
+    if upper - lower > LP_TOLERANCE * value.abs().max(1.0) || !value.is_finite() {
         return Err(SolveError::LinearProgram {
             problem: format!(
                 "gave strategies whose value is only bracketed in [{lower}, {upper}], wider than {LP_TOLERANCE} \
@@ -187,6 +187,7 @@ impl Plans<'_> {
     }
 
     /// The attacker's LP: its realization plan.
+    #[expect(clippy::many_single_char_names, reason = "the LP's notation: x, q, u, w")]
     fn attacker(&self) -> Result<Plan, SolveError> {
         let t = self.tree;
         let (na, nd) = t.types;

@@ -90,7 +90,14 @@ pub(crate) fn mask_of(support: &[usize]) -> Mask {
 /// the sum over the support's type profiles of each complete game's tree
 /// (the public tree's histories are those some profile can play).
 #[must_use]
-pub fn tree_size_bound(model: &Model, types: &Types, belief: &Belief, x: &[f64], e_a: &[Energy], e_d: &[Energy]) -> f64 {
+pub fn tree_size_bound(
+    model: &Model,
+    types: &Types,
+    belief: &Belief,
+    x: &[f64],
+    e_a: &[Energy],
+    e_d: &[Energy],
+) -> f64 {
     let mut total = 0.0;
     for i in belief.attacker_support() {
         for j in belief.defender_support() {
