@@ -447,6 +447,9 @@ impl Reader<'_> {
     }
 
     fn states(&self, table: &DeTable<'_>, span: &Range<usize>) -> Res<InitialStates> {
+        if let Some(seeds) = table.get("seeds") {
+            return self.seeds(table, seeds);
+        }
         let mut got: [Option<(Ratio, bool, Range<usize>)>; 4] = [None, None, None, None];
         for (name, name_span, value) in in_file_order(table) {
             let label = format!("initial_states.{name}");
@@ -492,6 +495,38 @@ impl Reader<'_> {
             ));
         }
         Ok(InitialStates::Random { count, low: low_f, high: high_f, seed })
+    }
+
+    /// `[initial_states] seeds = N`: N cases per point, one per game seed.
+    fn seeds(&self, table: &DeTable<'_>, seeds: &Spanned<DeValue<'_>>) -> Res<InitialStates> {
+        if let Some((name, name_span, _)) = in_file_order(table).into_iter().find(|(name, _, _)| *name != "seeds") {
+            return Err(self.fail(
+                &format!("initial_states.{name}"),
+                &name_span,
+                &format!(
+                    "`initial_states.seeds` runs every case from the base's initial.x; it cannot be given with \
+                     `initial_states.{name}`"
+                ),
+            ));
+        }
+        let label = "initial_states.seeds";
+        let count = match exact_number(seeds.get_ref()) {
+            Some((r, true)) => u64::try_from(r.floor()).ok().filter(|&v| v >= 1),
+            _ => None,
+        };
+        count.map(|count| InitialStates::Seeds { count }).ok_or_else(|| {
+            self.fail(
+                label,
+                &seeds.span(),
+                &format!("`{label}` must be an integer >= 1 (game seeds 0, 1, ..., N - 1), found {}", {
+                    let v = seeds.get_ref();
+                    match exact_number(v) {
+                        Some((r, _)) => r.to_string(),
+                        None => a_type(v).to_string(),
+                    }
+                }),
+            )
+        })
     }
 
     fn derive(&self, table: &DeTable<'_>) -> Res<Vec<Derived>> {
@@ -552,7 +587,15 @@ impl Reader<'_> {
                 format!("`{}` is both an axis and a derived key; give it one way", d.key),
             ));
         }
-        if states != InitialStates::Base {
+        if let InitialStates::Seeds { .. } = states {
+            if axes.iter().map(|a| &a.key).chain(derived.iter().map(|d| &d.key)).any(|k| k == "game.seed") {
+                return Err(self.error(
+                    Some("initial_states.seeds"),
+                    "`game.seed` is set by an axis or derived key and also by `initial_states.seeds`; keep one"
+                        .to_string(),
+                ));
+            }
+        } else if states != InitialStates::Base {
             let sets_x = axes.iter().map(|a| &a.key).chain(derived.iter().map(|d| &d.key)).any(|k| k == "initial.x");
             if sets_x {
                 return Err(self.error(
@@ -670,6 +713,9 @@ impl Reader<'_> {
             InitialStates::Base => hashed.push_str("states base\n"),
             InitialStates::Random { count, low, high, seed } => {
                 let _ = writeln!(hashed, "states {count} {low:e} {high:e} {seed}");
+            }
+            InitialStates::Seeds { count } => {
+                let _ = writeln!(hashed, "seeds {count}");
             }
         }
         for d in &derived {

@@ -106,6 +106,32 @@ fn random_initial_states_depend_on_seed_and_index_only() {
 }
 
 #[test]
+fn seeds_give_one_case_per_game_seed() {
+    let s = sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n[initial_states]\nseeds = 3\n")).unwrap();
+    assert_eq!(s.cases(), 6);
+    assert_eq!(s.locate(4), (1, 1));
+    for case in 0..6 {
+        let scenario = s.scenario(case);
+        assert_eq!(scenario.seed, case % 3);
+        assert_eq!(scenario.x0, [1.0, 0.75, 0.75, -1.0]);
+        // The case's table holds its seed, so that it reads back as the case.
+        let again = Scenario::from_table(&scenario.table(), "again", None).unwrap();
+        assert_eq!(again.seed, case % 3);
+    }
+    refused(
+        &format!("{BASE}[initial_states]\nseeds = 3\ncount = 2\n"),
+        "initial_states.count",
+        &["cannot be given with"],
+    );
+    refused(&format!("{BASE}[initial_states]\nseeds = 0\n"), "initial_states.seeds", &["integer >= 1"]);
+    refused(
+        &format!("{BASE}[axes]\n\"game.seed\" = [1, 2]\n[initial_states]\nseeds = 2\n"),
+        "initial_states.seeds",
+        &["keep one"],
+    );
+}
+
+#[test]
 fn run_case_matches_a_plain_run() {
     let s = sweep(&format!("{BASE}[axes]\n\"game.horizon\" = [1, 2]\n")).unwrap();
     let r = s.run_case(1).unwrap();

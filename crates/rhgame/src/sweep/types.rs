@@ -81,6 +81,13 @@ pub enum InitialStates {
         /// The seed.
         seed: u64,
     },
+    /// `count` cases per grid point, all from its scenario's `initial.x`,
+    /// case j played with `game.seed = j`: the distribution of the outcomes
+    /// of a game with private types over the random draws of its moves.
+    Seeds {
+        /// Seeds per grid point: 0, 1, ..., count - 1.
+        count: u64,
+    },
 }
 
 impl InitialStates {
@@ -89,7 +96,7 @@ impl InitialStates {
     pub fn count(&self) -> u64 {
         match self {
             InitialStates::Base => 1,
-            InitialStates::Random { count, .. } => *count,
+            InitialStates::Random { count, .. } | InitialStates::Seeds { count } => *count,
         }
     }
 }
@@ -228,6 +235,10 @@ impl Sweep {
             scenario.x0 = rng::initial_state(seed, state, scenario.model.graph.n(), low, high);
             let x = scenario.x0.iter().map(|&x| toml::Value::Float(x)).collect();
             scenario.origin.set("initial.x", toml::Value::Array(x));
+        }
+        if let InitialStates::Seeds { .. } = self.states {
+            scenario.seed = state;
+            scenario.origin.set("game.seed", toml::Value::Integer(i64::try_from(state).unwrap_or(i64::MAX)));
         }
         scenario
     }
