@@ -2,13 +2,24 @@
 //! paper Sec. 2, is built and checked in `network.rs`, and the graph
 //! families accepted by `graph.kind` are listed in `schema.rs`): the
 //! initial states, the energy ever available (Sec. 2.2) and 1 <= T <= h
-//! (Sec. 2.1); and the paper's assumptions that only earn a warning.
+//! (Sec. 2.1); a player's true type and what private types are not covered
+//! with (docs/MODEL.md, "Incomplete information"); and the paper's
+//! assumptions that only earn a warning.
 
 use super::checker::{Checker, Res};
 use super::read::Values;
 use super::schema::MAX_TIE_TOLERANCE;
+use super::types::item_place;
+use crate::energy::Energy;
 use crate::game::{AttackerParams, DefenderParams};
+use crate::input::nearest;
+use crate::solver::SolverKind;
 use crate::text::count;
+
+/// True when kappa + rho * steps is an [`Energy`].
+fn fits(kappa: Energy, rho: Energy, steps: usize) -> bool {
+    u64::try_from(steps).ok().and_then(|k| rho.checked_mul(k)).and_then(|total| total.checked_add(kappa)).is_some()
+}
 
 impl Checker<'_> {
     pub(crate) fn check_states(&self, v: &Values) -> Res<()> {
@@ -36,18 +47,60 @@ impl Checker<'_> {
             v.energy(&key).ok_or_else(|| self.missing(&key))
         };
         let (kappa, rho) = (energy("kappa")?, energy("rho")?);
-        let fits = u64::try_from(steps)
-            .ok()
-            .and_then(|k| rho.checked_mul(k))
-            .and_then(|total| total.checked_add(kappa))
-            .is_some();
-        if !fits {
+        if !fits(kappa, rho, steps) {
             let dotted = format!("{player}.rho");
             let message = format!(
                 "`{dotted}` = {rho} is too large for `game.steps` = {steps}: the energy ever available, \
                  kappa + rho * steps, exceeds the supported range; use smaller energies or fewer steps"
             );
             return Err(self.fail(&dotted, v.span(&dotted), &message));
+        }
+        Ok(())
+    }
+
+    /// A player's types against its other keys: `player.type` names one of
+    /// `player.types` (and is given only with them), and each type's energy
+    /// ever available fits in an [`Energy`].
+    pub(crate) fn check_types(&self, v: &Values, player: &str) -> Res<()> {
+        let (types_key, truth_key) = (format!("{player}.types"), format!("{player}.type"));
+        let types = v.types(&types_key);
+        if let Some(name) = v.text(&truth_key) {
+            let Some(types) = types else {
+                let message = format!(
+                    "`{truth_key}` = \"{name}\" names the {player}'s true type, but the {player} has no \
+                     `{types_key}`; list its types in [[{types_key}]] sections, or drop `{truth_key}`"
+                );
+                return Err(self.fail(&truth_key, v.span(&truth_key), &message));
+            };
+            if !types.iter().any(|t| t.name == name) {
+                let names: Vec<String> = types.iter().map(|t| format!("\"{}\"", t.name)).collect();
+                let hint = nearest(name, types.iter().map(|t| t.name.as_str()))
+                    .map(|n| format!("; did you mean \"{n}\"?"))
+                    .unwrap_or_default();
+                let message = format!(
+                    "`{truth_key}` = \"{name}\" is not one of the types of `{types_key}`, which are {}{hint}",
+                    names.join(", ")
+                );
+                return Err(self.fail(&truth_key, v.span(&truth_key), &message));
+            }
+        }
+        let Some(types) = types else { return Ok(()) };
+        let steps = v.count("game.steps").ok_or_else(|| self.missing("game.steps"))?;
+        let energy = |name: &str| {
+            let key = format!("{player}.{name}");
+            v.energy(&key).ok_or_else(|| self.missing(&key))
+        };
+        let (kappa, rho) = (energy("kappa")?, energy("rho")?);
+        for (i, t) in types.iter().enumerate() {
+            let (kappa, rho) = (t.energy("kappa", kappa), t.energy("rho", rho));
+            if !fits(kappa, rho, steps) {
+                let message = format!(
+                    "{} has kappa = {kappa} and rho = {rho}, too large for `game.steps` = {steps}: the energy ever \
+                     available, kappa + rho * steps, exceeds the supported range; use smaller energies or fewer steps",
+                    item_place(&types_key, i, Some(&t.name))
+                );
+                return Err(self.fail(&types_key, v.items(&types_key).get(i), &message));
+            }
         }
         Ok(())
     }
@@ -93,6 +146,40 @@ impl Checker<'_> {
         }
         Ok(())
     }
+}
+
+/// What private types are not covered with (docs/MODEL.md, "Incomplete
+/// information"): general-sum utilities, non-uniform horizons or periods,
+/// and solvers other than `exact`. For a scenario whose types are those of
+/// `types_key` (`attacker.types`), the key to name and the message of the
+/// first of them it has.
+pub(crate) fn types_refusal(
+    types_key: &str,
+    general_sum: bool,
+    uniform: bool,
+    solver: SolverKind,
+) -> Option<(String, String)> {
+    let not_covered = |what: &str, keys: &str| {
+        let message = format!(
+            "private types (`{types_key}`) are not covered with {what} (the per-player {keys} keys); drop those \
+             keys or the types"
+        );
+        Some((types_key.to_string(), message))
+    };
+    if general_sum {
+        return not_covered("general-sum utilities", "`a`, `b` and `cost_weight`");
+    }
+    if !uniform {
+        return not_covered("non-uniform horizons or periods", "`horizon` and `period`");
+    }
+    if solver != SolverKind::Exact {
+        let message = format!(
+            "private types (`{types_key}`) are not covered with `game.solver` = \"{}\"; use solver = \"exact\"",
+            solver.as_str()
+        );
+        return Some(("game.solver".to_string(), message));
+    }
+    None
 }
 
 /// The paper's assumptions that the parameters break, and settings that

@@ -41,12 +41,13 @@ mod graph_file;
 mod network;
 mod read;
 mod schema;
+mod types;
 
 pub use checker::ScenarioError;
 use checker::{At, Checker, Res};
 use read::Values;
 pub(crate) use schema::column_type;
-pub use schema::{DEFAULT_MAX_NODES, KeyDoc, MIN_MAX_MEMORY, keys};
+pub use schema::{DEFAULT_MAX_NODES, KeyDoc, MAX_TYPES, MIN_MAX_MEMORY, keys};
 use schema::{Need, SECTIONS, Section};
 
 /// Default `game.max_memory`: memory budget of the solvers per run, 4GiB.
@@ -132,13 +133,23 @@ impl Origin {
         self.dir.as_deref()
     }
 
-    /// The table with every value set.
+    /// The table with every value set (a value that cannot be set, a key
+    /// of a type the table does not list, is left out).
     fn table(&self) -> toml::Table {
+        self.build().0
+    }
+
+    /// The table with every value set, and the first key that could not be
+    /// set with the message saying why.
+    fn build(&self) -> (toml::Table, Option<(String, String)>) {
         let mut table = (*self.base).clone();
+        let mut failed = None;
         for (key, value) in &self.values {
-            set_key(&mut table, key, value.clone());
+            if let Err(message) = set_key(&mut table, key, value.clone()) {
+                failed = failed.or(Some((key.clone(), message)));
+            }
         }
-        table
+        (table, failed)
     }
 
     /// The value of `section.key`, as set last.
@@ -162,19 +173,65 @@ impl Origin {
     }
 }
 
-/// The value at a dotted path of a table.
+/// The value at a dotted path of a table; in an array of tables (a
+/// player's types), a part of the path names the table whose `name` it is
+/// (`attacker.types.weak.kappa`).
 pub(crate) fn get_key<'a>(table: &'a toml::Table, dotted: &str) -> Option<&'a toml::Value> {
     let mut parts = dotted.split('.');
     let mut value = table.get(parts.next()?)?;
     for part in parts {
-        value = value.as_table()?.get(part)?;
+        value = match value {
+            toml::Value::Table(inner) => inner.get(part)?,
+            toml::Value::Array(items) => items.iter().find(|item| is_named(item, part))?,
+            _ => return None,
+        };
     }
     Some(value)
 }
 
+/// True when `item` is a table whose `name` is `name`.
+fn is_named(item: &toml::Value, name: &str) -> bool {
+    item.get("name").and_then(toml::Value::as_str) == Some(name)
+}
+
+/// Sets the value at a dotted path of a table, making the tables on the way
+/// (and replacing what is not a table). A key of one type,
+/// `attacker.types.NAME.KEY`, is set in the table of `attacker.types` whose
+/// `name` is NAME; the message says why when there is none.
+fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) -> Result<(), String> {
+    if let Some((player, name, key)) = schema::split_type_key(dotted) {
+        let types = table.get_mut(player).and_then(|t| t.get_mut("types"));
+        let listed: Vec<String> = match types.as_deref() {
+            Some(toml::Value::Array(items)) => {
+                items.iter().filter_map(|i| i.get("name").and_then(toml::Value::as_str)).map(str::to_string).collect()
+            }
+            _ => Vec::new(),
+        };
+        let found = types
+            .and_then(toml::Value::as_array_mut)
+            .and_then(|items| items.iter_mut().find(|item| is_named(item, name)))
+            .and_then(toml::Value::as_table_mut);
+        if let Some(found) = found {
+            found.insert(key.to_string(), value);
+            return Ok(());
+        }
+        let quoted: Vec<String> = listed.iter().map(|n| format!("\"{n}\"")).collect();
+        return Err(if quoted.is_empty() {
+            format!("`{dotted}` names the type \"{name}\", but the scenario has no `{player}.types`")
+        } else {
+            format!(
+                "`{dotted}` names the type \"{name}\", but `{player}.types` has no type of that name; its types are {}",
+                quoted.join(", ")
+            )
+        });
+    }
+    set_path(table, dotted, value);
+    Ok(())
+}
+
 /// Sets the value at a dotted path of a table, making the tables on the way
 /// (and replacing what is not a table).
-fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
+fn set_path(table: &mut toml::Table, dotted: &str, value: toml::Value) {
     match dotted.split_once('.') {
         None => {
             table.insert(dotted.to_string(), value);
@@ -185,7 +242,7 @@ fn set_key(table: &mut toml::Table, dotted: &str, value: toml::Value) {
                 *entry = toml::Value::Table(toml::Table::new());
             }
             if let toml::Value::Table(inner) = entry {
-                set_key(inner, rest, value);
+                set_path(inner, rest, value);
             }
         }
     }
@@ -282,7 +339,11 @@ impl Scenario {
     /// Checks the scenario of `origin`; also returns its TOML text.
     pub(crate) fn from_origin(origin: Origin) -> Result<(Self, String), ScenarioError> {
         let fail = |message: String| ScenarioError { file: origin.name.clone(), key: None, message };
-        let text = toml::to_string(&origin.table()).map_err(|e| fail(format!("cannot be written as TOML: {e}")))?;
+        let (table, failed) = origin.build();
+        if let Some((key, message)) = failed {
+            return Err(ScenarioError { file: origin.name.clone(), key: Some(key), message });
+        }
+        let text = toml::to_string(&table).map_err(|e| fail(format!("cannot be written as TOML: {e}")))?;
         let checker = Checker { text: &text, file: &origin.name, lines: false, dir: origin.dir.as_deref() };
         let mut scenario = checker.check()?;
         scenario.origin = origin;
@@ -403,6 +464,7 @@ impl Checker<'_> {
                 "attacker" | "defender" => {
                     self.check_budget(&values, section.name)?;
                     self.check_clock(&values, section.name)?;
+                    self.check_types(&values, section.name)?;
                 }
                 "model" => self.check_model(&values)?,
                 _ => self.check_period(&values)?,
@@ -444,6 +506,7 @@ impl Checker<'_> {
                     return Err(self.fail(&dotted, Some(&span), &message));
                 }
             }
+            self.check_unknown_type_keys(section, table)?;
         }
         Ok(())
     }
@@ -464,6 +527,7 @@ impl Checker<'_> {
                 );
                 return Err(self.error(Some(section.name), message));
             };
+            self.check_missing_type_keys(section, table)?;
             let has = |name: &str| table.iter().any(|(k, _)| k.get_ref() == name);
             let kind_is = |kind: &str| {
                 table
@@ -595,7 +659,27 @@ impl Checker<'_> {
         if let Some((key, message)) = unread_setting(solver, anytime) {
             return Err(self.error(Some(key), message));
         }
-        let types = crate::incomplete::Types::complete(&model);
+        let types = crate::incomplete::Types {
+            attacker: self.player_types(v, "attacker", attacker, |p, name, e| match name {
+                "kappa" => p.kappa = e,
+                "rho" => p.rho = e,
+                "beta" => p.beta = e,
+                "beta_strong" => p.beta_strong = e,
+                _ => {}
+            })?,
+            defender: self.player_types(v, "defender", defender, |p, name, e| match name {
+                "kappa" => p.kappa = e,
+                "rho" => p.rho = e,
+                "beta" => p.beta = e,
+                _ => {}
+            })?,
+        };
+        if let Some(types_key) = types_key(&types) {
+            let refusal = check::types_refusal(types_key, model.general.is_some(), timing.is_uniform(), solver);
+            if let Some((key, message)) = refusal {
+                return Err(self.error(Some(&key), message));
+            }
+        }
         Ok(Scenario {
             model,
             x0: v.reals("initial.x").ok_or_else(|| self.missing("initial.x"))?.to_vec(),
@@ -610,7 +694,7 @@ impl Checker<'_> {
             max_nodes: v.whole("game.max_nodes").ok_or_else(|| self.missing("game.max_nodes"))?,
             max_memory: v.bytes("game.max_memory").ok_or_else(|| self.missing("game.max_memory"))?,
             types,
-            seed: 0,
+            seed: v.whole("game.seed").ok_or_else(|| self.missing("game.seed"))?,
             warnings,
             origin: Origin::default(),
         })
@@ -651,18 +735,40 @@ fn unread_setting(
 }
 
 impl Scenario {
-    /// Checks that the scenario's solver reads its anytime settings, as
-    /// loading does; for a solver set after loading (`rhgame run
-    /// --solver`), with `file` naming the scenario.
+    /// Checks that the scenario's solver covers its private types and reads
+    /// its anytime settings, as loading does; for a solver set after
+    /// loading (`rhgame run --solver`), with `file` naming the scenario.
     ///
     /// # Errors
-    /// A [`ScenarioError`] naming the first setting the solver does not
-    /// read.
+    /// A [`ScenarioError`] naming `game.solver` when the scenario has
+    /// private types and the solver is not `exact`, or the first setting
+    /// the solver does not read.
     pub fn check_settings(&self, file: &str) -> Result<(), ScenarioError> {
+        let fail =
+            |key: &str, message| Err(ScenarioError { file: file.to_string(), key: Some(key.to_string()), message });
+        if let Some(types_key) = types_key(&self.types) {
+            let refusal =
+                check::types_refusal(types_key, self.model.general.is_some(), self.timing.is_uniform(), self.solver);
+            if let Some((key, message)) = refusal {
+                return fail(&key, message);
+            }
+        }
         match unread_setting(self.solver, self.anytime) {
-            Some((key, message)) => Err(ScenarioError { file: file.to_string(), key: Some(key.to_string()), message }),
+            Some((key, message)) => fail(key, message),
             None => Ok(()),
         }
+    }
+}
+
+/// The key of the first player's declared types (`attacker.types`), if
+/// either player has them.
+fn types_key(types: &crate::incomplete::Types) -> Option<&'static str> {
+    if types.attacker.declared {
+        Some("attacker.types")
+    } else if types.defender.declared {
+        Some("defender.types")
+    } else {
+        None
     }
 }
 

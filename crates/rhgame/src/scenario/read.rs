@@ -12,6 +12,7 @@ use toml::de::DeValue;
 
 use super::checker::{At, Checker, Res};
 use super::schema::{DefaultValue, Items, KeySpec, Kind, Sign};
+use super::types::TypeVal;
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
 use crate::graph::{GraphError, MAX_AGENTS, MAX_EDGES};
 use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
@@ -33,6 +34,8 @@ pub(crate) enum Val {
     Edges(Vec<(usize, usize)>),
     Bytes(u64),
     Text(String),
+    /// A player's private types, in the order listed.
+    Types(Vec<TypeVal>),
 }
 
 /// A value and where it was written.
@@ -167,6 +170,13 @@ impl Values {
         }
     }
 
+    pub fn types(&self, key: &str) -> Option<&[TypeVal]> {
+        match self.get(key) {
+            Some(Val::Types(t)) => Some(t),
+            _ => None,
+        }
+    }
+
     /// The option chosen for a [`Kind::Choice`] key, as its value.
     pub fn choice<T: Copy>(&self, key: &str, options: &[(&str, T)]) -> Option<T> {
         match self.get(key) {
@@ -263,6 +273,12 @@ impl Checker<'_> {
                         .fail_at(at, &format!("{} must be a string, a file name, found {}", at.label, a_type(other))));
                 }
             },
+            Kind::Types { player } => {
+                let (types, spans) = self.read_types(at, v, player)?;
+                items = spans;
+                Val::Types(types)
+            }
+            Kind::TypeName => Val::Text(self.type_name_value(at, v)?),
         };
         values.insert(at.key.to_string(), val, Some(at.span.clone()), items);
         Ok(())
@@ -289,7 +305,7 @@ impl Checker<'_> {
     }
 
     /// A finite real number with a sign condition.
-    fn real(&self, at: &At<'_>, v: &DeValue<'_>, sign: Sign) -> Res<f64> {
+    pub(super) fn real(&self, at: &At<'_>, v: &DeValue<'_>, sign: Sign) -> Res<f64> {
         let num = self.number(at, v)?;
         let x = num.to_f64();
         let bad = match sign {
@@ -356,7 +372,7 @@ impl Checker<'_> {
     }
 
     /// An exact energy: >= 0, or > 0 when it is a cost.
-    fn energy(&self, at: &At<'_>, v: &DeValue<'_>, cost: bool) -> Res<Energy> {
+    pub(super) fn energy(&self, at: &At<'_>, v: &DeValue<'_>, cost: bool) -> Res<Energy> {
         let num = self.number(at, v)?;
         let parsed = match num {
             Num::Int(i) if u128::from(i.unsigned_abs()) > MAX_INPUT.unsigned_abs() => Err(EnergyError::TooLarge),

@@ -28,6 +28,12 @@ pub const DEFAULT_MAX_NODES: u64 = 1_000_000_000;
 /// The smallest `game.max_memory` accepted, 1MiB.
 pub const MIN_MAX_MEMORY: u64 = 1024 * 1024;
 
+/// The most types one player may have (`[[attacker.types]]`).
+pub const MAX_TYPES: usize = 16;
+
+/// How far from 1 one player's priors may sum.
+pub(crate) const PRIOR_TOLERANCE: f64 = 1e-9;
+
 /// Whether a key must be present.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Need {
@@ -99,6 +105,14 @@ pub(crate) enum Kind {
     /// A file path (a string that is not empty), relative to the scenario's
     /// directory.
     Path,
+    /// The private types of the player of section `player`: an array of
+    /// tables (`[[attacker.types]]`), each with a `name`, a `prior` and any
+    /// of the section's energy keys (docs/MODEL.md, "Incomplete
+    /// information").
+    Types { player: &'static str },
+    /// The name of one of the section's types: a string of letters,
+    /// digits, `_` and `-`.
+    TypeName,
 }
 
 /// The value a key takes when it is not given.
@@ -386,6 +400,20 @@ pub(crate) const SECTIONS: &[Section] = &[
                 Kind::Real(Sign::NonNegative),
                 DefaultValue::Real(0.0),
             ),
+            key(
+                "types",
+                Need::Optional,
+                "the attacker's private types, an array of tables [[attacker.types]], each with a `name` (letters, \
+                 digits, `_`, `-`; unique), a `prior` > 0 (the priors sum to 1) and any of kappa, rho, beta, \
+                 beta_strong, which replace the attacker's own for that type",
+                Kind::Types { player: "attacker" },
+            ),
+            key(
+                "type",
+                Need::Optional,
+                "the attacker's true type, the name of one of `attacker.types` (default: the first listed)",
+                Kind::TypeName,
+            ),
         ],
     },
     Section {
@@ -425,6 +453,20 @@ pub(crate) const SECTIONS: &[Section] = &[
                 "the weight w_D of the defender's energy cost in its utility (general-sum), a number >= 0",
                 Kind::Real(Sign::NonNegative),
                 DefaultValue::Real(0.0),
+            ),
+            key(
+                "types",
+                Need::Optional,
+                "the defender's private types, an array of tables [[defender.types]], each with a `name` (letters, \
+                 digits, `_`, `-`; unique), a `prior` > 0 (the priors sum to 1) and any of kappa, rho, beta, which \
+                 replace the defender's own for that type",
+                Kind::Types { player: "defender" },
+            ),
+            key(
+                "type",
+                Need::Optional,
+                "the defender's true type, the name of one of `defender.types` (default: the first listed)",
+                Kind::TypeName,
             ),
         ],
     },
@@ -514,6 +556,13 @@ pub(crate) const SECTIONS: &[Section] = &[
                 "the memory budget of the solvers per run, a size such as \"4GiB\" or \"512MiB\" (at least 1MiB)",
                 Kind::Bytes { min: MIN_MAX_MEMORY },
                 DefaultValue::Bytes(DEFAULT_MAX_MEMORY),
+            ),
+            optional(
+                "seed",
+                "the seed of the random stream the true types draw their moves from (private types), a whole number \
+                 >= 0",
+                Kind::Whole { min: 0 },
+                DefaultValue::Whole(0),
             ),
         ],
     },
@@ -654,6 +703,8 @@ pub(crate) fn unknown_key(section: &Section, name: &str) -> String {
 }
 
 /// Checks that `dotted` names a key; the message a file with it would get.
+/// A key of one type, `attacker.types.NAME.KEY`, is a key too (its type is
+/// looked up when the key is set).
 pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
     let Some((section_name, name)) = dotted.split_once('.') else {
         return Err(unknown_top_level(dotted, &DeValue::Boolean(false)));
@@ -661,7 +712,122 @@ pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
     let Some(section) = SECTIONS.iter().find(|s| s.name == section_name) else {
         return Err(unknown_top_level(section_name, &DeValue::Table(DeTable::new())));
     };
-    if section.key(name).is_some() { Ok(()) } else { Err(unknown_key(section, name)) }
+    if section.key(name).is_some() {
+        return Ok(());
+    }
+    match name.strip_prefix("types.") {
+        Some(rest) if has_types(section) => check_type_key(section, rest),
+        _ => Err(unknown_key(section, name)),
+    }
+}
+
+/// True when the players of `section` may have types (`[[attacker.types]]`).
+fn has_types(section: &Section) -> bool {
+    section.key("types").is_some_and(|k| matches!(k.kind, Kind::Types { .. }))
+}
+
+/// What one key of a type is.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum TypeField {
+    Name,
+    Prior,
+    /// One of the player's energy keys, which the type overrides.
+    Energy(&'static KeySpec),
+}
+
+/// What a message says a type's `prior` is.
+const PRIOR_WHAT: &str = "a type's prior probability, a number > 0 (the player's priors sum to 1)";
+
+/// The key `name` of a type of the player of `section`, if it is one.
+pub(crate) fn type_field(section: &'static Section, name: &str) -> Option<TypeField> {
+    match name {
+        "name" => Some(TypeField::Name),
+        "prior" => Some(TypeField::Prior),
+        _ => energy_keys(section).find(|k| k.name == name).map(TypeField::Energy),
+    }
+}
+
+/// The energy keys of `section`, which a type may override.
+pub(crate) fn energy_keys(section: &'static Section) -> impl Iterator<Item = &'static KeySpec> {
+    section.keys.iter().filter(|k| matches!(k.kind, Kind::Energy { .. }))
+}
+
+/// "kappa, rho, beta, beta_strong".
+pub(crate) fn energy_list(section: &'static Section) -> String {
+    energy_keys(section).map(|k| k.name).collect::<Vec<_>>().join(", ")
+}
+
+/// What is wrong with `name` as the name of a type, if anything.
+pub(crate) fn type_name_problem(name: &str) -> Option<&'static str> {
+    if name.is_empty() {
+        Some("is empty; a type's name is a string of letters, digits, `_` and `-`")
+    } else if !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
+        Some("may contain only letters (a-z, A-Z), digits, `_` and `-`")
+    } else {
+        None
+    }
+}
+
+/// The message for a key `name` that a type of `section` does not have:
+/// `place` says where it was written ("`attacker.types` item 2"), and
+/// `prefix` is what the keys of the type are written after ("" in a file,
+/// "attacker.types.weak." for a dotted key).
+pub(crate) fn unknown_type_key(section: &'static Section, name: &str, place: &str, prefix: &str) -> String {
+    let energies = energy_list(section);
+    let home = if section.key(name).is_some() { Some(section) } else { home_of(name) };
+    if let Some(home) = home {
+        let why = if home.name == section.name {
+            format!("`{}.{name}` is the same for every type", home.name)
+        } else {
+            format!("`{name}` belongs in the [{}] section", home.name)
+        };
+        return format!(
+            "{place} sets `{name}`, but a type may override only the energy keys {energies} (besides its name and \
+             prior); {why}"
+        );
+    }
+    let fields = ["name", "prior"].into_iter().chain(energy_keys(section).map(|k| k.name));
+    if let Some(near) = nearest(name, fields) {
+        return format!("unknown key `{prefix}{name}` in {place}; did you mean `{prefix}{near}`?");
+    }
+    format!("unknown key `{prefix}{name}` in {place}; the keys of a type are name, prior and {energies}")
+}
+
+/// Checks `rest` of a dotted key `section.types.rest`: `NAME.KEY`, the key
+/// `KEY` (the prior or an energy) of the type named `NAME`.
+fn check_type_key(section: &'static Section, rest: &str) -> Result<(), String> {
+    let s = section.name;
+    let settable = format!("prior, {}", energy_list(section));
+    let Some((type_name, name)) = rest.split_once('.') else {
+        return Err(format!(
+            "`{s}.types.{rest}` is not a key; a key of one type is `{s}.types.NAME.KEY`, with NAME the type's name \
+             and KEY one of {settable}"
+        ));
+    };
+    if let Some(problem) = type_name_problem(type_name) {
+        return Err(format!("`{s}.types.{rest}` names the type \"{type_name}\", which {problem}"));
+    }
+    match type_field(section, name) {
+        Some(TypeField::Prior | TypeField::Energy(_)) => Ok(()),
+        Some(TypeField::Name) => Err(format!(
+            "`{s}.types.{rest}` cannot be set: the key finds its type by its name; set `{s}.types` to rename types"
+        )),
+        None => Err(unknown_type_key(
+            section,
+            name,
+            &format!("the type \"{type_name}\" of `{s}.types`"),
+            &format!("{s}.types.{type_name}."),
+        )),
+    }
+}
+
+/// A dotted key of one type, `attacker.types.NAME.KEY`, as its section's
+/// name, the type's name and the key; `None` for any other key.
+pub(crate) fn split_type_key(dotted: &str) -> Option<(&str, &str, &str)> {
+    let (section_name, rest) = dotted.split_once('.')?;
+    let section = SECTIONS.iter().find(|s| s.name == section_name).filter(|s| has_types(s))?;
+    let (type_name, name) = rest.strip_prefix("types.")?.split_once('.')?;
+    Some((section.name, type_name, name))
 }
 
 /// The type of the values of the key `dotted` in the columns of a sweep's
@@ -669,11 +835,25 @@ pub(crate) fn check_key(dotted: &str) -> Result<(), String> {
 /// is; `None` when it is not a key.
 pub(crate) fn column_type(dotted: &str) -> Option<(ColumnType, &'static str)> {
     let (section_name, name) = dotted.split_once('.')?;
-    let spec = SECTIONS.iter().find(|s| s.name == section_name)?.key(name)?;
+    let section = SECTIONS.iter().find(|s| s.name == section_name)?;
+    let Some(spec) = section.key(name) else {
+        let (_, _, field) = split_type_key(dotted)?;
+        return match type_field(section, field)? {
+            TypeField::Prior => Some((ColumnType::Float, PRIOR_WHAT)),
+            TypeField::Energy(spec) => Some((ColumnType::Float, spec.what)),
+            TypeField::Name => None,
+        };
+    };
     let ty = match spec.kind {
         Kind::Agents | Kind::Count { .. } | Kind::Whole { .. } => ColumnType::Integer,
         Kind::Real(_) | Kind::Probability | Kind::Energy { .. } => ColumnType::Float,
-        Kind::Reals(..) | Kind::Choice(_) | Kind::Edges | Kind::Bytes { .. } | Kind::Path => ColumnType::Text,
+        Kind::Reals(..)
+        | Kind::Choice(_)
+        | Kind::Edges
+        | Kind::Bytes { .. }
+        | Kind::Path
+        | Kind::Types { .. }
+        | Kind::TypeName => ColumnType::Text,
     };
     Some((ty, spec.what))
 }

@@ -4,6 +4,7 @@ use super::*;
 use crate::energy::Energy;
 use crate::game::DefenderParams;
 use crate::graph::families;
+use crate::incomplete::{PlayerTypes, Types};
 use crate::payoff::ZLaplacian;
 use crate::solver::SolverKind;
 
@@ -761,7 +762,10 @@ fn readme_scenario_block_mentions_every_key() {
     assert!(all.len() >= 28, "{}", all.len());
     for key in &all {
         let (section, name) = key.key.split_once('.').unwrap();
-        assert!(sets(&readme_section(block, section), name), "the README's scenario block lacks `{}`", key.key);
+        // An array of tables is written as its tables, `[[attacker.types]]`.
+        let text = readme_section(block, section);
+        let tables = text.contains(&format!("[[{}]]", key.key));
+        assert!(sets(&text, name) || tables, "the README's scenario block lacks `{}`", key.key);
     }
     assert!(!sets("weights = [1]", "weight") && sets("# with m = 6", "m") && !sets("seed = 1", "d"));
 }
@@ -1168,4 +1172,359 @@ fn the_check_refuses_what_a_solver_declares_with_its_message() {
     );
     let e = err(&(insert("beta_strong", "horizon = 1") + "solver = \"bounded\"\n"));
     assert!(e.message.contains("this scenario has non-uniform horizons or periods (the per-player"), "{}", e.message);
+}
+
+/// Two attacker types: "weak" overrides kappa, "strong" rho and beta_strong.
+const ATTACKER_TYPES: &str = "[[attacker.types]]\nname = \"weak\"\nprior = 0.25\nkappa = 1.5\n\
+                              [[attacker.types]]\nname = \"strong\"\nprior = 0.75\nrho = 2\nbeta_strong = 1.5\n";
+
+/// Two defender types: "slow" overrides nothing, "fast-1" rho and beta.
+const DEFENDER_TYPES: &str = "[[defender.types]]\nname = \"slow\"\nprior = 0.5\n\
+                              [[defender.types]]\nname = \"fast-1\"\nprior = 0.5\nrho = 0.6\nbeta = 0.5\n";
+
+/// `VALID` (ending in its [game] section) with both players' types.
+fn typed() -> String {
+    format!("{VALID}{ATTACKER_TYPES}{DEFENDER_TYPES}")
+}
+
+/// `VALID` with the attacker's types, `replace` applied to their text.
+fn attacker_typed(from: &str, to: &str) -> String {
+    format!("{VALID}{}", ATTACKER_TYPES.replacen(from, to, 1))
+}
+
+/// The names of a player's types, in the order listed.
+fn names<P>(t: &[crate::incomplete::TypeOf<P>]) -> Vec<&str> {
+    t.iter().map(|t| t.name.as_str()).collect()
+}
+
+#[test]
+fn types_give_each_players_types_and_the_true_one() {
+    use crate::game::AttackerParams;
+    let text = insert("beta_strong", "type = \"strong\"") + "seed = 7\n" + ATTACKER_TYPES + DEFENDER_TYPES;
+    let s = Scenario::from_toml_str(&text, "s.toml").unwrap();
+    let (a, d) = (&s.types.attacker, &s.types.defender);
+    assert!(a.declared && d.declared && s.types.declared());
+    assert_eq!(names(&a.types), ["weak", "strong"]);
+    assert_eq!(names(&d.types), ["slow", "fast-1"]);
+    assert_eq!((a.priors(), d.priors()), (vec![0.25, 0.75], vec![0.5, 0.5]));
+    assert_eq!((a.truth, d.truth), (1, 0));
+    let own = |kappa, rho, beta_strong| AttackerParams { kappa, rho, beta: Energy::from_int(1), beta_strong };
+    // Overridden keys replace the player's value; the others are inherited.
+    assert_eq!(a.types[0].params, own(dec("1.5"), dec("1.1"), Energy::from_int(2)));
+    assert_eq!(a.types[1].params, own(dec("2.6"), Energy::from_int(2), dec("1.5")));
+    assert_eq!(d.types[0].params, s.model.defender);
+    assert_eq!(d.types[1].params, DefenderParams { kappa: dec("0.8"), rho: dec("0.6"), beta: dec("0.5") });
+    // The player's own parameters stay in the model.
+    assert_eq!(s.model.attacker, own(dec("2.6"), dec("1.1"), Energy::from_int(2)));
+    assert_eq!(a.true_params(), a.types[1].params);
+    assert_eq!(s.seed, 7);
+    assert!(s.spec().types.is_some());
+    // The true type defaults to the first listed; one player may have types alone.
+    let s = Scenario::from_toml_str(&format!("{VALID}{DEFENDER_TYPES}"), "s").unwrap();
+    assert_eq!((&s.types.attacker, s.types.defender.truth, s.seed), (&PlayerTypes::known(s.model.attacker), 0, 0));
+    assert!(s.types.declared());
+    // Inline tables are an array of tables too.
+    let inline = VALID.replace(
+        "beta = 1.0\n[game]",
+        "beta = 1.0\ntypes = [{ name = \"a\", prior = 0.5 }, { name = \"b\", prior = 0.5 }]\n[game]",
+    );
+    assert_eq!(Scenario::from_toml_str(&inline, "s").unwrap().types.defender.len(), 2);
+}
+
+#[test]
+fn without_types_the_game_is_complete() {
+    let s = Scenario::from_toml_str(VALID, "s").unwrap();
+    assert_eq!(s.types, Types::complete(&s.model));
+    assert!(!s.types.declared() && !s.types.attacker.declared && !s.types.defender.declared);
+    assert_eq!(s.seed, 0);
+    assert!(s.spec().types.is_none());
+    assert_eq!(Scenario::from_toml_str(&insert("steps", "seed = 12"), "s").unwrap().seed, 12);
+    assert_err(&insert("steps", "seed = -1"), "game.seed", &["`game.seed` must be an integer >= 0, found -1"]);
+    assert_err(&insert("steps", "seed = 0.5"), "game.seed", &["whole number"]);
+}
+
+#[test]
+fn priors_must_sum_to_one() {
+    let e = assert_err(
+        &attacker_typed("prior = 0.75", "prior = 0.7"),
+        "attacker.types",
+        &["the priors of `attacker.types` (0.25, 0.7) sum to 0.95, not 1", "within 1e-9", "line 23"],
+    );
+    assert!(!e.message.contains("item"), "{}", e.message);
+    assert_err(
+        &format!("{VALID}[[defender.types]]\nname = \"slow\"\nprior = 0.5\n"),
+        "defender.types",
+        &["(0.5) sum to 0.5, not 1"],
+    );
+    // Within 1e-9 is 1.
+    let close = attacker_typed("prior = 0.75", "prior = 0.750_000_000_1");
+    assert_eq!(Scenario::from_toml_str(&close, "s").unwrap().types.attacker.priors(), [0.25, 0.750_000_000_1]);
+    let three = format!(
+        "{VALID}{}",
+        [0.1, 0.2, 0.7].map(|p| format!("[[attacker.types]]\nname = \"t{p}\"\nprior = {p}\n")).concat()
+    );
+    assert!(Scenario::from_toml_str(&three.replace("t0.", "t"), "s").is_ok());
+}
+
+#[test]
+fn type_names_are_unique_and_well_formed() {
+    assert_err(
+        &attacker_typed("name = \"strong\"", "name = \"weak\""),
+        "attacker.types",
+        &["`attacker.types` item 2 repeats the name \"weak\" of item 1; give each type its own name", "line 27"],
+    );
+    assert_err(
+        &attacker_typed("name = \"strong\"\n", ""),
+        "attacker.types",
+        &["`attacker.types` item 2 has no `name`", "line 27"],
+    );
+    assert_err(
+        &attacker_typed("\"strong\"", "\"very strong\""),
+        "attacker.types",
+        &["`name` of `attacker.types` item 2 = \"very strong\" may contain only letters", "digits, `_` and `-`"],
+    );
+    assert_err(
+        &attacker_typed("\"weak\"", "\"\""),
+        "attacker.types",
+        &["`name` of `attacker.types` item 1 = \"\" is empty"],
+    );
+    assert_err(&attacker_typed("\"weak\"", "7"), "attacker.types", &["must be a string", "found an integer"]);
+}
+
+#[test]
+fn priors_are_positive_and_given() {
+    assert_err(
+        &attacker_typed("prior = 0.25", "prior = 0"),
+        "attacker.types",
+        &["`prior` of `attacker.types` item 1 (\"weak\") must be > 0, found 0", "line 25"],
+    );
+    assert_err(&attacker_typed("prior = 0.25", "prior = -0.25"), "attacker.types", &["must be > 0, found -0.25"]);
+    assert_err(&attacker_typed("prior = 0.25", "prior = \"a quarter\""), "attacker.types", &["must be a number"]);
+    assert_err(
+        &attacker_typed("prior = 0.75\n", ""),
+        "attacker.types",
+        &["`attacker.types` item 2 (\"strong\") has no `prior`", "a number > 0"],
+    );
+}
+
+#[test]
+fn type_energies_are_read_exactly_and_checked() {
+    let s = Scenario::from_toml_str(&attacker_typed("kappa = 1.5", "kappa = 0.30000000000000001"), "s").unwrap();
+    assert_eq!(s.types.attacker.types[0].params.kappa, dec("0.30000000000000001"));
+    assert_err(
+        &attacker_typed("kappa = 1.5", "kappa = -1"),
+        "attacker.types",
+        &["`kappa` of `attacker.types` item 1 (\"weak\") must be >= 0, found -1"],
+    );
+    assert_err(
+        &attacker_typed("beta_strong = 1.5", "beta_strong = 0"),
+        "attacker.types",
+        &["`beta_strong` of `attacker.types` item 2 (\"strong\") must be > 0 (it is the cost"],
+    );
+    assert_err(
+        &format!("{VALID}{}", DEFENDER_TYPES.replace("beta = 0.5", "beta = 0")),
+        "defender.types",
+        &["must be > 0"],
+    );
+    // A type's energy ever available must fit, as the player's own.
+    let text = attacker_typed("rho = 2", "rho = 1e15").replace("steps = 20", "steps = 1000000");
+    assert_err(
+        &text,
+        "attacker.types",
+        &["`attacker.types` item 2 (\"strong\") has kappa = 2.6 and rho = 1000000000000000", "kappa + rho * steps"],
+    );
+}
+
+#[test]
+fn the_true_type_is_one_of_the_types() {
+    assert_err(
+        &(insert("beta_strong", "type = \"medium\"") + ATTACKER_TYPES),
+        "attacker.type",
+        &[
+            "`attacker.type` = \"medium\" is not one of the types of `attacker.types`, which are \"weak\", \"strong\"",
+            "line 13",
+        ],
+    );
+    assert_err(
+        &(insert("beta_strong", "type = \"stron\"") + ATTACKER_TYPES),
+        "attacker.type",
+        &["did you mean \"strong\"?"],
+    );
+    assert_err(
+        &VALID.replace("beta = 1.0\n[game]", "beta = 1.0\ntype = \"slow\"\n[game]"),
+        "defender.type",
+        &["`defender.type` = \"slow\" names the defender's true type, but the defender has no `defender.types`"],
+    );
+    assert_err(&insert("beta_strong", "type = 1"), "attacker.type", &["must be a string, the name of a type"]);
+}
+
+#[test]
+fn a_type_overrides_only_energy_keys() {
+    assert_err(
+        &attacker_typed("kappa = 1.5", "horizon = 3"),
+        "attacker.types",
+        &[
+            "`attacker.types` item 1 (\"weak\") sets `horizon`, but a type may override only the energy keys kappa, rho, \
+             beta, beta_strong",
+            "`attacker.horizon` is the same for every type",
+            "line 26",
+        ],
+    );
+    assert_err(
+        &format!("{VALID}{}", DEFENDER_TYPES.replace("beta = 0.5", "beta_strong = 0.5")),
+        "defender.types",
+        &["only the energy keys kappa, rho, beta (besides", "`beta_strong` belongs in the [attacker] section"],
+    );
+    assert_err(
+        &attacker_typed("kappa = 1.5", "steps = 3"),
+        "attacker.types",
+        &["`steps` belongs in the [game] section"],
+    );
+    assert_err(
+        &attacker_typed("kappa = 1.5", "kapa = 1.5"),
+        "attacker.types",
+        &["unknown key `kapa` in `attacker.types` item 1 (\"weak\"); did you mean `kappa`?"],
+    );
+    assert_err(
+        &attacker_typed("kappa = 1.5", "zzzzzz = 1.5"),
+        "attacker.types",
+        &["the keys of a type are name, prior and kappa, rho, beta, beta_strong"],
+    );
+    // Unknown keys come before missing keys and values, as elsewhere.
+    let text = attacker_typed("kappa = 1.5", "kapa = 1.5").replace("prior = 0.75", "prior = -1");
+    assert_err(&text.replace("steps = 20", "steps = 0"), "attacker.types", &["did you mean `kappa`?"]);
+}
+
+#[test]
+fn types_are_an_array_of_at_most_16_tables() {
+    let listed = |n: usize| {
+        (0..n).map(|i| format!("[[attacker.types]]\nname = \"t{i}\"\nprior = 0.0625\n")).collect::<Vec<_>>().concat()
+    };
+    let many = listed(17);
+    assert_err(
+        &format!("{VALID}{many}"),
+        "attacker.types",
+        &["`attacker.types` lists 17 types; at most 16 types per player are supported"],
+    );
+    let sixteen = listed(16);
+    assert_eq!(Scenario::from_toml_str(&format!("{VALID}{sixteen}"), "s").unwrap().types.attacker.len(), MAX_TYPES);
+    assert_err(
+        &insert("beta_strong", "types = 3"),
+        "attacker.types",
+        &[
+            "`attacker.types` must be an array of tables, one [[attacker.types]] section per type",
+            "found an integer",
+            "line 13",
+        ],
+    );
+    assert_err(
+        &insert("beta_strong", "types = [1, 2]"),
+        "attacker.types",
+        &["`attacker.types` item 1 must be a table (a [[attacker.types]] section), found an integer"],
+    );
+    assert_err(&insert("beta_strong", "types = []"), "attacker.types", &["`attacker.types` is empty"]);
+    assert_err(&format!("{VALID}[attacker.types]\nname = \"a\"\n"), "attacker.types", &["found a table"]);
+}
+
+#[test]
+fn types_are_not_covered_with_general_sum_non_uniform_or_other_solvers() {
+    assert_err(
+        &(insert("rho = 0.3", "cost_weight = 0.5") + ATTACKER_TYPES),
+        "attacker.types",
+        &["private types (`attacker.types`) are not covered with general-sum utilities"],
+    );
+    assert_err(
+        &(insert("beta_strong", "horizon = 1") + DEFENDER_TYPES),
+        "defender.types",
+        &["private types (`defender.types`) are not covered with non-uniform horizons or periods"],
+    );
+    assert_err(
+        &(insert("steps", "solver = \"brute\"") + ATTACKER_TYPES + DEFENDER_TYPES),
+        "game.solver",
+        &["private types (`attacker.types`) are not covered with `game.solver` = \"brute\"; use solver = \"exact\""],
+    );
+    // A solver set after loading is checked as loading does.
+    let mut s = Scenario::from_toml_str(&format!("{VALID}{DEFENDER_TYPES}"), "s").unwrap();
+    assert!(s.check_settings("s").is_ok());
+    s.solver = SolverKind::Bounded;
+    let e = s.check_settings("s").unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("game.solver"));
+    assert!(e.message.contains("private types (`defender.types`)"), "{}", e.message);
+}
+
+#[test]
+fn sweeps_set_the_keys_of_a_type_by_its_name() {
+    let s = Scenario::from_toml_str(&typed(), "s.toml").unwrap();
+    let set = |values: &[(&str, toml::Value)]| s.with_values(values);
+    let t =
+        set(&[("attacker.types.weak.kappa", toml::Value::Float(0.5)), ("game.seed", toml::Value::Integer(3))]).unwrap();
+    assert_eq!(t.types.attacker.types[0].params.kappa, dec("0.5"));
+    assert_eq!(t.seed, 3);
+    assert_eq!(t.table()["attacker"]["types"][0]["kappa"], toml::Value::Float(0.5));
+    // A key the type does not override is added to its table.
+    let t = set(&[("defender.types.slow.beta", toml::Value::Float(2.0))]).unwrap();
+    assert_eq!(t.types.defender.types[0].params.beta, Energy::from_int(2));
+    // A type inherits the player's keys it does not override.
+    let t = set(&[("attacker.kappa", toml::Value::Float(3.0))]).unwrap();
+    assert_eq!(
+        (t.types.attacker.types[0].params.kappa, t.types.attacker.types[1].params.kappa),
+        (dec("1.5"), dec("3"))
+    );
+    // Priors set by a sweep must still sum to 1.
+    let e = set(&[("defender.types.slow.prior", toml::Value::Float(0.25))]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("defender.types"));
+    assert!(e.message.contains("sum to 0.75, not 1"), "{}", e.message);
+    let t = set(&[
+        ("defender.types.slow.prior", toml::Value::Float(0.25)),
+        ("defender.types.fast-1.prior", toml::Value::Float(0.75)),
+    ])
+    .unwrap();
+    assert_eq!(t.types.defender.priors(), [0.25, 0.75]);
+    // Values are checked as in a file.
+    let e = set(&[("attacker.types.strong.rho", toml::Value::Float(-1.0))]).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("attacker.types"));
+    assert_eq!(e.message, "`rho` of `attacker.types` item 2 (\"strong\") must be >= 0, found -1.0");
+    // A type that is not listed.
+    let e = set(&[("attacker.types.medium.kappa", toml::Value::Float(1.0))]).unwrap_err();
+    assert_eq!((e.file.as_str(), e.key.as_deref()), ("s.toml", Some("attacker.types.medium.kappa")));
+    assert_eq!(
+        e.message,
+        "`attacker.types.medium.kappa` names the type \"medium\", but `attacker.types` has no type of that name; its \
+         types are \"weak\", \"strong\""
+    );
+    let plain = Scenario::from_toml_str(VALID, "s.toml").unwrap();
+    let e = plain.with_values(&[("attacker.types.weak.kappa", toml::Value::Float(1.0))]).unwrap_err();
+    assert_eq!(
+        e.message,
+        "`attacker.types.weak.kappa` names the type \"weak\", but the scenario has no `attacker.types`"
+    );
+    // Their values are found by name, for derived keys.
+    assert_eq!(s.origin.get("attacker.types.strong.rho"), Some(&toml::Value::Integer(2)));
+    assert_eq!(s.origin.get("defender.types.fast-1.prior"), Some(&toml::Value::Float(0.5)));
+    assert_eq!(s.origin.get("attacker.types.strong.kappa"), None);
+    assert_eq!(s.origin.get("attacker.types.medium.rho"), None);
+}
+
+#[test]
+fn the_keys_of_a_type_are_checked_by_name() {
+    for ok in ["attacker.types.weak.kappa", "attacker.types.w-2_x.beta_strong", "defender.types.a.prior", "game.seed"] {
+        assert_eq!(check_key(ok), Ok(()), "{ok}");
+    }
+    let refused = |key: &str, part: &str| {
+        let message = check_key(key).unwrap_err();
+        assert!(message.contains(part), "{key}: {message}");
+    };
+    refused("attacker.types.weak.horizon", "a type may override only the energy keys kappa, rho, beta, beta_strong");
+    refused("defender.types.weak.beta_strong", "only the energy keys kappa, rho, beta (besides");
+    refused(
+        "attacker.types.weak.kapa",
+        "unknown key `attacker.types.weak.kapa` in the type \"weak\" of `attacker.types`; did you mean `attacker.types.weak.kappa`?",
+    );
+    refused("attacker.types.weak", "a key of one type is `attacker.types.NAME.KEY`");
+    refused("attacker.types.a b.kappa", "names the type \"a b\", which may contain only letters");
+    refused("attacker.types.weak.name", "cannot be set");
+    refused("game.types.weak.kappa", "unknown key `game.types.weak.kappa`");
+    assert_eq!(column_type("attacker.types.weak.kappa").map(|c| c.0), Some(crate::format::ColumnType::Float));
+    assert_eq!(column_type("defender.types.weak.prior").map(|c| c.0), Some(crate::format::ColumnType::Float));
+    assert_eq!(column_type("attacker.types.weak.horizon"), None);
 }
