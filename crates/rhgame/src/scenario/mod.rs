@@ -13,9 +13,10 @@
 //! The keys, what they need, how they are read and their defaults are
 //! declared once, in the schema table of `scenario/schema.rs` ([`keys`]
 //! lists them, with the graph families `graph.kind` names);
-//! `scenario/read.rs` holds the typed value readers, `scenario/check.rs`
-//! the checks across keys and `scenario/checker.rs` the checker they share
-//! and its errors. Every error names the file,
+//! `scenario/read.rs` holds the typed value readers, `scenario/types.rs`
+//! the tables of the players' private types (`[[attacker.types]]`),
+//! `scenario/check.rs` the checks across keys and `scenario/checker.rs` the
+//! checker they share and its errors. Every error names the file,
 //! the dotted key and the fix; nothing deeper in the library re-checks the
 //! input.
 //!
@@ -23,7 +24,8 @@
 //! ([`Scenario::from_table`]), with the same checks and messages (without
 //! line numbers), and a checked scenario keeps its table so that keys can be
 //! changed and checked again ([`Scenario::with_values`]), as sweeps do for
-//! each grid point.
+//! each grid point; a key of one type, `attacker.types.NAME.KEY`, is set in
+//! the table of the type named NAME.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -388,12 +390,14 @@ impl Scenario {
 
     /// The scenario with the given keys (`("game.horizon", 3.into())`) set
     /// to new values, checked again as a whole; the other keys, the name
-    /// and the directory stay.
+    /// and the directory stay. A key of one type,
+    /// `("attacker.types.weak.kappa", 0.5.into())`, sets that key in the
+    /// table of `attacker.types` named `weak`.
     ///
     /// # Errors
     /// [`ScenarioError`] for an unknown key (with the nearest valid
-    /// spelling) or a scenario that the new values make invalid; messages
-    /// cite no line numbers.
+    /// spelling), a key of a type the scenario does not list, or a scenario
+    /// that the new values make invalid; messages cite no line numbers.
     pub fn with_values<K: AsRef<str>>(&self, values: &[(K, toml::Value)]) -> Result<Self, ScenarioError> {
         let mut origin = self.origin.clone();
         origin.extend(values)?;

@@ -10,7 +10,9 @@
 //! here plus the line of `assemble` that puts its value in the [`Scenario`].
 //! The options of the keys that name one are here too, the graph families
 //! of `graph.kind` ([`FAMILIES`]) among them, and the defaults of the
-//! budgets.
+//! budgets. A player's types (`[[attacker.types]]`, [`Kind::Types`]) may
+//! give the section's energy keys ([`energy_keys`]); their dotted keys,
+//! `attacker.types.NAME.KEY`, are keys for sweeps too ([`split_type_key`]).
 //!
 //! [`Scenario`]: super::Scenario
 

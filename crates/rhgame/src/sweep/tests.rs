@@ -526,3 +526,54 @@ fn the_fingerprint_follows_the_report_steps() {
     assert_ne!(sweep(&format!("report_steps = [9, 10]\n{text}")).unwrap().fingerprint, nine);
     assert_ne!(sweep(&format!("report_steps = [10]\n{text}")).unwrap().fingerprint, nine);
 }
+
+/// A sweep of `text` whose base is `path4.toml` with two attacker types.
+fn typed_sweep(text: &str) -> Result<Sweep, SweepError> {
+    let base = std::fs::read_to_string(examples().join("path4.toml")).unwrap()
+        + "[[attacker.types]]\nname = \"weak\"\nprior = 0.5\nkappa = 1.0\n\
+           [[attacker.types]]\nname = \"strong\"\nprior = 0.5\n";
+    Sweep::from_toml_str_with_base(&format!("{BASE}{text}"), "s.sweep.toml", |_| ("typed.toml".to_string(), Ok(base)))
+}
+
+#[test]
+fn the_keys_of_a_type_are_axes_and_derived_keys() {
+    let s = typed_sweep(
+        "[axes]\n\"attacker.types.weak.kappa\" = [0.5, 2]\n\"attacker.types.weak.prior\" = [0.25, 0.5]\n\
+         [derive]\n\"attacker.types.strong.prior\" = \"1 - attacker.types.weak.prior\"\n",
+    )
+    .unwrap();
+    assert_eq!(s.columns(), ["attacker.types.weak.kappa", "attacker.types.weak.prior", "attacker.types.strong.prior"]);
+    assert_eq!(s.points[2].columns, ["2", "0.25", "0.75"]);
+    let types = &s.points[2].scenario.types.attacker;
+    assert_eq!(types.priors(), [0.25, 0.75]);
+    assert_eq!(
+        (types.types[0].params.kappa.to_string(), types.types[1].params.kappa.to_string()),
+        ("2".into(), "2.6".into())
+    );
+    let column = crate::format::sweep::point_column("attacker.types.weak.kappa");
+    assert_eq!(column.ty, crate::format::ColumnType::Float);
+    // Priors that do not sum to 1, a type the base does not list, a key no type has.
+    let refused = |text: &str, want: &str, needles: &[&str]| {
+        let e = typed_sweep(text).unwrap_err();
+        let SweepError::Definition { key, message, .. } = &e else { panic!("{e:?}") };
+        assert_eq!(key.as_deref(), Some(want), "{message}");
+        for n in needles {
+            assert!(message.contains(n), "expected {n:?} in {message:?}");
+        }
+    };
+    refused(
+        "[axes]\n\"attacker.types.weak.prior\" = [0.5, 0.25]\n",
+        "attacker.types",
+        &["grid point 1 (attacker.types.weak.prior = 0.25)", "sum to 0.75, not 1"],
+    );
+    refused(
+        "[axes]\n\"attacker.types.medium.kappa\" = [1]\n",
+        "attacker.types.medium.kappa",
+        &["has no type of that name; its types are \"weak\", \"strong\""],
+    );
+    refused(
+        "[axes]\n\"attacker.types.weak.horizon\" = [1]\n",
+        "axes.attacker.types.weak.horizon",
+        &["a type may override only the energy keys"],
+    );
+}
