@@ -19,7 +19,7 @@ use crate::progress::{Bar, Progress};
 
 /// The experiments' files as they are in the repository's `examples/paper/`,
 /// built into the library so that a reproduction runs from any directory.
-pub(crate) const BUILT_IN: [(&str, &str); 18] = [
+pub(crate) const BUILT_IN: [(&str, &str); 20] = [
     ("gap.toml", include_str!("../../../../examples/paper/gap.toml")),
     ("gap.sweep.toml", include_str!("../../../../examples/paper/gap.sweep.toml")),
     ("weights.toml", include_str!("../../../../examples/paper/weights.toml")),
@@ -38,6 +38,8 @@ pub(crate) const BUILT_IN: [(&str, &str); 18] = [
     ("nonuniform-ten-period.sweep.toml", include_str!("../../../../examples/paper/nonuniform-ten-period.sweep.toml")),
     ("nonuniform-path.sweep.toml", include_str!("../../../../examples/paper/nonuniform-path.sweep.toml")),
     ("nonuniform-path-period.sweep.toml", include_str!("../../../../examples/paper/nonuniform-path-period.sweep.toml")),
+    ("incomplete.toml", include_str!("../../../../examples/paper/incomplete.toml")),
+    ("incomplete.sweep.toml", include_str!("../../../../examples/paper/incomplete.sweep.toml")),
 ];
 
 /// The built-in copy of experiment file `name`, with the name it goes by in
@@ -65,7 +67,7 @@ pub(crate) struct Ctx<'a> {
 
 impl Ctx<'_> {
     /// Loads sweep file `name` (from the examples directory, or built in),
-    /// with 50 initial states in quick mode.
+    /// with 50 initial states (5 game seeds) in quick mode.
     pub(crate) fn sweep(&self, name: &str) -> Result<Sweep, LabError> {
         self.load(name, None)
     }
@@ -109,8 +111,10 @@ impl Ctx<'_> {
             }
         };
         if self.quick {
-            if let InitialStates::Random { count, .. } = &mut sweep.states {
-                *count = (*count).min(QUICK_STATES);
+            match &mut sweep.states {
+                InitialStates::Random { count, .. } => *count = (*count).min(QUICK_STATES),
+                InitialStates::Seeds { count } => *count = (*count).min(QUICK_SEEDS),
+                InitialStates::Base => {}
             }
         }
         Ok(sweep)
@@ -151,6 +155,9 @@ impl Ctx<'_> {
 
 /// Initial states per grid point in quick mode.
 pub(crate) const QUICK_STATES: u64 = 50;
+
+/// Game seeds per grid point in quick mode.
+pub(crate) const QUICK_SEEDS: u64 = 5;
 
 /// The files an experiment writes into DIR/NAME/, and which PNGs the
 /// report shows.

@@ -19,7 +19,8 @@
 //! `--quick` runs 50 random initial states instead of the sweep files'
 //! 1000 (`horizon`, `period`, `nonuniform` on the path), the odd whole
 //! ratios 1, 3, ..., 11 instead of every 0.5 (`clusters`) and Case 1 alone
-//! of `nonuniform` on the 10-agent graph; the other experiments are small
+//! of `nonuniform` on the 10-agent graph, and 5 game seeds instead of 20 and
+//! no search for the case (`incomplete`); the other experiments are small
 //! and run in full.
 
 use std::fmt::Write as _;
@@ -38,6 +39,7 @@ mod clusters;
 mod context;
 mod gap;
 mod horizon;
+mod incomplete;
 mod initial;
 mod nonuniform;
 mod readings;
@@ -54,7 +56,7 @@ pub use table::Verdict;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
     /// Experiments to run: gap, weights, initial, clusters, horizon,
-    /// period, nonuniform, or all; none means all.
+    /// period, nonuniform, incomplete, or all; none means all.
     pub names: Vec<String>,
     /// Directory for the results: `OUT/NAME/` per experiment and
     /// `OUT/REPRODUCTION.md`.
@@ -238,9 +240,10 @@ enum Experiment {
     Horizon,
     Period,
     Nonuniform,
+    Incomplete,
 }
 
-const ALL: [Experiment; 7] = [
+const ALL: [Experiment; 8] = [
     Experiment::Gap,
     Experiment::Weights,
     Experiment::Initial,
@@ -248,11 +251,12 @@ const ALL: [Experiment; 7] = [
     Experiment::Horizon,
     Experiment::Period,
     Experiment::Nonuniform,
+    Experiment::Incomplete,
 ];
 
 /// The experiments' names, in the paper's order.
 #[must_use]
-pub fn names() -> [&'static str; 7] {
+pub fn names() -> [&'static str; 8] {
     ALL.map(Experiment::name)
 }
 
@@ -266,6 +270,7 @@ impl Experiment {
             Experiment::Horizon => "horizon",
             Experiment::Period => "period",
             Experiment::Nonuniform => "nonuniform",
+            Experiment::Incomplete => "incomplete",
         }
     }
 
@@ -276,7 +281,11 @@ impl Experiment {
             Experiment::Gap => &["gap.sweep.toml"],
             Experiment::Horizon => &["horizon.sweep.toml"],
             Experiment::Period => &["period.sweep.toml"],
-            Experiment::Weights | Experiment::Initial | Experiment::Clusters | Experiment::Nonuniform => &[],
+            Experiment::Weights
+            | Experiment::Initial
+            | Experiment::Clusters
+            | Experiment::Nonuniform
+            | Experiment::Incomplete => &[],
         }
     }
 
@@ -289,6 +298,7 @@ impl Experiment {
             Experiment::Horizon => "Sec. 8.2.1, varying the horizon h (Fig. 11a, Table tab2)",
             Experiment::Period => "Sec. 8.2.2, varying the game period T (Fig. 13a, Table tab3)",
             Experiment::Nonuniform => "Sec. 9 (conclusion), non-uniform horizons and periods: not in the paper",
+            Experiment::Incomplete => "Sec. 9 (conclusion), incomplete information (private types): not in the paper",
         }
     }
 }
@@ -324,6 +334,7 @@ enum Body {
     Horizon(horizon::Study),
     Period(horizon::Study),
     Nonuniform(nonuniform::Nonuniform),
+    Incomplete(incomplete::Incomplete),
 }
 
 struct Finished {
@@ -345,6 +356,7 @@ fn body_of(e: Experiment, ctx: &Ctx<'_>, files: &mut Files) -> Result<Body, LabE
         Experiment::Horizon => Body::Horizon(horizon::run(ctx, files, horizon::Kind::Horizon)?),
         Experiment::Period => Body::Period(horizon::run(ctx, files, horizon::Kind::Period)?),
         Experiment::Nonuniform => Body::Nonuniform(nonuniform::run(ctx, files)?),
+        Experiment::Incomplete => Body::Incomplete(incomplete::run(ctx, files)?),
     })
 }
 
@@ -518,6 +530,7 @@ fn verdict(body: &Body) -> Verdict {
         Body::Clusters(c) => c.verdict(),
         Body::Horizon(s) | Body::Period(s) => s.verdict(),
         Body::Nonuniform(n) => n.verdict(),
+        Body::Incomplete(i) => i.verdict(),
     }
 }
 
@@ -637,6 +650,7 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
             Body::Horizon(h) => h.section(links, None),
             Body::Period(p) => p.section(links, horizon),
             Body::Nonuniform(n) => n.section(links),
+            Body::Incomplete(i) => i.section(links),
         };
         s.push_str(&section);
         s.push('\n');
@@ -765,7 +779,7 @@ mod tests {
         assert_eq!(names(&["period", "gap", "gap"]).unwrap(), [Experiment::Gap, Experiment::Period]);
         let err = names(&["gap", "gaps"]).unwrap_err().to_string();
         assert!(err.contains("unknown experiment `gaps`"), "{err}");
-        assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform (or all)"), "{err}");
+        assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform, incomplete (or all)"), "{err}");
     }
 
     #[test]
