@@ -105,8 +105,11 @@ class Run:
         """One row per step k, with exactly the columns and values of
         ``steps.csv``: ``k, strong, normal, recovered, attacker_cost,
         defender_cost, attacker_energy, defender_energy, z, c, groups,
-        applied_utility``, and ``defender_utility`` (r^D_k) in a general-sum
-        game.
+        applied_utility``, ``defender_utility`` (r^D_k) in a general-sum
+        game, and with private types ``belief_attacker_NAME`` /
+        ``belief_defender_NAME`` (for each type of a player that lists
+        types, the public belief mu_k that the player is of that type,
+        before acting at k).
 
         Edge sets are strings of space-separated 1-based ``i-j`` pairs (empty
         when none); energies and costs are the exact decimals read as floats;
@@ -123,7 +126,10 @@ class Run:
         """The content of ``summary.json``: ``scenario, n, m, horizon, period,
         steps, total_applied_utility, final_z, final_groups,
         clusters_by_links, clusters_by_state, consensus, actions,
-        final_attacker_energy, final_defender_energy, solver, warnings``."""
+        final_attacker_energy, final_defender_energy, solver, warnings``,
+        ``model``, ``timing`` and ``games``; with private types also ``seed``,
+        ``types`` (each type's prior, final posterior and whether it is the
+        true one) and each game's starting ``belief``."""
         summary: Dict[str, Any] = json.loads(self._data.summary_json())
         return summary
 

@@ -90,7 +90,8 @@ impl RunData {
     /// step.
     fn steps_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let columns = report::steps_columns(&self.scenario);
-        let rows: Vec<Vec<Value>> = self.run.steps.iter().map(|s| report::steps_row(&self.scenario, s)).collect();
+        let rows: Vec<Vec<Value>> =
+            self.run.steps.iter().map(|s| report::steps_row(&self.scenario, &self.run, s)).collect();
         columns::table(py, columns.iter().enumerate().map(|(c, column)| (column, rows.iter().map(|r| &r[c]).collect())))
     }
 

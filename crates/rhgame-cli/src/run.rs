@@ -20,8 +20,8 @@ use rhgame_lab::output::Output;
 pub struct RunArgs {
     /// The scenario file (TOML).
     scenario: PathBuf,
-    /// Directory for steps.csv, trajectory.csv, summary.json, states.svg and
-    /// edges.svg.
+    /// Directory for steps.csv, trajectory.csv, summary.json, states.svg,
+    /// edges.svg and, with private types, beliefs.svg.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
     /// Print summary.json on stdout instead of the text summary.
@@ -33,7 +33,7 @@ pub struct RunArgs {
     /// Threads for the search (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
     threads: Option<u16>,
-    /// Also write the plots as states.png and edges.png.
+    /// Also write the plots as states.png and edges.png (and beliefs.png).
     #[arg(long)]
     png: bool,
     /// Override the scenario's node budget per game (game.max_nodes).
@@ -122,11 +122,18 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
     let states = rhgame_plot::states_chart(&run, &format!("{name}: agent states"));
     let edges = rhgame_plot::edges_chart(&scenario, &run, &format!("{name}: edges of G^D_k"));
+    let beliefs = rhgame_plot::beliefs_chart(&scenario, &run, &format!("{name}: beliefs about the types"));
     out.add("states.svg", states.svg()?.into_bytes());
     out.add("edges.svg", edges.svg()?.into_bytes());
+    if let Some(beliefs) = &beliefs {
+        out.add("beliefs.svg", beliefs.svg()?.into_bytes());
+    }
     if args.png {
         out.add("states.png", states.png()?);
         out.add("edges.png", edges.png()?);
+        if let Some(beliefs) = &beliefs {
+            out.add("beliefs.png", beliefs.png()?);
+        }
     }
     let written = out.commit(&args.out)?;
     if args.json {

@@ -411,6 +411,8 @@ fn run_writes_svg_plots_and_pngs_on_request() {
         assert!(svg.starts_with("<svg") && svg.contains("path4"), "{f}");
     }
     assert!(!svg_only.join("states.png").exists() && !svg_only.join("edges.png").exists());
+    // No types, no belief chart.
+    assert!(!svg_only.join("beliefs.svg").exists());
 
     let o = rhgame(&["run", &example("path4.toml"), "--out", with_png.to_str().unwrap(), "--png"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -424,6 +426,7 @@ fn run_writes_svg_plots_and_pngs_on_request() {
         std::fs::read(with_png.join("edges.svg")).unwrap(),
         "plots are deterministic"
     );
+    assert!(!with_png.join("beliefs.svg").exists() && !with_png.join("beliefs.png").exists());
     let stdout = String::from_utf8(o.stdout).unwrap();
     assert!(stdout.contains("states.png, edges.png"), "{stdout}");
 }

@@ -5,8 +5,10 @@
 //! the status of every edge of G^D_k over k (Figs. 2 and 4, with a colour
 //! and a shape per status: thick black = not attacked, blue double line =
 //! recovered, red dashes = normally attacked and not recovered, a purple
-//! cross and no line = strongly attacked). Two generic charts serve
-//! parameter sweeps and paper reproductions: [`line_chart`] (named series
+//! cross and no line = strongly attacked). A scenario with private types
+//! adds [`beliefs_chart`], the public belief about each type over k. Two
+//! generic charts serve parameter sweeps and paper reproductions:
+//! [`line_chart`] (named series
 //! with distinct colours, markers and dashes; vertical markers),
 //! [`bar_chart`] (a value per category and series, for axes of named
 //! options such as a reading of the model) and [`heatmap`] (a value per
@@ -69,4 +71,4 @@ pub use error::PlotError;
 pub use heatmap::{Heatmap, Overlay};
 pub use labels::{Label, Scale, label};
 pub use line::{LineChart, Marker, Series};
-pub use run::{edges_chart, states_chart};
+pub use run::{beliefs_chart, edges_chart, states_chart};

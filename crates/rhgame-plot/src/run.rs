@@ -1,9 +1,12 @@
 //! Charts of one rolling-horizon run, as the paper's Sec. 8.1 figures: the
 //! agent states x_i\[k\] (Figs. 1 and 3) and the status of every edge of
-//! G^D_k over k (Figs. 2 and 4).
+//! G^D_k over k (Figs. 2 and 4); and, for a scenario with private types
+//! (docs/MODEL.md, "Incomplete information"), the public belief about each
+//! type over k.
 
 use rhgame::Scenario;
 use rhgame::format::run::EdgeStatus;
+use rhgame::incomplete::Belief;
 use rhgame::rolling::Run;
 
 use crate::chart::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, line_chart};
@@ -40,6 +43,44 @@ pub fn states_chart(run: &Run, title: &str) -> Chart {
         integer_x: true,
         y_scale: Scale::Auto,
     })
+}
+
+/// The public belief mu_k about each type over k = 0..K of `run`, a run of
+/// `scenario`: one line per type of each player that lists types, the
+/// attacker's first, in the order listed (legend "attacker NAME",
+/// "defender NAME"), axes "time step k" and "belief mu_k (probability of
+/// the type)" from 0 to 1. `None` when the scenario lists no types.
+///
+/// A belief the run lacks (a run of complete information, a probability
+/// missing) is a missing value: the line breaks there.
+#[must_use]
+pub fn beliefs_chart(scenario: &Scenario, run: &Run, title: &str) -> Option<Chart> {
+    let types = &scenario.types;
+    if !types.declared() {
+        return None;
+    }
+    let line = |player: &str, i: usize, name: &str, of: fn(&Belief) -> &[f64]| {
+        let steps = run.beliefs.len().max(run.trajectory.len());
+        let points = (0..steps)
+            .map(|k| (step_x(k), run.beliefs.get(k).and_then(|b| of(b).get(i)).copied().unwrap_or(f64::NAN)))
+            .collect();
+        Series::new(format!("{player} {name}"), points)
+    };
+    let attacker = types.attacker.types.iter().enumerate().filter(|_| types.attacker.declared);
+    let defender = types.defender.types.iter().enumerate().filter(|_| types.defender.declared);
+    let series = attacker
+        .map(|(i, t)| line("attacker", i, &t.name, |b| &b.attacker))
+        .chain(defender.map(|(j, t)| line("defender", j, &t.name, |b| &b.defender)))
+        .collect();
+    Some(line_chart(&LineChart {
+        title: title.to_string(),
+        x_label: "time step k".to_string(),
+        y_label: "belief mu_k (probability of the type)".to_string(),
+        series,
+        markers: Vec::new(),
+        integer_x: true,
+        y_scale: Scale::Fraction,
+    }))
 }
 
 /// Vertical pixels per edge row beyond which the chart grows taller.

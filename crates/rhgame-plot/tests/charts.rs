@@ -382,6 +382,72 @@ fn degenerate_runs_do_not_panic() {
     renders(&edges_chart(&scenario(2, "[1.0, 0.0]", [1.0, 1.0, 1.0, 2.0], [0.0, 0.0, 1.0], 3), &base, "mismatch"));
 }
 
+/// A 3-agent path whose attacker is `strong` (its own energies, the true
+/// type) or `weak` (no energy) and whose defender is `calm` or `keen` (of
+/// twice the initial energy, the true type), of prior 1/2 each.
+fn typed() -> Scenario {
+    use rhgame::incomplete::{PlayerTypes, TypeOf};
+    let mut s = scenario(3, "[1.0, 0.0, -1.0]", [1.0, 1.0, 0.5, 1.0], [1.0, 0.5, 0.5], 4);
+    let (a, d) = (s.model.attacker, s.model.defender);
+    let weak = rhgame::game::AttackerParams { kappa: rhgame::Energy::ZERO, rho: rhgame::Energy::ZERO, ..a };
+    let keen = rhgame::game::DefenderParams { kappa: d.kappa + d.kappa, ..d };
+    let of = |name: &str, params| TypeOf { name: name.to_string(), prior: 0.5, params };
+    s.types.attacker = PlayerTypes { types: vec![of("strong", a), of("weak", weak)], truth: 0, declared: true };
+    s.types.defender = PlayerTypes {
+        types: vec![
+            TypeOf { name: "calm".to_string(), prior: 0.5, params: d },
+            TypeOf { name: "keen".to_string(), prior: 0.5, params: keen },
+        ],
+        truth: 1,
+        declared: true,
+    };
+    s.solver = rhgame::SolverKind::Exact;
+    s
+}
+
+#[test]
+fn beliefs_svg_has_one_legend_entry_and_one_line_per_type() {
+    let s = typed();
+    let run = simulate(&s);
+    assert_eq!(run.beliefs.len(), run.trajectory.len());
+    let svg = rhgame_plot::beliefs_chart(&s, &run, "typed: beliefs").unwrap().svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    for needle in ["typed: beliefs", "time step k", "belief mu_k (probability of the type)"] {
+        assert!(bodies.iter().any(|b| b == needle), "no text {needle:?} in {bodies:?}");
+    }
+    let legend: Vec<&String> =
+        bodies.iter().filter(|b| b.starts_with("attacker ") || b.starts_with("defender ")).collect();
+    assert_eq!(legend, ["attacker strong", "attacker weak", "defender calm", "defender keen"]);
+    let lines: Vec<_> = polylines(&svg).into_iter().filter(|p| p.points.len() == run.beliefs.len()).collect();
+    assert_eq!(lines.len(), 4, "one polyline of K+1 points per type");
+    let colours: BTreeSet<&String> = lines.iter().map(|l| &l.stroke).collect();
+    assert_eq!(colours.len(), 4, "types have distinct colours");
+
+    // Only the players that list types have lines.
+    let mut one = s.clone();
+    one.types.defender = rhgame::incomplete::PlayerTypes::known(one.model.defender);
+    let svg = rhgame_plot::beliefs_chart(&one, &simulate(&one), "").unwrap().svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    assert!(bodies.iter().any(|b| b == "attacker weak") && !bodies.iter().any(|b| b.starts_with("defender ")));
+}
+
+#[test]
+fn no_beliefs_chart_without_types() {
+    let s = peaceful();
+    assert!(!s.types.declared());
+    assert_eq!(rhgame_plot::beliefs_chart(&s, &simulate(&s), "none"), None);
+    // A run that lacks beliefs, or some of them, still plots.
+    let typed = typed();
+    let run = simulate(&typed);
+    renders(&rhgame_plot::beliefs_chart(&typed, &simulate(&s), "complete run").unwrap());
+    let mut short = run.clone();
+    short.beliefs.truncate(2);
+    short.beliefs[1].attacker.clear();
+    short.beliefs[0].defender = vec![f64::NAN, f64::INFINITY];
+    renders(&rhgame_plot::beliefs_chart(&typed, &short, "short").unwrap());
+    renders(&rhgame_plot::beliefs_chart(&typed, &run, "typed").unwrap());
+}
+
 #[test]
 fn a_graph_without_edges_still_plots() {
     // Scenario files need two agents; the library's types allow one.

@@ -8,7 +8,12 @@
 //! player's horizon and period ("Game forms") and the value of every game
 //! solved. A general-sum game (docs/MODEL.md, "General-sum utilities") adds
 //! the defender's utility r^D_k to the per-step table and its total to the
-//! summary; a zero-sum game's files keep their columns.
+//! summary; a zero-sum game's files keep their columns. Private types
+//! (docs/MODEL.md, "Incomplete information") add the public belief about
+//! each type to the per-step table, and to the summary the types with
+//! their priors and final posteriors, the seed and the belief each game
+//! started from; a run without types writes the files it would without
+//! them.
 //!
 //! The columns of the CSV files, their types and meanings, are those
 //! [`crate::format::run`] describes; the keys of `summary.json` are the
@@ -25,22 +30,25 @@ use crate::bits::Bits as _;
 use crate::format::{self, Column, Value};
 use crate::game::{GroupIndex, LastGame, Reading, Supply, Ties, WeightsScheme, ZState};
 use crate::game::{Player, Timing};
+use crate::incomplete::{Belief, PlayerTypes, Types};
 use crate::rolling::{Run, StepRecord};
 use crate::scenario::Scenario;
 use crate::text::{count, float};
 
 /// The columns of `steps.csv` for a run of `scenario`
 /// ([`format::run::steps_columns`]): the defender's utility is the last
-/// when the game is general-sum.
+/// when the game is general-sum, then come the beliefs about the types of
+/// each player that lists types.
 #[must_use]
 pub fn steps_columns(scenario: &Scenario) -> Vec<Column> {
-    format::run::steps_columns(scenario.model.general.is_some())
+    format::run::steps_columns(scenario.model.general.is_some(), &scenario.types)
 }
 
-/// The row of `steps.csv` for step `s` of a run of `scenario`, one value
-/// per column of [`steps_columns`].
+/// The row of `steps.csv` for step `s` of `run`, a run of `scenario`, one
+/// value per column of [`steps_columns`]. The beliefs are those of
+/// `run.beliefs[s.k]`; a belief the run lacks is NaN.
 #[must_use]
-pub fn steps_row(scenario: &Scenario, s: &StepRecord) -> Vec<Value> {
+pub fn steps_row(scenario: &Scenario, run: &Run, s: &StepRecord) -> Vec<Value> {
     let graph = &scenario.model.graph;
     let general = scenario.model.general.is_some();
     let defender = general.then_some(Value::Float(s.outcome.defender_payoff));
@@ -58,7 +66,25 @@ pub fn steps_row(scenario: &Scenario, s: &StepRecord) -> Vec<Value> {
         Value::Integer(s.outcome.groups as i128),
         Value::Float(s.outcome.payoff),
     ];
-    row.into_iter().chain(defender).collect()
+    let belief = run.beliefs.get(s.k);
+    let beliefs = belief_values(&scenario.types, belief).into_iter().map(Value::Float);
+    row.into_iter().chain(defender).chain(beliefs).collect()
+}
+
+/// The probabilities of `belief` in the order of
+/// [`format::run::belief_columns`]: each listed type of the attacker, then
+/// of the defender, of a player that lists types; NaN for a type the
+/// belief lacks.
+fn belief_values(types: &Types, belief: Option<&Belief>) -> Vec<f64> {
+    fn of(out: &mut Vec<f64>, declared: bool, count: usize, p: Option<&[f64]>) {
+        if declared {
+            out.extend((0..count).map(|i| p.and_then(|p| p.get(i)).map_or(f64::NAN, |&v| v + 0.0)));
+        }
+    }
+    let mut out = Vec::new();
+    of(&mut out, types.attacker.declared, types.attacker.len(), belief.map(|b| b.attacker.as_slice()));
+    of(&mut out, types.defender.declared, types.defender.len(), belief.map(|b| b.defender.as_slice()));
+    out
 }
 
 /// max - min of `x` (0 for no agents).
@@ -78,7 +104,7 @@ pub fn write_steps_csv<W: Write>(out: W, scenario: &Scenario, run: &Run) -> std:
     let mut w = csv::Writer::from_writer(out);
     w.write_record(format::names(&steps_columns(scenario)))?;
     for s in &run.steps {
-        w.write_record(steps_row(scenario, s).iter().map(Value::text))?;
+        w.write_record(steps_row(scenario, run, s).iter().map(Value::text))?;
     }
     w.flush()
 }
@@ -272,6 +298,182 @@ pub struct GameSummary {
     /// `exact` (as `nodes`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<crate::solver::Stop>,
+    /// The public belief the game started from, mu_{t0} (only in a run
+    /// with private types).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub belief: Option<BeliefSummary>,
+}
+
+/// The probability of each type of one player, in the order the types are
+/// listed: in JSON an object from each type's name to its probability,
+/// `{"strong": 0.5, "weak": 0.5}`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TypeProbabilities(pub Vec<(String, f64)>);
+
+impl TypeProbabilities {
+    /// The probabilities `p` of the types of `types`, by name (a type `p`
+    /// lacks has NaN, written `null`).
+    fn of<P>(types: &PlayerTypes<P>, p: &[f64]) -> Self {
+        TypeProbabilities(
+            types
+                .types
+                .iter()
+                .enumerate()
+                .map(|(i, t)| (t.name.clone(), p.get(i).map_or(f64::NAN, |&v| v + 0.0)))
+                .collect(),
+        )
+    }
+
+    /// The probability of the type named `name`.
+    #[must_use]
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.0.iter().find(|(n, _)| n == name).map(|&(_, p)| p)
+    }
+}
+
+impl Serialize for TypeProbabilities {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap as _;
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, p) in &self.0 {
+            map.serialize_entry(name, p)?;
+        }
+        map.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for TypeProbabilities {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = TypeProbabilities;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("an object from type names to probabilities")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+                let mut out: Vec<(String, f64)> = Vec::new();
+                while let Some((name, p)) = map.next_entry::<String, Option<f64>>()? {
+                    if out.iter().any(|(n, _)| *n == name) {
+                        return Err(serde::de::Error::custom(format!("type `{name}` twice")));
+                    }
+                    out.push((name, p.unwrap_or(f64::NAN)));
+                }
+                Ok(TypeProbabilities(out))
+            }
+        }
+        deserializer.deserialize_map(Visitor)
+    }
+}
+
+/// A public belief: for each player that lists types (docs/MODEL.md,
+/// "Incomplete information"), the probability of each of its types; a
+/// player without types is left out.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BeliefSummary {
+    /// The probability of each attacker type.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attacker: Option<TypeProbabilities>,
+    /// The probability of each defender type.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defender: Option<TypeProbabilities>,
+}
+
+impl BeliefSummary {
+    /// `belief` under `types`, the players without types left out.
+    fn new(types: &Types, belief: &Belief) -> Self {
+        BeliefSummary {
+            attacker: types.attacker.declared.then(|| TypeProbabilities::of(&types.attacker, &belief.attacker)),
+            defender: types.defender.declared.then(|| TypeProbabilities::of(&types.defender, &belief.defender)),
+        }
+    }
+}
+
+/// One type of a player, in the summary of a run with private types.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TypeSummary {
+    /// The type's name.
+    pub name: String,
+    /// Its prior probability, mu_0.
+    pub prior: f64,
+    /// Its final posterior, mu_K: the public belief after the last step.
+    pub posterior: f64,
+    /// True for the type nature drew (the player's `type`).
+    #[serde(rename = "true")]
+    pub is_true: bool,
+}
+
+/// The types of one player that lists types.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlayerTypesSummary {
+    /// The name of the true type, the one nature drew.
+    #[serde(rename = "true")]
+    pub truth: String,
+    /// Every type, in the order listed.
+    pub types: Vec<TypeSummary>,
+}
+
+impl PlayerTypesSummary {
+    /// The types of `types` with their final posteriors `posterior`.
+    fn new<P>(types: &PlayerTypes<P>, posterior: &[f64]) -> Self {
+        PlayerTypesSummary {
+            truth: types.types.get(types.truth).map(|t| t.name.clone()).unwrap_or_default(),
+            types: types
+                .types
+                .iter()
+                .enumerate()
+                .map(|(i, t)| TypeSummary {
+                    name: t.name.clone(),
+                    prior: t.prior + 0.0,
+                    posterior: posterior.get(i).map_or(f64::NAN, |&p| p + 0.0),
+                    is_true: i == types.truth,
+                })
+                .collect(),
+        }
+    }
+
+    /// The text summary's words on the types: `strong (true) 0.50 -> 1.00,
+    /// weak 0.50 -> 0.00`, each type's prior and final posterior.
+    fn human(&self) -> String {
+        let two = |p: f64| format!("{:.2}", p + 0.0);
+        self.types
+            .iter()
+            .map(|t| {
+                let mark = if t.is_true { " (true)" } else { "" };
+                format!("{}{mark} {} -> {}", t.name, two(t.prior), two(t.posterior))
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// Both players' types in the summary of a run with private types: each
+/// player that lists types, with the true type, each type's prior and its
+/// final posterior; a player without types is left out.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TypesSummary {
+    /// The attacker's types.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attacker: Option<PlayerTypesSummary>,
+    /// The defender's types.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defender: Option<PlayerTypesSummary>,
+}
+
+impl TypesSummary {
+    /// The types of `types`, with the final belief `last` (the priors when
+    /// there is none).
+    fn new(types: &Types, last: Option<&Belief>) -> Self {
+        let prior = types.prior();
+        let last = last.unwrap_or(&prior);
+        TypesSummary {
+            attacker: types.attacker.declared.then(|| PlayerTypesSummary::new(&types.attacker, &last.attacker)),
+            defender: types.defender.declared.then(|| PlayerTypesSummary::new(&types.defender, &last.defender)),
+        }
+    }
 }
 
 /// `summary.json`: its keys are these fields (and those of the structs
@@ -294,6 +496,14 @@ pub struct Summary {
     pub timing: Timing,
     /// The reading of the model, defaults included.
     pub model: ModelSummary,
+    /// `game.seed`, the random stream the true types draw their moves from
+    /// (only in a run with private types).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// The players' types, priors, final posteriors and true types (only
+    /// in a run with private types).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub types: Option<TypesSummary>,
     /// Steps simulated K.
     pub steps: usize,
     /// Sum of the applied utilities r_k, k = 0..K-1.
@@ -342,11 +552,13 @@ impl Summary {
         let (scheme, scale) = scenario.weights_scheme();
         let last = run.steps.last();
         let count = |f: fn(&crate::game::StepActions) -> u64| run.steps.iter().map(|s| f(&s.actions)).sum::<u64>();
-        let (final_a, final_d) = last.map_or((model.attacker.kappa, model.defender.kappa), |s| {
-            (
-                s.attacker_energy - s.attacker_cost + model.attacker.rho,
-                s.defender_energy - s.defender_cost + model.defender.rho,
-            )
+        let types = scenario.types.declared().then_some(&scenario.types);
+        // The true types' energies: those of the players' own parameters
+        // without types.
+        let attacker = types.and_then(|t| t.attacker.types.get(t.attacker.truth)).map_or(model.attacker, |t| t.params);
+        let defender = types.and_then(|t| t.defender.types.get(t.defender.truth)).map_or(model.defender, |t| t.params);
+        let (final_a, final_d) = last.map_or((attacker.kappa, defender.kappa), |s| {
+            (s.attacker_energy - s.attacker_cost + attacker.rho, s.defender_energy - s.defender_cost + defender.rho)
         });
         Summary {
             scenario: file.to_string(),
@@ -356,6 +568,8 @@ impl Summary {
             period: scenario.period,
             timing: scenario.timing,
             model: ModelSummary::new(&model.reading, scheme, scale),
+            seed: types.map(|_| scenario.seed),
+            types: types.map(|t| TypesSummary::new(t, run.beliefs.last())),
             steps: run.steps.len(),
             total_applied_utility: run.total_applied_utility() + 0.0,
             total_defender_utility: general
@@ -397,6 +611,7 @@ impl Summary {
                     nodes: g.bracket.and_then(|b| b.stopped_by).map(|_| g.nodes),
                     seconds: g.bracket.and_then(|b| b.stopped_by).map(|_| g.seconds + 0.0),
                     stopped_by: g.bracket.and_then(|b| b.stopped_by),
+                    belief: types.and_then(|t| g.belief.as_ref().map(|b| BeliefSummary::new(t, b))),
                 })
                 .collect(),
         }
@@ -459,6 +674,13 @@ impl Summary {
                 float(own.b),
                 float(own.cost_weight)
             );
+        }
+        if let Some(types) = &self.types {
+            for (player, t) in [("attacker", &types.attacker), ("defender", &types.defender)] {
+                if let Some(t) = t {
+                    let _ = writeln!(out, "  types: {player} {}", t.human());
+                }
+            }
         }
         for w in &self.warnings {
             let _ = writeln!(out, "  warning: {w}");
@@ -738,6 +960,151 @@ mod tests {
         assert_eq!(serde_json::from_str::<Summary>(&json).unwrap(), summary);
         let human = summary.human(&scenario);
         assert!(human.contains("\n  game form: attacker h = 1, T = 1; defender h = 2, T = 1\n"), "{human}");
+    }
+
+    /// `path3` with two attacker types, `strong` (the true one, the
+    /// scenario's own energies) and `weak` (no energy at all), of prior 1/2
+    /// each, and a defender without types: exact solver, seed 7.
+    fn typed_path3(steps: usize) -> Scenario {
+        use crate::incomplete::{PlayerTypes, TypeOf};
+        let mut scenario = path3(steps, 1, "solver = \"exact\"\n");
+        let strong = scenario.model.attacker;
+        let weak = crate::game::AttackerParams { kappa: crate::Energy::ZERO, rho: crate::Energy::ZERO, ..strong };
+        scenario.types.attacker = PlayerTypes {
+            types: vec![
+                TypeOf { name: "strong".to_string(), prior: 0.5, params: strong },
+                TypeOf { name: "weak".to_string(), prior: 0.5, params: weak },
+            ],
+            truth: 0,
+            declared: true,
+        };
+        scenario.seed = 7;
+        scenario
+    }
+
+    #[test]
+    fn a_run_with_types_reports_the_beliefs() {
+        let scenario = typed_path3(4);
+        let run = run_of(&scenario);
+        assert_eq!(run.beliefs.len(), 5);
+
+        // steps.csv: the two attacker belief columns after the others, mu_k per row.
+        let (header, rows) = steps_rows(&scenario, &run);
+        let mut expected: Vec<String> = format::run::STEPS.iter().map(|c| c.name.to_string()).collect();
+        expected.extend(["belief_attacker_strong".to_string(), "belief_attacker_weak".to_string()]);
+        assert_eq!(header, expected);
+        assert_eq!(rows.len(), 4);
+        for (k, row) in rows.iter().enumerate() {
+            let beliefs: Vec<f64> = row[12..].iter().map(|c| c.parse().unwrap()).collect();
+            assert_eq!(beliefs, run.beliefs[k].attacker, "row {k}");
+            let total: f64 = beliefs.iter().sum();
+            assert!((total - 1.0).abs() < 1e-9, "row {k}: {total}");
+        }
+        assert_eq!(rows[0][12..], ["0.5", "0.5"]);
+        // The weak type has no energy: the first attack tells them apart.
+        let last = &run.beliefs[4].attacker;
+        assert_eq!(last, &[1.0, 0.0], "{:?}", run.beliefs);
+
+        // summary.json: the seed, the types and each game's starting belief.
+        let summary = Summary::new("t.toml", &scenario, &run);
+        assert_eq!(summary.seed, Some(7));
+        let types = summary.types.as_ref().unwrap();
+        assert_eq!(types.defender, None);
+        let attacker = types.attacker.as_ref().unwrap();
+        assert_eq!(attacker.truth, "strong");
+        let listed: Vec<(&str, f64, f64, bool)> =
+            attacker.types.iter().map(|t| (t.name.as_str(), t.prior, t.posterior, t.is_true)).collect();
+        assert_eq!(listed, [("strong", 0.5, 1.0, true), ("weak", 0.5, 0.0, false)]);
+        assert_eq!(summary.games.len(), run.games.len());
+        for (g, record) in summary.games.iter().zip(&run.games) {
+            assert_eq!(g.value, Some(record.value));
+            let belief = g.belief.as_ref().unwrap();
+            assert_eq!(belief.defender, None);
+            let start = &record.belief.as_ref().unwrap().attacker;
+            let probabilities = belief.attacker.as_ref().unwrap();
+            assert_eq!(probabilities.0, [("strong".to_string(), start[0]), ("weak".to_string(), start[1])]);
+            assert_eq!(probabilities.get("weak"), Some(start[1]));
+        }
+        let json = summary.to_json();
+        assert_eq!(serde_json::from_str::<Summary>(&json).unwrap(), summary);
+        let object: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(object["seed"], 7);
+        assert_eq!(
+            object["types"],
+            serde_json::json!({"attacker": {"true": "strong", "types": [
+                {"name": "strong", "prior": 0.5, "posterior": 1.0, "true": true},
+                {"name": "weak", "prior": 0.5, "posterior": 0.0, "true": false},
+            ]}})
+        );
+        assert_eq!(object["games"][0]["belief"], serde_json::json!({"attacker": {"strong": 0.5, "weak": 0.5}}));
+        assert!(object["games"][0]["value"].is_f64());
+        // The types are listed in their order, not by name.
+        let at = |s: &str| json.find(s).unwrap();
+        assert!(at("\"strong\": 0.5") < at("\"weak\": 0.5"), "{json}");
+        // The energy left is the true type's.
+        let step = run.steps.last().unwrap();
+        let left = step.attacker_energy - step.attacker_cost + scenario.model.attacker.rho;
+        assert_eq!(summary.final_attacker_energy, left.to_string());
+
+        // The text summary: prior -> final posterior, the true type marked.
+        let human = summary.human(&scenario);
+        assert!(human.contains("\n  types: attacker strong (true) 0.50 -> 1.00, weak 0.50 -> 0.00\n"), "{human}");
+        assert!(!human.contains("types: defender"), "{human}");
+    }
+
+    #[test]
+    fn a_type_the_truth_and_the_energy_left_are_those_of_the_true_type() {
+        // The weak type is the true one: its energy (none) is what is left.
+        let mut scenario = typed_path3(2);
+        scenario.types.attacker.truth = 1;
+        let run = run_of(&scenario);
+        assert!(run.steps.iter().all(|s| s.actions.strong.count() + s.actions.normal.count() == 0));
+        let summary = Summary::new("t.toml", &scenario, &run);
+        assert_eq!(summary.final_attacker_energy, "0");
+        let attacker = summary.types.as_ref().unwrap().attacker.as_ref().unwrap();
+        assert_eq!(attacker.truth, "weak");
+        assert!(summary.human(&scenario).contains("  types: attacker strong 0.50 -> "));
+        assert!(summary.human(&scenario).contains(", weak (true) 0.50 -> "));
+    }
+
+    #[test]
+    fn a_run_without_types_reports_no_beliefs() {
+        let scenario = path3(4, 1, "");
+        assert!(!scenario.types.declared());
+        let run = run_of(&scenario);
+        assert!(run.beliefs.is_empty());
+        let (header, rows) = steps_rows(&scenario, &run);
+        assert_eq!(header, format::names(&format::run::STEPS));
+        assert!(rows.iter().all(|r| r.len() == format::run::STEPS.len()));
+        assert!(!header.iter().any(|h| h.starts_with("belief")));
+        let summary = Summary::new("p3.toml", &scenario, &run);
+        assert_eq!((summary.seed, summary.types.as_ref()), (None, None));
+        assert!(summary.games.iter().all(|g| g.belief.is_none()));
+        let json = summary.to_json();
+        assert!(!json.contains("\"seed\"") && !json.contains("\"types\"") && !json.contains("belief"), "{json}");
+        assert!(!summary.human(&scenario).contains("types:"));
+    }
+
+    #[test]
+    fn type_probabilities_read_back_in_their_order() {
+        let text = r#"{"k": 0, "value": 1.0, "belief": {"attacker": {"weak": 0.25, "strong": 0.75}}}"#;
+        let game: GameSummary = serde_json::from_str(text).unwrap();
+        let belief = game.belief.as_ref().unwrap();
+        let attacker = belief.attacker.as_ref().unwrap();
+        assert_eq!(attacker.0, [("weak".to_string(), 0.25), ("strong".to_string(), 0.75)]);
+        assert_eq!(belief.defender, None);
+        assert_eq!(
+            serde_json::to_string(&game).unwrap(),
+            r#"{"k":0,"value":1.0,"belief":{"attacker":{"weak":0.25,"strong":0.75}}}"#
+        );
+        for bad in [
+            r#"{"k": 0, "belief": {"attacker": {"a": 0.5, "a": 0.5}}}"#,
+            r#"{"k": 0, "belief": {"attacker": [0.5, 0.5]}}"#,
+            r#"{"k": 0, "belief": {"nature": {"a": 1}}}"#,
+            r#"{"k": 0, "belief": {"attacker": {"a": "half"}}}"#,
+        ] {
+            assert!(serde_json::from_str::<GameSummary>(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

@@ -2,7 +2,8 @@
 //! reports"; README, "Running a scenario" and "Sweeps"): for every CSV file
 //! its columns in order, each with its name, the [`ColumnType`] of its
 //! values and what it means, the columns that depend on the scenario or
-//! the sweep included.
+//! the sweep included (such as the beliefs of a scenario with private
+//! types, [`run::belief_columns`]).
 //!
 //! | file | written by | columns |
 //! |---|---|---|

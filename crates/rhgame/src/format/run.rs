@@ -3,9 +3,14 @@
 //! states x\[k\]; and [`EdgeStatus`], what the three edge-set columns of a
 //! step say about one edge (the four line styles of the paper's Figs. 2
 //! and 4).
+//!
+//! A scenario with private types (docs/MODEL.md, "Incomplete information")
+//! adds to `steps.csv` one column of the public belief per type of each
+//! player that lists types ([`belief_columns`]).
 
-use crate::game::StepActions;
+use crate::game::{Player, StepActions};
 use crate::graph::EdgeSet;
+use crate::incomplete::Types;
 
 use super::{Column, ColumnType};
 
@@ -34,14 +39,45 @@ pub const STEPS: [Column; 12] = [
 pub const DEFENDER_UTILITY: Column =
     Column::fixed("defender_utility", ColumnType::Float, "r^D_k, the defender's utility of the actions played at k");
 
-/// The columns of `steps.csv`: [`STEPS`], then [`DEFENDER_UTILITY`] when
-/// the game is general-sum.
+/// The column of `steps.csv` of the public belief that `player` is of
+/// type `name`: `belief_attacker_NAME` or `belief_defender_NAME`, mu_k of
+/// the type before acting at k.
 #[must_use]
-pub fn steps_columns(general_sum: bool) -> Vec<Column> {
+pub fn belief_column(player: Player, name: &str) -> Column {
+    let player = match player {
+        Player::Attacker => "attacker",
+        Player::Defender => "defender",
+    };
+    Column::new(
+        format!("belief_{player}_{name}"),
+        ColumnType::Float,
+        format!("mu_k({name}), the public belief that the {player} is of type {name}, before acting at k"),
+    )
+}
+
+/// The belief columns of `steps.csv` under `types`: a [`belief_column`]
+/// for each type of the attacker, in the order listed, when the scenario
+/// lists its types, then the same for the defender; none for a player
+/// without types (none at all under complete information).
+#[must_use]
+pub fn belief_columns(types: &Types) -> Vec<Column> {
+    let attacker = types.attacker.types.iter().filter(|_| types.attacker.declared);
+    let defender = types.defender.types.iter().filter(|_| types.defender.declared);
+    attacker
+        .map(|t| belief_column(Player::Attacker, &t.name))
+        .chain(defender.map(|t| belief_column(Player::Defender, &t.name)))
+        .collect()
+}
+
+/// The columns of `steps.csv`: [`STEPS`], then [`DEFENDER_UTILITY`] when
+/// the game is general-sum, then the [`belief_columns`] of `types`.
+#[must_use]
+pub fn steps_columns(general_sum: bool, types: &Types) -> Vec<Column> {
     let mut out = STEPS.to_vec();
     if general_sum {
         out.push(DEFENDER_UTILITY);
     }
+    out.extend(belief_columns(types));
     out
 }
 

@@ -23,6 +23,36 @@ fn run_of(scenario: &Scenario) -> Run {
     rolling::simulate(scenario, scenario.solver.build().as_ref(), &mut []).unwrap()
 }
 
+/// `scenario` with two attacker types (`high`, the true one, and `low`,
+/// of less energy) and three defender types of prior 1/3 each, all of the
+/// defender's own energies but the first.
+fn with_types(mut scenario: Scenario) -> Scenario {
+    use crate::incomplete::{PlayerTypes, TypeOf};
+    let (a, d) = (scenario.model.attacker, scenario.model.defender);
+    let low = crate::game::AttackerParams { kappa: crate::Energy::ZERO, ..a };
+    let rich = crate::game::DefenderParams { kappa: d.kappa + d.kappa, ..d };
+    let named = |name: &str| name.to_string();
+    scenario.types.attacker = PlayerTypes {
+        types: vec![
+            TypeOf { name: named("high"), prior: 0.25, params: a },
+            TypeOf { name: named("low"), prior: 0.75, params: low },
+        ],
+        truth: 0,
+        declared: true,
+    };
+    scenario.types.defender = PlayerTypes {
+        types: ["rich", "own", "same"]
+            .iter()
+            .zip([rich, d, d])
+            .map(|(name, params)| TypeOf { name: named(name), prior: 1.0 / 3.0, params })
+            .collect(),
+        truth: 1,
+        declared: true,
+    };
+    scenario.solver = crate::SolverKind::Exact;
+    scenario
+}
+
 fn csv_rows(bytes: &[u8]) -> (Vec<String>, Vec<Vec<String>>) {
     let mut reader = csv::Reader::from_reader(bytes);
     let header = reader.headers().unwrap().iter().map(str::to_string).collect();
@@ -34,10 +64,18 @@ fn csv_rows(bytes: &[u8]) -> (Vec<String>, Vec<Vec<String>>) {
 fn steps_csv_has_the_described_columns_and_types() {
     let zero_sum = path3(&[]);
     let general = path3(&[("defender.cost_weight", toml::Value::Float(0.5))]);
-    for (scenario, general_sum) in [(&zero_sum, false), (&general, true)] {
+    let private = with_types(path3(&[]));
+    for (scenario, general_sum, beliefs) in [(&zero_sum, false, 0), (&general, true, 0), (&private, false, 5)] {
         let run = run_of(scenario);
-        let columns = run::steps_columns(general_sum);
-        assert_eq!(columns.len(), 12 + usize::from(general_sum));
+        let columns = run::steps_columns(general_sum, &scenario.types);
+        assert_eq!(columns.len(), 12 + usize::from(general_sum) + beliefs);
+        let belief_names: Vec<String> =
+            names(&columns[columns.len() - beliefs..]).iter().map(ToString::to_string).collect();
+        if beliefs > 0 {
+            let expected = ["attacker_high", "attacker_low", "defender_rich", "defender_own", "defender_same"];
+            assert_eq!(belief_names, expected.map(|n| format!("belief_{n}")));
+        }
+        assert_eq!(run::belief_columns(&scenario.types).len(), beliefs);
         assert_eq!(report::steps_columns(scenario), columns);
         let mut out = Vec::new();
         report::write_steps_csv(&mut out, scenario, &run).unwrap();
@@ -45,7 +83,7 @@ fn steps_csv_has_the_described_columns_and_types() {
         assert_eq!(header, names(&columns));
         assert_eq!(rows.len(), run.steps.len());
         for (row, step) in rows.iter().zip(&run.steps) {
-            let values = report::steps_row(scenario, step);
+            let values = report::steps_row(scenario, &run, step);
             let types: Vec<ColumnType> = values.iter().map(Value::column_type).collect();
             assert_eq!(types, columns.iter().map(|c| c.ty).collect::<Vec<_>>());
             for ((cell, value), column) in row.iter().zip(&values).zip(&columns) {
@@ -251,6 +289,8 @@ fn the_readme_lists_the_described_columns() {
     };
     listed(&names(&run::STEPS).join(","));
     listed(&run::DEFENDER_UTILITY.name);
+    listed(&run::belief_column(crate::game::Player::Attacker, "NAME").name);
+    listed(&run::belief_column(crate::game::Player::Defender, "NAME").name);
     let trajectory = names(&run::trajectory_columns(1)).join(",");
     listed(&format!("{trajectory},...,xn"));
     let results = names(&sw::RESULTS).join(",");
