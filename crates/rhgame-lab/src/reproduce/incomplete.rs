@@ -173,12 +173,17 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Incomplete, LabError> 
     for (point, consensus) in outcomes {
         rows[point].consensus.push(consensus);
     }
+    let prior = case.types.defender.types[0].prior;
+    let uninformed_title = format!("Uninformed attacker (weak with prior {})", num(prior));
     for (name, title, r) in [
         ("informed", "Informed attacker (the defender is weak)", &informed_run),
-        ("uninformed", "Uninformed attacker (weak with prior 0.9)", &uninformed_run),
+        ("uninformed", uninformed_title.as_str(), &uninformed_run),
     ] {
         files.chart(&format!("states-{name}"), &rhgame_plot::states_chart(r, &format!("{title}: agent states")))?;
         files.chart(&format!("edges-{name}"), &rhgame_plot::edges_chart(&case, r, &format!("{title}: edges of G^D_k")))?;
+    }
+    if let Some(chart) = rhgame_plot::beliefs_chart(&case, &uninformed_run, "Uninformed attacker: its belief in each defender type") {
+        files.chart("beliefs-uninformed", &chart)?;
     }
     let mut table = Table::new(&["prior_weak", "seeds", "consensus", "fraction"]);
     for row in &rows {
@@ -188,7 +193,6 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Incomplete, LabError> 
         table.push(vec![row.prior.clone(), row.consensus.len().to_string(), yes.to_string(), num(fraction)]);
     }
     files.table("priors.csv", &table)?;
-    let prior = case.types.defender.types[0].prior;
     Ok(Incomplete { found, informed: informed_run, uninformed: uninformed_run, prior, rows })
 }
 
@@ -268,7 +272,7 @@ impl Incomplete {
                  incomplete`, without `--quick`): see the full report.\n\n",
             ),
         }
-        let figures: Vec<(String, String)> = ["informed", "uninformed"]
+        let mut figures: Vec<(String, String)> = ["informed", "uninformed"]
             .iter()
             .flat_map(|n| {
                 [
@@ -277,6 +281,7 @@ impl Incomplete {
                 ]
             })
             .collect();
+        figures.push(("beliefs-uninformed.png".to_string(), "uninformed: beliefs".to_string()));
         s.push_str(&super::context::image_grid(links, NAME, &figures, 2));
         let mut t = Table::new(&["attacker", "link clusters", "consensus", "strong", "normal", "recoveries"]);
         for (name, r) in [("informed", &self.informed), ("uninformed", &self.uninformed)] {
