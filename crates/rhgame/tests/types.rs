@@ -165,5 +165,32 @@ fn one_declared_type_each_is_the_complete_run() {
         let values = |run: &rhgame::rolling::Run| run.games.iter().map(|g| (g.value, g.nodes)).collect::<Vec<_>>();
         assert_eq!(values(&typed), values(&complete), "seed {seed}");
         assert!(typed.beliefs.iter().all(|b| b == &Belief { attacker: vec![1.0], defender: vec![1.0] }));
+        // What the files say: every column of the complete run, the same.
+        let complete_scenario = Scenario { types: Types::complete(&scenario.model), ..scenario.clone() };
+        let csv = |s: &Scenario, r: &rhgame::rolling::Run| {
+            let mut out = Vec::new();
+            rhgame::report::write_steps_csv(&mut out, s, r).unwrap();
+            String::from_utf8(out).unwrap()
+        };
+        let (typed_csv, complete_csv) = (csv(&scenario, &typed), csv(&complete_scenario, &complete));
+        for (t, c) in typed_csv.lines().zip(complete_csv.lines()) {
+            let t: Vec<&str> = t.split(',').collect();
+            let c: Vec<&str> = c.split(',').collect();
+            assert_eq!(&t[..c.len()], &c[..], "seed {seed}: steps.csv");
+            assert_eq!(t.len(), c.len() + 2, "seed {seed}: one belief column per declared type");
+        }
+        let json = |s: &Scenario, r: &rhgame::rolling::Run| {
+            let mut v: serde_json::Value =
+                serde_json::from_str(&rhgame::report::Summary::new("x", s, r).to_json()).unwrap();
+            let map = v.as_object_mut().unwrap();
+            map.remove("types");
+            map.remove("seed");
+            map.remove("solver");
+            for g in map["games"].as_array_mut().unwrap() {
+                g.as_object_mut().unwrap().remove("belief");
+            }
+            v
+        };
+        assert_eq!(json(&scenario, &typed), json(&complete_scenario, &complete), "seed {seed}: summary.json");
     }
 }
