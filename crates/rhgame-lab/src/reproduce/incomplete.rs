@@ -81,19 +81,28 @@ fn tenths(rng: &mut SplitMix64, lo: u64, hi: u64) -> String {
     num(v)
 }
 
+/// `t` tenths, as text.
+fn tenths_text(t: u64) -> String {
+    #[expect(clippy::cast_precision_loss, reason = "small whole numbers")]
+    let v = t as f64 / 10.0;
+    num(v)
+}
+
 /// Candidate `seed` of the search: a scenario with a weak and a strong
 /// defender type (the weak one true), as TOML.
+#[expect(clippy::many_single_char_names, reason = "the scenario's own names: n, h, x, a, b, p")]
 fn candidate(seed: u64) -> String {
     let mut rng = SplitMix64::new(seed);
     let kind = ["path", "star", "cycle", "complete"][rng.index(4)];
     let n = rng.range(3, 5);
     let h = rng.range(1, 2);
     let x: Vec<String> = (0..n).map(|_| format!("{:.2}", rng.next_f64() * 2.0 - 1.0)).collect();
-    let (ka, ra, b, bs) = (tenths(&mut rng, 0, 30), tenths(&mut rng, 5, 25), tenths(&mut rng, 5, 15), tenths(&mut rng, 10, 30));
+    let (ka, ra, b, bs) =
+        (tenths(&mut rng, 0, 30), tenths(&mut rng, 5, 25), tenths(&mut rng, 5, 15), tenths(&mut rng, 10, 30));
     let (kd, rd, bd) = (tenths(&mut rng, 0, 10), tenths(&mut rng, 0, 10), tenths(&mut rng, 5, 15));
     let (a, bb) = (tenths(&mut rng, 1, 10), tenths(&mut rng, 0, 10));
     let (strong_kappa, strong_rho) = (tenths(&mut rng, 10, 40), tenths(&mut rng, 5, 25));
-    let p = [0.3, 0.5, 0.7, 0.9][rng.index(4)];
+    let p = [3u64, 5, 7, 9][rng.index(4)];
     format!(
         "[graph]\nn = {n}\nkind = \"{kind}\"\nweight = 0.2\n\n[initial]\nx = [{}]\n\n[attacker]\nkappa = {ka}\nrho = \
          {ra}\nbeta = {b}\nbeta_strong = {bs}\n\n[defender]\nkappa = {kd}\nrho = {rd}\nbeta = {bd}\n\n\
@@ -101,7 +110,8 @@ fn candidate(seed: u64) -> String {
          = {strong_kappa}\nrho = {strong_rho}\n\n[game]\na = {a}\nb = {bb}\nhorizon = {h}\nsteps = 12\ncluster_window \
          = 4\n",
         x.join(", "),
-        num(1.0 - p),
+        tenths_text(10 - p),
+        p = tenths_text(p),
     )
 }
 
@@ -164,9 +174,10 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Incomplete, LabError> 
     };
     let case = Scenario::from_toml_str(&text, "examples/paper/incomplete.toml")?;
     let found = if ctx.quick { None } else { Some(search(ctx, &case)?) };
-    let informed_run = play(&informed(&case))
-        .ok_or_else(|| LabError::Failed("the informed run could not be solved".to_string()))?;
-    let uninformed_run = play(&case).ok_or_else(|| LabError::Failed("the uninformed run could not be solved".to_string()))?;
+    let informed_run =
+        play(&informed(&case)).ok_or_else(|| LabError::Failed("the informed run could not be solved".to_string()))?;
+    let uninformed_run =
+        play(&case).ok_or_else(|| LabError::Failed("the uninformed run could not be solved".to_string()))?;
     let outcomes = ctx.runs(&sweep, |case, _, r| (sweep.locate(case).0, r.clusters.consensus()))?;
     let mut rows: Vec<PriorRow> =
         sweep.points.iter().map(|p| PriorRow { prior: p.columns[0].clone(), consensus: Vec::new() }).collect();
@@ -180,9 +191,14 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Incomplete, LabError> 
         ("uninformed", uninformed_title.as_str(), &uninformed_run),
     ] {
         files.chart(&format!("states-{name}"), &rhgame_plot::states_chart(r, &format!("{title}: agent states")))?;
-        files.chart(&format!("edges-{name}"), &rhgame_plot::edges_chart(&case, r, &format!("{title}: edges of G^D_k")))?;
+        files.chart(
+            &format!("edges-{name}"),
+            &rhgame_plot::edges_chart(&case, r, &format!("{title}: edges of G^D_k")),
+        )?;
     }
-    if let Some(chart) = rhgame_plot::beliefs_chart(&case, &uninformed_run, "Uninformed attacker: its belief in each defender type") {
+    if let Some(chart) =
+        rhgame_plot::beliefs_chart(&case, &uninformed_run, "Uninformed attacker: its belief in each defender type")
+    {
         files.chart("beliefs-uninformed", &chart)?;
     }
     let mut table = Table::new(&["prior_weak", "seeds", "consensus", "fraction"]);
@@ -275,10 +291,7 @@ impl Incomplete {
         let mut figures: Vec<(String, String)> = ["informed", "uninformed"]
             .iter()
             .flat_map(|n| {
-                [
-                    (format!("states-{n}.png"), format!("{n}: states")),
-                    (format!("edges-{n}.png"), format!("{n}: edges")),
-                ]
+                [(format!("states-{n}.png"), format!("{n}: states")), (format!("edges-{n}.png"), format!("{n}: edges"))]
             })
             .collect();
         figures.push(("beliefs-uninformed.png".to_string(), "uninformed: beliefs".to_string()));

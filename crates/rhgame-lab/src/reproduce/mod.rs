@@ -334,7 +334,7 @@ enum Body {
     Horizon(horizon::Study),
     Period(horizon::Study),
     Nonuniform(nonuniform::Nonuniform),
-    Incomplete(incomplete::Incomplete),
+    Incomplete(Box<incomplete::Incomplete>),
 }
 
 struct Finished {
@@ -356,7 +356,7 @@ fn body_of(e: Experiment, ctx: &Ctx<'_>, files: &mut Files) -> Result<Body, LabE
         Experiment::Horizon => Body::Horizon(horizon::run(ctx, files, horizon::Kind::Horizon)?),
         Experiment::Period => Body::Period(horizon::run(ctx, files, horizon::Kind::Period)?),
         Experiment::Nonuniform => Body::Nonuniform(nonuniform::run(ctx, files)?),
-        Experiment::Incomplete => Body::Incomplete(incomplete::run(ctx, files)?),
+        Experiment::Incomplete => Body::Incomplete(Box::new(incomplete::run(ctx, files)?)),
     })
 }
 
@@ -779,7 +779,10 @@ mod tests {
         assert_eq!(names(&["period", "gap", "gap"]).unwrap(), [Experiment::Gap, Experiment::Period]);
         let err = names(&["gap", "gaps"]).unwrap_err().to_string();
         assert!(err.contains("unknown experiment `gaps`"), "{err}");
-        assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform, incomplete (or all)"), "{err}");
+        assert!(
+            err.contains("gap, weights, initial, clusters, horizon, period, nonuniform, incomplete (or all)"),
+            "{err}"
+        );
     }
 
     #[test]
