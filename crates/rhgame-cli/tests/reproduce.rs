@@ -285,6 +285,28 @@ fn clusters_quick_has_every_agent_apart_where_lem3_5_holds() {
 }
 
 #[test]
+fn incomplete_quick_runs_the_informed_and_the_uninformed_attacker() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("repro");
+    ok(&reproduce(&["incomplete"], &out, &[]));
+    let dir = out.join("incomplete");
+    let priors = csv(&dir.join("priors.csv"));
+    let want = ["0.1", "0.3", "0.5", "0.7", "0.9"];
+    assert_eq!(priors.iter().map(|r| r["prior_weak"].as_str()).collect::<Vec<_>>(), want);
+    for row in &priors {
+        assert_eq!(row["seeds"], "5", "5 game seeds in quick mode");
+        assert!((0.0..=5.0).contains(&f(row, "consensus")), "{row:?}");
+    }
+    for figure in ["states-informed", "edges-uninformed", "beliefs-uninformed"] {
+        assert_figure(&dir, figure);
+    }
+    let report = std::fs::read_to_string(out.join("REPRODUCTION.md")).unwrap();
+    let section = &report[report.find("## incomplete").expect("the section")..];
+    assert!(section.contains("the informed attacker prevents consensus"), "{section}");
+    assert!(section.contains("**Verdict: "), "{section}");
+}
+
+#[test]
 fn an_unknown_experiment_is_refused_with_the_valid_names() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("repro");

@@ -309,6 +309,27 @@ impl Incomplete {
             ]);
         }
         let _ = write!(s, "\n**rhgame**:\n\n{}\n", t.markdown());
+        let weak = |k: usize| self.uninformed.beliefs.get(k).map_or(f64::NAN, |b| b.defender[0]);
+        let last = self.uninformed.beliefs.len().saturating_sub(1);
+        #[expect(clippy::float_cmp, reason = "a belief that never moved is the prior itself")]
+        let moved = weak(0) != weak(last);
+        if moved {
+            let _ = writeln!(
+                s,
+                "\nThe uninformed attacker's belief in the weak defender goes from {} to {} over the run \
+                 (`beliefs-uninformed.png`).",
+                fixed(weak(0), 3),
+                fixed(weak(last), 3)
+            );
+        } else {
+            let _ = writeln!(
+                s,
+                "\nAlong this run both defender types play alike, so the uninformed attacker's belief stays at its \
+                 prior {} (`beliefs-uninformed.png`): it plays against the mixture of both types throughout, and \
+                 does not keep the weak defender's network apart.",
+                fixed(weak(0), 3)
+            );
+        }
         let mut p = Table::new(&["prior on the weak defender", "game seeds", "consensus reached"]);
         for row in &self.rows {
             let yes = row.consensus.iter().filter(|&&c| c).count();
