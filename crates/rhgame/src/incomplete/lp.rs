@@ -19,6 +19,12 @@
 //!   x;
 //! - the defender's LP, its mirror: min p_0 over y >= 0 and free p.
 //!
+//! At the game's last step a reply's stage payoff is the same for every
+//! type, so each defender type's best reply there is the affordable one of
+//! least payoff whatever it believes: the attacker's LP keeps only that
+//! reply's row, and the defender's LP fixes its plan on it. Both values are
+//! unchanged.
+//!
 //! Both values are the game's value V. Each plan gives a behavioural
 //! strategy (a type's probabilities of each move at each of its
 //! information sets; at one its own plan never reaches, the first
@@ -158,6 +164,12 @@ pub fn solve_game(
 struct Plans<'t> {
     tree: &'t PublicTree,
     belief: &'t Belief,
+    /// Per (arm, defender type) of the game's last step: the reply of least
+    /// stage payoff the type affords (the first in order among equals).
+    /// The stage payoff is the same for every type, so at the last step this
+    /// reply is best for the defender whatever it believes: the attacker's
+    /// program needs only its row, and the defender's program may fix it.
+    myopic: Vec<Option<usize>>,
 }
 
 /// A solved plan: one value per (arm or reply, type) slot.
@@ -183,7 +195,28 @@ fn solve(lp: &Problem, slots: &[Option<Variable>]) -> Result<Plan, SolveError> {
 
 impl Plans<'_> {
     fn of<'t>(tree: &'t PublicTree, belief: &'t Belief) -> Plans<'t> {
-        Plans { tree, belief }
+        let nd = tree.types.1;
+        let mut myopic = vec![None; tree.arms.len() * nd];
+        for (u, arm) in tree.arms.iter().enumerate() {
+            if arm.replies.clone().any(|r| tree.replies[r].child.is_some()) {
+                continue;
+            }
+            for j in members(tree.nodes[arm.node].live_d) {
+                myopic[u * nd + j] = arm
+                    .replies
+                    .clone()
+                    .filter(|&r| tree.replies[r].afford >> j & 1 == 1)
+                    .min_by(|&a, &b| tree.replies[a].payoff.total_cmp(&tree.replies[b].payoff).then(a.cmp(&b)));
+            }
+        }
+        Plans { tree, belief, myopic }
+    }
+
+    /// False for a reply of the last step that is not its type's myopic
+    /// reply: the programs leave it out.
+    fn kept(&self, reply: usize, j: usize) -> bool {
+        let arm = self.tree.replies[reply].arm;
+        self.myopic[arm * self.tree.types.1 + j].is_none_or(|r| r == reply)
     }
 
     /// The attacker's LP: its realization plan.
@@ -222,9 +255,9 @@ impl Plans<'_> {
             }
         }
         // F^T q <= A^T x: one row per defender sequence (type, reply).
-        for reply in &t.replies {
+        for (r, reply) in t.replies.iter().enumerate() {
             let u = reply.arm;
-            for j in members(reply.afford) {
+            for j in members(reply.afford).filter(|&j| self.kept(r, j)) {
                 let mut row = vec![(q[u * nd + j].expect("a live type's information set"), 1.0)];
                 if let Some(child) = reply.child {
                     row.extend(t.arms_of(child).map(|v| (q[v * nd + j].expect("a live type's information set"), -1.0)));
@@ -253,7 +286,7 @@ impl Plans<'_> {
         let mut lp = Problem::new(OptimizationDirection::Minimize);
         let mut y: Vec<Option<Variable>> = vec![None; t.replies.len() * nd];
         for (r, reply) in t.replies.iter().enumerate() {
-            for j in members(reply.afford) {
+            for j in members(reply.afford).filter(|&j| self.kept(r, j)) {
                 y[r * nd + j] = Some(lp.add_var(0.0, (0.0, f64::INFINITY)));
             }
         }
@@ -292,8 +325,8 @@ impl Plans<'_> {
                     }
                     for j in members(reply.afford) {
                         let w = self.belief.attacker[i] * self.belief.defender[j] * reply.payoff;
-                        if w != 0.0 {
-                            row.push((y[r * nd + j].expect("a type that affords the reply"), -w));
+                        if let (Some(v), true) = (y[r * nd + j], w != 0.0) {
+                            row.push((v, -w));
                         }
                     }
                 }
