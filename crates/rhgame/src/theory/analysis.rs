@@ -235,6 +235,28 @@ impl Analysis {
     /// [`TheoryError::Overflow`] when a threshold does not fit the exact
     /// arithmetic, [`TheoryError::Internal`] if lem6 and Theta disagree.
     pub fn new(file: &str, scenario: &Scenario, theta_budget: u64) -> Result<Self, TheoryError> {
+        // With private types, the players are the true types.
+        let true_game;
+        let mut warnings = scenario.warnings.clone();
+        let scenario = if scenario.types.declared() {
+            let types = &scenario.types;
+            let mut truths = Vec::new();
+            if types.attacker.declared {
+                truths.push(format!("attacker {}", types.attacker.types[types.attacker.truth].name));
+            }
+            if types.defender.declared {
+                truths.push(format!("defender {}", types.defender.types[types.defender.truth].name));
+            }
+            warnings.push(format!(
+                "private types: the conditions are computed for the true types ({}); the paper proves them under \
+                 complete information, and a belief can change what the players do",
+                truths.join(", ")
+            ));
+            true_game = Scenario { model: types.true_model(&scenario.model), ..scenario.clone() };
+            &true_game
+        } else {
+            scenario
+        };
         let model = &scenario.model;
         let graph = &model.graph;
         let (n, m) = (graph.n(), graph.m());
@@ -272,7 +294,7 @@ impl Analysis {
             cluster_bound,
             recovery_interval,
             theta_nodes: th.nodes,
-            warnings: scenario.warnings.clone(),
+            warnings,
             observed: None,
             check: Vec::new(),
         })
