@@ -194,3 +194,17 @@ fn one_declared_type_each_is_the_complete_run() {
         assert_eq!(json(&scenario, &typed), json(&complete_scenario, &complete), "seed {seed}: summary.json");
     }
 }
+
+#[test]
+fn analysis_of_a_scenario_with_types_is_that_of_the_true_types() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/private-types.toml");
+    let text = std::fs::read_to_string(&path).unwrap().replace("type = \"weak\"", "type = \"strong\"");
+    let scenario = Scenario::from_toml_str(&text, "types.toml").unwrap();
+    let analysis = rhgame::theory::analysis::Analysis::new("types.toml", &scenario, 1_000_000).unwrap();
+    let human = analysis.human();
+    assert!(
+        human.contains("private types: the conditions are computed for the true types (defender strong)"),
+        "{human}"
+    );
+    assert!(human.contains("kappa_D = 3.8"), "the strong type's kappa_D: {human}");
+}
