@@ -78,7 +78,8 @@ class Run:
 
     Its values are those of the files ``rhgame run`` writes: :attr:`steps`
     holds ``steps.csv``, :attr:`trajectory` ``trajectory.csv`` and
-    :attr:`summary` ``summary.json``.
+    :attr:`summary` ``summary.json``; :attr:`games` has a row per game and
+    :attr:`beliefs` the public belief about the players' private types.
     """
 
     def __init__(self, data: Any, scenario: Scenario) -> None:
@@ -141,13 +142,33 @@ class Run:
 
     @cached_property
     def games(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
-        """One row per game solved: ``game`` (l, from 1), ``start`` (t0),
-        ``value`` (the attacker's equilibrium utility U^A_l), ``nodes`` and
-        ``seconds`` (the solver's)."""
-        rows = self._data.games()
-        names = ("game", "start", "value", "nodes", "seconds")
-        types = (np.int64, np.int64, np.float64, np.int64, np.float64)
-        return _table({n: np.array([r[i] for r in rows], dtype=t) for i, (n, t) in enumerate(zip(names, types))})
+        """One row per game solved: ``game`` (l, from 1, int64), ``start``
+        (t0, int64), ``value`` (the attacker's equilibrium utility U^A_l,
+        with private types the value V_l of the game with the chance move),
+        ``nodes`` (int64) and ``seconds`` (the solver's); with private types
+        also the public belief mu_{t0} the game started from, in the belief
+        columns of :attr:`steps` (``belief_defender_weak``, ...; float64).
+        A pandas DataFrame when pandas is installed, else a dict of NumPy
+        arrays by column."""
+        return _table(_columns(self._data.games_columns()))
+
+    @cached_property
+    def beliefs(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
+        """The public belief mu_k (docs/MODEL.md, "Incomplete
+        information"), one row per k = 0..K: ``k`` (int64), then for each
+        type of a player that lists types the probability that the player
+        is of that type before acting at k, named as in :attr:`steps`
+        (``belief_attacker_NAME``, then ``belief_defender_NAME``, in the
+        order the types are listed; float64). Row 0 holds the priors, rows
+        0..K-1 the belief columns of :attr:`steps`, and row K the final
+        posterior, after the last step (``summary["types"]``' posteriors).
+        Each player's probabilities sum to 1 in every row.
+
+        Without private types there is no belief: the table has the column
+        ``k`` only, and no rows. A pandas DataFrame when pandas is
+        installed, else a dict of NumPy arrays by column.
+        """
+        return _table(_columns(self._data.beliefs_columns()))
 
     def edge_status(self) -> np.ndarray:
         """Each edge's status at each step, shape (m, K): 0 not attacked,

@@ -40,13 +40,19 @@ class Scenario:
         """Builds a scenario from a dict of sections with the schema of
         scenario files (``{"graph": {...}, "initial": {...}, ...}``). Values
         may be Python or NumPy numbers, strings, booleans, lists and arrays;
-        floats mean their shortest decimal (0.1 is exactly 1/10). Relative
-        paths (``graph.file``) resolve against ``dir`` (default: the current
-        directory).
+        floats mean their shortest decimal (0.1 is exactly 1/10). A list of
+        dicts is an array of tables: a player's private types are
+        ``{"defender": {..., "types": [{"name": "weak", "prior": 0.9},
+        {"name": "strong", "prior": 0.1, "kappa": 3.8}]}}``, the
+        ``[[defender.types]]`` of a file. Relative paths (``graph.file``)
+        resolve against ``dir`` (default: the current directory).
 
         Raises:
             ScenarioError: With the messages of a scenario file (without
-                line numbers); ``file`` is ``name`` (default ``<dict>``).
+                line numbers); ``file`` is ``name`` (default ``<dict>``). A
+                value inside a type names the key of the types
+                (``defender.types``) and, in the message, the type
+                (``prior`` of ``defender.types`` item 2 ("strong")).
         """
     def to_toml(self) -> str:
         """The scenario as TOML text (``Scenario.from_toml`` reads it back)."""
@@ -55,10 +61,16 @@ class Scenario:
     def replace(self, **values: Any) -> "Scenario":
         """A new scenario with dotted keys set, such as
         ``replace(**{"game.horizon": 3, "attacker.rho": 1.5})``; ``None``
-        removes a key. The result is checked like a file.
+        removes a key. A key of one private type is
+        ``PLAYER.types.NAME.KEY`` (the sweeps' keys): ``replace(**{
+        "defender.types.weak.prior": 0.3, "defender.types.strong.prior":
+        0.7})`` sets both priors together (they must sum to 1), and
+        ``"game.seed"``, ``"defender.type"`` and ``"defender.types"`` (a
+        list of dicts) are keys too. The result is checked like a file.
 
         Raises:
-            ScenarioError: An unknown key, or a value the file would refuse.
+            ScenarioError: An unknown key, a type the scenario does not
+                list, or a value the file would refuse.
         """
     @property
     def file(self) -> str:
@@ -98,10 +110,25 @@ class Scenario:
         """``"exact"``, ``"brute"`` or ``"bounded"``."""
     @property
     def attacker(self) -> Dict[str, float]:
-        """``kappa, rho, beta, beta_strong`` (exact decimals, read as floats)."""
+        """``kappa, rho, beta, beta_strong`` (exact decimals, read as floats):
+        those of the ``[attacker]`` section, which private types override."""
     @property
     def defender(self) -> Dict[str, float]:
-        """``kappa, rho, beta`` (exact decimals, read as floats)."""
+        """``kappa, rho, beta`` (exact decimals, read as floats): those of
+        the ``[defender]`` section, which private types override."""
+    @property
+    def types(self) -> Dict[str, Dict[str, Any]]:
+        """The private types of each player that lists them (``{}`` without
+        types), in the shape of ``summary.json``'s ``types``: ``{"defender":
+        {"true": "weak", "types": [{"name": "weak", "prior": 0.9, "true":
+        True, "kappa": 0.2, "rho": 0.1, "beta": 0.9}, {"name": "strong",
+        ...}]}}``. ``"true"`` names the type nature drew; each type has
+        every energy it plays with (its own, else the player's), the
+        attacker's with ``beta_strong``."""
+    @property
+    def seed(self) -> int:
+        """``game.seed``: the random stream the true types draw their moves
+        from (default 0)."""
     @property
     def cluster_window(self) -> int:
         """W: link clusters are taken over the last W steps."""
@@ -129,8 +156,12 @@ class RunData:
         """``summary.json``."""
     def edge_status(self) -> bytes:
         """Each edge's status at each step, edge after edge (0-3)."""
-    def games(self) -> List[Tuple[int, int, float, int, float]]:
-        """(index, start, value, nodes, seconds) per game."""
+    def games_columns(self) -> Dict[str, Tuple[str, list]]:
+        """``game, start, value, nodes, seconds`` and the starting beliefs,
+        one value per game: name -> (type, values)."""
+    def beliefs_columns(self) -> Dict[str, Tuple[str, list]]:
+        """``k`` and the belief columns, one value per k = 0..K (none
+        without types): name -> (type, values)."""
 
 def run(scenario: Scenario, solver: Optional[str] = None, threads: Optional[int] = None) -> RunData:
     """Runs the rolling-horizon game; see :func:`rhgame.run`."""

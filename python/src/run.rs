@@ -11,8 +11,9 @@ use std::sync::Arc;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rhgame::format::Value;
-use rhgame::format::run::EdgeStatus;
+use rhgame::format::run::{EdgeStatus, belief_columns};
+use rhgame::format::{Column, ColumnType, Value};
+use rhgame::incomplete::Belief;
 use rhgame::report::{self, Summary};
 use rhgame::rolling::RunError;
 use rhgame::rolling::{self, Run};
@@ -52,7 +53,10 @@ pub fn thread_count(threads: Option<i64>) -> PyResult<Option<usize>> {
     }
 }
 
-/// The scenario with the solver `solver` (`None`: the scenario's own).
+/// The scenario with the solver `solver` (`None`: the scenario's own),
+/// checked as `rhgame run --solver` checks it: a solver that does not cover
+/// the scenario's private types or reads none of its anytime settings is
+/// refused, naming the key.
 fn with_solver(scenario: &PyScenario, solver: Option<&str>) -> PyResult<Arc<Scenario>> {
     match solver {
         None => Ok(Arc::clone(&scenario.scenario)),
@@ -60,9 +64,32 @@ fn with_solver(scenario: &PyScenario, solver: Option<&str>) -> PyResult<Arc<Scen
             let kind: SolverKind = name.parse().map_err(PyValueError::new_err)?;
             let mut s = (*scenario.scenario).clone();
             s.solver = kind;
+            s.check_settings(scenario.file()).map_err(|e| errors::from_scenario(&e))?;
             Ok(Arc::new(s))
         }
     }
+}
+
+/// The value of each belief column ([`belief_columns`]) under `belief`:
+/// each listed type of the attacker, then of the defender, of a player
+/// that lists types.
+fn belief_values(scenario: &Scenario, belief: &Belief) -> Vec<Value> {
+    let t = &scenario.types;
+    let attacker = belief.attacker.iter().filter(|_| t.attacker.declared);
+    let defender = belief.defender.iter().filter(|_| t.defender.declared);
+    attacker.chain(defender).map(|&p| Value::Float(p)).collect()
+}
+
+/// The columns `fixed`, then the belief columns of `scenario`, with the
+/// values of `rows` (one row per entry, fixed columns first).
+fn with_beliefs<'py>(
+    py: Python<'py>,
+    scenario: &Scenario,
+    fixed: &[Column],
+    rows: &[Vec<Value>],
+) -> PyResult<Bound<'py, PyDict>> {
+    let columns: Vec<Column> = fixed.iter().cloned().chain(belief_columns(&scenario.types)).collect();
+    columns::table(py, columns.iter().enumerate().map(|(c, column)| (column, rows.iter().map(|r| &r[c]).collect())))
 }
 
 /// Simulates `scenario` on `threads` workers, interruptibly.
@@ -74,6 +101,18 @@ fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> Py
         })
     })
 }
+
+/// The step column of `Run.beliefs`.
+const BELIEF_K: Column = Column::fixed("k", ColumnType::Integer, "the step k, from 0 to K");
+
+/// The columns of `Run.games` before the beliefs.
+const GAMES: [Column; 5] = [
+    Column::fixed("game", ColumnType::Integer, "the game's index l, from 1"),
+    Column::fixed("start", ColumnType::Integer, "its first step t0"),
+    Column::fixed("value", ColumnType::Float, "U^A_l, the attacker's equilibrium utility of the game"),
+    Column::fixed("nodes", ColumnType::Integer, "the nodes the solver visited"),
+    Column::fixed("seconds", ColumnType::Float, "the solver's wall-clock seconds"),
+];
 
 /// The results of one run, as the native half of `rhgame.Run`.
 #[pyclass(frozen, module = "rhgame._rhgame")]
@@ -118,10 +157,43 @@ impl RunData {
         out
     }
 
-    /// The games solved: index l, first step t0, the attacker's
-    /// equilibrium utility, nodes and seconds.
-    fn games(&self) -> Vec<(usize, usize, f64, u64, f64)> {
-        self.run.games.iter().map(|g| (g.index, g.start, g.value, g.nodes, g.seconds)).collect()
+    /// The public belief before acting at k, one row per k = 0..K: the
+    /// columns `k`, then `belief_attacker_NAME` / `belief_defender_NAME`
+    /// (those of `steps.csv`) for each type of a player that lists types;
+    /// without private types the run has no beliefs, and no rows.
+    fn beliefs_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let rows: Vec<Vec<Value>> = self
+            .run
+            .beliefs
+            .iter()
+            .enumerate()
+            .map(|(k, b)| std::iter::once(Value::Integer(k as i128)).chain(belief_values(&self.scenario, b)).collect())
+            .collect();
+        with_beliefs(py, &self.scenario, &[BELIEF_K], &rows)
+    }
+
+    /// The games solved, one row per game: `game` (index l), `start`
+    /// (t0), `value` (the attacker's equilibrium utility), `nodes`,
+    /// `seconds`, and with private types the belief the game started from,
+    /// in the belief columns of `steps.csv`.
+    fn games_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let rows: Vec<Vec<Value>> = self
+            .run
+            .games
+            .iter()
+            .map(|g| {
+                let fixed = [
+                    Value::Integer(g.index as i128),
+                    Value::Integer(g.start as i128),
+                    Value::Float(g.value),
+                    Value::Integer(i128::from(g.nodes)),
+                    Value::Float(g.seconds),
+                ];
+                let beliefs = g.belief.as_ref().map(|b| belief_values(&self.scenario, b)).unwrap_or_default();
+                fixed.into_iter().chain(beliefs).collect()
+            })
+            .collect();
+        with_beliefs(py, &self.scenario, &GAMES, &rows)
     }
 }
 

@@ -14,8 +14,10 @@ use std::sync::Arc;
 
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyDict, PyList, PyString};
 use rhgame::Scenario;
+use rhgame::game::{AttackerParams, DefenderParams};
+use rhgame::incomplete::PlayerTypes;
 
 use crate::errors;
 use crate::values;
@@ -105,9 +107,11 @@ impl PyScenario {
         Self::load(Source::of(source)?, name, dir)
     }
 
-    /// Builds a scenario from a dict with the sections of a scenario file.
-    /// Relative paths in it (`graph.file`) resolve against `dir`
-    /// (default: the current directory).
+    /// Builds a scenario from a dict with the sections of a scenario file
+    /// (a list of dicts is an array of tables, such as a player's private
+    /// types, `"types": [{"name": "weak", "prior": 0.9}, ...]`). Relative
+    /// paths in it (`graph.file`) resolve against `dir` (default: the
+    /// current directory).
     #[staticmethod]
     #[pyo3(signature = (data, *, name = None, dir = None))]
     #[expect(clippy::needless_pass_by_value, reason = "PyO3 hands over arguments by value")]
@@ -130,7 +134,9 @@ impl PyScenario {
         values::to_python(py, &toml::Value::Table(self.scenario.table()))
     }
 
-    /// A new scenario with dotted keys set (`None` removes a key), checked.
+    /// A new scenario with dotted keys set (`None` removes a key), checked;
+    /// a key of one private type is `PLAYER.types.NAME.KEY`
+    /// (`defender.types.weak.prior`).
     #[pyo3(signature = (**values))]
     fn replace(&self, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let file = self.file();
@@ -153,17 +159,10 @@ impl PyScenario {
             // Removing keys: check the edited table again, as from_dict would.
             let mut table = self.scenario.table();
             for key in &removed {
-                let (section, name) = key.split_once('.').unwrap_or((key.as_str(), ""));
-                if let Some(toml::Value::Table(t)) = table.get_mut(section) {
-                    t.remove(name);
-                }
+                edit(&mut table, key, None).map_err(|m| fail(key, &m))?;
             }
             for (key, value) in set {
-                let (section, name) = key.split_once('.').unwrap_or((key.as_str(), ""));
-                let entry = table.entry(section.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-                if let toml::Value::Table(t) = entry {
-                    t.insert(name.to_string(), value);
-                }
+                edit(&mut table, &key, Some(value)).map_err(|m| fail(&key, &m))?;
             }
             Scenario::from_table(&table, file, self.scenario.origin.dir())
         };
@@ -243,18 +242,41 @@ impl PyScenario {
         self.scenario.solver.as_str()
     }
 
-    /// The attacker's kappa, rho, beta and beta_strong (exact decimals as floats).
+    /// The attacker's kappa, rho, beta and beta_strong (exact decimals as
+    /// floats): those of its section, which its private types override.
     #[getter]
     fn attacker<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let p = &self.scenario.model.attacker;
-        energies(py, &[("kappa", p.kappa), ("rho", p.rho), ("beta", p.beta), ("beta_strong", p.beta_strong)])
+        energies(py, &attacker_energies(&self.scenario.model.attacker))
     }
 
-    /// The defender's kappa, rho and beta (exact decimals as floats).
+    /// The defender's kappa, rho and beta (exact decimals as floats): those
+    /// of its section, which its private types override.
     #[getter]
     fn defender<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let p = &self.scenario.model.defender;
-        energies(py, &[("kappa", p.kappa), ("rho", p.rho), ("beta", p.beta)])
+        energies(py, &defender_energies(&self.scenario.model.defender))
+    }
+
+    /// The private types of each player that lists them (`{}` without):
+    /// `{"defender": {"true": "weak", "types": [{"name": "weak", "prior":
+    /// 0.9, "true": True, "kappa": 0.2, "rho": 0.1, "beta": 0.9}, ...]}}`,
+    /// each type with every energy it plays with (its own or the player's).
+    #[getter]
+    fn types<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let t = &self.scenario.types;
+        let dict = PyDict::new(py);
+        if t.attacker.declared {
+            dict.set_item("attacker", player_types(py, &t.attacker, attacker_energies)?)?;
+        }
+        if t.defender.declared {
+            dict.set_item("defender", player_types(py, &t.defender, defender_energies)?)?;
+        }
+        Ok(dict)
+    }
+
+    /// `game.seed`: the random stream the true types draw their moves from.
+    #[getter]
+    fn seed(&self) -> u64 {
+        self.scenario.seed
     }
 
     /// W: link clusters are taken over the last W steps.
@@ -322,4 +344,97 @@ fn energies<'py>(py: Python<'py>, items: &[(&str, rhgame::Energy)]) -> PyResult<
         dict.set_item(name, energy_float(e))?;
     }
     Ok(dict)
+}
+
+/// The attacker's energy keys and values.
+fn attacker_energies(p: &AttackerParams) -> Vec<(&'static str, rhgame::Energy)> {
+    vec![("kappa", p.kappa), ("rho", p.rho), ("beta", p.beta), ("beta_strong", p.beta_strong)]
+}
+
+/// The defender's energy keys and values.
+fn defender_energies(p: &DefenderParams) -> Vec<(&'static str, rhgame::Energy)> {
+    vec![("kappa", p.kappa), ("rho", p.rho), ("beta", p.beta)]
+}
+
+/// One player's types as `Scenario.types` gives them: the true type's
+/// name, and each type's name, prior, whether it is the true one and its
+/// energies.
+fn player_types<'py, P>(
+    py: Python<'py>,
+    types: &PlayerTypes<P>,
+    energies_of: fn(&P) -> Vec<(&'static str, rhgame::Energy)>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let list = PyList::empty(py);
+    for (i, t) in types.types.iter().enumerate() {
+        let item = PyDict::new(py);
+        item.set_item("name", &t.name)?;
+        item.set_item("prior", t.prior)?;
+        item.set_item("true", i == types.truth)?;
+        for (name, e) in energies_of(&t.params) {
+            item.set_item(name, energy_float(e))?;
+        }
+        list.append(item)?;
+    }
+    let dict = PyDict::new(py);
+    dict.set_item("true", types.types.get(types.truth).map(|t| t.name.as_str()))?;
+    dict.set_item("types", list)?;
+    Ok(dict)
+}
+
+/// A key of one type, `attacker.types.NAME.KEY`, as its player, the type's
+/// name and the key.
+fn type_key(dotted: &str) -> Option<(&str, &str, &str)> {
+    let (player, rest) = dotted.split_once('.')?;
+    let (name, key) = rest.strip_prefix("types.")?.split_once('.')?;
+    Some((player, name, key))
+}
+
+/// Sets (`Some`) or removes (`None`) the key `dotted` of a scenario's
+/// table: `section.key`, or a key of one type, `attacker.types.NAME.KEY`,
+/// in the table of `attacker.types` named NAME.
+///
+/// # Errors
+/// The message for a key of a type the table does not list.
+fn edit(table: &mut toml::Table, dotted: &str, value: Option<toml::Value>) -> Result<(), String> {
+    if let Some((player, name, key)) = type_key(dotted) {
+        let items = table.get_mut(player).and_then(|t| t.get_mut("types")).and_then(toml::Value::as_array_mut);
+        let Some(items) = items else {
+            return Err(format!("`{dotted}` names the type \"{name}\", but the scenario has no `{player}.types`"));
+        };
+        let names: Vec<String> = items
+            .iter()
+            .filter_map(|i| i.get("name").and_then(toml::Value::as_str))
+            .map(|n| format!("\"{n}\""))
+            .collect();
+        let found = items
+            .iter_mut()
+            .find(|i| i.get("name").and_then(toml::Value::as_str) == Some(name))
+            .and_then(toml::Value::as_table_mut);
+        let Some(found) = found else {
+            return Err(format!(
+                "`{dotted}` names the type \"{name}\", but `{player}.types` has no type of that name; its types are {}",
+                names.join(", ")
+            ));
+        };
+        match value {
+            Some(v) => found.insert(key.to_string(), v),
+            None => found.remove(key),
+        };
+        return Ok(());
+    }
+    let (section, name) = dotted.split_once('.').unwrap_or((dotted, ""));
+    match value {
+        Some(v) => {
+            let entry = table.entry(section.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            if let toml::Value::Table(t) = entry {
+                t.insert(name.to_string(), v);
+            }
+        }
+        None => {
+            if let Some(toml::Value::Table(t)) = table.get_mut(section) {
+                t.remove(name);
+            }
+        }
+    }
+    Ok(())
 }

@@ -3,9 +3,15 @@
 //! scenario files, so it gets the same rules and the same messages.
 //!
 //! `bool`, `int`, `float`, `str`, lists and tuples, dicts with `str` keys
-//! map to their TOML counterparts; NumPy arrays and scalars (anything with
-//! `tolist()`) are converted first, and other objects with `__index__` or
-//! `__float__` count as integers or floats.
+//! map to their TOML counterparts (a list of dicts is an array of tables,
+//! such as a player's private types, `[[defender.types]]`); NumPy arrays
+//! and scalars (anything with `tolist()`) are converted first, and other
+//! objects with `__index__` or `__float__` count as integers or floats.
+//!
+//! A bad value inside a table of an array of tables is named as the
+//! scenario checks name it: the key of the array (`defender.types`), and in
+//! the message the field and the item (`` `prior` of `defender.types` item
+//! 2 ("strong") ``).
 
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -50,17 +56,82 @@ pub fn table(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Table, BadValu
 /// contains itself can reach).
 const MAX_DEPTH: usize = 16;
 
+/// Where a value is: the dotted key that errors name, and what messages
+/// call the value.
+struct At {
+    /// The dotted key (`game.a`, `graph.edges[2]`, `defender.types`), or "".
+    key: String,
+    /// What messages call the value (`` `game.a` ``, "the scenario").
+    label: String,
+    /// Inside a table of an array of tables: what messages call the table
+    /// (`` `defender.types` item 2 ("strong") ``), and the value's path in it.
+    item: Option<(String, String)>,
+}
+
+impl At {
+    /// The value of the dotted key `key` ("" for the whole scenario).
+    fn key(key: &str) -> Self {
+        let label = if key.is_empty() { "the scenario".to_string() } else { format!("`{key}`") };
+        At { key: key.to_string(), label, item: None }
+    }
+
+    /// A value at `path` in the table `place` of the array `key`.
+    fn in_item(key: &str, place: &str, path: String) -> Self {
+        At { key: key.to_string(), label: format!("`{path}` of {place}"), item: Some((place.to_string(), path)) }
+    }
+
+    /// The value of the key `name` of this table.
+    fn field(&self, name: &str) -> Self {
+        match &self.item {
+            None => At::key(&child(&self.key, name)),
+            Some((place, path)) => At::in_item(&self.key, place, child(path, name)),
+        }
+    }
+
+    /// Item `i` of this array, `item`: a table is named as the scenario
+    /// checks name the tables of an array (`` `defender.types` item 1
+    /// ("weak") ``), other values by their index (`graph.edges[0]`).
+    fn index(&self, i: usize, item: &Bound<'_, PyAny>) -> Self {
+        match &self.item {
+            None => match item.cast::<PyDict>() {
+                Ok(table) => {
+                    let place = item_place(&self.key, i, table);
+                    At { key: self.key.clone(), label: place.clone(), item: Some((place, String::new())) }
+                }
+                Err(_) => At::key(&format!("{}[{i}]", self.key)),
+            },
+            Some((place, path)) => At::in_item(&self.key, place, format!("{path}[{i}]")),
+        }
+    }
+}
+
+/// What the scenario checks call the table of item `i` (0-based) of the
+/// array `key`: "`defender.types` item 2", with the table's `name` when it
+/// is a valid type name (letters, digits, `_` and `-`).
+fn item_place(key: &str, i: usize, table: &Bound<'_, PyDict>) -> String {
+    let name = table
+        .get_item("name")
+        .ok()
+        .flatten()
+        .and_then(|n| n.cast::<PyString>().ok().map(ToString::to_string))
+        .filter(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-'));
+    match name {
+        Some(name) => format!("`{key}` item {} (\"{name}\")", i + 1),
+        None => format!("`{key}` item {}", i + 1),
+    }
+}
+
 /// One Python value as a TOML value; `key` names it in messages.
 ///
 /// # Errors
 /// [`BadValue`] for a value with no TOML counterpart.
 pub fn to_toml(value: &Bound<'_, PyAny>, key: &str) -> Result<toml::Value, BadValue> {
-    nested(value, key, 0)
+    nested(value, &At::key(key), 0)
 }
 
-fn nested(value: &Bound<'_, PyAny>, key: &str, depth: usize) -> Result<toml::Value, BadValue> {
-    let label = if key.is_empty() { "the scenario".to_string() } else { format!("`{key}`") };
-    let bad = |message: String| BadValue { key: key.to_string(), message };
+fn nested(value: &Bound<'_, PyAny>, at: &At, depth: usize) -> Result<toml::Value, BadValue> {
+    let label = &at.label;
+    let bad = |message: String| BadValue { key: at.key.clone(), message };
     if depth > MAX_DEPTH {
         return Err(bad(format!(
             "{label} is nested more than {MAX_DEPTH} levels deep; a scenario has sections of keys"
@@ -92,7 +163,7 @@ fn nested(value: &Bound<'_, PyAny>, key: &str, depth: usize) -> Result<toml::Val
                 )));
             };
             let name = name.to_string();
-            let inner = child(key, &name);
+            let inner = at.field(&name);
             out.insert(name, nested(&v, &inner, depth + 1)?);
         }
         return Ok(toml::Value::Table(out));
@@ -101,7 +172,7 @@ fn nested(value: &Bound<'_, PyAny>, key: &str, depth: usize) -> Result<toml::Val
         let mut items = Vec::new();
         for (i, item) in value.try_iter().map_err(|e| bad(e.to_string()))?.enumerate() {
             let item = item.map_err(|e| bad(e.to_string()))?;
-            items.push(nested(&item, &format!("{key}[{i}]"), depth + 1)?);
+            items.push(nested(&item, &at.index(i, &item), depth + 1)?);
         }
         return Ok(toml::Value::Array(items));
     }
@@ -111,17 +182,17 @@ fn nested(value: &Bound<'_, PyAny>, key: &str, depth: usize) -> Result<toml::Val
     // NumPy arrays and scalars, and anything else that converts itself.
     if let Ok(listed) = value.call_method0("tolist") {
         if !listed.is(value) {
-            return nested(&listed, key, depth + 1);
+            return nested(&listed, at, depth + 1);
         }
     }
     if value.hasattr("__index__").unwrap_or(false) {
         if let Ok(i) = value.call_method0("__index__") {
-            return nested(&i, key, depth + 1);
+            return nested(&i, at, depth + 1);
         }
     }
     if value.hasattr("__float__").unwrap_or(false) {
         if let Ok(f) = value.call_method0("__float__") {
-            return nested(&f, key, depth + 1);
+            return nested(&f, at, depth + 1);
         }
     }
     Err(bad(format!(
