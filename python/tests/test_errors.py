@@ -42,6 +42,18 @@ horizon = 2
 steps = 5
 """
 
+#: The private types of a defender (docs/MODEL.md, "Incomplete information"),
+#: to append to VALID.
+TYPES = """\
+[[defender.types]]
+name = "weak"
+prior = 0.9
+[[defender.types]]
+name = "strong"
+prior = 0.1
+kappa = 3.8
+"""
+
 
 def edited(old: str, new: str) -> str:
     assert old in VALID, old
@@ -63,6 +75,10 @@ MISTAKES = [
     ("period above horizon", edited("horizon = 2", "horizon = 2\nperiod = 3"), "game.period"),
     ("states of the wrong length", edited("x = [1.0, 0.75, 0.75, -1.0]", "x = [1.0, 0.75]"), "initial.x"),
     ("unknown solver", edited("steps = 5", 'steps = 5\nsolver = "fast"'), "game.solver"),
+    ("priors not summing to 1", VALID + TYPES.replace("prior = 0.1", "prior = 0.2"), "defender.types"),
+    ("unknown key of a type", VALID + TYPES.replace("kappa = 3.8", "kapa = 3.8"), "defender.types"),
+    ("unknown true type", edited("beta = 1.0\n[game]", 'beta = 1.0\ntype = "medium"\n[game]') + TYPES, "defender.type"),
+    ("types with another solver", edited("steps = 5", 'steps = 5\nsolver = "brute"') + TYPES, "game.solver"),
 ]
 
 

@@ -94,7 +94,7 @@ def test_a_run_over_its_budget_raises_a_budget_error(run_cli: Any, tmp_path: Pat
 def test_an_unknown_experiment_names_the_experiments(tmp_path: Path) -> None:
     with pytest.raises(rhgame.ScenarioError, match="unknown experiment `gaps`") as err:
         rhgame.reproduce("gaps", out=tmp_path)
-    assert "gap, weights, initial, clusters, horizon, period, nonuniform (or all)" in str(err.value)
+    assert "gap, weights, initial, clusters, horizon, period, nonuniform, incomplete (or all)" in str(err.value)
     with pytest.raises(ValueError, match="threads must be between 1 and 65535"):
         rhgame.reproduce("gap", out=tmp_path, threads=0)
 
