@@ -64,11 +64,13 @@ def reproduce(
     Args:
         names: ``"all"``, or an experiment (``"gap"``, ``"weights"``,
             ``"initial"``, ``"clusters"``, ``"horizon"``, ``"period"``,
-            ``"nonuniform"``) or a list of them; run in the paper's order.
+            ``"nonuniform"``, ``"incomplete"``) or a list of them; run in
+            the paper's order.
         out: The output directory.
         quick: ``--quick``: 50 random initial states instead of 1000, a
             coarser clusters grid, one initial state for ``nonuniform`` on
-            the 10-agent graph.
+            the 10-agent graph, and 5 game seeds and no search for the case
+            in ``incomplete``.
         threads: Worker threads; ``None`` uses every core. The files do not
             depend on it.
         readings: ``--reading``: ``"KEY=VALUE"`` pairs (one, or a list) that
