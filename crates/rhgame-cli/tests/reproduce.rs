@@ -314,7 +314,7 @@ fn an_unknown_experiment_is_refused_with_the_valid_names() {
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("unknown experiment `clustrs`"), "{err}");
-    assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform (or all)"), "{err}");
+    assert!(err.contains("gap, weights, initial, clusters, horizon, period, nonuniform, incomplete (or all)"), "{err}");
     assert!(!out.exists(), "nothing is written");
 }
 
