@@ -41,7 +41,7 @@ use crate::game::Model;
 use crate::solver::{SolveError, bytes_text};
 
 use super::tree::{PublicTree, members};
-use super::{Belief, Types};
+use super::types::{Belief, Types};
 
 /// The widest certified bracket accepted, relative to max(1, |V|).
 pub const LP_TOLERANCE: f64 = 1e-9;
@@ -107,7 +107,7 @@ pub fn solve_game(
     (max_nodes, max_memory): (u64, u64),
 ) -> Result<BayesSolution, SolveError> {
     let (types_a, types_d) = (belief.attacker_support().len(), belief.defender_support().len());
-    let bound = super::tree_size_bound(model, types, belief, x, energies.0, energies.1);
+    let bound = super::tree::tree_size_bound(model, types, belief, x, energies.0, energies.1);
     #[expect(clippy::cast_precision_loss, reason = "a budget compared with an estimate")]
     if bound > max_nodes as f64 {
         return Err(SolveError::TooManyNodes {

@@ -8,7 +8,7 @@ use crate::rng::SplitMix64;
 
 use super::lp::BayesSolution;
 use super::tree::{Mask, members};
-use super::update;
+use super::types::update;
 
 /// Draws one of `options` (indices) with the probabilities `probability`
 /// gives them: the first whose cumulative probability passes a uniform

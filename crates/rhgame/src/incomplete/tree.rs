@@ -19,7 +19,7 @@ use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::EdgeSet;
 use crate::solver::{SolveError, estimate};
 
-use super::{Belief, Types};
+use super::types::{Belief, Types};
 
 /// A set of types of one player, as bits (at most 64 types).
 pub(crate) type Mask = u64;

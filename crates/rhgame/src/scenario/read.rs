@@ -12,7 +12,6 @@ use toml::de::DeValue;
 
 use super::checker::{At, Checker, Res};
 use super::schema::{DefaultValue, Items, KeySpec, Kind, Sign};
-use super::types::TypeVal;
 use crate::energy::{Energy, EnergyError, MAX_INPUT};
 use crate::graph::{GraphError, MAX_AGENTS, MAX_EDGES};
 use crate::input::{a_type, format_byte_size, nearest, parse_byte_size};
@@ -20,6 +19,23 @@ use crate::text::count;
 
 /// Values read from an array, with the span of each item.
 type Listed<T> = (Vec<T>, Vec<Range<usize>>);
+
+/// One type as read: its name, prior and the energies it overrides (the
+/// player's own value for the others).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct TypeVal {
+    pub name: String,
+    pub prior: f64,
+    /// The energy keys given, in file order, with their values.
+    pub energies: Vec<(&'static str, Energy)>,
+}
+
+impl TypeVal {
+    /// The energy `key` of the type: its own, or `own` (the player's).
+    pub fn energy(&self, key: &str, own: Energy) -> Energy {
+        self.energies.iter().find(|(k, _)| *k == key).map_or(own, |(_, e)| *e)
+    }
+}
 
 /// A value after its own checks.
 #[derive(Clone, Debug, PartialEq)]

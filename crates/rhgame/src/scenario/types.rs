@@ -11,7 +11,7 @@ use std::ops::Range;
 use toml::de::{DeTable, DeValue};
 
 use super::checker::{At, Checker, Res};
-use super::read::Values;
+use super::read::{TypeVal, Values};
 use super::schema::{
     Kind, MAX_TYPES, PRIOR_TOLERANCE, SECTIONS, Section, Sign, TypeField, type_field, type_name_problem,
     unknown_type_key,
@@ -20,23 +20,6 @@ use crate::energy::Energy;
 use crate::incomplete::{PlayerTypes, TypeOf};
 use crate::input::{a_type, in_file_order};
 use crate::text::count;
-
-/// One type as read: its name, prior and the energies it overrides (the
-/// player's own value for the others).
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct TypeVal {
-    pub name: String,
-    pub prior: f64,
-    /// The energy keys given, in file order, with their values.
-    pub energies: Vec<(&'static str, Energy)>,
-}
-
-impl TypeVal {
-    /// The energy `key` of the type: its own, or `own` (the player's).
-    pub fn energy(&self, key: &str, own: Energy) -> Energy {
-        self.energies.iter().find(|(k, _)| *k == key).map_or(own, |(_, e)| *e)
-    }
-}
 
 /// What messages call item `i` (0-based) of `key` (`attacker.types`):
 /// "`attacker.types` item 2", with the type's name when it has a valid one.
