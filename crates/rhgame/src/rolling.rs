@@ -292,6 +292,45 @@ impl<'o, 'r> Recorder<'o, 'r> {
         self.games.push(game);
     }
 
+    /// Solves the complete game `model` at the current position with
+    /// `solver` (after its preflight) and records it, with the belief it
+    /// started from; returns its equilibrium path.
+    fn complete_game(
+        &mut self,
+        spec: &RunSpec<'_>,
+        solver: &dyn Solver,
+        monitor: Option<&Monitor>,
+        model: &Model,
+        belief: Option<Belief>,
+    ) -> Result<Vec<StepActions>, RunError> {
+        let k = self.k();
+        let clock = Instant::now();
+        let options = SolveOptions {
+            max_nodes: spec.max_nodes,
+            max_memory: spec.max_memory,
+            path_steps: spec.period.min(spec.steps - k),
+            monitor,
+            candidates: spec.candidates,
+            anytime: spec.anytime,
+            deadline: None,
+        };
+        let form = GameForm::of(model, true);
+        check_game(solver, form, k == 0, model, &self.state, options).map_err(|e| self.failed(e))?;
+        let solution = solver.solve(model, &self.state, options).map_err(|e| self.failed(e))?;
+        self.game(GameRecord {
+            index: self.games.len() + 1,
+            start: k,
+            value: solution.value,
+            defender_value: solution.defender_value,
+            nodes: solution.nodes,
+            seconds: clock.elapsed().as_secs_f64(),
+            player: None,
+            bracket: solution.bracket,
+            belief,
+        });
+        Ok(solution.path)
+    }
+
     /// Plays `actions` at the current step.
     fn play(&mut self, actions: &StepActions) {
         let model = self.model;
@@ -331,37 +370,12 @@ fn uniform(
     monitor: Option<&Monitor>,
     recorder: &mut Recorder<'_, '_>,
 ) -> Result<(), RunError> {
-    let model = spec.model;
     while recorder.k() < spec.steps {
         let k = recorder.k();
-        let clock = Instant::now();
-        let options = SolveOptions {
-            max_nodes: spec.max_nodes,
-            max_memory: spec.max_memory,
-            path_steps: spec.period.min(spec.steps - k),
-            monitor,
-            candidates: spec.candidates,
-            anytime: spec.anytime,
-            deadline: None,
-        };
-        let game_model = game_model(model, k, spec.steps);
-        let game_model = game_model.as_ref();
-        let form = GameForm::of(game_model, true);
-        check_game(solver, form, k == 0, game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
-        let solution = solver.solve(game_model, &recorder.state, options).map_err(|e| recorder.failed(e))?;
-        recorder.game(GameRecord {
-            index: recorder.games.len() + 1,
-            start: k,
-            value: solution.value,
-            defender_value: solution.defender_value,
-            nodes: solution.nodes,
-            seconds: clock.elapsed().as_secs_f64(),
-            player: None,
-            bracket: solution.bracket,
-            belief: None,
-        });
-        for &actions in solution.path.iter().take(spec.period.min(spec.steps - k)) {
-            recorder.play(&actions);
+        let game_model = game_model(spec.model, k, spec.steps);
+        let path = recorder.complete_game(spec, solver, monitor, game_model.as_ref(), None)?;
+        for actions in path.iter().take(spec.period.min(spec.steps - k)) {
+            recorder.play(actions);
         }
     }
     Ok(())
@@ -407,30 +421,8 @@ fn with_types(
         let (support_a, support_d) = (belief.attacker_support(), belief.defender_support());
         if support_a.len() == 1 && support_d.len() == 1 {
             let profile = types.profile_model(game_model, support_a[0], support_d[0]);
-            let options = SolveOptions {
-                max_nodes: spec.max_nodes,
-                max_memory: spec.max_memory,
-                path_steps: played,
-                monitor,
-                candidates: spec.candidates,
-                anytime: spec.anytime,
-                deadline: None,
-            };
-            let form = GameForm::of(&profile, true);
-            check_game(solver, form, k == 0, &profile, &recorder.state, options).map_err(|e| recorder.failed(e))?;
-            let solution = solver.solve(&profile, &recorder.state, options).map_err(|e| recorder.failed(e))?;
-            recorder.game(GameRecord {
-                index: recorder.games.len() + 1,
-                start: k,
-                value: solution.value,
-                defender_value: solution.defender_value,
-                nodes: solution.nodes,
-                seconds: clock.elapsed().as_secs_f64(),
-                player: None,
-                bracket: solution.bracket,
-                belief: Some(start),
-            });
-            for actions in solution.path.iter().take(played) {
+            let path = recorder.complete_game(spec, solver, monitor, &profile, Some(start))?;
+            for actions in path.iter().take(played) {
                 recorder.beliefs.push(belief.clone());
                 recorder.play(actions);
                 spend(&mut e_a, &mut e_d, actions);
