@@ -50,6 +50,7 @@ import decimal
 import itertools
 import json
 import os
+import random
 import re
 import subprocess
 import sys
@@ -100,8 +101,8 @@ KEYS = {
         "seed",
     },
     "initial": {"x"},
-    "attacker": {"kappa", "rho", "beta", "beta_strong", "horizon", "period", "a", "b", "cost_weight"},
-    "defender": {"kappa", "rho", "beta", "horizon", "period", "a", "b", "cost_weight"},
+    "attacker": {"kappa", "rho", "beta", "beta_strong", "horizon", "period", "a", "b", "cost_weight", "type", "types"},
+    "defender": {"kappa", "rho", "beta", "horizon", "period", "a", "b", "cost_weight", "type", "types"},
     # period, steps and the rest do not change the first game.
     "game": {
         "a",
@@ -115,6 +116,7 @@ KEYS = {
         "cluster_tol",
         "max_nodes",
         "max_memory",
+        "seed",
     },
     "model": {"supply", "attacker_ties", "defender_ties", "z_state", "index", "last_game", "tie_tolerance"},
 }
@@ -250,6 +252,82 @@ def family(kind, n):
     return None
 
 
+# docs/MODEL.md, "Incomplete information": a type's keys, how far one
+# player's priors may sum from 1, and how many types a player may have.
+TYPE_ENERGIES = {"attacker": ("kappa", "rho", "beta", "beta_strong"), "defender": ("kappa", "rho", "beta")}
+PRIOR_TOLERANCE = 1e-9
+MAX_TYPES = 16
+TYPE_NAME = re.compile(r"^[A-Za-z0-9_-]+$")
+
+
+class PlayerType:
+    """One type of a player: its name, prior and energy parameters (exact)."""
+
+    def __init__(self, name, prior, kappa, rho, beta, beta_strong=None):
+        self.name, self.prior = name, prior
+        self.kappa, self.rho, self.beta, self.beta_strong = kappa, rho, beta, beta_strong
+
+    def __repr__(self):
+        costs = f"beta={self.beta}" + ("" if self.beta_strong is None else f" beta_strong={self.beta_strong}")
+        return f"{self.name} (prior {self.prior}: kappa={self.kappa} rho={self.rho} {costs})"
+
+
+def player_types(r, section, spec):
+    """The types of a player (`[[SECTION.types]]`), each with the player's
+    own energy values where it gives none; one type, the player's own, when
+    the scenario lists none."""
+    own = {
+        "kappa": spec.kappa_a if section == "attacker" else spec.kappa_d,
+        "rho": spec.rho_a if section == "attacker" else spec.rho_d,
+        "beta": spec.beta if section == "attacker" else spec.beta_d,
+    }
+    if section == "attacker":
+        own["beta_strong"] = spec.beta_strong
+    if not r.has(section, "types"):
+        if r.has(section, "type"):
+            r.fail(section, "type", f"names a type, but the scenario lists no [[{section}.types]]")
+        return [PlayerType(section, 1.0, **own)]
+    raw = r.raw(section, "types")
+    if not isinstance(raw, list) or not raw or not all(isinstance(t, dict) for t in raw):
+        r.fail(section, "types", f"expected one or more [[{section}.types]] tables")
+    if len(raw) > MAX_TYPES:
+        r.fail(section, "types", f"{len(raw)} types; at most {MAX_TYPES}")
+    allowed = ("name", "prior") + TYPE_ENERGIES[section]
+    types = []
+    for k, table in enumerate(raw):
+        where = f"types item {k + 1}"
+        for key in table:
+            if key not in allowed:
+                r.fail(section, where, f"unknown key {key}; the keys of a type are {', '.join(allowed)}")
+        name = table.get("name")
+        if not isinstance(name, str) or not TYPE_NAME.match(name):
+            r.fail(section, where, f"name must be letters, digits, _ or -, found {shown(name)}")
+        if any(t.name == name for t in types):
+            r.fail(section, where, f"the name {shown(name)} is used twice")
+        if "prior" not in table:
+            r.fail(section, where, "prior missing (required)")
+        prior = float(r.number(section, "types", table["prior"]))
+        if not prior > 0:
+            r.fail(section, where, f"prior must be > 0, found {prior}")
+        energies = dict(own)
+        for key in TYPE_ENERGIES[section]:
+            if key in table:
+                v = Fraction(r.number(section, "types", table[key]))
+                positive = key.startswith("beta")
+                if v < 0 or (positive and v == 0):
+                    r.fail(section, where, f"{key} must be {'> 0' if positive else '>= 0'}, found {v}")
+                energies[key] = v
+        types.append(PlayerType(name, prior, **energies))
+    total = sum(t.prior for t in types)
+    if abs(total - 1) > PRIOR_TOLERANCE:
+        r.fail(section, "types", f"the priors sum to {total}, not 1 (within {PRIOR_TOLERANCE})")
+    if r.has(section, "type"):
+        drawn = r.raw(section, "type")
+        if not any(t.name == drawn for t in types):
+            r.fail(section, "type", f"{shown(drawn)} is not the name of a type in [[{section}.types]]")
+    return types
+
+
 class Spec:
     """The first game of a scenario: everything the states share and never change."""
 
@@ -334,6 +412,11 @@ class Spec:
         self.kappa_d = r.exact("defender", "kappa")
         self.rho_d = r.exact("defender", "rho")
         self.beta_d = r.exact("defender", "beta", positive=True)
+        # Private types (docs/MODEL.md, "Incomplete information"): one
+        # PlayerType per type; a player without `types` has one, its own.
+        self.has_types = r.has("attacker", "types") or r.has("defender", "types")
+        self.attacker_types = player_types(r, "attacker", self)
+        self.defender_types = player_types(r, "defender", self)
 
         self.a = r.real("game", "a", minimum=0.0)
         self.b = r.real("game", "b", minimum=0.0)
@@ -355,36 +438,43 @@ class Spec:
         self.steps_applied = 0
         self.moves_applied = 0
 
-    def attacks(self, e_a):
-        """The attacker's affordable moves at energy e_a, as sorted action ids."""
-        moves = self._attacks.get(e_a)
+    def attacks(self, e_a, beta_strong=None, beta=None):
+        """The attacker's affordable moves at energy e_a (with the given
+        costs, by default the scenario's), as sorted action ids."""
+        if beta_strong is None:
+            beta_strong, beta = self.beta_strong, self.beta
+        key = (e_a, beta_strong, beta)
+        moves = self._attacks.get(key)
         if moves is None:
             bits = [1 << i for i in range(self.m)]
             moves = []
             for ns in range(self.m + 1):
-                if ns * self.beta_strong > e_a:
+                if ns * beta_strong > e_a:
                     break
                 for strong in itertools.combinations(range(self.m), ns):
                     s = sum(bits[i] for i in strong)
                     rest = [i for i in range(self.m) if not s >> i & 1]
                     for nn in range(len(rest) + 1):
-                        if ns * self.beta_strong + nn * self.beta > e_a:
+                        if ns * beta_strong + nn * beta > e_a:
                             break
                         for normal in itertools.combinations(rest, nn):
                             moves.append(s | sum(bits[i] for i in normal) << self.m)
             moves.sort()
-            self._attacks[e_a] = moves
+            self._attacks[key] = moves
         return moves
 
-    def replies(self, normal, e_d):
-        """The defender's affordable recoveries of the normally jammed edges."""
-        key = (normal, e_d)
+    def replies(self, normal, e_d, beta_d=None):
+        """The defender's affordable recoveries of the normally jammed edges
+        (recovery cost beta_d, by default the scenario's)."""
+        if beta_d is None:
+            beta_d = self.beta_d
+        key = (normal, e_d, beta_d)
         moves = self._replies.get(key)
         if moves is None:
             jammed = [1 << i for i in range(self.m) if normal >> i & 1]
             moves = []
             for nd in range(len(jammed) + 1):
-                if nd * self.beta_d > e_d:
+                if nd * beta_d > e_d:
                     break
                 moves.extend(sum(c) for c in itertools.combinations(jammed, nd))
             moves.sort()
@@ -400,9 +490,11 @@ class Spec:
             self._groups[active] = c
         return c
 
-    def cost_a(self, action):
+    def cost_a(self, action, beta_strong=None, beta=None):
+        if beta_strong is None:
+            beta_strong, beta = self.beta_strong, self.beta
         s, nrm = action & self.full, action >> self.m
-        return self.beta_strong * s.bit_count() + self.beta * nrm.bit_count()
+        return beta_strong * s.bit_count() + beta * nrm.bit_count()
 
     def describe(self, action, player):
         def names(mask):
@@ -544,6 +636,177 @@ def make_game(spec):
     return FirstGame()
 
 
+def make_types_game(spec, public=False):
+    """The first game of `spec` with private types (docs/MODEL.md,
+    "Incomplete information") as a pyspiel.Game.
+
+    A chance node first draws the type profile (attacker type i, defender
+    type j) with probability p_i q_j (outcome id i * (number of defender
+    types) + j); then the h steps of the complete game, each type's moves
+    those its own energy affords, each type's energy following its own
+    kappa, rho and costs. A player's information state is its own type and
+    the public history of moves (the attack it is to reply to included):
+    `information_state_string`, through the game's observer.
+
+    With `public`, each player's information state also names the other's
+    type: the game in which nature's draw is seen by both (its value is the
+    prior's average of the complete games' values), the reference that
+    shows whether keeping the types private changes the value."""
+    import numpy as np
+    import pyspiel
+
+    n, h = spec.n, spec.horizon
+    attackers, defenders = spec.attacker_types, spec.defender_types
+    profiles = [(i, j, a.prior * d.prior) for i, a in enumerate(attackers) for j, d in enumerate(defenders)]
+    spread = max(spec.x0) - min(spec.x0)
+    bound = h * (spec.a * len(spec.z_pairs) * spread**2 + spec.b * (n * n - n)) + 1.0
+    game_type = pyspiel.GameType(
+        short_name="python_rhgame_first_game_types",
+        long_name="rhgame first rolling-horizon game with private types",
+        dynamics=pyspiel.GameType.Dynamics.SEQUENTIAL,
+        chance_mode=pyspiel.GameType.ChanceMode.EXPLICIT_STOCHASTIC,
+        information=pyspiel.GameType.Information.IMPERFECT_INFORMATION,
+        utility=pyspiel.GameType.Utility.ZERO_SUM,
+        reward_model=pyspiel.GameType.RewardModel.TERMINAL,
+        max_num_players=2,
+        min_num_players=2,
+        provides_information_state_string=True,
+        provides_information_state_tensor=False,
+        provides_observation_string=True,
+        provides_observation_tensor=False,
+        parameter_specification={},
+    )
+    game_info = pyspiel.GameInfo(
+        num_distinct_actions=4**spec.m,
+        max_chance_outcomes=len(profiles),
+        num_players=2,
+        min_utility=-bound,
+        max_utility=bound,
+        utility_sum=0.0,
+        max_game_length=2 * h,
+    )
+    chance_outcomes = [(k, p) for k, (_, _, p) in enumerate(profiles)]
+
+    class TypesState(pyspiel.State):
+        """The type profile, (x, each drawn type's energy, steps played), the
+        public history of moves and the attack awaiting its reply."""
+
+        def __init__(self, game):
+            super().__init__(game)
+            self._types = None
+            self._history = ()
+            self._played = 0
+            self._x = spec.x0
+            self._e_a = self._e_d = None
+            self._attack = -1
+            self._utility = 0.0
+
+        def current_player(self):
+            if self._types is None:
+                return pyspiel.PlayerId.CHANCE
+            if self._played == h:
+                return pyspiel.PlayerId.TERMINAL
+            return 0 if self._attack < 0 else 1
+
+        def chance_outcomes(self):
+            return list(chance_outcomes)
+
+        def _legal_actions(self, player):
+            if player == 0:
+                a = self._types[0]
+                return spec.attacks(self._e_a, a.beta_strong, a.beta)
+            return spec.replies(self._attack >> spec.m, self._e_d, self._types[1].beta)
+
+        def _apply_action(self, action):
+            if self._types is None:
+                i, j, _ = profiles[action]
+                self._types = (attackers[i], defenders[j])
+                self._e_a, self._e_d = attackers[i].kappa, defenders[j].kappa
+                return
+            spec.moves_applied += 1
+            self._history += (action,)
+            a, d = self._types
+            if self._attack < 0:
+                self._attack = action
+                self._e_a = self._e_a - spec.cost_a(action, a.beta_strong, a.beta) + a.rho
+                return
+            spec.steps_applied += 1
+            attack, self._attack = self._attack, -1
+            removed = (attack & spec.full) | (attack >> spec.m & ~action)
+            active = spec.full & ~removed
+            x = self._x
+            moved = list(x)
+            for bit, (i, j, w) in enumerate(spec.edges):
+                if active >> bit & 1:
+                    flow = w * (x[j] - x[i])
+                    moved[i] += flow
+                    moved[j] -= flow
+            self._x = tuple(moved)
+            z = sum((moved[i] - moved[j]) ** 2 for i, j in spec.z_pairs)
+            self._utility += spec.a * z - spec.b * spec.group_index(active)
+            self._e_d = self._e_d - d.beta * action.bit_count() + d.rho
+            self._played += 1
+
+        def _action_to_string(self, player, action):
+            if player == pyspiel.PlayerId.CHANCE:
+                i, j, _ = profiles[action]
+                return f"types {attackers[i].name}/{defenders[j].name}"
+            return spec.describe(action, player)
+
+        def is_terminal(self):
+            return self._types is not None and self._played == h
+
+        def returns(self):
+            if not self.is_terminal():
+                return [0.0, 0.0]
+            return [self._utility, -self._utility]
+
+        def info_state(self, player):
+            """What `player` knows: its own type and the public moves."""
+            if self._types is None:
+                known = "-"
+            elif public:
+                known = "/".join(t.name for t in self._types)
+            else:
+                known = self._types[player].name
+            return f"p{player} {known} | " + " ".join(map(str, self._history))
+
+        def __str__(self):
+            x = ", ".join(repr(v) for v in self._x)
+            names = "-" if self._types is None else "/".join(t.name for t in self._types)
+            return f"types {names}, step {self._played}: x = [{x}], e_A = {self._e_a}, e_D = {self._e_d}"
+
+    class TypesObserver:
+        """The information state (perfect recall) or the observation of a
+        player: its own type and the public history; no tensor."""
+
+        def __init__(self, iig_obs_type, params):
+            if params:
+                raise ValueError(f"observation parameters not supported; passed {params}")
+            self.tensor = np.zeros(0, np.float32)
+            self.dict = {}
+
+        def set_from(self, state, player):
+            pass
+
+        def string_from(self, state, player):
+            return state.info_state(player)
+
+    class TypesGame(pyspiel.Game):
+        """The first game of a rhgame scenario with private types."""
+
+        def __init__(self):
+            super().__init__(game_type, game_info, {})
+
+        def new_initial_state(self):
+            return TypesState(self)
+
+        def make_py_observer(self, iig_obs_type=None, params=None):
+            return TypesObserver(iig_obs_type, params)
+
+    return TypesGame()
+
+
 def machine_busy():
     """CPU seconds the whole machine has been busy (Linux /proc/stat), or None."""
     try:
@@ -575,6 +838,11 @@ def solve(spec):
     """Alpha-beta at the root: (value, best root action, Timing)."""
     from open_spiel.python.algorithms import minimax
 
+    if spec.has_types:
+        raise InputError(
+            f"{spec.path}: attacker.types: the scenario has private types; alpha-beta solves the complete "
+            "game only (solve-types solves the game with types)"
+        )
     game = make_game(spec)
     spec.steps_applied = spec.moves_applied = 0
     timing = Timing()
@@ -632,7 +900,9 @@ def rewrite(text, changes):
                 del pending[(s, key)]
 
     for line in lines:
-        head = re.match(r"^\s*\[([A-Za-z_]+)\]\s*(#.*)?$", line)
+        # [section] or [[section.types]] (an array of tables, whose keys
+        # belong to no section that `changes` names).
+        head = re.match(r"^\s*\[\[?([A-Za-z_.]+)\]\]?\s*(#.*)?$", line)
         if head:
             flush(section)
             section = head.group(1)
@@ -729,6 +999,295 @@ def cmd_check_small(args):
     return 1 if failures else 0
 
 
+# ---------------------------------------------------------------------------
+# The game with private types, solved by OpenSpiel's sequence-form LP.
+
+# cvxpy's name of the LP solver that sequence_form_lp.solve_zero_sum_game
+# hands the two programs to; OpenSpiel's default is ECOS (interior point).
+DEFAULT_LP_SOLVER = "ECOS"
+
+
+def solve_types(spec, lp_solver=None, public=False):
+    """The first game with private types by
+    open_spiel.python.algorithms.sequence_form_lp.solve_zero_sum_game:
+    (the attacker's value, the defender's value, information sets, Timing).
+    The time covers everything that call does: walking the game tree to
+    build both programs, solving them, and turning the realization plans
+    into behavioural policies. With `public`, the game in which both
+    players see both types (make_types_game)."""
+    from open_spiel.python.algorithms import sequence_form_lp
+
+    game = make_types_game(spec, public)
+    spec.steps_applied = spec.moves_applied = 0
+    timing = Timing()
+    v0, v1, policy0, _ = sequence_form_lp.solve_zero_sum_game(game, solver=lp_solver or DEFAULT_LP_SOLVER)
+    timing.stop()
+    return float(v0), float(v1), len(policy0.state_lookup), timing
+
+
+def package_version(name):
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return "unknown"
+
+
+def types_shape(spec):
+    """n, m, h and the type counts, as the tables print them."""
+    return f"n={spec.n} m={spec.m} h={spec.horizon} types={len(spec.attacker_types)}x{len(spec.defender_types)}"
+
+
+def cmd_solve_types(args):
+    spec = Spec(args.scenario)
+    try:
+        value, value_d, infosets, timing = solve_types(spec, args.lp_solver)
+    except TypeError:
+        # lp_solver.solve returns None when cvxpy's solver fails.
+        print(f"openspiel_peer: {args.scenario}: the LP solver {args.lp_solver} found no solution", file=sys.stderr)
+        return 1
+    print(
+        json.dumps(
+            {
+                "instance": args.name or Path(args.scenario).stem,
+                "shape": types_shape(spec),
+                "value": value,
+                "defender_value": value_d,
+                "seconds": round(timing.wall, 6),
+                "cpu_seconds": round(timing.cpu, 6),
+                "others_cores": None if timing.others is None else round(timing.others, 2),
+                "infosets": infosets,
+                "lp_solver": args.lp_solver,
+                "openspiel": openspiel_version(),
+                "cvxpy": package_version("cvxpy"),
+            }
+        ),
+        flush=True,
+    )
+    return 0
+
+
+# ---------------------------------------------------------------------------
+# Scenarios with types, written out for both solvers.
+
+
+def tenths(k):
+    """k/10 as TOML text with its exact decimal value."""
+    return f"{k // 10}.{k % 10}" if k >= 0 else "-" + tenths(-k)
+
+
+def hundredths(k):
+    return f"{k // 100}.{k % 100:02d}"
+
+
+def types_toml(title, n, edges, weights, x, a, b, h, attacker, defender, attacker_types, defender_types, game=()):
+    """A scenario with types whose run is its first game alone (game.steps =
+    1). Numbers are given as TOML text; `attacker` / `defender` map the
+    energy keys to the player's own values, each type is (name, prior,
+    {key: value}) with the keys it overrides; `game` are more lines of
+    [game]."""
+    lines = [f"# {title}", "[graph]", f"n = {n}"]
+    lines.append("edges = [" + ", ".join(f"[{i + 1}, {j + 1}]" for i, j in edges) + "]")
+    lines.append("weights = [" + ", ".join(weights) + "]")
+    lines += ["", "[initial]", "x = [" + ", ".join(x) + "]", ""]
+    for section, own, types in (("attacker", attacker, attacker_types), ("defender", defender, defender_types)):
+        lines.append(f"[{section}]")
+        lines += [f"{key} = {value}" for key, value in own.items()]
+        lines.append("")
+        for name, prior, overrides in types:
+            lines += [f"[[{section}.types]]", f'name = "{name}"', f"prior = {prior}"]
+            lines += [f"{key} = {value}" for key, value in overrides.items()]
+            lines.append("")
+    lines += ["[game]", f"a = {a}", f"b = {b}", f"horizon = {h}", "period = 1", "steps = 1", *game]
+    return "\n".join(lines) + "\n"
+
+
+def tree_leaves(spec):
+    """Terminal histories of the game with types, summed over the type
+    profiles (the size of OpenSpiel's game tree, without its chance node)."""
+    total = 0
+    for a in spec.attacker_types:
+        for d in spec.defender_types:
+            memo = {}
+
+            def leaves(e_a, e_d, left, a=a, d=d, memo=memo):
+                if left == 0:
+                    return 1
+                key = (e_a, e_d, left)
+                if key not in memo:
+                    count = 0
+                    for attack in spec.attacks(e_a, a.beta_strong, a.beta):
+                        e_a2 = e_a - spec.cost_a(attack, a.beta_strong, a.beta) + a.rho
+                        for reply in spec.replies(attack >> spec.m, e_d, d.beta):
+                            count += leaves(e_a2, e_d - d.beta * reply.bit_count() + d.rho, left - 1)
+                    memo[key] = count
+                return memo[key]
+
+            total += leaves(a.kappa, d.kappa, spec.horizon)
+    return total
+
+
+# The random instances of check-types stay below this many terminal
+# histories, so that each takes OpenSpiel well under a second or two.
+CHECK_LEAVES = 20000
+
+
+def random_types_instance(seed):
+    """A tiny random scenario with types, the same for the same seed: a
+    path or star of 3-4 agents, h = 1-2, 1-3 types per player with random
+    priors (hundredths summing to 1) and random kappa, rho (and now and then
+    beta, beta_strong) overrides; every number in tenths, so energies are
+    exact and affordability is often decided by equality. Returns the TOML
+    text and the Spec."""
+    rng = random.Random(seed)
+    while True:
+        n = rng.choice((3, 4))
+        kind = rng.choice(("path", "star"))
+        edges = family(kind, n)
+        rng.shuffle(edges)
+        edges = [(j, i) if rng.random() < 0.5 else (i, j) for i, j in edges]
+        weights = [tenths(rng.randint(1, 3)) for _ in edges]
+        x = [tenths(rng.randint(-10, 10)) for _ in range(n)]
+        a, b = tenths(rng.randint(1, 10)), tenths(rng.randint(0, 10))
+        # h = 2 twice as often: with h = 1 the defender's private type
+        # rarely changes the attacker's choice.
+        h = rng.choice((1, 2, 2))
+        beta = rng.randint(3, 10)
+        beta_strong = beta + rng.randint(1, 8)
+        beta_d = rng.randint(2, 10)
+        attacker = {
+            "kappa": tenths(rng.randint(0, 20)),
+            "rho": tenths(rng.randint(0, 15)),
+            "beta": tenths(beta),
+            "beta_strong": tenths(beta_strong),
+        }
+        defender = {"kappa": tenths(rng.randint(0, 15)), "rho": tenths(rng.randint(0, 10)), "beta": tenths(beta_d)}
+
+        def types(prefix, count, costs):
+            cuts = sorted(rng.sample(range(1, 100), count - 1))
+            priors = [hi - lo for lo, hi in zip([0] + cuts, cuts + [100], strict=True)]
+            out = []
+            for k, prior in enumerate(priors):
+                overrides = {}
+                if rng.random() < 0.9:
+                    overrides["kappa"] = tenths(rng.randint(0, 25))
+                if rng.random() < 0.6:
+                    overrides["rho"] = tenths(rng.randint(0, 15))
+                if rng.random() < 0.2:
+                    overrides.update(costs())
+                out.append((f"{prefix}{k + 1}", hundredths(prior), overrides))
+            return out
+
+        def attacker_costs():
+            beta = rng.randint(3, 10)
+            return {"beta": tenths(beta), "beta_strong": tenths(beta + rng.randint(1, 8))}
+
+        # 1-3 types, two more often than one or three.
+        attacker_types = types("a", rng.choice((1, 2, 2, 3)), attacker_costs)
+        defender_types = types("d", rng.choice((1, 2, 2, 3)), lambda: {"beta": tenths(rng.randint(2, 10))})
+        game = ['z_laplacian = "graph"'] if rng.random() < 0.25 else []
+        text = types_toml(
+            f"openspiel-peer check-types instance, seed {seed} ({kind} of {n} agents)",
+            n,
+            edges,
+            weights,
+            x,
+            a,
+            b,
+            h,
+            attacker,
+            defender,
+            attacker_types,
+            defender_types,
+            game,
+        )
+        with tempfile.TemporaryDirectory() as work:
+            path = Path(work) / f"seed{seed}.toml"
+            path.write_text(text, encoding="utf-8")
+            spec = Spec(path)
+        if tree_leaves(spec) <= CHECK_LEAVES:
+            spec.kind = kind
+            return text, spec
+
+
+def rhgame_summary(rhgame, scenario, work):
+    """rhgame's summary.json of `rhgame run SCENARIO --threads 1`."""
+    out = Path(work) / "out"
+    done = subprocess.run(
+        [rhgame, "run", str(scenario), "--out", str(out), "--json", "--quiet", "--threads", "1"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if done.returncode != 0:
+        raise RuntimeError(f"rhgame run {scenario} failed: {done.stderr.strip()}")
+    return json.loads(done.stdout)
+
+
+def relative_difference(u, v):
+    return abs(u - v) / max(1.0, abs(u), abs(v))
+
+
+# check-types: |u - v| <= 1e-6 max(1, |u|, |v|) (ECOS, OpenSpiel's default
+# LP solver, is an interior-point method with tolerances of 1e-7).
+TYPES_TOLERANCE = 1e-6
+
+
+def cmd_random_types(args):
+    text, spec = random_types_instance(args.seed)
+    Path(args.out).write_text(text, encoding="utf-8")
+    print(f"seed={args.seed} {spec.kind} {types_shape(spec)}")
+    return 0
+
+
+def cmd_check_types(args):
+    """Random tiny games with types, rhgame's value against OpenSpiel's.
+    Each line also gives the value of the same game with both types public
+    (OpenSpiel's LP again), to show on how many instances keeping the types
+    private changes the value, i.e. how many test more than the complete
+    games."""
+    failures = informative = 0
+    worst = 0.0
+    with tempfile.TemporaryDirectory() as work:
+        for seed in range(args.seed, args.seed + args.count):
+            text, spec = random_types_instance(seed)
+            path = Path(work) / f"seed{seed}.toml"
+            path.write_text(text, encoding="utf-8")
+            summary = rhgame_summary(args.rhgame, path, work)
+            expected, rh_s = summary["games"][0]["value"], summary["solver"]["seconds"]
+            try:
+                value, _, _, timing = solve_types(spec, args.lp_solver)
+                os_s = timing.wall
+                public = solve_types(spec, args.lp_solver, public=True)[0]
+            except TypeError:
+                # lp_solver.solve returns None when cvxpy's solver fails.
+                value = os_s = public = float("nan")
+            diff = relative_difference(value, expected)
+            ok = diff <= TYPES_TOLERANCE
+            worst = max(worst, diff) if ok else (diff if diff == diff else float("inf"))
+            failures += not ok
+            matters = relative_difference(public, value) > TYPES_TOLERANCE
+            informative += matters
+            print(
+                f"{'ok  ' if ok else 'FAIL'} seed={seed} {spec.kind}{spec.n} n={spec.n} m={spec.m} h={spec.horizon} "
+                f"types={len(spec.attacker_types)}x{len(spec.defender_types)}: "
+                f"rhgame {expected!r} ({rh_s:.4f} s), OpenSpiel {value!r} ({os_s:.3f} s), "
+                f"relative difference {diff:.1e}; types public: {public:.6f}{' (differs)' if matters else ''}",
+                flush=True,
+            )
+            if not ok:
+                print(
+                    f"     the instance: {Path(sys.argv[0]).name} random-types {seed} FILE, or "
+                    f"scripts/openspiel-peer --check-types --seed {seed} --count 1",
+                    flush=True,
+                )
+    print(
+        f"check-types: largest relative difference {worst:.1e} (tolerance {TYPES_TOLERANCE:g}, LP solver "
+        f"{args.lp_solver}); private types change the value on {informative} of {args.count} instances"
+    )
+    print(f"check-types: {args.count - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -743,6 +1302,21 @@ def main(argv):
     p = sub.add_parser("check-small", help="compare the values with rhgame's on tiny scenarios")
     p.add_argument("--rhgame", default=str(REPO / "target/release/rhgame"))
     p.set_defaults(run=cmd_check_small)
+    p = sub.add_parser("solve-types", help="solve the first game with private types by OpenSpiel's sequence-form LP")
+    p.add_argument("scenario")
+    p.add_argument("--name", help="the instance name printed (default: the file's stem)")
+    p.add_argument("--lp-solver", default=DEFAULT_LP_SOLVER, help="cvxpy's LP solver (default: OpenSpiel's, ECOS)")
+    p.set_defaults(run=cmd_solve_types)
+    p = sub.add_parser("random-types", help="write check-types' random instance of a seed")
+    p.add_argument("seed", type=int)
+    p.add_argument("out")
+    p.set_defaults(run=cmd_random_types)
+    p = sub.add_parser("check-types", help="random tiny games with types, rhgame against OpenSpiel's LP")
+    p.add_argument("--rhgame", default=str(REPO / "target/release/rhgame"))
+    p.add_argument("--count", type=int, default=20, help="how many instances (default 20)")
+    p.add_argument("--seed", type=int, default=0, help="the first seed (default 0); seeds SEED..SEED+COUNT-1")
+    p.add_argument("--lp-solver", default=DEFAULT_LP_SOLVER, help="cvxpy's LP solver (default: OpenSpiel's, ECOS)")
+    p.set_defaults(run=cmd_check_types)
     args = parser.parse_args(argv)
     try:
         return args.run(args)
