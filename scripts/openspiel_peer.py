@@ -1,4 +1,4 @@
-"""The first game of a rhgame scenario as an OpenSpiel game, solved by OpenSpiel's alpha-beta.
+"""The first game of a rhgame scenario as an OpenSpiel game, solved by OpenSpiel's alpha-beta or sequence-form LP.
 
 This is the peer of rhgame's exact solver in BENCHMARKS.md ("OpenSpiel"): the
 first rolling-horizon game of docs/MODEL.md (Secs. 1-4 there; the paper's
@@ -23,6 +23,17 @@ the agent-group index of the graph left. Energies are exact fractions of
 the decimal text of the file: e <- e - cost + rho. The terminal returns are
 U^A = r_0 + ... + r_{h-1} for the attacker and -U^A for the defender.
 
+With private types (docs/MODEL.md, "Incomplete information") the game is
+one of imperfect information: a chance node first draws the type profile
+(attacker type i, defender type j, independently: probability p_i q_j),
+then the h steps above, each type's moves those its own energy affords and
+each type's energy following its own kappa, rho and costs. A player's
+information state is its own type and the public history of moves (for
+the defender, the attack it replies to included). This game is solved by
+`open_spiel.python.algorithms.sequence_form_lp.solve_zero_sum_game`
+(Koller, Megiddo and von Stengel's sequence-form LPs; OpenSpiel hands
+them to cvxpy, by default with ECOS), whose first value is the attacker's.
+
 Action ids: an attack is S | N << m (bit i = edge e_i, in the file's edge
 order), a recovery is D; legal actions are listed in increasing id, as
 OpenSpiel asks, so alpha-beta tries "no attack" first and, among attacks,
@@ -41,6 +52,20 @@ target/openspiel-venv):
                                   games[0].value); print its shape (n, m, h)
   check-small --rhgame BIN        solve a few tiny scenarios both ways and
                                   compare the values (exit 1 on a mismatch)
+  solve-types SCENARIO [--name NAME] [--lp-solver S]
+                                  solve the first game with types by the
+                                  sequence-form LP, print one JSON line
+                                  (instance, shape, value, defender_value,
+                                  seconds, cpu_seconds, others_cores,
+                                  infosets, lp_solver, openspiel, cvxpy)
+  random-types SEED OUT           write check-types' random instance of SEED
+  check-types --rhgame BIN [--count N] [--seed S] [--lp-solver S]
+                                  random tiny games with types (seeds S ..
+                                  S+N-1) solved both ways; exit 1 when a
+                                  value differs by more than 1e-6 relative
+  types-bench --rhgame BIN --out FILE [--quick] [...]
+                                  the benchmark of games with types; writes
+                                  the "## Private types" section to FILE
 
 Bad input: a message naming the file, the key and the problem, exit 2.
 """
@@ -1263,7 +1288,7 @@ def cmd_check_types(args):
                 value = os_s = public = float("nan")
             diff = relative_difference(value, expected)
             ok = diff <= TYPES_TOLERANCE
-            worst = max(worst, diff) if ok else (diff if diff == diff else float("inf"))
+            worst = max(worst, diff if diff == diff else float("inf"))
             failures += not ok
             matters = relative_difference(public, value) > TYPES_TOLERANCE
             informative += matters
@@ -1276,8 +1301,8 @@ def cmd_check_types(args):
             )
             if not ok:
                 print(
-                    f"     the instance: {Path(sys.argv[0]).name} random-types {seed} FILE, or "
-                    f"scripts/openspiel-peer --check-types --seed {seed} --count 1",
+                    f"     again: scripts/openspiel-peer --check-types --seed {seed} --count 1; the scenario: "
+                    f"target/openspiel-venv/bin/python scripts/openspiel_peer.py random-types {seed} FILE",
                     flush=True,
                 )
     print(
@@ -1286,6 +1311,339 @@ def cmd_check_types(args):
     )
     print(f"check-types: {args.count - failures} passed, {failures} failed")
     return 1 if failures else 0
+
+
+# ---------------------------------------------------------------------------
+# The benchmark of games with private types ("## Private types" of
+# BENCHMARKS.md).
+
+# The types of the benchmark instances, in the order they are added: the
+# first is the paper's Sec. 8.1.1 player (examples/path4.toml), the others
+# weaker or richer. (name, prior numerator, kappa, rho).
+BENCH_ATTACKER_TYPES = [("strong", "2.6", "2.6"), ("weak", "1.0", "1.0"), ("medium", "2.0", "1.5"), ("rich", "3.0", "3.0")]
+BENCH_DEFENDER_TYPES = [("slow", "0.8", "0.3"), ("fast", "2.0", "1.0"), ("medium", "1.2", "0.6"), ("rich", "3.0", "2.0")]
+BENCH_PRIORS = {1: ["1"], 2: ["0.6", "0.4"], 3: ["0.5", "0.3", "0.2"], 4: ["0.4", "0.3", "0.2", "0.1"]}
+
+
+def bench_types_instance(kind, n, h, na, nd):
+    """A benchmark scenario with types: examples/path4.toml's parameters
+    (a = 0.9, b = 0.1, beta = beta_D = 1, beta_strong = 2) on the graph
+    `kind` of n agents, states spread evenly over [-1, 1] (path4's own on
+    4 agents), horizon h, the first na attacker and nd defender types of
+    BENCH_*_TYPES. Returns (name, TOML text)."""
+    edges = family(kind, n)
+    degree = max(sum(1 for e in edges if i in e) for i in range(n))
+    weight = "0.2" if degree <= 3 else "0.15"
+    if kind == "path" and n == 4:
+        x = ["1.0", "0.75", "0.75", "-1.0"]
+    else:
+        x = [repr(round(1 - 2 * i / (n - 1), 6)) for i in range(n)]
+
+    def types(table, count):
+        if count == 1:
+            return []
+        return [
+            (name, prior, {"kappa": kappa, "rho": rho})
+            for (name, kappa, rho), prior in zip(table[:count], BENCH_PRIORS[count], strict=True)
+        ]
+
+    name = f"{kind}{n}-h{h}-{na}x{nd}"
+    strong, defender = BENCH_ATTACKER_TYPES[0], BENCH_DEFENDER_TYPES[0]
+    text = types_toml(
+        f"openspiel-peer --types benchmark instance {name}",
+        n,
+        edges,
+        [weight] * len(edges),
+        x,
+        "0.9",
+        "0.1",
+        h,
+        {"kappa": strong[1], "rho": strong[2], "beta": "1.0", "beta_strong": "2.0"},
+        {"kappa": defender[1], "rho": defender[2], "beta": "1.0"},
+        types(BENCH_ATTACKER_TYPES, na),
+        types(BENCH_DEFENDER_TYPES, nd),
+        ["max_nodes = 1e12"],
+    )
+    return name, text
+
+
+# The instances of the table, in growing size: rhgame's time against
+# OpenSpiel's, until OpenSpiel runs out of time or memory. (kind, n, h,
+# attacker types, defender types).
+TYPES_TABLE = [
+    ("path", 4, 2, 2, 2),
+    ("star", 5, 2, 2, 2),
+    ("star", 5, 2, 3, 3),
+    ("cycle", 5, 2, 2, 2),
+    ("path", 4, 3, 2, 1),
+    ("cycle", 5, 2, 3, 3),
+]
+# The ladder for the largest game rhgame solves within the time limit,
+# rhgame alone, in growing size; it stops at the first rung over the limit.
+TYPES_LADDER = [
+    ("cycle", 6, 2, 2, 2),
+    ("star", 5, 2, 4, 4),
+    ("cycle", 6, 2, 3, 3),
+    ("cycle", 7, 2, 2, 2),
+    ("path", 4, 3, 2, 2),
+    ("cycle", 6, 2, 4, 4),
+]
+
+
+def wait_quiet(seconds):
+    """Waits until the rest of the machine has used less than half a core
+    for 2 s, or `seconds` have passed."""
+    deadline = time.monotonic() + seconds
+    while True:
+        b0 = machine_busy()
+        if b0 is None:
+            return
+        time.sleep(2)
+        if (machine_busy() - b0) / 2 < 0.5 or time.monotonic() >= deadline:
+            return
+
+
+def load_average():
+    try:
+        with open("/proc/loadavg", encoding="ascii") as f:
+            return " ".join(f.read().split()[:3])
+    except OSError:
+        return "unknown"
+
+
+def median(values):
+    values = sorted(values)
+    return values[(len(values) - 1) // 2]
+
+
+def rhgame_timed(rhgame, path, work, reps, timeout=None):
+    """(value, median solver.seconds over `reps` runs, public tree nodes), or
+    None when a run took longer than `timeout` seconds."""
+    times = []
+    for _ in range(reps):
+        try:
+            done = subprocess.run(
+                [rhgame, "run", str(path), "--out", str(Path(work) / "out"), "--json", "--quiet", "--threads", "1"],
+                capture_output=True,
+                text=True,
+                check=False,
+                timeout=timeout,
+            )
+        except subprocess.TimeoutExpired:
+            return None
+        if done.returncode != 0:
+            raise RuntimeError(f"rhgame run {path} failed: {done.stderr.strip()}")
+        summary = json.loads(done.stdout)
+        times.append(summary["solver"]["seconds"])
+    return summary["games"][0]["value"], median(times), summary["solver"]["nodes"]
+
+
+def openspiel_timed(path, name, lp_solver, timeout, memory_gb):
+    """OpenSpiel's run (solve-types) in a process of its own with a time and
+    an address-space limit: its JSON, or "timeout" / "memory"."""
+    import resource
+
+    def limit():
+        cap = int(memory_gb * 2**30)
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+
+    command = [sys.executable, __file__, "solve-types", str(path), "--name", name, "--lp-solver", lp_solver]
+    try:
+        done = subprocess.run(
+            command, capture_output=True, text=True, check=False, timeout=timeout, preexec_fn=limit
+        )
+    except subprocess.TimeoutExpired:
+        return "timeout"
+    if done.returncode != 0:
+        if "MemoryError" in done.stderr or "Unable to allocate" in done.stderr or done.returncode < 0:
+            return "memory"
+        raise RuntimeError(f"OpenSpiel's run of {name} failed: {done.stderr.strip()[-2000:]}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def cmd_types_bench(args):
+    started = time.monotonic()
+    load_before = load_average()
+    rows, ladder = [], []
+    disagree = False
+    openspiel_stop = None
+    info = {}
+    table = TYPES_TABLE[:1] if args.quick else TYPES_TABLE
+    with tempfile.TemporaryDirectory() as work:
+
+        def write(instance):
+            name, text = bench_types_instance(*instance)
+            path = Path(work) / f"{name}.toml"
+            path.write_text(text, encoding="utf-8")
+            return name, path, Spec(path)
+
+        for instance in table:
+            name, path, spec = write(instance)
+            leaves = tree_leaves(spec)
+            rh_value, rh_s, rh_nodes = rhgame_timed(args.rhgame, path, work, args.reps)
+            print(f"{name}: rhgame {rh_value!r} in {rh_s} s (median of {args.reps}), {rh_nodes} nodes", file=sys.stderr)
+            row = {"name": name, "spec": spec, "leaves": leaves, "rh": (rh_value, rh_s, rh_nodes), "os": None}
+            if openspiel_stop is None:
+                wait_quiet(args.quiet_wait)
+                print(f"{name}: OpenSpiel sequence-form LP (timeout {args.timeout} s) ...", file=sys.stderr)
+                result = openspiel_timed(path, name, args.lp_solver, args.timeout, args.memory_gb)
+                if isinstance(result, str):
+                    openspiel_stop = (name, result)
+                    print(f"{name}: OpenSpiel stopped ({result})", file=sys.stderr)
+                else:
+                    info = result
+                    ok = relative_difference(result["value"], rh_value) <= TYPES_TOLERANCE
+                    disagree |= not ok
+                    result["agree"] = ok
+                    print(
+                        f"{name}: OpenSpiel {result['value']!r} in {result['seconds']} s "
+                        f"({result['cpu_seconds']} s CPU, others {result['others_cores']} cores); agree: {ok}",
+                        file=sys.stderr,
+                    )
+                row["os"] = result
+            rows.append(row)
+        if not args.quick:
+            for instance in TYPES_LADDER:
+                name, path, spec = write(instance)
+                result = rhgame_timed(args.rhgame, path, work, 1, timeout=2 * args.limit)
+                print(f"{name}: rhgame {result}", file=sys.stderr)
+                ladder.append((name, spec, result))
+                if result is None or result[1] > args.limit:
+                    break
+    load_after = load_average()
+    minutes = (time.monotonic() - started) / 60
+    Path(args.out).write_text(
+        types_section(args, rows, ladder, openspiel_stop, info, load_before, load_after, minutes), encoding="utf-8"
+    )
+    if disagree:
+        print("openspiel_peer: OpenSpiel and rhgame disagree on a value (see the table)", file=sys.stderr)
+        return 1
+    return 0
+
+
+def machine_line():
+    """Date, commit, cores, CPU model and Python, as the sections of BENCHMARKS.md give them."""
+    import platform
+
+    def git(*command):
+        done = subprocess.run(["git", *command], cwd=REPO, capture_output=True, text=True, check=False)
+        return done.stdout.strip() if done.returncode == 0 else None
+
+    commit = git("rev-parse", "--short", "HEAD") or "unknown"
+    if git("status", "--porcelain", "--untracked-files=no"):
+        commit += " (with uncommitted changes)"
+    model = "unknown CPU"
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            model = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    day = time.strftime("%Y-%m-%d", time.gmtime())
+    return f"{day}, commit {commit}, {os.cpu_count()} cores ({model}), Python {platform.python_version()}"
+
+
+def types_section(args, rows, ladder, openspiel_stop, info, load_before, load_after, minutes):
+    """The "## Private types" section of BENCHMARKS.md."""
+    limit = args.limit
+    out = [
+        "## Private types",
+        "",
+        "`scripts/openspiel-peer --types --write`: the first game of scenarios with private types",
+        '(docs/MODEL.md, "Incomplete information": nature draws the type profile from the priors, each',
+        "player knows its own type and sees every move) solved by rhgame's exact solver (sequence-form",
+        "linear programs solved by microlp, a best-response certificate) and by OpenSpiel's",
+        f"`open_spiel.python.algorithms.sequence_form_lp.solve_zero_sum_game` (OpenSpiel {info.get('openspiel', '?')} from",
+        f"PyPI, its LP handed to cvxpy {info.get('cvxpy', '?')} with {args.lp_solver}, OpenSpiel's default solver) on the game",
+        "written as a Python `pyspiel.Game` with a chance node for the type profile and information",
+        "states (own type, public moves) in `scripts/openspiel_peer.py`, in the same invocation, instance",
+        "after instance. Both read the same scenario file; the values are the attacker's U^A of the first",
+        "game and agree when |u - v| <= 1e-6 max(1, |u|, |v|) (ECOS is an interior-point method with",
+        "tolerances of 1e-7).",
+        "",
+        f"- {machine_line()}",
+        f"- load average before / after: {load_before} / {load_after}. The machine is shared with other",
+        "  developers and noisy: each OpenSpiel run waited for a quiet moment (other processes below half",
+        f"  a core, at most {args.quiet_wait} s); its CPU s is the time it got, others the cores everything",
+        "  else used meanwhile.",
+        "- instances: examples/path4.toml's parameters (a = 0.9, b = 0.1, beta = beta_D = 1,",
+        "  beta_strong = 2, weights 0.2, 0.15 where an agent has more than 3 neighbours) on the graph named,",
+        "  horizon h, and the first A x D types of these (kappa, rho): attacker strong (2.6, 2.6, the",
+        "  paper's), weak (1, 1), medium (2, 1.5), rich (3, 3); defender slow (0.8, 0.3, the paper's),",
+        "  fast (2, 1), medium (1.2, 0.6), rich (3, 2); priors 0.6/0.4, 0.5/0.3/0.2 or 0.4/0.3/0.2/0.1.",
+        "  `bench_types_instance` in scripts/openspiel_peer.py writes them. leaves: terminal histories of",
+        "  OpenSpiel's tree (all type profiles); rhgame nodes: steps of rhgame's public tree.",
+        "- rhgame s: `rhgame run --threads 1` on the scenario (game.steps = 1: its run solves the first game",
+        f"  alone), `solver.seconds` of summary.json, median of {args.reps} runs; rhgame value: `games[0].value`.",
+        "- OpenSpiel s: wall clock of `solve_zero_sum_game`, one run (the Python start and the import not",
+        "  counted): walking the game tree to build both programs, cvxpy solving them, the behavioural",
+        f"  policies; infosets: both players' information sets. Each run had {args.timeout} s and",
+        f"  {args.memory_gb:g} GiB of address space (the LP's constraint matrices are dense numpy arrays).",
+        "- ratio: OpenSpiel s / rhgame s.",
+        "",
+        "| instance | n | m | h | types | leaves | rhgame nodes | rhgame s | OpenSpiel s | OpenSpiel CPU s | others "
+        "| OpenSpiel infosets | ratio | rhgame value | OpenSpiel value | agree |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for row in rows:
+        spec, (rh_value, rh_s, rh_nodes), result = row["spec"], row["rh"], row["os"]
+        shape = (
+            f"{spec.n} | {spec.m} | {spec.horizon} | {len(spec.attacker_types)}x{len(spec.defender_types)} "
+            f"| {row['leaves']} | {rh_nodes} | {rh_s:.4f}"
+        )
+        if result is None:
+            cells = "not run | - | - | - | - | " + f"{rh_value!r} | - | -"
+        elif result == "timeout":
+            cells = f"> {args.timeout} (timeout) | - | - | - | > {args.timeout / rh_s:.0f}x | {rh_value!r} | - | -"
+        elif result == "memory":
+            cells = f"out of memory ({args.memory_gb:g} GiB) | - | - | - | - | {rh_value!r} | - | -"
+        else:
+            others = "-" if result["others_cores"] is None else f"{result['others_cores']:.2f}"
+            cells = (
+                f"{result['seconds']:.3f} | {result['cpu_seconds']:.3f} | {others} | {result['infosets']} "
+                f"| {result['seconds'] / rh_s:.1f}x | {rh_value!r} | {result['value']!r} "
+                f"| {'yes' if result['agree'] else 'no'}"
+            )
+        out.append(f"| {row['name']} | {shape} | {cells} |")
+    out.append("")
+    if openspiel_stop:
+        name, why = openspiel_stop
+        what = f"ran out of its {args.timeout} s" if why == "timeout" else f"ran out of its {args.memory_gb:g} GiB"
+        out += [f"OpenSpiel {what} on {name}; the instances after it were solved by rhgame alone.", ""]
+    if ladder:
+        out += [
+            f"The largest game rhgame solves within {limit} s: rhgame alone on a ladder of growing instances",
+            f"(one run each, stopped at the first over {limit} s; a run is cut at {2 * limit} s).",
+            "",
+            "| instance | n | m | h | types | leaves | rhgame nodes | rhgame s |",
+            "|---|---|---|---|---|---|---|---|",
+        ]
+        best = None
+        for name, spec, result in ladder:
+            types = f"{len(spec.attacker_types)}x{len(spec.defender_types)}"
+            seconds = f"> {2 * limit} (cut)" if result is None else f"{result[1]:.2f}"
+            nodes = "-" if result is None else str(result[2])
+            out.append(
+                f"| {name} | {spec.n} | {spec.m} | {spec.horizon} | {types} | {tree_leaves(spec)} | {nodes} | {seconds} |"
+            )
+            if result is not None and result[1] <= limit:
+                best = (name, spec, result)
+        out.append("")
+        if best:
+            name, spec, result = best
+            out.append(
+                f"Largest within {limit} s: {name} ({spec.n} agents, {spec.m} edges, h = {spec.horizon}, "
+                f"{len(spec.attacker_types)} x {len(spec.defender_types)} types, {result[2]} nodes) in {result[1]:.1f} s."
+            )
+        else:
+            out.append(f"No rung of the ladder was solved within {limit} s.")
+        out.append("")
+    out += [
+        f"This comparison took {minutes:.1f} min (waits included); `scripts/openspiel-peer --types` prints",
+        "the section without writing it, `--types --quick` runs the first instance alone.",
+        "`scripts/openspiel-peer --check-types` checks the Python game against rhgame on random tiny games",
+        "with types (paths and stars of 3-4 agents, h = 1-2, 1-3 types per player), seed by seed.",
+    ]
+    return "\n".join(out) + "\n"
 
 
 def main(argv):
@@ -1317,6 +1675,17 @@ def main(argv):
     p.add_argument("--seed", type=int, default=0, help="the first seed (default 0); seeds SEED..SEED+COUNT-1")
     p.add_argument("--lp-solver", default=DEFAULT_LP_SOLVER, help="cvxpy's LP solver (default: OpenSpiel's, ECOS)")
     p.set_defaults(run=cmd_check_types)
+    p = sub.add_parser("types-bench", help="rhgame against OpenSpiel on games with types; writes a section")
+    p.add_argument("--rhgame", default=str(REPO / "target/release/rhgame"))
+    p.add_argument("--out", required=True, help="where the markdown section goes")
+    p.add_argument("--reps", type=int, default=3, help="rhgame runs per instance, the median reported (default 3)")
+    p.add_argument("--timeout", type=int, default=600, help="seconds for each OpenSpiel run (default 600)")
+    p.add_argument("--memory-gb", type=float, default=8, help="address space of each OpenSpiel run (default 8)")
+    p.add_argument("--limit", type=int, default=60, help="the ladder's time limit for rhgame (default 60 s)")
+    p.add_argument("--quiet-wait", type=int, default=300, help="longest wait for a quiet machine (default 300 s)")
+    p.add_argument("--quick", action="store_true", help="the first instance alone, no ladder")
+    p.add_argument("--lp-solver", default=DEFAULT_LP_SOLVER, help="cvxpy's LP solver (default: OpenSpiel's, ECOS)")
+    p.set_defaults(run=cmd_types_bench)
     args = parser.parse_args(argv)
     try:
         return args.run(args)
