@@ -1374,8 +1374,8 @@ TYPES_TABLE = [
     ("path", 4, 2, 2, 2),
     ("star", 5, 2, 2, 2),
     ("star", 5, 2, 3, 3),
-    ("cycle", 5, 2, 2, 2),
     ("path", 4, 3, 2, 1),
+    ("cycle", 5, 2, 2, 2),
     ("cycle", 5, 2, 3, 3),
 ]
 # The ladder for the largest game rhgame solves within the time limit,
