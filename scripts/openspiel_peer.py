@@ -1379,14 +1379,19 @@ TYPES_TABLE = [
     ("cycle", 5, 2, 3, 3),
 ]
 # The ladder for the largest game rhgame solves within the time limit,
-# rhgame alone, in growing size; it stops at the first rung over the limit.
+# rhgame alone, in growing size (terminal histories of the game tree); its
+# time is not monotone in that size (it grows with rhgame's public tree and
+# the number of types), so the ladder goes on past a rung over the limit and
+# stops after two in a row.
 TYPES_LADDER = [
     ("cycle", 6, 2, 2, 2),
     ("star", 5, 2, 4, 4),
+    ("path", 4, 3, 2, 2),
     ("cycle", 6, 2, 3, 3),
     ("cycle", 7, 2, 2, 2),
-    ("path", 4, 3, 2, 2),
-    ("cycle", 6, 2, 4, 4),
+    ("path", 4, 3, 3, 3),
+    ("cycle", 7, 2, 3, 3),
+    ("cycle", 8, 2, 2, 2),
 ]
 
 
@@ -1440,7 +1445,8 @@ def rhgame_timed(rhgame, path, work, reps, timeout=None):
 
 def openspiel_timed(path, name, lp_solver, timeout, memory_gb):
     """OpenSpiel's run (solve-types) in a process of its own with a time and
-    an address-space limit: its JSON, or "timeout" / "memory"."""
+    an address-space limit: its JSON, "timeout", or ("memory", seconds until
+    it failed)."""
     import resource
 
     def limit():
@@ -1448,6 +1454,7 @@ def openspiel_timed(path, name, lp_solver, timeout, memory_gb):
         resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
 
     command = [sys.executable, __file__, "solve-types", str(path), "--name", name, "--lp-solver", lp_solver]
+    started = time.perf_counter()
     try:
         done = subprocess.run(
             command, capture_output=True, text=True, check=False, timeout=timeout, preexec_fn=limit
@@ -1456,7 +1463,7 @@ def openspiel_timed(path, name, lp_solver, timeout, memory_gb):
         return "timeout"
     if done.returncode != 0:
         if "MemoryError" in done.stderr or "Unable to allocate" in done.stderr or done.returncode < 0:
-            return "memory"
+            return ("memory", time.perf_counter() - started)
         raise RuntimeError(f"OpenSpiel's run of {name} failed: {done.stderr.strip()[-2000:]}")
     return json.loads(done.stdout.strip().splitlines()[-1])
 
@@ -1487,7 +1494,7 @@ def cmd_types_bench(args):
                 wait_quiet(args.quiet_wait)
                 print(f"{name}: OpenSpiel sequence-form LP (timeout {args.timeout} s) ...", file=sys.stderr)
                 result = openspiel_timed(path, name, args.lp_solver, args.timeout, args.memory_gb)
-                if isinstance(result, str):
+                if not isinstance(result, dict):
                     openspiel_stop = (name, result)
                     print(f"{name}: OpenSpiel stopped ({result})", file=sys.stderr)
                 else:
@@ -1503,12 +1510,14 @@ def cmd_types_bench(args):
                 row["os"] = result
             rows.append(row)
         if not args.quick:
+            over = 0
             for instance in TYPES_LADDER:
                 name, path, spec = write(instance)
                 result = rhgame_timed(args.rhgame, path, work, 1, timeout=2 * args.limit)
                 print(f"{name}: rhgame {result}", file=sys.stderr)
                 ladder.append((name, spec, result))
-                if result is None or result[1] > args.limit:
+                over = over + 1 if result is None or result[1] > args.limit else 0
+                if over == 2:
                     break
     load_after = load_average()
     minutes = (time.monotonic() - started) / 60
@@ -1594,8 +1603,11 @@ def types_section(args, rows, ladder, openspiel_stop, info, load_before, load_af
             cells = "not run | - | - | - | - | " + f"{rh_value!r} | - | -"
         elif result == "timeout":
             cells = f"> {args.timeout} (timeout) | - | - | - | > {args.timeout / rh_s:.0f}x | {rh_value!r} | - | -"
-        elif result == "memory":
-            cells = f"out of memory ({args.memory_gb:g} GiB) | - | - | - | - | {rh_value!r} | - | -"
+        elif not isinstance(result, dict):
+            cells = (
+                f"out of memory ({args.memory_gb:g} GiB) after {result[1]:.1f} s | - | - | - | - "
+                f"| {rh_value!r} | - | -"
+            )
         else:
             others = "-" if result["others_cores"] is None else f"{result['others_cores']:.2f}"
             cells = (
@@ -1611,8 +1623,9 @@ def types_section(args, rows, ladder, openspiel_stop, info, load_before, load_af
         out += [f"OpenSpiel {what} on {name}; the instances after it were solved by rhgame alone.", ""]
     if ladder:
         out += [
-            f"The largest game rhgame solves within {limit} s: rhgame alone on a ladder of growing instances",
-            f"(one run each, stopped at the first over {limit} s; a run is cut at {2 * limit} s).",
+            f"The largest game rhgame solves within {limit} s: rhgame alone on a ladder of instances of growing",
+            f"size (leaves), one run each, a run cut at {2 * limit} s, the ladder stopped after two runs in a row",
+            f"over {limit} s; the largest is the one with the most leaves solved within {limit} s.",
             "",
             "| instance | n | m | h | types | leaves | rhgame nodes | rhgame s |",
             "|---|---|---|---|---|---|---|---|",
@@ -1625,14 +1638,15 @@ def types_section(args, rows, ladder, openspiel_stop, info, load_before, load_af
             out.append(
                 f"| {name} | {spec.n} | {spec.m} | {spec.horizon} | {types} | {tree_leaves(spec)} | {nodes} | {seconds} |"
             )
-            if result is not None and result[1] <= limit:
-                best = (name, spec, result)
+            if result is not None and result[1] <= limit and (best is None or tree_leaves(spec) > best[3]):
+                best = (name, spec, result, tree_leaves(spec))
         out.append("")
         if best:
-            name, spec, result = best
+            name, spec, result, leaves = best
             out.append(
                 f"Largest within {limit} s: {name} ({spec.n} agents, {spec.m} edges, h = {spec.horizon}, "
-                f"{len(spec.attacker_types)} x {len(spec.defender_types)} types, {result[2]} nodes) in {result[1]:.1f} s."
+                f"{len(spec.attacker_types)} x {len(spec.defender_types)} types; {leaves} leaves, {result[2]} nodes) "
+                f"in {result[1]:.1f} s."
             )
         else:
             out.append(f"No rung of the ladder was solved within {limit} s.")
@@ -1680,7 +1694,7 @@ def main(argv):
     p.add_argument("--out", required=True, help="where the markdown section goes")
     p.add_argument("--reps", type=int, default=3, help="rhgame runs per instance, the median reported (default 3)")
     p.add_argument("--timeout", type=int, default=600, help="seconds for each OpenSpiel run (default 600)")
-    p.add_argument("--memory-gb", type=float, default=8, help="address space of each OpenSpiel run (default 8)")
+    p.add_argument("--memory-gb", type=float, default=12, help="address space of each OpenSpiel run (default 12)")
     p.add_argument("--limit", type=int, default=60, help="the ladder's time limit for rhgame (default 60 s)")
     p.add_argument("--quiet-wait", type=int, default=300, help="longest wait for a quiet machine (default 300 s)")
     p.add_argument("--quick", action="store_true", help="the first instance alone, no ladder")
