@@ -74,3 +74,19 @@ fn types_are_refused_where_they_are_not_covered() {
         assert!(!out.exists(), "nothing written");
     }
 }
+
+#[test]
+fn a_game_with_types_over_the_node_budget_is_refused_before_it_is_built() {
+    let tmp = tempfile::tempdir().unwrap();
+    let text = read(Path::new(&example("private-types.toml"))).replace("[game]\n", "[game]\nmax_nodes = 20\n");
+    let file = tmp.path().join("small.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = tmp.path().join("out");
+    let o = run(file.to_str().unwrap(), &out, &[]);
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("game 1"), "{stderr}");
+    assert!(stderr.contains("the public tree of the game with private types"), "{stderr}");
+    assert!(stderr.contains("game.max_nodes = 20"), "{stderr}");
+    assert!(!out.exists(), "nothing written");
+}
