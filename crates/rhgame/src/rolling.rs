@@ -18,7 +18,7 @@ use crate::bits::Bits as _;
 use crate::energy::Energy;
 use crate::game::{LastGame, Model, Player, StageOutcome, State, StepActions, Timing};
 use crate::graph::{EdgeSet, Graph, Groups};
-use crate::incomplete::{Belief, Types};
+use crate::incomplete::{Belief, Types, spend};
 use crate::solver::{Anytime, Bracket, GameForm, Monitor, SolveError, SolveOptions, Solver, check_game};
 
 /// What happened at one step k.
@@ -402,15 +402,6 @@ fn with_types(
     let (truth_a, truth_d) = (types.attacker.truth, types.defender.truth);
     let mut belief = types.prior();
     let mut rng = crate::rng::SplitMix64::new(spec.seed);
-    // Each type's energy after a step.
-    let spend = |e_a: &mut [Energy], e_d: &mut [Energy], actions: &StepActions| {
-        for (e, m) in e_a.iter_mut().zip(&attackers) {
-            *e = m.next_energies(*e, Energy::ZERO, m.attack_cost(actions.attack()), Energy::ZERO).0;
-        }
-        for (e, m) in e_d.iter_mut().zip(&defenders) {
-            *e = m.next_energies(Energy::ZERO, *e, Energy::ZERO, m.defense_cost(actions.recovered)).1;
-        }
-    };
     while recorder.k() < spec.steps {
         let k = recorder.k();
         let clock = Instant::now();
@@ -425,7 +416,7 @@ fn with_types(
             for actions in path.iter().take(played) {
                 recorder.beliefs.push(belief.clone());
                 recorder.play(actions);
-                spend(&mut e_a, &mut e_d, actions);
+                spend((&attackers, &defenders), (&mut e_a, &mut e_d), actions);
             }
             continue;
         }
@@ -463,7 +454,7 @@ fn with_types(
             solution.observe_reply(reply, &mut belief.defender);
             let actions = solution.actions(reply);
             recorder.play(&actions);
-            spend(&mut e_a, &mut e_d, &actions);
+            spend((&attackers, &defenders), (&mut e_a, &mut e_d), &actions);
             node = solution.child(reply);
         }
     }

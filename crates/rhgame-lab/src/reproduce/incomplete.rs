@@ -76,9 +76,7 @@ pub(crate) struct Incomplete {
 
 /// Tenths in `lo..=hi`, as text.
 fn tenths(rng: &mut SplitMix64, lo: u64, hi: u64) -> String {
-    #[expect(clippy::cast_precision_loss, reason = "small whole numbers")]
-    let v = rng.range(lo, hi) as f64 / 10.0;
-    num(v)
+    tenths_text(rng.range(lo, hi))
 }
 
 /// `t` tenths, as text.

@@ -24,4 +24,5 @@ mod types;
 
 pub use lp::{BayesSolution, LP_TOLERANCE, solve_game};
 pub use tree::{PublicTree, tree_size_bound};
+pub(crate) use types::spend;
 pub use types::{Belief, PlayerTypes, TypeOf, Types};

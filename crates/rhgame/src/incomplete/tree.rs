@@ -19,7 +19,7 @@ use crate::game::{Attack, Model, State, StepActions};
 use crate::graph::EdgeSet;
 use crate::solver::{SolveError, estimate};
 
-use super::types::{Belief, Types};
+use super::types::{Belief, Types, spend};
 
 /// A set of types of one player, as bits (at most 64 types).
 pub(crate) type Mask = u64;
@@ -223,17 +223,9 @@ impl Builder<'_> {
                 let outcome = self.model.apply(&here, StepActions::of(attack, recovered), &mut next);
                 self.tree.replies.push(Reply { recovered, arm, afford: afford_d, payoff: outcome.payoff, child: None });
                 if steps > 1 {
-                    children.push(Position {
-                        x: next.x.clone(),
-                        e_a: spend(&at.e_a, afford_a, |i, e| {
-                            let m = &self.attackers[i];
-                            m.next_energies(e, Energy::ZERO, m.attack_cost(attack), Energy::ZERO).0
-                        }),
-                        e_d: spend(&at.e_d, afford_d, |j, e| {
-                            let m = &self.defenders[j];
-                            m.next_energies(Energy::ZERO, e, Energy::ZERO, m.defense_cost(recovered)).1
-                        }),
-                    });
+                    let (mut e_a, mut e_d) = (at.e_a.clone(), at.e_d.clone());
+                    spend((self.attackers, self.defenders), (&mut e_a, &mut e_d), &StepActions::of(attack, recovered));
+                    children.push(Position { x: next.x.clone(), e_a, e_d });
                 }
             }
             self.tree.arms[arm].replies = first_reply..self.tree.replies.len();
@@ -245,12 +237,6 @@ impl Builder<'_> {
         }
         Ok(index)
     }
-}
-
-/// The energies after a step: `next(i, e)` for the types of `live`, the
-/// others unchanged (they cannot be there).
-fn spend(energies: &[Energy], live: Mask, next: impl Fn(usize, Energy) -> Energy) -> Vec<Energy> {
-    energies.iter().enumerate().map(|(i, &e)| if live >> i & 1 == 1 { next(i, e) } else { e }).collect()
 }
 
 #[cfg(test)]

@@ -3,7 +3,8 @@
 //! their priors and energy parameters, the true one) and what both players
 //! believe, with Bayes' rule.
 
-use crate::game::{AttackerParams, DefenderParams, Model};
+use crate::energy::Energy;
+use crate::game::{AttackerParams, DefenderParams, Model, StepActions};
 
 /// One type of a player: its name, its prior probability and the energy
 /// parameters it plays with.
@@ -144,5 +145,22 @@ pub(crate) fn update(belief: &mut [f64], likelihood: &[f64]) {
         for p in belief.iter_mut() {
             *p /= total;
         }
+    }
+}
+
+/// Every type's energy after the step `actions`: `attackers[i]` and
+/// `defenders[j]` are the games of attacker type i and defender type j
+/// (section 2 with the type's own rho and costs). A type that could not
+/// afford the step gets a value no history of its own reaches.
+pub(crate) fn spend(
+    (attackers, defenders): (&[Model], &[Model]),
+    (e_a, e_d): (&mut [Energy], &mut [Energy]),
+    actions: &StepActions,
+) {
+    for (e, m) in e_a.iter_mut().zip(attackers) {
+        *e = m.next_energies(*e, Energy::ZERO, m.attack_cost(actions.attack()), Energy::ZERO).0;
+    }
+    for (e, m) in e_d.iter_mut().zip(defenders) {
+        *e = m.next_energies(Energy::ZERO, *e, Energy::ZERO, m.defense_cost(actions.recovered)).1;
     }
 }
