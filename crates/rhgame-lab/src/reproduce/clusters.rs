@@ -11,7 +11,7 @@ use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 use rhgame_plot::{Heatmap, Overlay};
 
 use super::context::{Ctx, Files, Links};
-use super::table::{Table, Verdict, count_f64, fixed, num, verb};
+use super::table::{Claim, Table, Verdict, count_f64, fixed, num, verb};
 use crate::LabError;
 
 const NAME: &str = "clusters";
@@ -215,7 +215,27 @@ impl Clusters {
             count(over, "cell"),
             verb(over, "exceeds", "exceed"),
         );
-        Verdict::of(&[suff_ok == suff.len(), below_ok == below.len(), decreasing], text)
+        let claims = vec![
+            Claim::new(
+                "lem3.5: with rho_A/beta_strong >= |E| every agent is its own cluster",
+                format!("{} clusters in every such cell", self.n),
+                format!("{suff_ok} of {}", count(suff.len(), "cell")),
+                suff_ok == suff.len(),
+            ),
+            Claim::new(
+                "lem3: with rho_A/beta_strong < lambda the agents reach consensus",
+                "1 cluster in every such cell",
+                format!("{below_ok} of {}", count(below.len(), "cell")),
+                below_ok == below.len(),
+            ),
+            Claim::new(
+                "Fig. 13: fewer clusters in more connected graphs",
+                "the mean over the ratios does not increase with |E|",
+                means.iter().map(|m| format!("{}: {}", m.0, fixed(m.1, 2))).collect::<Vec<_>>().join(", "),
+                decreasing,
+            ),
+        ];
+        Verdict::of(claims, text)
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -256,7 +276,7 @@ impl Clusters {
         }
         let _ = write!(s, "\n**rhgame** (`cells.csv`):\n\n{}\n", t.markdown());
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         s
     }
 }

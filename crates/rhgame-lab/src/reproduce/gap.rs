@@ -17,7 +17,7 @@ use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 
 use super::context::{Ctx, Files, Links};
 use super::readings::Reading;
-use super::table::{Table, Verdict, count_f64, fixed, groups, num};
+use super::table::{Claim, Table, Verdict, count_f64, fixed, groups, num};
 use crate::LabError;
 
 const NAME: &str = "gap";
@@ -217,7 +217,17 @@ impl Gap {
             let _ = write!(text, "; under {} {}", the(&r.label), sentence(&r.label));
         }
         let holds = self.readings.iter().any(|r| self.score(&r.label).0 == 1);
-        Verdict::of(&[holds], text)
+        let claim = Claim::new(
+            "with 1 <= rho_A/beta_strong <= 2 consensus can still be prevented",
+            "no consensus at some ratio in [1, 2] under some reading",
+            self.readings
+                .iter()
+                .map(|r| format!("{}: {}", r.label, list(&self.outcome(&r.label).0)))
+                .collect::<Vec<_>>()
+                .join("; "),
+            holds,
+        );
+        Verdict::of(vec![claim], text)
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -303,7 +313,7 @@ impl Gap {
             );
         }
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         s
     }
 }

@@ -20,7 +20,7 @@ use rhgame_plot::{LineChart, Series};
 
 use super::context::{Ctx, Files, Links};
 use super::readings::Reading;
-use super::table::{Table, Verdict, count_f64, fixed, verb};
+use super::table::{Claim, Table, Verdict, count_f64, fixed, verb};
 use crate::LabError;
 
 /// Which of the two experiments.
@@ -118,6 +118,8 @@ impl Group {
 #[derive(Clone, Debug)]
 pub(crate) struct Check {
     pub(crate) paper: String,
+    /// The test applied to the data.
+    pub(crate) threshold: String,
     rhgame: String,
     pub(crate) holds: bool,
 }
@@ -403,22 +405,26 @@ impl Study {
         let (p1, p2, p3) = (f("path", 1), f("path", 2), f("path", 3));
         let (c1, c2, c3) = (f("complete", 1), f("complete", 2), f("complete", 3));
         out.push(Check {
-            paper: "path: h = 1 is far below h = 2 and 3 (at k = 19, more than 5% below h = 2)".to_string(),
+            paper: "path: h = 1 is far below h = 2 and 3".to_string(),
+            threshold: "h = 1 more than 5% below h = 2 and h = 3 at k = 19".to_string(),
             rhgame: format!("h = 1, 2, 3: {}, {}, {}", fixed(p1, 2), fixed(p2, 2), fixed(p3, 2)),
             holds: p1 < 0.95 * p2 && p1 < 0.95 * p3,
         });
         out.push(Check {
-            paper: "path: h = 2 and h = 3 almost identical (within 5% at k = 19)".to_string(),
+            paper: "path: h = 2 and h = 3 almost identical".to_string(),
+            threshold: "within 5% at k = 19".to_string(),
             rhgame: format!("{} ({}% apart)", two(p2, p3), fixed(100.0 * rel(p3, p2), 1)),
             holds: rel(p3, p2) <= 0.05,
         });
         out.push(Check {
-            paper: "complete: h = 3 above h = 2 at k = 19".to_string(),
+            paper: "complete: h = 3 above h = 2".to_string(),
+            threshold: "h = 3 > h = 2 at k = 19".to_string(),
             rhgame: two(c3, c2),
             holds: c3 > c2,
         });
         out.push(Check {
             paper: "the gain from h = 1 to h = 2 is larger in the path than in the complete graph".to_string(),
+            threshold: "path gain > complete gain at k = 19".to_string(),
             rhgame: format!("path {}, complete {}", fixed(p2 - p1, 2), fixed(c2 - c1, 2)),
             holds: p2 - p1 > c2 - c1,
         });
@@ -428,13 +434,15 @@ impl Study {
         let better = rows.iter().filter(|r| r.3.cum.last() > r.1.cum.last()).count();
         out.push(Check {
             paper: "tab2: where the first strong attacks differ (path), h = 2 attacks more edges at k = 0 \
-                    than h = 3 (in most such states)"
+                    than h = 3"
                 .to_string(),
+            threshold: "in more than half of those states".to_string(),
             rhgame: format!("{} of {} {}; h = 2 attacks more in {more}", rows.len(), self.states, differ),
             holds: !rows.is_empty() && 2 * more > rows.len(),
         });
         out.push(Check {
-            paper: "tab2: there h = 3 ends with the higher applied utility (in most such states)".to_string(),
+            paper: "tab2: there h = 3 ends with the higher applied utility".to_string(),
+            threshold: "in more than half of those states".to_string(),
             rhgame: format!("h = 3 higher in {better} of {}", rows.len()),
             holds: !rows.is_empty() && 2 * better > rows.len(),
         });
@@ -451,14 +459,16 @@ impl Study {
         for graph in ["path", "complete"] {
             let (a, c) = (f(graph, 1), f(graph, 3));
             out.push(Check {
-                paper: format!("{graph}: shorter T, higher applied utility (T = 1 above T = 3 at k = 19)"),
+                paper: format!("{graph}: shorter T, higher applied utility"),
+                threshold: "T = 1 > T = 3 at k = 19".to_string(),
                 rhgame: format!("T = 1, 2, 3: {}, {}, {}", fixed(a, 2), fixed(f(graph, 2), 2), fixed(c, 2)),
                 holds: a > c,
             });
         }
         let (p1, p2) = (f("path", 1), f("path", 2));
         out.push(Check {
-            paper: "path: T = 1 and T = 2 almost identical (within 5% at k = 19)".to_string(),
+            paper: "path: T = 1 and T = 2 almost identical".to_string(),
+            threshold: "within 5% at k = 19".to_string(),
             rhgame: format!("{} ({}% apart)", two(p1, p2), fixed(100.0 * rel(p2, p1), 1)),
             holds: rel(p2, p1) <= 0.05,
         });
@@ -470,6 +480,7 @@ impl Study {
         let rows_of = |gs: &[&Group]| gs.iter().map(|g| format!("({}, {})", g.h, g.t)).collect::<Vec<_>>().join(" ");
         out.push(Check {
             paper: "tab3 (path): for h > T the attacker never attacks normally, for h = T it does".to_string(),
+            threshold: "mean normal attacks by k = 19: 0 for every h > T, above 0 for h = T".to_string(),
             rhgame: format!(
                 "most mean normal attacks by k = 19 with h > T {} (rows {}), with h = T {} (rows {})",
                 fixed(max_normal, 3),
@@ -483,6 +494,7 @@ impl Study {
         let max_equal = equal.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
         out.push(Check {
             paper: "tab3 (path): more strong attacks by k = 19 with h > T than with h = T".to_string(),
+            threshold: "fewest with h > T above most with h = T".to_string(),
             rhgame: format!("fewest with h > T {}, most with h = T {}", fixed(min_strict, 2), fixed(max_equal, 2)),
             holds: !strict.is_empty() && !equal.is_empty() && min_strict > max_equal,
         });
@@ -491,6 +503,7 @@ impl Study {
         let top: Vec<&Group> = rows.iter().copied().filter(|g| g.mean_strong[1] >= most).collect();
         out.push(Check {
             paper: "tab3 (path): h = 3, T = 1 has the most strong attacks by k = 19".to_string(),
+            threshold: "(3, 1) alone has the largest mean".to_string(),
             rhgame: if top.is_empty() {
                 String::new()
             } else {
@@ -539,8 +552,16 @@ impl Study {
             list(&leaders),
             defaults.join(" and ")
         );
-        let checks: Vec<bool> = best.map(|(_, c)| c.iter().map(|c| c.holds).collect()).unwrap_or_default();
-        Verdict::of(&checks, text)
+        let claims = best
+            .map(|(reading, c)| {
+                c.iter()
+                    .map(|c| {
+                        Claim::new(c.paper.clone(), c.threshold.clone(), format!("{} ({reading})", c.rhgame), c.holds)
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        Verdict::of(claims, text)
     }
 
     pub(crate) fn section(&self, links: Links, horizon: Option<&Study>) -> String {
@@ -630,7 +651,7 @@ impl Study {
             s.push_str("</details>\n\n");
         }
         let v = self.verdict_with(horizon);
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         s
     }
 

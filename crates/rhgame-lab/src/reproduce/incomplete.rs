@@ -25,7 +25,7 @@ use rhgame::rolling::{Run, simulate};
 use rhgame::{Scenario, SolverKind};
 
 use super::context::{Ctx, Files, Links};
-use super::table::{Table, Verdict, fixed, groups, num};
+use super::table::{Claim, Table, Verdict, fixed, groups, num};
 use crate::LabError;
 
 const NAME: &str = "incomplete";
@@ -217,30 +217,31 @@ impl Incomplete {
         })
     }
 
-    fn claims(&self) -> Vec<(String, bool)> {
+    fn claims(&self) -> Vec<Claim> {
+        let informed = &self.informed.clusters;
+        let uninformed = &self.uninformed.clusters;
         let mut out = vec![
-            (
-                format!(
-                    "the informed attacker prevents consensus (link clusters {})",
-                    groups(&self.informed.clusters.by_links)
-                ),
-                !self.informed.clusters.consensus(),
+            Claim::new(
+                "the informed attacker prevents consensus",
+                "more than one link cluster",
+                format!("link clusters {}", groups(&informed.by_links)),
+                !informed.consensus(),
             ),
-            (
+            Claim::new(
                 format!(
-                    "the uninformed attacker (prior {} on the weak defender, game seed 0) does not (link clusters {})",
-                    num(self.prior),
-                    groups(&self.uninformed.clusters.by_links)
+                    "the uninformed attacker (prior {} on the weak defender, game seed 0) does not",
+                    num(self.prior)
                 ),
-                self.uninformed.clusters.consensus(),
+                "one link cluster",
+                format!("link clusters {}", groups(&uninformed.by_links)),
+                uninformed.consensus(),
             ),
         ];
         if let Some(found) = &self.found {
-            out.push((
-                format!(
-                    "the search's first case (candidate {} of {}) is the shipped one",
-                    found.candidate, found.tried
-                ),
+            out.push(Claim::new(
+                "the search's first case is the shipped one",
+                "the first candidate with both outcomes is the shipped case",
+                format!("candidate {} of {}", found.candidate, found.tried),
                 found.shipped,
             ));
         }
@@ -249,10 +250,11 @@ impl Incomplete {
 
     pub(crate) fn verdict(&self) -> Verdict {
         let claims = self.claims();
-        let checks: Vec<bool> = claims.iter().map(|c| c.1).collect();
-        let text: Vec<String> =
-            claims.iter().map(|(t, ok)| format!("{t}: {}", if *ok { "holds" } else { "fails" })).collect();
-        Verdict::of(&checks, text.join("; "))
+        let text: Vec<String> = claims
+            .iter()
+            .map(|c| format!("{} ({}): {}", c.claim, c.rhgame, if c.holds { "holds" } else { "fails" }))
+            .collect();
+        Verdict::of(claims, text.join("; "))
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -342,7 +344,7 @@ impl Incomplete {
             p.markdown()
         );
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         s
     }
 }

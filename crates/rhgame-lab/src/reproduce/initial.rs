@@ -10,7 +10,7 @@ use rhgame::graph::EdgeSet;
 use rhgame::rolling::Run;
 
 use super::context::{Ctx, Files, Links};
-use super::table::{Table, Verdict, count_f64, fixed, group, groups, num};
+use super::table::{Claim, Table, Verdict, count_f64, fixed, group, groups, num};
 use crate::LabError;
 
 const NAME: &str = "initial";
@@ -192,9 +192,28 @@ impl Initial {
     }
 
     pub(crate) fn verdict(&self) -> Verdict {
-        let checks: Vec<bool> = self.cases.iter().map(Case::agrees).collect();
+        let claims = self
+            .cases
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let (claim, threshold) = match c.finding {
+                    Finding::Apart(agents, edge) => (
+                        format!(
+                            "Case {}: agents {} end apart, edge {} attacked continuously",
+                            i + 1,
+                            group(agents),
+                            edge_name(edge)
+                        ),
+                        format!("{} is one of the link clusters", group(agents)),
+                    ),
+                    Finding::Consensus => (format!("Case {}: consensus", i + 1), "one link cluster".to_string()),
+                };
+                Claim::new(claim, threshold, format!("link clusters {}", groups(&c.run.clusters.by_links)), c.agrees())
+            })
+            .collect();
         let texts: Vec<String> = self.cases.iter().enumerate().map(|(i, c)| Self::case_text(i + 1, c)).collect();
-        Verdict::of(&checks, texts.join("; "))
+        Verdict::of(claims, texts.join("; "))
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -238,7 +257,7 @@ impl Initial {
         }
         let _ = write!(s, "\n**rhgame** (`cases.csv`, `trajectories.csv`):\n\n{}\n", t.markdown());
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         for (i, c) in
             self.cases.iter().enumerate().filter(|(_, c)| matches!(c.finding, Finding::Consensus) && !c.agrees())
         {

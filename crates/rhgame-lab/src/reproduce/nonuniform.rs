@@ -557,7 +557,7 @@ impl Nonuniform {
             utility(Change::DefenderHorizon, ["raises", "lowers", "leaves"]),
             utility(Change::ShorterPeriods, ["raise", "lower", "leave"]),
         );
-        Verdict::not_in_paper(text)
+        Verdict::not_in_paper(Vec::new(), text)
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -651,7 +651,7 @@ impl Nonuniform {
             t.markdown()
         );
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         s
     }
 }

@@ -82,33 +82,83 @@ pub(crate) fn count_f64(n: usize) -> f64 {
     n as f64
 }
 
-/// An experiment's conclusion: one word for the overview and a sentence
-/// computed from the data.
+/// One statement of the paper checked against the data: what it says, the
+/// threshold the check applies, what rhgame measured, and the outcome.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Claim {
+    /// What the paper states (or, for an experiment the paper does not
+    /// have, what the experiment expects).
+    pub claim: String,
+    /// The test applied to the data: "all 6 verdicts match", "within 0.05".
+    pub threshold: String,
+    /// What rhgame computed, with the numbers.
+    pub rhgame: String,
+    /// Whether the data pass the test.
+    pub holds: bool,
+}
+
+impl Claim {
+    pub(crate) fn new(
+        claim: impl Into<String>,
+        threshold: impl Into<String>,
+        rhgame: impl Into<String>,
+        holds: bool,
+    ) -> Self {
+        Claim { claim: claim.into(), threshold: threshold.into(), rhgame: rhgame.into(), holds }
+    }
+}
+
+/// An experiment's conclusion: one word for the overview, a sentence
+/// computed from the data, and the claims it rests on.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Verdict {
     /// "agrees", "differs", "partly agrees", or "not in the paper".
     pub word: &'static str,
     /// Why, with the numbers.
     pub text: String,
+    /// Each statement checked, with its threshold and outcome.
+    pub claims: Vec<Claim>,
 }
 
 impl Verdict {
-    /// "agrees" when every check holds, "differs" when none does, else
+    /// "agrees" when every claim holds, "differs" when none does, else
     /// "partly agrees".
-    pub(crate) fn of(checks: &[bool], text: String) -> Self {
-        let word = if checks.iter().all(|&c| c) {
+    pub(crate) fn of(claims: Vec<Claim>, text: String) -> Self {
+        let word = if claims.iter().all(|c| c.holds) {
             "agrees"
-        } else if checks.iter().any(|&c| c) {
+        } else if claims.iter().any(|c| c.holds) {
             "partly agrees"
         } else {
             "differs"
         };
-        Verdict { word, text }
+        Verdict { word, text, claims }
     }
 
-    /// The verdict of an experiment the paper has no numbers for.
-    pub(crate) fn not_in_paper(text: String) -> Self {
-        Verdict { word: "not in the paper", text }
+    /// The verdict of an experiment the paper has no numbers for; its
+    /// claims are what the experiment expects.
+    pub(crate) fn not_in_paper(claims: Vec<Claim>, text: String) -> Self {
+        Verdict { word: "not in the paper", text, claims }
+    }
+
+    /// The verdict in the report: its word and sentence, then the claims
+    /// as a table of claim, threshold, rhgame and pass or fail.
+    pub(crate) fn markdown(&self) -> String {
+        let mut s = format!("**Verdict: {}.** {}.\n", self.word, sentence(&self.text));
+        if self.claims.is_empty() {
+            return s;
+        }
+        s.push_str("\nThe claims behind it:\n\n");
+        let mut t = Table::new(&["claim", "threshold", "rhgame", "result"]);
+        for c in &self.claims {
+            t.push(vec![
+                c.claim.clone(),
+                c.threshold.clone(),
+                c.rhgame.clone(),
+                if c.holds { "pass".to_string() } else { "fail".to_string() },
+            ]);
+        }
+        s.push_str(&t.markdown());
+        s
     }
 }
 

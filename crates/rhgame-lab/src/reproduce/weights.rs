@@ -12,7 +12,7 @@ use rhgame::rolling::Run;
 use rhgame_plot::{LineChart, Marker, Scale, Series};
 
 use super::context::{Ctx, Files, Links};
-use super::table::{Table, Verdict, fixed, num};
+use super::table::{Claim, Table, Verdict, fixed, num};
 use crate::LabError;
 
 const NAME: &str = "weights";
@@ -211,7 +211,34 @@ impl Weights {
                 format!("; a_ij = {} would put it there", matching.join(", "))
             }
         );
-        Verdict::of(&[consensus_small, none_large, no_black_34, interval], text)
+        let yes_no = |b: bool| if b { "yes" } else { "no" };
+        let claims = vec![
+            Claim::new(
+                "with a = 0.1 the agents reach consensus",
+                "one link cluster at a = 0.1",
+                format!("consensus: {}", yes_no(small.is_some_and(|p| p.1))),
+                consensus_small,
+            ),
+            Claim::new(
+                "with a = 0.9 there is no consensus",
+                "more than one link cluster at a = 0.9",
+                format!("consensus: {}", yes_no(large.is_some_and(|p| p.1))),
+                none_large,
+            ),
+            Claim::new(
+                "with a = 0.9 edge 3-4 is never in G^D_k",
+                "3-4 in G^D_k at 0 of the 20 steps",
+                format!("at {} of the 20 steps", large.map_or(0, |p| p.2)),
+                no_black_34,
+            ),
+            Claim::new(
+                "z_20 changes at a critical value 0.4 < a < 0.5",
+                "the largest jump of z_20 between neighbouring a lies in [0.4, 0.5]",
+                Self::critical_text(&self.points),
+                interval,
+            ),
+        ];
+        Verdict::of(claims, text)
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -262,7 +289,7 @@ impl Weights {
             c.markdown()
         );
         let v = self.verdict();
-        let _ = writeln!(s, "**Verdict: {}.** {}.", v.word, super::table::sentence(&v.text));
+        s.push_str(&v.markdown());
         s
     }
 }
