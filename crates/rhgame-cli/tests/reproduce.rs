@@ -226,23 +226,57 @@ fn horizon_and_period_quick_are_the_same_on_one_and_two_threads() {
     for exp in ["horizon", "period"] {
         let dir = one.join(exp);
         let attacks = csv(&dir.join("attacks.csv"));
-        assert_eq!(attacks.len(), 4 * 12, "4 readings of the model x 2 of beta x 2 graphs x 3 values");
+        // 4 readings of the model x 2 of beta x 2 graphs x 3 values; period
+        // adds the rows h = 1, 2 of Table tab3 (path) under each, and its
+        // tab3 calibration (one beta, 2 x 3 + 2 groups).
+        let groups = if exp == "period" { 4 * 12 + 4 * 2 * 2 + 8 } else { 4 * 12 };
+        assert_eq!(attacks.len(), groups);
         for r in &attacks {
             assert_eq!(r["cases"], "50", "--quick runs 50 initial states");
             // The attacker's budget by k = 19: kappa_A + 19 rho_A = 27.9,
-            // 29 when the supply arrives before the step's actions.
-            let budget = if r["reading"].contains("before_step") { 29.0 } else { 27.9 };
+            // 29 when the supply arrives before the step's actions, 28 with
+            // the tab3 calibration's kappa_A = 7.1.
+            let budget = if r["reading"].contains("before_step") {
+                29.0
+            } else if r["reading"].contains("attacker.kappa = 7.1") {
+                28.0
+            } else {
+                27.9
+            };
             let spent = f(r, "mean_strong_k19") * f(r, "beta_strong") + f(r, "mean_normal_k19") * f(r, "beta");
             assert!(spent <= budget + 1e-9, "{r:?}");
             assert!(f(r, "mean_strong_k19") >= f(r, "mean_strong_k9"));
             assert!(f(r, "mean_normal_k19") >= f(r, "mean_normal_k9"));
         }
         let cum = csv(&dir.join("mean-cumulative-utility.csv"));
-        assert_eq!(cum.len(), 4 * 12 * 20);
+        assert_eq!(cum.len(), groups * 20);
         for bs in ["bs1", "bs2"] {
             for tag in ["", "-before-step", "-spend-at-end", "-before-step-spend-at-end"] {
                 assert_figure(&dir, &format!("utility-{bs}{tag}"));
             }
+        }
+    }
+    assert_figure(&one.join("period"), "utility-bs2-tab3");
+    // Table tab3 beside rhgame's: 20 numbers per reading, the paper's as
+    // printed, and every one within 0.05 under the tab3 calibration.
+    let paper: [(&str, &str, [&str; 4]); 5] = [
+        ("1", "1", ["7", "16", "5", "6"]),
+        ("2", "1", ["0", "0", "8", "13.959"]),
+        ("3", "1", ["0", "0", "7.993", "13.971"]),
+        ("3", "2", ["0", "0", "8", "13.970"]),
+        ("3", "3", ["2.970", "4.970", "7.003", "11.015"]),
+    ];
+    let tab3_text = std::fs::read_to_string(one.join("period/tab3.csv")).unwrap();
+    assert!(tab3_text.starts_with("reading,h,T,quantity,paper,rhgame\n"), "{tab3_text}");
+    let tab3 = csv(&one.join("period/tab3.csv"));
+    assert_eq!(tab3.len(), 9 * 20, "8 readings and the tab3 calibration");
+    for (i, r) in tab3.iter().enumerate() {
+        let (h, t, values) = paper[(i % 20) / 4];
+        let quantity = ["normal_k9", "normal_k19", "strong_k9", "strong_k19"][i % 4];
+        assert_eq!((r["h"].as_str(), r["T"].as_str(), r["quantity"].as_str()), (h, t, quantity), "{r:?}");
+        assert_eq!(r["paper"], values[i % 4], "{r:?}");
+        if r["reading"].starts_with("tab3 calibration") {
+            assert!((f(r, "rhgame") - f(r, "paper")).abs() <= 0.05, "{r:?}");
         }
     }
     let tab2 = csv(&one.join("horizon/tab2.csv"));
@@ -251,10 +285,11 @@ fn horizon_and_period_quick_are_the_same_on_one_and_two_threads() {
     }
     let report = std::fs::read_to_string(one.join("REPRODUCTION.md")).unwrap();
     assert!(report.contains("Table tab3, path graph"), "{report}");
-    assert!(report.contains("| (1, 1) |"), "tab3 has the horizon rows when both run");
+    assert!(report.contains("| (1, 1) | 7 / "), "tab3 sets the paper's numbers beside rhgame's");
+    assert!(report.contains("Table tab3, all 20 numbers, under `tab3 calibration"), "{report}");
     assert!(report.contains("## Readings"), "{report}");
     assert!(
-        report.contains("**Best reading:** of the paper's 12 statements checked in horizon and period"),
+        report.contains("**Best reading:** of the paper's 13 statements checked in horizon and period"),
         "{report}"
     );
 }

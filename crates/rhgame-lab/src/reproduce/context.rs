@@ -19,7 +19,7 @@ use crate::progress::{Bar, Progress};
 
 /// The experiments' files as they are in the repository's `examples/paper/`,
 /// built into the library so that a reproduction runs from any directory.
-pub(crate) const BUILT_IN: [(&str, &str); 20] = [
+pub(crate) const BUILT_IN: [(&str, &str); 21] = [
     ("gap.toml", include_str!("../../../../examples/paper/gap.toml")),
     ("gap.sweep.toml", include_str!("../../../../examples/paper/gap.sweep.toml")),
     ("weights.toml", include_str!("../../../../examples/paper/weights.toml")),
@@ -32,6 +32,7 @@ pub(crate) const BUILT_IN: [(&str, &str); 20] = [
     ("horizon.toml", include_str!("../../../../examples/paper/horizon.toml")),
     ("horizon.sweep.toml", include_str!("../../../../examples/paper/horizon.sweep.toml")),
     ("period.sweep.toml", include_str!("../../../../examples/paper/period.sweep.toml")),
+    ("tab3.sweep.toml", include_str!("../../../../examples/paper/tab3.sweep.toml")),
     ("horizon-path.toml", include_str!("../../../../examples/paper/horizon-path.toml")),
     ("horizon-path.sweep.toml", include_str!("../../../../examples/paper/horizon-path.sweep.toml")),
     ("nonuniform-ten.sweep.toml", include_str!("../../../../examples/paper/nonuniform-ten.sweep.toml")),

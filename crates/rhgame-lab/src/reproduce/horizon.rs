@@ -9,7 +9,10 @@
 //! each k, S_0, cumulative attacks at k = 9 and 19); the means are summed in
 //! case order, so they are the same bytes on any number of threads. The
 //! paper's statements are checked one by one for each reading, and the
-//! readings under which most of them hold are named.
+//! readings under which most of them hold are named. `period` also runs
+//! Table tab3's rows h = 1, 2 (T = 1) and the tab3 calibration
+//! ([`super::readings`]), and sets each of the table's 20 published numbers
+//! beside rhgame's (`tab3.csv`).
 
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
@@ -20,7 +23,7 @@ use rhgame_plot::{LineChart, Series};
 
 use super::context::{Ctx, Files, Links};
 use super::readings::Reading;
-use super::table::{Claim, Table, Verdict, count_f64, fixed, verb};
+use super::table::{self, Claim, Table, Verdict, count_f64, fixed, verb};
 use crate::LabError;
 
 /// Which of the two experiments.
@@ -40,10 +43,11 @@ impl Kind {
         }
     }
 
-    fn file(self) -> &'static str {
+    /// The sweep files it runs under every reading.
+    fn files(self) -> &'static [&'static str] {
         match self {
-            Kind::Horizon => "horizon.sweep.toml",
-            Kind::Period => "period.sweep.toml",
+            Kind::Horizon => &["horizon.sweep.toml"],
+            Kind::Period => &["period.sweep.toml", "tab3.sweep.toml"],
         }
     }
 
@@ -57,6 +61,49 @@ impl Kind {
 
 /// The steps at which the paper's Table tab3 counts attacks.
 const AT: [usize; 2] = [9, 19];
+
+/// The quantities of Table tab3, in the order of [`TAB3`]'s values: the
+/// mean sums over m = 0..k of |N_m| (normal) and |S_m| (strong).
+const TAB3_QUANTITIES: [&str; 4] = ["normal_k9", "normal_k19", "strong_k9", "strong_k19"];
+
+/// The paper's Table tab3 ("Average total number of edges attacked in the
+/// path graph", Sec. 8.2.2), as printed: (h, T) and the four quantities of
+/// [`TAB3_QUANTITIES`].
+const TAB3: [((usize, usize), [&str; 4]); 5] = [
+    ((1, 1), ["7", "16", "5", "6"]),
+    ((2, 1), ["0", "0", "8", "13.959"]),
+    ((3, 1), ["0", "0", "7.993", "13.971"]),
+    ((3, 2), ["0", "0", "8", "13.970"]),
+    ((3, 3), ["2.970", "4.970", "7.003", "11.015"]),
+];
+
+/// How far one of rhgame's numbers may be from the paper's for Table tab3
+/// to count as reproduced: the paper prints three decimals of means over
+/// random initial states, whose sampling alone moves them by a few
+/// hundredths.
+const TAB3_TOLERANCE: f64 = 0.05;
+
+/// One number of Table tab3 beside rhgame's.
+#[derive(Clone, Debug)]
+pub(crate) struct Tab3Cell {
+    h: usize,
+    t: usize,
+    quantity: &'static str,
+    /// As the paper prints it.
+    paper_text: &'static str,
+    paper: f64,
+    rhgame: f64,
+}
+
+impl Tab3Cell {
+    fn deviation(&self) -> f64 {
+        (self.rhgame - self.paper).abs()
+    }
+
+    fn at(&self) -> String {
+        format!("(h, T) = ({}, {}), {}", self.h, self.t, self.quantity)
+    }
+}
 
 /// One case reduced to what the figures and tables need.
 #[derive(Clone, Debug)]
@@ -141,9 +188,11 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files, kind: Kind) -> Result<Study, Lab
     let mut groups = Vec::new();
     let mut states = 0;
     for reading in &ctx.readings {
-        let sweep = ctx.sweep_under(kind.file(), reading)?;
-        states = sweep.states.count();
-        groups.extend(run_reading(ctx, &sweep, reading)?);
+        for file in kind.files() {
+            let sweep = ctx.sweep_under(file, reading)?;
+            states = sweep.states.count();
+            groups.extend(run_reading(ctx, &sweep, reading)?);
+        }
     }
     let study = Study { kind, models: ctx.readings.clone(), groups, states };
     study.write(files)?;
@@ -290,6 +339,22 @@ impl Study {
         }
         files.table("mean-cumulative-utility.csv", &cum)?;
         files.table("attacks.csv", &attacks)?;
+        if self.kind == Kind::Period {
+            let mut t = Table::new(&["reading", "h", "T", "quantity", "paper", "rhgame"]);
+            for reading in self.readings() {
+                for c in self.tab3(&reading) {
+                    t.push(vec![
+                        reading.clone(),
+                        c.h.to_string(),
+                        c.t.to_string(),
+                        c.quantity.to_string(),
+                        c.paper_text.to_string(),
+                        float(c.rhgame),
+                    ]);
+                }
+            }
+            files.table("tab3.csv", &t)?;
+        }
         if self.kind == Kind::Horizon {
             let mut t = Table::new(&[
                 "reading",
@@ -382,6 +447,52 @@ impl Study {
         .with_size(1200, 650)
     }
 
+    /// Table tab3's rows for the path graph under `reading`, those run:
+    /// (1, 1), (2, 1), (3, 1), (3, 2), (3, 3).
+    fn tab3_rows(&self, reading: &str) -> Vec<&Group> {
+        TAB3.iter().filter_map(|&((h, t), _)| self.find(reading, "path", h, t)).collect()
+    }
+
+    /// Table tab3's numbers beside rhgame's under `reading`, row by row;
+    /// empty unless every row was run.
+    pub(crate) fn tab3(&self, reading: &str) -> Vec<Tab3Cell> {
+        let mut out = Vec::with_capacity(20);
+        for &((h, t), paper) in &TAB3 {
+            let Some(g) = self.find(reading, "path", h, t) else {
+                return Vec::new();
+            };
+            let rhgame = [g.mean_normal[0], g.mean_normal[1], g.mean_strong[0], g.mean_strong[1]];
+            for ((quantity, paper_text), rhgame) in TAB3_QUANTITIES.into_iter().zip(paper).zip(rhgame) {
+                out.push(Tab3Cell {
+                    h,
+                    t,
+                    quantity,
+                    paper_text,
+                    paper: paper_text.parse().unwrap_or(f64::NAN),
+                    rhgame,
+                });
+            }
+        }
+        out
+    }
+
+    /// The largest deviation from Table tab3 under `reading`, and where;
+    /// `None` when the table's rows were not all run.
+    pub(crate) fn tab3_deviation(&self, reading: &str) -> Option<(f64, String)> {
+        let cells = self.tab3(reading);
+        let worst = cells.iter().max_by(|a, b| a.deviation().total_cmp(&b.deviation()))?;
+        Some((worst.deviation(), worst.at()))
+    }
+
+    /// The readings under which every number of Table tab3 is within
+    /// [`TAB3_TOLERANCE`] of the paper's.
+    pub(crate) fn tab3_reproduced(&self) -> Vec<String> {
+        self.readings()
+            .into_iter()
+            .filter(|r| self.tab3_deviation(r).is_some_and(|(d, _)| d <= TAB3_TOLERANCE))
+            .collect()
+    }
+
     fn final_of(&self, reading: &str, graph: &str, p: usize) -> f64 {
         self.at(reading, graph, p).map_or(f64::NAN, Group::final_mean)
     }
@@ -389,10 +500,10 @@ impl Study {
     /// The paper's statements about Fig. 11a / Table tab2 or Fig. 13a /
     /// Table tab3, for one reading. `horizon` supplies tab3's rows
     /// (1, 1) and (2, 1) to the period study.
-    pub(crate) fn checks(&self, reading: &str, horizon: Option<&Study>) -> Vec<Check> {
+    pub(crate) fn checks(&self, reading: &str) -> Vec<Check> {
         match self.kind {
             Kind::Horizon => self.horizon_checks(reading),
-            Kind::Period => self.period_checks(reading, horizon),
+            Kind::Period => self.period_checks(reading),
         }
     }
 
@@ -451,7 +562,7 @@ impl Study {
 
     /// Fig. 13a and Table tab3; `horizon` supplies tab3's rows (1, 1) and
     /// (2, 1).
-    fn period_checks(&self, reading: &str, horizon: Option<&Study>) -> Vec<Check> {
+    fn period_checks(&self, reading: &str) -> Vec<Check> {
         let f = |graph: &str, p: usize| self.final_of(reading, graph, p);
         let two = |a: f64, b: f64| format!("{} vs {}", fixed(a, 2), fixed(b, 2));
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
@@ -472,7 +583,7 @@ impl Study {
             rhgame: format!("{} ({}% apart)", two(p1, p2), fixed(100.0 * rel(p2, p1), 1)),
             holds: rel(p2, p1) <= 0.05,
         });
-        let rows = tab3_rows(self, horizon, reading);
+        let rows = self.tab3_rows(reading);
         let strict: Vec<&Group> = rows.iter().copied().filter(|g| g.h > g.t).collect();
         let equal: Vec<&Group> = rows.iter().copied().filter(|g| g.h == g.t).collect();
         let max_normal = strict.iter().map(|g| g.mean_normal[1]).fold(0.0, f64::max);
@@ -501,42 +612,59 @@ impl Study {
         // "More than the other cases": (3, 1) alone at the top.
         let most = rows.iter().map(|g| g.mean_strong[1]).fold(f64::NEG_INFINITY, f64::max);
         let top: Vec<&Group> = rows.iter().copied().filter(|g| g.mean_strong[1] >= most).collect();
+        let three_one = rows.iter().find(|g| g.h == 3 && g.t == 1).map(|g| g.mean_strong[1]);
         out.push(Check {
             paper: "tab3 (path): h = 3, T = 1 has the most strong attacks by k = 19".to_string(),
-            threshold: "(3, 1) alone has the largest mean".to_string(),
+            threshold: format!(
+                "(3, 1) within {} of the largest mean (the tab3 tolerance; the paper's own rows differ by 0.001)",
+                fixed(TAB3_TOLERANCE, 2)
+            ),
             rhgame: if top.is_empty() {
                 String::new()
             } else {
-                format!("most: {} with {}", rows_of(&top), fixed(most, 2))
+                format!(
+                    "most: {} with {}; (3, 1): {}",
+                    rows_of(&top),
+                    fixed(most, 3),
+                    three_one.map_or_else(|| "not run".to_string(), |v| fixed(v, 3))
+                )
             },
-            holds: top.len() == 1 && top[0].h == 3 && top[0].t == 1,
+            holds: three_one.is_some_and(|v| v >= most - TAB3_TOLERANCE),
         });
+        if self.kind == Kind::Period {
+            let deviation = self.tab3_deviation(reading);
+            out.push(Check {
+                paper: "tab3 (path): its 20 numbers".to_string(),
+                threshold: format!("each within {} of the paper's", fixed(TAB3_TOLERANCE, 2)),
+                rhgame: deviation.as_ref().map_or_else(
+                    || "not all of its rows were run".to_string(),
+                    |(d, at)| format!("largest deviation {} at {at}", fixed(*d, 3)),
+                ),
+                holds: deviation.is_some_and(|(d, _)| d <= TAB3_TOLERANCE),
+            });
+        }
         out
     }
 
     /// How many of the paper's statements hold under `reading`, of how
     /// many.
-    pub(crate) fn score(&self, reading: &str, horizon: Option<&Study>) -> (usize, usize) {
-        let checks = self.checks(reading, horizon);
+    pub(crate) fn score(&self, reading: &str) -> (usize, usize) {
+        let checks = self.checks(reading);
         (checks.iter().filter(|c| c.holds).count(), checks.len())
     }
 
     /// The readings under which most of the paper's statements hold, and
     /// the checks of every reading.
-    fn judged(&self, horizon: Option<&Study>) -> (Vec<String>, Vec<(String, Vec<Check>)>) {
+    fn judged(&self) -> (Vec<String>, Vec<(String, Vec<Check>)>) {
         let all: Vec<(String, Vec<Check>)> =
-            self.readings().into_iter().map(|r| (r.clone(), self.checks(&r, horizon))).collect();
+            self.readings().into_iter().map(|r| (r.clone(), self.checks(&r))).collect();
         let best = all.iter().map(|(_, c)| holding(c)).max().unwrap_or(0);
         let leaders = all.iter().filter(|(_, c)| holding(c) == best).map(|(r, _)| r.clone()).collect();
         (leaders, all)
     }
 
     pub(crate) fn verdict(&self) -> Verdict {
-        self.verdict_with(None)
-    }
-
-    fn verdict_with(&self, horizon: Option<&Study>) -> Verdict {
-        let (leaders, all) = self.judged(horizon);
+        let (leaders, all) = self.judged();
         let total = all.first().map_or(0, |(_, c)| c.len());
         let best = all.iter().find(|(r, _)| leaders.first() == Some(r));
         let most = best.map_or(0, |(_, c)| holding(c));
@@ -564,21 +692,21 @@ impl Study {
         Verdict::of(claims, text)
     }
 
-    pub(crate) fn section(&self, links: Links, horizon: Option<&Study>) -> String {
+    pub(crate) fn section(&self, links: Links) -> String {
         let name = self.kind.name();
         let mut s = String::new();
         let _ = write!(
             s,
-            "Configuration: `examples/paper/horizon.toml` and `{}`. Given by the paper: n = 3, path and complete \
+            "Configuration: `examples/paper/horizon.toml` and {}. Given by the paper: n = 3, path and complete \
              graphs, rho_A = 1.1, kappa_A = 7, \"beta_strong = 2 beta = 1\", a_ij = a_hat < 1/3, up to 1000 initial \
              states uniform in [-1, 1], {}. Chosen: a_hat = 0.3, the defender kappa_D = 1, rho_D = 0.5, beta_D = 1, \
              a = 0.9, b = 0.1, K = 20 (k = 0..19), seed 1. \"beta_strong = 2 beta = 1\" is run both as \
              beta_strong = 1, beta = 0.5 and as beta_strong = 2, beta = 1, under each reading of the model \
              ([Readings](#readings)). This run: {} initial states per point.\n\n",
-            self.kind.file(),
+            table::and_list(&self.kind.files().iter().map(|f| format!("`{f}`")).collect::<Vec<_>>()),
             match self.kind {
                 Kind::Horizon => "h = 1, 2, 3 with T = 1",
-                Kind::Period => "T = 1, 2, 3 with h = 3",
+                Kind::Period => "T = 1, 2, 3 with h = 3, and h = 1, 2 with T = 1 on the path for Table tab3",
             },
             self.states
         );
@@ -605,7 +733,10 @@ impl Study {
         let betas = readings.len().div_ceil(self.models.len().max(1)).clamp(1, 2);
         s.push_str(&super::context::image_grid(links, name, &figures, betas));
         s.push('\n');
-        let (leaders, all) = self.judged(horizon);
+        if self.kind == Kind::Period {
+            s.push_str(&self.tab3_summary());
+        }
+        let (leaders, all) = self.judged();
         let mut statements = Table::new(&["", "the paper says"]);
         if let Some((_, checks)) = all.first() {
             for (i, c) in checks.iter().enumerate() {
@@ -634,10 +765,11 @@ impl Study {
                 holding(checks),
                 checks.len()
             );
-            let mut t = Table::new(&["the paper says", "rhgame", "holds"]);
+            let mut t = Table::new(&["the paper says", "threshold", "rhgame", "holds"]);
             for c in checks {
                 t.push(vec![
                     c.paper.clone(),
+                    c.threshold.clone(),
                     c.rhgame.clone(),
                     if c.holds { "yes".to_string() } else { "no".to_string() },
                 ]);
@@ -646,13 +778,61 @@ impl Study {
             s.push('\n');
             match self.kind {
                 Kind::Horizon => s.push_str(&self.tab2_markdown(reading)),
-                Kind::Period => s.push_str(&tab3_markdown(self, horizon, reading)),
+                Kind::Period => s.push_str(&self.tab3_markdown(reading)),
             }
             s.push_str("</details>\n\n");
         }
-        let v = self.verdict_with(horizon);
+        let v = self.verdict();
         s.push_str(&v.markdown());
         s
+    }
+
+    /// Table tab3 number by number: the largest deviation under each
+    /// reading, and the table beside rhgame's under the closest one.
+    fn tab3_summary(&self) -> String {
+        let mut t = Table::new(&["reading", "largest deviation", "at", "all 20 within"]);
+        let mut closest: Option<(f64, String)> = None;
+        for reading in self.readings() {
+            let Some((d, at)) = self.tab3_deviation(&reading) else {
+                continue;
+            };
+            if closest.as_ref().is_none_or(|c| d < c.0) {
+                closest = Some((d, reading.clone()));
+            }
+            let within = if d <= TAB3_TOLERANCE { "yes" } else { "no" };
+            t.push(vec![reading, fixed(d, 3), at, format!("{}: {within}", fixed(TAB3_TOLERANCE, 2))]);
+        }
+        let Some((_, best)) = closest else {
+            return String::new();
+        };
+        format!(
+            "**Table tab3, number by number.** `tab3.csv` sets each of the table's 20 numbers (path graph; rows \
+             (h, T) = (1, 1), (2, 1), (3, 1), (3, 2), (3, 3)) beside rhgame's mean under every reading. The largest \
+             deviation under each:\n\n{}\nThe table beside rhgame's under the closest reading, `{best}` \
+             (paper / rhgame):\n\n{}\n",
+            t.markdown(),
+            self.tab3_markdown(&best)
+        )
+    }
+
+    /// Table tab3 under `reading`, each cell the paper's number and
+    /// rhgame's.
+    fn tab3_markdown(&self, reading: &str) -> String {
+        let cells = self.tab3(reading);
+        let mut t = Table::new(&["(h, T)", "normal, k = 9", "normal, k = 19", "strong, k = 9", "strong, k = 19"]);
+        for row in cells.chunks(TAB3_QUANTITIES.len()) {
+            let mut line = vec![format!("({}, {})", row[0].h, row[0].t)];
+            line.extend(row.iter().map(|c| format!("{} / {}", c.paper_text, fixed(c.rhgame, 3))));
+            t.push(line);
+        }
+        if cells.is_empty() {
+            return "Table tab3: not all of its rows were run.\n\n".to_string();
+        }
+        format!(
+            "Table tab3, path graph, paper / rhgame: mean edge-steps attacked by k = 9 and k = 19 \
+             (`tab3.csv`, `attacks.csv`):\n\n{}\n",
+            t.markdown()
+        )
     }
 
     fn tab2_markdown(&self, reading: &str) -> String {
@@ -711,39 +891,56 @@ fn same_curve(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-3 * x.abs().max(y.abs()).max(1e-12))
 }
 
-/// Table tab3's rows for the path graph: (1, 1) and (2, 1) from the horizon
-/// study when there is one, then (3, 1), (3, 2), (3, 3).
-fn tab3_rows<'a>(period: &'a Study, horizon: Option<&'a Study>, reading: &str) -> Vec<&'a Group> {
-    let mut rows: Vec<&Group> = Vec::new();
-    if let Some(h) = horizon {
-        rows.extend([1, 2].iter().filter_map(|&p| h.find(reading, "path", p, 1)));
-    }
-    rows.extend([1, 2, 3].iter().filter_map(|&t| period.find(reading, "path", 3, t)));
-    rows
-}
-
-fn tab3_markdown(period: &Study, horizon: Option<&Study>, reading: &str) -> String {
-    let rows = tab3_rows(period, horizon, reading);
-    let mut t = Table::new(&["(h, T)", "normal, k = 9", "strong, k = 9", "normal, k = 19", "strong, k = 19"]);
-    for g in &rows {
-        t.push(vec![
-            format!("({}, {})", g.h, g.t),
-            fixed(g.mean_normal[0], 3),
-            fixed(g.mean_strong[0], 3),
-            fixed(g.mean_normal[1], 3),
-            fixed(g.mean_strong[1], 3),
-        ]);
-    }
-    let note = if horizon.is_some() { "" } else { " (run `horizon` too for the rows (1, 1) and (2, 1))" };
-    format!(
-        "Table tab3, path graph: mean cumulative edge-steps attacked by k = 9 and k = 19 (`attacks.csv`){note}\n\n{}\n",
-        t.markdown()
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A period study of one reading whose tab3 rows have the paper's
+    /// numbers, except `off` added to the (3, 3) strong k = 19 mean.
+    fn tab3_study(off: f64) -> Study {
+        let groups = TAB3
+            .iter()
+            .map(|&((h, t), paper)| {
+                let v: Vec<f64> = paper.iter().map(|p| p.parse().unwrap()).collect();
+                let extra = if (h, t) == (3, 3) { off } else { 0.0 };
+                Group {
+                    model: "defaults".to_string(),
+                    beta_strong: "2".to_string(),
+                    beta: "1".to_string(),
+                    graph: "path".to_string(),
+                    h,
+                    t,
+                    mean_cum: vec![0.0; 20],
+                    mean_normal: [v[0], v[1]],
+                    mean_strong: [v[2], v[3] + extra],
+                    cases: Vec::new(),
+                    edge_names: vec!["1-2".to_string(), "2-3".to_string()],
+                }
+            })
+            .collect();
+        Study { kind: Kind::Period, models: Vec::new(), groups, states: 1 }
+    }
+
+    #[test]
+    fn tab3_sets_each_number_beside_the_papers_and_finds_the_largest_deviation() {
+        let reading = "defaults; beta_strong = 2, beta = 1";
+        let exact = tab3_study(0.0);
+        let cells = exact.tab3(reading);
+        assert_eq!(cells.len(), 20);
+        assert!(cells.iter().all(|c| c.paper.is_finite() && c.deviation() == 0.0));
+        assert_eq!((cells[3].h, cells[3].t, cells[3].quantity, cells[3].paper_text), (1, 1, "strong_k19", "6"));
+        assert_eq!(exact.tab3_reproduced(), [reading]);
+        let off = tab3_study(0.06);
+        let (d, at) = off.tab3_deviation(reading).unwrap();
+        assert!((d - 0.06).abs() < 1e-9, "{d}");
+        assert_eq!(at, "(h, T) = (3, 3), strong_k19");
+        assert!(off.tab3_reproduced().is_empty(), "0.06 is past the 0.05 tolerance");
+        assert!(tab3_study(0.04).tab3_reproduced().len() == 1);
+        // A reading without every row has no comparison.
+        let mut partial = tab3_study(0.0);
+        partial.groups.pop();
+        assert!(partial.tab3(reading).is_empty() && partial.tab3_deviation(reading).is_none());
+    }
 
     #[test]
     #[expect(clippy::float_cmp, reason = "the plain sum divided by the count, bit for bit")]

@@ -252,7 +252,7 @@ impl Incomplete {
         let claims = self.claims();
         let text: Vec<String> = claims
             .iter()
-            .map(|c| format!("{} ({}): {}", c.claim, c.rhgame, if c.holds { "holds" } else { "fails" }))
+            .map(|c| format!("{} ({}): {}", c.statement, c.rhgame, if c.holds { "holds" } else { "fails" }))
             .collect();
         Verdict::of(claims, text.join("; "))
     }

@@ -14,7 +14,11 @@
 //! `gap`, `horizon` and `period` run under several readings of the model's
 //! open choices (the module `readings`), plus the user's own (`--reading
 //! KEY=VALUE`); the report shows which of the paper's statements hold under
-//! each and names the readings under which most hold.
+//! each and names the readings under which most hold. `period` also runs
+//! the reading calibrated to Table tab3. Where the paper publishes a
+//! table's numbers (Tables exnew and tab3), the experiment writes them
+//! beside rhgame's, and the overview says under which reading they are
+//! reproduced.
 //!
 //! `--quick` runs 50 random initial states instead of the sweep files'
 //! 1000 (`horizon`, `period`, `nonuniform` on the path), the odd whole
@@ -280,7 +284,7 @@ impl Experiment {
         match self {
             Experiment::Gap => &["gap.sweep.toml"],
             Experiment::Horizon => &["horizon.sweep.toml"],
-            Experiment::Period => &["period.sweep.toml"],
+            Experiment::Period => &["period.sweep.toml", "tab3.sweep.toml"],
             Experiment::Weights
             | Experiment::Initial
             | Experiment::Clusters
@@ -373,7 +377,11 @@ impl Settings {
         // The total grows as the experiment loads its sweeps.
         let bar = progress.bar(0, "runs");
         bar.set_prefix(&format!("{:>8} ", e.name()));
-        let readings = if e.reading_files().is_empty() { self.readings[..1].to_vec() } else { self.readings.clone() };
+        let mut readings =
+            if e.reading_files().is_empty() { self.readings[..1].to_vec() } else { self.readings.clone() };
+        if e == Experiment::Period {
+            readings.push(Reading::tab3());
+        }
         Ctx { examples: self.examples.as_deref(), quick: self.quick, bar, progress, runs: AtomicU64::new(0), readings }
     }
 
@@ -534,6 +542,23 @@ fn verdict(body: &Body) -> Verdict {
     }
 }
 
+/// Which of the paper's published tables the experiment reproduces number
+/// by number, and under which reading ("-" for an experiment without one).
+fn reproduced(body: &Body) -> String {
+    let readings = |r: &[String]| r.iter().map(|r| format!("`{r}`")).collect::<Vec<_>>().join(", ");
+    match body {
+        Body::Period(p) => {
+            let found = p.tab3_reproduced();
+            if found.is_empty() {
+                "Table tab3: under no reading".to_string()
+            } else {
+                format!("Table tab3, all 20 numbers, under {}", readings(&found))
+            }
+        }
+        _ => "-".to_string(),
+    }
+}
+
 struct Timing {
     mode: &'static str,
     threads: usize,
@@ -592,13 +617,14 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
          `repro/NAME/*.csv`, and so are the verdicts. Each experiment sets what the paper's text states \
          about its tables and figures beside what rhgame computes.\n\n",
     );
-    let mut overview = Table::new(&["experiment", "paper", "verdict"]);
+    let mut overview = Table::new(&["experiment", "paper", "verdict", "published numbers reproduced"]);
     for f in done {
         let name = f.experiment.name();
         overview.push(vec![
             format!("[`{name}`](#{name})"),
             f.experiment.paper().to_string(),
             verdict(&f.body).word.to_string(),
+            reproduced(&f.body),
         ]);
     }
     s.push_str(&overview.markdown());
@@ -635,10 +661,6 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
     if let Some((section, _)) = &readings {
         s.push_str(section);
     }
-    let horizon = done.iter().find_map(|f| match &f.body {
-        Body::Horizon(h) => Some(h),
-        _ => None,
-    });
     for f in done {
         let name = f.experiment.name();
         let _ = writeln!(s, "## {name}\n\n{}.\n", f.experiment.paper());
@@ -647,8 +669,7 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
             Body::Weights(w) => w.section(links),
             Body::Initial(i) => i.section(links),
             Body::Clusters(c) => c.section(links),
-            Body::Horizon(h) => h.section(links, None),
-            Body::Period(p) => p.section(links, horizon),
+            Body::Horizon(h) | Body::Period(h) => h.section(links),
             Body::Nonuniform(n) => n.section(links),
             Body::Incomplete(i) => i.section(links),
         };
@@ -664,9 +685,13 @@ fn report(done: &[Finished], links: Links, timing: &Timing, times: &[TimeRow]) -
 /// `None` when none of them ran.
 fn readings_section(done: &[Finished]) -> Option<(String, String)> {
     let (mut gap, mut horizon, mut period) = (None, None, None);
+    let mut gap_models: Vec<String> = Vec::new();
     for f in done {
         match &f.body {
-            Body::Gap(g) => gap = Some(g),
+            Body::Gap(g) => {
+                gap = Some(g);
+                gap_models = f.readings.iter().map(|r| r.label.clone()).collect();
+            }
             Body::Horizon(h) => horizon = Some(h),
             Body::Period(p) => period = Some(p),
             _ => {}
@@ -674,11 +699,19 @@ fn readings_section(done: &[Finished]) -> Option<(String, String)> {
     }
     let models: Vec<Reading> = done.iter().find(|f| !f.experiment.reading_files().is_empty())?.readings.clone();
     // A row per reading: each of the model by beta_strong where horizon or
-    // period ran (gap has no beta reading: its score is its model's).
-    let rows: Vec<(String, String)> = match horizon.or(period) {
-        Some(study) => study.readings().into_iter().filter_map(|r| Some((study.model_label(&r)?, r))).collect(),
-        None => models.iter().map(|m| (m.label.clone(), m.label.clone())).collect(),
-    };
+    // period ran (gap has no beta reading: its score is its model's), those
+    // of horizon first, then those only period ran.
+    let mut rows: Vec<(String, String)> = Vec::new();
+    for study in [horizon, period].into_iter().flatten() {
+        for r in study.readings() {
+            if let Some(model) = study.model_label(&r).filter(|_| !rows.iter().any(|(_, x)| *x == r)) {
+                rows.push((model, r));
+            }
+        }
+    }
+    if rows.is_empty() {
+        rows = models.iter().map(|m| (m.label.clone(), m.label.clone())).collect();
+    }
     let mut header = vec!["reading"];
     header.extend(gap.map(|_| "gap"));
     header.extend(horizon.map(|_| "horizon"));
@@ -686,32 +719,36 @@ fn readings_section(done: &[Finished]) -> Option<(String, String)> {
     header.push("all");
     let mut scored = Vec::with_capacity(rows.len());
     for (model, reading) in &rows {
-        let mut cells = Vec::new();
-        cells.extend(gap.map(|g| g.score(model)));
-        cells.extend(horizon.map(|h| h.score(reading, None)));
-        cells.extend(period.map(|p| p.score(reading, horizon)));
-        let all = cells.iter().fold((0, 0), |acc, c| (acc.0 + c.0, acc.1 + c.1));
+        let ran = |study: &horizon::Study| study.readings().contains(reading);
+        let mut cells: Vec<Option<(usize, usize)>> = Vec::new();
+        cells.extend(gap.map(|g| gap_models.contains(model).then(|| g.score(model))));
+        cells.extend(horizon.map(|h| ran(h).then(|| h.score(reading))));
+        cells.extend(period.map(|p| ran(p).then(|| p.score(reading))));
+        // A reading that not every experiment ran is shown, not ranked.
+        let all = cells.iter().try_fold((0, 0), |acc, c| c.map(|c| (acc.0 + c.0, acc.1 + c.1)));
         scored.push((reading.clone(), cells, all));
     }
-    let best = scored.iter().map(|s| s.2.0).max().unwrap_or(0);
-    let leaders: Vec<String> = scored.iter().filter(|s| s.2.0 == best).map(|s| s.0.clone()).collect();
+    let best = scored.iter().filter_map(|s| s.2).map(|a| a.0).max().unwrap_or(0);
+    let leaders: Vec<String> =
+        scored.iter().filter(|s| s.2.is_some_and(|a| a.0 == best)).map(|s| s.0.clone()).collect();
     let mut t = Table::new(&header);
+    let score = |c: &Option<(usize, usize)>| c.map_or_else(|| "-".to_string(), |(h, n)| format!("{h} of {n}"));
     for (reading, cells, all) in &scored {
         let name = if leaders.contains(reading) { format!("**{reading}**") } else { reading.clone() };
         let mut row = vec![name];
-        row.extend(cells.iter().chain([all]).map(|(h, n)| format!("{h} of {n}")));
+        row.extend(cells.iter().chain([all]).map(score));
         t.push(row);
     }
-    let total = scored.first().map_or(0, |s| s.2.1);
+    let total = scored.iter().find_map(|s| s.2).map_or(0, |a| a.1);
     let sentence = format!(
         "**Best reading:** of the paper's {total} statements checked in {}, most ({best}) hold under {}{}.",
         table::and_list(&header[1..header.len() - 1]),
         horizon::list(&leaders),
         if leaders.len() > 1 { format!(", a tie of {} readings", leaders.len()) } else { String::new() }
     );
-    let notes = [("horizon", horizon, None), ("period", period, horizon)]
+    let notes = [("horizon", horizon), ("period", period)]
         .into_iter()
-        .filter_map(|(name, study, h)| Some(statement_notes(name, study?, h)))
+        .filter_map(|(name, study)| Some(statement_notes(name, study?)))
         .collect::<String>();
     let mut s = String::from("## Readings\n\n");
     s.push_str(
@@ -730,8 +767,10 @@ fn readings_section(done: &[Finished]) -> Option<(String, String)> {
         let _ = write!(s, "This run adds the reading given with `--reading`: {}. ", given.label);
     }
     s.push_str(
-        "The statements are the ones checked in each experiment's section; a reading's score is how many \
-         of them hold.\n\n",
+        "`period` runs one more reading, the tab3 calibration, under which it reproduces the 20 numbers of \
+         Table tab3 (see its section); the other experiments do not run it (\"-\"), so it is shown but not \
+         ranked. The statements are the ones checked in each experiment's section; a reading's score is how \
+         many of them hold.\n\n",
     );
     s.push_str(&t.markdown());
     let _ = writeln!(s, "\n{sentence}\n");
@@ -742,9 +781,9 @@ fn readings_section(done: &[Finished]) -> Option<(String, String)> {
 /// The statements of `study` (experiment `name`) that hold under no
 /// reading, and those that hold under some reading but under none of the
 /// defaults: a list, or nothing.
-fn statement_notes(name: &str, study: &horizon::Study, horizon: Option<&horizon::Study>) -> String {
+fn statement_notes(name: &str, study: &horizon::Study) -> String {
     let all: Vec<(String, Vec<horizon::Check>)> =
-        study.readings().into_iter().map(|r| (r.clone(), study.checks(&r, horizon))).collect();
+        study.readings().into_iter().map(|r| (r.clone(), study.checks(&r))).collect();
     let n = all.first().map_or(0, |(_, c)| c.len());
     let mut s = String::new();
     for i in 0..n {

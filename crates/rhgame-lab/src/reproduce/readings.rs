@@ -48,6 +48,25 @@ const BUILT_IN: [(&str, &[(&str, &str)]); 4] = [
 /// The tag of the reading given with `--reading`.
 const GIVEN_TAG: &str = "given";
 
+/// The reading under which `period` reproduces the paper's Table tab3
+/// number by number, found by calibration against the table: the
+/// attacker spends at the end of each game (`model.attacker_ties =
+/// spend_at_end`), "beta_strong = 2 beta = 1" is beta_strong = 2, beta = 1,
+/// the defender's recharge rate (not given by the paper) is rho_D = 1, and
+/// kappa_A = 7.1 where the paper gives 7: with 7 the attacker makes one
+/// strong attack fewer by k = 19 than the table counts. `period` runs it
+/// beside the built-in readings.
+const TAB3: (&str, &str, &[(&str, &str)]) = (
+    "tab3",
+    "tab3 calibration",
+    &[
+        ("attacker.kappa", "7.1"),
+        ("defender.rho", "1.0"),
+        ("model.attacker_ties", "\"spend_at_end\""),
+        ("attacker.beta_strong", "2.0"),
+    ],
+);
+
 impl Reading {
     fn new(tag: &str, values: Vec<(String, toml::Value)>, given: bool) -> Self {
         let label = if values.is_empty() {
@@ -56,6 +75,22 @@ impl Reading {
             values.iter().map(|(k, v)| format!("{k} = {}", column_value(v))).collect::<Vec<_>>().join(", ")
         };
         Reading { label, tag: tag.to_string(), values, given }
+    }
+
+    /// The reading under which `period` reproduces Table tab3, labelled
+    /// by its name and keys.
+    pub(crate) fn tab3() -> Self {
+        let (tag, name, pairs) = TAB3;
+        let values: Vec<(String, toml::Value)> = pairs
+            .iter()
+            .map(|(k, v)| {
+                let value = toml::from_str::<toml::Table>(&format!("v = {v}")).ok().and_then(|mut t| t.remove("v"));
+                ((*k).to_string(), value.unwrap_or_else(|| toml::Value::String((*v).to_string())))
+            })
+            .collect();
+        let mut reading = Reading::new(tag, values, false);
+        reading.label = format!("{name} ({})", reading.label);
+        reading
     }
 
     /// True for the reading of docs/MODEL.md (no key set).

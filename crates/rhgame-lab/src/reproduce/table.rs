@@ -88,7 +88,7 @@ pub(crate) fn count_f64(n: usize) -> f64 {
 pub struct Claim {
     /// What the paper states (or, for an experiment the paper does not
     /// have, what the experiment expects).
-    pub claim: String,
+    pub statement: String,
     /// The test applied to the data: "all 6 verdicts match", "within 0.05".
     pub threshold: String,
     /// What rhgame computed, with the numbers.
@@ -104,7 +104,7 @@ impl Claim {
         rhgame: impl Into<String>,
         holds: bool,
     ) -> Self {
-        Claim { claim: claim.into(), threshold: threshold.into(), rhgame: rhgame.into(), holds }
+        Claim { statement: claim.into(), threshold: threshold.into(), rhgame: rhgame.into(), holds }
     }
 }
 
@@ -151,7 +151,7 @@ impl Verdict {
         let mut t = Table::new(&["claim", "threshold", "rhgame", "result"]);
         for c in &self.claims {
             t.push(vec![
-                c.claim.clone(),
+                c.statement.clone(),
                 c.threshold.clone(),
                 c.rhgame.clone(),
                 if c.holds { "pass".to_string() } else { "fail".to_string() },
