@@ -27,7 +27,7 @@ from typing import Optional
 
 from ._api import Clusters, Run, analyze, run, sweep
 from ._graphs import from_adjacency, from_networkx
-from ._lab import Reproduction, Verdict, bench, reproduce
+from ._lab import Claim, Reproduction, Verdict, bench, reproduce
 from ._rhgame import Scenario, __version__
 from .errors import BudgetError, ScenarioError, ScenarioWarning
 
@@ -39,6 +39,7 @@ def _restore_scenario(text: str, name: str, dir: Optional[str]) -> Scenario:
 
 __all__ = [
     "BudgetError",
+    "Claim",
     "Clusters",
     "Reproduction",
     "Run",

@@ -10,7 +10,7 @@ from typing import Dict, Iterable, List, NamedTuple, Optional, Sequence, Union
 from ._rhgame import bench as _bench
 from ._rhgame import reproduce as _reproduce
 
-__all__ = ["Reproduction", "Verdict", "bench", "reproduce"]
+__all__ = ["Claim", "Reproduction", "Verdict", "bench", "reproduce"]
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -24,6 +24,19 @@ class Verdict(NamedTuple):
     """Why, with the numbers."""
 
 
+class Claim(NamedTuple):
+    """One statement of the paper checked against an experiment's data."""
+
+    statement: str
+    """What the paper states (or, outside the paper, what the experiment expects)."""
+    threshold: str
+    """The test applied to the data, such as ``"each within 0.05 of the paper's"``."""
+    rhgame: str
+    """What rhgame computed, with the numbers."""
+    holds: bool
+    """Whether the data pass the test."""
+
+
 class Reproduction(NamedTuple):
     """What :func:`reproduce` ran and wrote."""
 
@@ -31,6 +44,8 @@ class Reproduction(NamedTuple):
     """The output directory: ``out/REPRODUCTION.md`` and ``out/NAME/`` per experiment."""
     verdicts: Dict[str, Verdict]
     """Each experiment run, by name in the paper's order: its verdict."""
+    claims: Dict[str, List[Claim]]
+    """Each experiment run: the claims its verdict rests on, in the report's order."""
     runs: Dict[str, int]
     """Each experiment run: the rolling-horizon runs it made."""
     seconds: float
@@ -108,8 +123,9 @@ def reproduce(
     )
     return Reproduction(
         out=Path(out_dir),
-        verdicts={name: Verdict(word, text) for name, _paper, word, text, _runs, _s in experiments},
-        runs={name: runs for name, _paper, _word, _text, runs, _s in experiments},
+        verdicts={name: Verdict(word, text) for name, _paper, word, text, _claims, _runs, _s in experiments},
+        claims={name: [Claim(*c) for c in claims] for name, _paper, _word, _text, claims, _runs, _s in experiments},
+        runs={name: runs for name, _paper, _word, _text, _claims, runs, _s in experiments},
         seconds=seconds,
         threads=used,
         lines=lines,

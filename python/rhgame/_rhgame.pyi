@@ -192,10 +192,12 @@ def reproduce(
     readings: List[str] = ...,
     examples: Optional[str] = None,
     docs: Optional[str] = None,
-) -> Tuple[str, str, int, float, List[Tuple[str, str, str, str, int, float]], List[str]]:
+) -> Tuple[
+    str, str, int, float, List[Tuple[str, str, str, str, List[Tuple[str, str, str, bool]], int, float]], List[str]
+]:
     """(out, mode, threads, seconds, per experiment (name, paper, word,
-    text, runs, seconds), the lines ``rhgame reproduce`` prints); see
-    :func:`rhgame.reproduce`."""
+    text, claims (statement, threshold, rhgame, holds), runs, seconds), the
+    lines ``rhgame reproduce`` prints); see :func:`rhgame.reproduce`."""
 
 def bench(
     instances: List[str] = ...,

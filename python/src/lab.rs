@@ -67,6 +67,12 @@ fn error(err: &LabError) -> PyErr {
     }
 }
 
+
+/// One experiment of a reproduction, as Python receives it: name, paper
+/// section, verdict word and text, the claims (statement, threshold,
+/// rhgame, holds), runs and seconds.
+type Experiment = (String, String, String, String, Vec<(String, String, String, bool)>, u64, f64);
+
 /// Runs the experiments `names` into `out`; returns (out, mode, threads,
 /// seconds, per experiment (name, paper, word, text, runs, seconds), the
 /// lines `rhgame reproduce` prints).
@@ -82,7 +88,7 @@ pub fn reproduce(
     readings: Vec<String>,
     examples: Option<PathBuf>,
     docs: Option<PathBuf>,
-) -> PyResult<(String, String, usize, f64, Vec<(String, String, String, String, u64, f64)>, Vec<String>)> {
+) -> PyResult<(String, String, usize, f64, Vec<Experiment>, Vec<String>)> {
     let options =
         lab_reproduce::Options { names, out, quick, threads: thread_count(threads)?, examples, readings, docs };
     let done =
@@ -93,7 +99,12 @@ pub fn reproduce(
         .iter()
         .map(|e| {
             let v = &e.verdict;
-            (e.name.to_string(), e.paper.to_string(), v.word.to_string(), v.text.clone(), e.runs, e.seconds)
+            let claims = v
+                .claims
+                .iter()
+                .map(|c| (c.statement.clone(), c.threshold.clone(), c.rhgame.clone(), c.holds))
+                .collect();
+            (e.name.to_string(), e.paper.to_string(), v.word.to_string(), v.text.clone(), claims, e.runs, e.seconds)
         })
         .collect();
     let lines = done.lines();

@@ -47,6 +47,12 @@ def test_reproduce_writes_the_files_of_the_command_line(run_cli: Any, tmp_path: 
     assert result.report == py / "REPRODUCTION.md"
     assert list(result.verdicts) == ["gap"]
     word, text = result.verdicts["gap"]
+    claims = result.claims["gap"]
+    assert claims and all(c.statement and c.threshold and c.rhgame for c in claims)
+    assert word == ("agrees" if all(c.holds for c in claims) else "partly agrees" if any(c.holds for c in claims) else "differs")
+    report = (py / "REPRODUCTION.md").read_text()
+    for c in claims:
+        assert f"| {c.statement} | {c.threshold} |" in report, c
     printed = done.stdout.splitlines()
     assert printed[1] == f"  gap: {word}: {text}"
     assert result.lines[1:] == printed[1:]
