@@ -19,7 +19,7 @@ use crate::progress::{Bar, Progress};
 
 /// The experiments' files as they are in the repository's `examples/paper/`,
 /// built into the library so that a reproduction runs from any directory.
-pub(crate) const BUILT_IN: [(&str, &str); 20] = [
+pub(crate) const BUILT_IN: [(&str, &str); 23] = [
     ("gap.toml", include_str!("../../../../examples/paper/gap.toml")),
     ("gap.sweep.toml", include_str!("../../../../examples/paper/gap.sweep.toml")),
     ("weights.toml", include_str!("../../../../examples/paper/weights.toml")),
@@ -40,6 +40,9 @@ pub(crate) const BUILT_IN: [(&str, &str); 20] = [
     ("nonuniform-path-period.sweep.toml", include_str!("../../../../examples/paper/nonuniform-path-period.sweep.toml")),
     ("incomplete.toml", include_str!("../../../../examples/paper/incomplete.toml")),
     ("incomplete.sweep.toml", include_str!("../../../../examples/paper/incomplete.sweep.toml")),
+    ("gap-schemes.toml", include_str!("../../../../examples/paper/gap-schemes.toml")),
+    ("gap-search.sweep.toml", include_str!("../../../../examples/paper/gap-search.sweep.toml")),
+    ("gap-search-schemes.sweep.toml", include_str!("../../../../examples/paper/gap-search-schemes.sweep.toml")),
 ];
 
 /// The built-in copy of experiment file `name`, with the name it goes by in

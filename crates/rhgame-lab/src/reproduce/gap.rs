@@ -5,6 +5,15 @@
 //! k = 20? A table of z_20 and the verdict per ratio under every reading of
 //! the model ([`super::readings`]), and the states and edges of every run
 //! under the defaults.
+//!
+//! The runs are compared number by number with the paper's Table exnew
+//! ([`exnew`]), their consensus judged two ways: by links (a run's
+//! `consensus`) and on the states at k = 20, as the paper does. A search over
+//! every reading key at once ([`search`]) looks for a reading that
+//! reproduces the table.
+
+mod exnew;
+mod search;
 
 use rhgame::bits::Bits as _;
 use std::fmt::Write as _;
@@ -17,8 +26,10 @@ use rhgame::theory::{self, DEFAULT_THETA_BUDGET};
 
 use super::context::{Ctx, Files, Links};
 use super::readings::Reading;
-use super::table::{Claim, Table, Verdict, count_f64, fixed, groups, num};
+use super::table::{Claim, Table, Verdict, and_list, count_f64, fixed, groups, num};
 use crate::LabError;
+use exnew::{Judgement, Outcome, TABLE_EXNEW, yes};
+use search::Search;
 
 const NAME: &str = "gap";
 
@@ -35,11 +46,14 @@ pub(crate) struct Row {
     theta_bound: usize,
     /// Edges removed from G^D_k at every one of the last `cluster_window` steps.
     always_cut: EdgeSet,
+    /// What the comparison with Table exnew needs.
+    outcome: Outcome,
 }
 
 impl Row {
+    /// The state difference of the final state x[K].
     pub(crate) fn z_final(&self) -> f64 {
-        self.run.steps.last().map_or(0.0, |s| s.outcome.z)
+        self.outcome.z
     }
 
     pub(crate) fn consensus(&self) -> bool {
@@ -62,6 +76,8 @@ pub(crate) struct Gap {
     /// Every reading's rows, reading by reading.
     rows: Vec<Row>,
     z0: f64,
+    /// The search for a reading that reproduces Table exnew.
+    search: Search,
 }
 
 pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
@@ -84,6 +100,7 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
                 theta_bound: theta
                     .at(usize::try_from(attacker.rho.units_of(attacker.beta_strong)).unwrap_or(usize::MAX)),
                 always_cut,
+                outcome: Outcome::of(&scenario, &run),
                 scenario,
                 run,
             });
@@ -157,7 +174,17 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
     }
     files.table("table.csv", &table)?;
     files.table("trajectories.csv", &traj)?;
-    Ok(Gap { readings: ctx.readings.clone(), rows, z0 })
+    let search = search::run(ctx)?;
+    let gap = Gap { readings: ctx.readings.clone(), rows, z0, search };
+    files.table("exnew.csv", &gap.exnew_table())?;
+    files.table("search.csv", &gap.search.table())?;
+    Ok(gap)
+}
+
+/// A model reading crossed with a judgement of consensus:
+/// "defaults; consensus by links".
+fn judged(reading: &str, judgement: Judgement) -> String {
+    format!("{reading}; {}", judgement.words())
 }
 
 /// A reading's label in a sentence: "the defaults", or the label.
@@ -186,10 +213,132 @@ impl Gap {
         (prevented, reached)
     }
 
-    /// How many of the paper's statements hold under `reading` (one: that
-    /// consensus can be prevented in the gap), of how many.
+    /// How many of the paper's statements hold under `reading`, of how
+    /// many: that consensus can be prevented in the gap, that Table exnew's
+    /// 6 consensus verdicts are all matched (by links or on the states),
+    /// and that its z_20 values are (each within 10%).
     pub(crate) fn score(&self, reading: &str) -> (usize, usize) {
-        (usize::from(!self.outcome(reading).0.is_empty()), 1)
+        let outcomes = self.outcomes(reading);
+        let prevented = !self.outcome(reading).0.is_empty();
+        let verdicts = Judgement::ALL.iter().any(|&j| exnew::matched(&outcomes, j) == TABLE_EXNEW.len());
+        let z = exnew::z_reproduced(&outcomes);
+        ([prevented, verdicts, z].iter().filter(|&&b| b).count(), 3)
+    }
+
+    /// The outcomes of the runs of `reading` (a label), the control ratio
+    /// included.
+    fn outcomes(&self, reading: &str) -> Vec<Outcome> {
+        self.rows_of(reading).map(|r| r.outcome).collect()
+    }
+
+    /// `exnew.csv`: the paper's Table exnew beside rhgame's numbers, 6 rows
+    /// per model reading and judgement of consensus.
+    fn exnew_table(&self) -> Table {
+        let mut t =
+            Table::new(&["reading", "ratio", "paper_z20", "rhgame_z20", "paper_consensus", "rhgame_consensus"]);
+        for reading in &self.readings {
+            let outcomes = self.outcomes(&reading.label);
+            for j in Judgement::ALL {
+                for (p, o) in exnew::paired(&outcomes) {
+                    t.push(vec![
+                        judged(&reading.label, j),
+                        num(p.ratio),
+                        num(p.z20),
+                        o.map_or_else(String::new, |o| num(o.z)),
+                        yes(p.consensus).to_string(),
+                        o.map_or_else(String::new, |o| yes(o.consensus(j)).to_string()),
+                    ]);
+                }
+            }
+        }
+        t
+    }
+
+    /// The most of Table exnew's verdicts a model reading matches under
+    /// `judgement`, and the readings that match that many.
+    fn best_matched(&self, judgement: Judgement) -> (usize, Vec<&str>) {
+        let matched: Vec<(usize, &str)> = self
+            .readings
+            .iter()
+            .map(|r| (exnew::matched(&self.outcomes(&r.label), judgement), r.label.as_str()))
+            .collect();
+        let best = matched.iter().map(|m| m.0).max().unwrap_or(0);
+        (best, matched.iter().filter(|m| m.0 == best).map(|m| m.1).collect())
+    }
+
+    /// The model reading whose z_20 are closest to the paper's (the smallest
+    /// largest factor; the first such), with that factor, where it is and
+    /// rhgame's z_20 there.
+    fn closest(&self) -> Option<(&str, (f64, exnew::Published, Option<f64>))> {
+        self.readings
+            .iter()
+            .map(|r| (r.label.as_str(), exnew::worst(&self.outcomes(&r.label))))
+            .reduce(|a, b| if b.1.0 < a.1.0 { b } else { a })
+    }
+
+    /// "under the defaults", "under every reading", "under A and B".
+    fn under(&self, readings: &[&str]) -> String {
+        if readings.len() == self.readings.len() && readings.len() > 1 {
+            "under every reading".to_string()
+        } else {
+            format!("under {}", and_list(&readings.iter().map(|r| the(r)).collect::<Vec<_>>()))
+        }
+    }
+
+    /// The claims on Table exnew: its consensus verdicts under each
+    /// judgement, its z_20, and the search.
+    fn exnew_claims(&self) -> Vec<Claim> {
+        let n = TABLE_EXNEW.len();
+        let mut claims = Vec::new();
+        for j in Judgement::ALL {
+            let (best, readings) = self.best_matched(j);
+            claims.push(Claim::new(
+                format!("Table exnew: the 6 consensus verdicts, {}", j.words()),
+                format!("all {n} match under one reading"),
+                format!("best: {best} of {n} {}", self.under(&readings)),
+                best == n,
+            ));
+        }
+        if let Some((reading, (f, at, z))) = self.closest() {
+            claims.push(Claim::new(
+                "Table exnew: z_20 at each ratio",
+                format!("each within {}% of the paper's value under one reading", fixed(100.0 * exnew::Z_TOLERANCE, 0)),
+                format!(
+                    "closest {}: off by a factor of up to {} (rho_A/beta_strong = {}: {} against {})",
+                    self.under(&[reading]),
+                    fixed(f, 1),
+                    num(at.ratio),
+                    z.map_or_else(|| "no run".to_string(), |z| fixed(z, 3)),
+                    num(at.z20)
+                ),
+                self.readings.iter().any(|r| exnew::z_reproduced(&self.outcomes(&r.label))),
+            ));
+        }
+        let search = &self.search;
+        let both = search
+            .tried
+            .iter()
+            .filter(|t| t.best_matched() == n && exnew::z_reproduced(&t.outcomes))
+            .count();
+        claims.push(Claim::new(
+            "Table exnew: some reading reproduces it",
+            format!("a reading of the search matches all {n} verdicts and each z_20 within 10%"),
+            format!(
+                "of {}, {} match all {n} verdicts by links, {} on the states; {} every z_20 within 10% (closest: a \
+                 factor of {})",
+                count(search.tried.len(), "reading"),
+                search.reproducing(Judgement::Links),
+                search.reproducing(Judgement::States),
+                match search.z_reproducing() {
+                    0 => "none has".to_string(),
+                    1 => "1 has".to_string(),
+                    k => format!("{k} have"),
+                },
+                search.closest().map_or_else(|| "none".to_string(), |t| fixed(t.factor(), 1)),
+            ),
+            both > 0,
+        ));
+        claims
     }
 
     pub(crate) fn verdict(&self) -> Verdict {
@@ -216,7 +365,7 @@ impl Gap {
         for r in differ {
             let _ = write!(text, "; under {} {}", the(&r.label), sentence(&r.label));
         }
-        let holds = self.readings.iter().any(|r| self.score(&r.label).0 == 1);
+        let holds = self.readings.iter().any(|r| !self.outcome(&r.label).0.is_empty());
         let claim = Claim::new(
             "with 1 <= rho_A/beta_strong <= 2 consensus can still be prevented",
             "no consensus at some ratio in [1, 2] under some reading",
@@ -227,7 +376,114 @@ impl Gap {
                 .join("; "),
             holds,
         );
-        Verdict::of(vec![claim], text)
+        let n = TABLE_EXNEW.len();
+        let best: Vec<String> = Judgement::ALL
+            .iter()
+            .map(|&j| {
+                let (best, readings) = self.best_matched(j);
+                format!("{best} {} ({})", j.short(), self.under(&readings))
+            })
+            .collect();
+        let _ = write!(text, "; of Table exnew's {n} consensus verdicts at best {} match", and_list(&best));
+        if let Some((reading, (f, at, _))) = self.closest() {
+            let _ = write!(
+                text,
+                ", but not its z_20 (off by a factor of up to {} at best, at rho_A/beta_strong = {} {}; {} \
+                 under the search's closest reading)",
+                fixed(f, 1),
+                num(at.ratio),
+                self.under(&[reading]),
+                self.search.closest().map_or_else(|| "none".to_string(), |t| fixed(t.factor(), 1)),
+            );
+        }
+        let mut claims = vec![claim];
+        claims.extend(self.exnew_claims());
+        Verdict::of(claims, text)
+    }
+
+    /// The comparison with Table exnew, number by number: the defaults and
+    /// the search's best reading side by side, every model reading's
+    /// verdicts matched, and the search.
+    fn exnew_section(&self) -> String {
+        let n = TABLE_EXNEW.len();
+        let mut s = format!(
+            "**Table exnew, number by number** (`exnew.csv`). The paper judges consensus \"based on agent states \
+             at time k = 20\"; a run's `consensus` is one link cluster (docs/MODEL.md). Both judgements are set \
+             beside the paper's: *by links*, and *on the states*, one by-state cluster of x[20] at cluster_tol = \
+             {} (docs/MODEL.md section 8, \"Judging consensus on the states\": the paper calls z_20 = 0.115 \
+             consensus and 1.3405 not). ",
+            exnew::STATE_TOL
+        );
+        let shown = self.shown();
+        let defaults = self.outcomes(shown);
+        let best = self.search.best();
+        let mut header = vec!["rho_A/beta_strong", "paper z_20", "paper consensus"];
+        let tag = if self.readings.len() > 1 { the(shown) } else { shown.to_string() };
+        let columns = [format!("{tag}: z_20"), format!("{tag}: by links"), format!("{tag}: on the states")];
+        header.extend(columns.iter().map(String::as_str));
+        let best_columns = ["best: z_20", "best: by links", "best: on the states"];
+        if best.is_some() {
+            header.extend(best_columns);
+        }
+        let mut t = Table::new(&header);
+        let best_pairs = best.map(|b| exnew::paired(&b.outcomes));
+        for (i, (p, o)) in exnew::paired(&defaults).into_iter().enumerate() {
+            let cells = |o: Option<Outcome>| {
+                o.map_or_else(
+                    || vec![String::new(); 3],
+                    |o| {
+                        vec![
+                            fixed(o.z, 3),
+                            yes(o.consensus(Judgement::Links)).to_string(),
+                            yes(o.consensus(Judgement::States)).to_string(),
+                        ]
+                    },
+                )
+            };
+            let mut row = vec![num(p.ratio), num(p.z20), yes(p.consensus).to_string()];
+            row.extend(cells(o));
+            if let Some(pairs) = &best_pairs {
+                row.extend(cells(pairs[i].1));
+            }
+            t.push(row);
+        }
+        if let Some(b) = best {
+            let _ = write!(
+                s,
+                "\"best\" is the search's reading with the most verdicts matched, then the closest z_20: {}.",
+                self.search.label(b)
+            );
+        }
+        let _ = write!(s, "\n\n{}\n", t.markdown());
+        let mut per = Table::new(&[
+            "reading",
+            "verdicts matched by links",
+            "on the states",
+            "tolerances reproducing all 6 on the states",
+            "largest z_20 factor",
+        ]);
+        for r in &self.readings {
+            let outcomes = self.outcomes(&r.label);
+            let (f, at, _) = exnew::worst(&outcomes);
+            per.push(vec![
+                r.label.clone(),
+                format!("{} of {n}", exnew::matched(&outcomes, Judgement::Links)),
+                format!("{} of {n}", exnew::matched(&outcomes, Judgement::States)),
+                exnew::interval(exnew::tolerances(&outcomes)),
+                format!("{} (at {})", fixed(f, 1), num(at.ratio)),
+            ]);
+        }
+        let _ = write!(
+            s,
+            "Per reading of the model: the verdicts matched, the cluster_tol at which judging on the states \
+             matches all {n} (a run's critical tolerance is its largest gap between neighbouring sorted final \
+             states over the initial spread; its states are one cluster at any tol at or above it), and the \
+             largest factor between rhgame's z_20 and the paper's.\n\n{}\n",
+            per.markdown()
+        );
+        s.push_str(&self.search.paragraph());
+        s.push('\n');
+        s
     }
 
     pub(crate) fn section(&self, links: Links) -> String {
@@ -244,6 +500,7 @@ impl Gap {
              forever, enough for the min-cut edge 1-2 (lem3's necessary condition holds) but far from lem3.5's \
              |E| = 4; the paper's Table exnew shows that consensus can still be prevented in this gap.\n\n",
         );
+        s.push_str(&self.exnew_section());
         let mut t = Table::new(&[
             "rho_A/beta_strong",
             "z_20",
