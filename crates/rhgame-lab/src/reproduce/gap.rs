@@ -80,7 +80,9 @@ pub(crate) struct Gap {
     search: Search,
 }
 
-pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
+/// The rows of `gap.sweep.toml` under every reading of `ctx`, reading by
+/// reading.
+fn rows(ctx: &Ctx) -> Result<Vec<Row>, LabError> {
     let mut rows = Vec::new();
     for reading in &ctx.readings {
         let sweep = ctx.sweep_under("gap.sweep.toml", reading)?;
@@ -106,6 +108,11 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
             });
         }
     }
+    Ok(rows)
+}
+
+pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Gap, LabError> {
+    let rows = rows(ctx)?;
     let z0 = rows.first().map_or(0.0, |r| r.scenario.model.state_difference(&r.scenario.x0));
     let defaults = ctx.readings.iter().find(|r| r.is_default()).map(|r| r.label.clone());
 
@@ -234,8 +241,7 @@ impl Gap {
     /// `exnew.csv`: the paper's Table exnew beside rhgame's numbers, 6 rows
     /// per model reading and judgement of consensus.
     fn exnew_table(&self) -> Table {
-        let mut t =
-            Table::new(&["reading", "ratio", "paper_z20", "rhgame_z20", "paper_consensus", "rhgame_consensus"]);
+        let mut t = Table::new(&["reading", "ratio", "paper_z20", "rhgame_z20", "paper_consensus", "rhgame_consensus"]);
         for reading in &self.readings {
             let outcomes = self.outcomes(&reading.label);
             for j in Judgement::ALL {
@@ -269,11 +275,11 @@ impl Gap {
     /// The model reading whose z_20 are closest to the paper's (the smallest
     /// largest factor; the first such), with that factor, where it is and
     /// rhgame's z_20 there.
-    fn closest(&self) -> Option<(&str, (f64, exnew::Published, Option<f64>))> {
+    fn closest(&self) -> Option<(&str, exnew::Worst)> {
         self.readings
             .iter()
             .map(|r| (r.label.as_str(), exnew::worst(&self.outcomes(&r.label))))
-            .reduce(|a, b| if b.1.0 < a.1.0 { b } else { a })
+            .reduce(|a, b| if b.1.factor < a.1.factor { b } else { a })
     }
 
     /// "under the defaults", "under every reading", "under A and B".
@@ -299,7 +305,7 @@ impl Gap {
                 best == n,
             ));
         }
-        if let Some((reading, (f, at, z))) = self.closest() {
+        if let Some((reading, exnew::Worst { factor: f, at, z })) = self.closest() {
             claims.push(Claim::new(
                 "Table exnew: z_20 at each ratio",
                 format!("each within {}% of the paper's value under one reading", fixed(100.0 * exnew::Z_TOLERANCE, 0)),
@@ -315,11 +321,7 @@ impl Gap {
             ));
         }
         let search = &self.search;
-        let both = search
-            .tried
-            .iter()
-            .filter(|t| t.best_matched() == n && exnew::z_reproduced(&t.outcomes))
-            .count();
+        let both = search.tried.iter().filter(|t| t.best_matched() == n && exnew::z_reproduced(&t.outcomes)).count();
         claims.push(Claim::new(
             "Table exnew: some reading reproduces it",
             format!("a reading of the search matches all {n} verdicts and each z_20 within 10%"),
@@ -385,14 +387,14 @@ impl Gap {
             })
             .collect();
         let _ = write!(text, "; of Table exnew's {n} consensus verdicts at best {} match", and_list(&best));
-        if let Some((reading, (f, at, _))) = self.closest() {
+        if let Some((reading, exnew::Worst { factor: f, at, .. })) = self.closest() {
             let _ = write!(
                 text,
-                ", but not its z_20 (off by a factor of up to {} at best, at rho_A/beta_strong = {} {}; {} \
-                 under the search's closest reading)",
+                ", but not its z_20 (the closest reading, {}, is off by a factor of {} at rho_A/beta_strong = {}; \
+                 the search's closest by {})",
+                the(reading),
                 fixed(f, 1),
                 num(at.ratio),
-                self.under(&[reading]),
                 self.search.closest().map_or_else(|| "none".to_string(), |t| fixed(t.factor(), 1)),
             );
         }
@@ -464,7 +466,7 @@ impl Gap {
         ]);
         for r in &self.readings {
             let outcomes = self.outcomes(&r.label);
-            let (f, at, _) = exnew::worst(&outcomes);
+            let exnew::Worst { factor: f, at, .. } = exnew::worst(&outcomes);
             per.push(vec![
                 r.label.clone(),
                 format!("{} of {n}", exnew::matched(&outcomes, Judgement::Links)),
@@ -572,5 +574,108 @@ impl Gap {
         let v = self.verdict();
         s.push_str(&v.markdown());
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::progress::Quiet;
+    use crate::reproduce::{Experiment, Options};
+
+    /// The experiment's runs under the built-in readings, without the
+    /// search.
+    fn gap() -> Gap {
+        let options = Options { names: vec!["gap".to_string()], ..Options::new("/nonexistent") };
+        let settings = options.settings().unwrap();
+        let ctx = settings.ctx(Experiment::Gap, &Quiet);
+        let rows = rows(&ctx).unwrap();
+        Gap { readings: ctx.readings.clone(), rows, z0: 0.0, search: Search::default() }
+    }
+
+    #[test]
+    fn exnew_csv_sets_the_papers_table_beside_every_reading_and_judgement() {
+        let gap = gap();
+        let csv = gap.exnew_table().csv().unwrap();
+        let mut reader = csv::Reader::from_reader(csv.as_slice());
+        let header: Vec<String> = reader.headers().unwrap().iter().map(ToString::to_string).collect();
+        assert_eq!(header, ["reading", "ratio", "paper_z20", "rhgame_z20", "paper_consensus", "rhgame_consensus"]);
+        let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        assert_eq!(gap.readings.len(), 4);
+        assert_eq!(rows.len(), 6 * 2 * gap.readings.len(), "6 rows per reading and judgement");
+        let paper = [
+            ["1", "0.113", "yes"],
+            ["1.1", "0.115", "yes"],
+            ["1.2", "1.3405", "no"],
+            ["1.4", "235.345", "no"],
+            ["1.8", "706.8", "no"],
+            ["2", "1354", "no"],
+        ];
+        for (block, chunk) in rows.chunks(6).enumerate() {
+            let reading = &gap.readings[block / 2];
+            let judgement = Judgement::ALL[block % 2];
+            for (row, published) in chunk.iter().zip(paper) {
+                assert_eq!(&row[0], judged(&reading.label, judgement));
+                assert_eq!([&row[1], &row[2], &row[4]], published);
+                // rhgame's columns are those of its run at that ratio.
+                let run = gap
+                    .rows_of(&reading.label)
+                    .find(|r| num(r.ratio) == row[1])
+                    .unwrap_or_else(|| panic!("no run at ratio {}", &row[1]));
+                let (x0, x) = (&run.run.trajectory[0], run.run.trajectory.last().unwrap());
+                assert_eq!(&row[3], num(run.scenario.model.state_difference(x)), "{row:?}");
+                let consensus = match judgement {
+                    Judgement::Links => run.run.clusters.consensus(),
+                    Judgement::States => exnew::consensus_on_states(x0, x, exnew::STATE_TOL),
+                };
+                assert_eq!(&row[5], yes(consensus), "{row:?}");
+            }
+        }
+        assert!(rows.iter().all(|r| &r[1] != "4"), "the control ratio is not in the paper's table");
+        assert!(rows[6][0].contains("consensus on the states at k = 20 (cluster_tol = 0.01)"));
+    }
+
+    #[test]
+    fn on_the_runs_judging_on_the_states_flips_at_each_critical_tolerance() {
+        let gap = gap();
+        for r in gap.rows_of("defaults") {
+            let (x0, x) = (&r.run.trajectory[0], r.run.trajectory.last().unwrap());
+            let critical = r.outcome.critical;
+            assert!(critical > 0.0 && critical.is_finite(), "ratio {}: {critical}", r.ratio);
+            assert!(exnew::consensus_on_states(x0, x, critical * (1.0 + 1e-9)), "ratio {}", r.ratio);
+            assert!(!exnew::consensus_on_states(x0, x, critical * (1.0 - 1e-9)), "ratio {}", r.ratio);
+            assert_eq!(r.outcome.on_states, critical <= exnew::STATE_TOL, "ratio {}", r.ratio);
+        }
+        // The interval of tolerances that reproduce the verdicts holds the
+        // critical tolerances it is built from.
+        let outcomes = gap.outcomes("defaults");
+        if let Some((low, high)) = exnew::tolerances(&outcomes) {
+            for (p, o) in exnew::paired(&outcomes) {
+                let o = o.unwrap();
+                assert_eq!(o.critical <= low, p.consensus);
+                assert_eq!(o.critical >= high, !p.consensus);
+            }
+        }
+        let (held, of) = gap.score("defaults");
+        assert_eq!(of, 3);
+        assert!(held <= of);
+    }
+
+    #[test]
+    fn the_search_in_quick_mode_holds_its_fixed_axes_at_their_first_value() {
+        let options = Options { names: vec!["gap".to_string()], quick: true, ..Options::new("/nonexistent") };
+        let settings = options.settings().unwrap();
+        let ctx = settings.ctx(Experiment::Gap, &Quiet);
+        for file in search::FILES {
+            let sweep = ctx.sweep(file).unwrap();
+            let quick = search::cases(&sweep, true);
+            assert_eq!(quick.len() as u64 * 8, sweep.cases(), "{file}");
+            assert_eq!(search::cases(&sweep, false).len() as u64, sweep.cases());
+            let steps = sweep.axes.iter().position(|a| a.key == "game.steps").unwrap();
+            assert!(quick.iter().all(|&c| sweep.points[sweep.locate(c).0].columns[steps] == "20"));
+            // rho_A is the last axis: a reading's six runs are consecutive.
+            assert_eq!(sweep.axes.last().unwrap().key, "attacker.rho");
+            assert_eq!(sweep.axes.last().unwrap().values.len(), TABLE_EXNEW.len());
+        }
     }
 }

@@ -85,6 +85,7 @@ pub(crate) fn count_f64(n: usize) -> f64 {
 /// One statement of the paper checked against the data: what it says, the
 /// threshold the check applies, what rhgame measured, and the outcome.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[expect(clippy::struct_field_names, reason = "a claim's own statement is its `claim`, beside its threshold")]
 pub struct Claim {
     /// What the paper states (or, for an experiment the paper does not
     /// have, what the experiment expects).

@@ -133,7 +133,8 @@ pub(crate) fn consensus_on_states(x0: &[f64], x: &[f64], tol: f64) -> bool {
 /// initial spread of `x0` (0 for states all equal; infinite for states
 /// apart with no initial spread).
 pub(crate) fn critical_tolerance(x0: &[f64], x: &[f64]) -> f64 {
-    let spread = x0.iter().copied().fold(f64::NEG_INFINITY, f64::max) - x0.iter().copied().fold(f64::INFINITY, f64::min);
+    let spread =
+        x0.iter().copied().fold(f64::NEG_INFINITY, f64::max) - x0.iter().copied().fold(f64::INFINITY, f64::min);
     let mut sorted = x.to_vec();
     sorted.sort_by(f64::total_cmp);
     let gap = sorted.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
@@ -165,6 +166,7 @@ pub(crate) fn matched(outcomes: &[Outcome], judgement: Judgement) -> usize {
 
 /// How far `rhgame` is from `paper`, as a factor >= 1: max(r/p, p/r);
 /// infinite when one of them is 0 and the other not.
+#[expect(clippy::float_cmp, reason = "equal values, both 0 included, are a factor of 1")]
 pub(crate) fn factor(rhgame: f64, paper: f64) -> f64 {
     if rhgame == paper {
         1.0
@@ -175,14 +177,26 @@ pub(crate) fn factor(rhgame: f64, paper: f64) -> f64 {
     }
 }
 
+/// Where a reading's z_20 are furthest from the paper's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Worst {
+    /// The largest [`factor`] over the 6 rows (a ratio without a run:
+    /// infinite).
+    pub(crate) factor: f64,
+    /// The first row where it is.
+    pub(crate) at: Published,
+    /// rhgame's z_20 there.
+    pub(crate) z: Option<f64>,
+}
+
 /// The largest factor between the z_20 of `outcomes` and the paper's, and
-/// the first row where it is (a ratio without a run: infinite).
-pub(crate) fn worst(outcomes: &[Outcome]) -> (f64, Published, Option<f64>) {
-    let mut out = (0.0, TABLE_EXNEW[0], None);
+/// where.
+pub(crate) fn worst(outcomes: &[Outcome]) -> Worst {
+    let mut out = Worst { factor: 0.0, at: TABLE_EXNEW[0], z: None };
     for (p, o) in paired(outcomes) {
         let f = o.map_or(f64::INFINITY, |o| factor(o.z, p.z20));
-        if f > out.0 {
-            out = (f, p, o.map(|o| o.z));
+        if f > out.factor {
+            out = Worst { factor: f, at: p, z: o.map(|o| o.z) };
         }
     }
     out
@@ -212,7 +226,8 @@ pub(crate) fn tolerances(outcomes: &[Outcome]) -> Option<(f64, f64)> {
 
 /// A tolerance interval in a sentence: "[0.0136, 0.0234)", or "none".
 pub(crate) fn interval(tolerances: Option<(f64, f64)>) -> String {
-    tolerances.map_or_else(|| "none".to_string(), |(low, high)| format!("[{}, {})", significant(low), significant(high)))
+    tolerances
+        .map_or_else(|| "none".to_string(), |(low, high)| format!("[{}, {})", significant(low), significant(high)))
 }
 
 /// `v` to 3 significant digits, in plain notation.
@@ -240,6 +255,7 @@ mod tests {
     }
 
     #[test]
+    #[expect(clippy::float_cmp, reason = "0 and infinity are exact")]
     fn the_critical_tolerance_is_the_largest_gap_over_the_initial_spread() {
         // Initial spread 40; sorted final states 1, 1.2, 3, 3.5: gaps 0.2, 1.8, 0.5.
         let x0 = [-10.0, 30.0, 0.0, 5.0];
@@ -282,6 +298,7 @@ mod tests {
     }
 
     #[test]
+    #[expect(clippy::float_cmp, reason = "factors of exact binary fractions")]
     fn z_20_is_compared_by_its_factor_to_the_paper() {
         assert_eq!(factor(2.0, 4.0), 2.0);
         assert_eq!(factor(8.0, 4.0), 2.0);
@@ -290,10 +307,10 @@ mod tests {
         assert!(z_reproduced(&outcomes));
         outcomes[3].z = TABLE_EXNEW[3].z20 / 10.0;
         assert!(!z_reproduced(&outcomes));
-        let (f, at, z) = worst(&outcomes);
-        assert!((f - 10.0).abs() < 1e-12 && at.ratio == 1.4 && z == Some(23.5345), "{f} {at:?} {z:?}");
-        let (f, at, z) = worst(&outcomes[..5]);
-        assert!(f.is_infinite() && at.ratio == 2.0 && z.is_none());
+        let w = worst(&outcomes);
+        assert!((w.factor - 10.0).abs() < 1e-12 && w.at.ratio == 1.4 && w.z == Some(23.5345), "{w:?}");
+        let w = worst(&outcomes[..5]);
+        assert!(w.factor.is_infinite() && w.at.ratio == 2.0 && w.z.is_none(), "{w:?}");
     }
 
     #[test]
@@ -304,7 +321,7 @@ mod tests {
         // tolerance at which it judged: 0.115 is consensus, 1.3405 is not.
         assert_eq!(TABLE_EXNEW.map(|p| p.consensus), [true, true, false, false, false, false]);
         assert!(Judgement::States.words().contains("cluster_tol = 0.01"));
-        assert_eq!(significant(0.0123456), "0.0123");
+        assert_eq!(significant(0.012_345_6), "0.0123");
         assert_eq!(significant(235.345), "235");
     }
 }

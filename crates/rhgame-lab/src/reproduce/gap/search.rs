@@ -24,7 +24,7 @@ pub(crate) const FILES: [&str; 2] = ["gap-search.sweep.toml", "gap-search-scheme
 const RATIO_KEY: &str = "attacker.rho";
 
 /// The axes that quick mode holds at their first value.
-const QUICK_FIXED: [&str; 2] = ["game.period", "game.steps"];
+const QUICK_FIXED: [&str; 3] = ["game.z_laplacian", "game.period", "game.steps"];
 
 /// One reading tried and its runs.
 #[derive(Clone, Debug)]
@@ -49,11 +49,12 @@ impl Tried {
 
     /// The largest factor between its z_20 and the paper's.
     pub(crate) fn factor(&self) -> f64 {
-        exnew::worst(&self.outcomes).0
+        exnew::worst(&self.outcomes).factor
     }
 }
 
 /// The search's results.
+#[derive(Default)]
 pub(crate) struct Search {
     /// The reading keys (every axis but rho_A, over both files, in file
     /// order).
@@ -70,7 +71,7 @@ pub(crate) struct Search {
 
 /// The cases of `sweep` to run: all, or in quick mode those whose axes of
 /// [`QUICK_FIXED`] have their first value.
-fn cases(sweep: &Sweep, quick: bool) -> Vec<u64> {
+pub(crate) fn cases(sweep: &Sweep, quick: bool) -> Vec<u64> {
     let fixed: Vec<(usize, String)> = sweep
         .axes
         .iter()
@@ -94,7 +95,8 @@ pub(crate) fn run(ctx: &Ctx) -> Result<Search, LabError> {
         let cases = cases(&sweep, ctx.quick);
         for axis in &sweep.axes {
             let fixed = ctx.quick && QUICK_FIXED.contains(&axis.key.as_str());
-            let values: Vec<String> = axis.values.iter().take(if fixed { 1 } else { usize::MAX }).map(column_value).collect();
+            let values: Vec<String> =
+                axis.values.iter().take(if fixed { 1 } else { usize::MAX }).map(column_value).collect();
             match search.axes.iter_mut().find(|(k, _)| *k == axis.key) {
                 Some((_, known)) => {
                     for v in values {
@@ -153,7 +155,13 @@ impl Search {
 
     /// A reading in words: every key its file sets, with its value.
     pub(crate) fn label(&self, tried: &Tried) -> String {
-        self.keys.iter().zip(&tried.values).map(|(k, v)| format!("{k} = {v}")).filter(|p| !p.ends_with("= ")).collect::<Vec<_>>().join(", ")
+        self.keys
+            .iter()
+            .zip(&tried.values)
+            .map(|(k, v)| format!("{k} = {v}"))
+            .filter(|p| !p.ends_with("= "))
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 
     /// The reading that matches most verdicts (under either judgement),
@@ -161,7 +169,7 @@ impl Search {
     pub(crate) fn best(&self) -> Option<&Tried> {
         self.tried.iter().reduce(|a, b| {
             let better = b.best_matched() > a.best_matched()
-                || b.best_matched() == a.best_matched() && b.factor() < a.factor();
+                || b.best_matched() == a.best_matched() && b.factor().total_cmp(&a.factor()).is_lt();
             if better { b } else { a }
         })
     }
@@ -170,8 +178,11 @@ impl Search {
     /// factor), then matches most verdicts; the first such.
     pub(crate) fn closest(&self) -> Option<&Tried> {
         self.tried.iter().reduce(|a, b| {
-            let better =
-                b.factor() < a.factor() || b.factor() == a.factor() && b.best_matched() > a.best_matched();
+            let better = match b.factor().total_cmp(&a.factor()) {
+                std::cmp::Ordering::Less => true,
+                std::cmp::Ordering::Equal => b.best_matched() > a.best_matched(),
+                std::cmp::Ordering::Greater => false,
+            };
             if better { b } else { a }
         })
     }
@@ -197,12 +208,15 @@ impl Search {
         let axes: Vec<String> = self.axes.iter().map(|(k, v)| format!("{k} ({})", v.join(", "))).collect();
         let mut s = format!(
             "**Search.** `gap-search.sweep.toml` and `gap-search-schemes.sweep.toml` run the table's ratios under \
-             every combination of {}{}: {} ({}), each judged by links and on the states at k = 20 (cluster_tol = \
-             {}). They cover the example's open points: game.steps = 21 reads \"k = 20\" as x[21], and \
+             every combination of {}{}: {} ({}), each judged by links and on the final states (cluster_tol = {}). They cover the example's open points: game.steps = 21 reads \"k = 20\" as x[21], and \
              model.supply reads kappa_A = rho_A as e_A[0] = kappa_A (after_step) or e_A[0] = kappa_A + rho_A \
              (before_step). ",
             and_list(&axes),
-            if self.quick { " (quick mode: game.period and game.steps at their first value)" } else { "" },
+            if self.quick {
+                " (quick mode: game.z_laplacian, game.period and game.steps at their first value)"
+            } else {
+                ""
+            },
             count(self.tried.len(), "reading"),
             count(self.runs, "run"),
             exnew::STATE_TOL,
@@ -218,7 +232,7 @@ impl Search {
             self.reproducing_at_some_tolerance(),
         );
         if let Some(closest) = self.closest() {
-            let (f, at, z) = exnew::worst(&closest.outcomes);
+            let exnew::Worst { factor: f, at, z } = exnew::worst(&closest.outcomes);
             let _ = write!(
                 s,
                 "{} every z_20 within 10% of the paper's. The closest z_20 are those of {}: off by a \
