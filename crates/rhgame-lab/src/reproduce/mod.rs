@@ -19,9 +19,10 @@
 //! `--quick` runs 50 random initial states instead of the sweep files'
 //! 1000 (`horizon`, `period`, `nonuniform` on the path), the odd whole
 //! ratios 1, 3, ..., 11 instead of every 0.5 (`clusters`) and Case 1 alone
-//! of `nonuniform` on the 10-agent graph, and 5 game seeds instead of 20 and
-//! no search for the case (`incomplete`); the other experiments are small
-//! and run in full.
+//! of `nonuniform` on the 10-agent graph, 5 game seeds instead of 20 and
+//! no search for the case (`incomplete`), and `gap`'s search for a reading
+//! of Table exnew with `game.z_laplacian`, `game.period` and `game.steps`
+//! at their first value; the other experiments are small and run in full.
 
 use std::fmt::Write as _;
 use std::fs;

@@ -87,6 +87,11 @@ pub(crate) fn cases(sweep: &Sweep, quick: bool) -> Vec<u64> {
         .collect()
 }
 
+/// "no reading", "1 reading", "2 readings".
+fn readings(n: usize) -> String {
+    if n == 0 { "no reading".to_string() } else { count(n, "reading") }
+}
+
 /// Runs the search.
 pub(crate) fn run(ctx: &Ctx) -> Result<Search, LabError> {
     let mut search = Search { keys: Vec::new(), axes: Vec::new(), tried: Vec::new(), runs: 0, quick: ctx.quick };
@@ -227,8 +232,8 @@ impl Search {
             s,
             "All 6 consensus verdicts are reproduced by {} judged by links and by {} judged on the states \
              ({} at some tolerance). ",
-            count(links, "reading"),
-            count(states, "reading"),
+            readings(links),
+            readings(states),
             self.reproducing_at_some_tolerance(),
         );
         if let Some(closest) = self.closest() {
