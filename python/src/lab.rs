@@ -67,7 +67,6 @@ fn error(err: &LabError) -> PyErr {
     }
 }
 
-
 /// One experiment of a reproduction, as Python receives it: name, paper
 /// section, verdict word and text, the claims (statement, threshold,
 /// rhgame, holds), runs and seconds.
