@@ -84,8 +84,9 @@ def reproduce(
         out: The output directory.
         quick: ``--quick``: 50 random initial states instead of 1000, a
             coarser clusters grid, one initial state for ``nonuniform`` on
-            the 10-agent graph, and 5 game seeds and no search for the case
-            in ``incomplete``.
+            the 10-agent graph, 5 game seeds and no search for the case in
+            ``incomplete``, and an eighth of ``gap``'s search for a reading
+            of Table exnew.
         threads: Worker threads; ``None`` uses every core. The files do not
             depend on it.
         readings: ``--reading``: ``"KEY=VALUE"`` pairs (one, or a list) that

@@ -57,7 +57,7 @@ def test_reproduce_writes_the_files_of_the_command_line(run_cli: Any, tmp_path: 
     assert printed[1] == f"  gap: {word}: {text}"
     assert result.lines[1:] == printed[1:]
     assert result.lines[0].startswith(f"wrote {py}/REPRODUCTION.md and 1 experiment directory in ")
-    assert result.runs["gap"] == 4 * 7, "4 readings x 7 ratios"
+    assert result.runs["gap"] == 4 * 7 + 896 * 6, "4 readings x 7 ratios, and the quick search: 896 readings x 6 ratios"
 
 
 def test_reproduce_is_the_same_on_one_and_two_threads(tmp_path: Path) -> None:

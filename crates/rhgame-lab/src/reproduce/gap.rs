@@ -272,6 +272,32 @@ impl Gap {
         (best, matched.iter().filter(|m| m.0 == best).map(|m| m.1).collect())
     }
 
+    /// Which of Table exnew's numbers are reproduced and under which
+    /// reading, for the report's overview.
+    pub(crate) fn reproduced(&self) -> String {
+        let n = TABLE_EXNEW.len();
+        let mut parts = Vec::new();
+        for j in Judgement::ALL {
+            let (best, readings) = self.best_matched(j);
+            if best == n {
+                parts.push(format!(
+                    "Table exnew, its {n} consensus verdicts with {}, {}",
+                    j.words(),
+                    self.under(&readings)
+                ));
+            }
+        }
+        if self.readings.iter().any(|r| exnew::z_reproduced(&self.outcomes(&r.label))) {
+            parts.push("its z_20".to_string());
+        } else {
+            parts.push("not its z_20 under any reading".to_string());
+        }
+        if parts.len() == 1 {
+            return format!("Table exnew: none of its consensus verdicts sets, {}", parts[0]);
+        }
+        parts.join("; ")
+    }
+
     /// The model reading whose z_20 are closest to the paper's (the smallest
     /// largest factor; the first such), with that factor, where it is and
     /// rhgame's z_20 there.

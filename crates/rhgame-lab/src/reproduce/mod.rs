@@ -556,6 +556,7 @@ fn reproduced(body: &Body) -> String {
                 format!("Table tab3, all 20 numbers, under {}", readings(&found))
             }
         }
+        Body::Gap(g) => g.reproduced(),
         _ => "-".to_string(),
     }
 }
