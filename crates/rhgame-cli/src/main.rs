@@ -17,6 +17,7 @@ mod hunt;
 mod input;
 mod plot;
 pub mod progress;
+mod report;
 mod reproduce;
 mod run;
 mod stdout;
@@ -46,6 +47,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Search random scenarios for runs that contradict the paper's claims.
     Hunt(hunt::HuntArgs),
+    /// Write the interactive HTML report of a run directory (report.html).
+    Report(report::ReportArgs),
     /// Reproduce the paper's experiments: data, figures and REPRODUCTION.md.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -60,6 +63,7 @@ fn main() -> ExitCode {
         Command::Plot(args) => plot::plot(&args),
         Command::Analyze(args) => analyze::analyze(&args),
         Command::Hunt(args) => hunt::hunt(&args),
+        Command::Report(args) => report::report(&args),
         Command::Reproduce(args) => reproduce::reproduce(&args),
     };
     match result {
@@ -82,6 +86,7 @@ fn is_user_error(err: &anyhow::Error) -> bool {
             || cause.is::<rhgame::rolling::RunError>()
             || cause.is::<rhgame::SweepError>()
             || cause.is::<InputError>()
+            || cause.is::<rhgame_plot::ReportError>()
             || cause.downcast_ref::<rhgame_lab::LabError>().is_some_and(rhgame_lab::LabError::is_input)
             || cause
                 .downcast_ref::<rhgame::theory::TheoryError>()

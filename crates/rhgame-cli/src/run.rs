@@ -58,6 +58,10 @@ pub struct RunArgs {
     /// No progress bar on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Also write report.html, the run's interactive HTML report (as
+    /// `rhgame report DIR` writes it).
+    #[arg(long)]
+    report: bool,
 }
 
 /// Advances a progress bar by one per game solved.
@@ -134,6 +138,9 @@ pub fn run(args: &RunArgs) -> Result<()> {
         if let Some(beliefs) = &beliefs {
             out.add("beliefs.png", beliefs.png()?);
         }
+    }
+    if args.report {
+        out.add(crate::report::REPORT, crate::report::of_run(&args.scenario, &file, &scenario, &run)?);
     }
     let written = out.commit(&args.out)?;
     if args.json {

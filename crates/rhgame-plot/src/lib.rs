@@ -16,6 +16,11 @@
 //! turns scenario keys and result columns into axis words and says what
 //! kind of range their axis needs.
 //!
+//! [`report_html`] writes the interactive HTML report of one run (a
+//! self-contained page: the network at a step chosen with a slider, linked
+//! plots of the states, energies, game values and beliefs, the run's
+//! text), from the [`ReportData`] of a run or of its directory's files.
+//!
 //! Every chart is a [`Chart`] value that renders in memory, to SVG text or
 //! PNG bytes, with plotters; nothing here touches the file system. Text is
 //! set in the embedded DejaVu Sans, so PNGs read the same on a machine
@@ -62,6 +67,7 @@ mod error;
 mod heatmap;
 mod labels;
 mod line;
+mod report;
 mod run;
 mod style;
 
@@ -71,4 +77,8 @@ pub use error::PlotError;
 pub use heatmap::{Heatmap, Overlay};
 pub use labels::{Label, Scale, label};
 pub use line::{LineChart, Marker, Series};
+pub use report::{
+    BeliefSeries, COLOR_MAX, COLOR_MIN, FileText, GameValue, ReportData, ReportError, RunFiles, StepData, agent_color,
+    read_summary, report_html,
+};
 pub use run::{beliefs_chart, edges_chart, states_chart};

@@ -1,0 +1,322 @@
+// The report's script (vanilla JavaScript, no library): reads the run's
+// data from the #report-data element, moves the network and the plots'
+// cursors to the step k of the slider, and draws the plots in SVG.
+// The network's edges and agents are in the page already; a step sets
+// each edge's data-status (the style sheet draws each status) and each
+// agent's data-x and fill, on the colour scale of agent_color in Rust:
+// the linear interpolation in RGB from data.scale.from at the run's
+// smallest state to data.scale.to at its largest.
+(function () {
+  "use strict";
+  var D = JSON.parse(document.getElementById("report-data").textContent);
+  var NS = "http://www.w3.org/2000/svg";
+  var STATUS = ["up", "recovered", "normal", "strong"];
+  var K = D.status.length;
+  var slider = document.getElementById("step");
+  var shown = document.getElementById("k");
+  var play = document.getElementById("play");
+  var edgeEls = document.querySelectorAll("#network [data-edge]");
+  var agentEls = document.querySelectorAll("#network [data-agent]");
+  var clustersEl = document.getElementById("clusters");
+  var charts = [];
+
+  function finite(v) {
+    return typeof v === "number" && isFinite(v);
+  }
+
+  function color(x) {
+    if (!finite(x)) {
+      return "rgb(128,128,128)";
+    }
+    var s = D.scale;
+    var t = s.max > s.min ? Math.min(1, Math.max(0, (x - s.min) / (s.max - s.min))) : 0.5;
+    var c = [0, 1, 2].map(function (i) {
+      return Math.round(s.from[i] + (s.to[i] - s.from[i]) * t);
+    });
+    return "rgb(" + c.join(",") + ")";
+  }
+
+  function fmt(v) {
+    if (!finite(v)) {
+      return "NaN";
+    }
+    var a = Math.abs(v);
+    if (a !== 0 && (a < 1e-3 || a >= 1e6)) {
+      return v.toExponential(2);
+    }
+    return String(Math.round(v * 1e4) / 1e4);
+  }
+
+  function el(name, attrs, parent) {
+    var e = document.createElementNS(NS, name);
+    Object.keys(attrs).forEach(function (a) {
+      e.setAttribute(a, attrs[a]);
+    });
+    if (parent) {
+      parent.appendChild(e);
+    }
+    return e;
+  }
+
+  function clusterText(c) {
+    if (!c) {
+      return "";
+    }
+    var sets = c.map(function (g) {
+      return "{" + g.join(",") + "}";
+    });
+    return c.length + (c.length === 1 ? " component: " : " components: ") + sets.join(" ");
+  }
+
+  function show(k) {
+    k = Math.max(0, Math.min(Math.max(K - 1, 0), k | 0));
+    slider.value = String(k);
+    shown.textContent = String(k);
+    var codes = D.status[k] || "";
+    for (var e = 0; e < edgeEls.length; e++) {
+      edgeEls[e].setAttribute("data-status", STATUS[Number(codes.charAt(e)) || 0]);
+    }
+    var x = D.x[k] || [];
+    for (var i = 0; i < agentEls.length; i++) {
+      var a = agentEls[i];
+      var v = x[i];
+      var text = finite(v) ? String(v) : "NaN";
+      a.setAttribute("data-x", text);
+      a.setAttribute("fill", color(v));
+      var title = a.querySelector("title");
+      if (title) {
+        title.textContent = "agent " + (i + 1) + ": x = " + text;
+      }
+    }
+    clustersEl.textContent = clusterText(D.clusters[k]);
+    charts.forEach(function (c) {
+      c.cursor(k);
+    });
+  }
+
+  function ticks(lo, hi, count) {
+    var span = hi - lo;
+    var step = Math.pow(10, Math.floor(Math.log(span / count) / Math.LN10));
+    [1, 2, 5, 10].some(function (m) {
+      if (span / (step * m) <= count) {
+        step *= m;
+        return true;
+      }
+      return false;
+    });
+    var out = [];
+    for (var t = Math.ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) {
+      out.push(Math.abs(t) < step * 1e-9 ? 0 : t);
+    }
+    return out;
+  }
+
+  // A line chart in the svg of id `id`: spec.series lists {name, color,
+  // pts: [[k, v], ...], dots}, spec.bars lists brackets {k, lo, hi, color};
+  // x runs over 0..spec.xmax, y over the data (or spec.ymin..spec.ymax).
+  function chart(id, spec) {
+    var svg = document.getElementById(id);
+    if (!svg) {
+      return;
+    }
+    var W = 640, H = 250, L = 64, R = 14, T = 10, B = 36;
+    svg.setAttribute("viewBox", "0 0 " + W + " " + H);
+    var values = [];
+    spec.series.forEach(function (s) {
+      s.pts.forEach(function (p) {
+        if (finite(p[1])) {
+          values.push(p[1]);
+        }
+      });
+    });
+    (spec.bars || []).forEach(function (b) {
+      [b.lo, b.hi].forEach(function (v) {
+        if (finite(v)) {
+          values.push(v);
+        }
+      });
+    });
+    var lo = spec.ymin !== undefined ? spec.ymin : Math.min.apply(null, values.length ? values : [0]);
+    var hi = spec.ymax !== undefined ? spec.ymax : Math.max.apply(null, values.length ? values : [1]);
+    if (!(hi > lo)) {
+      var pad = Math.abs(lo) > 0 ? Math.abs(lo) * 0.1 : 1;
+      lo -= pad;
+      hi += pad;
+    } else if (spec.ymin === undefined) {
+      var margin = (hi - lo) * 0.05;
+      lo -= margin;
+      hi += margin;
+    }
+    var xmax = Math.max(spec.xmax, 1);
+    function sx(k) {
+      return L + ((W - L - R) * k) / xmax;
+    }
+    function sy(v) {
+      return T + ((H - T - B) * (hi - v)) / (hi - lo);
+    }
+    ticks(lo, hi, 5).forEach(function (t) {
+      el("line", { class: "grid", x1: L, x2: W - R, y1: sy(t), y2: sy(t) }, svg);
+      el("text", { x: L - 6, y: sy(t) + 4, "text-anchor": "end" }, svg).textContent = fmt(t);
+    });
+    ticks(0, xmax, 10).forEach(function (t) {
+      if (Math.round(t) === t) {
+        el("line", { class: "axis", x1: sx(t), x2: sx(t), y1: H - B, y2: H - B + 4 }, svg);
+        el("text", { x: sx(t), y: H - B + 16, "text-anchor": "middle" }, svg).textContent = String(t);
+      }
+    });
+    el("line", { class: "axis", x1: L, x2: L, y1: T, y2: H - B }, svg);
+    el("line", { class: "axis", x1: L, x2: W - R, y1: H - B, y2: H - B }, svg);
+    el("text", { x: (L + W - R) / 2, y: H - 4, "text-anchor": "middle" }, svg).textContent = "time step k";
+    (spec.bars || []).forEach(function (b) {
+      if (finite(b.lo) && finite(b.hi)) {
+        var x = sx(b.k);
+        var style = { stroke: b.color, "stroke-width": 2 };
+        el("line", Object.assign({ x1: x, x2: x, y1: sy(b.lo), y2: sy(b.hi) }, style), svg);
+        el("line", Object.assign({ x1: x - 5, x2: x + 5, y1: sy(b.lo), y2: sy(b.lo) }, style), svg);
+        el("line", Object.assign({ x1: x - 5, x2: x + 5, y1: sy(b.hi), y2: sy(b.hi) }, style), svg);
+        el("title", {}, svg.lastChild).textContent = "game at k = " + b.k + ": [" + fmt(b.lo) + ", " + fmt(b.hi) + "]";
+      }
+    });
+    spec.series.forEach(function (s) {
+      var d = "";
+      var pen = false;
+      s.pts.forEach(function (p) {
+        if (finite(p[1])) {
+          d += (pen ? "L" : "M") + sx(p[0]).toFixed(1) + " " + sy(p[1]).toFixed(1);
+          pen = true;
+        } else {
+          pen = false;
+        }
+      });
+      if (d) {
+        var path = el("path", { class: "series", d: d, stroke: s.color }, svg);
+        el("title", {}, path).textContent = s.name;
+      }
+      if (s.dots) {
+        s.pts.forEach(function (p) {
+          if (finite(p[1])) {
+            var c = el("circle", { cx: sx(p[0]), cy: sy(p[1]), r: 3, fill: s.color }, svg);
+            el("title", {}, c).textContent = s.name + " at k = " + p[0] + ": " + fmt(p[1]);
+          }
+        });
+      }
+    });
+    var cursor = el("line", { class: "cursor", x1: sx(0), x2: sx(0), y1: T, y2: H - B }, svg);
+    svg.addEventListener("click", function (ev) {
+      var r = svg.getBoundingClientRect();
+      if (r.width > 0) {
+        var px = ((ev.clientX - r.left) / r.width) * W;
+        show(Math.round(((px - L) / (W - L - R)) * xmax));
+      }
+    });
+    var legend = document.getElementById(id + "-legend");
+    if (legend && spec.legend) {
+      spec.legend.forEach(function (item) {
+        var span = document.createElement("span");
+        span.style.setProperty("--c", item.color);
+        span.textContent = item.name;
+        legend.appendChild(span);
+      });
+    }
+    charts.push({
+      cursor: function (k) {
+        cursor.setAttribute("x1", sx(k));
+        cursor.setAttribute("x2", sx(k));
+      },
+    });
+  }
+
+  var palette = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"];
+  var steps = D.x.length - 1;
+  var first = D.x[0] || [];
+  var states = [];
+  for (var i = 0; i < D.n; i++) {
+    states.push({
+      name: "agent " + (i + 1),
+      color: color(first[i]),
+      pts: D.x.map(function (row, k) {
+        return [k, row[i]];
+      }),
+    });
+  }
+  chart("plot-states", {
+    series: states,
+    xmax: steps,
+    legend: D.n <= 12 ? states.map(function (s) { return { name: s.name + " (colour of x_i[0])", color: s.color }; }) : null,
+  });
+
+  function perStep(values) {
+    return values.map(function (v, k) {
+      return [k, v];
+    });
+  }
+  var energy = [
+    { name: "attacker e_A[k]", color: "#d62728", pts: perStep(D.ea), dots: K <= 60 },
+    { name: "defender e_D[k]", color: "#1f77b4", pts: perStep(D.ed), dots: K <= 60 },
+  ];
+  chart("plot-energy", { series: energy, xmax: Math.max(K - 1, steps), legend: energy });
+
+  var games = [];
+  var bars = [];
+  var legend = [];
+  [undefined, "attacker", "defender"].forEach(function (player, p) {
+    var mine = D.games.filter(function (g) {
+      return g.player === player;
+    });
+    if (!mine.length) {
+      return;
+    }
+    var name = player ? player + "'s game" : "game value U^A";
+    var c = ["#333", "#d62728", "#1f77b4"][p];
+    var pts = mine.map(function (g) {
+      return [g.k, finite(g.v) ? g.v : finite(g.lo) && finite(g.hi) ? (g.lo + g.hi) / 2 : NaN];
+    });
+    games.push({ name: name, color: c, pts: pts, dots: mine.some(function (g) { return finite(g.v); }) });
+    mine.forEach(function (g) {
+      if (finite(g.lo) || finite(g.hi)) {
+        bars.push({ k: g.k, lo: g.lo, hi: g.hi, color: c });
+      }
+    });
+    legend.push({ name: bars.length ? name + " (bracket [L, U], midpoint joined)" : name, color: c });
+  });
+  chart("plot-games", { series: games, bars: bars, xmax: Math.max(K - 1, steps), legend: legend });
+
+  if (D.beliefs.length) {
+    var beliefs = D.beliefs.map(function (b, j) {
+      return { name: b.label, color: palette[j % palette.length], pts: perStep(b.p), dots: K <= 60 };
+    });
+    chart("plot-beliefs", { series: beliefs, xmax: Math.max(K - 1, steps), ymin: 0, ymax: 1, legend: beliefs });
+  }
+
+  var timer = null;
+  function stop() {
+    if (timer !== null) {
+      clearInterval(timer);
+      timer = null;
+    }
+    play.textContent = "play";
+  }
+  play.addEventListener("click", function () {
+    if (timer !== null) {
+      stop();
+      return;
+    }
+    if (Number(slider.value) >= K - 1) {
+      show(0);
+    }
+    play.textContent = "pause";
+    timer = setInterval(function () {
+      var k = Number(slider.value) + 1;
+      if (k > K - 1) {
+        stop();
+      } else {
+        show(k);
+      }
+    }, 700);
+  });
+  slider.addEventListener("input", function () {
+    stop();
+    show(Number(slider.value));
+  });
+  show(0);
+})();
