@@ -318,5 +318,7 @@
     stop();
     show(Number(slider.value));
   });
-  show(0);
+  // A page opened as report.html#k=5 starts at step 5.
+  var start = /(?:^#|&)k=(\d+)/.exec(window.location.hash);
+  show(start ? Number(start[1]) : 0);
 })();
