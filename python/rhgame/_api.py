@@ -177,6 +177,31 @@ class Run:
         status = np.frombuffer(self._data.edge_status(), dtype=np.uint8).astype(np.int8)
         return status.reshape(self.scenario.m, -1)
 
+    def report_html(self) -> str:
+        """The run's interactive HTML report, a self-contained page: the
+        ``report.html`` that ``rhgame run --report`` writes for the same
+        scenario (README, "The HTML report"). Each edge of the network is
+        an element with ``data-edge="i-j"`` and ``data-status`` (``up``,
+        ``recovered``, ``normal`` or ``strong``) for the step shown."""
+        html: str = self._data.report_html()
+        return html
+
+    def report(self, path: Union[str, "os.PathLike[str]"]) -> None:
+        """Writes the run's interactive HTML report (:meth:`report_html`)
+        into the file ``path``."""
+        with open(path, "w", encoding="utf-8", newline="") as f:
+            f.write(self.report_html())
+
+    def _repr_html_(self) -> str:
+        """The report for Jupyter: the page in an ``<iframe srcdoc>``, so
+        that its script and style stay apart from the notebook's (the
+        attribute in single quotes, the page's own markup left as is)."""
+        page = self.report_html().replace("&", "&amp;").replace("'", "&#39;")
+        return (
+            "<iframe srcdoc='" + page + "' style=\"width: 100%; height: 900px; border: 0\""
+            " sandbox=\"allow-scripts\" title=\"rhgame report\"></iframe>"
+        )
+
     def plot_states(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
         """Plots the agent states x_i[k] over k, one line per agent (the
         paper's Figs. 1 and 3) on ``ax`` (a new figure when ``None``) and

@@ -162,6 +162,8 @@ class RunData:
     def beliefs_columns(self) -> Dict[str, Tuple[str, list]]:
         """``k`` and the belief columns, one value per k = 0..K (none
         without types): name -> (type, values)."""
+    def report_html(self) -> str:
+        """The run's HTML report, ``rhgame run --report``'s ``report.html``."""
 
 def run(scenario: Scenario, solver: Optional[str] = None, threads: Optional[int] = None) -> RunData:
     """Runs the rolling-horizon game; see :func:`rhgame.run`."""

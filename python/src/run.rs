@@ -157,6 +157,18 @@ impl RunData {
         out
     }
 
+    /// The run's interactive HTML report, the `report.html` of `rhgame run
+    /// --report`. It shows the scenario file's text when the file the
+    /// scenario was read from still reads as the scenario, else the
+    /// scenario as TOML text.
+    fn report_html(&self) -> String {
+        let file = std::fs::read_to_string(&self.file)
+            .ok()
+            .filter(|text| toml::from_str::<toml::Table>(text).is_ok_and(|table| table == self.scenario.table()));
+        let text = file.unwrap_or_else(|| self.scenario.to_toml_string());
+        rhgame_plot::report_html(&rhgame_plot::ReportData::from_run(&self.file, &text, &self.scenario, &self.run))
+    }
+
     /// The public belief before acting at k, one row per k = 0..K: the
     /// columns `k`, then `belief_attacker_NAME` / `belief_defender_NAME`
     /// (those of `steps.csv`) for each type of a player that lists types;

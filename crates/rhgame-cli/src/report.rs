@@ -83,9 +83,10 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     let data = ReportData::from_files(&scenario, &text, &run_files)?;
     let html = rhgame_plot::report_html(&data);
     let target = args.out.clone().unwrap_or_else(|| dir.join(REPORT));
-    let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).ok_or_else(|| {
-        InputError(format!("--out {}: not a file name", target.display()))
-    })?;
+    let name = target
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .ok_or_else(|| InputError(format!("--out {}: not a file name", target.display())))?;
     let parent = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let mut out = Output::default();
     out.add(&name, html.into_bytes());

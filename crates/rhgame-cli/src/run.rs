@@ -17,6 +17,7 @@ use rhgame_lab::output::Output;
 
 /// Arguments of `rhgame run`.
 #[derive(Debug, Args)]
+#[expect(clippy::struct_excessive_bools, reason = "independent on/off flags of the command line")]
 pub struct RunArgs {
     /// The scenario file (TOML).
     scenario: PathBuf,

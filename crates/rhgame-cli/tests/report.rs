@@ -93,8 +93,11 @@ fn bad_run_directories_exit_2_and_write_nothing() {
     std::fs::remove_file(run.join("report.html")).unwrap();
 
     let text = std::fs::read_to_string(&scenario).unwrap();
-    std::fs::write(&scenario, text.replace("n = 4\n", "n = 5\n").replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1.0, 0.75, 0.75, -1.0, 0.0]"))
-        .unwrap();
+    std::fs::write(
+        &scenario,
+        text.replace("n = 4\n", "n = 5\n").replace("x = [1.0, 0.75, 0.75, -1.0]", "x = [1.0, 0.75, 0.75, -1.0, 0.0]"),
+    )
+    .unwrap();
     refused(&run, &["summary.json: the run has n = 4 agents and m = 3 edges", "now has n = 5 and m = 4"]);
     std::fs::remove_file(&scenario).unwrap();
     refused(&run, &["s.toml", "cannot read scenario file"]);

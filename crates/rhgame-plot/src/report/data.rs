@@ -125,7 +125,11 @@ impl ReportData {
         let types = &scenario.types;
         let mut beliefs = Vec::new();
         for (player, declared, names) in [
-            ("attacker", types.attacker.declared, types.attacker.types.iter().map(|t| t.name.clone()).collect::<Vec<_>>()),
+            (
+                "attacker",
+                types.attacker.declared,
+                types.attacker.types.iter().map(|t| t.name.clone()).collect::<Vec<_>>(),
+            ),
             ("defender", types.defender.declared, types.defender.types.iter().map(|t| t.name.clone()).collect()),
         ] {
             if !declared {
@@ -137,7 +141,8 @@ impl ReportData {
                     .iter()
                     .map(|s| {
                         let belief = run.beliefs.get(s.k);
-                        let p = belief.and_then(|b| if player == "attacker" { &b.attacker } else { &b.defender }.get(i));
+                        let p =
+                            belief.and_then(|b| if player == "attacker" { &b.attacker } else { &b.defender }.get(i));
                         p.map_or(f64::NAN, |&v| v + 0.0)
                     })
                     .collect();
@@ -198,7 +203,9 @@ pub(crate) fn model_text(summary: &Summary) -> String {
     if changed.is_empty() {
         out.push_str("(the paper's reading: every key at its default)\n");
     } else {
-        out.push_str(&format!("changed from the paper's reading: {}\n", changed.join(", ")));
+        out.push_str("changed from the paper's reading: ");
+        out.push_str(&changed.join(", "));
+        out.push('\n');
     }
     out
 }

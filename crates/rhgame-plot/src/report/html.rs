@@ -34,10 +34,10 @@ pub fn agent_color(x: f64, min: f64, max: f64) -> String {
     }
     let t = if max > min { ((x - min) / (max - min)).clamp(0.0, 1.0) } else { 0.5 };
     let channel = |c: usize| {
-        let (a, b) = (f64::from(COLOR_MIN.1[c]), f64::from(COLOR_MAX.1[c]));
+        let (from, to) = (f64::from(COLOR_MIN.1[c]), f64::from(COLOR_MAX.1[c]));
         #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "between two u8 values")]
-        let v = (a + (b - a) * t).round() as u8;
-        v
+        let value = (from + (to - from) * t).round() as u8;
+        value
     };
     format!("rgb({},{},{})", channel(0), channel(1), channel(2))
 }
@@ -163,11 +163,7 @@ fn embedded_json(data: &ReportData, clusters: Vec<Vec<Vec<usize>>>, (min, max): 
         n: data.n,
         edges: data.edges.iter().map(|&(i, j)| format!("{}-{}", i + 1, j + 1)).collect(),
         x: &data.trajectory,
-        status: data
-            .steps
-            .iter()
-            .map(|s| s.status.iter().map(|st| char::from(b'0' + st.code())).collect())
-            .collect(),
+        status: data.steps.iter().map(|s| s.status.iter().map(|st| char::from(b'0' + st.code())).collect()).collect(),
         ea: data.steps.iter().map(|s| s.attacker_energy).collect(),
         ed: data.steps.iter().map(|s| s.defender_energy).collect(),
         clusters,
@@ -215,7 +211,7 @@ fn network_svg(out: &mut String, data: &ReportData, (min, max): (f64, f64)) {
     for (e, &(i, j)) in data.edges.iter().enumerate() {
         let status = first.and_then(|s| s.status.get(e)).copied().unwrap_or(EdgeStatus::Up);
         let ((x1, y1), (x2, y2)) = (at(i), at(j));
-        let (mx, my) = ((x1 + x2) / 2.0, (y1 + y2) / 2.0);
+        let (mx, my) = (f64::midpoint(x1, x2), f64::midpoint(y1, y2));
         let c = 9.0;
         let label = format!("{}-{}", i + 1, j + 1);
         let _ = writeln!(
@@ -302,10 +298,8 @@ fn color_bar(out: &mut String, (min, max): (f64, f64)) {
 /// The text of the components of G^D_k.
 fn clusters_text(clusters: Option<&Vec<Vec<usize>>>) -> String {
     let Some(c) = clusters else { return String::new() };
-    let sets: Vec<String> = c
-        .iter()
-        .map(|g| format!("{{{}}}", g.iter().map(ToString::to_string).collect::<Vec<_>>().join(",")))
-        .collect();
+    let sets: Vec<String> =
+        c.iter().map(|g| format!("{{{}}}", g.iter().map(ToString::to_string).collect::<Vec<_>>().join(","))).collect();
     format!("{}: {}", rhgame::text::count(c.len(), "component"), sets.join(" "))
 }
 

@@ -143,7 +143,11 @@ fn read_steps(scenario: &Scenario, file: &FileText<'_>, count: usize) -> Result<
                 index.get(pair).copied().ok_or_else(|| {
                     bad(
                         file,
-                        format!("line {}, column `{}`: `{pair}` is not an edge of the scenario's graph", line(r), header[col]),
+                        format!(
+                            "line {}, column `{}`: `{pair}` is not an edge of the scenario's graph",
+                            line(r),
+                            header[col]
+                        ),
                     )
                 })
             })
@@ -222,7 +226,11 @@ fn read_trajectory(file: &FileText<'_>, n: usize, steps: usize) -> Result<Vec<Ve
     if records.len() != steps + 1 {
         return Err(bad(
             file,
-            format!("{} rows of states, but summary.json says steps = {steps} (K + 1 = {} rows)", records.len(), steps + 1),
+            format!(
+                "{} rows of states, but summary.json says steps = {steps} (K + 1 = {} rows)",
+                records.len(),
+                steps + 1
+            ),
         ));
     }
     records

@@ -192,8 +192,11 @@ fn files_that_do_not_fit_the_scenario_are_refused_with_their_name() {
     let bad_edge = steps.replacen("\n0,", "\n0,2-4 ", 1);
     let e = err(&summary, &bad_edge, &trajectory);
     assert!(e.starts_with("out/steps.csv: line 2, column `strong`: `2-4` is not an edge"), "{e}");
-    let short: String = steps.lines().take(3).map(|l| format!("{l}\n")).collect();
-    assert!(err(&summary, &short, &trajectory).starts_with("out/steps.csv: 2 rows of steps, but summary.json says steps = 8"));
+    let short: String = steps.lines().take(3).flat_map(|l| [l, "\n"]).collect();
+    assert!(
+        err(&summary, &short, &trajectory)
+            .starts_with("out/steps.csv: 2 rows of steps, but summary.json says steps = 8")
+    );
     let e = err(&summary, &steps, "k,x1\n0,1\n");
     assert!(e.starts_with("out/trajectory.csv: the header is not `k,x1,...,x4`"), "{e}");
     let e = err(&summary, &steps, &trajectory.replacen("\n0,1,", "\n0,one,", 1));
@@ -205,7 +208,8 @@ fn files_that_do_not_fit_the_scenario_are_refused_with_their_name() {
 fn a_large_run_stays_small() {
     // 200 agents on 1000 edges over 20 steps, built without a game.
     let n = 200;
-    let edges: Vec<(usize, usize)> = (0..1000).map(|e| (e % n, (e % n + 1 + e / n) % n)).map(|(i, j)| (i.min(j), i.max(j))).collect();
+    let edges: Vec<(usize, usize)> =
+        (0..1000).map(|e| (e % n, (e % n + 1 + e / n) % n)).map(|(i, j)| (i.min(j), i.max(j))).collect();
     let statuses = [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
     #[expect(clippy::cast_precision_loss, reason = "small test values")]
     let data = ReportData {
@@ -214,7 +218,9 @@ fn a_large_run_stays_small() {
         n,
         edges: edges.clone(),
         positions: (0..n).map(|i| (i as f64 / n as f64, 0.5)).collect(),
-        trajectory: (0..=20).map(|k| (0..n).map(|i| ((i * 7919 + k * 104_729) % 1000) as f64 / 997.0 - 0.5).collect()).collect(),
+        trajectory: (0..=20)
+            .map(|k| (0..n).map(|i| ((i * 7919 + k * 104_729) % 1000) as f64 / 997.0 - 0.5).collect())
+            .collect(),
         steps: (0..20)
             .map(|k| StepData {
                 k,
@@ -224,7 +230,9 @@ fn a_large_run_stays_small() {
                 groups: 1,
             })
             .collect(),
-        games: (0..20).map(|k| GameValue { k, player: None, value: Some(k as f64 / 3.0), lower: None, upper: None }).collect(),
+        games: (0..20)
+            .map(|k| GameValue { k, player: None, value: Some(k as f64 / 3.0), lower: None, upper: None })
+            .collect(),
         beliefs: Vec::new(),
         summary: "summary".to_string(),
         model: "{}".to_string(),
