@@ -190,6 +190,15 @@ pub enum GeometricFailure {
 /// n - 1 <= m <= min(n(n-1)/2, [`MAX_EDGES`]);
 /// [`GeometricFailure::Disconnected`] when every drawing was rejected.
 pub fn geometric(n: usize, m: usize, seed: u64, tries: usize) -> Result<Vec<(usize, usize)>, GeometricFailure> {
+    geometric_points(n, m, seed, tries).map(|(_, edges)| edges)
+}
+
+/// As [`geometric`], with the points of the drawing that was kept: agent
+/// i at `points[i]` in the unit square, and the edges.
+///
+/// # Errors
+/// As [`geometric`].
+pub fn geometric_points(n: usize, m: usize, seed: u64, tries: usize) -> Result<GeometricGraph, GeometricFailure> {
     if n < 2 || m < n - 1 || m > n * (n - 1) / 2 || m > MAX_EDGES {
         return Err(GeometricFailure::EdgeCount);
     }
@@ -198,11 +207,15 @@ pub fn geometric(n: usize, m: usize, seed: u64, tries: usize) -> Result<Vec<(usi
         let points: Vec<(f64, f64)> = (0..n).map(|_| (rng.next_f64(), rng.next_f64())).collect();
         let edges = closest_pairs(&points, m);
         if Groups::of(n, &edges, full_set(edges.len())).count() == 1 {
-            return Ok(edges);
+            return Ok((points, edges));
         }
     }
     Err(GeometricFailure::Disconnected { tries })
 }
+
+/// The points of a random geometric graph (agent i at `.0[i]`) and its
+/// edges (`.1`, as [`geometric`] gives them).
+pub type GeometricGraph = (Vec<(f64, f64)>, Vec<(usize, usize)>);
 
 /// The `m` closest pairs i < j of `points`, in lexicographic order.
 /// Pairs are ranked by the squared Euclidean distance

@@ -43,6 +43,9 @@ pub struct Graph {
     /// Per agent, its neighbours in G as a bit set (agent v is bit v), for
     /// graphs of at most 64 agents (empty otherwise).
     neighbours: Vec<u64>,
+    /// Where each agent sits in the plane, when the network comes with
+    /// coordinates (a random geometric graph, a graph file with x and y).
+    positions: Option<Vec<(f64, f64)>>,
 }
 
 /// Why a list of edges and weights is not a valid network.
@@ -198,6 +201,7 @@ impl Graph {
             weights: ordered.iter().map(|p| p.0).collect(),
             reverse: (!symmetric).then(|| ordered.iter().map(|p| p.1).collect()),
             neighbours: Vec::new(),
+            positions: None,
         };
         let mut graph = graph;
         if n <= 64 {
@@ -224,7 +228,26 @@ impl Graph {
     /// As [`Graph::with_agent_weights`].
     pub fn reweighted(&self, weights: impl Fn(usize, usize) -> (f64, f64)) -> Result<Self, GraphError> {
         let pairs: Vec<(f64, f64)> = self.edges.iter().map(|&(i, j)| weights(i, j)).collect();
-        Self::with_agent_weights(self.n, &self.edges, &pairs)
+        let graph = Self::with_agent_weights(self.n, &self.edges, &pairs)?;
+        Ok(Graph { positions: self.positions.clone(), ..graph })
+    }
+
+    /// The same network with agent i drawn at `positions[i]` (any units;
+    /// only a drawing of the network uses them). Positions that are not one
+    /// finite point per agent are dropped: the graph then has none.
+    #[must_use]
+    pub fn with_positions(mut self, positions: Vec<(f64, f64)>) -> Self {
+        let usable = positions.len() == self.n && positions.iter().all(|p| p.0.is_finite() && p.1.is_finite());
+        self.positions = usable.then_some(positions);
+        self
+    }
+
+    /// Where each agent sits in the plane, when the network comes with
+    /// coordinates: the points of a random geometric graph, the x and y of
+    /// a GraphML file's nodes. `None` for other networks.
+    #[must_use]
+    pub fn positions(&self) -> Option<&[(f64, f64)]> {
+        self.positions.as_deref()
     }
 
     /// The degree of every agent in G.
@@ -524,6 +547,10 @@ mod tests {
                 "n = {n}, m = {m}, seed = {seed}"
             );
             assert_eq!(edges, families::geometric(n, m, seed, 1000).unwrap(), "the same graph for a seed");
+            let (points, drawn) = families::geometric_points(n, m, seed, 1000).unwrap();
+            assert_eq!((points.len(), &drawn), (n, &edges), "the points kept are the drawing's");
+            assert_eq!(families::closest_pairs(&points, m), edges);
+            assert!(points.iter().all(|&(x, y)| (0.0..1.0).contains(&x) && (0.0..1.0).contains(&y)));
             assert!(Graph::new(n, &edges, &vec![0.001; m]).is_ok(), "connected");
         }
         assert_ne!(families::geometric(30, 60, 9, 1000), families::geometric(30, 60, 10, 1000));

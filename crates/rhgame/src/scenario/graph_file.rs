@@ -10,6 +10,9 @@
 //!   the order they appear in the file; its edges are undirected (their
 //!   direction is ignored), and an edge's `<data>` for the key whose
 //!   `attr.name` is `weight` (or that key's `<default>`) is its weight.
+//!   Node keys named `x` and `y`, when every node has both (its own
+//!   `<data>` or the key's `<default>`), place the agents for drawings of
+//!   the network; they play no part in the game.
 //!
 //! The reader checks what is local to the file (syntax, agent numbers,
 //! weights, at most [`MAX_EDGES`] edges) and reports the line; the graph
@@ -37,6 +40,8 @@ pub(crate) struct GraphFile {
     pub weights: Option<Vec<f64>>,
     /// The line of each edge in the file.
     pub lines: Vec<usize>,
+    /// Each agent's (x, y), when the file gives both for every node.
+    pub positions: Option<Vec<(f64, f64)>>,
 }
 
 /// What is wrong with a graph file, and on which line.
@@ -154,7 +159,7 @@ pub(crate) fn read_csv(text: &str) -> Res<GraphFile> {
     if edges.is_empty() {
         return Err(no_edges());
     }
-    Ok(GraphFile { n, declares_nodes: false, edges, weights: cw.map(|_| weights), lines })
+    Ok(GraphFile { n, declares_nodes: false, edges, weights: cw.map(|_| weights), lines, positions: None })
 }
 
 fn csv_error(e: &csv::Error) -> FileError {
@@ -201,6 +206,8 @@ pub(crate) fn read_graphml(text: &str) -> Res<GraphFile> {
         }
     }
     let graph = elements(root, "graph").next().ok_or_else(|| whole("the file has no <graph> element".to_string()))?;
+    let coordinate_keys = [node_key(root, "x", line_of)?, node_key(root, "y", line_of)?];
+    let mut positions: Option<Vec<(f64, f64)>> = coordinate_keys.iter().all(Option::is_some).then(Vec::new);
     let mut nodes: HashMap<&str, usize> = HashMap::new();
     for node in elements(graph, "node") {
         let line = line_of(node);
@@ -218,6 +225,12 @@ pub(crate) fn read_graphml(text: &str) -> Res<GraphFile> {
             return Err(at(line, format!("node \"{id}\" is declared twice")));
         }
         nodes.insert(id, nodes.len());
+        if let (Some(points), [Some(x), Some(y)]) = (positions.as_mut(), &coordinate_keys) {
+            match (coordinate(node, "x", x, line_of)?, coordinate(node, "y", y, line_of)?) {
+                (Some(x), Some(y)) => points.push((x, y)),
+                _ => positions = None,
+            }
+        }
     }
     let (mut edges, mut weights, mut lines) = (Vec::new(), Vec::new(), Vec::new());
     for edge in elements(graph, "edge") {
@@ -255,7 +268,58 @@ pub(crate) fn read_graphml(text: &str) -> Res<GraphFile> {
     if edges.is_empty() {
         return Err(no_edges());
     }
-    Ok(GraphFile { n: nodes.len(), declares_nodes: true, edges, weights: weight_key.map(|_| weights), lines })
+    Ok(GraphFile {
+        n: nodes.len(),
+        declares_nodes: true,
+        edges,
+        weights: weight_key.map(|_| weights),
+        lines,
+        positions: positions.filter(|p| p.len() == nodes.len()),
+    })
+}
+
+/// A node key of a GraphML file: its id and its default.
+type NodeKey<'a> = (&'a str, Option<f64>);
+
+/// The key for nodes whose `attr.name` is `name`, if the file declares one.
+fn node_key<'a>(
+    root: roxmltree::Node<'a, '_>,
+    name: &str,
+    line_of: impl Fn(roxmltree::Node<'_, '_>) -> usize,
+) -> Res<Option<NodeKey<'a>>> {
+    for key in elements(root, "key") {
+        let for_nodes = key.attribute("for").is_none_or(|f| f == "node" || f == "all");
+        if key.attribute("attr.name") == Some(name) && for_nodes {
+            let id = key.attribute("id").ok_or_else(|| at(line_of(key), "a <key> has no id".to_string()))?;
+            let default = match elements(key, "default").next() {
+                Some(d) => Some(number(d.text().unwrap_or(""), name, line_of(d))?),
+                None => None,
+            };
+            return Ok(Some((id, default)));
+        }
+    }
+    Ok(None)
+}
+
+/// The coordinate `name` of `node`: its `<data>`, else the key's default.
+fn coordinate(
+    node: roxmltree::Node<'_, '_>,
+    name: &str,
+    (id, default): &NodeKey<'_>,
+    line_of: impl Fn(roxmltree::Node<'_, '_>) -> usize,
+) -> Res<Option<f64>> {
+    match elements(node, "data").find(|d| d.attribute("key") == Some(*id)) {
+        Some(d) => number(d.text().unwrap_or(""), name, line_of(d)).map(Some),
+        None => Ok(*default),
+    }
+}
+
+/// A coordinate as written: a finite number.
+fn number(text: &str, name: &str, line: usize) -> Res<f64> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v + 0.0),
+        _ => Err(at(line, format!("coordinate {name} \"{}\" must be a finite number", text.trim()))),
+    }
 }
 
 #[cfg(test)]
@@ -323,6 +387,29 @@ mod tests {
             .replace("attr.type=\"double\"/>\n  <graph", "attr.type=\"double\"><default>0.05</default></key>\n  <graph")
             .replace("<data key=\"d0\">0.3</data>", "");
         assert_eq!(read_graphml(&defaulted).unwrap().weights, Some(vec![0.2, 0.05]));
+    }
+
+    #[test]
+    fn graphml_node_coordinates_when_every_node_has_them() {
+        let keys = "<key id=\"d0\" for=\"edge\" attr.name=\"weight\" attr.type=\"double\"/>";
+        let with_xy = NETWORKX
+            .replace(
+                keys,
+                &format!(
+                    "{keys}\n  <key id=\"kx\" for=\"node\" attr.name=\"x\"/>\n  <key id=\"ky\" for=\"node\" \
+                     attr.name=\"y\"><default>2</default></key>"
+                ),
+            )
+            .replace("<node id=\"a\"/>", "<node id=\"a\"><data key=\"kx\">1.5</data><data key=\"ky\">-1</data></node>")
+            .replace("<node id=\"c\"/>", "<node id=\"c\"><data key=\"kx\">0</data></node>")
+            .replace("<node id=\"b\"/>", "<node id=\"b\"><data key=\"kx\">3</data></node>");
+        assert_eq!(read_graphml(&with_xy).unwrap().positions, Some(vec![(1.5, -1.0), (0.0, 2.0), (3.0, 2.0)]));
+        // A node without x: no coordinates at all.
+        let partial = with_xy.replace("<data key=\"kx\">0</data>", "");
+        assert_eq!(read_graphml(&partial).unwrap().positions, None);
+        assert_eq!(read_graphml(NETWORKX).unwrap().positions, None);
+        let bad = read_graphml(&with_xy.replace(">1.5<", ">left<")).unwrap_err();
+        assert_eq!(bad.message, "coordinate x \"left\" must be a finite number");
     }
 
     #[test]

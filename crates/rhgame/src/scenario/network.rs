@@ -97,13 +97,17 @@ impl Checker<'_> {
     pub(crate) fn build_graph(&self, v: &Values, file: Option<&(GraphFile, String)>) -> Res<Graph> {
         let n = v.count("graph.n").ok_or_else(|| self.missing("graph.n"))?;
         let span_of = |k: &str| v.span(k).cloned();
+        let mut positions = None;
         let (edges, edge_key, edge_spans) = match (v.edges("graph.edges"), v.choice("graph.kind", &FAMILIES)) {
             (Some(edges), _) => (edges.to_vec(), "graph.edges", v.items("graph.edges").to_vec()),
             (None, None) if file.is_some() => {
+                positions = file.and_then(|(f, _)| f.positions.clone());
                 (file.map(|(f, _)| f.edges.clone()).unwrap_or_default(), "graph.file", Vec::new())
             }
             (None, Some(family)) if family.edge_count(n).is_none() => {
-                (self.family_edges(v, family, n)?, "graph.kind", Vec::new())
+                let (edges, points) = self.family_edges(v, family, n)?;
+                positions = points;
+                (edges, "graph.kind", Vec::new())
             }
             (None, Some(family)) => {
                 let m = family.edge_count(n).unwrap_or(0);
@@ -126,7 +130,7 @@ impl Checker<'_> {
             _ => EdgeSource::Generated,
         };
         let edge_spans = |index: usize| edge_spans.get(index).cloned().or_else(|| span_of(edge_key));
-        Graph::with_agent_weights(n, &edges, &weights).map_err(|err| {
+        let graph = Graph::with_agent_weights(n, &edges, &weights).map_err(|err| {
             let place = |index: usize, i: usize, j: usize| source.place(index, i, j);
             let (key, span, message) = match &err {
                 GraphError::NoAgents => {
@@ -175,6 +179,10 @@ impl Checker<'_> {
                 GraphError::WeightSum { .. } => weight_sum(&err, v, weight_key, file),
             };
             self.fail(key, span.as_ref(), &message)
+        })?;
+        Ok(match positions {
+            Some(points) => graph.with_positions(points),
+            None => graph,
         })
     }
 
@@ -339,13 +347,14 @@ impl Checker<'_> {
     }
 
     /// The edges of a family with parameters (`max_connectivity`, `grid`,
-    /// `erdos_renyi`, `geometric`), after [`Checker::check_family_keys`].
-    fn family_edges(&self, v: &Values, family: Family, n: usize) -> Res<Vec<(usize, usize)>> {
+    /// `erdos_renyi`, `geometric`), after [`Checker::check_family_keys`],
+    /// and the points of a random geometric graph.
+    fn family_edges(&self, v: &Values, family: Family, n: usize) -> Res<(Vec<(usize, usize)>, Option<Vec<(f64, f64)>>)> {
         let span_of = |k: &str| v.span(k).cloned();
         match family {
             Family::MaxConnectivity => {
                 let m = self.edge_count(v, n)?;
-                families::max_connectivity(n, m).ok_or_else(|| self.edge_count_out_of_range(v, n, m))
+                families::max_connectivity(n, m).map(|e| (e, None)).ok_or_else(|| self.edge_count_out_of_range(v, n, m))
             }
             Family::Grid => {
                 let rows = v.count("graph.rows").ok_or_else(|| self.missing("graph.rows"))?;
@@ -356,12 +365,13 @@ impl Checker<'_> {
                     let message = format!("a {rows} x {cols} grid: {err}; use fewer `graph.rows` or `graph.cols`");
                     return Err(self.fail("graph.rows", span_of("graph.rows").as_ref(), &message));
                 }
-                Ok(families::grid(rows, cols))
+                Ok((families::grid(rows, cols), None))
             }
             Family::Geometric => {
                 let m = self.edge_count(v, n)?;
                 let seed = v.whole("graph.seed").ok_or_else(|| self.missing("graph.seed"))?;
-                families::geometric(n, m, seed, RANDOM_GRAPH_TRIES).map_err(|failure| match failure {
+                let drawn = families::geometric_points(n, m, seed, RANDOM_GRAPH_TRIES);
+                drawn.map(|(points, edges)| (edges, Some(points))).map_err(|failure| match failure {
                     GeometricFailure::EdgeCount => self.edge_count_out_of_range(v, n, m),
                     GeometricFailure::Disconnected { tries } => {
                         let most = (n * (n - 1) / 2).min(MAX_EDGES);
@@ -377,7 +387,7 @@ impl Checker<'_> {
             _ => {
                 let p = v.real("graph.p").ok_or_else(|| self.missing("graph.p"))?;
                 let seed = v.whole("graph.seed").ok_or_else(|| self.missing("graph.seed"))?;
-                families::erdos_renyi(n, p, seed, RANDOM_GRAPH_TRIES).map_err(|f| {
+                families::erdos_renyi(n, p, seed, RANDOM_GRAPH_TRIES).map(|e| (e, None)).map_err(|f| {
                     #[expect(clippy::cast_precision_loss, reason = "n <= 1025")]
                     let nf = n as f64;
                     let hint = if f.too_many_edges > f.disconnected {
