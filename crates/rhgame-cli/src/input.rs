@@ -64,3 +64,81 @@ pub fn parse_time_limit(text: &str) -> Result<f64, String> {
 pub fn parse_node_limit(text: &str) -> Result<u64, String> {
     parse_budget(text).map_err(|reason| format!("`--node-limit` (game.node_limit): {reason}"))
 }
+
+/// Parses `--network-steps`: steps k separated by commas (`0,10,19`), each
+/// a whole number, at least one and at most
+/// [`rhgame_plot::MAX_NETWORK_PANELS`] once repeats are dropped (the first
+/// of each is kept, in the order given). That each is a step of the run is
+/// checked against the scenario ([`check_steps`]).
+pub fn parse_steps(text: &str) -> Result<StepList, String> {
+    let mut steps: Vec<usize> = Vec::new();
+    for item in text.split(',') {
+        let item = item.trim();
+        if item.is_empty() {
+            return Err(format!("`--network-steps` \"{text}\" has an empty item; give steps like 0,10,19"));
+        }
+        let k = item
+            .parse::<usize>()
+            .map_err(|_| format!("`--network-steps`: \"{item}\" is not a step (a whole number k >= 0)"))?;
+        if !steps.contains(&k) {
+            steps.push(k);
+        }
+    }
+    if steps.len() > rhgame_plot::MAX_NETWORK_PANELS {
+        return Err(format!(
+            "`--network-steps` names {} steps; the network is drawn at {} at most",
+            steps.len(),
+            rhgame_plot::MAX_NETWORK_PANELS
+        ));
+    }
+    Ok(StepList(steps))
+}
+
+/// Steps k given on the command line, as [`parse_steps`] reads them (one
+/// value to clap, not one per step).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StepList(pub Vec<usize>);
+
+/// The steps to draw the network at: `given` (from [`parse_steps`]), each
+/// checked to be a step 0..K-1 of a run of `steps` = K steps, or by
+/// default the first, middle and last step (0, floor(K/2), K-1, without
+/// repeats).
+///
+/// # Errors
+/// An [`InputError`] naming `--network-steps` for a step >= K.
+pub fn check_steps(given: Option<&[usize]>, steps: usize) -> Result<Vec<usize>, InputError> {
+    let last = steps.saturating_sub(1);
+    let Some(given) = given else {
+        let mut chosen = vec![0, steps / 2, last];
+        chosen.dedup();
+        return Ok(chosen);
+    };
+    match given.iter().find(|&&k| k > last) {
+        Some(k) => Err(InputError(format!(
+            "`--network-steps`: step {k} is not in the run, whose steps are 0 to {last} (K = {steps}); give steps \
+             from 0 to {last}"
+        ))),
+        None => Ok(given.to_vec()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn network_steps_are_listed_once_each_and_checked_against_k() {
+        assert_eq!(parse_steps("0, 10,19,10"), Ok(StepList(vec![0, 10, 19])));
+        for bad in ["", "1,,2", "-1", "2.5", "x", "1,2,"] {
+            assert!(parse_steps(bad).unwrap_err().contains("`--network-steps`"), "{bad}");
+        }
+        assert!(parse_steps(&(0..13).map(|k| k.to_string()).collect::<Vec<_>>().join(",")).is_err());
+        assert_eq!(check_steps(None, 20).unwrap(), [0, 10, 19]);
+        assert_eq!(check_steps(None, 1).unwrap(), [0]);
+        assert_eq!(check_steps(None, 2).unwrap(), [0, 1]);
+        assert_eq!(check_steps(None, 3).unwrap(), [0, 1, 2]);
+        assert_eq!(check_steps(Some(&[4, 2]), 5).unwrap(), [4, 2]);
+        let e = check_steps(Some(&[0, 5]), 5).unwrap_err().0;
+        assert!(e.contains("`--network-steps`") && e.contains("step 5") && e.contains("0 to 4"), "{e}");
+    }
+}

@@ -21,7 +21,7 @@ pub struct RunArgs {
     /// The scenario file (TOML).
     scenario: PathBuf,
     /// Directory for steps.csv, trajectory.csv, summary.json, states.svg,
-    /// edges.svg and, with private types, beliefs.svg.
+    /// edges.svg, network.svg and, with private types, beliefs.svg.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
     /// Print summary.json on stdout instead of the text summary.
@@ -33,9 +33,14 @@ pub struct RunArgs {
     /// Threads for the search (default: all cores). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
     threads: Option<u16>,
-    /// Also write the plots as states.png and edges.png (and beliefs.png).
+    /// Also write the plots as states.png, edges.png and network.png (and
+    /// beliefs.png).
     #[arg(long)]
     png: bool,
+    /// The steps k network.svg draws the network at, e.g. 0,10,19, each
+    /// from 0 to K-1 (default: the first, middle and last step).
+    #[arg(long, value_name = "K,K,...", value_parser = crate::input::parse_steps)]
+    network_steps: Option<crate::input::StepList>,
     /// Override the scenario's node budget per game (game.max_nodes).
     #[arg(long, value_name = "N", value_parser = crate::input::parse_budget)]
     max_nodes: Option<u64>,
@@ -92,6 +97,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
         scenario.anytime.node_limit = args.node_limit;
     }
     scenario.check_settings(&file)?;
+    let network_steps = crate::input::check_steps(args.network_steps.as_ref().map(|s| s.0.as_slice()), scenario.steps)?;
     for w in &scenario.warnings {
         eprintln!("rhgame: warning: {file}: {w}");
     }
@@ -122,15 +128,18 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
     let states = rhgame_plot::states_chart(&run, &format!("{name}: agent states"));
     let edges = rhgame_plot::edges_chart(&scenario, &run, &format!("{name}: edges of G^D_k"));
+    let network = rhgame_plot::network_chart(&scenario, &run, &network_steps, &format!("{name}: the network"));
     let beliefs = rhgame_plot::beliefs_chart(&scenario, &run, &format!("{name}: beliefs about the types"));
     out.add("states.svg", states.svg()?.into_bytes());
     out.add("edges.svg", edges.svg()?.into_bytes());
+    out.add("network.svg", network.svg()?.into_bytes());
     if let Some(beliefs) = &beliefs {
         out.add("beliefs.svg", beliefs.svg()?.into_bytes());
     }
     if args.png {
         out.add("states.png", states.png()?);
         out.add("edges.png", edges.png()?);
+        out.add("network.png", network.png()?);
         if let Some(beliefs) = &beliefs {
             out.add("beliefs.png", beliefs.png()?);
         }

@@ -13,6 +13,7 @@ use crate::edges;
 use crate::error::PlotError;
 use crate::heatmap::{self, Heatmap};
 use crate::line::{self, LineChart};
+use crate::network::{self, NetworkPanels};
 use crate::style;
 
 /// The default picture size in pixels (SVG user units or PNG pixels).
@@ -24,7 +25,8 @@ pub const MAX_SIDE: u32 = 8192;
 
 /// A chart ready to render, with its size. Build one with
 /// [`states_chart`](crate::states_chart),
-/// [`edges_chart`](crate::edges_chart), [`line_chart`], [`bar_chart`],
+/// [`edges_chart`](crate::edges_chart),
+/// [`network_chart`](crate::network_chart), [`line_chart`], [`bar_chart`],
 /// [`heatmap`] or [`category_heatmap`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chart {
@@ -39,6 +41,7 @@ pub(crate) enum Body {
     Bar(BarChart),
     Heatmap(Heatmap, heatmap::Categories),
     Edges(edges::EdgeTimeline),
+    Network(NetworkPanels),
 }
 
 /// A chart of named series of (x, y) points (see [`LineChart`]).
@@ -144,6 +147,7 @@ impl Chart {
             Body::Bar(spec) => bar::draw(root, spec),
             Body::Heatmap(spec, categories) => heatmap::draw(root, spec, categories),
             Body::Edges(spec) => edges::draw_edges(root, spec),
+            Body::Network(spec) => network::draw_network(root, spec),
         }
     }
 }

@@ -23,7 +23,7 @@ pub(crate) fn step_x(k: usize) -> f64 {
 /// purple cross, [`EdgeStatus::Normal`] a red dash (at least one gap per
 /// step), [`EdgeStatus::Recovered`] a thin blue double line,
 /// [`EdgeStatus::Up`] a thick black line.
-fn sample(status: EdgeStatus) -> Sample {
+pub(crate) fn sample(status: EdgeStatus) -> Sample {
     match status {
         EdgeStatus::Strong => Sample::Cross(STRONG_COLOR),
         EdgeStatus::Normal => {
@@ -35,7 +35,7 @@ fn sample(status: EdgeStatus) -> Sample {
 }
 
 /// The legend's words for a status.
-fn label(status: EdgeStatus) -> &'static str {
+pub(crate) fn label(status: EdgeStatus) -> &'static str {
     match status {
         EdgeStatus::Strong => "strongly attacked (cross, no line)",
         EdgeStatus::Normal => "normally attacked, not recovered (red dashes)",
@@ -45,12 +45,12 @@ fn label(status: EdgeStatus) -> &'static str {
 }
 
 /// Colours and widths (pixels) of the four statuses.
-const STRONG_COLOR: RGBColor = RGBColor(150, 0, 150);
-const NORMAL_COLOR: RGBColor = RGBColor(255, 0, 0);
-const RECOVERED_COLOR: RGBColor = RGBColor(0, 90, 200);
-const INTACT_WIDTH: u32 = 4;
-const NORMAL_WIDTH: u32 = 3;
-const RECOVERED_WIDTH: u32 = 2;
+pub(crate) const STRONG_COLOR: RGBColor = RGBColor(150, 0, 150);
+pub(crate) const NORMAL_COLOR: RGBColor = RGBColor(255, 0, 0);
+pub(crate) const RECOVERED_COLOR: RGBColor = RGBColor(0, 90, 200);
+pub(crate) const INTACT_WIDTH: u32 = 4;
+pub(crate) const NORMAL_WIDTH: u32 = 3;
+pub(crate) const RECOVERED_WIDTH: u32 = 2;
 
 /// The data of an edge-status chart.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,7 +63,7 @@ pub(crate) struct EdgeTimeline {
 }
 
 /// The legend entries of the edge chart.
-const LEGEND: [EdgeStatus; 4] = [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
+pub(crate) const LEGEND: [EdgeStatus; 4] = [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
 
 pub(crate) fn draw_edges<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,

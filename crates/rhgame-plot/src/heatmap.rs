@@ -71,7 +71,7 @@ const OVERLAY_COLORS: [RGBColor; 4] =
 
 /// The viridis colour scale at t in [0, 1] (matplotlib's, at 9 anchors,
 /// linearly interpolated).
-fn viridis(level: f64) -> RGBColor {
+pub(crate) fn viridis(level: f64) -> RGBColor {
     const ANCHORS: [(u8, u8, u8); 9] = [
         (68, 1, 84),
         (71, 44, 122),
@@ -94,12 +94,12 @@ fn viridis(level: f64) -> RGBColor {
 }
 
 /// Black or white, whichever reads better on `c`.
-fn text_color(c: RGBColor) -> RGBColor {
+pub(crate) fn text_color(c: RGBColor) -> RGBColor {
     let luminance = 0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2);
     if luminance > 140.0 { BLACK } else { WHITE }
 }
 
-const MISSING: RGBColor = RGBColor(200, 200, 200);
+pub(crate) const MISSING: RGBColor = RGBColor(200, 200, 200);
 
 /// Line width of overlays, in pixels.
 const OVERLAY_WIDTH: u32 = 3;

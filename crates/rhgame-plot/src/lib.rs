@@ -6,7 +6,11 @@
 //! and a shape per status: thick black = not attacked, blue double line =
 //! recovered, red dashes = normally attacked and not recovered, a purple
 //! cross and no line = strongly attacked). A scenario with private types
-//! adds [`beliefs_chart`], the public belief about each type over k. Two
+//! adds [`beliefs_chart`], the public belief about each type over k.
+//! [`network_chart`] draws the network itself at chosen steps, one panel
+//! per step: the agents where [`layout`] puts them (the graph's own
+//! coordinates, else a deterministic force-directed layout) coloured by
+//! their state, the edges in the statuses of the edge chart. Two
 //! generic charts serve parameter sweeps and paper reproductions:
 //! [`line_chart`] (named series
 //! with distinct colours, markers and dashes; vertical markers),
@@ -61,7 +65,9 @@ mod edges;
 mod error;
 mod heatmap;
 mod labels;
+mod layout;
 mod line;
+mod network;
 mod run;
 mod style;
 
@@ -70,5 +76,7 @@ pub use chart::{Chart, DEFAULT_SIZE, MAX_SIDE, MIN_SIDE, bar_chart, category_hea
 pub use error::PlotError;
 pub use heatmap::{Heatmap, Overlay};
 pub use labels::{Label, Scale, label};
+pub use layout::{Layout, layout};
 pub use line::{LineChart, Marker, Series};
+pub use network::{MAX_NETWORK_PANELS, network_chart};
 pub use run::{beliefs_chart, edges_chart, states_chart};
