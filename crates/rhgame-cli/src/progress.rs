@@ -5,7 +5,8 @@
 //! so callers can read its position), and in every case stdout is untouched:
 //! what a command prints or writes never depends on whether a bar was shown.
 //!
-//! A bar reads `elapsed [=====>    ] pos/len UNIT  rate UNIT/s  ETA left  MESSAGE`.
+//! A bar reads `elapsed [=====>    ] pos/len UNIT  rate UNIT/s  ETA left  MESSAGE`,
+//! the ETA `?` until the first unit is done.
 //! The message slot is free for a second rate the position does not show
 //! (nodes per second while games are counted, say): set it with
 //! [`ProgressBar::set_message`] and [`rate`]. [`Bars`] shows the progress
@@ -150,18 +151,28 @@ fn bracket_text(lower: f64, upper: f64) -> String {
     format!(", this game's value in [{lower:.4}, {upper:.4}] (gap {:.2}%)", 100.0 * gap)
 }
 
+/// The time left for the bar's ETA slot: `?` until a unit is done (no
+/// rate to estimate from, where indicatif would say "0s"), then indicatif's
+/// estimate `eta`, in its own words ("3m", "12s").
+fn time_left(done: u64, eta: Duration) -> String {
+    if done == 0 { "?".to_string() } else { format!("{:#}", indicatif::HumanDuration(eta)) }
+}
+
 /// The style of [`bar`]: a prefix (set with [`ProgressBar::set_prefix`],
 /// e.g. the name of the current experiment), the bar, `pos/len UNIT`, the
 /// rate in `UNIT/s`, the time left and the message.
 #[must_use]
 pub fn style(unit: &str) -> ProgressStyle {
     let template = format!(
-        "{{elapsed_precise}} {{prefix}}[{{wide_bar}}] {{pos}}/{{len}} {unit}  {{rate}} {unit}/s  {{eta}} left  {{msg}}"
+        "{{elapsed_precise}} {{prefix}}[{{wide_bar}}] {{pos}}/{{len}} {unit}  {{rate}} {unit}/s  {{left}} left  {{msg}}"
     );
     ProgressStyle::with_template(&template)
         .unwrap_or_else(|_| ProgressStyle::default_bar())
         .with_key("rate", |state: &ProgressState, w: &mut dyn std::fmt::Write| {
             let _ = w.write_str(&number(state.per_sec()));
+        })
+        .with_key("left", |state: &ProgressState, w: &mut dyn std::fmt::Write| {
+            let _ = w.write_str(&time_left(state.pos(), state.eta()));
         })
         .progress_chars("=> ")
 }
@@ -174,6 +185,18 @@ mod tests {
     fn bracket_text_gives_both_bounds_and_the_gap() {
         assert_eq!(bracket_text(222.536, 245.656), ", this game's value in [222.5360, 245.6560] (gap 9.41%)");
         assert_eq!(bracket_text(-0.5, 0.5), ", this game's value in [-0.5000, 0.5000] (gap 100.00%)");
+    }
+
+    #[test]
+    fn the_time_left_is_unknown_until_a_unit_is_done() {
+        assert_eq!(time_left(0, Duration::ZERO), "?");
+        assert_eq!(time_left(0, Duration::from_secs(90)), "?");
+        assert_eq!(time_left(1, Duration::from_secs(12)), "12s");
+        let b = bar(5, "games", true);
+        let template_left = |b: &ProgressBar| time_left(b.position(), b.eta());
+        assert_eq!(template_left(&b), "?");
+        b.inc(1);
+        assert_ne!(template_left(&b), "?");
     }
 
     #[test]
