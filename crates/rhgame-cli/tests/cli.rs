@@ -406,17 +406,30 @@ fn run_writes_svg_plots_and_pngs_on_request() {
     let (svg_only, with_png) = (out_dir(&tmp, "svg"), out_dir(&tmp, "png"));
     let o = rhgame(&["run", &example("path4.toml"), "--out", svg_only.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for f in ["states.svg", "edges.svg"] {
+    for f in ["states.svg", "edges.svg", "network.svg"] {
         let svg = std::fs::read_to_string(svg_only.join(f)).unwrap();
         assert!(svg.starts_with("<svg") && svg.contains("path4"), "{f}");
     }
     assert!(!svg_only.join("states.png").exists() && !svg_only.join("edges.png").exists());
+    assert!(!svg_only.join("network.png").exists());
+    // By default the first, middle and last of the K = 20 steps.
+    let network = std::fs::read_to_string(svg_only.join("network.svg")).unwrap();
+    for k in ["\nk = 0\n", "\nk = 10\n", "\nk = 19\n"] {
+        assert_eq!(network.matches(k).count(), 1, "{k}");
+    }
     // No types, no belief chart.
     assert!(!svg_only.join("beliefs.svg").exists());
 
     let o = rhgame(&["run", &example("path4.toml"), "--out", with_png.to_str().unwrap(), "--png"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for (f, png) in [("states.svg", false), ("edges.svg", false), ("states.png", true), ("edges.png", true)] {
+    for (f, png) in [
+        ("states.svg", false),
+        ("edges.svg", false),
+        ("network.svg", false),
+        ("states.png", true),
+        ("edges.png", true),
+        ("network.png", true),
+    ] {
         let bytes = std::fs::read(with_png.join(f)).unwrap();
         assert!(bytes.len() > 1000, "{f}");
         assert_eq!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), png, "{f}");
@@ -428,7 +441,50 @@ fn run_writes_svg_plots_and_pngs_on_request() {
     );
     assert!(!with_png.join("beliefs.svg").exists() && !with_png.join("beliefs.png").exists());
     let stdout = String::from_utf8(o.stdout).unwrap();
-    assert!(stdout.contains("states.png, edges.png"), "{stdout}");
+    assert!(stdout.contains("network.svg, states.png, edges.png, network.png"), "{stdout}");
+    assert_eq!(
+        std::fs::read(svg_only.join("network.svg")).unwrap(),
+        std::fs::read(with_png.join("network.svg")).unwrap(),
+        "the network drawing is deterministic"
+    );
+}
+
+#[test]
+fn network_steps_choose_the_panels() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "out");
+    let o = rhgame(&["run", &example("path4.toml"), "--out", out.to_str().unwrap(), "--network-steps", "3, 7,3"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let network = std::fs::read_to_string(out.join("network.svg")).unwrap();
+    assert_eq!(network.matches("\nk = ").count(), 2);
+    assert!(network.contains("\nk = 3\n") && network.contains("\nk = 7\n"));
+}
+
+/// Bad `--network-steps` exit 2 naming the flag, before anything is run
+/// or written.
+#[test]
+fn bad_network_steps_are_refused_and_nothing_is_written() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "out");
+    let many = (0..13).map(|k| k.to_string()).collect::<Vec<_>>().join(",");
+    for (bad, needle) in [
+        ("20", "step 20 is not in the run"),
+        ("0,25", "0 to 19"),
+        ("", "empty"),
+        ("1,,2", "empty"),
+        ("-1", "\"-1\""),
+        ("x", "\"x\" is not a step"),
+        ("2.5", "\"2.5\""),
+        (many.as_str(), "at most"),
+    ] {
+        let o =
+            rhgame(&["run", &example("path4.toml"), "--out", out.to_str().unwrap(), &format!("--network-steps={bad}")]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {stderr}");
+        assert!(stderr.contains("--network-steps") && stderr.contains(needle), "{bad}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert!(!out.exists(), "{bad}: nothing written");
+    }
 }
 
 /// The anytime keys: out of range, or with a solver other than

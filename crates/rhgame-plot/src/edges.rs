@@ -63,7 +63,8 @@ pub(crate) struct EdgeTimeline {
 }
 
 /// The legend entries of the edge chart.
-pub(crate) const LEGEND: [EdgeStatus; 4] = [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
+pub(crate) const LEGEND: [EdgeStatus; 4] =
+    [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
 
 pub(crate) fn draw_edges<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,

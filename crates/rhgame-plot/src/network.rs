@@ -12,7 +12,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use rhgame::format::run::EdgeStatus;
 use rhgame::graph::{Groups, full_set};
 use rhgame::rolling::Run;
-use rhgame::{Scenario, Graph};
+use rhgame::{Graph, Scenario};
 
 use crate::chart::{Body, Chart, MAX_SIDE, MIN_SIDE};
 use crate::edges::{
@@ -240,7 +240,10 @@ fn draw_panel<DB: DrawingBackend>(
     let at = |i: usize| {
         let (x, y) = spec.points.get(i).copied().unwrap_or((0.5, 0.5));
         #[expect(clippy::cast_possible_truncation, reason = "pixel coordinates inside the panel")]
-        let p = (x0 + pad + (x.clamp(0.0, 1.0) * inner).round() as i32, y0 + pad + ((1.0 - y.clamp(0.0, 1.0)) * inner).round() as i32);
+        let p = (
+            x0 + pad + (x.clamp(0.0, 1.0) * inner).round() as i32,
+            y0 + pad + ((1.0 - y.clamp(0.0, 1.0)) * inner).round() as i32,
+        );
         p
     };
 
@@ -311,7 +314,10 @@ fn normal_offset(a: (i32, i32), b: (i32, i32), half: f64) -> (i32, i32) {
 }
 
 /// The colour bar of the agent states, with ticks, in `area`.
-fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, range: &std::ops::Range<f64>) -> Result<(), PlotError> {
+fn draw_scale<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    range: &std::ops::Range<f64>,
+) -> Result<(), PlotError> {
     let (_, h) = area.dim_in_pixel();
     let h = i32::try_from(h).unwrap_or(0);
     let (top, bottom, left, right) = (62, h - 20, 14, 38);

@@ -349,7 +349,12 @@ impl Checker<'_> {
     /// The edges of a family with parameters (`max_connectivity`, `grid`,
     /// `erdos_renyi`, `geometric`), after [`Checker::check_family_keys`],
     /// and the points of a random geometric graph.
-    fn family_edges(&self, v: &Values, family: Family, n: usize) -> Res<(Vec<(usize, usize)>, Option<Vec<(f64, f64)>>)> {
+    fn family_edges(
+        &self,
+        v: &Values,
+        family: Family,
+        n: usize,
+    ) -> Res<(Vec<(usize, usize)>, Option<Vec<(f64, f64)>>)> {
         let span_of = |k: &str| v.span(k).cloned();
         match family {
             Family::MaxConnectivity => {
