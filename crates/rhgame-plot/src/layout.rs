@@ -70,7 +70,7 @@ fn fruchterman_reingold(n: usize, edges: &[(usize, usize)], iterations: usize) -
     let k2 = k * k;
     let mut moves = vec![(0.0_f64, 0.0_f64); n];
     for step in 0..iterations {
-        moves.iter_mut().for_each(|d| *d = (0.0, 0.0));
+        moves.fill((0.0, 0.0));
         for i in 0..n {
             for j in i + 1..n {
                 let (mut dx, mut dy) = (points[i].0 - points[j].0, points[i].1 - points[j].1);
@@ -126,7 +126,7 @@ fn fit(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
         return vec![(0.5, 0.5); points.len()];
     }
     let scale = (1.0 - 2.0 * MARGIN) / span;
-    let centre = ((lo.0 + hi.0) / 2.0, (lo.1 + hi.1) / 2.0);
+    let centre = (f64::midpoint(lo.0, hi.0), f64::midpoint(lo.1, hi.1));
     points
         .iter()
         .map(|&(x, y)| {

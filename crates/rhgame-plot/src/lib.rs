@@ -78,5 +78,5 @@ pub use heatmap::{Heatmap, Overlay};
 pub use labels::{Label, Scale, label};
 pub use layout::{Layout, layout};
 pub use line::{LineChart, Marker, Series};
-pub use network::{MAX_NETWORK_PANELS, network_chart};
-pub use run::{beliefs_chart, edges_chart, states_chart};
+pub use network::MAX_NETWORK_PANELS;
+pub use run::{beliefs_chart, edges_chart, network_chart, states_chart};

@@ -3,7 +3,8 @@
 //! coloured by their state x_i\[k\] (one colour bar for all panels), each
 //! edge in the colour and shape of its status at k (the encoding and
 //! legend of [`crate::edges_chart`]), and the groups of G^D_k, the link
-//! clusters of that step, listed under the panel's title.
+//! clusters of that step, listed under the panel's title. The chart itself
+//! is built by [`crate::network_chart`].
 
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -14,7 +15,6 @@ use rhgame::graph::{Groups, full_set};
 use rhgame::rolling::Run;
 use rhgame::{Graph, Scenario};
 
-use crate::chart::{Body, Chart, MAX_SIDE, MIN_SIDE};
 use crate::edges::{
     INTACT_WIDTH, LEGEND, NORMAL_COLOR, NORMAL_WIDTH, RECOVERED_COLOR, RECOVERED_WIDTH, STRONG_COLOR, label, sample,
 };
@@ -76,23 +76,9 @@ struct Panel {
     groups: Vec<Vec<usize>>,
 }
 
-/// The network of `scenario` at the steps `steps` of `run` (a run of
-/// `scenario`), one panel per step in the order given, titled "k = 10":
-/// the agents placed by [`layout`] (labelled 1, 2, ... when there are at
-/// most 40) and filled with the colour of x_i\[k\] on one viridis scale
-/// for every panel (the bar on the right), each edge drawn as in
-/// [`edges_chart`](crate::edges_chart) (a thick black line when not
-/// attacked, a blue double line when normally attacked and recovered, red
-/// dashes when normally attacked and not recovered, no line but a purple
-/// cross at its middle when strongly attacked; the legend below says so),
-/// and under each title the groups of G^D_k (the agents still linked at
-/// step k), or their number when the list does not fit.
-///
-/// Panels come three to a row. Rendering fails with [`PlotError::Data`]
-/// when `steps` is empty, names a step outside 0..K-1 of the run, or has
-/// more than [`MAX_NETWORK_PANELS`] steps.
-#[must_use]
-pub fn network_chart(scenario: &Scenario, run: &Run, steps: &[usize], title: &str) -> Chart {
+/// The data of [`network_chart`](crate::network_chart): the network of
+/// `scenario` at the steps `steps` of `run`, laid out by [`layout`].
+pub(crate) fn panels(scenario: &Scenario, run: &Run, steps: &[usize], title: &str) -> NetworkPanels {
     let graph = &scenario.model.graph;
     let mut problem = match steps.len() {
         0 => Some("no step to draw the network at".to_string()),
@@ -112,21 +98,19 @@ pub fn network_chart(scenario: &Scenario, run: &Run, steps: &[usize], title: &st
             }
         }
     }
-    let body = NetworkPanels {
+    NetworkPanels {
         title: title.to_string(),
         points: layout(scenario).points,
         edges: graph.edges().to_vec(),
         panels,
         problem,
-    };
-    let size = size(steps.len().clamp(1, MAX_NETWORK_PANELS));
-    Chart::new(Body::Network(body), size)
+    }
 }
 
 /// The panel of step `k`, `None` when the run has no step k.
 fn panel(graph: &Graph, run: &Run, k: usize) -> Option<Panel> {
     let step = run.steps.get(k)?;
-    let states = run.trajectory.get(k).cloned().unwrap_or_default();
+    let x_k = run.trajectory.get(k).cloned().unwrap_or_default();
     let status: Vec<EdgeStatus> = (0..graph.m()).map(|e| EdgeStatus::of(&step.actions, e)).collect();
     let linked: Vec<(usize, usize)> = graph
         .edges()
@@ -136,12 +120,13 @@ fn panel(graph: &Graph, run: &Run, k: usize) -> Option<Panel> {
         .map(|(&e, _)| e)
         .collect();
     let groups = Groups::of(graph.n(), &linked, full_set(linked.len())).members();
-    Some(Panel { k, status, states, groups })
+    Some(Panel { k, status, states: x_k, groups })
 }
 
-/// The picture size for `count` panels.
-fn size(count: usize) -> (u32, u32) {
-    let columns = count.min(COLUMNS).max(1);
+/// The picture size for `count` panels (before clamping to the sides a
+/// chart may have).
+pub(crate) fn size(count: usize) -> (u32, u32) {
+    let columns = count.clamp(1, COLUMNS);
     let rows = count.div_ceil(columns).max(1);
     let width = u32::try_from(columns).unwrap_or(1).saturating_mul(PANEL.0).saturating_add(SCALE_WIDTH);
     // The legend's rows, about as many as `row_legend` will take at this
@@ -149,7 +134,7 @@ fn size(count: usize) -> (u32, u32) {
     let legend_columns = (width / 560).clamp(1, 4);
     let legend = 4_u32.div_ceil(legend_columns) * 28 + 24;
     let height = u32::try_from(rows).unwrap_or(1).saturating_mul(PANEL.1).saturating_add(TITLE_ROW + legend);
-    (width.clamp(MIN_SIDE, MAX_SIDE), height.clamp(MIN_SIDE, MAX_SIDE))
+    (width, height)
 }
 
 pub(crate) fn draw_network<DB: DrawingBackend>(
@@ -212,30 +197,30 @@ fn draw_panel<DB: DrawingBackend>(
     panel: &Panel,
     color_of: &dyn Fn(f64) -> RGBColor,
 ) -> Result<(), PlotError> {
-    let (w, h) = cell.dim_in_pixel();
-    let (w, h) = (i32::try_from(w).unwrap_or(0), i32::try_from(h).unwrap_or(0));
+    let (cell_w, cell_h) = cell.dim_in_pixel();
+    let (cell_w, cell_h) = (i32::try_from(cell_w).unwrap_or(0), i32::try_from(cell_h).unwrap_or(0));
     let centred = |size: f64| font(size).pos(Pos::new(HPos::Center, VPos::Center));
-    cell.draw(&Text::new(format!("k = {}", panel.k), (w / 2, 18), centred(PANEL_TITLE_SIZE))).map_err(draw_err)?;
+    cell.draw(&Text::new(format!("k = {}", panel.k), (cell_w / 2, 18), centred(PANEL_TITLE_SIZE))).map_err(draw_err)?;
     let mut words = groups_text(&panel.groups);
     let fits = cell.estimate_text_size(&words, &font(GROUPS_SIZE)).map_err(draw_err)?.0 + 12;
-    if i32::try_from(fits).unwrap_or(i32::MAX) > w {
+    if i32::try_from(fits).unwrap_or(i32::MAX) > cell_w {
         words = groups_count(&panel.groups);
     }
-    cell.draw(&Text::new(words, (w / 2, 46), centred(GROUPS_SIZE))).map_err(draw_err)?;
+    cell.draw(&Text::new(words, (cell_w / 2, 46), centred(GROUPS_SIZE))).map_err(draw_err)?;
 
     // The drawing: a square under the titles, framed.
     let top = 62;
-    let side = (w - 16).min(h - top - 8).max(8);
-    let (x0, y0) = ((w - side) / 2, top);
+    let side = (cell_w - 16).min(cell_h - top - 8).max(8);
+    let (x0, y0) = ((cell_w - side) / 2, top);
     cell.draw(&Rectangle::new([(x0, y0), (x0 + side, y0 + side)], RGBColor(190, 190, 190).stroke_width(1)))
         .map_err(draw_err)?;
-    let n = spec.points.len();
+    let agents = spec.points.len();
     #[expect(clippy::cast_precision_loss, reason = "at most 1025 agents")]
-    let spread = f64::from(side) / (4.0 * (n.max(1) as f64).sqrt());
-    let labelled = n <= MAX_LABELLED;
+    let spread = f64::from(side) / (4.0 * (agents.max(1) as f64).sqrt());
+    let labelled = agents <= MAX_LABELLED;
     #[expect(clippy::cast_possible_truncation, reason = "a radius of a few pixels")]
-    let r = if labelled { spread.clamp(10.0, 16.0) } else { spread.clamp(3.0, 10.0) } as i32;
-    let pad = r + 6;
+    let radius = if labelled { spread.clamp(10.0, 16.0) } else { spread.clamp(3.0, 10.0) } as i32;
+    let pad = radius + 6;
     let inner = f64::from((side - 2 * pad).max(1));
     let at = |i: usize| {
         let (x, y) = spec.points.get(i).copied().unwrap_or((0.5, 0.5));
@@ -248,7 +233,7 @@ fn draw_panel<DB: DrawingBackend>(
     };
 
     let thin = spec.edges.len() > DENSE_EDGES;
-    let width = |w: u32| if thin { w.div_ceil(2).max(1) } else { w };
+    let stroke = |pixels: u32| if thin { pixels.div_ceil(2).max(1) } else { pixels };
     // Lines first, the crosses of strong attacks on them, the agents on top.
     for pass in [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong] {
         for (&(i, j), &s) in spec.edges.iter().zip(&panel.status) {
@@ -257,15 +242,15 @@ fn draw_panel<DB: DrawingBackend>(
             }
             let (a, b) = (at(i), at(j));
             match s {
-                EdgeStatus::Up => line(cell, a, b, BLACK.stroke_width(width(INTACT_WIDTH)))?,
+                EdgeStatus::Up => line(cell, a, b, BLACK.stroke_width(stroke(INTACT_WIDTH)))?,
                 EdgeStatus::Recovered => {
                     let (ox, oy) = normal_offset(a, b, if thin { 1.5 } else { f64::from(DOUBLE_SPACING) / 2.0 });
-                    let style = RECOVERED_COLOR.stroke_width(width(RECOVERED_WIDTH));
+                    let style = RECOVERED_COLOR.stroke_width(stroke(RECOVERED_WIDTH));
                     line(cell, (a.0 + ox, a.1 + oy), (b.0 + ox, b.1 + oy), style)?;
                     line(cell, (a.0 - ox, a.1 - oy), (b.0 - ox, b.1 - oy), style)?;
                 }
                 EdgeStatus::Normal => {
-                    let style = NORMAL_COLOR.stroke_width(width(NORMAL_WIDTH));
+                    let style = NORMAL_COLOR.stroke_width(stroke(NORMAL_WIDTH));
                     cell.draw(&DashedPathElement::new(vec![a, b], DASH, GAP, style)).map_err(draw_err)?;
                 }
                 EdgeStatus::Strong => {
@@ -275,13 +260,13 @@ fn draw_panel<DB: DrawingBackend>(
             }
         }
     }
-    let label_size = (f64::from(r) * 1.1).min(16.0);
-    for i in 0..n {
+    let label_size = (f64::from(radius) * 1.1).min(16.0);
+    for i in 0..agents {
         let state = panel.states.get(i).copied().unwrap_or(f64::NAN);
         let fill = color_of(state);
         let p = at(i);
-        cell.draw(&Circle::new(p, r, fill.filled())).map_err(draw_err)?;
-        cell.draw(&Circle::new(p, r, BLACK.stroke_width(1))).map_err(draw_err)?;
+        cell.draw(&Circle::new(p, radius, fill.filled())).map_err(draw_err)?;
+        cell.draw(&Circle::new(p, radius, BLACK.stroke_width(1))).map_err(draw_err)?;
         if labelled {
             let ink = text_color(fill);
             let style = font(label_size).color(&ink).pos(Pos::new(HPos::Center, VPos::Center));
@@ -360,8 +345,8 @@ mod tests {
     fn sizes_fit_the_panels() {
         assert_eq!(size(3), (3 * PANEL.0 + SCALE_WIDTH, PANEL.1 + TITLE_ROW + 2 * 28 + 24));
         let (w, h) = size(MAX_NETWORK_PANELS);
-        assert!(w <= MAX_SIDE && h <= MAX_SIDE && h > 4 * PANEL.1);
-        assert!(size(1).0 >= MIN_SIDE);
+        assert!(w <= crate::MAX_SIDE && h <= crate::MAX_SIDE && h > 4 * PANEL.1);
+        assert!(size(1).0 >= crate::MIN_SIDE);
     }
 
     #[test]

@@ -2,17 +2,18 @@
 //! agent states x_i\[k\] (Figs. 1 and 3) and the status of every edge of
 //! G^D_k over k (Figs. 2 and 4); and, for a scenario with private types
 //! (docs/MODEL.md, "Incomplete information"), the public belief about each
-//! type over k.
+//! type over k; and the network itself at chosen steps of the run.
 
 use rhgame::Scenario;
 use rhgame::format::run::EdgeStatus;
 use rhgame::incomplete::Belief;
 use rhgame::rolling::Run;
 
-use crate::chart::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, line_chart};
+use crate::chart::{Body, Chart, DEFAULT_SIZE, MAX_SIDE, MIN_SIDE, line_chart};
 use crate::edges::{EdgeTimeline, step_x};
 use crate::labels::Scale;
 use crate::line::{LineChart, Series};
+use crate::network::{self, MAX_NETWORK_PANELS};
 
 /// The agent states x_i\[k\] of `run` over k = 0..K, one line per agent
 /// (legend "agent i", 1-based), axes "time step k" and "agent state
@@ -114,4 +115,26 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
     let rows = u32::try_from(labels.len()).unwrap_or(u32::MAX);
     let height = rows.saturating_mul(ROW_PITCH).saturating_add(180).clamp(DEFAULT_SIZE.1, MAX_SIDE);
     Chart::new(Body::Edges(EdgeTimeline { title: title.to_string(), labels, steps }), (DEFAULT_SIZE.0, height))
+}
+
+/// The network of `scenario` at the steps `steps` of `run` (a run of
+/// `scenario`), one panel per step in the order given, titled "k = 10":
+/// the agents placed by [`layout`](crate::layout) (labelled 1, 2, ... when there are at
+/// most 40) and filled with the colour of x_i\[k\] on one viridis scale
+/// for every panel (the bar on the right), each edge drawn as in
+/// [`edges_chart`](crate::edges_chart) (a thick black line when not
+/// attacked, a blue double line when normally attacked and recovered, red
+/// dashes when normally attacked and not recovered, no line but a purple
+/// cross at its middle when strongly attacked; the legend below says so),
+/// and under each title the groups of G^D_k (the agents still linked at
+/// step k), or their number when the list does not fit.
+///
+/// Panels come three to a row. Rendering fails with [`PlotError::Data`]
+/// when `steps` is empty, names a step outside 0..K-1 of the run, or has
+/// more than [`MAX_NETWORK_PANELS`] steps.
+#[must_use]
+pub fn network_chart(scenario: &Scenario, run: &Run, steps: &[usize], title: &str) -> Chart {
+    let (width, height) = network::size(steps.len().clamp(1, MAX_NETWORK_PANELS));
+    let size = (width.clamp(MIN_SIDE, MAX_SIDE), height.clamp(MIN_SIDE, MAX_SIDE));
+    Chart::new(Body::Network(network::panels(scenario, run, steps, title)), size)
 }

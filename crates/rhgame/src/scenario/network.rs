@@ -22,6 +22,10 @@ type Listed<'k> = (Vec<f64>, &'k str, Vec<std::ops::Range<usize>>);
 /// Each edge's pair of weights, the key they come from, the span of each.
 type Weighted = (Vec<(f64, f64)>, &'static str, Vec<Range<usize>>);
 
+/// The edges of a generated graph and, for a random geometric graph, the
+/// points it was drawn from.
+type FamilyGraph = (Vec<(usize, usize)>, Option<Vec<(f64, f64)>>);
+
 /// Draws of `kind = "erdos_renyi"` or `kind = "geometric"` before giving up.
 const RANDOM_GRAPH_TRIES: usize = 1000;
 
@@ -349,12 +353,7 @@ impl Checker<'_> {
     /// The edges of a family with parameters (`max_connectivity`, `grid`,
     /// `erdos_renyi`, `geometric`), after [`Checker::check_family_keys`],
     /// and the points of a random geometric graph.
-    fn family_edges(
-        &self,
-        v: &Values,
-        family: Family,
-        n: usize,
-    ) -> Res<(Vec<(usize, usize)>, Option<Vec<(f64, f64)>>)> {
+    fn family_edges(&self, v: &Values, family: Family, n: usize) -> Res<FamilyGraph> {
         let span_of = |k: &str| v.span(k).cloned();
         match family {
             Family::MaxConnectivity => {
