@@ -129,7 +129,8 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
 /// and under each title the groups of G^D_k (the agents still linked at
 /// step k), or their number when the list does not fit.
 ///
-/// Panels come three to a row. Rendering fails with [`PlotError::Data`]
+/// Panels come three to a row. Rendering fails with
+/// [`PlotError::Data`](crate::PlotError::Data)
 /// when `steps` is empty, names a step outside 0..K-1 of the run, or has
 /// more than [`MAX_NETWORK_PANELS`] steps.
 #[must_use]
