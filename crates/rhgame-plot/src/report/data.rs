@@ -25,8 +25,11 @@ pub struct ReportData {
     /// The edges (i, j) of the graph, 0-based with i < j, in the
     /// scenario's edge order (edge e is `steps.csv`'s pair `i+1-j+1`).
     pub edges: Vec<(usize, usize)>,
-    /// Each agent's position in the unit square, for the network drawing.
+    /// Each agent's position in the unit square, for the network drawing
+    /// ([`crate::layout`]).
     pub positions: Vec<(f64, f64)>,
+    /// How the positions were decided ([`crate::Layout::method`]).
+    pub layout: String,
     /// The states x\[k\], k = 0..=K, one row of n per k.
     pub trajectory: Vec<Vec<f64>>,
     /// One entry per step k = 0..K-1.
@@ -149,12 +152,14 @@ impl ReportData {
                 beliefs.push(BeliefSeries { player: player.to_string(), name, values });
             }
         }
+        let placed = crate::layout(scenario);
         ReportData {
             name: run_name(file),
             scenario_file: file.to_string(),
             n: scenario.model.graph.n(),
             edges: scenario.model.graph.edges().to_vec(),
-            positions: positions(scenario),
+            positions: placed.points,
+            layout: placed.method,
             trajectory: run.trajectory.iter().map(|x| x.iter().map(|v| v + 0.0).collect()).collect(),
             steps,
             games: summary.games.iter().map(GameValue::of).collect(),
@@ -208,19 +213,4 @@ pub(crate) fn model_text(summary: &Summary) -> String {
         out.push('\n');
     }
     out
-}
-
-/// Each agent's position in the unit square: on a circle, agent 1 at the
-/// top and the others clockwise.
-// Placeholder: the deterministic layout of `rhgame_plot::layout` replaces it.
-pub(crate) fn positions(scenario: &Scenario) -> Vec<(f64, f64)> {
-    let n = scenario.model.graph.n();
-    #[expect(clippy::cast_precision_loss, reason = "agent counts far below 2^52")]
-    let angle = |i: usize| std::f64::consts::TAU * i as f64 / n.max(1) as f64;
-    (0..n)
-        .map(|i| {
-            let a = angle(i);
-            (0.5 + 0.45 * a.sin(), 0.5 - 0.45 * a.cos())
-        })
-        .collect()
 }

@@ -340,9 +340,11 @@ pub fn report_html(data: &ReportData) -> String {
     color_bar(&mut out, range);
     let _ = write!(
         out,
-        "<p>Link clusters (components of G^D_k): <span id=\"clusters\">{}</span></p>\n</section>\n\
+        "<p>Link clusters (components of G^D_k): <span id=\"clusters\">{}</span></p>\n\
+         <p class=\"note\" id=\"layout\">Agents placed by {}.</p>\n</section>\n\
          <section class=\"plots\">\n",
-        escape(&clusters_now)
+        escape(&clusters_now),
+        escape(&data.layout)
     );
     let mut figure = |id: &str, caption: &str| {
         let _ = writeln!(

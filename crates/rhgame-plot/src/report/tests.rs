@@ -218,6 +218,7 @@ fn a_large_run_stays_small() {
         n,
         edges: edges.clone(),
         positions: (0..n).map(|i| (i as f64 / n as f64, 0.5)).collect(),
+        layout: "a line".to_string(),
         trajectory: (0..=20)
             .map(|k| (0..n).map(|i| ((i * 7919 + k * 104_729) % 1000) as f64 / 997.0 - 0.5).collect())
             .collect(),
