@@ -189,7 +189,8 @@ const MARGIN: f64 = 60.0;
 
 fn place((x, y): (f64, f64)) -> (f64, f64) {
     let fit = |v: f64| if v.is_finite() { MARGIN + (SIDE - 2.0 * MARGIN) * v.clamp(0.0, 1.0) } else { SIDE / 2.0 };
-    (fit(x), fit(y))
+    // y grows upwards, as in network.svg; SVG's grows downwards.
+    (fit(x), fit(1.0 - y))
 }
 
 /// The network at step 0: one `<g>` per edge, then one circle per agent.
