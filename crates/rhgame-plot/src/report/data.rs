@@ -152,20 +152,41 @@ impl ReportData {
                 beliefs.push(BeliefSeries { player: player.to_string(), name, values });
             }
         }
+        ReportData::assemble(
+            scenario,
+            scenario_text,
+            &summary,
+            run.trajectory.iter().map(|x| x.iter().map(|v| v + 0.0).collect()).collect(),
+            steps,
+            beliefs,
+        )
+    }
+
+    /// The page's data from what both sources give: the scenario and its
+    /// text, the run's summary (naming the scenario file), its states,
+    /// steps and beliefs; the layout and the texts are derived here.
+    pub(crate) fn assemble(
+        scenario: &Scenario,
+        scenario_text: &str,
+        summary: &Summary,
+        trajectory: Vec<Vec<f64>>,
+        steps: Vec<StepData>,
+        beliefs: Vec<BeliefSeries>,
+    ) -> Self {
         let placed = crate::layout(scenario);
         ReportData {
-            name: run_name(file),
-            scenario_file: file.to_string(),
+            name: run_name(&summary.scenario),
+            scenario_file: summary.scenario.clone(),
             n: scenario.model.graph.n(),
             edges: scenario.model.graph.edges().to_vec(),
             positions: placed.points,
             layout: placed.method,
-            trajectory: run.trajectory.iter().map(|x| x.iter().map(|v| v + 0.0).collect()).collect(),
+            trajectory,
             steps,
             games: summary.games.iter().map(GameValue::of).collect(),
             beliefs,
-            summary: untimed_summary(&summary, scenario),
-            model: model_text(&summary),
+            summary: untimed_summary(summary, scenario),
+            model: model_text(summary),
             scenario_text: scenario_text.to_string(),
         }
     }

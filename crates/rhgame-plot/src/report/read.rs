@@ -10,7 +10,7 @@ use rhgame::Scenario;
 use rhgame::format::run::{EdgeStatus, belief_columns};
 use rhgame::report::Summary;
 
-use super::data::{BeliefSeries, GameValue, ReportData, StepData, model_text, run_name, untimed_summary};
+use super::data::{BeliefSeries, ReportData, StepData};
 use super::error::ReportError;
 
 /// The text of one file of a run directory and the name messages give it
@@ -107,22 +107,7 @@ impl ReportData {
         let steps = read_steps(scenario, &files.steps, summary.steps)?;
         let beliefs = read_beliefs(scenario, &files.steps)?;
         let trajectory = read_trajectory(&files.trajectory, n, summary.steps)?;
-        let placed = crate::layout(scenario);
-        Ok(ReportData {
-            name: run_name(&summary.scenario),
-            scenario_file: summary.scenario.clone(),
-            n,
-            edges: graph.edges().to_vec(),
-            positions: placed.points,
-            layout: placed.method,
-            trajectory,
-            steps,
-            games: summary.games.iter().map(GameValue::of).collect(),
-            beliefs,
-            summary: untimed_summary(&summary, scenario),
-            model: model_text(&summary),
-            scenario_text: scenario_text.to_string(),
-        })
+        Ok(ReportData::assemble(scenario, scenario_text, &summary, trajectory, steps, beliefs))
     }
 }
 
