@@ -4,6 +4,7 @@ tables and plain dicts, with the values of the command line's files."""
 from __future__ import annotations
 
 import json
+import operator
 import os
 import warnings
 from functools import cached_property
@@ -216,6 +217,30 @@ class Run:
         strongly attacked; every step drawn on its own. One row per edge,
         the first on top; returns the axes. Needs matplotlib."""
         return _plot.edges(self.edge_status(), self.scenario.edges, _plot.run_name(self.scenario.file), ax, title)
+
+    def plot_network(self, k: int, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
+        """Draws the network at step ``k`` (0 <= k < K) with matplotlib, as
+        ``network.svg`` and the HTML report draw it: the agents where
+        :attr:`Scenario.positions` puts them, filled by x_i[k] on viridis
+        over the run's whole state range (with a colour bar); each edge in
+        the style of its status at k (as :meth:`plot_edges`); each link
+        cluster of G^D_k under a light halo. On ``ax`` (a new figure when
+        ``None``); returns the axes. Each edge's artist has the ``gid``
+        ``"edge i-j STATUS"`` (the report's ``data-status`` words). Needs
+        matplotlib."""
+        status = self.edge_status()
+        steps = status.shape[1]
+        try:
+            k = operator.index(k)
+        except TypeError:
+            raise TypeError(f"plot_network: k must be an integer step, not {type(k).__name__}") from None
+        if not 0 <= k < steps:
+            raise ValueError(f"plot_network: k = {k} is not a step of the run (0 <= k < K = {steps})")
+        name = _plot.run_name(self.scenario.file)
+        codes = [int(c) for c in status[:, k]]
+        return _plot.network(
+            self.scenario.positions, self.scenario.edges, codes, self.trajectory, k, name, ax, title
+        )
 
 
 def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[int] = None) -> Run:

@@ -1,11 +1,13 @@
 """matplotlib charts of one run, as the paper's Sec. 8.1 figures: the agent
-states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4). The
-charts take the run's arrays and names (what ``Run.plot_states`` and
-``Run.plot_edges`` hand them), not the run itself."""
+states (Figs. 1, 3) and the status of every edge over k (Figs. 2, 4); and
+the network G^D_k itself at one step k, as ``network.svg`` and the HTML
+report draw it. The charts take the run's arrays and names (what
+``Run.plot_states``, ``Run.plot_edges`` and ``Run.plot_network`` hand
+them), not the run itself."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -138,4 +140,128 @@ def edges(
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize="small")
     if new is not None:
         new.tight_layout()  # room for the legend below
+    return ax
+
+
+#: Agents are labelled with their number when there are at most this many
+#: (as in ``network.svg``).
+MAX_LABELLED = 40
+#: Edges beyond which lines are drawn thinner, so that a dense network stays
+#: legible (as in ``network.svg``).
+DENSE_EDGES = 100
+
+
+def link_clusters(n: int, edges: Sequence[Tuple[int, int]], codes: Sequence[int]) -> List[List[int]]:
+    """The components of G^D_k: the graph of the edges (1-based pairs) whose
+    status code is not attacked or recovered. 1-based agents, each
+    component in increasing order, components by their smallest agent."""
+    parent = list(range(n))
+
+    def root(v: int) -> int:
+        while parent[v] != v:
+            parent[v] = parent[parent[v]]
+            v = parent[v]
+        return v
+
+    for (i, j), code in zip(edges, codes):
+        if code in (INTACT, RECOVERED):
+            a, b = root(i - 1), root(j - 1)
+            parent[max(a, b)] = min(a, b)
+    groups: dict = {}
+    for v in range(n):
+        groups.setdefault(root(v), []).append(v + 1)
+    return [groups[r] for r in sorted(groups)]
+
+
+def network(
+    positions: Sequence[Tuple[float, float]],
+    edges: Sequence[Tuple[int, int]],
+    codes: Sequence[int],
+    x: np.ndarray,
+    k: int,
+    name: str,
+    ax: Optional["Axes"],
+    title: Optional[str],
+) -> "Axes":
+    """The network at step ``k`` of the run called ``name``: agent i at
+    ``positions[i]`` (unit square, y upwards) filled by its state x_i[k] on
+    viridis over the run's whole state range (``x``, shape (K + 1, n), so
+    that the pictures of two steps compare), with a colour bar; each edge
+    (1-based ``edges``) in the style of its status code ``codes[e]`` at k,
+    as :func:`edges` draws it (black line, blue double line, red dashes,
+    purple cross with no line); each link cluster of two or more agents
+    under a light halo of its own colour.
+
+    Each artist carries a ``gid``: ``"edge i-j STATUS"`` for an edge
+    (STATUS one of ``up``, ``recovered``, ``normal``, ``strong``, as the
+    report's ``data-status``), ``"agents"`` for the agents (their face
+    colours in agent order) and ``"cluster a b c"`` for a cluster's halo."""
+    mpl = _matplotlib("Run.plot_network")
+    from matplotlib.colors import Normalize
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    ax, new = _axes(ax, "Run.plot_network", (6.5, 6.2))
+    n = len(positions)
+    xy = np.array(positions, dtype=np.float64).reshape(n, 2)
+    finite = x[np.isfinite(x)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+    norm = Normalize(vmin=lo, vmax=hi if hi > lo else lo + 1.0)
+    cmap = mpl.colormaps["viridis"]
+    thin = len(edges) > DENSE_EDGES
+    width = 0.5 if thin else 1.0
+    words = ("up", "recovered", "normal", "strong")
+    for (i, j), code in zip(edges, codes):
+        (xa, ya), (xb, yb) = xy[i - 1], xy[j - 1]
+        gid = f"edge {i}-{j} {words[code]}"
+        if code == INTACT:
+            ax.plot([xa, xb], [ya, yb], color="black", linewidth=2.5 * width, zorder=1, gid=gid)
+        elif code == RECOVERED:
+            # A double line: the blue line with a white core.
+            ax.plot([xa, xb], [ya, yb], color=RECOVERED_COLOR, linewidth=4 * width, zorder=1, gid=gid)
+            ax.plot([xa, xb], [ya, yb], color="white", linewidth=1.6 * width, zorder=1.1)
+        elif code == NORMAL:
+            ax.plot([xa, xb], [ya, yb], color="red", linewidth=2 * width, dashes=(3, 1.5), zorder=1, gid=gid)
+        else:
+            ax.plot(
+                [(xa + xb) / 2], [(ya + yb) / 2], color=STRONG_COLOR, marker="x",
+                markersize=8 * width, markeredgewidth=2 * width, linestyle="none", zorder=1.2, gid=gid,
+            )
+    size = 260.0 if n <= MAX_LABELLED else max(18.0, 6000.0 / n)
+    clusters = [c for c in link_clusters(n, edges, codes) if len(c) >= 2]
+    halo = mpl.colormaps["tab10"]
+    for index, cluster in enumerate(clusters):
+        members = np.array(cluster) - 1
+        ax.scatter(
+            xy[members, 0], xy[members, 1], s=size * 3.2, color=halo(index % 10), alpha=0.25,
+            linewidths=0, zorder=0, gid="cluster " + " ".join(map(str, cluster)),
+        )
+    states = np.asarray(x[k], dtype=np.float64)
+    colors = [cmap(norm(v)) if np.isfinite(v) else (0.5, 0.5, 0.5, 1.0) for v in states]
+    ax.scatter(xy[:, 0], xy[:, 1], s=size, c=colors, edgecolors="black", linewidths=0.8, zorder=2, gid="agents")
+    if n <= MAX_LABELLED:
+        for i, ((px, py), c) in enumerate(zip(xy, colors)):
+            luminance = 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]
+            ink = "black" if luminance > 140 / 255 else "white"
+            ax.text(px, py, str(i + 1), ha="center", va="center", fontsize=8, color=ink, zorder=3)
+    mappable = mpl.cm.ScalarMappable(norm=norm, cmap=cmap)
+    ax.figure.colorbar(mappable, ax=ax, label="$x_i[k]$", shrink=0.8)
+    ax.set_xlim(-0.03, 1.03)
+    ax.set_ylim(-0.03, 1.03)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    groups = len(link_clusters(n, edges, codes))
+    default = f"{name}: $G^D_{{{k}}}$ at k = {k}, {groups} link cluster{'s' if groups != 1 else ''}"
+    ax.set_title(title if title is not None else default)
+    handles = [
+        Line2D([], [], color="black", linewidth=2.5, label=LABELS[INTACT]),
+        Line2D([], [], color=RECOVERED_COLOR, linewidth=1.5, label=LABELS[RECOVERED]),
+        Line2D([], [], color="red", linewidth=2, dashes=(3, 1.5), label=LABELS[NORMAL]),
+        Line2D([], [], color=STRONG_COLOR, linestyle="none", marker="x", markeredgewidth=2, label=LABELS[STRONG]),
+        Patch(color=halo(0), alpha=0.25, label="link cluster of $G^D_k$ (halo)"),
+    ]
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.02), ncol=2, fontsize="x-small")
+    if new is not None:
+        new.tight_layout()
     return ax

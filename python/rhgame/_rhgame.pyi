@@ -88,6 +88,15 @@ class Scenario:
     def weights(self) -> List[float]:
         """The weights a_ij, in edge order."""
     @property
+    def positions(self) -> List[Tuple[float, float]]:
+        """Where each agent is drawn (``Run.plot_network``, the HTML report,
+        ``network.svg``): a point (x, y) per agent in the unit square, y
+        upwards; the graph's coordinates when it has them, else a
+        deterministic force-directed layout (:attr:`layout` says which)."""
+    @property
+    def layout(self) -> str:
+        """How :attr:`positions` were decided, in words."""
+    @property
     def x0(self) -> List[float]:
         """The initial states x[0]."""
     @property

@@ -200,6 +200,21 @@ impl PyScenario {
         self.scenario.model.graph.weights().to_vec()
     }
 
+    /// Where each agent is drawn, as `rhgame run`'s network chart and HTML
+    /// report draw it: a point (x, y) per agent in the unit square, y
+    /// upwards (the graph's own coordinates when it has them, else a
+    /// deterministic force-directed layout).
+    #[getter]
+    fn positions(&self) -> Vec<(f64, f64)> {
+        rhgame_plot::layout(&self.scenario).points
+    }
+
+    /// How [`Self::positions`] were decided, in words.
+    #[getter]
+    fn layout(&self) -> String {
+        rhgame_plot::layout(&self.scenario).method
+    }
+
     /// The initial states x[0].
     #[getter]
     fn x0(&self) -> Vec<f64> {
