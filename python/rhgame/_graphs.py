@@ -40,7 +40,7 @@ def from_networkx(
     attacker: Mapping[str, Any],
     defender: Mapping[str, Any],
     game: Mapping[str, Any],
-    weight: Union[str, float] = "weight",
+    weight: Union[str, float, None] = None,
     name: str = "<networkx>",
     **sections: Mapping[str, Any],
 ) -> Scenario:
@@ -58,9 +58,16 @@ def from_networkx(
         game: The ``[game]`` section: ``a, b, horizon, steps`` and the
             optional keys of scenario files.
         weight: The edge attribute holding a_ij (every edge must have it),
-            or a number: the same a_ij on every edge.
+            or a number: the same a_ij on every edge. By default the
+            attribute ``"weight"``, unless a ``graph`` section below gives
+            the weights itself (``weights_scheme``, ``weight`` or
+            ``weights``).
         name: The scenario's name in messages and summaries.
-        **sections: Further sections of scenario files, as dicts.
+        **sections: Further sections of scenario files, as dicts. A
+            ``graph`` section is merged into the graph built from ``G``
+            (``{"weights_scheme": "metropolis"}``, ``{"weight_scale":
+            0.5}``, ...); its ``n`` and ``edges`` come from ``G`` and may
+            not be given.
 
     Raises:
         ScenarioError: As for a scenario file (the graph must be connected,
@@ -75,6 +82,21 @@ def from_networkx(
         raise ScenarioError(
             name, "graph.edges", "the graph is a multigraph; the game needs a simple graph (use networkx.Graph(G))"
         )
+    extra = dict(sections.pop("graph", {}))
+    for key in ("n", "edges", "file"):
+        if key in extra:
+            raise ScenarioError(
+                name, f"graph.{key}", f"`graph.{key}` comes from the NetworkX graph; remove it from graph="
+            )
+    own = [key for key in ("weights_scheme", "weight", "weights") if key in extra]
+    if own and weight is not None:
+        raise ScenarioError(
+            name,
+            f"graph.{own[0]}",
+            f"graph= gives the weights (`graph.{own[0]}`) and so does weight={weight!r}; keep one of them",
+        )
+    if weight is None and not own:
+        weight = "weight"
     nodes = list(G.nodes)
     index = {node: i + 1 for i, node in enumerate(nodes)}
     edges: List[List[int]] = []
@@ -93,8 +115,9 @@ def from_networkx(
     graph: Dict[str, Any] = {"n": len(nodes), "edges": edges}
     if isinstance(weight, str):
         graph["weights"] = weights
-    else:
+    elif weight is not None:
         graph["weight"] = weight
+    graph.update(extra)
     if isinstance(x0, str):
         attribute = x0
         x0 = {node: data[attribute] for node, data in G.nodes(data=True) if attribute in data}
@@ -110,7 +133,16 @@ def from_networkx(
         states: Any = [x0[node] for node in nodes]
     else:
         states = x0
-    return Scenario.from_dict(_sections(graph, states, attacker, defender, game, sections), name=name)
+    try:
+        return Scenario.from_dict(_sections(graph, states, attacker, defender, game, sections), name=name)
+    except ScenarioError as err:
+        if not (isinstance(weight, str) and err.key == "graph.weights" and "sum to" in err.message):
+            raise
+        hint = (
+            f"; the weights are G's edge attribute {weight!r}: pass weight= with an attribute holding a_ij "
+            "or a number, or graph={'weights_scheme': 'metropolis'}"
+        )
+        raise ScenarioError(err.file, err.key, err.message + hint) from None
 
 
 def from_adjacency(

@@ -134,6 +134,33 @@ def test_networkx_graphs(path4_run: rhgame.Run) -> None:
         rhgame.from_networkx(H, weight="w", x0="x", **PARAMS)
 
 
+def test_networkx_graph_section_is_merged_into_the_graph_of_g() -> None:
+    nx = pytest.importorskip("networkx")
+    G = nx.karate_club_graph()  # integer "weight" attributes: interaction counts 1-7
+    x0 = [0.0] * G.number_of_nodes()
+    metropolis = rhgame.from_networkx(G, x0=x0, graph={"weights_scheme": "metropolis"}, **PARAMS)
+    assert metropolis.n == 34 and metropolis.m == 78
+    degree = dict(G.degree)
+    nodes = list(G.nodes)
+    want = [1 / (1 + max(degree[nodes[i - 1]], degree[nodes[j - 1]])) for i, j in metropolis.edges]
+    assert metropolis.weights == pytest.approx(want)
+    scaled = rhgame.from_networkx(G, x0=x0, graph={"weights_scheme": "metropolis", "weight_scale": 0.5}, **PARAMS)
+    assert scaled.weights == pytest.approx([w / 2 for w in want])
+    # Without a scheme the default attribute gives the weights, and the
+    # message of weights that sum too high says where they came from.
+    with pytest.raises(rhgame.ScenarioError, match=r"sum to 42.*attribute 'weight'.*weights_scheme") as caught:
+        rhgame.from_networkx(G, x0=x0, **PARAMS)
+    assert caught.value.key == "graph.weights"
+    with pytest.raises(rhgame.ScenarioError, match=r"and so does weight='weight'; keep one") as caught:
+        rhgame.from_networkx(G, x0=x0, weight="weight", graph={"weights_scheme": "metropolis"}, **PARAMS)
+    assert caught.value.key == "graph.weights_scheme"
+    with pytest.raises(rhgame.ScenarioError, match=r"`graph.n` comes from the NetworkX graph") as caught:
+        rhgame.from_networkx(G, x0=x0, graph={"n": 3, "weights_scheme": "metropolis"}, **PARAMS)
+    assert caught.value.key == "graph.n"
+    with pytest.raises(rhgame.ScenarioError, match=r"graph.weights_shceme"):
+        rhgame.from_networkx(G, x0=x0, graph={"weights_shceme": "metropolis"}, weight=0.01, **PARAMS)
+
+
 def test_adjacency_matrices(path4_run: rhgame.Run) -> None:
     A = np.zeros((4, 4))
     for i in range(3):
