@@ -145,8 +145,14 @@ class Run:
     def games(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
         """One row per game solved: ``game`` (l, from 1, int64), ``start``
         (t0, int64), ``value`` (the attacker's equilibrium utility U^A_l,
-        with private types the value V_l of the game with the chance move),
-        ``nodes`` (int64) and ``seconds`` (the solver's); with private types
+        with private types the value V_l of the game with the chance move;
+        with the bounded solver its lower bound L, the value of the actions
+        played), the bracket ``lower``, ``upper`` and ``gap`` (summary.json's
+        ``lower``, ``upper`` and ``gap``: (U - L) / max(1, |U|); for the
+        exact solvers the value twice and 0), ``stopped_by`` (what ended the
+        bounded solver's anytime search: ``gap``, ``time``, ``nodes`` or
+        ``exact``; empty without one), ``nodes`` (int64) and ``seconds``
+        (the solver's); with private types
         also the public belief mu_{t0} the game started from, in the belief
         columns of :attr:`steps` (``belief_defender_weak``, ...; float64).
         A pandas DataFrame when pandas is installed, else a dict of NumPy

@@ -166,7 +166,7 @@ class RunData:
     def edge_status(self) -> bytes:
         """Each edge's status at each step, edge after edge (0-3)."""
     def games_columns(self) -> Dict[str, Tuple[str, list]]:
-        """``game, start, value, nodes, seconds`` and the starting beliefs,
+        """``game, start, value, lower, upper, gap, stopped_by, nodes, seconds`` and the starting beliefs,
         one value per game: name -> (type, values)."""
     def beliefs_columns(self) -> Dict[str, Tuple[str, list]]:
         """``k`` and the belief columns, one value per k = 0..K (none

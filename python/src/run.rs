@@ -106,10 +106,23 @@ fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> Py
 const BELIEF_K: Column = Column::fixed("k", ColumnType::Integer, "the step k, from 0 to K");
 
 /// The columns of `Run.games` before the beliefs.
-const GAMES: [Column; 5] = [
+const GAMES: [Column; 9] = [
     Column::fixed("game", ColumnType::Integer, "the game's index l, from 1"),
     Column::fixed("start", ColumnType::Integer, "its first step t0"),
-    Column::fixed("value", ColumnType::Float, "U^A_l, the attacker's equilibrium utility of the game"),
+    Column::fixed(
+        "value",
+        ColumnType::Float,
+        "U^A_l, the attacker's equilibrium utility of the game (the bounded solver: its lower bound L, the value of \
+         the actions played)",
+    ),
+    Column::fixed("lower", ColumnType::Float, "a lower bound L on U^A_l (the exact solvers: U^A_l)"),
+    Column::fixed("upper", ColumnType::Float, "an upper bound U on U^A_l (the exact solvers: U^A_l)"),
+    Column::fixed("gap", ColumnType::Float, "the relative gap (U - L) / max(1, |U|) (the exact solvers: 0)"),
+    Column::fixed(
+        "stopped_by",
+        ColumnType::Text,
+        "what ended the bounded solver's anytime search: gap, time, nodes or exact (empty without one)",
+    ),
     Column::fixed("nodes", ColumnType::Integer, "the nodes the solver visited"),
     Column::fixed("seconds", ColumnType::Float, "the solver's wall-clock seconds"),
 ];
@@ -185,8 +198,9 @@ impl RunData {
     }
 
     /// The games solved, one row per game: `game` (index l), `start`
-    /// (t0), `value` (the attacker's equilibrium utility), `nodes`,
-    /// `seconds`, and with private types the belief the game started from,
+    /// (t0), `value` (the attacker's equilibrium utility), the bracket
+    /// `lower`, `upper`, `gap` and `stopped_by`, `nodes`, `seconds`, and
+    /// with private types the belief the game started from,
     /// in the belief columns of `steps.csv`.
     fn games_columns<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let rows: Vec<Vec<Value>> = self
@@ -194,10 +208,16 @@ impl RunData {
             .games
             .iter()
             .map(|g| {
+                let (lower, upper, gap) = g.bracket.map_or((g.value, g.value, 0.0), |b| (b.lower, b.upper, b.gap()));
+                let stopped_by = g.bracket.and_then(|b| b.stopped_by).map_or("", |s| s.as_str());
                 let fixed = [
                     Value::Integer(g.index as i128),
                     Value::Integer(g.start as i128),
                     Value::Float(g.value),
+                    Value::Float(lower),
+                    Value::Float(upper),
+                    Value::Float(gap),
+                    Value::Text(stopped_by.to_string()),
                     Value::Integer(i128::from(g.nodes)),
                     Value::Float(g.seconds),
                 ];

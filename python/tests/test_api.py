@@ -134,6 +134,20 @@ def test_networkx_graphs(path4_run: rhgame.Run) -> None:
         rhgame.from_networkx(H, weight="w", x0="x", **PARAMS)
 
 
+def test_bounded_games_keep_the_bracket_of_summary_json() -> None:
+    scenario = rhgame.Scenario.from_toml(str(ROOT / "examples" / "sensor-50.toml")).replace(
+        **{"game.steps": 4, "game.gap": 0.0, "game.node_limit": 3000}
+    )
+    run = rhgame.run(scenario, solver="bounded")
+    games, summary = run.games, run.summary["games"]
+    assert len(games["game"]) == len(summary) == 4
+    for column in ("lower", "upper", "gap", "stopped_by"):
+        assert games[column].tolist() == [g[column] for g in summary], column
+    assert games["value"].tolist() == games["lower"].tolist()
+    assert all(lo <= hi for lo, hi in zip(games["lower"], games["upper"]))
+    assert any(gap > 0 for gap in games["gap"]), "the node limit leaves a gap to check"
+
+
 def test_networkx_graph_section_is_merged_into_the_graph_of_g() -> None:
     nx = pytest.importorskip("networkx")
     G = nx.karate_club_graph()  # integer "weight" attributes: interaction counts 1-7
@@ -199,6 +213,9 @@ def test_run_tables(path4_run: rhgame.Run) -> None:
     games = path4_run.games
     assert games["game"].tolist() == list(range(1, 21)) and games["start"].tolist() == list(range(20))
     assert games["nodes"].sum() == path4_run.summary["solver"]["nodes"]
+    # The exact solver's bracket is the value itself.
+    assert games["lower"].tolist() == games["value"].tolist() == games["upper"].tolist()
+    assert set(games["gap"].tolist()) == {0.0} and set(games["stopped_by"].tolist()) == {""}
     status = path4_run.edge_status()
     assert status.shape == (3, 20)
     # Status 3 (strong) exactly where the edge is in the strong set, and so on.

@@ -126,7 +126,7 @@ def test_beliefs_of_a_run(types: rhgame.Scenario, types_run: rhgame.Run) -> None
 
 def test_games_carry_their_value_and_starting_belief(types_run: rhgame.Run) -> None:
     games = types_run.games
-    assert list(games.columns) == ["game", "start", "value", "nodes", "seconds", *BELIEFS]
+    assert list(games.columns) == ["game", "start", "value", "lower", "upper", "gap", "stopped_by", "nodes", "seconds", *BELIEFS]
     summary = types_run.summary["games"]
     assert games["value"].tolist() == [g["value"] for g in summary]
     assert games["start"].tolist() == [g["k"] for g in summary]
