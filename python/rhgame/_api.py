@@ -254,9 +254,12 @@ def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[
 
     Args:
         scenario: A :class:`Scenario`, or a scenario file's path or TOML text.
-        solver: ``"exact"`` or ``"brute"``; ``None`` uses the scenario's
-            ``game.solver`` (default ``"exact"``). Both give the same
-            equilibrium.
+        solver: ``"exact"``, ``"brute"`` or ``"bounded"``; ``None`` uses
+            the scenario's ``game.solver`` (default ``"exact"``). The exact
+            and brute-force solvers give the same equilibrium; the bounded
+            one, for networks too large for them, a bracket [L, U] on each
+            game's value (``Run.games``), tightened within ``game.gap``,
+            ``game.time_limit`` and ``game.node_limit``.
         threads: Threads for the search; ``None`` uses every core. The
             results do not depend on it.
 

@@ -60,6 +60,7 @@ fn a_horizon_that_cannot_fit_is_refused_before_any_work() {
         "the exact search would visit about",
         "more than game.max_nodes = 1e9",
         "lower game.horizon to at most",
+        "use solver = \"bounded\"",
     ] {
         assert!(stderr.contains(needle), "expected {needle:?} in {stderr}");
     }
@@ -79,6 +80,7 @@ fn node_budget_messages_report_the_budget_given() {
     assert!(stderr.contains("game 1, solved at step k = 0"), "{stderr}");
     assert!(stderr.contains("the exact search visited game.max_nodes = 10 nodes without finishing"), "{stderr}");
     assert!(!stderr.contains("solver = \"exact\""), "an exact run is not told to use exact: {stderr}");
+    assert!(stderr.contains("use solver = \"bounded\" (a certified bracket"), "{stderr}");
     let brute = rhgame(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--solver", "brute"]);
     let stderr = String::from_utf8_lossy(&brute.stderr);
     assert_eq!(brute.status.code(), Some(2), "{stderr}");

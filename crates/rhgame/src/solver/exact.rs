@@ -38,7 +38,7 @@ use crate::game::{Attack, Model, State, StepActions};
 use crate::solver::budget::{BASELINE_BYTES, Meter, SolveError, count_text, nodes_text};
 use crate::solver::estimate;
 use crate::solver::general::fast::{Fast, Memory};
-use crate::solver::solve::{DEFAULT_NODE_ADVICE, Limits, Preflight, SolverInfo};
+use crate::solver::solve::{Limits, Preflight, SolverInfo};
 use crate::solver::solve::{Pair, Session, Solution, SolveOptions, Solver, check_move_lists, solve_path};
 use crate::solver::table::{Bounds, EdgeMap, Table, hash};
 use order::{attack_score, greedy_recovery};
@@ -61,6 +61,12 @@ const SCAN_CHUNK: usize = 1 << 15;
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 
+/// What to change once the exact search used up its node budget: the
+/// bounded solver first, since it gives a certified bracket in bounded time.
+const ADVICE: &str = "use solver = \"bounded\" (a certified bracket [L, U] on each game's value, within game.gap, \
+                      game.time_limit or game.node_limit), lower game.horizon or the players' energies, or raise \
+                      game.max_nodes if you can wait";
+
 /// The exact solver's declaration: every game form; its preflight probes
 /// shorter games, so it runs once, before a run's first game.
 pub const INFO: SolverInfo = SolverInfo {
@@ -70,7 +76,7 @@ pub const INFO: SolverInfo = SolverInfo {
     limits: Limits::NONE,
     reads: &[],
     preflight: Preflight::FirstGame,
-    node_advice: DEFAULT_NODE_ADVICE,
+    node_advice: ADVICE,
     make: || Box::new(Exact),
 };
 
@@ -523,8 +529,8 @@ impl<'a, B: Bits> Search<'a, '_, B> {
                 estimate: branching,
                 max_nodes,
                 basis: "the attacker's affordable moves at one position".to_string(),
-                advice: "lower the attacker's energy (attacker.kappa, attacker.rho) or the number of edges, or raise \
-                         game.max_nodes"
+                advice: "use solver = \"bounded\", lower the attacker's energy (attacker.kappa, attacker.rho) or the \
+                         number of edges, or raise game.max_nodes"
                     .to_string(),
             });
         }
@@ -1226,10 +1232,13 @@ impl Exact {
         let fits = (1..=model.horizon).take_while(|&h| nodes_at(h) <= max_nodes as f64).last();
         let advice = match fits {
             Some(h) => format!(
-                "lower game.horizon to at most {h} (about {} nodes), or raise game.max_nodes if you can wait",
+                "lower game.horizon to at most {h} (about {} nodes), use solver = \"bounded\" (a certified bracket [L, U] \
+                 on each game's value, in bounded time), or raise game.max_nodes if you can wait",
                 count_text(nodes_at(h))
             ),
-            None => "raise game.max_nodes: even a one-step game needs more".to_string(),
+            None => "use solver = \"bounded\" (a certified bracket [L, U] on each game's value, in bounded time), or \
+                     raise game.max_nodes: even a one-step game needs more"
+                .to_string(),
         };
         Err(SolveError::TooManyNodes {
             solver: "exact",
