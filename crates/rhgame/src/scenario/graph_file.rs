@@ -4,8 +4,9 @@
 //!
 //! - `.csv`: a header row naming the columns `i` and `j` (or `source` and
 //!   `target`) and optionally `weight`, in any order and case (other columns
-//!   are ignored); then one edge per row, agents as 1-based integers. The
-//!   file has as many agents as the largest agent named.
+//!   are ignored); then one edge per row, agents as 1-based integers (or
+//!   0-based with `graph.first_id = 0`). The file has as many agents as the
+//!   largest agent named.
 //! - `.graphml`: the nodes of the first `<graph>` are agents 1, 2, ... in
 //!   the order they appear in the file; its edges are undirected (their
 //!   direction is ignored), and an edge's `<data>` for the key whose
@@ -80,19 +81,24 @@ impl Format {
     }
 }
 
-/// Reads the graph file at `path` in `format`.
-pub(crate) fn read(path: &Path, format: Format) -> Res<GraphFile> {
+/// Reads the graph file at `path` in `format`; the agents of a CSV file
+/// are numbered from `first` (0 or 1).
+pub(crate) fn read(path: &Path, format: Format, first: u64) -> Res<GraphFile> {
     let text = std::fs::read_to_string(path).map_err(|e| whole(format!("cannot read the file: {}", io_reason(&e))))?;
     match format {
-        Format::Csv => read_csv(&text),
+        Format::Csv => read_csv(&text, first),
         Format::GraphMl => read_graphml(&text),
     }
 }
 
-/// A 1-based agent number as written, returned 0-based.
-fn agent(text: &str, line: usize, what: &str) -> Res<usize> {
-    let bad = || at(line, format!("{what} \"{text}\" must be an integer >= 1 (agents are numbered from 1)"));
-    let a = text.parse::<u64>().ok().filter(|&a| a >= 1).ok_or_else(bad)?;
+/// An agent number as written, counted from `first` (0 or 1), returned
+/// 0-based.
+fn agent(text: &str, line: usize, what: &str, first: u64) -> Res<usize> {
+    let bad = || {
+        let hint = if first == 1 { "; set `graph.first_id` = 0 for a file numbered from 0" } else { "" };
+        at(line, format!("{what} \"{text}\" must be an integer >= {first} (agents are numbered from {first}{hint})"))
+    };
+    let a = text.parse::<u64>().ok().filter(|&a| a >= first).ok_or_else(bad)? + 1 - first;
     if a > MAX_AGENTS as u64 {
         return Err(at(
             line,
@@ -121,8 +127,8 @@ fn no_edges() -> FileError {
     whole("the file has no edges; a game needs at least one edge".to_string())
 }
 
-/// A CSV edge list.
-pub(crate) fn read_csv(text: &str) -> Res<GraphFile> {
+/// A CSV edge list whose agents are numbered from `first` (0 or 1).
+pub(crate) fn read_csv(text: &str, first: u64) -> Res<GraphFile> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
     let header = reader.headers().map_err(|e| csv_error(&e))?.clone();
@@ -147,8 +153,8 @@ pub(crate) fn read_csv(text: &str) -> Res<GraphFile> {
             return Err(too_many_edges(line));
         }
         let field = |c: usize| record.get(c).unwrap_or("");
-        let i = agent(field(ci), line, &format!("agent {}", header.get(ci).unwrap_or("i")))?;
-        let j = agent(field(cj), line, &format!("agent {}", header.get(cj).unwrap_or("j")))?;
+        let i = agent(field(ci), line, &format!("agent {}", header.get(ci).unwrap_or("i")), first)?;
+        let j = agent(field(cj), line, &format!("agent {}", header.get(cj).unwrap_or("j")), first)?;
         if let Some(cw) = cw {
             weights.push(weight(field(cw), line)?);
         }
@@ -328,24 +334,30 @@ mod tests {
 
     #[test]
     fn csv_columns_by_name_in_any_order() {
-        let g = read_csv("j,weight,i,label\n2,0.1,1,a\n3, 0.25 ,2,b\n").unwrap();
+        let g = read_csv("j,weight,i,label\n2,0.1,1,a\n3, 0.25 ,2,b\n", 1).unwrap();
         assert_eq!(g.edges, [(0, 1), (1, 2)]);
         assert_eq!(g.weights, Some(vec![0.1, 0.25]));
         assert_eq!((g.n, g.lines.as_slice()), (3, &[2, 3][..]));
-        let g = read_csv("\u{feff}Source,Target\n1,4\n4,2\n").unwrap();
+        let g = read_csv("\u{feff}Source,Target\n1,4\n4,2\n", 1).unwrap();
         assert_eq!((g.n, g.weights), (4, None));
     }
 
     #[test]
     fn csv_problems_give_the_line() {
-        let e = |text: &str| read_csv(text).unwrap_err();
+        let e = |text: &str| read_csv(text, 1).unwrap_err();
         assert_eq!(e("a,b\n1,2\n").line, Some(1));
         assert!(e("a,b\n1,2\n").message.contains("found a, b"));
         assert_eq!(
             e("i,j\n1,2\n2,x\n"),
-            at(3, "agent j \"x\" must be an integer >= 1 (agents are numbered from 1)".into())
+            at(
+                3,
+                "agent j \"x\" must be an integer >= 1 (agents are numbered from 1; set `graph.first_id` = 0 for a \
+                 file numbered from 0)"
+                    .into()
+            )
         );
-        assert_eq!(e("i,j\n0,2\n").message, "agent i \"0\" must be an integer >= 1 (agents are numbered from 1)");
+        assert!(e("i,j\n0,2\n").message.starts_with("agent i \"0\" must be an integer >= 1"));
+        assert!(e("i,j\n0,2\n").message.contains("set `graph.first_id` = 0"));
         assert!(e("i,j\n1,1026\n").message.contains("agent j 1026 is too large"));
         assert_eq!(e("i,j,weight\n1,2,0.1\n2,3,-1\n"), at(3, "weight \"-1\" must be a finite number > 0".into()));
         assert_eq!(e("i,j\n1,2\n2,3,4\n").line, Some(3));
@@ -353,6 +365,17 @@ mod tests {
         assert_eq!(e("i,j\n").message, "the file has no edges; a game needs at least one edge");
         let rows = (1..=1025).map(|k| format!("{k},{}\n", k + 1)).collect::<Vec<_>>().concat();
         assert_eq!(e(&format!("i,j\n{rows}")).line, Some(1026));
+    }
+
+    #[test]
+    fn csv_numbered_from_0_reads_as_agents_from_1() {
+        // As `networkx.to_pandas_edgelist(G).to_csv()` writes it: an index column, then source and target.
+        let g = read_csv(",source,target,weight\n0,0,1,0.1\n1,1,2,0.2\n2,2,0,0.3\n", 0).unwrap();
+        assert_eq!((g.n, g.edges.as_slice()), (3, &[(0, 1), (1, 2), (2, 0)][..]));
+        assert_eq!(g.weights, Some(vec![0.1, 0.2, 0.3]));
+        let e = read_csv("i,j\n0,-1\n", 0).unwrap_err();
+        assert_eq!(e, at(2, "agent j \"-1\" must be an integer >= 0 (agents are numbered from 0)".into()));
+        assert_eq!(read_csv("i,j\n1,2\n", 0).unwrap().n, 3, "numbered from 0, agent 2 is the third");
     }
 
     const NETWORKX: &str = r#"<?xml version='1.0' encoding='utf-8'?>

@@ -60,7 +60,14 @@ impl Checker<'_> {
     /// Reads the graph file of `graph.file`, if there is one; its number of
     /// agents becomes `graph.n` when that is not given.
     pub(crate) fn read_graph_file(&self, v: &mut Values) -> Res<Option<(GraphFile, String)>> {
-        let Some(name) = v.text("graph.file") else { return Ok(None) };
+        let Some(name) = v.text("graph.file") else {
+            if v.given("graph.first_id") {
+                let message = "`graph.first_id` numbers the agents of a .csv `graph.file`, and there is none; remove it (the \
+                     agents of `graph.edges` are numbered from 1)";
+                return Err(self.fail("graph.first_id", v.span("graph.first_id"), message));
+            }
+            return Ok(None);
+        };
         let span = v.span("graph.file").cloned();
         let path = match self.dir {
             Some(dir) => dir.join(name),
@@ -74,7 +81,24 @@ impl Checker<'_> {
             );
             return Err(self.fail("graph.file", span.as_ref(), &message));
         };
-        let file = graph_file::read(&path, format).map_err(|e| {
+        let first = match v.whole("graph.first_id").filter(|_| v.given("graph.first_id")) {
+            None => 1,
+            Some(first @ (0 | 1)) if format == Format::Csv => first,
+            Some(first @ (0 | 1)) => {
+                let message = format!(
+                    "`graph.first_id` = {first} applies to a .csv `graph.file` only: a GraphML file names its nodes; \
+                     remove it"
+                );
+                return Err(self.fail("graph.first_id", v.span("graph.first_id"), &message));
+            }
+            Some(other) => {
+                let message = format!(
+                    "`graph.first_id` = {other}: the first agent of a graph file is numbered 1 (the default) or 0"
+                );
+                return Err(self.fail("graph.first_id", v.span("graph.first_id"), &message));
+            }
+        };
+        let file = graph_file::read(&path, format, first).map_err(|e| {
             let message = match e.line {
                 Some(line) => format!("`graph.file`: {shown} line {line}: {}", e.message),
                 None => format!("`graph.file`: {shown}: {}", e.message),

@@ -294,6 +294,13 @@ pub(crate) const SECTIONS: &[Section] = &[
                 "a graph file, a .csv edge list or a .graphml file, relative to the scenario file's directory",
                 Kind::Path,
             ),
+            optional(
+                "first_id",
+                "the number of the first agent in a .csv `graph.file`: 1 (agents 1..n) or 0 (agents 0..n-1, as \
+                 NetworkX and pandas write them; read as agents 1..n)",
+                Kind::Whole { min: 0 },
+                DefaultValue::Whole(1),
+            ),
             key("weight", WEIGHTS, "the uniform edge weight a_ij, a number > 0", Kind::Real(Sign::Positive)),
             key(
                 "weights",

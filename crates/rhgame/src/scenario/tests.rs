@@ -961,6 +961,31 @@ fn graph_files_give_the_graph_of_the_edge_list() {
 }
 
 #[test]
+fn a_csv_numbered_from_0_is_read_with_first_id_0() {
+    let dir = temp_dir("first-id");
+    let listed = game(&Scenario::from_toml_str(VALID, "s").unwrap());
+    // As `networkx.to_pandas_edgelist(G).to_csv()` writes the path 0-1-2-3.
+    let files = [("p.csv", ",source,target,weight\n0,0,1,0.2\n1,1,2,0.2\n2,2,3,0.2\n")];
+    let s = load_in(&dir, &with_file_graph("file = \"p.csv\"\nfirst_id = 0"), &files).unwrap();
+    assert_eq!(game(&s), listed);
+    // Without the key, agent 0 is refused with the message naming it.
+    let e = load_in(&dir, &with_file_graph("file = \"p.csv\""), &files).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("graph.file"));
+    assert!(e.message.contains("line 2: agent source \"0\" must be an integer >= 1"), "{}", e.message);
+    assert!(e.message.contains("set `graph.first_id` = 0"), "{}", e.message);
+    for (graph, needle) in [
+        ("file = \"p.csv\"\nfirst_id = 2", "`graph.first_id` = 2: the first agent of a graph file is numbered 1"),
+        ("file = \"p.graphml\"\nfirst_id = 0", "applies to a .csv `graph.file` only"),
+        ("n = 4\nedges = [[1,2],[2,3],[3,4]]\nweight = 0.2\nfirst_id = 0", "and there is none; remove it"),
+    ] {
+        let e = load_in(&dir, &with_file_graph(graph), &[("p.graphml", PATH4_GRAPHML)]).unwrap_err();
+        assert_eq!(e.key.as_deref(), Some("graph.first_id"), "{graph}: {e}");
+        assert!(e.message.contains(needle), "{graph}: {}", e.message);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn graph_file_errors_name_both_files_and_the_line() {
     let dir = temp_dir("errors");
     let shown = |name: &str| dir.join(name).display().to_string();

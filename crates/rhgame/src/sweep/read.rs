@@ -143,21 +143,27 @@ fn to_value(v: &DeValue<'_>) -> Option<toml::Value> {
 fn repeated_values(axes: &[Axis]) -> Vec<String> {
     let mut out = Vec::new();
     for axis in axes {
-        let written: Vec<String> = axis.values.iter().map(column_value).collect();
-        for (i, value) in written.iter().enumerate() {
-            let first = written.iter().position(|w| w == value).unwrap_or(i);
-            if first == i {
-                let at: Vec<String> =
-                    written.iter().enumerate().filter(|(_, w)| *w == value).map(|(j, _)| (j + 1).to_string()).collect();
-                if at.len() > 1 {
-                    out.push(format!(
-                        "axis `{}` has the value {value} {} times (values {}); its grid points repeat the same cases",
-                        axis.key,
-                        at.len(),
-                        at.join(", ")
-                    ));
+        // Each written value with the 1-based places it appears at, in the
+        // order of first appearance; linear in the axis's length.
+        let mut places: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+        let mut seen: Vec<(String, Vec<usize>)> = Vec::new();
+        for (i, value) in axis.values.iter().map(column_value).enumerate() {
+            match places.get(&value) {
+                Some(&slot) => seen[slot].1.push(i + 1),
+                None => {
+                    places.insert(value.clone(), seen.len());
+                    seen.push((value, vec![i + 1]));
                 }
             }
+        }
+        for (value, at) in seen.into_iter().filter(|(_, at)| at.len() > 1) {
+            let at: Vec<String> = at.iter().map(ToString::to_string).collect();
+            out.push(format!(
+                "axis `{}` has the value {value} {} times (values {}); its grid points repeat the same cases",
+                axis.key,
+                at.len(),
+                at.join(", ")
+            ));
         }
     }
     out
@@ -261,6 +267,7 @@ impl Reader<'_> {
             ));
         };
         self.check_consistency(&axes, &derived, states)?;
+        self.grid_size(&axes, states)?;
         let (base_file, base_text) = read_base(&base);
         let base_text = base_text.map_err(|e| {
             self.error(Some("base"), format!("cannot read base scenario {base_file}: {}", input::io_reason(&e)))
@@ -676,16 +683,10 @@ impl Reader<'_> {
         Ok((Point { columns, scenario }, text))
     }
 
-    /// Every grid point of `base` (the base scenario, unchecked) with the
-    /// axes, derived keys and initial states set.
-    fn expand(
-        &self,
-        base: &Origin,
-        axes: Vec<Axis>,
-        derived: Vec<Derived>,
-        states: InitialStates,
-        report_steps: &[(usize, Range<usize>)],
-    ) -> Res<Sweep> {
+    /// The number of grid points of `axes`, refused when they or their
+    /// cases with `states` are too many: counted from the axes' lengths
+    /// before anything else is done with their values.
+    fn grid_size(&self, axes: &[Axis], states: InitialStates) -> Res<usize> {
         let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
         let total =
             sizes.iter().try_fold(1usize, |acc, &s| acc.checked_mul(s)).filter(|&t| t <= MAX_POINTS).ok_or_else(
@@ -706,6 +707,21 @@ impl Reader<'_> {
                 ),
             ));
         }
+        Ok(total)
+    }
+
+    /// Every grid point of `base` (the base scenario, unchecked) with the
+    /// axes, derived keys and initial states set.
+    fn expand(
+        &self,
+        base: &Origin,
+        axes: Vec<Axis>,
+        derived: Vec<Derived>,
+        states: InitialStates,
+        report_steps: &[(usize, Range<usize>)],
+    ) -> Res<Sweep> {
+        let total = self.grid_size(&axes, states)?;
+        let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
         let names: Vec<String> =
             axes.iter().map(|a| a.key.clone()).chain(derived.iter().map(|d| d.key.clone())).collect();
         let mut hashed = format!("rhgame-sweep 1\nrhgame {}\ncolumns {names:?}\n", env!("CARGO_PKG_VERSION"));

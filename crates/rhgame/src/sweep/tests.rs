@@ -224,6 +224,23 @@ fn bad_axes_are_refused() {
 }
 
 #[test]
+fn a_grid_too_large_is_refused_from_its_axes_lengths_alone() {
+    // Counted before the base is read or any value is compared: a missing
+    // base is not what the message is about.
+    let axes =
+        "[axes]\n\"game.a\" = { from = 0, to = 1, step = 0.00001 }\n\"game.b\" = { from = 0, to = 1, step = 0.001 }\n";
+    let message = refused(&format!("base = \"nope.toml\"\n{axes}"), "axes", &["more than 1000000 grid points"]);
+    assert!(!message.contains("nope.toml"), "{message}");
+    refused(
+        &format!(
+            "base = \"nope.toml\"\n[axes]\n\"game.a\" = [0.1, 0.2]\n[initial_states]\ncount = 60000000\nlow = 0\nhigh = 1\nseed = 1\n"
+        ),
+        "initial_states.count",
+        &["2 grid points x 60000000 initial states", "more than 100000000 cases"],
+    );
+}
+
+#[test]
 fn repeated_axis_values_are_warned_about() {
     let s = sweep(&format!("{BASE}[axes]\n\"game.a\" = [0.5, 0.25, 0.5, 0.50]\n\"game.horizon\" = [1, 2]\n")).unwrap();
     assert_eq!(
