@@ -148,12 +148,11 @@ fn repeated_values(axes: &[Axis]) -> Vec<String> {
         let mut places: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
         let mut seen: Vec<(String, Vec<usize>)> = Vec::new();
         for (i, value) in axis.values.iter().map(column_value).enumerate() {
-            match places.get(&value) {
-                Some(&slot) => seen[slot].1.push(i + 1),
-                None => {
-                    places.insert(value.clone(), seen.len());
-                    seen.push((value, vec![i + 1]));
-                }
+            if let Some(&slot) = places.get(&value) {
+                seen[slot].1.push(i + 1);
+            } else {
+                places.insert(value.clone(), seen.len());
+                seen.push((value, vec![i + 1]));
             }
         }
         for (value, at) in seen.into_iter().filter(|(_, at)| at.len() > 1) {
