@@ -232,9 +232,8 @@ fn a_grid_too_large_is_refused_from_its_axes_lengths_alone() {
     let message = refused(&format!("base = \"nope.toml\"\n{axes}"), "axes", &["more than 1000000 grid points"]);
     assert!(!message.contains("nope.toml"), "{message}");
     refused(
-        &format!(
-            "base = \"nope.toml\"\n[axes]\n\"game.a\" = [0.1, 0.2]\n[initial_states]\ncount = 60000000\nlow = 0\nhigh = 1\nseed = 1\n"
-        ),
+        "base = \"nope.toml\"\n[axes]\n\"game.a\" = [0.1, 0.2]\n[initial_states]\ncount = 60000000\nlow = 0\nhigh = 1\n\
+         seed = 1\n",
         "initial_states.count",
         &["2 grid points x 60000000 initial states", "more than 100000000 cases"],
     );
