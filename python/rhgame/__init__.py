@@ -32,9 +32,11 @@ from ._rhgame import Scenario, __version__
 from .errors import BudgetError, ScenarioError, ScenarioWarning
 
 
-def _restore_scenario(text: str, name: str, dir: Optional[str]) -> Scenario:
-    """Unpickles a :class:`Scenario` (its TOML text, name and directory)."""
-    return Scenario.from_toml(text, name=name, dir=dir)
+def _restore_scenario(text: str, name: str, dir: Optional[str], labels: Optional[list] = None) -> Scenario:
+    """Unpickles a :class:`Scenario` (its TOML text, name, directory and
+    agent labels)."""
+    scenario = Scenario.from_toml(text, name=name, dir=dir)
+    return scenario if labels is None else scenario._with_labels(labels)
 
 
 __all__ = [

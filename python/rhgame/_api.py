@@ -141,6 +141,54 @@ class Run:
         s = self.summary
         return Clusters(s["clusters_by_links"], s["clusters_by_state"], s["consensus"])
 
+    @property
+    def labelled_clusters(self) -> Clusters:
+        """:attr:`clusters` with each agent given by its label in the graph
+        the scenario was built from (:attr:`Scenario.labels`: the NetworkX
+        nodes of :func:`rhgame.from_networkx`); by its 1-based number when
+        the scenario has no labels."""
+        c = self.clusters
+        labels = self.scenario.labels
+        if labels is None:
+            return c
+
+        def named(groups: List[List[int]]) -> List[List[Any]]:
+            return [[labels[i - 1] for i in group] for group in groups]
+
+        return Clusters(named(c.by_links), named(c.by_state), c.consensus)
+
+    @cached_property
+    def edge_steps(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
+        """The status of every edge at every step in long ("tidy") form: one
+        row per (k, edge), k = 0..K-1 and the edges in edge order within
+        each k. Columns ``k`` (int64), ``edge`` (``"i-j"`` as in
+        ``steps.csv``), ``i`` and ``j`` (1-based agents, int64),
+        ``status`` (``up``, ``recovered``, ``normal`` or ``strong``, the
+        words of the HTML report's ``data-status``; ``normal`` is normally
+        attacked and not recovered); and, when the scenario has
+        :attr:`Scenario.labels`, ``u`` and ``v``, the labels of i and j.
+        A pandas DataFrame when pandas is installed, else a dict of NumPy
+        arrays by column."""
+        status = self.edge_status()  # (m, K)
+        m, steps = status.shape
+        edges = self.scenario.edges
+        words = np.array(["up", "recovered", "normal", "strong"], dtype=object)
+        columns: Dict[str, np.ndarray] = {
+            "k": np.repeat(np.arange(steps, dtype=np.int64), m),
+            "edge": np.array([f"{i}-{j}" for i, j in edges] * steps, dtype=object),
+            "i": np.tile(np.array([i for i, _ in edges], dtype=np.int64), steps),
+            "j": np.tile(np.array([j for _, j in edges], dtype=np.int64), steps),
+            "status": words[status.T.reshape(-1)],
+        }
+        labels = self.scenario.labels
+        if labels is not None:
+            u = np.empty(m, dtype=object)
+            v = np.empty(m, dtype=object)
+            for e, (i, j) in enumerate(edges):
+                u[e], v[e] = labels[i - 1], labels[j - 1]
+            columns["u"], columns["v"] = np.tile(u, steps), np.tile(v, steps)
+        return _table(columns)
+
     @cached_property
     def games(self) -> Union["pandas.DataFrame", Dict[str, np.ndarray]]:
         """One row per game solved: ``game`` (l, from 1, int64), ``start``

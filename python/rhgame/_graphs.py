@@ -47,7 +47,9 @@ def from_networkx(
     """A scenario on the undirected NetworkX graph ``G``.
 
     Agent ``i`` (1-based, as in every result) is ``list(G.nodes)[i - 1]``,
-    and edge ``e_i`` is ``list(G.edges)[i]``.
+    and edge ``e_i`` is ``list(G.edges)[i]``. The scenario keeps the nodes
+    as its :attr:`Scenario.labels`, so that a run's clusters and edge table
+    can name them (``Run.clusters.labelled``, ``Run.edge_steps``).
 
     Args:
         G: An undirected ``networkx.Graph`` (not directed, not a multigraph).
@@ -134,7 +136,8 @@ def from_networkx(
     else:
         states = x0
     try:
-        return Scenario.from_dict(_sections(graph, states, attacker, defender, game, sections), name=name)
+        scenario = Scenario.from_dict(_sections(graph, states, attacker, defender, game, sections), name=name)
+        return scenario._with_labels(nodes)
     except ScenarioError as err:
         if not (isinstance(weight, str) and err.key == "graph.weights" and "sum to" in err.message):
             raise

@@ -94,6 +94,13 @@ class Scenario:
         upwards; the graph's coordinates when it has them, else a
         deterministic force-directed layout (:attr:`layout` says which)."""
     @property
+    def labels(self) -> Optional[List[Any]]:
+        """The name of each agent in the graph the scenario was built from
+        (the NetworkX nodes of ``from_networkx``; agent i is
+        ``labels[i - 1]``), or ``None``."""
+    def _with_labels(self, labels: List[Any]) -> "Scenario":
+        """The scenario with ``labels`` naming its agents."""
+    @property
     def layout(self) -> str:
         """How :attr:`positions` were decided, in words."""
     @property

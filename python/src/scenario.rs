@@ -59,11 +59,19 @@ impl Source {
 pub struct PyScenario {
     /// The checked scenario.
     pub scenario: Arc<Scenario>,
+    /// The name of each agent in the graph it was built from (NetworkX's
+    /// nodes, in agent order), when it has them.
+    labels: Option<Vec<Py<PyAny>>>,
 }
 
 impl PyScenario {
     fn new(scenario: Scenario) -> Self {
-        PyScenario { scenario: Arc::new(scenario) }
+        PyScenario { scenario: Arc::new(scenario), labels: None }
+    }
+
+    /// The labels, one per agent, copied (`None`: the scenario has none).
+    fn labels_of(&self, py: Python<'_>) -> Option<Vec<Py<PyAny>>> {
+        self.labels.as_ref().map(|l| l.iter().map(|o| o.clone_ref(py)).collect())
     }
 
     /// The file the scenario came from as given, or its name.
@@ -166,7 +174,35 @@ impl PyScenario {
             }
             Scenario::from_table(&table, file, self.scenario.origin.dir())
         };
-        checked.map(Self::new).map_err(|e| errors::from_scenario(&e))
+        let n = self.scenario.model.graph.n();
+        let labels = Python::attach(|py| self.labels_of(py));
+        checked
+            .map(|s| {
+                let keep = s.model.graph.n() == n;
+                PyScenario { labels: labels.filter(|_| keep), ..Self::new(s) }
+            })
+            .map_err(|e| errors::from_scenario(&e))
+    }
+
+    /// The scenario with `labels` naming its agents (one per agent, in
+    /// agent order): what `rhgame.from_networkx` attaches.
+    fn _with_labels(&self, labels: Vec<Py<PyAny>>) -> PyResult<Self> {
+        let n = self.scenario.model.graph.n();
+        if labels.len() != n {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "{} labels for {n} agents; give one label per agent",
+                labels.len()
+            )));
+        }
+        Ok(PyScenario { scenario: Arc::clone(&self.scenario), labels: Some(labels) })
+    }
+
+    /// The name of each agent in the graph the scenario was built from (the
+    /// NetworkX nodes of `rhgame.from_networkx`, agent i being
+    /// `labels[i - 1]`), or `None`.
+    #[getter]
+    fn labels(&self, py: Python<'_>) -> Option<Vec<Py<PyAny>>> {
+        self.labels_of(py)
     }
 
     /// The file the scenario was read from, as given (`<input>` for text,
@@ -327,10 +363,13 @@ impl PyScenario {
     /// Pickles as its TOML text, name and directory (see
     /// `rhgame._restore_scenario`).
     #[expect(clippy::type_complexity, reason = "the shape __reduce__ must have")]
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String, Option<PathBuf>))> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (String, String, Option<PathBuf>, Option<Vec<Py<PyAny>>>))> {
         let restore = py.import("rhgame")?.getattr("_restore_scenario")?;
         let dir = self.scenario.origin.dir().map(Path::to_path_buf);
-        Ok((restore, (self.to_toml(), self.file().to_string(), dir)))
+        Ok((restore, (self.to_toml(), self.file().to_string(), dir, self.labels_of(py))))
     }
 
     fn __repr__(&self) -> String {

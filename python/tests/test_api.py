@@ -3,6 +3,7 @@ out, NetworkX graphs and adjacency matrices, runs, tables without pandas."""
 
 from __future__ import annotations
 
+import pickle
 import sys
 from pathlib import Path
 from typing import Any, Dict
@@ -173,6 +174,47 @@ def test_networkx_graph_section_is_merged_into_the_graph_of_g() -> None:
     assert caught.value.key == "graph.n"
     with pytest.raises(rhgame.ScenarioError, match=r"graph.weights_shceme"):
         rhgame.from_networkx(G, x0=x0, graph={"weights_shceme": "metropolis"}, weight=0.01, **PARAMS)
+
+
+def test_edge_steps_are_steps_csv_in_long_form(path4_run: rhgame.Run) -> None:
+    long = path4_run.edge_steps
+    steps = path4_run.steps
+    m, K = path4_run.scenario.m, path4_run.scenario.steps
+    assert len(long["k"]) == m * K
+    assert list(long.columns) == ["k", "edge", "i", "j", "status"]
+    for row in long.itertuples():
+        strong, normal, recovered = (set(str(steps[c][row.k]).split()) for c in ("strong", "normal", "recovered"))
+        assert row.edge == f"{row.i}-{row.j}"
+        want = (
+            "strong" if row.edge in strong
+            else "recovered" if row.edge in recovered
+            else "normal" if row.edge in normal
+            else "up"
+        )
+        assert row.status == want, (row.k, row.edge)
+    assert set(long["status"]) == {"up", "recovered", "normal", "strong"}
+    assert path4_run.scenario.labels is None and "u" not in long.columns
+    assert path4_run.labelled_clusters == path4_run.clusters
+
+
+def test_networkx_labels_name_the_agents_of_results() -> None:
+    nx = pytest.importorskip("networkx")
+    G = nx.relabel_nodes(nx.path_graph(4), dict(enumerate(["w", "x", "y", "z"])))
+    scenario = rhgame.from_networkx(G, weight=0.2, x0=dict(zip("wxyz", X0)), **PARAMS)
+    assert scenario.labels == ["w", "x", "y", "z"]
+    assert pickle.loads(pickle.dumps(scenario)).labels == ["w", "x", "y", "z"]
+    assert scenario.replace(**{"game.steps": 5}).labels == ["w", "x", "y", "z"]
+    assert scenario.replace(**{"graph.n": 5, "graph.edges": [[1, 2], [2, 3], [3, 4], [4, 5]],
+                               "initial.x": [0, 0, 0, 0, 1]}).labels is None
+    run = rhgame.run(scenario)
+    long = run.edge_steps
+    assert [(u, v) for u, v in zip(long["u"][:3], long["v"][:3])] == [("w", "x"), ("x", "y"), ("y", "z")]
+    named = run.labelled_clusters
+    plain = run.clusters
+    assert named.by_links == [["wxyz"[i - 1] for i in group] for group in plain.by_links]
+    assert named.by_state == [["wxyz"[i - 1] for i in group] for group in plain.by_state]
+    with pytest.raises(ValueError, match="3 labels for 4 agents"):
+        scenario._with_labels(["a", "b", "c"])
 
 
 def test_adjacency_matrices(path4_run: rhgame.Run) -> None:
