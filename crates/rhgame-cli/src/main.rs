@@ -13,6 +13,7 @@ use input::InputError;
 
 mod analyze;
 mod bench;
+mod case_reports;
 mod hunt;
 mod input;
 mod plot;

@@ -29,19 +29,19 @@ pub struct ReportArgs {
 }
 
 /// The text of a scenario file, for the report to show.
-fn scenario_text(path: &Path) -> Result<String> {
+///
+/// # Errors
+/// [`InputError`] naming the file that cannot be read.
+pub fn scenario_text(path: &Path) -> Result<String> {
     std::fs::read_to_string(path)
         .map_err(|e| InputError(format!("{}: cannot read the scenario file: {e}", path.display())).into())
 }
 
-/// The report of `run`, a run of `scenario` read from the file `path`
-/// (named `file` in summary.json), as `rhgame run --report` writes it.
-///
-/// # Errors
-/// The scenario file cannot be read again.
-pub fn of_run(path: &Path, file: &str, scenario: &Scenario, run: &Run) -> Result<Vec<u8>> {
-    let text = scenario_text(path)?;
-    Ok(rhgame_plot::report_html(&ReportData::from_run(file, &text, scenario, run)).into_bytes())
+/// The report of `run`, a run of `scenario` whose file (named `file` in
+/// summary.json) reads `text`, as `rhgame run --report` writes it.
+#[must_use]
+pub fn of_run(file: &str, text: &str, scenario: &Scenario, run: &Run) -> Vec<u8> {
+    rhgame_plot::report_html(&ReportData::from_run(file, text, scenario, run)).into_bytes()
 }
 
 /// Reads a file of the run directory `dir`.

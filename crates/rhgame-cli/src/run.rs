@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use rhgame::format::files;
 use rhgame::report::{self, Summary};
-use rhgame::rolling::{GameRecord, Observer};
+use rhgame::rolling::{GameRecord, Observer, Run};
 use rhgame::solver::Monitor;
 use rhgame::{Scenario, SolverKind, rolling};
 
@@ -79,6 +79,62 @@ impl Observer for GameCounter<'_> {
     }
 }
 
+/// How the files of a run are named and drawn: what `rhgame run` writes
+/// into its output directory, and `rhgame sweep --case-reports` into the
+/// directory of each case.
+pub struct RunOutput<'a> {
+    /// The scenario file as given, as summary.json names it.
+    pub file: &'a str,
+    /// The name in the plots' titles: the scenario file's stem.
+    pub name: &'a str,
+    /// The steps network.svg draws.
+    pub network_steps: &'a [usize],
+    /// Also the PNG pictures.
+    pub png: bool,
+}
+
+impl RunOutput<'_> {
+    /// Adds the files of `run`, a run of `scenario`, to `out` and returns
+    /// its summary; with `report` (the scenario file's text), report.html
+    /// too.
+    ///
+    /// # Errors
+    /// A chart cannot be drawn, or a file rendered.
+    pub fn render(&self, out: &mut Output, scenario: &Scenario, run: &Run, report: Option<&str>) -> Result<Summary> {
+        let (file, name) = (self.file, self.name);
+        let summary = Summary::new(file, scenario, run);
+        let mut steps = Vec::new();
+        report::write_steps_csv(&mut steps, scenario, run)?;
+        let mut trajectory = Vec::new();
+        report::write_trajectory_csv(&mut trajectory, run)?;
+        out.add(files::STEPS, steps);
+        out.add(files::TRAJECTORY, trajectory);
+        out.add(files::SUMMARY, summary.to_json().into_bytes());
+        let states = rhgame_plot::states_chart(run, &format!("{name}: agent states"));
+        let edges = rhgame_plot::edges_chart(scenario, run, &format!("{name}: edges of G^D_k"));
+        let network = rhgame_plot::network_chart(scenario, run, self.network_steps, &format!("{name}: the network"));
+        let beliefs = rhgame_plot::beliefs_chart(scenario, run, &format!("{name}: beliefs about the types"));
+        out.add("states.svg", states.svg()?.into_bytes());
+        out.add("edges.svg", edges.svg()?.into_bytes());
+        out.add("network.svg", network.svg()?.into_bytes());
+        if let Some(beliefs) = &beliefs {
+            out.add("beliefs.svg", beliefs.svg()?.into_bytes());
+        }
+        if self.png {
+            out.add("states.png", states.png()?);
+            out.add("edges.png", edges.png()?);
+            out.add("network.png", network.png()?);
+            if let Some(beliefs) = &beliefs {
+                out.add("beliefs.png", beliefs.png()?);
+            }
+        }
+        if let Some(text) = report {
+            out.add(crate::report::REPORT, crate::report::of_run(file, text, scenario, run));
+        }
+        Ok(summary)
+    }
+}
+
 /// Runs the scenario and writes its results.
 pub fn run(args: &RunArgs) -> Result<()> {
     let file = args.scenario.display().to_string();
@@ -120,38 +176,12 @@ pub fn run(args: &RunArgs) -> Result<()> {
         })
     })
     .with_context(|| file.clone())?;
-    let summary = Summary::new(&file, &scenario, &run);
-    let mut steps = Vec::new();
-    report::write_steps_csv(&mut steps, &scenario, &run)?;
-    let mut trajectory = Vec::new();
-    report::write_trajectory_csv(&mut trajectory, &run)?;
-    let json = summary.to_json();
-    let mut out = Output::default();
-    out.add(files::STEPS, steps);
-    out.add(files::TRAJECTORY, trajectory);
-    out.add(files::SUMMARY, json.clone().into_bytes());
+    let report_text = if args.report { Some(crate::report::scenario_text(&args.scenario)?) } else { None };
     let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
-    let states = rhgame_plot::states_chart(&run, &format!("{name}: agent states"));
-    let edges = rhgame_plot::edges_chart(&scenario, &run, &format!("{name}: edges of G^D_k"));
-    let network = rhgame_plot::network_chart(&scenario, &run, &network_steps, &format!("{name}: the network"));
-    let beliefs = rhgame_plot::beliefs_chart(&scenario, &run, &format!("{name}: beliefs about the types"));
-    out.add("states.svg", states.svg()?.into_bytes());
-    out.add("edges.svg", edges.svg()?.into_bytes());
-    out.add("network.svg", network.svg()?.into_bytes());
-    if let Some(beliefs) = &beliefs {
-        out.add("beliefs.svg", beliefs.svg()?.into_bytes());
-    }
-    if args.png {
-        out.add("states.png", states.png()?);
-        out.add("edges.png", edges.png()?);
-        out.add("network.png", network.png()?);
-        if let Some(beliefs) = &beliefs {
-            out.add("beliefs.png", beliefs.png()?);
-        }
-    }
-    if args.report {
-        out.add(crate::report::REPORT, crate::report::of_run(&args.scenario, &file, &scenario, &run)?);
-    }
+    let files = RunOutput { file: &file, name: &name, network_steps: &network_steps, png: args.png };
+    let mut out = Output::default();
+    let summary = files.render(&mut out, &scenario, &run, report_text.as_deref())?;
+    let json = summary.to_json();
     let written = out.commit(&args.out)?;
     if args.json {
         out!("{json}")?;

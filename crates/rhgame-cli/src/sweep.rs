@@ -47,6 +47,13 @@ pub struct SweepArgs {
     /// No progress bar on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Also write the run directory of these cases, DIR/cases/C/ with the
+    /// case's scenario.toml and its report.html, as `rhgame run
+    /// scenario.toml --out . --report` writes it there: case numbers of
+    /// cases.csv separated by commas, or `first` (initial state 0 of every
+    /// grid point); at most 1000.
+    #[arg(long, value_name = "CASES", value_parser = crate::case_reports::parse)]
+    case_reports: Option<crate::case_reports::CaseList>,
 }
 
 /// Arguments of `rhgame merge`.
@@ -215,6 +222,10 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
     if sweep.warnings.len() > 5 {
         eprintln!("rhgame: warning: {}: ... and {} more warnings", sweep.base, sweep.warnings.len() - 5);
     }
+    let reports = match &args.case_reports {
+        Some(list) => list.cases(&sweep)?.into_iter().filter(|&c| shard.contains(c)).collect(),
+        None => Vec::new(),
+    };
     let manifest = Manifest::new(&sweep, shard);
     prepare(&args.out, &manifest)?;
     let journal = read_journal(&args.out, &manifest)?;
@@ -235,6 +246,8 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
         anyhow::bail!("{}: {} of {expected} cases are in the journal after the run", args.out.display(), records.len());
     }
     let names = write_results(&args.out, &manifest, &records, false)?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start worker threads")?;
+    let reports_written = pool.install(|| crate::case_reports::write(&sweep, &args.out, &reports))?;
 
     let shard_note = if shard == Shard::WHOLE { String::new() } else { format!("; shard {shard}: {expected} cases") };
     outln!(
@@ -253,6 +266,16 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
         done.len()
     )?;
     outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
+    if !reports.is_empty() {
+        outln!(
+            "  case reports: {} of {} written into {}/{}/C/ ({} were there already)",
+            reports_written,
+            reports.len(),
+            args.out.display(),
+            crate::case_reports::CASES_DIR,
+            reports.len() - reports_written
+        )?;
+    }
     if shard != Shard::WHOLE {
         outln!("  when every shard is done: rhgame merge --out DIR SHARD_DIR...")?;
     }
