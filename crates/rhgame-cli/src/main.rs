@@ -48,7 +48,7 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Search random scenarios for runs that contradict the paper's claims.
     Hunt(hunt::HuntArgs),
-    /// Write the interactive HTML report of a run directory (report.html).
+    /// Write the interactive HTML report of a run or sweep directory (report.html).
     Report(report::ReportArgs),
     /// Reproduce the paper's experiments: data, figures and REPRODUCTION.md.
     Reproduce(reproduce::ReproduceArgs),

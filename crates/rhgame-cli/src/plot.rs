@@ -99,7 +99,11 @@ struct Table {
     axes: Vec<String>,
 }
 
-fn read(dir: &Path) -> Result<Table> {
+/// `DIR/aggregate.csv` of a sweep directory, typed.
+///
+/// # Errors
+/// [`InputError`] when the file cannot be read or is not an aggregate.
+pub fn read_aggregate(dir: &Path) -> Result<ResultTable> {
     let path = dir.join(files::AGGREGATE);
     let cannot = |e: &dyn std::fmt::Display| {
         InputError(format!(
@@ -112,6 +116,11 @@ fn read(dir: &Path) -> Result<Table> {
         TableError::Csv(e) => anyhow::Error::from(e),
         columns @ TableError::Columns { .. } => InputError(columns.to_string()).into(),
     })?;
+    Ok(file)
+}
+
+fn read(dir: &Path) -> Result<Table> {
+    let file = read_aggregate(dir)?;
     let axes = file.point_columns().iter().map(|c| c.name.to_string()).collect();
     Ok(Table { file, axes })
 }

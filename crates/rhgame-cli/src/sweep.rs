@@ -26,7 +26,8 @@ use crate::progress::{self, ProgressBar};
 use crate::stdout::outln;
 use rhgame_lab::output::Output;
 
-const MANIFEST: &str = "sweep.json";
+/// The manifest's file name in a sweep directory.
+pub const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";
 
 /// Arguments of `rhgame sweep`.
@@ -72,7 +73,7 @@ fn results_error(path: &Path, message: String) -> SweepError {
 }
 
 /// The manifest stored in `dir`, if any.
-fn read_manifest(dir: &Path) -> Result<Option<Manifest>> {
+pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>> {
     let path = dir.join(MANIFEST);
     match fs::read_to_string(&path) {
         Ok(text) => Ok(Some(Manifest::from_json(&text, &path.display().to_string())?)),

@@ -23,7 +23,10 @@
 //! [`report_html`] writes the interactive HTML report of one run (a
 //! self-contained page: the network at a step chosen with a slider, linked
 //! plots of the states, energies, game values and beliefs, the run's
-//! text), from the [`ReportData`] of a run or of its directory's files.
+//! text), from the [`ReportData`] of a run or of its directory's files;
+//! [`sweep_report_html`] the report of a parameter sweep (its aggregate as
+//! a line or heatmap chosen with selectors, values on hover, links to the
+//! reports of chosen cases), from its [`SweepReportData`].
 //!
 //! Every chart is a [`Chart`] value that renders in memory, to SVG text or
 //! PNG bytes, with plotters; nothing here touches the file system. Text is
@@ -86,7 +89,7 @@ pub use layout::{Layout, layout};
 pub use line::{LineChart, Marker, Series};
 pub use network::MAX_NETWORK_PANELS;
 pub use report::{
-    BeliefSeries, COLOR_MAX, COLOR_MIN, FileText, GameValue, ReportData, ReportError, RunFiles, StepData, agent_color,
-    read_summary, report_html,
+    BeliefSeries, COLOR_MAX, COLOR_MIN, CaseLink, FileText, GameValue, ReportData, ReportError, RunFiles, StepData,
+    SweepColumn, SweepPoint, SweepReportData, agent_color, read_summary, report_html, sweep_report_html,
 };
 pub use run::{beliefs_chart, edges_chart, network_chart, states_chart};

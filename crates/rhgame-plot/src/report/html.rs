@@ -54,7 +54,7 @@ fn status_word(status: EdgeStatus) -> &'static str {
 
 /// `text` with the characters HTML gives a meaning escaped, for element
 /// content and quoted attribute values.
-fn escape(text: &str) -> String {
+pub(super) fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {

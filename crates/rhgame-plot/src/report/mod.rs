@@ -12,16 +12,21 @@
 //! (1-based, i < j, as in `steps.csv`) and `data-status` (`up`,
 //! `recovered`, `normal` or `strong`) for the step shown; each agent an
 //! element with `data-agent="i"`, `data-x` (its state x_i\[k\]) and its fill.
+//!
+//! `sweep.rs` writes the report of a parameter sweep ([`sweep_report_html`]
+//! of a [`SweepReportData`]), the page over its `aggregate.csv`.
 
 mod data;
 mod error;
 mod html;
 mod read;
+mod sweep;
 
 pub use data::{BeliefSeries, GameValue, ReportData, StepData};
 pub use error::ReportError;
 pub use html::{COLOR_MAX, COLOR_MIN, agent_color, report_html};
 pub use read::{FileText, RunFiles, read_summary};
+pub use sweep::{CaseLink, SweepColumn, SweepPoint, SweepReportData, sweep_report_html};
 
 #[cfg(test)]
 mod tests;
