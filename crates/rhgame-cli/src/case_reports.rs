@@ -9,7 +9,7 @@
 //! written last, and a case directory that has it is complete and is not
 //! written again (a resumed sweep writes the missing ones).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::{Context, Result};
 use rhgame::{Scenario, Sweep, rolling};
@@ -17,12 +17,10 @@ use rhgame_lab::output::Output;
 
 use crate::input::InputError;
 use crate::run::RunOutput;
+use crate::sweep_dir::case_dir;
 
 /// The most case reports one sweep writes.
 pub const MAX_CASE_REPORTS: usize = 1000;
-
-/// The subdirectory of a sweep directory that holds the case directories.
-pub const CASES_DIR: &str = "cases";
 
 /// The name of a case's scenario file in its directory.
 pub const SCENARIO: &str = "scenario.toml";
@@ -100,12 +98,6 @@ impl CaseList {
         }
         Ok(cases)
     }
-}
-
-/// The directory of case `case` in the sweep directory `dir`.
-#[must_use]
-pub fn case_dir(dir: &Path, case: u64) -> PathBuf {
-    dir.join(CASES_DIR).join(case.to_string())
 }
 
 /// The scenario of `case` as its `scenario.toml` reads, with a relative

@@ -23,6 +23,7 @@ mod reproduce;
 mod run;
 mod stdout;
 mod sweep;
+mod sweep_dir;
 
 /// Rolling-horizon attack/recovery games on consensus networks.
 #[derive(Debug, Parser)]

@@ -10,14 +10,14 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use clap::Args;
 use rhgame::Scenario;
+use rhgame::Shard;
 use rhgame::format::files;
 use rhgame::rolling::Run;
-use rhgame_lab::output::Output;
-use rhgame::Shard;
 use rhgame::sweep::results::Manifest;
+use rhgame_lab::output::Output;
 use rhgame_plot::{FileText, ReportData, RunFiles, SweepReportData};
 
-use crate::case_reports::{CASES_DIR, case_dir};
+use crate::sweep_dir::{CASES_DIR, MANIFEST, case_dir, read_manifest};
 
 use crate::input::InputError;
 use crate::stdout::outln;
@@ -153,11 +153,9 @@ fn sweep_page(dir: &Path, manifest: &Manifest, page_dir: &Path) -> Result<String
 pub fn report(args: &ReportArgs) -> Result<()> {
     let dir = &args.dir;
     if !dir.is_dir() {
-        return Err(InputError(format!(
-            "{}: not a directory (a run or sweep directory is wanted)",
-            dir.display()
-        ))
-        .into());
+        return Err(
+            InputError(format!("{}: not a directory (a run or sweep directory is wanted)", dir.display())).into()
+        );
     }
     let target = args.out.clone().unwrap_or_else(|| dir.join(REPORT));
     let name = target
@@ -165,7 +163,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
         .map(|n| n.to_string_lossy().into_owned())
         .ok_or_else(|| InputError(format!("--out {}: not a file name", target.display())))?;
     let parent = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let html = if let Some(manifest) = crate::sweep::read_manifest(dir)? {
+    let html = if let Some(manifest) = read_manifest(dir)? {
         sweep_page(dir, &manifest, parent)?
     } else if dir.join(files::SUMMARY).exists() {
         run_page(dir)?
@@ -175,7 +173,7 @@ pub fn report(args: &ReportArgs) -> Result<()> {
              (no {}, as `rhgame sweep SWEEP --out DIR` writes)",
             dir.display(),
             files::SUMMARY,
-            crate::sweep::MANIFEST
+            MANIFEST
         ))
         .into());
     };

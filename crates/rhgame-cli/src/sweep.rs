@@ -24,10 +24,9 @@ use rhgame::{Shard, Sweep, SweepError};
 
 use crate::progress::{self, ProgressBar};
 use crate::stdout::outln;
+use crate::sweep_dir::{MANIFEST, read_manifest};
 use rhgame_lab::output::Output;
 
-/// The manifest's file name in a sweep directory.
-pub const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";
 
 /// Arguments of `rhgame sweep`.
@@ -70,16 +69,6 @@ pub struct MergeArgs {
 
 fn results_error(path: &Path, message: String) -> SweepError {
     SweepError::Results { path: path.display().to_string(), message }
-}
-
-/// The manifest stored in `dir`, if any.
-pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>> {
-    let path = dir.join(MANIFEST);
-    match fs::read_to_string(&path) {
-        Ok(text) => Ok(Some(Manifest::from_json(&text, &path.display().to_string())?)),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
-    }
 }
 
 /// The journal of `dir`, or an empty one.
@@ -273,7 +262,7 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
             reports_written,
             reports.len(),
             args.out.display(),
-            crate::case_reports::CASES_DIR,
+            crate::sweep_dir::CASES_DIR,
             reports.len() - reports_written
         )?;
     }

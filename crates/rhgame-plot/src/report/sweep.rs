@@ -35,7 +35,7 @@ use serde::Serialize;
 
 use super::error::ReportError;
 use super::html::escape;
-use crate::label;
+use crate::labels::label;
 
 const STYLE: &str = include_str!("sweep.css");
 const SCRIPT: &str = include_str!("sweep.js");
@@ -286,4 +286,94 @@ pub fn sweep_report_html(data: &SweepReportData) -> String {
         escape(&data.summary),
     );
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use rhgame::sweep::results::{Manifest, ResultTable};
+    use serde_json::Value;
+
+    use super::*;
+
+    const AGGREGATE: &str = "point,game.a,game.b,cases,final_z_mean,final_z_std,final_z_min,final_z_max,\
+                             consensus_mean,consensus_std,consensus_min,consensus_max\n\
+                             0,0,1,3,0.1,0.30000000000000004,1e-7,2.5,1,0,1,1\n\
+                             1,0.5,0.5,3,0.00002349694143057459,0,-0,123456789012345680000,0.3333333333333333,0.5,0,1\n";
+
+    fn manifest(sweep: &str) -> Manifest {
+        Manifest {
+            format: 1,
+            rhgame: "0.1.0".to_string(),
+            fingerprint: "0123456789abcdef".to_string(),
+            sweep: sweep.to_string(),
+            columns: vec!["game.a".to_string(), "game.b".to_string()],
+            states: 3,
+            cases: 6,
+            shard: "0/1".to_string(),
+            points: vec![vec!["0".to_string(), "1".to_string()], vec!["0.5".to_string(), "0.5".to_string()]],
+            report_steps: Vec::new(),
+            general_sum: false,
+        }
+    }
+
+    fn data(text: &str, sweep_text: Result<String, String>) -> Result<SweepReportData, ReportError> {
+        let table = ResultTable::read_aggregate(text.as_bytes(), "out/aggregate.csv").unwrap();
+        SweepReportData::from_aggregate(&table, "out/aggregate.csv", &manifest("a </script> <b>.toml"), sweep_text)
+    }
+
+    /// The JSON the page embeds.
+    fn embedded(html: &str) -> Value {
+        let start = "<script type=\"application/json\" id=\"sweep-data\">";
+        let json = html.split_once(start).unwrap().1.split_once("</script>").unwrap().0;
+        serde_json::from_str(json).unwrap()
+    }
+
+    #[test]
+    fn the_page_embeds_every_point_exactly_and_escapes_the_text() {
+        let mut d =
+            data(AGGREGATE, Ok("base = \"x\"\n# </script><script>alert(1)</script> & more\n".to_string())).unwrap();
+        assert_eq!(d.results.iter().map(|r| r.name.as_str()).collect::<Vec<_>>(), ["final_z", "consensus"]);
+        assert_eq!(d.axes[0].label, "utility weight a");
+        assert!(d.link(1, 5, "cases/5/report.html".to_string()));
+        assert!(d.link(1, 4, "cases/4/report.html".to_string()));
+        assert!(!d.link(7, 21, "cases/21/report.html".to_string()), "no point 7");
+        let html = sweep_report_html(&d);
+        assert_eq!(html, sweep_report_html(&d), "the same page for the same data");
+        assert_eq!(html.matches("</script>").count(), 2, "only the page's own scripts end");
+        assert!(html.contains("&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt; &amp; more"));
+        for id in ["id=\"column\"", "id=\"x\"", "id=\"x2\"", "id=\"tooltip\"", "id=\"case-links\""] {
+            assert!(html.contains(id), "{id}");
+        }
+        let json = embedded(&html);
+        let table = ResultTable::read_aggregate(AGGREGATE.as_bytes(), "a.csv").unwrap();
+        let points = json["points"].as_array().unwrap();
+        assert_eq!(points.len(), table.len());
+        for (row, point) in table.rows().zip(points) {
+            assert_eq!(point["point"].to_string(), row.text("point").unwrap());
+            assert_eq!(point["cases"].to_string(), row.text("cases").unwrap());
+            for (i, name) in ["final_z", "consensus"].iter().enumerate() {
+                for (j, stat) in STATISTICS.iter().enumerate() {
+                    let file: f64 = row.text(&format!("{name}{stat}")).unwrap().parse().unwrap();
+                    let page = point["stats"][i][j].as_f64().unwrap();
+                    assert_eq!(page.to_bits(), file.to_bits(), "point {point}: {name}{stat}");
+                }
+            }
+        }
+        let links: Vec<&str> =
+            points[1]["reports"].as_array().unwrap().iter().map(|r| r["href"].as_str().unwrap()).collect();
+        assert_eq!(links, ["cases/4/report.html", "cases/5/report.html"], "by case");
+        assert_eq!(json["viridis"].as_array().unwrap().len(), 9);
+        assert_eq!(json["viridis"][0], serde_json::json!([68, 1, 84]));
+    }
+
+    #[test]
+    fn an_unreadable_sweep_file_is_said_and_bad_cells_are_named() {
+        let html = sweep_report_html(&data(AGGREGATE, Err("cannot read s.toml: gone".to_string())).unwrap());
+        assert!(html.contains("(cannot read s.toml: gone)"));
+        let bad = AGGREGATE.replace(",0.1,0.30000000000000004,", ",0.1,x,");
+        let e = data(&bad, Ok(String::new())).unwrap_err();
+        assert_eq!(e.to_string(), "out/aggregate.csv: line 2: `x` in column final_z_std is not a number");
+        let e = data("point,game.a,cases\n0,1,3\n", Ok(String::new())).unwrap_err();
+        assert!(e.to_string().contains("no result column"), "{e}");
+    }
 }
