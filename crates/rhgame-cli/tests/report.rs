@@ -83,7 +83,7 @@ fn bad_run_directories_exit_2_and_write_nothing() {
 
     let empty = root.join("empty");
     std::fs::create_dir(&empty).unwrap();
-    refused(&empty, &["summary.json: not found", "is not a run directory"]);
+    refused(&empty, &["neither a run directory (no summary.json", "nor a sweep directory (no sweep.json"]);
 
     // A scenario of our own, so that it can change or go.
     let scenario = root.join("s.toml");

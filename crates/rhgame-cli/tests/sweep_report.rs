@@ -82,7 +82,8 @@ fn case_reports_are_plain_runs_of_their_scenario_on_any_thread_count() {
         let steps = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
         let x0: Vec<f64> = steps.lines().nth(1).unwrap().split(',').skip(1).map(|v| v.parse().unwrap()).collect();
         assert!(x0.iter().all(|x| scenario.contains(&x.to_string())), "{case}: {x0:?} in {scenario}");
-        let utility = row.split(',').nth(7).unwrap();
+        let column = cases.lines().next().unwrap().split(',').position(|c| c == "total_applied_utility").unwrap();
+        let utility = row.split(',').nth(column).unwrap();
         let summary: serde_json::Value =
             serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
         assert_eq!(summary["total_applied_utility"].as_f64(), utility.parse().ok(), "case {case}: cases.csv's total");
@@ -183,7 +184,7 @@ fn bad_case_report_lists_exit_2_before_anything_is_written() {
     let many = many.join(",");
     for bad in ["", "x", "1,,2", "3,", "-1", "12", "0,99", many.as_str()] {
         let out = tmp.path().join("out");
-        let o = sweep(&file, &out, &["--case-reports", bad]);
+        let o = sweep(&file, &out, &[&format!("--case-reports={bad}")]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{bad:?}: {err}");
         assert!(err.contains("--case-reports"), "{bad:?}: {err}");
