@@ -111,7 +111,7 @@ fn link_prefix(from: &Path, to: &Path) -> String {
     let common = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
     let mut parts: Vec<String> = vec!["..".to_string(); a.len() - common];
     parts.extend(b[common..].iter().map(|c| c.as_os_str().to_string_lossy().into_owned()));
-    parts.iter().map(|p| format!("{p}/")).collect()
+    parts.iter().flat_map(|p| [p.as_str(), "/"]).collect()
 }
 
 /// The page of the sweep directory `dir` of `manifest`, to be written into

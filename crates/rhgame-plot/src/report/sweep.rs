@@ -238,7 +238,10 @@ pub fn sweep_report_html(data: &SweepReportData) -> String {
          <header><h1>rhgame sweep report: {title}</h1>\n<p>{} grid {}, {}; {} case {}</p></header>\n",
         data.points.len(),
         if data.points.len() == 1 { "point" } else { "points" },
-        rhgame::text::count(data.points.iter().map(|p| p.cases).sum::<u64>() as usize, "case"),
+        rhgame::text::count(
+            usize::try_from(data.points.iter().map(|p| p.cases).sum::<u64>()).unwrap_or(usize::MAX),
+            "case"
+        ),
         reports,
         if reports == 1 { "report" } else { "reports" },
     );
