@@ -13,6 +13,7 @@ use input::InputError;
 
 mod analyze;
 mod bench;
+mod case_reports;
 mod hunt;
 mod input;
 mod plot;
@@ -22,6 +23,7 @@ mod reproduce;
 mod run;
 mod stdout;
 mod sweep;
+mod sweep_dir;
 
 /// Rolling-horizon attack/recovery games on consensus networks.
 #[derive(Debug, Parser)]
@@ -47,7 +49,7 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Search random scenarios for runs that contradict the paper's claims.
     Hunt(hunt::HuntArgs),
-    /// Write the interactive HTML report of a run directory (report.html).
+    /// Write the interactive HTML report of a run or sweep directory (report.html).
     Report(report::ReportArgs),
     /// Reproduce the paper's experiments: data, figures and REPRODUCTION.md.
     Reproduce(reproduce::ReproduceArgs),

@@ -24,9 +24,9 @@ use rhgame::{Shard, Sweep, SweepError};
 
 use crate::progress::{self, ProgressBar};
 use crate::stdout::outln;
+use crate::sweep_dir::{MANIFEST, read_manifest};
 use rhgame_lab::output::Output;
 
-const MANIFEST: &str = "sweep.json";
 const JOURNAL: &str = "journal.csv";
 
 /// Arguments of `rhgame sweep`.
@@ -47,6 +47,13 @@ pub struct SweepArgs {
     /// No progress bar on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Also write the run directory of these cases, DIR/cases/C/ with the
+    /// case's scenario.toml and its report.html, as `rhgame run
+    /// scenario.toml --out . --report` writes it there: case numbers of
+    /// cases.csv separated by commas, or `first` (initial state 0 of every
+    /// grid point); at most 1000.
+    #[arg(long, value_name = "CASES", value_parser = crate::case_reports::parse)]
+    case_reports: Option<crate::case_reports::CaseList>,
 }
 
 /// Arguments of `rhgame merge`.
@@ -62,16 +69,6 @@ pub struct MergeArgs {
 
 fn results_error(path: &Path, message: String) -> SweepError {
     SweepError::Results { path: path.display().to_string(), message }
-}
-
-/// The manifest stored in `dir`, if any.
-fn read_manifest(dir: &Path) -> Result<Option<Manifest>> {
-    let path = dir.join(MANIFEST);
-    match fs::read_to_string(&path) {
-        Ok(text) => Ok(Some(Manifest::from_json(&text, &path.display().to_string())?)),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
-    }
 }
 
 /// The journal of `dir`, or an empty one.
@@ -215,6 +212,10 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
     if sweep.warnings.len() > 5 {
         eprintln!("rhgame: warning: {}: ... and {} more warnings", sweep.base, sweep.warnings.len() - 5);
     }
+    let reports = match &args.case_reports {
+        Some(list) => list.cases(&sweep)?.into_iter().filter(|&c| shard.contains(c)).collect(),
+        None => Vec::new(),
+    };
     let manifest = Manifest::new(&sweep, shard);
     prepare(&args.out, &manifest)?;
     let journal = read_journal(&args.out, &manifest)?;
@@ -235,6 +236,8 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
         anyhow::bail!("{}: {} of {expected} cases are in the journal after the run", args.out.display(), records.len());
     }
     let names = write_results(&args.out, &manifest, &records, false)?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("cannot start worker threads")?;
+    let reports_written = pool.install(|| crate::case_reports::write(&sweep, &args.out, &reports))?;
 
     let shard_note = if shard == Shard::WHOLE { String::new() } else { format!("; shard {shard}: {expected} cases") };
     outln!(
@@ -253,6 +256,16 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
         done.len()
     )?;
     outln!("  wrote {}/{{{}}}", args.out.display(), names.join(", "))?;
+    if !reports.is_empty() {
+        outln!(
+            "  case reports: {} of {} written into {}/{}/C/ ({} were there already)",
+            reports_written,
+            reports.len(),
+            args.out.display(),
+            crate::sweep_dir::CASES_DIR,
+            reports.len() - reports_written
+        )?;
+    }
     if shard != Shard::WHOLE {
         outln!("  when every shard is done: rhgame merge --out DIR SHARD_DIR...")?;
     }
