@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{example, examples_dir, rhgame};
+use common::{example, examples_dir, rhgame, rhgame_in};
 
 use std::path::{Path, PathBuf};
 
@@ -573,4 +573,27 @@ fn anytime_runs_report_how_games_stopped() {
     let stopped = "`game.node_limit` before its first candidate level (1 edges) finished";
     let warned = |w: &serde_json::Value| w.as_str().is_some_and(|w| w.contains(stopped) && w.contains("no jamming"));
     assert!(json["warnings"].as_array().unwrap().iter().any(warned), "the limit stopped the first level: {json}");
+}
+
+#[test]
+fn the_readme_opens_with_the_summary_the_first_command_prints() {
+    let root = examples_dir().join("..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let start = readme.find("The first command above prints a summary such as\n\n```\n").expect("the README's sample");
+    let sample = &readme[start..];
+    let sample = &sample[sample.find("```\n").unwrap() + 4..];
+    let sample = &sample[..sample.find("```").unwrap()];
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("path4");
+    let run = rhgame_in(&root, &["run", "examples/path4.toml", "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let printed = String::from_utf8_lossy(&run.stdout);
+    // The same lines, but for the solver's seconds and the files written.
+    let untimed = |line: &str| match line.rfind(", ") {
+        Some(at) if line.starts_with("  solver: ") => line[..at].to_string(),
+        _ => line.to_string(),
+    };
+    let shown: Vec<String> = sample.lines().map(untimed).collect();
+    let got: Vec<String> = printed.lines().filter(|l| !l.starts_with("  wrote ")).map(untimed).collect();
+    assert_eq!(shown, got);
 }

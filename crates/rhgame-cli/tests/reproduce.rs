@@ -144,6 +144,10 @@ fn gap_writes_its_table_and_figures_and_obeys_the_theory() {
     assert!(report.contains("(gap/states-r1.4.png)"), "{report}");
     assert!(report.contains("## Readings"), "{report}");
     assert!(!report.contains("## weights"));
+    // The copy in the user's directory tells them the command they have,
+    // not the developers' one.
+    assert!(report.contains("rhgame reproduce all --out repro"), "{report}");
+    assert!(!report.contains("cargo ") && !report.contains("--docs"), "{report}");
 }
 
 #[test]
