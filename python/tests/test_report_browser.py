@@ -1,8 +1,10 @@
 """The HTML report (``rhgame run --report``) in a real browser: Debian's
 Chromium, driven headless by Playwright, never a browser Playwright
-downloads. For several steps k, after the step control moves, every drawn
-edge has the status of steps.csv row k and every agent the colour of
-x_i[k]; the page logs no console error and its screenshot is not blank.
+downloads. For each step k, after the step control moves, every drawn
+edge has the status of steps.csv row k, every agent the colour of x_i[k]
+on the viridis scale over the run's range of states, and the link
+clusters drawn are the components of G^D_k; the page logs no console
+error and its screenshot is not blank.
 
 The tests need ``playwright`` (PyPI) and a Chromium at ``$RHGAME_CHROMIUM``
 (default ``/usr/bin/chromium``); without them they are skipped, unless
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import os
 import struct
 import zlib
@@ -76,6 +79,55 @@ def _expected(row: Dict[str, str], edge: str) -> str:
     return "up"
 
 
+# matplotlib's viridis at t = 0, 1/8, ..., 1, rounded to whole channels:
+# the anchors rhgame's colour scale interpolates (VIRIDIS in
+# crates/rhgame-plot/src/color.rs), written out once here so that the
+# test does not take them from the page it checks.
+VIRIDIS = [
+    (68, 1, 84),
+    (71, 44, 122),
+    (59, 81, 139),
+    (44, 113, 142),
+    (33, 144, 141),
+    (39, 173, 129),
+    (92, 200, 99),
+    (170, 220, 50),
+    (253, 231, 37),
+]
+
+
+def _agent_colour(x: float, lo: float, hi: float) -> Tuple[int, int, int]:
+    """The colour of state x on the scale from lo to hi: viridis at
+    t = (x - lo) / (hi - lo) clamped (1/2 when lo = hi), linear between
+    the two anchors around t, channels rounded half up."""
+    t = min(1.0, max(0.0, (x - lo) / (hi - lo))) if hi > lo else 0.5
+    segments = len(VIRIDIS) - 1
+    pos = t * segments
+    base = min(math.floor(pos), segments - 1)
+    frac = pos - base
+    a, b = VIRIDIS[base], VIRIDIS[base + 1]
+    return tuple(math.floor(p + (q - p) * frac + 0.5) for p, q in zip(a, b))  # type: ignore[return-value]
+
+
+def _components(agents: int, edges: List[str]) -> Set[frozenset]:
+    """The components of two or more agents of the graph on 1..agents
+    with the edges `i-j`."""
+    parent = list(range(agents + 1))
+
+    def root(v: int) -> int:
+        while parent[v] != v:
+            v = parent[v]
+        return v
+
+    for edge in edges:
+        i, j = (int(v) for v in edge.split("-"))
+        parent[root(i)] = root(j)
+    groups: Dict[int, Set[int]] = {}
+    for v in range(1, agents + 1):
+        groups.setdefault(root(v), set()).add(v)
+    return {frozenset(g) for g in groups.values() if len(g) >= 2}
+
+
 def _rgb(colour: str) -> Tuple[float, float, float]:
     """`rgb(r, g, b)` or `#rrggbb` as three numbers."""
     colour = colour.strip()
@@ -135,9 +187,17 @@ def test_the_step_control_shows_each_steps_edges_and_states(browser: Any, report
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.goto((report / "report.html").as_uri())
-    drawn = page.eval_on_selector_all("[data-edge]", "els => els.map(e => e.getAttribute('data-edge'))")
+    drawn = page.eval_on_selector_all("#network [data-edge]", "els => els.map(e => e.getAttribute('data-edge'))")
     assert len(drawn) == len(set(drawn)) == summary["m"], drawn
+    # The scale spans the run's states; the page's anchors are viridis'.
+    states = [float(v) for row in trajectory for key, v in row.items() if key != "k"]
+    finite = [v for v in states if math.isfinite(v)]
+    lo, hi = min(finite), max(finite)
+    data = json.loads(page.text_content("#report-data") or "{}")
+    assert [tuple(a) for a in data["scale"]["anchors"]] == VIRIDIS
+    assert (data["scale"]["min"], data["scale"]["max"]) == (lo, hi)
     seen: Set[str] = set()
+    split = False
     for k in range(len(steps)):
         page.fill("#step", str(k))
         statuses = page.eval_on_selector_all(
@@ -152,18 +212,22 @@ def test_the_step_control_shows_each_steps_edges_and_states(browser: Any, report
         )
         assert len(agents) == summary["n"]
         x = {str(i): float(v) for i, v in enumerate(list(trajectory[k].values())[1:], start=1)}
-        for agent, _fill, shown in agents:
+        for agent, fill, shown in agents:
             assert abs(float(shown) - x[agent]) <= 1e-9 * max(1.0, abs(x[agent])), (k, agent, shown, x[agent])
-        # The colours follow x[k]: along the scale from the lowest agent's
-        # colour to the highest's, the agents sorted by state never go back.
-        ordered = sorted(agents, key=lambda a: x[a[0]])
-        low, high = _rgb(ordered[0][1]), _rgb(ordered[-1][1])
-        direction = [h - l for h, l in zip(high, low)]
-        along = [sum(d * (c - l) for d, c, l in zip(direction, _rgb(a[1]), low)) for a in ordered]
-        assert all(b >= a - 1e-6 for a, b in zip(along, along[1:])), (k, ordered)
-        if x[ordered[-1][0]] - x[ordered[0][0]] > 1e-6:
-            assert direction != [0.0, 0.0, 0.0], "agents far apart in state share a colour"
+            assert _rgb(fill) == _agent_colour(x[agent], lo, hi), (k, agent, fill, x[agent], lo, hi)
+        # The clusters drawn: the components of the graph of the edges of
+        # row k that are neither normally (and not recovered) nor strongly
+        # attacked.
+        linked = [e for e in drawn if _expected(steps[k], e) in ("up", "recovered")]
+        clusters = page.eval_on_selector_all(
+            "#network .cluster", "els => els.map(e => e.getAttribute('data-agents'))"
+        )
+        shown_sets = [frozenset(int(a) for a in c.split()) for c in clusters]
+        assert len(shown_sets) == len(set(shown_sets)), (k, clusters)
+        assert set(shown_sets) == _components(summary["n"], linked), (k, clusters)
+        split = split or len(shown_sets) > 1 or any(len(c) < summary["n"] for c in shown_sets)
     assert "up" in seen and "strong" in seen, seen
+    assert split, "no step splits the network: the clusters were not put to the test"
     if summary["actions"]["recovered"] and summary["actions"]["normal"] > summary["actions"]["recovered"]:
         assert {"normal", "recovered"} <= seen, seen
     assert _png_distinct_rows(page.screenshot()) > 10, "the screenshot is blank"

@@ -11,6 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use crate::color::{MISSING, text_color, viridis};
 use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::style::{
@@ -68,38 +69,6 @@ impl Overlay {
 /// Colours of overlay lines, in order: visible on viridis and on white.
 const OVERLAY_COLORS: [RGBColor; 4] =
     [RGBColor(230, 0, 0), RGBColor(255, 0, 255), RGBColor(0, 0, 0), RGBColor(255, 140, 0)];
-
-/// The viridis colour scale at t in [0, 1] (matplotlib's, at 9 anchors,
-/// linearly interpolated).
-pub(crate) fn viridis(level: f64) -> RGBColor {
-    const ANCHORS: [(u8, u8, u8); 9] = [
-        (68, 1, 84),
-        (71, 44, 122),
-        (59, 81, 139),
-        (44, 113, 142),
-        (33, 144, 141),
-        (39, 173, 129),
-        (92, 200, 99),
-        (170, 220, 50),
-        (253, 231, 37),
-    ];
-    let pos = if level.is_finite() { level.clamp(0.0, 1.0) } else { 0.0 } * 8.0;
-    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "pos is in [0, 8]")]
-    let index = (pos.floor() as usize).min(7);
-    let frac = pos - pos.floor().min(7.0);
-    let (lo, hi) = (ANCHORS[index], ANCHORS[index + 1]);
-    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "between two u8 values")]
-    let mix = |p: u8, q: u8| (f64::from(p) + (f64::from(q) - f64::from(p)) * frac).round() as u8;
-    RGBColor(mix(lo.0, hi.0), mix(lo.1, hi.1), mix(lo.2, hi.2))
-}
-
-/// Black or white, whichever reads better on `c`.
-pub(crate) fn text_color(c: RGBColor) -> RGBColor {
-    let luminance = 0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2);
-    if luminance > 140.0 { BLACK } else { WHITE }
-}
-
-pub(crate) const MISSING: RGBColor = RGBColor(200, 200, 200);
 
 /// Line width of overlays, in pixels.
 const OVERLAY_WIDTH: u32 = 3;
@@ -404,14 +373,5 @@ mod tests {
         assert_eq!(clip((2.0, 2.0), (3.0, 3.0), &x, &y), None);
         assert_eq!(clip((0.2, 0.2), (0.4, 0.4), &x, &y), Some(((0.2, 0.2), (0.4, 0.4))));
         assert_eq!(clip((f64::NAN, 0.0), (0.5, 0.5), &x, &y), None);
-    }
-
-    #[test]
-    fn scale_ends() {
-        assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
-        assert_eq!(viridis(1.0), RGBColor(253, 231, 37));
-        assert_eq!(viridis(f64::NAN), RGBColor(68, 1, 84));
-        assert_eq!(text_color(viridis(0.0)), WHITE);
-        assert_eq!(text_color(viridis(1.0)), BLACK);
     }
 }

@@ -66,6 +66,7 @@
 
 mod bar;
 mod chart;
+mod color;
 mod edges;
 mod error;
 mod heatmap;
@@ -79,6 +80,7 @@ mod style;
 
 pub use bar::{BarChart, Bars};
 pub use chart::{Chart, DEFAULT_SIZE, MAX_SIDE, MIN_SIDE, bar_chart, category_heatmap, heatmap, line_chart};
+pub use color::{CLUSTER_TINTS, MISSING_COLOR, VIRIDIS, agent_color, agent_rgb, viridis_rgb};
 pub use error::PlotError;
 pub use heatmap::{Heatmap, Overlay};
 pub use labels::{Label, Scale, label};
@@ -86,7 +88,6 @@ pub use layout::{Layout, layout};
 pub use line::{LineChart, Marker, Series};
 pub use network::MAX_NETWORK_PANELS;
 pub use report::{
-    BeliefSeries, COLOR_MAX, COLOR_MIN, FileText, GameValue, ReportData, ReportError, RunFiles, StepData, agent_color,
-    read_summary, report_html,
+    BeliefSeries, FileText, GameValue, ReportData, ReportError, RunFiles, StepData, read_summary, report_html,
 };
 pub use run::{beliefs_chart, edges_chart, network_chart, states_chart};

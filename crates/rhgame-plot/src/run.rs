@@ -120,8 +120,11 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
 /// The network of `scenario` at the steps `steps` of `run` (a run of
 /// `scenario`), one panel per step in the order given, titled "k = 10":
 /// the agents placed by [`layout`](crate::layout) (labelled 1, 2, ... when there are at
-/// most 40) and filled with the colour of x_i\[k\] on one viridis scale
-/// for every panel (the bar on the right), each edge drawn as in
+/// most 40 and the numbers fit) and filled with the colour of x_i\[k\] on
+/// one viridis scale for every panel, from the run's smallest to its
+/// largest state ([`agent_color`](crate::agent_color); the bar under the
+/// panels), the link clusters (components of G^D_k of two or more agents)
+/// as tinted halos under the edges, each edge drawn as in
 /// [`edges_chart`](crate::edges_chart) (a thick black line when not
 /// attacked, a blue double line when normally attacked and recovered, red
 /// dashes when normally attacked and not recovered, no line but a purple
@@ -129,7 +132,9 @@ pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
 /// and under each title the groups of G^D_k (the agents still linked at
 /// step k), or their number when the list does not fit.
 ///
-/// Panels come three to a row. Rendering fails with
+/// Panels come three to a row, in a chart 1008 pixels wide whose
+/// smallest text reads at 6.5 pt when shown at one journal column (3.5
+/// in). Rendering fails with
 /// [`PlotError::Data`](crate::PlotError::Data)
 /// when `steps` is empty, names a step outside 0..K-1 of the run, or has
 /// more than [`MAX_NETWORK_PANELS`] steps.

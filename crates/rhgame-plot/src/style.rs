@@ -327,6 +327,9 @@ pub(crate) enum Sample {
     Cross(RGBColor),
     /// A filled box with a black marker on it, as a bar chart's bars.
     Bar { color: RGBColor, marker: Shape },
+    /// Two agents joined by an edge on a tinted halo, as a network chart
+    /// draws a link cluster.
+    Halo(RGBColor),
 }
 
 /// Pixels between the two strokes of a [`Sample::Double`] line, centre to
@@ -379,6 +382,17 @@ pub(crate) fn legend_entry<DB: DrawingBackend>(
             area.draw(&Rectangle::new(corners, BLACK.stroke_width(1))).map_err(draw_err)?;
             draw_marker(area, marker, middle, MARKER_RADIUS, BLACK)?;
         }
+        Sample::Halo(tint) => {
+            let (a, b) = ((x + 9, y), (x + SAMPLE_WIDTH - 9, y));
+            area.draw(&Rectangle::new([(a.0, y - 6), (b.0, y + 6)], tint.filled())).map_err(draw_err)?;
+            draw_path(area, vec![a, b], BLACK, 2, Dash::Solid)?;
+            for end in [a, b] {
+                area.draw(&Circle::new(end, 9, tint.filled())).map_err(draw_err)?;
+                area.draw(&Circle::new(end, 5, WHITE.filled())).map_err(draw_err)?;
+                area.draw(&Circle::new(end, 5, BLACK.stroke_width(1))).map_err(draw_err)?;
+            }
+            draw_path(area, vec![(a.0 + 5, y), (b.0 - 5, y)], BLACK, 2, Dash::Solid)?;
+        }
     }
     let style = font(size).pos(Pos::new(HPos::Left, VPos::Center));
     area.draw(&Text::new(label.to_string(), (x + SAMPLE_WIDTH + 10, y), style)).map_err(draw_err)
@@ -404,15 +418,16 @@ pub(crate) fn column_legend<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The grid of a legend in rows: (column width, columns), every column as
-/// wide as the widest entry.
+/// The grid of a legend in rows with labels of `size`: (column width,
+/// columns), every column as wide as the widest entry.
 fn legend_grid<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     left: i32,
     labels: &[&str],
+    size: f64,
 ) -> Result<(i32, usize), PlotError> {
     let width = i32::try_from(area.dim_in_pixel().0).unwrap_or(i32::MAX);
-    let style = font(LEGEND_SIZE);
+    let style = font(size);
     let mut widest = 0;
     for l in labels {
         widest = widest.max(i32::try_from(area.estimate_text_size(l, &style).map_err(draw_err)?.0).unwrap_or(0));
@@ -422,7 +437,13 @@ fn legend_grid<DB: DrawingBackend>(
     Ok((column, columns))
 }
 
-const ROW_PITCH: i32 = 28;
+/// Pixels from one row of a legend to the next, for labels of `size`
+/// (28 for [`LEGEND_SIZE`]).
+fn row_pitch(size: f64) -> i32 {
+    #[expect(clippy::cast_possible_truncation, reason = "a font size of a few dozen pixels")]
+    let pitch = (size * 1.55).round() as i32;
+    pitch.max(1)
+}
 
 /// A legend in rows across `area`, starting `left` pixels in, as many
 /// aligned columns as fit.
@@ -431,11 +452,22 @@ pub(crate) fn row_legend<DB: DrawingBackend>(
     left: i32,
     entries: &[(Sample, String)],
 ) -> Result<(), PlotError> {
+    row_legend_sized(area, left, entries, LEGEND_SIZE)
+}
+
+/// [`row_legend`] with labels of `size` pixels.
+pub(crate) fn row_legend_sized<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    left: i32,
+    entries: &[(Sample, String)],
+    size: f64,
+) -> Result<(), PlotError> {
     let labels: Vec<&str> = entries.iter().map(|e| e.1.as_str()).collect();
-    let (column, columns) = legend_grid(area, left, &labels)?;
+    let (column, columns) = legend_grid(area, left, &labels, size)?;
+    let pitch = row_pitch(size);
     for (n, (sample, label)) in entries.iter().enumerate() {
         let (row, col) = (i32::try_from(n / columns).unwrap_or(0), i32::try_from(n % columns).unwrap_or(0));
-        legend_entry(area, (left + col * column, 14 + row * ROW_PITCH), *sample, label, LEGEND_SIZE)?;
+        legend_entry(area, (left + col * column, pitch / 2 + row * pitch), *sample, label, size)?;
     }
     Ok(())
 }
@@ -446,9 +478,19 @@ pub(crate) fn row_legend_height<DB: DrawingBackend>(
     left: i32,
     labels: &[&str],
 ) -> Result<u32, PlotError> {
-    let (_, columns) = legend_grid(area, left, labels)?;
+    row_legend_height_sized(area, left, labels, LEGEND_SIZE)
+}
+
+/// Height in pixels [`row_legend_sized`] needs for these labels at `size`.
+pub(crate) fn row_legend_height_sized<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    left: i32,
+    labels: &[&str],
+    size: f64,
+) -> Result<u32, PlotError> {
+    let (_, columns) = legend_grid(area, left, labels, size)?;
     let rows = u32::try_from(labels.len().div_ceil(columns)).unwrap_or(u32::MAX);
-    Ok(rows.saturating_mul(ROW_PITCH.unsigned_abs()))
+    Ok(rows.saturating_mul(row_pitch(size).unsigned_abs()))
 }
 
 #[cfg(test)]

@@ -1,14 +1,17 @@
 //! The network drawing end to end: a layout that is reproducible, inside
 //! the unit square and true to a graph's own coordinates, and a chart with
 //! one titled panel per step, the edge legend and the agents' numbers,
-//! which refuses steps the run lacks and survives degenerate networks.
+//! agents on the report's viridis scale and link clusters drawn, text
+//! that reads at one journal column's width, which refuses steps the run
+//! lacks and survives degenerate networks.
 
 use std::path::Path;
 
 use rhgame::Scenario;
+use rhgame::format::run::EdgeStatus;
 use rhgame::graph::families;
 use rhgame::rolling::{self, Run};
-use rhgame_plot::{Layout, MAX_NETWORK_PANELS, PlotError, layout, network_chart};
+use rhgame_plot::{CLUSTER_TINTS, Layout, MAX_NETWORK_PANELS, PlotError, agent_rgb, layout, network_chart};
 
 fn simulate(s: &Scenario) -> Run {
     rolling::simulate(s, s.solver.build().as_ref(), &mut []).unwrap()
@@ -114,19 +117,105 @@ fn the_svg_has_a_panel_per_step_the_legend_and_the_agents() {
     }
     assert_eq!(words.iter().filter(|w| w.starts_with("k = ")).count(), 3);
     for legend in
-        ["not attacked", "normally attacked and recovered", "normally attacked, not recovered", "strongly attacked"]
+        ["not attacked", "attacked, recovered", "attacked, not recovered", "strongly attacked", "link cluster"]
     {
-        assert!(words.iter().any(|w| w.starts_with(legend)), "{legend}: {words:?}");
+        assert_eq!(words.iter().filter(|w| *w == legend).count(), 1, "{legend}: {words:?}");
     }
     // Each panel: its title, its groups, then its agents' labels 1 to 4.
     for (i, _) in words.iter().enumerate().filter(|(_, w)| w.starts_with("k = ")) {
-        assert!(words[i + 1].starts_with("groups of G^D_k: {"), "{words:?}");
+        assert!(words[i + 1].starts_with("G^D_k: {"), "{words:?}");
         assert_eq!(words[i + 2..i + 6], ["1", "2", "3", "4"], "{words:?}");
     }
     assert!(words.contains(&"state x_i[k]".to_string()));
     assert_eq!(svg, network_chart(&s, &run, &[0, 10, 19], "path4: the network").svg().unwrap(), "the same bytes");
     let (w, h) = chart.size();
-    assert!((1000..=1400).contains(&w) && (400..=700).contains(&h), "{w}x{h}");
+    assert!((900..=1100).contains(&w) && (500..=800).contains(&h), "{w}x{h}");
+}
+
+/// The value of attribute `name` in the opening tag `tag`.
+fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    Some(tag.split_once(&format!(" {name}=\""))?.1.split('"').next().unwrap_or(""))
+}
+
+/// The opening tags of the SVG's elements named `element`.
+fn tags<'a>(svg: &'a str, element: &str) -> Vec<&'a str> {
+    svg.split(&format!("<{element} ")).skip(1).filter_map(|t| t.split_once('>').map(|t| t.0)).collect()
+}
+
+fn hex([r, g, b]: [u8; 3]) -> String {
+    format!("#{r:02X}{g:02X}{b:02X}")
+}
+
+/// The components of G^D_k at step `k` of `run` with two or more agents:
+/// the agents linked by the edges neither attacked nor recovered.
+fn linked_groups(s: &Scenario, run: &Run, k: usize) -> Vec<Vec<usize>> {
+    let n = s.model.graph.n();
+    let mut label: Vec<usize> = (0..n).collect();
+    // Relabel until no linked pair differs (small graphs: plain fixpoint).
+    loop {
+        let mut changed = false;
+        for (e, &(i, j)) in s.model.graph.edges().iter().enumerate() {
+            let status = EdgeStatus::of(&run.steps[k].actions, e);
+            if matches!(status, EdgeStatus::Up | EdgeStatus::Recovered) && label[i] != label[j] {
+                let low = label[i].min(label[j]);
+                label[i] = low;
+                label[j] = low;
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    (0..n).map(|root| (0..n).filter(|&v| label[v] == root).collect::<Vec<_>>()).filter(|g| g.len() >= 2).collect()
+}
+
+#[test]
+fn agents_take_the_run_scale_and_clusters_are_drawn() {
+    let s = example("path4.toml");
+    let run = simulate(&s);
+    let steps = [0, 10, 19];
+    let svg = network_chart(&s, &run, &steps, "path4").svg().unwrap();
+    let all = run.trajectory.iter().flatten().copied();
+    let (min, max) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    // Agents are the filled discs their outline follows, one per agent and
+    // panel, in order (the legend's two white discs aside).
+    let circles = tags(&svg, "circle");
+    let same = |a: &str, b: &str, key: &str| attribute(a, key) == attribute(b, key);
+    let outlined: Vec<&str> = circles
+        .windows(2)
+        .filter(|w| attribute(w[1], "fill") == Some("none") && same(w[0], w[1], "r") && same(w[0], w[1], "cx"))
+        .map(|w| attribute(w[0], "fill").unwrap())
+        .filter(|&fill| fill != "#FFFFFF")
+        .collect();
+    let expected: Vec<String> =
+        steps.iter().flat_map(|&k| run.trajectory[k].iter().map(move |&x| hex(agent_rgb(x, min, max)))).collect();
+    assert_eq!(outlined, expected);
+    // A tinted disc around each agent of each cluster of two or more (the
+    // legend's sample has two more).
+    let tints: Vec<String> = CLUSTER_TINTS.iter().map(|&c| hex(c)).collect();
+    let halos = circles.iter().filter(|c| attribute(c, "fill").is_some_and(|f| tints.iter().any(|t| t == f))).count();
+    let members: usize = steps.iter().map(|&k| linked_groups(&s, &run, k).iter().map(Vec::len).sum::<usize>()).sum();
+    assert!(members > 0);
+    assert_eq!(halos, members + 2);
+}
+
+#[test]
+fn the_text_reads_at_one_column_width() {
+    // One journal column: 3.5 in = 252 pt.
+    const COLUMN_PT: f64 = 252.0;
+    for name in ["ten-graphml.toml", "sensor-50.toml"] {
+        let mut s = example(name);
+        s.steps = 3;
+        let run = simulate(&s);
+        let svg = network_chart(&s, &run, &[0, 1, 2], name).svg().unwrap();
+        let width: f64 = attribute(tags(&svg, "svg")[0], "width").unwrap().parse().unwrap();
+        let sizes: Vec<f64> =
+            tags(&svg, "text").iter().map(|t| attribute(t, "font-size").unwrap().parse().unwrap()).collect();
+        assert!(sizes.len() > 10, "{name}: {} texts", sizes.len());
+        let smallest = sizes.iter().copied().fold(f64::INFINITY, f64::min) * COLUMN_PT / width;
+        assert!(smallest >= 6.0, "{name}: the smallest text is {smallest:.2} pt at one column");
+    }
 }
 
 #[test]

@@ -10,37 +10,10 @@ use rhgame::format::run::EdgeStatus;
 use serde::Serialize;
 
 use super::data::ReportData;
-
-/// The colour of the smallest state of the run, by CSS name and RGB.
-pub const COLOR_MIN: (&str, [u8; 3]) = ("royalblue", [65, 105, 225]);
-/// The colour of the largest state of the run, by CSS name and RGB.
-pub const COLOR_MAX: (&str, [u8; 3]) = ("orange", [255, 165, 0]);
-/// The fill of an agent whose state is not a finite number.
-const NO_COLOR: &str = "rgb(128,128,128)";
+use crate::color::{CLUSTER_TINTS, MISSING_COLOR, VIRIDIS, agent_color, state_range};
 
 const STYLE: &str = include_str!("page.css");
 const SCRIPT: &str = include_str!("page.js");
-
-/// The fill of an agent of state `x` on the run's colour scale from `min`
-/// to `max`: the linear interpolation in RGB from [`COLOR_MIN`] at `min` to
-/// [`COLOR_MAX`] at `max`, each channel rounded to the nearest integer, as
-/// `rgb(r,g,b)` (t = 1/2 for every state when min = max; gray for a state
-/// that is not a finite number). The page's script colours the agents with
-/// the same formula.
-#[must_use]
-pub fn agent_color(x: f64, min: f64, max: f64) -> String {
-    if !x.is_finite() {
-        return NO_COLOR.to_string();
-    }
-    let t = if max > min { ((x - min) / (max - min)).clamp(0.0, 1.0) } else { 0.5 };
-    let channel = |c: usize| {
-        let (from, to) = (f64::from(COLOR_MIN.1[c]), f64::from(COLOR_MAX.1[c]));
-        #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "between two u8 values")]
-        let value = (from + (to - from) * t).round() as u8;
-        value
-    };
-    format!("rgb({},{},{})", channel(0), channel(1), channel(2))
-}
 
 /// The word of a status in `data-status`.
 fn status_word(status: EdgeStatus) -> &'static str {
@@ -70,10 +43,8 @@ fn escape(text: &str) -> String {
 }
 
 /// The smallest and largest finite state of the run (0 and 1 for none).
-fn state_range(data: &ReportData) -> (f64, f64) {
-    let finite = data.trajectory.iter().flatten().copied().filter(|v| v.is_finite());
-    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    if lo <= hi { (lo + 0.0, hi + 0.0) } else { (0.0, 1.0) }
+fn run_range(data: &ReportData) -> (f64, f64) {
+    state_range(data.trajectory.iter().flatten().copied())
 }
 
 /// The components of G^D_k, the graph of the edges not attacked or
@@ -148,12 +119,15 @@ struct Belief<'a> {
     p: &'a [f64],
 }
 
+/// The agents' colour scale: viridis from `anchors` over [min, max], and
+/// the fill of a state that is not a number; the tints of the clusters.
 #[derive(Serialize)]
 struct Scale {
     min: f64,
     max: f64,
-    from: [u8; 3],
-    to: [u8; 3],
+    anchors: [[u8; 3]; 9],
+    missing: [u8; 3],
+    tints: [[u8; 3]; 6],
 }
 
 /// The data as JSON that cannot end the script element it sits in (every
@@ -177,7 +151,7 @@ fn embedded_json(data: &ReportData, clusters: Vec<Vec<Vec<usize>>>, (min, max): 
             .iter()
             .map(|b| Belief { label: format!("{} {}", b.player, b.name), p: &b.values })
             .collect(),
-        scale: Scale { min, max, from: COLOR_MIN.1, to: COLOR_MAX.1 },
+        scale: Scale { min, max, anchors: VIRIDIS, missing: MISSING_COLOR, tints: CLUSTER_TINTS },
     };
     serde_json::to_string(&embedded).unwrap_or_else(|_| "{}".to_string()).replace('<', "\\u003c")
 }
@@ -193,22 +167,83 @@ fn place((x, y): (f64, f64)) -> (f64, f64) {
     (fit(x), fit(1.0 - y))
 }
 
-/// The network at step 0: one `<g>` per edge, then one circle per agent.
-fn network_svg(out: &mut String, data: &ReportData, (min, max): (f64, f64)) {
+/// The radius of an agent's circle in the drawing, by the number of agents.
+fn agent_radius(n: usize) -> f64 {
+    #[expect(clippy::cast_precision_loss, reason = "agent counts far below 2^52")]
+    let radius = (220.0 / (n.max(1) as f64).sqrt()).clamp(7.0, 36.0);
+    radius
+}
+
+/// `rgb(r,g,b)`.
+fn css_rgb([r, g, b]: [u8; 3]) -> String {
+    format!("rgb({r},{g},{b})")
+}
+
+/// The link clusters of one step drawn as halos: for each component of
+/// G^D_k of two or more agents, a `<g class="cluster" data-agents="1 2 5">`
+/// in the next of [`CLUSTER_TINTS`], a disc around each of its agents and a
+/// band along each of its edges (not attacked or recovered). The page's
+/// script draws the same for the step it shows.
+fn clusters_svg(
+    out: &mut String,
+    data: &ReportData,
+    clusters: &[Vec<usize>],
+    status: &[EdgeStatus],
+    at: &dyn Fn(usize) -> (f64, f64),
+    halo: f64,
+) {
+    let mut member = vec![usize::MAX; data.n];
+    let drawn: Vec<&Vec<usize>> = clusters.iter().filter(|c| c.len() >= 2).collect();
+    for (c, agents) in drawn.iter().enumerate() {
+        for &a in *agents {
+            if let Some(m) = member.get_mut(a.wrapping_sub(1)) {
+                *m = c;
+            }
+        }
+    }
+    for (c, agents) in drawn.iter().enumerate() {
+        let tint = css_rgb(CLUSTER_TINTS[c % CLUSTER_TINTS.len()]);
+        let names: Vec<String> = agents.iter().map(ToString::to_string).collect();
+        let _ =
+            write!(out, "<g class=\"cluster\" data-agents=\"{}\" fill=\"{tint}\" stroke=\"{tint}\">", names.join(" "));
+        for &a in *agents {
+            let (cx, cy) = at(a.wrapping_sub(1));
+            let _ = write!(out, "<circle cx=\"{cx:.1}\" cy=\"{cy:.1}\" r=\"{halo:.1}\"/>");
+        }
+        for (&(i, j), &s) in data.edges.iter().zip(status) {
+            let linked = matches!(s, EdgeStatus::Up | EdgeStatus::Recovered);
+            if linked && member.get(i) == Some(&c) && member.get(j) == Some(&c) {
+                let ((x1, y1), (x2, y2)) = (at(i), at(j));
+                let _ = write!(out, "<line x1=\"{x1:.1}\" y1=\"{y1:.1}\" x2=\"{x2:.1}\" y2=\"{y2:.1}\"/>");
+            }
+        }
+        out.push_str("</g>\n");
+    }
+}
+
+/// The network at step 0: the link clusters' halos, one `<g>` per edge,
+/// then one circle per agent.
+fn network_svg(out: &mut String, data: &ReportData, clusters: Option<&Vec<Vec<usize>>>, (min, max): (f64, f64)) {
     let first = data.steps.first();
     let x0 = data.trajectory.first();
-    #[expect(clippy::cast_precision_loss, reason = "agent counts far below 2^52")]
-    let radius = (220.0 / (data.n.max(1) as f64).sqrt()).clamp(7.0, 36.0);
+    let radius = agent_radius(data.n);
+    let halo = radius * 1.45 + 4.0;
     let _ = write!(
         out,
         "<svg id=\"network\" viewBox=\"0 0 {SIDE} {SIDE}\" role=\"img\" aria-label=\"the network at step k\" \
-         data-color-min=\"{}\" data-color-max=\"{}\" data-x-min=\"{}\" data-x-max=\"{}\">\n<g id=\"edges\">\n",
-        COLOR_MIN.0,
-        COLOR_MAX.0,
+         data-scale=\"viridis\" data-color-min=\"{}\" data-color-max=\"{}\" data-x-min=\"{}\" data-x-max=\"{}\">\n\
+         <g id=\"link-clusters\" data-r=\"{halo:.1}\" stroke-width=\"{:.1}\">\n",
+        agent_color(min, min, max),
+        agent_color(max, min, max),
         rhgame::text::float(min),
-        rhgame::text::float(max)
+        rhgame::text::float(max),
+        radius * 1.3,
     );
     let at = |v: usize| place(data.positions.get(v).copied().unwrap_or((0.5, 0.5)));
+    if let (Some(c), Some(step)) = (clusters, first) {
+        clusters_svg(out, data, c, &step.status, &at, halo);
+    }
+    out.push_str("</g>\n<g id=\"edges\">\n");
     for (e, &(i, j)) in data.edges.iter().enumerate() {
         let status = first.and_then(|s| s.status.get(e)).copied().unwrap_or(EdgeStatus::Up);
         let ((x1, y1), (x2, y2)) = (at(i), at(j));
@@ -258,7 +293,8 @@ fn network_svg(out: &mut String, data: &ReportData, (min, max): (f64, f64)) {
     out.push_str("</g>\n</svg>\n");
 }
 
-/// The legend of the edge statuses, drawn as the network draws them.
+/// The legend of the edge statuses, drawn as the network draws them, and
+/// of the link clusters' halos.
 fn edge_legend(out: &mut String) {
     out.push_str("<ul class=\"legend\" id=\"edge-legend\">\n");
     for (word, text) in [
@@ -274,25 +310,42 @@ fn edge_legend(out: &mut String) {
              <path class=\"c\" d=\"M23 3L37 17M23 17L37 3\"/></g></svg> {text}</li>"
         );
     }
+    let tint = css_rgb(CLUSTER_TINTS[0]);
+    let _ = writeln!(
+        out,
+        "<li data-legend=\"cluster\"><svg viewBox=\"0 0 60 20\" width=\"60\" height=\"20\">\
+         <g class=\"halo-sample\" fill=\"{tint}\" stroke=\"{tint}\" stroke-width=\"8\"><circle cx=\"12\" cy=\"10\" r=\"9\"/>\
+         <circle cx=\"48\" cy=\"10\" r=\"9\"/><line x1=\"12\" y1=\"10\" x2=\"48\" y2=\"10\"/></g>\
+         <circle cx=\"12\" cy=\"10\" r=\"5\" class=\"sample\"/><circle cx=\"48\" cy=\"10\" r=\"5\" class=\"sample\"/>\
+         <line x1=\"17\" y1=\"10\" x2=\"43\" y2=\"10\" class=\"sample\"/></svg> \
+         link cluster: a component of G^D_k of two or more agents (one tint each)</li>"
+    );
     out.push_str("</ul>\n");
 }
 
-/// The colour bar of the agents' states.
+/// The colour bar of the agents' states: the viridis anchors as the stops
+/// of a gradient, from the run's smallest state to its largest.
 fn color_bar(out: &mut String, (min, max): (f64, f64)) {
-    let rgb = |c: [u8; 3]| format!("rgb({},{},{})", c[0], c[1], c[2]);
+    #[expect(clippy::cast_precision_loss, reason = "nine anchors")]
+    let last = (VIRIDIS.len() - 1) as f64;
+    let stops: String = VIRIDIS
+        .iter()
+        .enumerate()
+        .map(|(i, &c)| {
+            #[expect(clippy::cast_precision_loss, reason = "nine anchors")]
+            let offset = i as f64 / last;
+            format!("<stop offset=\"{offset}\" stop-color=\"{}\"/>", css_rgb(c))
+        })
+        .collect();
     let _ = writeln!(
         out,
         "<div class=\"colorbar\" id=\"colorbar\"><span>x_i[k]: {}</span>\
          <svg viewBox=\"0 0 200 16\" width=\"200\" height=\"16\" aria-label=\"colour scale\">\
-         <defs><linearGradient id=\"scale\"><stop offset=\"0\" stop-color=\"{}\"/><stop offset=\"1\" stop-color=\"{}\"/>\
-         </linearGradient></defs><rect width=\"200\" height=\"16\" fill=\"url(#scale)\"/></svg><span>{}</span>\
-         <small>(linear in RGB from {} at the run's smallest state to {} at its largest)</small></div>",
+         <defs><linearGradient id=\"scale\">{stops}</linearGradient></defs>\
+         <rect width=\"200\" height=\"16\" fill=\"url(#scale)\"/></svg><span>{}</span>\
+         <small>(viridis, as in network.svg, from the run's smallest state to its largest)</small></div>",
         rhgame::text::float(min),
-        rgb(COLOR_MIN.1),
-        rgb(COLOR_MAX.1),
         rhgame::text::float(max),
-        COLOR_MIN.0,
-        COLOR_MAX.0
     );
 }
 
@@ -308,7 +361,7 @@ fn clusters_text(clusters: Option<&Vec<Vec<usize>>>) -> String {
 /// opens from a file with no network.
 #[must_use]
 pub fn report_html(data: &ReportData) -> String {
-    let range = state_range(data);
+    let range = run_range(data);
     let clusters: Vec<Vec<Vec<usize>>> =
         data.steps.iter().map(|s| link_clusters(data.n, &data.edges, &s.status)).collect();
     let clusters_now = clusters_text(clusters.first());
@@ -336,7 +389,7 @@ pub fn report_html(data: &ReportData) -> String {
          <output id=\"k\" for=\"step\">0</output> <span class=\"of\">of 0..{last}</span></div>\n\
          <main>\n<section class=\"network\"><h2>The network at step k: edges of G^D_k, agents coloured by x_i[k]</h2>\n"
     );
-    network_svg(&mut out, data, range);
+    network_svg(&mut out, data, clusters.first(), range);
     edge_legend(&mut out);
     color_bar(&mut out, range);
     let _ = write!(

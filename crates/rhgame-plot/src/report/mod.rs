@@ -1,7 +1,9 @@
 //! The interactive HTML report of one run: a self-contained page (inline
 //! style, script and data; no network) with the network G^D_k at a step k
-//! chosen with a slider, its edges drawn as the edge chart draws them and
-//! its agents coloured by x_i\[k\], and linked plots of the states, the
+//! chosen with a slider, its edges drawn as the edge chart draws them, its
+//! link clusters (the components of G^D_k) as tinted halos and its agents
+//! coloured by x_i\[k\] on the viridis scale of network.svg
+//! ([`crate::agent_color`]), and linked plots of the states, the
 //! energies, the games' values and the beliefs over k, each with a cursor
 //! at k; then the run's text summary, the model reading and the scenario.
 //!
@@ -11,7 +13,9 @@
 //! the page. Each edge of the network is an element with `data-edge="i-j"`
 //! (1-based, i < j, as in `steps.csv`) and `data-status` (`up`,
 //! `recovered`, `normal` or `strong`) for the step shown; each agent an
-//! element with `data-agent="i"`, `data-x` (its state x_i\[k\]) and its fill.
+//! element with `data-agent="i"`, `data-x` (its state x_i\[k\]) and its fill;
+//! each drawn cluster (two or more agents) an element with `class="cluster"`
+//! and `data-agents="1 2 5"`.
 
 mod data;
 mod error;
@@ -20,7 +24,7 @@ mod read;
 
 pub use data::{BeliefSeries, GameValue, ReportData, StepData};
 pub use error::ReportError;
-pub use html::{COLOR_MAX, COLOR_MIN, agent_color, report_html};
+pub use html::report_html;
 pub use read::{FileText, RunFiles, read_summary};
 
 #[cfg(test)]

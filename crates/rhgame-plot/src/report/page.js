@@ -3,9 +3,11 @@
 // cursors to the step k of the slider, and draws the plots in SVG.
 // The network's edges and agents are in the page already; a step sets
 // each edge's data-status (the style sheet draws each status) and each
-// agent's data-x and fill, on the colour scale of agent_color in Rust:
-// the linear interpolation in RGB from data.scale.from at the run's
-// smallest state to data.scale.to at its largest.
+// agent's data-x and fill, on the colour scale of agent_color in Rust
+// (color.rs): viridis from the anchors data.scale.anchors, the same
+// interpolation and rounding, over the run's smallest to largest state;
+// and it draws the step's link clusters again, as clusters_svg in Rust
+// (html.rs) draws those of step 0.
 (function () {
   "use strict";
   var D = JSON.parse(document.getElementById("report-data").textContent);
@@ -18,22 +20,45 @@
   var edgeEls = document.querySelectorAll("#network [data-edge]");
   var agentEls = document.querySelectorAll("#network [data-agent]");
   var clustersEl = document.getElementById("clusters");
+  var clusterLayer = document.getElementById("link-clusters");
+  var haloR = clusterLayer ? clusterLayer.getAttribute("data-r") : "0";
+  // Each agent's centre, as the page places it; each edge's two agents (0-based).
+  var centre = Array.prototype.map.call(agentEls, function (a) {
+    return [a.getAttribute("cx"), a.getAttribute("cy")];
+  });
+  var ends = D.edges.map(function (label) {
+    return label.split("-").map(function (v) {
+      return Number(v) - 1;
+    });
+  });
   var charts = [];
 
   function finite(v) {
     return typeof v === "number" && isFinite(v);
   }
 
-  function color(x) {
-    if (!finite(x)) {
-      return "rgb(128,128,128)";
-    }
-    var s = D.scale;
-    var t = s.max > s.min ? Math.min(1, Math.max(0, (x - s.min) / (s.max - s.min))) : 0.5;
-    var c = [0, 1, 2].map(function (i) {
-      return Math.round(s.from[i] + (s.to[i] - s.from[i]) * t);
-    });
+  function rgb(c) {
     return "rgb(" + c.join(",") + ")";
+  }
+
+  // agent_rgb in Rust: viridis at t = (x - min) / (max - min), clamped
+  // (1/2 when min = max), between the two anchors around t, each channel
+  // rounded; the missing colour for a state that is not a number.
+  function color(x) {
+    var s = D.scale;
+    if (!finite(x)) {
+      return rgb(s.missing);
+    }
+    var t = s.max > s.min ? Math.min(1, Math.max(0, (x - s.min) / (s.max - s.min))) : 0.5;
+    var a = s.anchors;
+    var segments = a.length - 1;
+    var pos = t * segments;
+    var base = Math.min(Math.floor(pos), segments - 1);
+    var frac = pos - base;
+    var lo = a[base], hi = a[base + 1];
+    return rgb([0, 1, 2].map(function (i) {
+      return Math.round(lo[i] + (hi[i] - lo[i]) * frac);
+    }));
   }
 
   function fmt(v) {
@@ -68,6 +93,42 @@
     return c.length + (c.length === 1 ? " component: " : " components: ") + sets.join(" ");
   }
 
+  // The halos of the link clusters of step k: for each cluster of two or
+  // more agents, a g.cluster in the next tint with a disc per agent and a
+  // band per edge of G^D_k between two of its agents.
+  function drawClusters(k) {
+    if (!clusterLayer) {
+      return;
+    }
+    var codes = D.status[k] || "";
+    var tints = D.scale.tints;
+    var member = [];
+    var frag = document.createDocumentFragment();
+    var drawn = 0;
+    (D.clusters[k] || []).forEach(function (c) {
+      if (c.length < 2) {
+        return;
+      }
+      var tint = rgb(tints[drawn % tints.length]);
+      drawn += 1;
+      var g = el("g", { class: "cluster", "data-agents": c.join(" "), fill: tint, stroke: tint }, frag);
+      c.forEach(function (a) {
+        member[a - 1] = g;
+        el("circle", { cx: centre[a - 1][0], cy: centre[a - 1][1], r: haloR }, g);
+      });
+    });
+    ends.forEach(function (p, e) {
+      var code = codes.charAt(e);
+      var g = member[p[0]];
+      if ((code === "0" || code === "1") && g && g === member[p[1]]) {
+        var a = centre[p[0]], b = centre[p[1]];
+        el("line", { x1: a[0], y1: a[1], x2: b[0], y2: b[1] }, g);
+      }
+    });
+    clusterLayer.textContent = "";
+    clusterLayer.appendChild(frag);
+  }
+
   function show(k) {
     k = Math.max(0, Math.min(Math.max(K - 1, 0), k | 0));
     slider.value = String(k);
@@ -89,6 +150,7 @@
       }
     }
     clustersEl.textContent = clusterText(D.clusters[k]);
+    drawClusters(k);
     charts.forEach(function (c) {
       c.cursor(k);
     });

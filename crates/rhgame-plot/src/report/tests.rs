@@ -5,6 +5,7 @@ use rhgame::rolling::{self, Run};
 use serde_json::Value;
 
 use super::*;
+use crate::color::{VIRIDIS, agent_color};
 
 /// A 4-agent cycle with a chord whose attacker jams every kind of edge,
 /// with a comment that would end a script element or open a tag.
@@ -107,6 +108,16 @@ fn the_embedded_statuses_are_the_sets_of_steps_csv() {
     assert!(seen.iter().filter(|&&c| c > 0).count() >= 2, "the run shows too few statuses: {seen:?}");
 }
 
+/// The value of attribute `name` of each element that opens with `open`.
+fn attribute_of<'a>(html: &'a str, open: &str, name: &str) -> Vec<&'a str> {
+    let key = format!(" {name}=\"");
+    html.split(open)
+        .skip(1)
+        .map(|rest| rest.split_once('>').unwrap().0)
+        .map(|tag| tag.split_once(&key).unwrap().1.split('"').next().unwrap())
+        .collect()
+}
+
 #[test]
 fn agents_are_coloured_by_their_state_at_the_step_shown() {
     let (scenario, run) = run_of(SCENARIO);
@@ -115,14 +126,50 @@ fn agents_are_coloured_by_their_state_at_the_step_shown() {
     let (min, max) = all.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
     let xs: Vec<f64> = attributes(&html, "data-x").iter().map(|s| s.parse().unwrap()).collect();
     assert_eq!(xs, run.trajectory[0]);
-    let fills: Vec<&str> = attributes(&html, "fill").into_iter().filter(|f| f.starts_with("rgb(")).collect();
+    let fills = attribute_of(&html, "<circle class=\"agent\"", "fill");
     let expected: Vec<String> = run.trajectory[0].iter().map(|&x| agent_color(x, min, max)).collect();
     assert_eq!(fills, expected);
-    assert_eq!(agent_color(min, min, max), "rgb(65,105,225)");
-    assert_eq!(agent_color(max, min, max), "rgb(255,165,0)");
-    assert_eq!(agent_color(0.5, 0.0, 1.0), "rgb(160,135,113)");
-    assert_eq!(agent_color(f64::NAN, 0.0, 1.0), "rgb(128,128,128)");
-    assert_eq!(agent_color(3.0, 3.0, 3.0), "rgb(160,135,113)");
+    // The run's extremes take viridis' ends; the page's script gets the
+    // same anchors and range.
+    let [lo, hi] = [VIRIDIS[0], VIRIDIS[8]].map(|[r, g, b]| format!("rgb({r},{g},{b})"));
+    assert_eq!(agent_color(min, min, max), lo);
+    assert_eq!(agent_color(max, min, max), hi);
+    assert_eq!(attributes(&html, "data-color-min"), [lo.as_str()]);
+    assert_eq!(attributes(&html, "data-color-max"), [hi.as_str()]);
+    let scale = &embedded(&html)["scale"];
+    assert_eq!(scale["anchors"], serde_json::json!(VIRIDIS));
+    assert_eq!((scale["min"].as_f64(), scale["max"].as_f64()), (Some(min), Some(max)));
+    // The colour bar's gradient runs through the same anchors.
+    let stops = attributes(&html, "stop-color");
+    assert_eq!(stops.len(), VIRIDIS.len());
+    assert_eq!((stops[0], stops[8]), (lo.as_str(), hi.as_str()));
+}
+
+#[test]
+fn the_link_clusters_of_the_first_step_are_drawn() {
+    let (scenario, run) = run_of(SCENARIO);
+    let data = ReportData::from_run("cases/chord.toml", SCENARIO, &scenario, &run);
+    let html = report_html(&data);
+    let embedded = embedded(&html);
+    let mut checked = 0;
+    for (k, step) in data.steps.iter().enumerate() {
+        let clusters = html::link_clusters(data.n, &data.edges, &step.status);
+        assert_eq!(embedded["clusters"][k], serde_json::json!(clusters), "step {k}");
+        assert_eq!(clusters.len(), step.groups, "step {k}");
+        if k == 0 {
+            let drawn = attributes(&html, "data-agents");
+            let expected: Vec<String> = clusters
+                .iter()
+                .filter(|c| c.len() >= 2)
+                .map(|c| c.iter().map(ToString::to_string).collect::<Vec<_>>().join(" "))
+                .collect();
+            assert_eq!(drawn, expected);
+            assert!(!drawn.is_empty(), "the first step has a cluster to draw");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 1);
+    assert_eq!(html.matches("<g class=\"cluster\"").count(), attributes(&html, "data-agents").len());
 }
 
 #[test]
@@ -205,41 +252,60 @@ fn files_that_do_not_fit_the_scenario_are_refused_with_their_name() {
 }
 
 #[test]
-fn a_large_run_stays_small() {
-    // 200 agents on 1000 edges over 20 steps, built without a game.
-    let n = 200;
-    let edges: Vec<(usize, usize)> =
-        (0..1000).map(|e| (e % n, (e % n + 1 + e / n) % n)).map(|(i, j)| (i.min(j), i.max(j))).collect();
-    let statuses = [EdgeStatus::Up, EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
+fn the_report_of_a_large_bounded_run_stays_small() {
+    // The bench instance of 200 agents and 500 edges, laid out as a run lays
+    // it out, over 20 steps of a bounded run (every game a bracket), built
+    // without solving its games: a few edges attacked at each step.
+    let text = include_str!("../../../../bench/bounded/geometric-n200-m500.toml");
+    let scenario = Scenario::from_toml_str(text, "bench/bounded/geometric-n200-m500.toml").unwrap();
+    let graph = &scenario.model.graph;
+    let (n, m, steps) = (graph.n(), graph.m(), scenario.steps);
+    assert_eq!((n, m, steps), (200, 500, 20));
+    let placed = crate::layout(&scenario);
+    let statuses = [EdgeStatus::Recovered, EdgeStatus::Normal, EdgeStatus::Strong];
     #[expect(clippy::cast_precision_loss, reason = "small test values")]
     let data = ReportData {
-        name: "large".to_string(),
-        scenario_file: "large.toml".to_string(),
+        name: "geometric-n200-m500".to_string(),
+        scenario_file: "bench/bounded/geometric-n200-m500.toml".to_string(),
         n,
-        edges: edges.clone(),
-        positions: (0..n).map(|i| (i as f64 / n as f64, 0.5)).collect(),
-        layout: "a line".to_string(),
-        trajectory: (0..=20)
-            .map(|k| (0..n).map(|i| ((i * 7919 + k * 104_729) % 1000) as f64 / 997.0 - 0.5).collect())
+        edges: graph.edges().to_vec(),
+        positions: placed.points,
+        layout: placed.method,
+        trajectory: (0..=steps)
+            .map(|k| (0..n).map(|i| ((i * 7919 + k * 104_729) % 1000) as f64 / 997.0 - 0.5 + 1e-7 * i as f64).collect())
             .collect(),
-        steps: (0..20)
-            .map(|k| StepData {
-                k,
-                status: (0..edges.len()).map(|e| statuses[(e * 31 + k) % 4]).collect(),
-                attacker_energy: 1.0 + k as f64,
-                defender_energy: 0.5 * k as f64,
-                groups: 1,
+        steps: (0..steps)
+            .map(|k| {
+                let status: Vec<EdgeStatus> = (0..m)
+                    .map(|e| if (e * 31 + k * 7) % 23 == 0 { statuses[(e + k) % 3] } else { EdgeStatus::Up })
+                    .collect();
+                let groups = html::link_clusters(n, graph.edges(), &status).len();
+                StepData {
+                    k,
+                    status,
+                    attacker_energy: 5.0 + k as f64 / 7.0,
+                    defender_energy: 3.0 - k as f64 / 11.0,
+                    groups,
+                }
             })
             .collect(),
-        games: (0..20)
-            .map(|k| GameValue { k, player: None, value: Some(k as f64 / 3.0), lower: None, upper: None })
+        games: (0..steps)
+            .map(|k| GameValue {
+                k,
+                player: None,
+                value: None,
+                lower: Some(k as f64 / 3.0 + 0.123_456_789),
+                upper: Some(k as f64 / 2.0 + 0.987_654_321),
+            })
             .collect(),
         beliefs: Vec::new(),
-        summary: "summary".to_string(),
+        summary: "summary line of a bounded run\n".repeat(40),
         model: "{}".to_string(),
-        scenario_text: "[graph]\n".repeat(100),
+        scenario_text: text.to_string(),
     };
     let html = report_html(&data);
-    assert!(html.len() < 5_000_000, "{} bytes", html.len());
-    assert_eq!(html.matches("data-edge=").count(), 1000);
+    assert!(html.len() <= 5_000_000, "{} bytes", html.len());
+    assert_eq!(html.matches("data-edge=").count(), m);
+    assert_eq!(html.matches("data-agent=").count(), n);
+    assert!(html.matches("class=\"cluster\"").count() >= 1);
 }
