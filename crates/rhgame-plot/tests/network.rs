@@ -137,9 +137,11 @@ fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
     Some(tag.split_once(&format!(" {name}=\""))?.1.split('"').next().unwrap_or(""))
 }
 
-/// The opening tags of the SVG's elements named `element`.
+/// The opening tags of the SVG's elements named `element`, from the space
+/// before their first attribute.
 fn tags<'a>(svg: &'a str, element: &str) -> Vec<&'a str> {
-    svg.split(&format!("<{element} ")).skip(1).filter_map(|t| t.split_once('>').map(|t| t.0)).collect()
+    let open = format!("<{element}");
+    svg.split(&open).skip(1).filter(|t| t.starts_with(' ')).filter_map(|t| t.split_once('>').map(|t| t.0)).collect()
 }
 
 fn hex([r, g, b]: [u8; 3]) -> String {
