@@ -328,15 +328,12 @@ fn edge_legend(out: &mut String) {
 fn color_bar(out: &mut String, (min, max): (f64, f64)) {
     #[expect(clippy::cast_precision_loss, reason = "nine anchors")]
     let last = (VIRIDIS.len() - 1) as f64;
-    let stops: String = VIRIDIS
-        .iter()
-        .enumerate()
-        .map(|(i, &c)| {
-            #[expect(clippy::cast_precision_loss, reason = "nine anchors")]
-            let offset = i as f64 / last;
-            format!("<stop offset=\"{offset}\" stop-color=\"{}\"/>", css_rgb(c))
-        })
-        .collect();
+    let mut stops = String::new();
+    for (i, &c) in VIRIDIS.iter().enumerate() {
+        #[expect(clippy::cast_precision_loss, reason = "nine anchors")]
+        let offset = i as f64 / last;
+        let _ = write!(stops, "<stop offset=\"{offset}\" stop-color=\"{}\"/>", css_rgb(c));
+    }
     let _ = writeln!(
         out,
         "<div class=\"colorbar\" id=\"colorbar\"><span>x_i[k]: {}</span>\
