@@ -2,7 +2,7 @@
 // aggregate from the #sweep-data element and draws, for the result column
 // of #column, a line of its mean over the axis of #x with a band of +-1 std,
 // or with a second axis in #x2 a heatmap of the mean on the viridis scale
-// (the anchors of heatmap.rs's viridis, interpolated linearly in RGB as
+// (the anchors of color.rs's VIRIDIS, interpolated linearly in RGB as
 // there). The axes neither chosen nor determined by the chosen ones (and
 // the other fixed ones) are fixed at the value of a selector each. Every
 // point or cell carries data-point (aggregate.csv's point) and data-value

@@ -219,12 +219,7 @@ struct Embedded<'a> {
 /// opens from a file with no network.
 #[must_use]
 pub fn sweep_report_html(data: &SweepReportData) -> String {
-    let viridis = (0..=8u8)
-        .map(|i| {
-            let c = crate::heatmap::viridis(f64::from(i) / 8.0);
-            [c.0, c.1, c.2]
-        })
-        .collect();
+    let viridis = crate::color::VIRIDIS.to_vec();
     let embedded = Embedded { axes: &data.axes, results: &data.results, points: &data.points, viridis };
     let json = serde_json::to_string(&embedded).unwrap_or_else(|_| "{}".to_string()).replace('<', "\\u003c");
     let title = escape(&data.sweep_file);
