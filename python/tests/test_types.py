@@ -288,7 +288,7 @@ def test_a_scenario_without_types_has_no_beliefs() -> None:
     path4 = rhgame.Scenario.from_toml(PATH4).replace(**{"game.steps": 4})
     run = rhgame.run(path4)
     assert not any(c.startswith("belief_") for c in run.steps.columns)
-    assert list(run.games.columns) == ["game", "start", "value", "nodes", "seconds"]
+    assert list(run.games.columns) == ["game", "start", "value", "lower", "upper", "gap", "stopped_by", "nodes", "seconds"]
     assert list(run.beliefs.columns) == ["k"]
     assert len(run.beliefs) == 0 and run.beliefs["k"].dtype == np.int64
     assert "types" not in run.summary and "seed" not in run.summary
