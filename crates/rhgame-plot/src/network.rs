@@ -325,6 +325,11 @@ fn draw_panel<DB: DrawingBackend>(
             let ink = text_color(fill);
             let style = font(SMALL_SIZE).color(&ink).pos(Pos::new(HPos::Center, VPos::Center));
             cell.draw(&Text::new((i + 1).to_string(), p, style)).map_err(draw_err)?;
+        } else if agents <= MAX_LABELLED {
+            // Discs too close for numbers inside: the number beside its disc, up and to the right.
+            let style = font(SMALL_SIZE).color(&BLACK).pos(Pos::new(HPos::Left, VPos::Bottom));
+            let beside = (p.0 + radius, p.1 - radius);
+            cell.draw(&Text::new((i + 1).to_string(), beside, style)).map_err(draw_err)?;
         }
     }
     Ok(())
