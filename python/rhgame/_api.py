@@ -6,9 +6,10 @@ from __future__ import annotations
 import json
 import operator
 import os
+import sys
 import warnings
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Dict, List, Mapping, NamedTuple, Optional, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 import numpy as np
 
@@ -297,7 +298,62 @@ class Run:
         )
 
 
-def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[int] = None) -> Run:
+#: What ``run(..., progress=)`` hands its function, about every quarter second.
+Progress = Dict[str, Any]
+
+
+def _progress_function(progress: Any) -> Tuple[Optional[Callable[[Progress], None]], Callable[[], None]]:
+    """The function to report progress to for ``progress=`` (``None``,
+    ``False``, ``True`` or a callable), and what to call at the end."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if callable(progress):
+        return progress, lambda: None
+    if progress is not True:
+        raise TypeError(f"progress must be True, False, None or a function of one dict, not {type(progress).__name__}")
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        shown = {"line": ""}
+
+        def to_stderr(p: Progress) -> None:
+            line = f"rhgame: {p['games_done']}/{p['games']} games, {p['nodes']:,} nodes, {p['seconds']:.0f} s"
+            if p["lower"] is not None:
+                line += f", game's bracket [{p['lower']:.6g}, {p['upper']:.6g}]"
+            sys.stderr.write("\r" + line.ljust(len(shown["line"])))
+            sys.stderr.flush()
+            shown["line"] = line
+
+        def end_line() -> None:
+            if shown["line"]:
+                sys.stderr.write("\n")
+                sys.stderr.flush()
+
+        return to_stderr, end_line
+    bar = None
+
+    def to_bar(p: Progress) -> None:
+        nonlocal bar
+        if bar is None:
+            bar = tqdm(total=p["games"], unit="game", desc="rhgame")
+        bar.n = p["games_done"]
+        bar.set_postfix(nodes=f"{p['nodes']:.3g}", refresh=False)
+        bar.refresh()
+
+    def close_bar() -> None:
+        if bar is not None:
+            bar.close()
+
+    return to_bar, close_bar
+
+
+def run(
+    scenario: ScenarioLike,
+    solver: Optional[str] = None,
+    threads: Optional[int] = None,
+    *,
+    progress: Union[bool, None, Callable[[Progress], None]] = None,
+) -> Run:
     """Runs the rolling-horizon game of ``scenario`` (paper Secs. 2.1 and 4).
 
     Args:
@@ -310,6 +366,14 @@ def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[
             ``game.time_limit`` and ``game.node_limit``.
         threads: Threads for the search; ``None`` uses every core. The
             results do not depend on it.
+        progress: ``True`` shows the progress of a long solve (a ``tqdm``
+            bar when tqdm is installed, else a line on stderr); a function
+            is called about every quarter second with a dict:
+            ``games_done``, ``games``, ``nodes`` (visited so far, as the
+            command line's bar counts them), ``seconds``, and ``lower`` and
+            ``upper`` (the bounded solver's bracket on the game being
+            solved, else ``None``); an exception it raises stops the run.
+            The results do not depend on it.
 
     Warns:
         ScenarioWarning: For each of the paper's assumptions the scenario breaks.
@@ -323,7 +387,11 @@ def run(scenario: ScenarioLike, solver: Optional[str] = None, threads: Optional[
     s = _scenario(scenario)
     for remark in s.warnings:
         warnings.warn(f"{s.file}: {remark}", ScenarioWarning, stacklevel=2)
-    return Run(_run(s, solver, threads), s)
+    report, finish = _progress_function(progress)
+    try:
+        return Run(_run(s, solver, threads, report), s)
+    finally:
+        finish()
 
 
 def analyze(

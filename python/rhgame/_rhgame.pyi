@@ -1,7 +1,7 @@
 """Type stubs of the native module ``rhgame._rhgame`` (Rust, PyO3)."""
 
 import os
-from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Tuple, Union
 
 __version__: str
 
@@ -181,7 +181,12 @@ class RunData:
     def report_html(self) -> str:
         """The run's HTML report, ``rhgame run --report``'s ``report.html``."""
 
-def run(scenario: Scenario, solver: Optional[str] = None, threads: Optional[int] = None) -> RunData:
+def run(
+    scenario: Scenario,
+    solver: Optional[str] = None,
+    threads: Optional[int] = None,
+    progress: Optional[Callable[[Dict[str, Any]], None]] = None,
+) -> RunData:
     """Runs the rolling-horizon game; see :func:`rhgame.run`."""
 
 def analyze(

@@ -7,6 +7,8 @@
 //! that Python sees the same values.
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -92,14 +94,57 @@ fn with_beliefs<'py>(
     columns::table(py, columns.iter().enumerate().map(|(c, column)| (column, rows.iter().map(|r| &r[c]).collect())))
 }
 
-/// Simulates `scenario` on `threads` workers, interruptibly.
-fn simulate(py: Python<'_>, scenario: Arc<Scenario>, threads: Option<i64>) -> PyResult<Result<Run, RunError>> {
+/// Counts the games solved, for progress reports.
+struct GamesDone(Arc<AtomicUsize>);
+
+impl rolling::Observer for GamesDone {
+    fn on_game(&mut self, _game: &rolling::GameRecord) {
+        self.0.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+/// Simulates `scenario` on `threads` workers, interruptibly; `progress`
+/// (if any) is called about every quarter second with a dict: `games_done`,
+/// `games` (the games of the run), `nodes` (visited so far, the count the
+/// command line's progress bar shows), `seconds` (since the start), and
+/// `lower` and `upper`, the bounded solver's bracket on the game being
+/// solved (`None` for the other solvers).
+fn simulate(
+    py: Python<'_>,
+    scenario: Arc<Scenario>,
+    threads: Option<i64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Result<Run, RunError>> {
     let pool = pool(threads)?;
-    interrupt::run(py, move |monitor: &Monitor| {
+    let done = Arc::new(AtomicUsize::new(0));
+    let counted = Arc::clone(&done);
+    let games = scenario.steps.div_ceil(scenario.period);
+    let work = move |monitor: &Monitor| {
+        let mut observer = GamesDone(counted);
         pool.install(|| {
-            rolling::simulate_monitored(scenario.spec(), scenario.solver.build().as_ref(), &mut [], Some(monitor))
+            rolling::simulate_monitored(
+                scenario.spec(),
+                scenario.solver.build().as_ref(),
+                &mut [&mut observer],
+                Some(monitor),
+            )
         })
-    })
+    };
+    let Some(progress) = progress else { return interrupt::run(py, work) };
+    let start = Instant::now();
+    let mut tick = |py: Python<'_>, monitor: &Monitor| -> PyResult<()> {
+        let report = PyDict::new(py);
+        report.set_item("games_done", done.load(Ordering::Relaxed).min(games))?;
+        report.set_item("games", games)?;
+        report.set_item("nodes", monitor.nodes())?;
+        report.set_item("seconds", start.elapsed().as_secs_f64())?;
+        let bracket = monitor.bracket();
+        report.set_item("lower", bracket.map(|b| b.0))?;
+        report.set_item("upper", bracket.map(|b| b.1))?;
+        progress.call1((report,))?;
+        Ok(())
+    };
+    interrupt::run_watched(py, work, Some(&mut tick))
 }
 
 /// The step column of `Run.beliefs`.
@@ -231,10 +276,17 @@ impl RunData {
 
 /// Runs the rolling-horizon game of `scenario`.
 #[pyfunction]
-#[pyo3(signature = (scenario, solver = None, threads = None))]
-pub fn run(py: Python<'_>, scenario: &PyScenario, solver: Option<&str>, threads: Option<i64>) -> PyResult<RunData> {
+#[pyo3(signature = (scenario, solver = None, threads = None, progress = None))]
+pub fn run(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    solver: Option<&str>,
+    threads: Option<i64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<RunData> {
     let chosen = with_solver(scenario, solver)?;
-    let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_run(scenario.file(), &e))?;
+    let run =
+        simulate(py, Arc::clone(&chosen), threads, progress)?.map_err(|e| errors::from_run(scenario.file(), &e))?;
     Ok(RunData { scenario: chosen, file: scenario.file().to_string(), run })
 }
 
@@ -257,7 +309,7 @@ pub fn analyze(
         interrupt::run(py, move |_monitor: &Monitor| Analysis::new(&worked_file, &worked, theta_budget))?
             .map_err(|e| errors::from_theory(&file, &e))?;
     if check {
-        let run = simulate(py, Arc::clone(&chosen), threads)?.map_err(|e| errors::from_run(&file, &e))?;
+        let run = simulate(py, Arc::clone(&chosen), threads, None)?.map_err(|e| errors::from_run(&file, &e))?;
         check::attach(&mut analysis, &chosen, &run);
     }
     Ok(analysis.to_json())

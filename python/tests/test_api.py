@@ -6,7 +6,7 @@ from __future__ import annotations
 import pickle
 import sys
 from pathlib import Path
-from typing import Any, Dict
+from typing import Any, Dict, List
 
 import numpy as np
 import pytest
@@ -174,6 +174,57 @@ def test_networkx_graph_section_is_merged_into_the_graph_of_g() -> None:
     assert caught.value.key == "graph.n"
     with pytest.raises(rhgame.ScenarioError, match=r"graph.weights_shceme"):
         rhgame.from_networkx(G, x0=x0, graph={"weights_shceme": "metropolis"}, weight=0.01, **PARAMS)
+
+
+def test_progress_reports_reach_the_function_and_its_exception_stops_the_run() -> None:
+    nx = pytest.importorskip("networkx")
+    # The exact solver on the karate club takes minutes: only the reports end it.
+    G = nx.karate_club_graph()
+    scenario = rhgame.from_networkx(
+        G, x0=[(-1.0) ** i * i / 34 for i in range(34)], graph={"weights_scheme": "metropolis"},
+        attacker={"kappa": 4, "rho": 4, "beta": 1, "beta_strong": 2},
+        defender={"kappa": 2, "rho": 2, "beta": 1}, game={"a": 0.9, "b": 0.1, "horizon": 2, "steps": 3},
+    )
+    seen: List[Dict[str, Any]] = []
+
+    class Enough(Exception):
+        pass
+
+    def report(p: Dict[str, Any]) -> None:
+        seen.append(dict(p))
+        if len(seen) == 2:
+            raise Enough
+
+    with pytest.raises(Enough):
+        rhgame.run(scenario, progress=report)
+    assert set(seen[0]) == {"games_done", "games", "nodes", "seconds", "lower", "upper"}
+    assert [p["games"] for p in seen] == [3, 3] and all(p["games_done"] == 0 for p in seen)
+    assert seen[0]["seconds"] < seen[1]["seconds"] and seen[0]["nodes"] <= seen[1]["nodes"]
+    assert seen[1]["lower"] is None, "the exact solver has no bracket"
+    with pytest.raises(TypeError, match="progress must be True, False, None or a function"):
+        rhgame.run(scenario, progress="yes")  # type: ignore[arg-type]
+
+
+def test_progress_true_without_tqdm_writes_one_line_to_stderr(
+    path4_run: rhgame.Run, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setitem(sys.modules, "tqdm", None)
+    monkeypatch.setitem(sys.modules, "tqdm.auto", None)
+    from rhgame import _api
+
+    report, finish = _api._progress_function(True)
+    assert report is not None
+    report({"games_done": 2, "games": 10, "nodes": 12345, "seconds": 3.2, "lower": None, "upper": None})
+    report({"games_done": 3, "games": 10, "nodes": 23456, "seconds": 4.0, "lower": 1.5, "upper": 2.0})
+    finish()
+    err = capsys.readouterr().err
+    assert err.endswith("\n") and err.count("\n") == 1
+    last = err.rsplit("\r", 1)[-1]
+    assert last.startswith("rhgame: 3/10 games, 23,456 nodes, 4 s, game's bracket [1.5, 2]"), err
+    # A quick run with progress gives the run without it.
+    assert rhgame.run(path4_run.scenario, progress=True).summary["total_applied_utility"] == (
+        path4_run.summary["total_applied_utility"]
+    )
 
 
 def test_edge_steps_are_steps_csv_in_long_form(path4_run: rhgame.Run) -> None:
