@@ -225,6 +225,8 @@ struct Request<'a> {
     first_col: String,
     /// The mean of the `--y` column.
     value_col: String,
+    /// Its standard deviation over the initial states, when the file has it.
+    std_col: Option<String>,
     /// The other axes (neither `--x` nor `--x2`).
     others: Vec<String>,
     title: String,
@@ -327,9 +329,15 @@ impl Request<'_> {
     fn lines(&self) -> Result<Chart> {
         let table = &self.table;
         let splitting = self.splitting();
-        let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64)>> = BTreeMap::new();
+        // Each point with its spread: the mean +- one standard deviation
+        // over the initial states (aggregate.csv's `_std`), when there is one.
+        let mut groups: BTreeMap<Vec<String>, Vec<(f64, f64, f64)>> = BTreeMap::new();
         for row in table.rows() {
-            let point = (table.number(row, &self.first_col)?, table.number(row, &self.value_col)?);
+            let std = match &self.std_col {
+                Some(col) => table.number(row, col)?,
+                None => f64::NAN,
+            };
+            let point = (table.number(row, &self.first_col)?, table.number(row, &self.value_col)?, std);
             groups.entry(self.series_key(&splitting, row)).or_default().push(point);
         }
         let y_words = label(&self.args.y);
@@ -338,7 +346,10 @@ impl Request<'_> {
             .map(|(key, mut points)| {
                 points.sort_by(|p, q| p.0.total_cmp(&q.0));
                 let name = if key.is_empty() { y_words.symbol.clone() } else { key.join(", ") };
-                Series::new(name, points)
+                let spread = points.iter().any(|p| p.2 > 0.0);
+                let band =
+                    if spread { points.iter().map(|&(_, y, sd)| (y - sd, y + sd)).collect() } else { Vec::new() };
+                Series::new(name, points.into_iter().map(|(x, y, _)| (x, y)).collect()).with_band(band)
             })
             .collect();
         Ok(line_chart(&LineChart {
@@ -365,9 +376,13 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         .filter(|a| **a != args.x && Some(*a) != args.x2.as_ref())
         .map(|a| table.axis(a, "axis"))
         .collect::<Result<_>>()?;
-    let title = args.title.clone().unwrap_or_else(|| format!("{} (mean over initial states)", label(&args.y).text));
+    let std_name = format!("{}_std", args.y);
+    let std_col = table.file.column(&std_name).is_some().then_some(std_name);
+    let banded = std_col.is_some() && args.x2.is_none() && table.numeric(&first_col);
+    let over = if banded { "mean \u{b1} one std over initial states, shaded" } else { "mean over initial states" };
+    let title = args.title.clone().unwrap_or_else(|| format!("{} ({over})", label(&args.y).text));
     let x_label = args.x_label.clone().unwrap_or_else(|| label(&args.x).text);
-    let request = Request { args, table, first_col, value_col, others, title, x_label };
+    let request = Request { args, table, first_col, value_col, std_col, others, title, x_label };
     let (chart, stem) = if let Some(x2_name) = &args.x2 {
         (request.heatmap(x2_name)?, format!("plot-{}-vs-{}-{}", args.y, args.x, x2_name))
     } else if request.table.numeric(&request.first_col) {

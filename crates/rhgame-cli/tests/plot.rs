@@ -149,6 +149,60 @@ fn the_out_name_decides_the_format() {
     }
 }
 
+/// The font size of the SVG text whose body is `body`.
+fn font_size(svg: &str, body: &str) -> Option<f64> {
+    svg.split("<text ").skip(1).find_map(|t| {
+        let (attrs, rest) = t.split_once('>')?;
+        if rest.split_once("</text>")?.0.trim() != body {
+            return None;
+        }
+        attrs.split("font-size=\"").nth(1)?.split('"').next()?.parse().ok()
+    })
+}
+
+#[test]
+fn line_plots_shade_one_standard_deviation_and_long_titles_fit() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = sweep(tmp.path());
+    let target = tmp.path().join("spread.svg");
+    let o =
+        rhgame(&["plot", dir.to_str().unwrap(), "--x", "game.a", "--y", "final_z", "--out", target.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(&target).unwrap();
+    let title = "final state difference z_{K-1} (mean \u{b1} one std over initial states, shaded)";
+    assert!(has(&svg, title), "{:?}", texts(&svg));
+    // One band per line whose points spread over the initial states: the
+    // four lines of (rho_A, h), each over three initial states.
+    let aggregate = std::fs::read_to_string(dir.join("aggregate.csv")).unwrap();
+    let header: Vec<&str> = aggregate.lines().next().unwrap().split(',').collect();
+    let std_at = header.iter().position(|c| *c == "final_z_std").unwrap();
+    let spread = aggregate.lines().skip(1).filter(|l| l.split(',').nth(std_at).unwrap() != "0").count();
+    assert!(spread > 0, "the sweep spreads");
+    let bands = svg.matches("<polygon opacity=\"0.15\"").count();
+    assert_eq!(bands, 4, "one band per line");
+
+    // A title too long for the plot is drawn smaller, not cut.
+    let long = "a title long enough that at the default size it would run off the left edge of the plot, as some \
+                column names with their words do";
+    let target = tmp.path().join("long.svg");
+    let o = rhgame(&[
+        "plot",
+        dir.to_str().unwrap(),
+        "--x",
+        "game.a",
+        "--y",
+        "final_z",
+        "--title",
+        long,
+        "--out",
+        target.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let small = font_size(&std::fs::read_to_string(&target).unwrap(), long).expect("the long title");
+    let usual = font_size(&svg, title).expect("the default title");
+    assert!(small < usual, "{small} < {usual}");
+}
+
 #[test]
 fn titles_and_axis_labels_can_be_given() {
     let tmp = tempfile::tempdir().unwrap();

@@ -15,8 +15,8 @@ use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::line::series_color;
 use crate::style::{
-    AXIS_DESC_SIZE, MARKER_RADIUS, Sample, Shape, TICK_SIZE, TITLE_SIZE, column_legend, draw_err, draw_marker, font,
-    format_number, legend_width, name_at, ticked, value_axis,
+    AXIS_DESC_SIZE, MARKER_RADIUS, Sample, Shape, TICK_SIZE, column_legend, draw_err, draw_marker, font, format_number,
+    legend_width, name_at, ticked, title_font, value_axis,
 };
 
 /// A bar chart: what [`crate::bar_chart`] draws.
@@ -101,7 +101,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Bar
     let baseline = 0.0_f64.clamp(y_range.start, y_range.end);
 
     let mut chart = ChartBuilder::on(&plot_area)
-        .caption(&spec.title, font(TITLE_SIZE))
+        .caption(&spec.title, title_font(&plot_area, &spec.title))
         .margin(16)
         .x_label_area_size(64)
         .y_label_area_size(96)

@@ -8,8 +8,8 @@ use rhgame::format::run::EdgeStatus;
 
 use crate::error::PlotError;
 use crate::style::{
-    AXIS_DESC_SIZE, DOUBLE_SPACING, Dash, MARKER_RADIUS, Sample, Shape, TICK_SIZE, TITLE_SIZE, draw_err, draw_marker,
-    draw_path, font, nice_ticks, row_legend, row_legend_height, thin, ticked,
+    AXIS_DESC_SIZE, DOUBLE_SPACING, Dash, MARKER_RADIUS, Sample, Shape, TICK_SIZE, draw_err, draw_marker, draw_path,
+    font, nice_ticks, row_legend, row_legend_height, thin, ticked, title_font,
 };
 
 #[expect(clippy::cast_precision_loss, reason = "a step index, far below 2^52")]
@@ -88,7 +88,7 @@ pub(crate) fn draw_edges<DB: DrawingBackend>(
     let max_rows = usize::try_from(plot_area.dim_in_pixel().1 / 18).unwrap_or(1);
 
     let mut chart = ChartBuilder::on(&plot_area)
-        .caption(&spec.title, font(TITLE_SIZE))
+        .caption(&spec.title, title_font(&plot_area, &spec.title))
         .margin(16)
         .margin_bottom(0)
         .x_label_area_size(64)

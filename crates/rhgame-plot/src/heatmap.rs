@@ -15,8 +15,8 @@ use crate::color::{MISSING, text_color, viridis};
 use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::style::{
-    AXIS_DESC_SIZE, Dash, LEGEND_SIZE, Sample, TICK_SIZE, TITLE_SIZE, axis_range, draw_err, font, format_number,
-    name_at, nice_ticks, row_legend, row_legend_height, ticked,
+    AXIS_DESC_SIZE, Dash, LEGEND_SIZE, Sample, TICK_SIZE, axis_range, draw_err, font, format_number, name_at,
+    nice_ticks, row_legend, row_legend_height, ticked, title_font,
 };
 
 /// A heatmap: what [`crate::heatmap`] draws.
@@ -227,7 +227,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
     let y_ticks = ticks(&spec.y, &y_range, max_y, !categories.y.is_empty());
     let tick_text = |names: &[String], v: f64| if names.is_empty() { format_number(v) } else { name_at(names, v) };
     let mut chart = ChartBuilder::on(&plot_area)
-        .caption(&spec.title, font(TITLE_SIZE))
+        .caption(&spec.title, title_font(&plot_area, &spec.title))
         .margin(16)
         .x_label_area_size(64)
         .y_label_area_size(y_area)

@@ -15,8 +15,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::style::{
-    AXIS_DESC_SIZE, DASH, Dash, GAP, LEGEND_SIZE, MARKER_RADIUS, PALETTE, Sample, Shape, TICK_SIZE, TITLE_SIZE,
-    axis_range, column_legend, draw_err, draw_marker, font, format_number, legend_width, nice_ticks, ticked,
+    AXIS_DESC_SIZE, DASH, Dash, GAP, LEGEND_SIZE, MARKER_RADIUS, PALETTE, Sample, Shape, TICK_SIZE, axis_range,
+    column_legend, draw_err, draw_marker, font, format_number, legend_width, nice_ticks, ticked, title_font,
     value_axis,
 };
 
@@ -57,13 +57,24 @@ pub struct Series {
     /// The palette slot of its colour; `None`: its position in the chart.
     /// Two series with one slot share a colour (h = 2 solid and dashed).
     pub color: Option<usize>,
+    /// A band (low, high) around each point, drawn light in the series'
+    /// colour under the lines (a spread such as the mean +- one standard
+    /// deviation); empty for none. One entry per point.
+    pub band: Vec<(f64, f64)>,
 }
 
 impl Series {
     /// A solid series.
     #[must_use]
     pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { name: name.into(), points, dashed: false, color: None }
+        Series { name: name.into(), points, dashed: false, color: None, band: Vec::new() }
+    }
+
+    /// The same series with the band `band`, (low, high) per point.
+    #[must_use]
+    pub fn with_band(mut self, band: Vec<(f64, f64)>) -> Self {
+        self.band = band;
+        self
     }
 
     /// The same series, dashed.
@@ -152,7 +163,11 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
 
     let xs = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(spec.markers.iter().map(|m| m.x));
     let x_range = axis_range(xs, 0.0);
-    let y_values: Vec<f64> = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).collect();
+    let y_values: Vec<f64> = spec
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1).chain(s.band.iter().flat_map(|&(lo, hi)| [lo, hi])))
+        .collect();
     let (mut y_range, y_ticks) = value_axis(&y_values, spec.y_scale, 10);
     if spec.markers.iter().any(|m| m.x.is_finite() && !m.label.is_empty()) {
         // Headroom for the marker labels, which sit at the top of the plot.
@@ -160,7 +175,7 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
     }
 
     let mut chart = ChartBuilder::on(&plot_area)
-        .caption(&spec.title, font(TITLE_SIZE))
+        .caption(&spec.title, title_font(&plot_area, &spec.title))
         .margin(16)
         .x_label_area_size(64)
         .y_label_area_size(96)
@@ -188,6 +203,22 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
         let style = font(LEGEND_SIZE).color(&grey).pos(Pos::new(anchor, VPos::Top));
         let label = EmptyElement::at((m.x, y_range.end)) + Text::new(m.label.clone(), (dx, 6), style);
         chart.draw_series(std::iter::once(label)).map_err(draw_err)?;
+    }
+
+    // The bands first, under every line: one polygon per run of points
+    // whose band ends are finite.
+    for (i, s) in spec.series.iter().enumerate() {
+        let color = s.color_of(i);
+        let banded: Vec<(f64, f64, f64)> =
+            s.points.iter().zip(&s.band).map(|(&(x, _), &(lo, hi))| (x, lo, hi)).collect();
+        for run in banded.split(|(x, lo, hi)| !(x.is_finite() && lo.is_finite() && hi.is_finite())) {
+            if run.len() < 2 {
+                continue;
+            }
+            let outline: Vec<(f64, f64)> =
+                run.iter().map(|&(x, lo, _)| (x, lo)).chain(run.iter().rev().map(|&(x, _, hi)| (x, hi))).collect();
+            chart.draw_series(std::iter::once(Polygon::new(outline, color.mix(0.15).filled()))).map_err(draw_err)?;
+        }
     }
 
     let (columns, rows) = chart.plotting_area().get_pixel_range();

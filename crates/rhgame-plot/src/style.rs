@@ -47,6 +47,25 @@ pub(crate) fn font(size: f64) -> TextStyle<'static> {
     TextStyle::from((FAMILY, size).into_font()).color(&BLACK)
 }
 
+/// The font of a chart's title `text` over `area`: [`TITLE_SIZE`], or
+/// smaller (down to [`MIN_TITLE_SIZE`]) so that a long title fits the
+/// area's width rather than running off its left edge.
+pub(crate) fn title_font<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, text: &str) -> TextStyle<'static> {
+    let room = f64::from(area.dim_in_pixel().0) - 40.0;
+    let mut size = TITLE_SIZE;
+    while size > MIN_TITLE_SIZE {
+        let wide = area.estimate_text_size(text, &font(size)).map_or(0.0, |(w, _)| f64::from(w));
+        if wide <= room {
+            break;
+        }
+        size = (size * 0.92).max(MIN_TITLE_SIZE);
+    }
+    font(size)
+}
+
+/// The smallest font size [`title_font`] shrinks a title to.
+pub(crate) const MIN_TITLE_SIZE: f64 = 16.0;
+
 /// Turns any drawing error into a [`PlotError`].
 pub(crate) fn draw_err<E: std::fmt::Display>(e: E) -> PlotError {
     PlotError::Draw(e.to_string())
