@@ -264,14 +264,27 @@ class Run:
         returns the axes. Needs matplotlib."""
         return _plot.states(self.trajectory, _plot.run_name(self.scenario.file), ax, title)
 
-    def plot_edges(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
+    def plot_edges(
+        self, ax: Optional["Axes"] = None, *, title: Optional[str] = None, attacked_only: Optional[bool] = None
+    ) -> "Axes":
         """Plots each edge's status over k (the paper's Figs. 2 and 4) as the
         command line's edge chart draws it: a thick black line when not
         attacked, a blue double line when recovered, red dashes when
         normally attacked and not recovered, a purple cross (no line) when
         strongly attacked; every step drawn on its own. One row per edge,
-        the first on top; returns the axes. Needs matplotlib."""
-        return _plot.edges(self.edge_status(), self.scenario.edges, _plot.run_name(self.scenario.file), ax, title)
+        the first on top; with ``attacked_only`` only the edges attacked at
+        some step (``None``: so above 40 edges, as ``edges.svg``); returns
+        the axes. Needs matplotlib."""
+        status, edges = self.edge_status(), self.scenario.edges
+        if attacked_only is None:
+            attacked_only = len(edges) > _plot.ATTACKED_ONLY_ABOVE
+        name = _plot.run_name(self.scenario.file)
+        rows = [e for e in range(len(edges)) if (status[e] != _plot.INTACT).any()]
+        if attacked_only and 0 < len(rows) < len(edges):
+            if title is None:
+                title = f"{name}: edges of $G^D_k$ (the {len(rows)} of {len(edges)} edges ever attacked)"
+            status, edges = status[rows], [edges[e] for e in rows]
+        return _plot.edges(status, edges, name, ax, title)
 
     def plot_network(self, k: int, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
         """Draws the network at step ``k`` (0 <= k < K) with matplotlib, as

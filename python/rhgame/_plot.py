@@ -143,6 +143,10 @@ def edges(
     return ax
 
 
+#: Graphs with more edges than this draw only the edges ever attacked in
+#: ``Run.plot_edges`` by default (as ``edges.svg``).
+ATTACKED_ONLY_ABOVE = 40
+
 #: Agents are labelled with their number when there are at most this many
 #: (as in ``network.svg``).
 MAX_LABELLED = 40

@@ -151,3 +151,18 @@ def test_needs_matplotlib(path4_run: rhgame.Run, monkeypatch: pytest.MonkeyPatch
     monkeypatch.setitem(sys.modules, "matplotlib", None)
     with pytest.raises(ImportError, match=r"Run.plot_network needs matplotlib"):
         path4_run.plot_network(0)
+
+
+def test_plot_edges_can_keep_only_the_edges_ever_attacked(at_root: Path) -> None:
+    run = _run("examples/ten-graphml.toml")
+    status = run.edge_status()
+    attacked = [f"{i}-{j}" for e, (i, j) in enumerate(run.scenario.edges) if (status[e] != 0).any()]
+    assert 0 < len(attacked) < run.scenario.m
+    ax = run.plot_edges(attacked_only=True)
+    assert [t.get_text() for t in ax.get_yticklabels()] == list(reversed(attacked))
+    assert f"the {len(attacked)} of {run.scenario.m} edges ever attacked" in ax.get_title()
+    plt.close(ax.figure)
+    # Up to 40 edges, every edge by default.
+    ax = run.plot_edges()
+    assert len(ax.get_yticklabels()) == run.scenario.m
+    plt.close(ax.figure)

@@ -42,6 +42,14 @@ pub struct RunArgs {
     /// from 0 to K-1 (default: the first, middle and last step).
     #[arg(long, value_name = "K,K,...", value_parser = crate::input::parse_steps)]
     network_steps: Option<crate::input::StepList>,
+    /// edges.svg draws only the edges ever attacked (the default above 40
+    /// edges).
+    #[arg(long, conflicts_with = "all_edges")]
+    attacked_only: bool,
+    /// edges.svg draws every edge, attacked or not (the default up to 40
+    /// edges).
+    #[arg(long)]
+    all_edges: bool,
     /// Override the scenario's node budget per game (game.max_nodes).
     #[arg(long, value_name = "N", value_parser = crate::input::parse_budget)]
     max_nodes: Option<u64>,
@@ -91,6 +99,9 @@ pub struct RunOutput<'a> {
     pub network_steps: &'a [usize],
     /// Also the PNG pictures.
     pub png: bool,
+    /// edges.svg with a row only for the edges ever attacked (`None`: so
+    /// above [`rhgame_plot::ATTACKED_ONLY_ABOVE`] edges).
+    pub attacked_only: Option<bool>,
 }
 
 impl RunOutput<'_> {
@@ -111,7 +122,8 @@ impl RunOutput<'_> {
         out.add(files::TRAJECTORY, trajectory);
         out.add(files::SUMMARY, summary.to_json().into_bytes());
         let states = rhgame_plot::states_chart(run, &format!("{name}: agent states"));
-        let edges = rhgame_plot::edges_chart(scenario, run, &format!("{name}: edges of G^D_k"));
+        let attacked_only = self.attacked_only.unwrap_or(scenario.model.graph.m() > rhgame_plot::ATTACKED_ONLY_ABOVE);
+        let edges = rhgame_plot::edges_chart_of(scenario, run, &format!("{name}: edges of G^D_k"), attacked_only);
         let network = rhgame_plot::network_chart(scenario, run, self.network_steps, &format!("{name}: the network"));
         let beliefs = rhgame_plot::beliefs_chart(scenario, run, &format!("{name}: beliefs about the types"));
         out.add("states.svg", states.svg()?.into_bytes());
@@ -178,7 +190,14 @@ pub fn run(args: &RunArgs) -> Result<()> {
     .with_context(|| file.clone())?;
     let report_text = if args.report { Some(crate::report::scenario_text(&args.scenario)?) } else { None };
     let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
-    let files = RunOutput { file: &file, name: &name, network_steps: &network_steps, png: args.png };
+    let attacked_only = if args.attacked_only {
+        Some(true)
+    } else if args.all_edges {
+        Some(false)
+    } else {
+        None
+    };
+    let files = RunOutput { file: &file, name: &name, network_steps: &network_steps, png: args.png, attacked_only };
     let mut out = Output::default();
     let summary = files.render(&mut out, &scenario, &run, report_text.as_deref())?;
     let json = summary.to_json();

@@ -597,3 +597,41 @@ fn the_readme_opens_with_the_summary_the_first_command_prints() {
     let got: Vec<String> = printed.lines().filter(|l| !l.starts_with("  wrote ")).map(untimed).collect();
     assert_eq!(shown, got);
 }
+
+/// The edge labels ("i-j") among the texts of an SVG chart, in file order.
+fn edge_rows(svg: &str) -> Vec<String> {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|t| t.split_once('>')?.1.split_once("</text>").map(|(body, _)| body.trim().to_string()))
+        .filter(|t| t.split_once('-').is_some_and(|(i, j)| i.parse::<usize>().is_ok() && j.parse::<usize>().is_ok()))
+        .collect()
+}
+
+#[test]
+fn edges_chart_rows_are_the_edges_ever_attacked_above_40_edges() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |name: &str, extra: &[&str]| {
+        let out = out_dir(&tmp, name);
+        let mut args = vec!["run", "examples/sensor-50.toml", "--out", out.to_str().unwrap(), "--quiet"];
+        args.extend_from_slice(extra);
+        let o = rhgame_in(&examples_dir().join(".."), &args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        out
+    };
+    let default = run("default", &[]);
+    // The edges attacked at some step, from steps.csv's strong and normal sets.
+    let steps = std::fs::read_to_string(default.join("steps.csv")).unwrap();
+    let mut attacked = std::collections::BTreeSet::new();
+    for line in steps.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        for cell in &cells[1..3] {
+            attacked.extend(cell.split_whitespace().map(str::to_string));
+        }
+    }
+    let rows = edge_rows(&std::fs::read_to_string(default.join("edges.svg")).unwrap());
+    assert!(!attacked.is_empty() && attacked.len() < 120, "{attacked:?}");
+    assert_eq!(rows.iter().cloned().collect::<std::collections::BTreeSet<_>>(), attacked);
+    let all = run("all", &["--all-edges"]);
+    let every = edge_rows(&std::fs::read_to_string(all.join("edges.svg")).unwrap());
+    assert!(every.len() > rows.len(), "every edge has a row: {} > {}", every.len(), rows.len());
+}

@@ -100,18 +100,45 @@ const ROW_PITCH: u32 = 30;
 /// and each status differs from the others in colour and in shape. The
 /// chart grows taller than 600 pixels for graphs of more than about 15
 /// edges.
+///
+/// Above [`ATTACKED_ONLY_ABOVE`] edges only the edges ever attacked get a
+/// row ([`edges_chart_of`] chooses).
 #[must_use]
 pub fn edges_chart(scenario: &Scenario, run: &Run, title: &str) -> Chart {
+    edges_chart_of(scenario, run, title, scenario.model.graph.m() > ATTACKED_ONLY_ABOVE)
+}
+
+/// Graphs with more edges than this draw, by default, only the edges
+/// ever attacked in [`edges_chart`].
+pub const ATTACKED_ONLY_ABOVE: usize = 40;
+
+/// [`edges_chart`] with a row for every edge, or with `attacked_only` a
+/// row for each edge attacked (normally or strongly) at some step, in edge
+/// order; the title then says how many of the graph's edges are shown.
+/// A run that attacks no edge keeps every row.
+#[must_use]
+pub fn edges_chart_of(scenario: &Scenario, run: &Run, title: &str, attacked_only: bool) -> Chart {
     let graph = &scenario.model.graph;
-    let labels: Vec<String> = graph.edges().iter().map(|&(i, j)| format!("{}-{}", i + 1, j + 1)).collect();
+    let m = graph.m();
+    let status_of = |e: usize| run.steps.iter().map(move |s| EdgeStatus::of(&s.actions, e));
+    let attacked: Vec<usize> = (0..m).filter(|&e| status_of(e).any(|s| s != EdgeStatus::Up)).collect();
+    let (shown, title) = if attacked_only && !attacked.is_empty() && attacked.len() < m {
+        let note = format!("{title} (the {} of {m} edges ever attacked)", attacked.len());
+        (attacked, note)
+    } else {
+        ((0..m).collect(), title.to_string())
+    };
+    let labels: Vec<String> =
+        shown.iter().map(|&e| graph.edges()[e]).map(|(i, j)| format!("{}-{}", i + 1, j + 1)).collect();
     let steps = run
         .steps
         .iter()
         .map(|s| {
-            let status = (0..labels.len()).map(|e| EdgeStatus::of(&s.actions, e)).collect();
+            let status = shown.iter().map(|&e| EdgeStatus::of(&s.actions, e)).collect();
             (s.k, status)
         })
         .collect();
+    let title = title.as_str();
     let rows = u32::try_from(labels.len()).unwrap_or(u32::MAX);
     let height = rows.saturating_mul(ROW_PITCH).saturating_add(180).clamp(DEFAULT_SIZE.1, MAX_SIDE);
     Chart::new(Body::Edges(EdgeTimeline { title: title.to_string(), labels, steps }), (DEFAULT_SIZE.0, height))
