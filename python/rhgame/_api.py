@@ -261,7 +261,9 @@ class Run:
     def plot_states(self, ax: Optional["Axes"] = None, *, title: Optional[str] = None) -> "Axes":
         """Plots the agent states x_i[k] over k, one line per agent (the
         paper's Figs. 1 and 3) on ``ax`` (a new figure when ``None``) and
-        returns the axes. Needs matplotlib."""
+        returns the axes: a legend inside the axes up to 10 agents, beside
+        them (colours and dashes that do not repeat) up to 30, and a colour
+        bar by agent number beyond. Needs matplotlib."""
         return _plot.states(self.trajectory, _plot.run_name(self.scenario.file), ax, title)
 
     def plot_edges(

@@ -65,19 +65,50 @@ def run_name(file: str) -> str:
     return base[:-5] if base.endswith(".toml") else base
 
 
+#: Up to this many agents, ``Run.plot_states`` names each line in a legend
+#: (beside the axes above 10 agents, the lines then told apart by colour
+#: and dash); beyond it a colour bar by agent number replaces the legend.
+MAX_LEGEND_AGENTS = 30
+
+#: The dash patterns that, with the ten colours of matplotlib's cycle, keep
+#: the lines of up to 40 agents distinct.
+DASHES = ("-", "--", "-.", ":")
+
+
 def states(x: np.ndarray, name: str, ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     """The agent states x_i[k] over k = 0..K (``x``, shape (K + 1, n)), one
-    line per agent, of the run called ``name``."""
-    ax, _ = _axes(ax, "Run.plot_states")
+    line per agent, of the run called ``name``: in the ten colours of
+    matplotlib's cycle with a legend inside the axes up to 10 agents; each
+    of the next tens of agents in a dash of its own with the legend beside
+    the axes, up to :data:`MAX_LEGEND_AGENTS`; beyond that coloured along
+    viridis by agent number, with a colour bar instead of a legend."""
+    mpl = _matplotlib("Run.plot_states")
+    ax, new = _axes(ax, "Run.plot_states")
     k = np.arange(x.shape[0])
-    for i in range(x.shape[1]):
-        ax.plot(k, x[:, i], label=f"agent {i + 1}")
+    n = x.shape[1]
+    many = n > MAX_LEGEND_AGENTS
+    cmap = mpl.colormaps["viridis"]
+    for i in range(n):
+        if many:
+            ax.plot(k, x[:, i], color=cmap(i / max(n - 1, 1)), linewidth=1, label=f"agent {i + 1}")
+        else:
+            ax.plot(k, x[:, i], color=f"C{i % 10}", linestyle=DASHES[(i // 10) % len(DASHES)], label=f"agent {i + 1}")
     ax.set_xlim(0, max(x.shape[0] - 1, 1))
     _integer_ticks(ax)
     ax.set_xlabel("k")
     ax.set_ylabel("$x_i[k]$")
     ax.set_title(title if title is not None else f"{name}: agent states")
-    ax.legend(loc="best", fontsize="small")
+    if many:
+        from matplotlib.colors import Normalize
+
+        mappable = mpl.cm.ScalarMappable(norm=Normalize(vmin=1, vmax=n), cmap=cmap)
+        ax.figure.colorbar(mappable, ax=ax, label="agent i")
+    elif n > 10:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="x-small", ncol=1 + n // 16)
+        if new is not None:
+            new.tight_layout()
+    else:
+        ax.legend(loc="best", fontsize="small")
     return ax
 
 

@@ -166,3 +166,31 @@ def test_plot_edges_can_keep_only_the_edges_ever_attacked(at_root: Path) -> None
     ax = run.plot_edges()
     assert len(ax.get_yticklabels()) == run.scenario.m
     plt.close(ax.figure)
+
+
+def test_plot_states_tells_many_agents_apart(at_root: Path) -> None:
+    # 10 agents: a legend inside the axes, one colour each.
+    run = _run("examples/ten-graphml.toml")
+    ax = run.plot_states()
+    lines = ax.get_lines()
+    assert len(lines) == 10 and len({line.get_color() for line in lines}) == 10
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [f"agent {i}" for i in range(1, 11)]
+    plt.close(ax.figure)
+    # 50 agents: no legend, a colour bar by agent, no two lines alike.
+    sensors = _run("examples/sensor-50.toml")
+    ax = sensors.plot_states()
+    lines = ax.get_lines()
+    assert len(lines) == 50 and ax.get_legend() is None
+    styles = {(tuple(matplotlib.colors.to_rgba(line.get_color())), line.get_linestyle()) for line in lines}
+    assert len(styles) == 50
+    assert [c.get_ylabel() for c in ax.figure.axes if c is not ax] == ["agent i"]
+    plt.close(ax.figure)
+    # 25 agents (sensor-50's first 25 states): the legend beside the axes, no style repeated.
+    from rhgame import _plot
+
+    ax = _plot.states(sensors.trajectory[:, :25], "part", None, None)
+    lines = ax.get_lines()
+    assert len({(line.get_color(), line.get_linestyle()) for line in lines}) == 25
+    legend = ax.get_legend()
+    assert legend is not None and legend.get_bbox_to_anchor().x0 > ax.get_window_extent().x1 - 1
+    plt.close(ax.figure)
