@@ -148,13 +148,36 @@ fn finite_runs(points: &[(f64, f64)]) -> impl Iterator<Item = &[(f64, f64)]> {
     points.split(|(x, y)| !(x.is_finite() && y.is_finite())).filter(|run| !run.is_empty())
 }
 
+/// For each series, the first earlier named series it coincides with:
+/// the same x values and y values within 1e-9 of the larger magnitude (a
+/// line drawn exactly over another, which its legend entry then says).
+fn coinciding(series: &[Series]) -> Vec<Option<usize>> {
+    let same = |a: &Series, b: &Series| {
+        a.points.len() == b.points.len()
+            && !a.points.is_empty()
+            && a.points.iter().zip(&b.points).all(|(p, q)| {
+                #[expect(clippy::float_cmp, reason = "the same sweep values")]
+                let x = p.0 == q.0;
+                x && ((p.1 - q.1).abs() <= 1e-9 * p.1.abs().max(q.1.abs()).max(1.0) || (p.1.is_nan() && q.1.is_nan()))
+            })
+    };
+    (0..series.len()).map(|i| (0..i).find(|&j| !series[j].name.is_empty() && same(&series[i], &series[j]))).collect()
+}
+
 pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &LineChart) -> Result<(), PlotError> {
+    let over = coinciding(&spec.series);
     let entries: Vec<(Sample, String)> = spec
         .series
         .iter()
         .enumerate()
         .filter(|(_, s)| !s.name.is_empty())
-        .map(|(i, s)| (s.sample(i), s.name.clone()))
+        .map(|(i, s)| {
+            let name = match over[i] {
+                Some(j) => format!("{} (= {}, drawn over it)", s.name, spec.series[j].name),
+                None => s.name.clone(),
+            };
+            (s.sample(i), name)
+        })
         .collect();
     let (width, _) = root.dim_in_pixel();
     let labels: Vec<&str> = entries.iter().map(|e| e.1.as_str()).collect();
@@ -266,6 +289,25 @@ mod tests {
                 assert!(same <= 1, "series {i} and {j} share {same} of colour, marker, dash: {a:?} {b:?}");
             }
         }
+    }
+
+    #[test]
+    fn a_series_drawn_over_another_is_named_in_its_legend_entry() {
+        let up = vec![(0.0, 1.0), (1.0, 2.0), (2.0, 3.0)];
+        let almost = vec![(0.0, 1.0), (1.0, 2.0 + 1e-12), (2.0, 3.0)];
+        let other = vec![(0.0, 1.0), (1.0, 2.5), (2.0, 3.0)];
+        let series = vec![
+            Series::new("a", up.clone()),
+            Series::new("b", other),
+            Series::new("c", almost),
+            Series::new("d", up[..2].to_vec()),
+            Series::new("e", up),
+        ];
+        assert_eq!(coinciding(&series), [None, None, Some(0), None, Some(0)]);
+        let chart = crate::line_chart(&LineChart { title: "t".into(), series, ..LineChart::default() });
+        let svg = chart.svg().unwrap();
+        assert!(svg.contains("c (= a, drawn over it)") && svg.contains("e (= a, drawn over it)"), "{svg}");
+        assert!(!svg.contains("b (="), "b differs");
     }
 
     #[test]

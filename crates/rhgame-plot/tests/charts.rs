@@ -417,7 +417,11 @@ fn beliefs_svg_has_one_legend_entry_and_one_line_per_type() {
     }
     let legend: Vec<&String> =
         bodies.iter().filter(|b| b.starts_with("attacker ") || b.starts_with("defender ")).collect();
-    assert_eq!(legend, ["attacker strong", "attacker weak", "defender calm", "defender keen"]);
+    // The defender's two types keep the prior 1/2 each: their lines coincide, and the legend says so.
+    assert_eq!(
+        legend,
+        ["attacker strong", "attacker weak", "defender calm", "defender keen (= defender calm, drawn over it)"]
+    );
     let lines: Vec<_> = polylines(&svg).into_iter().filter(|p| p.points.len() == run.beliefs.len()).collect();
     assert_eq!(lines.len(), 4, "one polyline of K+1 points per type");
     let colours: BTreeSet<&String> = lines.iter().map(|l| &l.stroke).collect();
