@@ -360,6 +360,7 @@ impl Request<'_> {
             markers: Vec::new(),
             integer_x: label(&self.args.x).scale == rhgame_plot::Scale::Count,
             y_scale: y_words.scale,
+            gradient: None,
         }))
     }
 }

@@ -41,6 +41,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         markers: vec![Marker::new(0.35, "critical a")],
         integer_x: false,
         y_scale: rhgame_plot::Scale::Auto,
+        gradient: None,
     };
 
     let rho: Vec<f64> = (1..=8).map(|i| f64::from(i) * 0.5).collect();

@@ -94,4 +94,6 @@ pub use report::{
     BeliefSeries, CaseLink, FileText, GameValue, ReportData, ReportError, RunFiles, StepData, SweepColumn, SweepPoint,
     SweepReportData, read_summary, report_html, sweep_report_html,
 };
-pub use run::{ATTACKED_ONLY_ABOVE, beliefs_chart, edges_chart, edges_chart_of, network_chart, states_chart};
+pub use run::{
+    ATTACKED_ONLY_ABOVE, MAX_LEGEND_AGENTS, beliefs_chart, edges_chart, edges_chart_of, network_chart, states_chart,
+};

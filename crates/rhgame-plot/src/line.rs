@@ -12,6 +12,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use crate::color::viridis;
 use crate::error::PlotError;
 use crate::labels::Scale;
 use crate::style::{
@@ -40,6 +41,12 @@ pub struct LineChart {
     /// drawn on 0..1, a count from 0 (or a round number), anything else on
     /// the data's range.
     pub y_scale: Scale,
+    /// For many lines (the states of 30 agents and more): each line in the
+    /// viridis colour of its position, first to last, thin, solid and
+    /// without markers, and in place of the legend a colour bar captioned
+    /// with this text, ticked at 1 and at the number of lines. `None`: the
+    /// legend of colours, markers and dashes.
+    pub gradient: Option<String>,
 }
 
 /// One named line of a [`LineChart`].
@@ -164,13 +171,14 @@ fn coinciding(series: &[Series]) -> Vec<Option<usize>> {
     (0..series.len()).map(|i| (0..i).find(|&j| !series[j].name.is_empty() && same(&series[i], &series[j]))).collect()
 }
 
-pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &LineChart) -> Result<(), PlotError> {
+/// The legend's entries: each named series, saying which earlier one it
+/// is drawn over; none for a chart with a gradient.
+fn legend_entries(spec: &LineChart) -> Vec<(Sample, String)> {
     let over = coinciding(&spec.series);
-    let entries: Vec<(Sample, String)> = spec
-        .series
+    spec.series
         .iter()
         .enumerate()
-        .filter(|(_, s)| !s.name.is_empty())
+        .filter(|(_, s)| !s.name.is_empty() && spec.gradient.is_none())
         .map(|(i, s)| {
             let name = match over[i] {
                 Some(j) => format!("{} (= {}, drawn over it)", s.name, spec.series[j].name),
@@ -178,10 +186,28 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
             };
             (s.sample(i), name)
         })
-        .collect();
+        .collect()
+}
+
+/// The colour of line `i` of `count` in a chart with a gradient.
+fn shade(i: usize, count: usize) -> RGBColor {
+    #[expect(clippy::cast_precision_loss, reason = "a few thousand lines at most")]
+    let level = if count > 1 { i as f64 / (count - 1) as f64 } else { 0.5 };
+    viridis(level)
+}
+
+pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &LineChart) -> Result<(), PlotError> {
+    let count = spec.series.len();
+    let entries = legend_entries(spec);
     let (width, _) = root.dim_in_pixel();
     let labels: Vec<&str> = entries.iter().map(|e| e.1.as_str()).collect();
-    let legend = if entries.is_empty() { 0 } else { legend_width(root, &labels)?.min(width * 2 / 5) };
+    let legend = if spec.gradient.is_some() {
+        GRADIENT_WIDTH.min(width / 4)
+    } else if entries.is_empty() {
+        0
+    } else {
+        legend_width(root, &labels)?.min(width * 2 / 5)
+    };
     let (plot_area, legend_area) = root.split_horizontally(width - legend);
 
     let xs = spec.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(spec.markers.iter().map(|m| m.x));
@@ -245,6 +271,19 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
     }
 
     let (columns, rows) = chart.plotting_area().get_pixel_range();
+    if spec.gradient.is_some() {
+        for (i, s) in spec.series.iter().enumerate() {
+            for run in finite_runs(&s.points) {
+                let style = shade(i, count).stroke_width(1);
+                if run.len() > 1 {
+                    chart.draw_series(LineSeries::new(run.iter().copied(), style)).map_err(draw_err)?;
+                } else {
+                    draw_marker(root, Shape::Circle, chart.backend_coord(&run[0]), 2, shade(i, count))?;
+                }
+            }
+        }
+        return gradient_bar(&legend_area, spec.gradient.as_deref().unwrap_or_default(), count);
+    }
     for (i, s) in spec.series.iter().enumerate() {
         let color = s.color_of(i);
         let style = color.stroke_width(LINE_WIDTH);
@@ -271,6 +310,38 @@ pub(crate) fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, spec: &Lin
     }
 
     column_legend(&legend_area, 70, &entries)
+}
+
+/// Width of the colour bar of a chart with a gradient, pixels.
+const GRADIENT_WIDTH: u32 = 120;
+
+/// The colour bar of a chart whose `count` lines are coloured by position:
+/// viridis from line 1 at the bottom to line `count` at the top, the
+/// caption above, ticks at both ends.
+fn gradient_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    count: usize,
+) -> Result<(), PlotError> {
+    let (_, h) = area.dim_in_pixel();
+    let h = i32::try_from(h).unwrap_or(0);
+    let (left, right, top, bottom) = (16, 40, 64, h - 90);
+    if bottom - top < 20 {
+        return Ok(());
+    }
+    area.draw(&Text::new(caption.to_string(), (left, top - 30), font(LEGEND_SIZE))).map_err(draw_err)?;
+    let span = f64::from(bottom - top);
+    for y in top..bottom {
+        let level = f64::from(bottom - y) / span;
+        area.draw(&Rectangle::new([(left, y), (right, y + 1)], viridis(level).filled())).map_err(draw_err)?;
+    }
+    area.draw(&Rectangle::new([(left, top), (right, bottom)], BLACK.stroke_width(1))).map_err(draw_err)?;
+    let tick = font(LEGEND_SIZE).pos(Pos::new(HPos::Left, VPos::Center));
+    for (text, y) in [(count.max(1).to_string(), top), ("1".to_string(), bottom)] {
+        area.draw(&PathElement::new(vec![(right, y), (right + 6, y)], BLACK.stroke_width(1))).map_err(draw_err)?;
+        area.draw(&Text::new(text, (right + 10, y), tick.clone())).map_err(draw_err)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -16,8 +16,9 @@ use crate::line::{LineChart, Series};
 use crate::network::{self, MAX_NETWORK_PANELS};
 
 /// The agent states x_i\[k\] of `run` over k = 0..K, one line per agent
-/// (legend "agent i", 1-based), axes "time step k" and "agent state
-/// x_i\[k\]".
+/// (legend "agent i", 1-based; beyond [`MAX_LEGEND_AGENTS`] agents each
+/// line in the viridis colour of its agent, with a colour bar "agent i"
+/// instead), axes "time step k" and "agent state x_i\[k\]".
 ///
 /// Rows of the trajectory shorter than the first count as missing values
 /// (the line breaks there), as do NaN states.
@@ -43,8 +44,14 @@ pub fn states_chart(run: &Run, title: &str) -> Chart {
         markers: Vec::new(),
         integer_x: true,
         y_scale: Scale::Auto,
+        // Beyond 30 agents a legend cannot tell the lines apart: a colour bar by agent does.
+        gradient: (n > MAX_LEGEND_AGENTS).then(|| "agent i".to_string()),
     })
 }
+
+/// Up to this many agents the states chart names each line in a legend;
+/// beyond, a colour bar by agent number replaces it.
+pub const MAX_LEGEND_AGENTS: usize = 30;
 
 /// The public belief mu_k about each type over k = 0..K of `run`, a run of
 /// `scenario`: one line per type of each player that lists types, the
@@ -81,6 +88,7 @@ pub fn beliefs_chart(scenario: &Scenario, run: &Run, title: &str) -> Option<Char
         markers: Vec::new(),
         integer_x: true,
         y_scale: Scale::Fraction,
+        gradient: None,
     }))
 }
 

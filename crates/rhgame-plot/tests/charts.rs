@@ -492,6 +492,7 @@ fn sample_line_chart() -> LineChart {
         markers: vec![Marker::new(0.3, "critical a")],
         integer_x: false,
         y_scale: rhgame_plot::Scale::Auto,
+        gradient: None,
     }
 }
 
@@ -711,4 +712,23 @@ fn category_heatmaps_name_their_rows_and_columns() {
     assert!(matches!(bad.svg(), Err(PlotError::Data(_))));
     let bad = category_heatmap(&spec, names(&["only one"]), Vec::new());
     assert!(matches!(bad.png(), Err(PlotError::Data(_))));
+}
+
+#[test]
+fn states_of_many_agents_have_a_colour_bar_by_agent_instead_of_a_legend() {
+    let run = simulate(&example("sensor-50.toml"));
+    let svg = rhgame_plot::states_chart(&run, "sensors").svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    assert!(bodies.iter().all(|b| !b.starts_with("agent 1")), "no legend entries: {bodies:?}");
+    assert!(bodies.iter().any(|b| b == "agent i") && bodies.iter().any(|b| b == "50"), "{bodies:?}");
+    // One line per agent, each in a colour of its own.
+    let lines: Vec<_> = polylines(&svg).into_iter().filter(|p| p.points.len() == run.trajectory.len()).collect();
+    assert_eq!(lines.len(), 50);
+    let colours: std::collections::BTreeSet<&str> = lines.iter().map(|p| p.stroke.as_str()).collect();
+    assert_eq!(colours.len(), 50, "{colours:?}");
+    // Ten agents keep their legend.
+    let ten = simulate(&example("ten-graphml.toml"));
+    let svg = rhgame_plot::states_chart(&ten, "ten").svg().unwrap();
+    let bodies: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    assert!(bodies.iter().any(|b| b == "agent 10") && !bodies.iter().any(|b| b == "agent i"), "{bodies:?}");
 }

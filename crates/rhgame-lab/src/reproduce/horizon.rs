@@ -443,6 +443,7 @@ impl Study {
             markers: Vec::new(),
             integer_x: true,
             y_scale: rhgame_plot::Scale::Auto,
+            gradient: None,
         })
         .with_size(1200, 650)
     }

@@ -496,6 +496,7 @@ impl Nonuniform {
             markers: Vec::new(),
             integer_x: true,
             y_scale: rhgame_plot::Scale::Auto,
+            gradient: None,
         })
         .with_size(1200, 650)
     }
@@ -522,6 +523,7 @@ impl Nonuniform {
             integer_x: true,
             // Means of counts: the data's range.
             y_scale: rhgame_plot::Scale::Auto,
+            gradient: None,
         })
         .with_size(1100, 600)
     }

@@ -132,6 +132,7 @@ pub(crate) fn run(ctx: &Ctx, files: &mut Files) -> Result<Weights, LabError> {
             markers: marker.clone().into_iter().collect(),
             integer_x: false,
             y_scale,
+            gradient: None,
         })
     };
     let z = points.iter().map(|p| (p.a, p.z)).collect();
