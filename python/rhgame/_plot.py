@@ -263,7 +263,8 @@ def network(
                 markersize=8 * width, markeredgewidth=2 * width, linestyle="none", zorder=1.2, gid=gid,
             )
     size = 260.0 if n <= MAX_LABELLED else max(18.0, 6000.0 / n)
-    clusters = [c for c in link_clusters(n, edges, codes) if len(c) >= 2]
+    components = link_clusters(n, edges, codes)
+    clusters = [c for c in components if len(c) >= 2]
     halo = mpl.colormaps["tab10"]
     for index, cluster in enumerate(clusters):
         members = np.array(cluster) - 1
@@ -286,7 +287,7 @@ def network(
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
-    groups = len(link_clusters(n, edges, codes))
+    groups = len(components)
     default = f"{name}: $G^D_{{{k}}}$ at k = {k}, {groups} link cluster{'s' if groups != 1 else ''}"
     ax.set_title(title if title is not None else default)
     handles = [

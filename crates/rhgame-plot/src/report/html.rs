@@ -14,6 +14,9 @@ use crate::color::{CLUSTER_TINTS, MISSING_COLOR, VIRIDIS, agent_color, state_ran
 
 const STYLE: &str = include_str!("page.css");
 const SCRIPT: &str = include_str!("page.js");
+/// What the scripts of the run's page and the sweep's page share
+/// (`common.js`): each page holds it before its own script.
+pub(super) const COMMON_SCRIPT: &str = include_str!("common.js");
 
 /// The word of a status in `data-status`.
 fn status_word(status: EdgeStatus) -> &'static str {
@@ -424,7 +427,7 @@ pub fn report_html(data: &ReportData) -> String {
     );
     let _ = write!(
         out,
-        "<script type=\"application/json\" id=\"report-data\">{}</script>\n<script>\n{SCRIPT}</script>\n</body>\n</html>\n",
+        "<script type=\"application/json\" id=\"report-data\">{}</script>\n<script>\n{COMMON_SCRIPT}{SCRIPT}</script>\n</body>\n</html>\n",
         embedded_json(data, clusters, range)
     );
     out

@@ -1,4 +1,5 @@
-// The report's script (vanilla JavaScript, no library): reads the run's
+// The report's script (vanilla JavaScript, no library; after common.js,
+// whose RH it uses): reads the run's
 // data from the #report-data element, moves the network and the plots'
 // cursors to the step k of the slider, and draws the plots in SVG.
 // The network's edges and agents are in the page already; a step sets
@@ -11,7 +12,7 @@
 (function () {
   "use strict";
   var D = JSON.parse(document.getElementById("report-data").textContent);
-  var NS = "http://www.w3.org/2000/svg";
+  var finite = RH.finite, el = RH.el, fmt = RH.fmt, ticks = RH.ticks, rgb = RH.rgb;
   var STATUS = ["up", "recovered", "normal", "strong"];
   var K = D.status.length;
   var slider = document.getElementById("step");
@@ -33,55 +34,19 @@
   });
   var charts = [];
 
-  function finite(v) {
-    return typeof v === "number" && isFinite(v);
-  }
 
-  function rgb(c) {
-    return "rgb(" + c.join(",") + ")";
-  }
 
   // agent_rgb in Rust: viridis at t = (x - min) / (max - min), clamped
-  // (1/2 when min = max), between the two anchors around t, each channel
-  // rounded; the missing colour for a state that is not a number.
+  // (1/2 when min = max); the missing colour for a state that is not a number.
   function color(x) {
     var s = D.scale;
     if (!finite(x)) {
       return rgb(s.missing);
     }
-    var t = s.max > s.min ? Math.min(1, Math.max(0, (x - s.min) / (s.max - s.min))) : 0.5;
-    var a = s.anchors;
-    var segments = a.length - 1;
-    var pos = t * segments;
-    var base = Math.min(Math.floor(pos), segments - 1);
-    var frac = pos - base;
-    var lo = a[base], hi = a[base + 1];
-    return rgb([0, 1, 2].map(function (i) {
-      return Math.round(lo[i] + (hi[i] - lo[i]) * frac);
-    }));
+    return RH.viridis(s.anchors, s.max > s.min ? (x - s.min) / (s.max - s.min) : 0.5);
   }
 
-  function fmt(v) {
-    if (!finite(v)) {
-      return "NaN";
-    }
-    var a = Math.abs(v);
-    if (a !== 0 && (a < 1e-3 || a >= 1e6)) {
-      return v.toExponential(2);
-    }
-    return String(Math.round(v * 1e4) / 1e4);
-  }
 
-  function el(name, attrs, parent) {
-    var e = document.createElementNS(NS, name);
-    Object.keys(attrs).forEach(function (a) {
-      e.setAttribute(a, attrs[a]);
-    });
-    if (parent) {
-      parent.appendChild(e);
-    }
-    return e;
-  }
 
   function clusterText(c) {
     if (!c) {
@@ -156,22 +121,6 @@
     });
   }
 
-  function ticks(lo, hi, count) {
-    var span = hi - lo;
-    var step = Math.pow(10, Math.floor(Math.log(span / count) / Math.LN10));
-    [1, 2, 5, 10].some(function (m) {
-      if (span / (step * m) <= count) {
-        step *= m;
-        return true;
-      }
-      return false;
-    });
-    var out = [];
-    for (var t = Math.ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) {
-      out.push(Math.abs(t) < step * 1e-9 ? 0 : t);
-    }
-    return out;
-  }
 
   // A line chart in the svg of id `id`: spec.series lists {name, color,
   // pts: [[k, v], ...], dots}, spec.bars lists brackets {k, lo, hi, color};

@@ -1,4 +1,5 @@
-// The sweep report's script (vanilla JavaScript, no library): reads the
+// The sweep report's script (vanilla JavaScript, no library; after
+// common.js, whose RH it uses): reads the
 // aggregate from the #sweep-data element and draws, for the result column
 // of #column, a line of its mean over the axis of #x with a band of +-1 std,
 // or with a second axis in #x2 a heatmap of the mean on the viridis scale
@@ -11,7 +12,14 @@
 (function () {
   "use strict";
   var D = JSON.parse(document.getElementById("sweep-data").textContent);
-  var NS = "http://www.w3.org/2000/svg";
+  var finite = RH.finite, el = RH.el, short = RH.fmt;
+  // The heatmap's colour at t in [0, 1]; round ticks, about five.
+  function viridis(t) {
+    return RH.viridis(D.viridis, t);
+  }
+  function ticks(lo, hi) {
+    return RH.ticks(lo, hi, 5);
+  }
   var W = 900, H = 520;
   var columnSel = document.getElementById("column");
   var xSel = document.getElementById("x");
@@ -33,9 +41,6 @@
     return v === null ? NaN : v;
   }
 
-  function finite(v) {
-    return typeof v === "number" && isFinite(v);
-  }
 
   function axisIndex(name) {
     for (var i = 0; i < D.axes.length; i++) {
@@ -104,61 +109,9 @@
     return fixed;
   }
 
-  function el(name, attrs, parent, text) {
-    var e = document.createElementNS(NS, name);
-    Object.keys(attrs).forEach(function (a) {
-      e.setAttribute(a, attrs[a]);
-    });
-    if (text !== undefined) {
-      e.textContent = text;
-    }
-    if (parent) {
-      parent.appendChild(e);
-    }
-    return e;
-  }
 
-  function short(v) {
-    if (!finite(v)) {
-      return String(v);
-    }
-    var a = Math.abs(v);
-    if (a !== 0 && (a < 1e-3 || a >= 1e6)) {
-      return v.toExponential(2);
-    }
-    return String(Math.round(v * 1e4) / 1e4);
-  }
 
-  function viridis(t) {
-    var pos = (finite(t) ? Math.min(1, Math.max(0, t)) : 0) * 8;
-    var i = Math.min(7, Math.floor(pos));
-    var f = pos - Math.min(7, Math.floor(pos));
-    var lo = D.viridis[i], hi = D.viridis[i + 1];
-    var c = [0, 1, 2].map(function (k) {
-      return Math.round(lo[k] + (hi[k] - lo[k]) * f);
-    });
-    return "rgb(" + c.join(",") + ")";
-  }
 
-  // Round ticks over [lo, hi].
-  function ticks(lo, hi) {
-    var span = hi - lo;
-    if (!(span > 0)) {
-      return [lo];
-    }
-    var raw = span / 5;
-    var mag = Math.pow(10, Math.floor(Math.log10(raw)));
-    var step = [1, 2, 5, 10].map(function (m) {
-      return m * mag;
-    }).filter(function (s) {
-      return s >= raw;
-    })[0];
-    var out = [];
-    for (var t = Math.ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) {
-      out.push(Math.abs(t) < step * 1e-9 ? 0 : t);
-    }
-    return out;
-  }
 
   function range(values) {
     var f = values.filter(finite);

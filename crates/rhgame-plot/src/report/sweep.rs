@@ -34,7 +34,7 @@ use rhgame::sweep::results::{Manifest, ResultTable};
 use serde::Serialize;
 
 use super::error::ReportError;
-use super::html::escape;
+use super::html::{COMMON_SCRIPT, escape};
 use crate::labels::label;
 
 const STYLE: &str = include_str!("sweep.css");
@@ -279,7 +279,7 @@ pub fn sweep_report_html(data: &SweepReportData) -> String {
         out,
         "<section class=\"text\">\n<h2>Sweep</h2>\n<pre id=\"summary\">{}</pre>\n\
          <h2>Sweep file <code>{title}</code></h2>\n<pre id=\"sweep-file\">{sweep_text}</pre>\n</section>\n\
-         <script type=\"application/json\" id=\"sweep-data\">{json}</script>\n<script>\n{SCRIPT}</script>\n\
+         <script type=\"application/json\" id=\"sweep-data\">{json}</script>\n<script>\n{COMMON_SCRIPT}{SCRIPT}</script>\n\
          </body>\n</html>\n",
         escape(&data.summary),
     );
