@@ -9,7 +9,7 @@ import os
 import sys
 import warnings
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, Callable, Dict, List, Mapping, NamedTuple, Optional, Tuple, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -248,6 +248,59 @@ class Run:
         with open(path, "w", encoding="utf-8", newline="") as f:
             f.write(self.report_html())
 
+    def figure(
+        self,
+        kind: str,
+        path: Union[str, "os.PathLike[str]", None] = None,
+        *,
+        format: Optional[str] = None,
+        size: Optional[Tuple[int, int]] = None,
+        dpi: float = 96.0,
+        title: Optional[str] = None,
+        steps: Optional[Sequence[int]] = None,
+        attacked_only: Optional[bool] = None,
+    ) -> Optional[bytes]:
+        """One chart of the run as ``rhgame run`` draws it (README,
+        "Figures"): ``kind`` is ``"states"``, ``"edges"``, ``"network"`` or
+        ``"beliefs"`` (private types only). Written to ``path`` in the
+        format its extension names (``.svg``, ``.png``, ``.pdf``), or
+        returned as bytes when ``path`` is ``None`` (``format`` then names
+        it, default ``"svg"``). ``size`` is (width, height) in SVG units
+        (1/96 inch, 300 to 8192 a side; default: the chart's own), ``dpi``
+        the PNG's resolution (10 to 1200), ``title`` the part of the title
+        in brackets (default: the run's size and clock), ``steps`` the
+        steps of the network chart (default: first, middle, last),
+        ``attacked_only`` the edge chart's rows (``None``: only the edges
+        ever attacked above 40 edges). The notation (``x_i[k]``,
+        ``G^D_k``, ``rho_A``) is typeset in all three formats."""
+        if format is None:
+            if path is None:
+                format = "svg"
+            else:
+                ext = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
+                if ext not in ("svg", "png", "pdf"):
+                    raise ValueError(
+                        f"path {os.fspath(path)!r}: the file name must end in .svg, .png or .pdf, "
+                        "which decides the format"
+                    )
+                format = ext
+        data: bytes = bytes(
+            self._data.figure(
+                kind,
+                format,
+                None if size is None else (int(size[0]), int(size[1])),
+                float(dpi),
+                title,
+                None if steps is None else [int(k) for k in steps],
+                attacked_only,
+            )
+        )
+        if path is None:
+            return data
+        with open(path, "wb") as f:
+            f.write(data)
+        return None
+
     def _repr_html_(self) -> str:
         """The report for Jupyter: the page in an ``<iframe srcdoc>``, so
         that its script and style stay apart from the notebook's (the
@@ -264,7 +317,7 @@ class Run:
         returns the axes: a legend inside the axes up to 10 agents, beside
         them (colours and dashes that do not repeat) up to 30, and a colour
         bar by agent number beyond. Needs matplotlib."""
-        return _plot.states(self.trajectory, _plot.run_name(self.scenario.file), ax, title)
+        return _plot.states(self.trajectory, _plot.math_caption(self._data.caption()), ax, title)
 
     def plot_edges(
         self, ax: Optional["Axes"] = None, *, title: Optional[str] = None, attacked_only: Optional[bool] = None
@@ -280,11 +333,11 @@ class Run:
         status, edges = self.edge_status(), self.scenario.edges
         if attacked_only is None:
             attacked_only = len(edges) > _plot.ATTACKED_ONLY_ABOVE
-        name = _plot.run_name(self.scenario.file)
+        name = _plot.math_caption(self._data.caption())
         rows = [e for e in range(len(edges)) if (status[e] != _plot.INTACT).any()]
         if attacked_only and 0 < len(rows) < len(edges):
             if title is None:
-                title = f"{name}: edges of $G^D_k$ (the {len(rows)} of {len(edges)} edges ever attacked)"
+                title = f"Edges of $G^D_k$ by status (the {len(rows)} of {len(edges)} edges ever attacked; {name})"
             status, edges = status[rows], [edges[e] for e in rows]
         return _plot.edges(status, edges, name, ax, title)
 
@@ -306,7 +359,7 @@ class Run:
             raise TypeError(f"plot_network: k must be an integer step, not {type(k).__name__}") from None
         if not 0 <= k < steps:
             raise ValueError(f"plot_network: k = {k} is not a step of the run (0 <= k < K = {steps})")
-        name = _plot.run_name(self.scenario.file)
+        name = _plot.math_caption(self._data.caption())
         codes = [int(c) for c in status[:, k]]
         return _plot.network(
             self.scenario.positions, self.scenario.edges, codes, self.trajectory, k, name, ax, title

@@ -7,6 +7,8 @@ them), not the run itself."""
 
 from __future__ import annotations
 
+import re
+
 from typing import TYPE_CHECKING, Any, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -58,11 +60,11 @@ def _integer_ticks(ax: "Axes") -> None:
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
-def run_name(file: str) -> str:
-    """The name a chart's title gives the run of scenario ``file``: its
-    base name without ``.toml``."""
-    base = file.replace("\\", "/").rsplit("/", 1)[-1]
-    return base[:-5] if base.endswith(".toml") else base
+def math_caption(text: str) -> str:
+    """The run's size and clock (``Run`` native ``caption``), the bracketed
+    part of a chart's default title, with its symbols (``h_A``) in
+    matplotlib's mathtext."""
+    return re.sub(r"\b([A-Za-z])_([A-Za-z])\b", r"$\1_\2$", text)
 
 
 #: Up to this many agents, ``Run.plot_states`` names each line in a legend
@@ -75,9 +77,9 @@ MAX_LEGEND_AGENTS = 30
 DASHES = ("-", "--", "-.", ":")
 
 
-def states(x: np.ndarray, name: str, ax: Optional["Axes"], title: Optional[str]) -> "Axes":
+def states(x: np.ndarray, caption: str, ax: Optional["Axes"], title: Optional[str]) -> "Axes":
     """The agent states x_i[k] over k = 0..K (``x``, shape (K + 1, n)), one
-    line per agent, of the run called ``name``: in the ten colours of
+    line per agent, of a run (``caption``, its size and clock, in the default title): in the ten colours of
     matplotlib's cycle with a legend inside the axes up to 10 agents; each
     of the next tens of agents in a dash of its own with the legend beside
     the axes, up to :data:`MAX_LEGEND_AGENTS`; beyond that coloured along
@@ -97,7 +99,7 @@ def states(x: np.ndarray, name: str, ax: Optional["Axes"], title: Optional[str])
     _integer_ticks(ax)
     ax.set_xlabel("k")
     ax.set_ylabel("$x_i[k]$")
-    ax.set_title(title if title is not None else f"{name}: agent states")
+    ax.set_title(title if title is not None else f"Agent states $x_i[k]$ ({caption})")
     if many:
         from matplotlib.colors import Normalize
 
@@ -115,13 +117,13 @@ def states(x: np.ndarray, name: str, ax: Optional["Axes"], title: Optional[str])
 def edges(
     status: np.ndarray,
     edges: Sequence[Tuple[int, int]],
-    name: str,
+    caption: str,
     ax: Optional["Axes"],
     title: Optional[str],
 ) -> "Axes":
     """Each edge's status over k (``status``, shape (m, K), the codes of
     ``Run.edge_status()``; ``edges`` the scenario's edges, 1-based) of the
-    run called ``name``: one row per edge (first on top), step k drawn over
+    run (``caption``, its size and clock, in the default title): one row per edge (first on top), step k drawn over
     [k, k+1]: a thick black line when not attacked, a blue double line when
     recovered, red dashes when normally attacked and not recovered, a purple
     cross (no line) when strongly attacked."""
@@ -161,7 +163,7 @@ def edges(
     _integer_ticks(ax)
     ax.set_xlabel("k")
     ax.set_ylabel("edge")
-    ax.set_title(title if title is not None else f"{name}: edges of $G^D_k$")
+    ax.set_title(title if title is not None else f"Edges of $G^D_k$ by status ({caption})")
     handles = [
         Line2D([], [], color="black", linewidth=3, label=LABELS[INTACT]),
         Line2D([], [], color=RECOVERED_COLOR, linewidth=1.5, label=LABELS[RECOVERED]),
@@ -214,11 +216,11 @@ def network(
     codes: Sequence[int],
     x: np.ndarray,
     k: int,
-    name: str,
+    caption: str,
     ax: Optional["Axes"],
     title: Optional[str],
 ) -> "Axes":
-    """The network at step ``k`` of the run called ``name``: agent i at
+    """The network at step ``k`` of a run (``caption``, its size and clock, in the default title): agent i at
     ``positions[i]`` (unit square, y upwards) filled by its state x_i[k] on
     viridis over the run's whole state range (``x``, shape (K + 1, n), so
     that the pictures of two steps compare), with a colour bar; each edge
@@ -288,7 +290,7 @@ def network(
     ax.set_xticks([])
     ax.set_yticks([])
     groups = len(components)
-    default = f"{name}: $G^D_{{{k}}}$ at k = {k}, {groups} link cluster{'s' if groups != 1 else ''}"
+    default = f"The network $G^D_{{{k}}}$ at k = {k}, {groups} link cluster{'s' if groups != 1 else ''} ({caption})"
     ax.set_title(title if title is not None else default)
     handles = [
         Line2D([], [], color="black", linewidth=2.5, label=LABELS[INTACT]),

@@ -180,6 +180,19 @@ class RunData:
         without types): name -> (type, values)."""
     def report_html(self) -> str:
         """The run's HTML report, ``rhgame run --report``'s ``report.html``."""
+    def caption(self) -> str:
+        """The run's size and clock, as in its charts' titles."""
+    def figure(
+        self,
+        kind: str,
+        format: str,
+        size: Optional[Tuple[int, int]] = None,
+        dpi: float = 96.0,
+        caption: Optional[str] = None,
+        steps: Optional[List[int]] = None,
+        attacked_only: Optional[bool] = None,
+    ) -> bytes:
+        """One chart of the run, as ``rhgame run`` draws it; see :meth:`rhgame.Run.figure`."""
 
 def run(
     scenario: Scenario,

@@ -227,6 +227,74 @@ impl RunData {
         rhgame_plot::report_html(&rhgame_plot::ReportData::from_run(&self.file, &text, &self.scenario, &self.run))
     }
 
+    /// The run's size and clock, the default caption of its charts'
+    /// titles ("4 agents, 3 edges, h = 2, T = 1, K = 20").
+    fn caption(&self) -> String {
+        rhgame_plot::run_caption(&self.scenario)
+    }
+
+    /// One chart of the run, as `rhgame run` draws it, in `format` (`svg`,
+    /// `png` or `pdf`): `kind` is `states`, `edges`, `network` or
+    /// `beliefs`; `size` (width, height) in SVG units, `dpi` for a PNG,
+    /// `caption` the part of the title in brackets, `steps` the network's
+    /// steps, `attacked_only` the edge chart's rows (`None`: as the command
+    /// line decides).
+    #[pyo3(signature = (kind, format, size = None, dpi = rhgame_plot::SVG_DPI, caption = None, steps = None, attacked_only = None))]
+    #[expect(clippy::too_many_arguments, reason = "the keyword arguments of Run.figure")]
+    fn figure(
+        &self,
+        kind: &str,
+        format: &str,
+        size: Option<(u32, u32)>,
+        dpi: f64,
+        caption: Option<&str>,
+        steps: Option<Vec<usize>>,
+        attacked_only: Option<bool>,
+    ) -> PyResult<Vec<u8>> {
+        use rhgame_plot::RunChart;
+        let (scenario, run) = (&self.scenario, &self.run);
+        let format = rhgame_plot::Format::from_extension(format)
+            .ok_or_else(|| PyValueError::new_err(format!("format: `{format}` is not one of svg, png, pdf")))?;
+        let title = |chart| rhgame_plot::run_title(chart, scenario, caption);
+        let last = scenario.steps.saturating_sub(1);
+        let chart = match kind {
+            "states" => rhgame_plot::states_chart(run, &title(RunChart::States)),
+            "edges" => {
+                let only = attacked_only.unwrap_or(scenario.model.graph.m() > rhgame_plot::ATTACKED_ONLY_ABOVE);
+                rhgame_plot::edges_chart_of(scenario, run, &title(RunChart::Edges), only)
+            }
+            "network" => {
+                let mut chosen = steps.unwrap_or_else(|| vec![0, scenario.steps / 2, last]);
+                chosen.dedup();
+                if let Some(k) = chosen.iter().find(|&&k| k > last) {
+                    return Err(PyValueError::new_err(format!(
+                        "steps: step {k} is not in the run, whose steps are 0 to {last}"
+                    )));
+                }
+                rhgame_plot::network_chart(scenario, run, &chosen, &title(RunChart::Network))
+            }
+            "beliefs" => rhgame_plot::beliefs_chart(scenario, run, &title(RunChart::Beliefs))
+                .ok_or_else(|| PyValueError::new_err("kind: `beliefs` needs a scenario with private types"))?,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "kind: `{other}` is not one of states, edges, network, beliefs"
+                )));
+            }
+        };
+        let chart = match size {
+            Some((w, h)) => chart.with_size(w, h),
+            None => chart,
+        };
+        chart.render(format, dpi).map_err(|e| {
+            let key = match e {
+                rhgame_plot::PlotError::Size { .. } => "size: ",
+                rhgame_plot::PlotError::Dpi { .. } => "dpi: ",
+                _ => "",
+            };
+            PyValueError::new_err(format!("{key}{e}"))
+        })
+    }
+
     /// The public belief before acting at k, one row per k = 0..K: the
     /// columns `k`, then `belief_attacker_NAME` / `belief_defender_NAME`
     /// (those of `steps.csv`) for each type of a player that lists types;

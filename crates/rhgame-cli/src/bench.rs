@@ -43,7 +43,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "S", default_value_t = 60.0, requires = "anytime")]
     seconds: f64,
     /// With --anytime: also draw the median gap against time into FILE
-    /// (.svg or .png).
+    /// (.svg, .png or .pdf, by its extension; SVG otherwise).
     #[arg(long, value_name = "FILE", requires = "anytime")]
     plot: Option<PathBuf>,
 }

@@ -135,9 +135,14 @@ fn write_case(sweep: &Sweep, dir: &Path, case: u64) -> Result<bool> {
     scenario.check_settings(SCENARIO)?;
     let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;
     let network_steps = crate::input::check_steps(None, scenario.steps)?;
-    let stem = SCENARIO.trim_end_matches(".toml");
-    let files =
-        RunOutput { file: SCENARIO, name: stem, network_steps: &network_steps, png: false, attacked_only: None };
+    let files = RunOutput {
+        file: SCENARIO,
+        caption: None,
+        network_steps: &network_steps,
+        png: false,
+        pictures: crate::picture::Pictures::default(),
+        attacked_only: None,
+    };
     let mut out = Output::default();
     out.add(SCENARIO, text.clone().into_bytes());
     files.render(&mut out, &scenario, &run, Some(&text))?;

@@ -16,6 +16,7 @@ mod bench;
 mod case_reports;
 mod hunt;
 mod input;
+mod picture;
 mod plot;
 pub mod progress;
 mod report;

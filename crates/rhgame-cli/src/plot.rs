@@ -11,8 +11,8 @@
 //! category; on a heatmap, named rows or columns. Axes are labelled in words
 //! ([`rhgame_plot::label`]) unless `--x-label` / `--y-label` say otherwise.
 //! Writes `DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg` and `.png`, or with `--out
-//! FILE` the one file FILE in the format its extension names (`.svg` or
-//! `.png`).
+//! FILE` the one file FILE in the format its extension names (`.svg`,
+//! `.png` or `.pdf`); `--size`, `--dpi` and `--pdf` as for `rhgame run`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use clap::Args;
 use rhgame_plot::{
-    BarChart, Bars, Chart, Heatmap, LineChart, Series, bar_chart, category_heatmap, heatmap, label, line_chart,
+    BarChart, Bars, Chart, Format, Heatmap, LineChart, Series, bar_chart, category_heatmap, heatmap, label, line_chart,
 };
 
 use rhgame::format::files;
@@ -44,10 +44,13 @@ pub struct PlotArgs {
     /// The result column to plot (its mean over initial states), e.g. `consensus`.
     #[arg(long)]
     y: String,
-    /// Write only this file, as SVG or PNG by its extension (`.svg`,
-    /// `.png`); default: DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg and .png.
+    /// Write only this file, as SVG, PNG or PDF by its extension (`.svg`,
+    /// `.png`, `.pdf`); default: DIR/plot-COLUMN-vs-AXIS[-AXIS2].svg and
+    /// .png (and .pdf with `--pdf`).
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    pictures: crate::picture::PictureArgs,
     /// The title (default: the plotted column in words).
     #[arg(long, value_name = "TEXT")]
     title: Option<String>,
@@ -61,34 +64,17 @@ pub struct PlotArgs {
     y_label: Option<String>,
 }
 
-/// A picture format, chosen by a file name's extension.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Format {
-    Svg,
-    Png,
-}
-
-impl Format {
-    /// The format of `path`, or a message naming the formats there are.
-    fn of(path: &Path, flag: &str) -> Result<Format, InputError> {
-        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
-        match ext.as_deref() {
-            Some("svg") => Ok(Format::Svg),
-            Some("png") => Ok(Format::Png),
-            other => Err(InputError(format!(
-                "{flag} {}: {}; the file name must end in .svg or .png, which decides the format",
-                path.display(),
-                other.map_or_else(|| "no extension".to_string(), |e| format!("unknown picture format `.{e}`"))
-            ))),
-        }
-    }
-
-    fn render(self, chart: &Chart) -> Result<Vec<u8>> {
-        Ok(match self {
-            Format::Svg => chart.svg()?.into_bytes(),
-            Format::Png => chart.png()?,
-        })
-    }
+/// The picture format a file name's extension names, or a message naming
+/// the formats there are.
+fn format_of(path: &Path, flag: &str) -> Result<Format, InputError> {
+    let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+    ext.as_deref().and_then(Format::from_extension).ok_or_else(|| {
+        InputError(format!(
+            "{flag} {}: {}; the file name must end in .svg, .png or .pdf, which decides the format",
+            path.display(),
+            ext.map_or_else(|| "no extension".to_string(), |e| format!("unknown picture format `.{e}`"))
+        ))
+    })
 }
 
 /// `DIR/aggregate.csv`, read by column name.
@@ -367,7 +353,7 @@ impl Request<'_> {
 
 /// Draws the plot.
 pub fn plot(args: &PlotArgs) -> Result<()> {
-    let format = args.out.as_deref().map(|p| Format::of(p, "--out")).transpose()?;
+    let format = args.out.as_deref().map(|p| format_of(p, "--out")).transpose()?;
     let table = read(&args.dir)?;
     let first_col = table.axis(&args.x, "--x")?;
     let value_col = table.column(&format!("{}_mean", args.y), "result column")?;
@@ -395,16 +381,19 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
 }
 
 /// Writes `chart`: to `--out` in its format, or as `DIR/STEM.svg` and
-/// `DIR/STEM.png`.
+/// `DIR/STEM.png` (and `DIR/STEM.pdf` with `--pdf`).
 fn write(args: &PlotArgs, format: Option<Format>, chart: &Chart, stem: &str) -> Result<()> {
+    let pictures = args.pictures.pictures();
+    let chart = pictures.sized(chart.clone());
     let mut out = Output::default();
     let dir = if let (Some(path), Some(format)) = (&args.out, format) {
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        out.add(&name, format.render(chart)?);
+        out.add(&name, pictures.render(&chart, format)?);
         path.parent().filter(|d| !d.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf)
     } else {
-        out.add(&format!("{stem}.svg"), Format::Svg.render(chart)?);
-        out.add(&format!("{stem}.png"), Format::Png.render(chart)?);
+        for format in pictures.formats(true) {
+            out.add(&format!("{stem}.{}", format.extension()), pictures.render(&chart, format)?);
+        }
         args.dir.clone()
     };
     for p in out.commit(&dir).context("writing the plot")? {

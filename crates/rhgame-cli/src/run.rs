@@ -10,7 +10,9 @@ use rhgame::report::{self, Summary};
 use rhgame::rolling::{GameRecord, Observer, Run};
 use rhgame::solver::Monitor;
 use rhgame::{Scenario, SolverKind, rolling};
+use rhgame_plot::RunChart;
 
+use crate::picture::Pictures;
 use crate::progress::{self, ProgressBar};
 use crate::stdout::{out, outln};
 use rhgame_lab::output::Output;
@@ -38,6 +40,12 @@ pub struct RunArgs {
     /// beliefs.png).
     #[arg(long)]
     png: bool,
+    #[command(flatten)]
+    pictures: crate::picture::PictureArgs,
+    /// The caption of the plots' titles, after what each shows (default:
+    /// the run's size and clock, "4 agents, 3 edges, h = 2, T = 1, K = 20").
+    #[arg(long, value_name = "TEXT")]
+    title: Option<String>,
     /// The steps k network.svg draws the network at, e.g. 0,10,19, each
     /// from 0 to K-1 (default: the first, middle and last step).
     #[arg(long, value_name = "K,K,...", value_parser = crate::input::parse_steps)]
@@ -93,12 +101,14 @@ impl Observer for GameCounter<'_> {
 pub struct RunOutput<'a> {
     /// The scenario file as given, as summary.json names it.
     pub file: &'a str,
-    /// The name in the plots' titles: the scenario file's stem.
-    pub name: &'a str,
+    /// The caption of the plots' titles (`None`: the run's size and clock).
+    pub caption: Option<&'a str>,
     /// The steps network.svg draws.
     pub network_steps: &'a [usize],
     /// Also the PNG pictures.
     pub png: bool,
+    /// The pictures' size, resolution and PDFs.
+    pub pictures: Pictures,
     /// edges.svg with a row only for the edges ever attacked (`None`: so
     /// above [`rhgame_plot::ATTACKED_ONLY_ABOVE`] edges).
     pub attacked_only: Option<bool>,
@@ -112,7 +122,7 @@ impl RunOutput<'_> {
     /// # Errors
     /// A chart cannot be drawn, or a file rendered.
     pub fn render(&self, out: &mut Output, scenario: &Scenario, run: &Run, report: Option<&str>) -> Result<Summary> {
-        let (file, name) = (self.file, self.name);
+        let file = self.file;
         let summary = Summary::new(file, scenario, run);
         let mut steps = Vec::new();
         report::write_steps_csv(&mut steps, scenario, run)?;
@@ -121,23 +131,20 @@ impl RunOutput<'_> {
         out.add(files::STEPS, steps);
         out.add(files::TRAJECTORY, trajectory);
         out.add(files::SUMMARY, summary.to_json().into_bytes());
-        let states = rhgame_plot::states_chart(run, &format!("{name}: agent states"));
+        let title = |chart| rhgame_plot::run_title(chart, scenario, self.caption);
         let attacked_only = self.attacked_only.unwrap_or(scenario.model.graph.m() > rhgame_plot::ATTACKED_ONLY_ABOVE);
-        let edges = rhgame_plot::edges_chart_of(scenario, run, &format!("{name}: edges of G^D_k"), attacked_only);
-        let network = rhgame_plot::network_chart(scenario, run, self.network_steps, &format!("{name}: the network"));
-        let beliefs = rhgame_plot::beliefs_chart(scenario, run, &format!("{name}: beliefs about the types"));
-        out.add("states.svg", states.svg()?.into_bytes());
-        out.add("edges.svg", edges.svg()?.into_bytes());
-        out.add("network.svg", network.svg()?.into_bytes());
-        if let Some(beliefs) = &beliefs {
-            out.add("beliefs.svg", beliefs.svg()?.into_bytes());
+        let mut charts = vec![
+            ("states", rhgame_plot::states_chart(run, &title(RunChart::States))),
+            ("edges", rhgame_plot::edges_chart_of(scenario, run, &title(RunChart::Edges), attacked_only)),
+            ("network", rhgame_plot::network_chart(scenario, run, self.network_steps, &title(RunChart::Network))),
+        ];
+        if let Some(beliefs) = rhgame_plot::beliefs_chart(scenario, run, &title(RunChart::Beliefs)) {
+            charts.push(("beliefs", beliefs));
         }
-        if self.png {
-            out.add("states.png", states.png()?);
-            out.add("edges.png", edges.png()?);
-            out.add("network.png", network.png()?);
-            if let Some(beliefs) = &beliefs {
-                out.add("beliefs.png", beliefs.png()?);
+        for format in self.pictures.formats(self.png) {
+            for (name, chart) in &charts {
+                let chart = self.pictures.sized(chart.clone());
+                out.add(&format!("{name}.{}", format.extension()), self.pictures.render(&chart, format)?);
             }
         }
         if let Some(text) = report {
@@ -189,7 +196,6 @@ pub fn run(args: &RunArgs) -> Result<()> {
     })
     .with_context(|| file.clone())?;
     let report_text = if args.report { Some(crate::report::scenario_text(&args.scenario)?) } else { None };
-    let name = args.scenario.file_stem().map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
     let attacked_only = if args.attacked_only {
         Some(true)
     } else if args.all_edges {
@@ -197,7 +203,19 @@ pub fn run(args: &RunArgs) -> Result<()> {
     } else {
         None
     };
-    let files = RunOutput { file: &file, name: &name, network_steps: &network_steps, png: args.png, attacked_only };
+    if args.pictures.dpi_given() && !args.png {
+        return Err(
+            crate::input::InputError("`--dpi` sets the resolution of the PNGs: give `--png` too".to_string()).into()
+        );
+    }
+    let files = RunOutput {
+        file: &file,
+        caption: args.title.as_deref(),
+        network_steps: &network_steps,
+        png: args.png,
+        pictures: args.pictures.pictures(),
+        attacked_only,
+    };
     let mut out = Output::default();
     let summary = files.render(&mut out, &scenario, &run, report_text.as_deref())?;
     let json = summary.to_json();

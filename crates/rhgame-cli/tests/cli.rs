@@ -408,7 +408,7 @@ fn run_writes_svg_plots_and_pngs_on_request() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in ["states.svg", "edges.svg", "network.svg"] {
         let svg = std::fs::read_to_string(svg_only.join(f)).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains("path4"), "{f}");
+        assert!(svg.starts_with("<svg") && svg.contains("(4 agents, 3 edges, h = 2, T = 1, K = 20)"), "{f}");
     }
     assert!(!svg_only.join("states.png").exists() && !svg_only.join("edges.png").exists());
     assert!(!svg_only.join("network.png").exists());
@@ -596,6 +596,58 @@ fn the_readme_opens_with_the_summary_the_first_command_prints() {
     let shown: Vec<String> = sample.lines().map(untimed).collect();
     let got: Vec<String> = printed.lines().filter(|l| !l.starts_with("  wrote ")).map(untimed).collect();
     assert_eq!(shown, got);
+}
+
+/// Width, height and the `pHYs` pixels per metre of a PNG.
+fn png_size_and_density(png: &[u8]) -> (u32, u32, Option<u32>) {
+    let be = |b: &[u8]| u32::from_be_bytes([b[0], b[1], b[2], b[3]]);
+    let mut at = 8;
+    let mut density = None;
+    while at + 8 <= png.len() {
+        if &png[at + 4..at + 8] == b"pHYs" {
+            density = Some(be(&png[at + 8..]));
+        }
+        at += 12 + be(&png[at..]) as usize;
+    }
+    (be(&png[16..20]), be(&png[20..24]), density)
+}
+
+#[test]
+fn run_writes_pictures_at_a_size_and_resolution_and_pdfs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = out_dir(&tmp, "print");
+    let args = ["run", &example("path4.toml"), "--out", out.to_str().unwrap(), "--png", "--dpi", "300", "--pdf"];
+    let o = rhgame(&[&args[..], &["--size", "1200x700", "--title", "path, a = 0.9"]].concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for chart in ["states", "edges", "network"] {
+        let svg = std::fs::read_to_string(out.join(format!("{chart}.svg"))).unwrap();
+        assert!(svg.contains("width=\"1200\" height=\"700\""), "{chart}.svg at the size asked for");
+        assert!(common::svg_texts(&svg).iter().any(|t| t.ends_with("(path, a = 0.9)")), "{chart}: the caption");
+        let png = std::fs::read(out.join(format!("{chart}.png"))).unwrap();
+        assert_eq!(png_size_and_density(&png), (3750, 2188, Some(11811)), "{chart}.png at 300 dpi");
+        let pdf = std::fs::read(out.join(format!("{chart}.pdf"))).unwrap();
+        let text = String::from_utf8_lossy(&pdf);
+        assert!(text.starts_with("%PDF-") && text.contains("/MediaBox [0 0 900 525]"), "{chart}.pdf");
+    }
+    // The typeset axis label, in the SVG and as it reads back.
+    let states = std::fs::read_to_string(out.join("states.svg")).unwrap();
+    assert!(states.contains("agent state x<tspan"));
+    assert!(common::svg_texts(&states).iter().any(|t| t == "agent state x_i[k]"));
+
+    // Bad values exit 2 naming the flag, with nothing written.
+    for (bad, says) in [
+        (&["--size", "100x700"][..], "`--size` width must be from 300 to 8192"),
+        (&["--size", "big"][..], "WIDTHxHEIGHT"),
+        (&["--png", "--dpi", "2"][..], "`--dpi` must be from 10 to 1200"),
+        (&["--dpi", "300"][..], "`--dpi` sets the resolution of the PNGs: give `--png` too"),
+    ] {
+        let none = out_dir(&tmp, "none");
+        let o = rhgame(&[&["run", &example("path4.toml"), "--out", none.to_str().unwrap()][..], bad].concat());
+        assert_eq!(o.status.code(), Some(2), "{bad:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(says), "{bad:?}: {err}");
+        assert!(!none.exists(), "{bad:?}: nothing written");
+    }
 }
 
 /// The edge labels ("i-j") among the texts of an SVG chart, in file order.

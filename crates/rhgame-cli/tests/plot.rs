@@ -7,16 +7,7 @@ use common::rhgame;
 
 use std::path::{Path, PathBuf};
 
-/// The bodies of the SVG's `<text>` elements, trimmed, unescaped.
-fn texts(svg: &str) -> Vec<String> {
-    svg.split("<text ")
-        .skip(1)
-        .filter_map(|t| {
-            let body = t.split_once('>')?.1.split_once("</text>")?.0.trim();
-            Some(body.replace("&lt;", "<").replace("&gt;", ">").replace("&apos;", "'").replace("&amp;", "&"))
-        })
-        .collect()
-}
+use common::svg_texts as texts;
 
 /// The texts of the SVG's y tick labels (right-aligned text).
 fn y_ticks(svg: &str) -> Vec<String> {
@@ -62,7 +53,8 @@ fn line_and_heatmap_plots_of_a_sweep() {
     assert!(has(&svg, "utility weight a") && has(&svg, "total applied utility sum_k r_k"), "{:?}", texts(&svg));
     // One line per (attacker.rho, game.horizon), named by their symbols;
     // b = 1 - a follows from a and splits nothing.
-    assert_eq!(svg.matches("rho_A = 1, h = ").count() + svg.matches("rho_A = 3, h = ").count(), 4);
+    let all = texts(&svg).join("\n");
+    assert_eq!(all.matches("rho_A = 1, h = ").count() + all.matches("rho_A = 3, h = ").count(), 4);
     assert!(!svg.contains("b ="));
     let png = std::fs::read(dir.join("plot-total_applied_utility-vs-game.a.png")).unwrap();
     assert!(png.starts_with(b"\x89PNG"));
@@ -129,22 +121,23 @@ fn the_out_name_decides_the_format() {
     let dir = sweep(tmp.path());
     let d = dir.to_str().unwrap();
     let figs = tmp.path().join("figs");
-    for name in ["p.png", "q.svg", "R.PNG"] {
+    for name in ["p.png", "q.svg", "R.PNG", "s.pdf"] {
         let target = figs.join(name);
         let o = rhgame(&["plot", d, "--x", "game.a", "--y", "consensus", "--out", target.to_str().unwrap()]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
-    assert_eq!(listing(&figs), ["R.PNG", "p.png", "q.svg"], "one file each, no p.png.png");
+    assert_eq!(listing(&figs), ["R.PNG", "p.png", "q.svg", "s.pdf"], "one file each, no p.png.png");
+    assert!(std::fs::read(figs.join("s.pdf")).unwrap().starts_with(b"%PDF-"));
     assert!(std::fs::read(figs.join("p.png")).unwrap().starts_with(b"\x89PNG"));
     assert!(std::fs::read(figs.join("R.PNG")).unwrap().starts_with(b"\x89PNG"));
     assert!(std::fs::read_to_string(figs.join("q.svg")).unwrap().starts_with("<svg"));
     // Any other name is refused before anything is written.
-    for bad in ["p.pdf", "p", "p.svg.txt"] {
+    for bad in ["p.jpg", "p", "p.svg.txt"] {
         let target = tmp.path().join("none").join(bad);
         let o = rhgame(&["plot", d, "--x", "game.a", "--y", "consensus", "--out", target.to_str().unwrap()]);
         assert_eq!(o.status.code(), Some(2), "{bad}");
         let err = String::from_utf8_lossy(&o.stderr);
-        assert!(err.contains("--out") && err.contains(".svg or .png"), "{err}");
+        assert!(err.contains("--out") && err.contains(".svg, .png or .pdf"), "{err}");
         assert!(!tmp.path().join("none").exists());
     }
 }
@@ -153,7 +146,7 @@ fn the_out_name_decides_the_format() {
 fn font_size(svg: &str, body: &str) -> Option<f64> {
     svg.split("<text ").skip(1).find_map(|t| {
         let (attrs, rest) = t.split_once('>')?;
-        if rest.split_once("</text>")?.0.trim() != body {
+        if rhgame_plot::typeset::read_back(rest.split_once("</text>")?.0.trim()) != body {
             return None;
         }
         attrs.split("font-size=\"").nth(1)?.split('"').next()?.parse().ok()

@@ -320,7 +320,11 @@ fn clusters_quick_has_every_agent_apart_where_lem3_5_holds() {
     assert_eq!(lambda, want.map(|(a, b)| (a.to_string(), b.to_string())));
     assert_figure(&dir, "heatmap");
     let svg = std::fs::read_to_string(dir.join("heatmap.svg")).unwrap();
-    assert!(svg.contains("lem3.5: rho_A/beta_strong = |E|"), "the overlay is in the legend");
+    let texts = common::svg_texts(&svg);
+    assert!(
+        texts.iter().any(|t| t.starts_with("lem3.5: rho_A/beta_strong = |E|")),
+        "the overlay is in the legend: {texts:?}"
+    );
 }
 
 #[test]

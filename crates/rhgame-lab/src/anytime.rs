@@ -322,11 +322,8 @@ fn write_plot(file: &Path, measured: &[Instance], options: &Options) -> Result<(
         y_scale: Scale::Fraction,
         ..LineChart::default()
     });
-    let bytes = if file.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
-        chart.png()?
-    } else {
-        chart.svg()?.into_bytes()
-    };
+    let format = file.extension().and_then(|e| rhgame_plot::Format::from_extension(&e.to_string_lossy()));
+    let bytes = chart.render(format.unwrap_or(rhgame_plot::Format::Svg), rhgame_plot::SVG_DPI)?;
     std::fs::write(file, bytes).map_err(|e| LabError::io(format!("cannot write {}", file.display()), e))
 }
 

@@ -1,22 +1,80 @@
-//! Renders one chart of each kind into a directory, to look at:
-//! `cargo run -p rhgame-plot --example gallery -- OUT_DIR`.
+//! Renders one chart of each kind into a directory, as SVG, PNG (at 144
+//! dpi) and PDF, with an index `README.md`, to look at:
+//! `cargo run --release -p rhgame-plot --example gallery -- docs/figures/gallery`.
 //!
-//! The states and edge charts come from `examples/path4.toml`; the line
-//! chart, the bar chart and the heatmap use made-up sweep data with a
-//! marker and an overlay line.
+//! The states, edge and network charts come from `examples/path4.toml`,
+//! the states of many agents from `examples/sensor-50.toml`, the beliefs
+//! from `examples/private-types.toml`; the line chart, the bar chart and
+//! the heatmap use made-up sweep data with a marker and an overlay line.
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use rhgame::{Scenario, rolling};
-use rhgame_plot::{BarChart, Bars, Chart, Heatmap, LineChart, Marker, Overlay, Series};
+use rhgame_plot::{BarChart, Bars, Chart, Heatmap, LineChart, Marker, Overlay, RunChart, Series};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "gallery".to_string()));
     std::fs::create_dir_all(&out)?;
-    let example = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml");
-    let scenario = Scenario::load(&example)?;
-    let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;
+    let examples = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let load = |name: &str| -> Result<(Scenario, rolling::Run), Box<dyn std::error::Error>> {
+        let scenario = Scenario::load(&examples.join(name))?;
+        let run = rolling::simulate(&scenario, scenario.solver.build().as_ref(), &mut [])?;
+        Ok((scenario, run))
+    };
+    let (scenario, run) = load("path4.toml")?;
+    let (sensors, sensors_run) = load("sensor-50.toml")?;
+    let (typed, typed_run) = load("private-types.toml")?;
+    let title = |chart, scenario: &Scenario| rhgame_plot::run_title(chart, scenario, None);
 
+    let (line, map, bars) = made_up();
+    let beliefs = rhgame_plot::beliefs_chart(&typed, &typed_run, &title(RunChart::Beliefs, &typed))
+        .ok_or("examples/private-types.toml lists no types")?;
+    let steps = [0, scenario.steps / 2, scenario.steps - 1];
+    let charts: [(&str, &str, Chart); 9] = [
+        ("states", "agent states, path4", rhgame_plot::states_chart(&run, &title(RunChart::States, &scenario))),
+        (
+            "states-50",
+            "agent states of 50 agents (colour bar by agent), sensor-50",
+            rhgame_plot::states_chart(&sensors_run, &title(RunChart::States, &sensors)),
+        ),
+        (
+            "edges",
+            "edge status over k, path4",
+            rhgame_plot::edges_chart(&scenario, &run, &title(RunChart::Edges, &scenario)),
+        ),
+        (
+            "network",
+            "the network at three steps, path4",
+            rhgame_plot::network_chart(&scenario, &run, &steps, &title(RunChart::Network, &scenario)),
+        ),
+        ("beliefs", "public beliefs about the types, private-types", beliefs),
+        ("line", "a sweep's line chart with a marker (made-up data)", rhgame_plot::line_chart(&line)),
+        ("bars", "a bar chart over named options (made-up data)", rhgame_plot::bar_chart(&bars)),
+        ("heatmap", "a heatmap with an overlay line (made-up data)", rhgame_plot::heatmap(&map)),
+        (
+            "edges-sensors",
+            "edge status of the edges ever attacked, sensor-50",
+            rhgame_plot::edges_chart_of(&sensors, &sensors_run, &title(RunChart::Edges, &sensors), true),
+        ),
+    ];
+    let mut index = String::from(
+        "# Chart gallery\n\nOne chart of each kind that rhgame draws, as SVG, PNG (144 dpi) and PDF. Regenerate \
+         with\n\n```sh\ncargo run --release -p rhgame-plot --example gallery -- docs/figures/gallery\n```\n\n",
+    );
+    for (name, what, chart) in charts {
+        std::fs::write(out.join(format!("{name}.svg")), chart.svg()?)?;
+        std::fs::write(out.join(format!("{name}.png")), chart.png_at(144.0)?)?;
+        std::fs::write(out.join(format!("{name}.pdf")), chart.pdf()?)?;
+        let _ = write!(index, "## {name}\n\n{what}: [SVG]({name}.svg), [PDF]({name}.pdf)\n\n![{what}]({name}.png)\n\n");
+    }
+    std::fs::write(out.join("README.md"), index)?;
+    println!("wrote {}/README.md and each chart's .svg, .png and .pdf", out.display());
+    Ok(())
+}
+
+/// The made-up sweep data of the line chart, the heatmap and the bar chart.
+fn made_up() -> (LineChart, Heatmap, BarChart) {
     let utility = |a: f64, h: f64| (1.0 - (-h * a).exp()) * 10.0 / (1.0 + a);
     let line = LineChart {
         title: "Total applied utility against a".to_string(),
@@ -71,17 +129,5 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         y_scale: rhgame_plot::label("consensus").scale,
     };
 
-    let charts: [(&str, Chart); 5] = [
-        ("states", rhgame_plot::states_chart(&run, "path4: agent states")),
-        ("edges", rhgame_plot::edges_chart(&scenario, &run, "path4: edges of G^D_k")),
-        ("line", rhgame_plot::line_chart(&line)),
-        ("bars", rhgame_plot::bar_chart(&bars)),
-        ("heatmap", rhgame_plot::heatmap(&map)),
-    ];
-    for (name, chart) in charts {
-        std::fs::write(out.join(format!("{name}.svg")), chart.svg()?)?;
-        std::fs::write(out.join(format!("{name}.png")), chart.png()?)?;
-    }
-    println!("wrote {}/{{states,edges,line,bars,heatmap}}.{{svg,png}}", out.display());
-    Ok(())
+    (line, map, bars)
 }

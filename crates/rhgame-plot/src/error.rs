@@ -4,7 +4,7 @@
 use thiserror::Error;
 
 /// Why a chart could not be rendered.
-#[derive(Debug, Error, Clone, PartialEq, Eq)]
+#[derive(Debug, Error, Clone, PartialEq)]
 pub enum PlotError {
     /// The embedded font could not be registered with plotters.
     #[error("cannot load the embedded DejaVu Sans font")]
@@ -28,7 +28,25 @@ pub enum PlotError {
     /// plotters failed while drawing.
     #[error("drawing failed: {0}")]
     Draw(String),
-    /// The PNG encoder failed.
-    #[error("PNG encoding failed: {0}")]
+    /// The PNG resolution asked for is outside what can be drawn.
+    #[error(
+        "a {width}x{height} chart at {dpi} dpi cannot be drawn; use {min} to {max} dpi, and at most {pixels} pixels a side"
+    )]
+    Dpi {
+        /// The resolution asked for, in dots per inch.
+        dpi: f64,
+        /// The chart's width in SVG units.
+        width: u32,
+        /// The chart's height in SVG units.
+        height: u32,
+        /// The lowest resolution allowed.
+        min: f64,
+        /// The highest resolution allowed.
+        max: f64,
+        /// The largest side of a picture, in pixels.
+        pixels: u32,
+    },
+    /// The PNG or PDF encoder failed.
+    #[error("encoding failed: {0}")]
     Encode(String),
 }

@@ -337,7 +337,9 @@ fn draw_scale<DB: DrawingBackend>(
     let span = v_range.end - v_range.start;
     bar.draw_series((0..STEPS).map(|s| {
         let (t0, t1) = (f64::from(s) / f64::from(STEPS), f64::from(s + 1) / f64::from(STEPS));
-        let (v0, v1) = (v_range.start + t0 * span, v_range.start + t1 * span);
+        // Each step overlaps the next by half a step, so that no seam shows where a viewer antialiases.
+        let t2 = (t1 + 0.5 / f64::from(STEPS)).min(1.0);
+        let (v0, v1) = (v_range.start + t0 * span, v_range.start + t2 * span);
         Rectangle::new([(0.0, v0), (BAR, v1)], viridis(t0 / 2.0 + t1 / 2.0).filled())
     }))
     .map_err(draw_err)?;

@@ -28,10 +28,12 @@
 //! a line or heatmap chosen with selectors, values on hover, links to the
 //! reports of chosen cases), from its [`SweepReportData`].
 //!
-//! Every chart is a [`Chart`] value that renders in memory, to SVG text or
-//! PNG bytes, with plotters; nothing here touches the file system. Text is
-//! set in the embedded DejaVu Sans, so PNGs read the same on a machine
-//! without fonts. Any input renders or returns a [`PlotError`]: NaN or
+//! Every chart is a [`Chart`] value that renders in memory: plotters draws
+//! it as SVG text, whose labels are then typeset ([`typeset`]: x_i\[k\]
+//! with a subscript, G^D_k, Greek rho_A and beta, sums); resvg rasterises
+//! that SVG to a PNG at any resolution and svg2pdf converts it to a vector
+//! PDF. Nothing here touches the file system. Text is set in the embedded
+//! DejaVu Sans, so PNGs and PDFs read the same on a machine without fonts. Any input renders or returns a [`PlotError`]: NaN or
 //! huge values, constant series, one step, no agents or no edges never
 //! panic.
 //!
@@ -80,9 +82,13 @@ mod network;
 mod report;
 mod run;
 mod style;
+pub mod typeset;
 
 pub use bar::{BarChart, Bars};
-pub use chart::{Chart, DEFAULT_SIZE, MAX_SIDE, MIN_SIDE, bar_chart, category_heatmap, heatmap, line_chart};
+pub use chart::{
+    Chart, DEFAULT_SIZE, Format, MAX_DPI, MAX_PIXELS, MAX_SIDE, MIN_DPI, MIN_SIDE, SVG_DPI, bar_chart,
+    category_heatmap, heatmap, line_chart,
+};
 pub use color::{CLUSTER_TINTS, MISSING_COLOR, VIRIDIS, agent_color, agent_rgb, viridis_rgb};
 pub use error::PlotError;
 pub use heatmap::{Heatmap, Overlay};
@@ -95,5 +101,6 @@ pub use report::{
     SweepReportData, read_summary, report_html, sweep_report_html,
 };
 pub use run::{
-    ATTACKED_ONLY_ABOVE, MAX_LEGEND_AGENTS, beliefs_chart, edges_chart, edges_chart_of, network_chart, states_chart,
+    ATTACKED_ONLY_ABOVE, MAX_LEGEND_AGENTS, RunChart, beliefs_chart, edges_chart, edges_chart_of, network_chart,
+    run_caption, run_title, states_chart,
 };

@@ -333,7 +333,9 @@ fn gradient_bar<DB: DrawingBackend>(
     let span = f64::from(bottom - top);
     for y in top..bottom {
         let level = f64::from(bottom - y) / span;
-        area.draw(&Rectangle::new([(left, y), (right, y + 1)], viridis(level).filled())).map_err(draw_err)?;
+        // Each strip overlaps the next by a unit, so that no seam shows where a PDF viewer antialiases.
+        area.draw(&Rectangle::new([(left, y), (right, (y + 2).min(bottom))], viridis(level).filled()))
+            .map_err(draw_err)?;
     }
     area.draw(&Rectangle::new([(left, top), (right, bottom)], BLACK.stroke_width(1))).map_err(draw_err)?;
     let tick = font(LEGEND_SIZE).pos(Pos::new(HPos::Left, VPos::Center));

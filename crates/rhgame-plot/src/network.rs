@@ -431,7 +431,9 @@ fn draw_scale<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, (min, max): (f6
     let spread = max > min;
     for x in left..right {
         let level = if spread { f64::from(x - left) / span } else { 0.5 };
-        area.draw(&Rectangle::new([(x, top), (x + 1, bottom)], viridis(level).filled())).map_err(draw_err)?;
+        // Each strip overlaps the next by a unit, so that no seam shows where a PDF viewer antialiases.
+        area.draw(&Rectangle::new([(x, top), ((x + 2).min(right), bottom)], viridis(level).filled()))
+            .map_err(draw_err)?;
     }
     area.draw(&Rectangle::new([(left, top), (right, bottom)], BLACK.stroke_width(1))).map_err(draw_err)?;
     let ticks = if spread { nice_ticks(&(min..max), 6, false) } else { vec![min] };

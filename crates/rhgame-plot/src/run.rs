@@ -49,6 +49,67 @@ pub fn states_chart(run: &Run, title: &str) -> Chart {
     })
 }
 
+/// What each chart of a run shows, the start of its default title
+/// ([`run_title`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunChart {
+    /// [`states_chart`].
+    States,
+    /// [`edges_chart`].
+    Edges,
+    /// [`network_chart`].
+    Network,
+    /// [`beliefs_chart`].
+    Beliefs,
+}
+
+impl RunChart {
+    /// The chart's content in words and the paper's notation.
+    #[must_use]
+    pub fn words(self) -> &'static str {
+        match self {
+            RunChart::States => "Agent states x_i[k]",
+            RunChart::Edges => "Edges of G^D_k by status",
+            RunChart::Network => "The network G^D_k",
+            RunChart::Beliefs => "Public beliefs mu_k about the types",
+        }
+    }
+}
+
+/// The default title of a chart of a run of `scenario`: what it shows, then
+/// `caption` in brackets, or else the run's size and clock ("Agent states
+/// x_i\[k\] (4 agents, 3 edges, h = 2, T = 1, K = 20)"; a non-uniform
+/// game gives each player's h and T).
+///
+/// ```
+/// # use rhgame::Scenario;
+/// # let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/path4.toml");
+/// let scenario = Scenario::load(&path).unwrap();
+/// let title = rhgame_plot::run_title(rhgame_plot::RunChart::States, &scenario, None);
+/// assert_eq!(title, "Agent states x_i[k] (4 agents, 3 edges, h = 2, T = 1, K = 20)");
+/// assert_eq!(rhgame_plot::run_title(rhgame_plot::RunChart::Edges, &scenario, Some("path")), "Edges of G^D_k by status (path)");
+/// ```
+#[must_use]
+pub fn run_title(chart: RunChart, scenario: &Scenario, caption: Option<&str>) -> String {
+    let caption = caption.map_or_else(|| run_caption(scenario), str::to_string);
+    format!("{} ({caption})", chart.words())
+}
+
+/// A run's size and clock, the default caption of its charts' titles:
+/// "4 agents, 3 edges, h = 2, T = 1, K = 20", each player's h and T in a
+/// non-uniform game ("h_A = 2, T_A = 1, h_D = 1, T_D = 1").
+#[must_use]
+pub fn run_caption(scenario: &Scenario) -> String {
+    let (a, d) = (scenario.timing.attacker, scenario.timing.defender);
+    let clock = if a == d {
+        format!("h = {}, T = {}", a.horizon, a.period)
+    } else {
+        format!("h_A = {}, T_A = {}, h_D = {}, T_D = {}", a.horizon, a.period, d.horizon, d.period)
+    };
+    let graph = &scenario.model.graph;
+    format!("{} agents, {} edges, {clock}, K = {}", graph.n(), graph.m(), scenario.steps)
+}
+
 /// Up to this many agents the states chart names each line in a legend;
 /// beyond, a colour bar by agent number replaces it.
 pub const MAX_LEGEND_AGENTS: usize = 30;

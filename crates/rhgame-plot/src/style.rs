@@ -54,7 +54,9 @@ pub(crate) fn title_font<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, text
     let room = f64::from(area.dim_in_pixel().0) - 40.0;
     let mut size = TITLE_SIZE;
     while size > MIN_TITLE_SIZE {
-        let wide = area.estimate_text_size(text, &font(size)).map_or(0.0, |(w, _)| f64::from(w));
+        // As typeset: Greek letters and scripts in place of their ASCII names.
+        let set = crate::typeset::flat(text);
+        let wide = area.estimate_text_size(&set, &font(size)).map_or(0.0, |(w, _)| f64::from(w));
         if wide <= room {
             break;
         }

@@ -45,13 +45,14 @@ fn peaceful() -> Scenario {
     scenario(3, "[1.0, 0.0, -1.0]", [0.0, 0.0, 1.0, 2.0], [1.0, 1.0, 1.0], 6)
 }
 
-/// The texts of the SVG's `<text>` elements with their `y` and anchor.
+/// The texts of the SVG's `<text>` elements with their `y` and anchor,
+/// read back from their typeset form to the notation (`rho_A`).
 fn texts(svg: &str) -> Vec<(i32, String, String)> {
     svg.split("<text ")
         .skip(1)
         .map(|t| {
             let (attrs, rest) = t.split_once('>').unwrap();
-            let body = rest.split_once("</text>").unwrap().0.trim().to_string();
+            let body = rhgame_plot::typeset::read_back(rest.split_once("</text>").unwrap().0.trim());
             (attr(attrs, "y").parse().unwrap(), attr(attrs, "text-anchor"), body)
         })
         .collect()

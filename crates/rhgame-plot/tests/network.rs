@@ -97,11 +97,11 @@ fn a_large_network_is_laid_out_quickly() {
     network_chart(&s, &run, &[0], "250 agents").png().unwrap();
 }
 
-/// The texts of the SVG's `<text>` elements.
+/// The texts of the SVG's `<text>` elements, read back to the notation (`G^D_k`).
 fn texts(svg: &str) -> Vec<String> {
     svg.split("<text ")
         .skip(1)
-        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.trim().to_string()))
+        .filter_map(|t| Some(rhgame_plot::typeset::read_back(t.split_once('>')?.1.split_once("</text>")?.0.trim())))
         .collect()
 }
 

@@ -25,3 +25,12 @@ pub fn examples_dir() -> PathBuf {
 pub fn example(name: &str) -> String {
     examples_dir().join(name).display().to_string()
 }
+
+/// The bodies of an SVG chart's `<text>` elements, trimmed, read back from
+/// their typeset form to the notation (`rho_A`, `x_i[k]`) and unescaped.
+pub fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|t| Some(rhgame_plot::typeset::read_back(t.split_once('>')?.1.split_once("</text>")?.0.trim())))
+        .collect()
+}
