@@ -192,7 +192,12 @@ pub fn edges_chart_of(scenario: &Scenario, run: &Run, title: &str, attacked_only
     let status_of = |e: usize| run.steps.iter().map(move |s| EdgeStatus::of(&s.actions, e));
     let attacked: Vec<usize> = (0..m).filter(|&e| status_of(e).any(|s| s != EdgeStatus::Up)).collect();
     let (shown, title) = if attacked_only && !attacked.is_empty() && attacked.len() < m {
-        let note = format!("{title} (the {} of {m} edges ever attacked)", attacked.len());
+        let note = format!("the {} of {m} edges ever attacked", attacked.len());
+        // Inside a title's closing bracket, as its last item.
+        let note = match title.strip_suffix(')') {
+            Some(open) if open.contains('(') => format!("{open}; {note})"),
+            _ => format!("{title} ({note})"),
+        };
         (attacked, note)
     } else {
         ((0..m).collect(), title.to_string())

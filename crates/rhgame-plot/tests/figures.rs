@@ -145,3 +145,18 @@ fn formats_are_named_by_extension() {
     assert_eq!(Format::from_extension("jpg"), None);
     assert_eq!(Format::ALL.map(Format::extension), ["svg", "png", "pdf"]);
 }
+
+#[test]
+fn the_edges_shown_join_the_titles_bracket() {
+    let (scenario, run) = example("ten-graphml.toml");
+    let title = rhgame_plot::run_title(RunChart::Edges, &scenario, None);
+    let svg = rhgame_plot::edges_chart_of(&scenario, &run, &title, true).svg().unwrap();
+    let shown = texts(&svg).into_iter().map(rhgame_plot::typeset::read_back).find(|t| t.starts_with("Edges of"));
+    let shown = shown.unwrap();
+    let m = scenario.model.graph.m();
+    assert!(shown.starts_with(&title[..title.len() - 1]), "{shown}");
+    assert!(shown.ends_with(&format!(" of {m} edges ever attacked)")) && shown.contains("; the "), "{shown}");
+    assert_eq!(shown.matches('(').count(), 1, "{shown}");
+    let plain = rhgame_plot::edges_chart_of(&scenario, &run, "edges", true).svg().unwrap();
+    assert!(texts(&plain).iter().any(|t| t.starts_with("edges (the ")), "a title without brackets gets its own");
+}
