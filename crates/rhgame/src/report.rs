@@ -533,7 +533,9 @@ pub struct Summary {
     pub final_defender_energy: String,
     /// Solver statistics.
     pub solver: SolverSummary,
-    /// Warnings about the scenario (assumptions of the paper not met).
+    /// Warnings about the scenario (assumptions of the paper not met), the
+    /// solver's remarks before its games (a search that will be long) and
+    /// the games the anytime search left at no jamming.
     pub warnings: Vec<String>,
     /// Every game solved, in order.
     pub games: Vec<GameSummary>,
@@ -596,7 +598,13 @@ impl Summary {
                 nodes: run.nodes(),
                 seconds: run.seconds(),
             },
-            warnings: scenario.warnings.iter().cloned().chain(limit_warnings(scenario, run)).collect(),
+            warnings: scenario
+                .warnings
+                .iter()
+                .cloned()
+                .chain(run.warnings.iter().cloned())
+                .chain(limit_warnings(scenario, run))
+                .collect(),
             games: run
                 .games
                 .iter()

@@ -154,6 +154,10 @@ pub struct Run {
     /// The public belief mu_k before acting at k, for k = 0..=K (the last
     /// is the final posterior); empty under complete information.
     pub beliefs: Vec<Belief>,
+    /// What the solver's preflight remarked on the games it checked (a
+    /// search that fits its budget but will be long), each naming its
+    /// game; the same for every run of the same scenario.
+    pub warnings: Vec<String>,
 }
 
 impl Run {
@@ -248,6 +252,7 @@ struct Recorder<'o, 'r> {
     trajectory: Vec<Vec<f64>>,
     games: Vec<GameRecord>,
     beliefs: Vec<Belief>,
+    warnings: Vec<String>,
     state: State,
     next: State,
 }
@@ -264,6 +269,7 @@ impl<'o, 'r> Recorder<'o, 'r> {
             trajectory,
             games: Vec::new(),
             beliefs: Vec::new(),
+            warnings: Vec::new(),
             next: state.clone(),
             state,
         }
@@ -271,9 +277,9 @@ impl<'o, 'r> Recorder<'o, 'r> {
 
     /// The run recorded.
     fn finish(self, spec: &RunSpec<'_>, solver: &dyn Solver) -> Run {
-        let Recorder { steps, trajectory, games, beliefs, .. } = self;
+        let Recorder { steps, trajectory, games, beliefs, warnings, .. } = self;
         let clusters = clusters(spec, &steps, &trajectory);
-        Run { solver: solver.name(), steps, trajectory, games, clusters, beliefs }
+        Run { solver: solver.name(), steps, trajectory, games, clusters, beliefs, warnings }
     }
 
     fn k(&self) -> usize {
@@ -283,6 +289,13 @@ impl<'o, 'r> Recorder<'o, 'r> {
     /// The error of the game about to be recorded.
     fn failed(&self, error: SolveError) -> RunError {
         RunError { game: self.games.len() + 1, k: self.k(), error }
+    }
+
+    /// Keeps the preflight's `remarks` on the game about to be recorded,
+    /// naming it as a [`RunError`] would.
+    fn remark(&mut self, remarks: Vec<String>) {
+        let (game, k) = (self.games.len() + 1, self.k());
+        self.warnings.extend(remarks.into_iter().map(|r| format!("game {game}, solved at step k = {k}: {r}")));
     }
 
     fn game(&mut self, game: GameRecord) {
@@ -315,7 +328,8 @@ impl<'o, 'r> Recorder<'o, 'r> {
             deadline: None,
         };
         let form = GameForm::of(model, true);
-        check_game(solver, form, k == 0, model, &self.state, options).map_err(|e| self.failed(e))?;
+        let remarks = check_game(solver, form, k == 0, model, &self.state, options).map_err(|e| self.failed(e))?;
+        self.remark(remarks);
         let solution = solver.solve(model, &self.state, options).map_err(|e| self.failed(e))?;
         self.game(GameRecord {
             index: self.games.len() + 1,
@@ -485,9 +499,21 @@ fn nonuniform(
         deadline: None,
     };
     let form = GameForm::of(&longest, false);
-    check_game(solver, form, true, &longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
+    let remarks = check_game(solver, form, true, &longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
+    recorder.remark(remarks);
     let mut session = solver.session(&longest, &recorder.state, options).map_err(|e| recorder.failed(e))?;
     let mut counted = 0;
+    // A game's nodes are those of the questions since the game recorded
+    // before it (the questions after the last one are the last game's), so
+    // each game's budget starts afresh once the game before it is
+    // recorded.
+    let games =
+        (0..spec.steps).map(|k| usize::from(attacker.recomputes(k)) + usize::from(defender.recomputes(k))).sum();
+    let next_game = |session: &mut Box<dyn crate::solver::Session + '_>, recorded: usize| {
+        if recorded < games {
+            session.next_game();
+        }
+    };
     while recorder.k() < spec.steps {
         let k = recorder.k();
         let (s_a, s_d) = (attacker.steps_left(k, spec.steps, cut), defender.steps_left(k, spec.steps, cut));
@@ -507,6 +533,7 @@ fn nonuniform(
                 bracket: None,
                 belief: None,
             });
+            next_game(&mut session, recorder.games.len());
         }
         if defender.recomputes(k) {
             let clock = Instant::now();
@@ -523,6 +550,7 @@ fn nonuniform(
                 bracket: None,
                 belief: None,
             });
+            next_game(&mut session, recorder.games.len());
         }
         let recovered = session.reply(&state, attack, s_d).map_err(|e| recorder.failed(e))?;
         recorder.play(&StepActions { strong: attack.strong, normal: attack.normal, recovered });

@@ -191,15 +191,14 @@ impl Bounded {
             }
             let restricted = Self::restricted(model, root, cap);
             let whole = restricted.attackable_count() == m;
-            let mut budget = options.max_nodes;
-            if let Some(limit) = anytime.node_limit {
-                budget = budget.min(limit.saturating_sub(nodes));
-            }
+            // What is left of the game's budget, and of the node limit.
+            let left = options.max_nodes.saturating_sub(nodes);
+            let budget = anytime.node_limit.map_or(left, |limit| left.min(limit.saturating_sub(nodes)));
             let level_options = SolveOptions { max_nodes: budget, deadline: time_limit, ..options };
             let solution = match Exact.solve(&restricted, root, level_options) {
                 Ok(solution) => solution,
                 Err(error) => match Stop::of(&error, &level_options) {
-                    Some(_) if levels == 0 && !Self::limited(&error, budget, options.max_nodes) => {
+                    Some(_) if levels == 0 && !Self::limited(&error, budget, left) => {
                         return Err(renamed(error));
                     }
                     Some(Stop::Nodes) => {
@@ -265,15 +264,16 @@ impl Bounded {
 
     /// True when a level's search, run within `budget` nodes, failed with
     /// `error` because of the node limit or the time limit rather than the
-    /// game's own node budget `max_nodes` or its memory budget: a deadline,
-    /// or a node budget below `max_nodes` (a branching refused only when it
-    /// fits `max_nodes`, as the game's own budget would refuse it too).
-    fn limited(error: &SolveError, budget: u64, max_nodes: u64) -> bool {
+    /// game's own node budget (`left` of it for the level) or its memory
+    /// budget: a deadline, or a node budget below `left` (a branching
+    /// refused only when it fits `left`, as the game's own budget would
+    /// refuse it too).
+    fn limited(error: &SolveError, budget: u64, left: u64) -> bool {
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
         match error {
             SolveError::Interrupted => true,
-            SolveError::NodeBudget { .. } => budget < max_nodes,
-            SolveError::TooManyNodes { estimate, .. } => budget < max_nodes && *estimate <= max_nodes as f64,
+            SolveError::NodeBudget { .. } => budget < left,
+            SolveError::TooManyNodes { estimate, .. } => budget < left && *estimate <= left as f64,
             _ => false,
         }
     }
@@ -351,8 +351,26 @@ impl Solver for Bounded {
         Err(INFO.unsupported(Feature::NonUniform))
     }
 
-    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Vec<String>, SolveError> {
         Self::check(model)?;
-        Exact.preflight(&Self::restricted(model, root, options.candidates), root, options).map_err(renamed)
+        let restricted = Self::restricted(model, root, options.candidates);
+        Exact::check_memory(&restricted, root, options).map_err(renamed)?;
+        let estimate = Exact::estimate(&restricted, root, options).map_err(renamed)?;
+        // The anytime search's limits bound a long level; without them, a
+        // long restricted game is worth a warning of its own.
+        if options.anytime.is_on() {
+            return Ok(Vec::new());
+        }
+        Ok(estimate
+            .map(|estimate| {
+                format!(
+                    "{} (the game restricted to {} candidate edges); consider a lower game.candidates, or \
+                     game.node_limit or game.time_limit (the anytime search)",
+                    estimate.text(),
+                    restricted.attackable_count()
+                )
+            })
+            .into_iter()
+            .collect())
     }
 }

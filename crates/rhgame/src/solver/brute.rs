@@ -190,7 +190,6 @@ struct BruteSession<'a, B> {
 
 impl<B: Bits> Session for BruteSession<'_, B> {
     fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
-        self.search.meter.renew();
         let mut next = state.clone();
         let (attack, value) = attacker_choice(&mut self.search, self.model, state, steps, &mut next)?;
         self.search.meter.publish()?;
@@ -198,7 +197,6 @@ impl<B: Bits> Session for BruteSession<'_, B> {
     }
 
     fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
-        self.search.meter.renew();
         let mut next = state.clone();
         let recovered = defender_choice(&mut self.search, self.model, state, attack.to(), steps, &mut next)?;
         self.search.meter.publish()?;
@@ -207,6 +205,10 @@ impl<B: Bits> Session for BruteSession<'_, B> {
 
     fn nodes(&self) -> u64 {
         self.search.meter.nodes()
+    }
+
+    fn next_game(&mut self) {
+        self.search.meter.next_game();
     }
 }
 
@@ -223,9 +225,9 @@ impl Brute {
     /// [`Solver::solve`] with edge sets of width `B`.
     fn solve_as<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
         // The path is read off by re-searching the subtrees it passes
-        // through, which costs a fraction more than one tree.
-        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor)
-            .allowing(options.max_nodes.saturating_mul(2));
+        // through, which costs a fraction more than one tree; those nodes
+        // are the game's too, and count against its budget.
+        let meter = Meter::new(INFO.name, INFO.node_advice, options.max_nodes, options.monitor);
         if !model.is_zero_sum() {
             let mut search = Plain::<B> { model, meter, width: PhantomData };
             let solution = solve_path(&mut search, model, root, options.path_steps)?;
@@ -268,7 +270,7 @@ impl Solver for Brute {
         with_width!(model.m(), B => Ok(Self::session_as::<B>(model, options)))
     }
 
-    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Vec<String>, SolveError> {
         let (tree, exact) = estimate::brute_tree(model, root);
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
         if tree > options.max_nodes as f64 {
@@ -288,6 +290,6 @@ impl Solver for Brute {
         with_width!(model.m(), B => check_move_lists("brute", model, root, options, |depth| {
             bytes_per_move::<B>(depth, options.path_steps)
         }))
-        .map(|_| ())
+        .map(|_| Vec::new())
     }
 }

@@ -99,19 +99,42 @@ impl Monitor {
 
 /// Counts the nodes of one search (or one parallel task of a search)
 /// against the game's node budget.
+///
+/// All the meters of one game share one count: the questions of a session
+/// ([`Meter::next_game`] starts the next game's), the parallel tasks of a
+/// search ([`Meter::fork`]), whose counts their parent takes over
+/// ([`Meter::absorb`]). A game fails with [`SolveError::NodeBudget`]
+/// exactly when the nodes it needs to finish exceed its budget, whatever
+/// the number of threads: every check compares with the budget a count
+/// that never exceeds the game's final count (the nodes of each task
+/// depend only on the position, never on the thread count), and the last
+/// check, once every task is absorbed, compares the whole count. Where
+/// tasks run in parallel, one may see the others' nodes only at their next
+/// publication ([`FLUSH`] nodes), so a stopped game may have visited a few
+/// thousand nodes past its budget; a finished one never has.
 pub(crate) struct Meter<'m> {
     solver: &'static str,
     /// What a message advises once the budget is spent.
     advice: &'static str,
-    /// Nodes counted by this meter.
+    /// Nodes counted by this meter (its own and those of the forks it
+    /// absorbed).
     nodes: u64,
-    /// Nodes already published to the monitor.
+    /// Of `nodes`, those already added to `spent` and to the monitor.
     published: u64,
-    /// This meter fails past this many nodes (what is left of the game's
-    /// budget when the meter was made).
-    limit: u64,
-    /// The game's whole budget, for messages.
+    /// This meter fails past this many nodes: `nodes` when it last looked
+    /// at `spent`, plus what was left of the game's budget then.
+    cap: u64,
+    /// The game's budget.
     max_nodes: u64,
+    /// The nodes of the game published so far by all its meters.
+    spent: std::sync::Arc<AtomicU64>,
+    /// Nodes of the game counted by the meters this one was forked from
+    /// and not yet published (they wait while their forks run).
+    reserved: u64,
+    /// False for a meter whose nodes are no game's (the exact solver's
+    /// preflight probes): it watches the monitor for a stop request but
+    /// adds nothing to its count.
+    counted: bool,
     monitor: Option<&'m Monitor>,
     /// The search stops with [`SolveError::Interrupted`] once this instant
     /// has passed (checked when the count is published).
@@ -127,7 +150,19 @@ impl<'m> Meter<'m> {
         max_nodes: u64,
         monitor: Option<&'m Monitor>,
     ) -> Self {
-        Meter { solver, advice, nodes: 0, published: 0, limit: max_nodes, max_nodes, monitor, deadline: None }
+        Meter {
+            solver,
+            advice,
+            nodes: 0,
+            published: 0,
+            cap: max_nodes,
+            max_nodes,
+            spent: std::sync::Arc::new(AtomicU64::new(0)),
+            reserved: 0,
+            counted: true,
+            monitor,
+            deadline: None,
+        }
     }
 
     /// The same meter, stopping once `deadline` (if any) has passed.
@@ -135,23 +170,36 @@ impl<'m> Meter<'m> {
         Meter { deadline, ..self }
     }
 
-    /// The same meter, failing only past `limit` nodes (a search that
-    /// re-visits part of its tree by design) while messages keep citing the
-    /// game's budget.
-    pub(crate) fn allowing(self, limit: u64) -> Self {
-        Meter { limit, ..self }
+    /// The same meter, its nodes kept out of the monitor's count (it still
+    /// stops when the monitor asks): for searches that are no game's.
+    pub(crate) fn uncounted(self) -> Self {
+        Meter { counted: false, ..self }
     }
 
-    /// A new budget of `max_nodes` nodes from now on (the next question of
-    /// a session).
-    pub(crate) fn renew(&mut self) {
-        self.limit = self.nodes.saturating_add(self.max_nodes);
+    /// The nodes from now on are the next game's, with a budget of its own
+    /// (a session that answers the questions of several games).
+    pub(crate) fn next_game(&mut self) {
+        self.tell_monitor();
+        self.published = self.nodes;
+        self.spent = std::sync::Arc::new(AtomicU64::new(0));
+        self.reserved = 0;
+        self.cap = self.nodes.saturating_add(self.max_nodes);
     }
 
-    /// A meter for a parallel task that may use what is left of this one's
-    /// budget.
+    /// A meter for a parallel task of this one's game: it shares the
+    /// game's count, so the task may use what is left of the game's budget
+    /// by the others' nodes published so far.
     pub(crate) fn fork(&self) -> Self {
-        Meter { limit: self.limit.saturating_sub(self.nodes), nodes: 0, published: 0, ..*self }
+        let reserved = self.reserved + (self.nodes - self.published);
+        let used = self.spent.load(Ordering::Relaxed).saturating_add(reserved);
+        Meter {
+            nodes: 0,
+            published: 0,
+            cap: self.max_nodes.saturating_sub(used),
+            spent: std::sync::Arc::clone(&self.spent),
+            reserved,
+            ..*self
+        }
     }
 
     /// The game's node budget.
@@ -164,11 +212,12 @@ impl<'m> Meter<'m> {
         self.nodes
     }
 
-    /// Takes over the nodes of a finished fork.
+    /// Takes over the nodes of a finished fork, and fails when the game's
+    /// count has passed its budget.
     pub(crate) fn absorb(&mut self, fork: &Meter<'_>) -> Result<(), SolveError> {
         self.nodes += fork.nodes;
-        self.published += fork.nodes;
-        if self.nodes > self.limit { Err(self.out_of_nodes()) } else { Ok(()) }
+        self.published += fork.published;
+        self.look()
     }
 
     /// Counts one node.
@@ -179,7 +228,7 @@ impl<'m> Meter<'m> {
     #[inline]
     pub(crate) fn count(&mut self) -> Result<(), SolveError> {
         self.nodes += 1;
-        if self.nodes > self.limit {
+        if self.nodes > self.cap {
             return Err(self.out_of_nodes());
         }
         if self.nodes - self.published >= FLUSH {
@@ -188,19 +237,40 @@ impl<'m> Meter<'m> {
         Ok(())
     }
 
-    /// Publishes the count to the monitor and checks for a stop request.
+    /// Publishes the count to the game's count and to the monitor, checks
+    /// for a stop request, and fails when the game's count has passed its
+    /// budget.
     pub(crate) fn publish(&mut self) -> Result<(), SolveError> {
-        if let Some(monitor) = self.monitor {
-            monitor.add(self.nodes - self.published);
-            if monitor.is_cancelled() {
-                self.published = self.nodes;
-                return Err(SolveError::Interrupted);
-            }
-        }
+        self.tell_monitor();
         self.published = self.nodes;
+        if self.monitor.is_some_and(Monitor::is_cancelled) {
+            return Err(SolveError::Interrupted);
+        }
         if self.deadline.is_some_and(|deadline| std::time::Instant::now() >= deadline) {
             return Err(SolveError::Interrupted);
         }
+        self.look()
+    }
+
+    /// Adds the nodes not yet published to the game's count and to the
+    /// monitor (the caller then marks them published).
+    fn tell_monitor(&self) {
+        let fresh = self.nodes - self.published;
+        self.spent.fetch_add(fresh, Ordering::Relaxed);
+        if let Some(monitor) = self.monitor.filter(|_| self.counted) {
+            monitor.add(fresh);
+        }
+    }
+
+    /// Compares the game's count known to this meter (every meter's
+    /// published nodes, and this one's and its parents' not yet published)
+    /// with the budget, and sets the cap to what is left of it.
+    fn look(&mut self) -> Result<(), SolveError> {
+        let used = self.spent.load(Ordering::Relaxed).saturating_add(self.reserved + (self.nodes - self.published));
+        if used > self.max_nodes {
+            return Err(self.out_of_nodes());
+        }
+        self.cap = self.nodes.saturating_add(self.max_nodes - used);
         Ok(())
     }
 
@@ -374,6 +444,70 @@ mod tests {
         let err = fork.count().unwrap_err();
         assert_eq!(err, SolveError::NodeBudget { solver: "exact", max_nodes: 10, advice: "advice" });
         assert!(meter.absorb(&fork).is_err());
+    }
+
+    #[test]
+    fn the_questions_of_a_game_share_its_budget() {
+        let mut meter = Meter::new("exact", "advice", 10, None);
+        // A first question of 6 nodes, then a second: 4 more fit, not 5.
+        for _ in 0..6 {
+            meter.count().unwrap();
+        }
+        meter.publish().unwrap();
+        for _ in 0..4 {
+            meter.count().unwrap();
+        }
+        assert!(meter.count().is_err());
+        // The next game's budget starts afresh; the count goes on.
+        meter.next_game();
+        for _ in 0..10 {
+            meter.count().unwrap();
+        }
+        assert!(meter.count().is_err());
+        assert_eq!(meter.nodes(), 22);
+    }
+
+    #[test]
+    fn forks_running_together_share_what_is_left() {
+        // Two tasks forked at once, each within what is left alone, but not
+        // together: the game fails once both are absorbed, in either order.
+        for first in [0, 1] {
+            let mut meter = Meter::new("exact", "advice", 10, None);
+            for _ in 0..2 {
+                meter.count().unwrap();
+            }
+            let mut forks = [meter.fork(), meter.fork()];
+            for fork in &mut forks {
+                for _ in 0..5 {
+                    fork.count().unwrap();
+                }
+            }
+            assert!(meter.absorb(&forks[first]).is_ok());
+            assert!(meter.absorb(&forks[1 - first]).is_err());
+        }
+        // A fork started after the other's nodes were published sees them.
+        let meter = Meter::new("exact", "advice", 3 * FLUSH, None);
+        let mut one = meter.fork();
+        for _ in 0..2 * FLUSH {
+            one.count().unwrap();
+        }
+        let mut two = meter.fork();
+        let stopped = (0..2 * FLUSH).try_for_each(|_| two.count());
+        assert!(matches!(stopped, Err(SolveError::NodeBudget { .. })), "{stopped:?}");
+        assert_eq!(two.nodes(), FLUSH + 1);
+    }
+
+    #[test]
+    fn an_uncounted_meter_stops_but_adds_nothing() {
+        let monitor = Monitor::new();
+        let mut probe = Meter::new("exact", "advice", u64::MAX, Some(&monitor)).uncounted();
+        for _ in 0..2 * FLUSH {
+            probe.count().unwrap();
+        }
+        probe.publish().unwrap();
+        assert_eq!(monitor.nodes(), 0);
+        monitor.cancel();
+        assert_eq!(probe.publish(), Err(SolveError::Interrupted));
     }
 
     #[test]

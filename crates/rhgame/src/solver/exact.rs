@@ -1050,14 +1050,12 @@ struct ExactSession<'a, B: Bits> {
 
 impl<B: Bits> Session for ExactSession<'_, B> {
     fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
-        self.search.meter.renew();
         let (attack, _, value) = self.search.attack_step(state, steps)?;
         self.search.meter.publish()?;
         Ok((attack.to(), Pair { attacker: value, defender: -value + 0.0 }))
     }
 
     fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
-        self.search.meter.renew();
         let recovered = self.search.reply_step(state, attack.to(), steps)?;
         self.search.meter.publish()?;
         Ok(recovered.to())
@@ -1065,6 +1063,10 @@ impl<B: Bits> Session for ExactSession<'_, B> {
 
     fn nodes(&self) -> u64 {
         self.search.meter.nodes()
+    }
+
+    fn next_game(&mut self) {
+        self.search.meter.next_game();
     }
 }
 
@@ -1086,10 +1088,23 @@ impl Exact {
         check_move_lists("exact", model, root, options, |depth| bytes_per_move::<B>(depth, horizon, path_steps))
     }
 
-    /// [`Solver::solve`] with edge sets of width `B`.
-    fn solve_as<B: Bits>(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
+    /// Refuses a game whose move lists cannot fit the memory budget.
+    pub(crate) fn check_memory(model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+        with_width!(model.m(), B => Self::check_lists::<B>(model, root, options)).map(|_| ())
+    }
+
+    /// [`Solver::solve`] with edge sets of width `B`; the nodes of a search
+    /// that is not `counted` (a preflight probe) stay out of the monitor's
+    /// count.
+    fn solve_as<B: Bits>(
+        model: &Model,
+        root: &State,
+        options: SolveOptions<'_>,
+        counted: bool,
+    ) -> Result<Solution, SolveError> {
         let lists = Self::check_lists::<B>(model, root, options)?;
         let free = options.max_memory.saturating_sub(BASELINE_BYTES + lists);
+        let meter = |options| if counted { meter(options) } else { meter(options).uncounted() };
         if !model.is_zero_sum() {
             let mut search = Fast::<B>::new(model, meter(options), model.horizon, general_memory(free));
             let solution = solve_path(&mut search, model, root, options.path_steps)?;
@@ -1174,18 +1189,30 @@ impl Exact {
         Ok(Box::new(ExactSession { search }))
     }
     /// The preflight estimate: the same game solved with horizons 1, 2, ...
-    /// while that stays cheap, extrapolated to the full horizon.
-    fn extrapolate(self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
+    /// while that stays cheap (each probe within 1/[`PROBE_SHARE`] of the
+    /// budget, [`PROBE_MIN`] nodes at least), extrapolated to the full
+    /// horizon of two steps or more, and never below the attacker's
+    /// affordable moves at the root (each is searched, at one node at
+    /// least, in a game of two steps or more). With two probes or more the
+    /// growth per step is the smaller of the last two measured; with the
+    /// one-step probe alone, [`first_step_growth`]; with none, the root's
+    /// moves alone. The probes' nodes are no game's: they stay out of the
+    /// monitor's count (the progress bar), which counts the games' nodes
+    /// alone.
+    fn survey(model: &Model, root: &State, options: SolveOptions<'_>) -> Estimate {
         let max_nodes = options.max_nodes;
         let probe_budget = (max_nodes / PROBE_SHARE).max(PROBE_MIN).min(max_nodes);
+        let attacks = estimate::attack_count(model, root.e_a);
         let mut counts: Vec<(usize, u64)> = Vec::new();
         for h in 1..model.horizon {
             let shorter = Model { horizon: h, ..model.clone() };
             let probe = SolveOptions { max_nodes: probe_budget, path_steps: 1, ..options };
-            match self.solve(&shorter, root, probe) {
+            match with_width!(model.m(), B => Self::solve_as::<B>(&shorter, root, probe, false)) {
                 Ok(solution) => counts.push((h, solution.nodes)),
-                Err(SolveError::NodeBudget { .. } | SolveError::TooManyNodes { .. }) => break,
-                Err(e) => return Err(e),
+                // A probe that does not finish (its budget, an interruption,
+                // memory) ends the probing; the run itself meets the same
+                // limit, if any, with its own message.
+                Err(_) => break,
             }
             if let [.., (_, before), (_, last)] = counts[..] {
                 #[expect(clippy::cast_precision_loss, reason = "an estimate")]
@@ -1194,30 +1221,40 @@ impl Exact {
                 }
             }
         }
-        let ratios: Vec<f64> = counts
-            .windows(2)
-            .map(|w| {
-                #[expect(clippy::cast_precision_loss, reason = "an estimate")]
-                let r = w[1].1 as f64 / w[0].1.max(1) as f64;
-                r
-            })
-            .collect();
-        let (Some(&(last_h, last_nodes)), Some(&last_ratio)) = (counts.last(), ratios.last()) else {
-            return Ok(());
+        let Some(&(last_h, last_nodes)) = counts.last() else {
+            return Estimate {
+                nodes: attacks,
+                basis: format!("the attacker's {} affordable moves at the root, each searched", count_text(attacks)),
+                nodes_at: None,
+            };
         };
-        // The smaller of the last two growth rates: the estimate errs low.
-        let ratio = ratios.iter().rev().take(2).copied().fold(last_ratio, f64::min).max(1.0);
-        #[expect(
-            clippy::cast_precision_loss,
-            clippy::cast_possible_wrap,
-            clippy::cast_possible_truncation,
-            reason = "an estimate"
-        )]
-        let estimate = last_nodes as f64 * ratio.powi((model.horizon - last_h) as i32);
-        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-        if estimate <= PROBE_MARGIN * max_nodes as f64 {
-            return Ok(());
-        }
+        #[expect(clippy::cast_precision_loss, reason = "an estimate")]
+        let ratios: Vec<f64> = counts.windows(2).map(|w| w[1].1 as f64 / w[0].1.max(1) as f64).collect();
+        #[expect(clippy::cast_precision_loss, reason = "an estimate")]
+        let (ratio, basis) = match ratios.last() {
+            // The smaller of the last two growth rates: the estimate errs low.
+            Some(&last_ratio) => {
+                let ratio = ratios.iter().rev().take(2).copied().fold(last_ratio, f64::min).max(1.0);
+                let basis = format!(
+                    "extrapolated from this game with horizons 1 to {last_h}: {} nodes at h = {last_h}, about \
+                     {ratio:.1} times more per step",
+                    nodes_text(last_nodes)
+                );
+                (ratio, basis)
+            }
+            None => {
+                let two_steps = (last_nodes as f64 * first_step_growth(attacks)).max(attacks);
+                let ratio = (two_steps / last_nodes.max(1) as f64).max(1.0);
+                let basis = format!(
+                    "extrapolated from this game with horizon 1: {} nodes, about {} times more per step for the \
+                     attacker's {} affordable moves",
+                    nodes_text(last_nodes),
+                    count_text(ratio),
+                    count_text(attacks)
+                );
+                (ratio, basis)
+            }
+        };
         #[expect(
             clippy::cast_precision_loss,
             clippy::cast_possible_wrap,
@@ -1226,32 +1263,134 @@ impl Exact {
         )]
         let nodes_at = |h: usize| match counts.get(h - 1) {
             Some(&(_, nodes)) => nodes as f64,
-            None => last_nodes as f64 * ratio.powi((h - last_h) as i32),
+            None => (last_nodes as f64 * ratio.powi((h - last_h) as i32)).max(attacks),
         };
-        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-        let fits = (1..=model.horizon).take_while(|&h| nodes_at(h) <= max_nodes as f64).last();
-        let advice = match fits {
-            Some(h) => format!(
-                "lower game.horizon to at most {h} (about {} nodes), use solver = \"bounded\" (a certified bracket [L, U] \
-                 on each game's value, in bounded time), or raise game.max_nodes if you can wait",
-                count_text(nodes_at(h))
-            ),
-            None => "use solver = \"bounded\" (a certified bracket [L, U] on each game's value, in bounded time), or \
-                     raise game.max_nodes: even a one-step game needs more"
-                .to_string(),
-        };
-        Err(SolveError::TooManyNodes {
-            solver: "exact",
-            estimate,
-            max_nodes,
-            basis: format!(
-                "extrapolated from this game with horizons 1 to {last_h}: {} nodes at h = {last_h}, about {ratio:.1} \
-                 times more per step",
-                nodes_text(last_nodes)
-            ),
-            advice,
-        })
+        Estimate { nodes: nodes_at(model.horizon), basis, nodes_at: Some((1..=model.horizon).map(nodes_at).collect()) }
     }
+
+    /// The preflight of the exact search of the game at `root`: refuses it
+    /// when its estimate ([`Exact::survey`]) exceeds the budget
+    /// [`PROBE_MARGIN`] times over (only when the brute-force tree does not
+    /// fit the budget: a game that fits it is never refused), and returns
+    /// the estimate when the search fits but needs [`WARN_NODES`] nodes or
+    /// more. Games of one step, and games whose brute-force tree fits both
+    /// the budget and [`WARN_NODES`], are not probed.
+    ///
+    /// # Errors
+    /// [`SolveError::TooManyNodes`].
+    pub(crate) fn estimate(
+        model: &Model,
+        root: &State,
+        options: SolveOptions<'_>,
+    ) -> Result<Option<Estimate>, SolveError> {
+        if model.horizon < 2 {
+            return Ok(None);
+        }
+        let max_nodes = options.max_nodes;
+        let tree = estimate::brute_tree_size(model, root);
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        let fits = tree <= max_nodes as f64;
+        if fits && tree < WARN_NODES {
+            return Ok(None);
+        }
+        let estimate = Self::survey(model, root, options);
+        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+        if !fits && estimate.nodes > PROBE_MARGIN * max_nodes as f64 {
+            #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
+            let fits = estimate
+                .nodes_at
+                .as_ref()
+                .map(|at| at.iter().rposition(|&n| n <= max_nodes as f64).map(|i| (i + 1, at[i])));
+            let advice = match fits {
+                Some(Some((h, nodes))) => format!(
+                    "lower game.horizon to at most {h} (about {} nodes), use solver = \"bounded\" (a certified \
+                     bracket [L, U] on each game's value, in bounded time), or raise game.max_nodes if you can wait",
+                    count_text(nodes)
+                ),
+                Some(None) => "use solver = \"bounded\" (a certified bracket [L, U] on each game's value, in bounded \
+                               time), or raise game.max_nodes: even a one-step game needs more"
+                    .to_string(),
+                None => "use solver = \"bounded\" (a certified bracket [L, U] on each game's value, in bounded time), \
+                         lower the attacker's energy (attacker.kappa, attacker.rho), or raise game.max_nodes if you can \
+                         wait"
+                    .to_string(),
+            };
+            return Err(SolveError::TooManyNodes {
+                solver: "exact",
+                estimate: estimate.nodes,
+                max_nodes,
+                basis: estimate.basis,
+                advice,
+            });
+        }
+        Ok((estimate.nodes >= WARN_NODES).then_some(estimate))
+    }
+}
+
+/// What the preflight estimates of a game's exact search.
+pub(crate) struct Estimate {
+    /// Nodes of the whole game.
+    pub(crate) nodes: f64,
+    /// How the estimate was made, for messages.
+    pub(crate) basis: String,
+    /// Nodes of the same game with horizons 1, 2, ..., h (measured where
+    /// probed; `None`: no probe finished).
+    nodes_at: Option<Vec<f64>>,
+}
+
+impl Estimate {
+    /// What a warning says of it: the nodes, the time they take at
+    /// [`NODES_PER_SECOND`] (a fixed rate, so that the words never depend
+    /// on the machine or its load) and how it was made.
+    pub(crate) fn text(&self) -> String {
+        format!(
+            "the exact search needs about {} nodes (about {} at {} nodes/s; {})",
+            count_text(self.nodes),
+            duration_text(self.nodes / NODES_PER_SECOND),
+            count_text(NODES_PER_SECOND),
+            self.basis
+        )
+    }
+}
+
+/// A duration in seconds for messages: `45 s`, `3.5 min`, `2 h`,
+/// `1,234 days`.
+fn duration_text(seconds: f64) -> String {
+    let (value, unit) = if seconds < 60.0 {
+        (seconds, "s")
+    } else if seconds < 3600.0 {
+        (seconds / 60.0, "min")
+    } else if seconds < 86_400.0 {
+        (seconds / 3600.0, "h")
+    } else {
+        (seconds / 86_400.0, "days")
+    };
+    let text = if value >= 10.0 { count_text(value) } else { format!("{value:.1}").replace(".0", "") };
+    format!("{text} {unit}")
+}
+
+/// The growth of the exact search's nodes from the one-step game to the
+/// two-step game, for a game with `attacks` affordable attacker moves at
+/// its root: the model the preflight extrapolates with when only the
+/// one-step probe finished (every game of two steps, and longer games
+/// whose two-step probe did not fit), max(2, attacks^0.15).
+///
+/// A lower envelope, so that the estimate errs low: fitted under the
+/// ratio nodes(h = 2) / nodes(h = 1) of the exact search (one path step,
+/// from the scenario's initial state) on 49 scenarios, none below it:
+/// the 30 reference vectors (attacks 1 to 651, ratios 2.0 to
+/// 19.8; the ratio is 2.0 at 3 and 5 attacks), examples/gap, path4,
+/// path4-a01, ten-graphml and sensor-50 (7381 attacks, 147), bench/k5
+/// (891, 5.9), ten-h2, scale-m12 to scale-m20 (5096 to 48510 attacks,
+/// 10.1 to 20.8), harary12-m24 and -m30 (110955 and 309752, 23.8 and
+/// 34.4), and the real networks florentine (10206, 7.6), karate
+/// (34 agents, 78 edges: 1.74e6 attacks, 136478 then 1849583 nodes,
+/// 13.6) and davis (2.91e6, 11.6; the closest to the envelope, 9.3). The
+/// growth from two steps to three was 1.7 to 1300 on the same instances,
+/// far above this model's rate on every instance of more than 20 attacks,
+/// so using the rate for later steps errs low too.
+fn first_step_growth(attacks: f64) -> f64 {
+    attacks.max(1.0).powf(0.15).max(2.0)
 }
 
 /// The memory of a general-sum search within `free` bytes: most for its
@@ -1272,6 +1411,13 @@ const PROBE_MIN: u64 = 100_000;
 /// A game is refused only when its estimate exceeds the budget this many
 /// times over.
 const PROBE_MARGIN: f64 = 4.0;
+/// A game whose exact search needs about this many nodes or more (some
+/// 20 s at [`NODES_PER_SECOND`]) is named in a warning before the run.
+pub(crate) const WARN_NODES: f64 = 2e7;
+/// The rate a warning quotes times at: about what the exact search visits
+/// on two cores (BENCHMARKS.md: karate over 3 steps, 5.5e6 nodes in
+/// 4.5 s), fixed so that a warning's words do not depend on the machine.
+pub(crate) const NODES_PER_SECOND: f64 = 1e6;
 
 impl Solver for Exact {
     fn info(&self) -> &'static SolverInfo {
@@ -1279,7 +1425,7 @@ impl Solver for Exact {
     }
 
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError> {
-        with_width!(model.m(), B => Self::solve_as::<B>(model, root, options))
+        with_width!(model.m(), B => Self::solve_as::<B>(model, root, options, true))
     }
 
     fn session<'a>(
@@ -1291,16 +1437,18 @@ impl Solver for Exact {
         with_width!(model.m(), B => Self::session_as::<B>(model, root, options))
     }
 
-    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<(), SolveError> {
-        with_width!(model.m(), B => Self::check_lists::<B>(model, root, options))?;
-        if model.horizon < 3 {
-            return Ok(());
-        }
-        #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
-        if estimate::brute_tree_size(model, root) <= options.max_nodes as f64 {
-            return Ok(());
-        }
-        self.extrapolate(model, root, options)
+    fn preflight(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Vec<String>, SolveError> {
+        Self::check_memory(model, root, options)?;
+        Ok(Self::estimate(model, root, options)?
+            .map(|estimate| {
+                format!(
+                    "{}; consider solver = \"bounded\" (a certified bracket [L, U] on each game's value, in bounded \
+                     time)",
+                    estimate.text()
+                )
+            })
+            .into_iter()
+            .collect())
     }
 }
 

@@ -82,14 +82,12 @@ pub(crate) mod plain {
 
     impl<B: Bits> Session for Plain<'_, B> {
         fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
-            self.meter.renew();
             let (attack, pair) = self.position(state, steps)?;
             self.meter.publish()?;
             Ok((attack.to(), pair))
         }
 
         fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
-            self.meter.renew();
             let found = self.defender(state, attack.to(), steps)?.0;
             self.meter.publish()?;
             Ok(found.to())
@@ -97,6 +95,10 @@ pub(crate) mod plain {
 
         fn nodes(&self) -> u64 {
             self.meter.nodes()
+        }
+
+        fn next_game(&mut self) {
+            self.meter.next_game();
         }
     }
 }
@@ -339,14 +341,12 @@ pub(crate) mod fast {
 
     impl<B: Bits> Session for Fast<'_, B> {
         fn attack(&mut self, state: &State, steps: usize) -> Result<(Attack, Pair), SolveError> {
-            self.meter.renew();
             let (attack, pair) = self.position(state, steps, f64::NEG_INFINITY)?.expect("a root is never pruned");
             self.meter.publish()?;
             Ok((attack.to(), pair))
         }
 
         fn reply(&mut self, state: &State, attack: Attack, steps: usize) -> Result<EdgeSet, SolveError> {
-            self.meter.renew();
             let found = self.defender(state, attack.to(), steps, f64::NEG_INFINITY)?.expect("a root is never pruned").0;
             self.meter.publish()?;
             Ok(found.to())
@@ -354,6 +354,10 @@ pub(crate) mod fast {
 
         fn nodes(&self) -> u64 {
             self.meter.nodes()
+        }
+
+        fn next_game(&mut self) {
+            self.meter.next_game();
         }
     }
 }

@@ -375,7 +375,9 @@ pub trait Solver: Send + Sync {
     fn solve(&self, model: &Model, root: &State, options: SolveOptions<'_>) -> Result<Solution, SolveError>;
 
     /// A [`Session`] for games of up to `model.horizon` steps under
-    /// `options` (its node budget applies to each question).
+    /// `options` (its node budget bounds all the questions of a game:
+    /// those asked since the session opened or since
+    /// [`Session::next_game`]).
     ///
     /// # Errors
     /// A [`SolveError`] when the search's move lists cannot fit the memory
@@ -392,13 +394,15 @@ pub trait Solver: Send + Sync {
     /// is refused at once rather than after its budget is spent. The driver
     /// of a run calls it ([`check_game`]), when the declaration's
     /// [`Preflight`] says; [`Solver::solve`] and [`Solver::session`] do
-    /// not. The default accepts everything.
+    /// not. Returns the remarks worth a warning (a search that fits but
+    /// will be long), in words that depend only on the game and the
+    /// budgets. The default accepts everything and remarks nothing.
     ///
     /// # Errors
     /// [`SolveError::TooManyNodes`] or [`SolveError::MemoryBudget`] with
     /// the estimate and what to change.
-    fn preflight(&self, _model: &Model, _root: &State, _options: SolveOptions<'_>) -> Result<(), SolveError> {
-        Ok(())
+    fn preflight(&self, _model: &Model, _root: &State, _options: SolveOptions<'_>) -> Result<Vec<String>, SolveError> {
+        Ok(Vec::new())
     }
 }
 
@@ -406,7 +410,8 @@ pub trait Solver: Send + Sync {
 /// session: refuses a game whose `form` the solver's declaration does not
 /// handle ([`SolveError::Unsupported`]), then runs [`Solver::preflight`]
 /// before the run's first game (`first`) and, for a solver whose
-/// [`Preflight`] is [`Preflight::EachGame`], before every game.
+/// [`Preflight`] is [`Preflight::EachGame`], before every game. Returns
+/// the preflight's remarks (none when it did not run).
 ///
 /// # Errors
 /// As [`Solver::preflight`], or [`SolveError::Unsupported`].
@@ -417,15 +422,15 @@ pub fn check_game(
     model: &Model,
     root: &State,
     options: SolveOptions<'_>,
-) -> Result<(), SolveError> {
+) -> Result<Vec<String>, SolveError> {
     let info = solver.info();
     if let Some(feature) = info.refused(form) {
         return Err(info.unsupported(feature));
     }
     if first || info.preflight == Preflight::EachGame {
-        solver.preflight(model, root, options)?;
+        return solver.preflight(model, root, options);
     }
-    Ok(())
+    Ok(Vec::new())
 }
 
 /// A search that answers the two questions of a step, the attacker's move
@@ -438,7 +443,8 @@ pub trait Session {
     /// `steps` steps, and both players' values of that game.
     ///
     /// # Errors
-    /// As [`Solver::solve`]; the node budget applies to each question.
+    /// As [`Solver::solve`]; the node budget bounds every question of the
+    /// game together.
     fn attack(&mut self, state: &State, steps: usize) -> Result<(crate::game::Attack, Pair), SolveError>;
 
     /// The defender's equilibrium reply to `attack` at `state` in the
@@ -450,6 +456,10 @@ pub trait Session {
 
     /// Nodes visited so far, over every question.
     fn nodes(&self) -> u64;
+
+    /// The questions from now on belong to the next game, whose node
+    /// budget starts afresh (the count of [`Session::nodes`] goes on).
+    fn next_game(&mut self);
 }
 
 /// The equilibrium path of the uniform game of `model.horizon` steps from
