@@ -198,7 +198,7 @@ impl Bounded {
             let solution = match Exact.solve(&restricted, root, level_options) {
                 Ok(solution) => solution,
                 Err(error) => match Stop::of(&error, &level_options) {
-                    Some(_) if levels == 0 && !Self::limited(&error, budget, left) => {
+                    Some(_) if levels == 0 && !Self::limited(&error, budget, left, options.max_nodes) => {
                         return Err(renamed(error));
                     }
                     Some(Stop::Nodes) => {
@@ -264,16 +264,16 @@ impl Bounded {
 
     /// True when a level's search, run within `budget` nodes, failed with
     /// `error` because of the node limit or the time limit rather than the
-    /// game's own node budget (`left` of it for the level) or its memory
-    /// budget: a deadline, or a node budget below `left` (a branching
-    /// refused only when it fits `left`, as the game's own budget would
-    /// refuse it too).
-    fn limited(error: &SolveError, budget: u64, left: u64) -> bool {
+    /// game's own node budget `max_nodes` (`left` of it for the level) or
+    /// its memory budget: a deadline, or a node budget below `left` (a
+    /// branching refused only when it fits `max_nodes`, as the game's own
+    /// budget would refuse it too).
+    fn limited(error: &SolveError, budget: u64, left: u64, max_nodes: u64) -> bool {
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
         match error {
             SolveError::Interrupted => true,
             SolveError::NodeBudget { .. } => budget < left,
-            SolveError::TooManyNodes { estimate, .. } => budget < left && *estimate <= left as f64,
+            SolveError::TooManyNodes { estimate, .. } => budget < left && *estimate <= max_nodes as f64,
             _ => false,
         }
     }

@@ -1231,29 +1231,27 @@ impl Exact {
         #[expect(clippy::cast_precision_loss, reason = "an estimate")]
         let ratios: Vec<f64> = counts.windows(2).map(|w| w[1].1 as f64 / w[0].1.max(1) as f64).collect();
         #[expect(clippy::cast_precision_loss, reason = "an estimate")]
-        let (ratio, basis) = match ratios.last() {
-            // The smaller of the last two growth rates: the estimate errs low.
-            Some(&last_ratio) => {
-                let ratio = ratios.iter().rev().take(2).copied().fold(last_ratio, f64::min).max(1.0);
-                let basis = format!(
-                    "extrapolated from this game with horizons 1 to {last_h}: {} nodes at h = {last_h}, about \
-                     {ratio:.1} times more per step",
-                    nodes_text(last_nodes)
-                );
-                (ratio, basis)
-            }
-            None => {
-                let two_steps = (last_nodes as f64 * first_step_growth(attacks)).max(attacks);
-                let ratio = (two_steps / last_nodes.max(1) as f64).max(1.0);
-                let basis = format!(
-                    "extrapolated from this game with horizon 1: {} nodes, about {} times more per step for the \
-                     attacker's {} affordable moves",
-                    nodes_text(last_nodes),
-                    count_text(ratio),
-                    count_text(attacks)
-                );
-                (ratio, basis)
-            }
+        // With two probes or more, the smaller of the last two growth
+        // rates: the estimate errs low.
+        let (ratio, basis) = if let Some(&last_ratio) = ratios.last() {
+            let ratio = ratios.iter().rev().take(2).copied().fold(last_ratio, f64::min).max(1.0);
+            let basis = format!(
+                "extrapolated from this game with horizons 1 to {last_h}: {} nodes at h = {last_h}, about \
+                 {ratio:.1} times more per step",
+                nodes_text(last_nodes)
+            );
+            (ratio, basis)
+        } else {
+            let two_steps = (last_nodes as f64 * first_step_growth(attacks)).max(attacks);
+            let ratio = (two_steps / last_nodes.max(1) as f64).max(1.0);
+            let basis = format!(
+                "extrapolated from this game with horizon 1: {} nodes, about {} times more per step for the \
+                 attacker's {} affordable moves",
+                nodes_text(last_nodes),
+                count_text(ratio),
+                count_text(attacks)
+            );
+            (ratio, basis)
         };
         #[expect(
             clippy::cast_precision_loss,
