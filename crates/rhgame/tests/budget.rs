@@ -165,7 +165,7 @@ fn a_two_step_game_far_over_its_budget_is_refused_with_its_estimate() {
 #[test]
 fn a_long_search_within_the_budget_is_named_in_a_warning() {
     // karate with one more unit of attacker energy (kappa = 5) over 2
-    // steps: some 2.5e7 moves at the root, within the default budget of 1e9
+    // steps: some 2.9e7 moves at the root, within the default budget of 1e9
     // (the one-step probe does not fit 1/1000 of it: the estimate is the
     // root's moves). k5 over 6 steps: probed over 1 to 3 steps (a fraction
     // of a second), extrapolated to some 4e7 nodes.
