@@ -78,12 +78,18 @@ pub struct RunArgs {
     report: bool,
 }
 
-/// Advances a progress bar by one per game solved.
-struct GameCounter<'b>(&'b ProgressBar);
+/// Advances a progress bar by one per game solved, and tells the solver's
+/// warnings on stderr (the scenario file named) as they come.
+struct GameCounter<'b>(&'b ProgressBar, &'b str);
 
 impl Observer for GameCounter<'_> {
     fn on_game(&mut self, _game: &GameRecord) {
         self.0.inc(1);
+    }
+
+    /// A long search ahead: said at once, before the wait.
+    fn on_warning(&mut self, warning: &str) {
+        self.0.suspend(|| eprintln!("rhgame: warning: {}: {warning}", self.1));
     }
 }
 
@@ -184,7 +190,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let games = scenario.steps.div_ceil(scenario.period) as u64;
     let run = progress::with_node_rate(games, "games", args.quiet, &monitor, |bar| {
         pool.install(|| {
-            rolling::simulate_monitored(&scenario, solver.as_ref(), &mut [&mut GameCounter(bar)], Some(&monitor))
+            rolling::simulate_monitored(&scenario, solver.as_ref(), &mut [&mut GameCounter(bar, &file)], Some(&monitor))
         })
     })
     .with_context(|| file.clone())?;

@@ -70,6 +70,10 @@ pub struct GameRecord {
 pub trait Observer {
     /// A game has been solved (before its steps are played).
     fn on_game(&mut self, _game: &GameRecord) {}
+
+    /// The solver's preflight remarked on the game about to be solved
+    /// (the words [`Run::warnings`] keeps), before its search.
+    fn on_warning(&mut self, _warning: &str) {}
 }
 
 /// What one simulation runs: the game, where it starts, both players'
@@ -295,7 +299,13 @@ impl<'o, 'r> Recorder<'o, 'r> {
     /// naming it as a [`RunError`] would.
     fn remark(&mut self, remarks: Vec<String>) {
         let (game, k) = (self.games.len() + 1, self.k());
-        self.warnings.extend(remarks.into_iter().map(|r| format!("game {game}, solved at step k = {k}: {r}")));
+        for remark in remarks {
+            let warning = format!("game {game}, solved at step k = {k}: {remark}");
+            for o in self.observers.iter_mut() {
+                o.on_warning(&warning);
+            }
+            self.warnings.push(warning);
+        }
     }
 
     fn game(&mut self, game: GameRecord) {

@@ -223,12 +223,29 @@ impl Solver for Remarking {
     }
 }
 
+/// What a run tells its observers, in order.
+#[derive(Default)]
+struct Told(Vec<String>);
+
+impl Observer for Told {
+    fn on_game(&mut self, game: &GameRecord) {
+        self.0.push(format!("game {}", game.index));
+    }
+
+    fn on_warning(&mut self, warning: &str) {
+        self.0.push(warning.to_string());
+    }
+}
+
 #[test]
 fn the_preflights_remarks_reach_the_run_and_its_summary() {
     let s = load("examples/path4.toml");
-    let run = rolling::simulate(&s, &Remarking, &mut []).unwrap();
+    let mut told = Told::default();
+    let run = rolling::simulate(&s, &Remarking, &mut [&mut told]).unwrap();
     let remark = "game 1, solved at step k = 0: a remark".to_string();
     assert_eq!(run.warnings, vec![remark.clone()]);
+    // Said before the game's search, as soon as the preflight is done.
+    assert_eq!(told.0[..2], [remark.clone(), "game 1".to_string()]);
     let summary = Summary::new("path4.toml", &s, &run);
     assert!(summary.warnings.contains(&remark), "{:?}", summary.warnings);
     assert!(summary.human(&s).contains(&format!("warning: {remark}")));
