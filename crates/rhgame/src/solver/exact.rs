@@ -1189,8 +1189,8 @@ impl Exact {
         Ok(Box::new(ExactSession { search }))
     }
     /// The preflight estimate: the same game solved with horizons 1, 2, ...
-    /// while that stays cheap (each probe within 1/[`PROBE_SHARE`] of the
-    /// budget, [`PROBE_MIN`] nodes at least), extrapolated to the full
+    /// while that stays cheap (each probe within `probe_budget` nodes),
+    /// extrapolated to the full
     /// horizon of two steps or more, and never below the attacker's
     /// affordable moves at the root (each is searched, at one node at
     /// least, in a game of two steps or more). With two probes or more the
@@ -1199,9 +1199,7 @@ impl Exact {
     /// moves alone. The probes' nodes are no game's: they stay out of the
     /// monitor's count (the progress bar), which counts the games' nodes
     /// alone.
-    fn survey(model: &Model, root: &State, options: SolveOptions<'_>) -> Estimate {
-        let max_nodes = options.max_nodes;
-        let probe_budget = (max_nodes / PROBE_SHARE).max(PROBE_MIN).min(max_nodes);
+    fn survey(model: &Model, root: &State, options: SolveOptions<'_>, probe_budget: u64) -> Estimate {
         let attacks = estimate::attack_count(model, root.e_a);
         let mut counts: Vec<(usize, u64)> = Vec::new();
         for h in 1..model.horizon {
@@ -1291,7 +1289,14 @@ impl Exact {
         if fits && tree < WARN_NODES {
             return Ok(None);
         }
-        let estimate = Self::survey(model, root, options);
+        // Each probe within 1/PROBE_SHARE of the budget (PROBE_MIN nodes at
+        // least); for a game that fits the budget, probed for the warning
+        // alone, within 1/20 of the warning's threshold.
+        let mut probe_budget = (max_nodes / PROBE_SHARE).max(PROBE_MIN).min(max_nodes);
+        if fits {
+            probe_budget = probe_budget.min(WARN_PROBE);
+        }
+        let estimate = Self::survey(model, root, options, probe_budget);
         #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
         if !fits && estimate.nodes > PROBE_MARGIN * max_nodes as f64 {
             #[expect(clippy::cast_precision_loss, reason = "a budget comparison")]
@@ -1412,6 +1417,9 @@ const PROBE_MARGIN: f64 = 4.0;
 /// A game whose exact search needs about this many nodes or more (some
 /// 20 s at [`NODES_PER_SECOND`]) is named in a warning before the run.
 pub(crate) const WARN_NODES: f64 = 2e7;
+/// The most nodes a probe takes for a game probed for the warning alone
+/// (one whose brute-force tree fits the budget, so never refused).
+const WARN_PROBE: u64 = 1_000_000;
 /// The rate a warning quotes times at: about what the exact search visits
 /// on two cores (BENCHMARKS.md: karate over 3 steps, 5.5e6 nodes in
 /// 4.5 s), fixed so that a warning's words do not depend on the machine.
