@@ -29,7 +29,7 @@ from ._api import Clusters, Run, analyze, run, sweep
 from ._graphs import from_adjacency, from_networkx
 from ._lab import Claim, Reproduction, Verdict, bench, reproduce
 from ._rhgame import Scenario, __version__
-from .errors import BudgetError, ScenarioError, ScenarioWarning
+from .errors import BudgetError, ScenarioError, ScenarioWarning, SolverWarning
 
 
 def _restore_scenario(text: str, name: str, dir: Optional[str], labels: Optional[list] = None) -> Scenario:
@@ -48,6 +48,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "ScenarioWarning",
+    "SolverWarning",
     "Verdict",
     "__version__",
     "analyze",

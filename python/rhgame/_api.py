@@ -445,6 +445,9 @@ def run(
 
     Warns:
         ScenarioWarning: For each of the paper's assumptions the scenario breaks.
+        SolverWarning: When the solver remarks on a game before searching it
+            (an exact search estimated at 2e7 nodes or more, naming
+            ``solver = "bounded"``), as soon as it does.
 
     Raises:
         ScenarioError: ``scenario`` is a path or text that is not a valid

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Optional
 
-__all__ = ["BudgetError", "ScenarioError", "ScenarioWarning"]
+__all__ = ["BudgetError", "ScenarioError", "ScenarioWarning", "SolverWarning"]
 
 
 class ScenarioError(ValueError):
@@ -66,3 +66,11 @@ class ScenarioWarning(UserWarning):
     (``beta_strong > beta``, ``kappa >= rho``): it runs, and
     :func:`rhgame.run` and :func:`rhgame.sweep` warn as the command line
     does (``"FILE: remark"``)."""
+
+
+class SolverWarning(UserWarning):
+    """A remark of the solver on a game about to be solved, raised by
+    :func:`rhgame.run` as soon as it is made, before the search: an exact
+    search that will be long ("the exact search needs about 2.9e7 nodes
+    ...; consider solver = \"bounded\""), as the command line prints it on
+    stderr and ``summary.json`` lists it (``"FILE: remark"``)."""

@@ -7,6 +7,7 @@
 //! that Python sees the same values.
 
 use std::sync::Arc;
+use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -94,16 +95,40 @@ fn with_beliefs<'py>(
     columns::table(py, columns.iter().enumerate().map(|(c, column)| (column, rows.iter().map(|r| &r[c]).collect())))
 }
 
-/// Counts the games solved, for progress reports.
-struct GamesDone(Arc<AtomicUsize>);
+/// Counts the games solved, for progress reports, and keeps the solver's
+/// remarks until Python warns of them.
+struct GamesDone(Arc<AtomicUsize>, Arc<Mutex<Vec<String>>>);
 
 impl rolling::Observer for GamesDone {
     fn on_game(&mut self, _game: &rolling::GameRecord) {
         self.0.fetch_add(1, Ordering::Relaxed);
     }
+
+    fn on_warning(&mut self, warning: &str) {
+        self.1.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push(warning.to_string());
+    }
 }
 
-/// Simulates `scenario` on `threads` workers, interruptibly; `progress`
+/// Raises each remark of `remarks` not yet raised (`raised` of them were)
+/// as an `rhgame.SolverWarning`, "FILE: remark".
+fn warn_remarks(py: Python<'_>, file: &str, remarks: &Mutex<Vec<String>>, raised: &mut usize) -> PyResult<()> {
+    let fresh: Vec<String> =
+        remarks.lock().unwrap_or_else(std::sync::PoisonError::into_inner).iter().skip(*raised).cloned().collect();
+    if fresh.is_empty() {
+        return Ok(());
+    }
+    let category = py.import("rhgame.errors")?.getattr("SolverWarning")?;
+    for remark in fresh {
+        *raised += 1;
+        let message = std::ffi::CString::new(format!("{file}: {remark}")).unwrap_or_default();
+        PyErr::warn(py, &category, &message, 2)?;
+    }
+    Ok(())
+}
+
+/// Simulates `scenario` (read from `file`) on `threads` workers,
+/// interruptibly, raising the solver's remarks as `rhgame.SolverWarning`s
+/// as they come; `progress`
 /// (if any) is called about every quarter second with a dict: `games_done`,
 /// `games` (the games of the run), `nodes` (visited so far, the count the
 /// command line's progress bar shows), `seconds` (since the start), and
@@ -111,16 +136,19 @@ impl rolling::Observer for GamesDone {
 /// solved (`None` for the other solvers).
 fn simulate(
     py: Python<'_>,
+    file: &str,
     scenario: Arc<Scenario>,
     threads: Option<i64>,
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Result<Run, RunError>> {
     let pool = pool(threads)?;
     let done = Arc::new(AtomicUsize::new(0));
-    let counted = Arc::clone(&done);
+    let remarks = Arc::new(Mutex::new(Vec::new()));
+    let (counted, noted) = (Arc::clone(&done), Arc::clone(&remarks));
     let games = scenario.steps.div_ceil(scenario.period);
+    let file = file.to_string();
     let work = move |monitor: &Monitor| {
-        let mut observer = GamesDone(counted);
+        let mut observer = GamesDone(counted, noted);
         pool.install(|| {
             rolling::simulate_monitored(
                 scenario.spec(),
@@ -130,9 +158,11 @@ fn simulate(
             )
         })
     };
-    let Some(progress) = progress else { return interrupt::run(py, work) };
     let start = Instant::now();
+    let mut raised = 0;
     let mut tick = |py: Python<'_>, monitor: &Monitor| -> PyResult<()> {
+        warn_remarks(py, &file, &remarks, &mut raised)?;
+        let Some(progress) = progress else { return Ok(()) };
         let report = PyDict::new(py);
         report.set_item("games_done", done.load(Ordering::Relaxed).min(games))?;
         report.set_item("games", games)?;
@@ -144,7 +174,10 @@ fn simulate(
         progress.call1((report,))?;
         Ok(())
     };
-    interrupt::run_watched(py, work, Some(&mut tick))
+    let run = interrupt::run_watched(py, work, Some(&mut tick))?;
+    // A run too short for a tick warns here.
+    warn_remarks(py, &file, &remarks, &mut raised)?;
+    Ok(run)
 }
 
 /// The step column of `Run.beliefs`.
@@ -353,8 +386,8 @@ pub fn run(
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<RunData> {
     let chosen = with_solver(scenario, solver)?;
-    let run =
-        simulate(py, Arc::clone(&chosen), threads, progress)?.map_err(|e| errors::from_run(scenario.file(), &e))?;
+    let run = simulate(py, scenario.file(), Arc::clone(&chosen), threads, progress)?
+        .map_err(|e| errors::from_run(scenario.file(), &e))?;
     Ok(RunData { scenario: chosen, file: scenario.file().to_string(), run })
 }
 
@@ -377,7 +410,7 @@ pub fn analyze(
         interrupt::run(py, move |_monitor: &Monitor| Analysis::new(&worked_file, &worked, theta_budget))?
             .map_err(|e| errors::from_theory(&file, &e))?;
     if check {
-        let run = simulate(py, Arc::clone(&chosen), threads, None)?.map_err(|e| errors::from_run(&file, &e))?;
+        let run = simulate(py, &file, Arc::clone(&chosen), threads, None)?.map_err(|e| errors::from_run(&file, &e))?;
         check::attach(&mut analysis, &chosen, &run);
     }
     Ok(analysis.to_json())

@@ -76,3 +76,31 @@ def test_bad_figure_arguments_are_refused(path4: rhgame.Run, tmp_path: Path) -> 
     with pytest.raises(ValueError, match=r"must end in .svg, .png or .pdf"):
         path4.figure("states", target)
     assert not target.exists()
+
+
+def test_a_long_exact_search_is_announced_before_it_runs() -> None:
+    """k5 over 6 steps: the preflight estimates some 4e7 nodes, and
+    ``rhgame.run`` raises a ``SolverWarning`` naming the bounded solver
+    while the first game is still being searched (the progress callback
+    then stops the run)."""
+    import warnings
+
+    k5 = rhgame.Scenario.from_toml(str(ROOT / "bench" / "k5.toml")).replace(**{"game.horizon": 6})
+
+    class Seen(Exception):
+        pass
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+
+        def stop_once_warned(p: dict) -> None:
+            if any(issubclass(w.category, rhgame.SolverWarning) for w in caught):
+                raise Seen
+            assert p["seconds"] < 60, "no warning within a minute"
+
+        with pytest.raises(Seen):
+            rhgame.run(k5, progress=stop_once_warned)
+    remarks = [str(w.message) for w in caught if issubclass(w.category, rhgame.SolverWarning)]
+    assert len(remarks) == 1, remarks
+    assert "the exact search needs about" in remarks[0] and 'consider solver = "bounded"' in remarks[0], remarks[0]
+    assert remarks[0].startswith(str(ROOT / "bench" / "k5.toml")), remarks[0]

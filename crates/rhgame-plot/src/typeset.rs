@@ -246,23 +246,31 @@ fn number(v: f64) -> String {
     if s == "-0" { "0".to_string() } else { s.to_string() }
 }
 
-fn escape(text: &str) -> String {
+/// `text` with the characters XML and HTML give a meaning escaped, for
+/// element content and quoted attribute values (SVG text here, the HTML
+/// report's page too).
+pub(crate) fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
+            '&' => out.push_str("&amp;"),
             '<' => out.push_str("&lt;"),
             '>' => out.push_str("&gt;"),
-            '&' => out.push_str("&amp;"),
             '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            other => out.push(other),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
         }
     }
     out
 }
 
 fn unescape(text: &str) -> String {
-    text.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&apos;", "'").replace("&amp;", "&")
+    text.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&apos;", "'")
+        .replace("&#39;", "'")
+        .replace("&amp;", "&")
 }
 
 /// `svg` (as plotters writes it: one `<text ...>` element per label, its

@@ -28,22 +28,7 @@ fn status_word(status: EdgeStatus) -> &'static str {
     }
 }
 
-/// `text` with the characters HTML gives a meaning escaped, for element
-/// content and quoted attribute values.
-pub(super) fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub(super) use crate::typeset::escape;
 
 /// The smallest and largest finite state of the run (0 and 1 for none).
 fn run_range(data: &ReportData) -> (f64, f64) {
