@@ -297,7 +297,7 @@ impl RunData {
                 rhgame_plot::edges_chart_of(scenario, run, &title(RunChart::Edges), only)
             }
             "network" => {
-                let mut chosen = steps.unwrap_or_else(|| vec![0, scenario.steps / 2, last]);
+                let mut chosen = steps.unwrap_or_else(|| rhgame_plot::default_network_steps(scenario.steps));
                 chosen.dedup();
                 if let Some(k) = chosen.iter().find(|&&k| k > last) {
                     return Err(PyValueError::new_err(format!(

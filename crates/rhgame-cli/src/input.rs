@@ -108,11 +108,7 @@ pub struct StepList(pub Vec<usize>);
 /// An [`InputError`] naming `--network-steps` for a step >= K.
 pub fn check_steps(given: Option<&[usize]>, steps: usize) -> Result<Vec<usize>, InputError> {
     let last = steps.saturating_sub(1);
-    let Some(given) = given else {
-        let mut chosen = vec![0, steps / 2, last];
-        chosen.dedup();
-        return Ok(chosen);
-    };
+    let Some(given) = given else { return Ok(rhgame_plot::default_network_steps(steps)) };
     match given.iter().find(|&&k| k > last) {
         Some(k) => Err(InputError(format!(
             "`--network-steps`: step {k} is not in the run, whose steps are 0 to {last} (K = {steps}); give steps \

@@ -30,7 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (line, map, bars) = made_up();
     let beliefs = rhgame_plot::beliefs_chart(&typed, &typed_run, &title(RunChart::Beliefs, &typed))
         .ok_or("examples/private-types.toml lists no types")?;
-    let steps = [0, scenario.steps / 2, scenario.steps - 1];
+    let steps = rhgame_plot::default_network_steps(scenario.steps);
     let charts: [(&str, &str, Chart); 9] = [
         ("states", "agent states, path4", rhgame_plot::states_chart(&run, &title(RunChart::States, &scenario))),
         (

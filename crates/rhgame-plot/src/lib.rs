@@ -101,6 +101,6 @@ pub use report::{
     SweepReportData, read_summary, report_html, sweep_report_html,
 };
 pub use run::{
-    ATTACKED_ONLY_ABOVE, MAX_LEGEND_AGENTS, RunChart, beliefs_chart, edges_chart, edges_chart_of, network_chart,
-    run_caption, run_title, states_chart,
+    ATTACKED_ONLY_ABOVE, MAX_LEGEND_AGENTS, RunChart, beliefs_chart, default_network_steps, edges_chart,
+    edges_chart_of, network_chart, run_caption, run_title, states_chart,
 };

@@ -218,6 +218,21 @@ pub fn edges_chart_of(scenario: &Scenario, run: &Run, title: &str, attacked_only
     Chart::new(Body::Edges(EdgeTimeline { title: title.to_string(), labels, steps }), (DEFAULT_SIZE.0, height))
 }
 
+/// The steps [`network_chart`] draws by default in a run of `steps` = K
+/// steps: the first, middle and last (0, floor(K/2), K-1, without
+/// repeats).
+///
+/// ```
+/// assert_eq!(rhgame_plot::default_network_steps(20), [0, 10, 19]);
+/// assert_eq!(rhgame_plot::default_network_steps(1), [0]);
+/// ```
+#[must_use]
+pub fn default_network_steps(steps: usize) -> Vec<usize> {
+    let mut chosen = vec![0, steps / 2, steps.saturating_sub(1)];
+    chosen.dedup();
+    chosen
+}
+
 /// The network of `scenario` at the steps `steps` of `run` (a run of
 /// `scenario`), one panel per step in the order given, titled "k = 10":
 /// the agents placed by [`layout`](crate::layout) (labelled 1, 2, ... when there are at
