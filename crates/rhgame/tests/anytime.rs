@@ -230,3 +230,48 @@ fn node_limit_results_do_not_depend_on_threads() {
         assert_eq!(a, b, "seed {seed}: {settings:?}");
     }
 }
+
+#[test]
+fn a_forced_first_step_is_a_lower_bound_and_is_played() {
+    // With one candidate edge, the best strong-only first step found by the
+    // deep upper bound often beats the restricted game: the attacker plays
+    // it, the defender has no reply, and the game's value is at least its
+    // stage payoff plus the exact value of the rest.
+    let mut failures = Vec::new();
+    let (mut forced, mut tried) = (0, 0);
+    for seed in 0xa3_0000..0xa3_0000 + 200 {
+        let scenario = common::random_variant(seed);
+        let (model, root) = (&scenario.model, scenario.model.initial_state(&scenario.x0));
+        if !model.is_zero_sum() || model.horizon < 2 {
+            continue;
+        }
+        // A gap target stops the search right after the deep upper bound.
+        let settings = Anytime { gap: Some(0.2), ..Anytime::default() };
+        let solution = Bounded.solve(model, &root, anytime(1, 1, settings)).unwrap();
+        let restricted = Model { attackable: Some(candidates(model, &root, 1)), ..model.clone() };
+        let level = Exact.solve(&restricted, &root, SolveOptions::new(1)).unwrap().value;
+        let v = Exact.solve(model, &root, SolveOptions::new(1)).unwrap().value;
+        let tol = 1e-9 * v.abs().max(1.0);
+        let first = solution.path[0];
+        tried += 1;
+        if solution.value > v + tol {
+            failures.push(format!("seed {seed}: L = {} > V = {v}", solution.value));
+        }
+        if solution.value <= level + tol || !first.normal.is_empty() {
+            continue;
+        }
+        // Any first step without normal jams is worth at least L.
+        let mut next = root.clone();
+        let stage = model.apply(&root, first, &mut next);
+        let rest = Model { horizon: model.horizon - 1, ..model.clone() };
+        let played = stage.payoff + Exact.solve(&rest, &next, SolveOptions::new(1)).unwrap().value;
+        if solution.value > played + tol {
+            failures.push(format!("seed {seed}: L = {}, its first step is worth {played}", solution.value));
+        }
+        forced +=
+            usize::from(solution.value >= played - tol && solution.bracket.unwrap().stopped_by != Some(Stop::Exact));
+    }
+    println!("{forced} of {tried} games played a forced first step");
+    assert!(forced > 0, "no game played a forced first step");
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}

@@ -22,10 +22,15 @@
 //! within the limits, keeps the best lower bound found (with its path),
 //! and stops once the gap target is met, a limit is reached, or every edge
 //! is a candidate (then the restricted game is the whole game, solved
-//! exactly).
+//! exactly). After the first level, the deep upper bound's search also
+//! proves lower ends of the first-step outcomes the attacker can force
+//! (strong jams only, so that the defender has no reply): the best of
+//! them, played and the rest of the game solved over every edge, is a
+//! lower bound too, and replaces the level's when larger.
 
 use crate::bits::{Bits, EdgeSet};
-use crate::game::{Model, State};
+use crate::game::bound::room;
+use crate::game::{Model, State, StepActions};
 use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
 pub use crate::solver::solve::DEFAULT_CANDIDATES;
@@ -33,7 +38,7 @@ use crate::solver::solve::{
     Anytime, Bracket, DEFAULT_NODE_ADVICE, Feature, Limits, Preflight, Session, Setting, Solution, SolveOptions,
     Solver, SolverInfo, Stop,
 };
-use crate::solver::upper::deep_upper;
+use crate::solver::upper::{Forced, deep_upper};
 
 /// The most nodes the deep upper bound takes per game without the anytime
 /// search (with it, its limits apply).
@@ -226,18 +231,31 @@ impl Bounded {
                 monitor.report_bracket(lower, relaxed.max(lower));
             }
             if levels == 1 {
-                // The deep upper bound, lowered until it meets the gap target.
-                let goal = anytime.gap.filter(|&g| g > 0.0).map_or(lower, |g| lower + g * lower.abs().max(1.0));
+                // The deep upper bound, lowered until it meets the gap target,
+                // and the forced first step it finds best.
+                let gap = anytime.gap.filter(|&g| g > 0.0).unwrap_or(0.0);
                 let mut budget = options.max_nodes.saturating_sub(nodes);
                 if let Some(limit) = anytime.node_limit {
                     budget = budget.min(limit.saturating_sub(nodes));
                 }
                 let deep_options = SolveOptions { max_nodes: budget, deadline: time_limit, ..options };
-                if let Some(deep) = deep_upper(model, root, goal, deep_options)? {
+                if let Some(deep) = deep_upper(model, root, lower, gap, deep_options)? {
                     relaxed = relaxed.min(deep.upper);
                     nodes = nodes.saturating_add(deep.nodes);
+                    let budget = budget.saturating_sub(deep.nodes);
+                    let forced_options = SolveOptions { max_nodes: budget, deadline: time_limit, ..options };
+                    if let Some(forced) = Self::forced(model, root, deep.forced, lower, forced_options)? {
+                        nodes = nodes.saturating_add(forced.nodes);
+                        if forced.value > best.value {
+                            best = forced;
+                            if let Some(monitor) = options.monitor {
+                                monitor.report_bracket(best.value, relaxed.max(best.value));
+                            }
+                        }
+                    }
                 }
             }
+            let lower = best.value;
             let gap = Bracket { lower, upper: relaxed.max(lower), stopped_by: None, levels, first_over: false }.gap();
             if anytime.gap.is_some_and(|target| target > 0.0 && gap <= target) {
                 break Stop::Gap;
@@ -260,6 +278,58 @@ impl Bounded {
         solution.nodes = nodes;
         solution.bracket = Some(Bracket { lower, upper, stopped_by: Some(stop), levels, first_over });
         Ok(solution)
+    }
+
+    /// The forced first step `forced` of the deep upper bound played, and
+    /// the rest of the game solved exactly: its value is a lower bound on
+    /// the game's (docs/MODEL.md, "The bounded solver"). When only the
+    /// first step of the path is asked for, the rest's value alone is
+    /// searched (above the proven lower end; that end itself when the
+    /// search meets a limit). `None` when it cannot beat `lower`, or when a
+    /// longer path is asked for and the rest's search meets a node budget,
+    /// the deadline or its memory budget (the lower bound stays as it is).
+    ///
+    /// # Errors
+    /// An interruption by the monitor.
+    fn forced(
+        model: &Model,
+        root: &State,
+        forced: Option<Forced>,
+        lower: f64,
+        options: SolveOptions<'_>,
+    ) -> Result<Option<Solution>, SolveError> {
+        let Some(forced) = forced.filter(|forced| forced.lower > lower) else {
+            return Ok(None);
+        };
+        let first = StepActions { strong: forced.removed, normal: EdgeSet::EMPTY, recovered: EdgeSet::EMPTY };
+        let mut next = root.clone();
+        let stage = model.apply(root, first, &mut next);
+        let rest = Model { horizon: model.horizon - 1, ..model.clone() };
+        let (path, rest_value, nodes) = if options.path_steps <= 1 {
+            // V' is proven at least `alpha`: a fail-soft search above it
+            // returns V' itself.
+            let alpha = forced.lower - stage.payoff;
+            match Exact::window(&rest, &next, alpha - room(alpha), f64::INFINITY, options) {
+                Ok((value, nodes)) => (vec![first], value.max(alpha), nodes),
+                Err(error) if Stop::of(&error, &options).is_some() => (vec![first], alpha, options.max_nodes),
+                Err(error) => return Err(error),
+            }
+        } else {
+            let rest_options = SolveOptions { path_steps: options.path_steps - 1, ..options };
+            match Exact.solve(&rest, &next, rest_options) {
+                Ok(solved) => {
+                    let mut path = vec![first];
+                    path.extend(solved.path.into_iter().take(options.path_steps.min(model.horizon) - 1));
+                    (path, solved.value, solved.nodes)
+                }
+                Err(error) if Stop::of(&error, &rest_options).is_some() => return Ok(None),
+                Err(error) => return Err(error),
+            }
+        };
+        // Both are lower bounds on the game's value; the proven end is also
+        // what the monitor was shown.
+        let value = (stage.payoff + rest_value).max(forced.lower);
+        Ok(Some(Solution { path, value, defender_value: -value + 0.0, nodes, bracket: None }))
     }
 
     /// True when a level's search, run within `budget` nodes, failed with
@@ -328,7 +398,7 @@ impl Solver for Bounded {
         if !whole {
             let budget = options.max_nodes.saturating_sub(solution.nodes).min(DEEP_NODES);
             let options = SolveOptions { max_nodes: budget, ..options };
-            if let Some(deep) = deep_upper(model, root, lower, options)? {
+            if let Some(deep) = deep_upper(model, root, lower, 0.0, options)? {
                 upper = upper.min(deep.upper);
                 solution.nodes = solution.nodes.saturating_add(deep.nodes);
             }

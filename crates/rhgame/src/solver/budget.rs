@@ -91,6 +91,11 @@ impl Monitor {
         self.upper.store(upper.to_bits(), Ordering::Relaxed);
     }
 
+    /// Reports a higher lower end of the bracket of the game being solved.
+    pub(crate) fn report_lower(&self, lower: f64) {
+        self.lower.store(lower.to_bits(), Ordering::Relaxed);
+    }
+
     /// Forgets the bracket (a new game starts).
     pub(crate) fn clear_bracket(&self) {
         self.bracketed.store(false, Ordering::Relaxed);

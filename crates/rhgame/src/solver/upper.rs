@@ -29,9 +29,19 @@
 //! search stops once the bound reaches the goal (the caller's lower bound
 //! on the value, or what meets its gap target), once the outcome with the
 //! largest hi_o is settled (its interval closed: the bound is then the
-//! relaxation's exact value), or at a node budget or deadline. A test that
-//! needs more than [`TEST_NODES`] nodes leaves its outcome's bound as it
-//! is (still sound), and that outcome is not tested again.
+//! relaxation's exact value), or at a node budget or deadline. Once a test
+//! of o has failed high, the next one searches the whole rest of its
+//! interval above the goal, which settles it. A test that needs more than
+//! its node allowance ([`TEST_NODES`] at first) leaves its outcome's bound
+//! as it is (still sound); the outcome is tested again with [`GROWTH`]
+//! times the allowance, up to [`MOST_TEST_NODES`].
+//!
+//! **Forced outcomes.** An outcome whose removed set the attacker can jam
+//! strongly with the energies it leaves (or the empty set, nothing
+//! jammed) is forced: against that attack the defender has no reply but
+//! to recover nothing, so the game's value is at least r(R) + V'(o), and a
+//! proven lo_o is a lower bound on V. The best such lo_o raises the goal
+//! as the search goes, and is returned ([`Forced`]) for the caller to play.
 //!
 //! The outcomes of the largest hi_o are tested in batches of up to
 //! [`BATCH`] in parallel (as many as what is left of the node budget pays
@@ -43,7 +53,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 
-use crate::bits::{Bits, Subsets, binomial, with_width};
+use crate::bits::{Bits, EdgeSet, Subsets, binomial, with_width};
 use crate::energy::Energy;
 use crate::game::bound::room;
 use crate::game::{Model, State};
@@ -54,7 +64,7 @@ use crate::solver::solve::{SolveOptions, Stop};
 /// The most work the bound spends on the cheap bounds of the first-step
 /// outcomes, in outcomes times edges, in the anytime search; beyond it the
 /// cheap bound of the whole game alone is used.
-const MAX_WORK: f64 = 1.0e7;
+const MAX_WORK: f64 = 1.0e8;
 
 /// [`MAX_WORK`] without the anytime search, where a game's bound must stay
 /// quick: networks of up to about 100 edges.
@@ -63,9 +73,18 @@ const QUICK_WORK: f64 = 8.0e5;
 /// First-step outcomes tested at once.
 const BATCH: usize = 8;
 
-/// The most nodes one test may take; an outcome whose test needs more
-/// keeps its bound and is not tested again (the same on every machine).
+/// The nodes a first test of an outcome may take; an outcome whose test
+/// needs more is tested again with [`GROWTH`] times the nodes while the
+/// budget allows, up to [`MOST_TEST_NODES`] (the same on every machine).
 const TEST_NODES: u64 = 2_000_000;
+
+/// How much more an outcome's next test may take when its last one ran
+/// out of nodes.
+const GROWTH: u64 = 4;
+
+/// The most nodes one test may take; an outcome whose test needs more
+/// keeps its bound and is not tested again.
+const MOST_TEST_NODES: u64 = TEST_NODES * GROWTH * GROWTH * GROWTH;
 
 /// Rounds of tests without progress after which the search gives up
 /// (a guard: every round closes an interval or lowers a bound).
@@ -81,6 +100,21 @@ pub(crate) struct Deep {
     pub upper: f64,
     /// Nodes the exact searches of the rest took.
     pub nodes: u64,
+    /// The forced outcome of the largest proven lower end, if any beats the
+    /// caller's lower bound.
+    pub forced: Option<Forced>,
+}
+
+/// A first-step outcome the attacker can force: the removed set jammed
+/// strongly (or nothing jammed), so that the defender has no reply but to
+/// recover nothing. Its r(R) + V' is then a lower bound on the game's
+/// value, at least `lower`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Forced {
+    /// The edges jammed strongly at the first step.
+    pub removed: EdgeSet,
+    /// A proven lower bound on r(R) + V' (the game's value is at least it).
+    pub lower: f64,
 }
 
 /// One first-step outcome: its removed set, the energies it leaves, its
@@ -91,8 +125,13 @@ struct Outcome<B: Bits> {
     payoff: f64,
     lo: f64,
     hi: f64,
-    /// A test of it ran out of [`TEST_NODES`].
+    /// Its tests ran out of [`MOST_TEST_NODES`].
     hard: bool,
+    /// The nodes its next test may take.
+    budget: u64,
+    /// The attacker reaches it by jamming the removed set strongly, with no
+    /// reply left to the defender ([`Forced`]).
+    forced: bool,
 }
 
 impl<B: Bits> Outcome<B> {
@@ -100,11 +139,33 @@ impl<B: Bits> Outcome<B> {
     fn settled(&self) -> bool {
         self.hard || self.hi - self.lo <= room(self.hi)
     }
+
+    /// Narrows the interval by the fail-soft value `value` of V' searched
+    /// in the window (`alpha`, `beta`) of r(R) + V': at most alpha proves
+    /// an upper end, at least beta a lower end, and between them it is the
+    /// value itself. True when the interval narrowed.
+    fn record(&mut self, value: f64, alpha: f64, beta: f64) -> bool {
+        let sum = self.payoff + value;
+        let mut narrowed = false;
+        if value < beta - self.payoff {
+            let high = sum + room(sum);
+            narrowed |= high < self.hi;
+            self.hi = self.hi.min(high);
+        }
+        if value > alpha - self.payoff {
+            let low = sum - room(sum);
+            narrowed |= low > self.lo;
+            self.lo = self.lo.max(low);
+        }
+        narrowed
+    }
 }
 
 /// The deep upper bound on the value of the game of `model` at `root`
-/// (see the module's documentation), lowered until it reaches `goal`,
-/// within `options.max_nodes` and `options.deadline`; `None` when the game
+/// (see the module's documentation), lowered until it reaches the goal
+/// (`lower` plus `gap` times max(1, |lower|), where `lower` rises to the
+/// best forced outcome's proven lower end), within `options.max_nodes` and
+/// `options.deadline`; `None` when the game
 /// has one step, the payoff admits no bound, the first step has more
 /// outcomes than [`MAX_WORK`] (or [`QUICK_WORK`]) allows, or the deadline passes before they
 /// are all listed.
@@ -115,13 +176,29 @@ impl<B: Bits> Outcome<B> {
 pub(crate) fn deep_upper(
     model: &Model,
     root: &State,
-    goal: f64,
+    lower: f64,
+    gap: f64,
     options: SolveOptions<'_>,
 ) -> Result<Option<Deep>, SolveError> {
     if model.horizon < 2 || !model.is_zero_sum() || model.a < 0.0 || model.b < 0.0 {
         return Ok(None);
     }
-    with_width!(model.m(), B => deep_as::<B>(model, root, goal, options))
+    with_width!(model.m(), B => deep_as::<B>(model, root, Goal { lower, gap }, options))
+}
+
+/// Where [`deep_upper`] may stop: a lower bound on the game's value (it
+/// rises with the forced outcomes' proven lower ends) and the relative gap
+/// sought above it.
+#[derive(Clone, Copy)]
+struct Goal {
+    lower: f64,
+    gap: f64,
+}
+
+impl Goal {
+    fn level(self) -> f64 {
+        self.lower + self.gap * self.lower.abs().max(1.0)
+    }
 }
 
 /// The first-step outcomes whose energies no other outcome removing as
@@ -158,6 +235,13 @@ fn outcomes<B: Bits>(
     deadline: Option<std::time::Instant>,
 ) -> Option<Vec<Outcome<B>>> {
     let all: B = model.attackable();
+    // The energies an attack that jams `size` edges strongly leaves, the
+    // defender recovering nothing.
+    let strong_only = |size: usize| {
+        let strong = size as u64;
+        (strong <= model.max_strong(root.e_a))
+            .then(|| model.next_energies(root.e_a, root.e_d, model.attack_cost_of(strong, 0), model.defense_cost_of(0)))
+    };
     let removed_sets: Vec<B> =
         sizes.iter().flat_map(|&r| Subsets::new(all, u32::try_from(r).unwrap_or(u32::MAX))).collect();
     let negative_c = model.shared_negative_index_table();
@@ -178,7 +262,17 @@ fn outcomes<B: Bits>(
                     let next = State { x: x.clone(), e_a: energies.0, e_d: energies.1 };
                     let hi = payoff + rest.upper_bound_within(&next, &negative_c, REST_SETS);
                     let hi = hi + room(hi);
-                    Outcome { removed, energies, payoff, lo: f64::NEG_INFINITY, hi, hard: false }
+                    let forced = strong_only(size) == Some(energies);
+                    Outcome {
+                        removed,
+                        energies,
+                        payoff,
+                        lo: f64::NEG_INFINITY,
+                        hi,
+                        hard: false,
+                        budget: TEST_NODES,
+                        forced,
+                    }
                 })
                 .collect::<Vec<_>>()
         })
@@ -186,18 +280,43 @@ fn outcomes<B: Bits>(
     (!late.load(Ordering::Relaxed)).then_some(all)
 }
 
-/// The level outcome `o` is tested at, given the goal and the largest hi
-/// of the outcomes not in its batch.
-fn level<B: Bits>(o: &Outcome<B>, goal: f64, next_hi: f64) -> f64 {
+/// The window (alpha, beta) of r(R) + V' outcome `o` is tested in, given
+/// the goal and the largest hi of the outcomes not in its batch. A first
+/// test is a null window at a level just below hi (the goal, the next
+/// largest hi, or the middle of the interval); once a test has failed
+/// high, the window is the rest of the interval above the goal, so that a
+/// search inside it settles the outcome at once.
+fn window<B: Bits>(o: &Outcome<B>, goal: f64, next_hi: f64) -> (f64, f64) {
     let floor = if o.lo.is_finite() { o.lo.max(goal) } else { goal };
+    if o.lo.is_finite() && floor < o.hi {
+        return (floor, o.hi);
+    }
     let target = goal.max(next_hi);
-    if target > floor && target < o.hi - room(o.hi) { target } else { f64::midpoint(floor.min(o.hi), o.hi) }
+    let t = if target > floor && target < o.hi - room(o.hi) { target } else { f64::midpoint(floor.min(o.hi), o.hi) };
+    (t, t + 1e-12 * t.abs().max(1.0))
+}
+
+/// The next tests, up to [`BATCH`] of the outcomes in `order` (largest hi
+/// first) while unsettled, each with its node allowance: as many as `left`
+/// nodes pay in full, and one at least, with what is left.
+fn batch<B: Bits>(all: &[Outcome<B>], order: &[usize], left: u64) -> Vec<(usize, u64)> {
+    let mut batch: Vec<(usize, u64)> = Vec::new();
+    let mut promised = 0u64;
+    for &i in order.iter().take(BATCH).take_while(|&&i| !all[i].settled()) {
+        let budget = all[i].budget.min(left.saturating_sub(promised));
+        if budget == 0 || (!batch.is_empty() && budget < all[i].budget) {
+            break;
+        }
+        promised = promised.saturating_add(budget);
+        batch.push((i, budget));
+    }
+    batch
 }
 
 fn deep_as<B: Bits>(
     model: &Model,
     root: &State,
-    goal: f64,
+    mut goal: Goal,
     options: SolveOptions<'_>,
 ) -> Result<Option<Deep>, SolveError> {
     let kept = kept_outcomes(model, root);
@@ -210,66 +329,70 @@ fn deep_as<B: Bits>(
         .map(|&r| binomial(m as u64, r as u64) * kept.iter().filter(|k| k.0 == r).count() as f64)
         .sum::<f64>()
         * model.m() as f64;
-    if work > if options.anytime.is_on() { MAX_WORK } else { QUICK_WORK } {
+    // Listing the outcomes counts one node each: a node limit bounds it.
+    #[expect(clippy::cast_precision_loss, reason = "a budget")]
+    let listed = work / model.m().max(1) as f64;
+    #[expect(clippy::cast_precision_loss, reason = "a budget")]
+    let over = listed > options.max_nodes as f64;
+    if over || work > if options.anytime.is_on() { MAX_WORK } else { QUICK_WORK } {
         return Ok(None);
     }
     let rest = Model { horizon: model.horizon - 1, ..model.clone() };
     let Some(mut all) = outcomes::<B>(model, &rest, root, &kept, &sizes, options.deadline) else {
         return Ok(None);
     };
-    let mut nodes = 0u64;
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "at most the node budget")]
+    let mut nodes = listed as u64;
     let mut stalled = 0;
     loop {
         // The outcomes by hi, largest first (ties in enumeration order).
         let mut order: Vec<usize> = (0..all.len()).collect();
         order.sort_by(|&p, &q| all[q].hi.total_cmp(&all[p].hi).then(p.cmp(&q)));
         let upper = all[order[0]].hi;
-        if upper <= goal || all[order[0]].settled() {
+        if upper <= goal.level() || all[order[0]].settled() {
             break;
         }
-        // As many tests as what is left of the budget pays in full (one at
-        // least, with what is left): the largest tops first.
-        let left = options.max_nodes.saturating_sub(nodes);
-        let affordable = usize::try_from(left / TEST_NODES).unwrap_or(BATCH).clamp(1, BATCH);
-        let batch: Vec<usize> = order.iter().copied().take(affordable).take_while(|&i| !all[i].settled()).collect();
+        let batch = batch(&all, &order, options.max_nodes.saturating_sub(nodes));
+        if batch.is_empty() {
+            break;
+        }
         let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
-        let budget = left.clamp(1, TEST_NODES);
-        let test_options = SolveOptions { max_nodes: budget, ..options };
-        let tests: Vec<(usize, f64)> = batch.iter().map(|&i| (i, level(&all[i], goal, next_hi))).collect();
+        let tests: Vec<(usize, (f64, f64), u64)> =
+            batch.iter().map(|&(i, budget)| (i, window(&all[i], goal.level(), next_hi), budget)).collect();
         let searched: Vec<Result<(f64, u64), SolveError>> = tests
             .par_iter()
-            .map(|&(i, t)| {
+            .map(|&(i, (alpha, beta), budget)| {
                 let o = &all[i];
                 let mut x = vec![0.0; root.x.len()];
                 model.removal_payoff(&root.x, o.removed, &mut x);
                 let state = State { x, e_a: o.energies.0, e_d: o.energies.1 };
-                let alpha = t - o.payoff;
-                let beta = alpha + 1e-12 * alpha.abs().max(1.0);
-                Exact::window(&rest, &state, alpha, beta, test_options)
+                let test_options = SolveOptions { max_nodes: budget, ..options };
+                Exact::window(&rest, &state, alpha - o.payoff, beta - o.payoff, test_options)
             })
             .collect();
         let mut stopped = false;
         let mut progress = false;
-        for (&(i, t), result) in tests.iter().zip(searched) {
+        for (&(i, (alpha, beta), budget), result) in tests.iter().zip(searched) {
             match result {
                 Ok((value, used)) => {
                     nodes = nodes.saturating_add(used);
                     let o = &mut all[i];
-                    let sum = o.payoff + value;
-                    if value <= t - o.payoff {
-                        let high = sum + room(sum);
-                        progress |= high < o.hi;
-                        o.hi = o.hi.min(high);
-                    } else {
-                        let low = sum - room(sum);
-                        progress |= low > o.lo;
-                        o.lo = o.lo.max(low);
+                    progress |= o.record(value, alpha, beta);
+                    if o.forced && o.lo > goal.lower {
+                        goal.lower = o.lo;
+                        // The caller plays the forced step when only it is
+                        // asked for (see `Bounded`): L rises already.
+                        if let Some(monitor) = options.monitor.filter(|_| options.path_steps <= 1) {
+                            monitor.report_lower(goal.lower);
+                        }
                     }
                 }
-                Err(error) => match Stop::of(&error, &test_options) {
-                    Some(Stop::Nodes) if budget == TEST_NODES && left > TEST_NODES => {
+                Err(error) => match Stop::of(&error, &SolveOptions { max_nodes: budget, ..options }) {
+                    Some(Stop::Nodes) if budget == all[i].budget => {
                         nodes = nodes.saturating_add(budget);
-                        all[i].hard = true;
+                        let o = &mut all[i];
+                        o.budget = o.budget.saturating_mul(GROWTH);
+                        o.hard = o.budget > MOST_TEST_NODES;
                         progress = true;
                     }
                     Some(Stop::Nodes) => {
@@ -290,5 +413,12 @@ fn deep_as<B: Bits>(
         }
     }
     let upper = all.iter().map(|o| o.hi).fold(f64::NEG_INFINITY, f64::max);
-    Ok(Some(Deep { upper, nodes }))
+    // The forced outcome of the largest proven lower end (the first in
+    // enumeration order among equals).
+    let forced = all
+        .iter()
+        .filter(|o| o.forced && o.lo.is_finite())
+        .fold(None::<&Outcome<B>>, |best, o| if best.is_none_or(|b| o.lo > b.lo) { Some(o) } else { best })
+        .map(|o| Forced { removed: o.removed.to::<EdgeSet>(), lower: o.lo });
+    Ok(Some(Deep { upper, nodes, forced }))
 }
