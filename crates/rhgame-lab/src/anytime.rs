@@ -147,6 +147,7 @@ pub fn bench(options: &Options, progress: &dyn Progress) -> Result<Report, LabEr
             )));
         }
     }
+    let started = Instant::now();
     let total = scenarios.iter().map(|(_, s)| games_of(s, options.games) as u64).sum();
     let bar = progress.bar(total, "games");
     let mut measured = Vec::new();
@@ -166,7 +167,7 @@ pub fn bench(options: &Options, progress: &dyn Progress) -> Result<Report, LabEr
         measured.push(Instance { name, shape: (model.graph.n(), model.graph.m()), games });
     }
     bar.finish();
-    let markdown = render(&measured, options);
+    let markdown = render(&measured, options, started.elapsed().as_secs_f64());
     if let Some(file) = &options.write {
         write_section(file, HEADING, &markdown)?;
     }
@@ -253,7 +254,7 @@ fn percent(gap: f64) -> String {
     if gap.is_finite() { format!("{:.1}%", 100.0 * gap) } else { "no bound yet".to_string() }
 }
 
-fn render(measured: &[Instance], options: &Options) -> String {
+fn render(measured: &[Instance], options: &Options, seconds: f64) -> String {
     let checkpoints: Vec<f64> = CHECKPOINTS.iter().copied().filter(|&t| t <= options.seconds).collect();
     let mut s = String::new();
     let _ = writeln!(s, "{HEADING}\n");
@@ -292,6 +293,26 @@ fn render(measured: &[Instance], options: &Options) -> String {
         let longest = instance.games.iter().map(|g| g.seconds).fold(0.0, f64::max);
         let _ = writeln!(s, " {} | {exact} of {} | {longest:.1} |", percent(worst), instance.games.len());
     }
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    let took =
+        format!("{cores} {}; the whole run took {:.1} min.", if cores == 1 { "core" } else { "cores" }, seconds / 60.0);
+    match &options.plot {
+        Some(plot) => {
+            // The chart's path as the Markdown file sees it.
+            let base = options.write.as_deref().and_then(Path::parent).filter(|p| !p.as_os_str().is_empty());
+            let shown = base.and_then(|base| plot.strip_prefix(base).ok()).unwrap_or(plot).display().to_string();
+            let _ = writeln!(
+                s,
+                "\n![Median gap against time]({shown})\n\n`{shown}`: the median over the {} of each network of \
+                 the gap known t seconds into a game (no line before a game's first bracket). {took}",
+                count(options.games, "game")
+            );
+        }
+        None => {
+            let _ = writeln!(s, "\n{took}");
+        }
+    }
+    s.push('\n');
     s
 }
 
@@ -384,6 +405,8 @@ mod tests {
         }
         let text = std::fs::read_to_string(&file).unwrap();
         assert!(text.contains("keep") && text.contains("| k5 | 5 / 10 | 2 |"), "{text}");
+        // The chart is referred to beside the Markdown file, by its name.
+        assert!(text.contains("![Median gap against time](gap.svg)"), "{text}");
         assert!(std::fs::read_to_string(&plot).unwrap().contains("k5 (10 edges)"));
     }
 }

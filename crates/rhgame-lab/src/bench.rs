@@ -346,6 +346,10 @@ fn replace_section(previous: &str, heading: &str, section: &str) -> String {
         let end = rest.find("\n## ").map_or(previous.len(), |i| start + heading.len() + i + 1);
         out.push_str(&previous[..start]);
         out.push_str(section);
+        // One blank line before the heading that follows.
+        if end < previous.len() && !section.ends_with("\n\n") {
+            out.push_str(if section.ends_with('\n') { "\n" } else { "\n\n" });
+        }
         out.push_str(&previous[end..]);
     } else {
         out.push_str(previous.trim_end());
@@ -469,6 +473,10 @@ mod tests {
             replace_section("# Benchmarks\n\n## Sweep throughput\nkeep\n", HEADING, "## Solver benchmarks\nnew\n");
         assert!(appended.contains("keep") && appended.ends_with("new\n"));
         assert!(replace_section("", HEADING, "## Solver benchmarks\nx\n").starts_with("# Benchmarks"));
+        // A section without its closing blank line still leaves one before
+        // the next heading.
+        let tight = replace_section(before, HEADING, "## Solver benchmarks\nnew\n");
+        assert_eq!(tight, "# Benchmarks\n\n## Solver benchmarks\nnew\n\n## Sweep throughput\nkeep\n");
     }
 
     #[test]
