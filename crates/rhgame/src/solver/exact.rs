@@ -30,8 +30,6 @@
 
 use std::sync::Arc;
 
-use rayon::prelude::*;
-
 use crate::bits::{Bits, EdgeSet, Subsets, with_width};
 use crate::game::bound::{LastStepBound, room};
 use crate::game::{Attack, Model, State, StepActions};
@@ -41,6 +39,7 @@ use crate::solver::general::fast::{Fast, Memory};
 use crate::solver::solve::{Limits, Preflight, SolverInfo};
 use crate::solver::solve::{Pair, Session, Solution, SolveOptions, Solver, check_move_lists, solve_path};
 use crate::solver::table::{Bounds, EdgeMap, Table, hash};
+use crate::solver::tasks::in_order;
 use order::{attack_score, greedy_recovery};
 use root::{RootSplit, TASKS};
 
@@ -472,15 +471,12 @@ impl<'a, B: Bits> Search<'a, '_, B> {
     ) -> Vec<Forked<'a, B, T>> {
         let table = std::mem::replace(&mut self.table, Table::new(self.words, 0));
         let this = &*self;
-        let outcomes = (0..tasks)
-            .into_par_iter()
-            .map(|t| {
-                let mut task = this.fork(&table);
-                let found = work(&mut task, t)?;
-                task.meter.publish()?;
-                Ok((found, task.meter, task.table))
-            })
-            .collect();
+        let outcomes = in_order(tasks, |t| {
+            let mut task = this.fork(&table);
+            let found = work(&mut task, t)?;
+            task.meter.publish()?;
+            Ok((found, task.meter, task.table))
+        });
         self.table = table;
         outcomes
     }

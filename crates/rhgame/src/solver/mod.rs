@@ -34,4 +34,5 @@ mod general;
 mod registry;
 mod solve;
 mod table;
+mod tasks;
 mod upper;

@@ -60,11 +60,13 @@ use crate::game::{Model, State};
 use crate::solver::budget::SolveError;
 use crate::solver::exact::Exact;
 use crate::solver::solve::{SolveOptions, Stop};
+use crate::solver::tasks::in_order;
 
 /// The most work the bound spends on the cheap bounds of the first-step
-/// outcomes, in outcomes times edges, in the anytime search; beyond it the
-/// cheap bound of the whole game alone is used.
-const MAX_WORK: f64 = 1.0e8;
+/// outcomes, in outcomes times edges, in the anytime search (about a
+/// million outcomes on a network of 500 edges, listed in seconds); beyond
+/// it the cheap bound of the whole game alone is used.
+const MAX_WORK: f64 = 1.0e9;
 
 /// [`MAX_WORK`] without the anytime search, where a game's bound must stay
 /// quick: networks of up to about 100 edges.
@@ -332,8 +334,12 @@ fn deep_as<B: Bits>(
     // Listing the outcomes counts one node each: a node limit bounds it.
     #[expect(clippy::cast_precision_loss, reason = "a budget")]
     let listed = work / model.m().max(1) as f64;
+    // The list takes at most a quarter of the memory budget; the tests'
+    // searches have the rest.
     #[expect(clippy::cast_precision_loss, reason = "a budget")]
-    let over = listed > options.max_nodes as f64;
+    let over = listed > options.max_nodes as f64
+        || listed * (std::mem::size_of::<Outcome<B>>() + std::mem::size_of::<B>()) as f64
+            > options.max_memory as f64 / 4.0;
     if over || work > if options.anytime.is_on() { MAX_WORK } else { QUICK_WORK } {
         return Ok(None);
     }
@@ -359,17 +365,15 @@ fn deep_as<B: Bits>(
         let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
         let tests: Vec<(usize, (f64, f64), u64)> =
             batch.iter().map(|&(i, budget)| (i, window(&all[i], goal.level(), next_hi), budget)).collect();
-        let searched: Vec<Result<(f64, u64), SolveError>> = tests
-            .par_iter()
-            .map(|&(i, (alpha, beta), budget)| {
-                let o = &all[i];
-                let mut x = vec![0.0; root.x.len()];
-                model.removal_payoff(&root.x, o.removed, &mut x);
-                let state = State { x, e_a: o.energies.0, e_d: o.energies.1 };
-                let test_options = SolveOptions { max_nodes: budget, ..options };
-                Exact::window(&rest, &state, alpha - o.payoff, beta - o.payoff, test_options)
-            })
-            .collect();
+        let searched: Vec<Result<(f64, u64), SolveError>> = in_order(tests.len(), |t| {
+            let (i, (alpha, beta), budget) = tests[t];
+            let o = &all[i];
+            let mut x = vec![0.0; root.x.len()];
+            model.removal_payoff(&root.x, o.removed, &mut x);
+            let state = State { x, e_a: o.energies.0, e_d: o.energies.1 };
+            let test_options = SolveOptions { max_nodes: budget, ..options };
+            Exact::window(&rest, &state, alpha - o.payoff, beta - o.payoff, test_options)
+        });
         let mut stopped = false;
         let mut progress = false;
         for (&(i, (alpha, beta), budget), result) in tests.iter().zip(searched) {
