@@ -397,7 +397,7 @@ impl Model {
         if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 {
             return None;
         }
-        Some(self.upper_bound_within(root, &self.shared_negative_index_table(), EXPANDED_SETS))
+        Some(self.upper_bound_within(root, &self.shared_negative_index_table(root), EXPANDED_SETS))
     }
 
     /// [`Model::game_upper_bound`], taken deeper while the removed sets
@@ -563,35 +563,58 @@ impl Model {
         }
     }
 
-    /// [`Model::negative_index_table`], computed once per network and index
-    /// in a process (a run's games and a sweep's cases share it): a small
-    /// cache of the most recent tables.
-    pub(crate) fn shared_negative_index_table(&self) -> Arc<[i64]> {
+    /// [`Model::negative_index_table`] as a game from `root` reads it: its
+    /// entries for removed sets of up to the most edges the attacker can
+    /// jam at one step of the game (all its energy saved until the last
+    /// step), and no bound (`i64::MAX`) beyond them, where no position of
+    /// the game reads. Those entries are computed once per network and index in a
+    /// process (a run's games and a sweep's cases share them) and only as
+    /// far as a game needs: a small cache of the most recent tables. The
+    /// table a game gets depends only on the network, the index and the
+    /// game, never on what ran before it.
+    pub(crate) fn shared_negative_index_table(&self, root: &State) -> Arc<[i64]> {
         const KEPT: usize = 16;
         static TABLES: Mutex<Vec<(TableKey, Arc<[i64]>)>> = Mutex::new(Vec::new());
+        let m = self.m();
+        let steps = u64::try_from(self.horizon.saturating_sub(1)).unwrap_or(u64::MAX);
+        let sizes = self.max_jammed(self.attacker_energy_saving(root.e_a, steps)).min(m);
         let key = TableKey { n: self.graph.n(), edges: self.graph.edges().to_vec(), index: self.reading.index };
-        {
+        let cached = {
             let mut tables = TABLES.lock().unwrap_or_else(PoisonError::into_inner);
-            if let Some(pos) = tables.iter().position(|(k, _)| *k == key) {
+            tables.iter().position(|(k, _)| *k == key).map(|pos| {
                 let found = tables.remove(pos);
                 let table = Arc::clone(&found.1);
                 tables.push(found);
-                return table;
+                table
+            })
+        };
+        let prefix = match cached {
+            Some(table) if table.len() > sizes => table,
+            _ => {
+                let table: Arc<[i64]> = self.negative_index_table(sizes).into();
+                let mut tables = TABLES.lock().unwrap_or_else(PoisonError::into_inner);
+                tables.retain(|(k, _)| *k != key);
+                if tables.len() >= KEPT {
+                    tables.remove(0);
+                }
+                tables.push((key, Arc::clone(&table)));
+                table
             }
+        };
+        if sizes == m {
+            return prefix;
         }
-        let table: Arc<[i64]> = self.negative_index_table().into();
-        let mut tables = TABLES.lock().unwrap_or_else(PoisonError::into_inner);
-        if tables.len() >= KEPT {
-            tables.remove(0);
-        }
-        tables.push((key, Arc::clone(&table)));
-        table
+        let mut table = prefix[..=sizes].to_vec();
+        table.resize(m + 1, i64::MAX);
+        table.into()
     }
 
-    /// The largest -c(U) over removed sets with at most k edges, k = 0..=m,
-    /// under `model.index` (non-decreasing in k): by enumeration where that
-    /// is cheap, else by [`Model::negative_index_bound`].
-    pub(crate) fn negative_index_table(&self) -> Vec<i64> {
+    /// The largest -c(U) over removed sets with at most k edges, for k =
+    /// 0..=`sizes` (at most m), under `model.index` (non-decreasing in k):
+    /// by enumeration where that is cheap, else by
+    /// [`Model::negative_index_bound`]. Each entry is the same whatever
+    /// `sizes`.
+    pub(crate) fn negative_index_table(&self, sizes: usize) -> Vec<i64> {
         let graph = &self.graph;
         let m = graph.m();
         let mut out = Vec::with_capacity(m + 1);
@@ -600,7 +623,7 @@ impl Model {
         // Sizes whose sets are few are always enumerated; the others while
         // the sets walked fit the cap together.
         let mut left = enumeration_cap(graph.n(), m);
-        for k in 0..=m {
+        for k in 0..=sizes.min(m) {
             let sets = binomial(m as u64, k as u64);
             let enumerate = sets <= FEW_SETS || sets <= left;
             if sets > FEW_SETS && enumerate {
@@ -829,6 +852,27 @@ mod tests {
         }
     }
 
+    /// A game's table is the whole table as far as the game can read it
+    /// (the most edges its attacker can jam at one step), and bounds
+    /// nothing beyond, whatever tables were built before it.
+    #[test]
+    fn a_games_table_is_the_whole_table_as_far_as_the_game_reaches() {
+        let graph = Graph::new(8, &families::max_connectivity(8, 14).unwrap(), &[0.05; 14]).unwrap();
+        for &(_, index) in GroupIndex::OPTIONS {
+            let mut m = model(graph.clone(), Reading { index, ..Reading::default() });
+            m.horizon = 2;
+            let whole = m.negative_index_table(m.m());
+            for e_a in [1, 3, 0, 6, 2, 20, 4] {
+                let root = State { x: vec![0.0; 8], e_a: Energy::from_int(e_a), e_d: Energy::from_int(1) };
+                let table = m.shared_negative_index_table(&root);
+                let reach = m.max_jammed(m.attacker_energy_saving(root.e_a, 1));
+                assert_eq!(table.len(), m.m() + 1);
+                assert_eq!(&table[..=reach], &whole[..=reach], "{index:?}, e_a = {e_a}");
+                assert!(table[reach + 1..].iter().all(|&v| v == i64::MAX), "{index:?}, e_a = {e_a}");
+            }
+        }
+    }
+
     /// The cut bound on -c is at least the true maximum (by enumeration)
     /// for every number of removed edges, under every index.
     #[test]
@@ -869,7 +913,7 @@ mod tests {
             for &(_, index) in GroupIndex::OPTIONS {
                 for &(_, z_state) in ZState::OPTIONS {
                     let m = model(graph.clone(), Reading { z_state, index, ..Reading::default() });
-                    let table: Arc<[i64]> = m.negative_index_table().into();
+                    let table: Arc<[i64]> = m.negative_index_table(m.m()).into();
                     let mut bound = LastStepBound::default();
                     assert!(m.last_step_bound(&x, &table, &mut bound));
                     let all = m.graph.all_edges();

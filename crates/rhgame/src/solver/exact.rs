@@ -392,7 +392,7 @@ impl<'a, B: Bits> Search<'a, '_, B> {
             fork_share,
             leaf: EdgeMap::new(share.leaf_entries, 0.0),
             leaf_x: root.clone(),
-            negative_c: model.shared_negative_index_table(),
+            negative_c: model.shared_negative_index_table(root),
             bound: LastStepBound::default(),
             pools: Pools::default(),
             words,

@@ -246,7 +246,7 @@ fn outcomes<B: Bits>(
     };
     let removed_sets: Vec<B> =
         sizes.iter().flat_map(|&r| Subsets::new(all, u32::try_from(r).unwrap_or(u32::MAX))).collect();
-    let negative_c = model.shared_negative_index_table();
+    let negative_c = model.shared_negative_index_table(root);
     let late = AtomicBool::new(false);
     let all = removed_sets
         .par_iter()
