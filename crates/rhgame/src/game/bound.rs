@@ -206,7 +206,7 @@ impl Quadratic {
     }
 }
 
-/// What a table of [`Model::negative_index_table`] depends on.
+/// What a table of [`IndexTable`] depends on.
 #[derive(PartialEq, Eq)]
 struct TableKey {
     n: usize,
@@ -214,8 +214,58 @@ struct TableKey {
     index: GroupIndex,
 }
 
+/// The first entries of the table of the largest -c(U) over removed sets
+/// with at most k edges, k = 0, 1, ... (non-decreasing in k; by
+/// enumeration where that is cheap, else by [`Model::negative_index_bound`];
+/// each entry the same however far the table is built), and
+/// the cut bound once computed, kept so that the table can be built
+/// further.
+#[derive(Clone, Default)]
+struct IndexTable {
+    entries: Vec<i64>,
+    bound: Option<Vec<i64>>,
+}
+
+impl IndexTable {
+    /// Adds the entries up to size `sizes` (at most m) of `model`'s table.
+    fn extend(&mut self, model: &Model, sizes: usize) {
+        let graph = &model.graph;
+        let m = graph.m();
+        let mut previous = self.entries.last().copied().unwrap_or(i64::MIN);
+        // Sizes whose sets are few are always enumerated; the others while
+        // the sets walked fit the cap together.
+        let mut left = enumeration_cap(graph.n(), m);
+        for k in 0..=sizes.min(m) {
+            let sets = binomial(m as u64, k as u64);
+            let enumerate = sets <= FEW_SETS || sets <= left;
+            if sets > FEW_SETS && enumerate {
+                left -= sets;
+            }
+            if k < self.entries.len() {
+                continue;
+            }
+            let value = if enumerate {
+                let k32 = u32::try_from(k).unwrap_or(u32::MAX);
+                with_width!(m, B => {
+                    let all: B = graph.all_edges();
+                    SubsetBlock::split(all, k32, binomial(m as u64, k as u64) / PIECES)
+                        .into_par_iter()
+                        .with_max_len(1)
+                        .map(|block| block.sets().map(|u| -model.group_index(all & !u).0).max().unwrap_or(0))
+                        .max()
+                        .unwrap_or(0)
+                })
+            } else {
+                self.bound.get_or_insert_with(|| model.negative_index_bound())[k]
+            };
+            previous = previous.max(value);
+            self.entries.push(previous);
+        }
+    }
+}
+
 /// The most work, in removed sets times agents and edges, that
-/// [`Model::negative_index_table`] and [`Model::negative_index_bound`]
+/// [`IndexTable::extend`] and [`Model::negative_index_bound`]
 /// spend enumerating removed sets (each set's groups cost about n + m).
 /// Once per network and index in a process: about a second on a network
 /// of 78 edges, where the table then holds every removed set of up to 4.
@@ -344,7 +394,7 @@ impl LastStepBound {
 
 impl Model {
     /// Resets `bound` to the last-step bound at states `x`, given the table
-    /// [`Model::negative_index_table`]; false when the payoff admits none
+    /// [`Model::shared_negative_index_table`]; false when the payoff admits none
     /// (a search then evaluates every move).
     pub(crate) fn last_step_bound(&self, x: &[f64], negative_c: &Arc<[i64]>, bound: &mut LastStepBound) -> bool {
         if !self.is_zero_sum() || self.a < 0.0 || self.b < 0.0 || negative_c.len() != self.m() + 1 {
@@ -563,7 +613,7 @@ impl Model {
         }
     }
 
-    /// [`Model::negative_index_table`] as a game from `root` reads it: its
+    /// The table of [`IndexTable`] as a game from `root` reads it: its
     /// entries for removed sets of up to the most edges the attacker can
     /// jam at one step of the game (all its energy saved until the last
     /// step), and no bound (`i64::MAX`) beyond them, where no position of
@@ -574,7 +624,7 @@ impl Model {
     /// game, never on what ran before it.
     pub(crate) fn shared_negative_index_table(&self, root: &State) -> Arc<[i64]> {
         const KEPT: usize = 16;
-        static TABLES: Mutex<Vec<(TableKey, Arc<[i64]>)>> = Mutex::new(Vec::new());
+        static TABLES: Mutex<Vec<(TableKey, Arc<IndexTable>)>> = Mutex::new(Vec::new());
         let m = self.m();
         let steps = u64::try_from(self.horizon.saturating_sub(1)).unwrap_or(u64::MAX);
         let sizes = self.max_jammed(self.attacker_energy_saving(root.e_a, steps)).min(m);
@@ -588,10 +638,14 @@ impl Model {
                 table
             })
         };
-        let prefix = match cached {
-            Some(table) if table.len() > sizes => table,
-            _ => {
-                let table: Arc<[i64]> = self.negative_index_table(sizes).into();
+        let table = match cached {
+            Some(table) if table.entries.len() > sizes => table,
+            // Built further from what is kept: the walks of the sizes
+            // already in it, and the cut bound, are not done again.
+            cached => {
+                let mut table = cached.map_or_else(IndexTable::default, |kept| (*kept).clone());
+                table.extend(self, sizes);
+                let table = Arc::new(table);
                 let mut tables = TABLES.lock().unwrap_or_else(PoisonError::into_inner);
                 tables.retain(|(k, _)| *k != key);
                 if tables.len() >= KEPT {
@@ -601,12 +655,9 @@ impl Model {
                 table
             }
         };
-        if sizes == m {
-            return prefix;
-        }
-        let mut table = prefix[..=sizes].to_vec();
-        table.resize(m + 1, i64::MAX);
-        table.into()
+        let mut out = table.entries[..=sizes].to_vec();
+        out.resize(m + 1, i64::MAX);
+        out.into()
     }
 
     /// The largest -c(U) over removed sets with at most k edges, for k =
@@ -614,39 +665,11 @@ impl Model {
     /// by enumeration where that is cheap, else by
     /// [`Model::negative_index_bound`]. Each entry is the same whatever
     /// `sizes`.
+    #[cfg(test)]
     pub(crate) fn negative_index_table(&self, sizes: usize) -> Vec<i64> {
-        let graph = &self.graph;
-        let m = graph.m();
-        let mut out = Vec::with_capacity(m + 1);
-        let mut previous = i64::MIN;
-        let mut bound = None;
-        // Sizes whose sets are few are always enumerated; the others while
-        // the sets walked fit the cap together.
-        let mut left = enumeration_cap(graph.n(), m);
-        for k in 0..=sizes.min(m) {
-            let sets = binomial(m as u64, k as u64);
-            let enumerate = sets <= FEW_SETS || sets <= left;
-            if sets > FEW_SETS && enumerate {
-                left -= sets;
-            }
-            let value = if enumerate {
-                let k32 = u32::try_from(k).unwrap_or(u32::MAX);
-                with_width!(m, B => {
-                    let all: B = graph.all_edges();
-                    SubsetBlock::split(all, k32, binomial(m as u64, k as u64) / PIECES)
-                        .into_par_iter()
-                        .with_max_len(1)
-                        .map(|block| block.sets().map(|u| -self.group_index(all & !u).0).max().unwrap_or(0))
-                        .max()
-                        .unwrap_or(0)
-                })
-            } else {
-                bound.get_or_insert_with(|| self.negative_index_bound())[k]
-            };
-            previous = previous.max(value);
-            out.push(previous);
-        }
-        out
+        let mut table = IndexTable::default();
+        table.extend(self, sizes);
+        table.entries
     }
 
     /// An upper bound on -c(U) over removed sets of k edges, k = 0..=m,
