@@ -33,6 +33,7 @@ use rayon::prelude::*;
 use crate::bits::{Bits, EdgeSet, SubsetBlock, Subsets, binomial, with_width};
 use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
+use crate::graph::flow_tree;
 use crate::payoff::{ZLaplacian, state_difference};
 
 /// Room for the rounding of the float sums that formed `value`: a bound
@@ -672,15 +673,57 @@ impl Model {
         table.entries
     }
 
-    /// An upper bound on -c(U) over removed sets of k edges, k = 0..=m,
-    /// from the cuts they must contain. Removing U splits G into parts; a
-    /// part of s agents is joined to the rest by at least
-    /// b(s) = max(lambda, s (delta - s + 1), (n - s)(delta - n + s + 1))
-    /// edges of G (lambda the edge connectivity, delta the least degree:
-    /// each of its agents keeps at most s - 1 neighbours inside), all in
-    /// U, each counted by the two parts it joins. So parts of sizes s_p
-    /// need sum b(s_p) <= 2k, and a program over part sizes gives the
-    /// largest n^2 - sum s_p^2 (or number of parts) within that budget.
+    /// For each s = 0..=n, a lower bound on the edges of G joining any set
+    /// of s agents to the rest, from a flow-equivalent tree of G
+    /// ([`flow_tree`]): a set joined by d edges is crossed by no tree edge
+    /// of weight above d (its ends are separated by those d edges), so it
+    /// is a union of the components of the tree's edges of weight above
+    /// d, and s is a sum of their sizes. The bound for s is the least
+    /// tree weight d at which it is.
+    fn tree_boundaries(&self) -> Vec<usize> {
+        let graph = &self.graph;
+        let n = graph.n();
+        let tree = flow_tree(n, graph.edges());
+        let mut weights: Vec<usize> = tree.iter().skip(1).map(|&(_, w)| w).collect();
+        weights.sort_unstable();
+        weights.dedup();
+        let mut least = vec![usize::MAX; n + 1];
+        for &d in &weights {
+            // The components of the tree's edges heavier than d, by a
+            // union-find over agents.
+            let mut root: Vec<usize> = (0..n).collect();
+            let find = |root: &mut Vec<usize>, mut v: usize| {
+                while root[v] != v {
+                    root[v] = root[root[v]];
+                    v = root[v];
+                }
+                v
+            };
+            for (v, &(parent, w)) in tree.iter().enumerate().skip(1) {
+                if w > d {
+                    let (a, b) = (find(&mut root, v), find(&mut root, parent));
+                    root[a] = b;
+                }
+            }
+            let mut sizes = vec![0usize; n];
+            for v in 0..n {
+                let r = find(&mut root, v);
+                sizes[r] += 1;
+            }
+            let mut sums = vec![false; n + 1];
+            sums[0] = true;
+            for &size in sizes.iter().filter(|&&size| size > 0) {
+                for t in (size..=n).rev() {
+                    sums[t] |= sums[t - size];
+                }
+            }
+            for (slot, _) in least.iter_mut().zip(&sums).filter(|&(_, &reached)| reached) {
+                *slot = (*slot).min(d);
+            }
+        }
+        least
+    }
+
     /// The fewest edges joining a connected set of s agents to the rest,
     /// for each s, where that number is at most `known` (the second value):
     /// every connected part with a boundary of t <= `known` edges is a
@@ -737,6 +780,18 @@ impl Model {
         (best, known)
     }
 
+    /// An upper bound on -c(U) over removed sets of k edges, k = 0..=m,
+    /// from the cuts they must contain. Removing U splits G into parts; a
+    /// part of s agents is joined to the rest by at least
+    /// b(s) = max(lambda, s (delta - s + 1), (n - s)(delta - n + s + 1))
+    /// edges of G (lambda the edge connectivity, delta the least degree:
+    /// each of its agents keeps at most s - 1 neighbours inside) and at
+    /// least the flow tree's bound ([`Model::tree_boundaries`]), or exactly
+    /// the enumerated least boundary where that is at most `known`
+    /// ([`Model::small_boundaries`]); those edges are all in U, each
+    /// counted by the two parts it joins. So parts of sizes s_p
+    /// need sum b(s_p) <= 2k, and a program over part sizes gives the
+    /// largest n^2 - sum s_p^2 (or number of parts) within that budget.
     pub(crate) fn negative_index_bound(&self) -> Vec<i64> {
         const NONE: i64 = i64::MAX;
         let graph = &self.graph;
@@ -744,9 +799,10 @@ impl Model {
         let lambda = graph.edge_connectivity(graph.all_edges::<EdgeSet>());
         let delta = graph.degrees().into_iter().min().unwrap_or(0);
         let (small, known) = self.small_boundaries();
+        let tree = self.tree_boundaries();
         let cut = |s: usize| {
             let inside = |s: usize| s * (delta + 1).saturating_sub(s);
-            let general = lambda.max(inside(s)).max(inside(n - s));
+            let general = lambda.max(inside(s)).max(inside(n - s)).max(tree[s]);
             if small[s] <= known { small[s] } else { general.max(known + 1) }
         };
         let budget = 2 * m;
@@ -894,6 +950,89 @@ mod tests {
                 assert!(table[reach + 1..].iter().all(|&v| v == i64::MAX), "{index:?}, e_a = {e_a}");
             }
         }
+    }
+
+    /// A connected graph of 4 to 9 agents drawn from `seed`: a random
+    /// spanning tree and random further edges.
+    fn random_graph(seed: u64) -> Graph {
+        let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        let mut next = |bound: usize| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            usize::try_from(state % bound as u64).unwrap()
+        };
+        let n = 4 + next(6);
+        let mut edges: Vec<(usize, usize)> = (1..n).map(|v| (next(v), v)).collect();
+        for _ in 0..next(2 * n) {
+            let (i, j) = (next(n), next(n));
+            let pair = (i.min(j), i.max(j));
+            if i != j && !edges.iter().any(|&(a, b)| (a.min(b), a.max(b)) == pair) {
+                edges.push(pair);
+            }
+        }
+        let weights = vec![0.05; edges.len()];
+        Graph::new(n, &edges, &weights).unwrap()
+    }
+
+    /// The flow tree's least weight on each path is that pair's minimum
+    /// cut, and its bound on the edges joining s agents to the rest holds
+    /// for every set of agents (all of them enumerated), on random graphs.
+    #[test]
+    fn the_flow_tree_bounds_the_boundary_of_every_set() {
+        for seed in 0..60 {
+            let graph = random_graph(seed);
+            let n = graph.n();
+            let least = model(graph.clone(), Reading::default()).tree_boundaries();
+            let tree = flow_tree(n, graph.edges());
+            let mut pair_cut = vec![vec![usize::MAX; n]; n];
+            for mask in 1u32..(1 << n) - 1 {
+                let inside = |v: usize| mask >> v & 1 == 1;
+                let boundary = graph.edges().iter().filter(|&&(i, j)| inside(i) != inside(j)).count();
+                let s = mask.count_ones() as usize;
+                assert!(least[s] <= boundary, "seed {seed}: {s} agents joined by {boundary} edges, bound {}", least[s]);
+                for u in (0..n).filter(|&u| inside(u)) {
+                    for v in (0..n).filter(|&v| !inside(v)) {
+                        pair_cut[u][v] = pair_cut[u][v].min(boundary);
+                    }
+                }
+            }
+            // The least weight on the tree path from u to every agent.
+            for u in 0..n {
+                let mut least_on_path = vec![usize::MAX; n];
+                let mut stack = vec![u];
+                let mut seen = vec![false; n];
+                seen[u] = true;
+                while let Some(a) = stack.pop() {
+                    for b in 0..n {
+                        let weight = if tree[b].0 == a && b != 0 {
+                            tree[b].1
+                        } else if tree[a].0 == b && a != 0 {
+                            tree[a].1
+                        } else {
+                            continue;
+                        };
+                        if !seen[b] {
+                            seen[b] = true;
+                            least_on_path[b] = least_on_path[a].min(weight);
+                            stack.push(b);
+                        }
+                    }
+                }
+                for v in (0..n).filter(|&v| v != u) {
+                    assert_eq!(least_on_path[v], pair_cut[u][v], "seed {seed}: agents {u} and {v}");
+                }
+            }
+        }
+        // Not vacuous: two complete graphs of 5 joined by one edge. Lambda is
+        // 1, but only the halves are split off by one edge; any other part
+        // needs 4 at least.
+        let mut edges = families::complete(5);
+        edges.extend(families::complete(5).into_iter().map(|(i, j)| (i + 5, j + 5)));
+        edges.push((0, 5));
+        let graph = Graph::new(10, &edges, &[0.05; 21]).unwrap();
+        let least = model(graph, Reading::default()).tree_boundaries();
+        assert_eq!((least[5], least[2], least[9]), (1, 4, 4));
     }
 
     /// The cut bound on -c is at least the true maximum (by enumeration)

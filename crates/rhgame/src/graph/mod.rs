@@ -21,7 +21,7 @@ mod flow;
 mod groups;
 
 pub use crate::bits::{Bits, EdgeSet, MAX_EDGES, Subsets};
-pub use flow::edge_connectivity_of;
+pub use flow::{edge_connectivity_of, flow_tree};
 use groups::flood_groups;
 pub use groups::{Groups, full_set};
 

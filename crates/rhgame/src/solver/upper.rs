@@ -49,6 +49,7 @@
 //! its node count are the same with any number of threads (a deadline
 //! aside).
 
+use std::collections::BinaryHeap;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
@@ -298,17 +299,43 @@ fn window<B: Bits>(o: &Outcome<B>, goal: f64, next_hi: f64) -> (f64, f64) {
     (t, t + 1e-12 * t.abs().max(1.0))
 }
 
-/// The next tests, up to [`BATCH`] of the outcomes in `order` (largest hi
-/// first) while unsettled, each with its node allowance: as many as `left`
-/// nodes pay in full, and one at least, with what is left.
-fn batch<B: Bits>(all: &[Outcome<B>], order: &[usize], left: u64) -> Vec<(usize, u64)> {
+/// An outcome's place in the queue of tests: the largest hi first, ties to
+/// the outcome listed first.
+#[derive(Clone, Copy, PartialEq)]
+struct Queued {
+    hi: f64,
+    index: usize,
+}
+
+impl Eq for Queued {}
+
+impl Ord for Queued {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.hi.total_cmp(&other.hi).then(other.index.cmp(&self.index))
+    }
+}
+
+impl PartialOrd for Queued {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The next tests, taken from the front of `queue` (largest hi first): up
+/// to [`BATCH`] outcomes while unsettled, each with its node allowance, as
+/// many as `left` nodes pay in full, and one at least, with what is left.
+fn batch<B: Bits>(all: &[Outcome<B>], queue: &mut BinaryHeap<Queued>, left: u64) -> Vec<(usize, u64)> {
     let mut batch: Vec<(usize, u64)> = Vec::new();
     let mut promised = 0u64;
-    for &i in order.iter().take(BATCH).take_while(|&&i| !all[i].settled()) {
+    while let Some(&Queued { index: i, .. }) = queue.peek() {
+        if batch.len() == BATCH || all[i].settled() {
+            break;
+        }
         let budget = all[i].budget.min(left.saturating_sub(promised));
         if budget == 0 || (!batch.is_empty() && budget < all[i].budget) {
             break;
         }
+        queue.pop();
         promised = promised.saturating_add(budget);
         batch.push((i, budget));
     }
@@ -350,19 +377,18 @@ fn deep_as<B: Bits>(
     #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "at most the node budget")]
     let mut nodes = listed as u64;
     let mut stalled = 0;
-    loop {
-        // The outcomes by hi, largest first (ties in enumeration order).
-        let mut order: Vec<usize> = (0..all.len()).collect();
-        order.sort_by(|&p, &q| all[q].hi.total_cmp(&all[p].hi).then(p.cmp(&q)));
-        let upper = all[order[0]].hi;
-        if upper <= goal.level() || all[order[0]].settled() {
+    // The outcomes by hi, largest first (ties in enumeration order); a
+    // tested outcome goes back in with its new hi.
+    let mut queue: BinaryHeap<Queued> = all.iter().enumerate().map(|(index, o)| Queued { hi: o.hi, index }).collect();
+    while let Some(&Queued { index: first, .. }) = queue.peek() {
+        if all[first].hi <= goal.level() || all[first].settled() {
             break;
         }
-        let batch = batch(&all, &order, options.max_nodes.saturating_sub(nodes));
+        let batch = batch(&all, &mut queue, options.max_nodes.saturating_sub(nodes));
         if batch.is_empty() {
             break;
         }
-        let next_hi = order.get(batch.len()).map_or(f64::NEG_INFINITY, |&i| all[i].hi);
+        let next_hi = queue.peek().map_or(f64::NEG_INFINITY, |q| all[q.index].hi);
         let tests: Vec<(usize, (f64, f64), u64)> =
             batch.iter().map(|&(i, budget)| (i, window(&all[i], goal.level(), next_hi), budget)).collect();
         let searched: Vec<Result<(f64, u64), SolveError>> = in_order(tests.len(), |t| {
@@ -408,8 +434,9 @@ fn deep_as<B: Bits>(
                 },
             }
         }
+        queue.extend(batch.iter().map(|&(index, _)| Queued { hi: all[index].hi, index }));
         if let Some(monitor) = options.monitor {
-            monitor.report_upper(all.iter().map(|o| o.hi).fold(f64::NEG_INFINITY, f64::max));
+            monitor.report_upper(queue.peek().map_or(f64::NEG_INFINITY, |q| q.hi));
         }
         stalled = if progress { 0 } else { stalled + 1 };
         if stopped || nodes >= options.max_nodes || stalled >= STALLED_ROUNDS {
