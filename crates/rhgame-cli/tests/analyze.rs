@@ -2,7 +2,7 @@
 //! on every shipped example, `--check`, the generated graph families, and
 //! bad input (exit status 2 with a message).
 
-mod common;
+use crate::common;
 
 use common::{example, examples_dir, rhgame, rhgame_in};
 

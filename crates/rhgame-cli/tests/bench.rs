@@ -2,7 +2,7 @@
 //! repetition): the report goes to stdout and touches no file unless
 //! `--write FILE` is given, which replaces only its own section of FILE.
 
-mod common;
+use crate::common;
 
 use common::{example, rhgame_in};
 

@@ -3,7 +3,7 @@
 //! messages report the budget the user set, and the memory budget bounds
 //! the process's peak memory without changing any result.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::{Command, Stdio};

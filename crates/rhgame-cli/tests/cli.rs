@@ -1,7 +1,7 @@
 //! The `rhgame` binary end to end: outputs, their format, determinism, and
 //! bad input (exit status 2, a message naming file and key, nothing written).
 
-mod common;
+use crate::common;
 
 use common::{example, examples_dir, rhgame, rhgame_in};
 

@@ -3,7 +3,7 @@
 //! keeps the files it wrote; any other failed write to stdout is an error
 //! with status 1.
 
-mod common;
+use crate::common;
 
 use common::{example, rhgame};
 

@@ -1,7 +1,7 @@
 //! `rhgame plot` on a small sweep: line charts and heatmaps of aggregate
 //! columns, and clear refusals of unknown axes and columns.
 
-mod common;
+use crate::common;
 
 use common::rhgame;
 

@@ -3,7 +3,7 @@
 //! bad run directories refused (exit status 2, the file named, nothing
 //! written).
 
-mod common;
+use crate::common;
 
 use common::{example, rhgame};
 

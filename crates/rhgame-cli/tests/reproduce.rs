@@ -7,7 +7,7 @@
 //! every run and thread count, a reading given with `--reading` is laid
 //! over the experiments, and bad arguments exit with status 2.
 
-mod common;
+use crate::common;
 
 use common::{rhgame, rhgame_in};
 

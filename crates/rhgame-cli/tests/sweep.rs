@@ -4,7 +4,7 @@
 //! refused with exit status 2, a message naming the file and the key, and
 //! nothing written.
 
-mod common;
+use crate::common;
 
 use common::rhgame;
 

@@ -4,7 +4,7 @@
 //! page embeds aggregate.csv exactly and links the case reports written;
 //! bad lists and directories of neither kind exit 2 and write nothing.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

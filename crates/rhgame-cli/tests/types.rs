@@ -2,7 +2,7 @@
 //! "Incomplete information"): the belief columns and fields, the beliefs
 //! plot, the same seed giving the same files, and the refusals.
 
-mod common;
+use crate::common;
 
 use common::{example, rhgame};
 

@@ -5,7 +5,7 @@
 //! and no limits it is the exact solver, and a node limit gives the same
 //! result on any number of threads.
 
-mod common;
+use crate::common;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};

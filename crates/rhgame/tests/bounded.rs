@@ -2,7 +2,7 @@
 //! value), its restricted game is solved as brute force solves it, and with
 //! every edge a candidate it is the exact solver.
 
-mod common;
+use crate::common;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};

@@ -1,9 +1,9 @@
 //! Every solver against brute force, action for action, on seeded random
 //! games (minimax-rs style), under the default reading and under random
 //! readings of the model. A failure prints the seed to replay it:
-//! `RHGAME_SEED=<seed> cargo test --test cross_check NAME`.
+//! `RHGAME_SEED=<seed> cargo test --release --test integration cross_check::NAME`.
 
-mod common;
+use crate::common;
 
 use rhgame::{Scenario, SolverKind, rolling};
 

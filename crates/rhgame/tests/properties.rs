@@ -5,7 +5,7 @@
 
 #![allow(clippy::cast_precision_loss, clippy::cast_possible_wrap, clippy::cast_lossless, clippy::struct_field_names)]
 
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
 use rhgame::bits::Bits as _;

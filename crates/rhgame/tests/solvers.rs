@@ -3,7 +3,7 @@
 //! the exact solver gives the same answer with any number of threads; and
 //! the brute-force tree count (perft) matches an independent enumeration.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

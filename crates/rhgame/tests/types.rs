@@ -4,7 +4,7 @@
 
 #![allow(clippy::cast_precision_loss, clippy::float_cmp)]
 
-mod common;
+use crate::common;
 
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
