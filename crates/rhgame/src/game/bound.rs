@@ -20,7 +20,7 @@
 //! - -c(U) never decreases as U grows, for every index of
 //!   [`GroupIndex`]; its maximum over |U| = k is tabulated by enumeration
 //!   where that is cheap, and bounded elsewhere by the cuts the parts of
-//!   G minus U need ([`Model::negative_index_bound`]).
+//!   G minus U need ([`Model::negative_index_entry`]).
 //!
 //! For the general-sum search's shallow pruning, `SumCap` bounds the sum
 //! U^A + U^D that a step can add (docs/MODEL.md, "General-sum utilities").
@@ -33,7 +33,7 @@ use rayon::prelude::*;
 use crate::bits::{Bits, EdgeSet, SubsetBlock, Subsets, binomial, with_width};
 use crate::energy::Energy;
 use crate::game::{GroupIndex, Model, State, ZState};
-use crate::graph::flow_tree;
+use crate::graph::{BridgeSides, flow_tree};
 use crate::payoff::{ZLaplacian, state_difference};
 
 /// Room for the rounding of the float sums that formed `value`: a bound
@@ -217,16 +217,36 @@ struct TableKey {
 
 /// The first entries of the table of the largest -c(U) over removed sets
 /// with at most k edges, k = 0, 1, ... (non-decreasing in k; by
-/// enumeration where that is cheap, else by [`Model::negative_index_bound`];
-/// each entry the same however far the table is built), and
-/// the cut bound once computed, kept so that the table can be built
-/// further.
+/// enumeration where that is cheap, else by
+/// [`Model::negative_index_entry`]; each entry the same however far the
+/// table is built), and what the cut bound has found so far, kept so that
+/// the table can be built further.
 #[derive(Clone, Default)]
 struct IndexTable {
     entries: Vec<i64>,
-    bound: Option<Vec<i64>>,
+    cuts: Option<CutBound>,
 }
 
+/// What the cut bound on -c ([`Model::negative_index_entry`]) keeps from
+/// one entry to the next: G's edge connectivity lambda, least degree
+/// delta and flow-tree bound ([`Model::tree_boundaries`]), and the least
+/// boundaries of connected parts found by walking the removed sets of
+/// 0, 1, 2, ... edges ([`Model::walk_boundaries`]) as far as the entries
+/// so far needed.
+#[derive(Clone)]
+struct CutBound {
+    lambda: usize,
+    delta: usize,
+    tree: Vec<usize>,
+    /// The least boundary found of a connected part of each size.
+    least: Vec<usize>,
+    /// The removed sets of 0..`levels` edges are walked: every connected
+    /// part with a boundary of at most `levels` edges is found.
+    levels: usize,
+    /// The removed sets walked so far, and the most that may be.
+    walked: f64,
+    cap: f64,
+}
 impl IndexTable {
     /// Adds the entries up to size `sizes` (at most m) of `model`'s table.
     fn extend(&mut self, model: &Model, sizes: usize) {
@@ -257,7 +277,8 @@ impl IndexTable {
                         .unwrap_or(0)
                 })
             } else {
-                self.bound.get_or_insert_with(|| model.negative_index_bound())[k]
+                let cuts = self.cuts.get_or_insert_with(|| model.cut_bound(boundary_cap(graph.n(), m)));
+                model.negative_index_entry(k, cuts)
             };
             previous = previous.max(value);
             self.entries.push(previous);
@@ -266,11 +287,25 @@ impl IndexTable {
 }
 
 /// The most work, in removed sets times agents and edges, that
-/// [`IndexTable::extend`] and [`Model::negative_index_bound`]
-/// spend enumerating removed sets (each set's groups cost about n + m).
+/// [`IndexTable::extend`] spends enumerating removed sets (each set's
+/// groups cost about n + m).
 /// Once per network and index in a process: about a second on a network
 /// of 78 edges, where the table then holds every removed set of up to 4.
 const ENUMERATION_WORK: f64 = 3.5e8;
+
+/// The most work, in removed sets times agents and edges, that
+/// [`Model::walk_boundaries`] spends finding the least boundaries of
+/// connected parts (one depth-first search per removed set): once per
+/// network and index in a process, and only as far as the entries a game
+/// reads need (the removed sets of up to k - 1 edges for entry k); about
+/// 4 s on two cores on a network of 77 agents and 254 edges, where every
+/// set of up to 3 edges is walked and the boundaries of up to 4 are known.
+const BOUNDARY_WORK: f64 = 1.0e9;
+
+/// The most removed sets of one size that [`Model::walk_boundaries`]
+/// walks: on narrow networks the sizes past it are many cheap sets whose
+/// boundaries tighten the bound too little to repay them.
+const LEVEL_SETS: f64 = 3.0e6;
 
 /// Removed sets of one size few enough to enumerate whatever the cap.
 const FEW_SETS: f64 = 2.0e5;
@@ -278,9 +313,20 @@ const FEW_SETS: f64 = 2.0e5;
 /// The most removed sets of `m` edges over `n` agents an enumeration may
 /// walk within [`ENUMERATION_WORK`].
 fn enumeration_cap(n: usize, m: usize) -> f64 {
+    ENUMERATION_WORK / per_set(n, m)
+}
+
+/// The most removed sets of `m` edges over `n` agents that
+/// [`Model::walk_boundaries`] may walk within [`BOUNDARY_WORK`].
+fn boundary_cap(n: usize, m: usize) -> f64 {
+    BOUNDARY_WORK / per_set(n, m)
+}
+
+/// The work of one removed set of `m` edges over `n` agents.
+fn per_set(n: usize, m: usize) -> f64 {
     #[expect(clippy::cast_precision_loss, reason = "a budget")]
-    let per_set = (n + m).max(1) as f64;
-    ENUMERATION_WORK / per_set
+    let work = (n + m).max(1) as f64;
+    work
 }
 
 /// The most removed sets of a first step over which
@@ -664,7 +710,7 @@ impl Model {
     /// The largest -c(U) over removed sets with at most k edges, for k =
     /// 0..=`sizes` (at most m), under `model.index` (non-decreasing in k):
     /// by enumeration where that is cheap, else by
-    /// [`Model::negative_index_bound`]. Each entry is the same whatever
+    /// [`Model::negative_index_entry`]. Each entry is the same whatever
     /// `sizes`.
     #[cfg(test)]
     pub(crate) fn negative_index_table(&self, sizes: usize) -> Vec<i64> {
@@ -724,91 +770,118 @@ impl Model {
         least
     }
 
-    /// The fewest edges joining a connected set of s agents to the rest,
-    /// for each s, where that number is at most `known` (the second value):
-    /// every connected part with a boundary of t <= `known` edges is a
-    /// component of G minus those t edges, so enumerating the removed sets
-    /// of up to `known` edges (as many as fit [`ENUMERATION_WORK`]) finds them
-    /// all. Sizes with no such part get `usize::MAX`.
-    fn small_boundaries(&self) -> (Vec<usize>, usize) {
+    /// The cut bound's start ([`CutBound`]), its walks of removed sets
+    /// limited to `cap` sets in all.
+    fn cut_bound(&self, cap: f64) -> CutBound {
+        let graph = &self.graph;
+        CutBound {
+            lambda: graph.edge_connectivity(graph.all_edges::<EdgeSet>()),
+            delta: graph.degrees().into_iter().min().unwrap_or(0),
+            tree: self.tree_boundaries(),
+            least: vec![usize::MAX; graph.n() + 1],
+            levels: 0,
+            walked: 0.0,
+            cap,
+        }
+    }
+
+    /// Walks the removed sets of `cuts.levels` edges, when they are at most
+    /// [`LEVEL_SETS`] and fit `cuts.cap` (else returns false), recording the least boundary of a
+    /// connected part of each size: a connected part joined to the rest by
+    /// t edges is a side of a bridge of G minus t - 1 of those edges
+    /// ([`BridgeSides`]), so once the removed sets of up to t - 1 edges are
+    /// walked, every part with a boundary of at most t has been found.
+    fn walk_boundaries(&self, cuts: &mut CutBound) -> bool {
         let graph = &self.graph;
         let (n, m) = (graph.n(), graph.m());
-        let mut best = vec![usize::MAX; n + 1];
-        let mut known = 0;
-        let mut sets = 1.0_f64;
-        for t in 1..=m {
-            sets += binomial(m as u64, t as u64);
-            if sets > enumeration_cap(n, m) {
-                break;
+        {
+            let t = cuts.levels;
+            let sets = binomial(m as u64, t as u64);
+            if t > m || sets > LEVEL_SETS || cuts.walked + sets > cuts.cap {
+                return false;
             }
+            let sides = &BridgeSides::new(n, graph.edges());
             // Each block's least boundaries by part size, merged by minimum:
             // the same whatever the threads.
             let found = with_width!(m, B => {
                 let all: B = graph.all_edges();
-                SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX), binomial(m as u64, t as u64) / PIECES)
+                SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX), sets / PIECES)
                     .into_par_iter()
                     .with_max_len(1)
                     .map(|block| {
                         let mut best = vec![usize::MAX; n + 1];
+                        let mut sides = sides.clone();
+                        let mut list = Vec::with_capacity(t);
                         for removed in block.sets() {
-                            let groups = graph.groups(all & !removed);
-                            let sizes = groups.sizes();
-                            let mut boundary = vec![0usize; groups.count()];
-                            for e in removed.edges() {
-                                let (from, to) = graph.edges()[e];
-                                let (left, right) = (groups.label(from), groups.label(to));
-                                if left != right {
-                                    boundary[left] += 1;
-                                    boundary[right] += 1;
-                                }
-                            }
-                            for (&size, &edges) in sizes.iter().zip(&boundary) {
-                                if size < n && edges > 0 {
-                                    best[size] = best[size].min(edges);
-                                }
-                            }
+                            list.clear();
+                            list.extend(removed.edges());
+                            sides.visit(&list, |size, edges| best[size] = best[size].min(edges));
                         }
                         best
                     })
                     .reduce(|| vec![usize::MAX; n + 1], |a, b| a.iter().zip(&b).map(|(&x, &y)| x.min(y)).collect())
             });
-            for (slot, found) in best.iter_mut().zip(found) {
+            for (slot, found) in cuts.least.iter_mut().zip(found) {
                 *slot = (*slot).min(found);
             }
-            known = t;
+            cuts.walked += sets;
+            cuts.levels += 1;
         }
-        (best, known)
+        true
     }
 
-    /// An upper bound on -c(U) over removed sets of k edges, k = 0..=m,
+    /// An upper bound on -c(U) over removed sets of k edges (at most m),
     /// from the cuts they must contain. Removing U splits G into parts; a
     /// part of s agents is joined to the rest by at least
     /// b(s) = max(lambda, s (delta - s + 1), (n - s)(delta - n + s + 1))
     /// edges of G (lambda the edge connectivity, delta the least degree:
     /// each of its agents keeps at most s - 1 neighbours inside) and at
     /// least the flow tree's bound ([`Model::tree_boundaries`]), or exactly
-    /// the enumerated least boundary where that is at most `known`
-    /// ([`Model::small_boundaries`]); those edges are all in U, each
-    /// counted by the two parts it joins. So parts of sizes s_p
-    /// need sum b(s_p) <= 2k, and a program over part sizes gives the
-    /// largest n^2 - sum s_p^2 (or number of parts) within that budget.
-    pub(crate) fn negative_index_bound(&self) -> Vec<i64> {
+    /// the least boundary found where that is at most the boundaries known
+    /// ([`Model::walk_boundaries`]). Those edges are all in U, each
+    /// counted by the two parts it joins, and no part has more than k. So
+    /// parts of sizes s_p need sum b(s_p) <= 2k with each b(s_p) <= k, and
+    /// a program over part sizes gives the largest n^2 - sum s_p^2 (or
+    /// number of parts) within that budget. Before the program is taken,
+    /// the removed sets of one more size are walked while that could lower
+    /// it (the program with every size not yet found excluded is lower)
+    /// and fits the cap, up to the sets of k - 1 edges (every part of a
+    /// removal of k edges has a boundary of at most k). The table is built
+    /// in order of k, so an entry depends only on the network, the index
+    /// and k.
+    fn negative_index_entry(&self, k: usize, cuts: &mut CutBound) -> i64 {
+        loop {
+            let value = self.index_program(k, cuts, false);
+            if cuts.levels >= k || self.index_program(k, cuts, true) == value || !self.walk_boundaries(cuts) {
+                return value;
+            }
+        }
+    }
+
+    /// The program of [`Model::negative_index_entry`] over what `cuts`
+    /// knows; `hopeful`: with every size whose least boundary is not yet
+    /// known excluded, as if no part of it had a boundary of k or less.
+    fn index_program(&self, k: usize, cuts: &CutBound, hopeful: bool) -> i64 {
         const NONE: i64 = i64::MAX;
-        let graph = &self.graph;
-        let (n, m) = (graph.n(), graph.m());
-        let lambda = graph.edge_connectivity(graph.all_edges::<EdgeSet>());
-        let delta = graph.degrees().into_iter().min().unwrap_or(0);
-        let (small, known) = self.small_boundaries();
-        let tree = self.tree_boundaries();
+        let n = self.graph.n();
+        let CutBound { lambda, delta, ref tree, ref least, levels: known, .. } = *cuts;
         let cut = |s: usize| {
             let inside = |s: usize| s * (delta + 1).saturating_sub(s);
             let general = lambda.max(inside(s)).max(inside(n - s)).max(tree[s]);
-            if small[s] <= known { small[s] } else { general.max(known + 1) }
+            if least[s] <= known {
+                least[s]
+            } else if hopeful {
+                usize::MAX
+            } else {
+                general.max(known + 1)
+            }
         };
-        let budget = 2 * m;
+        let budget = 2 * k;
         // fewest[t][b]: the least sum of squares of parts (each of fewer than
-        // n agents) covering t agents with boundaries summing to b at most;
-        // most[t][b]: the most parts.
+        // n agents and joined to the rest by at most k edges) covering t
+        // agents with boundaries summing to b at most; most[t][b]: the most
+        // parts.
+        let allowed: Vec<Option<usize>> = (0..n).map(|s| Some(cut(s)).filter(|&c| c <= k)).collect();
         let mut fewest = vec![vec![NONE; budget + 1]; n + 1];
         let mut most = vec![vec![i64::MIN; budget + 1]; n + 1];
         fewest[0].fill(0);
@@ -816,7 +889,7 @@ impl Model {
         for t in 1..=n {
             for b in 0..=budget {
                 for s in 1..=t.min(n - 1) {
-                    let c = cut(s);
+                    let Some(c) = allowed[s] else { continue };
                     if c > b || fewest[t - s][b - c] == NONE {
                         continue;
                     }
@@ -826,33 +899,36 @@ impl Model {
                 }
             }
         }
+        let split = fewest[n][budget] != NONE;
         let n2 = i64::try_from(n * n).unwrap_or(i64::MAX);
         let lambda = i64::try_from(lambda).unwrap_or(i64::MAX);
-        (0..=m)
-            .map(|k| {
-                let b = (2 * k).min(budget);
-                let split = fewest[n][b] != NONE;
-                match self.reading.index {
-                    GroupIndex::GroupsSquared => {
-                        if split {
-                            n2 - fewest[n][b]
-                        } else {
-                            0
-                        }
-                    }
-                    GroupIndex::Components | GroupIndex::Connectivity => {
-                        // Still connected: -(edge connectivity) >= k - lambda
-                        // under the connectivity index, 0 under components.
-                        let whole = if self.reading.index == GroupIndex::Connectivity {
-                            i64::try_from(k).unwrap_or(i64::MAX) - lambda
-                        } else {
-                            0
-                        };
-                        if split { whole.max(most[n][b] - 1) } else { whole }
-                    }
+        match self.reading.index {
+            GroupIndex::GroupsSquared => {
+                if split {
+                    n2 - fewest[n][budget]
+                } else {
+                    0
                 }
-            })
-            .collect()
+            }
+            GroupIndex::Components | GroupIndex::Connectivity => {
+                // Still connected: -(edge connectivity) >= k - lambda
+                // under the connectivity index, 0 under components.
+                let whole = if self.reading.index == GroupIndex::Connectivity {
+                    i64::try_from(k).unwrap_or(i64::MAX) - lambda
+                } else {
+                    0
+                };
+                if split { whole.max(most[n][budget] - 1) } else { whole }
+            }
+        }
+    }
+
+    /// [`Model::negative_index_entry`] for k = 0..=m, its walks of removed
+    /// sets limited to `cap` sets in all.
+    #[cfg(test)]
+    fn negative_index_bound_walking(&self, cap: f64) -> Vec<i64> {
+        let mut cuts = self.cut_bound(cap);
+        (0..=self.graph.m()).map(|k| self.negative_index_entry(k, &mut cuts)).collect()
     }
 }
 
@@ -1045,18 +1121,25 @@ mod tests {
             Graph::new(6, &families::path(6), &[0.2; 5]).unwrap(),
             Graph::new(9, &families::grid(3, 3), &[0.1; 12]).unwrap(),
         ];
-        for graph in graphs {
+        // Random graphs, with the boundaries enumerated only over removed
+        // sets of up to none, one or two edges.
+        let caps = [1.0, 1.0 + 30.0, 1.0 + 30.0 + 435.0];
+        let random = (0..30).map(|seed| (random_graph(seed), caps[usize::try_from(seed % 3).unwrap()]));
+        let fixed = graphs.into_iter().map(|graph| (graph, f64::INFINITY));
+        for (graph, cap) in fixed.chain(random) {
             for &(_, index) in GroupIndex::OPTIONS {
                 let m = model(graph.clone(), Reading { index, ..Reading::default() });
-                let bound = m.negative_index_bound();
-                for (k, &b) in bound.iter().enumerate() {
+                let bound = m.negative_index_bound_walking(cap);
+                // Every size whose removed sets are few enough to walk.
+                let walked = (0..=m.graph.m()).filter(|&k| binomial(m.graph.m() as u64, k as u64) <= 2e5);
+                for (k, &b) in walked.map(|k| (k, &bound[k])) {
                     let k32 = u32::try_from(k).unwrap();
                     let all: u64 = m.graph.all_edges();
                     let truth = Subsets::new(all, k32).map(|u| -m.group_index(all & !u).0).max().unwrap();
-                    assert!(b >= truth, "{index:?}, k = {k}: bound {b} < {truth}");
+                    assert!(b >= truth, "{index:?}, k = {k}, cap {cap}: bound {b} < {truth}");
                 }
                 // Not vacuous: on the complete graph no cut of fewer than n - 1 edges splits it.
-                if m.graph.m() == 10 && index == GroupIndex::GroupsSquared {
+                if m.graph.m() == 10 && m.graph.n() == 5 && index == GroupIndex::GroupsSquared {
                     assert_eq!(&bound[..4], &[0, 0, 0, 0]);
                 }
             }

@@ -8,7 +8,9 @@
 //! owns the groups of a subgraph ([`Groups`]: its connected components),
 //! from which the agent-group index c of Sec. 3 and the link clusters are
 //! computed, `flow.rs` the max-flow behind the edge connectivity
-//! ([`edge_connectivity_of`]), and [`families`] the standard graph families
+//! ([`edge_connectivity_of`]) and a flow-equivalent tree, `cuts.rs` the
+//! parts a few removed edges leave or one more would split off
+//! ([`BridgeSides`]), and [`families`] the standard graph families
 //! (path, cycle, star, complete; the most connected graph of Fig. `fig13`,
 //! grids, seeded G(n, p) random graphs and seeded random geometric graphs).
 
@@ -16,11 +18,13 @@ use std::fmt::Write as _;
 
 use thiserror::Error;
 
+mod cuts;
 pub mod families;
 mod flow;
 mod groups;
 
 pub use crate::bits::{Bits, EdgeSet, MAX_EDGES, Subsets};
+pub use cuts::BridgeSides;
 pub use flow::{edge_connectivity_of, flow_tree};
 use groups::flood_groups;
 pub use groups::{Groups, full_set};
