@@ -323,10 +323,9 @@ fn boundary_cap(n: usize, m: usize) -> f64 {
 }
 
 /// The work of one removed set of `m` edges over `n` agents.
+#[expect(clippy::cast_precision_loss, reason = "a budget")]
 fn per_set(n: usize, m: usize) -> f64 {
-    #[expect(clippy::cast_precision_loss, reason = "a budget")]
-    let work = (n + m).max(1) as f64;
-    work
+    (n + m).max(1) as f64
 }
 
 /// The most removed sets of a first step over which
@@ -785,48 +784,47 @@ impl Model {
         }
     }
 
-    /// Walks the removed sets of `cuts.levels` edges, when they are at most
-    /// [`LEVEL_SETS`] and fit `cuts.cap` (else returns false), recording the least boundary of a
-    /// connected part of each size: a connected part joined to the rest by
-    /// t edges is a side of a bridge of G minus t - 1 of those edges
-    /// ([`BridgeSides`]), so once the removed sets of up to t - 1 edges are
-    /// walked, every part with a boundary of at most t has been found.
+    /// Walks the removed sets of `cuts.levels` edges, when they are at
+    /// most [`LEVEL_SETS`] and fit `cuts.cap` (else returns false),
+    /// recording the least boundary of a connected part of each size: a
+    /// connected part joined to the rest by t edges is a side of a bridge
+    /// of G minus t - 1 of those edges ([`BridgeSides`]), so once the
+    /// removed sets of up to t - 1 edges are walked, every part with a
+    /// boundary of at most t has been found.
     fn walk_boundaries(&self, cuts: &mut CutBound) -> bool {
         let graph = &self.graph;
         let (n, m) = (graph.n(), graph.m());
-        {
-            let t = cuts.levels;
-            let sets = binomial(m as u64, t as u64);
-            if t > m || sets > LEVEL_SETS || cuts.walked + sets > cuts.cap {
-                return false;
-            }
-            let sides = &BridgeSides::new(n, graph.edges());
-            // Each block's least boundaries by part size, merged by minimum:
-            // the same whatever the threads.
-            let found = with_width!(m, B => {
-                let all: B = graph.all_edges();
-                SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX), sets / PIECES)
-                    .into_par_iter()
-                    .with_max_len(1)
-                    .map(|block| {
-                        let mut best = vec![usize::MAX; n + 1];
-                        let mut sides = sides.clone();
-                        let mut list = Vec::with_capacity(t);
-                        for removed in block.sets() {
-                            list.clear();
-                            list.extend(removed.edges());
-                            sides.visit(&list, |size, edges| best[size] = best[size].min(edges));
-                        }
-                        best
-                    })
-                    .reduce(|| vec![usize::MAX; n + 1], |a, b| a.iter().zip(&b).map(|(&x, &y)| x.min(y)).collect())
-            });
-            for (slot, found) in cuts.least.iter_mut().zip(found) {
-                *slot = (*slot).min(found);
-            }
-            cuts.walked += sets;
-            cuts.levels += 1;
+        let t = cuts.levels;
+        let sets = binomial(m as u64, t as u64);
+        if t > m || sets > LEVEL_SETS || cuts.walked + sets > cuts.cap {
+            return false;
         }
+        let sides = &BridgeSides::new(n, graph.edges());
+        // Each block's least boundaries by part size, merged by minimum:
+        // the same whatever the threads.
+        let found = with_width!(m, B => {
+            let all: B = graph.all_edges();
+            SubsetBlock::split(all, u32::try_from(t).unwrap_or(u32::MAX), sets / PIECES)
+                .into_par_iter()
+                .with_max_len(1)
+                .map(|block| {
+                    let mut best = vec![usize::MAX; n + 1];
+                    let mut sides = sides.clone();
+                    let mut list = Vec::with_capacity(t);
+                    for removed in block.sets() {
+                        list.clear();
+                        list.extend(removed.edges());
+                        sides.visit(&list, |size, edges| best[size] = best[size].min(edges));
+                    }
+                    best
+                })
+                .reduce(|| vec![usize::MAX; n + 1], |a, b| a.iter().zip(&b).map(|(&x, &y)| x.min(y)).collect())
+        });
+        for (slot, found) in cuts.least.iter_mut().zip(found) {
+            *slot = (*slot).min(found);
+        }
+        cuts.walked += sets;
+        cuts.levels += 1;
         true
     }
 
@@ -990,6 +988,7 @@ mod tests {
     use crate::energy::Energy;
     use crate::game::{AttackerParams, DefenderParams, Reading};
     use crate::graph::{Graph, families};
+    use crate::rng::SplitMix64;
 
     fn model(graph: Graph, reading: Reading) -> Model {
         let e = Energy::from_int(1);
@@ -1031,13 +1030,8 @@ mod tests {
     /// A connected graph of 4 to 9 agents drawn from `seed`: a random
     /// spanning tree and random further edges.
     fn random_graph(seed: u64) -> Graph {
-        let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-        let mut next = |bound: usize| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            usize::try_from(state % bound as u64).unwrap()
-        };
+        let mut rng = SplitMix64::new(seed);
+        let mut next = |bound: usize| rng.index(bound);
         let n = 4 + next(6);
         let mut edges: Vec<(usize, usize)> = (1..n).map(|v| (next(v), v)).collect();
         for _ in 0..next(2 * n) {

@@ -7,6 +7,8 @@
 //! of a bridge of G minus t - 1 of those edges, so the removed sets of up
 //! to t - 1 edges find every connected set with a boundary of at most t.
 
+use super::incidence;
+
 /// Marks an agent the search has not reached.
 const UNSEEN: usize = usize::MAX;
 
@@ -39,14 +41,9 @@ impl BridgeSides {
     /// The searches of the simple graph (0..n, `edges`).
     #[must_use]
     pub fn new(n: usize, edges: &[(usize, usize)]) -> Self {
-        let mut adjacency = vec![Vec::new(); n];
-        for (e, &(a, b)) in edges.iter().enumerate() {
-            adjacency[a].push((b, e));
-            adjacency[b].push((a, e));
-        }
         BridgeSides {
             edges: edges.to_vec(),
-            adjacency,
+            adjacency: incidence(n, edges),
             removed: vec![false; edges.len()],
             order: vec![UNSEEN; n],
             low: vec![0; n],
@@ -149,27 +146,21 @@ impl BridgeSides {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bits::{Bits, Subsets};
+    use crate::graph::Groups;
+    use crate::rng::SplitMix64;
 
-    /// Every connected set of every small graph, with its boundary, by
-    /// walking all agent subsets.
+    /// Every connected set of agents of a small graph other than all of
+    /// them, with its boundary, by walking all agent subsets.
     fn connected_sets(n: usize, edges: &[(usize, usize)]) -> Vec<(u32, usize)> {
         let mut out = Vec::new();
         for set in 1u32..(1 << n) - 1 {
             let inside = |v: usize| set >> v & 1 == 1;
-            let mut reached = set & set.wrapping_neg();
-            loop {
-                let mut grown = reached;
-                for &(a, b) in edges {
-                    if inside(a) && inside(b) && (reached >> a & 1 == 1 || reached >> b & 1 == 1) {
-                        grown |= 1 << a | 1 << b;
-                    }
-                }
-                if grown == reached {
-                    break;
-                }
-                reached = grown;
-            }
-            if reached == set {
+            let induced =
+                (0..edges.len()).filter(|&e| inside(edges[e].0) && inside(edges[e].1)).fold(0u64, |m, e| m | 1 << e);
+            let groups = Groups::of(n, edges, induced);
+            let first = groups.label(set.trailing_zeros() as usize);
+            if (0..n).filter(|&v| inside(v)).all(|v| groups.label(v) == first) {
                 out.push((set, edges.iter().filter(|&&(a, b)| inside(a) != inside(b)).count()));
             }
         }
@@ -182,51 +173,33 @@ mod tests {
     /// most the least over connected sets whose boundary is at most t.
     #[test]
     fn removed_sets_of_t_minus_one_edges_find_every_boundary_of_t() {
-        let mut state = 0x0b71_d9e5_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = SplitMix64::new(0x0b71_d9e5);
         for case in 0..60 {
-            let n = 3 + usize::try_from(next() % 7).unwrap();
+            let n = 3 + rng.index(7);
             let mut edges = Vec::new();
             for a in 0..n {
                 for b in a + 1..n {
-                    if next() % 100 < 40 {
+                    if rng.chance(0.4) {
                         edges.push((a, b));
                     }
                 }
             }
             let sets = connected_sets(n, &edges);
             let mut search = BridgeSides::new(n, &edges);
-            let m = edges.len();
-            let depth = 2.min(m);
+            let depth = 2.min(edges.len());
             let mut least = vec![usize::MAX; n + 1];
-            let mut removed = Vec::new();
-            // Every removed set of up to `depth` edges, in lexicographic order.
-            let mut walk = |removed: &[usize]| {
-                search.visit(removed, |size, boundary| {
-                    assert!(
-                        sets.iter().any(|&(set, b)| set.count_ones() as usize == size && b == boundary),
-                        "case {case}: no connected set of {size} agents with boundary {boundary}"
-                    );
-                    least[size] = least[size].min(boundary);
-                });
-            };
-            walk(&removed);
-            for first in 0..m {
-                removed.push(first);
-                walk(&removed);
-                if depth > 1 {
-                    for second in first + 1..m {
-                        removed.push(second);
-                        walk(&removed);
-                        removed.pop();
-                    }
+            let all: u64 = u64::full(edges.len());
+            for t in 0..=depth {
+                for removed in Subsets::new(all, u32::try_from(t).unwrap()) {
+                    let removed: Vec<usize> = removed.edges().collect();
+                    search.visit(&removed, |size, boundary| {
+                        assert!(
+                            sets.iter().any(|&(set, b)| set.count_ones() as usize == size && b == boundary),
+                            "case {case}: no connected set of {size} agents with boundary {boundary}"
+                        );
+                        least[size] = least[size].min(boundary);
+                    });
                 }
-                removed.pop();
             }
             for &(set, boundary) in &sets {
                 // (A disconnected graph's components have no boundary:

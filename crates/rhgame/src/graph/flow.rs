@@ -5,6 +5,8 @@
 //! separating every pair of agents, which bounds how many edges must be
 //! removed to split a group off (the cut bound on the index c).
 
+use super::incidence;
+
 /// The edge connectivity of the simple graph (0..n, `edges`): the fewest
 /// edges whose removal disconnects it; 0 when it is disconnected or n < 2.
 /// Unit-capacity max-flow from agent 0 to every other agent (any minimum
@@ -14,11 +16,7 @@ pub fn edge_connectivity_of(n: usize, edges: &[(usize, usize)]) -> usize {
     if n < 2 {
         return 0;
     }
-    let mut adj: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
-    for (e, &(a, b)) in edges.iter().enumerate() {
-        adj[a].push((b, e));
-        adj[b].push((a, e));
-    }
+    let adj = incidence(n, edges);
     (1..n).map(|t| max_flow(n, edges, &adj, 0, t)).min().unwrap_or(0)
 }
 
@@ -31,11 +29,7 @@ pub fn edge_connectivity_of(n: usize, edges: &[(usize, usize)]) -> usize {
 /// edges of the graph as the weight of any tree edge leaving it.
 #[must_use]
 pub fn flow_tree(n: usize, edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
-    let mut adj: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
-    for (e, &(a, b)) in edges.iter().enumerate() {
-        adj[a].push((b, e));
-        adj[b].push((a, e));
-    }
+    let adj = incidence(n, edges);
     let mut tree = vec![(0, 0); n];
     for v in 1..n {
         let parent = tree[v].0;

@@ -300,7 +300,9 @@ fn window<B: Bits>(o: &Outcome<B>, goal: f64, next_hi: f64) -> (f64, f64) {
 }
 
 /// An outcome's place in the queue of tests: the largest hi first, ties to
-/// the outcome listed first.
+/// the outcome listed first. `hi` is the outcome's while it waits: only
+/// an outcome taken out for a test has its hi changed, and it goes back in
+/// with the new one.
 #[derive(Clone, Copy, PartialEq)]
 struct Queued {
     hi: f64,
@@ -380,15 +382,15 @@ fn deep_as<B: Bits>(
     // The outcomes by hi, largest first (ties in enumeration order); a
     // tested outcome goes back in with its new hi.
     let mut queue: BinaryHeap<Queued> = all.iter().enumerate().map(|(index, o)| Queued { hi: o.hi, index }).collect();
-    while let Some(&Queued { index: first, .. }) = queue.peek() {
-        if all[first].hi <= goal.level() || all[first].settled() {
+    while let Some(&Queued { hi, index: first }) = queue.peek() {
+        if hi <= goal.level() || all[first].settled() {
             break;
         }
         let batch = batch(&all, &mut queue, options.max_nodes.saturating_sub(nodes));
         if batch.is_empty() {
             break;
         }
-        let next_hi = queue.peek().map_or(f64::NEG_INFINITY, |q| all[q.index].hi);
+        let next_hi = queue.peek().map_or(f64::NEG_INFINITY, |q| q.hi);
         let tests: Vec<(usize, (f64, f64), u64)> =
             batch.iter().map(|&(i, budget)| (i, window(&all[i], goal.level(), next_hi), budget)).collect();
         let searched: Vec<Result<(f64, u64), SolveError>> = in_order(tests.len(), |t| {
