@@ -7,7 +7,7 @@
 //! of a bridge of G minus t - 1 of those edges, so the removed sets of up
 //! to t - 1 edges find every connected set with a boundary of at most t.
 
-use super::incidence;
+use super::flow::incidence;
 
 /// Marks an agent the search has not reached.
 const UNSEEN: usize = usize::MAX;

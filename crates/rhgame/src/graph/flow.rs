@@ -5,8 +5,6 @@
 //! separating every pair of agents, which bounds how many edges must be
 //! removed to split a group off (the cut bound on the index c).
 
-use super::incidence;
-
 /// The edge connectivity of the simple graph (0..n, `edges`): the fewest
 /// edges whose removal disconnects it; 0 when it is disconnected or n < 2.
 /// Unit-capacity max-flow from agent 0 to every other agent (any minimum
@@ -90,4 +88,15 @@ fn max_flow_cut(
         }
         value += 1;
     }
+}
+
+/// The edges at each agent of the simple graph (0..n, `edges`), as
+/// (neighbour, edge index) pairs.
+pub(super) fn incidence(n: usize, edges: &[(usize, usize)]) -> Vec<Vec<(usize, usize)>> {
+    let mut at = vec![Vec::new(); n];
+    for (e, &(a, b)) in edges.iter().enumerate() {
+        at[a].push((b, e));
+        at[b].push((a, e));
+    }
+    at
 }

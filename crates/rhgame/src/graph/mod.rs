@@ -29,17 +29,6 @@ pub use flow::{edge_connectivity_of, flow_tree};
 use groups::flood_groups;
 pub use groups::{Groups, full_set};
 
-/// The edges at each agent of the simple graph (0..n, `edges`), as
-/// (neighbour, edge index) pairs.
-fn incidence(n: usize, edges: &[(usize, usize)]) -> Vec<Vec<(usize, usize)>> {
-    let mut at = vec![Vec::new(); n];
-    for (e, &(a, b)) in edges.iter().enumerate() {
-        at[a].push((b, e));
-        at[b].push((a, e));
-    }
-    at
-}
-
 /// The most agents a network may have.
 pub const MAX_AGENTS: usize = MAX_EDGES + 1;
 
